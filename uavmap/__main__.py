@@ -1,0 +1,3 @@
+from uavmap.cli import main
+
+raise SystemExit(main())

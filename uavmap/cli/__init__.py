@@ -1,0 +1,73 @@
+"""The ``uavmap`` command line: thin wrappers that parse, call the library and print.
+
+Each sub-module of :mod:`uavmap.cli` owns a few sub-commands and exposes ``register(subparsers)``;
+heavy libraries are imported inside the handlers so ``uavmap --help`` stays instant.
+Every :class:`~uavmap.errors.InputError` becomes one line on stderr and exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from uavmap.errors import InputError
+
+COMMAND_MODULES = (
+    "uavmap.cli.belief",
+    "uavmap.cli.planning",
+    "uavmap.cli.mission",
+    "uavmap.cli.campaign",
+    "uavmap.cli.sitl",
+    "uavmap.cli.bench",
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argparse parser whose usage errors exit 2 with one line, like every other input error."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        sys.stderr.write(f"uavmap: error: {self.prog}: {message}\n")
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full parser, with every installed command module's sub-commands."""
+    parser = _Parser(prog="uavmap", description=__doc__.splitlines()[0])
+    from uavmap import __version__
+
+    parser.add_argument("--version", action="version", version=f"uavmap {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as e:
+            if e.name == name:
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``uavmap`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "handler", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.handler(args) or 0)
+    except InputError as e:
+        sys.stderr.write(f"uavmap: error: {e.render()}\n")
+        return 2
+    except KeyboardInterrupt:
+        sys.stderr.write("uavmap: interrupted\n")
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,27 @@
+"""``uavmap bench TARGET``: benchmarks that print figures measured side by side in one run."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+
+TARGETS = {
+    "belief": "uavmap.bench.belief",
+    "planners": "uavmap.bench.planners",
+    "mission": "uavmap.bench.mission",
+    "mavlink": "uavmap.bench.mavlink",
+}
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="run a benchmark and print its figures")
+    p.add_argument("target", choices=sorted(TARGETS), help="what to measure")
+    p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
+    p.add_argument("--seeds", type=int, default=3, help="seeds / repetitions where it applies")
+    p.add_argument("--json", action="store_true", help="print figures as JSON")
+    p.set_defaults(handler=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    module = importlib.import_module(TARGETS[args.target])
+    return int(module.run(args) or 0)
