@@ -34,7 +34,8 @@ class _Parser(argparse.ArgumentParser):
 
 def build_parser() -> argparse.ArgumentParser:
     """The full parser, with every installed command module's sub-commands."""
-    parser = _Parser(prog="uavmap", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="uavmap", description="Map crop-field weed abundance with an autonomous UAV "
+                     "that replans online under a flight budget.")
     from uavmap import __version__
 
     parser.add_argument("--version", action="version", version=f"uavmap {__version__}")

@@ -1,0 +1,727 @@
+"""Ground a unified-planning ``Problem`` into a :class:`planners.task.Task`.
+
+What the grounder does, in order:
+
+1. finds the static fluents (never the target of an effect); static Boolean
+   fluents become relations, static numeric fluents with arguments become
+   lookup tables (0-ary numeric fluents stay variables, so that a budget that
+   changes between episodes does not force a new grounding);
+2. instantiates every action by a relational join of its static positive
+   preconditions (``(link ?from ?to)`` gives 1,600 ``goto`` instances on the
+   425-plot grid, not 180,625), enumerating by type only the parameters no static
+   atom constrains;
+3. grounds ``forall ... when`` effects the same way (the static condition
+   ``(near ?p ?q)`` folds into an unconditional add of each ``(covered q)``);
+4. turns numeric conditions and effects into linear expressions;
+5. optionally prunes actions not relaxed-reachable from the initial state.
+
+:class:`TaskCache` keeps the grounding of steps 1-4 keyed on the problem's
+actions, objects and static facts, so that an episode that only changes the
+initial state and the goals costs one pass over the initial values.
+
+Examples
+--------
+>>> from unified_planning.io import PDDLReader  # doctest: +SKIP
+>>> problem = PDDLReader().parse_problem("domain.pddl", "problem.pddl")  # doctest: +SKIP
+>>> task = ground(problem)  # doctest: +SKIP
+>>> print(task.dump())  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+from planners.task import (
+    Action,
+    ConditionalEffect,
+    LinearCondition,
+    LinearExpr,
+    NumericEffect,
+    Task,
+)
+
+
+class GroundingError(ValueError):
+    """A construct the grounder does not support, with the context where it was met."""
+
+
+# ----------------------------------------------------------------------------- expressions
+
+def _const_value(node: Any) -> float | None:
+    """Return the numeric value of a constant FNode, or ``None``."""
+    if node.is_int_constant() or node.is_real_constant():
+        v = node.constant_value()
+        return float(v) if not isinstance(v, Fraction) else float(v)
+    return None
+
+
+def _arg_spec(arg: Any, where: str) -> tuple[str, str]:
+    """Compile an atom argument into ``("v", variable name)`` or ``("c", object name)``."""
+    if arg.is_parameter_exp():
+        return ("v", arg.parameter().name)
+    if arg.is_variable_exp():
+        return ("v", arg.variable().name)
+    if arg.is_object_exp():
+        return ("c", arg.object().name)
+    raise GroundingError(f"{where}: unsupported argument {arg}")
+
+
+def _atom(node: Any, where: str) -> tuple[str, tuple[tuple[str, str], ...]]:
+    """Compile a fluent expression into ``(name, arg specs)``."""
+    return node.fluent().name, tuple(_arg_spec(a, where) for a in node.args)
+
+
+def _resolve(spec: tuple[tuple[str, str], ...], env: dict[str, str]) -> tuple[str, ...]:
+    """Object names of an atom's arguments under the binding ``env``."""
+    return tuple(env[n] if k == "v" else n for k, n in spec)
+
+
+@dataclass
+class _Condition:
+    """A conjunction split by kind (static / fluent, positive / negative, numeric)."""
+
+    static_pos: list = field(default_factory=list)
+    static_neg: list = field(default_factory=list)
+    fluent_pos: list = field(default_factory=list)
+    fluent_neg: list = field(default_factory=list)
+    numeric: list = field(default_factory=list)
+    equal: list = field(default_factory=list)
+    false: bool = False
+
+
+# ----------------------------------------------------------------------------- grounder
+
+class GroundedDomain:
+    """The episode-independent part of a grounding.
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem
+        Any problem of the mission; its initial state and goals are not used
+        except for the static facts.
+    """
+
+    def __init__(self, problem: Any) -> None:
+        self._problem_ref = problem
+        self.static = _static_fluents(problem)
+        self.fact_index: dict[tuple, int] = {}
+        self.facts: list[str] = []
+        self.var_index: dict[tuple, int] = {}
+        self.var_names: list[str] = []
+        self.static_vars: set[int] = set()
+        self._types = {}
+        self._index_cache: dict = {}
+        self._load_statics(problem)
+        self.actions: list[Action] = []
+        self.metric = "plan-length"
+        self.metric_expr: LinearExpr | None = None
+        metric = problem.quality_metrics[0] if problem.quality_metrics else None
+        for action in problem.actions:
+            self._ground_action(problem, action, metric)
+        if metric is not None:
+            name = type(metric).__name__
+            if name == "MinimizeActionCosts":
+                self.metric = "action-costs"
+            elif name == "MinimizeExpressionOnFinalState":
+                self.metric = "final-value"
+                self.metric_expr = self._linear(metric.expression, {}, "metric")
+            elif name != "MinimizeSequentialPlanLength":
+                raise GroundingError(f"metric {metric}: unsupported")
+        self.constraints = [
+            c for inv in problem.state_invariants for c in self._invariant(inv)
+        ]
+
+    # -- statics -------------------------------------------------------------------------
+    def _objects(self, problem: Any, typ: Any) -> list[str]:
+        key = str(typ)
+        if key not in self._types:
+            self._types[key] = [o.name for o in problem.objects(typ)]
+        return self._types[key]
+
+    def _load_statics(self, problem: Any) -> None:
+        """Read static relations and tables from the initial values."""
+        self.relations: dict[str, set[tuple[str, ...]]] = {}
+        self.tables: dict[str, dict[tuple[str, ...], float]] = {}
+        self.table_default: dict[str, float | None] = {}
+        defaults = problem.fluents_defaults
+        static = [f for f in problem.fluents if f.name in self.static]
+        for f in static:
+            if f.type.is_bool_type():
+                self.relations[f.name] = set()
+            elif f.arity > 0:
+                self.tables[f.name] = {}
+                d = defaults.get(f)
+                self.table_default[f.name] = None if d is None else _const_value(d)
+        for fexp, value in problem.explicit_initial_values.items():
+            name = fexp.fluent().name
+            if name in self.relations:
+                if value.is_true():
+                    self.relations[name].add(tuple(a.object().name for a in fexp.args))
+            elif name in self.tables:
+                self.tables[name][tuple(a.object().name for a in fexp.args)] = _const_value(value)
+        for f in static:
+            if f.type.is_bool_type() and defaults.get(f) is not None and defaults[f].is_true():
+                # default-true static predicate: all tuples minus the explicit false ones
+                false = {
+                    tuple(a.object().name for a in k.args)
+                    for k, v in problem.explicit_initial_values.items()
+                    if k.fluent() == f and v.is_false()
+                }
+                domains = [self._objects(problem, p.type) for p in f.signature]
+                self.relations[f.name] = {t for t in itertools.product(*domains) if t not in false}
+
+    # -- ids -----------------------------------------------------------------------------
+    def fact(self, name: str, args: tuple[str, ...]) -> int:
+        """Id of the ground fact ``(name args...)``, created on first use."""
+        key = (name, args)
+        i = self.fact_index.get(key)
+        if i is None:
+            i = len(self.facts)
+            self.fact_index[key] = i
+            self.facts.append("(" + " ".join((name, *args)) + ")")
+        return i
+
+    def var(self, name: str, args: tuple[str, ...]) -> int:
+        """Id of the ground numeric variable ``(name args...)``, created on first use."""
+        key = (name, args)
+        i = self.var_index.get(key)
+        if i is None:
+            i = len(self.var_names)
+            self.var_index[key] = i
+            self.var_names.append("(" + " ".join((name, *args)) + ")")
+            if name in self.static:
+                self.static_vars.add(i)
+        return i
+
+    # -- conditions ----------------------------------------------------------------------
+    def _split(self, node: Any, where: str, out: _Condition | None = None) -> _Condition:
+        """Split a conjunctive condition into a :class:`_Condition`."""
+        out = out if out is not None else _Condition()
+        if node.is_and():
+            for a in node.args:
+                self._split(a, where, out)
+        elif node.is_bool_constant():
+            if not node.constant_value():
+                out.false = True
+        elif node.is_fluent_exp():
+            name, spec = _atom(node, where)
+            (out.static_pos if name in self.relations else out.fluent_pos).append((name, spec))
+        elif node.is_not() and node.arg(0).is_fluent_exp():
+            name, spec = _atom(node.arg(0), where)
+            (out.static_neg if name in self.relations else out.fluent_neg).append((name, spec))
+        elif node.is_equals() and node.arg(0).type.is_user_type():
+            out.equal.append((_arg_spec(node.arg(0), where), _arg_spec(node.arg(1), where), True))
+        elif node.is_not() and node.arg(0).is_equals() and node.arg(0).arg(0).type.is_user_type():
+            e = node.arg(0)
+            out.equal.append((_arg_spec(e.arg(0), where), _arg_spec(e.arg(1), where), False))
+        elif node.is_le() or node.is_lt() or node.is_equals():
+            out.numeric.append((node, False))
+        elif node.is_not() and (node.arg(0).is_le() or node.arg(0).is_lt() or node.arg(0).is_equals()):
+            out.numeric.append((node.arg(0), True))
+        else:
+            raise GroundingError(f"{where}: unsupported condition {node} (only conjunctions of literals "
+                                 "and linear comparisons)")
+        return out
+
+    def _comparison(self, node: Any, negated: bool, env: dict[str, str], where: str) -> LinearCondition | bool:
+        """Ground ``node`` (a comparison) into a condition, or a Boolean when constant."""
+        left = self._linear(node.arg(0), env, where)
+        right = self._linear(node.arg(1), env, where)
+        expr = left + right.scale(-1.0)
+        if node.is_le():
+            op = ">" if negated else "<="
+        elif node.is_lt():
+            op = ">=" if negated else "<"
+        else:
+            op = "!=" if negated else "=="
+        cond = LinearCondition(expr, op)
+        if expr.is_constant():
+            return cond.holds(())
+        return cond
+
+    def _linear(self, node: Any, env: dict[str, str], where: str) -> LinearExpr:
+        """Ground a numeric expression into a :class:`LinearExpr`."""
+        c = _const_value(node)
+        if c is not None:
+            return LinearExpr({}, c)
+        if node.is_fluent_exp():
+            name = node.fluent().name
+            args = tuple(env[n] if k == "v" else n for k, n in (_arg_spec(a, where) for a in node.args))
+            if name in self.tables:
+                v = self.tables[name].get(args, self.table_default[name])
+                if v is None:
+                    raise GroundingError(f"{where}: static fluent {name}{args} has no value")
+                return LinearExpr({}, v)
+            return LinearExpr({self.var(name, args): 1.0}, 0.0)
+        if node.is_plus():
+            total = LinearExpr()
+            for a in node.args:
+                total = total + self._linear(a, env, where)
+            return total
+        if node.is_minus():
+            first = self._linear(node.arg(0), env, where)
+            for a in node.args[1:]:
+                first = first + self._linear(a, env, where).scale(-1.0)
+            return first
+        if node.is_times():
+            total = LinearExpr({}, 1.0)
+            for a in node.args:
+                e = self._linear(a, env, where)
+                if e.is_constant():
+                    total = total.scale(e.const)
+                elif total.is_constant():
+                    total = e.scale(total.const)
+                else:
+                    raise GroundingError(f"{where}: non-linear product {node}")
+            return total
+        if node.is_div():
+            num = self._linear(node.arg(0), env, where)
+            den = self._linear(node.arg(1), env, where)
+            if not den.is_constant() or den.const == 0:
+                raise GroundingError(f"{where}: division by a non-constant {node}")
+            return num.scale(1.0 / den.const)
+        raise GroundingError(f"{where}: unsupported numeric expression {node}")
+
+    # -- joins ---------------------------------------------------------------------------
+    def _join(self, atoms: list, env_vars: list[str], rows: list[tuple], free: list[tuple[str, list[str]]]
+              ) -> tuple[list[str], list[tuple]]:
+        """Join ``rows`` (bindings of ``env_vars``) with static ``atoms``, then with types.
+
+        Parameters
+        ----------
+        atoms : list
+            Static positive atoms ``(name, spec)``.
+        env_vars : list of str
+            Variables already bound in each row.
+        rows : list of tuple
+            Current bindings.
+        free : list of (str, list of str)
+            Variables to bind, with the objects of their type.
+
+        Returns
+        -------
+        (list of str, list of tuple)
+            The variable order and the joined rows.
+        """
+        bound = list(env_vars)
+        types = {v: objs for v, objs in free}
+        pending = list(atoms)
+        while pending and rows:
+            pending.sort(key=lambda a: (-sum(1 for k, n in a[1] if k == "c" or n in bound),
+                                        len(self.relations[a[0]])))
+            name, spec = pending.pop(0)
+            key_pos = tuple(i for i, (k, n) in enumerate(spec) if k == "c" or n in bound)
+            new_vars: list[str] = []
+            for k, n in spec:
+                if k == "v" and n not in bound and n not in new_vars:
+                    new_vars.append(n)
+            cache_key = (name, spec, key_pos, tuple(new_vars), tuple(str(id(types.get(v))) for v in new_vars))
+            index = self._index_cache.get(cache_key)
+            if index is None:
+                index = {}
+                type_sets = [set(types[v]) if v in types else None for v in new_vars]
+                for tup in self.relations[name]:
+                    vals: dict[str, str] = {}
+                    ok = True
+                    for i, (k, n) in enumerate(spec):
+                        if k == "v" and i not in key_pos:
+                            if vals.setdefault(n, tup[i]) != tup[i]:
+                                ok = False
+                                break
+                    if not ok:
+                        continue
+                    nv = tuple(vals[v] for v in new_vars)
+                    if any(ts is not None and o not in ts for ts, o in zip(type_sets, nv)):
+                        continue
+                    index.setdefault(tuple(tup[i] for i in key_pos), []).append(nv)
+                self._index_cache[cache_key] = index
+            pos = {v: j for j, v in enumerate(bound)}
+            getters = [(True, pos[spec[i][1]]) if spec[i][0] == "v" else (False, spec[i][1]) for i in key_pos]
+            out = []
+            for row in rows:
+                key = tuple(row[g] if isv else g for isv, g in getters)
+                for nv in index.get(key, ()):
+                    out.append(row + nv)
+            rows = out
+            bound.extend(new_vars)
+        for v, objs in free:
+            if v not in bound:
+                rows = [row + (o,) for row in rows for o in objs]
+                bound.append(v)
+        return bound, rows
+
+    def _static_ok(self, cond: _Condition, env: dict[str, str]) -> bool:
+        """Check static negative atoms and (in)equalities under ``env``."""
+        for name, spec in cond.static_neg:
+            if _resolve(spec, env) in self.relations[name]:
+                return False
+        for a, b, positive in cond.equal:
+            va = env[a[1]] if a[0] == "v" else a[1]
+            vb = env[b[1]] if b[0] == "v" else b[1]
+            if (va == vb) != positive:
+                return False
+        return True
+
+    def _fluent_part(self, cond: _Condition, env: dict[str, str], where: str
+                     ) -> tuple[int, int, list[LinearCondition]] | None:
+        """Ground the fluent part of ``cond``; ``None`` if statically false."""
+        pos = 0
+        neg = 0
+        for name, spec in cond.fluent_pos:
+            pos |= 1 << self.fact(name, _resolve(spec, env))
+        for name, spec in cond.fluent_neg:
+            neg |= 1 << self.fact(name, _resolve(spec, env))
+        if pos & neg:
+            return None
+        nums = []
+        for node, negated in cond.numeric:
+            c = self._comparison(node, negated, env, where)
+            if c is False:
+                return None
+            if c is not True:
+                nums.append(c)
+        return pos, neg, nums
+
+    # -- actions -------------------------------------------------------------------------
+    def _ground_action(self, problem: Any, action: Any, metric: Any) -> None:
+        """Instantiate one action schema."""
+        where = f"while grounding action {action.name}"
+        params = [(p.name, self._objects(problem, p.type)) for p in action.parameters]
+        pre = _Condition()
+        for p in action.preconditions:
+            self._split(p, where, pre)
+        if pre.false:
+            return
+        cost_node = None
+        if metric is not None and type(metric).__name__ == "MinimizeActionCosts":
+            cost_node = metric.get_action_cost(action)
+        effects = [(e, self._split(e.condition, f"{where}: effect {e}")) for e in action.effects]
+        order, rows = self._join(pre.static_pos, [], [()], params)
+        pnames = [p.name for p in action.parameters]
+        for row in rows:
+            env = dict(zip(order, row))
+            if not self._static_ok(pre, env):
+                continue
+            fl = self._fluent_part(pre, env, where)
+            if fl is None:
+                continue
+            args = tuple(env[n] for n in pnames)
+            act = Action(action.name, args, pre=fl[0], neg_pre=fl[1], numeric_pre=fl[2], up_action=action)
+            for eff, econd in effects:
+                self._ground_effect(act, eff, econd, env, where)
+            if act.pre & act.neg_pre:
+                continue
+            if cost_node is not None:
+                cexpr = self._linear(cost_node, env, where)
+                act.cost = cexpr.const
+                act.cost_expr = None if cexpr.is_constant() else cexpr
+            elif self.metric != "action-costs":
+                act.cost = 1.0
+            self.actions.append(act)
+
+    def _ground_effect(self, act: Action, eff: Any, cond: _Condition, env: dict[str, str], where: str) -> None:
+        """Ground one (possibly quantified, conditional) effect into ``act``."""
+        if cond.false:
+            return
+        if eff.is_forall():
+            free = [(v.name, self._objects(self._problem_ref, v.type)) for v in eff.forall]
+            order, rows = self._join(cond.static_pos, list(env), [tuple(env.values())], free)
+            envs = [dict(zip(order, r)) for r in rows]
+        else:
+            if any(_resolve(s, env) not in self.relations[n] for n, s in cond.static_pos):
+                return
+            envs = [env]
+        for e in envs:
+            if not self._static_ok(cond, e):
+                continue
+            fl = self._fluent_part(cond, e, where)
+            if fl is None:
+                continue
+            pos, neg, nums = fl
+            target = act if not (pos or neg or nums) else ConditionalEffect(pos, neg, numeric_pre=nums)
+            fexp = eff.fluent
+            name = fexp.fluent().name
+            args = tuple(e[n] if k == "v" else n for k, n in (_arg_spec(a, where) for a in fexp.args))
+            if fexp.type.is_bool_type():
+                bit = 1 << self.fact(name, args)
+                if not eff.value.is_bool_constant():
+                    raise GroundingError(f"{where}: non-constant Boolean assignment {eff}")
+                if eff.value.constant_value():
+                    target.add |= bit
+                else:
+                    target.delete |= bit
+            else:
+                kind = "increase" if eff.is_increase() else "decrease" if eff.is_decrease() else "assign"
+                target.numeric_eff.append(NumericEffect(self.var(name, args), kind,
+                                                        self._linear(eff.value, e, where)))
+            if target is not act:
+                act.conditional.append(target)
+
+    def _invariant(self, node: Any) -> list[LinearCondition]:
+        """Ground a numeric state invariant into global constraints."""
+        cond = self._split(node, "while grounding state invariant")
+        if cond.fluent_pos or cond.fluent_neg or cond.static_pos or cond.static_neg:
+            raise GroundingError(f"state invariant {node}: only numeric invariants are supported")
+        out = []
+        for n, neg in cond.numeric:
+            c = self._comparison(n, neg, {}, "state invariant")
+            if isinstance(c, LinearCondition):
+                out.append(c)
+        return out
+
+    # -- episodes ------------------------------------------------------------------------
+    def episode(self, problem: Any) -> Task:
+        """Build the task of one episode (initial state, goals) on this grounding.
+
+        Parameters
+        ----------
+        problem : unified_planning.model.Problem
+            A problem with the same actions, objects and static facts.
+
+        Returns
+        -------
+        Task
+            A task sharing this grounding's actions.
+        """
+        facts = list(self.facts)
+        fact_index = dict(self.fact_index)
+
+        def fid(name: str, args: tuple[str, ...]) -> int:
+            i = fact_index.get((name, args))
+            if i is None:
+                i = len(facts)
+                fact_index[(name, args)] = i
+                facts.append("(" + " ".join((name, *args)) + ")")
+            return i
+
+        init = 0
+        values = [0.0] * len(self.var_names)
+        known = [False] * len(self.var_names)
+        defaults = problem.fluents_defaults
+        for fexp, value in problem.explicit_initial_values.items():
+            f = fexp.fluent()
+            if f.name in self.relations or f.name in self.tables:
+                continue
+            args = tuple(a.object().name for a in fexp.args)
+            if f.type.is_bool_type():
+                if value.is_true():
+                    init |= 1 << fid(f.name, args)
+            else:
+                i = self.var_index.get((f.name, args))
+                if i is not None:
+                    values[i] = _const_value(value)
+                    known[i] = True
+        for (name, args), i in self.var_index.items():
+            if not known[i]:
+                f = problem.fluent(name)
+                d = defaults.get(f)
+                if d is None:
+                    raise GroundingError(f"numeric fluent {self.var_names[i]} has no initial value")
+                values[i] = _const_value(d)
+        bool_defaults = {f.name for f, d in defaults.items() if f.type.is_bool_type() and d.is_true()}
+        if bool_defaults:
+            explicit_false = {(k.fluent().name, tuple(a.object().name for a in k.args))
+                              for k, v in problem.explicit_initial_values.items() if v.is_false()}
+            for (name, args), i in list(fact_index.items()):
+                if name in bool_defaults and (name, args) not in explicit_false:
+                    init |= 1 << i
+        task = Task(facts=facts, numeric_names=list(self.var_names), actions=self.actions, init=init,
+                    init_numeric=values, metric=self.metric, metric_expr=self.metric_expr,
+                    constraints=list(self.constraints))
+        goal = _Condition()
+        for g in problem.goals:
+            self._split(g, "while grounding the goal", goal)
+        if goal.false or not self._static_ok(goal, {}):
+            task.unsolvable = True
+        for name, spec in goal.static_pos:
+            if _resolve(spec, {}) not in self.relations[name]:
+                task.unsolvable = True
+        for name, spec in goal.fluent_pos:
+            i = fid(name, _resolve(spec, {}))
+            task.goal |= 1 << i
+            task.goal_facts.append(i)
+        for name, spec in goal.fluent_neg:
+            task.goal_neg |= 1 << fid(name, _resolve(spec, {}))
+        for node, neg in goal.numeric:
+            c = self._comparison(node, neg, {}, "goal")
+            if c is False:
+                task.unsolvable = True
+            elif c is not True:
+                task.goal_numeric.append(c)
+        return task
+
+
+def _static_fluents(problem: Any) -> set[str]:
+    """Names of the fluents no effect modifies."""
+    changed = set()
+    for a in problem.actions:
+        for e in a.effects:
+            changed.add(e.fluent.fluent().name)
+    return {f.name for f in problem.fluents if f.name not in changed}
+
+
+def _make_domain(problem: Any) -> GroundedDomain:
+    dom = GroundedDomain(problem)
+    dom._problem_ref = None  # do not keep the first episode's problem alive
+    dom._index_cache = {}
+    return dom
+
+
+# ----------------------------------------------------------------------------- reachability
+
+def prune_unreachable(task: Task) -> Task:
+    """Drop the actions that are not relaxed-reachable from ``task.init``.
+
+    Delete effects, negative and numeric preconditions are ignored (a
+    relaxation), so no plan loses an action it needs.
+
+    Parameters
+    ----------
+    task : Task
+        Task to prune (not modified).
+
+    Returns
+    -------
+    Task
+        A task with the reachable actions only.
+    """
+    reached = task.init
+    remaining = list(task.actions)
+    kept: list[Action] = []
+    changed = True
+    while changed:
+        changed = False
+        rest = []
+        for a in remaining:
+            if a.pre & reached == a.pre:
+                kept.append(a)
+                new = a.add
+                for ce in a.conditional:
+                    new |= ce.add
+                if new & ~reached:
+                    reached |= new
+                    changed = True
+            else:
+                rest.append(a)
+        remaining = rest
+    # conditional adds were counted whatever their condition: still a relaxation
+    keep_ids = {id(a) for a in kept}
+    return dataclasses.replace(task, actions=[a for a in task.actions if id(a) in keep_ids])
+
+
+def goal_reachable(task: Task) -> bool:
+    """Whether the positive goals are relaxed-reachable (a necessary condition)."""
+    reached = task.init
+    changed = True
+    while changed:
+        changed = False
+        for a in task.actions:
+            if a.pre & reached == a.pre:
+                new = a.add
+                for ce in a.conditional:
+                    if ce.pos & reached == ce.pos:
+                        new |= ce.add
+                if new & ~reached:
+                    reached |= new
+                    changed = True
+    return task.goal & reached == task.goal
+
+
+# ----------------------------------------------------------------------------- public API
+
+def ground(problem: Any, reachability: bool = True) -> Task:
+    """Ground ``problem`` into a :class:`Task`.
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem
+        A classical or numeric problem (typing, negative and equality conditions,
+        ``forall``/``when`` effects, linear numeric conditions and effects).
+    reachability : bool
+        Prune actions not relaxed-reachable from the initial state.
+
+    Returns
+    -------
+    Task
+        The grounded task.
+
+    Raises
+    ------
+    GroundingError
+        For constructs outside the supported fragment, with context.
+    """
+    task = _make_domain(problem).episode(problem)
+    return prune_unreachable(task) if reachability else task
+
+
+def cache_key(problem: Any) -> tuple:
+    """Key identifying a problem's actions, objects, metric and static facts.
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem
+        The problem.
+
+    Returns
+    -------
+    tuple
+        Hashable key; equal keys mean the grounding can be shared.
+    """
+    static = _static_fluents(problem)
+    static_items = []
+    for fexp, value in problem.explicit_initial_values.items():
+        f = fexp.fluent()
+        if f.name in static and (f.arity > 0 or f.type.is_bool_type()):
+            static_items.append((str(fexp), str(value)))
+    return (
+        tuple(str(a) for a in problem.actions),
+        tuple((o.name, str(o.type)) for o in problem.all_objects),
+        tuple(str(m) for m in problem.quality_metrics),
+        tuple(str(s) for s in problem.state_invariants),
+        frozenset(static_items),
+    )
+
+
+class TaskCache:
+    """Re-use groundings across episodes that only change the initial state and goals.
+
+    Parameters
+    ----------
+    size : int
+        Number of groundings kept (least recently used are dropped).
+
+    Examples
+    --------
+    >>> cache = TaskCache()
+    >>> task = cache.task(problem)  # doctest: +SKIP
+    """
+
+    def __init__(self, size: int = 4) -> None:
+        self.size = size
+        self._domains: OrderedDict[tuple, GroundedDomain] = OrderedDict()
+        self.hits = 0
+        self.misses = 0
+
+    def domain(self, problem: Any) -> GroundedDomain:
+        """The (cached) episode-independent grounding of ``problem``."""
+        key = cache_key(problem)
+        dom = self._domains.get(key)
+        if dom is None:
+            self.misses += 1
+            dom = _make_domain(problem)
+            self._domains[key] = dom
+            while len(self._domains) > self.size:
+                self._domains.popitem(last=False)
+        else:
+            self.hits += 1
+            self._domains.move_to_end(key)
+        return dom
+
+    def task(self, problem: Any) -> Task:
+        """The task of ``problem``, grounding only on a cache miss."""
+        return self.domain(problem).episode(problem)

@@ -1,0 +1,338 @@
+"""Plain data classes for a grounded planning task.
+
+A :class:`Task` is what :mod:`planners.grounding` produces and what
+:mod:`planners.search` consumes: propositional facts numbered ``0..F-1``,
+numeric variables numbered ``0..V-1``, ground actions whose preconditions and
+effects are fact sets (stored as Python ``int`` bitsets, bit ``i`` = fact ``i``)
+plus linear numeric conditions and effects.
+
+Examples
+--------
+>>> t = Task(facts=["(p)", "(q)"], numeric_names=["(x)"])
+>>> a = Action("a", pre=0b01, add=0b10, delete=0b01, cost=1.0)
+>>> t.actions.append(a)
+>>> print(t.dump().splitlines()[0])
+Task: 2 facts, 1 numeric variables, 1 actions
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+#: Comparison operators of a :class:`LinearCondition`, applied as ``expr OP 0``.
+OPERATORS = ("<=", "<", ">=", ">", "==", "!=")
+
+
+def bits(indices: list[int] | set[int] | tuple[int, ...]) -> int:
+    """Return the bitset with the given bit indices set.
+
+    Parameters
+    ----------
+    indices : iterable of int
+        Fact indices.
+
+    Returns
+    -------
+    int
+        Bitset.
+    """
+    value = 0
+    for i in indices:
+        value |= 1 << i
+    return value
+
+
+def indices(bitset: int) -> list[int]:
+    """Return the indices of the set bits of ``bitset`` in increasing order.
+
+    Parameters
+    ----------
+    bitset : int
+        A non-negative integer.
+
+    Returns
+    -------
+    list of int
+        The set bit positions.
+    """
+    out = []
+    while bitset:
+        low = bitset & -bitset
+        out.append(low.bit_length() - 1)
+        bitset ^= low
+    return out
+
+
+@dataclass
+class LinearExpr:
+    """A linear expression ``const + sum(coef * var)`` over numeric variables.
+
+    Parameters
+    ----------
+    coefs : dict of int to float
+        Variable index -> coefficient.
+    const : float
+        Constant term.
+    """
+
+    coefs: dict[int, float] = field(default_factory=dict)
+    const: float = 0.0
+
+    def evaluate(self, values: tuple[float, ...] | list[float]) -> float:
+        """Evaluate the expression on a vector of numeric values."""
+        total = self.const
+        for var, coef in self.coefs.items():
+            total += coef * values[var]
+        return total
+
+    def __add__(self, other: LinearExpr) -> LinearExpr:
+        coefs = dict(self.coefs)
+        for var, coef in other.coefs.items():
+            coefs[var] = coefs.get(var, 0.0) + coef
+        return LinearExpr({v: c for v, c in coefs.items() if c != 0.0}, self.const + other.const)
+
+    def scale(self, factor: float) -> LinearExpr:
+        """Return ``factor * self``."""
+        return LinearExpr({v: c * factor for v, c in self.coefs.items()}, self.const * factor)
+
+    def is_constant(self) -> bool:
+        """True when the expression has no variables."""
+        return not self.coefs
+
+    def text(self, names: list[str]) -> str:
+        """Human-readable form using variable ``names``."""
+        parts = [f"{c:g}*{names[v]}" for v, c in sorted(self.coefs.items())]
+        if self.const or not parts:
+            parts.append(f"{self.const:g}")
+        return " + ".join(parts)
+
+
+@dataclass
+class LinearCondition:
+    """A numeric condition ``expr OP 0``.
+
+    Parameters
+    ----------
+    expr : LinearExpr
+        Left-hand side (right-hand side moved over).
+    op : str
+        One of :data:`OPERATORS`.
+    """
+
+    expr: LinearExpr
+    op: str = "<="
+
+    def holds(self, values: tuple[float, ...] | list[float], eps: float = 1e-9) -> bool:
+        """Whether the condition holds for ``values`` (with tolerance ``eps``)."""
+        v = self.expr.evaluate(values)
+        if self.op == "<=":
+            return v <= eps
+        if self.op == "<":
+            return v < -eps
+        if self.op == ">=":
+            return v >= -eps
+        if self.op == ">":
+            return v > eps
+        if self.op == "==":
+            return abs(v) <= eps
+        return abs(v) > eps
+
+    def text(self, names: list[str]) -> str:
+        """Human-readable form."""
+        return f"{self.expr.text(names)} {self.op} 0"
+
+
+@dataclass
+class NumericEffect:
+    """``var := expr`` (assign), ``var += expr`` (increase) or ``var -= expr`` (decrease).
+
+    Parameters
+    ----------
+    var : int
+        Numeric variable index.
+    kind : str
+        ``"assign"``, ``"increase"`` or ``"decrease"``.
+    expr : LinearExpr
+        Right-hand side, evaluated in the state before the action.
+    """
+
+    var: int
+    kind: str
+    expr: LinearExpr
+
+    def text(self, names: list[str]) -> str:
+        """Human-readable form."""
+        sym = {"assign": ":=", "increase": "+=", "decrease": "-="}[self.kind]
+        return f"{names[self.var]} {sym} {self.expr.text(names)}"
+
+
+@dataclass
+class ConditionalEffect:
+    """A ``when`` effect whose condition is over fluent facts.
+
+    Parameters
+    ----------
+    pos : int
+        Bitset of facts that must hold.
+    neg : int
+        Bitset of facts that must not hold.
+    add, delete : int
+        Bitsets of facts added / deleted when the condition holds.
+    numeric_pre : list of LinearCondition
+        Extra numeric conditions.
+    """
+
+    pos: int = 0
+    neg: int = 0
+    add: int = 0
+    delete: int = 0
+    numeric_pre: list[LinearCondition] = field(default_factory=list)
+    numeric_eff: list[NumericEffect] = field(default_factory=list)
+
+
+@dataclass
+class Action:
+    """A ground action.
+
+    Parameters
+    ----------
+    name : str
+        Action schema name.
+    args : tuple of str
+        Object names of the parameters.
+    pre, neg_pre : int
+        Bitsets of facts required true / false.
+    add, delete : int
+        Unconditional add / delete bitsets.
+    numeric_pre : list of LinearCondition
+        Numeric preconditions.
+    numeric_eff : list of NumericEffect
+        Numeric effects.
+    conditional : list of ConditionalEffect
+        Conditional effects with fluent conditions (static ones are folded away).
+    cost : float
+        Constant action cost under the metric (``0`` if the metric does not count it).
+    cost_expr : LinearExpr or None
+        State-dependent cost (used when the metric fluent is increased by a
+        non-constant expression); ``None`` when ``cost`` is exact.
+    """
+
+    name: str
+    args: tuple[str, ...] = ()
+    pre: int = 0
+    neg_pre: int = 0
+    add: int = 0
+    delete: int = 0
+    numeric_pre: list[LinearCondition] = field(default_factory=list)
+    numeric_eff: list[NumericEffect] = field(default_factory=list)
+    conditional: list[ConditionalEffect] = field(default_factory=list)
+    cost: float = 1.0
+    cost_expr: LinearExpr | None = None
+    up_action: object = None
+
+    @property
+    def label(self) -> str:
+        """PDDL-like label, e.g. ``(goto p1 p2)``."""
+        return "(" + " ".join((self.name, *self.args)) + ")"
+
+
+@dataclass
+class Task:
+    """A grounded STRIPS + linear numeric task.
+
+    Parameters
+    ----------
+    facts : list of str
+        Fact names, index = fact id.
+    numeric_names : list of str
+        Numeric variable names, index = variable id.
+    actions : list of Action
+        Ground actions.
+    init : int
+        Initial fact bitset.
+    init_numeric : list of float
+        Initial numeric values.
+    goal, goal_neg : int
+        Goal facts required true / false.
+    goal_facts : list of int
+        Positive goal facts (the subgoals SIW serialises).
+    goal_numeric : list of LinearCondition
+        Numeric goal conditions.
+    constraints : list of LinearCondition
+        Global numeric state constraints: states violating them are pruned.
+    metric : str
+        ``"plan-length"``, ``"action-costs"`` or ``"final-value"`` (minimise an expression).
+    metric_expr : LinearExpr or None
+        Expression minimised on the final state when ``metric == "final-value"``.
+    unsolvable : bool
+        Set by the grounder when a goal is statically false.
+    """
+
+    facts: list[str] = field(default_factory=list)
+    numeric_names: list[str] = field(default_factory=list)
+    actions: list[Action] = field(default_factory=list)
+    init: int = 0
+    init_numeric: list[float] = field(default_factory=list)
+    goal: int = 0
+    goal_neg: int = 0
+    goal_facts: list[int] = field(default_factory=list)
+    goal_numeric: list[LinearCondition] = field(default_factory=list)
+    constraints: list[LinearCondition] = field(default_factory=list)
+    metric: str = "plan-length"
+    metric_expr: LinearExpr | None = None
+    unsolvable: bool = False
+
+    @property
+    def n_facts(self) -> int:
+        """Number of facts."""
+        return len(self.facts)
+
+    def fact_names(self, bitset: int) -> list[str]:
+        """Names of the facts in ``bitset``."""
+        return [self.facts[i] for i in indices(bitset)]
+
+    def dump(self, max_actions: int = 20) -> str:
+        """Return a human-readable listing of the task.
+
+        Parameters
+        ----------
+        max_actions : int
+            Print at most this many actions.
+
+        Returns
+        -------
+        str
+            Multi-line description.
+        """
+        names = self.numeric_names
+        lines = [f"Task: {self.n_facts} facts, {len(names)} numeric variables, {len(self.actions)} actions"]
+        metric = f" {self.metric_expr.text(names)}" if self.metric_expr is not None else ""
+        lines.append(f"metric: {self.metric}{metric}")
+        lines.append("init: " + " ".join(self.fact_names(self.init)))
+        lines.append("init numeric: " + ", ".join(f"{n}={v:g}" for n, v in zip(names, self.init_numeric)))
+        lines.append("goal: " + " ".join(self.fact_names(self.goal)))
+        if self.goal_neg:
+            lines.append("goal (not): " + " ".join(self.fact_names(self.goal_neg)))
+        for c in self.goal_numeric:
+            lines.append("goal numeric: " + c.text(names))
+        for c in self.constraints:
+            lines.append("constraint: " + c.text(names))
+        for a in self.actions[:max_actions]:
+            lines.append(f"action {a.label} cost={a.cost:g}")
+            lines.append("  pre: " + " ".join(self.fact_names(a.pre)))
+            if a.neg_pre:
+                lines.append("  pre (not): " + " ".join(self.fact_names(a.neg_pre)))
+            for c in a.numeric_pre:
+                lines.append("  pre numeric: " + c.text(names))
+            lines.append("  add: " + " ".join(self.fact_names(a.add)))
+            lines.append("  del: " + " ".join(self.fact_names(a.delete)))
+            for e in a.numeric_eff:
+                lines.append("  eff numeric: " + e.text(names))
+            for ce in a.conditional:
+                lines.append(
+                    "  when " + " ".join(self.fact_names(ce.pos)) + " -> add "
+                    + " ".join(self.fact_names(ce.add)) + " del " + " ".join(self.fact_names(ce.delete))
+                )
+        if len(self.actions) > max_actions:
+            lines.append(f"... {len(self.actions) - max_actions} more actions")
+        return "\n".join(lines)

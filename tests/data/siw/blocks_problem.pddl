@@ -1,0 +1,5 @@
+(define (problem bw-6)
+  (:domain blocksworld)
+  (:objects a b c d e f - block)
+  (:init (handempty) (ontable a) (on b a) (on c b) (clear c) (ontable d) (on e d) (clear e) (ontable f) (clear f))
+  (:goal (and (on a b) (on b c) (on c d) (on d e) (on e f))))

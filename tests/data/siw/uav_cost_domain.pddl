@@ -1,0 +1,17 @@
+(define (domain uav-cost)
+  (:requirements :strips :typing :negative-preconditions :conditional-effects :action-costs)
+  (:types plot)
+  (:predicates (at ?p - plot) (observed ?p - plot) (covered ?p - plot)
+               (near ?p - plot ?q - plot) (link ?p - plot ?q - plot))
+  (:functions (total-cost) - number (dist ?p - plot ?q - plot) - number (observe-cost) - number)
+  (:action goto
+    :parameters (?from - plot ?to - plot)
+    :precondition (and (at ?from) (link ?from ?to))
+    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (dist ?from ?to))))
+  (:action observe
+    :parameters (?p - plot)
+    :precondition (and (at ?p) (not (observed ?p)))
+    :effect (and (observed ?p)
+                 (forall (?q - plot) (when (near ?p ?q) (covered ?q)))
+                 (increase (total-cost) (observe-cost))))
+)

@@ -1,0 +1,426 @@
+"""Loopy belief propagation (LBP) over a pairwise MRF: marginals, MPM map, uncertainty, quality.
+
+:class:`Belief` holds the evidence ``x_A`` and the LBP messages, and gives the conditional marginals
+``P(x_i | x_A)``, the MPM map (their modes), the uncertainty ``1 - max_k P(x_i = k | x_A)`` and the
+quality ``U(A, x_A) = sum_i max_k P(x_i = k | x_A)`` of the paper's Eq. 2.
+
+The engine works on the edge list (any graph, the grid is one case). Edge ``e = (i, j)`` carries
+message ``2e`` (``i -> j``) and ``2e + 1`` (``j -> i``), each normalised to sum 1. Two kernels:
+
+- ``numba`` (default when numba imports): sequential (Gauss-Seidel) sweeps over the nodes, each node
+  sending all its messages from the freshest incoming ones. Compiled once and cached on disk.
+- ``numpy`` (fallback, or ``UAVMAP_ENGINE=numpy``): chromatic flooding; all messages leaving the
+  nodes of one colour are computed at once with gathers and an ``einsum``.
+
+Both stop when no message entry moves by more than ``tol`` in a sweep, or after ``max_iter`` sweeps.
+If that run did not converge, it is rerun from the same start with damping
+``m <- (1 - damping) m_new + damping m_old``. Evidence clamps a variable's unary potential to its
+observed class; :meth:`Belief.observe` then restarts LBP from the previous messages (warm start),
+which needs few sweeps because only the neighbourhood of the new observation moves.
+
+Examples
+--------
+>>> from uavmap.mrf import m1
+>>> b = Belief(m1())
+>>> [round(float(p), 2) for p in b.marginals[0]]
+[0.16, 0.34, 0.34, 0.16]
+>>> b.observe(212, 3).mpm()[212]
+3
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+
+import numpy as np
+
+from uavmap.errors import InputError
+from uavmap.mrf import PairwiseMRF
+
+try:  # numba is a dependency, but the numpy path must keep working without it
+    if os.environ.get("UAVMAP_ENGINE", "").lower() == "numpy":
+        raise ImportError
+    from numba import njit
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised by UAVMAP_ENGINE=numpy in CI only
+    HAVE_NUMBA = False
+
+    def njit(*args, **kwargs):  # type: ignore[no-redef]
+        """Identity stand-in so kernels stay importable (and run as Python) without numba."""
+        if args and callable(args[0]):
+            return args[0]
+        return lambda f: f
+
+
+ENGINES = ("numba", "numpy")
+DEFAULT_TOL = 1e-6
+DEFAULT_MAX_ITER = 300
+DEFAULT_DAMPING = 0.5
+
+
+# ---------------------------------------------------------------------- numba kernels
+@njit(cache=True, nogil=True, fastmath=True)
+def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, tol, max_iter, damping):
+    """Sequential LBP sweeps over ``order``, updating ``msgs`` in place; ``(sweeps, converged)``.
+
+    Only nodes flagged in ``dirty`` send; a node is flagged again when one of its incoming messages
+    moves by more than ``tol``. The run has converged when a sweep leaves no node flagged.
+    Message ``d`` of edge ``e = d >> 1`` uses ``pairwise[e]`` forwards (even ``d``) or transposed.
+    """
+    k = unary.shape[1]
+    cav = np.empty(k)
+    new = np.empty(k)
+    for it in range(max_iter):
+        busy = False
+        for ii in range(order.shape[0]):
+            i = order[ii]
+            if not dirty[i]:
+                continue
+            dirty[i] = False
+            p0, p1 = ptr[i], ptr[i + 1]
+            for s in range(p0, p1):
+                for a in range(k):
+                    cav[a] = unary[i, a]
+                for t in range(p0, p1):
+                    if t != s:
+                        m = msg_in[t]
+                        for a in range(k):
+                            cav[a] *= msgs[m, a]
+                d = msg_out[s]
+                e = d >> 1
+                total = 0.0
+                if d & 1 == 0:
+                    for b in range(k):
+                        acc = 0.0
+                        for a in range(k):
+                            acc += cav[a] * pairwise[e, a, b]
+                        new[b] = acc
+                        total += acc
+                else:
+                    for b in range(k):
+                        acc = 0.0
+                        for a in range(k):
+                            acc += cav[a] * pairwise[e, b, a]
+                        new[b] = acc
+                        total += acc
+                diff = 0.0
+                inv = 1.0 / total if total > 0.0 else 0.0
+                for b in range(k):
+                    v = new[b] * inv if total > 0.0 else 1.0 / k
+                    if damping > 0.0:
+                        v = (1.0 - damping) * v + damping * msgs[d, b]
+                    diff = max(diff, abs(v - msgs[d, b]))
+                    msgs[d, b] = v
+                if diff > tol:
+                    dirty[nbr[s]] = True
+                    busy = True
+        if not busy:
+            return it + 1, True
+    return max_iter, False
+
+
+@njit(cache=True, nogil=True)
+def _beliefs_kernel(unary, ptr, msg_in, msgs, out):
+    """Normalised beliefs ``unary_i * prod(incoming messages)`` into ``out``."""
+    n, k = unary.shape
+    for i in range(n):
+        total = 0.0
+        for a in range(k):
+            v = unary[i, a]
+            for t in range(ptr[i], ptr[i + 1]):
+                v *= msgs[msg_in[t], a]
+            out[i, a] = v
+            total += v
+        for a in range(k):
+            out[i, a] = out[i, a] / total if total > 0.0 else 1.0 / k
+
+
+# ---------------------------------------------------------------------- numpy engine
+class _NumpyPlan:
+    """Gather tables for chromatic flooding LBP in numpy (built once per model)."""
+
+    def __init__(self, mrf: PairwiseMRF) -> None:
+        g = mrf.graph
+        n2 = 2 * len(mrf.edges)
+        deg = np.diff(g.ptr)
+        dmax = int(deg.max()) if len(deg) else 0
+        src = np.repeat(np.arange(mrf.n_vars), deg)
+        # for slot s (message msg_out[s] leaving src[s]): the other incoming messages of src[s]
+        pos = np.arange(len(g.nbr)) - g.ptr[src]
+        table = np.full((mrf.n_vars, max(dmax, 1)), n2, dtype=np.int64)
+        table[src, pos] = g.msg_in
+        others = np.full((len(g.nbr), max(dmax - 1, 1)), n2, dtype=np.int64)
+        for c in range(dmax - 1):
+            others[:, c] = table[src, c + (c >= pos)]
+        self.table = table
+        colours = greedy_colouring(mrf)
+        self.groups = []
+        for c in range(int(colours.max()) + 1 if len(colours) else 0):
+            sel = np.flatnonzero(colours[src] == c)
+            if len(sel):
+                self.groups.append((g.msg_out[sel], src[sel], others[sel]))
+        mats = np.empty((n2, mrf.n_classes, mrf.n_classes))
+        mats[0::2] = mrf.pairwise
+        mats[1::2] = mrf.pairwise.transpose(0, 2, 1)
+        self.mats = mats
+        self.n2 = n2
+
+
+def greedy_colouring(mrf: PairwiseMRF) -> np.ndarray:
+    """A proper node colouring (no two neighbours share a colour); two colours on a grid.
+
+    Bipartite lattices get the checkerboard ``(col + row) % 2``; other graphs a greedy colouring.
+    """
+    f = mrf.field
+    if f is not None and len(mrf.edges) and np.array_equal(mrf.edges, f.edges):
+        return ((f.cols + f.rows) % 2).astype(np.int64)
+    colours = np.full(mrf.n_vars, -1, dtype=np.int64)
+    for i in range(mrf.n_vars):
+        used = {int(colours[j]) for j in mrf.neighbours[i]}
+        c = 0
+        while c in used:
+            c += 1
+        colours[i] = c
+    return colours
+
+
+def _lbp_numpy(plan: _NumpyPlan, unary: np.ndarray, msgs: np.ndarray, tol: float, max_iter: int,
+               damping: float) -> tuple[int, bool]:
+    k = unary.shape[1]
+    ext = np.vstack([msgs, np.ones((1, k))])
+    for it in range(max_iter):
+        delta = 0.0
+        for out, src, others in plan.groups:
+            cav = unary[src] * ext[others].prod(axis=1)
+            new = np.einsum("gk,gkl->gl", cav, plan.mats[out])
+            total = new.sum(axis=1, keepdims=True)
+            new = np.divide(new, total, out=np.full_like(new, 1.0 / k), where=total > 0)
+            if damping > 0:
+                new = (1.0 - damping) * new + damping * ext[out]
+            if len(out):
+                delta = max(delta, float(np.abs(new - ext[out]).max()))
+            ext[out] = new
+        if delta < tol:
+            msgs[:] = ext[:-1]
+            return it + 1, True
+    msgs[:] = ext[:-1]
+    return max_iter, False
+
+
+def _beliefs_numpy(plan: _NumpyPlan, unary: np.ndarray, msgs: np.ndarray) -> np.ndarray:
+    ext = np.vstack([msgs, np.ones((1, unary.shape[1]))])
+    b = unary.copy()
+    for c in range(plan.table.shape[1]):
+        b *= ext[plan.table[:, c]]
+    total = b.sum(axis=1, keepdims=True)
+    return np.divide(b, total, out=np.full_like(b, 1.0 / unary.shape[1]), where=total > 0)
+
+
+# ---------------------------------------------------------------------- public API
+def _check_engine(engine: str) -> str:
+    if engine == "auto":
+        return "numba" if HAVE_NUMBA else "numpy"
+    if engine not in ENGINES:
+        raise InputError(f"unknown LBP engine {engine!r} (known: auto, {', '.join(ENGINES)})",
+                         field="engine")
+    if engine == "numba" and not HAVE_NUMBA:
+        raise InputError("the numba engine needs numba installed", field="engine")
+    return engine
+
+
+class Belief:
+    """The posterior ``P(x | x_A)`` of a pairwise MRF given evidence, by loopy belief propagation.
+
+    Parameters
+    ----------
+    mrf : PairwiseMRF
+        The model.
+    evidence : mapping of int to int, optional
+        Observed ``{variable: class}`` to clamp from the start.
+    tol : float
+        Convergence tolerance: largest change of any message entry in a sweep.
+    max_iter : int
+        Sweep cap per run (the damped rerun gets as many again).
+    damping : float
+        Damping in ``[0, 1)`` of the fallback rerun when the undamped run does not converge;
+        ``0`` disables the fallback.
+    engine : {"auto", "numba", "numpy"}
+        Kernel; ``auto`` is numba when available.
+
+    Attributes
+    ----------
+    iterations : int
+        Sweeps of the last run (both attempts when damping was needed).
+    converged : bool
+        Whether the last run met ``tol``.
+    damped : bool
+        Whether the last run needed the damped fallback.
+    """
+
+    def __init__(self, mrf: PairwiseMRF, evidence: Mapping[int, int] | None = None,
+                 tol: float = DEFAULT_TOL, max_iter: int = DEFAULT_MAX_ITER,
+                 damping: float = DEFAULT_DAMPING, engine: str = "auto") -> None:
+        if not (tol > 0 and max_iter >= 1 and 0 <= damping < 1):
+            raise InputError(f"need tol > 0, max_iter >= 1 and 0 <= damping < 1, got {tol}, {max_iter}, "
+                             f"{damping}", field="belief")
+        self.mrf = mrf
+        self.tol = float(tol)
+        self.max_iter = int(max_iter)
+        self.damping = float(damping)
+        self.engine = _check_engine(engine)
+        total = mrf.unary.sum(axis=1, keepdims=True)
+        if np.any(total <= 0):
+            bad = int(np.flatnonzero(total[:, 0] <= 0)[0])
+            raise InputError(f"variable {bad} has all-zero unary potentials", mrf.source)
+        self._prior = mrf.unary / total
+        self._unary = self._prior.copy()
+        self._pairwise = mrf.pairwise / mrf.pairwise.max(axis=(1, 2), keepdims=True).clip(1e-300)
+        self._evidence: dict[int, int] = {}
+        k = mrf.n_classes
+        self._msgs = np.full((2 * len(mrf.edges), k), 1.0 / k)
+        self._dirty = np.ones(mrf.n_vars, dtype=np.bool_)
+        self._marginals: np.ndarray | None = None
+        self._plan: _NumpyPlan | None = None
+        self.iterations = 0
+        self.converged = True
+        self.damped = False
+        for i, x in (evidence or {}).items():
+            self._clamp(i, x)
+        self.run()
+
+    # ------------------------------------------------------------------ evidence
+    @property
+    def evidence(self) -> dict[int, int]:
+        """The observed ``{variable: class}`` (a copy)."""
+        return dict(self._evidence)
+
+    def _clamp(self, i: int, k: int) -> None:
+        n, kk = self.mrf.n_vars, self.mrf.n_classes
+        if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < n:
+            raise InputError(f"unknown variable {i!r} (the model has 0..{n - 1})", field="evidence")
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 0 <= k < kk:
+            raise InputError(f"class {k!r} of variable {i} is outside 0..{kk - 1}", field="evidence")
+        if self._prior[i, k] <= 0:
+            raise InputError(f"variable {i} cannot be {k}: its unary potential is 0", field="evidence")
+        self._unary[i] = 0.0
+        self._unary[i, k] = 1.0
+        self._evidence[int(i)] = int(k)
+        self._dirty[i] = True
+
+    def observe(self, i: int, k: int) -> Belief:
+        """Clamp variable ``i`` to class ``k`` and rerun LBP warm-started; returns ``self``."""
+        self._clamp(i, k)
+        return self.run()
+
+    def observe_many(self, evidence: Mapping[int, int]) -> Belief:
+        """Clamp several variables, then rerun LBP once (warm-started); returns ``self``."""
+        for i, k in evidence.items():
+            self._clamp(i, k)
+        return self.run()
+
+    # ------------------------------------------------------------------ inference
+    def run(self, warm: bool = True) -> Belief:
+        """Run LBP from the current messages (``warm``) or from uniform ones; returns ``self``."""
+        if not warm:
+            self._msgs[:] = 1.0 / self.mrf.n_classes
+            self._dirty[:] = True
+        start = (self._msgs.copy(), self._dirty.copy()) if self.damping > 0 else None
+        it, ok = self._sweeps(self._msgs, self._dirty, 0.0)
+        self.damped = False
+        if not ok and start is not None:
+            self._msgs[:] = start[0]
+            self._dirty[:] = start[1]
+            it2, ok = self._sweeps(self._msgs, self._dirty, self.damping)
+            it += it2
+            self.damped = True
+        self.iterations, self.converged = int(it), bool(ok)
+        self._marginals = None
+        return self
+
+    def _sweeps(self, msgs: np.ndarray, dirty: np.ndarray, damping: float) -> tuple[int, bool]:
+        if self.engine == "numba":
+            g = self.mrf.graph
+            order = np.arange(self.mrf.n_vars, dtype=np.int64)
+            it, ok = _lbp_kernel(self._unary, self._pairwise, g.ptr, g.nbr, g.msg_in, g.msg_out, order,
+                                 msgs, dirty, self.tol, self.max_iter, damping)
+            return int(it), bool(ok)
+        if self._plan is None:
+            self._plan = _NumpyPlan(self.mrf)
+        it, ok = _lbp_numpy(self._plan, self._unary, msgs, self.tol, self.max_iter, damping)
+        if ok:
+            dirty[:] = False
+        return it, ok
+
+    @property
+    def messages(self) -> np.ndarray:
+        """``(2E, K)`` current messages (message ``2e`` is ``i -> j`` for ``edges[e] = (i, j)``)."""
+        return self._msgs
+
+    @property
+    def unary(self) -> np.ndarray:
+        """``(N, K)`` normalised unary potentials with the evidence clamped in (read-only use)."""
+        return self._unary
+
+    @property
+    def pairwise(self) -> np.ndarray:
+        """``(E, K, K)`` pairwise potentials scaled to a maximum of 1 per edge (read-only use)."""
+        return self._pairwise
+
+    @property
+    def marginals(self) -> np.ndarray:
+        """``(N, K)`` approximate conditional marginals ``P(x_i = k | x_A)``; observed rows are one-hot."""
+        if self._marginals is None:
+            if self.engine == "numba":
+                out = np.empty_like(self._unary)
+                g = self.mrf.graph
+                _beliefs_kernel(self._unary, g.ptr, g.msg_in, self._msgs, out)
+            else:
+                if self._plan is None:
+                    self._plan = _NumpyPlan(self.mrf)
+                out = _beliefs_numpy(self._plan, self._unary, self._msgs)
+            self._marginals = out
+        return self._marginals
+
+    def mpm(self) -> np.ndarray:
+        """``(N,)`` the Maximum Posterior Marginals map: each variable's most probable class."""
+        return np.argmax(self.marginals, axis=1)
+
+    def uncertainty(self) -> np.ndarray:
+        """``(N,)`` probability that the MPM class is wrong, ``1 - max_k P(x_i = k | x_A)``."""
+        return 1.0 - self.marginals.max(axis=1)
+
+    def entropy(self) -> np.ndarray:
+        """``(N,)`` Shannon entropy (nats) of each marginal."""
+        p = self.marginals
+        return -np.sum(np.where(p > 0, p * np.log(np.where(p > 0, p, 1.0)), 0.0), axis=1)
+
+    def quality(self) -> float:
+        """The map quality ``U(A, x_A) = sum_i max_k P(x_i = k | x_A)`` (Eq. 2): the expected number
+        of well-classified plots when each takes its MPM class."""
+        return float(self.marginals.max(axis=1).sum())
+
+    def copy(self) -> Belief:
+        """An independent copy (evidence, messages and settings) for what-if questions."""
+        other = object.__new__(Belief)
+        other.__dict__.update(self.__dict__)
+        other._unary = self._unary.copy()
+        other._msgs = self._msgs.copy()
+        other._dirty = self._dirty.copy()
+        other._evidence = dict(self._evidence)
+        other._marginals = None if self._marginals is None else self._marginals.copy()
+        return other
+
+
+def warm_up() -> None:
+    """Compile (or load from the on-disk cache) the numba kernels on a tiny model.
+
+    Called by the CLI before timing-sensitive work; a no-op without numba.
+    """
+    if not HAVE_NUMBA:
+        return
+    from uavmap.field import Field
+    from uavmap.mrf import m1
+
+    Belief(m1(Field.grid(2, 2)))

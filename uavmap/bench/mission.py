@@ -1,0 +1,53 @@
+"""``uavmap bench mission``: whole missions on the paper's field, with the per-phase time split.
+
+Target (issue 4): one planning-strategy mission on the 425-plot field to the 4500 m budget in <= 5 s
+with our engine. The first mission of a process also pays numba's cache load and the domain parse;
+it is reported apart ("cold") from the following ones ("warm").
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+
+from uavmap.mission import MissionConfig, run_mission
+
+ROWS = (("planning", "siw", "paper"), ("planning", "siw", "hover"), ("greedy-constrained", None, "paper"),
+        ("static", None, "paper"), ("random", None, "paper"))
+
+
+def run(args: argparse.Namespace) -> int:
+    seeds = range(1 if args.quick else max(1, args.seeds))
+    t = time.perf_counter()
+    run_mission(MissionConfig(seed=0, budget_m=300.0))
+    cold = time.perf_counter() - t
+    rows = []
+    for strategy, planner, cost_model in ROWS:
+        results = [run_mission(MissionConfig(seed=s, strategy=strategy, planner=planner or "siw",
+                                             cost_model=cost_model)) for s in seeds]
+        timings = {k: statistics.mean(r.timings[k] for r in results)
+                   for k in ("total", "belief", "gains", "planning", "flight")}
+        rows.append({"strategy": strategy, "cost_model": cost_model, "missions": len(results),
+                     "observed": statistics.mean(len(r.observed) for r in results),
+                     "distance_m": statistics.mean(r.distance_m for r in results),
+                     "replans": statistics.mean(r.replans for r in results),
+                     "ces": statistics.mean(r.ces for r in results),
+                     "eps_per_plot": statistics.mean(r.eps_per_plot for r in results),
+                     "seconds": timings})
+    if args.json:
+        print(json.dumps({"cold_start_s": cold, "rows": rows}, indent=1))
+        return 0
+    print(f"missions on the paper's 425-plot M1 field, 4500 m budget, {len(seeds)} seed(s) each")
+    print(f"first (cold) short mission in this process: {cold:.2f} s (numba cache load, domain parse)\n")
+    head = (f"{'strategy':<20}{'cost':<7}{'obs':>6}{'dist m':>9}{'replans':>8}{'CES':>7}{'eps/N':>7}"
+            f"{'total s':>9}{'belief':>8}{'gains':>8}{'plan':>8}{'flight':>8}")
+    print(head)
+    print("-" * len(head))
+    for r in rows:
+        s = r["seconds"]
+        print(f"{r['strategy']:<20}{r['cost_model']:<7}{r['observed']:>6.0f}{r['distance_m']:>9.0f}"
+              f"{r['replans']:>8.1f}{r['ces']:>7.3f}{r['eps_per_plot']:>7.3f}{s['total']:>9.2f}"
+              f"{s['belief']:>8.2f}{s['gains']:>8.2f}{s['planning']:>8.2f}{s['flight']:>8.2f}")
+    return 0

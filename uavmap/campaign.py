@@ -1,0 +1,759 @@
+"""Campaigns: many missions (models x fields x strategies [x thresholds]), run, stored and resumed.
+
+A campaign is the paper's evaluation made one command: every strategy flies every field of every
+model, and the per-run results are written as they finish so that an interrupted campaign re-run with
+the same arguments only flies what is missing. Field ``i`` of a model is the ground truth Gibbs-sampled
+with mission seed ``seed + i``, so every run is a pure function of its :class:`RunSpec` and results do
+not depend on the number of workers, nor on the order runs finish in (they are ordered by run key).
+
+Protocol
+--------
+``protocol="paper"`` (the default) reproduces the paper's Tables 1-2: ``greedy`` and
+``greedy-constrained`` fly with no distance limit and stop at ``stop_at`` (50%) of plots observed;
+``planning``, ``static`` and ``random`` fly to the budget (4500 m). ``protocol="equal-budget"`` gives
+every strategy the same budget, which answers the user's question (what map do I get from one battery?).
+
+Storage
+-------
+``DIR/campaign.json`` holds the arguments (the manifest); ``DIR/runs.jsonl`` one JSON line per
+finished run: ``{"key", "run": RunSpec fields, "result": MissionResult.to_json(), "wall_s"}``. A DIR
+from a campaign with other arguments is refused unless ``force`` (then runs whose configuration is
+still planned are kept, the others dropped).
+
+Examples
+--------
+>>> spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning", "greedy"))
+>>> [r.key for r in spec.runs()]
+['M1/paper/planning@0.6/0000', 'M1/paper/planning@0.6/0001', 'M1/paper/greedy/0000', 'M1/paper/greedy/0001']
+>>> spec.runs()[2].budget_m
+inf
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TextIO
+
+from uavmap.errors import InputError
+
+MODELS = ("M1", "M2")
+STRATEGIES = ("planning", "greedy", "greedy-constrained", "static", "random")
+COST_MODELS = ("paper", "hover")
+PROTOCOLS = ("paper", "equal-budget")
+UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")
+"""Strategies the paper flies with no distance limit (stopped at 50% sampled)."""
+
+MANIFEST = "campaign.json"
+RUNS = "runs.jsonl"
+SCHEDULER_TIMEOUT_S = 5.0
+
+Record = dict[str, Any]
+Runner = Callable[["RunSpec"], Record]
+
+
+# --------------------------------------------------------------------------------------------- specs
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One mission of a campaign: everything that determines its result.
+
+    Parameters
+    ----------
+    model : str
+        ``"M1"``, ``"M2"`` or a model file.
+    cost_model : str
+        ``"paper"`` or ``"hover"``.
+    strategy : str
+        One of :data:`STRATEGIES`.
+    threshold : float or None
+        Replanning threshold (planning only; ``None`` for the baselines).
+    field_index : int
+        Index of the field in the campaign; the mission seed is ``seed``.
+    seed : int
+        Mission seed (ground truth Gibbs sample and any randomness of the strategy).
+    budget_m : float
+        Distance budget, ``math.inf`` for none.
+    stop_at : float or None
+        End the mission once this share of plots is observed.
+    planner, movement : str
+        Planning engine and movement model (planning strategy).
+    field : str or None
+        TOML file of the field, ``None`` for the paper's 25 x 17 field.
+    n_goals : int or None
+        Goals per episode (``None``: the mission's default, 5% of the plots).
+    """
+
+    model: str
+    cost_model: str
+    strategy: str
+    threshold: float | None
+    field_index: int
+    seed: int
+    budget_m: float
+    stop_at: float | None
+    planner: str = "siw"
+    movement: str = "direct"
+    field: str | None = None
+    n_goals: int | None = None
+
+    @property
+    def label(self) -> str:
+        """Strategy with its threshold when it has one (``"planning@0.6"``)."""
+        return self.strategy if self.threshold is None else f"{self.strategy}@{self.threshold:g}"
+
+    @property
+    def key(self) -> str:
+        """Unique, readable run key: ``MODEL/COST/LABEL/FIELD``."""
+        return f"{model_name(self.model)}/{self.cost_model}/{self.label}/{self.field_index:04d}"
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready fields (an infinite budget is ``"inf"``)."""
+        d = dataclasses.asdict(self)
+        d["budget_m"] = _json_float(self.budget_m)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> RunSpec:
+        """Inverse of :meth:`to_dict`."""
+        d = dict(d)
+        d["budget_m"] = float(d["budget_m"])
+        return cls(**d)
+
+    def mission_config(self) -> Any:
+        """The :class:`uavmap.mission.MissionConfig` of this run."""
+        from uavmap.mission import MissionConfig
+
+        kw: dict[str, Any] = dict(
+            model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
+            planner=self.planner, movement=self.movement, budget_m=self.budget_m,
+            cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
+        )
+        if self.threshold is not None:
+            kw["threshold"] = self.threshold
+        return MissionConfig(**kw)
+
+
+@dataclass(frozen=True)
+class CampaignSpec:
+    """What a campaign flies; its fields are the manifest.
+
+    Parameters
+    ----------
+    models : tuple of str
+        ``"M1"``, ``"M2"`` or model files.
+    fields : int
+        Fields per model (the paper: 150).
+    seed : int
+        Base seed: field ``i`` uses mission seed ``seed + i``.
+    strategies : tuple of str
+        Subset of :data:`STRATEGIES`.
+    planner, movement : str
+        Engine and movement model of the planning strategy.
+    cost_models : tuple of str
+        Subset of :data:`COST_MODELS`.
+    budget_m : float
+        Distance budget (m) of budgeted strategies (see ``protocol``).
+    thresholds : tuple of float
+        Replanning thresholds; the planning strategy flies once per threshold (a sweep).
+    protocol : str
+        ``"paper"`` (greedy baselines unlimited, stopped at ``stop_at``) or ``"equal-budget"``.
+    stop_at : float or None
+        Share of plots observed that ends every mission (the paper's tables stop at 0.5).
+    field : str or None
+        TOML file of the field (``None``: the paper's 25 x 17 field).
+    n_goals : int or None
+        Goals per planning episode (``None``: the mission's default).
+    """
+
+    models: tuple[str, ...] = MODELS
+    fields: int = 150
+    seed: int = 0
+    strategies: tuple[str, ...] = STRATEGIES
+    planner: str = "siw"
+    movement: str = "direct"
+    cost_models: tuple[str, ...] = ("paper",)
+    budget_m: float = 4500.0
+    thresholds: tuple[float, ...] = (0.6,)
+    protocol: str = "paper"
+    stop_at: float | None = 0.5
+    field: str | None = None
+    n_goals: int | None = None
+
+    def validate(self) -> CampaignSpec:
+        """Check every argument; raise :class:`InputError` naming the first bad one.
+
+        Returns
+        -------
+        CampaignSpec
+            ``self``, for chaining.
+        """
+        _check_names(self.models, "--models", MODELS, allow_files=True)
+        _check_names(self.strategies, "--strategies", STRATEGIES)
+        _check_names(self.cost_models, "--cost-model", COST_MODELS)
+        if self.protocol not in PROTOCOLS:
+            raise InputError(f"unknown protocol {self.protocol!r} (known: {', '.join(PROTOCOLS)})",
+                             field="--protocol")
+        if not isinstance(self.fields, int) or self.fields <= 0:
+            raise InputError(f"need at least one field, got {self.fields}", field="--fields")
+        if not (self.budget_m > 0):
+            raise InputError(f"budget must be positive, got {self.budget_m:g}", field="--budget")
+        if not self.thresholds:
+            raise InputError("give at least one threshold", field="--thresholds")
+        for t in self.thresholds:
+            if not (math.isfinite(t) and t >= 0):
+                raise InputError(f"threshold must be >= 0, got {t:g}", field="--thresholds")
+        if self.stop_at is not None and not (0 < self.stop_at <= 1):
+            raise InputError(f"stop-at must be in (0, 1], got {self.stop_at:g}", field="--stop-at")
+        if self.n_goals is not None and self.n_goals <= 0:
+            raise InputError(f"n must be positive, got {self.n_goals}", field="--n")
+        if self.field is not None and not Path(self.field).is_file():
+            raise InputError("no such field file", self.field, field="--field")
+        if len({model_name(m) for m in self.models}) != len(self.models):
+            raise InputError("models must have distinct names", field="--models")
+        return self
+
+    def budget_for(self, strategy: str) -> float:
+        """Distance budget a strategy flies with under the campaign's protocol."""
+        if self.protocol == "paper" and strategy in UNLIMITED_IN_PAPER:
+            return math.inf
+        return self.budget_m
+
+    def labels(self) -> list[str]:
+        """Strategy labels in table order (planning once per threshold)."""
+        out: list[str] = []
+        for s in self.strategies:
+            out += [f"{s}@{t:g}" for t in self.thresholds] if s == "planning" else [s]
+        return out
+
+    def runs(self) -> list[RunSpec]:
+        """Every run, in key order (model, cost model, strategy [threshold], field)."""
+        out = []
+        for model in self.models:
+            for cost in self.cost_models:
+                for strategy in self.strategies:
+                    thresholds = self.thresholds if strategy == "planning" else (None,)
+                    for t in thresholds:
+                        for i in range(self.fields):
+                            out.append(RunSpec(
+                                model=model, cost_model=cost, strategy=strategy, threshold=t,
+                                field_index=i, seed=self.seed + i, budget_m=self.budget_for(strategy),
+                                stop_at=self.stop_at, planner=self.planner, movement=self.movement,
+                                field=self.field, n_goals=self.n_goals))
+        return out
+
+    def manifest(self) -> dict[str, Any]:
+        """The arguments as JSON, with a content hash of the field and model files."""
+        d = dataclasses.asdict(self)
+        d["budget_m"] = _json_float(self.budget_m)
+        d["field_sha256"] = _file_hash(self.field)
+        d["model_sha256"] = {m: _file_hash(m) for m in self.models if m not in MODELS}
+        return d
+
+
+def model_name(model: str) -> str:
+    """Short name of a model: a preset name as is, a file by its stem."""
+    return model if model in MODELS else Path(model).stem
+
+
+def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], allow_files: bool = False
+                 ) -> None:
+    values = list(values)
+    if not values:
+        raise InputError("give at least one value", field=option)
+    for v in values:
+        if v in known or (allow_files and Path(v).is_file()):
+            continue
+        raise InputError(f"unknown value {v!r} (known: {', '.join(known)})", field=option)
+    if len(set(values)) != len(values):
+        raise InputError("values repeat", field=option)
+
+
+def _json_float(x: float) -> float | str:
+    return x if math.isfinite(x) else "inf"
+
+
+def _file_hash(path: str | None) -> str | None:
+    if path is None or not Path(path).is_file():
+        return None
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+
+
+# ------------------------------------------------------------------------------------------ one run
+
+
+def run_one(spec: RunSpec) -> Record:
+    """Fly one mission and return its record (the default runner; runs in a worker).
+
+    Parameters
+    ----------
+    spec : RunSpec
+        The run.
+
+    Returns
+    -------
+    dict
+        ``{"key", "run", "result", "wall_s"}``; a mission that fails with anything but an
+        :class:`InputError` gives ``{"key", "run", "error"}`` instead (the campaign goes on).
+
+    Raises
+    ------
+    InputError
+        Bad configuration (the whole campaign stops: every run would fail the same way).
+    """
+    from uavmap.mission import run_mission
+
+    t0 = time.perf_counter()
+    try:
+        result = run_mission(spec.mission_config())
+    except InputError:
+        raise
+    except Exception as e:  # noqa: BLE001 - one failing mission must not end a 1500-run campaign
+        return {"key": spec.key, "run": spec.to_dict(), "error": f"{type(e).__name__}: {e}"}
+    return {"key": spec.key, "run": spec.to_dict(), "result": result.to_json(),
+            "wall_s": round(time.perf_counter() - t0, 4)}
+
+
+def comparable(record: Record) -> Record:
+    """A record without its timings: what must not depend on workers or machine load."""
+    out = {k: v for k, v in record.items() if k not in ("wall_s",)}
+    if "result" in out:
+        out["result"] = {k: v for k, v in out["result"].items() if k != "timings"}
+    return out
+
+
+# ------------------------------------------------------------------------------------------ storage
+
+
+class RunStore:
+    """The campaign folder: manifest and append-only run log.
+
+    Parameters
+    ----------
+    folder : str or Path
+        Output folder (created if missing).
+    """
+
+    def __init__(self, folder: str | Path) -> None:
+        self.folder = Path(folder)
+        self.runs_path = self.folder / RUNS
+        self.manifest_path = self.folder / MANIFEST
+
+    def check_manifest(self, spec: CampaignSpec, force: bool = False) -> bool:
+        """Accept the folder for ``spec``, or refuse it.
+
+        Parameters
+        ----------
+        spec : CampaignSpec
+            The campaign about to run.
+        force : bool
+            Replace a manifest from other arguments instead of refusing.
+
+        Returns
+        -------
+        bool
+            True when the folder held a campaign with other arguments (and ``force`` replaced it).
+
+        Raises
+        ------
+        InputError
+            The folder is a file, or holds a campaign from other arguments and ``force`` is false.
+        """
+        if self.folder.exists() and not self.folder.is_dir():
+            raise InputError("is not a folder", self.folder, field="--out")
+        new = spec.manifest()
+        old: dict[str, Any] | None = None
+        if self.manifest_path.exists():
+            try:
+                old = json.loads(self.manifest_path.read_text()).get("arguments")
+            except (json.JSONDecodeError, AttributeError):
+                old = {"unreadable": True}
+        elif self.runs_path.exists():
+            old = {"missing manifest": True}
+        if old is not None and old != new and not force:
+            diff = _diff(old, new)
+            raise InputError(f"holds a campaign with other arguments ({diff}); pass --force to replace "
+                             "it or choose another --out", self.folder, field="--out")
+        return old is not None and old != new
+
+    def write_manifest(self, spec: CampaignSpec, extra: dict[str, Any]) -> None:
+        """Write ``campaign.json`` (atomically)."""
+        self.folder.mkdir(parents=True, exist_ok=True)
+        body = {"arguments": spec.manifest(), **extra}
+        _atomic_write(self.manifest_path, json.dumps(body, indent=1) + "\n")
+
+    def load(self) -> dict[str, Record]:
+        """Finished runs by key (the last good line wins; a torn last line is cut off the file)."""
+        done: dict[str, Record] = {}
+        if not self.runs_path.exists():
+            return done
+        raw = self.runs_path.read_bytes()
+        good = 0
+        pos = 0
+        for line in raw.splitlines(keepends=True):
+            pos += len(line)
+            if not line.endswith(b"\n"):
+                break
+            try:
+                rec = json.loads(line)
+            except json.JSONDecodeError:
+                break
+            good = pos
+            if "result" in rec:
+                done[rec["key"]] = rec
+        if good < len(raw):  # a run torn mid-write by a kill: drop it, it will be flown again
+            with open(self.runs_path, "r+b") as f:
+                f.truncate(good)
+        return done
+
+    def keep_only(self, records: Iterable[Record]) -> None:
+        """Rewrite the run log with only ``records`` (used by ``force``)."""
+        text = "".join(json.dumps(r, sort_keys=True) + "\n" for r in records)
+        _atomic_write(self.runs_path, text)
+
+    def append(self, record: Record) -> None:
+        """Append one run and make it durable before returning."""
+        self.folder.mkdir(parents=True, exist_ok=True)
+        with open(self.runs_path, "a") as f:
+            f.write(json.dumps(record, sort_keys=True) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+
+
+def _diff(old: dict[str, Any], new: dict[str, Any]) -> str:
+    keys = sorted(set(old) | set(new))
+    parts = [f"{k}: {old.get(k)!r} here, {new.get(k)!r} asked" for k in keys if old.get(k) != new.get(k)]
+    return "; ".join(parts[:3]) + ("; ..." if len(parts) > 3 else "")
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+# ---------------------------------------------------------------------------------------- progress
+
+
+class Progress:
+    """A one-line progress bar on a stream: runs done, rate and time left.
+
+    On a terminal it redraws in place; otherwise it prints a line at most every ``every_s`` seconds.
+
+    Parameters
+    ----------
+    total : int
+        Runs to fly in this invocation.
+    skipped : int
+        Runs already done before (shown, not counted in the rate).
+    stream : file, optional
+        Where to draw (default ``sys.stderr``); ``None`` disables it.
+    """
+
+    def __init__(self, total: int, skipped: int = 0, stream: TextIO | None = sys.stderr,
+                 every_s: float = 5.0) -> None:
+        self.total, self.skipped, self.stream, self.every_s = total, skipped, stream, every_s
+        self.done = 0
+        self.failed = 0
+        self.t0 = time.perf_counter()
+        self._last = -math.inf
+        self._tty = bool(stream is not None and getattr(stream, "isatty", lambda: False)())
+
+    def update(self, failed: bool = False) -> None:
+        """Count one finished run and redraw."""
+        self.done += 1
+        self.failed += int(failed)
+        self.draw(final=self.done == self.total)
+
+    def line(self) -> str:
+        """The text of the bar."""
+        elapsed = time.perf_counter() - self.t0
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        left = (self.total - self.done) / rate if rate > 0 else math.inf
+        width = 24
+        fill = int(width * self.done / self.total) if self.total else width
+        bar = "#" * fill + "." * (width - fill)
+        extra = f", {self.skipped} already done" if self.skipped else ""
+        extra += f", {self.failed} failed" if self.failed else ""
+        return (f"benchmark [{bar}] {self.done}/{self.total} runs  {rate:.2f} runs/s  "
+                f"elapsed {_hms(elapsed)}  left {_hms(left)}{extra}")
+
+    def draw(self, final: bool = False) -> None:
+        """Redraw now if due (always on a terminal, at the end, or every ``every_s``)."""
+        if self.stream is None:
+            return
+        now = time.perf_counter()
+        if not (self._tty or final or now - self._last >= self.every_s):
+            return
+        self._last = now
+        end = "\n" if (final or not self._tty) else ""
+        self.stream.write(("\r" if self._tty else "") + self.line() + end)
+        self.stream.flush()
+
+
+def _hms(seconds: float) -> str:
+    if not math.isfinite(seconds):
+        return "--:--"
+    s = int(round(seconds))
+    return f"{s // 3600}:{s % 3600 // 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
+
+
+# --------------------------------------------------------------------------------------- execution
+
+
+def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterator[Record]:
+    """Run specs on a local process pool (in this process when ``workers == 1``), yielding as they end.
+
+    Parameters
+    ----------
+    specs : list of RunSpec
+        Runs to fly.
+    runner : callable
+        ``runner(spec) -> record``; must be importable by name for ``workers > 1``.
+    workers : int
+        Processes.
+
+    Yields
+    ------
+    dict
+        Records in completion order.
+    """
+    if workers <= 1 or len(specs) <= 1:
+        for spec in specs:
+            yield runner(spec)
+        return
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+        os.environ.setdefault(var, "1")  # one BLAS thread per worker: workers already fill the cores
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        pending = {pool.submit(runner, s) for s in specs}
+        try:
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    yield fut.result()
+        finally:
+            for fut in pending:
+                fut.cancel()
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def connect_scheduler(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S) -> Any:
+    """A Dask :class:`distributed.Client` on ``address``, or a one-line :class:`InputError`.
+
+    Parameters
+    ----------
+    address : str
+        ``tcp://host:port`` (or another Dask protocol such as ``tls://``).
+    timeout_s : float
+        How long to try before giving up.
+    """
+    if "://" not in address:
+        raise InputError(f"scheduler address must look like tcp://host:port, got {address!r}",
+                         field="--scheduler")
+    try:
+        from distributed import Client
+    except ImportError:
+        raise InputError("Dask distributed is not installed (pip install 'uavmap[campaign]')",
+                         field="--scheduler") from None
+    import logging
+
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
+    try:
+        return Client(address, timeout=f"{timeout_s}s", set_as_default=False)
+    except (OSError, TimeoutError, ValueError) as e:
+        reason = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise InputError(f"cannot reach Dask scheduler at {address} within {timeout_s:g} s ({reason})",
+                         field="--scheduler") from None
+
+
+def execute_dask(specs: list[RunSpec], runner: Runner, client: Any) -> Iterator[Record]:
+    """Run specs on a Dask cluster, yielding records as they end.
+
+    Parameters
+    ----------
+    specs : list of RunSpec
+        Runs to fly.
+    runner : callable
+        Picklable ``runner(spec) -> record``; ``uavmap`` must be importable on the workers.
+    client : distributed.Client
+        A connected client.
+    """
+    from distributed import as_completed
+
+    token = hashlib.sha1(f"{time.time()}-{os.getpid()}".encode()).hexdigest()[:8]
+    futures = [client.submit(runner, s, key=f"uavmap-run-{s.key}-{token}", pure=False, retries=1)
+               for s in specs]
+    try:
+        for fut in as_completed(futures):
+            yield fut.result()
+    finally:
+        client.cancel([f for f in futures if not f.done()])
+
+
+# ------------------------------------------------------------------------------------------ campaign
+
+
+@dataclass
+class CampaignOutcome:
+    """What :func:`run_campaign` did.
+
+    Attributes
+    ----------
+    spec : CampaignSpec
+        The campaign.
+    records : list of dict
+        Every finished run, in key order (from this and earlier invocations).
+    flown, skipped, failed : int
+        Runs flown now, runs found done, runs that failed now.
+    wall_s : float
+        Wall time of this invocation.
+    errors : list of str
+        ``"KEY: message"`` of failed runs.
+    """
+
+    spec: CampaignSpec
+    records: list[Record]
+    flown: int
+    skipped: int
+    failed: int
+    wall_s: float
+    errors: list[str]
+
+
+def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = None,
+                 scheduler: str | None = None, force: bool = False, runner: Runner | None = None,
+                 progress: TextIO | None = sys.stderr, command: str | None = None) -> CampaignOutcome:
+    """Fly every run of ``spec`` not yet in ``out``, writing each as it ends.
+
+    Parameters
+    ----------
+    spec : CampaignSpec
+        The campaign (validated here).
+    out : str or Path
+        Output folder; an interrupted campaign resumes from it.
+    workers : int, optional
+        Local processes (default: all cores). Ignored with ``scheduler``.
+    scheduler : str, optional
+        Dask scheduler address (``tcp://host:port``): run there instead of locally.
+    force : bool
+        Reuse a folder from a campaign with other arguments (runs still planned are kept).
+    runner : callable, optional
+        ``runner(spec) -> record`` (default :func:`run_one`; tests pass a fake).
+    progress : file, optional
+        Stream for the progress bar (``None``: silent).
+    command : str, optional
+        The command line, recorded in the manifest.
+
+    Returns
+    -------
+    CampaignOutcome
+        Records in key order and counts.
+
+    Raises
+    ------
+    InputError
+        Bad arguments, a refused folder, an unreachable scheduler, or a run's bad configuration.
+    """
+    spec.validate()
+    if workers is not None and workers <= 0:
+        raise InputError(f"need at least one worker, got {workers}", field="--workers")
+    runner = runner or run_one
+    store = RunStore(out)
+    replaced = store.check_manifest(spec, force)
+    client = connect_scheduler(scheduler) if scheduler else None
+    t0 = time.perf_counter()
+    try:
+        planned = spec.runs()
+        wanted = {r.key: r.to_dict() for r in planned}
+        done = {k: r for k, r in store.load().items() if wanted.get(k) == r.get("run")}
+        if replaced:
+            store.keep_only(done[k] for k in sorted(done))
+        store.write_manifest(spec, {"command": command, "uavmap": _version(), "commit": git_commit()})
+        todo = [r for r in planned if r.key not in done]
+        bar = Progress(len(todo), len(planned) - len(todo), progress)
+        if todo:
+            bar.draw()
+        errors: list[str] = []
+        if client is not None:
+            stream = execute_dask(todo, runner, client)
+        else:
+            stream = execute_local(todo, runner, workers or os.cpu_count() or 1)
+        flown = 0
+        for rec in stream:
+            store.append(rec)
+            flown += 1
+            if "result" in rec:
+                done[rec["key"]] = rec
+            else:
+                errors.append(f"{rec['key']}: {rec.get('error')}")
+            bar.update(failed="result" not in rec)
+    finally:
+        if client is not None:
+            client.close(timeout=SCHEDULER_TIMEOUT_S)
+    order = {r.key: i for i, r in enumerate(planned)}
+    records = sorted(done.values(), key=lambda r: order[r["key"]])
+    return CampaignOutcome(spec, records, flown, len(planned) - len(todo), len(errors),
+                           time.perf_counter() - t0, errors)
+
+
+def load_campaign(out: str | Path) -> tuple[CampaignSpec, list[Record]]:
+    """Read a campaign folder back: its spec and its finished runs in key order.
+
+    Raises
+    ------
+    InputError
+        No manifest in the folder.
+    """
+    store = RunStore(out)
+    if not store.manifest_path.exists():
+        raise InputError("no campaign.json: not a campaign folder", out)
+    args = json.loads(store.manifest_path.read_text())["arguments"]
+    spec = spec_from_manifest(args)
+    planned = spec.runs()
+    order = {r.key: i for i, r in enumerate(planned)}
+    wanted = {r.key: r.to_dict() for r in planned}
+    done = [r for k, r in store.load().items() if wanted.get(k) == r.get("run")]
+    return spec, sorted(done, key=lambda r: order[r["key"]])
+
+
+def spec_from_manifest(args: dict[str, Any]) -> CampaignSpec:
+    """Rebuild a :class:`CampaignSpec` from a manifest's ``arguments``."""
+    names = {f.name for f in dataclasses.fields(CampaignSpec)}
+    kw = {k: v for k, v in args.items() if k in names}
+    for k in ("models", "strategies", "cost_models", "thresholds"):
+        kw[k] = tuple(kw[k])
+    kw["budget_m"] = float(kw["budget_m"])
+    return CampaignSpec(**kw)
+
+
+def _version() -> str:
+    from uavmap import __version__
+
+    return __version__
+
+
+def git_commit(root: str | Path | None = None) -> str | None:
+    """The commit of the source tree (with ``+dirty`` if it has changes), or None outside git."""
+    root = Path(root) if root else Path(__file__).resolve().parent.parent
+    try:
+        sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True,
+                             text=True, timeout=5).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                               capture_output=True, text=True, timeout=5).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return (sha + ("+dirty" if dirty else "")) if sha else None

@@ -1,0 +1,106 @@
+"""``uavmap benchmark``: the paper's evaluation (Tables 1-2, Fig. 4) as one resumable campaign."""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+
+DEFAULT_OUT = "campaign"
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``benchmark`` sub-command."""
+    p = sub.add_parser(
+        "benchmark",
+        help="fly every strategy on many fields and compare with the paper's tables",
+        description="Fly every strategy on every field of every model (field i: seed S+i), write "
+                    "DIR/table_<MODEL>.md beside the paper's Tables 1-2, DIR/quality_vs_distance_<MODEL>.png "
+                    "(Fig. 4), runs.csv/checkpoints.csv, and print a summary. Re-running with the same "
+                    "arguments resumes: finished runs are skipped.")
+    p.add_argument("--models", nargs="+", default=["M1", "M2"], metavar="MODEL",
+                   help="M1, M2 or model files (default: M1 M2)")
+    p.add_argument("--fields", type=int, default=150, help="fields per model (default 150)")
+    p.add_argument("--seed", type=int, default=0, help="base seed: field i uses seed S+i (default 0)")
+    p.add_argument("--strategies", nargs="+", metavar="NAME",
+                   default=["planning", "greedy", "greedy-constrained", "static", "random"],
+                   help="planning greedy greedy-constrained static random (default: all)")
+    p.add_argument("--planner", default="siw", help="planning engine (default siw)")
+    p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
+    p.add_argument("--cost-model", nargs="+", default=["paper"], dest="cost_models", metavar="MODEL",
+                   help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m)")
+    p.add_argument("--budget", type=float, default=4500.0, help="distance budget in m (default 4500)")
+    p.add_argument("--thresholds", nargs="+", type=float, default=[0.6], metavar="X",
+                   help="replanning thresholds to sweep (default 0.6)")
+    p.add_argument("--protocol", default="paper",
+                   help="paper: greedy baselines unlimited and stopped at --stop-at, others to the budget; "
+                        "equal-budget: every strategy flies to the budget (default paper)")
+    p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
+                   help="end missions at this share of plots observed; 'none' to disable (default 0.5)")
+    p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
+    p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, default=None, help="local processes (default: all cores)")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="run on a Dask cluster, e.g. tcp://127.0.0.1:8786")
+    p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR", help=f"output folder (default {DEFAULT_OUT})")
+    p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(handler=_run)
+
+
+def command_line(spec: object, out: str) -> str:
+    """The canonical ``uavmap benchmark`` command of a campaign (every argument spelled out)."""
+    from uavmap.campaign import CampaignSpec
+
+    assert isinstance(spec, CampaignSpec)
+    parts = ["uavmap", "benchmark", "--models", *spec.models, "--fields", str(spec.fields),
+             "--seed", str(spec.seed), "--strategies", *spec.strategies, "--planner", spec.planner,
+             "--cost-model", *spec.cost_models, "--budget", f"{spec.budget_m:g}",
+             "--thresholds", *(f"{t:g}" for t in spec.thresholds), "--protocol", spec.protocol,
+             "--stop-at", "none" if spec.stop_at is None else f"{spec.stop_at:g}"]
+    if spec.movement != "direct":
+        parts += ["--movement", spec.movement]
+    if spec.field:
+        parts += ["--field", spec.field]
+    if spec.n_goals is not None:
+        parts += ["--n", str(spec.n_goals)]
+    parts += ["--out", out]
+    return " ".join(shlex.quote(p) for p in parts)
+
+
+def _stop_at(text: str) -> float | None:
+    if text.lower() in ("none", "off", "0"):
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a fraction: {text!r}") from None
+
+
+def _run(args: argparse.Namespace) -> int:
+    from uavmap.campaign import CampaignSpec, git_commit, run_campaign
+    from uavmap.tables import write_report
+
+    spec = CampaignSpec(
+        models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(args.strategies),
+        planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
+        budget_m=float(args.budget),
+        thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
+        field=args.field, n_goals=args.n_goals,
+    )
+    command = command_line(spec, args.out)
+    outcome = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, force=args.force,
+                           progress=None if args.quiet else sys.stderr, command=command)
+    report = write_report(spec, outcome.records, args.out, wall_s=outcome.wall_s, flown=outcome.flown,
+                          command=command, commit=git_commit(), figures=not args.no_figures)
+    print(f"{len(outcome.records)} runs in {args.out} ({outcome.flown} flown now, {outcome.skipped} "
+          f"already done)")
+    print(report["text"], end="")
+    for err in outcome.errors[:5]:
+        sys.stderr.write(f"uavmap: run failed: {err}\n")
+    if outcome.errors:
+        sys.stderr.write(f"uavmap: {len(outcome.errors)} runs failed; re-run to retry them\n")
+        return 1
+    return 0

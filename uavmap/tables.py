@@ -1,0 +1,486 @@
+"""Campaign reports: the paper's tables side by side, raw CSV, Fig. 4 curves and the summary.
+
+Everything here is computed from the per-run records of :mod:`uavmap.campaign` (``runs.jsonl``), so a
+report can be rebuilt at any time from a campaign folder.
+
+Aggregation rules
+-----------------
+- A table row (``5%``, ``10%``, ...) is the mean over the runs whose mission reached that share of
+  plots observed; the ``n`` column says how many did (a planning mission ends near 40-45%).
+- A quality-vs-distance curve is the mean over runs of each run's step function (the quality after its
+  last observation at or before that distance, the prior's at 0 m, the final map's after the mission
+  ended), on a common grid of ``step_m`` metres.
+- "At budget" reads the mean curve at the campaign budget; the area under the curve (AUC) is its mean
+  value over ``[0, budget]`` (so an AUC of CES is a share, like CES).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from uavmap.campaign import CampaignSpec, Record, model_name
+from uavmap.paper_results import paper_value
+
+STYLES = {"planning": "-", "greedy": ":", "greedy-constrained": "--", "static": "-.", "random": (0, (1, 4))}
+"""Line styles as in the paper's Fig. 4 (planning plain, greedy dotted, greedy-constrained dashed)."""
+
+
+@dataclass(frozen=True)
+class Group:
+    """The runs of one table column: one model, cost model and strategy label.
+
+    Attributes
+    ----------
+    model, cost_model, label : str
+        What the runs share.
+    records : tuple of dict
+        Finished runs, in field order.
+    """
+
+    model: str
+    cost_model: str
+    label: str
+    records: tuple[Record, ...]
+
+    @property
+    def strategy(self) -> str:
+        """Base strategy of the label (``"planning"`` for ``"planning@0.6"``)."""
+        return self.label.split("@", 1)[0]
+
+
+def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
+    """Split records by (model, cost model, label), in the campaign's table order."""
+    by: dict[tuple[str, str, str], list[Record]] = {}
+    for r in records:
+        run = r["run"]
+        label = run["strategy"] if run["threshold"] is None else f"{run['strategy']}@{run['threshold']:g}"
+        by.setdefault((model_name(run["model"]), run["cost_model"], label), []).append(r)
+    out = []
+    for m in spec.models:
+        for c in spec.cost_models:
+            for lab in spec.labels():
+                recs = by.get((model_name(m), c, lab))
+                if recs:
+                    out.append(Group(model_name(m), c, lab, tuple(recs)))
+    return out
+
+
+def display_label(spec: CampaignSpec, label: str) -> str:
+    """Label shown in tables: ``planning`` alone when there is one threshold."""
+    if len(spec.thresholds) == 1 and label.startswith("planning@"):
+        return "planning"
+    return label
+
+
+# ---------------------------------------------------------------------------------------- checkpoints
+
+
+def levels(spec: CampaignSpec, groups: Sequence[Group]) -> list[int]:
+    """Sampling levels (percent) of the table rows: 0, 5, ... up to stop-at or the highest reached."""
+    top = 0
+    for g in groups:
+        for r in g.records:
+            for cp in r["result"]["checkpoints"]:
+                top = max(top, _pct(cp["sampled"]))
+    if spec.stop_at is not None:
+        top = min(top, _pct(spec.stop_at))
+    return list(range(0, top + 1, 5))
+
+
+def _pct(sampled: float) -> int:
+    return int(round(float(sampled) * 100))
+
+
+def checkpoint_means(group: Group, level: int) -> dict[str, float] | None:
+    """Mean metrics over the runs that reached ``level`` percent, with ``n`` (None if none did)."""
+    rows = [cp for r in group.records for cp in r["result"]["checkpoints"] if _pct(cp["sampled"]) == level]
+    if not rows:
+        return None
+    out = {k: float(np.mean([float(cp[k]) for cp in rows]))
+           for k in ("eps_per_plot", "ces", "distance_m", "replans")}
+    out["n"] = float(len(rows))
+    return out
+
+
+def final_means(group: Group, n_plots: int) -> dict[str, float]:
+    """Mean end-of-mission metrics: sampled share, eps_A/N, CES, distance, replans."""
+    res = [r["result"] for r in group.records]
+    return {
+        "sampled": float(np.mean([observed_count(x) / n_plots for x in res])),
+        "eps_per_plot": float(np.mean([x["eps_per_plot"] for x in res])),
+        "ces": float(np.mean([x["ces"] for x in res])),
+        "distance_m": float(np.mean([x["distance_m"] for x in res])),
+        "replans": float(np.mean([x["replans"] for x in res])),
+        "n": float(len(res)),
+        "mission_s": float(np.mean([x.get("timings", {}).get("total", math.nan) for x in res])),
+    }
+
+
+def observed_count(result: dict[str, Any]) -> int:
+    """Plots observed by a mission (its JSON gives a count or the list of plots)."""
+    obs = result["observed"]
+    return len(obs) if isinstance(obs, (list, tuple)) else int(obs)
+
+
+# -------------------------------------------------------------------------------------------- curves
+
+
+def run_curve(result: dict[str, Any], grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One run's (eps_A/N, CES) step functions of distance flown, sampled on ``grid``.
+
+    Before the first observation the prior map's quality (the 0% checkpoint) holds; after the last,
+    the final map's.
+    """
+    cp0 = min(result["checkpoints"], key=lambda c: c["sampled"])
+    pts = [(0.0, float(cp0["eps_per_plot"]), float(cp0["ces"]))]
+    pts += [(float(d), float(e), float(c)) for d, e, c in result.get("trace", [])]
+    pts.sort(key=lambda p: p[0])
+    d = np.array([p[0] for p in pts])
+    idx = np.searchsorted(d, grid, side="right") - 1
+    idx = np.clip(idx, 0, len(pts) - 1)
+    return np.array([p[1] for p in pts])[idx], np.array([p[2] for p in pts])[idx]
+
+
+def distance_grid(groups: Sequence[Group], budget_m: float, step_m: float = 25.0) -> np.ndarray:
+    """A common grid from 0 to the longest flight (and at least the budget when finite)."""
+    top = max([float(t[0]) for g in groups for r in g.records for t in r["result"].get("trace", [])] or [0.0])
+    if math.isfinite(budget_m):
+        top = max(top, budget_m)
+    return np.arange(0.0, top + step_m, step_m)
+
+
+def mean_curve(group: Group, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Mean (eps_A/N, CES) curves of a group on ``grid``."""
+    curves = [run_curve(r["result"], grid) for r in group.records]
+    return np.mean([c[0] for c in curves], axis=0), np.mean([c[1] for c in curves], axis=0)
+
+
+def at_distance(grid: np.ndarray, values: np.ndarray, d: float) -> float:
+    """Value of a step curve at distance ``d`` (the last grid point at or before it)."""
+    i = int(np.searchsorted(grid, d, side="right") - 1)
+    return float(values[max(0, min(i, len(values) - 1))])
+
+
+def auc(grid: np.ndarray, values: np.ndarray, horizon: float) -> float:
+    """Mean value of a curve over ``[0, horizon]`` (area under it divided by ``horizon``)."""
+    mask = grid <= horizon + 1e-9
+    g, v = grid[mask], values[mask]
+    if len(g) < 2 or g[-1] <= 0:
+        return float(v[0]) if len(v) else math.nan
+    return float(np.trapezoid(v, g) / g[-1]) if hasattr(np, "trapezoid") else float(np.trapz(v, g) / g[-1])
+
+
+# ---------------------------------------------------------------------------------------------- table
+
+
+def _fmt(value: float | None, digits: int) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    return f"{value:.{digits}f}"
+
+
+def _cell(ours: float | None, paper: float | None, digits: int, has_paper: bool) -> str:
+    text = _fmt(ours, digits)
+    return f"{text} ({_fmt(paper, digits)})" if has_paper else text
+
+
+DIGITS = {"eps_per_plot": 2, "ces": 2, "distance_m": 0, "replans": 1}
+HEADS = {"eps_per_plot": "eps_A/N", "ces": "CES", "distance_m": "dist (m)", "replans": "replans"}
+
+
+def _columns(group: Group) -> list[str]:
+    cols = ["eps_per_plot", "ces", "distance_m"]
+    return cols + ["replans"] if group.strategy == "planning" else cols
+
+
+def markdown_table(spec: CampaignSpec, groups: Sequence[Group], n_plots: int) -> str:
+    """The paper's table layout for one model and cost model, ``ours (paper)`` in each cell.
+
+    Strategies the paper does not report (static, random) show our value alone; ``n`` is the number of
+    runs that reached the row's sampling level; the ``end`` row is the mean final state.
+    """
+    model = groups[0].model
+    has_paper = [g.strategy in ("planning", "greedy", "greedy-constrained") and model in ("M1", "M2")
+                 for g in groups]
+    head = ["sampling"]
+    for g in groups:
+        name = display_label(spec, g.label)
+        head += [f"{name} {HEADS[c]}" for c in _columns(g)] + [f"{name} n"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "|".join(["---"] * len(head)) + "|"]
+    for lev in levels(spec, groups):
+        row = [f"{lev}%"]
+        for g, hp in zip(groups, has_paper):
+            m = checkpoint_means(g, lev)
+            for c in _columns(g):
+                pv = paper_value(model, g.strategy, lev, c) if hp else None
+                row.append(_cell(None if m is None else m[c], pv, DIGITS[c], hp))
+            row.append(str(int(m["n"])) if m else "0")
+        lines.append("| " + " | ".join(row) + " |")
+    row = ["end"]
+    for g in groups:
+        f = final_means(g, n_plots)
+        for c in _columns(g):
+            row.append(_fmt(f[c], DIGITS[c]))
+        row.append(f"{int(f['n'])} ({100 * f['sampled']:.0f}%)")
+    lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write_tables(spec: CampaignSpec, groups: Sequence[Group], out: Path, n_plots: int,
+                 header: str = "") -> list[Path]:
+    """Write ``table_<MODEL>.md`` per model (one section per cost model)."""
+    paths = []
+    for model in dict.fromkeys(g.model for g in groups):
+        number = {"M1": "Table 1", "M2": "Table 2"}.get(model)
+        ref = f" against the paper's {number} (in parentheses)" if number else ""
+        text = [f"# {model}: uavmap{ref}\n", header]
+        for cost in spec.cost_models:
+            gs = [g for g in groups if g.model == model and g.cost_model == cost]
+            if not gs:
+                continue
+            budgets = ", ".join(f"{display_label(spec, g.label)} {_budget_text(g)}" for g in gs)
+            text.append(f"\n## cost model `{cost}`\n\nBudgets: {budgets}. Fields per strategy: "
+                        f"{max(len(g.records) for g in gs)}.\n\n")
+            text.append(markdown_table(spec, gs, n_plots))
+        path = out / f"table_{model}.md"
+        path.write_text("".join(text))
+        paths.append(path)
+    return paths
+
+
+def _budget_text(g: Group) -> str:
+    b = float(g.records[0]["run"]["budget_m"])
+    stop = g.records[0]["run"]["stop_at"]
+    txt = f"{b:.0f} m" if math.isfinite(b) else "unlimited"
+    return txt + (f" (stop at {100 * stop:.0f}%)" if stop is not None else "")
+
+
+# ------------------------------------------------------------------------------------------------ CSV
+
+
+RUN_COLUMNS = ("key", "model", "cost_model", "strategy", "threshold", "field_index", "seed", "budget_m",
+               "stop_at", "observed", "sampled", "distance_m", "eps_per_plot", "ces", "replans",
+               "stop_reason", "t_belief", "t_gains", "t_planning", "t_flight", "t_total")
+CHECKPOINT_COLUMNS = ("key", "model", "cost_model", "strategy", "threshold", "field_index", "sampled",
+                      "observed", "eps_per_plot", "ces", "distance_m", "replans")
+
+
+def run_rows(records: Sequence[Record], n_plots: int) -> list[dict[str, Any]]:
+    """One row per run (final state and timings)."""
+    rows = []
+    for r in records:
+        run, res = r["run"], r["result"]
+        t = res.get("timings", {})
+        rows.append({
+            "key": r["key"], "model": model_name(run["model"]), "cost_model": run["cost_model"],
+            "strategy": run["strategy"], "threshold": run["threshold"], "field_index": run["field_index"],
+            "seed": run["seed"], "budget_m": run["budget_m"], "stop_at": run["stop_at"],
+            "observed": observed_count(res), "sampled": round(observed_count(res) / n_plots, 6),
+            "distance_m": res["distance_m"], "eps_per_plot": res["eps_per_plot"], "ces": res["ces"],
+            "replans": res["replans"], "stop_reason": res.get("stop_reason"),
+            **{f"t_{k}": t.get(k) for k in ("belief", "gains", "planning", "flight", "total")},
+        })
+    return rows
+
+
+def checkpoint_rows(records: Sequence[Record]) -> list[dict[str, Any]]:
+    """One row per run and checkpoint (what the tables average)."""
+    rows = []
+    for r in records:
+        run = r["run"]
+        for cp in r["result"]["checkpoints"]:
+            rows.append({
+                "key": r["key"], "model": model_name(run["model"]), "cost_model": run["cost_model"],
+                "strategy": run["strategy"], "threshold": run["threshold"],
+                "field_index": run["field_index"], "sampled": cp["sampled"], "observed": cp["observed"],
+                "eps_per_plot": cp["eps_per_plot"], "ces": cp["ces"], "distance_m": cp["distance_m"],
+                "replans": cp["replans"],
+            })
+    return rows
+
+
+def write_csv(path: Path, columns: Sequence[str], rows: Sequence[dict[str, Any]]) -> Path:
+    """Write rows as CSV with a header (``None`` as an empty cell)."""
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(columns), lineterminator="\n")
+    w.writeheader()
+    for row in rows:
+        w.writerow({k: ("" if row.get(k) is None else row.get(k)) for k in columns})
+    path.write_text(buf.getvalue())
+    return path
+
+
+# ---------------------------------------------------------------------------------------------- figure
+
+
+def write_figures(spec: CampaignSpec, groups: Sequence[Group], out: Path, step_m: float = 25.0
+                  ) -> list[Path]:
+    """Write ``quality_vs_distance_<MODEL>.png``: CES and eps_A/N against distance (the paper's Fig. 4).
+
+    One row of two panels per cost model, one line per strategy, the budget shaded.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    paths = []
+    for model in dict.fromkeys(g.model for g in groups):
+        costs = [c for c in spec.cost_models if any(g.model == model and g.cost_model == c for g in groups)]
+        fig, axes = plt.subplots(len(costs), 2, figsize=(11, 3.8 * len(costs)), squeeze=False)
+        for row, cost in enumerate(costs):
+            gs = [g for g in groups if g.model == model and g.cost_model == cost]
+            grid = distance_grid(gs, spec.budget_m, step_m)
+            for g in gs:
+                eps, ces = mean_curve(g, grid)
+                style = STYLES.get(g.strategy, "-")
+                name = f"{display_label(spec, g.label)} ({len(g.records)})"
+                axes[row, 0].plot(grid, ces, linestyle=style, label=name)
+                axes[row, 1].plot(grid, eps, linestyle=style, label=name)
+            for ax, what in zip(axes[row], ("CES (share of plots correct)", "eps_A/N (mean class error)")):
+                if math.isfinite(spec.budget_m):
+                    ax.axvspan(0, spec.budget_m, color="0.88", zorder=0,
+                               label=f"budget {spec.budget_m:.0f} m")
+                ax.set_xlabel("distance flown (m)")
+                ax.set_ylabel(what)
+                ax.set_title(f"{model}, cost model '{cost}'")
+                ax.set_xlim(0, grid[-1])
+                ax.grid(alpha=0.3)
+            axes[row, 0].legend(fontsize=8, loc="lower right")
+        fig.tight_layout()
+        path = out / f"quality_vs_distance_{model}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        paths.append(path)
+    return paths
+
+
+# --------------------------------------------------------------------------------------------- summary
+
+
+def summary(spec: CampaignSpec, groups: Sequence[Group], n_plots: int, step_m: float = 25.0
+            ) -> list[dict[str, Any]]:
+    """Per model, cost model and strategy: quality at the budget, AUC, final state, mean mission time."""
+    out = []
+    for model in dict.fromkeys(g.model for g in groups):
+        for cost in spec.cost_models:
+            gs = [g for g in groups if g.model == model and g.cost_model == cost]
+            if not gs:
+                continue
+            grid = distance_grid(gs, spec.budget_m, step_m)
+            horizon = spec.budget_m if math.isfinite(spec.budget_m) else float(grid[-1])
+            for g in gs:
+                eps, ces = mean_curve(g, grid)
+                f = final_means(g, n_plots)
+                out.append({
+                    "model": model, "cost_model": cost, "strategy": display_label(spec, g.label),
+                    "threshold": g.records[0]["run"]["threshold"], "runs": len(g.records),
+                    "horizon_m": horizon,
+                    "ces_at_budget": at_distance(grid, ces, horizon),
+                    "eps_at_budget": at_distance(grid, eps, horizon),
+                    "auc_ces": auc(grid, ces, horizon), "auc_eps": auc(grid, eps, horizon),
+                    "final_sampled": f["sampled"], "final_ces": f["ces"], "final_eps": f["eps_per_plot"],
+                    "final_distance_m": f["distance_m"], "replans": f["replans"],
+                    "mission_s": f["mission_s"],
+                })
+    return out
+
+
+def summary_text(rows: Sequence[dict[str, Any]], wall_s: float | None = None,
+                 flown: int | None = None) -> str:
+    """The printed summary: one block per model and cost model."""
+    lines: list[str] = []
+    heads = ("strategy", "runs", "CES@B", "eps@B", "AUC CES", "AUC eps", "end %", "end dist", "replans",
+             "mission s")
+    blocks: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for r in rows:
+        blocks.setdefault((r["model"], r["cost_model"]), []).append(r)
+    for (model, cost), rs in blocks.items():
+        lines.append(f"{model}, cost model '{cost}' (B = {rs[0]['horizon_m']:.0f} m; AUC = mean over 0-B)")
+        table = [heads]
+        for r in rs:
+            table.append((r["strategy"], str(r["runs"]), f"{r['ces_at_budget']:.3f}",
+                          f"{r['eps_at_budget']:.3f}", f"{r['auc_ces']:.3f}", f"{r['auc_eps']:.3f}",
+                          f"{100 * r['final_sampled']:.1f}", f"{r['final_distance_m']:.0f}",
+                          f"{r['replans']:.1f}", _fmt(r["mission_s"], 2)))
+        widths = [max(len(row[i]) for row in table) for i in range(len(heads))]
+        for row in table:
+            lines.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
+                                          for i, (c, w) in enumerate(zip(row, widths))))
+        lines.append("")
+    if wall_s is not None:
+        lines.append(f"campaign wall time {wall_s:.1f} s" + (f" ({flown} runs flown now)" if flown is not None
+                                                             else ""))
+    return "\n".join(lines).rstrip() + "\n"
+
+
+# ---------------------------------------------------------------------------------------------- report
+
+
+def field_plots(spec: CampaignSpec) -> int:
+    """Number of plots of the campaign's field."""
+    from uavmap.field import load_field, paper_field
+
+    return (load_field(spec.field) if spec.field else paper_field()).n_plots
+
+
+def write_report(spec: CampaignSpec, records: Sequence[Record], out: str | Path, *,
+                 wall_s: float | None = None,
+                 flown: int | None = None, command: str | None = None, commit: str | None = None,
+                 figures: bool = True) -> dict[str, Any]:
+    """Write tables, CSVs, figures and ``summary.json`` from finished runs.
+
+    Parameters
+    ----------
+    spec : CampaignSpec
+        The campaign.
+    records : sequence of dict
+        Finished runs (key order).
+    out : str or Path
+        Campaign folder.
+    wall_s, flown : optional
+        Wall time and runs flown by the invocation, for the summary.
+    command, commit : str, optional
+        Recorded in the table headers.
+    figures : bool
+        Also draw the PNGs.
+
+    Returns
+    -------
+    dict
+        ``{"summary": rows, "text": printed summary, "files": [paths]}``.
+    """
+    out = Path(out)
+    n_plots = field_plots(spec)
+    groups = group_records(spec, records)
+    files: list[Path] = []
+    if not groups:
+        return {"summary": [], "text": "no finished runs\n", "files": files}
+    header = ""
+    if command or commit:
+        header = f"Command: `{command or 'uavmap benchmark'}`; commit {commit or 'unknown'}.\n"
+    files += write_tables(spec, groups, out, n_plots, header)
+    files.append(write_csv(out / "runs.csv", RUN_COLUMNS, run_rows(records, n_plots)))
+    files.append(write_csv(out / "checkpoints.csv", CHECKPOINT_COLUMNS, checkpoint_rows(records)))
+    if figures:
+        files += write_figures(spec, groups, out)
+    rows = summary(spec, groups, n_plots)
+    text = summary_text(rows, wall_s, flown)
+    body = {"summary": rows, "wall_s": wall_s, "flown": flown, "command": command, "commit": commit}
+    (out / "summary.json").write_text(json.dumps(body, indent=1, default=_nan_none) + "\n")
+    (out / "summary.txt").write_text(text)
+    files += [out / "summary.json", out / "summary.txt"]
+    return {"summary": rows, "text": text, "files": files}
+
+
+def _nan_none(x: Any) -> Any:
+    return None if isinstance(x, float) and math.isnan(x) else str(x)
