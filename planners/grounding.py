@@ -228,7 +228,8 @@ class GroundedDomain:
                                  "and linear comparisons)")
         return out
 
-    def _comparison(self, node: Any, negated: bool, env: dict[str, str], where: str) -> LinearCondition | bool:
+    def _comparison(self, node: Any, negated: bool, env: dict[str, str],
+                    where: str) -> LinearCondition | bool:
         """Ground ``node`` (a comparison) into a condition, or a Boolean when constant."""
         left = self._linear(node.arg(0), env, where)
         right = self._linear(node.arg(1), env, where)
@@ -325,7 +326,7 @@ class GroundedDomain:
             if index is None:
                 index = {}
                 type_sets = [set(types[v]) if v in types else None for v in new_vars]
-                for tup in self.relations[name]:
+                for tup in sorted(self.relations[name]):
                     vals: dict[str, str] = {}
                     ok = True
                     for i, (k, n) in enumerate(spec):
@@ -424,7 +425,8 @@ class GroundedDomain:
                 act.cost = 1.0
             self.actions.append(act)
 
-    def _ground_effect(self, act: Action, eff: Any, cond: _Condition, env: dict[str, str], where: str) -> None:
+    def _ground_effect(self, act: Action, eff: Any, cond: _Condition, env: dict[str, str],
+                       where: str) -> None:
         """Ground one (possibly quantified, conditional) effect into ``act``."""
         if cond.false:
             return
@@ -516,7 +518,7 @@ class GroundedDomain:
                 if i is not None:
                     values[i] = _const_value(value)
                     known[i] = True
-        for (name, args), i in self.var_index.items():
+        for (name, _args), i in self.var_index.items():
             if not known[i]:
                 f = problem.fluent(name)
                 d = defaults.get(f)

@@ -51,11 +51,13 @@ import signal
 import sys
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
+from sims.mavlink_args import add_sim_arguments
 from sims.mavlink_links import LinkHub, Peer, signing_key_bytes
 from uavmap.field import GeoReference
 
@@ -218,6 +220,7 @@ class MavlinkSim:
         self.mission: dict[int, list[Any]] = {0: [], 1: [], 2: []}
         self._upload: _Upload | None = None
         self._prearm_told = False
+        self._n_peers = 0
         self._wall0 = time.monotonic()
         self._wall_last = self._wall0
         self._handlers: dict[str, Callable[[Peer, Any], None]] = {
@@ -340,6 +343,7 @@ class MavlinkSim:
         if target_sys not in (None, 0, self.cfg.sysid):
             self.count("other_target")
             return
+        peer.extra["src"] = (msg.get_srcSystem(), msg.get_srcComponent())
         handler = self._handlers.get(kind)
         if handler is None:
             self.count("unhandled")
@@ -357,7 +361,8 @@ class MavlinkSim:
             self.last_gcs_heartbeat = time.monotonic()
 
     def _ack(self, peer: Peer, command: int, result: int) -> None:
-        peer.send(mavlink.MAVLink_command_ack_message(command, result))
+        src = peer.extra.get("src", (0, 0))
+        peer.send(mavlink.MAVLink_command_ack_message(command, result, 0, 0, src[0], src[1]))
 
     # ------------------------------------------------------------------ commands
     def _on_command_long(self, peer: Peer, m: Any) -> None:
@@ -619,6 +624,9 @@ class MavlinkSim:
 
     def _send_due(self, now: float) -> None:
         due = self._next_send
+        if len(self.hub.peers) != self._n_peers:  # greet a new client at once
+            self._n_peers = len(self.hub.peers)
+            due["HEARTBEAT"] = 0.0
         if now >= due.get("HEARTBEAT", 0.0):
             due["HEARTBEAT"] = now + 1.0
             self.hub.broadcast(self._message("HEARTBEAT"))
@@ -871,25 +879,6 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="mavlink_sim", description="ArduCopter-GUIDED-like MAVLink simulator")
     add_sim_arguments(p)
     return p
-
-
-def add_sim_arguments(p: argparse.ArgumentParser) -> None:
-    """Add the simulator's options to a parser."""
-    p.add_argument("--home", metavar="LAT,LON[,AMSL]", help="take-off point (default: the paper field)")
-    p.add_argument("--speed", type=float, default=5.0, metavar="M/S", help="cruise speed (WPNAV_SPEED)")
-    p.add_argument("--loss", type=float, default=0.0, metavar="P", help="packet loss each way, 0..1")
-    p.add_argument("--signing-key", metavar="K", help="MAVLink2 signing passphrase: refuse unsigned commands")
-    p.add_argument("--speedup", type=float, default=1.0, metavar="X", help="simulated seconds per second")
-    p.add_argument("--port", type=int, default=5760, help="TCP port on 127.0.0.1 (0: any free port)")
-    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1 only)")
-    p.add_argument("--udpout", default="127.0.0.1:14550", metavar="HOST:PORT|none",
-                   help="also send to a listening GCS there")
-    p.add_argument("--prearm-seconds", type=float, default=3.0, metavar="S",
-                   help="simulated seconds after boot during which arming is refused")
-    p.add_argument("--battery-m", type=float, default=20_000.0, metavar="M",
-                   help="battery capacity in metres of flight")
-    p.add_argument("--record", metavar="FILE", help="append every position target received (JSON lines)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the packet-loss generator")
 
 
 def config_from_args(args: argparse.Namespace, home: tuple[float, float] | None = None) -> SimConfig:

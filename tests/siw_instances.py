@@ -60,7 +60,8 @@ def problem_text(inst: dict, variant: str = "numeric", observe_cost: float = 3.6
     if variant == "numeric":
         lines += [f"    (= (dist {p(i)} {p(j)}) {d:.3f})" for (i, j), d in inst["dist"].items()]
         lines += [f"    (= (home-dist {p(i)}) {d:.3f})" for i, d in inst["home_dist"].items()]
-        lines += [f"    (= (observe-cost) {observe_cost})", "    (= (flown) 0)", f"    (= (budget) {inst['budget']})"]
+        lines += [f"    (= (observe-cost) {observe_cost})", "    (= (flown) 0)",
+                  f"    (= (budget) {inst['budget']})"]
         metric = "(:metric minimize (flown))"
     else:
         lines += [f"    (= (dist {p(i)} {p(j)}) {round(d * 10)})" for (i, j), d in inst["dist"].items()]
@@ -80,8 +81,9 @@ def random_instance(seed: int, cols: int = 5, rows: int = 5, n_goals: int = 4, m
     picks = rng.choice(n, size=n_goals + 1, replace=False)
     start = int(picks[0])
     goals = [int(g) for g in picks[1:]]
-    rough = sum(abs(_coords(cols, a)[0] - _coords(cols, b)[0]) + abs(_coords(cols, a)[1] - _coords(cols, b)[1])
-                for a, b in zip([start, *goals], goals)) + 3.6 * n_goals
+    rough = sum(abs(_coords(cols, a)[0] - _coords(cols, b)[0])
+                + abs(_coords(cols, a)[1] - _coords(cols, b)[1]) for a, b in zip([start, *goals], goals))
+    rough += 3.6 * n_goals
     return instance(cols, rows, goals, start, start, round(rough * slack, 1), movement)
 
 

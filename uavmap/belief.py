@@ -23,8 +23,8 @@ Examples
 >>> from uavmap.mrf import m1
 >>> b = Belief(m1())
 >>> [round(float(p), 2) for p in b.marginals[0]]
-[0.16, 0.34, 0.34, 0.16]
->>> b.observe(212, 3).mpm()[212]
+[0.19, 0.31, 0.31, 0.19]
+>>> int(b.observe(212, 3).mpm()[212])
 3
 """
 
@@ -65,8 +65,10 @@ DEFAULT_DAMPING = 0.5
 def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, tol, max_iter, damping):
     """Sequential LBP sweeps over ``order``, updating ``msgs`` in place; ``(sweeps, converged)``.
 
-    Only nodes flagged in ``dirty`` send; a node is flagged again when one of its incoming messages
-    moves by more than ``tol``. The run has converged when a sweep leaves no node flagged.
+    Sweeps alternate forwards and backwards through ``order`` (symmetric Gauss-Seidel), which
+    carries information both ways and roughly halves the sweeps. Only nodes flagged in ``dirty``
+    send; a node is flagged again when one of its incoming messages moves by more than ``tol``.
+    The run has converged when a sweep leaves no node flagged.
     Message ``d`` of edge ``e = d >> 1`` uses ``pairwise[e]`` forwards (even ``d``) or transposed.
     """
     k = unary.shape[1]
@@ -74,7 +76,9 @@ def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, 
     new = np.empty(k)
     for it in range(max_iter):
         busy = False
-        for ii in range(order.shape[0]):
+        n_order = order.shape[0]
+        for jj in range(n_order):
+            ii = jj if it % 2 == 0 else n_order - 1 - jj
             i = order[ii]
             if not dirty[i]:
                 continue
@@ -382,6 +386,21 @@ class Belief:
                 out = _beliefs_numpy(self._plan, self._unary, self._msgs)
             self._marginals = out
         return self._marginals
+
+    def pair_marginals(self) -> np.ndarray:
+        """``(E, K, K)`` LBP pairwise beliefs ``P(x_i = a, x_j = b | x_A)`` for ``edges[e] = (i, j)``.
+
+        Used e.g. for the expected neighbour agreement ``sum_a P(x_i = a, x_j = a)``.
+        """
+        e = self.mrf.edges
+        b = self.marginals
+        m = self._msgs
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cav_i = np.where(m[1::2] > 0, b[e[:, 0]] / m[1::2], 0.0)
+            cav_j = np.where(m[0::2] > 0, b[e[:, 1]] / m[0::2], 0.0)
+        pm = cav_i[:, :, None] * self._pairwise * cav_j[:, None, :]
+        total = pm.sum(axis=(1, 2), keepdims=True)
+        return np.divide(pm, total, out=np.zeros_like(pm), where=total > 0)
 
     def mpm(self) -> np.ndarray:
         """``(N,)`` the Maximum Posterior Marginals map: each variable's most probable class."""

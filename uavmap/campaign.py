@@ -55,7 +55,7 @@ UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")
 
 MANIFEST = "campaign.json"
 RUNS = "runs.jsonl"
-SCHEDULER_TIMEOUT_S = 5.0
+SCHEDULER_TIMEOUT_S = 3.0
 
 Record = dict[str, Any]
 Runner = Callable[["RunSpec"], Record]
@@ -121,7 +121,7 @@ class RunSpec:
         """JSON-ready fields (an infinite budget is ``"inf"``)."""
         d = dataclasses.asdict(self)
         d["budget_m"] = _json_float(self.budget_m)
-        return d
+        return json.loads(json.dumps(d))
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> RunSpec:
@@ -258,7 +258,7 @@ class CampaignSpec:
         d["budget_m"] = _json_float(self.budget_m)
         d["field_sha256"] = _file_hash(self.field)
         d["model_sha256"] = {m: _file_hash(m) for m in self.models if m not in MODELS}
-        return d
+        return json.loads(json.dumps(d))  # tuples -> lists: the form read back from campaign.json
 
 
 def model_name(model: str) -> str:
@@ -316,7 +316,7 @@ def run_one(spec: RunSpec) -> Record:
     t0 = time.perf_counter()
     try:
         result = run_mission(spec.mission_config())
-    except InputError:
+    except (InputError, ImportError):  # bad configuration or install: every run would fail alike
         raise
     except Exception as e:  # noqa: BLE001 - one failing mission must not end a 1500-run campaign
         return {"key": spec.key, "run": spec.to_dict(), "error": f"{type(e).__name__}: {e}"}
@@ -385,6 +385,26 @@ class RunStore:
             raise InputError(f"holds a campaign with other arguments ({diff}); pass --force to replace "
                              "it or choose another --out", self.folder, field="--out")
         return old is not None and old != new
+
+    def lock(self) -> TextIO:
+        """Take the folder's lock (released when the returned file is closed).
+
+        Raises
+        ------
+        InputError
+            Another campaign is running in this folder.
+        """
+        import fcntl
+
+        self.folder.mkdir(parents=True, exist_ok=True)
+        f = open(self.folder / ".lock", "a+")
+        try:
+            fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            raise InputError("another campaign is running in this folder", self.folder,
+                             field="--out") from None
+        return f
 
     def write_manifest(self, spec: CampaignSpec, extra: dict[str, Any]) -> None:
         """Write ``campaign.json`` (atomically)."""
@@ -540,14 +560,17 @@ def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterato
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
         pending = {pool.submit(runner, s) for s in specs}
+        completed = False
         try:
             while pending:
                 finished, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in finished:
                     yield fut.result()
+            completed = True
         finally:
-            for fut in pending:
-                fut.cancel()
+            if not completed:  # interrupted or failed: stop now, the missions in flight are lost anyway
+                for proc in list(getattr(pool, "_processes", {}).values()):
+                    proc.terminate()
             pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -598,7 +621,7 @@ def execute_dask(specs: list[RunSpec], runner: Runner, client: Any) -> Iterator[
     futures = [client.submit(runner, s, key=f"uavmap-run-{s.key}-{token}", pure=False, retries=1)
                for s in specs]
     try:
-        for fut in as_completed(futures):
+        for fut in as_completed(futures, loop=client.loop):
             yield fut.result()
     finally:
         client.cancel([f for f in futures if not f.done()])
@@ -676,6 +699,7 @@ def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = N
     replaced = store.check_manifest(spec, force)
     client = connect_scheduler(scheduler) if scheduler else None
     t0 = time.perf_counter()
+    lock = store.lock()
     try:
         planned = spec.runs()
         wanted = {r.key: r.to_dict() for r in planned}
@@ -702,6 +726,7 @@ def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = N
                 errors.append(f"{rec['key']}: {rec.get('error')}")
             bar.update(failed="result" not in rec)
     finally:
+        lock.close()
         if client is not None:
             client.close(timeout=SCHEDULER_TIMEOUT_S)
     order = {r.key: i for i, r in enumerate(planned)}

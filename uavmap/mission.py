@@ -247,6 +247,7 @@ class MissionState:
         self.replans = 0
         self.fallbacks = 0
         self.past_coverage = False
+        self.gains_dirty = False
 
     # ------------------------------------------------------------------ views for strategies
     @property
@@ -260,7 +261,14 @@ class MissionState:
         return self.config.budget_m - self.energy_m
 
     def gains(self) -> np.ndarray:
-        """Current expected quality gains (``-inf`` on observed plots)."""
+        """Current expected quality gains (``-inf`` on observed plots).
+
+        Gains are brought up to date lazily, when a strategy asks: the planning strategy asks once
+        per episode (the paper's "recalculateQGains" on replanning), greedy ones at every step.
+        """
+        if self.gains_dirty:
+            self.timed("gains", self.tracker.update)
+            self.gains_dirty = False
         return self.tracker.gains
 
     @property
@@ -290,7 +298,7 @@ class MissionState:
     def record_observation(self, plot: int, cls: int) -> None:
         """Put an observation into the belief and the gains (also used to replay a journal)."""
         self.timed("belief", self.belief.observe, plot, cls)
-        self.timed("gains", self.tracker.update, plot)
+        self.gains_dirty = True
         self.observed.append(plot)
         self.classes.append(cls)
         self.observed_set.add(plot)
@@ -401,7 +409,7 @@ class Executor:
                 episode, start, eps = pending
                 pending = None
             else:
-                episode = m.timed("planning", self.strategy.next_episode, m)
+                episode = self.strategy.next_episode(m)
                 if episode is None:
                     reason = "no step fits the remaining budget" if self.any_plot_left() else \
                         "nothing left worth observing"
@@ -591,6 +599,7 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
     for e in events:
         kind = e["event"]
         if kind == "episode":
+            state.gains()  # the original asked for gains here: same refresh points, same gains
             episode = Episode([Step(k, int(p)) for k, p in e["steps"]], list(e["goals"]),
                               {int(k): int(v) for k, v in e["expected"].items()},
                               e.get("replan_after"), e.get("source", ""), e.get("info", {}))

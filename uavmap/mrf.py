@@ -21,7 +21,8 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field as dc_field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -152,7 +153,8 @@ class PairwiseMRF:
     def describe(self) -> str:
         """One line for humans."""
         where = f" on {self.field.describe()}" if self.field is not None else ""
-        return f"{self.name}: {self.n_vars} variables, {self.n_classes} classes, {len(self.edges)} edges{where}"
+        size = f"{self.n_vars} variables, {self.n_classes} classes, {len(self.edges)} edges"
+        return f"{self.name}: {size}{where}"
 
     def with_field(self, field: Field | None) -> PairwiseMRF:
         """The same potentials attached to another (same-size) field."""

@@ -38,7 +38,8 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field as dc_field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -102,11 +103,13 @@ class SList:
         return self.items[0].text.lower() if self.items and isinstance(self.items[0], Tok) else None
 
 
+_SECTIONS = {":action", ":predicates", ":functions", ":types", ":constants", ":requirements",
+             ":derived", ":objects", ":init", ":goal", ":metric", ":durative-action"}
 _TOKEN = re.compile(r";[^\n]*|\(|\)|[^\s()]+|\n")
 
 
 def read_sexpr(text: str, path: str | Path | None = None) -> SList:
-    """Parse PDDL text into one :class:`SList`; unbalanced parentheses raise :class:`InputError` with the line.
+    """Parse PDDL text into one :class:`SList`; unbalanced parentheses raise :class:`InputError`.
 
     Parameters
     ----------
@@ -139,6 +142,8 @@ def read_sexpr(text: str, path: str | Path | None = None) -> SList:
         else:
             if not stack:
                 raise InputError(f"syntax error: {t!r} outside parentheses", path, line)
+            if not stack[-1].items and len(stack) > 2 and t.lower() in _SECTIONS:
+                raise InputError(f"syntax error: a ')' is missing before this ({t}", path, line)
             stack[-1].items.append(Tok(t, line))
     if stack:
         raise InputError("syntax error: '(' never closed", path, stack[-1].line)
@@ -477,7 +482,8 @@ class ProblemGenerator:
         cost = self.variant == "cost"
         val = (lambda m: str(int(round(m * DM_PER_M)))) if cost else _num
         covered = self._covered(state) & inside
-        lines = [f"(define (problem uav-episode)", f"  (:domain {self.info.name})",
+        lines = ["(define (problem uav-episode)", f"  (:domain {self.info.name})",
+                 "  (:requirements " + " ".join(self._requirements()) + ")",
                  "  (:objects " + " ".join(n(p) for p in objs) + " - plot)", "  (:init",
                  f"    (at {n(state.position)})"]
         lines += [f"    (observed {n(p)})" for p in sorted(set(state.observed) & inside)]
@@ -496,6 +502,10 @@ class ProblemGenerator:
         lines.append("  (:metric minimize (" + ("total-cost" if cost else "flown") + "))")
         lines.append(")")
         return "\n".join(lines) + "\n"
+
+    def _requirements(self) -> list[str]:
+        """The domain's requirements, repeated in the problem (Fast Downward rejects extra ones)."""
+        return sorted(self.info.requirements)
 
     def _covered(self, state: EpisodeState) -> set[int]:
         out: set[int] = set()
@@ -619,7 +629,8 @@ class ProblemGenerator:
                 pb.set_initial_value(atom("home-dist", p),
                                      Fraction(_num(self.flight_m(p, state.home))))
             pb.set_initial_value(em.FluentExp(fl["flown"]), 0)
-            pb.set_initial_value(em.FluentExp(fl["budget"]), Fraction(_num(min(max(state.budget_m, 0.0), 1e9))))
+            budget = min(max(state.budget_m, 0.0), 1e9)
+            pb.set_initial_value(em.FluentExp(fl["budget"]), Fraction(_num(budget)))
         for g in state.goals:
             pb.add_goal(atom("covered", g))
         return pb
@@ -629,3 +640,49 @@ def _one_line(e: BaseException) -> str:
     """An exception's message on one line."""
     s = " ".join(str(e).split())
     return s or type(e).__name__
+
+
+def first_episode(model: str, seed: int = 0, n_goals: int = 21, budget_m: float = 4500.0,
+                  field: Field | None = None) -> tuple[Field, EpisodeState]:
+    """A mission's first planning episode: goals by expected quality gain from the belief layer.
+
+    Seed 0 is the prior, from home. Seed ``s > 0`` first observes five random plots (classes drawn
+    from their marginals, seeded) and starts from the last one, so seeds give different episodes.
+
+    Parameters
+    ----------
+    model : str
+        ``M1``, ``M2``, a TOML or a ``.uai`` file (:func:`uavmap.mrf.load_model`).
+    seed : int
+        See above.
+    n_goals : int
+        Goal plots, highest gain first.
+    budget_m : float
+        Flight budget of the episode.
+    field : Field, optional
+        The field for a preset model (default: the paper's).
+    """
+    import numpy as np
+
+    from uavmap.belief import Belief
+    from uavmap.gains import best_plots, expected_gains
+    from uavmap.mrf import load_model
+
+    if n_goals < 1:
+        raise InputError(f"--goals must be at least 1, got {n_goals}", field="--goals")
+    mrf = load_model(model, field)
+    fld = mrf.field if getattr(mrf, "field", None) is not None else field
+    if fld is None:
+        raise InputError("the model has no field geometry to plan over", model)
+    belief = Belief(mrf)
+    position = fld.home
+    if seed:
+        rng = np.random.default_rng(seed)
+        plots = rng.choice(fld.n_plots, size=min(5, fld.n_plots), replace=False)
+        for i in plots:
+            p = belief.marginals[int(i)]
+            belief.observe(int(i), int(rng.choice(len(p), p=p / p.sum())))
+        position = int(plots[-1])
+    observed = set(belief.evidence)
+    goals = best_plots(expected_gains(belief), fld, observed, n_goals)
+    return fld, EpisodeState(position, fld.home, [int(g) for g in goals], observed, budget_m)

@@ -115,7 +115,7 @@ def final_means(group: Group, n_plots: int) -> dict[str, float]:
     """Mean end-of-mission metrics: sampled share, eps_A/N, CES, distance, replans."""
     res = [r["result"] for r in group.records]
     return {
-        "sampled": float(np.mean([observed_count(x) / n_plots for x in res])),
+        "sampled": float(np.mean([observed_count(x) / int(x.get("n_plots", n_plots)) for x in res])),
         "eps_per_plot": float(np.mean([x["eps_per_plot"] for x in res])),
         "ces": float(np.mean([x["ces"] for x in res])),
         "distance_m": float(np.mean([x["distance_m"] for x in res])),
@@ -193,6 +193,9 @@ def _cell(ours: float | None, paper: float | None, digits: int, has_paper: bool)
     return f"{text} ({_fmt(paper, digits)})" if has_paper else text
 
 
+PAPER_THRESHOLD = 0.6
+"""The paper's replanning threshold ("0.6 * N"), as our ``MissionConfig.threshold`` spells it."""
+
 DIGITS = {"eps_per_plot": 2, "ces": 2, "distance_m": 0, "replans": 1}
 HEADS = {"eps_per_plot": "eps_A/N", "ces": "CES", "distance_m": "dist (m)", "replans": "replans"}
 
@@ -209,30 +212,45 @@ def markdown_table(spec: CampaignSpec, groups: Sequence[Group], n_plots: int) ->
     runs that reached the row's sampling level; the ``end`` row is the mean final state.
     """
     model = groups[0].model
-    has_paper = [g.strategy in ("planning", "greedy", "greedy-constrained") and model in ("M1", "M2")
-                 for g in groups]
+    has_paper = [_has_paper(spec, model, g) for g in groups]
+    rows_levels = levels(spec, groups)
+    means = [[checkpoint_means(g, lev) for lev in rows_levels] for g in groups]
+    show_n = [any(m is None or m["n"] < len(g.records) for m in ms) for g, ms in zip(groups, means)]
     head = ["sampling"]
-    for g in groups:
+    for g, sn in zip(groups, show_n):
         name = display_label(spec, g.label)
-        head += [f"{name} {HEADS[c]}" for c in _columns(g)] + [f"{name} n"]
+        head += [f"{name} {HEADS[c]}" for c in _columns(g)] + ([f"{name} n"] if sn else [])
     lines = ["| " + " | ".join(head) + " |", "|" + "|".join(["---"] * len(head)) + "|"]
-    for lev in levels(spec, groups):
+    for li, lev in enumerate(rows_levels):
         row = [f"{lev}%"]
-        for g, hp in zip(groups, has_paper):
-            m = checkpoint_means(g, lev)
+        for gi, (g, hp) in enumerate(zip(groups, has_paper)):
+            m = means[gi][li]
             for c in _columns(g):
                 pv = paper_value(model, g.strategy, lev, c) if hp else None
                 row.append(_cell(None if m is None else m[c], pv, DIGITS[c], hp))
-            row.append(str(int(m["n"])) if m else "0")
+            if show_n[gi]:
+                row.append(str(int(m["n"])) if m else "0")
         lines.append("| " + " | ".join(row) + " |")
     row = ["end"]
-    for g in groups:
+    for g, sn in zip(groups, show_n):
         f = final_means(g, n_plots)
-        for c in _columns(g):
-            row.append(_fmt(f[c], DIGITS[c]))
-        row.append(f"{int(f['n'])} ({100 * f['sampled']:.0f}%)")
+        row += [_fmt(f[c], DIGITS[c]) for c in _columns(g)] + ([str(int(f["n"]))] if sn else [])
     lines.append("| " + " | ".join(row) + " |")
-    return "\n".join(lines) + "\n"
+    ends = ", ".join(f"{display_label(spec, g.label)} {100 * final_means(g, n_plots)['sampled']:.1f}%"
+                     for g in groups)
+    notes = ("\nCells: ours (paper). Rows: mean over the runs that reached that share of plots observed "
+             "(`n` where not every run did); `end`: mean final state. Mean share observed at the end: "
+             f"{ends}.\n")
+    return "\n".join(lines) + "\n" + notes
+
+
+def _has_paper(spec: CampaignSpec, model: str, g: Group) -> bool:
+    """Whether the paper has a column for this group (planning: the paper's threshold, or the only one)."""
+    if model not in ("M1", "M2") or g.strategy not in ("planning", "greedy", "greedy-constrained"):
+        return False
+    if g.strategy == "planning" and len(spec.thresholds) > 1:
+        return g.records[0]["run"]["threshold"] == PAPER_THRESHOLD
+    return True
 
 
 def write_tables(spec: CampaignSpec, groups: Sequence[Group], out: Path, n_plots: int,
@@ -284,7 +302,8 @@ def run_rows(records: Sequence[Record], n_plots: int) -> list[dict[str, Any]]:
             "key": r["key"], "model": model_name(run["model"]), "cost_model": run["cost_model"],
             "strategy": run["strategy"], "threshold": run["threshold"], "field_index": run["field_index"],
             "seed": run["seed"], "budget_m": run["budget_m"], "stop_at": run["stop_at"],
-            "observed": observed_count(res), "sampled": round(observed_count(res) / n_plots, 6),
+            "observed": observed_count(res),
+            "sampled": round(observed_count(res) / int(res.get("n_plots", n_plots)), 6),
             "distance_m": res["distance_m"], "eps_per_plot": res["eps_per_plot"], "ces": res["ces"],
             "replans": res["replans"], "stop_reason": res.get("stop_reason"),
             **{f"t_{k}": t.get(k) for k in ("belief", "gains", "planning", "flight", "total")},

@@ -13,6 +13,7 @@ import sys
 from collections.abc import Sequence
 
 from uavmap.errors import InputError
+from uavmap.vehicle import VehicleError
 
 COMMAND_MODULES = (
     "uavmap.cli.belief",
@@ -63,6 +64,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as e:
         sys.stderr.write(f"uavmap: error: {e.render()}\n")
         return 2
+    except VehicleError as e:
+        sys.stderr.write(f"uavmap: vehicle error: {e}\n")
+        return 1
     except KeyboardInterrupt:
         sys.stderr.write("uavmap: interrupted\n")
         return 130

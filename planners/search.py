@@ -1,0 +1,673 @@
+"""Width-based search over a grounded :class:`planners.task.Task`.
+
+* :func:`iw` -- Iterated Width IW(k), k = 1 or 2: a cost-ordered search that
+  prunes every generated state that makes no new fact (k=1) or fact pair (k=2)
+  true (Lipovetzky & Geffner 2012).
+* :func:`siw` -- Serialized IW: from the current state, IW until one more goal
+  fact holds with all goals achieved so far kept, then restart from there.
+* numeric pruning: an action whose numeric preconditions fail is not applicable
+  and a successor that violates a global numeric constraint is discarded (the
+  paper's budget pruning, Ivankovic et al. 2014 style state constraints).
+* :func:`improve` -- an improvement phase: a goal-to-goal cost matrix measured by
+  IW probes from the states of the first plan, a 2-opt / or-opt tour over it, and
+  a re-serialisation in the new goal order, kept only if valid and cheaper.
+* :func:`complete_search` -- greedy best-first search with duplicate detection,
+  the complete fallback used when SIW's serialisation fails (e.g. a greedy goal
+  order that exhausts the budget).
+
+States are ``(facts: int bitset, values: tuple of float)``.
+
+Examples
+--------
+>>> from planners.grounding import ground  # doctest: +SKIP
+>>> result = solve(ground(problem))  # doctest: +SKIP
+>>> result.status, result.cost, [task.actions[i].label for i in result.plan]  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from dataclasses import dataclass, field
+
+from planners.task import LinearCondition, LinearExpr, Task, indices
+
+EPS = 1e-9
+INF = float("inf")
+_KINDS = {"assign": 0, "increase": 1, "decrease": -1}
+_OPS = {"<=": 0, "<": 1, ">=": 2, ">": 3, "==": 4, "!=": 5}
+
+
+class SearchTimeout(Exception):
+    """Raised inside the search when the deadline passes."""
+
+
+# ----------------------------------------------------------------------------- compiled task
+
+def _terms(expr: LinearExpr) -> tuple[tuple[tuple[int, float], ...], float]:
+    return tuple(expr.coefs.items()), expr.const
+
+
+def _cond(c: LinearCondition) -> tuple:
+    terms, const = _terms(c.expr)
+    return terms, const, _OPS[c.op]
+
+
+def _holds(conds: tuple, values: tuple[float, ...]) -> bool:
+    """Evaluate compiled linear conditions."""
+    for terms, const, op in conds:
+        v = const
+        for var, coef in terms:
+            v += coef * values[var]
+        if op == 0:
+            if v > EPS:
+                return False
+        elif op == 1:
+            if v >= -EPS:
+                return False
+        elif op == 2:
+            if v < -EPS:
+                return False
+        elif op == 3:
+            if v <= EPS:
+                return False
+        elif op == 4:
+            if abs(v) > EPS:
+                return False
+        elif abs(v) <= EPS:
+            return False
+    return True
+
+
+class Compiled:
+    """A :class:`Task` compiled to tuples for the search loop.
+
+    Parameters
+    ----------
+    task : Task
+        The grounded task of the episode.
+    """
+
+    def __init__(self, task: Task) -> None:
+        self.task = task
+        init_values = tuple(task.init_numeric)
+        self.ops = []
+        for a in task.actions:
+            cost_terms = None
+            cost = a.cost
+            if a.cost_expr is not None:
+                cost_terms = _terms(a.cost_expr)
+            effs = tuple((e.var, _KINDS[e.kind], *_terms(e.expr)) for e in a.numeric_eff)
+            conds = tuple((ce.pos, ce.neg, ce.add, ce.delete, tuple(_cond(c) for c in ce.numeric_pre),
+                           tuple((e.var, 0 if e.kind == "assign" else 1 if e.kind == "increase" else -1,
+                                  *_terms(e.expr)) for e in ce.numeric_eff))
+                          for ce in a.conditional)
+            self.ops.append((a.pre, a.neg_pre, a.add, a.delete, tuple(_cond(c) for c in a.numeric_pre),
+                             effs, conds, cost, cost_terms))
+        self.constraints = tuple(_cond(c) for c in task.constraints)
+        self.metric = task.metric
+        self.metric_terms = _terms(task.metric_expr) if task.metric_expr is not None else None
+        self.metric0 = self._metric_value(init_values)
+        # successor generator: each action keyed on its most selective precondition fact
+        count: dict[int, int] = {}
+        for a in task.actions:
+            for f in indices(a.pre):
+                count[f] = count.get(f, 0) + 1
+        self.groups: dict[int, list[int]] = {}
+        self.always: list[int] = []
+        for i, a in enumerate(task.actions):
+            pre = indices(a.pre)
+            if not pre:
+                self.always.append(i)
+                continue
+            key = min(pre, key=lambda f: count[f])
+            self.groups.setdefault(key, []).append(i)
+        self.keymask = 0
+        for f in self.groups:
+            self.keymask |= 1 << f
+        self.goal = task.goal
+        self.goal_neg = task.goal_neg
+        self.goal_numeric = tuple(_cond(c) for c in task.goal_numeric)
+
+    def _metric_value(self, values: tuple[float, ...]) -> float:
+        if self.metric_terms is None:
+            return 0.0
+        terms, const = self.metric_terms
+        return const + sum(c * values[v] for v, c in terms)
+
+    def is_goal(self, facts: int, values: tuple[float, ...]) -> bool:
+        """Whether ``(facts, values)`` satisfies the whole goal."""
+        return (facts & self.goal == self.goal and not facts & self.goal_neg
+                and _holds(self.goal_numeric, values))
+
+    def successors(self, facts: int, values: tuple[float, ...], g: float):
+        """Yield ``(action id, facts', values', g')`` for every applicable action."""
+        m = facts & self.keymask
+        cands: list[int] = list(self.always)
+        groups = self.groups
+        while m:
+            low = m & -m
+            cands.extend(groups[low.bit_length() - 1])
+            m ^= low
+        ops = self.ops
+        for i in cands:
+            pre, neg, add, dele, npre, effs, conds, cost, cost_terms = ops[i]
+            if facts & pre != pre or facts & neg:
+                continue
+            if npre and not _holds(npre, values):
+                continue
+            nv = values
+            if effs or conds:
+                nv = list(values)
+                for var, kind, terms, const in effs:
+                    v = const
+                    for w, c in terms:
+                        v += c * values[w]
+                    nv[var] = v if kind == 0 else nv[var] + kind * v
+            for cpos, cneg, cadd, cdel, cnum, ceffs in conds:
+                if facts & cpos == cpos and not facts & cneg and (not cnum or _holds(cnum, values)):
+                    add |= cadd
+                    dele |= cdel
+                    for var, kind, terms, const in ceffs:
+                        v = const
+                        for w, c in terms:
+                            v += c * values[w]
+                        nv[var] = v if kind == 0 else nv[var] + kind * v
+            if nv is not values:
+                nv = tuple(nv)
+                if self.constraints and not _holds(self.constraints, nv):
+                    continue
+            nf = (facts & ~dele) | add
+            if self.metric == "final-value":
+                ng = self._metric_value(nv) - self.metric0
+            elif self.metric == "action-costs":
+                if cost_terms is not None:
+                    terms, const = cost_terms
+                    ng = g + const + sum(c * values[v] for v, c in terms)
+                else:
+                    ng = g + cost
+            else:
+                ng = g + 1.0
+            yield i, nf, nv, ng
+
+
+# ----------------------------------------------------------------------------- results
+
+@dataclass
+class SearchResult:
+    """Outcome of a search.
+
+    Parameters
+    ----------
+    status : str
+        ``"solved"``, ``"unsolvable"`` (search space exhausted, possibly incompletely)
+        or ``"timeout"``.
+    plan : list of int
+        Action ids.
+    cost : float
+        Plan cost under the task's metric.
+    expanded, generated : int
+        Search statistics.
+    complete : bool
+        For ``"unsolvable"``: whether the proof comes from a complete search.
+    """
+
+    status: str
+    plan: list[int] = field(default_factory=list)
+    cost: float = 0.0
+    expanded: int = 0
+    generated: int = 0
+    complete: bool = False
+    log: list[str] = field(default_factory=list)
+
+
+@dataclass
+class _Segment:
+    plan: list[int]
+    facts: int
+    values: tuple
+    g: float
+
+
+def _check_deadline(deadline: float | None) -> None:
+    if deadline is not None and time.perf_counter() > deadline:
+        raise SearchTimeout
+
+
+# ----------------------------------------------------------------------------- IW
+
+def iw(ct: Compiled, facts: int, values: tuple, g0: float, is_target, k: int = 1,
+       deadline: float | None = None, stats: list | None = None) -> _Segment | None:
+    """Cost-ordered IW(k) from ``(facts, values)`` to the cheapest state passing ``is_target``.
+
+    Parameters
+    ----------
+    ct : Compiled
+        Compiled task.
+    facts, values, g0 : int, tuple, float
+        Start state and its accumulated cost.
+    is_target : callable
+        ``is_target(facts, values) -> bool``.
+    k : int
+        Width bound (1 or 2).
+    deadline : float or None
+        ``time.perf_counter()`` limit.
+    stats : list or None
+        ``[expanded, generated]`` counters updated in place.
+
+    Returns
+    -------
+    _Segment or None
+        The plan segment reaching the target, or ``None`` if IW(k) pruned all paths.
+    """
+    _check_deadline(deadline)
+    seen = facts
+    best_g: dict[int, float] = {}
+    pairs: set[tuple[int, int]] = set()
+    if k >= 2:
+        fl = indices(facts)
+        pairs = {(a, b) for a in fl for b in fl if a < b}
+    nodes = [(facts, values, g0, -1, -1)]
+    heap = [(g0, 0)]
+    counter = 0
+    expanded = generated = 0
+    while heap:
+        g, idx = heapq.heappop(heap)
+        f, v, _, _, _ = nodes[idx]
+        if is_target(f, v):
+            plan = []
+            j = idx
+            while nodes[j][3] >= 0:
+                plan.append(nodes[j][4])
+                j = nodes[j][3]
+            plan.reverse()
+            if stats is not None:
+                stats[0] += expanded
+                stats[1] += generated
+            return _Segment(plan, f, v, g)
+        expanded += 1
+        if expanded & 255 == 0:
+            _check_deadline(deadline)
+        for a, nf, nv, ng in ct.successors(f, v, g):
+            generated += 1
+            new = nf & ~seen
+            novel = bool(new)
+            if not novel:
+                # cost-aware novelty: a fact reached again, more cheaply than before, counts as new
+                added = nf & ~f
+                while added:
+                    low = added & -added
+                    if ng < best_g.get(low, INF) - EPS:
+                        novel = True
+                        break
+                    added ^= low
+            if novel:
+                added = nf & ~f
+                while added:
+                    low = added & -added
+                    if ng < best_g.get(low, INF):
+                        best_g[low] = ng
+                    added ^= low
+            if k >= 2 and not novel:
+                fresh = indices(nf & ~f)
+                if fresh:
+                    fl = indices(nf)
+                    for x in fresh:
+                        for y in fl:
+                            p = (x, y) if x < y else (y, x)
+                            if x != y and p not in pairs:
+                                pairs.add(p)
+                                novel = True
+            elif k >= 2 and novel:
+                fl = indices(nf)
+                for x in indices(nf & ~f):
+                    for y in fl:
+                        if x != y:
+                            pairs.add((x, y) if x < y else (y, x))
+            if not novel:
+                continue
+            seen |= nf
+            counter += 1
+            nodes.append((nf, nv, ng, idx, a))
+            heapq.heappush(heap, (ng, counter))
+    if stats is not None:
+        stats[0] += expanded
+        stats[1] += generated
+    return None
+
+
+def _goal_count(ct: Compiled, facts: int) -> int:
+    return (facts & ct.goal).bit_count()
+
+
+def siw(ct: Compiled, deadline: float | None = None, order: list[int] | None = None,
+        max_k: int = 2, stats: list | None = None) -> tuple[list[_Segment], int] | None:
+    """Serialized IW.
+
+    Parameters
+    ----------
+    ct : Compiled
+        Compiled task.
+    deadline : float or None
+        Time limit (``time.perf_counter()``).
+    order : list of int or None
+        If given, the goal facts are achieved in this order (used by
+        :func:`improve`); otherwise any one more goal at a time.
+    max_k : int
+        Largest width tried per subgoal.
+    stats : list or None
+        ``[expanded, generated]`` counters.
+
+    Returns
+    -------
+    (list of _Segment, int) or None
+        The segments of the plan and the number of subgoals, or ``None`` if a
+        subgoal could not be reached within width ``max_k``.
+    """
+    task = ct.task
+    facts = task.init
+    values = tuple(task.init_numeric)
+    g = 0.0
+    segments: list[_Segment] = []
+    todo = list(order) if order is not None else None
+    while not ct.is_goal(facts, values):
+        achieved = facts & ct.goal
+        n = achieved.bit_count()
+        if todo is not None:
+            while todo and facts >> todo[0] & 1:
+                todo.pop(0)
+        if todo:
+            want = achieved | (1 << todo[0])
+
+            def target(f: int, v: tuple, want: int = want) -> bool:
+                return f & want == want
+        elif n < ct.goal.bit_count():
+
+            def target(f: int, v: tuple, achieved: int = achieved, n: int = n) -> bool:
+                return f & achieved == achieved and (f & ct.goal).bit_count() > n
+        else:
+            target = ct.is_goal
+        seg = None
+        for k in range(1, max_k + 1):
+            seg = iw(ct, facts, values, g, target, k, deadline, stats)
+            if seg is not None:
+                break
+        if seg is None:
+            return None
+        segments.append(seg)
+        facts, values, g = seg.facts, seg.values, seg.g
+    return segments, len(segments)
+
+
+def _flatten(segments: list[_Segment]) -> list[int]:
+    return [a for s in segments for a in s.plan]
+
+
+# ----------------------------------------------------------------------------- improvement
+
+def _probe(ct: Compiled, facts: int, values: tuple, goals: list[int],
+           deadline: float | None) -> dict[int, float]:
+    """Cost from ``(facts, values)`` to the first state where each goal fact holds (IW(1))."""
+    found: dict[int, float] = {}
+    remaining = {gf for gf in goals if not facts >> gf & 1}
+    for gf in goals:
+        if facts >> gf & 1:
+            found[gf] = 0.0
+    g0 = ct._metric_value(values) - ct.metric0 if ct.metric == "final-value" else 0.0
+    seen = facts
+    best_g: dict[int, float] = {}
+    heap = [(g0, 0)]
+    nodes = [(facts, values)]
+    counter = 0
+    while heap and remaining:
+        g, idx = heapq.heappop(heap)
+        f, v = nodes[idx]
+        for gf in list(remaining):
+            if f >> gf & 1:
+                remaining.discard(gf)
+                found[gf] = g - g0
+        if not remaining:
+            break
+        if counter & 255 == 0:
+            _check_deadline(deadline)
+        for _, nf, nv, ng in ct.successors(f, v, g):
+            novel = bool(nf & ~seen)
+            added = nf & ~f
+            while added:
+                low = added & -added
+                if ng < best_g.get(low, INF) - EPS:
+                    best_g[low] = ng
+                    novel = True
+                added ^= low
+            if novel:
+                seen |= nf
+                counter += 1
+                nodes.append((nf, nv))
+                heapq.heappush(heap, (ng, counter))
+    return found
+
+
+def _tour_cost(order: list[int], start_cost: dict[int, float], m: dict[int, dict[int, float]]) -> float:
+    total = start_cost.get(order[0], 1e18)
+    for a, b in zip(order, order[1:]):
+        total += m[a].get(b, 1e18)
+    return total
+
+
+def _two_opt(order: list[int], start_cost: dict[int, float], m: dict[int, dict[int, float]],
+             deadline: float | None) -> list[int]:
+    """2-opt and or-opt (move one goal) on an open path, best improvement until none."""
+    best = list(order)
+    best_cost = _tour_cost(best, start_cost, m)
+    improved = True
+    n = len(best)
+    while improved:
+        improved = False
+        _check_deadline(deadline)
+        for i in range(n - 1):
+            for j in range(i + 1, n):
+                cand = best[:i] + best[i:j + 1][::-1] + best[j + 1:]
+                c = _tour_cost(cand, start_cost, m)
+                if c < best_cost - 1e-9:
+                    best, best_cost, improved = cand, c, True
+        for i in range(n):
+            for j in range(n):
+                if i == j:
+                    continue
+                cand = best[:i] + best[i + 1:]
+                cand.insert(j, best[i])
+                c = _tour_cost(cand, start_cost, m)
+                if c < best_cost - 1e-9:
+                    best, best_cost, improved = cand, c, True
+    return best
+
+
+def _achievement_order(ct: Compiled, segments: list[_Segment]) -> tuple[list[int], list[tuple[int, tuple]]]:
+    """Goal facts in the order the plan first makes them true, and the state after each."""
+    task = ct.task
+    facts = task.init
+    order: list[int] = []
+    states: list[tuple[int, tuple]] = []
+    for seg in segments:
+        new = seg.facts & ct.goal & ~facts
+        for gf in indices(new):
+            if gf not in order:
+                order.append(gf)
+                states.append((seg.facts, seg.values))
+        facts |= seg.facts
+    return order, states
+
+
+def improve(ct: Compiled, segments: list[_Segment], deadline: float | None, rounds: int = 2,
+            log: list[str] | None = None) -> list[_Segment]:
+    """Improve a SIW plan by re-ordering its goals.
+
+    Parameters
+    ----------
+    ct : Compiled
+        Compiled task.
+    segments : list of _Segment
+        The first plan.
+    deadline : float or None
+        Time limit; on timeout the best plan so far is returned.
+    rounds : int
+        Matrix / tour / re-serialisation rounds.
+    log : list of str or None
+        Messages appended here.
+
+    Returns
+    -------
+    list of _Segment
+        The cheapest valid plan found.
+    """
+    best = segments
+    best_cost = segments[-1].g if segments else 0.0
+    try:
+        for _ in range(rounds):
+            order, states = _achievement_order(ct, best)
+            if len(order) < 3:
+                break
+            task = ct.task
+            start = _probe(ct, task.init, tuple(task.init_numeric), order, deadline)
+            probes = {gf: _probe(ct, f, v, order, deadline) for gf, (f, v) in zip(order, states)}
+            truth = {gf: f for gf, (f, _) in zip(order, states)}
+            # M[a][b] is measured from the state where a was achieved; when b already held
+            # there (b came first in this plan), use the reverse measurement (symmetry guess).
+            m: dict[int, dict[int, float]] = {}
+            for a in order:
+                row = {}
+                for b in order:
+                    if a == b:
+                        continue
+                    if not truth[a] >> b & 1:
+                        row[b] = probes[a].get(b, 1e18)
+                    else:
+                        row[b] = probes[b].get(a, 1e18) if not truth[b] >> a & 1 else 0.0
+                m[a] = row
+            new_order = _two_opt(order, start, m, deadline)
+            if new_order == order:
+                break
+            res = siw(ct, deadline, order=new_order, max_k=1)
+            if res is None:
+                break
+            cand = res[0]
+            cost = cand[-1].g if cand else 0.0
+            if log is not None:
+                log.append(f"improve: goal order cost {best_cost:.3f} -> {cost:.3f}")
+            if cost < best_cost - 1e-9:
+                best, best_cost = cand, cost
+            else:
+                break
+    except SearchTimeout:
+        if log is not None:
+            log.append("improve: stopped at the deadline")
+    return best
+
+
+# ----------------------------------------------------------------------------- complete fallback
+
+def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int = 2_000_000,
+                    stats: list | None = None) -> _Segment | None | str:
+    """Greedy best-first search on (unachieved goals, cost) with duplicate detection.
+
+    Complete on finite state spaces: returns ``None`` only after exhausting them,
+    ``"limit"`` when ``max_nodes`` is hit.
+    """
+    task = ct.task
+    facts = task.init
+    values = tuple(task.init_numeric)
+    ngoal = ct.goal.bit_count()
+    nodes = [(facts, values, 0.0, -1, -1)]
+    closed = {(facts, values)}
+    heap = [(ngoal - _goal_count(ct, facts), 0.0, 0)]
+    counter = 0
+    while heap:
+        _, g, idx = heapq.heappop(heap)
+        f, v, _, _, _ = nodes[idx]
+        if ct.is_goal(f, v):
+            plan = []
+            j = idx
+            while nodes[j][3] >= 0:
+                plan.append(nodes[j][4])
+                j = nodes[j][3]
+            plan.reverse()
+            return _Segment(plan, f, v, g)
+        if counter & 255 == 0:
+            _check_deadline(deadline)
+        if stats is not None:
+            stats[0] += 1
+        for a, nf, nv, ng in ct.successors(f, v, g):
+            key = (nf, tuple(round(x, 6) for x in nv))
+            if key in closed:
+                continue
+            closed.add(key)
+            counter += 1
+            if counter > max_nodes:
+                return "limit"
+            nodes.append((nf, nv, ng, idx, a))
+            heapq.heappush(heap, (ngoal - _goal_count(ct, nf), ng, counter))
+    return None
+
+
+# ----------------------------------------------------------------------------- entry point
+
+def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, max_k: int = 2,
+          serialize: bool = True, fallback: bool = True) -> SearchResult:
+    """Plan for ``task`` with SIW (or IW when ``serialize`` is false), then improve.
+
+    Parameters
+    ----------
+    task : Task
+        Grounded task.
+    timeout : float or None
+        Seconds.
+    improve_plan : bool
+        Run :func:`improve` after the first plan.
+    max_k : int
+        Largest width.
+    serialize : bool
+        SIW (true) or a single IW(1..max_k) on the whole goal (false).
+    fallback : bool
+        Run :func:`complete_search` when the width-based search fails.
+
+    Returns
+    -------
+    SearchResult
+        Status, plan (action ids) and cost.
+    """
+    deadline = None if timeout is None else time.perf_counter() + timeout
+    if task.unsolvable:
+        return SearchResult("unsolvable", complete=True, log=["goal statically false"])
+    ct = Compiled(task)
+    stats = [0, 0]
+    log: list[str] = []
+    try:
+        if serialize:
+            res = siw(ct, deadline, max_k=max_k, stats=stats)
+            segments = res[0] if res is not None else None
+        else:
+            segments = None
+            for k in range(1, max_k + 1):
+                seg = iw(ct, task.init, tuple(task.init_numeric), 0.0, ct.is_goal, k, deadline, stats)
+                if seg is not None:
+                    segments = [seg]
+                    break
+        if segments is not None:
+            log.append(f"{'siw' if serialize else 'iw'}: first plan cost "
+                       f"{segments[-1].g if segments else 0.0:.3f}")
+            if improve_plan and serialize:
+                segments = improve(ct, segments, deadline, log=log)
+            plan = _flatten(segments)
+            cost = segments[-1].g if segments else 0.0
+            return SearchResult("solved", plan, cost, stats[0], stats[1], log=log)
+        log.append("width-based search failed")
+        if not fallback:
+            return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], log=log)
+        seg = complete_search(ct, deadline, stats=stats)
+        if isinstance(seg, _Segment):
+            log.append(f"complete search: plan cost {seg.g:.3f}")
+            return SearchResult("solved", seg.plan, seg.g, stats[0], stats[1], log=log)
+        return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], complete=seg is None,
+                            log=log)
+    except SearchTimeout:
+        return SearchResult("timeout", expanded=stats[0], generated=stats[1], log=log)

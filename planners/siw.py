@@ -1,0 +1,183 @@
+"""``SIWEngine``: the in-house Serialized Iterated Width planner as a unified-planning engine.
+
+Registered as ``"siw"`` (SIW + improvement phase) and ``"iw"`` (a single IW(1..2)
+on the whole goal) by :func:`planners.register`; ``import planners`` registers
+them on the default environment.
+
+Examples
+--------
+>>> import planners  # doctest: +SKIP
+>>> from unified_planning.shortcuts import OneshotPlanner  # doctest: +SKIP
+>>> with OneshotPlanner(name="siw", params={"improve": True}) as planner:  # doctest: +SKIP
+...     result = planner.solve(problem, timeout=5.0)
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import IO, Any
+
+import unified_planning as up
+from unified_planning.engines import Credits, Engine, PlanGenerationResult
+from unified_planning.engines import PlanGenerationResultStatus as Status
+from unified_planning.engines.mixins import OneshotPlannerMixin
+from unified_planning.engines.results import LogLevel, LogMessage
+from unified_planning.model import ProblemKind
+from unified_planning.plans import ActionInstance, SequentialPlan
+
+from planners.grounding import GroundingError, TaskCache
+from planners.search import solve
+
+CREDITS = Credits(
+    name="siw",
+    author="uavmap",
+    contact="uavmap maintainers",
+    website="https://github.com/",
+    license="MIT",
+    short_description="Serialized Iterated Width (Lipovetzky & Geffner 2012) with numeric budget pruning.",
+    long_description="IW(k)/SIW over grounded STRIPS + linear numeric tasks; states violating numeric "
+                     "constraints are pruned; optional goal-order improvement phase.",
+)
+
+#: Groundings shared by every engine instance of the process (episodes of one mission hit it).
+DEFAULT_CACHE = TaskCache(size=4)
+
+
+def _kind() -> ProblemKind:
+    kind = ProblemKind(version=2)
+    kind.set_problem_class("ACTION_BASED")
+    kind.set_typing("FLAT_TYPING")
+    kind.set_typing("HIERARCHICAL_TYPING")
+    kind.set_problem_type("SIMPLE_NUMERIC_PLANNING")
+    kind.set_problem_type("GENERAL_NUMERIC_PLANNING")
+    for c in ("NEGATIVE_CONDITIONS", "EQUALITIES"):
+        kind.set_conditions_kind(c)
+    for e in ("CONDITIONAL_EFFECTS", "INCREASE_EFFECTS", "DECREASE_EFFECTS", "FORALL_EFFECTS",
+              "STATIC_FLUENTS_IN_NUMERIC_ASSIGNMENTS", "FLUENTS_IN_NUMERIC_ASSIGNMENTS"):
+        kind.set_effects_kind(e)
+    for f in ("INT_FLUENTS", "REAL_FLUENTS"):
+        kind.set_fluents_type(f)
+    kind.set_numbers("CONTINUOUS_NUMBERS")
+    kind.set_numbers("DISCRETE_NUMBERS")
+    kind.set_numbers("BOUNDED_TYPES")
+    kind.set_initial_state("UNDEFINED_INITIAL_NUMERIC")
+    kind.set_constraints_kind("STATE_INVARIANTS")
+    for q in ("ACTIONS_COST", "PLAN_LENGTH", "FINAL_VALUE"):
+        kind.set_quality_metrics(q)
+    for q in ("STATIC_FLUENTS_IN_ACTIONS_COST", "FLUENTS_IN_ACTIONS_COST", "INT_NUMBERS_IN_ACTIONS_COST",
+              "REAL_NUMBERS_IN_ACTIONS_COST"):
+        kind.set_actions_cost_kind(q)
+    return kind
+
+
+class SIWEngine(Engine, OneshotPlannerMixin):
+    """Serialized Iterated Width as a unified-planning one-shot planner.
+
+    Parameters
+    ----------
+    improve : bool
+        Run the goal-order improvement phase after the first plan (default true).
+    max_k : int
+        Largest width per subgoal (default 2).
+    fallback : bool
+        Run a complete greedy best-first search when SIW fails (default true).
+    serialize : bool
+        SIW (true, default) or plain IW on the whole goal (false; the ``"iw"`` engine).
+    cache : TaskCache or None
+        Groundings to share; default the module-wide :data:`DEFAULT_CACHE`.
+    """
+
+    def __init__(self, improve: bool = True, max_k: int = 2, fallback: bool = True, serialize: bool = True,
+                 cache: TaskCache | None = None, **options: Any) -> None:
+        Engine.__init__(self)
+        OneshotPlannerMixin.__init__(self)
+        self.improve = bool(improve)
+        self.max_k = int(max_k)
+        self.fallback = bool(fallback)
+        self.serialize = bool(serialize)
+        self.cache = cache if cache is not None else DEFAULT_CACHE
+
+    @property
+    def name(self) -> str:
+        """Engine name."""
+        return "siw" if self.serialize else "iw"
+
+    @staticmethod
+    def supported_kind() -> ProblemKind:
+        """Problem features this engine plans for."""
+        return _kind()
+
+    @staticmethod
+    def supports(problem_kind: ProblemKind) -> bool:
+        """Whether ``problem_kind`` is within :meth:`supported_kind`."""
+        return problem_kind <= SIWEngine.supported_kind()
+
+    @staticmethod
+    def satisfies(optimality_guarantee: Any) -> bool:
+        """SIW gives no optimality guarantee."""
+        return False
+
+    @staticmethod
+    def get_credits(**kwargs: Any) -> Credits:
+        """Engine credits."""
+        return CREDITS
+
+    def _solve(self, problem: up.model.AbstractProblem,
+               heuristic: Callable[[up.model.state.State], float | None] | None = None,
+               timeout: float | None = None, output_stream: IO[str] | None = None) -> PlanGenerationResult:
+        start = time.perf_counter()
+        logs: list[LogMessage] = []
+        try:
+            task = self.cache.task(problem)
+        except GroundingError as err:
+            return PlanGenerationResult(Status.UNSUPPORTED_PROBLEM, None, self.name,
+                                        log_messages=[LogMessage(LogLevel.ERROR, str(err))])
+        except Exception as err:  # noqa: BLE001 - an engine reports, never raises
+            return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name,
+                                        log_messages=[LogMessage(LogLevel.ERROR, f"grounding: {err!r}")])
+        ground_s = time.perf_counter() - start
+        remaining = None if timeout is None else max(0.0, timeout - ground_s)
+        try:
+            res = solve(task, remaining, improve_plan=self.improve, max_k=self.max_k,
+                        serialize=self.serialize, fallback=self.fallback)
+        except Exception as err:  # noqa: BLE001
+            return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name,
+                                        log_messages=[LogMessage(LogLevel.ERROR, f"search: {err!r}")])
+        total = time.perf_counter() - start
+        for line in res.log:
+            logs.append(LogMessage(LogLevel.INFO, line))
+        if output_stream is not None:
+            output_stream.write("\n".join(res.log) + "\n")
+        metrics = {"engine_internal_time": f"{total:.6f}", "grounding_time": f"{ground_s:.6f}",
+                   "expanded": str(res.expanded), "generated": str(res.generated), "cost": f"{res.cost:.6f}"}
+        if res.status == "solved":
+            plan = self._to_plan(problem, task, res.plan)
+            return PlanGenerationResult(Status.SOLVED_SATISFICING, plan, self.name, metrics, logs)
+        if res.status == "timeout":
+            return PlanGenerationResult(Status.TIMEOUT, None, self.name, metrics, logs)
+        status = Status.UNSOLVABLE_PROVEN if res.complete else Status.UNSOLVABLE_INCOMPLETELY
+        return PlanGenerationResult(status, None, self.name, metrics, logs)
+
+    @staticmethod
+    def _to_plan(problem: Any, task: Any, plan: list[int]) -> SequentialPlan:
+        """Map ground action ids back to the problem's actions and objects."""
+        steps = []
+        for i in plan:
+            a = task.actions[i]
+            steps.append(ActionInstance(problem.action(a.name), tuple(problem.object(n) for n in a.args)))
+        return SequentialPlan(steps, problem.environment)
+
+
+class IWEngine(SIWEngine):
+    """Plain IW(1..max_k) on the whole goal (no serialisation): the ``"iw"`` engine."""
+
+    def __init__(self, **options: Any) -> None:
+        options.setdefault("serialize", False)
+        options.setdefault("improve", False)
+        super().__init__(**options)
+
+    @property
+    def name(self) -> str:
+        """Engine name."""
+        return "iw"

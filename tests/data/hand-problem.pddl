@@ -1,0 +1,17 @@
+; A user-written problem in the uavmap vocabulary: four plots in a row, home at a, cover d.
+(define (problem hand-written)
+  (:domain uav-mapping)
+  (:objects a b c d - plot)
+  (:init
+    (at a)
+    (near a a) (near b b) (near c c) (near d d)
+    (near a b) (near b a) (near b c) (near c b) (near c d) (near d c)
+    (link a b) (link b a) (link b c) (link c b) (link c d) (link d c)
+    (= (dist a b) 3) (= (dist b a) 3) (= (dist b c) 3) (= (dist c b) 3)
+    (= (dist c d) 3) (= (dist d c) 3)
+    (= (home-dist a) 0) (= (home-dist b) 3) (= (home-dist c) 6) (= (home-dist d) 9)
+    (= (observe-cost) 4)
+    (= (flown) 0)
+    (= (budget) 100))
+  (:goal (and (covered d)))
+  (:metric minimize (flown)))

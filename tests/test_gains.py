@@ -1,0 +1,85 @@
+"""Eq. 4: the windowed sweep against full-model LBP, bestPlots' coverage rule, the tracker."""
+
+import numpy as np
+import pytest
+
+from uavmap.belief import Belief
+from uavmap.field import Field
+from uavmap.gains import (
+    WINDOW_TOL,
+    GainTracker,
+    best_plots,
+    default_n,
+    direct_gains,
+    expected_gains,
+    neighbourhoods,
+)
+from uavmap.mrf import PairwiseMRF, m1, m2
+
+
+def _evidence(mrf, m, seed):
+    rng = np.random.default_rng(seed)
+    from uavmap.sampling import sample_maps
+
+    truth = sample_maps(mrf, 1, seed=seed, sweeps=30)[0]
+    return {int(i): int(truth[i]) for i in rng.choice(mrf.n_vars, m, replace=False)}
+
+
+@pytest.mark.parametrize("make", [m1, m2])
+def test_fast_sweep_equals_direct_eq4(make):
+    mrf = make(Field.grid(12, 10, 3.0))
+    b = Belief(mrf, _evidence(mrf, 10, 0))
+    fast = expected_gains(b)
+    plots = [i for i in range(0, mrf.n_vars, 3) if i not in b.evidence]
+    ref = direct_gains(b, plots=plots)
+    assert np.abs(fast[plots] - ref[plots]).max() < WINDOW_TOL
+    assert np.all(np.isneginf(fast[list(b.evidence)]))
+
+
+def test_gain_is_an_increase_over_the_radius():
+    f = Field.grid(9, 9, 3.0)
+    b = Belief(m1(f))
+    g = expected_gains(b, radius_m=0.0)
+    # with r = 0 only the plot itself counts: gain = 1 - max_k P(x_i = k)
+    assert np.allclose(g, 1 - b.marginals.max(axis=1), atol=1e-6)
+    hoods = neighbourhoods(b.mrf, 12.0)
+    assert len(hoods.score_set(40)) == 49 and hoods.score_set(40)[0] == 40
+
+
+def test_models_without_geometry_use_hops():
+    f = Field.grid(8, 8, 3.0)
+    src = m2(f)
+    mrf = PairwiseMRF(src.unary, src.edges, src.pairwise)  # as read from a UAI file
+    b = Belief(mrf, {0: 1, 40: 2})
+    hoods = neighbourhoods(mrf, 6.0)
+    assert len(hoods.score_set(27)) == 13  # a diamond of two hops
+    g = expected_gains(b, radius_m=6.0)
+    ref = direct_gains(b, radius_m=6.0, plots=[9, 27, 63])
+    assert np.abs(g[[9, 27, 63]] - ref[[9, 27, 63]]).max() < WINDOW_TOL
+
+
+def test_best_plots_coverage_rule():
+    mrf = m1()
+    ev = _evidence(mrf, 40, 1)
+    b = Belief(mrf, ev)
+    g = expected_gains(b)
+    best = best_plots(g, mrf, ev)
+    assert len(best) == default_n(425) == 21
+    banned = set(ev) | {int(j) for i in ev for j in mrf.field.neighbours[i]}
+    assert not banned & set(best)
+    assert list(g[best]) == sorted(g[best], reverse=True)
+    assert best_plots(g, mrf.field, ev, 3) == best[:3]
+
+
+def test_tracker_recomputes_only_near_plots():
+    mrf = m1()
+    b = Belief(mrf, _evidence(mrf, 40, 2))
+    tracker = GainTracker(b)
+    free = next(i for i in range(212, 425) if i not in b.evidence)
+    b.observe(free, 2)
+    done = tracker.update(free)
+    assert 0 < len(done) < 200
+    assert np.isneginf(tracker.gains[free])
+    full = expected_gains(b)
+    ok = np.isfinite(full)
+    assert np.abs(full[ok] - tracker.gains[ok]).max() < 0.05

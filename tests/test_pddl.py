@@ -1,0 +1,92 @@
+"""The domains and the problem generator: both movement models, both variants, parsed by two parsers."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+from uavmap.errors import InputError
+from uavmap.field import Field, paper_field
+from uavmap.pddl import EpisodeState, ProblemGenerator, domain_info
+
+DATA = Path(__file__).parent / "data"
+CASES = [(m, v) for m in ("grid", "direct") for v in ("numeric", "cost")]
+
+
+def _state() -> EpisodeState:
+    return EpisodeState(position=5, home=0, goals=[19, 3, 12], observed={1}, budget_m=150.0)
+
+
+@pytest.mark.parametrize("movement,variant", CASES)
+def test_generated_problem_parses_with_up_and_pddl(tmp_path, movement, variant):
+    import pddl
+    from unified_planning.io import PDDLReader
+
+    gen = ProblemGenerator(Field.grid(5, 4, 3.0), movement, variant)
+    d, p = gen.write(_state(), tmp_path)
+    copies = []
+    for src in (d, p):
+        text = src.read_text()
+        if variant == "cost":
+            # the pddl package reads :action-costs strictly (only total-cost may be a function
+            # without :numeric-fluents); Fast Downward rejects :numeric-fluents: only these copies get it
+            text = text.replace("(:requirements", "(:requirements :numeric-fluents", 1)
+        copies.append(tmp_path / f"for-pddl-{src.name}")
+        copies[-1].write_text(text)
+    dom = pddl.parse_domain(copies[0])
+    prob = pddl.parse_problem(copies[1])
+    assert {a.name for a in dom.actions} == {"goto", "observe"}
+    assert len(prob.objects) == (20 if movement == "grid" else 5)
+    read = PDDLReader().parse_problem(str(d), str(p))
+    built = gen.problem(_state())
+    assert len(read.all_objects) == len(built.all_objects)
+    assert len(read.goals[0].args if read.goals[0].is_and() else read.goals) == 3
+    assert len(built.goals) == 3
+    # UP's reader leaves unlisted numeric facts undefined; the built problem defaults them to 0
+    assert set(read.kind.features) - {"UNDEFINED_INITIAL_NUMERIC"} == set(built.kind.features)
+    nums = {str(k): v for k, v in read.initial_values.items() if not v.is_bool_constant()}
+    for k, v in built.initial_values.items():
+        if not v.is_bool_constant() and str(k) in nums:
+            assert nums[str(k)].constant_value() == v.constant_value(), k
+
+
+def test_domain_is_parsed_once_and_episodes_are_cheap():
+    gen = ProblemGenerator(paper_field(), "grid", "numeric")
+    st = EpisodeState(0, 0, list(range(30, 51)), set(), 4500.0)
+    gen.problem(st)
+    t = time.perf_counter()
+    for _ in range(5):
+        gen.problem(st)
+        gen.text(st)
+    assert (time.perf_counter() - t) / 5 < 0.2
+
+
+def test_direct_model_keeps_only_the_plots_that_matter():
+    gen = ProblemGenerator(paper_field(), "direct", "cost")
+    st = EpisodeState(7, 0, [100, 200, 300], set(), 4500.0)
+    assert gen.objects(st) == [7, 0, 100, 200, 300]
+    text = gen.text(st)
+    assert "(= (dist p7 p100) " in text and "." not in text.split("(:init")[1]  # integer decimetres
+
+
+def test_generator_names_what_an_edited_domain_lacks():
+    with pytest.raises(InputError, match=r"home-dist"):
+        ProblemGenerator(Field.grid(3, 3), domain=DATA / "missing-home-dist.pddl")
+
+
+@pytest.mark.parametrize("name,line,what", [
+    ("syntax-error.pddl", 38, "missing"),
+    ("undeclared-predicate.pddl", 42, "photographed"),
+])
+def test_bad_domains_give_file_and_line(name, line, what):
+    with pytest.raises(InputError) as e:
+        domain_info(DATA / name)
+    assert e.value.line == line and what in e.value.message and e.value.path.endswith(name)
+
+
+def test_bad_state_is_an_input_error():
+    gen = ProblemGenerator(Field.grid(3, 3))
+    with pytest.raises(InputError, match="not a plot"):
+        gen.text(EpisodeState(0, 0, [99], set(), 10.0))

@@ -1,0 +1,205 @@
+"""The bridge: every engine's plans validate and fit the budget; failures are results; fallbacks work."""
+
+from __future__ import annotations
+
+import shutil
+import sys
+
+import numpy as np
+import pytest
+
+from uavmap.field import Field
+from uavmap.pddl import DOMAIN_DIR, EpisodeState, ProblemGenerator
+from uavmap.planning import Planner, available_engines, solve_pddl, validate
+
+FIELD = Field.grid(5, 4, 3.0)
+ENGINES = [e for e in ("siw", "fast-downward", "symk", "enhsp", "lapkt-bfws") if e in available_engines()]
+
+
+def _fits(planner: Planner, state: EpisodeState, steps) -> bool:
+    """Independent budget + home-reserve check of the executor's steps."""
+    pos, flown = state.position, 0.0
+    for s in steps:
+        gen = planner.generator("cost")
+        flown += planner.obs_cost_m if s.kind == "observe" else gen.flight_m(pos, s.plot)
+        pos = s.plot if s.kind == "goto" else pos
+        if flown + planner.generator("cost").flight_m(pos, state.home) > state.budget_m + 1e-6:
+            return False
+    return True
+
+
+@pytest.mark.parametrize("movement", ["direct", "grid"])
+@pytest.mark.parametrize("engine", ENGINES)
+def test_each_engine_plan_validates_and_fits(engine, movement):
+    pl = Planner(FIELD, engine=engine, movement=movement, fallbacks=(), timeout_s=60)
+    st = EpisodeState(position=6, home=0, goals=[19, 3, 15], observed={0}, budget_m=80.0)
+    r = pl.plan(st)
+    assert r.status == "solved", r.message
+    assert r.engine == engine and r.goals == [19, 3, 15]
+    gen = pl.generator(r.variant)
+    plan = __import__("uavmap.planning", fromlist=["parse_plan_text"]).parse_plan_text(
+        gen.problem(st), "\n".join(r.actions))
+    assert validate(gen.problem(st), plan)[0]
+    assert _fits(pl, st, r.steps)
+    covered = set()
+    for s in r.steps:
+        if s.kind == "observe":
+            covered |= {s.plot, *map(int, FIELD.neighbours[s.plot])}
+    assert {19, 3, 15} <= covered
+
+
+def test_budget_too_small_is_unsolvable_not_an_exception():
+    pl = Planner(FIELD, engine="fast-downward", fallbacks=())
+    r = pl.plan(EpisodeState(position=0, home=0, goals=[19], observed=set(), budget_m=5.0))
+    assert r.status == "unsolvable" and r.steps == []
+
+
+def test_over_budget_drops_the_lowest_gain_goal():
+    pl = Planner(FIELD, engine="fast-downward", movement="direct", fallbacks=())
+    # 19 (far corner) alone fits; 19 then 4 (the other far corner) does not
+    st = EpisodeState(position=0, home=0, goals=[19, 4], observed=set(), budget_m=36.0)
+    r = pl.plan(st)
+    assert r.status == "solved" and r.goals == [19]
+    assert _fits(pl, st, r.steps)
+
+
+# ------------------------------------------------------------------ failing engines
+from unified_planning.engines import Engine, PlanGenerationResult, PlanGenerationResultStatus  # noqa: E402
+from unified_planning.engines.mixins import OneshotPlannerMixin  # noqa: E402
+from unified_planning.model import ProblemKind  # noqa: E402
+
+
+def _everything() -> ProblemKind:
+    from unified_planning.engines.pddl_planner import PDDLPlanner  # noqa: F401
+    from up_enhsp.enhsp_planner import ENHSPEngine
+
+    return ENHSPEngine.supported_kind()
+
+
+class CrashEngine(Engine, OneshotPlannerMixin):
+    """An engine that raises."""
+
+    @property
+    def name(self) -> str:
+        return "crash"
+
+    @staticmethod
+    def supported_kind() -> ProblemKind:
+        return _everything()
+
+    @staticmethod
+    def supports(kind) -> bool:
+        return kind <= CrashEngine.supported_kind()
+
+    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
+        raise RuntimeError("segfault, or so")
+
+
+class SlowEngine(CrashEngine):
+    """An engine that gives up at its time limit."""
+
+    @property
+    def name(self) -> str:
+        return "slow"
+
+    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
+        return PlanGenerationResult(PlanGenerationResultStatus.TIMEOUT, None, self.name)
+
+
+try:
+    from up_enhsp.enhsp_planner import ENHSPEngine
+except ImportError:  # pragma: no cover
+    ENHSPEngine = object  # type: ignore[misc,assignment]
+
+
+class DyingPDDLEngine(ENHSPEngine):  # type: ignore[misc,valid-type]
+    """A PDDL-file engine whose process exits with an error."""
+
+    @property
+    def name(self) -> str:
+        return "dying"
+
+    def _get_cmd(self, domain_filename, problem_filename, plan_filename):
+        return [sys.executable, "-c", "import sys; sys.stderr.write('boom'); sys.exit(3)"]
+
+
+@pytest.fixture(scope="module")
+def fake_engines():
+    from unified_planning.shortcuts import get_environment
+
+    f = get_environment().factory
+    for name, cls in (("test-crash", "CrashEngine"), ("test-slow", "SlowEngine"),
+                      ("test-dying", "DyingPDDLEngine")):
+        if name not in f.engines:
+            f.add_engine(name, __name__, cls)
+
+
+@pytest.mark.parametrize("name,status", [("test-crash", "error"), ("test-slow", "timeout"),
+                                         ("test-dying", "error")])
+def test_failing_engine_is_a_result_and_falls_back(fake_engines, name, status):
+    st = EpisodeState(position=0, home=0, goals=[19], observed=set(), budget_m=100.0)
+    alone = Planner(FIELD, engine=name, fallbacks=()).plan(st)
+    assert alone.status == status and alone.engine == name and alone.message
+    saved = Planner(FIELD, engine=name, fallbacks=("fast-downward",)).plan(st)
+    assert saved.status == "solved" and saved.engine == "fast-downward"
+    assert "fell back" in saved.message
+
+
+def test_unknown_planner_is_an_input_error():
+    from uavmap.errors import InputError
+
+    with pytest.raises(InputError, match="unknown or uninstalled planner 'nope'"):
+        Planner(FIELD, engine="nope")
+
+
+# ------------------------------------------------------------------ edited domains
+@pytest.mark.parametrize("variant,engine,old,new,per_obs", [
+    ("cost", "fast-downward", "(increase (total-cost) (observe-cost))", "(increase (total-cost) 100)",
+     100 - 36),
+    ("numeric", "enhsp", "(increase (flown) (observe-cost))", "(increase (flown) 10)", 10 - 3.6),
+])
+def test_editing_the_observe_cost_changes_plan_cost(tmp_path, variant, engine, old, new, per_obs):
+    if engine not in available_engines():
+        pytest.skip(f"{engine} not installed")
+    edited = tmp_path / "edited.pddl"
+    text = (DOMAIN_DIR / f"uav-{variant}.pddl").read_text()
+    assert old in text
+    edited.write_text(text.replace(old, new))
+    st = EpisodeState(position=0, home=0, goals=[14], observed=set(), budget_m=100.0)
+    costs = []
+    for dom in (DOMAIN_DIR / f"uav-{variant}.pddl", edited):
+        gen = ProblemGenerator(FIELD, "direct", domain=dom)
+        d, p = gen.write(st, tmp_path / dom.stem)
+        r = solve_pddl(d, p, engine, 60)
+        assert r.status == "solved", r.message
+        costs.append((r.cost_m, sum(a.startswith("(observe") for a in r.actions)))
+    (c0, n0), (c1, n1) = costs
+    assert n0 == n1 == 1
+    assert c1 - c0 == pytest.approx(per_obs * n1, abs=1e-6)
+
+
+def test_planner_uses_an_edited_domain(tmp_path):
+    edited = tmp_path / "cost.pddl"
+    shutil.copy(DOMAIN_DIR / "uav-cost.pddl", edited)
+    pl = Planner(FIELD, engine="fast-downward", domains={"cost": edited}, fallbacks=())
+    assert pl.generator("cost").domain_path == edited
+    assert pl.plan(EpisodeState(0, 0, [19], set(), 100.0)).status == "solved"
+
+
+# ------------------------------------------------------------------ SIW against SymK
+@pytest.mark.skipif("siw" not in ENGINES or "symk" not in ENGINES, reason="needs siw and symk")
+def test_siw_finds_a_plan_whenever_symk_proves_one_exists():
+    rng = np.random.default_rng(3)
+    field = Field.grid(4, 3, 3.0)
+    checked = 0
+    for _ in range(8):
+        goals = [int(g) for g in rng.choice(np.arange(1, 12), size=3, replace=False)]
+        st = EpisodeState(0, 0, goals, set(), float(rng.uniform(15, 45)))
+        opt = Planner(field, engine="symk", movement="grid", fallbacks=(), timeout_s=60)
+        ref = opt.plan(st)
+        if ref.status != "solved" or ref.goals != goals:
+            continue  # SymK's optimum (cost only) does not fit: no claim about existence
+        checked += 1
+        r = Planner(field, engine="siw", movement="grid", fallbacks=(), timeout_s=30).plan(st)
+        assert r.status == "solved" and r.goals == goals, (st, r.message)
+    assert checked >= 2

@@ -1,0 +1,132 @@
+"""``uavmap infer``, ``uavmap gains`` and ``uavmap fields``: the belief layer on the command line.
+
+MODEL is a preset (``M1``, ``M2``), a TOML file with ``[field]`` (and optionally ``[model]``) or a
+``.uai`` file; ``--evidence`` is a UAI ``.evid`` file. Every handler is a thin wrapper over
+:mod:`uavmap.mrf`, :mod:`uavmap.belief`, :mod:`uavmap.gains` and :mod:`uavmap.sampling`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the belief-layer sub-commands to the ``uavmap`` parser."""
+    p = sub.add_parser("infer", help="LBP marginals, MPM map and quality U of a model given evidence")
+    _model_args(p)
+    p.add_argument("--json", action="store_true", help="print marginals, map, iterations, converged, quality")
+    p.set_defaults(handler=_infer)
+
+    p = sub.add_parser("gains", help="expected quality gain (Eq. 4) of every plot and the best plots")
+    _model_args(p)
+    p.add_argument("--radius", type=float, default=12.0, metavar="M", help="radius r of Eq. 4 (default 12 m)")
+    p.add_argument("--n", type=int, default=None, metavar="N", help="plots to choose (default 5%% of plots)")
+    p.add_argument("--json", action="store_true", help="print gains, best plots, radius and n as JSON")
+    p.set_defaults(handler=_gains)
+
+    p = sub.add_parser("fields", help="draw ground-truth maps from a model by Gibbs sampling")
+    p.add_argument("--model", default="M1", help="preset, TOML or UAI model (default M1)")
+    p.add_argument("--count", type=int, default=150, help="number of maps (default 150)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--sweeps", type=int, default=None, help="Gibbs sweeps per map (default 200)")
+    p.add_argument("--out", default=None, metavar="FILE",
+                   help="output .npz (default fields/<model>.npz)")
+    p.add_argument("--json", action="store_true", help="print a JSON summary")
+    p.set_defaults(handler=_fields)
+
+
+def _model_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("model", metavar="MODEL", help="preset (M1, M2), field/model TOML, or .uai file")
+    p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file")
+
+
+def _belief(args: argparse.Namespace):
+    from uavmap.belief import Belief
+    from uavmap.mrf import load_model
+    from uavmap.uai import read_evid
+
+    mrf = load_model(args.model)
+    evidence = read_evid(args.evidence, mrf) if args.evidence else {}
+    return Belief(mrf, evidence)
+
+
+def _infer(args: argparse.Namespace) -> int:
+    b = _belief(args)
+    if args.json:
+        print(json.dumps({"marginals": b.marginals.tolist(), "map": b.mpm().tolist(),
+                          "iterations": b.iterations, "converged": b.converged, "quality": b.quality()}))
+        return 0
+    mrf = b.mrf
+    print(mrf.describe())
+    print(f"evidence: {len(b.evidence)} observed; LBP: {b.iterations} sweeps, "
+          f"{'converged' if b.converged else 'NOT converged'}{' (damped)' if b.damped else ''}")
+    print(f"quality U = {b.quality():.3f} of {mrf.n_vars} (expected well-classified plots)")
+    print(f"mean uncertainty = {b.uncertainty().mean():.3f}")
+    if mrf.field is not None:
+        grid = mrf.field.to_grid(b.mpm(), fill=-1)
+        print("MPM map (top row first):")
+        for row in grid[::-1]:
+            print(" " + "".join("." if v < 0 else str(int(v)) for v in row))
+    else:
+        print("MPM map: " + " ".join(str(int(v)) for v in b.mpm()))
+    return 0
+
+
+def _gains(args: argparse.Namespace) -> int:
+    from uavmap.errors import InputError
+    from uavmap.gains import best_plots, default_n, expected_gains
+
+    if not (args.radius >= 0 and math.isfinite(args.radius)):
+        raise InputError(f"must be a non-negative number of metres, got {args.radius}", field="--radius")
+    if args.n is not None and args.n < 0:
+        raise InputError(f"must be >= 0, got {args.n}", field="--n")
+    b = _belief(args)
+    g = expected_gains(b, args.radius)
+    n = default_n(b.mrf.n_vars) if args.n is None else args.n
+    best = best_plots(g, b.mrf, b.evidence, n)
+    if args.json:
+        print(json.dumps({"gains": [None if not math.isfinite(v) else float(v) for v in g],
+                          "best": best, "radius_m": args.radius, "n": n}))
+        return 0
+    f = b.mrf.field
+    print(f"{b.mrf.describe()}; {len(b.evidence)} observed; radius {args.radius:g} m")
+    print(f"best {len(best)} plots (observed plots and their neighbours excluded):")
+    for rank, i in enumerate(best, 1):
+        where = f"  col {int(f.cols[i]):3d} row {int(f.rows[i]):3d}" if f is not None else ""
+        print(f"{rank:4d}. plot {i:6d}{where}  gain {g[i]:.4f}")
+    return 0
+
+
+def _fields(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from uavmap.errors import InputError
+    from uavmap.mrf import load_model
+    from uavmap.sampling import DEFAULT_SWEEPS, neighbour_agreement, sample_maps
+
+    mrf = load_model(args.model)
+    sweeps = DEFAULT_SWEEPS if args.sweeps is None else args.sweeps
+    maps = sample_maps(mrf, args.count, args.seed, sweeps)
+    out = Path(args.out) if args.out else Path("fields") / f"{Path(args.model).stem.lower()}.npz"
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        extra = {}
+        if mrf.field is not None:
+            extra = {"cols": mrf.field.cols, "rows": mrf.field.rows, "plot_size": mrf.field.plot_size}
+        np.savez_compressed(out, maps=maps.astype(np.int16), model=args.model, seed=args.seed,
+                            sweeps=sweeps, n_classes=mrf.n_classes, **extra)
+    except OSError as e:
+        raise InputError(f"cannot write: {e.strerror}", out, field="--out") from None
+    shares = (np.bincount(maps.ravel(), minlength=mrf.n_classes) / max(maps.size, 1)).tolist()
+    agree = neighbour_agreement(maps, mrf) if len(mrf.edges) and len(maps) else float("nan")
+    if args.json:
+        print(json.dumps({"out": str(out), "count": len(maps), "n_plots": mrf.n_vars, "seed": args.seed,
+                          "sweeps": sweeps, "class_shares": shares, "neighbour_agreement": agree}))
+    else:
+        print(f"wrote {len(maps)} maps of {mrf.name} ({mrf.n_vars} plots, seed {args.seed}, "
+              f"{sweeps} sweeps) to {out}")
+        print("class shares " + " / ".join(f"{s:.3f}" for s in shares) + f"; neighbour agreement {agree:.3f}")
+    return 0

@@ -1,0 +1,78 @@
+"""``uavmap planners``, ``uavmap plan DOMAIN PROBLEM`` and ``uavmap pddl MODEL``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the planning sub-commands."""
+    p = sub.add_parser("planners", help="list the installed planning engines and what they take")
+    p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.set_defaults(handler=_planners)
+
+    p = sub.add_parser("plan", help="solve a PDDL domain and problem with any engine")
+    p.add_argument("domain", help="PDDL domain file")
+    p.add_argument("problem", help="PDDL problem file")
+    p.add_argument("--planner", default=None, help="engine name (default: chosen from the problem)")
+    p.add_argument("--timeout", type=float, default=60.0, help="time limit, seconds (default 60)")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(handler=_plan)
+
+    p = sub.add_parser("pddl", help="write the first planning episode of a mission as PDDL files")
+    p.add_argument("model", help="model: M1, M2, a TOML file or a .uai file")
+    p.add_argument("--seed", type=int, default=0, help="episode seed (0: the prior, from home)")
+    p.add_argument("--movement", choices=("grid", "direct"), default="direct")
+    p.add_argument("--variant", choices=("numeric", "cost"), default="numeric")
+    p.add_argument("--domain", default=None, help="an edited domain file (default domain/uav-VARIANT.pddl)")
+    p.add_argument("--goals", type=int, default=21, help="number of goal plots (default 21)")
+    p.add_argument("--budget", type=float, default=4500.0, help="flight budget, metres")
+    p.add_argument("--obs-cost", type=float, default=3.6, help="metres one observation costs")
+    p.add_argument("--out", default=".", help="directory for domain.pddl and problem.pddl")
+    p.set_defaults(handler=_pddl)
+
+
+def _planners(args: argparse.Namespace) -> int:
+    from uavmap.planning import engine_table
+
+    rows = engine_table()
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    print(f"{'name':<16} {'unified-planning':<18} {'takes':<9} about")
+    for r in rows:
+        print(f"{r['name']:<16} {r['up_name']:<18} {r['variant'] or '-':<9} {r['about']}")
+    return 0
+
+
+def _plan(args: argparse.Namespace) -> int:
+    from uavmap.errors import InputError
+    from uavmap.planning import solve_pddl
+
+    if not args.timeout > 0:
+        raise InputError(f"--timeout must be positive, got {args.timeout}", field="--timeout")
+    res = solve_pddl(args.domain, args.problem, args.planner, args.timeout)
+    if args.json:
+        print(json.dumps(res.to_json()))
+    else:
+        print(f"{res.status} by {res.engine} in {res.seconds:.2f} s"
+              + (f", cost {res.cost_m:g}" if res.status == "solved" else "")
+              + (f": {res.message}" if res.message else ""))
+        for a in res.actions:
+            print(a)
+    if res.status != "solved" and not args.json:
+        sys.stderr.write(f"uavmap: plan: {res.status}\n")
+    return 0 if res.status == "solved" else 1
+
+
+def _pddl(args: argparse.Namespace) -> int:
+    from uavmap.pddl import ProblemGenerator, first_episode
+
+    field, state = first_episode(args.model, args.seed, args.goals, args.budget)
+    gen = ProblemGenerator(field, args.movement, args.variant, args.obs_cost, args.domain)
+    d, p = gen.write(state, args.out)
+    print(f"wrote {d} and {p} ({len(gen.objects(state))} plots as objects, {len(state.goals)} goals, "
+          f"{gen.variant} variant, {gen.movement} movement)")
+    return 0

@@ -1,0 +1,42 @@
+"""``uavmap sitl``: run uavmap's MAVLink simulator (ArduCopter GUIDED semantics) in the foreground."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``sitl`` sub-command."""
+    from sims.mavlink_args import add_sim_arguments
+
+    p = sub.add_parser("sitl", help="run the MAVLink vehicle simulator (tcpin:127.0.0.1:5760)",
+                       description="A MAVLink 2 quadrotor with ArduCopter GUIDED semantics, on ArduPilot "
+                                   "SITL's endpoints: fly it with uavmap, mavsdk, MAVProxy or a GCS.")
+    p.add_argument("--field", metavar="FILE",
+                   help="field TOML: take off from its home plot (needs [field.geo])")
+    add_sim_arguments(p)
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Start the simulator and serve until interrupted."""
+    from sims.mavlink_sim import config_from_args, serve
+    from uavmap.errors import InputError
+    from uavmap.field import load_field
+
+    home = None
+    if args.field:
+        field = load_field(args.field)
+        if field.geo is None:
+            raise InputError("the field has no geo-reference: add a [field.geo] table with lat and lon "
+                             "(degrees) to its TOML file", args.field, field="field.geo")
+        home = field.wgs84(field.home)
+    try:
+        cfg = config_from_args(args, home)
+    except ValueError as e:
+        raise InputError(str(e)) from None
+    try:
+        return serve(cfg)
+    except OSError as e:
+        raise InputError(f"cannot open {' '.join(cfg.endpoints)}: {e.strerror or e}",
+                         field="--port") from None
