@@ -8,9 +8,16 @@
 * numeric pruning: an action whose numeric preconditions fail is not applicable
   and a successor that violates a global numeric constraint is discarded (the
   paper's budget pruning, Ivankovic et al. 2014 style state constraints).
-* :func:`improve` -- an improvement phase: a goal-to-goal cost matrix measured by
-  IW probes from the states of the first plan, a 2-opt / or-opt tour over it, and
-  a re-serialisation in the new goal order, kept only if valid and cheaper.
+* :func:`beam_improve` -- the improvement phase run by :func:`solve`: an anytime,
+  cost-bounded beam search whose successors are the cheapest IW(1) target states
+  (subgoal states, possibly with several goals achieved as side effects), layered
+  by the number of goals achieved, for growing beam widths within a time slice;
+  kept only when strictly cheaper than the first plan.
+* :func:`improve` -- an older, optional improvement (not run by :func:`solve`): a
+  goal-to-goal cost matrix measured by IW probes, a 2-opt / or-opt tour over it,
+  and a re-serialisation in the new goal order, kept only if valid and cheaper.
+* IW(1) runs in compiled code (:mod:`planners.fast`, numba) with the same
+  semantics; IW(2) and the complete fallback stay in Python.
 * :func:`complete_search` -- greedy best-first search with duplicate detection,
   the complete fallback used when SIW's serialisation fails (e.g. a greedy goal
   order that exhausts the budget).
@@ -30,6 +37,9 @@ import heapq
 import time
 from dataclasses import dataclass, field
 
+import numpy as np
+
+from planners.fast import FastTask
 from planners.task import LinearCondition, LinearExpr, Task, indices
 
 EPS = 1e-9
@@ -79,6 +89,10 @@ def _holds(conds: tuple, values: tuple[float, ...]) -> bool:
     return True
 
 
+#: Compiled actions keyed on the (shared) action list of a cached grounding.
+_OPS_CACHE: dict[int, tuple] = {}
+
+
 class Compiled:
     """A :class:`Task` compiled to tuples for the search loop.
 
@@ -88,9 +102,28 @@ class Compiled:
         The grounded task of the episode.
     """
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, fast: bool = True) -> None:
         self.task = task
+        self.fast = FastTask(task) if fast else None
         init_values = tuple(task.init_numeric)
+        self.constraints = tuple(_cond(c) for c in task.constraints)
+        self.metric = task.metric
+        self.metric_terms = _terms(task.metric_expr) if task.metric_expr is not None else None
+        self.metric0 = self._metric_value(init_values)
+        hit = _OPS_CACHE.get(id(task.actions))
+        if hit is None or hit[0] is not task.actions:
+            self._build_ops(task)
+            _OPS_CACHE[id(task.actions)] = (task.actions, self.ops, self.groups, self.always, self.keymask)
+            while len(_OPS_CACHE) > 8:
+                _OPS_CACHE.pop(next(iter(_OPS_CACHE)))
+        else:
+            _, self.ops, self.groups, self.always, self.keymask = hit
+        self.goal = task.goal
+        self.goal_neg = task.goal_neg
+        self.goal_numeric = tuple(_cond(c) for c in task.goal_numeric)
+
+    def _build_ops(self, task: Task) -> None:
+        """Compile the actions (shared by the episodes of one grounding) into tuples."""
         self.ops = []
         for a in task.actions:
             cost_terms = None
@@ -104,10 +137,6 @@ class Compiled:
                           for ce in a.conditional)
             self.ops.append((a.pre, a.neg_pre, a.add, a.delete, tuple(_cond(c) for c in a.numeric_pre),
                              effs, conds, cost, cost_terms))
-        self.constraints = tuple(_cond(c) for c in task.constraints)
-        self.metric = task.metric
-        self.metric_terms = _terms(task.metric_expr) if task.metric_expr is not None else None
-        self.metric0 = self._metric_value(init_values)
         # successor generator: each action keyed on its most selective precondition fact
         count: dict[int, int] = {}
         for a in task.actions:
@@ -125,9 +154,6 @@ class Compiled:
         self.keymask = 0
         for f in self.groups:
             self.keymask |= 1 << f
-        self.goal = task.goal
-        self.goal_neg = task.goal_neg
-        self.goal_numeric = tuple(_cond(c) for c in task.goal_numeric)
 
     def _metric_value(self, values: tuple[float, ...]) -> float:
         if self.metric_terms is None:
@@ -232,6 +258,34 @@ class _Segment:
 def _check_deadline(deadline: float | None) -> None:
     if deadline is not None and time.perf_counter() > deadline:
         raise SearchTimeout
+
+
+def _path(parent: np.ndarray, action: np.ndarray, node: int) -> list[int]:
+    plan = []
+    while parent[node] >= 0:
+        plan.append(int(action[node]))
+        node = int(parent[node])
+    plan.reverse()
+    return plan
+
+
+def fast_iw(ct: Compiled, facts: int, values: tuple, g0: float, keep: int, need: int, full: bool,
+            max_targets: int = 1, stats: list | None = None) -> list[_Segment]:
+    """IW(1) of :func:`iw` in compiled code (:mod:`planners.fast`), up to ``max_targets`` targets.
+
+    A target state contains every fact of ``keep``, at least ``need`` goal facts and, when ``full``,
+    satisfies the whole goal. Returns the segments to the targets, cheapest first (empty when IW(1)
+    pruned every path to a target).
+    """
+    ft = ct.fast
+    out = ft.iw1(ft.pack(facts), np.asarray(values, dtype=np.float64), g0, ct.metric0, ft.pack(keep),
+                 need, full, max_targets)
+    targets, nf, nv, ng, parent, action, expanded, generated = out
+    if stats is not None:
+        stats[0] += int(expanded)
+        stats[1] += int(generated)
+    return [_Segment(_path(parent, action, int(t)), ft.unpack(nf[t]), tuple(float(x) for x in nv[t]),
+                     float(ng[t])) for t in targets]
 
 
 # ----------------------------------------------------------------------------- IW
@@ -389,7 +443,18 @@ def siw(ct: Compiled, deadline: float | None = None, order: list[int] | None = N
             target = ct.is_goal
         seg = None
         for k in range(1, max_k + 1):
-            seg = iw(ct, facts, values, g, target, k, deadline, stats)
+            if k == 1 and ct.fast is not None:
+                _check_deadline(deadline)
+                if todo:
+                    keep, need, full = want, 0, False
+                elif n < ct.goal.bit_count():
+                    keep, need, full = achieved, n + 1, False
+                else:
+                    keep, need, full = 0, 0, True
+                found = fast_iw(ct, facts, values, g, keep, need, full, 1, stats)
+                seg = found[0] if found else None
+            else:
+                seg = iw(ct, facts, values, g, target, k, deadline, stats)
             if seg is not None:
                 break
         if seg is None:
@@ -564,6 +629,120 @@ def improve(ct: Compiled, segments: list[_Segment], deadline: float | None, roun
     return best
 
 
+@dataclass
+class _BeamNode:
+    g: float
+    facts: np.ndarray
+    values: np.ndarray
+    parent: _BeamNode | None
+    plan: list[int]
+
+
+def _beam_plan(node: _BeamNode) -> list[int]:
+    parts = []
+    while node is not None:
+        parts.append(node.plan)
+        node = node.parent
+    return [a for part in reversed(parts) for a in part]
+
+
+def _goal_words_count(facts: np.ndarray, goal: np.ndarray) -> int:
+    return FastTask.unpack(facts & goal).bit_count()
+
+
+def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
+                 widths: tuple[int, ...] = (1, 4, 16, 64, 256), branching: int = 6,
+                 log: list[str] | None = None, stats: list | None = None) -> list[_Segment]:
+    """Anytime beam search over SIW's serialisations, bounded by the best plan's cost.
+
+    SIW (Lipovetzky & Geffner 2012) commits, from each state, to the *first* (cheapest) state
+    that IW(1) finds with one more goal fact true and the achieved goal facts kept. This phase
+    searches over that choice instead: a node is such a subgoal state, its successors are the
+    ``branching`` cheapest distinct target states of one IW(1) run from it (so a subgoal may come
+    with others achieved as a side effect, e.g. one action making several goal facts true), and
+    nodes are layered by the number of goal facts true. Each layer keeps its ``width`` cheapest
+    nodes (a restricted dynamic programme; nodes with the same facts are merged, keeping the
+    cheaper), and a node or successor whose cost reaches the incumbent's is pruned (branch and
+    bound). The search is run for growing widths until ``deadline``; every plan it returns is a
+    real path of the task (all numeric preconditions and constraints checked by IW), and it
+    replaces the incumbent only when strictly cheaper, so the result is never costlier than the
+    first plan.
+
+    Parameters
+    ----------
+    ct : Compiled
+        Compiled task (with its :class:`~planners.fast.FastTask`).
+    segments : list of _Segment
+        The first plan.
+    deadline : float or None
+        ``time.perf_counter()`` limit; on timeout the best plan so far is returned.
+    widths : tuple of int
+        Beam widths tried in turn.
+    branching : int
+        Target states taken from each IW(1) run.
+    log : list of str or None
+        Messages appended here.
+    stats : list or None
+        ``[expanded, generated]`` counters.
+
+    Returns
+    -------
+    list of _Segment
+        The cheapest plan found, as one segment per improvement (or ``segments``).
+    """
+    ft = ct.fast
+    task = ct.task
+    best_cost = segments[-1].g if segments else 0.0
+    best: list[_Segment] = segments
+    if ft is None or not segments:
+        return best
+    goal = ft.goal
+    n_goal = ct.goal.bit_count()
+    root = _BeamNode(0.0, ft.pack(task.init), np.asarray(task.init_numeric, dtype=np.float64), None, [])
+    c0 = _goal_words_count(root.facts, goal)
+    try:
+        for width in widths:
+            layers: list[dict[bytes, _BeamNode]] = [{} for _ in range(n_goal + 1)]
+            layers[c0][root.facts.tobytes()] = root
+            for level in range(c0, n_goal + 1):
+                nodes = sorted(layers[level].values(), key=lambda nd: nd.g)[:width]
+                layers[level] = {}
+                for node in nodes:
+                    _check_deadline(deadline)
+                    if node.g >= best_cost - EPS:
+                        break
+                    if level == n_goal:
+                        out = ft.iw1(node.facts, node.values, node.g, ct.metric0, goal, 0, True, 1)
+                    else:
+                        out = ft.iw1(node.facts, node.values, node.g, ct.metric0, node.facts & goal,
+                                     level + 1, False, branching)
+                    targets, nf, nv, ng, parent, action, expanded, generated = out
+                    if stats is not None:
+                        stats[0] += int(expanded)
+                        stats[1] += int(generated)
+                    for t in targets:
+                        g = float(ng[t])
+                        if g >= best_cost - EPS:
+                            break
+                        child = _BeamNode(g, nf[t], nv[t], node, _path(parent, action, int(t)))
+                        if level == n_goal:
+                            plan = _beam_plan(child)
+                            best = [_Segment(plan, ft.unpack(nf[t]), tuple(float(x) for x in nv[t]), g)]
+                            best_cost = g
+                            continue
+                        key = child.facts.tobytes()
+                        lvl = _goal_words_count(child.facts, goal)
+                        old = layers[lvl].get(key)
+                        if old is None or g < old.g - EPS:
+                            layers[lvl][key] = child
+            if log is not None:
+                log.append(f"beam: width {width}: best cost {best_cost:.3f}")
+    except SearchTimeout:
+        if log is not None:
+            log.append("beam: stopped at the deadline")
+    return best
+
+
 # ----------------------------------------------------------------------------- complete fallback
 
 def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int = 2_000_000,
@@ -612,7 +791,7 @@ def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int 
 # ----------------------------------------------------------------------------- entry point
 
 def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, max_k: int = 2,
-          serialize: bool = True, fallback: bool = True) -> SearchResult:
+          serialize: bool = True, fallback: bool = True, improve_s: float = 0.08) -> SearchResult:
     """Plan for ``task`` with SIW (or IW when ``serialize`` is false), then improve.
 
     Parameters
@@ -622,13 +801,15 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
     timeout : float or None
         Seconds.
     improve_plan : bool
-        Run :func:`improve` after the first plan.
+        Run :func:`beam_improve` after the first SIW plan.
     max_k : int
         Largest width.
     serialize : bool
         SIW (true) or a single IW(1..max_k) on the whole goal (false).
     fallback : bool
         Run :func:`complete_search` when the width-based search fails.
+    improve_s : float
+        Time slice of the improvement phase, seconds (``timeout`` caps it).
 
     Returns
     -------
@@ -656,7 +837,11 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
             log.append(f"{'siw' if serialize else 'iw'}: first plan cost "
                        f"{segments[-1].g if segments else 0.0:.3f}")
             if improve_plan and serialize:
-                segments = improve(ct, segments, deadline, log=log)
+                first_cost = segments[-1].g if segments else 0.0
+                slice_end = time.perf_counter() + improve_s
+                end = slice_end if deadline is None else min(deadline, slice_end)
+                segments = beam_improve(ct, segments, end, log=log, stats=stats)
+                assert not segments or segments[-1].g <= first_cost + EPS
             plan = _flatten(segments)
             cost = segments[-1].g if segments else 0.0
             return SearchResult("solved", plan, cost, stats[0], stats[1], log=log)

@@ -37,7 +37,8 @@ CREDITS = Credits(
     license="MIT",
     short_description="Serialized Iterated Width (Lipovetzky & Geffner 2012) with numeric budget pruning.",
     long_description="IW(k)/SIW over grounded STRIPS + linear numeric tasks; states violating numeric "
-                     "constraints are pruned; optional goal-order improvement phase.",
+                     "constraints are pruned; anytime beam search over subgoal serialisations "
+                     "as an improvement phase.",
 )
 
 #: Groundings shared by every engine instance of the process (episodes of one mission hit it).
@@ -77,7 +78,10 @@ class SIWEngine(Engine, OneshotPlannerMixin):
     Parameters
     ----------
     improve : bool
-        Run the goal-order improvement phase after the first plan (default true).
+        Run the improvement phase (:func:`planners.search.beam_improve`: an anytime, cost-bounded
+        beam search over SIW's subgoal serialisations) after the first plan (default true).
+    improve_s : float
+        Time slice of the improvement phase, seconds (default 0.08; the search timeout caps it).
     max_k : int
         Largest width per subgoal (default 2).
     fallback : bool
@@ -89,10 +93,11 @@ class SIWEngine(Engine, OneshotPlannerMixin):
     """
 
     def __init__(self, improve: bool = True, max_k: int = 2, fallback: bool = True, serialize: bool = True,
-                 cache: TaskCache | None = None, **options: Any) -> None:
+                 cache: TaskCache | None = None, improve_s: float = 0.08, **options: Any) -> None:
         Engine.__init__(self)
         OneshotPlannerMixin.__init__(self)
         self.improve = bool(improve)
+        self.improve_s = float(improve_s)
         self.max_k = int(max_k)
         self.fallback = bool(fallback)
         self.serialize = bool(serialize)
@@ -140,7 +145,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         remaining = None if timeout is None else max(0.0, timeout - ground_s)
         try:
             res = solve(task, remaining, improve_plan=self.improve, max_k=self.max_k,
-                        serialize=self.serialize, fallback=self.fallback)
+                        serialize=self.serialize, fallback=self.fallback, improve_s=self.improve_s)
         except Exception as err:  # noqa: BLE001
             return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name,
                                         log_messages=[LogMessage(LogLevel.ERROR, f"search: {err!r}")])

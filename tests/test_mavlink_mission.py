@@ -19,7 +19,12 @@ pytestmark = pytest.mark.timeout(120)
 
 
 def config(path: Path) -> MissionConfig:
-    return MissionConfig(field=str(path), seed=2, strategy="greedy", budget_m=160.0)
+    """A greedy mission that ends by count (40 % of the plots), not by budget.
+
+    A link cut or a vehicle restart costs extra flight; ending by count keeps the sequence of
+    observations comparable with the kinematic run, which is what these tests check.
+    """
+    return MissionConfig(field=str(path), seed=2, strategy="greedy", budget_m=600.0, stop_at=0.4)
 
 
 def sim_for(path: Path, **kw: Any) -> MavlinkSim:

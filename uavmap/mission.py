@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass
 from dataclasses import field as dc_field
 from dataclasses import fields as dc_fields
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
@@ -45,6 +45,9 @@ from uavmap.strategies import (
     travel_path,
 )
 from uavmap.vehicle import Sensor, Vehicle
+
+if TYPE_CHECKING:
+    from uavmap.gains import GainTracker
 
 T = TypeVar("T")
 
@@ -223,7 +226,6 @@ class MissionState:
     def __init__(self, config: MissionConfig, field: Field, mrf: Any, vehicle: Vehicle,
                  obs_cost_m: float, journal: Journal | None) -> None:
         from uavmap.belief import Belief
-        from uavmap.gains import GainTracker
 
         self.config = config
         self.field = field
@@ -232,7 +234,7 @@ class MissionState:
         self.journal = journal
         self.timings = dict.fromkeys(PHASES, 0.0)
         self.belief = self.timed("belief", Belief, mrf)
-        self.tracker = self.timed("gains", GainTracker, self.belief, config.radius_m)
+        self._tracker: GainTracker | None = None
         self.observed: list[int] = []
         self.classes: list[int] = []
         self.observed_set: set[int] = set()
@@ -266,10 +268,14 @@ class MissionState:
         Gains are brought up to date lazily, when a strategy asks: the planning strategy asks once
         per episode (the paper's "recalculateQGains" on replanning), greedy ones at every step.
         """
-        if self.gains_dirty:
-            self.timed("gains", self.tracker.update)
-            self.gains_dirty = False
-        return self.tracker.gains
+        if self._tracker is None:
+            from uavmap.gains import GainTracker
+
+            self._tracker = self.timed("gains", GainTracker, self.belief, self.config.radius_m)
+        elif self.gains_dirty:
+            self.timed("gains", self._tracker.update)
+        self.gains_dirty = False
+        return self._tracker.gains
 
     @property
     def all_covered(self) -> bool:

@@ -417,6 +417,11 @@ class ProblemGenerator:
         self.domain_text = self.domain_path.read_text()
         self._up: dict[str, Any] | None = None
         self._bases: dict[tuple[int, ...], Any] = {}
+        self._objs: dict[int, Any] = {}
+        self._atoms: dict[tuple[str, tuple[int, ...]], Any] = {}
+        self._consts: dict[tuple[type, Any], Any] = {}
+        self._facts: dict[tuple[str, tuple[int, ...]], tuple[Any, Any]] = {}
+        self._kind: Any = None
 
     # ------------------------------------------------------------------ names and geometry
     @staticmethod
@@ -569,71 +574,217 @@ class ProblemGenerator:
         }
         return self._up
 
-    def _base(self, objs: list[int]) -> Any:
-        """The per-mission Problem with objects and static facts (cached per object set)."""
-        key = tuple(objs)
-        if key in self._bases:
-            return self._bases[key]
-        from unified_planning.model import Object, Problem
+    def _unit(self, metres: float) -> int | Fraction:
+        """A metre value in the variant's unit: integer decimetres (cost) or exact metres (numeric)."""
+        return int(round(metres * DM_PER_M)) if self.variant == "cost" else Fraction(_num(metres))
+
+    def _empty(self, cls: Any = None) -> Any:
+        """A Problem with the domain's fluents (with defaults), actions and metric, and no objects."""
+        from unified_planning.model import Problem
 
         d = self._domain()
-        em = d["env"].expression_manager
-        pb = Problem("uav-episode", d["env"])
+        pb = (cls or Problem)("uav-episode", d["env"])
         for f in d["fluents"].values():
             pb.add_fluent(f, default_initial_value=d["defaults"][f.name])
         for a in d["actions"]:
             pb.add_action(a)
-        obj = {p: Object(self.name(p), d["plot"], d["env"]) for p in objs}
-        pb.add_objects(list(obj.values()))
         for m in d["metrics"]:
             pb.add_quality_metric(m)
-        fl = d["fluents"]
-        cost = self.variant == "cost"
-        unit = (lambda m: int(round(m * DM_PER_M))) if cost else (lambda m: Fraction(_num(m)))
-        st = self._static(objs)
-        for name, facts in st.items():
-            f = fl[name]
-            for args, v in facts:
-                exp = em.FluentExp(f, [em.ObjectExp(obj[a]) for a in args])
-                pb.set_initial_value(exp, v if v is True else unit(v))
-        pb.set_initial_value(em.FluentExp(fl["observe-cost"]), unit(self.obs_cost_m))
-        if len(self._bases) > 8:
-            self._bases.clear()
-        self._bases[key] = (pb, obj)
-        return self._bases[key]
+        return pb
 
-    def problem(self, state: EpisodeState) -> Any:
-        """The episode as a unified-planning ``Problem`` (a clone of the mission base, then the state).
+    def reference_problem(self, state: EpisodeState) -> Any:
+        """The episode's Problem built the plain way: every expression made anew, nothing cached.
 
-        Returns
-        -------
-        unified_planning.model.Problem
+        :meth:`problem` must return a problem equal to this one (same objects, initial values,
+        goals, actions, metric and kind); it is here for tests and ``uavmap bench planners``.
         """
+        from unified_planning.model import Object
+
         self._check_state(state)
-        objs = self.objects(state)
-        base, obj = self._base(objs)
         d = self._domain()
         em, fl = d["env"].expression_manager, d["fluents"]
-        pb = base.clone()
+        objs = self.objects(state)
+        pb = self._empty()
+        obj = {p: Object(self.name(p), d["plot"], d["env"]) for p in objs}
+        pb.add_objects(list(obj.values()))
 
         def atom(name: str, *plots: int) -> Any:
             return em.FluentExp(fl[name], [em.ObjectExp(obj[p]) for p in plots])
 
-        pb.set_initial_value(atom("at", state.position), True)
-        for p in set(state.observed) & obj.keys():
-            pb.set_initial_value(atom("observed", p), True)
-        for p in self._covered(state) & obj.keys():
-            pb.set_initial_value(atom("covered", p), True)
+        for name, facts in self._static(objs).items():
+            for args, v in facts:
+                pb.set_initial_value(atom(name, *args), v if v is True else self._unit(v))
+        pb.set_initial_value(atom("observe-cost"), self._unit(self.obs_cost_m))
+        self._set_state(pb, state, objs, atom, lambda v: v)
+        return pb
+
+    def _set_state(self, pb: Any, state: EpisodeState, objs: list[int], atom: Any,
+                   const: Any) -> None:
+        """Set the episode's part of the initial state, and its goals.
+
+        Parameters
+        ----------
+        pb : unified_planning.model.Problem
+            The problem, with its objects and static facts.
+        state : EpisodeState
+            The episode.
+        objs : list of int
+            The plots that are objects.
+        atom : callable
+            ``atom(name, *plots) -> FNode``.
+        const : callable
+            A Python value (bool, int, Fraction) to what ``set_initial_value`` takes.
+        """
+        inside = set(objs)
+        pb.set_initial_value(atom("at", state.position), const(True))
+        for p in sorted(set(state.observed) & inside):
+            pb.set_initial_value(atom("observed", p), const(True))
+        for p in sorted(self._covered(state) & inside):
+            pb.set_initial_value(atom("covered", p), const(True))
         if self.variant == "numeric":
             for p in objs:
                 pb.set_initial_value(atom("home-dist", p),
-                                     Fraction(_num(self.flight_m(p, state.home))))
-            pb.set_initial_value(em.FluentExp(fl["flown"]), 0)
-            budget = min(max(state.budget_m, 0.0), 1e9)
-            pb.set_initial_value(em.FluentExp(fl["budget"]), Fraction(_num(budget)))
+                                     const(self._unit(self.flight_m(p, state.home))))
+            pb.set_initial_value(atom("flown"), const(0))
+            pb.set_initial_value(atom("budget"), const(self._unit(min(max(state.budget_m, 0.0), 1e9))))
         for g in state.goals:
             pb.add_goal(atom("covered", g))
+
+    # ------------------------------------------------------------------ the fast path
+    def _object(self, plot: int) -> Any:
+        """The UP object of a plot, made once per mission (so that its expressions can be cached)."""
+        o = self._objs.get(plot)
+        if o is None:
+            from unified_planning.model import Object
+
+            d = self._domain()
+            o = self._objs[plot] = Object(self.name(plot), d["plot"], d["env"])
+        return o
+
+    def _atom(self, name: str, *plots: int) -> Any:
+        """The FNode ``(name p ...)``, made once per mission and re-used by every episode."""
+        key = (name, plots)
+        node = self._atoms.get(key)
+        if node is None:
+            d = self._domain()
+            em = d["env"].expression_manager
+            node = em.FluentExp(d["fluents"][name], [em.ObjectExp(self._object(p)) for p in plots])
+            self._atoms[key] = node
+        return node
+
+    def _const(self, value: bool | int | Fraction) -> Any:
+        """The constant FNode of a value (cached: episodes repeat distances and flags)."""
+        key = (type(value), value)
+        node = self._consts.get(key)
+        if node is None:
+            (node,) = self._domain()["env"].expression_manager.auto_promote(value)
+            self._consts[key] = node
+        return node
+
+    def _statics(self, objs: list[int]) -> list[tuple[Any, Any]]:
+        """``(fluent FNode, value FNode)`` of the static facts over ``objs``, from cached pairs.
+
+        A fact depends only on its plots (and the field), so it is built once per mission and
+        re-used by every episode whose objects include those plots.
+        """
+        out: list[tuple[Any, Any]] = []
+        for name, facts in self._static(objs).items():
+            for args, v in facts:
+                key = (name, args)
+                fact = self._facts.get(key)
+                if fact is None:
+                    fact = (self._atom(name, *args),
+                            self._const(True if v is True else self._unit(v)))
+                    self._facts[key] = fact
+                out.append(fact)
+        return out
+
+    def _memo_kind(self, pb: Any) -> Any:
+        """Give ``pb`` the kind every episode problem of this generator has (computed once)."""
+        if self._kind is None:
+            self._kind = pb.kind
+        pb.memo_kind(self._kind)
         return pb
+
+    def problem(self, state: EpisodeState) -> Any:
+        """The episode as a unified-planning ``Problem``, built from per-mission pieces.
+
+        Objects, atoms, constants and static facts are made once per mission and re-used (grid: one
+        base problem with every static fact, cloned per episode; direct: the cached facts of the
+        episode's plot pairs on an object-less skeleton), then the episode's initial state and goals
+        are set. The result equals :meth:`reference_problem` (tests check it) but costs a fraction.
+        Its ``kind`` is memoised (see :class:`EpisodeProblem`): every episode problem of one
+        generator has the same kind, which unified-planning would otherwise recompute several times
+        per episode (engine and validator checks).
+
+        Returns
+        -------
+        EpisodeProblem
+            A ``unified_planning.model.Problem``.
+        """
+        self._check_state(state)
+        objs = self.objects(state)
+        key = tuple(objs) if self.movement == "grid" else ()
+        base = self._bases.get(key)
+        if base is None:
+            base = self._empty(episode_problem_class())
+            if self.movement == "grid":
+                base.add_objects([self._object(p) for p in objs])
+                for fexp, val in self._statics(objs):
+                    base.set_initial_value(fexp, val)
+            base.set_initial_value(self._atom("observe-cost"), self._const(self._unit(self.obs_cost_m)))
+            if len(self._bases) > 4:
+                self._bases.clear()
+            self._bases[key] = base
+        pb = base.clone()
+        if self.movement != "grid":
+            pb.add_objects([self._object(p) for p in objs])
+            for fexp, val in self._statics(objs):
+                pb.set_initial_value(fexp, val)
+        self._set_state(pb, state, objs, self._atom, self._const)
+        return self._memo_kind(pb)
+
+
+_EPISODE_CLASS: list[type] = []
+
+
+def episode_problem_class() -> type:
+    """:class:`EpisodeProblem`, defined on first use (unified-planning is imported lazily)."""
+    if not _EPISODE_CLASS:
+        from unified_planning.model import Problem
+
+        class EpisodeProblem(Problem):
+            """A unified-planning ``Problem`` whose ``kind`` can be memoised once it is complete.
+
+            ``Problem.kind`` walks every action, goal and initial value each time it is read, and
+            unified-planning reads it unconditionally in ``OneshotPlanner.solve`` and three times per
+            ``SequentialPlanValidator.validate``. The generator's episode problems all share one kind
+            (same actions, metric and goal shape; every fluent has a default, so no undefined
+            values), so :meth:`ProblemGenerator.problem` sets it once the problem is complete.
+            Anything that modifies the problem afterwards must call ``memo_kind(None)``; ``clone()``
+            returns a copy without the memo.
+            """
+
+            _memo: Any = None
+
+            def memo_kind(self, kind: Any) -> None:
+                """Memoise ``kind`` (a ProblemKind) as this problem's kind; ``None`` forgets it."""
+                self._memo = kind
+
+            @property
+            def kind(self) -> Any:
+                """The memoised kind (a copy: callers modify it), else unified-planning's."""
+                return self._memo.clone() if self._memo is not None else super().kind
+
+            def clone(self) -> Any:
+                """A copy, of this class, without the memo (the copy is about to change)."""
+                new = super().clone()
+                new.__class__ = type(self)
+                return new
+
+        EpisodeProblem.__name__ = EpisodeProblem.__qualname__ = "EpisodeProblem"
+        _EPISODE_CLASS.append(EpisodeProblem)
+    return _EPISODE_CLASS[0]
 
 
 def _one_line(e: BaseException) -> str:
