@@ -78,3 +78,27 @@ def test_journal_lines_are_json_and_complete(small_field: Path, tmp_path: Path) 
     obs = [e["plot"] for e in events if e["event"] == "observation"]
     assert obs == r.observed
     assert {"start", "episode", "waypoint", "observation", "end"} <= {e["event"] for e in events}
+
+
+@pytest.mark.parametrize("engine", ["test-crash", "test-slow"])
+def test_real_bridge_with_failing_engine_falls_back_in_mission(engine: str, small_field: Path,
+                                                              tmp_path: Path) -> None:
+    """An engine that raises or times out inside the real bridge: the mission flies on greedily."""
+    from test_planning import CrashEngine  # noqa: F401 - the module registers the fake engines
+    from unified_planning.shortcuts import get_environment
+
+    from uavmap.field import load_field
+    from uavmap.planning import Planner
+
+    factory = get_environment().factory
+    for name, cls in (("test-crash", "CrashEngine"), ("test-slow", "SlowEngine")):
+        if name not in factory.engines:
+            factory.add_engine(name, "test_planning", cls)
+    field = load_field(small_field)
+    planner = Planner(field, engine=engine, fallbacks=(), timeout_s=1.0)
+    journal = tmp_path / "j.jsonl"
+    r = run_mission(MissionConfig(field=str(small_field), budget_m=120.0), planner=planner,
+                    journal=journal)
+    assert r.fallbacks > 0 and len(r.observed) > 0 and r.distance_m <= 120.0 + 1e-6
+    reasons = [e["reason"] for e in read_journal(journal) if e["event"] == "fallback"]
+    assert reasons and all(engine in reason for reason in reasons)
