@@ -59,10 +59,7 @@ class KinematicVehicle(Vehicle):
     def goto(self, x: float, y: float) -> None:
         if not self.airborne:
             raise VehicleError("goto before start")
-        lo = -self.margin
-        hi_x = self.field.width * self.field.plot_size + self.margin
-        hi_y = self.field.height * self.field.plot_size + self.margin
-        if not (lo <= x <= hi_x and lo <= y <= hi_y):
+        if self.field.distance_outside(x, y) > self.margin:
             raise VehicleError(f"target ({x:.1f}, {y:.1f}) m is outside the geofence")
         d = math.hypot(x - self._xy[0], y - self._xy[1])
         self._xy = (float(x), float(y))

@@ -15,7 +15,6 @@ True
 
 from __future__ import annotations
 
-import hashlib
 import random
 import select
 import socket
@@ -27,23 +26,6 @@ from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
 SIGNING_EPOCH = 1420070400
 """MAVLink2 signing timestamps count 10 microsecond units from 2015-01-01 UTC."""
-
-
-def signing_key_bytes(key: str | bytes) -> bytes:
-    """The 32-byte MAVLink2 secret key for a passphrase, like MAVProxy's ``signing setup KEY``.
-
-    A 64-character hex string is taken as the key itself; any other string is hashed with SHA-256.
-    ``uavmap.mavlink_vehicle.signing_key_bytes`` is the same function (a test keeps them equal).
-    """
-    if isinstance(key, bytes):
-        return key if len(key) == 32 else hashlib.sha256(key).digest()
-    text = key.strip()
-    if len(text) == 64:
-        try:
-            return bytes.fromhex(text)
-        except ValueError:
-            pass
-    return hashlib.sha256(text.encode()).digest()
 
 
 def signing_timestamp() -> int:

@@ -58,8 +58,9 @@ from typing import Any
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
 from sims.mavlink_args import add_sim_arguments
-from sims.mavlink_links import LinkHub, Peer, signing_key_bytes
+from sims.mavlink_links import LinkHub, Peer
 from uavmap.field import GeoReference
+from uavmap.mavlink_signing import signing_key_bytes
 
 STABILIZE, AUTO, GUIDED, LOITER, RTL, LAND = 0, 3, 4, 5, 6, 9
 MODE_NAMES = {STABILIZE: "STABILIZE", GUIDED: "GUIDED", LOITER: "LOITER", RTL: "RTL", LAND: "LAND"}

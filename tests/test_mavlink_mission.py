@@ -11,7 +11,7 @@ from conftest import write_field
 
 from sims.mavlink_sim import MavlinkSim, SimConfig
 from uavmap.field import load_field
-from uavmap.mavlink_vehicle import MavlinkVehicle, geofence_distance, start_sitl
+from uavmap.mavlink_vehicle import MavlinkVehicle, start_sitl
 from uavmap.mission import MissionConfig, resume_mission, run_mission
 from uavmap.vehicle import VehicleError
 
@@ -64,7 +64,7 @@ def test_same_observations_as_kinematic_and_geofence_kept(field_path: Path, kine
     assert sim.targets and sim.landed is not False
     for t in sim.targets:  # every target the simulator ever received is inside field + margin
         x, y = f.geo.from_wgs84(t.lat, t.lon)
-        assert geofence_distance(f, x, y) <= 10.0
+        assert f.distance_outside(x, y) <= 10.0
 
 
 def test_twenty_percent_loss_same_observed_plots(field_path: Path, kinematic: Any) -> None:

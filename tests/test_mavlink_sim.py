@@ -237,7 +237,7 @@ def test_malformed_and_unknown_are_counted_not_fatal(link: tuple[MavlinkSim, Any
 
 
 def test_signing_refuses_unsigned_commands() -> None:
-    from sims.mavlink_links import signing_key_bytes
+    from uavmap.mavlink_signing import signing_key_bytes
 
     sim = make_sim(signing_key="s3cret", prearm_s=0.0)
     key = signing_key_bytes("s3cret")

@@ -17,7 +17,6 @@ from uavmap.field import Field, GeoReference
 from uavmap.mavlink_vehicle import (
     BatteryReserveError,
     MavlinkVehicle,
-    geofence_distance,
     open_vehicle,
     signing_key_bytes,
     start_sitl,
@@ -81,8 +80,8 @@ def test_geofence_refuses_before_sending(flight: tuple[Field, MavlinkSim, Mavlin
     with pytest.raises(VehicleError, match="geofence"):
         v.goto(24.0 + 30.0, 5.0)
     assert not sim.targets
-    assert geofence_distance(f, 1.0, 1.0) == 0.0
-    assert geofence_distance(f, -4.0, 1.0) == pytest.approx(4.0)
+    assert f.distance_outside(1.0, 1.0) == 0.0
+    assert f.distance_outside(-4.0, 1.0) == pytest.approx(4.0)
 
 
 def test_field_without_geo_reference_is_one_line_input_error() -> None:
@@ -167,9 +166,6 @@ def test_battery_below_home_reserve_sends_it_home() -> None:
 
 
 def test_signing_key_flies_a_signing_sim() -> None:
-    import sims.mavlink_links as links
-
-    assert signing_key_bytes("abc") == links.signing_key_bytes("abc")
     assert signing_key_bytes("ab" * 32) == bytes.fromhex("ab" * 32)
     f = small_field()
     sim = make_sim(f, signing_key="field-key")

@@ -246,6 +246,15 @@ class Field:
         """Plots whose centre is at most ``radius_m`` metres from plot ``i``'s (``i`` included)."""
         return np.flatnonzero(self.distance(i, np.arange(self.n_plots)) <= radius_m + 1e-9)
 
+    def distance_outside(self, x: float, y: float) -> float:
+        """Metres from local point ``(x, y)`` to the nearest plot square (0 inside a plot).
+
+        The geofence test: a vehicle is never sent further than a margin outside the field.
+        """
+        half = self.plot_size / 2.0
+        d = np.maximum(np.abs(self.centers - np.array([x, y])) - half, 0.0)
+        return float(np.hypot(d[:, 0], d[:, 1]).min())
+
     def plot_at(self, x: float, y: float) -> int | None:
         """The plot containing local point ``(x, y)`` metres, or ``None`` outside the field."""
         return self.index(math.floor(x / self.plot_size), math.floor(y / self.plot_size))

@@ -34,7 +34,6 @@ Examples
 
 from __future__ import annotations
 
-import hashlib
 import math
 import os
 import subprocess
@@ -47,10 +46,9 @@ from dataclasses import field as dc_field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from uavmap.errors import InputError
 from uavmap.field import Field
+from uavmap.mavlink_signing import signing_key_bytes
 from uavmap.vehicle import Vehicle, VehicleError
 
 GUIDED, RTL, LAND = 4, 6, 9
@@ -66,23 +64,6 @@ class BatteryReserveError(VehicleError):
 
 class _LinkLost(Exception):
     """Internal: nothing heard from the vehicle for too long."""
-
-
-def signing_key_bytes(key: str | bytes) -> bytes:
-    """The 32-byte MAVLink2 secret key for a passphrase, like MAVProxy's ``signing setup KEY``.
-
-    A 64-character hex string is the key itself; any other string is hashed with SHA-256. The same
-    derivation as ``sims.mavlink_links.signing_key_bytes``.
-    """
-    if isinstance(key, bytes):
-        return key if len(key) == 32 else hashlib.sha256(key).digest()
-    text = key.strip()
-    if len(text) == 64:
-        try:
-            return bytes.fromhex(text)
-        except ValueError:
-            pass
-    return hashlib.sha256(text.encode()).digest()
 
 
 @dataclass
@@ -301,7 +282,7 @@ class MavlinkVehicle(Vehicle):
 
     def inside_geofence(self, x: float, y: float) -> bool:
         """Whether ``(x, y)`` is within ``geofence_margin_m`` of some plot of the field."""
-        return geofence_distance(self.field, x, y) <= self.margin + 1e-9
+        return self.field.distance_outside(x, y) <= self.margin + 1e-9
 
     def _on_position(self, lat: float, lon: float, rel_alt: float) -> None:
         x, y = self.geo.from_wgs84(lat, lon)
@@ -499,7 +480,7 @@ class MavlinkVehicle(Vehicle):
             lat, lon = link.state.lat, link.state.lon
             hlat, hlon = self.field.wgs84(self.field.home)
             raise VehicleError(f"the vehicle is at {lat:.6f}, {lon:.6f}, "
-                               f"{geofence_distance(self.field, x, y):.0f} m from the field: start SITL "
+                               f"{self.field.distance_outside(x, y):.0f} m from the field: start SITL "
                                f"at the field home (sim_vehicle.py -l {hlat:.6f},{hlon:.6f},0,0)")
         if self.battery_capacity_m is None:
             self._read_param("SIM_BATT_M")
@@ -639,14 +620,6 @@ class MavlinkVehicle(Vehicle):
 
 class _Unreachable(Exception):
     """Internal: no heartbeat within the bound."""
-
-
-def geofence_distance(field: Field, x: float, y: float) -> float:
-    """Metres from ``(x, y)`` to the nearest plot square of ``field`` (0 inside a plot)."""
-    half = field.plot_size / 2.0
-    d = np.abs(field.centers - np.array([x, y])) - half
-    d = np.maximum(d, 0.0)
-    return float(np.hypot(d[:, 0], d[:, 1]).min())
 
 
 # ---------------------------------------------------------------------- simulator process
