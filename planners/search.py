@@ -652,7 +652,8 @@ def _goal_words_count(facts: np.ndarray, goal: np.ndarray) -> int:
 
 def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
                  widths: tuple[int, ...] = (1, 4, 16, 64, 256), branching: int = 6,
-                 log: list[str] | None = None, stats: list | None = None) -> list[_Segment]:
+                 log: list[str] | None = None, stats: list | None = None,
+                 max_expanded: int | None = None) -> list[_Segment]:
     """Anytime beam search over SIW's serialisations, bounded by the best plan's cost.
 
     SIW (Lipovetzky & Geffner 2012) commits, from each state, to the *first* (cheapest) state
@@ -684,6 +685,11 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
         Messages appended here.
     stats : list or None
         ``[expanded, generated]`` counters.
+    max_expanded : int or None
+        Work budget: stop once the IW(1) runs of this phase reach this much work, counted as
+        ``12 * expanded + generated`` nodes (about 0.08 s here on both UAV models). Unlike
+        the deadline it makes the result independent of the machine's speed (reproducible
+        missions); ``None`` for the deadline alone.
 
     Returns
     -------
@@ -700,6 +706,7 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
     n_goal = ct.goal.bit_count()
     root = _BeamNode(0.0, ft.pack(task.init), np.asarray(task.init_numeric, dtype=np.float64), None, [])
     c0 = _goal_words_count(root.facts, goal)
+    work = 0
     try:
         for width in widths:
             layers: list[dict[bytes, _BeamNode]] = [{} for _ in range(n_goal + 1)]
@@ -709,6 +716,8 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
                 layers[level] = {}
                 for node in nodes:
                     _check_deadline(deadline)
+                    if max_expanded is not None and work >= max_expanded:
+                        raise SearchTimeout
                     if node.g >= best_cost - EPS:
                         break
                     if level == n_goal:
@@ -717,6 +726,7 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
                         out = ft.iw1(node.facts, node.values, node.g, ct.metric0, node.facts & goal,
                                      level + 1, False, branching)
                     targets, nf, nv, ng, parent, action, expanded, generated = out
+                    work += 12 * int(expanded) + int(generated)
                     if stats is not None:
                         stats[0] += int(expanded)
                         stats[1] += int(generated)
@@ -739,7 +749,7 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
                 log.append(f"beam: width {width}: best cost {best_cost:.3f}")
     except SearchTimeout:
         if log is not None:
-            log.append("beam: stopped at the deadline")
+            log.append("beam: stopped at the deadline or work budget")
     return best
 
 
@@ -791,7 +801,8 @@ def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int 
 # ----------------------------------------------------------------------------- entry point
 
 def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, max_k: int = 2,
-          serialize: bool = True, fallback: bool = True, improve_s: float = 0.08) -> SearchResult:
+          serialize: bool = True, fallback: bool = True, improve_s: float = 0.25,
+          improve_work: int | None = 900_000) -> SearchResult:
     """Plan for ``task`` with SIW (or IW when ``serialize`` is false), then improve.
 
     Parameters
@@ -809,7 +820,10 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
     fallback : bool
         Run :func:`complete_search` when the width-based search fails.
     improve_s : float
-        Time slice of the improvement phase, seconds (``timeout`` caps it).
+        Time-slice cap of the improvement phase, seconds (``timeout`` caps it too).
+    improve_work : int or None
+        Work budget of the improvement phase (IW(1) work units, see :func:`beam_improve`):
+        deterministic, so the same episode gives the same plan on any machine.
 
     Returns
     -------
@@ -840,7 +854,7 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
                 first_cost = segments[-1].g if segments else 0.0
                 slice_end = time.perf_counter() + improve_s
                 end = slice_end if deadline is None else min(deadline, slice_end)
-                segments = beam_improve(ct, segments, end, log=log, stats=stats)
+                segments = beam_improve(ct, segments, end, log=log, stats=stats, max_expanded=improve_work)
                 assert not segments or segments[-1].g <= first_cost + EPS
             plan = _flatten(segments)
             cost = segments[-1].g if segments else 0.0

@@ -44,6 +44,36 @@ CREDITS = Credits(
 #: Groundings shared by every engine instance of the process (episodes of one mission hit it).
 DEFAULT_CACHE = TaskCache(size=4)
 
+_WARM_DOMAIN = """(define (domain warm) (:requirements :typing :numeric-fluents :conditional-effects)
+  (:types spot) (:predicates (at ?s - spot) (seen ?s - spot) (next ?a ?b - spot))
+  (:functions (used) (limit))
+  (:action hop :parameters (?a ?b - spot)
+    :precondition (and (at ?a) (next ?a ?b) (<= (+ (used) 1) (limit)))
+    :effect (and (not (at ?a)) (at ?b) (increase (used) 1)))
+  (:action look :parameters (?a - spot) :precondition (at ?a)
+    :effect (and (forall (?b - spot) (when (next ?a ?b) (seen ?b))) (increase (used) 1))))"""
+_WARM_PROBLEM = """(define (problem warm1) (:domain warm) (:objects s0 s1 s2 s3 - spot)
+  (:init (at s0) (next s0 s1) (next s1 s2) (next s2 s3) (next s1 s0) (next s2 s1) (next s3 s2)
+         (= (used) 0) (= (limit) 20))
+  (:goal (and (seen s1) (seen s3))) (:metric minimize (used)))"""
+_warm = False
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's disk cache) the search kernels, once per process.
+
+    The engines call it when they are created, so the first episode's time limit is not spent by
+    the JIT compiler (about 12 s on a machine whose numba cache is empty, 0.3 s once cached).
+    """
+    global _warm
+    if _warm:
+        return
+    _warm = True
+    from unified_planning.io import PDDLReader
+
+    problem = PDDLReader().parse_problem_string(_WARM_DOMAIN, _WARM_PROBLEM)
+    solve(TaskCache(size=1).task(problem), None, improve_plan=True)
+
 
 def _kind() -> ProblemKind:
     kind = ProblemKind(version=2)
@@ -81,7 +111,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         Run the improvement phase (:func:`planners.search.beam_improve`: an anytime, cost-bounded
         beam search over SIW's subgoal serialisations) after the first plan (default true).
     improve_s : float
-        Time slice of the improvement phase, seconds (default 0.08; the search timeout caps it).
+        Time slice of the improvement phase, seconds (cap, default 0.25; the search timeout caps it too).
     max_k : int
         Largest width per subgoal (default 2).
     fallback : bool
@@ -93,7 +123,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
     """
 
     def __init__(self, improve: bool = True, max_k: int = 2, fallback: bool = True, serialize: bool = True,
-                 cache: TaskCache | None = None, improve_s: float = 0.08, **options: Any) -> None:
+                 cache: TaskCache | None = None, improve_s: float = 0.25, **options: Any) -> None:
         Engine.__init__(self)
         OneshotPlannerMixin.__init__(self)
         self.improve = bool(improve)
@@ -102,6 +132,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         self.fallback = bool(fallback)
         self.serialize = bool(serialize)
         self.cache = cache if cache is not None else DEFAULT_CACHE
+        warm_up()
 
     @property
     def name(self) -> str:
