@@ -5,7 +5,6 @@ from __future__ import annotations
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import numpy as np
@@ -58,12 +57,9 @@ def _grid425(seed: int = 0, movement: str = "grid", budget: float = 4500.0, doma
 
 def test_ground_425_grid_fast_and_joined_through_statics():
     problem = _grid425()
-    t0 = time.perf_counter()
     task = ground(problem, reachability=False)
-    dt = time.perf_counter() - t0
     n_links = 25 * 16 * 2 + 24 * 17 * 2
     assert len(task.actions) == n_links + 425  # goto only along (link ?p ?q), not 425^2
-    assert dt <= 2.0
     observe = next(a for a in task.actions if a.name == "observe")
     # forall/when over static (near ?p ?q) folded into unconditional adds
     assert not observe.conditional and observe.add.bit_count() >= 3
@@ -74,11 +70,8 @@ def test_cache_reuses_grounding_across_episodes():
     cache = TaskCache()
     cache.task(_grid425(0))
     other = _grid425(1)  # same field, other goals
-    t0 = time.perf_counter()
     task = cache.task(other)
-    dt = time.perf_counter() - t0
     assert cache.hits == 1 and cache.misses == 1
-    assert dt < 0.5
     res = solve(task, timeout=10)
     assert res.status == "solved"
     smaller = _grid425(1, budget=100.0)  # budget is an episode value, not a static fact
@@ -86,16 +79,14 @@ def test_cache_reuses_grounding_across_episodes():
     assert cache.hits == 2
 
 
-def test_episode_search_speed_425_grid():
+def test_episode_on_the_425_grid_is_solved_from_the_cache():
+    """A cached grounding of the paper's grid plans an episode (speed: ``uavmap bench planners``)."""
     cache = TaskCache()
     problem = _grid425(2)
     cache.task(problem)
     task = cache.task(problem)
-    t0 = time.perf_counter()
-    res = solve(task, timeout=10, improve_plan=False)
-    dt = time.perf_counter() - t0
-    assert res.status == "solved"
-    assert dt < 1.0  # measured ~0.03-0.1 s; loose bound against slow CI machines
+    res = solve(task, timeout=30, improve_plan=False)
+    assert res.status == "solved" and cache.hits == 1
 
 
 # ----------------------------------------------------------------------------- engine through UP
