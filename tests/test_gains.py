@@ -83,3 +83,49 @@ def test_tracker_recomputes_only_near_plots():
     full = expected_gains(b)
     ok = np.isfinite(full)
     assert np.abs(full[ok] - tracker.gains[ok]).max() < 0.05
+
+
+def test_influence_window_follows_the_tillage():
+    f = Field.grid(20, 14, 3.0)
+    hoods = neighbourhoods(m2(f))  # strong coupling along x, weak across
+    c = 7 * 20 + 10
+    win = hoods.window(c)
+    dc, dr = np.abs(f.cols[win] - f.cols[c]), np.abs(f.rows[win] - f.rows[c])
+    assert dc.max() > dr.max() + 2
+    assert set(hoods.score_set(c)) <= set(win) and hoods.window(c)[0] == c
+    iso = neighbourhoods(m1(f)).window(c)
+    assert np.abs(f.cols[iso] - f.cols[c]).max() == np.abs(f.rows[iso] - f.rows[c]).max()
+
+
+def test_fast_sweep_on_an_anisotropic_field_and_threads_agree():
+    mrf = m2(Field.grid(18, 8, 3.0))
+    b = Belief(mrf, _evidence(mrf, 12, 4))
+    one = expected_gains(b, workers=1)
+    assert np.array_equal(np.isfinite(one), np.isfinite(expected_gains(b, workers=2)))
+    ok = np.isfinite(one)
+    assert np.abs(one[ok] - expected_gains(b, workers=2)[ok]).max() < 1e-12
+    plots = [i for i in range(1, mrf.n_vars, 4) if i not in b.evidence]
+    ref = direct_gains(b, plots=plots)
+    assert np.abs(one[plots] - ref[plots]).max() < WINDOW_TOL
+
+
+@pytest.mark.parametrize("rule", ["sum", "plot"])
+def test_tracker_rules_follow_full_recompute_over_greedy_steps(rule):
+    mrf = m1(Field.grid(14, 10, 3.0))
+    from uavmap.sampling import sample_maps
+
+    truth = sample_maps(mrf, 1, seed=5, sweeps=30)[0]
+    b = Belief(mrf, _evidence(mrf, 6, 5))
+    tracker = GainTracker(b, rule=rule)
+    for _ in range(8):
+        g = tracker.gains
+        p = int(np.argmax(np.where(np.isfinite(g), g, -np.inf)))
+        b.observe(p, int(truth[p]))
+        tracker.update(p)
+        assert 0 < tracker.recomputed < mrf.n_vars
+    full = expected_gains(b)
+    ok = np.isfinite(full)
+    assert np.array_equal(ok, np.isfinite(tracker.gains))
+    assert np.abs(full[ok] - tracker.gains[ok]).max() < 0.1
+    with pytest.raises(Exception, match="rule"):
+        GainTracker(b, rule="nope")

@@ -555,7 +555,8 @@ def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterato
     import multiprocessing
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS",
+                "UAVMAP_GAIN_THREADS"):
         os.environ.setdefault(var, "1")  # one BLAS thread per worker: workers already fill the cores
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:

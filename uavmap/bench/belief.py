@@ -3,8 +3,9 @@
 Prints one LBP run on the paper's 425-plot field (M1 and M2, 40 observed plots) with the numba
 kernel, the numpy kernel and a straightforward reference (per-message Python loop over numpy
 vectors, the way pgmpy-style message passing is written) with the ratio; a warm-started update after
-one more observation; the full gain sweep (all unobserved plots x K clampings) and an incremental
-:class:`~uavmap.gains.GainTracker` update; one LBP run on a 300 x 300 field; 150 Gibbs maps; and the
+one more observation; the full gain sweep (all unobserved plots x K clampings, threaded and on
+one thread) and the :class:`~uavmap.gains.GainTracker` update per step of a greedy mission (one
+thread); one LBP run on a 300 x 300 field; 150 Gibbs maps; and the
 LBP cost per plot from 50 x 50 to 300 x 300 to show it grows linearly.
 """
 
@@ -24,7 +25,8 @@ from uavmap.gains import GainTracker, expected_gains
 from uavmap.mrf import PairwiseMRF, m1, m2
 from uavmap.sampling import sample_maps
 
-TARGETS_S = {"lbp_425": 0.002, "gain_sweep": 0.2, "lbp_300x300": 0.5, "gibbs_150": 3.0}
+TARGETS_S = {"lbp_425": 0.002, "gain_sweep": 0.1, "tracker_update_M1": 0.003, "tracker_update_M2": 0.008,
+             "lbp_300x300": 0.5, "gibbs_150": 3.0}
 
 
 def reference_lbp(mrf: PairwiseMRF, evidence: dict[int, int], tol: float = 1e-6,
@@ -63,6 +65,30 @@ def reference_lbp(mrf: PairwiseMRF, evidence: dict[int, int], tol: float = 1e-6,
     marg = np.array([unary[i] * np.prod([msg[(u, i)] for u in nbrs[i]] or [np.ones(k)], axis=0)
                      for i in range(mrf.n_vars)])
     return marg / marg.sum(axis=1, keepdims=True), it
+
+
+def _tracker_steps(model: PairwiseMRF, ev: dict[int, int], steps: int) -> dict[str, float]:
+    """Greedy steps from ``ev`` (observe the plot of highest gain, then update the tracker), timed.
+
+    Observations take the class of one Gibbs map; one thread, as in a campaign worker.
+    """
+    truth = sample_maps(model, 1, seed=7, sweeps=50)[0]
+    b = Belief(model, ev)
+    tracker = GainTracker(b, workers=1)
+    t_obs, t_upd, rec = [], [], []
+    for _ in range(steps):
+        g = tracker.gains
+        p = int(np.argmax(np.where(np.isfinite(g), g, -np.inf)))
+        t0 = time.perf_counter()
+        b.observe(p, int(truth[p]))
+        t1 = time.perf_counter()
+        tracker.update(p)
+        t2 = time.perf_counter()
+        t_obs.append(t1 - t0)
+        t_upd.append(t2 - t1)
+        rec.append(tracker.recomputed)
+    return {"steps": steps, "median_s": statistics.median(t_upd), "mean_s": statistics.fmean(t_upd),
+            "recomputed": statistics.fmean(rec), "observe_s": statistics.median(t_obs)}
 
 
 def _time(fn: Callable[[], object], reps: int) -> float:
@@ -119,18 +145,18 @@ def run(args: argparse.Namespace) -> int:
 
         expected_gains(b)
         t_g = _time(lambda b=b: expected_gains(b), max(1, reps // 5))
+        t_g1 = _time(lambda b=b: expected_gains(b, workers=1), max(1, reps // 5))
         n_c = model.n_vars - len(ev)
-        out[f"gain_sweep_{name}"] = {"seconds": t_g, "candidates": n_c, "clampings": n_c * model.n_classes}
+        out[f"gain_sweep_{name}"] = {"seconds": t_g, "seconds_one_thread": t_g1, "candidates": n_c,
+                                     "clampings": n_c * model.n_classes}
         rows.append((f"gain sweep {name}: {n_c} plots x {model.n_classes} classes", _fmt(t_g),
-                     "target <= 0.2 s"))
-        b2 = b.copy()
-        tracker = GainTracker(b2)
-        t0 = time.perf_counter()
-        b2.observe(free, 1)
-        tracker.update(free)
-        t_tr = time.perf_counter() - t0
-        out[f"gain_tracker_update_{name}"] = {"seconds": t_tr, "recomputed": tracker.recomputed}
-        rows.append(("  GainTracker: observe + update", _fmt(t_tr), f"{tracker.recomputed} plots recomputed"))
+                     "target <= 0.1 s"))
+        rows.append(("  same, one thread", _fmt(t_g1), ""))
+        tr = _tracker_steps(model, ev, 10 if quick else 40)
+        out[f"gain_tracker_update_{name}"] = tr
+        rows.append((f"  GainTracker.update per greedy step ({tr['steps']} steps, one thread)",
+                     _fmt(tr["median_s"]), f"mean {_fmt(tr['mean_s'])}, {tr['recomputed']:.0f} plots "
+                     f"recomputed; observe {_fmt(tr['observe_s'])}"))
 
     sizes = [50, 100, 200, 300] if not quick else [50, 150, 300]
     scaling = []
