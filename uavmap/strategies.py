@@ -220,6 +220,41 @@ def tour_cost(m: MissionState, tour: list[int]) -> float:
     return legs + m.obs_cost_m * len(tour)
 
 
+def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
+    """Energy of visiting and observing ``plots`` in nearest-neighbour order, then flying home.
+
+    An upper bound on what an optimal plan needs, so a goal set whose bound fits the budget is sure
+    to have a plan.
+    """
+    pts = m.field.centers[np.array(plots, dtype=np.int64)]
+    left = np.ones(len(plots), dtype=bool)
+    here = np.array(m.position_xy)
+    total = 0.0
+    for _ in plots:
+        d = np.abs(pts - here).sum(axis=1) if m.config.movement == "grid" else \
+            np.hypot(*(pts - here).T)
+        d[~left] = np.inf
+        k = int(np.argmin(d))
+        total += float(d[k]) + m.obs_cost_m
+        left[k] = False
+        here = pts[k]
+    return total + travel_cost(m.field, m.config.movement, (float(here[0]), float(here[1])), m.home_xy)
+
+
+def fitting_goals(m: MissionState, goals: list[int]) -> list[int]:
+    """The longest gain-ordered prefix of ``goals`` whose nearest-neighbour tour fits the budget.
+
+    Near the end of the budget a full goal set has no plan, and proving that costs a planner its
+    whole time limit; trimming first by a bound keeps every planner call a solvable one.
+    """
+    if not goals or not math.isfinite(m.budget_left_m):
+        return goals
+    for k in range(len(goals), 0, -1):
+        if nearest_neighbour_cost(m, goals[:k]) <= m.budget_left_m:
+            return goals[:k]
+    return []
+
+
 class PlanningStrategy(Strategy):
     """The paper's replanning loop: goals by expected gain, a PDDL plan, replan on deviation.
 
@@ -248,7 +283,8 @@ class PlanningStrategy(Strategy):
         """
         from uavmap.gains import best_plots
 
-        gains = m.gains()
+        gains = m.gains().copy()
+        gains[~affordable(m, np.arange(m.field.n_plots))] = -np.inf  # out of reach: not a goal
         if not m.past_coverage:
             goals = [int(g) for g in best_plots(gains, m.field, sorted(m.observed_set), self.n_goals)]
             if goals or not m.config.use_budget:
@@ -261,7 +297,7 @@ class PlanningStrategy(Strategy):
     def next_episode(self, m: MissionState) -> Episode | None:
         from uavmap.pddl import EpisodeState
 
-        goals = self.choose_goals(m)
+        goals = fitting_goals(m, self.choose_goals(m))
         mpm = m.belief.mpm()
         attempts: list[dict[str, Any]] = []
         while goals:
