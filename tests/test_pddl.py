@@ -90,3 +90,30 @@ def test_bad_state_is_an_input_error():
     gen = ProblemGenerator(Field.grid(3, 3))
     with pytest.raises(InputError, match="not a plot"):
         gen.text(EpisodeState(0, 0, [99], set(), 10.0))
+
+
+@pytest.mark.parametrize("movement,variant", CASES)
+def test_fast_episode_problem_equals_the_plain_build(movement, variant):
+    gen = ProblemGenerator(Field.grid(5, 4, 3.0), movement, variant)
+    states = [_state(), EpisodeState(7, 0, [19, 3, 14], {1, 2}, 99.5),
+              EpisodeState(3, 0, [8], set(), 40.0)]
+    for st in states * 2:  # the second round re-uses every cached object, atom and fact
+        fast, plain = gen.problem(st), gen.reference_problem(st)
+        assert fast == plain  # UP's equality: kind, objects, fluents, initial values, goals, actions
+        assert {str(k): str(v) for k, v in fast.explicit_initial_values.items()} == \
+            {str(k): str(v) for k, v in plain.explicit_initial_values.items()}
+        assert [str(g) for g in fast.goals] == [str(g) for g in plain.goals]
+        assert [o.name for o in fast.all_objects] == [o.name for o in plain.all_objects]
+
+
+def test_memoised_kind_is_the_computed_kind_and_survives_callers():
+    from unified_planning.model import Problem
+
+    gen = ProblemGenerator(Field.grid(5, 4, 3.0), "direct", "numeric")
+    pb = gen.problem(_state())
+    computed = Problem.kind.fget(pb)
+    assert pb.kind == computed
+    pb.kind.unset_problem_type("SIMPLE_NUMERIC_PLANNING")  # callers modify what they get
+    assert pb.kind == computed
+    copy = pb.clone()
+    assert copy == pb and copy._memo is None

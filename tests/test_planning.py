@@ -203,3 +203,52 @@ def test_siw_finds_a_plan_whenever_symk_proves_one_exists():
         r = Planner(field, engine="siw", movement="grid", fallbacks=(), timeout_s=30).plan(st)
         assert r.status == "solved" and r.goals == goals, (st, r.message)
     assert checked >= 2
+
+
+# ------------------------------------------------------------------ validation on the plan's objects
+def _siw_plan(movement: str, st: EpisodeState):
+    from uavmap.planning import solve_in_process
+
+    pl = Planner(FIELD, engine="siw", movement=movement, fallbacks=())
+    pb = pl.generator("numeric").problem(st)
+    return pb, solve_in_process(pl._instance("siw"), pb, 30).plan
+
+
+@pytest.mark.skipif("siw" not in ENGINES, reason="needs siw")
+def test_validation_on_the_plans_objects_agrees_with_the_whole_problem():
+    from unified_planning.plans import SequentialPlan
+
+    from uavmap.planning import plan_objects, restricted_problem, restriction_is_sound
+
+    st = EpisodeState(position=6, home=0, goals=[19, 3, 15], observed={0}, budget_m=80.0)
+    pb, plan = _siw_plan("grid", st)
+    assert restriction_is_sound(pb)
+    keep = plan_objects(pb, plan)
+    small = restricted_problem(pb, keep)
+    assert len(small.all_objects) < len(pb.all_objects) == FIELD.n_plots
+    assert {o.name for o in small.all_objects} == {o.name for o in keep}
+    bad_plans = [SequentialPlan(plan.actions[:-1]),  # the last goal never covered
+                 SequentialPlan(plan.actions[1:]),  # first action skipped: inapplicable
+                 SequentialPlan(list(plan.actions) + [plan.actions[-1]])]  # observes twice
+    for p in [plan, *bad_plans]:
+        full = validate(pb, p)
+        assert validate(pb, p, restrict_to_plan=True)[:2] == full[:2]
+        assert validate(small, p)[:2] == full[:2]
+    assert validate(pb, plan)[0] and not any(validate(pb, p, True)[0] for p in bad_plans)
+
+
+def test_restriction_is_refused_where_it_could_change_the_verdict(tmp_path):
+    from uavmap.planning import restriction_is_sound
+
+    text = (DOMAIN_DIR / "uav-numeric.pddl").read_text()
+    quantified = text.replace("(at ?p) (not (observed ?p))",
+                              "(at ?p) (not (observed ?p)) (exists (?r - plot) (near ?p ?r))")
+    numeric_forall = text.replace("(forall (?q - plot) (when (near ?p ?q) (covered ?q)))",
+                                  "(forall (?q - plot) (when (near ?p ?q) (increase (flown) 1)))")
+    st = EpisodeState(position=6, home=0, goals=[19], observed=set(), budget_m=80.0)
+    assert restriction_is_sound(ProblemGenerator(FIELD, "grid").problem(st))
+    for i, edited in enumerate((quantified, numeric_forall)):
+        assert edited != text
+        path = tmp_path / f"edited{i}.pddl"
+        path.write_text(edited)
+        assert not restriction_is_sound(ProblemGenerator(FIELD, "grid", domain=path).problem(st))

@@ -418,6 +418,7 @@ class ProblemGenerator:
         self._up: dict[str, Any] | None = None
         self._bases: dict[tuple[int, ...], Any] = {}
         self._objs: dict[int, Any] = {}
+        self._oexps: dict[int, Any] = {}
         self._atoms: dict[tuple[str, tuple[int, ...]], Any] = {}
         self._consts: dict[tuple[type, Any], Any] = {}
         self._facts: dict[tuple[str, tuple[int, ...]], tuple[Any, Any]] = {}
@@ -661,6 +662,14 @@ class ProblemGenerator:
             o = self._objs[plot] = Object(self.name(plot), d["plot"], d["env"])
         return o
 
+    def _object_exp(self, plot: int) -> Any:
+        """The FNode of a plot's object (cached: every new pair fact needs two)."""
+        node = self._oexps.get(plot)
+        if node is None:
+            node = self._oexps[plot] = self._domain()["env"].expression_manager.ObjectExp(
+                self._object(plot))
+        return node
+
     def _atom(self, name: str, *plots: int) -> Any:
         """The FNode ``(name p ...)``, made once per mission and re-used by every episode."""
         key = (name, plots)
@@ -668,7 +677,7 @@ class ProblemGenerator:
         if node is None:
             d = self._domain()
             em = d["env"].expression_manager
-            node = em.FluentExp(d["fluents"][name], [em.ObjectExp(self._object(p)) for p in plots])
+            node = em.FluentExp(d["fluents"][name], [self._object_exp(p) for p in plots])
             self._atoms[key] = node
         return node
 

@@ -6,6 +6,11 @@ seed (:func:`uavmap.pddl.first_episode`), both movement models. Per engine: wall
 reported separately when the engine re-uses it), the plan's metres, and its ratio to the reference:
 SymK's optimum where it finishes within the cap (cost variant: no budget, so a lower bound when the
 budget binds) and, on the direct model, LKH (elkai) on the open tour position -> goals.
+
+Then the bridge's own cost per episode with our engine, old way against new way in the same run
+(:func:`bridge_split`): building the UP problem (``reference_problem``, every expression made anew,
+against ``problem``, from per-mission cached pieces), solving it, validating the plan (on the whole
+problem against the plan's objects only).
 """
 
 from __future__ import annotations
@@ -54,6 +59,58 @@ def lkh_reference(planner: Any, state: Any) -> float:
     path = [nodes[k] for k in order if k != n]
     fly = sum(gen.flight_m(a, b) for a, b in zip(path, path[1:]))
     return fly + len(state.goals) * planner.obs_cost_m
+
+
+def _timed(fn: Any, *args: Any) -> tuple[Any, float]:
+    t = time.perf_counter()
+    out = fn(*args)
+    return out, time.perf_counter() - t
+
+
+def bridge_split(field: Any, movement: str, states: list[Any], engine: str = "siw") -> list[dict[str, Any]]:
+    """Seconds per episode of build / solve / validate, the old way and the new way, side by side.
+
+    Parameters
+    ----------
+    field : Field
+        The field.
+    movement : str
+        The movement model.
+    states : list of EpisodeState
+        The episodes (each is run both ways; the first call of each way warms the caches up and is
+        timed like the others).
+    engine : str
+        An in-process engine (ours).
+
+    Returns
+    -------
+    list of dict
+        One row per way: ``{"movement", "way", "build_s", "solve_s", "validate_s", "total_s",
+        "valid"}`` (means over the episodes; ``valid``: every plan validated).
+    """
+    from uavmap.planning import Planner, solve_in_process, validate
+
+    planner = Planner(field, engine=engine, movement=movement, fallbacks=())
+    gen = planner.generator(planner.variant_for(engine) or "numeric")
+    solver = planner._instance(engine)
+    ways = {"old": (gen.reference_problem, False), "new": (gen.problem, True)}
+    sums = {w: [0.0, 0.0, 0.0] for w in ways}
+    valid = {w: True for w in ways}
+    for st in states:
+        for way, (build, restrict) in ways.items():
+            pb, tb = _timed(build, st)
+            out, ts = _timed(solve_in_process, solver, pb, DEFAULT_CAP_S)
+            tv = 0.0
+            if out.plan is not None:
+                (ok, _, _), tv = _timed(validate, pb, out.plan, restrict)
+                valid[way] = valid[way] and ok
+            for i, x in enumerate((tb, ts, tv)):
+                sums[way][i] += x
+    planner.close()
+    n = max(1, len(states))
+    return [{"movement": movement, "way": w, "build_s": round(s[0] / n, 4),
+             "solve_s": round(s[1] / n, 4), "validate_s": round(s[2] / n, 4),
+             "total_s": round(sum(s) / n, 4), "valid": valid[w]} for w, s in sums.items()]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -105,8 +162,10 @@ def run(args: argparse.Namespace) -> int:
                         row["lkh_m"] = round(refs["lkh"], 1)
         for pl in planners.values():
             pl.close()
+    split = [r for mv in ("direct", "grid") if "siw" in installed
+             for r in bridge_split(episodes[0][0], mv, [st for _, st in episodes])]
     if args.json:
-        print(json.dumps(rows, indent=2))
+        print(json.dumps(rows + [{"kind": "bridge-split", **r} for r in split], indent=2))
         return 0
     print(f"planners: paper field (425 plots), M1, {N_GOALS} goals, budget {BUDGET_M:g} m, "
           f"seeds {seeds}; ratio = cost / reference (SymK optimum, else LKH on direct)")
@@ -120,4 +179,11 @@ def run(args: argparse.Namespace) -> int:
               f"{f(r['seconds'], 8, '.2f')} {f(r.get('again_s'), 8, '.3f')} {f(r['cost_m'], 8, '.1f')} "
               f"{r['goals']:>5} {r['reference'] or '-':>5} {f(r['ref_m'], 8, '.1f')} "
               f"{f(r['ratio'], 6, '.3f')}")
+    if split:
+        print("\nbridge, siw, seconds per episode (old: plain build + whole-problem validation; "
+              "new: cached build + plan-object validation)")
+        print(f"{'movement':<8} {'way':<4} {'build':>7} {'solve':>7} {'validate':>9} {'total':>7} valid")
+        for r in split:
+            print(f"{r['movement']:<8} {r['way']:<4} {r['build_s']:>7.3f} {r['solve_s']:>7.3f} "
+                  f"{r['validate_s']:>9.3f} {r['total_s']:>7.3f} {r['valid']}")
     return 0
