@@ -331,3 +331,13 @@ def test_a_folder_in_use_by_another_campaign_is_refused(tmp_path):
     finally:
         held.close()
     assert run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None).flown == 1
+
+
+def test_use_budget_applies_to_planning_runs_only() -> None:
+    from uavmap.campaign import CampaignSpec
+
+    spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning", "greedy"), use_budget=True)
+    runs = spec.runs()
+    assert {r.label for r in runs} == {"planning@0.6+budget", "greedy"}
+    assert all(r.mission_config().use_budget == (r.strategy == "planning") for r in runs)
+    assert spec.labels() == ["planning@0.6+budget", "greedy"]

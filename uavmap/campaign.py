@@ -92,6 +92,8 @@ class RunSpec:
         TOML file of the field, ``None`` for the paper's 25 x 17 field.
     n_goals : int or None
         Goals per episode (``None``: the mission's default, 5% of the plots).
+    use_budget : bool
+        Planning keeps sampling past coverage while budget remains (``uavmap mission --use-budget``).
     """
 
     model: str
@@ -106,11 +108,12 @@ class RunSpec:
     movement: str = "direct"
     field: str | None = None
     n_goals: int | None = None
+    use_budget: bool = False
 
     @property
     def label(self) -> str:
-        """Strategy with its threshold when it has one (``"planning@0.6"``)."""
-        return self.strategy if self.threshold is None else f"{self.strategy}@{self.threshold:g}"
+        """Strategy with its threshold when it has one (``"planning@0.6"``, ``"planning@0.6+budget"``)."""
+        return strategy_label(self.strategy, self.threshold, self.use_budget)
 
     @property
     def key(self) -> str:
@@ -138,6 +141,7 @@ class RunSpec:
             model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
             planner=self.planner, movement=self.movement, budget_m=self.budget_m,
             cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
+            use_budget=self.use_budget,
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
@@ -174,6 +178,8 @@ class CampaignSpec:
         TOML file of the field (``None``: the paper's 25 x 17 field).
     n_goals : int or None
         Goals per planning episode (``None``: the mission's default).
+    use_budget : bool
+        The planning strategy samples past coverage while budget remains.
     """
 
     models: tuple[str, ...] = MODELS
@@ -189,6 +195,7 @@ class CampaignSpec:
     stop_at: float | None = 0.5
     field: str | None = None
     n_goals: int | None = None
+    use_budget: bool = False
 
     def validate(self) -> CampaignSpec:
         """Check every argument; raise :class:`InputError` naming the first bad one.
@@ -233,7 +240,8 @@ class CampaignSpec:
         """Strategy labels in table order (planning once per threshold)."""
         out: list[str] = []
         for s in self.strategies:
-            out += [f"{s}@{t:g}" for t in self.thresholds] if s == "planning" else [s]
+            out += ([strategy_label(s, t, self.use_budget) for t in self.thresholds]
+                    if s == "planning" else [s])
         return out
 
     def runs(self) -> list[RunSpec]:
@@ -249,7 +257,8 @@ class CampaignSpec:
                                 model=model, cost_model=cost, strategy=strategy, threshold=t,
                                 field_index=i, seed=self.seed + i, budget_m=self.budget_for(strategy),
                                 stop_at=self.stop_at, planner=self.planner, movement=self.movement,
-                                field=self.field, n_goals=self.n_goals))
+                                field=self.field, n_goals=self.n_goals,
+                                use_budget=self.use_budget and strategy == "planning"))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -259,6 +268,13 @@ class CampaignSpec:
         d["field_sha256"] = _file_hash(self.field)
         d["model_sha256"] = {m: _file_hash(m) for m in self.models if m not in MODELS}
         return json.loads(json.dumps(d))  # tuples -> lists: the form read back from campaign.json
+
+
+def strategy_label(strategy: str, threshold: float | None, use_budget: bool = False) -> str:
+    """A strategy's column name: planning carries its threshold, and ``+budget`` with --use-budget."""
+    if threshold is None:
+        return strategy
+    return f"{strategy}@{threshold:g}" + ("+budget" if use_budget else "")
 
 
 def model_name(model: str) -> str:

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from uavmap.campaign import CampaignSpec, Record, model_name
+from uavmap.campaign import CampaignSpec, Record, model_name, strategy_label
 from uavmap.paper_results import paper_value
 
 STYLES = {"planning": "-", "greedy": ":", "greedy-constrained": "--", "static": "-.", "random": (0, (1, 4))}
@@ -62,7 +62,7 @@ def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
     by: dict[tuple[str, str, str], list[Record]] = {}
     for r in records:
         run = r["run"]
-        label = run["strategy"] if run["threshold"] is None else f"{run['strategy']}@{run['threshold']:g}"
+        label = strategy_label(run["strategy"], run["threshold"], run.get("use_budget", False))
         by.setdefault((model_name(run["model"]), run["cost_model"], label), []).append(r)
     out = []
     for m in spec.models:
@@ -77,7 +77,7 @@ def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
 def display_label(spec: CampaignSpec, label: str) -> str:
     """Label shown in tables: ``planning`` alone when there is one threshold."""
     if len(spec.thresholds) == 1 and label.startswith("planning@"):
-        return "planning"
+        return "planning" + ("+budget" if label.endswith("+budget") else "")
     return label
 
 

@@ -39,6 +39,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="end missions at this share of plots observed; 'none' to disable (default 0.5)")
     p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
     p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
+    p.add_argument("--use-budget", action="store_true",
+                   help="planning keeps sampling past coverage while budget remains")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, help="local processes (default: all cores)")
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
@@ -66,6 +68,8 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--field", spec.field]
     if spec.n_goals is not None:
         parts += ["--n", str(spec.n_goals)]
+    if spec.use_budget:
+        parts += ["--use-budget"]
     parts += ["--out", out]
     return " ".join(shlex.quote(p) for p in parts)
 
@@ -88,7 +92,7 @@ def _run(args: argparse.Namespace) -> int:
         planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
         budget_m=float(args.budget),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
-        field=args.field, n_goals=args.n_goals,
+        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget,
     )
     command = command_line(spec, args.out)
     outcome = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, force=args.force,
