@@ -19,9 +19,8 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from planners.task import LinearCondition, LinearExpr, Task, indices
+from planners.task import EPS, LinearCondition, LinearExpr, Task, compare, indices
 
-EPS = 1e-9
 _OPS = {"<=": 0, "<": 1, ">=": 2, ">": 3, "==": 4, "!=": 5}
 _KINDS = {"assign": 0, "increase": 1, "decrease": -1}
 _METRICS = {"plan-length": 0, "action-costs": 1, "final-value": 2}
@@ -232,6 +231,9 @@ class FastTask:
 
 # ----------------------------------------------------------------------------- kernels
 
+_compare = nb.njit(cache=True, inline="always")(compare)
+
+
 @nb.njit(cache=True, inline="always")
 def _popcount(x: np.uint64) -> int:
     x = x - ((x >> np.uint64(1)) & np.uint64(0x5555555555555555))
@@ -256,23 +258,7 @@ def _holds(ids: np.ndarray, lo: int, hi: int, values: np.ndarray, cond_expr: np.
     for j in range(lo, hi):
         c = ids[j]
         v = _expr(cond_expr[c], values, ptr, var, coef, const)
-        op = cond_op[c]
-        if op == 0:
-            if v > EPS:
-                return False
-        elif op == 1:
-            if v >= -EPS:
-                return False
-        elif op == 2:
-            if v < -EPS:
-                return False
-        elif op == 3:
-            if v <= EPS:
-                return False
-        elif op == 4:
-            if abs(v) > EPS:
-                return False
-        elif abs(v) <= EPS:
+        if not _compare(v, cond_op[c]):
             return False
     return True
 

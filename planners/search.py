@@ -40,9 +40,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from planners.fast import FastTask
-from planners.task import LinearCondition, LinearExpr, Task, indices
+from planners.task import EPS, LinearCondition, LinearExpr, Task, compare, indices
 
-EPS = 1e-9
 INF = float("inf")
 _KINDS = {"assign": 0, "increase": 1, "decrease": -1}
 _OPS = {"<=": 0, "<": 1, ">=": 2, ">": 3, "==": 4, "!=": 5}
@@ -69,24 +68,19 @@ def _holds(conds: tuple, values: tuple[float, ...]) -> bool:
         v = const
         for var, coef in terms:
             v += coef * values[var]
-        if op == 0:
-            if v > EPS:
-                return False
-        elif op == 1:
-            if v >= -EPS:
-                return False
-        elif op == 2:
-            if v < -EPS:
-                return False
-        elif op == 3:
-            if v <= EPS:
-                return False
-        elif op == 4:
-            if abs(v) > EPS:
-                return False
-        elif abs(v) <= EPS:
+        if not compare(v, op):
             return False
     return True
+
+
+def _backtrack(nodes: list[tuple], idx: int) -> list[int]:
+    """The actions from the root to node ``idx``; a node is ``(facts, values, g, parent, action)``."""
+    plan = []
+    while nodes[idx][3] >= 0:
+        plan.append(nodes[idx][4])
+        idx = nodes[idx][3]
+    plan.reverse()
+    return plan
 
 
 #: Compiled actions keyed on the (shared) action list of a cached grounding.
@@ -329,12 +323,7 @@ def iw(ct: Compiled, facts: int, values: tuple, g0: float, is_target, k: int = 1
         g, idx = heapq.heappop(heap)
         f, v, _, _, _ = nodes[idx]
         if is_target(f, v):
-            plan = []
-            j = idx
-            while nodes[j][3] >= 0:
-                plan.append(nodes[j][4])
-                j = nodes[j][3]
-            plan.reverse()
+            plan = _backtrack(nodes, idx)
             if stats is not None:
                 stats[0] += expanded
                 stats[1] += generated
@@ -774,13 +763,7 @@ def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int 
         _, g, idx = heapq.heappop(heap)
         f, v, _, _, _ = nodes[idx]
         if ct.is_goal(f, v):
-            plan = []
-            j = idx
-            while nodes[j][3] >= 0:
-                plan.append(nodes[j][4])
-                j = nodes[j][3]
-            plan.reverse()
-            return _Segment(plan, f, v, g)
+            return _Segment(_backtrack(nodes, idx), f, v, g)
         if counter & 255 == 0:
             _check_deadline(deadline)
         if stats is not None:
@@ -830,6 +813,9 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
     SearchResult
         Status, plan (action ids) and cost.
     """
+    from planners.siw import warm_up
+
+    warm_up()  # JIT compilation is not search time: the limit starts once the kernels are ready
     deadline = None if timeout is None else time.perf_counter() + timeout
     if task.unsolvable:
         return SearchResult("unsolvable", complete=True, log=["goal statically false"])

@@ -336,3 +336,26 @@ class Task:
         if len(self.actions) > max_actions:
             lines.append(f"... {len(self.actions) - max_actions} more actions")
         return "\n".join(lines)
+
+
+EPS = 1e-9
+"""Tolerance of numeric comparisons (budgets in metres: far below anything that matters)."""
+
+
+def compare(v: float, op: int) -> bool:
+    """Whether ``v <op> 0`` holds, for the op codes ``<=, <, >=, >, ==, !=`` = ``0..5``.
+
+    Plain Python on purpose: :mod:`planners.fast` compiles this same function with numba, so the
+    interpreted and the compiled searches cannot disagree on a condition.
+    """
+    if op == 0:
+        return v <= EPS
+    if op == 1:
+        return v < -EPS
+    if op == 2:
+        return v >= -EPS
+    if op == 3:
+        return v > EPS
+    if op == 4:
+        return abs(v) <= EPS
+    return abs(v) > EPS
