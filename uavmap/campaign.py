@@ -124,7 +124,7 @@ class RunSpec:
         """JSON-ready fields (an infinite budget is ``"inf"``)."""
         d = dataclasses.asdict(self)
         d["budget_m"] = _json_float(self.budget_m)
-        return json.loads(json.dumps(d))
+        return json.loads(json.dumps(_drop_new_defaults(d)))
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> RunSpec:
@@ -263,7 +263,7 @@ class CampaignSpec:
 
     def manifest(self) -> dict[str, Any]:
         """The arguments as JSON, with a content hash of the field and model files."""
-        d = dataclasses.asdict(self)
+        d = _drop_new_defaults(dataclasses.asdict(self))
         d["budget_m"] = _json_float(self.budget_m)
         d["field_sha256"] = _file_hash(self.field)
         d["model_sha256"] = {m: _file_hash(m) for m in self.models if m not in MODELS}
@@ -293,6 +293,15 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
         raise InputError(f"unknown value {v!r} (known: {', '.join(known)})", field=option)
     if len(set(values)) != len(values):
         raise InputError("values repeat", field=option)
+
+
+NEWER_OPTIONS = {"use_budget": False}
+"""Options added after the first campaigns were run, with their default: left out of a run's or a
+manifest's JSON while at that default, so the folders of earlier campaigns still match."""
+
+
+def _drop_new_defaults(d: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in d.items() if not (k in NEWER_OPTIONS and v == NEWER_OPTIONS[k])}
 
 
 def _json_float(x: float) -> float | str:
