@@ -278,4 +278,4 @@ def test_speedup_runs_faster_than_real_time(link: tuple[MavlinkSim, Any]) -> Non
     sim, _c = link
     t0, s0 = time.monotonic(), sim.t_sim
     time.sleep(0.5)
-    assert (sim.t_sim - s0) / (time.monotonic() - t0) > 5.0  # asked 20x; noisy machines lag
+    assert (sim.t_sim - s0) / (time.monotonic() - t0) == pytest.approx(20.0, rel=0.15)
