@@ -147,8 +147,8 @@ def neighbourhoods(mrf: PairwiseMRF, radius_m: float = DEFAULT_RADIUS_M, window_
 
 def _lattice_hoods(f: Field, radius_m: float, window_m: float) -> Neighbourhoods:
     reach = int(np.floor(window_m / f.plot_size + 1e-9))
-    dc, dr = np.meshgrid(np.arange(-reach, reach + 1), np.arange(-reach, reach + 1))
-    dc, dr = dc.ravel(), dr.ravel()
+    grid_c, grid_r = np.meshgrid(np.arange(-reach, reach + 1), np.arange(-reach, reach + 1))
+    dc, dr = grid_c.ravel(), grid_r.ravel()
     dist = f.plot_size * np.hypot(dc, dr)
     keep = dist <= window_m + 1e-9
     dc, dr, dist = dc[keep], dr[keep], dist[keep]

@@ -41,6 +41,7 @@ from uavmap.strategies import (
     StaticStrategy,
     Step,
     Strategy,
+    plot_xy,
     travel_cost,
     travel_path,
 )
@@ -415,12 +416,12 @@ class Executor:
                 episode, start, eps = pending
                 pending = None
             else:
-                episode = self.strategy.next_episode(m)
-                if episode is None:
+                chosen = self.strategy.next_episode(m)
+                if chosen is None:
                     reason = "no step fits the remaining budget" if self.any_plot_left() else \
                         "nothing left worth observing"
                     break
-                start, eps = 0, 0.0
+                episode, start, eps = chosen, 0, 0.0
                 if m.config.strategy == "planning" and episode.source != "greedy-fallback":
                     m.replans += 1
                 m.log("episode", source=episode.source, goals=episode.goals,
@@ -479,7 +480,7 @@ class Executor:
     def goto(self, step: Step, index: int) -> bool:
         """Fly to a plot if the budget still allows coming home from it; ``False`` if not."""
         m = self.m
-        target = tuple(float(v) for v in m.field.centers[step.plot])
+        target = plot_xy(m.field, step.plot)
         legs = travel_path(m.field, m.config.movement, m.position_xy, step.plot)
         cost = sum(travel_cost(m.field, m.config.movement, a, b)
                    for a, b in zip([m.position_xy] + legs, legs))

@@ -81,7 +81,7 @@ def plot_flight(result: MissionResult, path: Path) -> Path:
     if len(pts) > 1:
         segs = np.stack([pts[:-1], pts[1:]], axis=1)
         shade = np.linspace(0.25, 1.0, len(segs))
-        lc = LineCollection(segs, colors=[(0.1, 0.1, 0.5, a) for a in shade], linewidths=1.4)
+        lc = LineCollection(list(segs), colors=[(0.1, 0.1, 0.5, a) for a in shade], linewidths=1.4)
         ax.add_collection(lc)
     obs = result.field.centers[np.array(result.observed, dtype=np.int64)] if result.observed else \
         np.zeros((0, 2))

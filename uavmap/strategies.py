@@ -78,9 +78,15 @@ class Strategy(ABC):
 
 
 # ---------------------------------------------------------------------------------------- helpers
+def plot_xy(field: Field, plot: int) -> tuple[float, float]:
+    """Centre of a plot as a plain ``(x, y)`` pair of floats."""
+    x, y = field.centers[plot]
+    return float(x), float(y)
+
+
 def travel_path(field: Field, movement: str, a_xy: tuple[float, float], b: int) -> list[tuple[float, float]]:
     """Waypoints from point ``a_xy`` to plot ``b``: straight (``direct``) or an L along the grid."""
-    bx, by = (float(v) for v in field.centers[b])
+    bx, by = plot_xy(field, b)
     if movement == "grid" and not (math.isclose(a_xy[0], bx) or math.isclose(a_xy[1], by)):
         return [(bx, a_xy[1]), (bx, by)]
     return [(bx, by)]
@@ -215,8 +221,8 @@ def lattice_tours(field: Field) -> list[list[int]]:
 
 def tour_cost(m: MissionState, tour: list[int]) -> float:
     """Energy of flying ``tour`` from the current position, observing each plot, then home."""
-    pts = [m.position_xy] + [tuple(float(v) for v in m.field.centers[p]) for p in tour] + [m.home_xy]
-    legs = sum(travel_cost(m.field, m.config.movement, a, b) for a, b in zip(pts, pts[1:]))
+    pts = [m.position_xy] + [plot_xy(m.field, p) for p in tour] + [m.home_xy]
+    legs = sum((travel_cost(m.field, m.config.movement, a, b) for a, b in zip(pts, pts[1:])), 0.0)
     return legs + m.obs_cost_m * len(tour)
 
 

@@ -176,7 +176,7 @@ def auc(grid: np.ndarray, values: np.ndarray, horizon: float) -> float:
     g, v = grid[mask], values[mask]
     if len(g) < 2 or g[-1] <= 0:
         return float(v[0]) if len(v) else math.nan
-    return float(np.trapezoid(v, g) / g[-1]) if hasattr(np, "trapezoid") else float(np.trapz(v, g) / g[-1])
+    return float(np.trapezoid(v, g) / g[-1])
 
 
 # ---------------------------------------------------------------------------------------------- table

@@ -11,6 +11,7 @@ import argparse
 import json
 import statistics
 import time
+from typing import Any
 
 from uavmap.mission import MissionConfig, run_mission
 
@@ -23,7 +24,7 @@ def run(args: argparse.Namespace) -> int:
     t = time.perf_counter()
     run_mission(MissionConfig(seed=0, budget_m=300.0))
     cold = time.perf_counter() - t
-    rows = []
+    rows: list[dict[str, Any]] = []
     for strategy, planner, cost_model in ROWS:
         results = [run_mission(MissionConfig(seed=s, strategy=strategy, planner=planner or "siw",
                                              cost_model=cost_model)) for s in seeds]

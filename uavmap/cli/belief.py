@@ -11,6 +11,7 @@ import argparse
 import json
 import math
 from pathlib import Path
+from typing import Any
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -113,7 +114,7 @@ def _fields(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("fields") / f"{Path(args.model).stem.lower()}.npz"
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
-        extra = {}
+        extra: dict[str, Any] = {}
         if mrf.field is not None:
             extra = {"cols": mrf.field.cols, "rows": mrf.field.rows, "plot_size": mrf.field.plot_size}
         np.savez_compressed(out, maps=maps.astype(np.int16), model=args.model, seed=args.seed,
