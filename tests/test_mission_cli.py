@@ -107,3 +107,19 @@ def test_truncated_journal_line_is_tolerated(small_field: Path, tmp_path: Path) 
     journal.write_text("".join(cut[:8]) + cut[8][: len(cut[8]) // 2])
     p = run_cli("mission", "--resume", str(journal), "--json", "--quiet")
     assert p.returncode == 0, p.stderr
+
+
+def test_rerun_keeps_a_finished_journal_and_refuses_an_unfinished_one(small_field: Path,
+                                                                       tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    args = ("mission", "--field", str(small_field), "--budget", "80", "--out", str(out), "--quiet")
+    assert run_cli(*args).returncode == 0
+    first = (out / "journal.jsonl").read_bytes()
+    assert run_cli(*args).returncode == 0
+    assert (out / "journal.1.jsonl").read_bytes() == first
+    lines = (out / "journal.jsonl").read_text().splitlines(keepends=True)
+    (out / "journal.jsonl").write_text("".join(lines[:-1]))  # as if killed before its end
+    cut = (out / "journal.jsonl").read_bytes()
+    p = run_cli(*args)
+    assert p.returncode == 2 and "--resume" in p.stderr and "Traceback" not in p.stderr
+    assert (out / "journal.jsonl").read_bytes() == cut

@@ -156,10 +156,26 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _refuse_existing_journal(path: str) -> None:
-    """A new mission never appends to someone else's journal."""
+    """A new mission never appends to another mission's journal.
+
+    The journal of a finished mission is kept beside as ``NAME.1.jsonl`` (``.2``, ...) so re-running a
+    command works; an unfinished one is refused: it can be resumed and must not be lost.
+    """
     from pathlib import Path
 
+    from uavmap.journal import read_journal
+
     p = Path(path)
-    if p.exists() and p.stat().st_size > 0:
-        raise InputError("a journal already exists here: resume it with --resume, or choose "
-                         "another --out/--journal", p)
+    if not p.exists() or p.stat().st_size == 0:
+        return
+    try:
+        finished = read_journal(p)[-1]["event"] == "end"
+    except InputError:
+        finished = False
+    if not finished:
+        raise InputError("an unfinished mission's journal is here: resume it with --resume, or "
+                         "choose another --out/--journal", p)
+    n = 1
+    while (kept := p.with_name(f"{p.stem}.{n}{p.suffix}")).exists():
+        n += 1
+    p.rename(kept)
