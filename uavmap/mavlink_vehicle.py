@@ -442,6 +442,14 @@ class MavlinkVehicle(Vehicle):
             self.log(f"arming refused, retrying: {reason}")
             time.sleep(0.25)
 
+    def _taking_off(self) -> bool:
+        """Whether the vehicle reports it is climbing or flying (its take-off was accepted)."""
+        link = self._require_link()
+        m = link.mavutil.mavlink
+        s = link.state
+        return s.armed and (s.rel_alt > 0.2 or s.landed_state in (m.MAV_LANDED_STATE_TAKEOFF,
+                                                                   m.MAV_LANDED_STATE_IN_AIR))
+
     def _get_airborne(self) -> None:
         """GUIDED, armed and at flight height, from wherever the vehicle is now."""
         link = self._require_link()
@@ -455,8 +463,8 @@ class MavlinkVehicle(Vehicle):
                 self._arm()
             for _ in range(10):
                 result = self.command(m.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, self.alt_m)
-                if result == m.MAV_RESULT_ACCEPTED:
-                    break
+                if result == m.MAV_RESULT_ACCEPTED or self._taking_off():
+                    break  # an ACK lost on a lossy link: a repeat is denied once the climb began
                 if not s.armed:
                     self._arm()
                 time.sleep(0.1)
