@@ -110,6 +110,12 @@ class FastTask:
         ce_eff_ptr = [0]
         cost_const = np.zeros(n)
         cost_expr = np.full(n, -1, np.int64)
+        def add_effects(effects: list) -> None:
+            for e in effects:
+                eff_var.append(e.var)
+                eff_kind.append(_KINDS[e.kind])
+                eff_expr.append(exprs.add(e.expr))
+
         for i, a in enumerate(acts):
             self.pre[i] = self.pack(a.pre)
             self.neg[i] = self.pack(a.neg_pre)
@@ -117,19 +123,13 @@ class FastTask:
             self.dele[i] = self.pack(a.delete)
             npre_ids.extend(cond(c) for c in a.numeric_pre)
             npre_ptr.append(len(npre_ids))
-            for e in a.numeric_eff:
-                eff_var.append(e.var)
-                eff_kind.append(_KINDS[e.kind])
-                eff_expr.append(exprs.add(e.expr))
+            add_effects(a.numeric_eff)
             eff_ptr.append(len(eff_var))
             for ce in a.conditional:
                 ce_bits.append((ce.pos, ce.neg, ce.add, ce.delete))
                 ce_npre_ids.extend(cond(c) for c in ce.numeric_pre)
                 ce_npre_ptr.append(len(ce_npre_ids))
-                for e in ce.numeric_eff:
-                    eff_var.append(e.var)
-                    eff_kind.append(_KINDS[e.kind])
-                    eff_expr.append(exprs.add(e.expr))
+                add_effects(ce.numeric_eff)
                 ce_eff_ptr.append(len(eff_var))
             ce_ptr.append(len(ce_bits))
             cost_const[i] = a.cost

@@ -54,25 +54,25 @@ class _Tokens:
         self.pos += 1
         return tok
 
-    def int(self, what: str, lo: int = 0, hi: int | None = None) -> int:
+    def _number(self, what: str, kind: type, noun: str) -> tuple[int, int | float]:
+        """The next token as ``kind``, with the line it stands on."""
         line = self.line()
         tok = self.next(what)
         try:
-            v = int(tok)
+            return line, kind(tok)
         except ValueError:
-            raise InputError(f"expected {what} (an integer), got {tok!r}", self.path, line) from None
+            raise InputError(f"expected {what} ({noun}), got {tok!r}", self.path, line) from None
+
+    def int(self, what: str, lo: int = 0, hi: int | None = None) -> int:
+        line, v = self._number(what, int, "an integer")
         if v < lo or (hi is not None and v > hi):
             rng = f"{lo}..{hi}" if hi is not None else f">= {lo}"
             raise InputError(f"{what} must be {rng}, got {v}", self.path, line)
-        return v
+        return int(v)
 
     def float(self, what: str) -> float:
-        line = self.line()
-        tok = self.next(what)
-        try:
-            v = float(tok)
-        except ValueError:
-            raise InputError(f"expected {what} (a number), got {tok!r}", self.path, line) from None
+        line, v = self._number(what, float, "a number")
+        tok = f"{v:g}"
         if not np.isfinite(v):
             raise InputError(f"{what} is {tok}: potentials must be finite", self.path, line)
         if v < 0:
