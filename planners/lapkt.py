@@ -9,21 +9,19 @@ writes a ``log`` file in the cwd). Its default grounder is Tarski, which needs
 ``clingo`` for reachability. LAPKT ignores action costs: its plans minimise
 nothing in particular and its "cost" is the plan length.
 
-:meth:`LapktEngine.solve_files` skips UP's PDDL writer for files already on disk.
+For PDDL files already on disk, uavmap's runner (``uavmap.planning.runners.solve_files``) calls
+:meth:`_get_cmd` and :meth:`_result_status` directly, skipping UP's PDDL writer, as it does for
+every :class:`~unified_planning.engines.PDDLPlanner`.
 """
 
 from __future__ import annotations
 
 import os
 import sys
-import tempfile
-import time
 from typing import Any
 
-from unified_planning.engines import Credits, PDDLPlanner, PlanGenerationResult
+from unified_planning.engines import Credits, PDDLPlanner
 from unified_planning.engines import PlanGenerationResultStatus as Status
-from unified_planning.engines.pddl_planner import run_command
-from unified_planning.engines.results import LogLevel, LogMessage
 from unified_planning.model import ProblemKind
 
 _RUNNER = (
@@ -109,41 +107,6 @@ class LapktEngine(PDDLPlanner):
         if retval != 0:
             return Status.INTERNAL_ERROR
         return Status.UNSOLVABLE_INCOMPLETELY
-
-    def solve_files(self, problem: Any, domain_file: str, problem_file: str,
-                    timeout: float | None = None) -> PlanGenerationResult:
-        """Run LAPKT on PDDL files already written, mapping the plan onto ``problem``.
-
-        Parameters
-        ----------
-        problem : unified_planning.model.Problem
-            The problem the files describe (same action and object names).
-        domain_file, problem_file : str
-            PDDL files.
-        timeout : float or None
-            Seconds.
-
-        Returns
-        -------
-        PlanGenerationResult
-            As :meth:`solve` would, without UP's PDDL writer.
-        """
-        names = {a.name.lower(): a for a in problem.actions}
-        names.update({o.name.lower(): o for o in problem.all_objects})
-        with tempfile.TemporaryDirectory() as tmp:
-            plan_file = os.path.join(tmp, "plan.txt")
-            cmd = self._get_cmd(domain_file, problem_file, plan_file)
-            t0 = time.time()
-            timed_out, (out, err), retval = run_command(self, cmd, timeout=timeout)
-            logs = [LogMessage(LogLevel.INFO, "".join(out)), LogMessage(LogLevel.ERROR, "".join(err))]
-            plan = None
-            if os.path.isfile(plan_file):
-                plan = self._plan_from_file(problem, plan_file, lambda n: names[n.lower()])
-            metrics = {"engine_internal_time": str(time.time() - t0)}
-        if timed_out and plan is None:
-            return PlanGenerationResult(Status.TIMEOUT, None, self.name, metrics, logs)
-        return PlanGenerationResult(self._result_status(problem, plan, retval, logs), plan, self.name,
-                                    metrics, logs)
 
 
 class LapktSIWEngine(LapktEngine):

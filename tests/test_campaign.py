@@ -27,10 +27,10 @@ from uavmap.campaign import (
     load_campaign,
     run_campaign,
 )
+from uavmap.campaign.paper_results import paper_tables, paper_value
+from uavmap.campaign.tables import checkpoint_means, group_records, write_report
 from uavmap.cli import main
 from uavmap.errors import InputError
-from uavmap.paper_results import paper_tables, paper_value
-from uavmap.tables import checkpoint_means, group_records, write_report
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = Path("/work/shared/paper/albore2015-online-replanning-uav-crop-mapping.txt")

@@ -38,11 +38,12 @@ def test_lapkt_engines_solve_and_validate(engine, domain, problem):
 
 def test_solve_files_skips_writer():
     from planners.lapkt import LapktSIWEngine
+    from uavmap.planning.runners import solve_files
 
     d, q = DATA / "uav_cost_domain.pddl", DATA / "direct_cost.pddl"
     p = PDDLReader().parse_problem(str(d), str(q))
-    res = LapktSIWEngine().solve_files(p, str(d), str(q), timeout=60)
-    assert res.status == Status.SOLVED_SATISFICING and _valid(p, res.plan)
+    out = solve_files(LapktSIWEngine(), p, d, q, timeout=60)
+    assert out.status == "solved" and _valid(p, out.plan)
 
 
 def test_numeric_problem_not_supported():

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from uavmap.journal import read_journal
 from uavmap.mission import MissionConfig, run_mission
-from uavmap.strategies import STRATEGIES
+from uavmap.mission.journal import read_journal
+from uavmap.mission.strategies import STRATEGIES
 
 BUDGET = 260.0
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from uavmap.journal import read_journal
+from uavmap.mission.journal import read_journal
 
 UAVMAP = [sys.executable, "-m", "uavmap"]
 

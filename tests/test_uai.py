@@ -6,8 +6,9 @@ import pytest
 from uavmap.belief import Belief
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.mrf import load_model, m2
-from uavmap.uai import read_evid, read_uai, write_evid, write_uai
+from uavmap.mrf import m2
+from uavmap.readwrite import load_model
+from uavmap.readwrite.uai import read_evid, read_uai, write_evid, write_uai
 
 TINY = "MARKOV\n3\n2 2 2\n3\n1 0\n2 0 1\n2 2 1\n\n2\n0.4 0.6\n\n4\n1 2 3 4\n\n4\n2 1 1 2\n"
 

@@ -4,10 +4,12 @@ A :class:`PairwiseMRF` is the joint law ``P(x) ∝ prod_i f_i(x_i) prod_(i,j) f_
 variables with ``K`` classes ``0..K-1`` (the paper's ``1..K`` minus one). It is plain data: unary
 potentials ``(N, K)``, an edge list ``(E, 2)`` and one ``(K, K)`` pairwise table per edge, so a grid is
 a special case and any graph (a masked field, a UAI file) is another. Inference lives elsewhere
-(:mod:`uavmap.belief`), sampling in :mod:`uavmap.sampling`, the UAI format in :mod:`uavmap.uai`.
+(:mod:`uavmap.belief`), sampling in :mod:`uavmap.sampling`, files in :mod:`uavmap.readwrite`.
 
-Models come from presets (:func:`m1`, :func:`m2`), from a TOML file (:func:`model_from_toml`), from a
-pgmpy ``DiscreteMarkovNetwork`` (:func:`from_pgmpy`) or from a UAI file; :func:`load_model` picks by name.
+Models come from presets (:func:`m1`, :func:`m2`, :func:`preset`) or from files and pgmpy networks
+(:mod:`uavmap.readwrite`: TOML, UAI, pgmpy ``DiscreteMarkovNetwork``; ``load_model`` picks by name).
+Those readers are re-exported here for old callers (``uavmap.mrf.to_pgmpy`` still works), lazily,
+so this module never imports them.
 
 Examples
 --------
@@ -19,18 +21,17 @@ Examples
 
 from __future__ import annotations
 
+import importlib
 import math
-import re
 from dataclasses import dataclass
 from dataclasses import field as dc_field
 from functools import cached_property
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from uavmap.errors import InputError
-from uavmap.field import Field, field_from_dict, paper_field, read_toml
+from uavmap.field import Field, paper_field
 
 PRESETS = ("M1", "M2")
 """Names :func:`load_model` accepts as presets (case-insensitive)."""
@@ -236,290 +237,6 @@ def preset(name: str, field: Field | None = None, **params: Any) -> PairwiseMRF:
     raise InputError(f"unknown preset {name!r} (known: {', '.join(PRESETS)})", field="model.preset")
 
 
-# ---------------------------------------------------------------------- TOML
-_PRESET_KEYS = {"M1": {"beta": float, "classes": int}, "M2": {"beta_t": float, "beta_o": float,
-                                                             "classes": int, "tillage": str}}
-
-
-def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
-                    text: str | None = None) -> PairwiseMRF:
-    """Build a model from a ``[model]`` table over ``field`` (see :func:`model_from_toml` for keys)."""
-
-    def err(msg: str, key: str) -> InputError:
-        return InputError(msg, source, _key_line(text, "model", key), f"model.{key}")
-
-    name = str(d.get("name", d.get("preset", "model")))
-    if "preset" in d:
-        p = str(d["preset"]).upper()
-        if p not in _PRESET_KEYS:
-            raise err(f"unknown preset {d['preset']!r} (known: {', '.join(PRESETS)})", "preset")
-        params: dict[str, Any] = {}
-        for key, value in d.items():
-            if key in ("preset", "name"):
-                continue
-            if key not in _PRESET_KEYS[p]:
-                raise err(f"unknown key for preset {p} (known: {', '.join(_PRESET_KEYS[p])})", key)
-            want = _PRESET_KEYS[p][key]
-            ok = isinstance(value, want) or (want is float and isinstance(value, int))
-            if not ok or isinstance(value, bool):
-                raise err(f"must be a {want.__name__}, got {value!r}", key)
-            params["k" if key == "classes" else key] = value
-        try:
-            mrf = preset(p, field, **params)
-        except InputError as e:
-            key = (e.field or "model.x").split(".")[-1]
-            raise InputError(e.message, source, _key_line(text, "model", key), e.field) from None
-        return PairwiseMRF(mrf.unary, mrf.edges, mrf.pairwise, field, name, source)
-
-    known = {"name", "classes", "unary", "pairwise", "pairwise_x", "pairwise_y"}
-    for key in d:
-        if key not in known:
-            raise err(f"unknown key (known: preset, {', '.join(sorted(known))})", key)
-    if "classes" not in d:
-        raise InputError("give a preset or the number of classes", source, None, "model.classes")
-    k = d["classes"]
-    if not isinstance(k, int) or isinstance(k, bool) or k < 2:
-        raise err(f"classes must be an integer >= 2, got {k!r}", "classes")
-    n = field.n_plots
-    unary = np.ones((n, k))
-    if "unary" in d:
-        u = _table(d["unary"], "unary", err)
-        if u.shape == (k,):
-            unary = np.broadcast_to(u, (n, k)).copy()
-        elif u.shape == (n, k):
-            unary = u
-        else:
-            raise err(f"unary must be a list of {k} numbers or {n} lists of {k}, got shape {u.shape}",
-                      "unary")
-    tables = {}
-    for key in ("pairwise", "pairwise_x", "pairwise_y"):
-        if key in d:
-            t = _table(d[key], key, err)
-            if t.shape != (k, k):
-                raise err(f"must be a {k} x {k} table, got shape {t.shape}", key)
-            tables[key] = t
-    if "pairwise" in tables and len(tables) > 1:
-        raise err("give pairwise, or pairwise_x and pairwise_y, not both", "pairwise")
-    if "pairwise" in tables:
-        pairwise = np.broadcast_to(tables["pairwise"], (len(field.edges), k, k)).copy()
-    elif len(tables) == 2:
-        along_x = (field.edge_axis == 0)[:, None, None]
-        pairwise = np.where(along_x, tables["pairwise_x"], tables["pairwise_y"])
-    else:
-        raise InputError("give pairwise (a K x K table) or both pairwise_x and pairwise_y", source,
-                         None, "model.pairwise")
-    return PairwiseMRF(unary, field.edges, pairwise, field, name, source)
-
-
-def _table(value: Any, key: str, err: Any) -> np.ndarray:
-    try:
-        arr = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise err("must be a list (of lists) of numbers", key) from None
-    if not np.all(np.isfinite(arr)):
-        raise err("contains NaN or infinity", key)
-    if np.any(arr < 0):
-        raise err("potentials must be non-negative", key)
-    return arr
-
-
-def _key_line(text: str | None, table: str, key: str) -> int | None:
-    """Best-effort 1-based line of ``key = ...`` inside ``[table]`` of a TOML text."""
-    if text is None:
-        return None
-    current = None
-    for n, line in enumerate(text.splitlines(), 1):
-        s = line.strip()
-        m = re.match(r"^\[\s*([^\]]+?)\s*\]", s)
-        if m:
-            current = m.group(1)
-        elif current == table and re.match(rf"^{re.escape(key)}\s*=", s):
-            return n
-    return None
-
-
-def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF:
-    """Read a model from a TOML file with a ``[field]`` and an optional ``[model]`` table.
-
-    ``[field]`` is what :func:`uavmap.field.load_field` reads (it may be omitted if ``field`` is
-    given). ``[model]`` is either a preset, ``preset = "M1"`` (keys ``beta``, ``classes``) or
-    ``preset = "M2"`` (``beta_t``, ``beta_o``, ``classes``, ``tillage = "x" | "y"``), or your own
-    potentials (values, not logs, non-negative): ``classes = K``; ``unary`` a list of K numbers
-    (every plot) or N lists of K; ``pairwise`` a K x K table for every edge, or ``pairwise_x`` and
-    ``pairwise_y`` for edges along x and along y. Without ``[model]`` the model is M1.
-    """
-    p = Path(path)
-    data = read_toml(p)
-    text = p.read_text()
-    if "field" in data:
-        if not isinstance(data["field"], dict):
-            raise InputError("[field] must be a table", p, _key_line(text, "", "field"), "field")
-        field = field_from_dict(data["field"], str(p))
-    elif field is None:
-        raise InputError("no [field] table", p)
-    model = data.get("model", {"preset": "M1"})
-    if not isinstance(model, dict):
-        raise InputError("[model] must be a table", p, None, "model")
-    return model_from_dict(model, field, str(p), text)
-
-
-def model_to_toml(mrf: PairwiseMRF) -> str:
-    """A TOML text (``[field]`` + ``[model]``) that :func:`model_from_toml` reads back.
-
-    Needs a field whose edges carry at most two distinct tables, one per axis, and a shared unary
-    (the case of every preset); other models are better written as UAI (:mod:`uavmap.uai`).
-    """
-    if mrf.field is None:
-        raise InputError("a model without a field cannot be written as TOML; write UAI instead")
-    f = mrf.field
-    lines = ["[field]"]
-    for key, value in f.to_dict().items():
-        if key != "geo":
-            lines.append(f"{key} = {_toml_value(value)}")
-    if f.geo is not None:
-        lines += ["", "[field.geo]", f"lat = {f.geo.lat!r}", f"lon = {f.geo.lon!r}",
-                  f"heading = {f.geo.heading_deg!r}", f"alt = {f.geo.alt_m!r}"]
-    lines += ["", "[model]", f"name = {_toml_value(mrf.name)}", f"classes = {mrf.n_classes}"]
-    if np.allclose(mrf.unary, mrf.unary[0]):
-        lines.append(f"unary = {_toml_value(mrf.unary[0].tolist())}")
-    else:
-        lines.append(f"unary = {_toml_value(mrf.unary.tolist())}")
-    axis = f.edge_axis
-    tx = mrf.pairwise[axis == 0]
-    ty = mrf.pairwise[axis == 1]
-    if (len(tx) and not np.allclose(tx, tx[0])) or (len(ty) and not np.allclose(ty, ty[0])):
-        raise InputError("edge potentials differ within an axis: write the model as UAI instead")
-    if len(tx) and len(ty) and not np.allclose(tx[0], ty[0]):
-        lines.append(f"pairwise_x = {_toml_value(tx[0].tolist())}")
-        lines.append(f"pairwise_y = {_toml_value(ty[0].tolist())}")
-    else:
-        lines.append(f"pairwise = {_toml_value((tx if len(tx) else ty)[0].tolist())}")
-    return "\n".join(lines) + "\n"
-
-
-def _toml_value(v: Any) -> str:
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return repr(v)
-    if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    return str(v)
-
-
-# ---------------------------------------------------------------------- pgmpy
-def var_name(i: int) -> str:
-    """The pgmpy/UAI-style name of variable ``i``."""
-    return f"x{i}"
-
-
-def to_pgmpy(mrf: PairwiseMRF) -> Any:
-    """A pgmpy ``DiscreteMarkovNetwork`` with one unary factor per variable and one per edge.
-
-    Variables are named ``x0 .. x{N-1}`` (:func:`var_name`); states are ``0..K-1``.
-    """
-    from pgmpy.factors.discrete import DiscreteFactor
-    from pgmpy.models import DiscreteMarkovNetwork
-
-    names = [var_name(i) for i in range(mrf.n_vars)]
-    net = DiscreteMarkovNetwork()
-    net.add_nodes_from(names)
-    net.add_edges_from([(names[i], names[j]) for i, j in mrf.edges.tolist()])
-    k = mrf.n_classes
-    factors = [DiscreteFactor([names[i]], [k], mrf.unary[i]) for i in range(mrf.n_vars)]
-    factors += [DiscreteFactor([names[i], names[j]], [k, k], mrf.pairwise[e])
-                for e, (i, j) in enumerate(mrf.edges.tolist())]
-    net.add_factors(*factors)
-    return net
-
-
-def from_pgmpy(net: Any, field: Field | None = None, name: str = "pgmpy") -> PairwiseMRF:
-    """A :class:`PairwiseMRF` from a pgmpy ``DiscreteMarkovNetwork`` (or anything with ``nodes()``
-    and ``get_factors()``).
-
-    Variable ``i`` is the ``i``-th node in ``net.nodes()`` order. Factors over one or two variables
-    are multiplied into the unary and pairwise tables; every variable must have the same
-    cardinality K.
-
-    Raises
-    ------
-    InputError
-        On factors over three or more variables, or mixed cardinalities.
-    """
-    nodes = list(net.nodes())
-    if not nodes:
-        raise InputError("the pgmpy network has no variables")
-    index = {v: i for i, v in enumerate(nodes)}
-    factors = net.get_factors()
-    cards: dict[Any, int] = {}
-    for f in factors:
-        for v, c in zip(f.variables, f.cardinality):
-            if v not in index:
-                raise InputError(f"a factor names {v!r}, which is not a node of the network")
-            cards[v] = int(c)
-    ks = set(cards.values())
-    if len(ks) > 1:
-        raise InputError(f"variables have different cardinalities {sorted(ks)}; uavmap needs one K")
-    if not ks:
-        raise InputError("the pgmpy network has no factors")
-    k = ks.pop()
-    unary = np.ones((len(nodes), k))
-    pair: dict[tuple[int, int], np.ndarray] = {}
-    for f in factors:
-        vals = np.asarray(f.values, dtype=np.float64)
-        idx = [index[v] for v in f.variables]
-        if len(idx) == 1:
-            unary[idx[0]] *= vals
-        elif len(idx) == 2:
-            i, j = idx
-            if i > j:
-                i, j, vals = j, i, vals.T
-            pair[(i, j)] = pair.get((i, j), np.ones((k, k))) * vals
-        else:
-            raise InputError(f"factor over {list(f.variables)} has {len(idx)} variables; "
-                             "uavmap models are pairwise")
-    for u, v in net.edges():
-        i, j = sorted((index[u], index[v]))
-        pair.setdefault((i, j), np.ones((k, k)))
-    keys = sorted(pair)
-    edges = np.array(keys, dtype=np.int64).reshape(-1, 2)
-    pairwise = np.array([pair[key] for key in keys]).reshape(-1, k, k)
-    return PairwiseMRF(unary, edges, pairwise, field, name)
-
-
-# ---------------------------------------------------------------------- one entry point
-def load_model(spec: str, field: Field | None = None) -> PairwiseMRF:
-    """A model from a preset name, a TOML file or a UAI file.
-
-    Parameters
-    ----------
-    spec : str
-        ``"M1"`` / ``"M2"`` (on ``field``, or the paper's field), a ``.toml`` file with ``[field]``
-        and ``[model]`` (:func:`model_from_toml`), or a ``.uai`` file (:func:`uavmap.uai.read_uai`).
-    field : Field, optional
-        Field for presets, or for a TOML file without ``[field]``.
-
-    Raises
-    ------
-    InputError
-        If ``spec`` is none of these, or the file is bad.
-    """
-    if spec.upper() in PRESETS:
-        return preset(spec, field)
-    p = Path(spec)
-    suffix = p.suffix.lower()
-    if suffix == ".uai":
-        from uavmap.uai import read_uai
-
-        mrf = read_uai(p)
-        return mrf.with_field(field) if field is not None else mrf
-    if suffix == ".toml":
-        return model_from_toml(p, field)
-    raise InputError(f"unknown model {spec!r}: give a preset ({', '.join(PRESETS)}), a .toml or a .uai file")
-
-
 @dataclass(frozen=True)
 class MessageGraph:
     """The directed-message layout of a model's graph, shared by the LBP, gain and Gibbs kernels.
@@ -547,3 +264,22 @@ class MessageGraph:
         np.cumsum(counts, out=ptr[1:])
         msg_out = out[order].astype(np.int64)
         return cls(ptr, dst[order].astype(np.int64), (msg_out ^ 1).astype(np.int64), msg_out)
+
+
+_MOVED = {
+    "load_model": "uavmap.readwrite",
+    "model_from_dict": "uavmap.readwrite.toml_model",
+    "model_from_toml": "uavmap.readwrite.toml_model",
+    "model_to_toml": "uavmap.readwrite.toml_model",
+    "to_pgmpy": "uavmap.readwrite.pgmpy_model",
+    "from_pgmpy": "uavmap.readwrite.pgmpy_model",
+    "var_name": "uavmap.readwrite.pgmpy_model",
+}
+"""Readers and writers that moved to :mod:`uavmap.readwrite`, still importable from here."""
+
+
+def __getattr__(name: str) -> Any:
+    """Re-export :data:`_MOVED` names on first use (a lazy import: no cycle with the readers)."""
+    if name in _MOVED:
+        return getattr(importlib.import_module(_MOVED[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,7 +1,7 @@
 """``uavmap bench planners``: the same episodes through every installed engine, side by side.
 
 Episodes: the paper's field (425 plots), model M1, 21 goals by expected quality gain, one episode per
-seed (:func:`uavmap.pddl.first_episode`), both movement models. Per engine: wall time of
+seed (:func:`uavmap.mission.first_episode.first_episode`), both movement models. Per engine: wall time of
 :meth:`uavmap.planning.Planner.plan` (the first call includes grounding/parsing; later calls are
 reported separately when the engine re-uses it), the plan's metres, and its ratio to the reference:
 SymK's optimum where it finishes within the cap (cost variant: no budget, so a lower bound when the
@@ -115,7 +115,7 @@ def bridge_split(field: Any, movement: str, states: list[Any], engine: str = "si
 
 def run(args: argparse.Namespace) -> int:
     """Print (or ``--json``) time, cost and cost ratio per engine, movement and seed."""
-    from uavmap.pddl import first_episode
+    from uavmap.mission.first_episode import first_episode
     from uavmap.planning import PRESETS, Planner, available_engines
 
     seeds = list(range(1 if args.quick else max(1, args.seeds)))

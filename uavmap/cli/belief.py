@@ -46,8 +46,8 @@ def _model_args(p: argparse.ArgumentParser) -> None:
 
 def _belief(args: argparse.Namespace):
     from uavmap.belief import Belief
-    from uavmap.mrf import load_model
-    from uavmap.uai import read_evid
+    from uavmap.readwrite import load_model
+    from uavmap.readwrite.uai import read_evid
 
     mrf = load_model(args.model)
     evidence = read_evid(args.evidence, mrf) if args.evidence else {}
@@ -105,7 +105,7 @@ def _fields(args: argparse.Namespace) -> int:
     import numpy as np
 
     from uavmap.errors import InputError
-    from uavmap.mrf import load_model
+    from uavmap.readwrite import load_model
     from uavmap.sampling import DEFAULT_SWEEPS, neighbour_agreement, sample_maps
 
     mrf = load_model(args.model)

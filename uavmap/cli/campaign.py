@@ -85,7 +85,7 @@ def _stop_at(text: str) -> float | None:
 
 def _run(args: argparse.Namespace) -> int:
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
-    from uavmap.tables import write_report
+    from uavmap.campaign.tables import write_report
 
     spec = CampaignSpec(
         models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(args.strategies),

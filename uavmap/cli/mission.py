@@ -119,8 +119,8 @@ def run(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     config.validate()
     if args.resume:
-        from uavmap.journal import read_journal
         from uavmap.mission import MissionConfig
+        from uavmap.mission.journal import read_journal
 
         config = MissionConfig.from_json(read_journal(args.resume)[0]["config"])
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
@@ -163,7 +163,7 @@ def _refuse_existing_journal(path: str) -> None:
     """
     from pathlib import Path
 
-    from uavmap.journal import read_journal
+    from uavmap.mission.journal import read_journal
 
     p = Path(path)
     if not p.exists() or p.stat().st_size == 0:

@@ -68,7 +68,8 @@ def _plan(args: argparse.Namespace) -> int:
 
 
 def _pddl(args: argparse.Namespace) -> int:
-    from uavmap.pddl import ProblemGenerator, first_episode
+    from uavmap.mission.first_episode import first_episode
+    from uavmap.pddl.generator import ProblemGenerator
 
     field, state = first_episode(args.model, args.seed, args.goals, args.budget)
     gen = ProblemGenerator(field, args.movement, args.variant, args.obs_cost, args.domain)

@@ -2,8 +2,14 @@
 
 Every strategy answers one question, :meth:`Strategy.next_episode`: given the mission so far, which
 steps (``goto``/``observe``) to fly next, with the class each observation is expected to show. The
-executor in :mod:`uavmap.mission` flies them the same way whatever the strategy, so the campaign
-compares them on equal terms (same budget, same home reserve, same cost model).
+executor in :mod:`uavmap.mission.executor` flies them the same way whatever the strategy, so the
+campaign compares them on equal terms (same budget, same home reserve, same cost model).
+
+A strategy also declares its own rules, so the executor never tests a strategy's name:
+:attr:`Strategy.counts_replans` (its episodes are the paper's "replans"), :attr:`Strategy.coverage_rule`
+(it ends once every plot is observed or next to an observed one), :attr:`Strategy.uses_planner`, and
+:meth:`Strategy.resume` (what it must remember from a journal it resumes). :data:`STRATEGIES` is the
+one registry of them, by name.
 
 - ``planning``: the paper's Algorithms 1-2: n goals by expected gain, planned by a PDDL engine,
   abandoned and replanned when observations deviate too much from the expected ones.
@@ -17,26 +23,25 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass
 from dataclasses import field as dc_field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from uavmap.errors import InputError
 from uavmap.field import Field
+from uavmap.movement import plot_xy
+from uavmap.pddl.episode import EpisodeState
+from uavmap.planning.result import Step
 
 if TYPE_CHECKING:
-    from uavmap.mission import MissionState
+    from uavmap.mission.config import MissionConfig
+    from uavmap.mission.state import MissionState
 
-STRATEGIES = ("planning", "greedy", "greedy-constrained", "static", "random")
-
-
-@dataclass(frozen=True)
-class Step:
-    """One thing to do: fly to a plot's centre, or observe the plot under the vehicle."""
-
-    kind: str
-    plot: int
+__all__ = ["STRATEGIES", "Episode", "GreedyConstrainedStrategy", "GreedyStrategy", "PlanningStrategy",
+           "RandomStrategy", "StaticStrategy", "Step", "Strategy", "strategy_class"]
 
 
 @dataclass
@@ -57,6 +62,8 @@ class Episode:
         Who made it (an engine name, ``greedy``, ...), for the journal.
     info : dict
         Anything worth journaling (plan cost, planner seconds, fallbacks).
+    fallback : bool
+        A stand-in for an episode the strategy could not make (never counted as a replan).
     """
 
     steps: list[Step]
@@ -65,50 +72,43 @@ class Episode:
     replan_after: float | None = None
     source: str = ""
     info: dict[str, Any] = dc_field(default_factory=dict)
+    fallback: bool = False
 
 
 class Strategy(ABC):
-    """A way of choosing samples; one instance lives for one mission."""
+    """A way of choosing samples; one instance lives for one mission.
 
-    name = "strategy"
+    Subclasses set the class attributes that are their rules; the executor asks them.
+    """
+
+    name: ClassVar[str] = "strategy"
+    counts_replans: ClassVar[bool] = False
+    """Whether each episode counts as a planning episode ("replans", the first included)."""
+    coverage_rule: ClassVar[bool] = False
+    """Whether the mission ends once every plot is observed or next to an observed one (the paper's
+    rule; ``use_budget`` lifts it)."""
+    uses_planner: ClassVar[bool] = False
+    """Whether the mission's ``planner`` setting means anything to this strategy."""
+
+    @classmethod
+    def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
+              planner: Any | None = None) -> Strategy:
+        """The strategy a mission configuration asks for (``planner`` only matters to planning)."""
+        return cls()
 
     @abstractmethod
     def next_episode(self, m: MissionState) -> Episode | None:
         """The next steps to fly, or ``None`` when this strategy has nothing more worth doing."""
 
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:  # noqa: B027 - optional hook
+        """Take up what this strategy decided before, from the journal of the mission resumed."""
+
 
 # ---------------------------------------------------------------------------------------- helpers
-def plot_xy(field: Field, plot: int) -> tuple[float, float]:
-    """Centre of a plot as a plain ``(x, y)`` pair of floats."""
-    x, y = field.centers[plot]
-    return float(x), float(y)
-
-
-def travel_path(field: Field, movement: str, a_xy: tuple[float, float], b: int) -> list[tuple[float, float]]:
-    """Waypoints from point ``a_xy`` to plot ``b``: straight (``direct``) or an L along the grid."""
-    bx, by = plot_xy(field, b)
-    if movement == "grid" and not (math.isclose(a_xy[0], bx) or math.isclose(a_xy[1], by)):
-        return [(bx, a_xy[1]), (bx, by)]
-    return [(bx, by)]
-
-
-def travel_cost(field: Field, movement: str, a_xy: tuple[float, float], b_xy: tuple[float, float]) -> float:
-    """Metres to fly between two points under the movement model."""
-    dx, dy = abs(a_xy[0] - b_xy[0]), abs(a_xy[1] - b_xy[1])
-    return dx + dy if movement == "grid" else math.hypot(dx, dy)
-
-
 def affordable(m: MissionState, candidates: np.ndarray) -> np.ndarray:
     """Which candidate plots can be flown to, observed and returned home from within the budget."""
-    c = m.field.centers[candidates]
-    px, py = m.position_xy
-    hx, hy = m.home_xy
-    if m.config.movement == "grid":
-        go = np.abs(c[:, 0] - px) + np.abs(c[:, 1] - py)
-        back = np.abs(c[:, 0] - hx) + np.abs(c[:, 1] - hy)
-    else:
-        go = np.hypot(c[:, 0] - px, c[:, 1] - py)
-        back = np.hypot(c[:, 0] - hx, c[:, 1] - hy)
+    go = m.move.costs_from(m.position_xy, candidates)
+    back = m.move.costs_from(m.home_xy, candidates)
     return go + m.obs_cost_m + back <= m.budget_left_m + 1e-6
 
 
@@ -120,18 +120,11 @@ def single_visit(m: MissionState, plot: int, source: str, **info: Any) -> Episod
 
 # ------------------------------------------------------------------------------------- strategies
 class GreedyStrategy(Strategy):
-    """Fly to the affordable unobserved plot of highest expected gain (Peyrard et al. 2013).
+    """Fly to the affordable unobserved plot of highest expected gain (Peyrard et al. 2013)."""
 
-    Parameters
-    ----------
-    constrained : bool
-        Exclude plots next to visited ones (the paper's greedy-constrained), which ends the mission
-        once the field is covered.
-    """
-
-    def __init__(self, constrained: bool = False) -> None:
-        self.constrained = constrained
-        self.name = "greedy-constrained" if constrained else "greedy"
+    name = "greedy"
+    constrained: ClassVar[bool] = False
+    """Exclude plots next to visited ones (the paper's greedy-constrained)."""
 
     def next_episode(self, m: MissionState) -> Episode | None:
         excluded = m.covered if self.constrained and not m.past_coverage else m.observed_set
@@ -144,6 +137,14 @@ class GreedyStrategy(Strategy):
         if not ok.any():
             return None
         return single_visit(m, int(cand[np.argmax(ok)]), self.name)
+
+
+class GreedyConstrainedStrategy(GreedyStrategy):
+    """Greedy, excluding plots next to visited ones (the paper's variant); ends once all is covered."""
+
+    name = "greedy-constrained"
+    constrained = True
+    coverage_rule = True
 
 
 class RandomStrategy(Strategy):
@@ -173,6 +174,11 @@ class StaticStrategy(Strategy):
 
     def __init__(self) -> None:
         self.done = False
+
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:
+        """The lattice is chosen once: a mission that already flew an episode chose it."""
+        if any(e["event"] == "episode" for e in events):
+            self.done = True
 
     def next_episode(self, m: MissionState) -> Episode | None:
         if self.done:
@@ -222,8 +228,7 @@ def lattice_tours(field: Field) -> list[list[int]]:
 def tour_cost(m: MissionState, tour: list[int]) -> float:
     """Energy of flying ``tour`` from the current position, observing each plot, then home."""
     pts = [m.position_xy] + [plot_xy(m.field, p) for p in tour] + [m.home_xy]
-    legs = sum((travel_cost(m.field, m.config.movement, a, b) for a, b in zip(pts, pts[1:])), 0.0)
-    return legs + m.obs_cost_m * len(tour)
+    return m.move.tour_cost(pts) + m.obs_cost_m * len(tour)
 
 
 def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
@@ -236,15 +241,15 @@ def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
     left = np.ones(len(plots), dtype=bool)
     here = np.array(m.position_xy)
     total = 0.0
+    idx = np.array(plots, dtype=np.int64)
     for _ in plots:
-        d = np.abs(pts - here).sum(axis=1) if m.config.movement == "grid" else \
-            np.hypot(*(pts - here).T)
+        d = m.move.costs_from((float(here[0]), float(here[1])), idx)
         d[~left] = np.inf
         k = int(np.argmin(d))
         total += float(d[k]) + m.obs_cost_m
         left[k] = False
         here = pts[k]
-    return total + travel_cost(m.field, m.config.movement, (float(here[0]), float(here[1])), m.home_xy)
+    return total + m.move.cost((float(here[0]), float(here[1])), m.home_xy)
 
 
 def fitting_goals(m: MissionState, goals: list[int]) -> list[int]:
@@ -276,11 +281,25 @@ class PlanningStrategy(Strategy):
     """
 
     name = "planning"
+    counts_replans = True
+    coverage_rule = True
+    uses_planner = True
 
     def __init__(self, planner: Any, n_goals: int, threshold: float) -> None:
         self.planner = planner
         self.n_goals = n_goals
         self.threshold = threshold
+
+    @classmethod
+    def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
+              planner: Any | None = None) -> Strategy:
+        """A planning strategy with ``planner``, or a :class:`~uavmap.planning.Planner` the config names."""
+        if planner is None:
+            from uavmap.planning.planner import Planner
+
+            planner = Planner(field, engine=config.planner, movement=config.movement,
+                              obs_cost_m=obs_cost_m, timeout_s=config.planner_timeout_s)
+        return cls(planner, n_goals, config.threshold)
 
     def choose_goals(self, m: MissionState) -> list[int]:
         """The n best plots by expected gain, outside observed plots and their neighbours.
@@ -301,8 +320,6 @@ class PlanningStrategy(Strategy):
         return order[: self.n_goals]
 
     def next_episode(self, m: MissionState) -> Episode | None:
-        from uavmap.pddl import EpisodeState
-
         goals = fitting_goals(m, self.choose_goals(m))
         mpm = m.belief.mpm()
         attempts: list[dict[str, Any]] = []
@@ -334,8 +351,28 @@ class PlanningStrategy(Strategy):
     @staticmethod
     def greedy_step(m: MissionState, attempts: list[dict[str, Any]]) -> Episode | None:
         """The fallback when no engine gave a plan: one greedy-constrained step."""
-        greedy = GreedyStrategy(constrained=True).next_episode(m)
+        greedy = GreedyConstrainedStrategy().next_episode(m)
         if greedy is not None:
             greedy.info["attempts"] = attempts
             greedy.source = "greedy-fallback"
+            greedy.fallback = True
         return greedy
+
+
+STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
+    PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy, StaticStrategy, RandomStrategy)}
+"""Every strategy, by name: the one list (``--strategy``, the campaign, the tests read it)."""
+
+
+def strategy_class(name: str) -> type[Strategy]:
+    """The strategy class of a name.
+
+    Raises
+    ------
+    InputError
+        For a name not in :data:`STRATEGIES`.
+    """
+    if name not in STRATEGIES:
+        raise InputError(f"unknown strategy {name!r} (choose from {', '.join(STRATEGIES)})",
+                         field="--strategy")
+    return STRATEGIES[name]

@@ -1,6 +1,6 @@
 """Campaign reports: the paper's tables side by side, raw CSV, Fig. 4 curves and the summary.
 
-Everything here is computed from the per-run records of :mod:`uavmap.campaign` (``runs.jsonl``), so a
+Everything here is computed from the per-run records of :mod:`uavmap.campaign.campaign` (``runs.jsonl``), so a
 report can be rebuilt at any time from a campaign folder.
 
 Aggregation rules
@@ -27,8 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from uavmap.campaign import CampaignSpec, Record, model_name, strategy_label
-from uavmap.paper_results import paper_value
+from uavmap.campaign.campaign import CampaignSpec, Record, model_name, strategy_label
+from uavmap.campaign.paper_results import paper_value
 
 STYLES = {"planning": "-", "greedy": ":", "greedy-constrained": "--", "static": "-.", "random": (0, (1, 4))}
 """Line styles as in the paper's Fig. 4 (planning plain, greedy dotted, greedy-constrained dashed)."""

@@ -34,7 +34,7 @@ def paper_tables() -> dict[str, Any]:
     dict
         ``tables[model][strategy][str(percent)]`` is a dict of metrics, or ``None``.
     """
-    text = (Path(__file__).parent / "data" / "paper_tables.json").read_text()
+    text = (Path(__file__).resolve().parents[1] / "data" / "paper_tables.json").read_text()
     return json.loads(text)
 
 

@@ -17,314 +17,30 @@ Examples
 from __future__ import annotations
 
 import hashlib
-import math
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
-from dataclasses import field as dc_field
-from dataclasses import fields as dc_fields
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any
 
 import numpy as np
 
 from uavmap.errors import InputError
 from uavmap.field import Field, load_field
-from uavmap.journal import Journal, read_journal
 from uavmap.metrics import Checkpoint, CheckpointClock, score_map
-from uavmap.strategies import (
-    STRATEGIES,
-    Episode,
-    GreedyStrategy,
-    PlanningStrategy,
-    RandomStrategy,
-    StaticStrategy,
-    Step,
-    Strategy,
-    plot_xy,
-    travel_cost,
-    travel_path,
-)
+from uavmap.mission.config import MissionConfig, n_goals_for, obs_cost_for
+from uavmap.mission.journal import Journal, read_journal
+from uavmap.mission.result import MissionResult
+from uavmap.mission.state import MissionState
+from uavmap.mission.strategies import Episode, Step, Strategy, strategy_class
+from uavmap.movement import plot_xy
+from uavmap.mrf import PairwiseMRF
+from uavmap.readwrite import load_model
+from uavmap.sampling import sample_maps
 from uavmap.vehicle import Sensor, Vehicle
 
-if TYPE_CHECKING:
-    from uavmap.gains import GainTracker
 
-T = TypeVar("T")
-
-COST_MODELS = {"paper": None, "hover": 20.0}
-"""Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
-
-PHASES = ("belief", "gains", "planning", "flight")
-
-COVERAGE_RULE = ("planning", "greedy-constrained")
-"""Strategies that treat an observed plot's neighbours as covered, and so end once all is covered."""
-
-
-@dataclass
-class MissionConfig:
-    """Everything that defines a mission; journaled so a mission can be resumed or repeated.
-
-    Parameters
-    ----------
-    model : str
-        A preset (``M1``, ``M2``), a model TOML file or a ``.uai`` file.
-    field : str, optional
-        A field TOML file to put a preset model on (default: the paper's field).
-    seed : int
-        Seed of the ground-truth map (Gibbs-sampled from the model) and of random choices.
-    strategy : str
-        One of :data:`uavmap.strategies.STRATEGIES`.
-    planner : str
-        Engine name for the planning strategy (``siw``, ``fast-downward``, ``auto``, ...).
-    movement : str
-        ``direct`` (straight lines between plots) or ``grid`` (4-neighbour moves).
-    budget_m : float
-        Energy budget in metres of flight, home reserve included (``inf`` for none).
-    cost_model : str
-        ``paper`` (observe = 1.2 plot sides) or ``hover`` (observe = 20 m).
-    obs_cost_m : float, optional
-        Observation cost overriding the cost model.
-    n_goals : int, optional
-        Goals per planning episode (default 5 % of the plots).
-    threshold : float
-        Replanning threshold per goal (see :class:`uavmap.strategies.PlanningStrategy`).
-    radius_m : float
-        Radius of the expected quality gain (Eq. 4).
-    stop_at : float, optional
-        End once this share of the plots has been observed.
-    use_budget : bool
-        Keep sampling past coverage while the budget lasts.
-    planner_timeout_s : float
-        Time limit of one planner call.
-    """
-
-    model: str = "M1"
-    field: str | None = None
-    seed: int = 0
-    strategy: str = "planning"
-    planner: str = "siw"
-    movement: str = "direct"
-    budget_m: float = 4500.0
-    cost_model: str = "paper"
-    obs_cost_m: float | None = None
-    n_goals: int | None = None
-    threshold: float = 0.6
-    radius_m: float = 12.0
-    stop_at: float | None = None
-    use_budget: bool = False
-    planner_timeout_s: float = 10.0
-
-    def validate(self) -> None:
-        """Refuse values no mission can run with, naming the field at fault."""
-        if self.strategy not in STRATEGIES:
-            raise InputError(f"unknown strategy {self.strategy!r} (choose from {', '.join(STRATEGIES)})",
-                             field="--strategy")
-        if self.movement not in ("direct", "grid"):
-            raise InputError(f"unknown movement {self.movement!r} (direct or grid)", field="--movement")
-        if self.cost_model not in COST_MODELS:
-            raise InputError(f"unknown cost model {self.cost_model!r} (paper or hover)",
-                             field="--cost-model")
-        if not self.budget_m >= 0:
-            raise InputError(f"budget must be >= 0, got {self.budget_m}", field="--budget")
-        if self.obs_cost_m is not None and not self.obs_cost_m >= 0:
-            raise InputError(f"observation cost must be >= 0, got {self.obs_cost_m}", field="--obs-cost")
-        if not self.threshold >= 0:
-            raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
-        if self.stop_at is not None and not 0 < self.stop_at <= 1:
-            raise InputError(f"stop-at must be in (0, 1], got {self.stop_at}", field="--stop-at")
-        if not self.radius_m >= 0:
-            raise InputError(f"radius must be >= 0, got {self.radius_m}", field="--radius")
-
-    def to_json(self) -> dict[str, Any]:
-        """Plain JSON (``inf`` budget as the string ``"inf"``)."""
-        d = asdict(self)
-        if math.isinf(d["budget_m"]):
-            d["budget_m"] = "inf"
-        return d
-
-    @classmethod
-    def from_json(cls, d: dict[str, Any]) -> MissionConfig:
-        """Inverse of :meth:`to_json`; unknown keys are ignored (journals of newer versions)."""
-        known = {f.name for f in dc_fields(cls)}
-        kw = {k: v for k, v in d.items() if k in known}
-        if kw.get("budget_m") == "inf":
-            kw["budget_m"] = math.inf
-        return cls(**kw)
-
-
-@dataclass
-class MissionResult:
-    """What a mission did and how good its map is."""
-
-    config: MissionConfig
-    field: Field
-    truth: np.ndarray
-    estimate: np.ndarray
-    marginals: np.ndarray
-    observed: list[int]
-    classes: list[int]
-    path: list[tuple[float, float]]
-    distance_m: float
-    flown_m: float
-    replans: int
-    eps_per_plot: float
-    ces: float
-    prior_eps_per_plot: float
-    prior_ces: float
-    checkpoints: list[Checkpoint]
-    trace: list[tuple[float, float, float]]
-    timings: dict[str, float]
-    stop_reason: str
-    fallbacks: int
-    obs_cost_m: float
-    model_name: str
-    n_goals: int
-    uncertainty: np.ndarray = dc_field(repr=False, default_factory=lambda: np.zeros(0))
-
-    @property
-    def sampled(self) -> float:
-        """Share of the plots observed."""
-        return len(self.observed) / self.field.n_plots
-
-    def to_json(self) -> dict[str, Any]:
-        """The ``--json`` form of the issue, plus timings, stop reason and trace."""
-        budget: float | str = self.config.budget_m
-        return {
-            "strategy": self.config.strategy,
-            "model": self.model_name,
-            "seed": self.config.seed,
-            "planner": self.config.planner if self.config.strategy == "planning" else None,
-            "movement": self.config.movement,
-            "cost_model": self.config.cost_model,
-            "obs_cost_m": self.obs_cost_m,
-            "n_plots": self.field.n_plots,
-            "observed": len(self.observed),
-            "sampled": round(self.sampled, 4),
-            "distance_m": round(self.distance_m, 2),
-            "flown_m": round(self.flown_m, 2),
-            "budget_m": "inf" if isinstance(budget, float) and math.isinf(budget) else budget,
-            "replans": self.replans,
-            "fallbacks": self.fallbacks,
-            "eps_per_plot": round(self.eps_per_plot, 4),
-            "ces": round(self.ces, 4),
-            "prior": {"eps_per_plot": round(self.prior_eps_per_plot, 4), "ces": round(self.prior_ces, 4)},
-            "checkpoints": [c.to_json() for c in self.checkpoints],
-            "timings": {k: round(v, 4) for k, v in self.timings.items()},
-            "stop_reason": self.stop_reason,
-            "observed_plots": list(self.observed),
-            "trace": [[round(d, 2), round(e, 4), round(c, 4)] for d, e, c in self.trace],
-        }
-
-
-class MissionState:
-    """The executor's view of a mission in flight; what strategies read to decide.
-
-    Strategies read ``field``, ``belief``, ``gains()``, ``observed_set``, ``covered``,
-    ``position_xy``/``position_plot``, ``budget_left_m`` and ``config``; only the executor writes.
-    """
-
-    def __init__(self, config: MissionConfig, field: Field, mrf: Any, vehicle: Vehicle,
-                 obs_cost_m: float, journal: Journal | None) -> None:
-        from uavmap.belief import Belief
-
-        self.config = config
-        self.field = field
-        self.vehicle = vehicle
-        self.obs_cost_m = obs_cost_m
-        self.journal = journal
-        self.timings = dict.fromkeys(PHASES, 0.0)
-        self.belief = self.timed("belief", Belief, mrf)
-        self._tracker: GainTracker | None = None
-        self.observed: list[int] = []
-        self.classes: list[int] = []
-        self.observed_set: set[int] = set()
-        self.covered: set[int] = set()
-        hx, hy = field.centers[field.home]
-        self.home_xy = (float(hx), float(hy))
-        self.position_xy = self.home_xy
-        self.position_plot = field.home
-        self.energy_offset_m = 0.0
-        self.distance_offset_m = 0.0
-        self.path: list[tuple[float, float]] = [self.home_xy]
-        self.replans = 0
-        self.fallbacks = 0
-        self.past_coverage = False
-        self.gains_dirty = False
-
-    # ------------------------------------------------------------------ views for strategies
-    @property
-    def energy_m(self) -> float:
-        """Energy spent so far, metres (across a resume)."""
-        return self.energy_offset_m + self.vehicle.energy_m
-
-    @property
-    def budget_left_m(self) -> float:
-        """Energy left before the budget, metres; the way home is still to be paid from it."""
-        return self.config.budget_m - self.energy_m
-
-    def gains(self) -> np.ndarray:
-        """Current expected quality gains (``-inf`` on observed plots).
-
-        Gains are brought up to date lazily, when a strategy asks: the planning strategy asks once
-        per episode (the paper's "recalculateQGains" on replanning), greedy ones at every step.
-        """
-        if self._tracker is None:
-            from uavmap.gains import GainTracker
-
-            self._tracker = self.timed("gains", GainTracker, self.belief, self.config.radius_m)
-        elif self.gains_dirty:
-            self.timed("gains", self._tracker.update)
-        self.gains_dirty = False
-        return self._tracker.gains
-
-    @property
-    def all_covered(self) -> bool:
-        """Every plot observed or next to an observed one (the paper's end of sampling)."""
-        return len(self.covered) >= self.field.n_plots
-
-    # ------------------------------------------------------------------ bookkeeping
-    def timed(self, phase: str, fn: Callable[..., T], *args: Any, **kw: Any) -> T:
-        """Call ``fn`` and add its wall time to ``phase``."""
-        t = time.perf_counter()
-        try:
-            return fn(*args, **kw)
-        finally:
-            self.timings[phase] += time.perf_counter() - t
-
-    def log(self, event: str, **data: Any) -> None:
-        """Write an event to the journal if there is one."""
-        if self.journal is not None:
-            self.journal.write(event, **data)
-
-    def fallback(self, reason: str) -> None:
-        """Record that a strategy fell back to something simpler."""
-        self.fallbacks += 1
-        self.log("fallback", reason=reason)
-
-    def record_observation(self, plot: int, cls: int) -> None:
-        """Put an observation into the belief and the gains (also used to replay a journal)."""
-        self.timed("belief", self.belief.observe, plot, cls)
-        self.gains_dirty = True
-        self.observed.append(plot)
-        self.classes.append(cls)
-        self.observed_set.add(plot)
-        self.covered.add(plot)
-        self.covered.update(int(q) for q in self.field.neighbours[plot])
-
-
-def obs_cost_for(config: MissionConfig, field: Field) -> float:
-    """The observation cost in metres under the mission's cost model."""
-    if config.obs_cost_m is not None:
-        return float(config.obs_cost_m)
-    fixed = COST_MODELS[config.cost_model]
-    return 1.2 * field.plot_size if fixed is None else fixed
-
-
-def load_mission_model(config: MissionConfig) -> tuple[Field, Any]:
+def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
     """The field and the MRF of a mission configuration."""
-    from uavmap.mrf import load_model
-
     field = load_field(config.field) if config.field else None
     mrf = load_model(config.model, field=field)
     if mrf.field is None:
@@ -333,36 +49,16 @@ def load_mission_model(config: MissionConfig) -> tuple[Field, Any]:
     return mrf.field, mrf
 
 
-def truth_map(mrf: Any, seed: int) -> np.ndarray:
+def truth_map(mrf: PairwiseMRF, seed: int) -> np.ndarray:
     """The ground-truth map of a mission: one Gibbs sample of the model, reproducible by seed."""
-    from uavmap.sampling import sample_maps
-
     return np.asarray(sample_maps(mrf, 1, seed)[0], dtype=np.int64)
 
 
 def make_strategy(config: MissionConfig, field: Field, obs_cost_m: float,
                   planner: Any | None = None) -> Strategy:
-    """The strategy object a configuration names."""
-    if config.strategy == "planning":
-        if planner is None:
-            from uavmap.planning import Planner
-
-            planner = Planner(field, engine=config.planner, movement=config.movement,
-                              obs_cost_m=obs_cost_m, timeout_s=config.planner_timeout_s)
-        return PlanningStrategy(planner, n_goals_for(config, field), config.threshold)
-    if config.strategy in ("greedy", "greedy-constrained"):
-        return GreedyStrategy(constrained=config.strategy == "greedy-constrained")
-    if config.strategy == "static":
-        return StaticStrategy()
-    return RandomStrategy()
-
-
-def n_goals_for(config: MissionConfig, field: Field) -> int:
-    """Goals per episode: the configured number, or 5 % of the plots (21 of 425)."""
-    n = config.n_goals if config.n_goals is not None else max(1, round(0.05 * field.n_plots))
-    if not 1 <= n <= field.n_plots:
-        raise InputError(f"n must be between 1 and the {field.n_plots} plots, got {n}", field="--n")
-    return n
+    """The strategy object a configuration names (:data:`~uavmap.mission.strategies.STRATEGIES`)."""
+    return strategy_class(config.strategy).build(config, field, obs_cost_m, n_goals_for(config, field),
+                                                 planner)
 
 
 class Executor:
@@ -402,7 +98,7 @@ class Executor:
             return "every plot observed"
         if self.stop_at_count is not None and len(m.observed) >= self.stop_at_count:
             return f"stop-at {m.config.stop_at:g} reached"
-        if m.all_covered and not m.config.use_budget and m.config.strategy in COVERAGE_RULE:
+        if m.all_covered and not m.config.use_budget and self.strategy.coverage_rule:
             return "every plot observed or covered"
         return ""
 
@@ -422,7 +118,7 @@ class Executor:
                         "nothing left worth observing"
                     break
                 episode, start, eps = chosen, 0, 0.0
-                if m.config.strategy == "planning" and episode.source != "greedy-fallback":
+                if self.strategy.counts_replans and not episode.fallback:
                     m.replans += 1
                 m.log("episode", source=episode.source, goals=episode.goals,
                       steps=[[s.kind, s.plot] for s in episode.steps],
@@ -454,7 +150,7 @@ class Executor:
                 if m.position_plot != step.plot:
                     if not self.goto(Step("goto", step.plot), i):
                         return "stuck" if not flown_any else "replan"
-                back = travel_cost(m.field, m.config.movement, m.position_xy, m.home_xy)
+                back = m.move.cost(m.position_xy, m.home_xy)
                 if m.obs_cost_m + back > m.budget_left_m + 1e-6:
                     return "stuck"
                 flown_any = True
@@ -481,10 +177,9 @@ class Executor:
         """Fly to a plot if the budget still allows coming home from it; ``False`` if not."""
         m = self.m
         target = plot_xy(m.field, step.plot)
-        legs = travel_path(m.field, m.config.movement, m.position_xy, step.plot)
-        cost = sum(travel_cost(m.field, m.config.movement, a, b)
-                   for a, b in zip([m.position_xy] + legs, legs))
-        back = travel_cost(m.field, m.config.movement, target, m.home_xy)
+        legs = m.move.path(m.position_xy, step.plot)
+        cost = m.move.path_cost(m.position_xy, step.plot)
+        back = m.move.cost(target, m.home_xy)
         if cost + back > m.budget_left_m + 1e-6:
             return False
         for x, y in legs:
@@ -569,7 +264,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             config=config, field=field, truth=truth, estimate=state.belief.mpm(),
             marginals=state.belief.marginals.copy(), observed=list(state.observed),
             classes=list(state.classes), path=list(state.path), distance_m=state.energy_m,
-            flown_m=state.distance_offset_m + vehicle.distance_m,
+            flown_m=vehicle.distance_m,
             replans=state.replans, eps_per_plot=final.eps_per_plot, ces=final.ces,
             prior_eps_per_plot=prior.eps_per_plot, prior_ces=prior.ces,
             checkpoints=ex.checkpoints, trace=ex.trace, timings=dict(state.timings),
@@ -588,13 +283,8 @@ def cheapest_round_trip(m: MissionState) -> float:
     left = np.array([i for i in range(m.field.n_plots) if i not in m.observed_set], dtype=np.int64)
     if len(left) == 0:
         return 0.0
-    c = m.field.centers[left]
-    if m.config.movement == "grid":
-        go = np.abs(c - m.position_xy).sum(axis=1)
-        back = np.abs(c - m.home_xy).sum(axis=1)
-    else:
-        go = np.hypot(*(c - m.position_xy).T)
-        back = np.hypot(*(c - m.home_xy).T)
+    go = m.move.costs_from(m.position_xy, left)
+    back = m.move.costs_from(m.home_xy, left)
     return float((go + back).min() + m.obs_cost_m)
 
 
@@ -626,20 +316,13 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
             state.fallbacks += 1
         elif kind == "end":
             raise InputError("this mission already ended; nothing to resume")
-    if isinstance(strategy, StaticStrategy) and any(e["event"] == "episode" for e in events):
-        strategy.done = True
+    strategy.resume(events)
     if last_pos is not None:
         x, y = float(last_pos["x"]), float(last_pos["y"])
         state.position_xy = (x, y)
         state.position_plot = int(last_pos["plot"])
         state.path.append((x, y))
-        restore = getattr(state.vehicle, "restore", None)
-        if restore is not None:
-            restore(x, y, float(last_pos["distance_m"]), float(last_pos["energy_m"]))
-        else:
-            state.energy_offset_m = float(last_pos["energy_m"])
-            state.distance_offset_m = float(last_pos["distance_m"])
-            state.timed("flight", state.vehicle.start)
+        state.vehicle.restore(x, y, float(last_pos["distance_m"]), float(last_pos["energy_m"]))
     else:
         state.timed("flight", state.vehicle.start)
     if episode is not None and next_step < len(episode.steps):

@@ -45,9 +45,10 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from uavmap.errors import InputError
+from uavmap.mission.strategies import STRATEGIES as _STRATEGY_CLASSES
 
 MODELS = ("M1", "M2")
-STRATEGIES = ("planning", "greedy", "greedy-constrained", "static", "random")
+STRATEGIES = tuple(_STRATEGY_CLASSES)
 COST_MODELS = ("paper", "hover")
 PROTOCOLS = ("paper", "equal-budget")
 UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")
@@ -799,7 +800,7 @@ def _version() -> str:
 
 def git_commit(root: str | Path | None = None) -> str | None:
     """The commit of the source tree (with ``+dirty`` if it has changes), or None outside git."""
-    root = Path(root) if root else Path(__file__).resolve().parent.parent
+    root = Path(root) if root else Path(__file__).resolve().parents[2]
     try:
         sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True,
                              text=True, timeout=5).stdout.strip()

@@ -1,0 +1,122 @@
+"""What defines a mission: its configuration, journaled so that a mission can be resumed or repeated."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from dataclasses import fields as dc_fields
+from typing import Any
+
+from uavmap.errors import InputError
+from uavmap.field import Field
+from uavmap.mission.strategies import strategy_class
+from uavmap.movement import MOVEMENTS
+
+COST_MODELS = {"paper": None, "hover": 20.0}
+"""Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
+
+
+@dataclass
+class MissionConfig:
+    """Everything that defines a mission; journaled so a mission can be resumed or repeated.
+
+    Parameters
+    ----------
+    model : str
+        A preset (``M1``, ``M2``), a model TOML file or a ``.uai`` file.
+    field : str, optional
+        A field TOML file to put a preset model on (default: the paper's field).
+    seed : int
+        Seed of the ground-truth map (Gibbs-sampled from the model) and of random choices.
+    strategy : str
+        One of :data:`uavmap.mission.strategies.STRATEGIES`.
+    planner : str
+        Engine name for the planning strategy (``siw``, ``fast-downward``, ``auto``, ...).
+    movement : str
+        ``direct`` (straight lines between plots) or ``grid`` (4-neighbour moves).
+    budget_m : float
+        Energy budget in metres of flight, home reserve included (``inf`` for none).
+    cost_model : str
+        ``paper`` (observe = 1.2 plot sides) or ``hover`` (observe = 20 m).
+    obs_cost_m : float, optional
+        Observation cost overriding the cost model.
+    n_goals : int, optional
+        Goals per planning episode (default 5 % of the plots).
+    threshold : float
+        Replanning threshold per goal (see :class:`uavmap.mission.strategies.PlanningStrategy`).
+    radius_m : float
+        Radius of the expected quality gain (Eq. 4).
+    stop_at : float, optional
+        End once this share of the plots has been observed.
+    use_budget : bool
+        Keep sampling past coverage while the budget lasts.
+    planner_timeout_s : float
+        Time limit of one planner call.
+    """
+
+    model: str = "M1"
+    field: str | None = None
+    seed: int = 0
+    strategy: str = "planning"
+    planner: str = "siw"
+    movement: str = "direct"
+    budget_m: float = 4500.0
+    cost_model: str = "paper"
+    obs_cost_m: float | None = None
+    n_goals: int | None = None
+    threshold: float = 0.6
+    radius_m: float = 12.0
+    stop_at: float | None = None
+    use_budget: bool = False
+    planner_timeout_s: float = 10.0
+
+    def validate(self) -> None:
+        """Refuse values no mission can run with, naming the field at fault."""
+        strategy_class(self.strategy)
+        if self.movement not in MOVEMENTS:
+            raise InputError(f"unknown movement {self.movement!r} (direct or grid)", field="--movement")
+        if self.cost_model not in COST_MODELS:
+            raise InputError(f"unknown cost model {self.cost_model!r} (paper or hover)",
+                             field="--cost-model")
+        if not self.budget_m >= 0:
+            raise InputError(f"budget must be >= 0, got {self.budget_m}", field="--budget")
+        if self.obs_cost_m is not None and not self.obs_cost_m >= 0:
+            raise InputError(f"observation cost must be >= 0, got {self.obs_cost_m}", field="--obs-cost")
+        if not self.threshold >= 0:
+            raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
+        if self.stop_at is not None and not 0 < self.stop_at <= 1:
+            raise InputError(f"stop-at must be in (0, 1], got {self.stop_at}", field="--stop-at")
+        if not self.radius_m >= 0:
+            raise InputError(f"radius must be >= 0, got {self.radius_m}", field="--radius")
+
+    def to_json(self) -> dict[str, Any]:
+        """Plain JSON (``inf`` budget as the string ``"inf"``)."""
+        d = asdict(self)
+        if math.isinf(d["budget_m"]):
+            d["budget_m"] = "inf"
+        return d
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> MissionConfig:
+        """Inverse of :meth:`to_json`; unknown keys are ignored (journals of newer versions)."""
+        known = {f.name for f in dc_fields(cls)}
+        kw = {k: v for k, v in d.items() if k in known}
+        if kw.get("budget_m") == "inf":
+            kw["budget_m"] = math.inf
+        return cls(**kw)
+
+
+def obs_cost_for(config: MissionConfig, field: Field) -> float:
+    """The observation cost in metres under the mission's cost model."""
+    if config.obs_cost_m is not None:
+        return float(config.obs_cost_m)
+    fixed = COST_MODELS[config.cost_model]
+    return 1.2 * field.plot_size if fixed is None else fixed
+
+
+def n_goals_for(config: MissionConfig, field: Field) -> int:
+    """Goals per episode: the configured number, or 5 % of the plots (21 of 425)."""
+    n = config.n_goals if config.n_goals is not None else max(1, round(0.05 * field.n_plots))
+    if not 1 <= n <= field.n_plots:
+        raise InputError(f"n must be between 1 and the {field.n_plots} plots, got {n}", field="--n")
+    return n

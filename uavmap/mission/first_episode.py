@@ -1,0 +1,56 @@
+"""A mission's first planning episode, for ``uavmap pddl`` and ``uavmap bench planners``.
+
+It sits above the PDDL layer: goals come from the belief and the expected quality gain, then the
+episode is handed to :mod:`uavmap.pddl` as a plain :class:`~uavmap.pddl.episode.EpisodeState`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from uavmap.belief import Belief
+from uavmap.errors import InputError
+from uavmap.field import Field
+from uavmap.gains import best_plots, expected_gains
+from uavmap.pddl.episode import EpisodeState
+from uavmap.readwrite import load_model
+
+
+def first_episode(model: str, seed: int = 0, n_goals: int = 21, budget_m: float = 4500.0,
+                  field: Field | None = None) -> tuple[Field, EpisodeState]:
+    """A mission's first planning episode: goals by expected quality gain from the belief layer.
+
+    Seed 0 is the prior, from home. Seed ``s > 0`` first observes five random plots (classes drawn
+    from their marginals, seeded) and starts from the last one, so seeds give different episodes.
+
+    Parameters
+    ----------
+    model : str
+        ``M1``, ``M2``, a TOML or a ``.uai`` file (:func:`uavmap.readwrite.load_model`).
+    seed : int
+        See above.
+    n_goals : int
+        Goal plots, highest gain first.
+    budget_m : float
+        Flight budget of the episode.
+    field : Field, optional
+        The field for a preset model (default: the paper's).
+    """
+    if n_goals < 1:
+        raise InputError(f"--goals must be at least 1, got {n_goals}", field="--goals")
+    mrf = load_model(model, field)
+    fld = mrf.field if getattr(mrf, "field", None) is not None else field
+    if fld is None:
+        raise InputError("the model has no field geometry to plan over", model)
+    belief = Belief(mrf)
+    position = fld.home
+    if seed:
+        rng = np.random.default_rng(seed)
+        plots = rng.choice(fld.n_plots, size=min(5, fld.n_plots), replace=False)
+        for i in plots:
+            p = belief.marginals[int(i)]
+            belief.observe(int(i), int(rng.choice(len(p), p=p / p.sum())))
+        position = int(plots[-1])
+    observed = set(belief.evidence)
+    goals = best_plots(expected_gains(belief), fld, observed, n_goals)
+    return fld, EpisodeState(position, fld.home, [int(g) for g in goals], observed, budget_m)

@@ -1,0 +1,79 @@
+"""What a mission did and how good its map is."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from dataclasses import field as dc_field
+from typing import Any
+
+import numpy as np
+
+from uavmap.field import Field
+from uavmap.metrics import Checkpoint
+from uavmap.mission.config import MissionConfig
+from uavmap.mission.strategies import strategy_class
+
+
+@dataclass
+class MissionResult:
+    """What a mission did and how good its map is."""
+
+    config: MissionConfig
+    field: Field
+    truth: np.ndarray
+    estimate: np.ndarray
+    marginals: np.ndarray
+    observed: list[int]
+    classes: list[int]
+    path: list[tuple[float, float]]
+    distance_m: float
+    flown_m: float
+    replans: int
+    eps_per_plot: float
+    ces: float
+    prior_eps_per_plot: float
+    prior_ces: float
+    checkpoints: list[Checkpoint]
+    trace: list[tuple[float, float, float]]
+    timings: dict[str, float]
+    stop_reason: str
+    fallbacks: int
+    obs_cost_m: float
+    model_name: str
+    n_goals: int
+    uncertainty: np.ndarray = dc_field(repr=False, default_factory=lambda: np.zeros(0))
+
+    @property
+    def sampled(self) -> float:
+        """Share of the plots observed."""
+        return len(self.observed) / self.field.n_plots
+
+    def to_json(self) -> dict[str, Any]:
+        """The ``--json`` form of the issue, plus timings, stop reason and trace."""
+        budget: float | str = self.config.budget_m
+        return {
+            "strategy": self.config.strategy,
+            "model": self.model_name,
+            "seed": self.config.seed,
+            "planner": self.config.planner if strategy_class(self.config.strategy).uses_planner else None,
+            "movement": self.config.movement,
+            "cost_model": self.config.cost_model,
+            "obs_cost_m": self.obs_cost_m,
+            "n_plots": self.field.n_plots,
+            "observed": len(self.observed),
+            "sampled": round(self.sampled, 4),
+            "distance_m": round(self.distance_m, 2),
+            "flown_m": round(self.flown_m, 2),
+            "budget_m": "inf" if isinstance(budget, float) and math.isinf(budget) else budget,
+            "replans": self.replans,
+            "fallbacks": self.fallbacks,
+            "eps_per_plot": round(self.eps_per_plot, 4),
+            "ces": round(self.ces, 4),
+            "prior": {"eps_per_plot": round(self.prior_eps_per_plot, 4), "ces": round(self.prior_ces, 4)},
+            "checkpoints": [c.to_json() for c in self.checkpoints],
+            "timings": {k: round(v, 4) for k, v in self.timings.items()},
+            "stop_reason": self.stop_reason,
+            "observed_plots": list(self.observed),
+            "trace": [[round(d, 2), round(e, 4), round(c, 4)] for d, e, c in self.trace],
+        }

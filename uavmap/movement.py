@@ -1,0 +1,105 @@
+"""How the UAV moves between plots, and what it costs: the one movement model everyone asks.
+
+Two models (``--movement``):
+
+``direct``
+    straight lines between points; a leg costs its Euclidean length in metres.
+``grid``
+    the paper's 4-neighbour moves; a leg costs its Manhattan length, flown as an L (along x, then y).
+
+The PDDL generator (distances of the problem), the planner (what a plan flies, which goals can be
+reached), the strategies (what is affordable, what a tour costs) and the executor (the waypoints it
+flies, the budget check) all use one :class:`Movement`, so they cannot disagree.
+
+Examples
+--------
+>>> from uavmap.field import Field
+>>> mv = Movement(Field.grid(3, 3, 3.0), "grid")
+>>> mv.cost((1.5, 1.5), (7.5, 4.5))
+9.0
+>>> mv.path((1.5, 1.5), 8)
+[(7.5, 1.5), (7.5, 7.5)]
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from uavmap.errors import InputError
+from uavmap.field import Field
+
+MOVEMENTS = ("grid", "direct")
+"""The movement models."""
+
+Point = tuple[float, float]
+
+
+def plot_xy(field: Field, plot: int) -> Point:
+    """Centre of a plot as a plain ``(x, y)`` pair of floats."""
+    x, y = field.centers[plot]
+    return float(x), float(y)
+
+
+@dataclass(frozen=True)
+class Movement:
+    """A movement model on a field: cost of a leg, waypoints of a path, costs from a point to many.
+
+    Parameters
+    ----------
+    field : Field
+        The field flown over.
+    kind : {"direct", "grid"}
+        The movement model.
+
+    Raises
+    ------
+    InputError
+        For an unknown model.
+    """
+
+    field: Field
+    kind: str = "direct"
+
+    def __post_init__(self) -> None:
+        if self.kind not in MOVEMENTS:
+            raise InputError(f"unknown movement model {self.kind!r}: choose one of "
+                             f"{', '.join(MOVEMENTS)}", field="--movement")
+
+    @property
+    def grid(self) -> bool:
+        """Whether moves follow the grid (Manhattan legs)."""
+        return self.kind == "grid"
+
+    def cost(self, a: Point, b: Point) -> float:
+        """Metres to fly from point ``a`` to point ``b``."""
+        dx, dy = abs(a[0] - b[0]), abs(a[1] - b[1])
+        return dx + dy if self.grid else math.hypot(dx, dy)
+
+    def plot_cost(self, a: int, b: int) -> float:
+        """Metres to fly from the centre of plot ``a`` to that of plot ``b``."""
+        f = self.field.manhattan if self.grid else self.field.distance
+        return float(f(a, b))
+
+    def path(self, a: Point, b: int) -> list[Point]:
+        """Waypoints from point ``a`` to plot ``b``: straight (``direct``) or an L along the grid."""
+        bx, by = plot_xy(self.field, b)
+        if self.grid and not (math.isclose(a[0], bx) or math.isclose(a[1], by)):
+            return [(bx, a[1]), (bx, by)]
+        return [(bx, by)]
+
+    def path_cost(self, a: Point, b: int) -> float:
+        """Metres flown along :meth:`path` from ``a`` to plot ``b``."""
+        legs = self.path(a, b)
+        return sum(self.cost(p, q) for p, q in zip([a] + legs, legs))
+
+    def costs_from(self, a: Point, plots: np.ndarray) -> np.ndarray:
+        """Metres from point ``a`` to the centre of each of ``plots`` (an index array)."""
+        d = self.field.centers[plots] - np.asarray(a, dtype=float)
+        return np.abs(d).sum(axis=1) if self.grid else np.hypot(d[:, 0], d[:, 1])
+
+    def tour_cost(self, points: list[Point]) -> float:
+        """Metres to fly through ``points`` in order."""
+        return sum((self.cost(a, b) for a, b in zip(points, points[1:])), 0.0)

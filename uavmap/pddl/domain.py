@@ -1,0 +1,309 @@
+"""The domain files, read and checked with line numbers, before unified-planning sees them.
+
+``domain/`` holds the PDDL users read and edit (``uav-numeric.pddl``, ``uav-cost.pddl``); code reads
+those files, never a copy. A small s-expression reader that remembers lines (:func:`read_sexpr`)
+lets every mistake in an edited domain or a user's problem become one ``FILE:LINE: what is wrong``:
+a syntax error, an undeclared predicate, a wrong arity, an unknown object
+(:func:`domain_info`, :func:`check_problem_file`), or a domain lacking what the problem generator
+writes (:func:`check_generator_needs`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from dataclasses import field as dc_field
+from pathlib import Path
+from typing import Any
+
+from uavmap.errors import InputError
+
+DOMAIN_DIR = Path(__file__).resolve().parents[2] / "domain"
+"""Where the shipped, user-editable domains are."""
+
+VARIANTS = ("numeric", "cost")
+
+#: What the generator writes, per variant: predicates and functions with their arity, and the
+#: actions the bridge reads back into waypoints and observations.
+NEEDS: dict[str, dict[str, dict[str, int]]] = {
+    "numeric": {
+        "predicates": {"at": 1, "observed": 1, "covered": 1, "near": 2, "link": 2},
+        "functions": {"flown": 0, "budget": 0, "dist": 2, "home-dist": 1, "observe-cost": 0},
+        "actions": {"goto": 2, "observe": 1},
+    },
+    "cost": {
+        "predicates": {"at": 1, "observed": 1, "covered": 1, "near": 2, "link": 2},
+        "functions": {"total-cost": 0, "dist": 2, "observe-cost": 0},
+        "actions": {"goto": 2, "observe": 1},
+    },
+}
+
+
+def default_domain(variant: str = "numeric") -> Path:
+    """The shipped domain file of a variant (``domain/uav-<variant>.pddl``)."""
+    if variant not in VARIANTS:
+        raise InputError(f"unknown variant {variant!r}: choose one of {', '.join(VARIANTS)}",
+                         field="variant")
+    return DOMAIN_DIR / f"uav-{variant}.pddl"
+
+
+# ---------------------------------------------------------------------------------------------------
+# A small s-expression reader that keeps line numbers, for errors a user can act on.
+
+
+@dataclass(frozen=True)
+class Tok:
+    """A PDDL token and the 1-based line it starts on."""
+
+    text: str
+    line: int
+
+
+@dataclass
+class SList:
+    """A parenthesised list and the line of its opening parenthesis."""
+
+    items: list[Any]
+    line: int
+
+    def head(self) -> str | None:
+        """The first token, lower-cased, if the list starts with one."""
+        return self.items[0].text.lower() if self.items and isinstance(self.items[0], Tok) else None
+
+
+_SECTIONS = {":action", ":predicates", ":functions", ":types", ":constants", ":requirements",
+             ":derived", ":objects", ":init", ":goal", ":metric", ":durative-action"}
+_TOKEN = re.compile(r";[^\n]*|\(|\)|[^\s()]+|\n")
+
+
+def read_sexpr(text: str, path: str | Path | None = None) -> SList:
+    """Parse PDDL text into one :class:`SList`; unbalanced parentheses raise :class:`InputError`.
+
+    Parameters
+    ----------
+    text : str
+        The whole file.
+    path : str or Path, optional
+        Named in errors.
+    """
+    line = 1
+    stack: list[SList] = []
+    top: SList | None = None
+    for m in _TOKEN.finditer(text):
+        t = m.group(0)
+        if t == "\n":
+            line += 1
+        elif t.startswith(";"):
+            continue
+        elif t == "(":
+            stack.append(SList([], line))
+        elif t == ")":
+            if not stack:
+                raise InputError("syntax error: unexpected ')'", path, line)
+            done = stack.pop()
+            if stack:
+                stack[-1].items.append(done)
+            elif top is None:
+                top = done
+            else:
+                raise InputError("syntax error: text after the closing ')' of define", path, line)
+        else:
+            if not stack:
+                raise InputError(f"syntax error: {t!r} outside parentheses", path, line)
+            if not stack[-1].items and len(stack) > 2 and t.lower() in _SECTIONS:
+                raise InputError(f"syntax error: a ')' is missing before this ({t}", path, line)
+            stack[-1].items.append(Tok(t, line))
+    if stack:
+        raise InputError("syntax error: '(' never closed", path, stack[-1].line)
+    if top is None or top.head() != "define":
+        raise InputError("syntax error: not a PDDL file (no '(define ...)')", path, 1)
+    return top
+
+
+def _section(root: SList, key: str) -> list[SList]:
+    return [x for x in root.items if isinstance(x, SList) and x.head() == key]
+
+
+def _typed_names(items: list[Any]) -> list[str]:
+    """Names of a typed list ``a b - t c`` (types after ``-`` dropped)."""
+    out, skip = [], False
+    for x in items:
+        if isinstance(x, Tok):
+            if x.text == "-":
+                skip = True
+            elif skip:
+                skip = False
+            else:
+                out.append(x.text.lower())
+        else:
+            skip = False  # (either ...) type
+    return out
+
+
+_CONNECTIVES = {
+    "and", "or", "not", "imply", "forall", "exists", "when", "increase", "decrease", "assign",
+    "scale-up", "scale-down", "=", "<", ">", "<=", ">=", "+", "-", "*", "/", "either", "minimize",
+    "maximize", "at", "over", "preference", "total-time",
+}
+
+
+def _is_number(t: str) -> bool:
+    try:
+        float(t)
+    except ValueError:
+        return False
+    return True
+
+
+@dataclass
+class DomainInfo:
+    """What a domain file declares: its name, requirements, types, predicates, functions, actions.
+
+    Attributes map names to arities (actions: number of parameters) and to the line they are on.
+    """
+
+    name: str
+    path: str | None
+    requirements: set[str] = dc_field(default_factory=set)
+    types: set[str] = dc_field(default_factory=set)
+    constants: set[str] = dc_field(default_factory=set)
+    predicates: dict[str, int] = dc_field(default_factory=dict)
+    functions: dict[str, int] = dc_field(default_factory=dict)
+    actions: dict[str, int] = dc_field(default_factory=dict)
+
+    @property
+    def variant(self) -> str:
+        """``"cost"`` for a domain with ``(total-cost)`` and no ``(flown)``, else ``"numeric"``."""
+        return "cost" if "total-cost" in self.functions and "flown" not in self.functions else "numeric"
+
+
+def _check_atoms(node: Any, info: DomainInfo, where: str, path: str | None,
+                 objects: set[str] | None = None) -> None:
+    """Every atom's head is declared (with its arity); with ``objects``, every constant argument too."""
+    if not isinstance(node, SList) or not node.items:
+        return
+    head = node.head()
+    if head is None or head.startswith("?"):
+        for x in node.items:
+            _check_atoms(x, info, where, path, objects)
+        return
+    if head.startswith(":") or head in _CONNECTIVES:
+        if head in ("forall", "exists") and len(node.items) > 1:
+            for x in node.items[2:]:
+                _check_atoms(x, info, where, path, objects)
+            return
+        for x in node.items[1:]:
+            _check_atoms(x, info, where, path, objects)
+        return
+    arity = info.predicates.get(head, info.functions.get(head))
+    if arity is None:
+        raise InputError(f"undeclared predicate or function '{head}' in {where}", path, node.line)
+    args = node.items[1:]
+    if len(args) != arity:
+        raise InputError(f"'{head}' takes {arity} argument(s), {len(args)} given in {where}",
+                         path, node.line)
+    for a in args:
+        if isinstance(a, SList):
+            _check_atoms(a, info, where, path, objects)
+        elif objects is not None and not a.text.startswith("?") and not _is_number(a.text) \
+                and a.text.lower() not in objects:
+            raise InputError(f"unknown object '{a.text}' in {where}", path, a.line)
+
+
+def domain_info(path: str | Path) -> DomainInfo:
+    """Read and check a domain file: syntax, and every atom in its actions declared.
+
+    Raises
+    ------
+    InputError
+        With the file and line of the first problem found.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as e:
+        raise InputError(f"cannot read domain: {e.strerror}", p) from None
+    root = read_sexpr(text, p)
+    dom = next((x for x in root.items if isinstance(x, SList) and x.head() == "domain"), None)
+    if dom is None:
+        raise InputError("not a domain file: no (domain NAME)", p, root.line)
+    info = DomainInfo(name=dom.items[1].text if len(dom.items) > 1 else "", path=str(p))
+    for s in _section(root, ":requirements"):
+        info.requirements |= {t.text.lower() for t in s.items[1:] if isinstance(t, Tok)}
+    for s in _section(root, ":types"):
+        info.types |= {t.text.lower() for t in s.items[1:] if isinstance(t, Tok) and t.text != "-"}
+    for s in _section(root, ":constants"):
+        info.constants |= set(_typed_names(s.items[1:]))
+    for s in _section(root, ":predicates"):
+        for a in s.items[1:]:
+            if isinstance(a, SList) and (head := a.head()):
+                info.predicates[head] = sum(1 for t in a.items[1:] if isinstance(t, Tok)
+                                                and t.text.startswith("?"))
+    for s in _section(root, ":functions"):
+        for a in s.items[1:]:
+            if isinstance(a, SList) and (head := a.head()):
+                info.functions[head] = sum(1 for t in a.items[1:] if isinstance(t, Tok)
+                                               and t.text.startswith("?"))
+    for s in _section(root, ":derived"):
+        if len(s.items) > 1 and isinstance(s.items[1], SList) and (head := s.items[1].head()):
+            h = s.items[1]
+            info.predicates.setdefault(head, sum(1 for t in h.items[1:] if isinstance(t, Tok)
+                                                     and t.text.startswith("?")))
+    for s in _section(root, ":action"):
+        name = s.items[1].text.lower() if len(s.items) > 1 and isinstance(s.items[1], Tok) else "?"
+        params: list[str] = []
+        for i, x in enumerate(s.items):
+            if isinstance(x, Tok) and x.text.lower() == ":parameters" and i + 1 < len(s.items):
+                nxt = s.items[i + 1]
+                params = _typed_names(nxt.items) if isinstance(nxt, SList) else []
+        info.actions[name] = len(params)
+        for x in s.items[2:]:
+            _check_atoms(x, info, f"action {name}", str(p))
+    for s in _section(root, ":derived"):
+        for x in s.items[2:]:
+            _check_atoms(x, info, "a derived predicate", str(p))
+    return info
+
+
+def check_problem_file(path: str | Path, info: DomainInfo) -> None:
+    """Check a problem file against its domain: syntax, declared atoms, known objects (with lines)."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as e:
+        raise InputError(f"cannot read problem: {e.strerror}", p) from None
+    root = read_sexpr(text, p)
+    objects = set(info.constants)
+    for s in _section(root, ":objects"):
+        objects |= set(_typed_names(s.items[1:]))
+    for key, where in ((":init", "the initial state"), (":goal", "the goal")):
+        for s in _section(root, key):
+            for x in s.items[1:]:
+                _check_atoms(x, info, where, str(p), objects)
+
+
+def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:
+    """Check a (possibly edited) domain declares what the generator writes; return its variant.
+
+    Raises
+    ------
+    InputError
+        Naming everything missing, e.g. ``domain lacks function (home-dist ?p)``.
+    """
+    variant = variant or info.variant
+    need = NEEDS[variant]
+    missing: list[str] = []
+    if "plot" not in info.types:
+        missing.append("type plot")
+    for kind, have in (("predicate", info.predicates), ("function", info.functions),
+                       ("action", info.actions)):
+        for name, arity in need[kind + "s" if kind != "function" else "functions"].items():
+            if have.get(name) != arity:
+                args = " ".join(f"?{c}" for c in "pqrs"[:arity])
+                what = f"({name}{' ' + args if args else ''})"
+                wrong = "" if name not in have else f" (declared with {have[name]} argument(s))"
+                missing.append(f"{kind} {what}{wrong}")
+    if missing:
+        raise InputError(f"the {variant} problem generator needs " + ", ".join(missing),
+                         info.path)
+    return variant

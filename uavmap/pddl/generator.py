@@ -1,0 +1,188 @@
+"""Episode problems of a mission, from the domain files users read and edit.
+
+A :class:`ProblemGenerator` holds one field, movement model, domain variant and observation cost; it
+says which plots are the episode's PDDL objects and which static facts hold between them, and turns
+each episode's :class:`~uavmap.pddl.episode.EpisodeState` into
+
+* PDDL text (:meth:`ProblemGenerator.write`, :mod:`uavmap.pddl.writer`), which a user can open and
+  which PDDL-file engines (Fast Downward, SymK, ENHSP) are handed as is;
+* a unified-planning ``Problem`` (:meth:`ProblemGenerator.problem`, :mod:`uavmap.pddl.builder`),
+  built from per-mission pieces, the domain parsed once.
+
+Two movement models (:class:`uavmap.movement.Movement`):
+
+``grid``
+    the paper's: objects are all plots, ``(link p q)`` between 4-neighbours, ``(dist p q)`` one plot side,
+    ``(home-dist p)`` the Manhattan distance home.
+``direct``
+    what a UAV flies: objects are only the plots that matter (UAV position, home, goals), every pair is
+    linked and distances are Euclidean metres.
+
+Two variants: ``numeric`` (metres, a budget and a home reserve checked by the planner) and ``cost``
+(``:action-costs`` only, integer **decimetres**; the budget is checked by :mod:`uavmap.planning`).
+
+Examples
+--------
+>>> from uavmap.field import Field
+>>> gen = ProblemGenerator(Field.grid(3, 3, 3.0), movement="direct")
+>>> st = EpisodeState(position=0, home=0, goals=[8, 2], observed=set(), budget_m=100.0)
+>>> print(gen.text(st).splitlines()[0])
+(define (problem uav-episode)
+>>> len(gen.problem(st).objects(gen.plot_type))
+3
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+from uavmap.errors import InputError
+from uavmap.field import Field
+from uavmap.movement import Movement
+from uavmap.pddl.builder import ProblemBuilder
+from uavmap.pddl.domain import check_generator_needs, default_domain, domain_info
+from uavmap.pddl.episode import EpisodeState
+from uavmap.pddl.writer import problem_text
+
+__all__ = ["EpisodeState", "Facts", "ProblemGenerator"]
+
+Facts = list[tuple[tuple[int, ...], Any]]
+"""Static facts: ``((plot, ...), value)``, value ``True`` for a predicate or metres for a function."""
+
+
+class ProblemGenerator:
+    """Episode problems for one field, movement model and domain, the domain parsed once.
+
+    Parameters
+    ----------
+    field : Field
+        The field being mapped.
+    movement : {"direct", "grid"}
+        The movement model (see the module docstring).
+    variant : {"numeric", "cost"}, optional
+        The domain variant; ignored when ``domain`` is given (read from the domain: a domain with
+        ``(total-cost)`` and no ``(flown)`` is the cost variant).
+    obs_cost_m : float
+        Metres of flight one observation costs.
+    domain : str or Path, optional
+        A domain file in the same vocabulary; default ``domain/uav-<variant>.pddl``.
+
+    Raises
+    ------
+    InputError
+        On a domain with a syntax error or undeclared atom (file and line), or one that lacks what
+        the generator writes (naming it).
+    """
+
+    def __init__(self, field: Field, movement: str = "direct", variant: str = "numeric",
+                 obs_cost_m: float = 3.6, domain: str | Path | None = None) -> None:
+        move = Movement(field, movement)
+        if not (obs_cost_m >= 0 and math.isfinite(obs_cost_m)):
+            raise InputError(f"observe cost must be a non-negative number, got {obs_cost_m}",
+                             field="obs_cost_m")
+        self.field = field
+        self.movement = movement
+        self.move = move
+        self.obs_cost_m = float(obs_cost_m)
+        self.domain_path = Path(domain) if domain is not None else default_domain(variant)
+        self.info = domain_info(self.domain_path)
+        self.variant = check_generator_needs(self.info, None if domain is not None else variant)
+        self.domain_text = self.domain_path.read_text()
+        self.up = ProblemBuilder(self)
+
+    # ------------------------------------------------------------------ names and geometry
+    @staticmethod
+    def name(plot: int) -> str:
+        """The PDDL object of a plot (``p<index>``)."""
+        return f"p{plot}"
+
+    @staticmethod
+    def plot_of(name: str) -> int:
+        """The plot index of a PDDL object name written by :meth:`name`."""
+        if not re.fullmatch(r"p\d+", name.lower()):
+            raise InputError(f"object {name!r} is not a plot of the generator (p<index>)")
+        return int(name[1:])
+
+    def objects(self, state: EpisodeState) -> list[int]:
+        """The plots that are PDDL objects: all (grid) or position, home and goals (direct)."""
+        if self.movement == "grid":
+            return list(range(self.field.n_plots))
+        seen: dict[int, None] = {}
+        for p in (state.position, state.home, *state.goals):
+            seen.setdefault(int(p), None)
+        return list(seen)
+
+    def flight_m(self, a: int, b: int) -> float:
+        """Metres flown from plot ``a`` to plot ``b`` (the movement model's :meth:`~Movement.plot_cost`)."""
+        return self.move.plot_cost(a, b)
+
+    def check_state(self, state: EpisodeState) -> None:
+        n = self.field.n_plots
+        for what, p in [("position", state.position), ("home", state.home)] + \
+                [("goal", g) for g in state.goals]:
+            if not 0 <= int(p) < n:
+                raise InputError(f"{what} plot {p} is not a plot of the field (0..{n - 1})")
+        if not state.goals:
+            raise InputError("an episode needs at least one goal plot")
+
+    def static(self, objs: list[int]) -> dict[str, Facts]:
+        """Static facts over ``objs``: near, link, dist (metres; ``True`` for predicates)."""
+        f = self.field
+        inside = set(objs)
+        near: Facts = [((p, p), True) for p in objs]
+        for p in objs:
+            near += [((p, int(q)), True) for q in f.neighbours[p] if int(q) in inside]
+        if self.movement == "grid":
+            link: Facts = [((p, int(q)), True) for p in objs for q in f.neighbours[p] if int(q) in inside]
+            dist: Facts = [(pq, f.plot_size) for pq, _ in link]
+        else:
+            link = [((p, q), True) for p in objs for q in objs if p != q]
+            dist = [((p, q), float(f.distance(p, q))) for (p, q), _ in link]
+        return {"near": near, "link": link, "dist": dist}
+
+    def covered(self, state: EpisodeState) -> set[int]:
+        """Plots observed or next to an observed one."""
+        out: set[int] = set()
+        for p in state.observed:
+            out.add(int(p))
+            out.update(int(q) for q in self.field.neighbours[int(p)])
+        return out
+
+    def write(self, state: EpisodeState, out_dir: str | Path) -> tuple[Path, Path]:
+        """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``.
+
+        Returns
+        -------
+        (Path, Path)
+            The domain and problem paths.
+        """
+        out = Path(out_dir)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+            d, p = out / "domain.pddl", out / "problem.pddl"
+            d.write_text(self.domain_text)
+            p.write_text(self.text(state))
+        except OSError as e:
+            raise InputError(f"cannot write: {e.strerror}", out) from None
+        return d, p
+
+    def text(self, state: EpisodeState) -> str:
+        """The episode's problem as PDDL text (:func:`uavmap.pddl.writer.problem_text`)."""
+        return problem_text(self, state)
+
+    # ------------------------------------------------------------------ unified-planning
+    @property
+    def plot_type(self) -> Any:
+        """The unified-planning type ``plot`` of the parsed domain."""
+        return self.up.plot_type
+
+    def problem(self, state: EpisodeState) -> Any:
+        """The episode as a unified-planning ``Problem`` (:meth:`ProblemBuilder.problem`)."""
+        return self.up.problem(state)
+
+    def reference_problem(self, state: EpisodeState) -> Any:
+        """The same problem built the plain way (:meth:`ProblemBuilder.reference_problem`)."""
+        return self.up.reference_problem(state)

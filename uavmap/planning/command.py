@@ -1,0 +1,136 @@
+"""Any PDDL pair with any engine (``uavmap plan``), and the engine table (``uavmap planners``).
+
+The same engines, runners and validator as a mission's, on files a user wrote in any vocabulary:
+the pair is checked with line numbers first (:mod:`uavmap.pddl.domain`), then read by
+unified-planning, an engine is chosen from the problem's kind, and the plan is validated.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from uavmap.errors import InputError
+from uavmap.field import Field
+from uavmap.pddl.domain import check_problem_file, domain_info
+from uavmap.planning.engines import (
+    PRESETS,
+    EngineSpec,
+    available_engines,
+    effective_kind,
+    engine_class,
+    environment,
+    missing_features,
+    new_engine,
+    preferred_engines,
+    spec_for,
+    supports,
+)
+from uavmap.planning.planner import EpisodeDomains
+from uavmap.planning.result import PlanResult
+from uavmap.planning.runners import Outcome, one_line, solve_files, solve_in_process
+from uavmap.planning.validation import action_text, validate
+
+if TYPE_CHECKING:
+    from unified_planning.model import Problem, ProblemKind
+
+
+def load_pddl(domain: str | Path, problem: str | Path) -> Problem:
+    """Check then parse a user's PDDL pair into a unified-planning problem.
+
+    Raises
+    ------
+    InputError
+        Syntax errors, undeclared predicates and unknown objects with file and line.
+    """
+    info = domain_info(domain)
+    check_problem_file(problem, info)
+    from unified_planning.io import PDDLReader
+
+    try:
+        return PDDLReader(environment()).parse_problem(str(domain), str(problem))
+    except Exception as e:  # noqa: BLE001
+        line = getattr(e, "lineno", None)
+        raise InputError(f"unified-planning cannot read it: {one_line(e)}", problem, line) from None
+
+
+def choose_engine(kind: ProblemKind, name: str | None = None) -> str:
+    """An engine for a problem kind: ``name`` if it supports it, else the first preferred one that does.
+
+    Raises
+    ------
+    InputError
+        Unknown name, or an engine (or no engine) that supports the problem, naming what is missing.
+    """
+    if name and name != "auto":
+        spec_for(name)
+        if not supports(name, kind):
+            raise InputError(f"planner {name!r} does not support this problem (lacks "
+                             + ", ".join(missing_features(name, kind)) + ")", field="--planner")
+        return name
+    for n in preferred_engines():
+        if supports(n, kind):
+            return n
+    raise InputError("no installed planner supports this problem", field="--planner")
+
+
+def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = None,
+               timeout_s: float = 60.0) -> PlanResult:
+    """Solve any PDDL pair with any engine; the plan is validated, its cost is the metric's value.
+
+    Parameters
+    ----------
+    domain, problem : str or Path
+        PDDL files (any vocabulary; the uavmap one is not required).
+    planner : str, optional
+        An engine name; default: chosen from the problem's kind.
+    timeout_s : float
+        Time limit.
+
+    Returns
+    -------
+    PlanResult
+        ``steps`` is empty (the objects need not be plots); ``actions`` holds the plan.
+    """
+    from unified_planning.engines.pddl_planner import PDDLPlanner
+
+    t0 = time.perf_counter()
+    pb = load_pddl(domain, problem)
+    name = choose_engine(effective_kind(pb), planner)
+    try:
+        engine = new_engine(name)
+    except Exception as e:  # noqa: BLE001
+        return PlanResult("error", engine=name, seconds=time.perf_counter() - t0,
+                          message=f"{name} cannot start: {one_line(e)}")
+    if isinstance(engine, PDDLPlanner):
+        out = solve_files(engine, pb, domain, problem, timeout_s)
+    else:
+        out = solve_in_process(engine, pb, timeout_s)
+    cost = math.nan
+    actions: list[str] = []
+    plan = out.plan
+    if out.status == "solved" and plan is not None:
+        ok, metric, why = validate(pb, plan)
+        if not ok:
+            out = Outcome("error", None, f"{name}: {why}")
+        else:
+            cost = metric if metric is not None else float(len(plan.actions))
+            actions = [action_text(a) for a in plan.actions]
+    return PlanResult(out.status, [], actions, cost, name, time.perf_counter() - t0, out.message)
+
+
+def engine_table() -> list[dict[str, Any]]:
+    """Installed engines: our name, UP name, the variant the bridge hands it, and a description."""
+    probe = EpisodeDomains(Field.grid(3, 3, 3.0), "direct", 3.6)
+    rows = []
+    for name in available_engines():
+        spec = PRESETS.get(name) or EngineSpec(name, name)
+        try:
+            variant = probe.variant_for(name)
+        except Exception:  # noqa: BLE001
+            variant = None
+        rows.append({"name": name, "up_name": spec.up_name, "variant": variant,
+                     "about": spec.about or engine_class(name).__name__})
+    return rows
