@@ -57,3 +57,82 @@ class InputError(ValueError):
             self.line,
             self.field if self.field is not None else field,
         )
+
+
+def read_text(path: str | Path, what: str = "") -> str:
+    """The text of a user's file, or one :class:`InputError` saying why it cannot be read.
+
+    A missing or unreadable file, a directory, bytes that are not UTF-8 and binary content (NUL
+    bytes) are each refused with the file and, for bad bytes, the line they stand on.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    what : str
+        What the file should be (``"journal"``, ``"PDDL domain"``), for the message.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> p = os.path.join(tempfile.mkdtemp(), "x.toml")
+    >>> _ = open(p, "wb").write(b"a = 1\\n\\xff\\n")
+    >>> read_text(p, "field TOML")
+    Traceback (most recent call last):
+    ...
+    uavmap.errors.InputError: ...x.toml:2: not a field TOML: byte 0xff is not UTF-8 text
+    """
+    p = Path(path)
+    noun = f"{what} " if what else ""
+    try:
+        data = p.read_bytes()
+    except IsADirectoryError:
+        raise InputError(f"is a directory, not a {noun}file".replace("a  ", "a "), p) from None
+    except OSError as e:
+        raise InputError(f"cannot read {noun}file: {e.strerror or e}".replace("  ", " "), p) from None
+    kind = what or "text file"
+    if b"\0" in data:
+        at = data.index(b"\0")
+        raise InputError(f"not a {kind}: binary data (a NUL byte)", p, data.count(b"\n", 0, at) + 1)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(f"not a {kind}: byte 0x{data[e.start]:02x} is not UTF-8 text", p,
+                         data.count(b"\n", 0, e.start) + 1) from None
+    return text.removeprefix("\ufeff")
+
+
+def refuse_beyond_memory(nbytes: float, what: str, path: str | Path | None = None,
+                         field: str | None = None) -> None:
+    """Refuse, with the reason, a size whose arrays could not fit in this machine's memory.
+
+    Parameters
+    ----------
+    nbytes : float
+        A lower estimate of the memory the request needs.
+    what : str
+        What is being built, for the message (``"a field of 100000 x 100000 plots"``).
+    path, field : optional
+        Where the size was given, as for :class:`InputError`.
+    """
+    total = _memory_bytes()
+    if nbytes > total:
+        raise InputError(f"{what} needs about {_size(nbytes)} of memory, more than this machine's "
+                         f"{_size(total)}", path, field=field)
+
+
+def _memory_bytes() -> float:
+    """Physical memory of this machine, bytes (16 GB if it cannot be told)."""
+    import os
+
+    try:
+        return float(os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+    except (ValueError, OSError, AttributeError):
+        return 16e9
+
+
+def _size(nbytes: float) -> str:
+    for unit, scale in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6)):
+        if nbytes >= scale:
+            return f"{nbytes / scale:.3g} {unit}"
+    return f"{nbytes / 1e3:.3g} kB"

@@ -20,6 +20,7 @@ Examples
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -30,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from uavmap.errors import InputError
+from uavmap.errors import InputError, read_text, refuse_beyond_memory
 
 EARTH_RADIUS_M = 6_378_137.0
 """WGS84 equatorial radius, used by the local tangent-plane approximation."""
@@ -328,58 +329,201 @@ def paper_field(geo: GeoReference | None = None) -> Field:
     return Field.grid(PAPER_WIDTH, PAPER_HEIGHT, PAPER_PLOT_M, name="paper", geo=geo)
 
 
-def field_from_dict(d: dict[str, Any], source: str | None = None) -> Field:
-    """Build a field from a ``[field]`` table (see :func:`load_field` for the keys)."""
-    name = str(d.get("name", Path(source).stem if source else "field"))
+FIELD_KEYS = ("name", "plot_size", "width", "height", "mask", "polygon", "home", "geo")
+"""The keys of a ``[field]`` table; any other key is refused (a typo must not pass silently)."""
+
+GEO_KEYS = ("lat", "lon", "heading", "alt")
+"""The keys of a ``[field.geo]`` table."""
+
+PLOT_SIZE_RANGE_M = (0.01, 10_000.0)
+"""Plot sides a field may have, metres: from a centimetre (finer than any GNSS fix) to 10 km."""
+
+MAX_POLYGON_VERTICES = 10_000
+"""More vertices than any hand-drawn or surveyed field boundary (the self-intersection test is quadratic)."""
+
+BYTES_PER_PLOT = 2_000
+"""A low estimate of the memory one plot costs once modelled, inferred and planned over (4 classes)."""
+
+
+def field_from_dict(d: dict[str, Any], source: str | None = None, text: str | None = None) -> Field:
+    """Build a field from a ``[field]`` table (see :func:`load_field` for the keys).
+
+    Every key is checked before anything is built: its type, its range, and that it is a key at all;
+    an error names the file, the key's line (when ``text``, the file's TOML text, is given) and the key.
+    """
+
+    def err(msg: str, key: str = "", table: str = "field") -> InputError:
+        name = f"{table}.{key}" if key else table
+        return InputError(msg, source, toml_key_line(text, table, key) if key else None, name)
+
+    for key in d:
+        if key not in FIELD_KEYS:
+            raise err(f"unknown key (known: {', '.join(FIELD_KEYS)})", key)
+    name = d.get("name", Path(source).stem if source else "field")
+    if not isinstance(name, str):
+        raise err(f"must be a string, got {name!r}", "name")
     size = d.get("plot_size", PAPER_PLOT_M)
-    if not isinstance(size, (int, float)) or isinstance(size, bool):
-        raise InputError(f"plot_size must be a number, got {size!r}", source, field="field.plot_size")
-    geo = None
-    if "geo" in d:
-        g = d["geo"]
-        try:
-            geo = GeoReference(float(g["lat"]), float(g["lon"]), float(g.get("heading", 0.0)),
-                               float(g.get("alt", 10.0)))
-        except (KeyError, TypeError, ValueError) as e:
-            raise InputError(f"geo needs numeric lat and lon ({e})", source, field="field.geo") from None
-        if not (-90 <= geo.lat <= 90 and -180 <= geo.lon <= 180):
-            raise InputError("geo lat/lon out of range", source, field="field.geo")
+    if not _is_number(size):
+        raise err(f"must be a number of metres, got {size!r}", "plot_size")
+    lo, hi = PLOT_SIZE_RANGE_M
+    if not lo <= size <= hi:
+        raise err(f"must be between {lo:g} and {hi:g} m, got {size!r}", "plot_size")
+    geo = _geo_from_dict(d["geo"], err) if "geo" in d else None
     kw: dict[str, Any] = dict(name=name, geo=geo, source=source)
     kinds = [k for k in ("width", "mask", "polygon") if k in d]
     if len(kinds) != 1:
-        raise InputError("give exactly one of width/height, mask or polygon", source, field="field")
+        found = f" (found {' and '.join(kinds)})" if kinds else ""
+        raise err(f"give exactly one of width/height, mask or polygon{found}", kinds[-1] if kinds else "")
+    if "height" in d and "width" not in d:
+        raise err("height needs a width", "height")
     try:
         if "width" in d:
             if "height" not in d:
-                raise InputError("width needs a height", source, field="field.height")
+                raise err("width needs a height", "width")
+            for key in ("width", "height"):
+                v = d[key]
+                if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+                    raise err(f"must be a positive integer, got {v!r}", key)
             w, h = d["width"], d["height"]
-            if not (isinstance(w, int) and isinstance(h, int)):
-                raise InputError("width and height must be integers", source, field="field.width")
+            refuse_beyond_memory(BYTES_PER_PLOT * w * h, f"a field of {w} x {h} plots", source,
+                                 "field.width")
             f = Field.grid(w, h, float(size), **kw)
         elif "mask" in d:
-            f = Field.from_mask(d["mask"], float(size), **kw)
+            f = Field.from_mask(_mask_rows(d["mask"], err), float(size), **kw)
         else:
-            f = Field.from_polygon(d["polygon"], float(size), **kw)
+            f = Field.from_polygon(_polygon_vertices(d["polygon"], float(size), err, source),
+                                   float(size), **kw)
     except InputError as e:
         raise e.at(source) from None
     if "home" in d:
         home = d["home"]
-        idx = f.index(*home) if isinstance(home, list) and len(home) == 2 else None
+        ok = (isinstance(home, list) and len(home) == 2
+              and all(isinstance(v, int) and not isinstance(v, bool) for v in home))
+        idx = f.index(*home) if ok else None
         if idx is None:
-            raise InputError(f"home {home!r} is not a [col, row] of a plot", source, field="field.home")
+            raise err(f"{home!r} is not the [col, row] of a plot of the field", "home")
         f = Field(f.cols, f.rows, f.plot_size, f.name, f.geo, idx, source)
     return f
 
 
+def _is_number(v: Any) -> bool:
+    """A finite int or float that is not a bool."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _geo_from_dict(g: Any, err: Any) -> GeoReference:
+    """The ``[field.geo]`` table: ``lat``, ``lon`` (degrees), ``heading`` (degrees), ``alt`` (m)."""
+    if not isinstance(g, dict):
+        raise err(f"must be a table with lat and lon, got {g!r}", "geo")
+    for key in g:
+        if key not in GEO_KEYS:
+            raise err(f"unknown key (known: {', '.join(GEO_KEYS)})", key, "field.geo")
+    for key in ("lat", "lon"):
+        if key not in g:
+            raise err(f"the geo-reference needs {key} (degrees)", "", "field.geo")
+    limits = {"lat": (-90.0, 90.0, "degrees"), "lon": (-180.0, 180.0, "degrees"),
+              "heading": (-360.0, 360.0, "degrees"), "alt": (0.0, 10_000.0, "metres")}
+    values = {"heading": 0.0, "alt": 10.0}
+    for key, (lo, hi, unit) in limits.items():
+        if key not in g:
+            continue
+        v = g[key]
+        if not _is_number(v):
+            raise err(f"must be a finite number of {unit}, got {v!r}", key, "field.geo")
+        if not lo <= v <= hi or (key == "alt" and v <= 0):
+            rng = f"above 0 and at most {hi:g}" if key == "alt" else f"between {lo:g} and {hi:g}"
+            raise err(f"must be {rng} {unit}, got {v!r}", key, "field.geo")
+        values[key] = float(v)
+    return GeoReference(values["lat"], values["lon"], values["heading"], values["alt"])
+
+
+def _mask_rows(mask: Any, err: Any) -> list[str]:
+    """A mask: a non-empty list of equally long strings of ``#`` (a plot) and ``.`` (no plot)."""
+    if not isinstance(mask, list) or not mask or not all(isinstance(r, str) for r in mask):
+        raise err(f"must be a non-empty list of strings of '#' and '.', got {mask!r}"[:200], "mask")
+    for n, row in enumerate(mask, 1):
+        bad = set(row) - {"#", "."}
+        if bad:
+            raise err(f"row {n} has {sorted(bad)[0]!r}: use '#' for a plot and '.' for none", "mask")
+    if len({len(r) for r in mask}) != 1:
+        raise err("mask rows must all have the same length", "mask")
+    if not any("#" in r for r in mask):
+        raise err("the mask has no plots (no '#')", "mask")
+    refuse_beyond_memory(BYTES_PER_PLOT * sum(r.count("#") for r in mask),
+                         f"a mask of {len(mask)} x {len(mask[0])} cells", None, "field.mask")
+    return mask
+
+
+def _polygon_vertices(poly: Any, size: float, err: Any, source: str | None) -> list[tuple[float, float]]:
+    """A polygon: at least three ``[x, y]`` finite metres, simple (no edge crosses another)."""
+    if not isinstance(poly, list) or not 3 <= len(poly) <= MAX_POLYGON_VERTICES:
+        raise err(f"must be a list of 3 to {MAX_POLYGON_VERTICES} [x, y] vertices", "polygon")
+    pts: list[tuple[float, float]] = []
+    for n, v in enumerate(poly, 1):
+        if not (isinstance(v, list) and len(v) == 2 and all(_is_number(c) for c in v)):
+            raise err(f"vertex {n} must be [x, y] in finite metres, got {v!r}"[:200], "polygon")
+        pts.append((float(v[0]), float(v[1])))
+    if len(set(pts)) != len(pts):
+        raise err("two vertices are the same point", "polygon")
+    crossing = _self_intersection(pts)
+    if crossing is not None:
+        a, b = crossing
+        raise err(f"the polygon crosses itself (edge {a + 1} and edge {b + 1})", "polygon")
+    xs, ys = np.array(pts).T
+    area = 0.5 * abs(float(np.dot(xs, np.roll(ys, -1)) - np.dot(ys, np.roll(xs, -1))))
+    cells = (xs.max() - xs.min()) / size * (ys.max() - ys.min()) / size
+    refuse_beyond_memory(BYTES_PER_PLOT * area / size**2 + 48 * cells,
+                         f"a polygon of {area:.3g} m2 in plots of {size:g} m", source, "field.polygon")
+    return pts
+
+
+def _self_intersection(pts: Sequence[tuple[float, float]]) -> tuple[int, int] | None:
+    """The first pair of non-adjacent polygon edges that touch or cross, or ``None`` (a simple polygon).
+
+    Edge ``i`` runs from vertex ``i`` to vertex ``i + 1`` (the last one back to the first).
+    """
+    p = np.asarray(pts, dtype=float)
+    q = np.roll(p, -1, axis=0)
+    n = len(p)
+
+    def orient(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+        return np.sign((b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1])
+                       - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0]))
+
+    def on_segment(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+        inside = np.ones(c.shape[:-1], dtype=bool)
+        for k in (0, 1):
+            lo, hi = np.minimum(a[..., k], b[..., k]), np.maximum(a[..., k], b[..., k])
+            inside &= (lo <= c[..., k]) & (c[..., k] <= hi)
+        return inside
+
+    for i in range(n - 2):
+        j = np.arange(i + 2, n if i > 0 else n - 1)  # skip the edge itself and its two neighbours
+        if len(j) == 0:
+            continue
+        a, b, c, d = p[i], q[i], p[j], q[j]
+        o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
+        hit = (o1 != o2) & (o3 != o4)
+        hit |= (o1 == 0) & on_segment(a, b, c)
+        hit |= (o2 == 0) & on_segment(a, b, d)
+        hit |= (o3 == 0) & on_segment(c, d, np.broadcast_to(a, c.shape))
+        hit |= (o4 == 0) & on_segment(c, d, np.broadcast_to(b, c.shape))
+        if hit.any():
+            return i, int(j[np.argmax(hit)])
+    return None
+
+
 def read_toml(path: str | Path) -> dict[str, Any]:
     """Parse a TOML file, turning syntax errors into one-line :class:`InputError` with the line."""
+    return read_toml_text(path)[0]
+
+
+def read_toml_text(path: str | Path) -> tuple[dict[str, Any], str]:
+    """A TOML file's tables and its text (for :func:`toml_key_line`); bad files are one InputError."""
     p = Path(path)
+    text = read_text(p, "TOML file")
     try:
-        text = p.read_text()
-    except OSError as e:
-        raise InputError(f"cannot read: {e.strerror}", p) from None
-    try:
-        return tomllib.loads(text)
+        return tomllib.loads(text), text
     except tomllib.TOMLDecodeError as e:
         msg = str(e)
         line = None
@@ -392,6 +536,33 @@ def read_toml(path: str | Path) -> dict[str, Any]:
         raise InputError(f"malformed TOML: {msg}", p, line) from None
 
 
+def toml_key_line(text: str | None, table: str, key: str) -> int | None:
+    """Best-effort 1-based line of ``key = ...`` inside ``[table]`` of a TOML text.
+
+    ``table`` is a dotted name (``"field.geo"``, ``""`` for the top level); a key written as a dotted
+    key of an enclosing table (``geo.alt = 10`` under ``[field]``) or as a table header
+    (``[field.geo]`` for key ``geo`` of ``field``) is found too.
+    """
+    if text is None:
+        return None
+    current = ""
+    full = f"{table}.{key}" if table else key
+    for n, line in enumerate(text.splitlines(), 1):
+        s = line.strip()
+        m = re.match(r"^\[\[?\s*([^\]]+?)\s*\]\]?", s)
+        if m:
+            current = re.sub(r"\s*\.\s*", ".", m.group(1)).replace('"', "")
+            if current == full:
+                return n
+            continue
+        m = re.match(r"^([A-Za-z0-9_.\-\" ]+?)\s*=", s)
+        if m:
+            written = re.sub(r"\s*\.\s*", ".", m.group(1)).replace('"', "")
+            if (f"{current}.{written}" if current else written) == full:
+                return n
+    return None
+
+
 def load_field(path: str | Path) -> Field:
     """Read a field from the ``[field]`` table of a TOML file.
 
@@ -399,7 +570,20 @@ def load_field(path: str | Path) -> Field:
     row first, ``#`` = plot) or ``polygon`` (list of ``[x, y]`` metres); ``home = [col, row]``; and an
     optional ``[field.geo]`` table with ``lat``, ``lon``, ``heading`` (deg), ``alt`` (m).
     """
-    data = read_toml(path)
+    data, text = read_toml_text(path)
+    check_top_level(data, text, path)
     if "field" not in data or not isinstance(data["field"], dict):
-        raise InputError("no [field] table", path)
-    return field_from_dict(data["field"], str(path))
+        raise InputError("no [field] table", path, toml_key_line(text, "", "field"), "field")
+    return field_from_dict(data["field"], str(path), text)
+
+
+TOP_LEVEL_KEYS = ("field", "model", "camera")
+"""Tables a field or model TOML file may hold."""
+
+
+def check_top_level(data: dict[str, Any], text: str, path: str | Path) -> None:
+    """Refuse a top-level key or table that no reader takes (a typo such as ``[feild]``)."""
+    for key in data:
+        if key not in TOP_LEVEL_KEYS:
+            raise InputError(f"unknown table or key (known: {', '.join(TOP_LEVEL_KEYS)})", path,
+                             toml_key_line(text, "", key), key)

@@ -121,8 +121,10 @@ def neighbourhoods(mrf: PairwiseMRF, radius_m: float = DEFAULT_RADIUS_M, window_
     """
     if not (radius_m >= 0 and np.isfinite(radius_m)):
         raise InputError(f"radius must be a non-negative number of metres, got {radius_m}", field="--radius")
+    span = span_m(mrf)
+    radius_m = min(float(radius_m), span)
     if window_m is not None:
-        window_m = max(float(window_m), float(radius_m))
+        window_m = min(max(float(window_m), float(radius_m)), span)
     if not (margin >= 0 and np.isfinite(margin)):
         raise InputError(f"window margin must be a non-negative number, got {margin}", field="margin")
     key = ("_hoods", float(radius_m), window_m, None if window_m is not None else float(margin))
@@ -143,6 +145,18 @@ def neighbourhoods(mrf: PairwiseMRF, radius_m: float = DEFAULT_RADIUS_M, window_
     hoods = dataclasses.replace(hoods, plan=tuple(plan))
     cache[key] = hoods
     return hoods
+
+
+def span_m(mrf: PairwiseMRF) -> float:
+    """The largest distance between two plots, metres (graph hops of :data:`HOP_M` without geometry).
+
+    A radius beyond it reaches every plot, so radii are clamped to it: the answer is the same and the
+    windows stay the size of the field, however large the radius asked for.
+    """
+    f = mrf.field
+    if f is not None:
+        return float(f.plot_size * np.hypot(f.width, f.height))
+    return float(HOP_M * mrf.n_vars)
 
 
 def _lattice_hoods(f: Field, radius_m: float, window_m: float) -> Neighbourhoods:

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from uavmap.errors import InputError
+from uavmap.errors import InputError, refuse_beyond_memory
 from uavmap.field import Field, paper_field
 
 PRESETS = ("M1", "M2")
@@ -167,6 +167,25 @@ def _check_potential(values: np.ndarray, what: str, source: str | None) -> None:
         raise InputError(f"{what} potentials contain NaN or infinity", source)
     if np.any(values < 0):
         raise InputError(f"{what} potentials must be non-negative", source)
+    if values.size:
+        totals = values.reshape(values.shape[0], -1).sum(axis=1)
+        if np.any(totals == 0):
+            i = int(np.flatnonzero(totals == 0)[0])
+            noun = "variable" if what == "unary" else "edge"
+            raise InputError(f"{what} potentials of {noun} {i} are all zero: no state is possible", source)
+
+
+BYTES_PER_ENTRY = 64
+"""Memory per potential entry once inferred (tables, messages, window copies), bytes; a low estimate."""
+
+MAX_BETA = 50.0
+"""Largest coupling |beta| a preset takes: ``exp(50)`` products across a node's messages stay finite."""
+
+
+def check_model_size(n: int, e: int, k: int, source: str | None = None) -> None:
+    """Refuse a model of ``n`` variables, ``e`` edges and ``k`` classes that memory cannot hold."""
+    refuse_beyond_memory(BYTES_PER_ENTRY * (n * k + e * k * k), f"a model of {n} plots and {k} classes",
+                         source, "model.classes")
 
 
 # ---------------------------------------------------------------------- presets
@@ -190,6 +209,7 @@ def m1(field: Field | None = None, beta: float = 2.0, k: int = 4) -> PairwiseMRF
     """
     field = field or paper_field()
     _check_params(beta=beta, k=k)
+    check_model_size(field.n_plots, len(field.edges), k)
     table = distance_potential(beta, k)
     pairwise = np.broadcast_to(table, (len(field.edges), k, k)).copy()
     return PairwiseMRF(np.ones((field.n_plots, k)), field.edges, pairwise, field, "M1")
@@ -211,8 +231,9 @@ def m2(field: Field | None = None, beta_t: float = 4.0, beta_o: float = 1.0, k: 
         Tillage direction: ``"x"`` gives ``beta_t`` to edges along x (same row), ``"y"`` to edges along y.
     """
     field = field or paper_field()
-    _check_params(beta=beta_t, k=k)
-    _check_params(beta=beta_o, k=k)
+    _check_params(beta=beta_t, k=k, name="beta_t")
+    _check_params(beta=beta_o, k=k, name="beta_o")
+    check_model_size(field.n_plots, len(field.edges), k)
     if tillage not in ("x", "y"):
         raise InputError(f"tillage must be 'x' or 'y', got {tillage!r}", field="model.tillage")
     along = field.edge_axis == (0 if tillage == "x" else 1)
@@ -220,9 +241,12 @@ def m2(field: Field | None = None, beta_t: float = 4.0, beta_o: float = 1.0, k: 
     return PairwiseMRF(np.ones((field.n_plots, k)), field.edges, pairwise, field, "M2")
 
 
-def _check_params(beta: float, k: int) -> None:
+def _check_params(beta: float, k: int, name: str = "beta") -> None:
     if not (isinstance(beta, (int, float)) and not isinstance(beta, bool) and math.isfinite(beta)):
-        raise InputError(f"beta must be a finite number, got {beta!r}", field="model.beta")
+        raise InputError(f"{name} must be a finite number, got {beta!r}", field=f"model.{name}")
+    if abs(beta) > MAX_BETA:
+        raise InputError(f"{name} must be between -{MAX_BETA:g} and {MAX_BETA:g} (stronger couplings "
+                         f"overflow inference), got {beta!r}", field=f"model.{name}")
     if not (isinstance(k, int) and not isinstance(k, bool) and k >= 2):
         raise InputError(f"classes must be an integer >= 2, got {k!r}", field="model.classes")
 

@@ -13,6 +13,8 @@ import math
 from pathlib import Path
 from typing import Any
 
+from uavmap.cli import args as argtypes
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the belief-layer sub-commands to the ``uavmap`` parser."""
@@ -23,16 +25,19 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser("gains", help="expected quality gain (Eq. 4) of every plot and the best plots")
     _model_args(p)
-    p.add_argument("--radius", type=float, default=12.0, metavar="M", help="radius r of Eq. 4 (default 12 m)")
-    p.add_argument("--n", type=int, default=None, metavar="N", help="plots to choose (default 5%% of plots)")
+    p.add_argument("--radius", type=argtypes.non_negative, default=12.0, metavar="M",
+                   help="radius r of Eq. 4 (default 12 m; beyond the field it is the field)")
+    p.add_argument("--n", type=argtypes.positive_int, default=None, metavar="N",
+                   help="plots to choose (default 5%% of plots)")
     p.add_argument("--json", action="store_true", help="print gains, best plots, radius and n as JSON")
     p.set_defaults(handler=_gains)
 
     p = sub.add_parser("fields", help="draw ground-truth maps from a model by Gibbs sampling")
     p.add_argument("--model", default="M1", help="preset, TOML or UAI model (default M1)")
-    p.add_argument("--count", type=int, default=150, help="number of maps (default 150)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--sweeps", type=int, default=None, help="Gibbs sweeps per map (default 200)")
+    p.add_argument("--count", type=argtypes.positive_int, default=150, help="number of maps (default 150)")
+    p.add_argument("--seed", type=argtypes.seed, default=0, help="random seed (default 0)")
+    p.add_argument("--sweeps", type=argtypes.positive_int, default=None,
+                   help="Gibbs sweeps per map (default 200)")
     p.add_argument("--out", default=None, metavar="FILE",
                    help="output .npz (default fields/<model>.npz)")
     p.add_argument("--json", action="store_true", help="print a JSON summary")
@@ -78,22 +83,22 @@ def _infer(args: argparse.Namespace) -> int:
 
 def _gains(args: argparse.Namespace) -> int:
     from uavmap.errors import InputError
-    from uavmap.gains import best_plots, default_n, expected_gains
+    from uavmap.gains import best_plots, default_n, expected_gains, span_m
 
-    if not (args.radius >= 0 and math.isfinite(args.radius)):
-        raise InputError(f"must be a non-negative number of metres, got {args.radius}", field="--radius")
-    if args.n is not None and args.n < 0:
-        raise InputError(f"must be >= 0, got {args.n}", field="--n")
     b = _belief(args)
-    g = expected_gains(b, args.radius)
+    if args.n is not None and args.n > b.mrf.n_vars:
+        raise InputError(f"must be at most the model's {b.mrf.n_vars} plots, got {args.n}", field="--n")
+    radius = min(args.radius, span_m(b.mrf))  # farther reaches no more plots (and would only cost time)
+    g = expected_gains(b, radius)
     n = default_n(b.mrf.n_vars) if args.n is None else args.n
     best = best_plots(g, b.mrf, b.evidence, n)
     if args.json:
         print(json.dumps({"gains": [None if not math.isfinite(v) else float(v) for v in g],
-                          "best": best, "radius_m": args.radius, "n": n}))
+                          "best": best, "radius_m": radius, "n": n}))
         return 0
     f = b.mrf.field
-    print(f"{b.mrf.describe()}; {len(b.evidence)} observed; radius {args.radius:g} m")
+    print(f"{b.mrf.describe()}; {len(b.evidence)} observed; radius {radius:g} m"
+          + (f" (--radius {args.radius:g} clamped to the field)" if radius < args.radius else ""))
     print(f"best {len(best)} plots (observed plots and their neighbours excluded):")
     for rank, i in enumerate(best, 1):
         where = f"  col {int(f.cols[i]):3d} row {int(f.rows[i]):3d}" if f is not None else ""
@@ -104,21 +109,26 @@ def _gains(args: argparse.Namespace) -> int:
 def _fields(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from uavmap.errors import InputError
+    from uavmap.errors import InputError, refuse_beyond_memory
     from uavmap.readwrite import load_model
     from uavmap.sampling import DEFAULT_SWEEPS, neighbour_agreement, sample_maps
 
     mrf = load_model(args.model)
+    refuse_beyond_memory(16.0 * args.count * mrf.n_vars, f"{args.count} maps of {mrf.n_vars} plots",
+                         field="--count")
+    out = Path(args.out) if args.out else Path("fields") / f"{Path(args.model).stem.lower()}.npz"
+    if out.is_dir():
+        raise InputError("is a directory: give a file name such as maps.npz", out, field="--out")
     sweeps = DEFAULT_SWEEPS if args.sweeps is None else args.sweeps
     maps = sample_maps(mrf, args.count, args.seed, sweeps)
-    out = Path(args.out) if args.out else Path("fields") / f"{Path(args.model).stem.lower()}.npz"
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         extra: dict[str, Any] = {}
         if mrf.field is not None:
             extra = {"cols": mrf.field.cols, "rows": mrf.field.rows, "plot_size": mrf.field.plot_size}
-        np.savez_compressed(out, maps=maps.astype(np.int16), model=args.model, seed=args.seed,
-                            sweeps=sweeps, n_classes=mrf.n_classes, **extra)
+        with open(out, "wb") as fh:  # a file object: numpy writes exactly this name (no .npz added)
+            np.savez_compressed(fh, maps=maps.astype(np.int16), model=args.model, seed=args.seed,
+                                sweeps=sweeps, n_classes=mrf.n_classes, **extra)
     except OSError as e:
         raise InputError(f"cannot write: {e.strerror}", out, field="--out") from None
     shares = (np.bincount(maps.ravel(), minlength=mrf.n_classes) / max(maps.size, 1)).tolist()

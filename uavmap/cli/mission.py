@@ -5,10 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from typing import Any
 
+from uavmap.cli import args as argtypes
 from uavmap.errors import InputError
 
 
@@ -19,33 +21,58 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("model", nargs="?", default=None,
                    help="preset (M1, M2), model TOML or .uai file (default M1)")
     p.add_argument("--field", help="field TOML to put a preset model on")
-    p.add_argument("--seed", type=int, default=None, help="ground-truth map seed (default 0)")
+    p.add_argument("--seed", type=argtypes.seed, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
                    help="planning | greedy | greedy-constrained | static | random")
     p.add_argument("--planner", default=None, help="engine for the planning strategy (default siw)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
-    p.add_argument("--budget", type=float, default=None, help="energy budget, metres (default 4500; inf)")
+    p.add_argument("--budget", type=argtypes.non_negative_or_inf, default=None,
+                   help="energy budget, metres (default 4500; inf)")
     p.add_argument("--cost-model", default=None, help="paper (observe = 1.2 plot sides) | hover (20 m)")
-    p.add_argument("--obs-cost", type=float, default=None, help="observation cost, metres")
-    p.add_argument("--n", type=int, default=None, help="goals per planning episode (default 5%% of plots)")
-    p.add_argument("--threshold", type=float, default=None, help="replanning threshold per goal (0.6)")
-    p.add_argument("--radius", type=float, default=None, help="expected-gain radius, metres (12)")
-    p.add_argument("--stop-at", type=float, default=None, help="end once this share of plots is observed")
+    p.add_argument("--obs-cost", type=argtypes.non_negative, default=None, help="observation cost, metres")
+    p.add_argument("--n", type=argtypes.positive_int, default=None,
+                   help="goals per planning episode (default 5%% of plots)")
+    p.add_argument("--threshold", type=argtypes.non_negative, default=None,
+                   help="replanning threshold per goal (0.6)")
+    p.add_argument("--radius", type=argtypes.non_negative, default=None,
+                   help="expected-gain radius, metres (12)")
+    p.add_argument("--stop-at", type=argtypes.fraction, default=None,
+                   help="end once this share of plots is observed")
     p.add_argument("--use-budget", action="store_true", help="keep sampling past coverage")
-    p.add_argument("--timeout", type=float, default=None, help="planner time limit per episode, s")
+    p.add_argument("--timeout", type=argtypes.positive, default=None,
+                   help="planner time limit per episode, s (a safety net: plans are work-bounded)")
     p.add_argument("--out", help="write summary.json, figures, GeoJSON and journal.jsonl here")
     p.add_argument("--journal", help="journal file (default OUT/journal.jsonl)")
     p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal")
     p.add_argument("--vehicle", choices=("kinematic", "mavlink"), default="kinematic")
-    p.add_argument("--realtime", type=float, default=0.0,
+    p.add_argument("--realtime", type=argtypes.non_negative, default=None,
                    help="kinematic sim: fly at this many times real time (0 = instant)")
-    p.add_argument("--connect", default="tcp:127.0.0.1:5760", help="MAVLink connection string")
+    p.add_argument("--connect", type=argtypes.connection, default=None,
+                   help="MAVLink connection string (default tcp:127.0.0.1:5760)")
     p.add_argument("--start-sitl", action="store_true", help="start uavmap's MAVLink simulator too")
-    p.add_argument("--speedup", type=float, default=20.0, help="simulator speed-up with --start-sitl")
+    p.add_argument("--speedup", type=argtypes.positive, default=None,
+                   help="simulator speed-up with --start-sitl (default 20)")
     p.add_argument("--signing-key", default=None, help="MAVLink2 signing passphrase")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=run)
+
+
+CONFIG_ARGS = {"model": ("MODEL", "model"), "field": ("--field", "field"), "seed": ("--seed", "seed"),
+               "strategy": ("--strategy", "strategy"), "planner": ("--planner", "planner"),
+               "movement": ("--movement", "movement"), "budget_m": ("--budget", "budget"),
+               "cost_model": ("--cost-model", "cost_model"), "obs_cost_m": ("--obs-cost", "obs_cost"),
+               "n_goals": ("--n", "n"), "threshold": ("--threshold", "threshold"),
+               "radius_m": ("--radius", "radius"), "stop_at": ("--stop-at", "stop_at"),
+               "planner_timeout_s": ("--timeout", "timeout"), "use_budget": ("--use-budget", "use_budget")}
+"""Each MissionConfig key: the argument that sets it and that argument's attribute."""
+
+
+def given_config(args: argparse.Namespace) -> dict[str, Any]:
+    """The MissionConfig values the user gave on the command line (the others keep their defaults)."""
+    values = {key: getattr(args, attr) for key, (_, attr) in CONFIG_ARGS.items()}
+    values["use_budget"] = True if args.use_budget else None
+    return {k: v for k, v in values.items() if v is not None}
 
 
 def config_from_args(args: argparse.Namespace) -> Any:
@@ -53,19 +80,60 @@ def config_from_args(args: argparse.Namespace) -> Any:
     from uavmap.mission import MissionConfig
 
     cfg = MissionConfig()
-    pairs = {"model": args.model, "field": args.field, "seed": args.seed, "strategy": args.strategy,
-             "planner": args.planner, "movement": args.movement, "budget_m": args.budget,
-             "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
-             "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
-             "planner_timeout_s": args.timeout}
-    for key, value in pairs.items():
-        if value is not None:
-            setattr(cfg, key, value)
-    if args.use_budget:
-        cfg.use_budget = True
-    if args.n is not None and args.n <= 0:
-        raise InputError(f"n must be a positive number of goals, got {args.n}", field="--n")
+    for key, value in given_config(args).items():
+        setattr(cfg, key, value)
     return cfg
+
+
+def refuse_changes_on_resume(args: argparse.Namespace, journaled: Any) -> None:
+    """A resumed mission is the journal's mission: an argument that would change it is refused.
+
+    Giving the journal's own value is accepted (it changes nothing); another value (``--budget 100``
+    on a 4500 m mission) is refused, naming the argument, since applying it would fly another mission
+    than the one whose first part the journal holds.
+    """
+    from pathlib import Path
+
+    for key, value in given_config(args).items():
+        old = getattr(journaled, key)
+        same = value == old
+        if not same and key in ("model", "field") and isinstance(old, str):
+            same = Path(value).resolve() == Path(old).resolve()
+        if not same:
+            raise InputError(f"refused: a resumed mission keeps its journal's {key} = {old!r}; "
+                             f"{value!r} would make it another mission (drop {CONFIG_ARGS[key][0]})",
+                             args.resume, field=CONFIG_ARGS[key][0])
+
+
+def check_vehicle_args(args: argparse.Namespace) -> None:
+    """Refuse vehicle options that the chosen vehicle would ignore."""
+    if args.vehicle == "kinematic":
+        argtypes.refuse_unused({"--connect": args.connect is not None, "--start-sitl": args.start_sitl,
+                                "--speedup": args.speedup is not None,
+                                "--signing-key": args.signing_key is not None}, "--vehicle mavlink")
+    else:
+        argtypes.refuse_unused({"--realtime": args.realtime is not None}, "--vehicle kinematic")
+        if args.start_sitl:
+            argtypes.refuse_unused({"--connect": args.connect is not None},
+                                   "no --start-sitl (the simulator it starts is connected to)")
+        else:
+            argtypes.refuse_unused({"--speedup": args.speedup is not None}, "--start-sitl")
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """Refuse, before flying, outputs that could not be written at the end."""
+    from pathlib import Path
+
+    if args.out:
+        out = Path(args.out)
+        if out.exists() and not out.is_dir():
+            raise InputError("exists and is not a folder: --out names the folder of the report",
+                             out, field="--out")
+        probe = out if out.exists() else next((q for q in out.parents if q.exists()), Path("."))
+        if not os.access(probe, os.W_OK):
+            raise InputError(f"cannot write into {probe}", out, field="--out")
+    if args.journal and Path(args.journal).is_dir():
+        raise InputError("is a directory, not a journal file", args.journal, field="--journal")
 
 
 class Progress:
@@ -98,7 +166,7 @@ class Progress:
 def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
     """The vehicle to fly (and a simulator process to stop afterwards, if we started one)."""
     if args.vehicle == "kinematic":
-        if args.realtime > 0:
+        if args.realtime:
             from sims.kinematic import KinematicVehicle
             from uavmap.mission import load_mission_model
 
@@ -108,31 +176,40 @@ def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
     from uavmap.mission import load_mission_model
 
     field, _ = load_mission_model(config)
-    return open_vehicle(field, args.connect, start_sitl=args.start_sitl, speedup=args.speedup,
-                        signing_key=args.signing_key)
+    return open_vehicle(field, args.connect or "tcp:127.0.0.1:5760", start_sitl=args.start_sitl,
+                        speedup=20.0 if args.speedup is None else args.speedup, signing_key=args.signing_key)
 
 
 def run(args: argparse.Namespace) -> int:
     from uavmap.mission import resume_mission, run_mission
     from uavmap.report import summary_table, write_report
 
+    check_vehicle_args(args)
     config = config_from_args(args)
     config.validate()
     if args.resume:
         from uavmap.mission import MissionConfig
-        from uavmap.mission.journal import read_journal
+        from uavmap.mission.journal import read_journal_lines
 
-        config = MissionConfig.from_json(read_journal(args.resume)[0]["config"])
+        if args.journal:
+            raise InputError("--resume appends to the journal it names; drop --journal", field="--journal")
+        line, start = read_journal_lines(args.resume)[0]
+        config = MissionConfig.from_json(start["config"], args.resume, line)
+        refuse_changes_on_resume(args, config)
+    check_outputs(args)
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
+    if journal is not None and not args.resume:
+        from uavmap.mission.journal import journal_in_use
+
+        if journal_in_use(journal):
+            raise InputError("the journal is in use by another running uavmap mission; wait for it to "
+                             "end or choose another --out/--journal", journal)
     progress = Progress(not (args.quiet or args.json))
     vehicle, sitl = _vehicle(args, config)
     try:
         if args.resume:
-            expect = {"model": args.model, "field": args.field, "seed": args.seed}
-            result = resume_mission(args.resume, expect=expect, vehicle=vehicle, progress=progress)
+            result = resume_mission(args.resume, vehicle=vehicle, progress=progress)
         else:
-            if journal is not None:
-                _refuse_existing_journal(journal)
             result = run_mission(config, vehicle=vehicle, journal=journal, progress=progress)
     finally:
         progress.close()
@@ -153,29 +230,3 @@ def run(args: argparse.Namespace) -> int:
         sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
         return 2
     return 0
-
-
-def _refuse_existing_journal(path: str) -> None:
-    """A new mission never appends to another mission's journal.
-
-    The journal of a finished mission is kept beside as ``NAME.1.jsonl`` (``.2``, ...) so re-running a
-    command works; an unfinished one is refused: it can be resumed and must not be lost.
-    """
-    from pathlib import Path
-
-    from uavmap.mission.journal import read_journal
-
-    p = Path(path)
-    if not p.exists() or p.stat().st_size == 0:
-        return
-    try:
-        finished = read_journal(p)[-1]["event"] == "end"
-    except InputError:
-        finished = False
-    if not finished:
-        raise InputError("an unfinished mission's journal is here: resume it with --resume, or "
-                         "choose another --out/--journal", p)
-    n = 1
-    while (kept := p.with_name(f"{p.stem}.{n}{p.suffix}")).exists():
-        n += 1
-    p.rename(kept)

@@ -6,6 +6,8 @@ import argparse
 import json
 import sys
 
+from uavmap.cli import args as argtypes
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the planning sub-commands."""
@@ -17,19 +19,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("domain", help="PDDL domain file")
     p.add_argument("problem", help="PDDL problem file")
     p.add_argument("--planner", default=None, help="engine name (default: chosen from the problem)")
-    p.add_argument("--timeout", type=float, default=60.0, help="time limit, seconds (default 60)")
+    p.add_argument("--timeout", type=argtypes.positive, default=60.0, help="time limit, seconds (default 60)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(handler=_plan)
 
     p = sub.add_parser("pddl", help="write the first planning episode of a mission as PDDL files")
     p.add_argument("model", help="model: M1, M2, a TOML file or a .uai file")
-    p.add_argument("--seed", type=int, default=0, help="episode seed (0: the prior, from home)")
+    p.add_argument("--seed", type=argtypes.seed, default=0, help="episode seed (0: the prior, from home)")
     p.add_argument("--movement", choices=("grid", "direct"), default="direct")
-    p.add_argument("--variant", choices=("numeric", "cost"), default="numeric")
+    p.add_argument("--variant", choices=("numeric", "cost"), default=None,
+                   help="numeric (default) or cost; with --domain, the domain's own")
     p.add_argument("--domain", default=None, help="an edited domain file (default domain/uav-VARIANT.pddl)")
-    p.add_argument("--goals", type=int, default=21, help="number of goal plots (default 21)")
-    p.add_argument("--budget", type=float, default=4500.0, help="flight budget, metres")
-    p.add_argument("--obs-cost", type=float, default=3.6, help="metres one observation costs")
+    p.add_argument("--goals", type=argtypes.positive_int, default=21,
+                   help="number of goal plots (default 21)")
+    p.add_argument("--budget", type=argtypes.non_negative, default=4500.0, help="flight budget, metres")
+    p.add_argument("--obs-cost", type=argtypes.non_negative, default=3.6, help="metres one observation costs")
     p.add_argument("--out", default=".", help="directory for domain.pddl and problem.pddl")
     p.set_defaults(handler=_pddl)
 
@@ -48,11 +52,8 @@ def _planners(args: argparse.Namespace) -> int:
 
 
 def _plan(args: argparse.Namespace) -> int:
-    from uavmap.errors import InputError
     from uavmap.planning import solve_pddl
 
-    if not args.timeout > 0:
-        raise InputError(f"--timeout must be positive, got {args.timeout}", field="--timeout")
     res = solve_pddl(args.domain, args.problem, args.planner, args.timeout)
     if args.json:
         print(json.dumps(res.to_json()))
@@ -68,11 +69,15 @@ def _plan(args: argparse.Namespace) -> int:
 
 
 def _pddl(args: argparse.Namespace) -> int:
+    from uavmap.errors import InputError
     from uavmap.mission.first_episode import first_episode
     from uavmap.pddl.generator import ProblemGenerator
 
     field, state = first_episode(args.model, args.seed, args.goals, args.budget)
-    gen = ProblemGenerator(field, args.movement, args.variant, args.obs_cost, args.domain)
+    gen = ProblemGenerator(field, args.movement, args.variant or "numeric", args.obs_cost, args.domain)
+    if args.variant is not None and gen.variant != args.variant:
+        raise InputError(f"{gen.domain_path} is a {gen.variant} domain, not a {args.variant} one: drop "
+                         "--variant or give a domain of that variant", field="--variant")
     d, p = gen.write(state, args.out)
     print(f"wrote {d} and {p} ({len(gen.objects(state))} plots as objects, {len(state.goals)} goals, "
           f"{gen.variant} variant, {gen.movement} movement)")

@@ -80,14 +80,21 @@ class MissionConfig:
                              field="--cost-model")
         if not self.budget_m >= 0:
             raise InputError(f"budget must be >= 0, got {self.budget_m}", field="--budget")
-        if self.obs_cost_m is not None and not self.obs_cost_m >= 0:
+        if self.obs_cost_m is not None and not (self.obs_cost_m >= 0 and math.isfinite(self.obs_cost_m)):
             raise InputError(f"observation cost must be >= 0, got {self.obs_cost_m}", field="--obs-cost")
-        if not self.threshold >= 0:
+        if not (self.threshold >= 0 and math.isfinite(self.threshold)):
             raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
         if self.stop_at is not None and not 0 < self.stop_at <= 1:
             raise InputError(f"stop-at must be in (0, 1], got {self.stop_at}", field="--stop-at")
-        if not self.radius_m >= 0:
-            raise InputError(f"radius must be >= 0, got {self.radius_m}", field="--radius")
+        if not (self.radius_m >= 0 and math.isfinite(self.radius_m)):
+            raise InputError(f"radius must be a finite number >= 0, got {self.radius_m}", field="--radius")
+        if not (self.planner_timeout_s > 0 and math.isfinite(self.planner_timeout_s)):
+            raise InputError(f"timeout must be a finite number of seconds > 0, got {self.planner_timeout_s}",
+                             field="--timeout")
+        if not (self.seed >= 0):
+            raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
+        if self.n_goals is not None and not self.n_goals >= 1:
+            raise InputError(f"n must be a positive number of goals, got {self.n_goals}", field="--n")
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON (``inf`` budget as the string ``"inf"``)."""
@@ -97,13 +104,48 @@ class MissionConfig:
         return d
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> MissionConfig:
-        """Inverse of :meth:`to_json`; unknown keys are ignored (journals of newer versions)."""
-        known = {f.name for f in dc_fields(cls)}
-        kw = {k: v for k, v in d.items() if k in known}
-        if kw.get("budget_m") == "inf":
-            kw["budget_m"] = math.inf
-        return cls(**kw)
+    def from_json(cls, d: dict[str, Any], source: str | None = None,
+                  line: int | None = None) -> MissionConfig:
+        """Inverse of :meth:`to_json`; unknown keys are ignored (journals of newer versions).
+
+        Every known key must hold a value of its type (``"seed": "zero"`` is refused, naming
+        ``source``, ``line`` and the key ``config.seed``), and the whole must pass :meth:`validate`.
+        """
+        known = {f.name: f for f in dc_fields(cls)}
+        kw: dict[str, Any] = {}
+        for key, value in d.items():
+            if key not in known:
+                continue
+            if key == "budget_m" and value == "inf":
+                value = math.inf
+            want = _CONFIG_TYPES[key]
+            if not _has_type(value, want):
+                names = " or ".join("null" if t is type(None) else t.__name__ for t in want)
+                raise InputError(f"must be {names}, got {value!r}", source, line, f"config.{key}")
+            kw[key] = float(value) if float in want and isinstance(value, int) else value
+        config = cls(**kw)
+        try:
+            config.validate()
+        except InputError as e:
+            raise InputError(e.message, source, line, f"config ({e.field or 'value'})") from None
+        return config
+
+
+_CONFIG_TYPES: dict[str, tuple[type, ...]] = {
+    "model": (str,), "field": (str, type(None)), "seed": (int,), "strategy": (str,), "planner": (str,),
+    "movement": (str,), "budget_m": (float,), "cost_model": (str,), "obs_cost_m": (float, type(None)),
+    "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
+    "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
+}
+"""The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
+
+
+def _has_type(value: Any, want: tuple[type, ...]) -> bool:
+    if isinstance(value, bool):
+        return bool in want
+    if isinstance(value, int) and (int in want or float in want):
+        return True
+    return any(isinstance(value, t) for t in want if t is not bool)
 
 
 def obs_cost_for(config: MissionConfig, field: Field) -> float:

@@ -28,7 +28,7 @@ from uavmap.errors import InputError
 from uavmap.field import Field, load_field
 from uavmap.metrics import Checkpoint, CheckpointClock, score_map
 from uavmap.mission.config import MissionConfig, n_goals_for, obs_cost_for
-from uavmap.mission.journal import Journal, read_journal
+from uavmap.mission.journal import Journal, read_journal_lines
 from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
 from uavmap.mission.strategies import Episode, Step, Strategy, strategy_class
@@ -79,14 +79,19 @@ class Executor:
         self.stop_reason = ""
 
     # ------------------------------------------------------------------ metrics
-    def measure(self) -> None:
-        """Trace point after an observation, and a checkpoint at each 5 % of plots observed."""
+    def measure(self, energy_m: float | None = None) -> None:
+        """Trace point after an observation, and a checkpoint at each 5 % of plots observed.
+
+        ``energy_m`` is the energy spent at that point (default: the vehicle's now); a replay passes
+        the journal's, so a resumed mission reports the distances it really flew.
+        """
+        energy = self.m.energy_m if energy_m is None else energy_m
         score = score_map(self.m.belief.mpm(), self.truth)
-        self.trace.append((self.m.energy_m, score.eps_per_plot, score.ces))
+        self.trace.append((energy, score.eps_per_plot, score.ces))
         frac = self.clock.due(len(self.m.observed))
         if frac is not None and not any(c.observed == len(self.m.observed) for c in self.checkpoints):
             cp = Checkpoint(frac, len(self.m.observed), score.eps_per_plot, score.ces,
-                            self.m.energy_m, self.m.replans)
+                            energy, self.m.replans)
             self.checkpoints.append(cp)
             self.m.log("checkpoint", **cp.to_json())
 
@@ -105,7 +110,7 @@ class Executor:
     def run(self, pending: tuple[Episode, int, float] | None = None) -> None:
         """Fly until done; ``pending`` resumes an episode at a step with its accumulated error."""
         m = self.m
-        if not m.observed:
+        if not self.trace:
             self.measure()
         while not (reason := self.done()):
             if pending is not None:
@@ -200,7 +205,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
                 sensor: Sensor | None = None, journal: str | Path | None = None,
                 progress: Callable[[MissionState], None] | None = None,
                 planner: Any | None = None, truth: np.ndarray | None = None,
-                _resume: list[dict[str, Any]] | None = None) -> MissionResult:
+                _resume: list[tuple[int, dict[str, Any]]] | None = None) -> MissionResult:
     """Fly one mission and return its result.
 
     Parameters
@@ -235,7 +240,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
 
         sensor = SemanticCamera(field, truth)
     strategy = make_strategy(config, field, obs_cost, planner)
-    jr = Journal(journal) if journal is not None else None
+    jr = Journal(journal, fresh=_resume is None) if journal is not None else None
     t0 = time.perf_counter()
     try:
         state = MissionState(config, field, mrf, vehicle, obs_cost, jr)
@@ -247,7 +252,11 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
                       n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=obs_cost, n_goals=n_goals)
             state.timed("flight", vehicle.start)
         else:
-            pending = _replay(state, ex, _resume, strategy)
+            state.journal = None  # a replay re-derives what the journal holds: it writes nothing
+            try:
+                pending = _replay(state, ex, _resume, strategy, journal)
+            finally:
+                state.journal = jr
             state.log("resume", observed=len(state.observed), energy_m=round(state.energy_m, 4))
         cheapest = cheapest_round_trip(state)
         if cheapest > state.budget_left_m + 1e-6:
@@ -288,34 +297,28 @@ def cheapest_round_trip(m: MissionState) -> float:
     return float((go + back).min() + m.obs_cost_m)
 
 
-def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
-            strategy: Strategy) -> tuple[Episode, int, float] | None:
-    """Rebuild a mission's state from its journal; returns the episode to finish, if any."""
+def _replay(state: MissionState, ex: Executor, numbered: list[tuple[int, dict[str, Any]]],
+            strategy: Strategy, path: str | Path | None = None) -> tuple[Episode, int, float] | None:
+    """Rebuild a mission's state from its journal; returns the episode to finish, if any.
+
+    The metrics are rebuilt as the mission measured them (the prior's 0 % checkpoint, then a trace
+    point after each observation at the energy the journal recorded), without writing anything.
+    A malformed event is refused naming the journal and the event's line.
+    """
+    lines = [n for n, _ in numbered]
+    events = [e for _, e in numbered]
+    ex.measure(energy_m=0.0)
     episode: Episode | None = None
     next_step, eps, last_pos = 0, 0.0, None
-    for e in events:
-        kind = e["event"]
-        if kind == "episode":
-            state.gains()  # the original asked for gains here: same refresh points, same gains
-            episode = Episode([Step(k, int(p)) for k, p in e["steps"]], list(e["goals"]),
-                              {int(k): int(v) for k, v in e["expected"].items()},
-                              e.get("replan_after"), e.get("source", ""), e.get("info", {}))
-            state.replans = int(e.get("replans", state.replans))
-            next_step, eps = 0, 0.0
-        elif kind == "waypoint":
-            last_pos = e
-            next_step = int(e["step"]) + 1
-        elif kind == "observation":
-            state.record_observation(int(e["plot"]), int(e["cls"]))
-            ex.measure()
-            last_pos = e
-            next_step, eps = int(e["step"]) + 1, float(e["eps"])
-        elif kind == "replan":
-            episode = None
-        elif kind == "fallback":
-            state.fallbacks += 1
-        elif kind == "end":
-            raise InputError("this mission already ended; nothing to resume")
+    for e, line in zip(events, lines):
+        try:
+            step = _replay_event(state, ex, e, episode, next_step, eps, last_pos)
+        except InputError as err:
+            raise InputError(err.message, path, line, err.field or f"{e.get('event')} event") from None
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError) as err:
+            raise InputError(f"malformed {e.get('event')!r} event ({type(err).__name__}: {err})", path,
+                             line) from None
+        episode, next_step, eps, last_pos = step
     strategy.resume(events)
     if last_pos is not None:
         x, y = float(last_pos["x"]), float(last_pos["y"])
@@ -328,6 +331,53 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
     if episode is not None and next_step < len(episode.steps):
         return episode, next_step, eps
     return None
+
+
+def _plot(state: MissionState, value: Any, what: str) -> int:
+    """A plot index from a journal, checked against the field."""
+    if type(value) is not int or not 0 <= value < state.field.n_plots:
+        raise InputError(f"{what} {value!r} is not a plot of the field (0..{state.field.n_plots - 1})")
+    return value
+
+
+def _replay_event(state: MissionState, ex: Executor, e: dict[str, Any], episode: Episode | None,
+                  next_step: int, eps: float, last_pos: dict[str, Any] | None
+                  ) -> tuple[Episode | None, int, float, dict[str, Any] | None]:
+    """Apply one journal event to the state being rebuilt; returns the replay's new position."""
+    kind = e["event"]
+    if kind == "episode":
+        state.gains()  # the original asked for gains here: same refresh points, same gains
+        steps = []
+        for k, p in e["steps"]:
+            if k not in ("goto", "observe"):
+                raise InputError(f"unknown step kind {k!r}")
+            steps.append(Step(k, _plot(state, p, "step plot")))
+        episode = Episode(steps, [_plot(state, g, "goal") for g in e["goals"]],
+                          {_plot(state, int(k), "expected plot"): int(v) for k, v in e["expected"].items()},
+                          e.get("replan_after"), e.get("source", ""), e.get("info", {}))
+        state.replans = int(e.get("replans", state.replans))
+        return episode, 0, 0.0, last_pos
+    if kind == "waypoint":
+        _plot(state, e["plot"], "waypoint plot")
+        return episode, int(e["step"]) + 1, eps, e
+    if kind == "observation":
+        plot = _plot(state, e["plot"], "observed plot")
+        cls = e["cls"]
+        k = state.belief.mrf.n_classes
+        if type(cls) is not int or not 0 <= cls < k:
+            raise InputError(f"observed class {cls!r} is not a class of the model (0..{k - 1})")
+        if plot in state.observed_set:
+            raise InputError(f"plot {plot} is observed twice")
+        state.record_observation(plot, cls)
+        ex.measure(energy_m=float(e["energy_m"]))
+        return episode, int(e["step"]) + 1, float(e["eps"]), e
+    if kind == "replan":
+        return None, next_step, eps, last_pos
+    if kind == "fallback":
+        state.fallbacks += 1
+    elif kind == "end":
+        raise InputError("this mission already ended; nothing to resume")
+    return episode, next_step, eps, last_pos
 
 
 def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
@@ -344,9 +394,13 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
         Configuration values the caller insists on (``model``, ``field``...): a journal of another
         field or model is refused before anything is written.
     """
-    events = read_journal(journal)
-    start = events[0]
-    config = MissionConfig.from_json(start["config"])
+    numbered = read_journal_lines(journal)
+    start_line, start = numbered[0]
+    last_line, last = numbered[-1]
+    if last["event"] == "end":
+        raise InputError("this mission already ended; nothing to resume (the journal is left as it is)",
+                         journal, last_line)
+    config = MissionConfig.from_json(start["config"], str(journal), start_line)
     for key, want in (expect or {}).items():
         if want is not None and getattr(config, key) != want:
             raise InputError(f"journal is from a mission with {key}={getattr(config, key)!r}, "
@@ -354,10 +408,10 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
     field, mrf = load_mission_model(config)
     if field.fingerprint() != start.get("field") or mrf.name != start.get("model"):
         raise InputError("journal is from another field or model than its configuration loads now",
-                         journal)
+                         journal, start_line)
     truth = truth_map(mrf, config.seed)
     if _sha(truth) != start.get("truth"):
         raise InputError("journal's ground-truth map differs from this model's (other seed or model)",
-                         journal)
+                         journal, start_line)
     return run_mission(config, vehicle=vehicle, sensor=sensor, journal=journal, progress=progress,
-                       planner=planner, truth=truth, _resume=events)
+                       planner=planner, truth=truth, _resume=numbered)

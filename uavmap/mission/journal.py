@@ -1,23 +1,31 @@
 """The mission journal: one JSON object a line, appended and flushed as events happen.
 
-A journal loses nothing: every event reaches the disk before the mission goes on, a truncated last
-line (a crash mid-write) is skipped when reading, and a mission can be resumed from it
-(:func:`uavmap.mission.resume_mission`).
+A journal loses nothing and is never shared:
+
+- every event reaches the disk before the mission goes on; a truncated last line (a crash
+  mid-write) is skipped when reading and trimmed before appending;
+- every event carries its number ``seq`` (0 for ``start``), so lines deleted or moved in the middle
+  are detected and refused with the line (journals written before ``seq`` existed are still read);
+- a writer holds an exclusive lock (``flock``) on the file for as long as it is open, so a second
+  mission or a second resume of the same journal is refused instead of interleaving events;
+- a new mission never appends to another's journal: a finished one is kept beside as
+  ``NAME.1.jsonl`` (``.2``, ...), an unfinished one is refused (resume it).
 """
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import time
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
-from uavmap.errors import InputError
+from uavmap.errors import InputError, read_text
 
 
 class Journal:
-    """Append-only JSONL writer.
+    """Append-only JSONL writer holding an exclusive lock on its file.
 
     Parameters
     ----------
@@ -25,26 +33,65 @@ class Journal:
         The journal file; created if missing, appended to otherwise.
     durable : bool
         ``fsync`` after every event, so even a power cut keeps what was written.
+    fresh : bool
+        A new mission: a finished journal already at ``path`` is kept as ``NAME.N.jsonl`` and a new
+        one begun; an unfinished one is refused. Otherwise (a resume) events are appended.
+
+    Raises
+    ------
+    InputError
+        If another process holds the journal, if ``path`` is a directory, or (``fresh``) if an
+        unfinished mission's journal is there. Nothing is changed then.
     """
 
-    def __init__(self, path: str | Path, durable: bool = True) -> None:
+    def __init__(self, path: str | Path, durable: bool = True, *, fresh: bool = False) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        _drop_partial_tail(self.path)
-        self._file = open(self.path, "a", encoding="utf-8")  # noqa: SIM115 - kept open on purpose
+        if self.path.is_dir():
+            raise InputError("is a directory, not a journal file", self.path, field="--journal")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise InputError(f"cannot create the journal's folder: {e.strerror}", self.path,
+                             field="--journal") from None
+        self._file = _open_locked(self.path)
+        if fresh and self.path.stat().st_size > 0:
+            self._file = self._keep_finished()
         self.durable = durable
         self.t0 = time.monotonic()
+        self.seq = _next_seq(self.path)
+        self._tail_checked = False
+
+    def _keep_finished(self) -> IO[str]:
+        """Move a finished journal aside (under our lock) and lock a new empty one in its place."""
+        try:
+            finished = read_journal(self.path)[-1]["event"] == "end"
+        except InputError:
+            finished = False
+        if not finished:
+            self._file.close()
+            raise InputError("an unfinished mission's journal is here: resume it with --resume, or "
+                             "choose another --out/--journal", self.path)
+        n = 1
+        while (kept := self.path.with_name(f"{self.path.stem}.{n}{self.path.suffix}")).exists():
+            n += 1
+        self.path.rename(kept)
+        self._file.close()
+        return _open_locked(self.path)
 
     def write(self, event: str, **data: Any) -> None:
         """Append one event and push it to the disk."""
-        record = {"event": event, "t": round(time.monotonic() - self.t0, 4), **data}
+        if not self._tail_checked:
+            _drop_partial_tail(self.path)
+            self._tail_checked = True
+        record = {"event": event, "seq": self.seq, "t": round(time.monotonic() - self.t0, 4), **data}
         self._file.write(json.dumps(record, separators=(",", ":"), default=_jsonable) + "\n")
         self._file.flush()
         if self.durable:
             os.fsync(self._file.fileno())
+        self.seq += 1
 
     def close(self) -> None:
-        """Close the file; later writes are an error."""
+        """Close the file and release the lock; later writes are an error."""
         self._file.close()
 
     def __enter__(self) -> Journal:
@@ -52,6 +99,45 @@ class Journal:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _open_locked(path: Path) -> IO[str]:
+    """Open ``path`` for appending with an exclusive lock, or refuse if another process holds it."""
+    try:
+        f = open(path, "a", encoding="utf-8")  # noqa: SIM115 - kept open on purpose, with its lock
+    except OSError as e:
+        raise InputError(f"cannot open the journal: {e.strerror}", path, field="--journal") from None
+    try:
+        fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        f.close()
+        raise InputError("the journal is in use by another running uavmap mission; wait for it to end "
+                         "or choose another --out/--journal", path) from None
+    return f
+
+
+def journal_in_use(path: str | Path) -> bool:
+    """Whether a running mission holds the journal at ``path`` (its lock is taken)."""
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(fd, fcntl.LOCK_UN)
+        return False
+    except OSError:
+        return True
+    finally:
+        os.close(fd)
+
+
+def _next_seq(path: Path) -> int:
+    """The number the next event of the journal at ``path`` gets (0 for a new journal)."""
+    if path.stat().st_size == 0:
+        return 0
+    events = read_journal(path)
+    return int(events[-1].get("seq", len(events) - 1)) + 1
 
 
 def _drop_partial_tail(path: Path) -> None:
@@ -69,32 +155,46 @@ def _drop_partial_tail(path: Path) -> None:
 
 
 def read_journal(path: str | Path) -> list[dict[str, Any]]:
-    """All complete events of a journal, in order.
+    """All complete events of a journal, in order (see :func:`read_journal_lines`)."""
+    return [e for _, e in read_journal_lines(path)]
+
+
+def read_journal_lines(path: str | Path) -> list[tuple[int, dict[str, Any]]]:
+    """All complete events of a journal with the 1-based line each stands on.
 
     A last line without its newline, or that does not parse, is a write cut short by a crash and is
-    dropped; a bad line anywhere else means the file is not a journal and is an error.
+    dropped; a bad line anywhere else means the file is not a journal and is an error, and so is an
+    event whose number does not follow the one before (lines deleted or moved).
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as e:
-        raise InputError(f"cannot read journal: {e.strerror}", p) from None
+    if p.is_dir():
+        raise InputError("is a directory, not a journal file", p)
+    text = read_text(p, "uavmap journal")
     lines = text.split("\n")
-    events = []
+    events: list[tuple[int, dict[str, Any]]] = []
+    numbered = False
     for n, line in enumerate(lines, start=1):
         if not line.strip():
             continue
         try:
             rec = json.loads(line)
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, RecursionError):
             if n >= len(lines) - 1:
                 break
             raise InputError("not a uavmap journal (a line is not JSON)", p, n) from None
-        if not isinstance(rec, dict) or "event" not in rec:
+        if not isinstance(rec, dict) or not isinstance(rec.get("event"), str):
             raise InputError("not a uavmap journal (a line has no event)", p, n)
-        events.append(rec)
-    if not events or events[0]["event"] != "start":
+        if "seq" in rec or numbered:
+            seq = rec.get("seq")
+            if type(seq) is not int or seq != len(events):
+                raise InputError(f"event number {seq!r} where {len(events)} was due: lines of the journal "
+                                 "were deleted, moved or edited; it cannot be resumed", p, n)
+            numbered = True
+        events.append((n, rec))
+    if not events or events[0][1]["event"] != "start":
         raise InputError("not a uavmap journal (it does not begin with a start event)", p, 1)
+    if not isinstance(events[0][1].get("config"), dict):
+        raise InputError("not a uavmap journal (its start event has no config)", p, events[0][0])
     return events
 
 

@@ -16,7 +16,7 @@ from dataclasses import field as dc_field
 from pathlib import Path
 from typing import Any
 
-from uavmap.errors import InputError
+from uavmap.errors import InputError, read_text
 
 DOMAIN_DIR = Path(__file__).resolve().parents[2] / "domain"
 """Where the shipped, user-editable domains are."""
@@ -219,11 +219,7 @@ def domain_info(path: str | Path) -> DomainInfo:
         With the file and line of the first problem found.
     """
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as e:
-        raise InputError(f"cannot read domain: {e.strerror}", p) from None
-    root = read_sexpr(text, p)
+    root = read_sexpr(read_text(p, "PDDL domain"), p)
     dom = next((x for x in root.items if isinstance(x, SList) and x.head() == "domain"), None)
     if dom is None:
         raise InputError("not a domain file: no (domain NAME)", p, root.line)
@@ -268,11 +264,12 @@ def domain_info(path: str | Path) -> DomainInfo:
 def check_problem_file(path: str | Path, info: DomainInfo) -> None:
     """Check a problem file against its domain: syntax, declared atoms, known objects (with lines)."""
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as e:
-        raise InputError(f"cannot read problem: {e.strerror}", p) from None
-    root = read_sexpr(text, p)
+    root = read_sexpr(read_text(p, "PDDL problem"), p)
+    for s in _section(root, ":domain"):
+        named = s.items[1].text if len(s.items) > 1 and isinstance(s.items[1], Tok) else ""
+        if named.lower() != info.name.lower():
+            raise InputError(f"the problem is for domain '{named}' but {info.path} is domain "
+                             f"'{info.name}'", p, s.line)
     objects = set(info.constants)
     for s in _section(root, ":objects"):
         objects |= set(_typed_names(s.items[1:]))

@@ -39,7 +39,7 @@ import re
 from pathlib import Path
 from typing import Any
 
-from uavmap.errors import InputError
+from uavmap.errors import InputError, read_text
 from uavmap.field import Field
 from uavmap.movement import Movement
 from uavmap.pddl.builder import ProblemBuilder
@@ -90,7 +90,7 @@ class ProblemGenerator:
         self.domain_path = Path(domain) if domain is not None else default_domain(variant)
         self.info = domain_info(self.domain_path)
         self.variant = check_generator_needs(self.info, None if domain is not None else variant)
-        self.domain_text = self.domain_path.read_text()
+        self.domain_text = read_text(self.domain_path, "PDDL domain")
         self.up = ProblemBuilder(self)
 
     # ------------------------------------------------------------------ names and geometry

@@ -7,15 +7,14 @@ Errors name the file, the line of the key and the key (``m.toml:7: model.beta: m
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from uavmap.errors import InputError
-from uavmap.field import Field, field_from_dict, read_toml
-from uavmap.mrf import PRESETS, PairwiseMRF, preset
+from uavmap.field import Field, check_top_level, field_from_dict, read_toml_text, toml_key_line
+from uavmap.mrf import PRESETS, PairwiseMRF, check_model_size, preset
 
 _PRESET_KEYS = {"M1": {"beta": float, "classes": int}, "M2": {"beta_t": float, "beta_o": float,
                                                              "classes": int, "tillage": str}}
@@ -26,7 +25,7 @@ def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
     """Build a model from a ``[model]`` table over ``field`` (see :func:`model_from_toml` for keys)."""
 
     def err(msg: str, key: str) -> InputError:
-        return InputError(msg, source, _key_line(text, "model", key), f"model.{key}")
+        return InputError(msg, source, toml_key_line(text, "model", key), f"model.{key}")
 
     name = str(d.get("name", d.get("preset", "model")))
     if "preset" in d:
@@ -48,7 +47,7 @@ def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
             mrf = preset(p, field, **params)
         except InputError as e:
             key = (e.field or "model.x").split(".")[-1]
-            raise InputError(e.message, source, _key_line(text, "model", key), e.field) from None
+            raise InputError(e.message, source, toml_key_line(text, "model", key), e.field) from None
         return PairwiseMRF(mrf.unary, mrf.edges, mrf.pairwise, field, name, source)
 
     known = {"name", "classes", "unary", "pairwise", "pairwise_x", "pairwise_y"}
@@ -61,6 +60,10 @@ def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
     if not isinstance(k, int) or isinstance(k, bool) or k < 2:
         raise err(f"classes must be an integer >= 2, got {k!r}", "classes")
     n = field.n_plots
+    try:
+        check_model_size(n, len(field.edges), k)
+    except InputError as e:
+        raise err(e.message, "classes") from None
     unary = np.ones((n, k))
     if "unary" in d:
         u = _table(d["unary"], "unary", err)
@@ -100,22 +103,12 @@ def _table(value: Any, key: str, err: Any) -> np.ndarray:
         raise err("contains NaN or infinity", key)
     if np.any(arr < 0):
         raise err("potentials must be non-negative", key)
+    if arr.size and not arr.any():
+        raise err("potentials are all zero: no class is possible", key)
+    if key == "unary" and arr.ndim == 2 and np.any(arr.sum(axis=1) == 0):
+        row = int(np.flatnonzero(arr.sum(axis=1) == 0)[0])
+        raise err(f"potentials of plot {row} are all zero: no class is possible", key)
     return arr
-
-
-def _key_line(text: str | None, table: str, key: str) -> int | None:
-    """Best-effort 1-based line of ``key = ...`` inside ``[table]`` of a TOML text."""
-    if text is None:
-        return None
-    current = None
-    for n, line in enumerate(text.splitlines(), 1):
-        s = line.strip()
-        m = re.match(r"^\[\s*([^\]]+?)\s*\]", s)
-        if m:
-            current = m.group(1)
-        elif current == table and re.match(rf"^{re.escape(key)}\s*=", s):
-            return n
-    return None
 
 
 def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF:
@@ -129,17 +122,17 @@ def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF
     ``pairwise_y`` for edges along x and along y. Without ``[model]`` the model is M1.
     """
     p = Path(path)
-    data = read_toml(p)
-    text = p.read_text()
+    data, text = read_toml_text(p)
+    check_top_level(data, text, p)
     if "field" in data:
         if not isinstance(data["field"], dict):
-            raise InputError("[field] must be a table", p, _key_line(text, "", "field"), "field")
-        field = field_from_dict(data["field"], str(p))
+            raise InputError("[field] must be a table", p, toml_key_line(text, "", "field"), "field")
+        field = field_from_dict(data["field"], str(p), text)
     elif field is None:
         raise InputError("no [field] table", p)
     model = data.get("model", {"preset": "M1"})
     if not isinstance(model, dict):
-        raise InputError("[model] must be a table", p, None, "model")
+        raise InputError("[model] must be a table", p, toml_key_line(text, "", "model"), "model")
     return model_from_dict(model, field, str(p), text)
 
 

@@ -28,8 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
-from uavmap.errors import InputError
-from uavmap.mrf import PairwiseMRF
+from uavmap.errors import InputError, read_text
+from uavmap.mrf import PairwiseMRF, check_model_size
 
 
 class _Tokens:
@@ -90,11 +90,7 @@ def read_uai(path: str | Path) -> PairwiseMRF:
         does not match its scope, negative or non-finite entries, or trailing data; with the line.
     """
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as e:
-        raise InputError(f"cannot read: {e.strerror}", p) from None
-    t = _Tokens(text, p)
+    t = _Tokens(read_text(p, "UAI file"), p)
     line = t.line()
     kind = t.next("the network type MARKOV")
     if kind.upper() != "MARKOV":
@@ -106,7 +102,12 @@ def read_uai(path: str | Path) -> PairwiseMRF:
         raise InputError(f"variables have different cardinalities {sorted(set(cards))}; "
                          "uavmap needs one K", p, line)
     k = cards[0]
+    line = t.line()
     n_factors = t.int("the number of factors", 0)
+    try:
+        check_model_size(n, n_factors, k)
+    except InputError as e:
+        raise InputError(e.message, p, line) from None
     scopes: list[tuple[list[int], int]] = []
     for f in range(n_factors):
         line = t.line()
@@ -177,11 +178,7 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
         of range or a variable given twice; with the line.
     """
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as e:
-        raise InputError(f"cannot read: {e.strerror}", p) from None
-    t = _Tokens(text, p)
+    t = _Tokens(read_text(p, "UAI evidence file"), p)
     if not t.items:
         return {}
     raw = [tok for tok, _ in t.items]

@@ -1,0 +1,164 @@
+"""Argument types of the command line: a value no command can use is refused while parsing.
+
+Each function is an ``argparse`` ``type=``: it turns the text into a value or raises
+:class:`argparse.ArgumentTypeError`, which the parser prints as one line
+(``uavmap: error: uavmap mission: argument --seed: must be an integer >= 0, got '-1'``) with exit
+code 2. Checks that need two arguments together (``--speedup`` only with a MAVLink vehicle) are
+functions over the parsed namespace, raising :class:`~uavmap.errors.InputError`.
+
+Examples
+--------
+>>> seed("7")
+7
+>>> port("99999")
+Traceback (most recent call last):
+...
+argparse.ArgumentTypeError: must be a port 0..65535, got '99999'
+"""
+
+from __future__ import annotations
+
+import argparse
+import ipaddress
+import math
+import re
+from collections.abc import Callable
+
+from uavmap.errors import InputError
+
+MAX_SEED = 2**32 - 1
+"""Largest seed (numpy's legacy seeding and most tools take 32-bit seeds)."""
+
+
+def _int(text: str, lo: int, hi: int | None, what: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}") from None
+    if v < lo or (hi is not None and v > hi):
+        raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}")
+    return v
+
+
+def _float(text: str, ok: Callable[[float], bool], what: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}") from None
+    if not ok(v):
+        raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}")
+    return v
+
+
+def seed(text: str) -> int:
+    """A random seed: an integer ``0..2**32-1``."""
+    return _int(text, 0, MAX_SEED, f"an integer 0..{MAX_SEED}")
+
+
+def positive_int(text: str) -> int:
+    """An integer ``>= 1`` (a count)."""
+    return _int(text, 1, None, "an integer >= 1")
+
+
+def port(text: str) -> int:
+    """A TCP/UDP port ``0..65535`` (0: any free port)."""
+    return _int(text, 0, 65535, "a port 0..65535")
+
+
+def positive(text: str) -> float:
+    """A finite number ``> 0``."""
+    return _float(text, lambda v: v > 0 and math.isfinite(v), "a finite number > 0")
+
+
+def non_negative(text: str) -> float:
+    """A finite number ``>= 0``."""
+    return _float(text, lambda v: v >= 0 and math.isfinite(v), "a finite number >= 0")
+
+
+def non_negative_or_inf(text: str) -> float:
+    """A number ``>= 0``, ``inf`` allowed (a budget without limit), NaN refused."""
+    return _float(text, lambda v: v >= 0, "a number >= 0 (or inf)")
+
+
+def fraction(text: str) -> float:
+    """A share in ``(0, 1]``."""
+    return _float(text, lambda v: 0 < v <= 1, "a fraction in (0, 1]")
+
+
+def probability(text: str) -> float:
+    """A probability in ``[0, 1)`` (a packet-loss rate)."""
+    return _float(text, lambda v: 0 <= v < 1, "a probability in [0, 1)")
+
+
+def host(text: str) -> str:
+    """An IP address or a host name (RFC 1123 labels); ``999.1.1.1`` is neither."""
+    if not valid_host(text):
+        raise argparse.ArgumentTypeError(f"must be an IP address or a host name, got {text!r}")
+    return text
+
+
+def valid_host(text: str) -> bool:
+    """Whether ``text`` is an IPv4/IPv6 address or a well-formed host name."""
+    try:
+        ipaddress.ip_address(text.strip("[]"))
+        return True
+    except ValueError:
+        pass
+    if re.fullmatch(r"[0-9.]+", text):
+        return False  # looks like an IPv4 address but is not one (999.1.1.1, 1.2.3)
+    labels = text.rstrip(".").split(".")
+    return bool(text) and len(text) <= 253 and all(
+        re.fullmatch(r"[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?", lab) for lab in labels)
+
+
+def host_port(text: str) -> tuple[str, int]:
+    """``HOST:PORT`` split and checked, naming which half is wrong."""
+    h, sep, p = text.rpartition(":")
+    if not sep:
+        raise argparse.ArgumentTypeError(f"must be HOST:PORT, got {text!r}")
+    if not valid_host(h):
+        raise argparse.ArgumentTypeError(f"host {h!r} is not an IP address or a host name (in {text!r})")
+    try:
+        return h, port(p)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(f"port {p!r} must be 0..65535 (in {text!r})") from None
+
+
+def udp_target(text: str) -> str:
+    """``HOST:PORT`` of a listening GCS, or ``none``."""
+    if text.lower() == "none":
+        return text
+    host_port(text)
+    return text
+
+
+CONNECTION_SCHEMES = ("tcp", "tcpin", "udp", "udpin", "udpout", "udpbcast")
+"""pymavlink network connection schemes (``scheme:HOST:PORT``)."""
+
+
+def connection(text: str) -> str:
+    """A MAVLink connection string: ``SCHEME:HOST:PORT`` (pymavlink's), or a serial device path."""
+    if text.startswith(("/dev/", "COM")) or text in ("kinematic",):
+        return text
+    scheme, sep, rest = text.partition(":")
+    if not sep or scheme.lower() not in CONNECTION_SCHEMES:
+        raise argparse.ArgumentTypeError(
+            f"must be SCHEME:HOST:PORT with SCHEME one of {', '.join(CONNECTION_SCHEMES)}, got {text!r}")
+    host_port(rest)
+    return text
+
+
+# ---------------------------------------------------------------------- checks across arguments
+def refuse_unused(given: dict[str, bool], needs: str) -> None:
+    """Refuse options that only act with another one (``needs``), naming the first one given.
+
+    Parameters
+    ----------
+    given : dict
+        Option name to whether the user gave it.
+    needs : str
+        The option that makes them act, for the message (``"--vehicle mavlink"``).
+    """
+    for name, was_given in given.items():
+        if was_given:
+            raise InputError(f"only acts with {needs}; add {needs} or drop {name}", field=name)
