@@ -18,6 +18,7 @@ checked here (``OneshotPlanner(name=...)`` only warns and runs anyway).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from dataclasses import field as dc_field
 from typing import TYPE_CHECKING, Any
@@ -53,7 +54,9 @@ class EngineSpec:
 
 
 PRESETS: dict[str, EngineSpec] = {s.name: s for s in (
-    EngineSpec("siw", "siw",
+    # improve_s=inf: the improvement phase is bounded by its work budget alone, never by the clock, so
+    # an episode gets the same plan however loaded the machine is (a mission is reproducible)
+    EngineSpec("siw", "siw", {"improve_s": math.inf},
                about="ours: Serialized Iterated Width, numeric budget pruning (the paper's planner)"),
     EngineSpec("iw", "iw", about="ours: Iterated Width"),
     EngineSpec("lapkt-siw", "lapkt-siw", about="LAPKT SIW (plan length)"),
