@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from collections.abc import Sequence
 
 from uavmap.errors import InputError
@@ -59,19 +60,27 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
-    try:
-        return int(args.handler(args) or 0)
-    except InputError as e:
-        sys.stderr.write(f"uavmap: error: {e.render()}\n")
-        return 2
-    except VehicleError as e:
-        sys.stderr.write(f"uavmap: vehicle error: {e}\n")
-        return 1
-    except KeyboardInterrupt:
-        sys.stderr.write("uavmap: interrupted\n")
-        return 130
-    except BrokenPipeError:
-        return 0
+    with warnings.catch_warnings(record=True) as caught:
+        try:
+            code = int(args.handler(args) or 0)
+        except InputError as e:  # the error is the one line: warnings on the way to it are noise
+            sys.stderr.write(f"uavmap: error: {e.render()}\n")
+            return 2
+        except MemoryError:
+            sys.stderr.write("uavmap: error: out of memory: the field, model or count asked for is too "
+                             "large for this machine\n")
+            return 2
+        except VehicleError as e:
+            sys.stderr.write(f"uavmap: vehicle error: {e}\n")
+            return 1
+        except KeyboardInterrupt:
+            sys.stderr.write("uavmap: interrupted\n")
+            return 130
+        except BrokenPipeError:
+            return 0
+    for w in caught:  # a command that succeeded shows its warnings, after its output
+        warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+    return code
 
 
 if __name__ == "__main__":

@@ -162,3 +162,39 @@ def refuse_unused(given: dict[str, bool], needs: str) -> None:
     for name, was_given in given.items():
         if was_given:
             raise InputError(f"only acts with {needs}; add {needs} or drop {name}", field=name)
+
+
+def check_sim_args(ns: argparse.Namespace) -> None:
+    """Check the options of ``uavmap sitl`` (added by :mod:`sims`) before the simulator starts.
+
+    Each wrong value is one :class:`~uavmap.errors.InputError` naming its option: a port outside
+    0..65535, a host that is no address or name, an infinite speed-up (the simulated clock would
+    never yield), a home off the globe, a negative or NaN battery or PreArm time.
+    """
+    checks: list[tuple[str, str, Callable[[str], object]]] = [
+        ("--port", "port", port), ("--host", "host", host), ("--udpout", "udpout", udp_target),
+        ("--speedup", "speedup", positive), ("--speed", "speed", positive), ("--loss", "loss", probability),
+        ("--battery-m", "battery_m", positive), ("--prearm-seconds", "prearm_seconds", non_negative),
+        ("--seed", "seed", seed), ("--home", "home", home_point),
+    ]
+    for flag, attr, check in checks:
+        value = getattr(ns, attr, None)
+        if value is None:
+            continue
+        try:
+            check(str(value))
+        except argparse.ArgumentTypeError as e:
+            raise InputError(str(e), field=flag) from None
+
+
+def home_point(text: str) -> tuple[float, ...]:
+    """``LAT,LON`` or ``LAT,LON,AMSL``: degrees on the globe and metres, all finite."""
+    try:
+        parts = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be LAT,LON or LAT,LON,AMSL numbers, got {text!r}") from None
+    if len(parts) not in (2, 3) or not all(math.isfinite(v) for v in parts):
+        raise argparse.ArgumentTypeError(f"must be LAT,LON or LAT,LON,AMSL finite numbers, got {text!r}")
+    if not (-90 <= parts[0] <= 90 and -180 <= parts[1] <= 180):
+        raise argparse.ArgumentTypeError(f"latitude must be in -90..90, longitude in -180..180, got {text!r}")
+    return parts

@@ -6,6 +6,8 @@ import argparse
 import shlex
 import sys
 
+from uavmap.cli import args as argtypes
+
 DEFAULT_OUT = "campaign"
 
 
@@ -20,8 +22,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "arguments resumes: finished runs are skipped.")
     p.add_argument("--models", nargs="+", default=["M1", "M2"], metavar="MODEL",
                    help="M1, M2 or model files (default: M1 M2)")
-    p.add_argument("--fields", type=int, default=150, help="fields per model (default 150)")
-    p.add_argument("--seed", type=int, default=0, help="base seed: field i uses seed S+i (default 0)")
+    p.add_argument("--fields", type=argtypes.positive_int, default=150, help="fields per model (default 150)")
+    p.add_argument("--seed", type=argtypes.seed, default=0,
+                   help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME",
                    default=["planning", "greedy", "greedy-constrained", "static", "random"],
                    help="planning greedy greedy-constrained static random (default: all)")
@@ -29,8 +32,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
     p.add_argument("--cost-model", nargs="+", default=["paper"], dest="cost_models", metavar="MODEL",
                    help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m)")
-    p.add_argument("--budget", type=float, default=4500.0, help="distance budget in m (default 4500)")
-    p.add_argument("--thresholds", nargs="+", type=float, default=[0.6], metavar="X",
+    p.add_argument("--budget", type=argtypes.non_negative_or_inf, default=4500.0,
+                   help="distance budget in m (default 4500)")
+    p.add_argument("--thresholds", nargs="+", type=argtypes.non_negative, default=[0.6], metavar="X",
                    help="replanning thresholds to sweep (default 0.6)")
     p.add_argument("--protocol", default="paper",
                    help="paper: greedy baselines unlimited and stopped at --stop-at, others to the budget; "
@@ -38,11 +42,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
                    help="end missions at this share of plots observed; 'none' to disable (default 0.5)")
     p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
-    p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
+    p.add_argument("--n", type=argtypes.positive_int, default=None,
+                   dest="n_goals", help="goals per planning episode")
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, default=None, help="local processes (default: all cores)")
+    where.add_argument("--workers", type=argtypes.positive_int, default=None,
+                       help="local processes (default: all cores)")
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
                        help="run on a Dask cluster, e.g. tcp://127.0.0.1:8786")
     p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR", help=f"output folder (default {DEFAULT_OUT})")
@@ -77,10 +83,7 @@ def command_line(spec: object, out: str) -> str:
 def _stop_at(text: str) -> float | None:
     if text.lower() in ("none", "off", "0"):
         return None
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a fraction: {text!r}") from None
+    return argtypes.fraction(text)
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import errno
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -21,9 +22,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Start the simulator and serve until interrupted."""
     from sims.mavlink_sim import config_from_args, serve
+    from uavmap.cli.args import check_sim_args
     from uavmap.errors import InputError
     from uavmap.field import load_field
 
+    check_sim_args(args)
     home = None
     if args.field:
         field = load_field(args.field)
@@ -37,6 +40,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(str(e)) from None
     try:
         return serve(cfg)
-    except OSError as e:
-        raise InputError(f"cannot open {' '.join(cfg.endpoints)}: {e.strerror or e}",
-                         field="--port") from None
+    except OSError as e:  # an address this machine does not have is the host's fault, not the port's
+        host_fault = e.errno in (errno.EADDRNOTAVAIL, errno.EAFNOSUPPORT) or e.errno is None
+        flag = "--host" if host_fault else "--port"
+        raise InputError(f"cannot open {' '.join(cfg.endpoints)}: {e.strerror or e}", field=flag) from None
