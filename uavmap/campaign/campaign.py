@@ -585,7 +585,8 @@ def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterato
                 "UAVMAP_GAIN_THREADS"):
         os.environ.setdefault(var, "1")  # one BLAS thread per worker: workers already fill the cores
     ctx = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=die_with_parent,
+                             initargs=(os.getpid(),)) as pool:
         pending = {pool.submit(runner, s) for s in specs}
         completed = False
         try:
@@ -599,6 +600,25 @@ def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterato
                 for proc in list(getattr(pool, "_processes", {}).values()):
                     proc.terminate()
             pool.shutdown(wait=True, cancel_futures=True)
+
+
+def die_with_parent(parent_pid: int) -> None:
+    """Make this worker process end when the campaign that started it dies, even of SIGKILL.
+
+    Linux's ``PR_SET_PDEATHSIG`` has the kernel send SIGKILL to the worker when its parent goes; a
+    parent already gone by the time this runs ends the worker at once. Elsewhere the pool's own
+    clean-up (on SIGINT/SIGTERM) is all there is.
+    """
+    if sys.platform.startswith("linux"):
+        import ctypes
+        import signal
+
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))  # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            return
+    if os.getppid() != parent_pid:
+        os._exit(1)
 
 
 def connect_scheduler(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S) -> Any:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import shlex
+import signal
 import sys
 
 from uavmap.cli import args as argtypes
@@ -22,7 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "arguments resumes: finished runs are skipped.")
     p.add_argument("--models", nargs="+", default=["M1", "M2"], metavar="MODEL",
                    help="M1, M2 or model files (default: M1 M2)")
-    p.add_argument("--fields", type=argtypes.positive_int, default=150, help="fields per model (default 150)")
+    p.add_argument("--fields", type=int, default=150, help="fields per model (default 150)")
     p.add_argument("--seed", type=argtypes.seed, default=0,
                    help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME",
@@ -80,6 +81,11 @@ def command_line(spec: object, out: str) -> str:
     return " ".join(shlex.quote(p) for p in parts)
 
 
+def _interrupt(signum: int, frame: object) -> None:
+    """SIGTERM as KeyboardInterrupt: the pool's clean-up (terminate the workers) then runs."""
+    raise KeyboardInterrupt
+
+
 def _stop_at(text: str) -> float | None:
     if text.lower() in ("none", "off", "0"):
         return None
@@ -98,6 +104,7 @@ def _run(args: argparse.Namespace) -> int:
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget,
     )
     command = command_line(spec, args.out)
+    signal.signal(signal.SIGTERM, _interrupt)  # a terminated campaign stops its workers, as Ctrl-C does
     outcome = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, force=args.force,
                            progress=None if args.quiet else sys.stderr, command=command)
     report = write_report(spec, outcome.records, args.out, wall_s=outcome.wall_s, flown=outcome.flown,
