@@ -24,6 +24,12 @@ from typing import Any
 
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
+MAX_TCP_CLIENTS = 16
+"""TCP clients the simulator serves at once (a GCS, a mission, a MAVProxy or two, with room to spare)."""
+
+IDLE_TIMEOUT_S = 30.0
+"""Wall seconds of silence after which a TCP client is dropped (GCS heartbeat: 1 s)."""
+
 SIGNING_EPOCH = 1420070400
 """MAVLink2 signing timestamps count 10 microsecond units from 2015-01-01 UTC."""
 
@@ -45,6 +51,7 @@ class LinkStats:
     bad_data: int = 0
     unknown: int = 0
     unsigned_refused: int = 0
+    tcp_dropped: int = 0
 
     def as_dict(self) -> dict[str, int]:
         """The counters by name."""
@@ -73,6 +80,8 @@ class Peer:
     alive: bool = True
     mission_int: bool = False
     extra: dict[str, Any] = field(default_factory=dict)
+    last_rx: float = field(default_factory=time.monotonic)
+    talked: bool = False
 
     def __post_init__(self) -> None:
         self.mav = mavlink.MAVLink(_Writer(self), srcSystem=self.hub.sysid, srcComponent=self.hub.compid)
@@ -134,6 +143,12 @@ class LinkHub:
         ``tcpin:HOST:PORT`` (a server accepting any number of clients), ``udpout:HOST:PORT`` (send
         to a listening GCS, and hear its replies) or ``udpin:HOST:PORT`` (answer whoever sends).
         Port 0 binds a free port; :attr:`bound` tells which.
+    max_clients : int
+        TCP clients served at once. When full, a new client takes the place of the one idle longest,
+        preferring clients that never sent a MAVLink packet: a flood of silent connections cannot
+        lock out a GCS that talks.
+    idle_s : float
+        A TCP client silent this long (wall seconds) is dropped; a GCS heartbeats at 1 Hz.
     loss : float
         Probability of dropping each packet, in each direction.
     seed : int
@@ -146,7 +161,10 @@ class LinkHub:
     """
 
     def __init__(self, endpoints: list[str], loss: float = 0.0, seed: int = 0,
-                 secret_key: bytes | None = None, sysid: int = 1, compid: int = 1) -> None:
+                 secret_key: bytes | None = None, sysid: int = 1, compid: int = 1,
+                 max_clients: int = MAX_TCP_CLIENTS, idle_s: float = IDLE_TIMEOUT_S) -> None:
+        self.max_clients = int(max_clients)
+        self.idle_s = float(idle_s)
         self.loss = float(loss)
         self.rng = random.Random(seed)
         self.secret_key = secret_key
@@ -191,11 +209,21 @@ class LinkHub:
     def poll(self, timeout_s: float) -> list[tuple[Peer, Any]]:
         """Wait up to ``timeout_s`` for input; return the messages that survived loss and parsing."""
         socks = self._listeners + list(self._udp) + [p.sock for p in self.peers if p.kind == "tcp"]
+        poller = select.poll()  # not select(): no FD_SETSIZE ceiling on descriptor numbers
+        by_fd: dict[int, socket.socket] = {}
+        for sock in socks:
+            try:
+                fd = sock.fileno()
+            except OSError:
+                continue
+            if fd >= 0:
+                by_fd[fd] = sock
+                poller.register(fd, select.POLLIN)
         try:
-            ready, _, _ = select.select(socks, [], [], max(timeout_s, 0.0))
-        except (OSError, ValueError):
-            self._reap()
-            return []
+            events = poller.poll(max(timeout_s, 0.0) * 1000.0)
+        except OSError:
+            events = []
+        ready = [by_fd[fd] for fd, _ in events if fd in by_fd]
         out: list[tuple[Peer, Any]] = []
         for s in ready:
             if s in self._listeners:
@@ -206,6 +234,7 @@ class LinkHub:
                 peer = next((p for p in self.peers if p.sock is s), None)
                 if peer is not None:
                     self._read_tcp(peer, out)
+        self._drop_idle()
         self._reap()
         return out
 
@@ -216,7 +245,22 @@ class LinkHub:
             return
         conn.setblocking(False)
         conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        clients = [p for p in self.peers if p.kind == "tcp" and p.alive]
+        if len(clients) >= self.max_clients:
+            # full: the newcomer takes the place of the longest idle, silent clients first
+            victim = min(clients, key=lambda p: (p.talked, p.last_rx))
+            victim.alive = False
+            self.stats.tcp_dropped += 1
+            self._reap()
         self.peers.append(Peer(self, "tcp", conn))
+
+    def _drop_idle(self) -> None:
+        """Drop TCP clients that sent nothing for :attr:`idle_s` wall seconds."""
+        limit = time.monotonic() - self.idle_s
+        for p in self.peers:
+            if p.kind == "tcp" and p.alive and p.last_rx < limit:
+                p.alive = False
+                self.stats.tcp_dropped += 1
 
     def _read_tcp(self, peer: Peer, out: list[tuple[Peer, Any]]) -> None:
         try:
@@ -228,6 +272,7 @@ class LinkHub:
         if not data:
             peer.alive = False
             return
+        peer.last_rx = time.monotonic()
         self._decode(peer, data, out)
 
     def _read_udp(self, s: socket.socket, out: list[tuple[Peer, Any]]) -> None:
@@ -267,6 +312,7 @@ class LinkHub:
                 self.stats.rx_lost += 1
                 continue
             self.stats.rx_packets += 1
+            peer.talked = True
             out.append((peer, m))
 
     def _reap(self) -> None:
