@@ -33,3 +33,14 @@ def write_field(directory: Path, w: int = 8, h: int = 6, name: str = "small.toml
 def small_field(tmp_path: Path) -> Path:
     """An 8 x 6 field (48 plots) TOML."""
     return write_field(tmp_path)
+
+
+# Property-based tests (tests/test_fuzz.py): a fixed, small run for CI, a long one to soak.
+# `pytest --hypothesis-profile soak tests/test_fuzz.py` runs 50 times more examples per test.
+from hypothesis import HealthCheck, settings  # noqa: E402
+
+settings.register_profile("ci", max_examples=12, derandomize=True, deadline=None, print_blob=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("soak", max_examples=600, derandomize=False, deadline=None, print_blob=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("ci")
