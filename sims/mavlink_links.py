@@ -27,6 +27,9 @@ from pymavlink.dialects.v20 import ardupilotmega as mavlink
 MAX_TCP_CLIENTS = 16
 """TCP clients the simulator serves at once (a GCS, a mission, a MAVProxy or two, with room to spare)."""
 
+GRACE_S = 1.0
+"""Wall seconds a new TCP client has to send its first MAVLink packet before a newcomer may replace it."""
+
 IDLE_TIMEOUT_S = 30.0
 """Wall seconds of silence after which a TCP client is dropped (GCS heartbeat: 1 s)."""
 
@@ -81,6 +84,7 @@ class Peer:
     mission_int: bool = False
     extra: dict[str, Any] = field(default_factory=dict)
     last_rx: float = field(default_factory=time.monotonic)
+    since: float = field(default_factory=time.monotonic)
     talked: bool = False
 
     def __post_init__(self) -> None:
@@ -144,9 +148,9 @@ class LinkHub:
         to a listening GCS, and hear its replies) or ``udpin:HOST:PORT`` (answer whoever sends).
         Port 0 binds a free port; :attr:`bound` tells which.
     max_clients : int
-        TCP clients served at once. When full, a new client takes the place of the one idle longest,
-        preferring clients that never sent a MAVLink packet: a flood of silent connections cannot
-        lock out a GCS that talks.
+        TCP clients served at once. When full, a new client takes the place of the oldest one that
+        never sent a MAVLink packet (after a grace of :data:`GRACE_S`), or is closed if there is none:
+        a flood of silent connections cannot push out a GCS that talks, nor keep one out for long.
     idle_s : float
         A TCP client silent this long (wall seconds) is dropped; a GCS heartbeats at 1 Hz.
     loss : float
@@ -188,7 +192,7 @@ class LinkHub:
             s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
             s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
             s.bind((host, port))
-            s.listen(8)
+            s.listen(64)
             s.setblocking(False)
             self._listeners.append(s)
             self.bound.append(f"tcpin:{host}:{s.getsockname()[1]}")
@@ -239,18 +243,28 @@ class LinkHub:
         return out
 
     def _accept(self, listener: socket.socket) -> None:
-        try:
-            conn, _addr = listener.accept()
-        except OSError:
-            return
+        """Take every connection waiting (a flood must not fill the backlog and bar the GCS)."""
+        for _ in range(256):
+            try:
+                conn, _addr = listener.accept()
+            except OSError:
+                return
+            self._take(conn)
+
+    def _take(self, conn: socket.socket) -> None:
         conn.setblocking(False)
         conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         clients = [p for p in self.peers if p.kind == "tcp" and p.alive]
         if len(clients) >= self.max_clients:
-            # full: the newcomer takes the place of the longest idle, silent clients first
-            victim = min(clients, key=lambda p: (p.talked, p.last_rx))
-            victim.alive = False
+            # full: the newcomer takes the place of the oldest client that never sent a MAVLink packet
+            # in its first GRACE_S seconds; a client that talks (a GCS) is never pushed out
+            now = time.monotonic()
+            silent = [p for p in clients if not p.talked and now - p.since > GRACE_S]
             self.stats.tcp_dropped += 1
+            if not silent:
+                conn.close()
+                return
+            min(silent, key=lambda p: p.since).alive = False
             self._reap()
         self.peers.append(Peer(self, "tcp", conn))
 

@@ -9,62 +9,26 @@ suite takes about a minute. CI runs the ``ci`` profile (fixed examples, see conf
 
 from __future__ import annotations
 
-import io
 import json
 import math
 import re
 import shutil
 import tempfile
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager, redirect_stderr, redirect_stdout
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import pytest
+from cli_harness import assert_refused, run
 from hypothesis import given
 from hypothesis import strategies as st
 
-from uavmap.cli import main
 from uavmap.field import FIELD_KEYS, GEO_KEYS, Field
 from uavmap.mrf import m1
 from uavmap.readwrite import write_uai
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-# ---------------------------------------------------------------------------------------- harness
-def run(argv: list[str]) -> tuple[int, str, str]:
-    """``uavmap ARGV`` in this process: exit code, stdout, stderr."""
-    out, err = io.StringIO(), io.StringIO()
-    with redirect_stdout(out), redirect_stderr(err):
-        try:
-            code = main(argv)
-        except SystemExit as e:
-            code = e.code if isinstance(e.code, int) else 2
-    return int(code), out.getvalue(), err.getvalue()
-
-
-def snapshot(folder: Path) -> dict[str, bytes]:
-    """Every file under ``folder`` and its bytes."""
-    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
-
-
-def assert_refused(argv: list[str], folder: Path | None = None, needles: tuple[str, ...] = (),
-                   pattern: str | None = None) -> str:
-    """Run and check: exit 2, exactly one stderr line naming ``needles``, no traceback, nothing changed."""
-    before = snapshot(folder) if folder is not None else None
-    code, _, err = run(argv)
-    lines = err.strip().splitlines()
-    assert code == 2, (argv, code, err)
-    assert len(lines) == 1, (argv, err)
-    assert lines[0].startswith("uavmap: error: ") and "Traceback" not in err, err
-    for n in needles:
-        assert n in lines[0], (n, lines[0])
-    if pattern is not None:
-        assert re.search(pattern, lines[0]), (pattern, lines[0])
-    if folder is not None:
-        assert snapshot(folder) == before, "a refused command changed files"
-    return lines[0]
 
 
 @contextmanager
@@ -391,7 +355,7 @@ def test_damaged_journal_is_refused_untouched(journal_lines: list[str], data: st
         bad_line = i + 1
     elif kind == "not-json":
         i = data.draw(st.integers(1, len(lines) - 2))
-        lines[i] = lines[i][: data.draw(st.integers(0, len(lines[i]) - 2))]
+        lines[i] = lines[i][: data.draw(st.integers(1, len(lines[i]) - 2))]  # an empty line is skipped
         bad_line = i + 1
     else:
         i = data.draw(st.integers(0, len(lines) - 1))
@@ -471,7 +435,8 @@ BAD_CONNECT = st.one_of(garbage, PORT.map(lambda p: f"udpin:127.0.0.1:{p}"),
 
 ARGUMENT_CASES: list[tuple[list[str], str, st.SearchStrategy[str]]] = [
     (["mission"], "--seed", SEED), (["mission"], "--budget", bad_float(0.0, False, allow_inf=True)),
-    (["mission"], "--n", COUNT), (["mission"], "--timeout", POSITIVE), (["mission"], "--realtime", NON_NEGATIVE),
+    (["mission"], "--n", COUNT), (["mission"], "--timeout", POSITIVE),
+    (["mission"], "--realtime", NON_NEGATIVE),
     (["mission"], "--obs-cost", NON_NEGATIVE), (["mission"], "--threshold", NON_NEGATIVE),
     (["mission"], "--radius", NON_NEGATIVE), (["mission"], "--stop-at", bad_float(0.0, True, hi=1.0)),
     (["mission", "--vehicle", "mavlink", "--start-sitl"], "--speedup", POSITIVE),
@@ -494,7 +459,8 @@ ARGUMENT_CASES: list[tuple[list[str], str, st.SearchStrategy[str]]] = [
 ]
 
 
-@pytest.mark.parametrize("prefix, flag, values", ARGUMENT_CASES, ids=[f"{c[0][0]}{c[1]}" for c in ARGUMENT_CASES])
+@pytest.mark.parametrize("prefix, flag, values", ARGUMENT_CASES,
+                         ids=[f"{c[0][0]}{c[1]}" for c in ARGUMENT_CASES])
 def test_bad_argument_is_named_exit_2(tmp_path: Path, prefix: list[str], flag: str,
                                       values: st.SearchStrategy[str]) -> None:
     out = ["--out", str(tmp_path / "out")] if prefix[0] in ("mission", "benchmark", "fields", "pddl") else []

@@ -385,13 +385,12 @@ def field_from_dict(d: dict[str, Any], source: str | None = None, text: str | No
                 if not isinstance(v, int) or isinstance(v, bool) or v < 1:
                     raise err(f"must be a positive integer, got {v!r}", key)
             w, h = d["width"], d["height"]
-            refuse_beyond_memory(BYTES_PER_PLOT * w * h, f"a field of {w} x {h} plots", source,
-                                 "field.width")
+            _fits(BYTES_PER_PLOT * w * h, f"a field of {w} x {h} plots", err, "width")
             f = Field.grid(w, h, float(size), **kw)
         elif "mask" in d:
             f = Field.from_mask(_mask_rows(d["mask"], err), float(size), **kw)
         else:
-            f = Field.from_polygon(_polygon_vertices(d["polygon"], float(size), err, source),
+            f = Field.from_polygon(_polygon_vertices(d["polygon"], float(size), err),
                                    float(size), **kw)
     except InputError as e:
         raise e.at(source) from None
@@ -404,6 +403,14 @@ def field_from_dict(d: dict[str, Any], source: str | None = None, text: str | No
             raise err(f"{home!r} is not the [col, row] of a plot of the field", "home")
         f = Field(f.cols, f.rows, f.plot_size, f.name, f.geo, idx, source)
     return f
+
+
+def _fits(nbytes: float, what: str, err: Any, key: str) -> None:
+    """Refuse a size beyond this machine's memory, naming the key (and its line) that asked for it."""
+    try:
+        refuse_beyond_memory(nbytes, what)
+    except InputError as e:
+        raise err(e.message, key) from None
 
 
 def _is_number(v: Any) -> bool:
@@ -449,12 +456,12 @@ def _mask_rows(mask: Any, err: Any) -> list[str]:
         raise err("mask rows must all have the same length", "mask")
     if not any("#" in r for r in mask):
         raise err("the mask has no plots (no '#')", "mask")
-    refuse_beyond_memory(BYTES_PER_PLOT * sum(r.count("#") for r in mask),
-                         f"a mask of {len(mask)} x {len(mask[0])} cells", None, "field.mask")
+    _fits(BYTES_PER_PLOT * sum(r.count("#") for r in mask), f"a mask of {len(mask)} x {len(mask[0])} cells",
+          err, "mask")
     return mask
 
 
-def _polygon_vertices(poly: Any, size: float, err: Any, source: str | None) -> list[tuple[float, float]]:
+def _polygon_vertices(poly: Any, size: float, err: Any) -> list[tuple[float, float]]:
     """A polygon: at least three ``[x, y]`` finite metres, simple (no edge crosses another)."""
     if not isinstance(poly, list) or not 3 <= len(poly) <= MAX_POLYGON_VERTICES:
         raise err(f"must be a list of 3 to {MAX_POLYGON_VERTICES} [x, y] vertices", "polygon")
@@ -472,8 +479,8 @@ def _polygon_vertices(poly: Any, size: float, err: Any, source: str | None) -> l
     xs, ys = np.array(pts).T
     area = 0.5 * abs(float(np.dot(xs, np.roll(ys, -1)) - np.dot(ys, np.roll(xs, -1))))
     cells = (xs.max() - xs.min()) / size * (ys.max() - ys.min()) / size
-    refuse_beyond_memory(BYTES_PER_PLOT * area / size**2 + 48 * cells,
-                         f"a polygon of {area:.3g} m2 in plots of {size:g} m", source, "field.polygon")
+    _fits(BYTES_PER_PLOT * area / size**2 + 48 * cells, f"a polygon of {area:.3g} m2 in plots of {size:g} m",
+          err, "polygon")
     return pts
 
 

@@ -165,8 +165,8 @@ class Executor:
                 expected = episode.expected.get(step.plot, cls)
                 eps += abs(cls - expected)
                 m.log("observation", step=i, plot=step.plot, cls=cls, expected=expected,
-                      eps=round(eps, 4), energy_m=round(m.energy_m, 4),
-                      distance_m=round(m.vehicle.distance_m, 4), x=m.position_xy[0], y=m.position_xy[1])
+                      eps=eps, energy_m=m.energy_m, distance_m=m.vehicle.distance_m,
+                      x=m.position_xy[0], y=m.position_xy[1])  # full precision: a resume restores them
                 self.measure()
                 if self.progress is not None:
                     self.progress(m)
@@ -193,7 +193,7 @@ class Executor:
         m.position_xy = target
         m.position_plot = step.plot
         m.log("waypoint", step=index, plot=step.plot, x=target[0], y=target[1],
-              energy_m=round(m.energy_m, 4), distance_m=round(m.vehicle.distance_m, 4))
+              energy_m=m.energy_m, distance_m=m.vehicle.distance_m)
         return True
 
 
@@ -257,7 +257,11 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
                 pending = _replay(state, ex, _resume, strategy, journal)
             finally:
                 state.journal = jr
-            state.log("resume", observed=len(state.observed), energy_m=round(state.energy_m, 4))
+            state.log("resume", observed=len(state.observed), energy_m=state.energy_m)
+            logged = {e.get("observed") for _, e in _resume if e["event"] == "checkpoint"}
+            for cp in ex.checkpoints:  # a kill between an observation and its checkpoint event
+                if cp.observed not in logged:
+                    state.log("checkpoint", **cp.to_json())
         cheapest = cheapest_round_trip(state)
         if cheapest > state.budget_left_m + 1e-6:
             ex.stop_reason = (f"budget too small: {state.budget_left_m:g} m left is below the cheapest "
