@@ -56,7 +56,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``uavmap`` console script."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # a usage error (one line already written, code 2), --help or --version
+        return e.code if isinstance(e.code, int) else 0
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
