@@ -426,6 +426,7 @@ COUNT = bad_int(1)
 PORT = bad_int(0, 65535)
 POSITIVE = bad_float(0.0, strict=True)
 NON_NEGATIVE = bad_float(0.0, strict=False).filter(lambda s: s not in ("0.0", "-0.0"))
+TOO_FAST = st.floats(1000.5, 1e300).map(repr)
 BAD_HOST = st.one_of(
     st.tuples(st.integers(256, 999), st.integers(0, 255)).map(lambda t: f"{t[0]}.1.1.{t[1]}"),
     st.from_regex(r"[a-z]{1,4}[ @_!][a-z]{1,4}", fullmatch=True), st.just("-bad-"), st.just("a..b"))
@@ -439,7 +440,7 @@ ARGUMENT_CASES: list[tuple[list[str], str, st.SearchStrategy[str]]] = [
     (["mission"], "--realtime", NON_NEGATIVE),
     (["mission"], "--obs-cost", NON_NEGATIVE), (["mission"], "--threshold", NON_NEGATIVE),
     (["mission"], "--radius", NON_NEGATIVE), (["mission"], "--stop-at", bad_float(0.0, True, hi=1.0)),
-    (["mission", "--vehicle", "mavlink", "--start-sitl"], "--speedup", POSITIVE),
+    (["mission", "--vehicle", "mavlink", "--start-sitl"], "--speedup", st.one_of(POSITIVE, TOO_FAST)),
     (["mission", "--vehicle", "mavlink"], "--connect", BAD_CONNECT),
     (["gains", "M1"], "--radius", NON_NEGATIVE), (["gains", "M1"], "--n", COUNT),
     (["fields"], "--count", COUNT), (["fields"], "--seed", SEED), (["fields"], "--sweeps", COUNT),
@@ -452,7 +453,7 @@ ARGUMENT_CASES: list[tuple[list[str], str, st.SearchStrategy[str]]] = [
     (["benchmark"], "--stop-at", bad_float(0.0, True, hi=1.0).filter(lambda s: s not in ("none", "off"))),
     (["bench", "belief"], "--seeds", COUNT),
     (["sitl"], "--port", PORT), (["sitl"], "--host", BAD_HOST), (["sitl"], "--udpout", BAD_TARGET),
-    (["sitl"], "--speedup", POSITIVE), (["sitl"], "--battery-m", POSITIVE),
+    (["sitl"], "--speedup", st.one_of(POSITIVE, TOO_FAST)), (["sitl"], "--battery-m", POSITIVE),
     (["sitl"], "--prearm-seconds", NON_NEGATIVE), (["sitl"], "--loss", bad_float(0.0, False, hi=0.9999)),
     (["sitl"], "--home", st.one_of(st.floats(90.5, 1e300).map(lambda v: f"{v!r},0"),
                                    st.just("nan,1"), st.just("1"), garbage)),

@@ -295,3 +295,20 @@ def test_fields_out_is_the_file_written(tmp_path: Path) -> None:
     assert code == 0, err
     assert target.exists() and not (tmp_path / "maps.npz").exists() and str(target) in out
     assert np.load(target)["maps"].shape[0] == 2
+
+
+def test_sitl_at_its_fastest_clock_still_ends_on_sigterm() -> None:
+    from uavmap.cli.args import MAX_SPEEDUP
+
+    argv = [*UAVMAP, "sitl", "--port", "0", "--udpout", "none", "--speedup", f"{MAX_SPEEDUP:g}"]
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None and proc.stdout.readline().startswith("READY ")
+        time.sleep(1.0)
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=15)
+        assert proc.returncode == 0 and "STATS" in out
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(timeout=10)

@@ -80,6 +80,16 @@ def non_negative_or_inf(text: str) -> float:
     return _float(text, lambda v: v >= 0, "a number >= 0 (or inf)")
 
 
+MAX_SPEEDUP = 1000.0
+"""Fastest simulator clock: it steps physics every 50 simulated ms, 20,000 steps a wall second here,
+which is about what one core keeps up with (a faster clock never yields, even to SIGTERM)."""
+
+
+def speedup(text: str) -> float:
+    """A simulator speed-up: a number in ``(0, MAX_SPEEDUP]``."""
+    return _float(text, lambda v: 0 < v <= MAX_SPEEDUP, f"a number > 0 and at most {MAX_SPEEDUP:g}")
+
+
 def fraction(text: str) -> float:
     """A share in ``(0, 1]``."""
     return _float(text, lambda v: 0 < v <= 1, "a fraction in (0, 1]")
@@ -173,7 +183,7 @@ def check_sim_args(ns: argparse.Namespace) -> None:
     """
     checks: list[tuple[str, str, Callable[[str], object]]] = [
         ("--port", "port", port), ("--host", "host", host), ("--udpout", "udpout", udp_target),
-        ("--speedup", "speedup", positive), ("--speed", "speed", positive), ("--loss", "loss", probability),
+        ("--speedup", "speedup", speedup), ("--speed", "speed", positive), ("--loss", "loss", probability),
         ("--battery-m", "battery_m", positive), ("--prearm-seconds", "prearm_seconds", non_negative),
         ("--seed", "seed", seed), ("--home", "home", home_point),
     ]

@@ -50,7 +50,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--connect", type=argtypes.connection, default=None,
                    help="MAVLink connection string (default tcp:127.0.0.1:5760)")
     p.add_argument("--start-sitl", action="store_true", help="start uavmap's MAVLink simulator too")
-    p.add_argument("--speedup", type=argtypes.positive, default=None,
+    p.add_argument("--speedup", type=argtypes.speedup, default=None,
                    help="simulator speed-up with --start-sitl (default 20)")
     p.add_argument("--signing-key", default=None, help="MAVLink2 signing passphrase")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
