@@ -312,3 +312,18 @@ def test_sitl_at_its_fastest_clock_still_ends_on_sigterm() -> None:
         if proc.poll() is None:
             proc.kill()
             proc.wait(timeout=10)
+
+
+def test_a_journal_written_before_event_numbers_still_resumes(
+        reference: tuple[MissionConfig, dict, list[str]], tmp_path: Path) -> None:
+    _, ref, lines = reference
+    old = []
+    for line in lines[:20]:
+        e = json.loads(line)
+        e.pop("seq")
+        old.append(json.dumps(e) + "\n")
+    journal = tmp_path / "old.jsonl"
+    journal.write_text("".join(old))
+    assert comparable(resume_mission(journal).to_json()) == comparable(ref)
+    events = read_journal(journal)  # the appended events are numbered from where the old ones end
+    assert [e["seq"] for e in events[20:]] == list(range(20, len(events)))
