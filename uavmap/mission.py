@@ -513,7 +513,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     config : MissionConfig, optional
         The mission (default: the paper's M1 field, seed 0, planning with SIW, 4500 m).
     vehicle : Vehicle, optional
-        What flies (default: a :class:`sims.kinematic.KinematicVehicle`).
+        What flies (default: a :class:`uavmap.vehicle.KinematicVehicle`).
     sensor : Sensor, optional
         What observes (default: a semantic camera on the ground-truth map).
     journal : path, optional
@@ -532,11 +532,11 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     obs_cost = obs_cost_for(config, field)
     truth = truth_map(mrf, config.seed) if truth is None else np.asarray(truth, dtype=np.int64)
     if vehicle is None:
-        from sims.kinematic import KinematicVehicle
+        from uavmap.vehicle import KinematicVehicle
 
         vehicle = KinematicVehicle(field)
     if sensor is None:
-        from sims.camera import SemanticCamera
+        from uavmap.vehicle import SemanticCamera
 
         sensor = SemanticCamera(field, truth)
     strategy = make_strategy(config, field, obs_cost, planner)

@@ -18,7 +18,7 @@ def round_trip(n: int = 500, speedup: float = 1.0) -> dict[str, float]:
     """Median, p99 and max milliseconds of ``n`` REQUEST_MESSAGE commands answered by COMMAND_ACK."""
     from pymavlink import mavutil
 
-    from sims.mavlink_sim import MavlinkSim, SimConfig
+    from sims import MavlinkSim, SimConfig
 
     sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], speedup=speedup))
     sim.start_thread()
@@ -43,9 +43,9 @@ def round_trip(n: int = 500, speedup: float = 1.0) -> dict[str, float]:
 
 def speedup_achieved(speedup: float, wall_s: float = 2.0) -> dict[str, float]:
     """Simulated seconds per wall second while a MavlinkVehicle flies back and forth."""
-    from sims.mavlink_sim import MavlinkSim, SimConfig
+    from sims import MavlinkSim, SimConfig
     from uavmap.field import paper_field
-    from uavmap.mavlink_vehicle import MavlinkVehicle
+    from uavmap.vehicle.mavlink import MavlinkVehicle
 
     f = paper_field()
     lat, lon = f.wgs84(f.home)

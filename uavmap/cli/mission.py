@@ -95,20 +95,23 @@ class Progress:
             sys.stderr.write("\n")
 
 
-def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
-    """The vehicle to fly (and a simulator process to stop afterwards, if we started one)."""
+def vehicle_spec(args: argparse.Namespace) -> str:
+    """The :func:`~uavmap.vehicle.open_vehicle` string the vehicle options name."""
     if args.vehicle == "kinematic":
-        if args.realtime > 0:
-            from sims.kinematic import KinematicVehicle
-            from uavmap.mission import load_mission_model
+        return "kinematic"
+    return "sitl" if args.start_sitl else args.connect
 
-            return KinematicVehicle(load_mission_model(config)[0], realtime=args.realtime), None
-        return None, None
-    from uavmap.mavlink_vehicle import open_vehicle
+
+def _vehicle(args: argparse.Namespace, config: Any) -> Any:
+    """The vehicle to fly; None for the executor's default (the instant kinematic sim)."""
+    spec = vehicle_spec(args)
+    if spec == "kinematic" and args.realtime <= 0:
+        return None
     from uavmap.mission import load_mission_model
+    from uavmap.vehicle import open_vehicle
 
     field, _ = load_mission_model(config)
-    return open_vehicle(field, args.connect, start_sitl=args.start_sitl, speedup=args.speedup,
+    return open_vehicle(spec, field=field, realtime=args.realtime, speedup=args.speedup,
                         signing_key=args.signing_key)
 
 
@@ -125,7 +128,7 @@ def run(args: argparse.Namespace) -> int:
         config = MissionConfig.from_json(read_journal(args.resume)[0]["config"])
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
     progress = Progress(not (args.quiet or args.json))
-    vehicle, sitl = _vehicle(args, config)
+    vehicle = _vehicle(args, config)
     try:
         if args.resume:
             expect = {"model": args.model, "field": args.field, "seed": args.seed}
@@ -136,8 +139,8 @@ def run(args: argparse.Namespace) -> int:
             result = run_mission(config, vehicle=vehicle, journal=journal, progress=progress)
     finally:
         progress.close()
-        if sitl is not None:
-            sitl.stop()
+        if vehicle is not None:  # already closed by the mission, unless it failed before flying
+            vehicle.close()
     if args.out:
         write_report(result, args.out)
     if args.json:

@@ -7,7 +7,7 @@ import argparse
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``sitl`` sub-command."""
-    from sims.mavlink_args import add_sim_arguments
+    from sims.cli import add_sim_arguments
 
     p = sub.add_parser("sitl", help="run the MAVLink vehicle simulator (tcpin:127.0.0.1:5760)",
                        description="A MAVLink 2 quadrotor with ArduCopter GUIDED semantics, on ArduPilot "
@@ -20,7 +20,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Start the simulator and serve until interrupted."""
-    from sims.mavlink_sim import config_from_args, serve
+    from sims.cli import config_from_args, serve
     from uavmap.errors import InputError
     from uavmap.field import load_field
 

@@ -9,11 +9,12 @@ from typing import Any
 import pytest
 from conftest import write_field
 
-from sims.mavlink_sim import MavlinkSim, SimConfig
+from sims import MavlinkSim, SimConfig
 from uavmap.field import load_field
-from uavmap.mavlink_vehicle import MavlinkVehicle, start_sitl
 from uavmap.mission import MissionConfig, resume_mission, run_mission
 from uavmap.vehicle import VehicleError
+from uavmap.vehicle.launch import start_sitl
+from uavmap.vehicle.mavlink import MavlinkVehicle
 
 pytestmark = pytest.mark.timeout(120)
 

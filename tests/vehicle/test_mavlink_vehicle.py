@@ -11,17 +11,14 @@ from typing import Any
 
 import pytest
 
-from sims.mavlink_sim import RTL, MavlinkSim, SimConfig
+from sims import MavlinkSim, SimConfig
 from uavmap.errors import InputError
 from uavmap.field import Field, GeoReference
-from uavmap.mavlink_vehicle import (
-    BatteryReserveError,
-    MavlinkVehicle,
-    open_vehicle,
-    signing_key_bytes,
-    start_sitl,
-)
-from uavmap.vehicle import VehicleError
+from uavmap.vehicle import VehicleError, open_vehicle
+from uavmap.vehicle.ardupilot import RTL
+from uavmap.vehicle.launch import start_sitl
+from uavmap.vehicle.mavlink import BatteryReserveError, MavlinkVehicle
+from uavmap.vehicle.signing import signing_key_bytes
 
 pytestmark = pytest.mark.timeout(90)
 GEO = GeoReference(43.5296, 1.4990, 0.0, 10.0)
@@ -89,7 +86,7 @@ def test_field_without_geo_reference_is_one_line_input_error() -> None:
         MavlinkVehicle(Field.grid(3, 3, 3.0), "tcp:127.0.0.1:9")
     assert "\n" not in str(e.value)
     with pytest.raises(InputError, match="geo-reference"):
-        open_vehicle(Field.grid(3, 3, 3.0), start_sitl=True)
+        open_vehicle("sitl", field=Field.grid(3, 3, 3.0))
 
 
 def test_unreachable_connection_fails_clearly_and_quickly() -> None:
@@ -212,12 +209,12 @@ def test_start_sitl_subprocess_and_open_vehicle(tmp_path: Path) -> None:
         v.close()
     assert sitl.process.poll() is not None
     assert record.read_text().count("SET_POSITION_TARGET_GLOBAL_INT") >= 1
-    v2, sitl2 = open_vehicle(f, start_sitl=True, speedup=20.0)
-    try:
-        assert sitl2 is not None and v2.connect == sitl2.connect
-    finally:
-        v2.close()
-        sitl2.stop()
+    v2 = open_vehicle("sitl", field=f, speedup=20.0)
+    assert isinstance(v2, MavlinkVehicle) and v2.process is not None
+    process = v2.process
+    assert v2.connect == process.connect
+    v2.close()
+    assert process.process.poll() is not None
 
 
 def test_sitl_cli_bad_input_exits_2(tmp_path: Path) -> None:

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from sims.mavlink_sim import GUIDED, MavlinkSim, SimConfig
+from sims import MavlinkSim, SimConfig
+from uavmap.vehicle.ardupilot import GUIDED
 
 pytestmark = pytest.mark.timeout(60)
 

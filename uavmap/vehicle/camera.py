@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from uavmap.field import Field
-from uavmap.vehicle import Sensor, VehicleError
+from uavmap.vehicle.base import Sensor, VehicleError
 
 
 class SemanticCamera(Sensor):

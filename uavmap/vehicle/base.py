@@ -1,9 +1,9 @@
 """What the executor needs from a vehicle and a sensor, and nothing more.
 
 The mission executor flies through this interface only, so it cannot tell the kinematic simulator
-(:mod:`sims.kinematic`) from a MAVLink autopilot (:mod:`uavmap.mavlink_vehicle`). Positions are local
-field metres (see :mod:`uavmap.field`); a MAVLink implementation converts them with the field's
-geo-reference.
+(:mod:`uavmap.vehicle.kinematic`) from a MAVLink autopilot (:mod:`uavmap.vehicle.mavlink`). Positions
+are local field metres (see :mod:`uavmap.field`); a MAVLink implementation converts them with the
+field's geo-reference.
 
 Energy is counted in metres of flight, the paper's unit: flying one metre costs one, and an
 observation (hovering to stabilise and take a picture) costs the mission's observation cost.
@@ -28,6 +28,13 @@ class Vehicle(ABC):
     @abstractmethod
     def start(self) -> None:
         """Get airborne above the home plot (arm and take off where that means something)."""
+
+    @abstractmethod
+    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
+        """Resume a journaled mission instead of :meth:`start`: airborne at ``(x, y)``, odometers set.
+
+        The flight from wherever the vehicle is back to ``(x, y)`` is not charged to the mission.
+        """
 
     @abstractmethod
     def goto(self, x: float, y: float) -> None:

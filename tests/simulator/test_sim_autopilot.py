@@ -9,7 +9,8 @@ from typing import Any
 import pytest
 from pymavlink import mavutil
 
-from sims.mavlink_sim import GUIDED, LAND, RTL, MavlinkSim, SimConfig
+from sims import MavlinkSim, SimConfig
+from uavmap.vehicle.ardupilot import GUIDED, LAND, RTL
 
 M = mavutil.mavlink
 pytestmark = pytest.mark.timeout(60)
@@ -131,7 +132,7 @@ def test_position_targets_masks_frames_and_modes(link: tuple[MavlinkSim, Any]) -
     assert wait_for(lambda: sim.pos[1] > 6.0)
     # DO_REPOSITION over COMMAND_INT and DO_CHANGE_SPEED
     assert cmd(c, M.MAV_CMD_DO_CHANGE_SPEED, 1, 8.0, -1) == M.MAV_RESULT_ACCEPTED
-    assert sim.speed == 8.0
+    assert sim.copter.speed == 8.0
     c.mav.command_int_send(1, 1, 6, M.MAV_CMD_DO_REPOSITION, 0, 0, -1, 0, 0, 0,
                            int(lat * 1e7), int(lon * 1e7), 10.0)
     assert wait_for(lambda: abs(sim.pos[0] - 20) < 0.05 and abs(sim.pos[1] - 30) < 0.05)
@@ -200,7 +201,7 @@ def test_params_and_timesync(link: tuple[MavlinkSim, Any]) -> None:
     c.mav.param_set_send(1, 1, b"WPNAV_SPEED", 700.0, M.MAV_PARAM_TYPE_REAL32)
     v = c.recv_match(type="PARAM_VALUE", condition="PARAM_VALUE.param_id=='WPNAV_SPEED'", blocking=True,
                      timeout=3)
-    assert v.param_value == 700.0 and sim.speed == 7.0
+    assert v.param_value == 700.0 and sim.copter.speed == 7.0
     c.mav.param_request_read_send(1, 1, b"RTL_ALT", -1)
     assert c.recv_match(type="PARAM_VALUE", condition="PARAM_VALUE.param_id=='RTL_ALT'", blocking=True,
                         timeout=3).param_value == 1500.0
@@ -218,7 +219,7 @@ def test_gcs_failsafe_rtl_when_heartbeats_stop() -> None:
         c.mav.heartbeat_send(M.MAV_TYPE_GCS, M.MAV_AUTOPILOT_INVALID, 0, 0, 0)
         assert sim.mode == GUIDED
         assert wait_for(lambda: sim.mode == RTL, 3)
-        assert sim.failsafe == "gcs" and any("GCS Failsafe" in t for t in sim.statustexts)
+        assert sim.copter.failsafe == "gcs" and any("GCS Failsafe" in t for t in sim.statustexts)
     finally:
         c.close()
         sim.stop()
@@ -237,7 +238,7 @@ def test_malformed_and_unknown_are_counted_not_fatal(link: tuple[MavlinkSim, Any
 
 
 def test_signing_refuses_unsigned_commands() -> None:
-    from uavmap.mavlink_signing import signing_key_bytes
+    from uavmap.vehicle.signing import signing_key_bytes
 
     sim = make_sim(signing_key="s3cret", prearm_s=0.0)
     key = signing_key_bytes("s3cret")

@@ -1,7 +1,7 @@
 """The executor's vehicle over MAVLink, written against ArduCopter's GUIDED-mode conventions.
 
 :class:`MavlinkVehicle` implements :class:`~uavmap.vehicle.Vehicle`, so the mission executor flies a
-MAVLink autopilot (ArduPilot SITL, a real copter, or uavmap's own simulator :mod:`sims.mavlink_sim`)
+MAVLink autopilot (ArduPilot SITL, a real copter, or uavmap's own simulator, :mod:`sims`)
 exactly as it flies the kinematic sim. Local field metres become WGS84 through the field's
 geo-reference.
 
@@ -35,27 +35,27 @@ Examples
 from __future__ import annotations
 
 import math
-import os
-import subprocess
-import sys
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
-from dataclasses import field as dc_field
-from pathlib import Path
 from typing import Any
 
 from uavmap.errors import InputError
-from uavmap.field import Field
-from uavmap.mavlink_signing import signing_key_bytes
-from uavmap.vehicle import Vehicle, VehicleError
+from uavmap.field import Field, GeoReference
+from uavmap.vehicle.ardupilot import FRAME_RELATIVE_ALT_INT, GUIDED, POSITION_ONLY, PREARM_PREFIXES, RTL
+from uavmap.vehicle.base import Vehicle, VehicleError
+from uavmap.vehicle.launch import SitlProcess
+from uavmap.vehicle.link import Link
+from uavmap.vehicle.signing import signing_key_bytes
 
-GUIDED, RTL, LAND = 4, 6, 9
-POSITION_ONLY = 0x0FF8
-"""type_mask ignoring velocity, acceleration, yaw and yaw rate: a pure position target."""
-FRAME_RELATIVE_ALT_INT = 6
-PREARM_PREFIXES = ("PreArm:", "Arm:")
+
+def require_geo(field: Field) -> GeoReference:
+    """The field's geo-reference; a one-line input error if it has none (a MAVLink vehicle needs one)."""
+    if field.geo is None:
+        raise InputError("the field has no geo-reference, which a MAVLink vehicle needs: add a "
+                         "[field.geo] table with lat and lon (degrees) to its TOML file",
+                         field.source, field="field.geo")
+    return field.geo
 
 
 class BatteryReserveError(VehicleError):
@@ -64,130 +64,6 @@ class BatteryReserveError(VehicleError):
 
 class _LinkLost(Exception):
     """Internal: nothing heard from the vehicle for too long."""
-
-
-@dataclass
-class LinkState:
-    """What the reader thread last heard from the vehicle."""
-
-    last_heard: float = 0.0
-    heartbeats: int = 0
-    mode: int | None = None
-    armed: bool = False
-    lat: float | None = None
-    lon: float | None = None
-    rel_alt: float = 0.0
-    landed_state: int | None = None
-    battery_pct: float | None = None
-    acks: dict[int, tuple[float, int]] = dc_field(default_factory=dict)
-    texts: list[str] = dc_field(default_factory=list)
-    params: dict[str, float] = dc_field(default_factory=dict)
-
-
-class _Link:
-    """One pymavlink connection with a reader thread that also sends our 1 Hz GCS heartbeat."""
-
-    def __init__(self, connect: str, key: bytes | None, source_system: int, target_system: int,
-                 on_position: Callable[[float, float, float], None]) -> None:
-        from pymavlink import mavutil
-
-        self.mavutil = mavutil
-        self.conn = mavutil.mavlink_connection(connect, source_system=source_system, source_component=190,
-                                               retries=0)
-        # pymavlink prints and retries on EOF; we notice silence ourselves and reconnect
-        self.conn.handle_eof = self._eof  # type: ignore[method-assign]
-        self.conn.handle_disconnect = self._eof  # type: ignore[method-assign]
-        if key is not None:
-            self.conn.setup_signing(key, sign_outgoing=True, allow_unsigned_callback=lambda *_a: True)
-        self.target_system = target_system
-        self.state = LinkState()
-        self.lock = threading.Lock()
-        self.send_lock = threading.Lock()
-        self.on_position = on_position
-        self.closed = threading.Event()
-        self.eof = False
-        self.thread = threading.Thread(target=self._run, name="mavlink-link", daemon=True)
-        self.thread.start()
-
-    def _eof(self) -> None:
-        self.eof = True
-
-    def send(self, fn: str, *args: Any) -> None:
-        """Call ``conn.mav.<fn>_send(*args)`` under the send lock; a dead socket is not an error."""
-        with self.send_lock:
-            try:
-                getattr(self.conn.mav, fn + "_send")(*args)
-            except (OSError, AttributeError, ValueError):
-                self.eof = True
-
-    def _run(self) -> None:
-        next_hb = 0.0
-        m = self.mavutil.mavlink
-        while not self.closed.is_set():
-            now = time.monotonic()
-            if now >= next_hb:
-                next_hb = now + 1.0
-                self.send("heartbeat", m.MAV_TYPE_GCS, m.MAV_AUTOPILOT_INVALID, 0, 0, m.MAV_STATE_ACTIVE)
-            try:
-                msg = self.conn.recv_match(blocking=True, timeout=0.05)
-            except Exception:  # a closed or broken socket: the silence tells the vehicle
-                self.eof = True
-                time.sleep(0.05)
-                continue
-            if msg is None:
-                if self.eof:
-                    time.sleep(0.05)
-                continue
-            try:
-                self._handle(msg)
-            except (AttributeError, TypeError, ValueError):
-                pass
-
-    def _handle(self, msg: Any) -> None:
-        if msg.get_srcSystem() != self.target_system:
-            return
-        kind = msg.get_type()
-        now = time.monotonic()
-        m = self.mavutil.mavlink
-        with self.lock:
-            s = self.state
-            if kind == "BAD_DATA":
-                return
-            s.last_heard = now
-            if kind == "HEARTBEAT":
-                if msg.type == m.MAV_TYPE_GCS:
-                    return
-                s.heartbeats += 1
-                s.mode = int(msg.custom_mode)
-                s.armed = bool(msg.base_mode & m.MAV_MODE_FLAG_SAFETY_ARMED)
-            elif kind == "GLOBAL_POSITION_INT":
-                s.lat, s.lon, s.rel_alt = msg.lat / 1e7, msg.lon / 1e7, msg.relative_alt / 1000.0
-                pos = (s.lat, s.lon, s.rel_alt)
-            elif kind == "EXTENDED_SYS_STATE":
-                s.landed_state = int(msg.landed_state)
-            elif kind == "SYS_STATUS":
-                if msg.battery_remaining >= 0:
-                    s.battery_pct = float(msg.battery_remaining)
-            elif kind == "COMMAND_ACK":
-                s.acks[int(msg.command)] = (now, int(msg.result))
-            elif kind == "STATUSTEXT":
-                text = msg.text if isinstance(msg.text, str) else msg.text.decode(errors="replace")
-                s.texts.append(text)
-                del s.texts[:-50]
-            elif kind == "PARAM_VALUE":
-                pid = msg.param_id if isinstance(msg.param_id, str) else msg.param_id.decode()
-                s.params[pid] = float(msg.param_value)
-        if kind == "GLOBAL_POSITION_INT":
-            self.on_position(*pos)
-
-    def close(self) -> None:
-        """Stop the reader and close the connection."""
-        self.closed.set()
-        self.thread.join(timeout=2.0)
-        try:
-            self.conn.close()
-        except (OSError, AttributeError):
-            pass
 
 
 class MavlinkVehicle(Vehicle):
@@ -233,16 +109,13 @@ class MavlinkVehicle(Vehicle):
                  geofence_margin_m: float = 10.0, battery_capacity_m: float | None = None,
                  reserve_factor: float = 1.3, reserve_m: float = 30.0, source_system: int = 255,
                  target_system: int = 1, log: Callable[[str], None] | None = None) -> None:
-        if field.geo is None:
-            raise InputError("the field has no geo-reference, which a MAVLink vehicle needs: add a "
-                             "[field.geo] table with lat and lon (degrees) to its TOML file",
-                             field.source, field="field.geo")
+        geo = require_geo(field)
         if not connect or not isinstance(connect, str):
             raise InputError("an empty MAVLink connection string", field="--connect")
         self.field = field
-        self.geo = field.geo
+        self.geo = geo
         self.connect = connect
-        self.alt_m = float(alt_m if alt_m is not None else field.geo.alt_m)
+        self.alt_m = float(alt_m if alt_m is not None else geo.alt_m)
         self.speed_mps = speed_mps
         self.key = None if signing_key in (None, "") else signing_key_bytes(signing_key)  # type: ignore[arg-type]
         self.arrival_radius_m = arrival_radius_m
@@ -264,7 +137,9 @@ class MavlinkVehicle(Vehicle):
         self.log = log or (lambda _line: None)
         hx, hy = field.centers[field.home]
         self.home_xy = (float(hx), float(hy))
-        self._link: _Link | None = None
+        self._link: Link | None = None
+        self.process: SitlProcess | None = None
+        """A simulator this vehicle started (see :func:`~uavmap.vehicle.open_vehicle`); closed with it."""
         self._pos_lock = threading.Lock()
         self._xy: tuple[float, float] | None = None
         self._odo_on = False
@@ -292,14 +167,14 @@ class MavlinkVehicle(Vehicle):
             self._xy = (x, y)
 
     # ------------------------------------------------------------------ link
-    def _open(self, timeout_s: float) -> _Link:
+    def _open(self, timeout_s: float) -> Link:
         """A new link that has heard a heartbeat, or raise after ``timeout_s``."""
         deadline = time.monotonic() + timeout_s
         last_error = ""
         while True:
-            link: _Link | None = None
+            link: Link | None = None
             try:
-                link = _Link(self.connect, self.key, self.source_system, self.target_system,
+                link = Link(self.connect, self.key, self.source_system, self.target_system,
                              self._on_position)
             except ValueError as e:
                 raise InputError(f"bad MAVLink connection string {self.connect!r}: {e}",
@@ -337,7 +212,7 @@ class MavlinkVehicle(Vehicle):
         link.send("command_long", self.target_system, 1, m.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
                   m.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, interval, 0, 0, 0, 0, 0)
 
-    def _require_link(self) -> _Link:
+    def _require_link(self) -> Link:
         if self._link is None:
             raise VehicleError("the MAVLink vehicle is not connected (call start() first)")
         return self._link
@@ -616,10 +491,13 @@ class MavlinkVehicle(Vehicle):
             self._odo_on = False
 
     def close(self) -> None:
-        """Close the link."""
+        """Close the link, and stop the simulator this vehicle started, if any."""
         if self._link is not None:
             self._link.close()
             self._link = None
+        if self.process is not None:
+            self.process.stop()
+            self.process = None
 
     def link_texts(self) -> list[str]:
         """The last STATUSTEXT lines heard (newest last)."""
@@ -628,133 +506,3 @@ class MavlinkVehicle(Vehicle):
 
 class _Unreachable(Exception):
     """Internal: no heartbeat within the bound."""
-
-
-# ---------------------------------------------------------------------- simulator process
-@dataclass
-class SitlProcess:
-    """uavmap's MAVLink simulator running in a subprocess.
-
-    Attributes
-    ----------
-    process : subprocess.Popen
-        The process.
-    connect : str
-        The connection string to give :class:`MavlinkVehicle` (``tcp:127.0.0.1:PORT``).
-    port : int
-        Its TCP port.
-    """
-
-    process: subprocess.Popen
-    connect: str
-    port: int
-    lines: list[str] = dc_field(default_factory=list)
-
-    def stop(self, timeout_s: float = 5.0) -> None:
-        """Terminate (SIGTERM, then SIGKILL after ``timeout_s``)."""
-        if self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(timeout=timeout_s)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait(timeout=timeout_s)
-
-    def kill(self) -> None:
-        """SIGKILL, as a crash would."""
-        if self.process.poll() is None:
-            self.process.kill()
-            self.process.wait(timeout=5.0)
-
-    def __enter__(self) -> SitlProcess:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.stop()
-
-
-def start_sitl(field: Field | None = None, *, port: int = 0, speedup: float = 20.0, loss: float = 0.0,
-               signing_key: str | None = None, speed_mps: float = 5.0, prearm_s: float = 3.0,
-               battery_m: float | None = None, record: str | Path | None = None, seed: int = 0,
-               udpout: str = "none", timeout_s: float = 15.0) -> SitlProcess:
-    """Start ``python -m sims.mavlink_sim`` with home at ``field``'s home plot; wait until it listens.
-
-    Parameters
-    ----------
-    field : Field, optional
-        Geo-referenced field whose home plot is the take-off point (default the paper field's).
-    port : int
-        TCP port on 127.0.0.1; 0 picks a free one.
-    speedup, loss, signing_key, speed_mps, prearm_s, battery_m, record, seed, udpout
-        Passed to the simulator (see ``python -m sims.mavlink_sim --help``).
-    timeout_s : float
-        How long to wait for it to report ``READY``.
-    """
-    args = [sys.executable, "-m", "sims.mavlink_sim", "--port", str(port), "--speedup", str(speedup),
-            "--loss", str(loss), "--speed", str(speed_mps), "--prearm-seconds", str(prearm_s),
-            "--udpout", udpout, "--seed", str(seed)]
-    if field is not None:
-        lat, lon = field.wgs84(field.home)
-        args += ["--home", f"{lat:.9f},{lon:.9f}"]
-    if signing_key:
-        args += ["--signing-key", signing_key]
-    if battery_m is not None:
-        args += ["--battery-m", str(battery_m)]
-    if record is not None:
-        args += ["--record", str(record)]
-    env = dict(os.environ)
-    root = str(Path(__file__).resolve().parent.parent)
-    env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    lines: list[str] = []
-    ready = threading.Event()
-
-    def reader() -> None:
-        assert proc.stdout is not None
-        for line in proc.stdout:
-            lines.append(line.rstrip("\n"))
-            if line.startswith("READY"):
-                ready.set()
-
-    threading.Thread(target=reader, daemon=True).start()
-    deadline = time.monotonic() + timeout_s
-    while not ready.wait(0.05):
-        if proc.poll() is not None or time.monotonic() > deadline:
-            err = proc.stderr.read() if proc.poll() is not None and proc.stderr else ""
-            if proc.poll() is None:
-                proc.kill()
-            last = err.strip().splitlines()[-1] if err.strip() else "no READY line"
-            raise VehicleError(f"the MAVLink simulator did not start: {last}")
-    ready_line = next(s for s in lines if s.startswith("READY"))
-    tcp = next(e for e in ready_line.split()[1:] if e.startswith("tcpin:"))
-    p = int(tcp.rsplit(":", 1)[1])
-    return SitlProcess(proc, f"tcp:127.0.0.1:{p}", p, lines)
-
-
-_launch = start_sitl
-
-
-def open_vehicle(field: Field, connect: str = "tcp:127.0.0.1:5760", *, start_sitl: bool = False,
-                 speedup: float = 20.0, signing_key: str | None = None, loss: float = 0.0,
-                 **vehicle_kw: Any) -> tuple[MavlinkVehicle, SitlProcess | None]:
-    """The vehicle for ``uavmap mission --vehicle mavlink``, and the simulator if it started one.
-
-    With ``start_sitl`` the simulator runs on a free port with home at the field's home plot, at
-    ``speedup`` times real time, and ``connect`` is ignored. The caller stops the returned process.
-    """
-    if field.geo is None:
-        raise InputError("the field has no geo-reference, which a MAVLink mission needs: add a "
-                         "[field.geo] table with lat and lon (degrees) to its TOML file",
-                         field.source, field="field.geo")
-    sitl = None
-    if start_sitl:
-        sitl = _launch(field, speedup=speedup, signing_key=signing_key, loss=loss)
-        connect = sitl.connect
-        vehicle_kw.setdefault("hover_s", 1.0 / max(speedup, 1.0))
-    try:
-        vehicle = MavlinkVehicle(field, connect, signing_key=signing_key, **vehicle_kw)
-    except Exception:
-        if sitl is not None:
-            sitl.stop()
-        raise
-    return vehicle, sitl

@@ -11,7 +11,7 @@ import math
 import time
 
 from uavmap.field import Field
-from uavmap.vehicle import Vehicle, VehicleError
+from uavmap.vehicle.base import Vehicle, VehicleError
 
 
 class KinematicVehicle(Vehicle):

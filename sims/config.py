@@ -1,0 +1,73 @@
+"""What the simulator is told at start, and what it records."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class SimConfig:
+    """Everything the simulator is told at start.
+
+    Parameters
+    ----------
+    home_lat, home_lon : float
+        Take-off point, WGS84 degrees.
+    home_amsl_m : float
+        Ground altitude above mean sea level at home.
+    speed_mps, climb_mps, descent_mps, land_mps : float
+        Cruise speed (WPNAV_SPEED), climb and descent rates, final landing speed.
+    rtl_alt_m : float
+        RTL climbs to this height above home first if lower (RTL_ALT).
+    speedup : float
+        Simulated seconds per wall second.
+    prearm_s : float
+        Simulated seconds after boot during which arming is refused with ``PreArm:``.
+    gcs_timeout_s : float
+        Wall seconds without a GCS heartbeat before the GCS failsafe (FS_GCS_TIMEOUT).
+    battery_m : float
+        Battery capacity in metres of flight.
+    hover_mps : float
+        Metres-equivalent of battery per simulated second in the air (hover cost).
+    loss : float
+        Packet loss probability, each direction.
+    signing_key : str or bytes, optional
+        Passphrase or 32-byte key: the simulator signs and refuses unsigned commands.
+    endpoints : list of str
+        Where to listen and send (see :class:`sims.links.LinkHub`).
+    record_path : str, optional
+        JSON-lines file where every received position target is appended.
+    """
+
+    home_lat: float = 43.5296
+    home_lon: float = 1.4990
+    home_amsl_m: float = 150.0
+    speed_mps: float = 5.0
+    climb_mps: float = 2.5
+    descent_mps: float = 1.5
+    land_mps: float = 0.5
+    rtl_alt_m: float = 15.0
+    speedup: float = 1.0
+    prearm_s: float = 3.0
+    gcs_timeout_s: float = 5.0
+    battery_m: float = 20_000.0
+    hover_mps: float = 0.5
+    loss: float = 0.0
+    seed: int = 0
+    signing_key: str | bytes | None = None
+    endpoints: list[str] = field(default_factory=lambda: ["tcpin:127.0.0.1:5760", "udpout:127.0.0.1:14550"])
+    record_path: str | None = None
+    sysid: int = 1
+    compid: int = 1
+
+
+@dataclass
+class TargetRecord:
+    """One position target as received: where it pointed, and whether it was obeyed."""
+
+    t_sim: float
+    kind: str
+    lat: float
+    lon: float
+    alt_rel: float
+    accepted: bool

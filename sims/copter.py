@@ -1,0 +1,233 @@
+"""The simulated quadrotor: flight physics, modes, arming and the failsafes, on a simulated clock.
+
+Nothing here speaks MAVLink: :class:`Copter` is the vehicle's state and the rules ArduCopter applies
+to it (what may arm, what a mode does, how RTL and LAND end, when a failsafe fires). The autopilot
+(:mod:`sims.autopilot`) turns messages into calls on it and its state into telemetry. It tells what
+happens through ``say(severity, text)``, ArduPilot's STATUSTEXT.
+
+Positions are local metres from home: east (x), north (y), up (z).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from pymavlink.dialects.v20 import ardupilotmega as mavlink
+
+from sims.config import SimConfig
+from uavmap.vehicle.ardupilot import GUIDED, LAND, LOITER, RTL, STABILIZE, mode_name
+
+SUPPORTED_MODES = (STABILIZE, GUIDED, LOITER, RTL, LAND)
+ARMABLE_MODES = (STABILIZE, GUIDED, LOITER)
+
+Say = Callable[[int, str], None]
+
+
+class Copter:
+    """State and rules of the simulated ArduCopter.
+
+    Parameters
+    ----------
+    config : SimConfig
+        Speeds, rates, battery and boot-time PreArm.
+    params : dict
+        The autopilot's parameters (shared with the parameter protocol): ``ARMING_CHECK``,
+        ``FS_GCS_ENABLE`` and ``FS_GCS_TIMEOUT`` are read live.
+    say : callable
+        ``say(severity, text)`` sends a STATUSTEXT.
+    """
+
+    def __init__(self, config: SimConfig, params: dict[str, float], say: Say) -> None:
+        self.cfg = config
+        self.params = params
+        self.say = say
+        self.t_sim = 0.0
+        self.mode = STABILIZE
+        self.armed = False
+        self.pos = [0.0, 0.0, 0.0]
+        self.vel = [0.0, 0.0, 0.0]
+        self.yaw = 0.0
+        self.target: tuple[float, float, float] | None = None
+        self.vel_target: tuple[float, float, float, float] | None = None  # vx, vy, vz, until t_sim
+        self.landed = True
+        self.rtl_phase = ""
+        self.speed = config.speed_mps
+        self.flown_m = 0.0
+        self.battery_used_m = 0.0
+        self.failsafe = ""
+        self._prearm_told = False
+
+    @property
+    def battery_pct(self) -> float:
+        """Battery remaining, percent."""
+        return max(0.0, 100.0 * (1.0 - self.battery_used_m / self.cfg.battery_m))
+
+    @property
+    def boot_ms(self) -> int:
+        """Simulated milliseconds since boot."""
+        return int(self.t_sim * 1000) & 0xFFFFFFFF
+
+    # ------------------------------------------------------------------ arming and modes
+    def arm(self, arm: bool, force: bool) -> int:
+        """Arm or disarm; a MAV_RESULT."""
+        if not arm:
+            if not self.landed and not force:
+                self.say(mavlink.MAV_SEVERITY_CRITICAL, "Disarm: vehicle is flying")
+                return mavlink.MAV_RESULT_FAILED
+            self.disarm()
+            return mavlink.MAV_RESULT_ACCEPTED
+        if self.armed:
+            return mavlink.MAV_RESULT_ACCEPTED
+        reason = self.prearm_failure()
+        if reason and not force:
+            self.say(mavlink.MAV_SEVERITY_CRITICAL, f"PreArm: {reason}")
+            return mavlink.MAV_RESULT_FAILED
+        if self.mode not in ARMABLE_MODES:
+            self.say(mavlink.MAV_SEVERITY_CRITICAL, "Arm: Mode not armable")
+            return mavlink.MAV_RESULT_FAILED
+        self.armed = True
+        self.failsafe = ""
+        self.say(mavlink.MAV_SEVERITY_INFO, "Arming motors")
+        return mavlink.MAV_RESULT_ACCEPTED
+
+    def prearm_failure(self) -> str:
+        """Why arming would be refused now ('' if it would not)."""
+        if self.params.get("ARMING_CHECK", 1.0) == 0:
+            return ""
+        if self.t_sim < self.cfg.prearm_s:
+            return "EKF3 waiting for GPS config data" if self.t_sim < self.cfg.prearm_s / 2 \
+                else "AHRS: EKF3 not started"
+        if self.battery_pct < 10:
+            return "Battery below minimum arming capacity"
+        return ""
+
+    def disarm(self) -> None:
+        """Stop the motors and forget every target."""
+        if self.armed:
+            self.say(mavlink.MAV_SEVERITY_INFO, "Disarming motors")
+        self.armed = False
+        self.target = None
+        self.vel_target = None
+        self.rtl_phase = ""
+
+    def set_mode(self, mode: int) -> int:
+        """Switch flight mode; a MAV_RESULT."""
+        if mode not in SUPPORTED_MODES:
+            self.say(mavlink.MAV_SEVERITY_WARNING, f"Mode change to {mode} failed: unsupported")
+            return mavlink.MAV_RESULT_FAILED
+        if mode != self.mode:
+            self.mode = mode
+            self.target = None if mode != GUIDED else self.hold_point()
+            self.vel_target = None
+            self.rtl_phase = "climb" if mode == RTL else ""
+            if mode in (LOITER, STABILIZE) and not self.landed:
+                self.target = self.hold_point()
+        return mavlink.MAV_RESULT_ACCEPTED
+
+    @property
+    def mode_name(self) -> str:
+        """The current mode's ArduCopter name."""
+        return mode_name(self.mode)
+
+    def hold_point(self) -> tuple[float, float, float] | None:
+        """Where the copter holds if told nothing else (None on the ground)."""
+        return None if self.landed else (self.pos[0], self.pos[1], self.pos[2])
+
+    def takeoff(self, alt: float) -> int:
+        """NAV_TAKEOFF: only armed, in GUIDED, on the ground."""
+        if not (self.armed and self.mode == GUIDED and self.landed) or not alt > 0:
+            return mavlink.MAV_RESULT_FAILED
+        self.landed = False
+        self.target = (self.pos[0], self.pos[1], float(alt))
+        self.say(mavlink.MAV_SEVERITY_INFO, f"Takeoff to {alt:.1f} m")
+        return mavlink.MAV_RESULT_ACCEPTED
+
+    def accepts_targets(self) -> bool:
+        """Whether a position or velocity target is obeyed now (GUIDED, armed, flying)."""
+        return self.mode == GUIDED and self.armed and not self.landed
+
+    def velocity(self, vn: float, ve: float, vd: float) -> bool:
+        """A velocity target for 3 s (ArduCopter's GUIDED velocity timeout); False if ignored."""
+        if not self.accepts_targets():
+            return False
+        self.vel_target = (float(ve), float(vn), -float(vd), self.t_sim + 3.0)
+        return True
+
+    # ------------------------------------------------------------------ physics
+    def step(self, dt: float) -> None:
+        """Advance ``dt`` simulated seconds."""
+        self.t_sim += dt
+        if not self._prearm_told and self.t_sim > 0.2 and self.t_sim < self.cfg.prearm_s:
+            self._prearm_told = True
+            self.say(mavlink.MAV_SEVERITY_CRITICAL, f"PreArm: {self.prearm_failure()}")
+        if not self.armed or self.landed:
+            self.vel = [0.0, 0.0, 0.0]
+            return
+        if self.mode == LAND:
+            self._move_to((self.pos[0], self.pos[1], 0.0), dt, self.cfg.land_mps)
+        elif self.mode == RTL:
+            self._rtl_step(dt)
+        elif self.vel_target is not None and self.t_sim < self.vel_target[3]:
+            vx, vy, vz, _ = self.vel_target
+            self._advance(vx * dt, vy * dt, vz * dt, dt)
+        elif self.target is not None:
+            self._move_to(self.target, dt)
+        else:
+            self.vel = [0.0, 0.0, 0.0]
+        self.battery_used_m += self.cfg.hover_mps * dt
+        if self.pos[2] <= 0.0 and self.mode in (LAND, RTL) and self.rtl_phase in ("", "land"):
+            self.pos[2] = 0.0
+            self.landed = True
+            self.say(mavlink.MAV_SEVERITY_INFO, "Land complete")
+            self.disarm()
+        if self.battery_pct <= 0 and self.mode != LAND and not self.landed:
+            self.failsafe = "battery"
+            self.say(mavlink.MAV_SEVERITY_CRITICAL, "Battery failsafe: LAND")
+            self.set_mode(LAND)
+
+    def _rtl_step(self, dt: float) -> None:
+        climb_to = max(self.pos[2], self.cfg.rtl_alt_m) if self.rtl_phase == "climb" else self.pos[2]
+        if self.rtl_phase == "climb":
+            if self._move_to((self.pos[0], self.pos[1], climb_to), dt):
+                self.rtl_phase = "return"
+        elif self.rtl_phase == "return":
+            if self._move_to((0.0, 0.0, self.pos[2]), dt):
+                self.rtl_phase = "land"
+        else:
+            self._move_to((0.0, 0.0, 0.0), dt, self.cfg.land_mps if self.pos[2] < 2 else None)
+
+    def _move_to(self, tgt: tuple[float, float, float], dt: float, vz_max: float | None = None) -> bool:
+        """Straight towards ``tgt`` at cruise speed and climb rate; True once there."""
+        dx, dy, dz = tgt[0] - self.pos[0], tgt[1] - self.pos[1], tgt[2] - self.pos[2]
+        dh = math.hypot(dx, dy)
+        step_h = min(dh, self.speed * dt)
+        vmax = vz_max if vz_max is not None else (self.cfg.climb_mps if dz > 0 else self.cfg.descent_mps)
+        step_z = max(-vmax * dt, min(vmax * dt, dz))
+        ux, uy = (dx / dh, dy / dh) if dh > 1e-9 else (0.0, 0.0)
+        self._advance(ux * step_h, uy * step_h, step_z, dt)
+        if dh > 1e-9:
+            self.yaw = math.atan2(ux, uy)
+        return dh - step_h < 1e-6 and abs(dz - step_z) < 1e-6
+
+    def _advance(self, ex: float, ny: float, up: float, dt: float) -> None:
+        self.pos[0] += ex
+        self.pos[1] += ny
+        self.pos[2] = max(0.0, self.pos[2] + up)
+        self.vel = [ex / dt, ny / dt, up / dt] if dt > 0 else [0.0, 0.0, 0.0]
+        d = math.hypot(ex, ny)
+        self.flown_m += d
+        self.battery_used_m += d
+
+    def gcs_failsafe(self, wall_now: float, last_gcs_heartbeat: float | None) -> bool:
+        """RTL if armed in GUIDED and no GCS heartbeat for FS_GCS_TIMEOUT wall seconds; True if it fired."""
+        if not (self.armed and not self.landed and self.mode == GUIDED):
+            return False
+        if self.params.get("FS_GCS_ENABLE", 1.0) == 0 or last_gcs_heartbeat is None:
+            return False
+        if wall_now - last_gcs_heartbeat <= self.params.get("FS_GCS_TIMEOUT", self.cfg.gcs_timeout_s):
+            return False
+        self.failsafe = "gcs"
+        self.say(mavlink.MAV_SEVERITY_CRITICAL, "GCS Failsafe: RTL")
+        self.set_mode(RTL)
+        return True
