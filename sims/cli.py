@@ -27,8 +27,8 @@ def add_sim_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1 only)")
     p.add_argument("--udpout", default="127.0.0.1:14550", metavar="HOST:PORT|none",
                    help="also send to a listening GCS there")
-    p.add_argument("--prearm-seconds", type=float, default=3.0, metavar="S",
-                   help="simulated seconds after boot during which arming is refused")
+    p.add_argument("--prearm-seconds", type=float, default=40.0, metavar="S",
+                   help="simulated seconds after boot during which arming is refused (ArduPilot: 30-40)")
     p.add_argument("--battery-m", type=float, default=20_000.0, metavar="M",
                    help="battery capacity in metres of flight")
     p.add_argument("--record", metavar="FILE", help="append every position target received (JSON lines)")

@@ -22,7 +22,12 @@ class SimConfig:
     speedup : float
         Simulated seconds per wall second.
     prearm_s : float
-        Simulated seconds after boot during which arming is refused with ``PreArm:``.
+        Simulated seconds after boot during which arming is refused with ``PreArm: Need Position
+        Estimate`` (ArduPilot: 30-40 s, until its EKF uses GPS).
+    origin_s : float, optional
+        Simulated seconds after boot when the EKF gets its origin: before it, GLOBAL_POSITION_INT
+        says 0, 0 and there is no HOME_POSITION, as in ArduPilot (default half of ``prearm_s``, at
+        most 20 s). The GPS has a 3D fix from 0.6 of that time.
     gcs_timeout_s : float
         Wall seconds without a GCS heartbeat before the GCS failsafe (FS_GCS_TIMEOUT).
     battery_m : float
@@ -48,7 +53,8 @@ class SimConfig:
     land_mps: float = 0.5
     rtl_alt_m: float = 15.0
     speedup: float = 1.0
-    prearm_s: float = 3.0
+    prearm_s: float = 40.0
+    origin_s: float | None = None
     gcs_timeout_s: float = 5.0
     battery_m: float = 20_000.0
     hover_mps: float = 0.5
@@ -59,6 +65,11 @@ class SimConfig:
     record_path: str | None = None
     sysid: int = 1
     compid: int = 1
+
+    @property
+    def origin_time_s(self) -> float:
+        """When the EKF origin is set, simulated seconds after boot."""
+        return self.origin_s if self.origin_s is not None else min(self.prearm_s / 2.0, 20.0)
 
 
 @dataclass

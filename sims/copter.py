@@ -5,7 +5,9 @@ to it (what may arm, what a mode does, how RTL and LAND end, when a failsafe fir
 (:mod:`sims.autopilot`) turns messages into calls on it and its state into telemetry. It tells what
 happens through ``say(severity, text)``, ArduPilot's STATUSTEXT.
 
-Positions are local metres from home: east (x), north (y), up (z).
+Positions are local metres from where it booted: east (x), north (y), up (z). As in ArduPilot,
+there is no home until the EKF has an origin, home is then set there and moved to wherever the
+copter arms, and RTL returns to it.
 """
 
 from __future__ import annotations
@@ -56,12 +58,29 @@ class Copter:
         self.flown_m = 0.0
         self.battery_used_m = 0.0
         self.failsafe = ""
+        self.home: tuple[float, float, float] | None = None
+        self.home_changes = 0
         self._prearm_told = False
+        self._ready_told = False
 
     @property
     def battery_pct(self) -> float:
         """Battery remaining, percent."""
         return max(0.0, 100.0 * (1.0 - self.battery_used_m / self.cfg.battery_m))
+
+    @property
+    def origin_set(self) -> bool:
+        """Whether the EKF has its origin (a position to report)."""
+        return self.t_sim >= self.cfg.origin_time_s
+
+    @property
+    def gps_fix(self) -> int:
+        """GPS_RAW_INT fix type: 1 (no fix) at boot, 3 (3D) from 0.6 of the origin time."""
+        return 3 if self.t_sim >= 0.6 * self.cfg.origin_time_s else 1
+
+    def _set_home(self) -> None:
+        self.home = (self.pos[0], self.pos[1], self.pos[2])
+        self.home_changes += 1
 
     @property
     def boot_ms(self) -> int:
@@ -88,6 +107,7 @@ class Copter:
             return mavlink.MAV_RESULT_FAILED
         self.armed = True
         self.failsafe = ""
+        self._set_home()  # ArduPilot: home is where the copter arms
         self.say(mavlink.MAV_SEVERITY_INFO, "Arming motors")
         return mavlink.MAV_RESULT_ACCEPTED
 
@@ -96,8 +116,7 @@ class Copter:
         if self.params.get("ARMING_CHECK", 1.0) == 0:
             return ""
         if self.t_sim < self.cfg.prearm_s:
-            return "EKF3 waiting for GPS config data" if self.t_sim < self.cfg.prearm_s / 2 \
-                else "AHRS: EKF3 not started"
+            return "Need Position Estimate"
         if self.battery_pct < 10:
             return "Battery below minimum arming capacity"
         return ""
@@ -161,6 +180,12 @@ class Copter:
         if not self._prearm_told and self.t_sim > 0.2 and self.t_sim < self.cfg.prearm_s:
             self._prearm_told = True
             self.say(mavlink.MAV_SEVERITY_CRITICAL, f"PreArm: {self.prearm_failure()}")
+        if self.home is None and self.origin_set:
+            self._set_home()
+            self.say(mavlink.MAV_SEVERITY_INFO, "EKF3 IMU0 origin set")
+        if not self._ready_told and self.t_sim >= self.cfg.prearm_s:
+            self._ready_told = True
+            self.say(mavlink.MAV_SEVERITY_INFO, "EKF3 IMU0 is using GPS")
         if not self.armed or self.landed:
             self.vel = [0.0, 0.0, 0.0]
             return
@@ -187,15 +212,16 @@ class Copter:
             self.set_mode(LAND)
 
     def _rtl_step(self, dt: float) -> None:
+        hx, hy = (self.home[0], self.home[1]) if self.home is not None else (0.0, 0.0)
         climb_to = max(self.pos[2], self.cfg.rtl_alt_m) if self.rtl_phase == "climb" else self.pos[2]
         if self.rtl_phase == "climb":
             if self._move_to((self.pos[0], self.pos[1], climb_to), dt):
                 self.rtl_phase = "return"
         elif self.rtl_phase == "return":
-            if self._move_to((0.0, 0.0, self.pos[2]), dt):
+            if self._move_to((hx, hy, self.pos[2]), dt):
                 self.rtl_phase = "land"
         else:
-            self._move_to((0.0, 0.0, 0.0), dt, self.cfg.land_mps if self.pos[2] < 2 else None)
+            self._move_to((hx, hy, 0.0), dt, self.cfg.land_mps if self.pos[2] < 2 else None)
 
     def _move_to(self, tgt: tuple[float, float, float], dt: float, vz_max: float | None = None) -> bool:
         """Straight towards ``tgt`` at cruise speed and climb rate; True once there."""

@@ -1,8 +1,10 @@
 """Telemetry: what the autopilot sends, at the rates clients ask for.
 
-HEARTBEAT goes out at 1 Hz (at once to a new client); the streamed messages at the rates
-REQUEST_DATA_STREAM and SET_MESSAGE_INTERVAL set; AUTOPILOT_VERSION and the rest on
-MAV_CMD_REQUEST_MESSAGE. Messages are built from the :class:`~sims.copter.Copter`'s state.
+HEARTBEAT goes out at 1 Hz (at once to a new client); nothing else is streamed until a client
+asks (REQUEST_DATA_STREAM, SET_MESSAGE_INTERVAL), as in ArduPilot; AUTOPILOT_VERSION and the rest
+on MAV_CMD_REQUEST_MESSAGE. HOME_POSITION and GPS_GLOBAL_ORIGIN go to everyone when they are set or
+change. Messages are built from the :class:`~sims.copter.Copter`'s state: before the EKF has an
+origin, GLOBAL_POSITION_INT reports 0, 0 and there is no HOME_POSITION.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ DATA_STREAMS = {
 DEFAULT_RATES_HZ = {"SYS_STATUS": 2.0, "GPS_RAW_INT": 2.0, "GLOBAL_POSITION_INT": 10.0,
                     "LOCAL_POSITION_NED": 4.0, "ATTITUDE": 4.0, "VFR_HUD": 4.0,
                     "EXTENDED_SYS_STATE": 1.0, "HOME_POSITION": 0.2}
+"""The rates SET_MESSAGE_INTERVAL with interval 0 restores (nothing streams before a request)."""
 MSG_IDS = {getattr(mavlink, f"MAVLINK_MSG_ID_{n}"): n for n in STREAMED}
 
 
@@ -43,9 +46,10 @@ class Telemetry:
         self.copter = copter
         self.geo = geo
         self.hub = hub
-        self.rates_hz = dict(DEFAULT_RATES_HZ)
+        self.rates_hz = dict.fromkeys(DEFAULT_RATES_HZ, 0.0)
         self._next_send: dict[str, float] = {}
         self._n_peers = 0
+        self._home_changes = 0
 
     def send_due(self, now: float) -> None:
         """Send whatever is due at wall time ``now``."""
@@ -56,8 +60,15 @@ class Telemetry:
         if now >= due.get("HEARTBEAT", 0.0):
             due["HEARTBEAT"] = now + 1.0
             self.hub.broadcast(self.message("HEARTBEAT"))
+        if self.copter.home_changes != self._home_changes:
+            if self._home_changes == 0:
+                self.hub.broadcast(self.message("GPS_GLOBAL_ORIGIN"))
+            self._home_changes = self.copter.home_changes
+            self.hub.broadcast(self.message("HOME_POSITION"))
         for name, hz in self.rates_hz.items():
             if hz <= 0 or now < due.get(name, 0.0):
+                continue
+            if name == "HOME_POSITION" and self.copter.home is None:
                 continue
             due[name] = max(due.get(name, 0.0) + 1.0 / hz, now)
             self.hub.broadcast(self.message(name))
@@ -91,10 +102,13 @@ class Telemetry:
                                                 1500 if k.armed else 50, int(k.battery_pct),
                                                 drop, st.bad_data % 65536, 0, 0, 0, 0)
         if name == "GPS_RAW_INT":
-            fix = 3 if k.t_sim >= self.cfg.prearm_s / 2 else 1
-            return C.MAVLink_gps_raw_int_message(int(k.t_sim * 1e6), fix, lat_i, lon_i, int(amsl * 1000),
+            fix = k.gps_fix
+            glat, glon = (lat_i, lon_i) if fix >= 3 else (0, 0)
+            return C.MAVLink_gps_raw_int_message(int(k.t_sim * 1e6), fix, glat, glon, int(amsl * 1000),
                                                  121, 200, int(gs * 100), int(hdg * 100) % 36000, 10)
         if name == "GLOBAL_POSITION_INT":
+            if not k.origin_set:  # ArduPilot: 0, 0 until the EKF has an origin
+                lat_i = lon_i = 0
             return C.MAVLink_global_position_int_message(k.boot_ms, lat_i, lon_i, int(amsl * 1000),
                                                          int(k.pos[2] * 1000), int(vn * 100),
                                                          int(ve * 100), int(-vu * 100), int(hdg * 100))
@@ -117,9 +131,15 @@ class Telemetry:
                 ls = IN_AIR
             return C.MAVLink_extended_sys_state_message(C.MAV_VTOL_STATE_UNDEFINED, ls)
         if name == "HOME_POSITION":
-            return C.MAVLink_home_position_message(int(self.cfg.home_lat * 1e7), int(self.cfg.home_lon * 1e7),
-                                                   int(self.cfg.home_amsl_m * 1000), 0.0, 0.0, 0.0,
+            hx, hy, hz = k.home if k.home is not None else (0.0, 0.0, 0.0)
+            hlat, hlon = self.geo.to_wgs84(hx, hy)
+            return C.MAVLink_home_position_message(int(round(hlat * 1e7)), int(round(hlon * 1e7)),
+                                                   int((self.cfg.home_amsl_m + hz) * 1000), hy, hx, -hz,
                                                    [1.0, 0.0, 0.0, 0.0], 0.0, 0.0, 0.0)
+        if name == "GPS_GLOBAL_ORIGIN":
+            return C.MAVLink_gps_global_origin_message(int(round(self.cfg.home_lat * 1e7)),
+                                                       int(round(self.cfg.home_lon * 1e7)),
+                                                       int(self.cfg.home_amsl_m * 1000))
         if name == "AUTOPILOT_VERSION":
             caps = (C.MAV_PROTOCOL_CAPABILITY_MISSION_FLOAT | C.MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT
                     | C.MAV_PROTOCOL_CAPABILITY_MISSION_INT | C.MAV_PROTOCOL_CAPABILITY_COMMAND_INT
@@ -135,9 +155,12 @@ class Telemetry:
     def send_once(self, peer: Peer, msg_id: int) -> int:
         """MAV_CMD_REQUEST_MESSAGE: send one message now; a MAV_RESULT."""
         names = {mavlink.MAVLINK_MSG_ID_HEARTBEAT: "HEARTBEAT",
-                 mavlink.MAVLINK_MSG_ID_AUTOPILOT_VERSION: "AUTOPILOT_VERSION", **MSG_IDS}
+                 mavlink.MAVLINK_MSG_ID_AUTOPILOT_VERSION: "AUTOPILOT_VERSION",
+                 mavlink.MAVLINK_MSG_ID_GPS_GLOBAL_ORIGIN: "GPS_GLOBAL_ORIGIN", **MSG_IDS}
         if msg_id not in names:
             return mavlink.MAV_RESULT_UNSUPPORTED
+        if names[msg_id] in ("HOME_POSITION", "GPS_GLOBAL_ORIGIN") and self.copter.home is None:
+            return mavlink.MAV_RESULT_FAILED  # not set yet
         peer.send(self.message(names[msg_id]))
         return mavlink.MAV_RESULT_ACCEPTED
 

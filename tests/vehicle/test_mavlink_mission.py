@@ -89,7 +89,7 @@ def test_link_cut_mid_flight_hold_reconnect_resume(field_path: Path, kinematic: 
 
     lines: list[str] = []
     try:
-        r = fly(field_path, sim, progress, log=lines.append)
+        r = fly(field_path, sim, progress, log=lambda _p, line: lines.append(line))
     finally:
         sim.stop()
     assert cut.is_set() and any("link lost" in s for s in lines)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 import time
@@ -15,12 +16,12 @@ from sims import MavlinkSim, SimConfig
 from uavmap.errors import InputError
 from uavmap.field import Field, GeoReference
 from uavmap.vehicle import VehicleError, open_vehicle
-from uavmap.vehicle.ardupilot import RTL
 from uavmap.vehicle.launch import start_sitl
 from uavmap.vehicle.mavlink import BatteryReserveError, MavlinkVehicle
 from uavmap.vehicle.signing import signing_key_bytes
 
 pytestmark = pytest.mark.timeout(90)
+RTL_CMD = 20  # MAV_CMD_NAV_RETURN_TO_LAUNCH
 GEO = GeoReference(43.5296, 1.4990, 0.0, 10.0)
 
 
@@ -108,9 +109,9 @@ def test_unreachable_connection_fails_clearly_and_quickly() -> None:
 def test_never_leaving_prearm_gives_up_with_the_reason() -> None:
     f = small_field()
     sim = make_sim(f, prearm_s=1e9)
-    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", prearm_timeout_s=1.0)
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", arm_timeout_s=1.0)
     try:
-        with pytest.raises(VehicleError, match="refused to arm for 1 s: PreArm: "):
+        with pytest.raises(VehicleError, match=r"arm for 1 s \(--arm-timeout\): Need Position Estimate"):
             v.start()
     finally:
         v.close()
@@ -121,7 +122,7 @@ def test_link_cut_holds_reconnects_and_resumes() -> None:
     f = small_field()
     sim = make_sim(f, speedup=5.0, prearm_s=0.5)
     lines: list[str] = []
-    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, log=lines.append)
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, log=lambda _p, line: lines.append(line))
     try:
         v.start()
         x, y = f.centers[47]
@@ -147,16 +148,24 @@ def test_link_cut_holds_reconnects_and_resumes() -> None:
 
 def test_battery_below_home_reserve_sends_it_home() -> None:
     f = small_field()
-    sim = make_sim(f, battery_m=100.0)
-    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, reserve_m=20.0)
+    sim = make_sim(f, battery_m=150.0)
+    lines: list[tuple[str, str]] = []
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, reserve_m=20.0,
+                       log=lambda phase, line: lines.append((phase, line)))
     try:
         v.start()
-        assert v.battery_capacity_m == 100.0  # read from the SIM_BATT_M parameter
+        assert v.battery_capacity_m == 150.0  # read from the SIM_BATT_M parameter
+        assert ("battery", "150 m of flight (the simulator's SIM_BATT_M); metres left = % left x "
+                           "capacity") in lines
         with pytest.raises(BatteryReserveError, match="home reserve"):
             for _ in range(20):
                 for plot in (47, 0):
                     v.goto(*map(float, f.centers[plot]))
-        assert sim.mode == RTL
+        # sent home (RTL) and waited for the landing, with battery left: not the simulator's own LAND
+        assert sim.counters.get(f"cmd_{RTL_CMD}", 0) >= 1
+        assert sim.landed and not sim.armed and sim.copter.failsafe == ""
+        assert math.hypot(sim.pos[0], sim.pos[1]) < 1.0
+        assert [p for p, _ in lines][-2:] == ["rtl", "landed"]
     finally:
         v.close()
         sim.stop()
@@ -167,7 +176,8 @@ def test_signing_key_flies_a_signing_sim() -> None:
     f = small_field()
     sim = make_sim(f, signing_key="field-key")
     try:
-        bad = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", prearm_timeout_s=0.5, command_retries=2)
+        bad = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", arm_timeout_s=0.5, position_timeout_s=1.0,
+                             command_retries=2)
         with pytest.raises(VehicleError, match="signing"):
             bad.start()
         bad.close()

@@ -9,6 +9,7 @@ import sys
 import time
 from typing import Any
 
+from uavmap.cli.flight_log import FlightLog
 from uavmap.errors import InputError
 
 
@@ -43,6 +44,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--start-sitl", action="store_true", help="start uavmap's MAVLink simulator too")
     p.add_argument("--speedup", type=float, default=20.0, help="simulator speed-up with --start-sitl")
     p.add_argument("--signing-key", default=None, help="MAVLink2 signing passphrase")
+    p.add_argument("--arm-timeout", type=float, default=120.0, metavar="S",
+                   help="MAVLink: give up arming after S s of refusals (ArduPilot refuses for 30-40 s "
+                        "after boot)")
+    p.add_argument("--battery-m", type=float, default=None, metavar="M",
+                   help="MAVLink: battery capacity in metres of flight (default: from the autopilot)")
+    p.add_argument("--take-over", action="store_true",
+                   help="MAVLink: fly a vehicle that is already armed when we connect")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=run)
@@ -102,7 +110,7 @@ def vehicle_spec(args: argparse.Namespace) -> str:
     return "sitl" if args.start_sitl else args.connect
 
 
-def _vehicle(args: argparse.Namespace, config: Any) -> Any:
+def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
     """The vehicle to fly; None for the executor's default (the instant kinematic sim)."""
     spec = vehicle_spec(args)
     if spec == "kinematic" and args.realtime <= 0:
@@ -111,8 +119,11 @@ def _vehicle(args: argparse.Namespace, config: Any) -> Any:
     from uavmap.vehicle import open_vehicle
 
     field, _ = load_mission_model(config)
-    return open_vehicle(spec, field=field, realtime=args.realtime, speedup=args.speedup,
-                        signing_key=args.signing_key)
+    if spec == "kinematic":
+        return open_vehicle(spec, field=field, realtime=args.realtime)
+    return open_vehicle(spec, field=field, speedup=args.speedup, signing_key=args.signing_key,
+                        arm_timeout_s=args.arm_timeout, battery_capacity_m=args.battery_m,
+                        take_over=args.take_over, log=log)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -128,19 +139,26 @@ def run(args: argparse.Namespace) -> int:
         config = MissionConfig.from_json(read_journal(args.resume)[0]["config"])
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
     progress = Progress(not (args.quiet or args.json))
-    vehicle = _vehicle(args, config)
+    flight_log = FlightLog(args.resume or journal, echo=not args.quiet)
+    vehicle = _vehicle(args, config, flight_log)
+    hook: Any = progress
+    if args.vehicle == "mavlink":
+        def hook(m: Any) -> None:
+            progress(m)
+            flight_log.observed(m)
     try:
         if args.resume:
             expect = {"model": args.model, "field": args.field, "seed": args.seed}
-            result = resume_mission(args.resume, expect=expect, vehicle=vehicle, progress=progress)
+            result = resume_mission(args.resume, expect=expect, vehicle=vehicle, progress=hook)
         else:
             if journal is not None:
                 _refuse_existing_journal(journal)
-            result = run_mission(config, vehicle=vehicle, journal=journal, progress=progress)
+            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook)
     finally:
         progress.close()
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
             vehicle.close()
+        flight_log.close()
     if args.out:
         write_report(result, args.out)
     if args.json:

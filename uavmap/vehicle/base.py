@@ -12,6 +12,10 @@ observation (hovering to stabilise and take a picture) costs the mission's obser
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
+
+VehicleLog = Callable[[str, str], None]
+"""``log(phase, message)``: how a vehicle reports what it is doing (connect, arming, RTL...)."""
 
 
 class VehicleError(RuntimeError):
@@ -24,6 +28,11 @@ class Vehicle(ABC):
     Implementations block in :meth:`goto` until the vehicle is within its arrival radius, so the
     executor is a plain sequential loop.
     """
+
+    @property
+    @abstractmethod
+    def home_xy(self) -> tuple[float, float]:
+        """Where :meth:`return_home` lands, local metres (an autopilot's own home once known)."""
 
     @abstractmethod
     def start(self) -> None:

@@ -39,8 +39,8 @@ class KinematicVehicle(Vehicle):
         self.realtime = realtime
         self.margin = geofence_margin_m
         hx, hy = field.centers[field.home]
-        self.home_xy = (float(hx), float(hy))
-        self._xy = self.home_xy
+        self._home = (float(hx), float(hy))
+        self._xy = self._home
         self._distance = 0.0
         self._energy = 0.0
         self.sim_time_s = 0.0
@@ -52,6 +52,11 @@ class KinematicVehicle(Vehicle):
         self._distance = float(distance_m)
         self._energy = float(energy_m)
         self.airborne = True
+
+    @property
+    def home_xy(self) -> tuple[float, float]:
+        """The home plot's centre."""
+        return self._home
 
     def start(self) -> None:
         self.airborne = True

@@ -112,7 +112,7 @@ def _spawn(args: list[str], ready: str, timeout_s: float, what: str, cwd: str | 
 
 
 def start_sitl(field: Field | None = None, *, port: int = 0, speedup: float = 20.0, loss: float = 0.0,
-               signing_key: str | None = None, speed_mps: float = 5.0, prearm_s: float = 3.0,
+               signing_key: str | None = None, speed_mps: float = 5.0, prearm_s: float = 40.0,
                battery_m: float | None = None, record: str | Path | None = None, seed: int = 0,
                udpout: str = "none", extra: list[str] | None = None, timeout_s: float = 15.0) -> SitlProcess:
     """Start uavmap's simulator (``python -m sims``) at ``field``'s home plot; wait until it listens.

@@ -8,9 +8,14 @@ geo-reference.
 How it flies
 ------------
 - Connect with any pymavlink connection string (``tcp:127.0.0.1:5760``, ``udpin:0.0.0.0:14550``,
-  a serial device), wait for a HEARTBEAT (bounded), request the data streams.
-- Set GUIDED (custom mode 4), arm (retrying while the autopilot answers ``PreArm:``; gives up after
-  ``prearm_timeout_s`` with the last reason), NAV_TAKEOFF to the geo-reference's altitude.
+  a serial device), wait for a HEARTBEAT (bounded), request the data streams (ArduPilot sends
+  nothing but HEARTBEAT until asked). A vehicle already armed is refused unless ``take_over``.
+- Wait for a usable position as a ground station does: a 3D GPS fix, an EKF origin or
+  HOME_POSITION, and a GLOBAL_POSITION_INT that is not 0, 0 (ArduPilot's report before its EKF has
+  an origin); bounded by ``position_timeout_s``, saying what it still waits for.
+- Set GUIDED (custom mode 4), arm (retrying with a growing pause while the autopilot refuses,
+  each distinct ``PreArm:`` reason reported once; gives up after ``arm_timeout_s``), NAV_TAKEOFF
+  to the geo-reference's altitude.
 - Each :meth:`goto` sends SET_POSITION_TARGET_GLOBAL_INT (position only, type_mask 0x0FF8, frame
   GLOBAL_RELATIVE_ALT_INT), resent every ``resend_s`` (no ack exists for it), and waits until the
   reported position is within ``arrival_radius_m``: GUIDED sends no MISSION_ITEM_REACHED.
@@ -21,8 +26,10 @@ Failsafes
 - Link: nothing heard from the vehicle for ``link_timeout_s`` -> stop sending targets, reconnect
   (for up to ``reconnect_timeout_s``), put the vehicle back in GUIDED (re-arming and taking off if it
   landed, e.g. after the autopilot's own GCS failsafe RTL) and resume the same target.
-- Battery: if what is left (SYS_STATUS percent times ``battery_capacity_m``) falls below the way home
-  times ``reserve_factor`` plus ``reserve_m`` -> RTL and :class:`BatteryReserveError`.
+- Battery: if the metres left (:class:`~uavmap.vehicle.battery.BatteryGauge`: ``battery_capacity_m``,
+  the simulator's SIM_BATT_M, or the autopilot's BATT_CAPACITY and current draw) fall below the way
+  home (to the autopilot's HOME_POSITION) times ``reserve_factor`` plus ``reserve_m`` -> RTL, wait
+  for the landing, :class:`BatteryReserveError`.
 - Geofence: a target farther than ``geofence_margin_m`` from every plot is refused before sending.
 
 Examples
@@ -42,8 +49,16 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field, GeoReference
-from uavmap.vehicle.ardupilot import FRAME_RELATIVE_ALT_INT, GUIDED, POSITION_ONLY, PREARM_PREFIXES, RTL
-from uavmap.vehicle.base import Vehicle, VehicleError
+from uavmap.vehicle.ardupilot import (
+    FRAME_RELATIVE_ALT_INT,
+    GUIDED,
+    POSITION_ONLY,
+    PREARM_PREFIXES,
+    RTL,
+    mode_name,
+)
+from uavmap.vehicle.base import Vehicle, VehicleError, VehicleLog
+from uavmap.vehicle.battery import BatteryGauge
 from uavmap.vehicle.launch import SitlProcess
 from uavmap.vehicle.link import Link
 from uavmap.vehicle.signing import signing_key_bytes
@@ -86,32 +101,41 @@ class MavlinkVehicle(Vehicle):
         Horizontal distance to a target that counts as arrived.
     hover_s : float
         Wall seconds to hover per observation.
-    connect_timeout_s, prearm_timeout_s, link_timeout_s, reconnect_timeout_s : float
-        Bounds on waiting for the first heartbeat, for PreArm to clear, on silence before the link
-        counts as lost, and on getting it back.
+    connect_timeout_s, position_timeout_s, arm_timeout_s, link_timeout_s, reconnect_timeout_s : float
+        Bounds on waiting for the first heartbeat, for a usable position, for the autopilot to
+        accept arming (ArduPilot refuses for 30-40 s of its time after boot), on silence before
+        the link counts as lost, and on getting it back.
     geofence_margin_m : float
         How far from the field's plots a target may be.
     battery_capacity_m : float, optional
-        Battery capacity in metres of flight; default the autopilot's ``SIM_BATT_M`` parameter if it
-        has one, else the battery reserve check is off.
+        Battery capacity in metres of flight (``--battery-m``); default: the simulator's
+        ``SIM_BATT_M``, else the autopilot's ``BATT_CAPACITY`` with its current draw (see
+        :mod:`uavmap.vehicle.battery`); if none exists the reserve check is off and says so.
     reserve_factor, reserve_m : float
         The home reserve: ``distance home x reserve_factor + reserve_m`` metres.
+    take_over : bool
+        Fly a vehicle that is already armed when we connect (otherwise refused).
     log : callable, optional
-        Called with one line per notable event (link lost, PreArm, failsafe).
+        ``log(phase, message)`` for every notable event: ``connect``, ``position``, ``home``,
+        ``battery``, ``arming``, ``takeoff``, ``link``, ``mode``, ``rtl``, ``landed``, ``resume``.
     """
 
     def __init__(self, field: Field, connect: str = "tcp:127.0.0.1:5760", *, alt_m: float | None = None,
                  speed_mps: float | None = None, signing_key: str | bytes | None = None,
                  arrival_radius_m: float = 0.5, hover_s: float = 0.5, connect_timeout_s: float = 10.0,
-                 prearm_timeout_s: float = 30.0, link_timeout_s: float = 2.0,
-                 reconnect_timeout_s: float = 30.0, command_timeout_s: float = 0.3,
-                 command_retries: int = 10, resend_s: float = 0.25, goto_timeout_s: float = 300.0,
-                 geofence_margin_m: float = 10.0, battery_capacity_m: float | None = None,
-                 reserve_factor: float = 1.3, reserve_m: float = 30.0, source_system: int = 255,
-                 target_system: int = 1, log: Callable[[str], None] | None = None) -> None:
+                 position_timeout_s: float = 120.0, arm_timeout_s: float = 120.0,
+                 link_timeout_s: float = 2.0, reconnect_timeout_s: float = 30.0,
+                 command_timeout_s: float = 0.3, command_retries: int = 10, resend_s: float = 0.25,
+                 goto_timeout_s: float = 300.0, geofence_margin_m: float = 10.0,
+                 battery_capacity_m: float | None = None, reserve_factor: float = 1.3,
+                 reserve_m: float = 30.0, take_over: bool = False, source_system: int = 255,
+                 target_system: int = 1, log: VehicleLog | None = None) -> None:
         geo = require_geo(field)
         if not connect or not isinstance(connect, str):
             raise InputError("an empty MAVLink connection string", field="--connect")
+        for name, value in (("--arm-timeout", arm_timeout_s), ("--battery-m", battery_capacity_m)):
+            if value is not None and not value > 0:
+                raise InputError(f"must be a positive number, got {value:g}", field=name)
         self.field = field
         self.geo = geo
         self.connect = connect
@@ -121,7 +145,8 @@ class MavlinkVehicle(Vehicle):
         self.arrival_radius_m = arrival_radius_m
         self.hover_s = hover_s
         self.connect_timeout_s = connect_timeout_s
-        self.prearm_timeout_s = prearm_timeout_s
+        self.position_timeout_s = position_timeout_s
+        self.arm_timeout_s = arm_timeout_s
         self.link_timeout_s = link_timeout_s
         self.reconnect_timeout_s = reconnect_timeout_s
         self.command_timeout_s = command_timeout_s
@@ -130,13 +155,16 @@ class MavlinkVehicle(Vehicle):
         self.goto_timeout_s = goto_timeout_s
         self.margin = geofence_margin_m
         self.battery_capacity_m = battery_capacity_m
+        self.battery = BatteryGauge()
         self.reserve_factor = reserve_factor
         self.reserve_m = reserve_m
+        self.take_over = take_over
         self.source_system = source_system
         self.target_system = target_system
-        self.log = log or (lambda _line: None)
+        self.log: VehicleLog = log or (lambda _phase, _message: None)
         hx, hy = field.centers[field.home]
-        self.home_xy = (float(hx), float(hy))
+        self.home_plot_xy = (float(hx), float(hy))
+        self._home: tuple[float, float] | None = None
         self._link: Link | None = None
         self.process: SitlProcess | None = None
         """A simulator this vehicle started (see :func:`~uavmap.vehicle.open_vehicle`); closed with it."""
@@ -145,6 +173,8 @@ class MavlinkVehicle(Vehicle):
         self._odo_on = False
         self._distance = 0.0
         self._obs_energy = 0.0
+        self._texts_read = 0
+        self._cruise_mps = speed_mps or 5.0
         self.reconnects = 0
         self.targets_sent = 0
         self._target: tuple[float, float] | None = None
@@ -158,6 +188,14 @@ class MavlinkVehicle(Vehicle):
     def inside_geofence(self, x: float, y: float) -> bool:
         """Whether ``(x, y)`` is within ``geofence_margin_m`` of some plot of the field."""
         return self.field.distance_outside(x, y) <= self.margin + 1e-9
+
+    @property
+    def home_xy(self) -> tuple[float, float]:
+        """Where RTL goes: the autopilot's HOME_POSITION in local metres (the home plot until known)."""
+        link = self._link
+        if link is not None and link.state.home is not None:
+            self._home = self.geo.from_wgs84(link.state.home[0], link.state.home[1])
+        return self._home if self._home is not None else self.home_plot_xy
 
     def _on_position(self, lat: float, lon: float, rel_alt: float) -> None:
         x, y = self.geo.from_wgs84(lat, lon)
@@ -175,7 +213,7 @@ class MavlinkVehicle(Vehicle):
             link: Link | None = None
             try:
                 link = Link(self.connect, self.key, self.source_system, self.target_system,
-                             self._on_position)
+                            self._on_position)
             except ValueError as e:
                 raise InputError(f"bad MAVLink connection string {self.connect!r}: {e}",
                                  field="--connect") from None
@@ -185,6 +223,7 @@ class MavlinkVehicle(Vehicle):
                 attempt_end = min(deadline, time.monotonic() + 3.0)
                 while time.monotonic() < attempt_end and not link.eof:
                     if link.state.heartbeats:
+                        self._texts_read = 0
                         return link
                     time.sleep(0.01)
                 link.close()
@@ -194,12 +233,16 @@ class MavlinkVehicle(Vehicle):
             time.sleep(0.2)
 
     def _connect_first(self) -> None:
+        self.log("connect", f"connecting to {self.connect}")
         try:
             self._link = self._open(self.connect_timeout_s)
         except _Unreachable as e:
             raise InputError(f"no MAVLink vehicle answered at {self.connect} within "
                              f"{self.connect_timeout_s:g} s ({e}): is the autopilot or SITL running "
                              f"(try --start-sitl)?", field="--connect") from None
+        s = self._link.state
+        self.log("connect", f"connected to {self.connect}: mode {mode_name(s.mode)}, "
+                            f"{'armed' if s.armed else 'disarmed'}")
         self._request_streams()
 
     def _request_streams(self) -> None:
@@ -211,6 +254,15 @@ class MavlinkVehicle(Vehicle):
         interval = int(1e6 / 20)
         link.send("command_long", self.target_system, 1, m.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
                   m.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, interval, 0, 0, 0, 0, 0)
+        self._request_home()
+
+    def _request_home(self) -> None:
+        """Ask once for HOME_POSITION and GPS_GLOBAL_ORIGIN (they are not streamed); no ack awaited."""
+        link = self._require_link()
+        m = link.mavutil.mavlink
+        for msg_id in (m.MAVLINK_MSG_ID_HOME_POSITION, m.MAVLINK_MSG_ID_GPS_GLOBAL_ORIGIN):
+            link.send("command_long", self.target_system, 1, m.MAV_CMD_REQUEST_MESSAGE, 0, msg_id,
+                      0, 0, 0, 0, 0, 0)
 
     def _require_link(self) -> Link:
         if self._link is None:
@@ -227,7 +279,7 @@ class MavlinkVehicle(Vehicle):
 
     def _recover(self) -> None:
         """Link lost: stop sending, reconnect within ``reconnect_timeout_s``, put the vehicle back."""
-        self.log(f"link lost: nothing heard for {self.link_timeout_s:g} s; holding and reconnecting")
+        self.log("link", f"link lost: nothing heard for {self.link_timeout_s:g} s; holding and reconnecting")
         if self._link is not None:
             self._link.close()
             self._link = None
@@ -237,7 +289,7 @@ class MavlinkVehicle(Vehicle):
             raise VehicleError(f"MAVLink link to {self.connect} lost and not back within "
                                f"{self.reconnect_timeout_s:g} s ({e})") from None
         self.reconnects += 1
-        self.log(f"link back after reconnect #{self.reconnects}")
+        self.log("link", f"link back after reconnect #{self.reconnects}")
         self._request_streams()
         self._wait(lambda: self._xy is not None, 5.0, "no position after reconnecting")
         self._get_airborne()
@@ -251,6 +303,13 @@ class MavlinkVehicle(Vehicle):
             except _LinkLost:
                 self._recover()
         raise VehicleError("MAVLink link keeps dropping; giving up")
+
+    def _new_texts(self) -> list[str]:
+        """STATUSTEXT lines heard since the last call."""
+        s = self._require_link().state
+        new = s.n_texts - self._texts_read
+        self._texts_read = s.n_texts
+        return s.texts[-new:] if 0 < new <= len(s.texts) else list(s.texts) if new > 0 else []
 
     # ------------------------------------------------------------------ commands
     def _wait(self, cond: Callable[[], bool], timeout_s: float, what: str) -> None:
@@ -279,6 +338,7 @@ class MavlinkVehicle(Vehicle):
     def _set_mode(self, mode: int) -> None:
         link = self._require_link()
         m = link.mavutil.mavlink
+        self.log("mode", f"switching from {mode_name(link.state.mode)} to {mode_name(mode)}")
         for _ in range(5):
             result = self.command(m.MAV_CMD_DO_SET_MODE, m.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, mode)
             if result == m.MAV_RESULT_ACCEPTED:
@@ -286,36 +346,46 @@ class MavlinkVehicle(Vehicle):
                     link.state.mode = mode
                 return
             if result == m.MAV_RESULT_DENIED:
-                raise VehicleError(f"mode {mode} denied by the vehicle (is MAVLink2 signing on? "
-                                   f"give --signing-key)")
+                raise VehicleError(f"mode {mode_name(mode)} denied by the vehicle (is MAVLink2 signing "
+                                   f"on? give --signing-key)")
             try:
                 self._wait(lambda: link.state.mode == mode, 1.5, "")
                 return
             except VehicleError:
                 continue
-        raise VehicleError(f"the vehicle did not switch to mode {mode}; last mode {link.state.mode}")
+        raise VehicleError(f"the vehicle did not switch to {mode_name(mode)}; last mode "
+                           f"{mode_name(link.state.mode)}")
 
     def _arm(self) -> None:
+        """Arm, pausing 0.5, 1, 2, 2... s between refusals; each distinct reason is logged once."""
         link = self._require_link()
         m = link.mavutil.mavlink
-        deadline = time.monotonic() + self.prearm_timeout_s
-        reason = ""
+        t0 = time.monotonic()
+        deadline = t0 + self.arm_timeout_s
+        reasons: list[str] = []
+        pause = 0.5
+        self._new_texts()
+        self.log("arming", "arming")
         while True:
             result = self.command(m.MAV_CMD_COMPONENT_ARM_DISARM, 1)
             if result == m.MAV_RESULT_ACCEPTED:
                 with link.lock:  # the next heartbeat confirms it
                     link.state.armed = True
+                self.log("arming", f"armed after {time.monotonic() - t0:.1f} s")
                 return
-            texts = [t for t in link.state.texts if t.startswith(PREARM_PREFIXES)]
-            if texts:
-                reason = texts[-1]
-            if result == m.MAV_RESULT_DENIED and not reason:
-                reason = "arming denied (is MAVLink2 signing on? give --signing-key)"
+            for text in self._new_texts():
+                if text.startswith(PREARM_PREFIXES):
+                    reason = text.split(":", 1)[1].strip()
+                    if reason not in reasons:
+                        reasons.append(reason)
+                        self.log("arming", f"arming refused: {reason}")
+            if result == m.MAV_RESULT_DENIED and not reasons:
+                reasons.append("arming denied (is MAVLink2 signing on? give --signing-key)")
             if time.monotonic() > deadline:
-                raise VehicleError(f"the vehicle refused to arm for {self.prearm_timeout_s:g} s: "
-                                   f"{reason or 'no reason given'}")
-            self.log(f"arming refused, retrying: {reason}")
-            time.sleep(0.25)
+                raise VehicleError(f"the vehicle refused to arm for {self.arm_timeout_s:g} s "
+                                   f"(--arm-timeout): {'; '.join(reasons) or 'no reason given'}")
+            time.sleep(max(0.0, min(pause, deadline - time.monotonic())))
+            pause = min(2 * pause, 2.0)
 
     def _taking_off(self) -> bool:
         """Whether the vehicle reports it is climbing or flying (its take-off was accepted)."""
@@ -336,6 +406,7 @@ class MavlinkVehicle(Vehicle):
         if not flying:
             if not s.armed:
                 self._arm()
+            self.log("takeoff", f"taking off to {self.alt_m:g} m")
             for _ in range(10):
                 result = self.command(m.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, self.alt_m)
                 if result == m.MAV_RESULT_ACCEPTED or self._taking_off():
@@ -347,17 +418,106 @@ class MavlinkVehicle(Vehicle):
                 raise VehicleError("the vehicle refused to take off (NAV_TAKEOFF)")
             self._wait(lambda: s.rel_alt >= self.alt_m - 0.3, self.goto_timeout_s,
                        f"take-off to {self.alt_m:g} m did not complete")
+            self.log("takeoff", f"at {s.rel_alt:.1f} m above home")
         if self.speed_mps:
             self.command(m.MAV_CMD_DO_CHANGE_SPEED, 1, self.speed_mps, -1)
 
+    # ------------------------------------------------------------------ before take-off
+    def _position_wait_reason(self) -> str:
+        """What is still missing for a usable position ('' once there is one)."""
+        s = self._require_link().state
+        missing = []
+        if s.lat is None:
+            missing.append("position reported as 0, 0 (no EKF origin yet)" if s.zero_positions
+                           else "no GLOBAL_POSITION_INT yet")
+        if s.gps_fix is not None and s.gps_fix < 3:
+            missing.append(f"GPS fix type {s.gps_fix} (a 3D fix is 3)")
+        if s.home is None and s.origin is None:
+            missing.append("no HOME_POSITION or EKF origin yet")
+        return "; ".join(missing)
+
+    def _wait_for_position(self) -> None:
+        """Wait, as a ground station does, for a position the autopilot itself trusts."""
+        t0 = time.monotonic()
+        last_reason, last_log, last_ask = "", 0.0, t0
+        s = self._require_link().state
+        while reason := self._position_wait_reason():
+            self._check_link()
+            now = time.monotonic()
+            if reason != last_reason or now - last_log > 10.0:
+                self.log("position", f"waiting for a usable position: {reason}")
+                last_reason, last_log = reason, now
+            silent = not (s.zero_positions or s.lat is not None)
+            if now - last_ask > 2.0:
+                if silent:  # a stream request lost, or refused
+                    self._request_streams()
+                self._request_home()
+                last_ask = now
+            if silent and now - t0 > min(10.0, self.position_timeout_s):
+                raise VehicleError(f"the vehicle sends no position (GLOBAL_POSITION_INT) though asked "
+                                   f"for {min(10.0, self.position_timeout_s):g} s: is MAVLink2 signing on? "
+                                   f"give --signing-key")
+            if now - t0 > self.position_timeout_s:
+                raise VehicleError(f"no usable position from the vehicle within "
+                                   f"{self.position_timeout_s:g} s: {reason}")
+            time.sleep(0.02)
+        fix = f"GPS fix type {s.gps_fix}" if s.gps_fix is not None else "no GPS report"
+        self.log("position", f"position {s.lat:.7f}, {s.lon:.7f} after {time.monotonic() - t0:.1f} s ({fix})")
+
+    def _refuse_take_over(self, resuming: bool) -> None:
+        s = self._require_link().state
+        if not s.armed:
+            return
+        if self.take_over or resuming:
+            why = "--take-over" if self.take_over else "resuming its journaled mission"
+            self.log("connect", f"the vehicle is already armed (mode {mode_name(s.mode)}): taking it over "
+                                f"({why})")
+            return
+        raise VehicleError(f"the vehicle at {self.connect} is already armed (mode {mode_name(s.mode)}, "
+                           f"{s.rel_alt:.1f} m above home): not taking over a vehicle in use; give "
+                           f"--take-over to fly it anyway")
+
+    def _read_param(self, name: str) -> float | None:
+        link = self._require_link()
+        for _ in range(3):
+            link.send("param_request_read", self.target_system, 1, name.encode(), -1)
+            t = time.monotonic()
+            while time.monotonic() - t < 0.3:
+                if name in link.state.params:
+                    return link.state.params[name]
+                time.sleep(0.005)
+        return None
+
+    def _setup_battery(self) -> None:
+        """Choose the battery source (see :mod:`uavmap.vehicle.battery`) and say which."""
+        if self.battery.enabled:
+            return
+        if self.battery_capacity_m is not None:
+            self.battery = BatteryGauge(capacity_m=self.battery_capacity_m, source="--battery-m")
+        elif (sim_m := self._read_param("SIM_BATT_M")) is not None and sim_m > 0:
+            self.battery_capacity_m = sim_m
+            self.battery = BatteryGauge(capacity_m=sim_m, source="the simulator's SIM_BATT_M")
+        elif (mah := self._read_param("BATT_CAPACITY")) is not None and mah > 0 \
+                and self._read_param("BATT_MONITOR") != 0:
+            wpnav = self._read_param("WPNAV_SPEED")
+            if self.speed_mps is None and wpnav:
+                self._cruise_mps = wpnav / 100.0
+            self.battery = BatteryGauge(capacity_mah=mah, source="the autopilot's BATT_CAPACITY")
+        else:
+            self.battery = BatteryGauge(source="no --battery-m, no BATT_CAPACITY from the autopilot")
+        self.log("battery", self.battery.describe())
+
     # ------------------------------------------------------------------ Vehicle interface
     def start(self) -> None:
-        """Connect, GUIDED, arm (through PreArm), take off above home."""
+        """Connect, wait for a usable position, GUIDED, arm (through PreArm), take off above home."""
+        self._start(resuming=False)
+
+    def _start(self, resuming: bool) -> None:
         if self._link is None:
             self._connect_first()
+            self._refuse_take_over(resuming)
         link = self._require_link()
-        self._wait(lambda: self._xy is not None, self.connect_timeout_s,
-                   "the vehicle sends no GLOBAL_POSITION_INT")
+        self._wait_for_position()
         x, y = self.position()
         if not self.inside_geofence(x, y):
             lat, lon = link.state.lat, link.state.lon
@@ -365,34 +525,28 @@ class MavlinkVehicle(Vehicle):
             raise VehicleError(f"the vehicle is at {lat:.6f}, {lon:.6f}, "
                                f"{self.field.distance_outside(x, y):.0f} m from the field: start SITL "
                                f"at the field home (sim_vehicle.py -l {hlat:.6f},{hlon:.6f},0,0)")
-        if self.battery_capacity_m is None:
-            self._read_param("SIM_BATT_M")
-            self.battery_capacity_m = link.state.params.get("SIM_BATT_M")
+        self._setup_battery()
         self._with_link(self._get_airborne)
+        hx, hy = self.home_xy
+        self.log("home", f"home (the RTL point) at ({hx:.1f}, {hy:.1f}) m, "
+                         f"{math.hypot(hx - self.home_plot_xy[0], hy - self.home_plot_xy[1]):.1f} m from "
+                         f"the home plot's centre")
         self._odo_on = True
         self._started = True
 
     def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
-        """Resume a journaled mission: take off, fly back to ``(x, y)``, then take up its odometers.
+        """Resume a journaled mission: take off (or take the flying vehicle back), fly to ``(x, y)``.
 
-        The executor calls this instead of :meth:`start` on ``--resume``. The flight from home back
-        to where the mission stopped is not charged to the mission (the battery check still sees it).
+        The executor calls this instead of :meth:`start` on ``--resume``. The flight back to where
+        the mission stopped is not charged to the mission (the battery check still sees it). A vehicle
+        still armed from the interrupted mission is taken over without ``take_over``.
         """
-        self.start()
+        self._start(resuming=True)
+        self.log("resume", f"flying back to ({x:.1f}, {y:.1f}) m, where the mission stopped")
         self.goto(x, y)
         with self._pos_lock:
             self._distance = float(distance_m)
         self._obs_energy = float(energy_m) - float(distance_m)
-
-    def _read_param(self, name: str) -> None:
-        link = self._require_link()
-        for _ in range(3):
-            link.send("param_request_read", self.target_system, 1, name.encode(), -1)
-            t = time.monotonic()
-            while time.monotonic() - t < 0.3:
-                if name in link.state.params:
-                    return
-                time.sleep(0.005)
 
     def goto(self, x: float, y: float) -> None:
         """Fly to ``(x, y)`` local metres at flight height; return once within the arrival radius."""
@@ -413,9 +567,10 @@ class MavlinkVehicle(Vehicle):
             self._check_link()
             s = link.state
             if s.mode != GUIDED or not s.armed:
-                self.log(f"vehicle left GUIDED (mode {s.mode}, armed {s.armed}); taking it back")
+                self.log("mode", f"the vehicle left GUIDED (mode {mode_name(s.mode)}, "
+                                 f"{'armed' if s.armed else 'disarmed'}); taking it back")
                 self._get_airborne()
-            self._check_battery(x, y)
+            self._check_battery()
             now = time.monotonic()
             if now - last_sent >= self.resend_s:
                 link.send("set_position_target_global_int", 0, self.target_system, 1,
@@ -430,19 +585,29 @@ class MavlinkVehicle(Vehicle):
                 raise VehicleError(f"did not reach ({x:.1f}, {y:.1f}) m within {self.goto_timeout_s:g} s")
             time.sleep(0.005)
 
-    def _check_battery(self, x: float, y: float) -> None:
-        link = self._require_link()
-        pct, cap = link.state.battery_pct, self.battery_capacity_m
-        if pct is None or not cap:
+    def battery_left_m(self) -> float | None:
+        """Metres of flight the battery still holds, by the chosen source; None if unknown."""
+        s = self._require_link().state
+        self.battery.sample_current(s.current_a, s.armed and s.rel_alt > 0.5)
+        return self.battery.metres_left(s.battery_pct, s.current_a, self._cruise_mps)
+
+    def _check_battery(self) -> None:
+        left = self.battery_left_m()
+        if left is None:
             return
         px, py = self.position()
-        need = math.hypot(px - self.home_xy[0], py - self.home_xy[1]) * self.reserve_factor + self.reserve_m
-        left = pct / 100.0 * cap
-        if left < need:
-            self.log(f"battery {pct:.0f}% ({left:.0f} m) below the home reserve ({need:.0f} m): RTL")
-            self.command(link.mavutil.mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH)
-            raise BatteryReserveError(f"battery {pct:.0f}% (~{left:.0f} m) is below the home reserve "
-                                      f"({need:.0f} m): the vehicle was sent home (RTL)")
+        hx, hy = self.home_xy
+        need = math.hypot(px - hx, py - hy) * self.reserve_factor + self.reserve_m
+        if left >= need:
+            return
+        pct = self._require_link().state.battery_pct
+        line = (f"battery {pct:.0f}% (~{left:.0f} m of flight) is below the home reserve ({need:.0f} m): "
+                f"the vehicle was sent home (RTL)")
+        self.log("battery", line)
+        self._rtl_and_land(self.goto_timeout_s)
+        self._started = False
+        self._odo_on = False
+        raise BatteryReserveError(line)
 
     def observe(self, cost_m: float) -> None:
         """Hover ``hover_s`` to take the picture; charge ``cost_m``."""
@@ -455,7 +620,7 @@ class MavlinkVehicle(Vehicle):
         self._obs_energy += float(cost_m)
 
     def position(self) -> tuple[float, float]:
-        """Local ``(x, y)`` metres from the last GLOBAL_POSITION_INT."""
+        """Local ``(x, y)`` metres from the last usable GLOBAL_POSITION_INT."""
         with self._pos_lock:
             if self._xy is None:
                 raise VehicleError("no position received from the vehicle yet")
@@ -471,21 +636,25 @@ class MavlinkVehicle(Vehicle):
         """Distance plus observation costs."""
         return self._distance + self._obs_energy
 
+    def _rtl_and_land(self, timeout_s: float) -> None:
+        link = self._require_link()
+        m = link.mavutil.mavlink
+        if link.state.armed and link.state.mode != RTL:
+            hx, hy = self.home_xy
+            self.log("rtl", f"RTL to home ({hx:.1f}, {hy:.1f}) m")
+            self.command(m.MAV_CMD_NAV_RETURN_TO_LAUNCH)
+        self._wait(lambda: not link.state.armed, timeout_s, "the vehicle did not land after RTL")
+        x, y = self.position()
+        hx, hy = self.home_xy
+        self.log("landed", f"landed and disarmed at ({x:.1f}, {y:.1f}) m, {math.hypot(x - hx, y - hy):.1f} m "
+                           f"from home")
+
     def return_home(self, timeout_s: float | None = None) -> None:
-        """RTL and wait until the vehicle has landed (disarmed or reported on the ground)."""
+        """RTL and wait until the vehicle has landed and disarmed."""
         if not self._started:
             return
-
-        def rtl() -> None:
-            link = self._require_link()
-            m = link.mavutil.mavlink
-            if link.state.armed and link.state.mode != RTL:
-                self.command(m.MAV_CMD_NAV_RETURN_TO_LAUNCH)
-            self._wait(lambda: not link.state.armed, timeout_s or self.goto_timeout_s,
-                       "the vehicle did not land after RTL")
-
         try:
-            self._with_link(rtl)
+            self._with_link(lambda: self._rtl_and_land(timeout_s or self.goto_timeout_s))
         finally:
             self._started = False
             self._odo_on = False
