@@ -5,24 +5,36 @@ The executor counts energy in metres; an autopilot reports its battery in percen
 
 1. ``--battery-m M`` (the user's figure): metres left = percent left x M.
 2. uavmap's simulator's ``SIM_BATT_M`` parameter (its battery *is* metres): the same with that M.
-3. The autopilot's own battery (ArduPilot: ``BATT_CAPACITY`` mAh and BATTERY_STATUS / SYS_STATUS):
-   metres left = (percent left x capacity mAh) / current draw (mA) x 3600 s/h x cruise speed (m/s),
-   i.e. the time the charge left lasts at the present draw, flown at cruise speed. The draw is the
-   mean current reported while airborne (hover and cruise alike), so the estimate is the endurance
-   of the way the mission has flown so far.
+3. The autopilot's own battery (ArduPilot: ``BATT_CAPACITY`` mAh, with BATTERY_STATUS' consumed
+   mAh or the percent of SYS_STATUS): metres left = mAh left x metres per mAh, where metres per mAh
+   is what this flight has shown (mission energy since take-off / mAh used since take-off, once
+   ``learn_m`` metres are flown); before that, the endurance at the present draw flown at cruise
+   speed (mAh left / current x 3600 s/h x m/s), an optimistic guess since hovering moves nowhere.
 4. None of them: the reserve check is off, and :meth:`BatteryGauge.describe` says so.
 
 >>> g = BatteryGauge(capacity_m=2000.0)
->>> g.metres_left(pct=50.0, current_a=None, speed_mps=5.0)
+>>> g.metres_left(BatteryReading(pct=50.0), energy_m=0.0, speed_mps=5.0)
 1000.0
 >>> g = BatteryGauge(capacity_mah=3300.0)
->>> round(g.metres_left(pct=100.0, current_a=30.0, speed_mps=5.0))
+>>> round(g.metres_left(BatteryReading(pct=100.0, current_a=30.0), energy_m=0.0, speed_mps=5.0))
 1980
+>>> g.took_off(BatteryReading(pct=100.0, consumed_mah=0.0), energy_m=0.0)
+>>> g.metres_left(BatteryReading(pct=90.0, consumed_mah=330.0), energy_m=100.0, speed_mps=5.0)
+900.0
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class BatteryReading:
+    """What the autopilot last said: percent left, current (A), mAh consumed since boot."""
+
+    pct: float | None = None
+    current_a: float | None = None
+    consumed_mah: float | None = None
 
 
 @dataclass
@@ -34,16 +46,18 @@ class BatteryGauge:
     capacity_m : float, optional
         The battery's capacity in metres of flight (sources 1 and 2).
     capacity_mah : float, optional
-        The battery's capacity in mAh (source 3), used with the measured current draw.
+        The battery's capacity in mAh (source 3).
     source : str
         Where the capacity came from, for the log line.
+    learn_m : float
+        Mission metres after take-off from which the flight's own metres per mAh are used.
     """
 
     capacity_m: float | None = None
     capacity_mah: float | None = None
     source: str = ""
-    _draw_a: float | None = None
-    _samples: int = 0
+    learn_m: float = 30.0
+    _start: tuple[float, float] | None = None  # (mAh used, mission energy) at take-off
 
     @property
     def enabled(self) -> bool:
@@ -56,29 +70,34 @@ class BatteryGauge:
             return (f"{self.capacity_m:g} m of flight ({self.source}); "
                     f"metres left = % left x capacity")
         if self.capacity_mah:
-            return (f"{self.capacity_mah:g} mAh ({self.source}); metres left = mAh left / "
-                    f"mean current while flying x cruise speed")
+            return (f"{self.capacity_mah:g} mAh ({self.source}); metres left = mAh left x metres per "
+                    f"mAh flown so far (before {self.learn_m:g} m: endurance at the present draw x "
+                    f"cruise speed)")
         return (f"unknown ({self.source or 'the autopilot reports no capacity'}); the home "
                 f"reserve check is OFF (give --battery-m)")
 
-    def sample_current(self, current_a: float | None, airborne: bool) -> None:
-        """Feed a current reading; only airborne ones count (the draw the mission will see)."""
-        if current_a is None or not airborne or current_a <= 0:
-            return
-        self._samples += 1
-        self._draw_a = current_a if self._draw_a is None else self._draw_a + (current_a - self._draw_a) / min(
-            self._samples, 50)
+    def _used_mah(self, r: BatteryReading) -> float | None:
+        assert self.capacity_mah
+        if r.consumed_mah is not None:
+            return r.consumed_mah
+        return None if r.pct is None else (1.0 - r.pct / 100.0) * self.capacity_mah
 
-    def metres_left(self, pct: float | None, current_a: float | None, speed_mps: float) -> float | None:
-        """Metres of flight the battery still holds, or None if it cannot tell yet."""
-        if pct is None:
-            return None
+    def took_off(self, r: BatteryReading, energy_m: float) -> None:
+        """Mark the take-off: metres per mAh are learnt from here."""
+        if self.capacity_mah and (used := self._used_mah(r)) is not None:
+            self._start = (used, energy_m)
+
+    def metres_left(self, r: BatteryReading, energy_m: float, speed_mps: float) -> float | None:
+        """Metres of flight the battery still holds, or None if it cannot tell."""
         if self.capacity_m:
-            return pct / 100.0 * self.capacity_m
-        if not self.capacity_mah:
+            return None if r.pct is None else r.pct / 100.0 * self.capacity_m
+        if not self.capacity_mah or (used := self._used_mah(r)) is None:
             return None
-        draw = self._draw_a if self._draw_a is not None else current_a
-        if draw is None or draw <= 0 or speed_mps <= 0:
+        left_mah = max(0.0, self.capacity_mah - used)
+        if self._start is not None:
+            d_mah, d_m = used - self._start[0], energy_m - self._start[1]
+            if d_m >= self.learn_m and d_mah > 0:
+                return left_mah * d_m / d_mah
+        if r.current_a is None or r.current_a <= 0 or speed_mps <= 0:
             return None
-        mah_left = pct / 100.0 * self.capacity_mah
-        return mah_left / (draw * 1000.0) * 3600.0 * speed_mps
+        return left_mah / (r.current_a * 1000.0) * 3600.0 * speed_mps

@@ -58,7 +58,7 @@ from uavmap.vehicle.ardupilot import (
     mode_name,
 )
 from uavmap.vehicle.base import Vehicle, VehicleError, VehicleLog
-from uavmap.vehicle.battery import BatteryGauge
+from uavmap.vehicle.battery import BatteryGauge, BatteryReading
 from uavmap.vehicle.launch import SitlProcess
 from uavmap.vehicle.link import Link
 from uavmap.vehicle.signing import signing_key_bytes
@@ -232,7 +232,10 @@ class MavlinkVehicle(Vehicle):
                 raise _Unreachable(last_error)
             time.sleep(0.2)
 
-    def _connect_first(self) -> None:
+    def open_link(self) -> None:
+        """Connect (bounded by ``connect_timeout_s``) and request the streams; :meth:`start` does it too."""
+        if self._link is not None:
+            return
         self.log("connect", f"connecting to {self.connect}")
         try:
             self._link = self._open(self.connect_timeout_s)
@@ -249,11 +252,13 @@ class MavlinkVehicle(Vehicle):
         link = self._require_link()
         m = link.mavutil.mavlink
         for sid, hz in ((m.MAV_DATA_STREAM_EXTENDED_STATUS, 2), (m.MAV_DATA_STREAM_POSITION, 10),
-                        (m.MAV_DATA_STREAM_EXTRA1, 4), (m.MAV_DATA_STREAM_EXTRA2, 4)):
+                        (m.MAV_DATA_STREAM_EXTRA1, 4), (m.MAV_DATA_STREAM_EXTRA2, 4),
+                        (m.MAV_DATA_STREAM_EXTRA3, 2)):  # ArduPilot: BATTERY_STATUS is in EXTRA3
             link.send("request_data_stream", self.target_system, 1, sid, hz, 1)
-        interval = int(1e6 / 20)
-        link.send("command_long", self.target_system, 1, m.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
-                  m.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, interval, 0, 0, 0, 0, 0)
+        for msg_id, hz in ((m.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 20),
+                           (m.MAVLINK_MSG_ID_EXTENDED_SYS_STATE, 2)):  # in no ArduPilot stream group
+            link.send("command_long", self.target_system, 1, m.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                      msg_id, int(1e6 / hz), 0, 0, 0, 0, 0)
         self._request_home()
 
     def _request_home(self) -> None:
@@ -419,6 +424,7 @@ class MavlinkVehicle(Vehicle):
             self._wait(lambda: s.rel_alt >= self.alt_m - 0.3, self.goto_timeout_s,
                        f"take-off to {self.alt_m:g} m did not complete")
             self.log("takeoff", f"at {s.rel_alt:.1f} m above home")
+            self.battery.took_off(self._battery_reading(), self.energy_m)
         if self.speed_mps:
             self.command(m.MAV_CMD_DO_CHANGE_SPEED, 1, self.speed_mps, -1)
 
@@ -514,7 +520,7 @@ class MavlinkVehicle(Vehicle):
 
     def _start(self, resuming: bool) -> None:
         if self._link is None:
-            self._connect_first()
+            self.open_link()
             self._refuse_take_over(resuming)
         link = self._require_link()
         self._wait_for_position()
@@ -547,6 +553,7 @@ class MavlinkVehicle(Vehicle):
         with self._pos_lock:
             self._distance = float(distance_m)
         self._obs_energy = float(energy_m) - float(distance_m)
+        self.battery.took_off(self._battery_reading(), self.energy_m)  # learn metres per mAh from here
 
     def goto(self, x: float, y: float) -> None:
         """Fly to ``(x, y)`` local metres at flight height; return once within the arrival radius."""
@@ -585,11 +592,13 @@ class MavlinkVehicle(Vehicle):
                 raise VehicleError(f"did not reach ({x:.1f}, {y:.1f}) m within {self.goto_timeout_s:g} s")
             time.sleep(0.005)
 
+    def _battery_reading(self) -> BatteryReading:
+        s = self._require_link().state
+        return BatteryReading(s.battery_pct, s.current_a, s.consumed_mah)
+
     def battery_left_m(self) -> float | None:
         """Metres of flight the battery still holds, by the chosen source; None if unknown."""
-        s = self._require_link().state
-        self.battery.sample_current(s.current_a, s.armed and s.rel_alt > 0.5)
-        return self.battery.metres_left(s.battery_pct, s.current_a, self._cruise_mps)
+        return self.battery.metres_left(self._battery_reading(), self.energy_m, self._cruise_mps)
 
     def _check_battery(self) -> None:
         left = self.battery_left_m()
