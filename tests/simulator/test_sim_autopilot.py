@@ -280,3 +280,49 @@ def test_speedup_runs_faster_than_real_time(link: tuple[MavlinkSim, Any]) -> Non
     t0, s0 = time.monotonic(), sim.t_sim
     time.sleep(0.5)
     assert (sim.t_sim - s0) / (time.monotonic() - t0) == pytest.approx(20.0, rel=0.15)
+
+
+def test_like_ardupilot_silent_until_asked_and_no_position_before_the_origin() -> None:
+    sim = make_sim(speedup=2.0, prearm_s=4.0)  # EKF origin at 2 s simulated = 1 s of wall time
+    c = client(sim)
+    try:
+        kinds = set()
+        end = time.monotonic() + 0.4
+        while time.monotonic() < end:
+            msg = c.recv_match(blocking=True, timeout=0.05)
+            if msg is not None:
+                kinds.add(msg.get_type())
+        assert kinds <= {"HEARTBEAT", "STATUSTEXT"}  # nothing streams before a client asks
+        assert cmd(c, M.MAV_CMD_REQUEST_MESSAGE, M.MAVLINK_MSG_ID_HOME_POSITION) == M.MAV_RESULT_FAILED
+        c.mav.request_data_stream_send(1, 1, M.MAV_DATA_STREAM_ALL, 10, 1)
+        early = c.recv_match(type="GLOBAL_POSITION_INT", blocking=True, timeout=2.0)
+        assert early is not None and early.lat == 0 and early.lon == 0 and sim.t_sim < 2.0
+        origin = c.recv_match(type="GPS_GLOBAL_ORIGIN", blocking=True, timeout=5.0)
+        assert origin is not None and origin.latitude == round(sim.cfg.home_lat * 1e7)
+        home = c.recv_match(type="HOME_POSITION", blocking=True, timeout=2.0)
+        assert home is not None and abs(home.latitude / 1e7 - sim.cfg.home_lat) < 1e-6
+        late = c.recv_match(type="GLOBAL_POSITION_INT", blocking=True, timeout=2.0)
+        assert late is not None and late.lat != 0 and sim.t_sim >= 2.0
+    finally:
+        c.close()
+        sim.stop()
+
+
+def test_home_is_where_it_armed_and_rtl_returns_there(link: tuple[MavlinkSim, Any]) -> None:
+    sim, c = link
+    airborne(sim, c, alt=5.0)
+    lat, lon = sim.geo.to_wgs84(20.0, 0.0)  # 20 m east of where it booted
+    c.mav.set_position_target_global_int_send(0, 1, 1, M.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT, 0x0FF8,
+                                              int(lat * 1e7), int(lon * 1e7), 5.0, 0, 0, 0, 0, 0, 0, 0, 0)
+    assert wait_for(lambda: abs(sim.pos[0] - 20.0) < 0.1)
+    assert cmd(c, M.MAV_CMD_NAV_LAND) == M.MAV_RESULT_ACCEPTED
+    assert wait_for(lambda: sim.landed and not sim.armed, 15.0)
+    airborne(sim, c, alt=5.0)  # armed again over there: that is home now
+    assert sim.copter.home is not None and abs(sim.copter.home[0] - 20.0) < 0.1
+    lat, lon = sim.geo.to_wgs84(20.0, 12.0)
+    c.mav.set_position_target_global_int_send(0, 1, 1, M.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT, 0x0FF8,
+                                              int(lat * 1e7), int(lon * 1e7), 5.0, 0, 0, 0, 0, 0, 0, 0, 0)
+    assert wait_for(lambda: abs(sim.pos[1] - 12.0) < 0.1)
+    assert cmd(c, M.MAV_CMD_NAV_RETURN_TO_LAUNCH) == M.MAV_RESULT_ACCEPTED
+    assert wait_for(lambda: sim.landed and not sim.armed, 20.0)
+    assert abs(sim.pos[0] - 20.0) < 0.1 and abs(sim.pos[1]) < 0.1

@@ -238,3 +238,60 @@ def test_sitl_cli_bad_input_exits_2(tmp_path: Path) -> None:
     r = subprocess.run([sys.executable, "-m", "uavmap", "sitl", "--loss", "1.5"], cwd=root,
                        capture_output=True, text=True, timeout=30)
     assert r.returncode == 2 and "--loss" in r.stderr
+
+
+def test_connected_at_boot_waits_for_a_position_and_says_each_prearm_reason_once() -> None:
+    f = small_field()
+    sim = make_sim(f, speedup=10.0, prearm_s=8.0)  # origin at 4 s simulated, armable at 8 s
+    lines: list[tuple[str, str]] = []
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02,
+                       log=lambda phase, line: lines.append((phase, line)))
+    try:
+        v.start()
+        assert sim.armed and sim.t_sim >= 8.0
+        v.return_home()
+    finally:
+        v.close()
+        sim.stop()
+    waits = [m for p, m in lines if p == "position" and m.startswith("waiting")]
+    assert any("0, 0" in m for m in waits) and len(waits) == len(set(waits))
+    refused = [m for p, m in lines if p == "arming" and m.startswith("arming refused")]
+    assert refused == ["arming refused: Need Position Estimate"]  # refused many times, said once
+    assert sim.counters["cmd_400"] > 1  # MAV_CMD_COMPONENT_ARM_DISARM, retried
+    phases = [p for p, _ in lines]
+    assert phases.index("position") < phases.index("arming") < phases.index("takeoff") < phases.index("rtl")
+
+
+def test_an_armed_vehicle_is_refused_unless_take_over() -> None:
+    f = small_field()
+    sim = make_sim(f)
+    first = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02)
+    lines: list[str] = []
+    try:
+        first.start()  # someone else's flight: armed, in GUIDED, 10 m up
+        first.close()
+        other = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02)
+        with pytest.raises(VehicleError, match=r"already armed \(mode GUIDED.*give --take-over") as e:
+            other.start()
+        other.close()
+        assert "\n" not in str(e.value)
+        n_targets = len(sim.targets)
+        ours = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, take_over=True,
+                              log=lambda _p, line: lines.append(line))
+        ours.start()
+        ours.goto(*map(float, f.centers[20]))
+        ours.return_home()
+        ours.close()
+    finally:
+        sim.stop()
+    assert any("taking it over (--take-over)" in s for s in lines)
+    assert len(sim.targets) > n_targets and sim.landed  # only the one asked to took it over
+
+
+def test_bad_vehicle_options_are_one_line_input_errors() -> None:
+    f = small_field()
+    cases = (({"arm_timeout_s": 0.0}, "--arm-timeout"), ({"battery_capacity_m": -5.0}, "--battery-m"))
+    for kw, name in cases:
+        with pytest.raises(InputError, match=name) as e:
+            MavlinkVehicle(f, "tcp:127.0.0.1:9", **kw)  # type: ignore[arg-type]
+        assert "\n" not in str(e.value)
