@@ -7,7 +7,6 @@ beside the clone); the tests that need it are skipped, with that reason, when it
 from __future__ import annotations
 
 import contextlib
-import random
 import socket
 import threading
 import time
@@ -20,33 +19,13 @@ import pytest
 from pymavlink import mavutil
 
 from uavmap.field import Field
-from uavmap.vehicle.launch import SitlProcess, find_ardupilot, start_ardupilot
+from uavmap.vehicle.launch import SitlProcess, find_ardupilot, free_instance, start_ardupilot
 
 ROOT = Path(__file__).resolve().parents[2]
 ARDUPILOT = find_ardupilot(ROOT)
 needs_ardupilot = pytest.mark.skipif(
     ARDUPILOT is None, reason=f"ArduPilot SITL (run-sitl, arducopter) not found in {ROOT.parent / 'shared'}"
                               "/ardupilot-sitl")
-
-
-def _port_free(port: int) -> bool:
-    with socket.socket() as s:
-        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        try:
-            s.bind(("0.0.0.0", port))  # SITL listens on every interface
-        except OSError:
-            return False
-    return True
-
-
-def free_instance() -> int:
-    """A SITL instance number whose four TCP ports (5760 + 10 I ... + 3) are free now."""
-    start = random.randrange(20, 90)
-    for k in range(70):
-        i = 20 + (start - 20 + k) % 70
-        if all(_port_free(5760 + 10 * i + d) for d in range(4)):
-            return i
-    raise RuntimeError("no free SITL instance between 20 and 89")
 
 
 @contextlib.contextmanager

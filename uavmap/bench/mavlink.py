@@ -1,44 +1,126 @@
-"""``uavmap bench mavlink``: command -> ack round trip on 127.0.0.1, and the simulator's speed-up.
+"""``uavmap bench mavlink``: uavmap's simulator and ArduPilot's real SITL, side by side.
 
-Figures measured side by side in one run: the median and 99th percentile of COMMAND_LONG ->
-COMMAND_ACK over TCP (target below 5 ms), and how many simulated seconds pass per wall second
-at each requested ``--speedup`` while a short flight is flown.
+Figures measured in one run, on 127.0.0.1 over TCP:
+
+- command round trip: COMMAND_LONG (DO_CHANGE_SPEED) -> COMMAND_ACK, median and 99th percentile,
+  against each autopilot (target below 5 ms);
+- a 10-observation mission (greedy, 8 x 6 field of 3 m plots, ``--stop-at 0.2``) at speed-up 5,
+  connected right after the autopilot starts: wall time from connection to airborne (boot, GPS/EKF,
+  PreArm), of the flight (take-off height to landed and disarmed), and in all;
+- the simulator's achieved speed-up while a MavlinkVehicle flies.
+
+ArduPilot's row is measured when ``../shared/ardupilot-sitl`` (or ``$UAVMAP_ARDUPILOT_SITL``) holds
+it, and says why not otherwise.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import statistics
+import tempfile
 import time
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
+SMALL_FIELD = """[field]
+name = "bench"
+plot_size = 3.0
+width = 8
+height = 6
+home = [0, 0]
 
-def round_trip(n: int = 500, speedup: float = 1.0) -> dict[str, float]:
-    """Median, p99 and max milliseconds of ``n`` REQUEST_MESSAGE commands answered by COMMAND_ACK."""
+[field.geo]
+lat = 43.5296
+lon = 1.4990
+alt = 10.0
+"""
+
+
+@contextlib.contextmanager
+def _autopilot(kind: str, field: Any, speedup: float) -> Iterator[str]:
+    """A fresh autopilot at the field's home plot; yields its connection string, stops it after."""
+    from uavmap.vehicle.launch import free_instance, start_ardupilot, start_sitl
+
+    if kind == "ardupilot":
+        sitl = start_ardupilot(field, instance=free_instance(), speedup=speedup)
+    else:
+        sitl = start_sitl(field, speedup=speedup)
+    try:
+        yield sitl.connect
+    finally:
+        sitl.stop()
+
+
+def round_trip(connect: str, n: int) -> dict[str, float]:
+    """Median, p99 and max milliseconds of ``n`` DO_CHANGE_SPEED commands answered by COMMAND_ACK."""
     from pymavlink import mavutil
 
-    from sims import MavlinkSim, SimConfig
-
-    sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], speedup=speedup))
-    sim.start_thread()
-    conn = mavutil.mavlink_connection(f"tcp:127.0.0.1:{sim.port}", source_system=255, retries=0)
+    deadline = time.monotonic() + 15.0
+    while True:
+        try:
+            conn = mavutil.mavlink_connection(connect, source_system=255, retries=0)
+            break
+        except OSError:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(0.1)
     try:
-        conn.wait_heartbeat(timeout=5)
-        times = []
+        conn.wait_heartbeat(timeout=15)
         m = mavutil.mavlink
+        times = []
         for _ in range(n):
             t = time.perf_counter()
             conn.mav.command_long_send(1, 1, m.MAV_CMD_DO_CHANGE_SPEED, 0, 1, 5.0, -1, 0, 0, 0, 0)
-            ack = conn.recv_match(type="COMMAND_ACK", blocking=True, timeout=1.0)
-            if ack is not None:
-                times.append((time.perf_counter() - t) * 1000.0)
+            end = t + 1.0
+            while time.perf_counter() < end:
+                left = max(0.0, end - time.perf_counter())
+                ack = conn.recv_match(type="COMMAND_ACK", blocking=True, timeout=left)
+                if ack is not None and ack.command == m.MAV_CMD_DO_CHANGE_SPEED:
+                    times.append((time.perf_counter() - t) * 1000.0)
+                    break
     finally:
         conn.close()
-        sim.stop()
     times.sort()
+    if not times:
+        return {"n": 0}
     return {"n": len(times), "median_ms": statistics.median(times),
             "p99_ms": times[min(len(times) - 1, int(0.99 * len(times)))], "max_ms": times[-1]}
+
+
+def mission_wall(connect: str, field_path: str) -> dict[str, Any]:
+    """Fly the 10-observation mission on ``connect``; wall seconds by phase."""
+    from uavmap.field import load_field
+    from uavmap.mission import MissionConfig, run_mission
+    from uavmap.vehicle.mavlink import MavlinkVehicle
+
+    marks: dict[str, float] = {}
+    t0 = time.monotonic()
+
+    def log(phase: str, _message: str) -> None:
+        marks.setdefault(phase, time.monotonic() - t0)
+
+    v = MavlinkVehicle(load_field(field_path), connect, hover_s=0.1, log=log)
+    cfg = MissionConfig(field=field_path, seed=0, strategy="greedy", budget_m=600.0, stop_at=0.2)
+    r = run_mission(cfg, vehicle=v)
+    total = time.monotonic() - t0
+    airborne = marks.get("home", float("nan"))  # logged once take-off is complete
+    return {"observed": len(r.observed), "to_airborne_s": airborne, "flight_s": total - airborne,
+            "total_s": total}
+
+
+def compare(kind: str, field_path: str, n: int, speedup: float) -> dict[str, Any]:
+    """Round trip and mission on a fresh autopilot of ``kind`` (``sim`` or ``ardupilot``)."""
+    from uavmap.field import load_field
+
+    field = load_field(field_path)
+    with _autopilot(kind, field, speedup) as connect:
+        mission = mission_wall(connect, field_path)
+    with _autopilot(kind, field, speedup) as connect:
+        rt = round_trip(connect, n)
+    return {"autopilot": kind, "speedup": speedup, "round_trip": rt, "mission": mission}
 
 
 def speedup_achieved(speedup: float, wall_s: float = 2.0) -> dict[str, float]:
@@ -49,7 +131,8 @@ def speedup_achieved(speedup: float, wall_s: float = 2.0) -> dict[str, float]:
 
     f = paper_field()
     lat, lon = f.wgs84(f.home)
-    sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], speedup=speedup, home_lat=lat, home_lon=lon))
+    sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], speedup=speedup, home_lat=lat, home_lon=lon,
+                               prearm_s=1.0))
     sim.start_thread()
     v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.0)
     try:
@@ -69,17 +152,39 @@ def speedup_achieved(speedup: float, wall_s: float = 2.0) -> dict[str, float]:
 
 def run(args: argparse.Namespace) -> int:
     """Print the figures (``--json`` for machine-readable)."""
-    n = 100 if args.quick else 1000
-    rt = round_trip(n)
+    from uavmap.vehicle.launch import find_ardupilot
+
+    n = 100 if args.quick else 500
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        field_path = str(Path(tmp) / "bench.toml")
+        Path(field_path).write_text(SMALL_FIELD)
+        rows.append(compare("sim", field_path, n, 5.0))
+        where = find_ardupilot()
+        if where is not None:
+            rows.append(compare("ardupilot", field_path, n, 5.0))
+        else:
+            rows.append({"autopilot": "ardupilot", "skipped": "ArduPilot SITL not found in "
+                                                             "../shared/ardupilot-sitl"})
     wanted = (20.0,) if args.quick else (1.0, 20.0, 50.0)
     speeds = [speedup_achieved(x, 1.0 if args.quick else 3.0) for x in wanted]
-    out: dict[str, Any] = {"round_trip": rt, "speedup": speeds}
+    out: dict[str, Any] = {"autopilots": rows, "speedup": speeds}
     if args.json:
         print(json.dumps(out, indent=1))
         return 0
-    print(f"command -> ack on 127.0.0.1 (TCP, {rt['n']} commands): median {rt['median_ms']:.3f} ms, "
-          f"p99 {rt['p99_ms']:.3f} ms, max {rt['max_ms']:.3f} ms (target < 5 ms)")
+    print("| autopilot | command -> ack median / p99 (ms) | 10-observation mission at 5x: connect -> "
+          "airborne / flight / total (s) |")
+    print("|---|---|---|")
+    names = {"sim": "uavmap sim", "ardupilot": "ArduPilot SITL"}
+    for row in rows:
+        if "skipped" in row:
+            print(f"| {names[row['autopilot']]} | skipped: {row['skipped']} | |")
+            continue
+        rt, ms = row["round_trip"], row["mission"]
+        print(f"| {names[row['autopilot']]} | {rt['median_ms']:.2f} / {rt['p99_ms']:.2f} "
+              f"({rt['n']} commands) | {ms['to_airborne_s']:.1f} / {ms['flight_s']:.1f} / "
+              f"{ms['total_s']:.1f} ({ms['observed']} observed) |")
     for s in speeds:
-        print(f"speedup {s['requested']:g}x requested: {s['achieved']:.2f}x achieved "
+        print(f"simulator speedup {s['requested']:g}x requested: {s['achieved']:.2f}x achieved "
               f"({s['legs']} legs, {s['flown_m']:.0f} m flown)")
     return 0

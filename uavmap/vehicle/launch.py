@@ -9,7 +9,9 @@ ArduPilot's ``run-sitl`` script (a real ArduCopter SITL binary, not installable 
 from __future__ import annotations
 
 import os
+import random
 import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -167,6 +169,30 @@ def find_ardupilot(root: str | Path | None = None) -> Path | None:
         if (c / "run-sitl").is_file() and binary.is_file() and os.access(binary, os.X_OK):
             return c
     return None
+
+
+def _port_free(port: int) -> bool:
+    with socket.socket() as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            s.bind(("0.0.0.0", port))  # SITL listens on every interface
+        except OSError:
+            return False
+    return True
+
+
+def free_instance(first: int = 20, last: int = 89) -> int:
+    """A SITL instance number whose four TCP ports (5760 + 10 I ... + 3) are free now.
+
+    The search starts at a random instance, so concurrent test runs rarely pick the same one.
+    """
+    span = last - first + 1
+    start = random.randrange(span)
+    for k in range(span):
+        i = first + (start + k) % span
+        if all(_port_free(5760 + 10 * i + d) for d in range(4)):
+            return i
+    raise VehicleError(f"no free ArduPilot SITL instance between {first} and {last}")
 
 
 def start_ardupilot(field: Field, *, instance: int = 0, speedup: float = 5.0,
