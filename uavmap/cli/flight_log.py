@@ -47,7 +47,7 @@ class FlightLog:
             self.out.flush()
         if self.path is not None:
             if self._journal is None:
-                from uavmap.journal import Journal
+                from uavmap.mission.journal import Journal
 
                 self._journal = Journal(self.path)
             self._journal.write("vehicle", phase=phase, message=message, **data)

@@ -71,11 +71,6 @@ class Vehicle(ABC):
     def return_home(self) -> None:
         """Fly back to the take-off point and land."""
 
-    @abstractmethod
-    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
-        """Resume a journaled mission instead of :meth:`start`: be airborne at ``(x, y)`` with the
-        journal's odometers (``distance_m`` flown, ``energy_m`` used)."""
-
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release connections; the default has nothing to release."""
 
