@@ -173,7 +173,7 @@ def test_battery_reserve_sends_it_home_on_ardupilots_battery(field_path: Path, t
         eyes = Observer(sitl.connect)  # SERIAL0 boots SITL and sets the battery; the mission flies on SERIAL1
         try:
             assert eyes.wait(lambda: eyes.armed is not None, 15.0)
-            eyes.set_param("BATT_CAPACITY", 300.0)
+            eyes.set_param("BATT_CAPACITY", 450.0)
             cfg = ["--field", str(field_path), "--seed", "0", "--strategy", "greedy", "--budget", "600",
                    "--journal", str(journal), "--vehicle", "mavlink", "--connect", str(sitl.observer)]
             done = subprocess.run(_uavmap(*cfg), capture_output=True, text=True, timeout=180)
@@ -184,8 +184,8 @@ def test_battery_reserve_sends_it_home_on_ardupilots_battery(field_path: Path, t
     assert "Traceback" not in done.stderr
     events = _events(journal)
     said = [(e["phase"], e["message"]) for e in events if e["event"] == "vehicle"]
-    assert ("battery", "300 mAh (the autopilot's BATT_CAPACITY); metres left = mAh left x metres per mAh "
-                       "flown so far (before 30 m: endurance at the present draw x cruise speed)") in said
+    assert ("battery", "450 mAh (the autopilot's BATT_CAPACITY); metres left = mAh left x metres per mAh "
+                       "flown so far (before 10 m: endurance at the present draw x cruise speed)") in said
     assert [p for p, _ in said][-3:] == ["battery", "rtl", "landed"]
     n = sum(e["event"] == "observation" for e in events)
     assert 1 <= n < 48  # sent home mid-mission, not at the end

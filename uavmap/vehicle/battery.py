@@ -56,7 +56,7 @@ class BatteryGauge:
     capacity_m: float | None = None
     capacity_mah: float | None = None
     source: str = ""
-    learn_m: float = 30.0
+    learn_m: float = 10.0
     _start: tuple[float, float] | None = None  # (mAh used, mission energy) at take-off
 
     @property
