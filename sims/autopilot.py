@@ -11,10 +11,10 @@
 
 Time
 ----
-Flight physics, battery and the boot-time PreArm run on a *simulated* clock that runs ``speedup``
-times faster than the wall clock. Link timers (our heartbeat and stream rates, the GCS failsafe
-timeout) run on the wall clock, so a real GCS heartbeating at 1 Hz keeps the link alive at any
-speedup.
+Nothing happens until the first client connects (ArduPilot SITL boots then). Flight physics,
+battery and the boot-time PreArm run on a *simulated* clock that runs ``speedup`` times faster than
+the wall clock. Link timers (our heartbeat and stream rates, the GCS failsafe timeout) run on the
+wall clock, so a real GCS heartbeating at 1 Hz keeps the link alive at any speedup.
 
 Examples
 --------
@@ -204,10 +204,16 @@ class MavlinkSim:
                 self.tick()
 
     def tick(self) -> None:
-        """Advance simulated time to now and do everything that is due."""
+        """Advance simulated time to now and do everything that is due.
+
+        As ArduPilot SITL, the autopilot boots (its clock starts, it starts sending) when the first
+        client connects.
+        """
         now = time.monotonic()
         dt = (now - self._wall_last) * self.cfg.speedup
         self._wall_last = now
+        if not self.hub.connected:
+            return
         while dt > 1e-9:
             step = min(dt, 0.05)
             self.copter.step(step)

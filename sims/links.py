@@ -154,6 +154,8 @@ class LinkHub:
         self.stats = LinkStats()
         self.peers: list[Peer] = []
         self.cut_until = 0.0
+        self.connected = False
+        """Whether a client ever connected (a TCP client, or a UDP packet received)."""
         self._listeners: list[socket.socket] = []
         self._udp: dict[socket.socket, str] = {}
         self.bound: list[str] = []
@@ -217,6 +219,7 @@ class LinkHub:
         conn.setblocking(False)
         conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.peers.append(Peer(self, "tcp", conn))
+        self.connected = True
 
     def _read_tcp(self, peer: Peer, out: list[tuple[Peer, Any]]) -> None:
         try:
@@ -246,6 +249,7 @@ class LinkHub:
                 else:
                     peer = Peer(self, "udp", s, addr)
                     self.peers.append(peer)
+            self.connected = True
             self._decode(peer, data, out)
 
     def _decode(self, peer: Peer, data: bytes, out: list[tuple[Peer, Any]]) -> None:

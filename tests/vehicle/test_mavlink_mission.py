@@ -118,3 +118,25 @@ def test_killed_simulator_leaves_a_journal_that_resume_finishes(field_path: Path
         r = resume_mission(journal, vehicle=v2)
     assert r.observed == kinematic.observed
     assert r.flown_m == pytest.approx(kinematic.flown_m, rel=0.05, abs=3.0)
+
+
+def test_cli_prints_each_phase_and_journals_it(field_path: Path, tmp_path: Path) -> None:
+    import json
+    import subprocess
+    import sys
+
+    out = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "uavmap", "mission", "--field", str(field_path), "--seed", "2",
+                        "--strategy", "greedy", "--stop-at", "0.2", "--vehicle", "mavlink", "--start-sitl",
+                        "--speedup", "40", "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    events = [json.loads(s) for s in (out / "journal.jsonl").read_text().splitlines()]
+    said = [(e["phase"], e["message"]) for e in events if e["event"] == "vehicle"]
+    for phase, message in said:  # the terminal shows what the journal keeps
+        assert f"{phase:<8} {message}" in r.stderr
+    phases = [p for p, _ in said]
+    want = ["connect", "position", "battery", "arming", "takeoff", "home", "observe", "rtl", "landed"]
+    assert set(want) <= set(phases) and sorted(want, key=phases.index) == want  # in this order
+    assert phases.count("observe") == sum(e["event"] == "observation" for e in events)
+    assert any("0, 0" in m for p, m in said if p == "position")  # our simulator boots as ArduPilot does
+    assert events[-1]["event"] == "end"
