@@ -177,7 +177,6 @@ class MavlinkVehicle(Vehicle):
         self._cruise_mps = speed_mps or 5.0
         self.reconnects = 0
         self.targets_sent = 0
-        self._target: tuple[float, float] | None = None
         self._started = False
 
     # ------------------------------------------------------------------ geometry
@@ -479,9 +478,8 @@ class MavlinkVehicle(Vehicle):
             self.log("connect", f"the vehicle is already armed (mode {mode_name(s.mode)}): taking it over "
                                 f"({why})")
             return
-        raise VehicleError(f"the vehicle at {self.connect} is already armed (mode {mode_name(s.mode)}, "
-                           f"{s.rel_alt:.1f} m above home): not taking over a vehicle in use; give "
-                           f"--take-over to fly it anyway")
+        raise VehicleError(f"the vehicle at {self.connect} is already armed (mode {mode_name(s.mode)}): "
+                           f"not taking over a vehicle in use; give --take-over to fly it anyway")
 
     def _read_param(self, name: str) -> float | None:
         link = self._require_link()
@@ -562,7 +560,6 @@ class MavlinkVehicle(Vehicle):
         if not self.inside_geofence(x, y):
             raise VehicleError(f"target ({x:.1f}, {y:.1f}) m is outside the geofence "
                                f"(field + {self.margin:g} m); not sent")
-        self._target = (float(x), float(y))
         self._with_link(lambda: self._fly_to(float(x), float(y)))
 
     def _fly_to(self, x: float, y: float) -> None:
