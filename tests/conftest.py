@@ -1,35 +1,26 @@
-"""Shared fixtures: small fields written as real TOML files, the way users bring their own."""
+"""Shared fixtures, and the ``sitl`` marker of the MAVLink tests.
+
+The tests mirror the packages (``tests/<package>/test_*.py``); what they share is in
+``tests/helpers/`` (this folder is on ``sys.path`` because this file is here).
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
+from helpers.fields import SMALL_FIELD, write_field
 
-SMALL_FIELD = """\
-[field]
-name = "small"
-plot_size = 3.0
-width = {w}
-height = {h}
-home = [0, 0]
-
-[field.geo]
-lat = 43.5296
-lon = 1.4990
-heading = 0.0
-alt = 10.0
-"""
-
-
-def write_field(directory: Path, w: int = 8, h: int = 6, name: str = "small.toml") -> Path:
-    """A geo-referenced ``w x h`` field of 3 m plots as a TOML file."""
-    path = directory / name
-    path.write_text(SMALL_FIELD.format(w=w, h=h))
-    return path
-
+__all__ = ["SMALL_FIELD", "small_field", "write_field"]
 
 @pytest.fixture
 def small_field(tmp_path: Path) -> Path:
     """An 8 x 6 field (48 plots) TOML."""
     return write_field(tmp_path)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Mark every test of a ``test_mavlink_*`` file ``sitl`` (real MAVLink over sockets, a simulator)."""
+    for item in items:
+        if item.path.name.startswith("test_mavlink_"):
+            item.add_marker(pytest.mark.sitl)

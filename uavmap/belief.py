@@ -30,31 +30,14 @@ Examples
 
 from __future__ import annotations
 
-import os
 from collections.abc import Mapping
 
 import numpy as np
 
 from uavmap.errors import InputError
-from uavmap.mrf import PairwiseMRF
+from uavmap.kernels import HAVE_NUMBA, check_engine, njit
+from uavmap.mrf import PairwiseMRF, greedy_colouring
 
-try:  # numba is a dependency, but the numpy path must keep working without it
-    if os.environ.get("UAVMAP_ENGINE", "").lower() == "numpy":
-        raise ImportError
-    from numba import njit
-
-    HAVE_NUMBA = True
-except ImportError:  # pragma: no cover - exercised by UAVMAP_ENGINE=numpy in CI only
-    HAVE_NUMBA = False
-
-    def njit(*args, **kwargs):  # type: ignore[no-redef]
-        """Identity stand-in so kernels stay importable (and run as Python) without numba."""
-        if args and callable(args[0]):
-            return args[0]
-        return lambda f: f
-
-
-ENGINES = ("numba", "numpy")
 DEFAULT_TOL = 1e-6
 DEFAULT_MAX_ITER = 300
 DEFAULT_DAMPING = 0.5
@@ -172,24 +155,6 @@ class _NumpyPlan:
         self.n2 = n2
 
 
-def greedy_colouring(mrf: PairwiseMRF) -> np.ndarray:
-    """A proper node colouring (no two neighbours share a colour); two colours on a grid.
-
-    Bipartite lattices get the checkerboard ``(col + row) % 2``; other graphs a greedy colouring.
-    """
-    f = mrf.field
-    if f is not None and len(mrf.edges) and np.array_equal(mrf.edges, f.edges):
-        return ((f.cols + f.rows) % 2).astype(np.int64)
-    colours = np.full(mrf.n_vars, -1, dtype=np.int64)
-    for i in range(mrf.n_vars):
-        used = {int(colours[j]) for j in mrf.neighbours[i]}
-        c = 0
-        while c in used:
-            c += 1
-        colours[i] = c
-    return colours
-
-
 def _lbp_numpy(plan: _NumpyPlan, unary: np.ndarray, msgs: np.ndarray, tol: float, max_iter: int,
                damping: float) -> tuple[int, bool]:
     k = unary.shape[1]
@@ -223,17 +188,6 @@ def _beliefs_numpy(plan: _NumpyPlan, unary: np.ndarray, msgs: np.ndarray) -> np.
 
 
 # ---------------------------------------------------------------------- public API
-def _check_engine(engine: str) -> str:
-    if engine == "auto":
-        return "numba" if HAVE_NUMBA else "numpy"
-    if engine not in ENGINES:
-        raise InputError(f"unknown LBP engine {engine!r} (known: auto, {', '.join(ENGINES)})",
-                         field="engine")
-    if engine == "numba" and not HAVE_NUMBA:
-        raise InputError("the numba engine needs numba installed", field="engine")
-    return engine
-
-
 class Belief:
     """The posterior ``P(x | x_A)`` of a pairwise MRF given evidence, by loopy belief propagation.
 
@@ -273,7 +227,7 @@ class Belief:
         self.tol = float(tol)
         self.max_iter = int(max_iter)
         self.damping = float(damping)
-        self.engine = _check_engine(engine)
+        self.engine = check_engine(engine)
         total = mrf.unary.sum(axis=1, keepdims=True)
         if np.any(total <= 0):
             bad = int(np.flatnonzero(total[:, 0] <= 0)[0])

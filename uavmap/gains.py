@@ -41,14 +41,17 @@ from __future__ import annotations
 import dataclasses
 import heapq
 import os
+import weakref
 from collections.abc import Iterable
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import numpy as np
 
-from uavmap.belief import HAVE_NUMBA, Belief, njit
+from uavmap.belief import Belief
 from uavmap.errors import InputError
 from uavmap.field import Field
+from uavmap.kernels import HAVE_NUMBA, njit
 from uavmap.mrf import HOP_M, PairwiseMRF
 
 DEFAULT_RADIUS_M = 12.0
@@ -96,6 +99,11 @@ class Neighbourhoods:
         return self.nodes[self.ptr[i]:self.ptr[i + 1]]
 
 
+_HOODS: weakref.WeakKeyDictionary[PairwiseMRF, dict[tuple[Any, ...], Neighbourhoods]] = \
+    weakref.WeakKeyDictionary()
+"""Neighbourhoods per model and parameters: a frozen model holds no caches, this one dies with it."""
+
+
 def neighbourhoods(mrf: PairwiseMRF, radius_m: float = DEFAULT_RADIUS_M, window_m: float | None = None,
                    margin: float = INFLUENCE_MARGIN) -> Neighbourhoods:
     """Windows and score sets of every plot (linear in the number of plots), cached on the model.
@@ -126,7 +134,7 @@ def neighbourhoods(mrf: PairwiseMRF, radius_m: float = DEFAULT_RADIUS_M, window_
     if not (margin >= 0 and np.isfinite(margin)):
         raise InputError(f"window margin must be a non-negative number, got {margin}", field="margin")
     key = ("_hoods", float(radius_m), window_m, None if window_m is not None else float(margin))
-    cache = mrf.__dict__.setdefault("_gain_cache", {})
+    cache = _HOODS.setdefault(mrf, {})
     if key in cache:
         return cache[key]
     f = mrf.field

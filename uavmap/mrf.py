@@ -266,6 +266,24 @@ class MessageGraph:
         return cls(ptr, dst[order].astype(np.int64), (msg_out ^ 1).astype(np.int64), msg_out)
 
 
+def greedy_colouring(mrf: PairwiseMRF) -> np.ndarray:
+    """A proper node colouring (no two neighbours share a colour); two colours on a grid.
+
+    Bipartite lattices get the checkerboard ``(col + row) % 2``; other graphs a greedy colouring.
+    """
+    f = mrf.field
+    if f is not None and len(mrf.edges) and np.array_equal(mrf.edges, f.edges):
+        return ((f.cols + f.rows) % 2).astype(np.int64)
+    colours = np.full(mrf.n_vars, -1, dtype=np.int64)
+    for i in range(mrf.n_vars):
+        used = {int(colours[j]) for j in mrf.neighbours[i]}
+        c = 0
+        while c in used:
+            c += 1
+        colours[i] = c
+    return colours
+
+
 _MOVED = {
     "load_model": "uavmap.readwrite",
     "model_from_dict": "uavmap.readwrite.toml_model",

@@ -24,9 +24,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from uavmap.belief import HAVE_NUMBA, _check_engine, greedy_colouring, njit
 from uavmap.errors import InputError
-from uavmap.mrf import PairwiseMRF
+from uavmap.kernels import HAVE_NUMBA, check_engine, njit
+from uavmap.mrf import PairwiseMRF, greedy_colouring
 
 DEFAULT_SWEEPS = 200
 """Sweeps per chain; M1 and M2 on the paper's field mix well within about 50."""
@@ -118,7 +118,7 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
     for i, k in clamp.items():
         if not (0 <= i < mrf.n_vars and 0 <= k < mrf.n_classes):
             raise InputError(f"evidence {i} = {k} is outside the model", field="evidence")
-    engine = _check_engine(engine)
+    engine = check_engine(engine)
     logu, logpair = _logs(mrf)
     colours = greedy_colouring(mrf)
     free = np.array([i for i in range(mrf.n_vars) if i not in clamp], dtype=np.int64)

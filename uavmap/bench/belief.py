@@ -16,6 +16,7 @@ import json
 import statistics
 import time
 from collections.abc import Callable
+from functools import partial
 
 import numpy as np
 
@@ -91,6 +92,11 @@ def _tracker_steps(model: PairwiseMRF, ev: dict[int, int], steps: int) -> dict[s
             "recomputed": statistics.fmean(rec), "observe_s": statistics.median(t_obs)}
 
 
+def _observe_copy(b: Belief, plot: int) -> None:
+    """Observe class 1 at ``plot`` on a copy of ``b`` (a warm-started update)."""
+    b.copy().observe(plot, 1)
+
+
 def _time(fn: Callable[[], object], reps: int) -> float:
     """Median wall time of ``reps`` calls, seconds."""
     times = []
@@ -123,15 +129,15 @@ def run(args: argparse.Namespace) -> int:
     for name, model in (("M1", m1(field)), ("M2", m2(field))):
         ev = _evidence(model, 40, seed=1)
         Belief(model, ev, engine="numpy")
-        t_nb = _time(lambda model=model, ev=ev: Belief(model, ev), reps)
-        t_np = _time(lambda model=model, ev=ev: Belief(model, ev, engine="numpy"), max(1, reps // 5))
+        t_nb = _time(partial(Belief, model, ev), reps)
+        t_np = _time(partial(Belief, model, ev, engine="numpy"), max(1, reps // 5))
         t0 = time.perf_counter()
         ref, ref_it = reference_lbp(model, ev)
         t_ref = time.perf_counter() - t0
         b = Belief(model, ev)
         err = float(np.abs(ref - b.marginals).max())
         free = next(i for i in range(model.n_vars) if i not in ev)
-        t_warm = _time(lambda b=b, free=free: b.copy().observe(free, 1), reps)
+        t_warm = _time(partial(_observe_copy, b, free), reps)
         out[f"lbp_425_{name}"] = {"numba_s": t_nb, "numpy_s": t_np, "reference_s": t_ref,
                                   "ratio_reference_over_numba": t_ref / t_nb, "sweeps": b.iterations,
                                   "reference_sweeps": ref_it, "max_diff_vs_reference": err,
@@ -144,8 +150,8 @@ def run(args: argparse.Namespace) -> int:
         rows.append(("  warm update after 1 more observation", _fmt(t_warm), ""))
 
         expected_gains(b)
-        t_g = _time(lambda b=b: expected_gains(b), max(1, reps // 5))
-        t_g1 = _time(lambda b=b: expected_gains(b, workers=1), max(1, reps // 5))
+        t_g = _time(partial(expected_gains, b), max(1, reps // 5))
+        t_g1 = _time(partial(expected_gains, b, workers=1), max(1, reps // 5))
         n_c = model.n_vars - len(ev)
         out[f"gain_sweep_{name}"] = {"seconds": t_g, "seconds_one_thread": t_g1, "candidates": n_c,
                                      "clampings": n_c * model.n_classes}
@@ -165,7 +171,7 @@ def run(args: argparse.Namespace) -> int:
         ev = _evidence(model, model.n_vars // 100, seed=side)
         r = 1 if side >= 200 else 3
         bb = Belief(model, ev)
-        t_s = _time(lambda model=model, ev=ev: Belief(model, ev), r)
+        t_s = _time(partial(Belief, model, ev), r)
         scaling.append({"side": side, "plots": model.n_vars, "seconds": t_s,
                         "us_per_plot": 1e6 * t_s / model.n_vars, "sweeps": bb.iterations})
     big = scaling[-1]
@@ -179,7 +185,7 @@ def run(args: argparse.Namespace) -> int:
 
     for name, model in (("M1", m1(field)), ("M2", m2(field))):
         sample_maps(model, 1, seed=0)
-        t_m = _time(lambda model=model: sample_maps(model, 150, seed=0), 1 if not quick else 1)
+        t_m = _time(partial(sample_maps, model, 150, seed=0), 1)
         out[f"gibbs_150_{name}"] = {"seconds": t_m, "sweeps": 200}
         rows.append((f"150 Gibbs maps {name} (200 sweeps each)", _fmt(t_m), "target <= 3 s"))
 

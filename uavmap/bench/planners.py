@@ -139,7 +139,8 @@ def run(args: argparse.Namespace) -> int:
                 t = time.perf_counter()
                 r = planners[name].plan(state)
                 dt = time.perf_counter() - t
-                row = {"movement": movement, "seed": seed, "engine": name, "status": r.status,
+                row: dict[str, Any] = {"movement": movement, "seed": seed, "engine": name,
+                                       "status": r.status,
                        "seconds": round(dt, 3),
                        "cost_m": None if math.isnan(r.cost_m) else round(r.cost_m, 1),
                        "goals": len(r.goals), "variant": r.variant,
@@ -172,18 +173,19 @@ def run(args: argparse.Namespace) -> int:
     head = f"{'movement':<8} {'seed':>4} {'engine':<14} {'status':<10} {'time s':>8} {'again s':>8} " \
            f"{'cost m':>8} {'goals':>5} {'ref':>5} {'ref m':>8} {'ratio':>6}"
     print(head)
-    for r in rows:
-        def f(v: Any, w: int, fmt: str = "") -> str:
-            return f"{'-' if v is None else format(v, fmt):>{w}}"
-        print(f"{r['movement']:<8} {r['seed']:>4} {r['engine']:<14} {r['status']:<10} "
-              f"{f(r['seconds'], 8, '.2f')} {f(r.get('again_s'), 8, '.3f')} {f(r['cost_m'], 8, '.1f')} "
-              f"{r['goals']:>5} {r['reference'] or '-':>5} {f(r['ref_m'], 8, '.1f')} "
-              f"{f(r['ratio'], 6, '.3f')}")
+    def f(v: Any, w: int, fmt: str = "") -> str:
+        return f"{'-' if v is None else format(v, fmt):>{w}}"
+
+    for rec in rows:
+        print(f"{rec['movement']:<8} {rec['seed']:>4} {rec['engine']:<14} {rec['status']:<10} "
+              f"{f(rec['seconds'], 8, '.2f')} {f(rec.get('again_s'), 8, '.3f')} "
+              f"{f(rec['cost_m'], 8, '.1f')} {rec['goals']:>5} {rec['reference'] or '-':>5} "
+              f"{f(rec['ref_m'], 8, '.1f')} {f(rec['ratio'], 6, '.3f')}")
     if split:
         print("\nbridge, siw, seconds per episode (old: plain build + whole-problem validation; "
               "new: cached build + plan-object validation)")
         print(f"{'movement':<8} {'way':<4} {'build':>7} {'solve':>7} {'validate':>9} {'total':>7} valid")
-        for r in split:
-            print(f"{r['movement']:<8} {r['way']:<4} {r['build_s']:>7.3f} {r['solve_s']:>7.3f} "
-                  f"{r['validate_s']:>9.3f} {r['total_s']:>7.3f} {r['valid']}")
+        for sp in split:
+            print(f"{sp['movement']:<8} {sp['way']:<4} {sp['build_s']:>7.3f} {sp['solve_s']:>7.3f} "
+                  f"{sp['validate_s']:>9.3f} {sp['total_s']:>7.3f} {sp['valid']}")
     return 0

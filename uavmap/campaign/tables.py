@@ -452,10 +452,10 @@ def field_plots(spec: CampaignSpec) -> int:
     return (load_field(spec.field) if spec.field else paper_field()).n_plots
 
 
-def write_report(spec: CampaignSpec, records: Sequence[Record], out: str | Path, *,
-                 wall_s: float | None = None,
-                 flown: int | None = None, command: str | None = None, commit: str | None = None,
-                 figures: bool = True) -> dict[str, Any]:
+def write_campaign_report(spec: CampaignSpec, records: Sequence[Record], out: str | Path, *,
+                          wall_s: float | None = None,
+                          flown: int | None = None, command: str | None = None, commit: str | None = None,
+                          figures: bool = True) -> dict[str, Any]:
     """Write tables, CSVs, figures and ``summary.json`` from finished runs.
 
     Parameters

@@ -85,7 +85,7 @@ def _stop_at(text: str) -> float | None:
 
 def _run(args: argparse.Namespace) -> int:
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
-    from uavmap.campaign.tables import write_report
+    from uavmap.campaign.tables import write_campaign_report
 
     spec = CampaignSpec(
         models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(args.strategies),
@@ -97,8 +97,9 @@ def _run(args: argparse.Namespace) -> int:
     command = command_line(spec, args.out)
     outcome = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, force=args.force,
                            progress=None if args.quiet else sys.stderr, command=command)
-    report = write_report(spec, outcome.records, args.out, wall_s=outcome.wall_s, flown=outcome.flown,
-                          command=command, commit=git_commit(), figures=not args.no_figures)
+    report = write_campaign_report(spec, outcome.records, args.out, wall_s=outcome.wall_s,
+                                   flown=outcome.flown, command=command, commit=git_commit(),
+                                   figures=not args.no_figures)
     print(f"{len(outcome.records)} runs in {args.out} ({outcome.flown} flown now, {outcome.skipped} "
           f"already done)")
     print(report["text"], end="")

@@ -31,7 +31,7 @@ from uavmap.mission.config import MissionConfig, n_goals_for, obs_cost_for
 from uavmap.mission.journal import Journal, read_journal
 from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
-from uavmap.mission.strategies import Episode, Step, Strategy, strategy_class
+from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, strategy_class
 from uavmap.movement import plot_xy
 from uavmap.mrf import PairwiseMRF
 from uavmap.readwrite import load_model
@@ -55,7 +55,7 @@ def truth_map(mrf: PairwiseMRF, seed: int) -> np.ndarray:
 
 
 def make_strategy(config: MissionConfig, field: Field, obs_cost_m: float,
-                  planner: Any | None = None) -> Strategy:
+                  planner: EpisodePlanner | None = None) -> Strategy:
     """The strategy object a configuration names (:data:`~uavmap.mission.strategies.STRATEGIES`)."""
     return strategy_class(config.strategy).build(config, field, obs_cost_m, n_goals_for(config, field),
                                                  planner)
@@ -199,7 +199,7 @@ def _sha(a: np.ndarray) -> str:
 def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None = None,
                 sensor: Sensor | None = None, journal: str | Path | None = None,
                 progress: Callable[[MissionState], None] | None = None,
-                planner: Any | None = None, truth: np.ndarray | None = None,
+                planner: EpisodePlanner | None = None, truth: np.ndarray | None = None,
                 _resume: list[dict[str, Any]] | None = None) -> MissionResult:
     """Fly one mission and return its result.
 
@@ -333,7 +333,7 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
 def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
                    vehicle: Vehicle | None = None, sensor: Sensor | None = None,
                    progress: Callable[[MissionState], None] | None = None,
-                   planner: Any | None = None) -> MissionResult:
+                   planner: EpisodePlanner | None = None) -> MissionResult:
     """Finish a mission from its journal, appending to it.
 
     Parameters

@@ -26,7 +26,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import dataclass
 from dataclasses import field as dc_field
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
 
@@ -34,14 +34,22 @@ from uavmap.errors import InputError
 from uavmap.field import Field
 from uavmap.movement import plot_xy
 from uavmap.pddl.episode import EpisodeState
-from uavmap.planning.result import Step
+from uavmap.planning.result import PlanResult, Step
 
 if TYPE_CHECKING:
     from uavmap.mission.config import MissionConfig
     from uavmap.mission.state import MissionState
 
-__all__ = ["STRATEGIES", "Episode", "GreedyConstrainedStrategy", "GreedyStrategy", "PlanningStrategy",
-           "RandomStrategy", "StaticStrategy", "Step", "Strategy", "strategy_class"]
+__all__ = ["STRATEGIES", "Episode", "EpisodePlanner", "GreedyConstrainedStrategy", "GreedyStrategy",
+           "PlanningStrategy", "RandomStrategy", "StaticStrategy", "Step", "Strategy", "strategy_class"]
+
+
+class EpisodePlanner(Protocol):
+    """What the planning strategy needs of a planner (:class:`uavmap.planning.Planner` is one)."""
+
+    def plan(self, state: EpisodeState) -> PlanResult:
+        """Plan an episode; never raises for an engine failure (the result says what happened)."""
+        ...
 
 
 @dataclass
@@ -92,7 +100,7 @@ class Strategy(ABC):
 
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
-              planner: Any | None = None) -> Strategy:
+              planner: EpisodePlanner | None = None) -> Strategy:
         """The strategy a mission configuration asks for (``planner`` only matters to planning)."""
         return cls()
 
@@ -285,14 +293,14 @@ class PlanningStrategy(Strategy):
     coverage_rule = True
     uses_planner = True
 
-    def __init__(self, planner: Any, n_goals: int, threshold: float) -> None:
+    def __init__(self, planner: EpisodePlanner, n_goals: int, threshold: float) -> None:
         self.planner = planner
         self.n_goals = n_goals
         self.threshold = threshold
 
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
-              planner: Any | None = None) -> Strategy:
+              planner: EpisodePlanner | None = None) -> Strategy:
         """A planning strategy with ``planner``, or a :class:`~uavmap.planning.Planner` the config names."""
         if planner is None:
             from uavmap.planning.planner import Planner

@@ -9,6 +9,7 @@ builds the same problem the plain way; the tests check the two are equal.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -18,6 +19,8 @@ from uavmap.pddl.episode import EpisodeState
 from uavmap.pddl.writer import DM_PER_M, num, problem_text
 
 if TYPE_CHECKING:
+    from unified_planning.model import FNode, Object, Problem, ProblemKind, Type
+
     from uavmap.pddl.generator import ProblemGenerator
 
 
@@ -39,10 +42,10 @@ class ProblemBuilder:
         self._atoms: dict[tuple[str, tuple[int, ...]], Any] = {}
         self._consts: dict[tuple[type, Any], Any] = {}
         self._facts: dict[tuple[str, tuple[int, ...]], tuple[Any, Any]] = {}
-        self._kind: Any = None
+        self._kind: ProblemKind | None = None
 
     @property
-    def plot_type(self) -> Any:
+    def plot_type(self) -> Type:
         """The unified-planning type ``plot`` of the parsed domain."""
         return self.domain()["plot"]
 
@@ -76,7 +79,7 @@ class ProblemBuilder:
         """A metre value in the variant's unit: integer decimetres (cost) or exact metres (numeric)."""
         return int(round(metres * DM_PER_M)) if self.gen.variant == "cost" else Fraction(num(metres))
 
-    def empty(self, cls: Any = None) -> Any:
+    def empty(self, cls: type[Problem] | None = None) -> Problem:
         """A Problem with the domain's fluents (with defaults), actions and metric, and no objects."""
         from unified_planning.model import Problem
 
@@ -90,7 +93,7 @@ class ProblemBuilder:
             pb.add_quality_metric(m)
         return pb
 
-    def reference_problem(self, state: EpisodeState) -> Any:
+    def reference_problem(self, state: EpisodeState) -> Problem:
         """The episode's Problem built the plain way: every expression made anew, nothing cached.
 
         :meth:`problem` must return a problem equal to this one (same objects, initial values,
@@ -106,7 +109,7 @@ class ProblemBuilder:
         obj = {p: Object(self.gen.name(p), d["plot"], d["env"]) for p in objs}
         pb.add_objects(list(obj.values()))
 
-        def atom(name: str, *plots: int) -> Any:
+        def atom(name: str, *plots: int) -> FNode:
             return em.FluentExp(fl[name], [em.ObjectExp(obj[p]) for p in plots])
 
         for name, facts in self.gen.static(objs).items():
@@ -116,8 +119,8 @@ class ProblemBuilder:
         self._set_state(pb, state, objs, atom, lambda v: v)
         return pb
 
-    def _set_state(self, pb: Any, state: EpisodeState, objs: list[int], atom: Any,
-                   const: Any) -> None:
+    def _set_state(self, pb: Problem, state: EpisodeState, objs: list[int],
+                   atom: Callable[..., FNode], const: Callable[[Any], Any]) -> None:
         """Set the episode's part of the initial state, and its goals.
 
         Parameters
@@ -149,7 +152,7 @@ class ProblemBuilder:
             pb.add_goal(atom("covered", g))
 
     # ------------------------------------------------------------------ the fast path
-    def _object(self, plot: int) -> Any:
+    def _object(self, plot: int) -> Object:
         """The UP object of a plot, made once per mission (so that its expressions can be cached)."""
         o = self._objs.get(plot)
         if o is None:
@@ -159,7 +162,7 @@ class ProblemBuilder:
             o = self._objs[plot] = Object(self.gen.name(plot), d["plot"], d["env"])
         return o
 
-    def _object_exp(self, plot: int) -> Any:
+    def _object_exp(self, plot: int) -> FNode:
         """The FNode of a plot's object (cached: every new pair fact needs two)."""
         node = self._oexps.get(plot)
         if node is None:
@@ -167,7 +170,7 @@ class ProblemBuilder:
                 self._object(plot))
         return node
 
-    def _atom(self, name: str, *plots: int) -> Any:
+    def _atom(self, name: str, *plots: int) -> FNode:
         """The FNode ``(name p ...)``, made once per mission and re-used by every episode."""
         key = (name, plots)
         node = self._atoms.get(key)
@@ -178,7 +181,7 @@ class ProblemBuilder:
             self._atoms[key] = node
         return node
 
-    def _const(self, value: bool | int | Fraction) -> Any:
+    def _const(self, value: bool | int | Fraction) -> FNode:
         """The constant FNode of a value (cached: episodes repeat distances and flags)."""
         key = (type(value), value)
         node = self._consts.get(key)
@@ -187,7 +190,7 @@ class ProblemBuilder:
             self._consts[key] = node
         return node
 
-    def _statics(self, objs: list[int]) -> list[tuple[Any, Any]]:
+    def _statics(self, objs: list[int]) -> list[tuple[FNode, FNode]]:
         """``(fluent FNode, value FNode)`` of the static facts over ``objs``, from cached pairs.
 
         A fact depends only on its plots (and the field), so it is built once per mission and
@@ -205,14 +208,14 @@ class ProblemBuilder:
                 out.append(fact)
         return out
 
-    def _memo_kind(self, pb: Any) -> Any:
+    def _memo_kind(self, pb: Problem) -> Problem:
         """Give ``pb`` the kind every episode problem of this generator has (computed once)."""
         if self._kind is None:
             self._kind = pb.kind
         pb.memo_kind(self._kind)
         return pb
 
-    def problem(self, state: EpisodeState) -> Any:
+    def problem(self, state: EpisodeState) -> Problem:
         """The episode as a unified-planning ``Problem``, built from per-mission pieces.
 
         Objects, atoms, constants and static facts are made once per mission and re-used (grid: one
@@ -254,7 +257,7 @@ class ProblemBuilder:
 _EPISODE_CLASS: list[type] = []
 
 
-def episode_problem_class() -> type:
+def episode_problem_class() -> type[Problem]:
     """:class:`EpisodeProblem`, defined on first use (unified-planning is imported lazily)."""
     if not _EPISODE_CLASS:
         from unified_planning.model import Problem

@@ -28,7 +28,7 @@ Examples
 >>> st = EpisodeState(position=0, home=0, goals=[8, 2], observed=set(), budget_m=100.0)
 >>> print(gen.text(st).splitlines()[0])
 (define (problem uav-episode)
->>> len(gen.problem(st).objects(gen.plot_type))
+>>> len(list(gen.problem(st).objects(gen.plot_type)))
 3
 """
 
@@ -37,7 +37,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field
@@ -46,6 +46,9 @@ from uavmap.pddl.builder import ProblemBuilder
 from uavmap.pddl.domain import check_generator_needs, default_domain, domain_info
 from uavmap.pddl.episode import EpisodeState
 from uavmap.pddl.writer import problem_text
+
+if TYPE_CHECKING:
+    from unified_planning.model import Problem, Type
 
 __all__ = ["EpisodeState", "Facts", "ProblemGenerator"]
 
@@ -175,14 +178,14 @@ class ProblemGenerator:
 
     # ------------------------------------------------------------------ unified-planning
     @property
-    def plot_type(self) -> Any:
+    def plot_type(self) -> Type:
         """The unified-planning type ``plot`` of the parsed domain."""
         return self.up.plot_type
 
-    def problem(self, state: EpisodeState) -> Any:
+    def problem(self, state: EpisodeState) -> Problem:
         """The episode as a unified-planning ``Problem`` (:meth:`ProblemBuilder.problem`)."""
         return self.up.problem(state)
 
-    def reference_problem(self, state: EpisodeState) -> Any:
+    def reference_problem(self, state: EpisodeState) -> Problem:
         """The same problem built the plain way (:meth:`ProblemBuilder.reference_problem`)."""
         return self.up.reference_problem(state)

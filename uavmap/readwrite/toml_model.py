@@ -147,7 +147,7 @@ def model_to_toml(mrf: PairwiseMRF) -> str:
     """A TOML text (``[field]`` + ``[model]``) that :func:`model_from_toml` reads back.
 
     Needs a field whose edges carry at most two distinct tables, one per axis, and a shared unary
-    (the case of every preset); other models are better written as UAI (:mod:`uavmap.uai`).
+    (the case of every preset); other models are better written as UAI (:mod:`uavmap.readwrite.uai`).
     """
     if mrf.field is None:
         raise InputError("a model without a field cannot be written as TOML; write UAI instead")

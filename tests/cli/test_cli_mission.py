@@ -21,6 +21,7 @@ def run_cli(*args: str, timeout: float = 120) -> subprocess.CompletedProcess[str
     return subprocess.run([*UAVMAP, *args], capture_output=True, text=True, timeout=timeout)
 
 
+@pytest.mark.slow
 def test_report_files_and_json(small_field: Path, tmp_path: Path) -> None:
     out = tmp_path / "out"
     p = run_cli("mission", "--field", str(small_field), "--budget", "200", "--out", str(out), "--json")
@@ -39,6 +40,7 @@ def test_report_files_and_json(small_field: Path, tmp_path: Path) -> None:
     assert read_journal(out / "journal.jsonl")[-1]["event"] == "end"
 
 
+@pytest.mark.slow
 def test_kill_and_resume_gives_same_observations(small_field: Path, tmp_path: Path) -> None:
     common = ["mission", "--field", str(small_field), "--budget", "300", "--seed", "3", "--json",
               "--quiet"]
@@ -98,6 +100,7 @@ def test_journal_of_other_model_refused_untouched(small_field: Path, tmp_path: P
     assert journal.read_bytes() == before
 
 
+@pytest.mark.slow
 def test_truncated_journal_line_is_tolerated(small_field: Path, tmp_path: Path) -> None:
     journal = tmp_path / "j.jsonl"
     p = run_cli("mission", "--field", str(small_field), "--budget", "300", "--journal", str(journal))
@@ -109,6 +112,7 @@ def test_truncated_journal_line_is_tolerated(small_field: Path, tmp_path: Path) 
     assert p.returncode == 0, p.stderr
 
 
+@pytest.mark.slow
 def test_rerun_keeps_a_finished_journal_and_refuses_an_unfinished_one(small_field: Path,
                                                                        tmp_path: Path) -> None:
     out = tmp_path / "out"

@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import unified_planning.shortcuts as ups
+from helpers import ROOT
+from helpers.siw_instances import DATA, instance, problem_text, random_instance, up_problem
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.engines.plan_validator import SequentialPlanValidator
 from unified_planning.io import PDDLReader
@@ -18,10 +20,6 @@ import planners
 from planners.grounding import TaskCache, ground
 from planners.search import solve
 
-sys.path.insert(0, str(Path(__file__).parent))
-from siw_instances import DATA, instance, problem_text, random_instance, up_problem  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[1]
 NUMERIC = DATA / "uav_numeric_domain.pddl"
 ups.get_environment().credits_stream = None
 
@@ -136,6 +134,7 @@ def _plan_metres(inst: dict, plan) -> float:
     return total
 
 
+@pytest.mark.slow
 def test_siw_solves_whenever_symk_proves_a_plan():
     """SymK (optimal, cost variant with a return-home goal) proves a plan exists -> SIW finds one.
 

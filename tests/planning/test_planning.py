@@ -187,6 +187,7 @@ def test_planner_uses_an_edited_domain(tmp_path):
 
 
 # ------------------------------------------------------------------ SIW against SymK
+@pytest.mark.slow
 @pytest.mark.skipif("siw" not in ENGINES or "symk" not in ENGINES, reason="needs siw and symk")
 def test_siw_finds_a_plan_whenever_symk_proves_one_exists():
     rng = np.random.default_rng(3)

@@ -15,8 +15,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from campaign_fake import failing_runner, fake_runner
-from conftest import write_field
+from helpers import ROOT
+from helpers.campaign_fake import failing_runner, fake_runner
+from helpers.fields import write_field
 
 from uavmap.campaign import (
     CampaignSpec,
@@ -28,11 +29,10 @@ from uavmap.campaign import (
     run_campaign,
 )
 from uavmap.campaign.paper_results import paper_tables, paper_value
-from uavmap.campaign.tables import checkpoint_means, group_records, write_report
+from uavmap.campaign.tables import checkpoint_means, group_records, write_campaign_report
 from uavmap.cli import main
 from uavmap.errors import InputError
 
-ROOT = Path(__file__).resolve().parent.parent
 PAPER = Path("/work/shared/paper/albore2015-online-replanning-uav-crop-mapping.txt")
 ALL = ["planning", "greedy", "greedy-constrained", "static", "random"]
 
@@ -157,7 +157,7 @@ def test_progress_line_shows_done_rate_and_time_left():
 def test_report_from_fake_runs_matches_records(tmp_path):
     spec = CampaignSpec(models=("M1",), fields=3, strategies=("planning", "greedy"), field=None)
     out = run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None)
-    rep = write_report(spec, out.records, tmp_path, figures=False)
+    rep = write_campaign_report(spec, out.records, tmp_path, figures=False)
     text = (tmp_path / "table_M1.md").read_text()
     g = [g for g in group_records(spec, out.records) if g.label == "greedy"][0]
     m = checkpoint_means(g, 10)
@@ -185,6 +185,7 @@ def _records(out: Path) -> list[dict]:
     return [json.loads(line) for line in _lines(out / "runs.jsonl")]
 
 
+@pytest.mark.slow
 def test_small_campaign_writes_tables_csv_and_figures_that_match_the_runs(small_campaign):
     out = small_campaign["out"]
     recs = _records(out)
@@ -219,6 +220,7 @@ def test_small_campaign_writes_tables_csv_and_figures_that_match_the_runs(small_
     assert {(s["model"], s["strategy"]) for s in summary} == {(m, s) for m in ("M1", "M2") for s in ALL}
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_gives_the_same_results(small_campaign, tmp_path):
     distributed = pytest.importorskip("distributed")
     out = tmp_path / "dask"
@@ -239,6 +241,7 @@ def test_dask_local_cluster_gives_the_same_results(small_campaign, tmp_path):
     assert table(out) == table(small_campaign["out"])
 
 
+@pytest.mark.slow
 def test_killed_campaign_resumes_with_only_the_missing_runs(tmp_path):
     field = write_field(tmp_path, 8, 6)
     out = tmp_path / "out"
@@ -278,6 +281,7 @@ def test_bad_arguments_one_line_exit_2(tmp_path, extra, message):
     assert len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
 
 
+@pytest.mark.slow
 def test_unreachable_scheduler_is_a_quick_one_line_error(tmp_path):
     t0 = time.perf_counter()
     with pytest.raises(InputError, match="cannot reach Dask scheduler at tcp://127.0.0.1:9"):
@@ -308,6 +312,7 @@ GREEDY_TOLERANCE = 0.12
 """Observed |ours - paper| on CES and eps_A/N of the greedy M1 column, 2 fields: see README Results."""
 
 
+@pytest.mark.slow
 def test_greedy_on_m1_lands_near_the_papers_greedy_column(tmp_path):
     spec = CampaignSpec(models=("M1",), fields=GREEDY_FIELDS, seed=0, strategies=("greedy",), stop_at=0.3)
     out = run_campaign(spec, tmp_path, workers=2, progress=None)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-DATA = Path(__file__).parent / "data" / "siw"
+DATA = Path(__file__).resolve().parents[1] / "data" / "siw"
 SIDE = 3.0
 
 

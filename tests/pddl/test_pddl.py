@@ -3,15 +3,14 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import pytest
+from helpers import DATA
 
 from uavmap.errors import InputError
 from uavmap.field import Field, paper_field
 from uavmap.pddl import EpisodeState, ProblemGenerator, domain_info
 
-DATA = Path(__file__).parent / "data"
 CASES = [(m, v) for m in ("grid", "direct") for v in ("numeric", "cost")]
 
 

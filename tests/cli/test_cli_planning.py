@@ -5,14 +5,12 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from helpers import DATA, ROOT
 
 from uavmap.cli import main
 
-ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT / "tests" / "data"
 NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
 
 

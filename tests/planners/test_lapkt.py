@@ -3,17 +3,17 @@
 from __future__ import annotations
 
 import importlib.util
-from pathlib import Path
 
 import pytest
 import unified_planning.shortcuts as ups
+from helpers import DATA as TEST_DATA
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.engines.plan_validator import SequentialPlanValidator
 from unified_planning.io import PDDLReader
 
 import planners  # noqa: F401  (registers the engines)
 
-DATA = Path(__file__).parent / "data" / "siw"
+DATA = TEST_DATA / "siw"
 pytestmark = pytest.mark.skipif(importlib.util.find_spec("lapkt") is None, reason="lapkt not installed")
 ups.get_environment().credits_stream = None
 

@@ -1,0 +1,51 @@
+"""The compiled-kernel switch: numba when it is there (and wanted), plain numpy otherwise.
+
+The belief, gain and sampling kernels are written once as numba functions; without numba (or with
+``UAVMAP_ENGINE=numpy``) :func:`njit` is the identity, so the same code runs as Python, and the
+numpy paths give the same answers.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from typing import Any
+
+from uavmap.errors import InputError
+
+try:  # numba is a dependency, but the numpy path must keep working without it
+    if os.environ.get("UAVMAP_ENGINE", "").lower() == "numpy":
+        raise ImportError
+    from numba import njit
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised by UAVMAP_ENGINE=numpy in CI only
+    HAVE_NUMBA = False
+
+    def njit(*args: Any, **kwargs: Any) -> Callable[..., Any]:  # type: ignore[no-redef]
+        """Identity stand-in so kernels stay importable (and run as Python) without numba."""
+        if args and callable(args[0]):
+            return args[0]  # type: ignore[no-any-return]
+        return lambda f: f
+
+
+ENGINES = ("numba", "numpy")
+"""The kernel engines (``auto`` picks numba when installed)."""
+
+
+def check_engine(engine: str) -> str:
+    """The engine to run: ``auto`` resolved, an unknown or uninstalled one refused.
+
+    Raises
+    ------
+    InputError
+        For an engine not in :data:`ENGINES` (or ``numba`` without numba).
+    """
+    if engine == "auto":
+        return "numba" if HAVE_NUMBA else "numpy"
+    if engine not in ENGINES:
+        raise InputError(f"unknown LBP engine {engine!r} (known: auto, {', '.join(ENGINES)})",
+                         field="engine")
+    if engine == "numba" and not HAVE_NUMBA:
+        raise InputError("the numba engine needs numba installed", field="engine")
+    return engine
