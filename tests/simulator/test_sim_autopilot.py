@@ -13,7 +13,7 @@ from sims import MavlinkSim, SimConfig
 from uavmap.vehicle.ardupilot import GUIDED, LAND, RTL
 
 M = mavutil.mavlink
-pytestmark = pytest.mark.timeout(60)
+pytestmark = [pytest.mark.sitl, pytest.mark.timeout(60)]
 
 
 def make_sim(**kw: Any) -> MavlinkSim:

@@ -14,7 +14,7 @@ import pytest
 from sims import MavlinkSim, SimConfig
 from uavmap.vehicle.ardupilot import GUIDED
 
-pytestmark = pytest.mark.timeout(60)
+pytestmark = [pytest.mark.sitl, pytest.mark.timeout(60)]
 
 
 def make_sim(speedup: float) -> MavlinkSim:
