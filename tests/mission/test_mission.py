@@ -84,16 +84,12 @@ def test_journal_lines_are_json_and_complete(small_field: Path, tmp_path: Path) 
 def test_real_bridge_with_failing_engine_falls_back_in_mission(engine: str, small_field: Path,
                                                               tmp_path: Path) -> None:
     """An engine that raises or times out inside the real bridge: the mission flies on greedily."""
-    from test_planning import CrashEngine  # noqa: F401 - the module registers the fake engines
-    from unified_planning.shortcuts import get_environment
+    from helpers.fake_engines import register_fake_engines
 
     from uavmap.field import load_field
     from uavmap.planning import Planner
 
-    factory = get_environment().factory
-    for name, cls in (("test-crash", "CrashEngine"), ("test-slow", "SlowEngine")):
-        if name not in factory.engines:
-            factory.add_engine(name, "test_planning", cls)
+    register_fake_engines()
     field = load_field(small_field)
     planner = Planner(field, engine=engine, fallbacks=(), timeout_s=1.0)
     journal = tmp_path / "j.jsonl"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import shutil
-import sys
 
 import numpy as np
 import pytest
@@ -64,74 +63,11 @@ def test_over_budget_drops_the_lowest_gain_goal():
 
 
 # ------------------------------------------------------------------ failing engines
-from unified_planning.engines import Engine, PlanGenerationResult, PlanGenerationResultStatus  # noqa: E402
-from unified_planning.engines.mixins import OneshotPlannerMixin  # noqa: E402
-from unified_planning.model import ProblemKind  # noqa: E402
-
-
-def _everything() -> ProblemKind:
-    from unified_planning.engines.pddl_planner import PDDLPlanner  # noqa: F401
-    from up_enhsp.enhsp_planner import ENHSPEngine
-
-    return ENHSPEngine.supported_kind()
-
-
-class CrashEngine(Engine, OneshotPlannerMixin):
-    """An engine that raises."""
-
-    @property
-    def name(self) -> str:
-        return "crash"
-
-    @staticmethod
-    def supported_kind() -> ProblemKind:
-        return _everything()
-
-    @staticmethod
-    def supports(kind) -> bool:
-        return kind <= CrashEngine.supported_kind()
-
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        raise RuntimeError("segfault, or so")
-
-
-class SlowEngine(CrashEngine):
-    """An engine that gives up at its time limit."""
-
-    @property
-    def name(self) -> str:
-        return "slow"
-
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        return PlanGenerationResult(PlanGenerationResultStatus.TIMEOUT, None, self.name)
-
-
-try:
-    from up_enhsp.enhsp_planner import ENHSPEngine
-except ImportError:  # pragma: no cover
-    ENHSPEngine = object  # type: ignore[misc,assignment]
-
-
-class DyingPDDLEngine(ENHSPEngine):  # type: ignore[misc,valid-type]
-    """A PDDL-file engine whose process exits with an error."""
-
-    @property
-    def name(self) -> str:
-        return "dying"
-
-    def _get_cmd(self, domain_filename, problem_filename, plan_filename):
-        return [sys.executable, "-c", "import sys; sys.stderr.write('boom'); sys.exit(3)"]
-
-
 @pytest.fixture(scope="module")
 def fake_engines():
-    from unified_planning.shortcuts import get_environment
+    from helpers.fake_engines import register_fake_engines
 
-    f = get_environment().factory
-    for name, cls in (("test-crash", "CrashEngine"), ("test-slow", "SlowEngine"),
-                      ("test-dying", "DyingPDDLEngine")):
-        if name not in f.engines:
-            f.add_engine(name, __name__, cls)
+    register_fake_engines()
 
 
 @pytest.mark.parametrize("name,status", [("test-crash", "error"), ("test-slow", "timeout"),
