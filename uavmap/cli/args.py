@@ -147,8 +147,10 @@ CONNECTION_SCHEMES = ("tcp", "tcpin", "udp", "udpin", "udpout", "udpbcast")
 
 
 def connection(text: str) -> str:
-    """A MAVLink connection string: ``SCHEME:HOST:PORT`` (pymavlink's), or a serial device path."""
-    if text.startswith(("/dev/", "COM")) or text in ("kinematic",):
+    """A vehicle to connect to: ``SCHEME:HOST:PORT`` (pymavlink's), a serial device, ``sitl`` or
+    ``ardupilot[:I]`` (see :func:`uavmap.vehicle.open_vehicle`)."""
+    if text.startswith(("/dev/", "COM")) or text in ("kinematic", "sitl") \
+            or re.fullmatch(r"ardupilot(:\d{1,3})?", text):
         return text
     scheme, sep, rest = text.partition(":")
     if not sep or scheme.lower() not in CONNECTION_SCHEMES:

@@ -11,6 +11,7 @@ import time
 from typing import Any
 
 from uavmap.cli import args as argtypes
+from uavmap.cli.flight_log import FlightLog
 from uavmap.errors import InputError
 
 
@@ -53,6 +54,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--speedup", type=argtypes.speedup, default=None,
                    help="simulator speed-up with --start-sitl (default 20)")
     p.add_argument("--signing-key", default=None, help="MAVLink2 signing passphrase")
+    p.add_argument("--arm-timeout", type=argtypes.positive, default=None, metavar="S",
+                   help="MAVLink: give up arming after S s of refusals (default 120; ArduPilot refuses "
+                        "for 30-40 s after boot)")
+    p.add_argument("--battery-m", type=argtypes.positive, default=None, metavar="M",
+                   help="MAVLink: battery capacity in metres of flight (default: from the autopilot)")
+    p.add_argument("--take-over", action="store_true",
+                   help="MAVLink: fly a vehicle that is already armed when we connect")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=run)
@@ -110,7 +118,10 @@ def check_vehicle_args(args: argparse.Namespace) -> None:
     if args.vehicle == "kinematic":
         argtypes.refuse_unused({"--connect": args.connect is not None, "--start-sitl": args.start_sitl,
                                 "--speedup": args.speedup is not None,
-                                "--signing-key": args.signing_key is not None}, "--vehicle mavlink")
+                                "--signing-key": args.signing_key is not None,
+                                "--arm-timeout": args.arm_timeout is not None,
+                                "--battery-m": args.battery_m is not None,
+                                "--take-over": args.take_over}, "--vehicle mavlink")
     else:
         argtypes.refuse_unused({"--realtime": args.realtime is not None}, "--vehicle kinematic")
         if args.start_sitl:
@@ -163,21 +174,28 @@ class Progress:
             sys.stderr.write("\n")
 
 
-def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
-    """The vehicle to fly (and a simulator process to stop afterwards, if we started one)."""
+def vehicle_spec(args: argparse.Namespace) -> str:
+    """The :func:`~uavmap.vehicle.open_vehicle` string the vehicle options name."""
     if args.vehicle == "kinematic":
-        if args.realtime:
-            from sims.kinematic import KinematicVehicle
-            from uavmap.mission import load_mission_model
+        return "kinematic"
+    return "sitl" if args.start_sitl else (args.connect or "tcp:127.0.0.1:5760")
 
-            return KinematicVehicle(load_mission_model(config)[0], realtime=args.realtime), None
-        return None, None
-    from uavmap.mavlink_vehicle import open_vehicle
+
+def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
+    """The vehicle to fly; None for the executor's default (the instant kinematic sim)."""
+    spec = vehicle_spec(args)
+    if spec == "kinematic" and not args.realtime:
+        return None
     from uavmap.mission import load_mission_model
+    from uavmap.vehicle import open_vehicle
 
     field, _ = load_mission_model(config)
-    return open_vehicle(field, args.connect or "tcp:127.0.0.1:5760", start_sitl=args.start_sitl,
-                        speedup=20.0 if args.speedup is None else args.speedup, signing_key=args.signing_key)
+    if spec == "kinematic":
+        return open_vehicle(spec, field=field, realtime=args.realtime)
+    return open_vehicle(spec, field=field, speedup=20.0 if args.speedup is None else args.speedup,
+                        signing_key=args.signing_key,
+                        arm_timeout_s=120.0 if args.arm_timeout is None else args.arm_timeout,
+                        battery_capacity_m=args.battery_m, take_over=args.take_over, log=log)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -205,16 +223,23 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("the journal is in use by another running uavmap mission; wait for it to "
                              "end or choose another --out/--journal", journal)
     progress = Progress(not (args.quiet or args.json))
-    vehicle, sitl = _vehicle(args, config)
+    flight_log = FlightLog(args.resume or journal, echo=not args.quiet)
+    vehicle = _vehicle(args, config, flight_log)
+    hook: Any = progress
+    if args.vehicle == "mavlink":
+        def hook(m: Any) -> None:
+            progress(m)
+            flight_log.observed(m)
     try:
         if args.resume:
-            result = resume_mission(args.resume, vehicle=vehicle, progress=progress)
+            result = resume_mission(args.resume, vehicle=vehicle, progress=hook)
         else:
-            result = run_mission(config, vehicle=vehicle, journal=journal, progress=progress)
+            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook)
     finally:
         progress.close()
-        if sitl is not None:
-            sitl.stop()
+        if vehicle is not None:  # already closed by the mission, unless it failed before flying
+            vehicle.close()
+        flight_log.close()
     if args.out:
         write_report(result, args.out)
     if args.json:

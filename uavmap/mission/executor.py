@@ -31,7 +31,7 @@ from uavmap.mission.config import MissionConfig, n_goals_for, obs_cost_for
 from uavmap.mission.journal import Journal, read_journal_lines
 from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
-from uavmap.mission.strategies import Episode, Step, Strategy, strategy_class
+from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, strategy_class
 from uavmap.movement import plot_xy
 from uavmap.mrf import PairwiseMRF
 from uavmap.readwrite import load_model
@@ -55,7 +55,7 @@ def truth_map(mrf: PairwiseMRF, seed: int) -> np.ndarray:
 
 
 def make_strategy(config: MissionConfig, field: Field, obs_cost_m: float,
-                  planner: Any | None = None) -> Strategy:
+                  planner: EpisodePlanner | None = None) -> Strategy:
     """The strategy object a configuration names (:data:`~uavmap.mission.strategies.STRATEGIES`)."""
     return strategy_class(config.strategy).build(config, field, obs_cost_m, n_goals_for(config, field),
                                                  planner)
@@ -204,7 +204,7 @@ def _sha(a: np.ndarray) -> str:
 def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None = None,
                 sensor: Sensor | None = None, journal: str | Path | None = None,
                 progress: Callable[[MissionState], None] | None = None,
-                planner: Any | None = None, truth: np.ndarray | None = None,
+                planner: EpisodePlanner | None = None, truth: np.ndarray | None = None,
                 _resume: list[tuple[int, dict[str, Any]]] | None = None) -> MissionResult:
     """Fly one mission and return its result.
 
@@ -213,7 +213,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     config : MissionConfig, optional
         The mission (default: the paper's M1 field, seed 0, planning with SIW, 4500 m).
     vehicle : Vehicle, optional
-        What flies (default: a :class:`sims.kinematic.KinematicVehicle`).
+        What flies (default: a :class:`uavmap.vehicle.KinematicVehicle`).
     sensor : Sensor, optional
         What observes (default: a semantic camera on the ground-truth map).
     journal : path, optional
@@ -232,11 +232,11 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     obs_cost = obs_cost_for(config, field)
     truth = truth_map(mrf, config.seed) if truth is None else np.asarray(truth, dtype=np.int64)
     if vehicle is None:
-        from sims.kinematic import KinematicVehicle
+        from uavmap.vehicle import KinematicVehicle
 
         vehicle = KinematicVehicle(field)
     if sensor is None:
-        from sims.camera import SemanticCamera
+        from uavmap.vehicle import SemanticCamera
 
         sensor = SemanticCamera(field, truth)
     strategy = make_strategy(config, field, obs_cost, planner)
@@ -387,7 +387,7 @@ def _replay_event(state: MissionState, ex: Executor, e: dict[str, Any], episode:
 def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
                    vehicle: Vehicle | None = None, sensor: Sensor | None = None,
                    progress: Callable[[MissionState], None] | None = None,
-                   planner: Any | None = None) -> MissionResult:
+                   planner: EpisodePlanner | None = None) -> MissionResult:
     """Finish a mission from its journal, appending to it.
 
     Parameters
@@ -400,10 +400,10 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
     """
     numbered = read_journal_lines(journal)
     start_line, start = numbered[0]
-    last_line, last = numbered[-1]
-    if last["event"] == "end":
+    ended = next((n for n, e in numbered if e["event"] == "end"), None)
+    if ended is not None:
         raise InputError("this mission already ended; nothing to resume (the journal is left as it is)",
-                         journal, last_line)
+                         journal, ended)
     config = MissionConfig.from_json(start["config"], str(journal), start_line)
     for key, want in (expect or {}).items():
         if want is not None and getattr(config, key) != want:

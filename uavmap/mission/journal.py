@@ -60,11 +60,22 @@ class Journal:
         self.t0 = time.monotonic()
         self.seq = _next_seq(self.path)
         self._tail_checked = False
+        _WRITERS[_key(self.path)] = self
+
+    @classmethod
+    def attach(cls, path: str | Path) -> tuple[Journal, bool]:
+        """The writer of ``path``: this process's open one if there is one (``owned`` false: do not
+        close it), else a new appending one (``owned`` true). Two writers of one file in one process
+        would number events twice and fight over the lock."""
+        open_one = _WRITERS.get(_key(Path(path)))
+        if open_one is not None:
+            return open_one, False
+        return cls(path), True
 
     def _keep_finished(self) -> IO[str]:
         """Move a finished journal aside (under our lock) and lock a new empty one in its place."""
         try:
-            finished = read_journal(self.path)[-1]["event"] == "end"
+            finished = any(e["event"] == "end" for e in read_journal(self.path))
         except InputError:
             finished = False
         if not finished:
@@ -90,8 +101,15 @@ class Journal:
             os.fsync(self._file.fileno())
         self.seq += 1
 
+    @property
+    def closed(self) -> bool:
+        """Whether :meth:`close` was called."""
+        return self._file.closed
+
     def close(self) -> None:
         """Close the file and release the lock; later writes are an error."""
+        if _WRITERS.get(_key(self.path)) is self:
+            del _WRITERS[_key(self.path)]
         self._file.close()
 
     def __enter__(self) -> Journal:
@@ -99,6 +117,14 @@ class Journal:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+_WRITERS: dict[str, Journal] = {}
+"""The journals this process has open, by resolved path (see :meth:`Journal.attach`)."""
+
+
+def _key(path: Path) -> str:
+    return str(path.resolve())
 
 
 def _open_locked(path: Path) -> IO[str]:
