@@ -77,10 +77,11 @@ def read_text(path: str | Path, what: str = "") -> str:
     >>> import tempfile, os
     >>> p = os.path.join(tempfile.mkdtemp(), "x.toml")
     >>> _ = open(p, "wb").write(b"a = 1\\n\\xff\\n")
-    >>> read_text(p, "field TOML")
-    Traceback (most recent call last):
-    ...
-    uavmap.errors.InputError: ...x.toml:2: not a field TOML: byte 0xff is not UTF-8 text
+    >>> try:
+    ...     read_text(p, "field TOML")
+    ... except InputError as e:
+    ...     print(e.line, e.message)
+    2 not a field TOML: byte 0xff is not UTF-8 text
     """
     p = Path(path)
     noun = f"{what} " if what else ""
