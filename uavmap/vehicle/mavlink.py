@@ -295,7 +295,8 @@ class MavlinkVehicle(Vehicle):
         self.reconnects += 1
         self.log("link", f"link back after reconnect #{self.reconnects}")
         self._request_streams()
-        self._wait(lambda: self._xy is not None, 5.0, "no position after reconnecting")
+        state = self._link.state  # fresh: whether it still flies is told by this link, not the last one
+        self._wait(lambda: state.lat is not None, 5.0, "no position after reconnecting")
         self._get_airborne()
 
     def _with_link(self, fn: Callable[[], Any]) -> Any:
