@@ -1,20 +1,26 @@
-"""What a mission leaves behind for people: a summary, pictures and a GIS layer.
+"""What a mission leaves behind for people: a summary, pictures, a GIS layer and a one-page report.
 
 ``write_report(result, out_dir)`` writes
 
 - ``summary.json``: the ``--json`` summary (metrics, checkpoints, timings, trace);
-- ``maps.png``: true map, estimated (MPM) map and its uncertainty, side by side;
-- ``flight.png``: the flight path with observation sites over the estimated map (the paper's Fig. 5:
-  the square is take-off, circles are observations, the stroke darkens as the mission advances);
-- ``quality.png``: CES and eps_A/N against distance flown, budget marked;
-- ``estimate.geojson``: one polygon per plot with its class and probability, when the field is
-  geo-referenced.
+- ``maps.png``: true map, estimated (MPM) map and its uncertainty, side by side, with one colour step
+  per abundance class and the observed plots marked;
+- ``flight.png``: the flight over the estimated map (the paper's Fig. 5): the path coloured by flight
+  order, where each planning episode began (and which ones a surprise triggered), the way home;
+- ``quality.png``: CES and eps_A/N against the energy spent, each on its own axis, the budget shaded
+  as in the campaign figure and the end of the mission marked;
+- ``estimate.geojson``: one polygon per plot with its class, probability, uncertainty and whether it
+  was observed (RFC 7946), when the field is geo-referenced;
+- ``report.html``: one page with the figures, the summary, the time split and the journal's events;
+  it references the PNGs beside it and needs no server.
 """
 
 from __future__ import annotations
 
+import html
 import json
 import math
+from collections import Counter
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -24,6 +30,19 @@ if TYPE_CHECKING:
     from uavmap.mission import MissionResult
 
 CLASS_CMAP = "YlGn"
+"""Colour map of the abundance classes (light = few weeds, dark green = many)."""
+
+UNCERTAINTY_CMAP = "magma_r"
+FLIGHT_CMAP = "plasma"
+FLIGHT_CMAP_RANGE = (0.0, 0.82)
+"""Part of :data:`FLIGHT_CMAP` used for the flight order (its last yellows vanish on light plots)."""
+BUDGET_SHADE = "0.88"
+"""Grey of the ``[0, budget]`` band, the same as the campaign's quality-vs-distance figure."""
+
+GEOJSON_DECIMALS = 7
+"""Decimals of the GeoJSON coordinates: 1e-7 degree is about 1 cm, well below a 3 m plot."""
+
+DPI = 110
 
 
 def _pyplot() -> Any:
@@ -35,128 +54,469 @@ def _pyplot() -> Any:
     return plt
 
 
-def _show_map(ax: Any, field: Any, values: np.ndarray, title: str, cmap: str, vmin: float,
-              vmax: float) -> Any:
-    """Draw per-plot values on their lattice cells, gaps blank."""
+def counts_replans(strategy: str) -> bool:
+    """Whether a strategy's episodes are the paper's "replans" (greedy ones decide step by step)."""
+    try:
+        from uavmap.mission.strategies import strategy_class  # type: ignore[import-not-found]
+    except ImportError:
+        return strategy == "planning"
+    return bool(strategy_class(strategy).counts_replans)
+
+
+def replans_text(result: MissionResult, replans: int | None = None) -> str:
+    """The replan count as the tables print it: ``-`` for strategies that do not plan episodes."""
+    if not counts_replans(result.config.strategy):
+        return "-"
+    return str(result.replans if replans is None else replans)
+
+
+def budget_text(budget_m: float) -> str:
+    """``4500 m``, or ``no budget`` for an infinite one."""
+    return f"{budget_m:g} m" if math.isfinite(budget_m) else "no budget"
+
+
+def _of_budget(budget_m: float) -> str:
+    """`` of 4500 m`` after a distance, or `` (no budget)``."""
+    return f" of {budget_m:g} m" if math.isfinite(budget_m) else " (no budget)"
+
+
+def mission_title(result: MissionResult) -> str:
+    """One line naming the mission and its outcome, for figure titles and the report page."""
+    r = result
+    planner = f" ({r.config.planner})" if counts_replans(r.config.strategy) else ""
+    return (f"{r.model_name}, seed {r.config.seed}, {r.config.strategy}{planner}: "
+            f"{len(r.observed)} of {r.field.n_plots} plots sampled ({100 * r.sampled:.1f} %), "
+            f"CES {r.ces:.3f}")
+
+
+def class_labels(k: int) -> list[str]:
+    """Colour-bar labels of ``k`` abundance classes, the ends named."""
+    if k == 1:
+        return ["0"]
+    return [f"{c} (fewest)" if c == 0 else f"{c} (most)" if c == k - 1 else str(c) for c in range(k)]
+
+
+def _class_style(plt: Any, k: int) -> tuple[Any, Any]:
+    """A ``k``-step colour map and the norm that puts class ``c`` in the middle of step ``c``."""
+    from matplotlib.colors import BoundaryNorm
+
+    cmap = plt.get_cmap(CLASS_CMAP, k)
+    return cmap, BoundaryNorm(np.arange(k + 1) - 0.5, k)
+
+
+def _class_colorbar(fig: Any, image: Any, ax: Any, k: int, label: str) -> Any:
+    """A discrete colour bar, one labelled step per class."""
+    cb = fig.colorbar(image, ax=ax, ticks=range(k), shrink=0.9, pad=0.02)
+    cb.ax.set_yticklabels(class_labels(k))
+    cb.ax.set_title(label, fontsize=9, loc="left")
+    cb.ax.tick_params(length=0)
+    return cb
+
+
+def _show(ax: Any, field: Any, values: np.ndarray, title: str, **style: Any) -> Any:
+    """Draw per-plot values on their lattice cells (gaps blank), axes in metres."""
     grid = field.to_grid(np.asarray(values, dtype=float))
     s = field.plot_size
-    im = ax.imshow(np.ma.masked_invalid(grid), origin="lower", cmap=cmap, vmin=vmin, vmax=vmax,
-                   extent=(0, field.width * s, 0, field.height * s), interpolation="nearest")
+    im = ax.imshow(np.ma.masked_invalid(grid), origin="lower",
+                   extent=(0, field.width * s, 0, field.height * s), interpolation="nearest", **style)
     ax.set_title(title, fontsize=10)
     ax.set_xlabel("x (m)")
     ax.set_aspect("equal")
     return im
 
 
+def _panel_size(field: Any, width_in: float) -> float:
+    """Height in inches of a map panel ``width_in`` wide, from the field's aspect ratio."""
+    return width_in * field.height / max(field.width, 1)
+
+
+def _observed_xy(result: MissionResult) -> np.ndarray:
+    if not result.observed:
+        return np.zeros((0, 2))
+    return result.field.centers[np.array(result.observed, dtype=np.int64)]
+
+
 def plot_maps(result: MissionResult, path: Path) -> Path:
-    """True map, estimated map and uncertainty (1 - max marginal) side by side."""
+    """True map, estimated map and uncertainty side by side; observed plots marked."""
     plt = _pyplot()
-    k = result.marginals.shape[1]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), constrained_layout=True)
-    _show_map(axes[0], result.field, result.truth, "true map", CLASS_CMAP, 0, k - 1)
-    im = _show_map(axes[1], result.field, result.estimate,
-                   f"estimated map (MPM), CES {result.ces:.2f}", CLASS_CMAP, 0, k - 1)
-    fig.colorbar(im, ax=axes[:2], shrink=0.8, label="abundance class", ticks=range(k))
+    field, k = result.field, result.marginals.shape[1]
+    cmap, norm = _class_style(plt, k)
+    panel_w = 4.0
+    fig, axes = plt.subplots(1, 3, figsize=(3 * panel_w + 2.6, _panel_size(field, panel_w) + 1.5),
+                             constrained_layout=True, sharey=True)
+    im = _show(axes[0], field, result.truth, "true map", cmap=cmap, norm=norm)
+    _show(axes[1], field, result.estimate, f"estimated map (MPM): CES {result.ces:.3f}, "
+          f"eps_A/N {result.eps_per_plot:.3f}", cmap=cmap, norm=norm)
+    _class_colorbar(fig, im, list(axes[:2]), k, "abundance\nclass")
     unc = 1.0 - result.marginals.max(axis=1)
-    im2 = _show_map(axes[2], result.field, unc, "uncertainty (1 - max P)", "magma_r", 0,
-                    1 - 1 / k)
-    fig.colorbar(im2, ax=axes[2], shrink=0.8)
+    im2 = _show(axes[2], field, unc, "uncertainty of the estimate", cmap=UNCERTAINTY_CMAP,
+                vmin=0.0, vmax=1.0 - 1.0 / k)
+    cb = fig.colorbar(im2, ax=axes[2], shrink=0.9, pad=0.02)
+    cb.ax.set_title("uncertainty", fontsize=9, loc="left")
+    cb.set_label(r"$1 - \max_k\,P(x_i = k \mid \mathrm{observations})$")
+    obs = _observed_xy(result)
+    for ax in axes[1:]:
+        ax.scatter(obs[:, 0], obs[:, 1], s=7, c="black", marker="o", linewidths=0,
+                   label=f"observed plot ({len(obs)})")
     axes[0].set_ylabel("y (m)")
-    fig.savefig(path, dpi=110)
+    fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", fontsize=8,
+               frameon=False)
+    fig.suptitle(mission_title(result), fontsize=11)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
 
-def plot_flight(result: MissionResult, path: Path) -> Path:
-    """The flight path and observation sites over the estimated map (the paper's Fig. 5)."""
+def episode_starts(events: list[dict[str, Any]], home_xy: tuple[float, float]) -> list[dict[str, Any]]:
+    """Where each episode of a journal began: ``{"n", "x", "y", "replan", "source"}`` per episode.
+
+    ``replan`` is true when the episode follows a ``replan`` event (the observations of the previous
+    plan were off by more than the threshold) rather than the end of the previous plan.
+    """
+    x, y = home_xy
+    starts: list[dict[str, Any]] = []
+    surprised = False
+    for e in events:
+        kind = e.get("event")
+        if kind in ("waypoint", "observation") and "x" in e:
+            x, y = float(e["x"]), float(e["y"])
+        elif kind == "replan":
+            surprised = True
+        elif kind == "episode":
+            starts.append({"n": len(starts) + 1, "x": x, "y": y, "replan": surprised,
+                           "source": e.get("source", "")})
+            surprised = False
+    return starts
+
+
+def _flight_cmap(plt: Any) -> Any:
+    from matplotlib.colors import ListedColormap
+
+    lo, hi = FLIGHT_CMAP_RANGE
+    return ListedColormap(plt.get_cmap(FLIGHT_CMAP)(np.linspace(lo, hi, 256)), name="flight")
+
+
+def plot_flight(result: MissionResult, path: Path, events: list[dict[str, Any]] | None = None) -> Path:
+    """The flight over the estimated map (the paper's Fig. 5).
+
+    The path is coloured by flight order (the distance flown when each leg began); the dashed leg is
+    the way home. With a journal, numbered triangles mark where each planning episode began, filled
+    red when a surprise (accumulated error over the threshold) cut the previous plan short.
+    """
     plt = _pyplot()
     from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
 
-    k = result.marginals.shape[1]
-    fig, ax = plt.subplots(figsize=(7.5, 5.6), constrained_layout=True)
-    _show_map(ax, result.field, result.estimate,
-              f"{result.config.strategy}: {len(result.observed)} observations, "
-              f"{result.distance_m:.0f} m", CLASS_CMAP, 0, k - 1)
-    pts = np.array(result.path, dtype=float)
-    if len(pts) > 1:
-        segs = np.stack([pts[:-1], pts[1:]], axis=1)
-        shade = np.linspace(0.25, 1.0, len(segs))
-        lc = LineCollection(list(segs), colors=[(0.1, 0.1, 0.5, a) for a in shade], linewidths=1.4)
+    field, k = result.field, result.marginals.shape[1]
+    cmap, norm = _class_style(plt, k)
+    fig, ax = plt.subplots(figsize=(8.6, _panel_size(field, 6.2) + 1.9), constrained_layout=True)
+    bg = _show(ax, field, result.estimate, "", cmap=cmap, norm=norm, alpha=0.55)
+    _class_colorbar(fig, bg, ax, k, "estimated\nclass")
+    handles: list[Any] = []
+    pts = np.array(result.path, dtype=float).reshape(-1, 2)
+    if len(pts) > 2 and np.allclose(pts[-1], pts[0]) and not np.allclose(pts[-2], pts[-1]):
+        flight, home = pts[:-1], pts[-2:]
+    else:
+        flight, home = pts, np.zeros((0, 2))
+    if len(flight) > 1:
+        segs = np.stack([flight[:-1], flight[1:]], axis=1)
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(*(segs[:, 1] - segs[:, 0]).T))])
+        ramp = _flight_cmap(plt)
+        lc = LineCollection(list(segs), cmap=ramp, linewidths=1.6, zorder=3)
+        lc.set_array(along[:-1])
         ax.add_collection(lc)
-    obs = result.field.centers[np.array(result.observed, dtype=np.int64)] if result.observed else \
-        np.zeros((0, 2))
+        cb = fig.colorbar(lc, ax=ax, shrink=0.9, pad=0.02)
+        cb.set_label("flight order: distance flown (m)")
+        handles.append(Line2D([], [], color=ramp(0.5), lw=1.6,
+                              label="flight (colour = order)"))
+    if len(home):
+        ax.plot(home[:, 0], home[:, 1], ls="--", color="0.25", lw=1.2, zorder=3)
+        handles.append(Line2D([], [], ls="--", color="0.25", lw=1.2, label="way home"))
+    obs = _observed_xy(result)
     if len(obs):
-        ax.scatter(obs[:, 0], obs[:, 1], s=28, facecolors="none",
-                   edgecolors=[(0.6, 0.0, 0.0, a) for a in np.linspace(0.3, 1.0, len(obs))],
-                   linewidths=1.3, label="observation")
-    hx, hy = result.field.centers[result.field.home]
-    ax.scatter([hx], [hy], marker="s", s=90, c="black", label="take-off")
+        ax.scatter(obs[:, 0], obs[:, 1], s=22, facecolors="none", edgecolors="black", linewidths=0.9,
+                   zorder=4)
+        handles.append(Line2D([], [], ls="", marker="o", mfc="none", mec="black",
+                              label=f"observation ({len(obs)})"))
+    starts = episode_starts(events or [], (pts[0, 0], pts[0, 1])) if len(pts) else []
+    if starts and counts_replans(result.config.strategy):
+        for st in starts:
+            ax.scatter([st["x"]], [st["y"]], marker="^", s=70, zorder=5, edgecolors="black",
+                       linewidths=0.8, c="tab:red" if st["replan"] else "white")
+            ax.annotate(str(st["n"]), (st["x"], st["y"]), xytext=(4, 4), textcoords="offset points",
+                        fontsize=7, zorder=6, color="black",
+                        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.7})
+        handles.append(Line2D([], [], ls="", marker="^", mfc="white", mec="black", ms=8,
+                              label="episode n began (previous plan done)"))
+        if any(st["replan"] for st in starts):
+            handles.append(Line2D([], [], ls="", marker="^", mfc="tab:red", mec="black", ms=8,
+                                  label="episode n began (replanned on surprise)"))
+    if len(pts):
+        ax.scatter([pts[0, 0]], [pts[0, 1]], marker="s", s=80, c="black", zorder=6)
+        handles.append(Line2D([], [], ls="", marker="s", color="black", label="take-off / home"))
+    side = field.plot_size
+    ax.set_xlim(-0.5 * side, (field.width + 0.5) * side)
+    ax.set_ylim(-0.5 * side, (field.height + 0.5) * side)
     ax.set_ylabel("y (m)")
-    ax.legend(loc="upper right", fontsize=8, framealpha=0.8)
-    fig.savefig(path, dpi=110)
+    n_ep = len(starts)
+    ax.set_title(f"{mission_title(result)}\nflight {result.flown_m:.0f} m + "
+                 f"{len(result.observed)} x {result.obs_cost_m:.3g} m observations = "
+                 f"{result.distance_m:.0f} m{_of_budget(result.config.budget_m)}"
+                 + (f", {n_ep} episodes" if n_ep and counts_replans(result.config.strategy) else ""),
+                 fontsize=9.5)
+    fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=8, frameon=False)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
 
 def plot_quality(result: MissionResult, path: Path) -> Path:
-    """CES and eps_A/N against distance flown; the budget marked."""
+    """CES (left axis, higher is better) and eps_A/N (right axis, lower is better) against distance."""
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(7.4, 4.2), constrained_layout=True)
+    ax2 = ax.twinx()
     trace = np.array(result.trace, dtype=float).reshape(-1, 3)
+    budget = result.config.budget_m
+    end = float(result.distance_m)
+    top = max(end, budget if math.isfinite(budget) else 0.0, 1.0) * 1.04
+    lines = []
+    if math.isfinite(budget):  # on the lower axes, so both curves stay above it
+        lines.append(ax2.axvspan(0, budget, color=BUDGET_SHADE, zorder=0, label=f"budget {budget:.0f} m"))
     if len(trace):
-        ax.plot(trace[:, 0], trace[:, 2], label="CES", color="tab:green")
-        ax.plot(trace[:, 0], trace[:, 1], label="eps_A / N", color="tab:red")
-    if math.isfinite(result.config.budget_m):
-        ax.axvspan(result.config.budget_m, max(result.config.budget_m * 1.05,
-                                               trace[:, 0].max() if len(trace) else 0),
-                   color="0.85", label="beyond budget")
-    ax.set_xlabel("distance (m, flight + observations)")
-    ax.set_ylabel("map quality")
+        lines += ax.plot(trace[:, 0], trace[:, 2], color="tab:green", lw=1.6, label="CES")
+        lines += ax2.plot(trace[:, 0], trace[:, 1], color="tab:red", lw=1.6, label="eps_A/N")
+    ax.axvline(end, color="black", ls="--", lw=1.0, zorder=1)
+    ax.annotate(f"end, {end:.0f} m:\n{result.stop_reason}", (end, 0.02), xytext=(-4, 0),
+                textcoords="offset points", ha="right", va="bottom", fontsize=8,
+                xycoords=("data", "axes fraction"))
+    ax.set_xlim(0, top)
     ax.set_ylim(0, 1)
-    ax.legend()
+    eps_top = max(1.0, float(trace[:, 1].max()) * 1.05) if len(trace) else 1.0
+    ax2.set_ylim(0, eps_top)
+    ax.set_xlabel("distance (m: flight + observations)")
+    ax.set_ylabel("CES: share of plots correct (higher is better)", color="tab:green")
+    ax2.set_ylabel("eps_A/N: mean class error (lower is better)", color="tab:red")
+    ax.tick_params(axis="y", colors="tab:green")
+    ax2.tick_params(axis="y", colors="tab:red")
     ax.grid(alpha=0.3)
-    fig.savefig(path, dpi=110)
+    ax.set_zorder(ax2.get_zorder() + 1)
+    ax.patch.set_visible(False)
+    ax.legend(handles=lines, loc="upper center", fontsize=8, ncols=3, framealpha=0.9)
+    ax.set_title(mission_title(result), fontsize=9.5)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
 
 def estimate_geojson(result: MissionResult) -> dict[str, Any] | None:
-    """The estimated map as a GeoJSON FeatureCollection, or ``None`` without a geo-reference."""
+    """The estimated map as an RFC 7946 FeatureCollection, or ``None`` without a geo-reference.
+
+    One polygon per plot (counter-clockwise ring, ``[lon, lat]`` rounded to
+    :data:`GEOJSON_DECIMALS`), with properties ``plot``, ``col``, ``row``, ``class`` (the estimate),
+    ``probability`` (of that class), ``uncertainty`` (1 - probability), ``observed`` and
+    ``observed_class`` (``null`` where not observed).
+    """
     field = result.field
     if field.geo is None:
         return None
     s = field.plot_size
-    observed = set(result.observed)
+    seen = dict(zip(result.observed, result.classes))
+    top = result.marginals.max(axis=1)
     features = []
     for i in range(field.n_plots):
         x0, y0 = field.cols[i] * s, field.rows[i] * s
         ring = [field.geo.to_wgs84(x, y) for x, y in
                 ((x0, y0), (x0 + s, y0), (x0 + s, y0 + s), (x0, y0 + s), (x0, y0))]
+        coords = [[round(lon, GEOJSON_DECIMALS), round(lat, GEOJSON_DECIMALS)] for lat, lon in ring]
         features.append({
             "type": "Feature",
-            "geometry": {"type": "Polygon", "coordinates": [[[lon, lat] for lat, lon in ring]]},
+            "geometry": {"type": "Polygon", "coordinates": [coords]},
             "properties": {"plot": i, "col": int(field.cols[i]), "row": int(field.rows[i]),
                            "class": int(result.estimate[i]),
-                           "probability": round(float(result.marginals[i].max()), 4),
-                           "observed": i in observed},
+                           "probability": round(float(top[i]), 4),
+                           "uncertainty": round(1.0 - float(top[i]), 4),
+                           "observed": i in seen,
+                           "observed_class": int(seen[i]) if i in seen else None},
         })
     return {"type": "FeatureCollection", "features": features}
 
 
-def write_report(result: MissionResult, out_dir: str | Path) -> dict[str, Path]:
-    """Write the summary, figures and GeoJSON of a mission into ``out_dir``; returns the paths."""
+def write_report(result: MissionResult, out_dir: str | Path,
+                 journal: str | Path | None = None) -> dict[str, Path]:
+    """Write the summary, figures, GeoJSON and ``report.html`` of a mission into ``out_dir``.
+
+    Parameters
+    ----------
+    result : MissionResult
+        The mission.
+    out_dir : str or Path
+        Folder to write into (created).
+    journal : str or Path, optional
+        The mission's journal, for the episodes in ``flight.png`` and the events of the report
+        (default ``out_dir/journal.jsonl`` when it exists).
+
+    Returns
+    -------
+    dict
+        Name (``summary``, ``maps``, ``flight``, ``quality``, ``geojson``, ``html``) to path.
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    jpath = Path(journal) if journal is not None else out / "journal.jsonl"
+    events = _read_events(jpath)
     paths = {"summary": out / "summary.json"}
-    paths["summary"].write_text(json.dumps(result.to_json(), indent=1) + "\n")
+    summary = result.to_json()
+    paths["summary"].write_text(json.dumps(summary, indent=1) + "\n")
     paths["maps"] = plot_maps(result, out / "maps.png")
-    paths["flight"] = plot_flight(result, out / "flight.png")
+    paths["flight"] = plot_flight(result, out / "flight.png", events)
     paths["quality"] = plot_quality(result, out / "quality.png")
     gj = estimate_geojson(result)
     if gj is not None:
         paths["geojson"] = out / "estimate.geojson"
-        paths["geojson"].write_text(json.dumps(gj))
+        paths["geojson"].write_text(json.dumps(gj, separators=(",", ":")) + "\n")
+    paths["html"] = out / "report.html"
+    paths["html"].write_text(report_html(result, summary, paths, events,
+                                         jpath if jpath.exists() else None))
     return paths
+
+
+def _read_events(path: Path) -> list[dict[str, Any]]:
+    """The journal's events, or none when there is no journal."""
+    if not path.exists():
+        return []
+    try:
+        from uavmap.mission.journal import read_journal  # type: ignore[import-not-found]
+    except ImportError:
+        from uavmap.journal import read_journal
+    return read_journal(path)
+
+
+SUMMARY_ROWS = (
+    ("strategy", "strategy"), ("planner", "planner"), ("model", "model"), ("seed", "seed"),
+    ("movement", "movement"), ("cost_model", "cost model"), ("obs_cost_m", "observation cost (m)"),
+    ("n_plots", "plots"), ("observed", "plots observed"), ("sampled", "share sampled"),
+    ("distance_m", "distance (m, flight + observations)"), ("flown_m", "distance flown (m)"),
+    ("budget_m", "budget (m)"),
+    ("replans", "replans"), ("fallbacks", "fallbacks"), ("eps_per_plot", "eps_A/N"), ("ces", "CES"),
+    ("stop_reason", "stopped because"),
+)
+"""Rows of the report's summary table: ``summary.json`` key and label."""
+
+
+def _cell(value: Any) -> str:
+    return "-" if value is None else html.escape(str(value))
+
+
+def report_html(result: MissionResult, summary: dict[str, Any], paths: dict[str, Path],
+                events: list[dict[str, Any]], journal: Path | None) -> str:
+    """The one-page report: figures, summary, checkpoints, time split and journal events.
+
+    Every cell of the summary table carries ``data-key`` (its ``summary.json`` key) and shows the
+    value written there, so the page and the file cannot disagree.
+    """
+    esc = html.escape
+    rows = []
+    for key, label in SUMMARY_ROWS:
+        value = summary.get(key)
+        shown = "-" if key == "replans" and not counts_replans(result.config.strategy) else _cell(value)
+        rows.append(f'<tr><th>{esc(label)}</th><td data-key="{key}">{shown}</td></tr>')
+    prior = summary.get("prior", {})
+    rows.append(f'<tr><th>prior eps_A/N / CES</th><td data-key="prior">{_cell(prior.get("eps_per_plot"))}'
+                f' / {_cell(prior.get("ces"))}</td></tr>')
+    cps = "".join(
+        f"<tr><td>{100 * c['sampled']:.0f} %</td><td>{c['observed']}</td><td>{c['eps_per_plot']:.3f}</td>"
+        f"<td>{c['ces']:.3f}</td><td>{c['distance_m']:.1f}</td>"
+        f"<td>{esc(replans_text(result, c['replans']))}</td></tr>" for c in summary["checkpoints"])
+    timings = summary.get("timings", {})
+    total = float(timings.get("total", 0.0)) or 1e-9
+    split = "".join(
+        f'<tr><th>{esc(k)}</th><td data-key="timings.{k}">{float(timings.get(k, 0.0)):.2f} s</td>'
+        f'<td><span class="bar" style="width:{min(100.0, 100 * float(timings.get(k, 0.0)) / total):.1f}%">'
+        "</span></td></tr>" for k in ("belief", "gains", "planning", "flight"))
+    split += (f'<tr><th>total</th><td data-key="timings.total">{float(timings.get("total", 0.0)):.2f} s'
+              "</td><td></td></tr>")
+    figures = "".join(
+        f'<figure><img src="{esc(paths[name].name)}" alt="{esc(alt)}"><figcaption>{esc(alt)}</figcaption>'
+        "</figure>" for name, alt in (
+            ("maps", "true map, estimated map and uncertainty"),
+            ("flight", "flight path over the estimated map"),
+            ("quality", "map quality against distance")) if name in paths)
+    files = " · ".join(f'<a href="{esc(p.name)}">{esc(p.name)}</a>' for name, p in paths.items()
+                       if name not in ("html", "maps", "flight", "quality"))
+    if journal is not None:
+        files += f' · <a href="{esc(journal.name)}">{esc(journal.name)}</a>'
+    return _PAGE.format(title=esc(mission_title(result)), where=esc(result.field.describe()),
+                        summary="".join(rows), checkpoints=cps, split=split, figures=figures,
+                        events=_events_html(events), files=files)
+
+
+def _events_html(events: list[dict[str, Any]]) -> str:
+    """The journal as a count per kind and one row per episode, replan, fallback and resume."""
+    esc = html.escape
+    if not events:
+        return "<p>No journal was written for this mission.</p>"
+    counts = Counter(str(e.get("event")) for e in events)
+    head = ", ".join(f"{n} {esc(kind)}" for kind, n in counts.items())
+    rows = []
+    n_ep = 0
+    for e in events:
+        kind = e.get("event")
+        if kind == "episode":
+            n_ep += 1
+            info = e.get("info") or {}
+            cost = info.get("cost_m")
+            what = (f"episode {n_ep} ({esc(str(e.get('source', '')))}): {len(e.get('goals', []))} goals, "
+                    f"{len(e.get('steps', []))} steps" + (f", plan {cost:.0f} m" if cost else ""))
+        elif kind in ("replan", "fallback"):
+            what = f"{kind}: {esc(str(e.get('reason', '')))}"
+        elif kind in ("start", "resume", "budget", "end"):
+            detail = {"start": f"{e.get('n_plots', '')} plots, model {e.get('model', '')}",
+                      "resume": f"after {e.get('observed', '')} observations",
+                      "budget": str(e.get("message", "")),
+                      "end": str(e.get("stop_reason", ""))}[str(kind)]
+            what = f"{kind}: {esc(detail)}"
+        else:
+            continue
+        rows.append(f"<tr><td>{float(e.get('t', 0.0)):.2f}</td><td>{what}</td></tr>")
+    return (f"<p>{head}.</p><table class=\"events\"><tr><th>t (s)</th><th>event</th></tr>"
+            + "".join(rows) + "</table>")
+
+
+_PAGE = """<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>uavmap mission: {title}</title>
+<style>
+body {{ font-family: sans-serif; margin: 1.5em auto; max-width: 1100px; color: #222; }}
+h1 {{ font-size: 1.3em; }} h2 {{ font-size: 1.1em; margin-top: 1.4em; }}
+table {{ border-collapse: collapse; margin: 0.4em 0; }}
+th, td {{ border-bottom: 1px solid #ddd; padding: 2px 10px; text-align: left; font-size: 0.92em; }}
+figure {{ margin: 0.8em 0; }} img {{ max-width: 100%; }}
+figcaption {{ font-size: 0.85em; color: #555; }}
+.bar {{ display: inline-block; height: 0.8em; background: #4a7; }}
+.cols {{ display: flex; gap: 2em; flex-wrap: wrap; }}
+.events {{ max-height: 30em; overflow-y: auto; display: block; }}
+</style>
+</head>
+<body>
+<h1>{title}</h1>
+<p>{where}</p>
+<div class="cols">
+<div><h2>Summary</h2><table id="summary">{summary}</table></div>
+<div><h2>Map quality every 5 % sampled</h2>
+<table id="checkpoints"><tr><th>sampled</th><th>observed</th><th>eps_A/N</th><th>CES</th>
+<th>dist (m)</th><th>replans</th></tr>{checkpoints}</table>
+<h2>Time split</h2><table id="timings">{split}</table></div>
+</div>
+<h2>Figures</h2>
+{figures}
+<h2>Journal</h2>
+{events}
+<p>Files: {files}</p>
+</body>
+</html>
+"""
 
 
 def summary_table(result: MissionResult) -> str:
@@ -164,9 +524,10 @@ def summary_table(result: MissionResult) -> str:
     r = result
     lines = [
         f"mission: {r.config.strategy} on {r.field.describe()}, model {r.model_name}, seed {r.config.seed}",
-        f"  observed {len(r.observed)} plots ({100 * r.sampled:.1f} %), distance {r.distance_m:.1f} m "
-        f"of {r.config.budget_m:g} m (flight {r.flown_m:.1f} m + {len(r.observed)} x "
-        f"{r.obs_cost_m:g} m observations), replans {r.replans}, fallbacks {r.fallbacks}",
+        f"  observed {len(r.observed)} plots ({100 * r.sampled:.1f} %), "
+        f"distance {r.distance_m:.1f} m{_of_budget(r.config.budget_m)} "
+        f"(flight {r.flown_m:.1f} m + {len(r.observed)} x {r.obs_cost_m:.3g} m observations), "
+        f"replans {replans_text(r)}, fallbacks {r.fallbacks}",
         f"  map: eps_A/N {r.eps_per_plot:.3f} (prior {r.prior_eps_per_plot:.3f}), "
         f"CES {r.ces:.3f} (prior {r.prior_ces:.3f})",
         f"  stopped: {r.stop_reason}",
@@ -175,7 +536,7 @@ def summary_table(result: MissionResult) -> str:
     ]
     for c in r.checkpoints:
         lines.append(f"  {100 * c.sampled:>7.0f}% {c.eps_per_plot:>8.3f} {c.ces:>6.3f} "
-                     f"{c.distance_m:>9.1f} {c.replans:>7d}")
+                     f"{c.distance_m:>9.1f} {replans_text(r, c.replans):>7}")
     t = r.timings
     split = ", ".join(f"{k} {t.get(k, 0.0):.2f} s" for k in ("belief", "gains", "planning", "flight"))
     lines += ["", f"  time: {t.get('total', 0.0):.2f} s ({split})"]
