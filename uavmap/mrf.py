@@ -60,11 +60,17 @@ class PairwiseMRF:
         A label for reports.
     source : str, optional
         The file it was read from, for error messages.
+    cards : tuple of int, optional
+        Each variable's own number of states when they differ (a UAI or pgmpy network with mixed
+        cardinalities): variable ``i`` takes ``0..cards[i]-1`` and its states from ``cards[i]`` to
+        ``K-1`` are padding, impossible (zero unary potential), so inference never gives them
+        probability; :meth:`own_states` trims them from reported tables. ``None``: all ``K``.
 
     Raises
     ------
     InputError
-        On wrong shapes, negative or non-finite potentials, self-loops or repeated edges.
+        On wrong shapes, negative or non-finite potentials, self-loops or repeated edges, or
+        padding states with a non-zero potential.
     """
 
     unary: np.ndarray
@@ -73,6 +79,7 @@ class PairwiseMRF:
     field: Field | None = None
     name: str = "mrf"
     source: str | None = dc_field(default=None, compare=False)
+    cards: tuple[int, ...] | None = None
 
     def __post_init__(self) -> None:
         unary = np.ascontiguousarray(self.unary, dtype=np.float64)
@@ -106,6 +113,7 @@ class PairwiseMRF:
         object.__setattr__(self, "unary", unary)
         object.__setattr__(self, "edges", edges)
         object.__setattr__(self, "pairwise", pairwise)
+        object.__setattr__(self, "cards", _check_cards(self.cards, unary, src))
 
     @property
     def n_vars(self) -> int:
@@ -155,11 +163,70 @@ class PairwiseMRF:
         """One line for humans."""
         where = f" on {self.field.describe()}" if self.field is not None else ""
         size = f"{self.n_vars} variables, {self.n_classes} classes, {len(self.edges)} edges"
+        if self.cards is not None:
+            c = self.cardinalities
+            size += f" (variables have {c.min()}-{c.max()} states, padded to {self.n_classes})"
         return f"{self.name}: {size}{where}"
 
     def with_field(self, field: Field | None) -> PairwiseMRF:
         """The same potentials attached to another (same-size) field."""
-        return PairwiseMRF(self.unary, self.edges, self.pairwise, field, self.name, self.source)
+        return PairwiseMRF(self.unary, self.edges, self.pairwise, field, self.name, self.source,
+                           self.cards)
+
+    @property
+    def cardinalities(self) -> np.ndarray:
+        """``(N,)`` each variable's own number of states (``K`` everywhere unless padded)."""
+        if self.cards is None:
+            return np.full(self.n_vars, self.n_classes, dtype=np.int64)
+        return np.array(self.cards, dtype=np.int64)
+
+    def own_states(self, table: np.ndarray) -> list[list[float]]:
+        """Rows of an ``(N, K)`` table (marginals, say) cut to each variable's own states.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> mrf = PairwiseMRF(np.array([[1.0, 1.0, 0.0], [1.0, 2.0, 1.0]]), [[0, 1]],
+        ...                   np.ones((1, 3, 3)), cards=(2, 3))
+        >>> mrf.own_states(np.array([[0.5, 0.5, 0.0], [0.25, 0.5, 0.25]]))
+        [[0.5, 0.5], [0.25, 0.5, 0.25]]
+        """
+        rows = np.asarray(table, dtype=float).tolist()
+        return [row[:c] for row, c in zip(rows, self.cardinalities.tolist())]
+
+
+def pad_states(values: np.ndarray, k: int) -> np.ndarray:
+    """A potential table over ``c <= k`` states per axis, zero-padded to ``k`` per axis.
+
+    The padding states get potential 0: they are impossible, so a model padded to one ``K`` has the
+    same law as the original over the original states.
+
+    Examples
+    --------
+    >>> pad_states(np.array([[1.0, 2.0], [3.0, 4.0]]), 3)
+    array([[1., 2., 0.],
+           [3., 4., 0.],
+           [0., 0., 0.]])
+    """
+    values = np.asarray(values, dtype=np.float64)
+    return np.pad(values, [(0, k - n) for n in values.shape])
+
+
+def _check_cards(cards: tuple[int, ...] | None, unary: np.ndarray, src: str | None) -> tuple[int, ...] | None:
+    """Validate per-variable cardinalities against the padded unary table; ``None`` if all are K."""
+    if cards is None:
+        return None
+    n, k = unary.shape
+    c = tuple(int(x) for x in cards)
+    if len(c) != n:
+        raise InputError(f"cards must give one cardinality per variable ({n}), got {len(c)}", src)
+    for i, ci in enumerate(c):
+        if not 1 <= ci <= k:
+            raise InputError(f"variable {i} has cardinality {ci}, outside 1..{k}", src)
+        if np.any(unary[i, ci:] != 0):
+            raise InputError(f"variable {i} has {ci} states but a non-zero potential on a padding state",
+                             src)
+    return None if all(ci == k for ci in c) else c
 
 
 def _check_potential(values: np.ndarray, what: str, source: str | None) -> None:

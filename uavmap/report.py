@@ -56,10 +56,8 @@ def _pyplot() -> Any:
 
 def counts_replans(strategy: str) -> bool:
     """Whether a strategy's episodes are the paper's "replans" (greedy ones decide step by step)."""
-    try:
-        from uavmap.mission.strategies import strategy_class  # type: ignore[import-not-found]
-    except ImportError:
-        return strategy == "planning"
+    from uavmap.mission.strategies import strategy_class
+
     return bool(strategy_class(strategy).counts_replans)
 
 
@@ -384,10 +382,8 @@ def _read_events(path: Path) -> list[dict[str, Any]]:
     """The journal's events, or none when there is no journal."""
     if not path.exists():
         return []
-    try:
-        from uavmap.mission.journal import read_journal  # type: ignore[import-not-found]
-    except ImportError:
-        from uavmap.journal import read_journal
+    from uavmap.mission.journal import read_journal
+
     return read_journal(path)
 
 

@@ -57,7 +57,7 @@ def _belief(args: argparse.Namespace):
 def _infer(args: argparse.Namespace) -> int:
     b = _belief(args)
     if args.json:
-        print(json.dumps({"marginals": b.marginals.tolist(), "map": b.mpm().tolist(),
+        print(json.dumps({"marginals": b.mrf.own_states(b.marginals), "map": b.mpm().tolist(),
                           "iterations": b.iterations, "converged": b.converged, "quality": b.quality()}))
         return 0
     mrf = b.mrf
@@ -90,14 +90,21 @@ def _gains(args: argparse.Namespace) -> int:
     best = best_plots(g, b.mrf, b.evidence, n)
     if args.json:
         print(json.dumps({"gains": [None if not math.isfinite(v) else float(v) for v in g],
-                          "best": best, "radius_m": args.radius, "n": n}))
+                          "best": best, "radius_m": args.radius, "n": n,
+                          "excluded": "observed plots and their neighbours"}))
         return 0
     f = b.mrf.field
+    chosen = set(best)
+    beside = {i for i in best if chosen.intersection(int(j) for j in b.mrf.neighbours[i])}
     print(f"{b.mrf.describe()}; {len(b.evidence)} observed; radius {args.radius:g} m")
     print(f"best {len(best)} plots (observed plots and their neighbours excluded):")
     for rank, i in enumerate(best, 1):
         where = f"  col {int(f.cols[i]):3d} row {int(f.rows[i]):3d}" if f is not None else ""
-        print(f"{rank:4d}. plot {i:6d}{where}  gain {g[i]:.4f}")
+        print(f"{rank:4d}. plot {i:6d}{where}  gain {g[i]:.4f}{'  *' if i in beside else ''}")
+    if beside:
+        print(f"* next to another chosen plot ({len(beside)} of {len(best)}): the coverage rule excludes "
+              "observed plots and their neighbours,\n  not the neighbours of chosen plots; a mission "
+              "chooses its goals the same way and its plan may cover adjacent goals with one observation")
     return 0
 
 

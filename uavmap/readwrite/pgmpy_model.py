@@ -12,7 +12,7 @@ import numpy as np
 
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.mrf import PairwiseMRF
+from uavmap.mrf import PairwiseMRF, pad_states
 
 
 def var_name(i: int) -> str:
@@ -23,7 +23,8 @@ def var_name(i: int) -> str:
 def to_pgmpy(mrf: PairwiseMRF) -> Any:
     """A pgmpy ``DiscreteMarkovNetwork`` with one unary factor per variable and one per edge.
 
-    Variables are named ``x0 .. x{N-1}`` (:func:`var_name`); states are ``0..K-1``.
+    Variables are named ``x0 .. x{N-1}`` (:func:`var_name`); states are ``0..K-1``, or each
+    variable's own states for a padded model (:attr:`~uavmap.mrf.PairwiseMRF.cards`).
     """
     from pgmpy.factors.discrete import DiscreteFactor
     from pgmpy.models import DiscreteMarkovNetwork
@@ -32,9 +33,9 @@ def to_pgmpy(mrf: PairwiseMRF) -> Any:
     net = DiscreteMarkovNetwork()
     net.add_nodes_from(names)
     net.add_edges_from([(names[i], names[j]) for i, j in mrf.edges.tolist()])
-    k = mrf.n_classes
-    factors = [DiscreteFactor([names[i]], [k], mrf.unary[i]) for i in range(mrf.n_vars)]
-    factors += [DiscreteFactor([names[i], names[j]], [k, k], mrf.pairwise[e])
+    c = mrf.cardinalities.tolist()
+    factors = [DiscreteFactor([names[i]], [c[i]], mrf.unary[i, :c[i]]) for i in range(mrf.n_vars)]
+    factors += [DiscreteFactor([names[i], names[j]], [c[i], c[j]], mrf.pairwise[e, :c[i], :c[j]])
                 for e, (i, j) in enumerate(mrf.edges.tolist())]
     net.add_factors(*factors)
     return net
@@ -45,13 +46,13 @@ def from_pgmpy(net: Any, field: Field | None = None, name: str = "pgmpy") -> Pai
     and ``get_factors()``).
 
     Variable ``i`` is the ``i``-th node in ``net.nodes()`` order. Factors over one or two variables
-    are multiplied into the unary and pairwise tables; every variable must have the same
-    cardinality K.
+    are multiplied into the unary and pairwise tables; variables of different cardinalities are
+    padded to the largest (see :attr:`~uavmap.mrf.PairwiseMRF.cards`).
 
     Raises
     ------
     InputError
-        On factors over three or more variables, or mixed cardinalities.
+        On factors over three or more variables.
     """
     nodes = list(net.nodes())
     if not nodes:
@@ -64,16 +65,14 @@ def from_pgmpy(net: Any, field: Field | None = None, name: str = "pgmpy") -> Pai
             if v not in index:
                 raise InputError(f"a factor names {v!r}, which is not a node of the network")
             cards[v] = int(c)
-    ks = set(cards.values())
-    if len(ks) > 1:
-        raise InputError(f"variables have different cardinalities {sorted(ks)}; uavmap needs one K")
-    if not ks:
+    if not cards:
         raise InputError("the pgmpy network has no factors")
-    k = ks.pop()
-    unary = np.ones((len(nodes), k))
+    k = max(cards.values())
+    own = [cards.get(v, k) for v in nodes]
+    unary = np.array([pad_states(np.ones(c), k) for c in own])
     pair: dict[tuple[int, int], np.ndarray] = {}
     for f in factors:
-        vals = np.asarray(f.values, dtype=np.float64)
+        vals = pad_states(np.asarray(f.values, dtype=np.float64), k)
         idx = [index[v] for v in f.variables]
         if len(idx) == 1:
             unary[idx[0]] *= vals
@@ -91,4 +90,4 @@ def from_pgmpy(net: Any, field: Field | None = None, name: str = "pgmpy") -> Pai
     keys = sorted(pair)
     edges = np.array(keys, dtype=np.int64).reshape(-1, 2)
     pairwise = np.array([pair[key] for key in keys]).reshape(-1, k, k)
-    return PairwiseMRF(unary, edges, pairwise, field, name)
+    return PairwiseMRF(unary, edges, pairwise, field, name, None, tuple(own))

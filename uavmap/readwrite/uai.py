@@ -2,7 +2,10 @@
 
 A UAI file lists the variables' cardinalities, the scope of each factor, then each factor's table
 (the last variable of the scope changes fastest). uavmap reads Markov networks whose factors cover one
-or two variables, all variables with the same cardinality K; factors on the same scope multiply.
+or two variables; factors on the same scope multiply. Variables may have different cardinalities:
+the model is padded to the largest, K, the extra states of a smaller variable getting potential 0
+(impossible), and :meth:`~uavmap.mrf.PairwiseMRF.own_states` trims them from what is reported;
+:func:`write_uai` writes each variable's own cardinality back.
 An ``.evid`` file is one line: the number of observed variables, then variable-value pairs
 (``2 0 1 3 2`` observes ``x0 = 1`` and ``x3 = 2``). The older form with a leading sample count of
 ``1`` is accepted too.
@@ -29,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from uavmap.errors import InputError
-from uavmap.mrf import PairwiseMRF
+from uavmap.mrf import PairwiseMRF, pad_states
 
 
 class _Tokens:
@@ -102,10 +105,7 @@ def read_uai(path: str | Path) -> PairwiseMRF:
     n = t.int("the number of variables", 1)
     line = t.line()
     cards = [t.int(f"the cardinality of variable {i}", 1) for i in range(n)]
-    if len(set(cards)) != 1:
-        raise InputError(f"variables have different cardinalities {sorted(set(cards))}; "
-                         "uavmap needs one K", p, line)
-    k = cards[0]
+    k = max(cards)
     n_factors = t.int("the number of factors", 0)
     scopes: list[tuple[list[int], int]] = []
     for f in range(n_factors):
@@ -117,45 +117,51 @@ def read_uai(path: str | Path) -> PairwiseMRF:
         if len(set(scope)) != len(scope):
             raise InputError(f"factor {f} repeats a variable", p, line)
         scopes.append((scope, line))
-    unary = np.ones((n, k))
+    unary = np.array([pad_states(np.ones(c), k) for c in cards])
     pair: dict[tuple[int, int], np.ndarray] = {}
     for f, (scope, _) in enumerate(scopes):
         line = t.line()
-        want = k ** len(scope)
+        shape = tuple(cards[v] for v in scope)
+        want = int(np.prod(shape))
         count = t.int(f"the table size of factor {f}", 0)
         if count != want:
-            raise InputError(f"factor {f} over {len(scope)} variable(s) of cardinality {k} needs "
-                             f"{want} entries, the file says {count}", p, line)
-        vals = np.array([t.float(f"entry {e} of factor {f}") for e in range(count)])
+            states = " x ".join(str(c) for c in shape)
+            raise InputError(f"factor {f} over variable(s) {' '.join(map(str, scope))} with {states} states "
+                             f"needs {want} entries, the file says {count}", p, line)
+        vals = pad_states(np.array([t.float(f"entry {e} of factor {f}") for e in range(count)])
+                          .reshape(shape), k)
         if len(scope) == 1:
             unary[scope[0]] *= vals
         else:
             i, j = scope
-            table = vals.reshape(k, k)
             if i > j:
-                i, j, table = j, i, table.T
-            pair[(i, j)] = pair.get((i, j), np.ones((k, k))) * table
+                i, j, vals = j, i, vals.T
+            pair[(i, j)] = pair.get((i, j), np.ones((k, k))) * vals
     if t.pos < len(t.items):
         raise InputError(f"unexpected data after the last factor table: {t.items[t.pos][0]!r} "
                          "(a table longer than its size?)", p, t.items[t.pos][1])
     keys = sorted(pair)
     edges = np.array(keys, dtype=np.int64).reshape(-1, 2)
     pairwise = np.array([pair[key] for key in keys]).reshape(-1, k, k)
-    return PairwiseMRF(unary, edges, pairwise, None, p.stem, str(p))
+    return PairwiseMRF(unary, edges, pairwise, None, p.stem, str(p), tuple(cards))
 
 
 def write_uai(mrf: PairwiseMRF, path: str | Path) -> None:
-    """Write ``mrf`` as a UAI ``MARKOV`` file: one unary factor per variable, one per edge."""
-    n, k = mrf.n_vars, mrf.n_classes
-    out = ["MARKOV", str(n), " ".join([str(k)] * n), str(n + len(mrf.edges))]
+    """Write ``mrf`` as a UAI ``MARKOV`` file: one unary factor per variable, one per edge.
+
+    Each variable is written with its own cardinality (padding states of a mixed model dropped).
+    """
+    n = mrf.n_vars
+    cards = mrf.cardinalities.tolist()
+    out = ["MARKOV", str(n), " ".join(map(str, cards)), str(n + len(mrf.edges))]
     out += [f"1 {i}" for i in range(n)]
     out += [f"2 {i} {j}" for i, j in mrf.edges.tolist()]
     out.append("")
     for i in range(n):
-        out += [str(k), " ".join(repr(float(v)) for v in mrf.unary[i]), ""]
-    for e in range(len(mrf.edges)):
-        out.append(str(k * k))
-        out += [" ".join(repr(float(v)) for v in row) for row in mrf.pairwise[e]]
+        out += [str(cards[i]), " ".join(repr(float(v)) for v in mrf.unary[i, :cards[i]]), ""]
+    for e, (i, j) in enumerate(mrf.edges.tolist()):
+        out.append(str(cards[i] * cards[j]))
+        out += [" ".join(repr(float(v)) for v in row[:cards[j]]) for row in mrf.pairwise[e, :cards[i]]]
         out.append("")
     Path(path).write_text("\n".join(out))
 
@@ -168,7 +174,7 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
     path : str or Path
         The evidence file.
     mrf : PairwiseMRF, optional
-        If given, variables must be ``0..N-1`` and values ``0..K-1``.
+        If given, variables must be ``0..N-1`` and values within each variable's own states.
 
     Raises
     ------
@@ -198,7 +204,7 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
                          f"(need {2 * count})", p, t.items[0][1])
     evidence: dict[int, int] = {}
     n = mrf.n_vars if mrf is not None else None
-    k = mrf.n_classes if mrf is not None else None
+    cards = mrf.cardinalities if mrf is not None else None
     for _ in range(count):
         line = t.line()
         var = int(t.next("a variable"))
@@ -206,8 +212,8 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
         if var < 0 or (n is not None and var >= n):
             rng = f" (the model has variables 0..{n - 1})" if n is not None else ""
             raise InputError(f"unknown variable {var}{rng}", p, line)
-        if val < 0 or (k is not None and val >= k):
-            rng = f" 0..{k - 1}" if k is not None else " >= 0"
+        if val < 0 or (cards is not None and val >= cards[var]):
+            rng = f" 0..{cards[var] - 1}" if cards is not None else " >= 0"
             raise InputError(f"value {val} of variable {var} is outside{rng}", p, line)
         if var in evidence and evidence[var] != val:
             raise InputError(f"variable {var} is observed twice with different values", p, line)
