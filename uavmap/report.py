@@ -363,7 +363,7 @@ def write_report(result: MissionResult, out_dir: str | Path,
     jpath = Path(journal) if journal is not None else out / "journal.jsonl"
     events = _read_events(jpath)
     paths = {"summary": out / "summary.json"}
-    summary = result.to_json()
+    summary = result.to_json(named_trace=True)
     paths["summary"].write_text(json.dumps(summary, indent=1) + "\n")
     paths["maps"] = plot_maps(result, out / "maps.png")
     paths["flight"] = plot_flight(result, out / "flight.png", events)
@@ -521,9 +521,9 @@ def summary_table(result: MissionResult) -> str:
     lines = [
         f"mission: {r.config.strategy} on {r.field.describe()}, model {r.model_name}, seed {r.config.seed}",
         f"  observed {len(r.observed)} plots ({100 * r.sampled:.1f} %), "
-        f"distance {r.distance_m:.1f} m{_of_budget(r.config.budget_m)} "
-        f"(flight {r.flown_m:.1f} m + {len(r.observed)} x {r.obs_cost_m:.3g} m observations), "
-        f"replans {replans_text(r)}, fallbacks {r.fallbacks}",
+        f"distance {r.distance_m:.1f} m{_of_budget(r.config.budget_m)} = flight {r.flown_m:.1f} m + "
+        f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations; replans {replans_text(r)}, "
+        f"fallbacks {r.fallbacks}",
         f"  map: eps_A/N {r.eps_per_plot:.3f} (prior {r.prior_eps_per_plot:.3f}), "
         f"CES {r.ces:.3f} (prior {r.prior_ces:.3f})",
         f"  stopped: {r.stop_reason}",

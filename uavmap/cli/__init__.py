@@ -11,6 +11,7 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.vehicle import VehicleError
@@ -25,8 +26,23 @@ COMMAND_MODULES = (
 )
 
 
+class _Help(argparse.HelpFormatter):
+    """Help that always tells the default: written in the text, or appended when it is a value."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        text = action.help or ""
+        if "default" in text.lower() or action.default is None or action.default is False \
+                or action.default == argparse.SUPPRESS or action.required:
+            return text
+        return f"{text} (default %(default)s)"
+
+
 class _Parser(argparse.ArgumentParser):
     """An argparse parser whose usage errors exit 2 with one line, like every other input error."""
+
+    def __init__(self, *args: Any, **kw: Any) -> None:
+        kw.setdefault("formatter_class", _Help)
+        super().__init__(*args, **kw)
 
     def error(self, message: str) -> None:  # type: ignore[override]
         sys.stderr.write(f"uavmap: error: {self.prog}: {message}\n")
@@ -60,6 +76,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
+        _announce_compile(args)
         return int(args.handler(args) or 0)
     except InputError as e:
         sys.stderr.write(f"uavmap: error: {e.render()}\n")
@@ -72,6 +89,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+
+
+def _announce_compile(args: argparse.Namespace) -> None:
+    """Say so when numba starts compiling (a fresh checkout waits ~30 s, once).
+
+    Commands that run compiled kernels say ``set_defaults(compiles=True)``; ``--quiet`` silences the
+    notice.
+    """
+    if getattr(args, "compiles", False) and not getattr(args, "quiet", False):
+        from uavmap.kernels import announce_compiles
+
+        announce_compiles()
 
 
 if __name__ == "__main__":

@@ -19,14 +19,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("infer", help="LBP marginals, MPM map and quality U of a model given evidence")
     _model_args(p)
     p.add_argument("--json", action="store_true", help="print marginals, map, iterations, converged, quality")
-    p.set_defaults(handler=_infer)
+    p.set_defaults(handler=_infer, compiles=True)
 
     p = sub.add_parser("gains", help="expected quality gain (Eq. 4) of every plot and the best plots")
     _model_args(p)
     p.add_argument("--radius", type=float, default=12.0, metavar="M", help="radius r of Eq. 4 (default 12 m)")
     p.add_argument("--n", type=int, default=None, metavar="N", help="plots to choose (default 5%% of plots)")
     p.add_argument("--json", action="store_true", help="print gains, best plots, radius and n as JSON")
-    p.set_defaults(handler=_gains)
+    p.set_defaults(handler=_gains, compiles=True)
 
     p = sub.add_parser("fields", help="draw ground-truth maps from a model by Gibbs sampling")
     p.add_argument("--model", default="M1", help="preset, TOML or UAI model (default M1)")
@@ -36,12 +36,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default=None, metavar="FILE",
                    help="output .npz (default fields/<model>.npz)")
     p.add_argument("--json", action="store_true", help="print a JSON summary")
-    p.set_defaults(handler=_fields)
+    p.set_defaults(handler=_fields, compiles=True)
 
 
 def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("model", metavar="MODEL", help="preset (M1, M2), field/model TOML, or .uai file")
-    p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file")
+    p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file (default: none, the prior)")
 
 
 def _belief(args: argparse.Namespace):

@@ -17,9 +17,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="run a benchmark and print its figures")
     p.add_argument("target", choices=sorted(TARGETS), help="what to measure")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
-    p.add_argument("--seeds", type=int, default=3, help="seeds / repetitions where it applies")
+    p.add_argument("--seeds", type=int, default=3, help="seeds / repetitions where it applies (default 3)")
     p.add_argument("--json", action="store_true", help="print figures as JSON")
-    p.set_defaults(handler=_run)
+    p.set_defaults(handler=_run, compiles=True)
 
 
 def _run(args: argparse.Namespace) -> int:

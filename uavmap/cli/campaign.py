@@ -28,7 +28,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
     p.add_argument("--cost-model", nargs="+", default=["paper"], dest="cost_models", metavar="MODEL",
-                   help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m)")
+                   help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m) (default paper)")
     p.add_argument("--budget", type=float, default=4500.0, help="distance budget in m (default 4500)")
     p.add_argument("--thresholds", nargs="+", type=float, default=[0.6], metavar="X",
                    help="replanning thresholds to sweep (default 0.6)")
@@ -38,7 +38,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
                    help="end missions at this share of plots observed; 'none' to disable (default 0.5)")
     p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
-    p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
+    p.add_argument("--n", type=int, default=None, dest="n_goals",
+                   help="goals per planning episode (default 5%% of plots)")
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
     where = p.add_mutually_exclusive_group()
@@ -49,7 +50,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(handler=_run)
+    p.set_defaults(handler=_run, compiles=True)
 
 
 def command_line(spec: object, out: str) -> str:

@@ -11,49 +11,101 @@ from typing import Any
 
 from uavmap.errors import InputError
 
+VEHICLE_OPTIONS = {
+    "realtime": ("--realtime", "kinematic"),
+    "connect": ("--connect", "mavlink"),
+    "start_sitl": ("--start-sitl", "mavlink"),
+    "speedup": ("--speedup", "mavlink"),
+    "signing_key": ("--signing-key", "mavlink"),
+}
+"""Options that only mean something for one vehicle: given with the other, they are refused."""
+
+DEFAULT_CONNECT = "tcp:127.0.0.1:5760"
+DEFAULT_SPEEDUP = 20.0
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("mission", help="fly a mapping mission and report its map",
                        description="Fly a mission. With no arguments: the paper's M1 field, seed 0, "
                                    "planning strategy with our SIW engine, kinematic sim, 4500 m.")
-    p.add_argument("model", nargs="?", default=None,
-                   help="preset (M1, M2), model TOML or .uai file (default M1)")
-    p.add_argument("--field", help="field TOML to put a preset model on")
+    p.add_argument("model", nargs="?", default=None, metavar="MODEL",
+                   help="preset (M1, M2), model TOML or .uai file (default: the --field file's [model] "
+                        "if it has one, else M1)")
+    p.add_argument("--field", metavar="FILE",
+                   help="field TOML; its [model] is flown unless MODEL is given (default: the paper's "
+                        "25 x 17 field)")
     p.add_argument("--seed", type=int, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help="planning | greedy | greedy-constrained | static | random")
-    p.add_argument("--planner", default=None, help="engine for the planning strategy (default siw)")
+                   help="planning | greedy | greedy-constrained | static | random (default planning)")
+    p.add_argument("--planner", default=None, help="engine for the planning strategy; `uavmap planners` "
+                                                   "lists them (default siw)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
-    p.add_argument("--budget", type=float, default=None, help="energy budget, metres (default 4500; inf)")
-    p.add_argument("--cost-model", default=None, help="paper (observe = 1.2 plot sides) | hover (20 m)")
-    p.add_argument("--obs-cost", type=float, default=None, help="observation cost, metres")
+    p.add_argument("--budget", type=float, default=None,
+                   help="energy budget, metres, home reserve included; inf for none (default 4500)")
+    p.add_argument("--cost-model", default=None,
+                   help="paper (observe = 1.2 plot sides) | hover (observe = 20 m) (default paper)")
+    p.add_argument("--obs-cost", type=float, default=None,
+                   help="observation cost, metres (default: from --cost-model)")
     p.add_argument("--n", type=int, default=None, help="goals per planning episode (default 5%% of plots)")
-    p.add_argument("--threshold", type=float, default=None, help="replanning threshold per goal (0.6)")
-    p.add_argument("--radius", type=float, default=None, help="expected-gain radius, metres (12)")
-    p.add_argument("--stop-at", type=float, default=None, help="end once this share of plots is observed")
+    p.add_argument("--threshold", type=float, default=None,
+                   help="replanning threshold per goal (default 0.6)")
+    p.add_argument("--radius", type=float, default=None, help="expected-gain radius, metres (default 12)")
+    p.add_argument("--stop-at", type=float, default=None,
+                   help="end once this share of plots is observed (default: no limit)")
     p.add_argument("--use-budget", action="store_true", help="keep sampling past coverage")
-    p.add_argument("--timeout", type=float, default=None, help="planner time limit per episode, s")
-    p.add_argument("--out", help="write summary.json, figures, GeoJSON and journal.jsonl here")
-    p.add_argument("--journal", help="journal file (default OUT/journal.jsonl)")
-    p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal")
-    p.add_argument("--vehicle", choices=("kinematic", "mavlink"), default="kinematic")
-    p.add_argument("--realtime", type=float, default=0.0,
-                   help="kinematic sim: fly at this many times real time (0 = instant)")
-    p.add_argument("--connect", default="tcp:127.0.0.1:5760", help="MAVLink connection string")
-    p.add_argument("--start-sitl", action="store_true", help="start uavmap's MAVLink simulator too")
-    p.add_argument("--speedup", type=float, default=20.0, help="simulator speed-up with --start-sitl")
-    p.add_argument("--signing-key", default=None, help="MAVLink2 signing passphrase")
+    p.add_argument("--timeout", type=float, default=None,
+                   help="planner time limit per episode, seconds (default 10)")
+    p.add_argument("--out", metavar="DIR",
+                   help="write summary.json, report.html, figures, GeoJSON and journal.jsonl here "
+                        "(default: print only)")
+    p.add_argument("--journal", metavar="FILE", help="journal file (default OUT/journal.jsonl)")
+    p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal (default: "
+                                                       "a new mission)")
+    p.add_argument("--vehicle", choices=("kinematic", "mavlink"), default="kinematic",
+                   help="kinematic: uavmap's simulated multirotor, in-process; mavlink: an autopilot "
+                        "(ArduPilot GUIDED) at --connect, or our simulator with --start-sitl "
+                        "(default kinematic)")
+    p.add_argument("--realtime", type=float, default=None, metavar="X",
+                   help="kinematic: fly at X times real time (default 0 = as fast as possible)")
+    p.add_argument("--connect", default=None, metavar="URL",
+                   help=f"mavlink: connection string (default {DEFAULT_CONNECT})")
+    p.add_argument("--start-sitl", action="store_true", help="mavlink: start uavmap's MAVLink simulator")
+    p.add_argument("--speedup", type=float, default=None, metavar="X",
+                   help=f"mavlink with --start-sitl: simulator speed-up (default {DEFAULT_SPEEDUP:g})")
+    p.add_argument("--signing-key", default=None, metavar="KEY",
+                   help="mavlink: MAVLink2 signing passphrase (default: unsigned)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.set_defaults(handler=run)
+    p.add_argument("--quiet", action="store_true", help="no progress lines, no compile notice")
+    p.set_defaults(handler=run, compiles=True)
+
+
+def check_vehicle_options(args: argparse.Namespace) -> None:
+    """Refuse options of the other vehicle (they would be ignored without a word)."""
+    for key, (flag, vehicle) in VEHICLE_OPTIONS.items():
+        if getattr(args, key) not in (None, False) and args.vehicle != vehicle:
+            hint = " (the kinematic sim's speed is --realtime)" if key == "speedup" else ""
+            raise InputError(f"applies to --vehicle {vehicle} only, not {args.vehicle}{hint}", field=flag)
+    if args.speedup is not None and not args.start_sitl:
+        raise InputError("sets the speed of uavmap's simulator: add --start-sitl (a vehicle at "
+                         "--connect flies at its own speed)", field="--speedup")
 
 
 def config_from_args(args: argparse.Namespace) -> Any:
-    """A :class:`~uavmap.mission.MissionConfig` from the arguments given (defaults elsewhere)."""
+    """A :class:`~uavmap.mission.MissionConfig` from the arguments given (defaults elsewhere).
+
+    Without MODEL, a ``--field`` file with its own ``[model]`` table is the model.
+    """
     from uavmap.mission import MissionConfig
 
+    check_vehicle_options(args)
     cfg = MissionConfig()
-    pairs = {"model": args.model, "field": args.field, "seed": args.seed, "strategy": args.strategy,
+    model = args.model
+    if model is None and args.field is not None:
+        from uavmap.readwrite.toml_model import model_table_line
+
+        if model_table_line(args.field) is not None:
+            model = args.field
+    pairs = {"model": model, "field": args.field, "seed": args.seed, "strategy": args.strategy,
              "planner": args.planner, "movement": args.movement, "budget_m": args.budget,
              "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
@@ -65,40 +117,72 @@ def config_from_args(args: argparse.Namespace) -> Any:
         cfg.use_budget = True
     if args.n is not None and args.n <= 0:
         raise InputError(f"n must be a positive number of goals, got {args.n}", field="--n")
+    if args.realtime is not None and not args.realtime >= 0:
+        raise InputError(f"must be >= 0, got {args.realtime}", field="--realtime")
+    if args.speedup is not None and not args.speedup > 0:
+        raise InputError(f"must be > 0, got {args.speedup}", field="--speedup")
     return cfg
 
 
 class Progress:
-    """A one-line live display on a terminal; silent otherwise."""
+    """Progress while a mission flies, on stderr.
 
-    def __init__(self, enabled: bool) -> None:
-        self.enabled = enabled and sys.stderr.isatty()
+    On a terminal, one line redrawn in place (at most ten times a second); otherwise (a pipe, a log
+    file, CI) a plain line at each 5 % of the plots observed, so a long run is never silent.
+    """
+
+    def __init__(self, enabled: bool, stream: Any = None) -> None:
+        self.stream = stream if stream is not None else sys.stderr
+        self.enabled = enabled
+        self.live = enabled and self.stream.isatty()
         self.t0 = time.perf_counter()
         self.last = 0.0
+        self.step = -1
+        self.state: Any = None
+
+    def line(self, m: Any) -> str:
+        """The progress text for a mission state."""
+        from uavmap.report import counts_replans
+
+        budget = m.config.budget_m
+        pct = "" if math.isinf(budget) else f" ({100 * m.energy_m / budget:4.1f} % of budget)"
+        episodes = f"  replans {m.replans:3d}" if counts_replans(m.config.strategy) else ""
+        return (f"observed {len(m.observed):4d}/{m.field.n_plots}  distance {m.energy_m:7.1f} m{pct}"
+                f"{episodes}  {time.perf_counter() - self.t0:5.1f} s")
 
     def __call__(self, m: Any) -> None:
         if not self.enabled:
+            return
+        self.state = m
+        if not self.live:
+            step = (20 * len(m.observed)) // m.field.n_plots
+            if step > self.step:
+                self.step = step
+                self.stream.write(f"  {5 * step:3d} %  {self.line(m)}\n")
+                self.stream.flush()
             return
         now = time.perf_counter()
         if now - self.last < 0.1:
             return
         self.last = now
-        budget = m.config.budget_m
-        pct = "" if math.isinf(budget) else f" ({100 * m.energy_m / budget:4.1f} %)"
-        sys.stderr.write(f"\r  observed {len(m.observed):4d}/{m.field.n_plots}  energy "
-                         f"{m.energy_m:7.1f} m{pct}  replans {m.replans:3d}  "
-                         f"{now - self.t0:5.1f} s ")
-        sys.stderr.flush()
+        self.stream.write(f"\r  {self.line(m)} ")
+        self.stream.flush()
 
     def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
+        """End the display: a last line with the final state."""
+        if self.state is None:
+            return
+        if self.live:
+            self.stream.write(f"\r  {self.line(self.state)} \n")
+        else:
+            self.stream.write(f"  done  {self.line(self.state)}\n")
+        self.stream.flush()
 
 
 def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
     """The vehicle to fly (and a simulator process to stop afterwards, if we started one)."""
     if args.vehicle == "kinematic":
-        if args.realtime > 0:
+        if args.realtime:
             from sims.kinematic import KinematicVehicle
             from uavmap.mission import load_mission_model
 
@@ -108,7 +192,8 @@ def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
     from uavmap.mission import load_mission_model
 
     field, _ = load_mission_model(config)
-    return open_vehicle(field, args.connect, start_sitl=args.start_sitl, speedup=args.speedup,
+    return open_vehicle(field, args.connect or DEFAULT_CONNECT, start_sitl=args.start_sitl,
+                        speedup=DEFAULT_SPEEDUP if args.speedup is None else args.speedup,
                         signing_key=args.signing_key)
 
 
@@ -139,7 +224,7 @@ def run(args: argparse.Namespace) -> int:
         if sitl is not None:
             sitl.stop()
     if args.out:
-        write_report(result, args.out)
+        write_report(result, args.out, args.resume or journal)
     if args.json:
         data = result.to_json()
         data.pop("trace", None)
@@ -147,8 +232,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(summary_table(result))
         if args.out:
-            print(f"\n  report: {args.out}/ (summary.json, maps.png, flight.png, quality.png"
-                  f"{', estimate.geojson' if result.field.geo else ''})")
+            print(f"\n  report: {args.out}/report.html (with summary.json, maps.png, flight.png, "
+                  f"quality.png{', estimate.geojson' if result.field.geo else ''})")
     if result.stop_reason.startswith("budget too small"):
         sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
         return 2

@@ -19,19 +19,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--planner", default=None, help="engine name (default: chosen from the problem)")
     p.add_argument("--timeout", type=float, default=60.0, help="time limit, seconds (default 60)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.set_defaults(handler=_plan)
+    p.set_defaults(handler=_plan, compiles=True)
 
     p = sub.add_parser("pddl", help="write the first planning episode of a mission as PDDL files")
     p.add_argument("model", help="model: M1, M2, a TOML file or a .uai file")
-    p.add_argument("--seed", type=int, default=0, help="episode seed (0: the prior, from home)")
-    p.add_argument("--movement", choices=("grid", "direct"), default="direct")
-    p.add_argument("--variant", choices=("numeric", "cost"), default="numeric")
+    p.add_argument("--seed", type=int, default=0, help="episode seed (default 0: the prior, from home)")
+    p.add_argument("--movement", choices=("grid", "direct"), default="direct",
+                   help="direct: straight lines; grid: 4-neighbour moves")
+    p.add_argument("--variant", choices=("numeric", "cost"), default="numeric",
+                   help="numeric: budget as a numeric fluent; cost: action costs (classical engines)")
     p.add_argument("--domain", default=None, help="an edited domain file (default domain/uav-VARIANT.pddl)")
     p.add_argument("--goals", type=int, default=21, help="number of goal plots (default 21)")
-    p.add_argument("--budget", type=float, default=4500.0, help="flight budget, metres")
-    p.add_argument("--obs-cost", type=float, default=3.6, help="metres one observation costs")
+    p.add_argument("--budget", type=float, default=4500.0, help="flight budget, metres (default 4500)")
+    p.add_argument("--obs-cost", type=float, default=3.6, help="metres one observation costs (default 3.6)")
     p.add_argument("--out", default=".", help="directory for domain.pddl and problem.pddl")
-    p.set_defaults(handler=_pddl)
+    p.set_defaults(handler=_pddl, compiles=True)
 
 
 def _planners(args: argparse.Namespace) -> int:

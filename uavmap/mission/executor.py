@@ -35,12 +35,24 @@ from uavmap.mission.strategies import Episode, Step, Strategy, strategy_class
 from uavmap.movement import plot_xy
 from uavmap.mrf import PairwiseMRF
 from uavmap.readwrite import load_model
+from uavmap.readwrite.toml_model import model_table_line
 from uavmap.sampling import sample_maps
 from uavmap.vehicle import Sensor, Vehicle
 
 
 def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
-    """The field and the MRF of a mission configuration."""
+    """The field and the MRF of a mission configuration.
+
+    A field file with its own ``[model]`` is flown with that model (``model`` naming the same file);
+    another model with it is refused rather than the file's table silently dropped.
+    """
+    if config.field and Path(config.field).suffix.lower() == ".toml" and \
+            Path(config.model).resolve() != Path(config.field).resolve():
+        line = model_table_line(config.field)
+        if line is not None:
+            raise InputError("the field file has its own model: fly it without MODEL (or give the "
+                             f"file as MODEL), or remove [model] to put {config.model} on this field",
+                             config.field, line, "model")
     field = load_field(config.field) if config.field else None
     mrf = load_model(config.model, field=field)
     if mrf.field is None:
@@ -244,7 +256,8 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
         pending = None
         if _resume is None:
             state.log("start", config=config.to_json(), field=field.fingerprint(), model=mrf.name,
-                      n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=obs_cost, n_goals=n_goals)
+                      n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=round(obs_cost, 6),
+                      n_goals=n_goals)
             state.timed("flight", vehicle.start)
         else:
             pending = _replay(state, ex, _resume, strategy)

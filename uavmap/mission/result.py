@@ -14,6 +14,9 @@ from uavmap.metrics import Checkpoint
 from uavmap.mission.config import MissionConfig
 from uavmap.mission.strategies import strategy_class
 
+TRACE_FIELDS = ("distance_m", "eps_per_plot", "ces")
+"""What each point of a mission's quality trace holds: energy spent, mean class error, share correct."""
+
 
 @dataclass
 class MissionResult:
@@ -49,8 +52,14 @@ class MissionResult:
         """Share of the plots observed."""
         return len(self.observed) / self.field.n_plots
 
-    def to_json(self) -> dict[str, Any]:
-        """The ``--json`` form of the issue, plus timings, stop reason and trace."""
+    def to_json(self, named_trace: bool = False) -> dict[str, Any]:
+        """The ``--json`` form of the issue, plus timings, stop reason and trace.
+
+        The trace is one ``[distance_m, eps_per_plot, ces]`` triple per observation (the prior
+        first), or with ``named_trace`` one object with those keys (:data:`TRACE_FIELDS`), as in
+        ``summary.json``.
+        """
+        trace = [[round(d, 2), round(e, 4), round(c, 4)] for d, e, c in self.trace]
         budget: float | str = self.config.budget_m
         return {
             "strategy": self.config.strategy,
@@ -59,7 +68,7 @@ class MissionResult:
             "planner": self.config.planner if strategy_class(self.config.strategy).uses_planner else None,
             "movement": self.config.movement,
             "cost_model": self.config.cost_model,
-            "obs_cost_m": self.obs_cost_m,
+            "obs_cost_m": round(self.obs_cost_m, 6),
             "n_plots": self.field.n_plots,
             "observed": len(self.observed),
             "sampled": round(self.sampled, 4),
@@ -75,5 +84,5 @@ class MissionResult:
             "timings": {k: round(v, 4) for k, v in self.timings.items()},
             "stop_reason": self.stop_reason,
             "observed_plots": list(self.observed),
-            "trace": [[round(d, 2), round(e, 4), round(c, 4)] for d, e, c in self.trace],
+            "trace": [dict(zip(TRACE_FIELDS, t)) for t in trace] if named_trace else trace,
         }

@@ -118,6 +118,23 @@ def _key_line(text: str | None, table: str, key: str) -> int | None:
     return None
 
 
+def model_table_line(path: str | Path) -> int | None:
+    """The line of a TOML file's ``[model]`` table, or ``None`` when it has none (a plain field file).
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or is not TOML.
+    """
+    data = read_toml(path)
+    if "model" not in data:
+        return None
+    for n, line in enumerate(Path(path).read_text().splitlines(), 1):
+        if re.match(r"^\s*\[\s*model\s*[\].]|^\s*model\s*=", line):
+            return n
+    return 1
+
+
 def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF:
     """Read a model from a TOML file with a ``[field]`` and an optional ``[model]`` table.
 
