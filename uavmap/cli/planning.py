@@ -43,10 +43,24 @@ def _planners(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
-    print(f"{'name':<16} {'unified-planning':<18} {'takes':<9} about")
-    for r in rows:
-        print(f"{r['name']:<16} {r['up_name']:<18} {r['variant'] or '-':<9} {r['about']}")
+    print(engine_lines(rows))
     return 0
+
+
+def engine_lines(rows: list[dict]) -> str:
+    """The engine table as aligned text: installed engines, then the missing ones and how to get them."""
+    have = [r for r in rows if r["installed"]]
+    missing = [r for r in rows if not r["installed"]]
+    head = ("name", "unified-planning", "takes", "about")
+    cells = [head] + [(r["name"], r["up_name"], r["variant"] or "-", r["about"]) for r in have]
+    w = [max(len(c[i]) for c in cells) for i in range(3)]
+    lines = [f"{a:<{w[0]}}  {b:<{w[1]}}  {c:<{w[2]}}  {d}" for a, b, c, d in cells]
+    lines.append("(takes: the PDDL variant the bridge hands the engine, numeric budget or action costs)")
+    if missing:
+        lines += ["", "not installed:"]
+        wm = max(len(r["name"]) for r in missing)
+        lines += [f"{r['name']:<{wm}}  {r['about']}; to get it: {r['install']}" for r in missing]
+    return "\n".join(lines)
 
 
 def _plan(args: argparse.Namespace) -> int:

@@ -122,15 +122,22 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
 
 
 def engine_table() -> list[dict[str, Any]]:
-    """Installed engines: our name, UP name, the variant the bridge hands it, and a description."""
+    """Engines: our name, UP name, the variant the bridge hands it, a description, and whether it is
+    installed; the presets that are not installed come last, with how to get them (``install``)."""
     probe = EpisodeDomains(Field.grid(3, 3, 3.0), "direct", 3.6)
     rows = []
-    for name in available_engines():
+    installed = available_engines()
+    for name in installed:
         spec = PRESETS.get(name) or EngineSpec(name, name)
         try:
             variant = probe.variant_for(name)
         except Exception:  # noqa: BLE001
             variant = None
         rows.append({"name": name, "up_name": spec.up_name, "variant": variant,
-                     "about": spec.about or engine_class(name).__name__})
+                     "about": spec.about or engine_class(name).__name__, "installed": True,
+                     "install": ""})
+    for spec in PRESETS.values():
+        if spec.name not in installed:
+            rows.append({"name": spec.name, "up_name": spec.up_name, "variant": None, "about": spec.about,
+                         "installed": False, "install": spec.install})
     return rows

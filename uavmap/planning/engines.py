@@ -44,24 +44,36 @@ class EngineSpec:
         Engine parameters passed to ``OneshotPlanner(name=..., params=...)``.
     about : str
         One line for humans.
+    install : str
+        How to get it when it is missing (``uavmap planners`` says so).
     """
 
     name: str
     up_name: str
     params: dict[str, Any] = dc_field(default_factory=dict)
     about: str = ""
+    install: str = ""
+
+
+ENGINES_EXTRA = "pip install -e '.[engines]'"
+"""The optional engines in one step (in uavmap's checkout; a venv's pip: ``.venv/bin/pip``)."""
 
 
 PRESETS: dict[str, EngineSpec] = {s.name: s for s in (
     EngineSpec("siw", "siw",
                about="ours: Serialized Iterated Width, numeric budget pruning (the paper's planner)"),
     EngineSpec("iw", "iw", about="ours: Iterated Width"),
-    EngineSpec("lapkt-siw", "lapkt-siw", about="LAPKT SIW (plan length)"),
-    EngineSpec("lapkt-bfws", "lapkt-bfws", about="LAPKT BFWS (plan length)"),
+    EngineSpec("lapkt-siw", "lapkt-siw", about="LAPKT SIW (plan length)",
+               install=f"{ENGINES_EXTRA} (or: pip install lapkt==0.2.1)"),
+    EngineSpec("lapkt-bfws", "lapkt-bfws", about="LAPKT BFWS (plan length)",
+               install=f"{ENGINES_EXTRA} (or: pip install lapkt==0.2.1)"),
     EngineSpec("fast-downward", "fast-downward", {"fast_downward_alias": "lama-first"},
-               about="Fast Downward, lama-first (satisficing, action costs)"),
-    EngineSpec("symk", "symk-opt", about="SymK, optimal symbolic search (action costs)"),
-    EngineSpec("enhsp", "enhsp", about="ENHSP, numeric (hadd, greedy best-first)"),
+               about="Fast Downward, lama-first (satisficing, action costs)",
+               install="pip install up-fast-downward (a uavmap dependency)"),
+    EngineSpec("symk", "symk-opt", about="SymK, optimal symbolic search (action costs)",
+               install=f"{ENGINES_EXTRA} (or: pip install up-symk)"),
+    EngineSpec("enhsp", "enhsp", about="ENHSP, numeric (hadd, greedy best-first)",
+               install=f"{ENGINES_EXTRA} (or: pip install up-enhsp; needs Java)"),
 )}
 """Engines the bridge knows by name; any other unified-planning engine name also works."""
 
