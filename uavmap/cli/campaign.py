@@ -45,7 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, help="local processes (default: all cores)")
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="run on a Dask cluster, e.g. tcp://127.0.0.1:8786")
+                       help="run on a Dask cluster, e.g. tcp://127.0.0.1:8786 (default: local processes)")
     p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR", help=f"output folder (default {DEFAULT_OUT})")
     p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")

@@ -13,7 +13,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="A MAVLink 2 quadrotor with ArduCopter GUIDED semantics, on ArduPilot "
                                    "SITL's endpoints: fly it with uavmap, mavsdk, MAVProxy or a GCS.")
     p.add_argument("--field", metavar="FILE",
-                   help="field TOML: take off from its home plot (needs [field.geo])")
+                   help="field TOML: take off from its home plot (needs [field.geo]; default: --home)")
     add_sim_arguments(p)
     p.set_defaults(handler=run)
 
