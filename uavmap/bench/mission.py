@@ -14,6 +14,7 @@ import time
 from typing import Any
 
 from uavmap.mission import MissionConfig, run_mission
+from uavmap.mission.strategies import strategy_class
 
 ROWS = (("planning", "siw", "paper"), ("planning", "siw", "hover"), ("greedy-constrained", None, "paper"),
         ("static", None, "paper"), ("random", None, "paper"))
@@ -33,7 +34,8 @@ def run(args: argparse.Namespace) -> int:
         rows.append({"strategy": strategy, "cost_model": cost_model, "missions": len(results),
                      "observed": statistics.mean(len(r.observed) for r in results),
                      "distance_m": statistics.mean(r.distance_m for r in results),
-                     "replans": statistics.mean(r.replans for r in results),
+                     "replans": statistics.mean(r.replans for r in results)
+                     if strategy_class(strategy).counts_replans else None,
                      "ces": statistics.mean(r.ces for r in results),
                      "eps_per_plot": statistics.mean(r.eps_per_plot for r in results),
                      "seconds": timings})
@@ -48,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
     print("-" * len(head))
     for r in rows:
         s = r["seconds"]
+        replans = "-" if r["replans"] is None else f"{r['replans']:.1f}"
         print(f"{r['strategy']:<20}{r['cost_model']:<7}{r['observed']:>6.0f}{r['distance_m']:>9.0f}"
-              f"{r['replans']:>8.1f}{r['ces']:>7.3f}{r['eps_per_plot']:>7.3f}{s['total']:>9.2f}"
+              f"{replans:>8}{r['ces']:>7.3f}{r['eps_per_plot']:>7.3f}{s['total']:>9.2f}"
               f"{s['belief']:>8.2f}{s['gains']:>8.2f}{s['planning']:>8.2f}{s['flight']:>8.2f}")
     return 0
