@@ -88,6 +88,9 @@ def check_vehicle_options(args: argparse.Namespace) -> None:
     if args.speedup is not None and not args.start_sitl:
         raise InputError("sets the speed of uavmap's simulator: add --start-sitl (a vehicle at "
                          "--connect flies at its own speed)", field="--speedup")
+    for key, default in (("realtime", 0.0), ("connect", DEFAULT_CONNECT), ("speedup", DEFAULT_SPEEDUP)):
+        if getattr(args, key) is None:  # not given: now that the check is done, the default
+            setattr(args, key, default)
 
 
 def config_from_args(args: argparse.Namespace) -> Any:
@@ -117,9 +120,9 @@ def config_from_args(args: argparse.Namespace) -> Any:
         cfg.use_budget = True
     if args.n is not None and args.n <= 0:
         raise InputError(f"n must be a positive number of goals, got {args.n}", field="--n")
-    if args.realtime is not None and not args.realtime >= 0:
+    if not args.realtime >= 0:
         raise InputError(f"must be >= 0, got {args.realtime}", field="--realtime")
-    if args.speedup is not None and not args.speedup > 0:
+    if not args.speedup > 0:
         raise InputError(f"must be > 0, got {args.speedup}", field="--speedup")
     return cfg
 
@@ -182,7 +185,7 @@ class Progress:
 def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
     """The vehicle to fly (and a simulator process to stop afterwards, if we started one)."""
     if args.vehicle == "kinematic":
-        if args.realtime:
+        if args.realtime > 0:
             from sims.kinematic import KinematicVehicle
             from uavmap.mission import load_mission_model
 
@@ -192,8 +195,7 @@ def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
     from uavmap.mission import load_mission_model
 
     field, _ = load_mission_model(config)
-    return open_vehicle(field, args.connect or DEFAULT_CONNECT, start_sitl=args.start_sitl,
-                        speedup=DEFAULT_SPEEDUP if args.speedup is None else args.speedup,
+    return open_vehicle(field, args.connect, start_sitl=args.start_sitl, speedup=args.speedup,
                         signing_key=args.signing_key)
 
 
