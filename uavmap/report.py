@@ -284,7 +284,7 @@ def plot_quality(result: MissionResult, path: Path) -> Path:
         lines += ax.plot(trace[:, 0], trace[:, 2], color="tab:green", lw=1.6, label="CES")
         lines += ax2.plot(trace[:, 0], trace[:, 1], color="tab:red", lw=1.6, label="eps_A/N")
     ax.axvline(end, color="black", ls="--", lw=1.0, zorder=1)
-    ax.annotate(f"end, {end:.0f} m:\n{result.stop_reason}", (end, 0.02), xytext=(-4, 0),
+    ax.annotate(f"end, home at {end:.0f} m:\n{result.stop_reason}", (end, 0.02), xytext=(-4, 0),
                 textcoords="offset points", ha="right", va="bottom", fontsize=8,
                 xycoords=("data", "axes fraction"))
     ax.set_xlim(0, top)
