@@ -443,21 +443,23 @@ def report_html(result: MissionResult, summary: dict[str, Any], paths: dict[str,
         files += f' · <a href="{esc(journal.name)}">{esc(journal.name)}</a>'
     return _PAGE.format(title=esc(mission_title(result)), where=esc(result.field.describe()),
                         summary="".join(rows), checkpoints=cps, split=split, figures=figures,
-                        events=_events_html(events), files=files)
+                        events=_events_html(events, counts_replans(result.config.strategy)),
+                        files=files)
 
 
-def _events_html(events: list[dict[str, Any]]) -> str:
-    """The journal as a count per kind and one row per episode, replan, fallback and resume."""
+def _events_html(events: list[dict[str, Any]], episodes: bool = True) -> str:
+    """The journal as a count per kind and one row per episode (when ``episodes``: a greedy
+    strategy's episodes are single steps), replan, fallback, start, resume and end."""
     esc = html.escape
     if not events:
         return "<p>No journal was written for this mission.</p>"
     counts = Counter(str(e.get("event")) for e in events)
-    head = ", ".join(f"{n} {esc(kind)}" for kind, n in counts.items())
+    head = "Events: " + ", ".join(f"{esc(kind)} {n}" for kind, n in counts.items())
     rows = []
     n_ep = 0
     for e in events:
         kind = e.get("event")
-        if kind == "episode":
+        if kind == "episode" and episodes:
             n_ep += 1
             info = e.get("info") or {}
             cost = info.get("cost_m")
