@@ -32,8 +32,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="preset (M1, M2), model TOML or .uai file (default: the --field file's [model] "
                         "if it has one, else M1)")
     p.add_argument("--field", metavar="FILE",
-                   help="field TOML; its [model] is flown unless MODEL is given (default: the paper's "
-                        "25 x 17 field)")
+                   help="field TOML; its own [model], if it has one, is the model (default: the "
+                        "paper's 25 x 17 field)")
     p.add_argument("--seed", type=int, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
                    help="planning | greedy | greedy-constrained | static | random (default planning)")
