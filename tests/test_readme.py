@@ -24,10 +24,10 @@ ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
 
 NOT_RUN = {
-    "uavmap mission --vehicle mavlink": "binds MAVLink ports; flown in tests/test_mavlink_mission.py",
-    "uavmap mission --resume": "needs a killed mission; tests/test_mission_cli.py kills and resumes one",
-    "uavmap benchmark": "a campaign takes minutes; tests/test_campaign.py runs small ones",
-    "uavmap sitl": "serves until interrupted; tests/test_mavlink_sim.py",
+    "uavmap mission --vehicle mavlink": "binds MAVLink ports; flown in tests/vehicle/test_mavlink_mission.py",
+    "uavmap mission --resume": "needs a killed mission; tests/cli/test_cli_mission.py kills and resumes one",
+    "uavmap benchmark": "a campaign takes minutes; tests/campaign/test_campaign.py runs small ones",
+    "uavmap sitl": "serves until interrupted; tests/simulator/",
     "uavmap bench": "a benchmark measures speed, it is not a test",
 }
 """Tour lines only parsed, by prefix, with where they are covered."""
@@ -79,6 +79,7 @@ def tour_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return d
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("cmd", [c for c in tour_lines() if _skip_reason(c) is None])
 def test_tour_line_runs(cmd: str, tour_dir: Path) -> None:
     for flag, module in NEEDS.items():
@@ -94,6 +95,7 @@ def test_tour_line_runs(cmd: str, tour_dir: Path) -> None:
         json.loads(p.stdout)
 
 
+@pytest.mark.slow
 def test_main_command_writes_the_files_the_readme_lists(tmp_path: Path) -> None:
     main = _block("main-command").strip().split(" && ")[-1]
     assert main.startswith(".venv/bin/uavmap mission --out runs/first")

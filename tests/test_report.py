@@ -56,9 +56,12 @@ class _Page(HTMLParser):
             self.cells[self._key] += data
 
 
+pytestmark = pytest.mark.slow  # whole missions and their figures
+
+
 @pytest.fixture(scope="module")
 def mission(tmp_path_factory: pytest.TempPathFactory):
-    from tests.conftest import write_field
+    from helpers.fields import write_field
 
     d = tmp_path_factory.mktemp("report")
     field = write_field(d, 10, 7)

@@ -1,55 +1,51 @@
-"""Say so when numba starts compiling, so a first run does not sit silent for half a minute.
+"""The compiled-kernel switch: numba when it is there (and wanted), plain numpy otherwise.
 
-numba compiles the ``@njit(cache=True)`` kernels on first use and caches them beside the sources
-(``__pycache__``), or in ``NUMBA_CACHE_DIR`` when it is set; a fresh checkout, a new numba or an edited
-source file pays the compilation once (about 30 s for a whole mission). numba broadcasts a
-``numba:compile`` event only when it really compiles (not when it loads a kernel from its cache), so
-:func:`announce_compiles` prints :data:`NOTICE` once, at the first real compilation: before the wait,
-and never on a warm run.
-
-Examples
---------
->>> import io
->>> out = io.StringIO()
->>> listener = announce_compiles(out)
->>> out.getvalue()
-''
+The belief, gain and sampling kernels are written once as numba functions; without numba (or with
+``UAVMAP_ENGINE=numpy``) :func:`njit` is the identity, so the same code runs as Python, and the
+numpy paths give the same answers.
 """
 
 from __future__ import annotations
 
 import os
-import sys
-from typing import Any, TextIO
+from collections.abc import Callable
+from typing import Any
 
-NOTICE = "compiling kernels (first run only, ~30 s)"
+from uavmap.errors import InputError
+
+try:  # numba is a dependency, but the numpy path must keep working without it
+    if os.environ.get("UAVMAP_ENGINE", "").lower() == "numpy":
+        raise ImportError
+    from numba import njit
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised by UAVMAP_ENGINE=numpy in CI only
+    HAVE_NUMBA = False
+
+    def njit(*args: Any, **kwargs: Any) -> Callable[..., Any]:  # type: ignore[no-redef]
+        """Identity stand-in so kernels stay importable (and run as Python) without numba."""
+        if args and callable(args[0]):
+            return args[0]  # type: ignore[no-any-return]
+        return lambda f: f
 
 
-def announce_compiles(stream: TextIO | None = None) -> Any:
-    """Print ``uavmap: NOTICE`` on ``stream`` (stderr) at numba's first compilation in this process.
+ENGINES = ("numba", "numpy")
+"""The kernel engines (``auto`` picks numba when installed)."""
 
-    Returns the registered listener (``None`` without numba). Worker processes forked from this
-    one stay silent: the parent has already said it.
+
+def check_engine(engine: str) -> str:
+    """The engine to run: ``auto`` resolved, an unknown or uninstalled one refused.
+
+    Raises
+    ------
+    InputError
+        For an engine not in :data:`ENGINES` (or ``numba`` without numba).
     """
-    try:
-        from numba.core import event
-    except ImportError:  # no numba (UAVMAP_ENGINE=numpy everywhere): nothing compiles
-        return None
-    out = stream if stream is not None else sys.stderr
-    pid = os.getpid()
-
-    class _Notice(event.Listener):
-        said = False
-
-        def on_start(self, ev: Any) -> None:
-            if not self.said and os.getpid() == pid:
-                self.said = True
-                out.write(f"uavmap: {NOTICE}\n")
-                out.flush()
-
-        def on_end(self, ev: Any) -> None:
-            pass
-
-    listener = _Notice()
-    event.register("numba:compile", listener)
-    return listener
+    if engine == "auto":
+        return "numba" if HAVE_NUMBA else "numpy"
+    if engine not in ENGINES:
+        raise InputError(f"unknown LBP engine {engine!r} (known: auto, {', '.join(ENGINES)})",
+                         field="engine")
+    if engine == "numba" and not HAVE_NUMBA:
+        raise InputError("the numba engine needs numba installed", field="engine")
+    return engine

@@ -465,6 +465,8 @@ def _events_html(events: list[dict[str, Any]], episodes: bool = True) -> str:
             cost = info.get("cost_m")
             what = (f"episode {n_ep} ({esc(str(e.get('source', '')))}): {len(e.get('goals', []))} goals, "
                     f"{len(e.get('steps', []))} steps" + (f", plan {cost:.0f} m" if cost else ""))
+        elif kind == "vehicle" and e.get("phase") != "observe":
+            what = f"vehicle {esc(str(e.get('phase', '')))}: {esc(str(e.get('message', '')))}"
         elif kind in ("replan", "fallback"):
             what = f"{kind}: {esc(str(e.get('reason', '')))}"
         elif kind in ("start", "resume", "budget", "end"):

@@ -11,6 +11,7 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+from contextlib import AbstractContextManager, nullcontext
 from typing import Any
 
 from uavmap.errors import InputError
@@ -76,8 +77,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        _announce_compile(args)
-        return int(args.handler(args) or 0)
+        with _compile_notice(args):
+            return int(args.handler(args) or 0)
     except InputError as e:
         sys.stderr.write(f"uavmap: error: {e.render()}\n")
         return 2
@@ -91,16 +92,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
 
 
-def _announce_compile(args: argparse.Namespace) -> None:
+def _compile_notice(args: argparse.Namespace) -> AbstractContextManager[None]:
     """Say so when numba starts compiling (a fresh checkout waits ~30 s, once).
 
     Commands that run compiled kernels say ``set_defaults(compiles=True)``; ``--quiet`` silences the
     notice.
     """
     if getattr(args, "compiles", False) and not getattr(args, "quiet", False):
-        from uavmap.kernels import announce_compiles
+        from uavmap.compile_notice import announce_compiles
 
-        announce_compiles()
+        return announce_compiles()
+    return nullcontext()
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ import sys
 import time
 from typing import Any
 
+from uavmap.cli.flight_log import FlightLog
 from uavmap.errors import InputError
 
 VEHICLE_OPTIONS = {
@@ -17,11 +18,15 @@ VEHICLE_OPTIONS = {
     "start_sitl": ("--start-sitl", "mavlink"),
     "speedup": ("--speedup", "mavlink"),
     "signing_key": ("--signing-key", "mavlink"),
+    "arm_timeout": ("--arm-timeout", "mavlink"),
+    "battery_m": ("--battery-m", "mavlink"),
+    "take_over": ("--take-over", "mavlink"),
 }
 """Options that only mean something for one vehicle: given with the other, they are refused."""
 
 DEFAULT_CONNECT = "tcp:127.0.0.1:5760"
 DEFAULT_SPEEDUP = 20.0
+DEFAULT_ARM_TIMEOUT = 120.0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -71,9 +76,17 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"mavlink: connection string (default {DEFAULT_CONNECT})")
     p.add_argument("--start-sitl", action="store_true", help="mavlink: start uavmap's MAVLink simulator")
     p.add_argument("--speedup", type=float, default=None, metavar="X",
-                   help=f"mavlink with --start-sitl: simulator speed-up (default {DEFAULT_SPEEDUP:g})")
+                   help="mavlink with a simulator we start (--start-sitl, --connect ardupilot:I): its "
+                        f"speed-up (default {DEFAULT_SPEEDUP:g})")
     p.add_argument("--signing-key", default=None, metavar="KEY",
                    help="mavlink: MAVLink2 signing passphrase (default: unsigned)")
+    p.add_argument("--arm-timeout", type=float, default=None, metavar="S",
+                   help="mavlink: give up arming after S s of refusals (ArduPilot refuses for 30-40 s "
+                        f"after boot) (default {DEFAULT_ARM_TIMEOUT:g})")
+    p.add_argument("--battery-m", type=float, default=None, metavar="M",
+                   help="mavlink: battery capacity in metres of flight (default: from the autopilot)")
+    p.add_argument("--take-over", action="store_true",
+                   help="mavlink: fly a vehicle that is already armed when we connect")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress lines, no compile notice")
     p.set_defaults(handler=run, compiles=True)
@@ -85,10 +98,12 @@ def check_vehicle_options(args: argparse.Namespace) -> None:
         if getattr(args, key) not in (None, False) and args.vehicle != vehicle:
             hint = " (the kinematic sim's speed is --realtime)" if key == "speedup" else ""
             raise InputError(f"applies to --vehicle {vehicle} only, not {args.vehicle}{hint}", field=flag)
-    if args.speedup is not None and not args.start_sitl:
-        raise InputError("sets the speed of uavmap's simulator: add --start-sitl (a vehicle at "
-                         "--connect flies at its own speed)", field="--speedup")
-    for key, default in (("realtime", 0.0), ("connect", DEFAULT_CONNECT), ("speedup", DEFAULT_SPEEDUP)):
+    if args.speedup is not None and not (args.start_sitl or str(args.connect).startswith("ardupilot")):
+        raise InputError("sets the speed of a simulator uavmap starts: add --start-sitl or --connect "
+                         "ardupilot:I (a vehicle at another --connect flies at its own speed)",
+                         field="--speedup")
+    for key, default in (("realtime", 0.0), ("connect", DEFAULT_CONNECT), ("speedup", DEFAULT_SPEEDUP),
+                         ("arm_timeout", DEFAULT_ARM_TIMEOUT)):
         if getattr(args, key) is None:  # not given: now that the check is done, the default
             setattr(args, key, default)
 
@@ -182,21 +197,27 @@ class Progress:
         self.stream.flush()
 
 
-def _vehicle(args: argparse.Namespace, config: Any) -> tuple[Any, Any]:
-    """The vehicle to fly (and a simulator process to stop afterwards, if we started one)."""
+def vehicle_spec(args: argparse.Namespace) -> str:
+    """The :func:`~uavmap.vehicle.open_vehicle` string the vehicle options name."""
     if args.vehicle == "kinematic":
-        if args.realtime > 0:
-            from sims.kinematic import KinematicVehicle
-            from uavmap.mission import load_mission_model
+        return "kinematic"
+    return "sitl" if args.start_sitl else args.connect
 
-            return KinematicVehicle(load_mission_model(config)[0], realtime=args.realtime), None
-        return None, None
-    from uavmap.mavlink_vehicle import open_vehicle
+
+def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
+    """The vehicle to fly; None for the executor's default (the instant kinematic sim)."""
+    spec = vehicle_spec(args)
+    if spec == "kinematic" and args.realtime <= 0:
+        return None
     from uavmap.mission import load_mission_model
+    from uavmap.vehicle import open_vehicle
 
     field, _ = load_mission_model(config)
-    return open_vehicle(field, args.connect, start_sitl=args.start_sitl, speedup=args.speedup,
-                        signing_key=args.signing_key)
+    if spec == "kinematic":
+        return open_vehicle(spec, field=field, realtime=args.realtime)
+    return open_vehicle(spec, field=field, speedup=args.speedup, signing_key=args.signing_key,
+                        arm_timeout_s=args.arm_timeout, battery_capacity_m=args.battery_m,
+                        take_over=args.take_over, log=log)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -211,20 +232,28 @@ def run(args: argparse.Namespace) -> int:
 
         config = MissionConfig.from_json(read_journal(args.resume)[0]["config"])
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
-    progress = Progress(not (args.quiet or args.json))
-    vehicle, sitl = _vehicle(args, config)
+    # over MAVLink the flight log already prints a line per phase and per observation
+    progress = Progress(not (args.quiet or args.json or args.vehicle == "mavlink"))
+    flight_log = FlightLog(args.resume or journal, echo=not args.quiet)
+    vehicle = _vehicle(args, config, flight_log)
+    hook: Any = progress
+    if args.vehicle == "mavlink":
+        def hook(m: Any) -> None:
+            progress(m)
+            flight_log.observed(m)
     try:
         if args.resume:
             expect = {"model": args.model, "field": args.field, "seed": args.seed}
-            result = resume_mission(args.resume, expect=expect, vehicle=vehicle, progress=progress)
+            result = resume_mission(args.resume, expect=expect, vehicle=vehicle, progress=hook)
         else:
             if journal is not None:
                 _refuse_existing_journal(journal)
-            result = run_mission(config, vehicle=vehicle, journal=journal, progress=progress)
+            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook)
     finally:
         progress.close()
-        if sitl is not None:
-            sitl.stop()
+        if vehicle is not None:  # already closed by the mission, unless it failed before flying
+            vehicle.close()
+        flight_log.close()
     if args.out:
         write_report(result, args.out, args.resume or journal)
     if args.json:

@@ -31,7 +31,7 @@ from uavmap.mission.config import MissionConfig, n_goals_for, obs_cost_for
 from uavmap.mission.journal import Journal, read_journal
 from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
-from uavmap.mission.strategies import Episode, Step, Strategy, strategy_class
+from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, strategy_class
 from uavmap.movement import plot_xy
 from uavmap.mrf import PairwiseMRF
 from uavmap.readwrite import load_model
@@ -67,7 +67,7 @@ def truth_map(mrf: PairwiseMRF, seed: int) -> np.ndarray:
 
 
 def make_strategy(config: MissionConfig, field: Field, obs_cost_m: float,
-                  planner: Any | None = None) -> Strategy:
+                  planner: EpisodePlanner | None = None) -> Strategy:
     """The strategy object a configuration names (:data:`~uavmap.mission.strategies.STRATEGIES`)."""
     return strategy_class(config.strategy).build(config, field, obs_cost_m, n_goals_for(config, field),
                                                  planner)
@@ -211,7 +211,7 @@ def _sha(a: np.ndarray) -> str:
 def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None = None,
                 sensor: Sensor | None = None, journal: str | Path | None = None,
                 progress: Callable[[MissionState], None] | None = None,
-                planner: Any | None = None, truth: np.ndarray | None = None,
+                planner: EpisodePlanner | None = None, truth: np.ndarray | None = None,
                 _resume: list[dict[str, Any]] | None = None) -> MissionResult:
     """Fly one mission and return its result.
 
@@ -220,7 +220,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     config : MissionConfig, optional
         The mission (default: the paper's M1 field, seed 0, planning with SIW, 4500 m).
     vehicle : Vehicle, optional
-        What flies (default: a :class:`sims.kinematic.KinematicVehicle`).
+        What flies (default: a :class:`uavmap.vehicle.KinematicVehicle`).
     sensor : Sensor, optional
         What observes (default: a semantic camera on the ground-truth map).
     journal : path, optional
@@ -239,11 +239,11 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     obs_cost = obs_cost_for(config, field)
     truth = truth_map(mrf, config.seed) if truth is None else np.asarray(truth, dtype=np.int64)
     if vehicle is None:
-        from sims.kinematic import KinematicVehicle
+        from uavmap.vehicle import KinematicVehicle
 
         vehicle = KinematicVehicle(field)
     if sensor is None:
-        from sims.camera import SemanticCamera
+        from uavmap.vehicle import SemanticCamera
 
         sensor = SemanticCamera(field, truth)
     strategy = make_strategy(config, field, obs_cost, planner)
@@ -346,7 +346,7 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
 def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
                    vehicle: Vehicle | None = None, sensor: Sensor | None = None,
                    progress: Callable[[MissionState], None] | None = None,
-                   planner: Any | None = None) -> MissionResult:
+                   planner: EpisodePlanner | None = None) -> MissionResult:
     """Finish a mission from its journal, appending to it.
 
     Parameters
