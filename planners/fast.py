@@ -1,37 +1,57 @@
-"""Numba kernels for the width-based search: a :class:`~planners.task.Task` as flat arrays.
+"""Numba kernels of the search: a :class:`~planners.task.Task` as flat arrays, one compiled search.
 
 A state is a row of ``W`` 64-bit words (fact ``i`` is bit ``i % 64`` of word ``i // 64``) and a
-vector of ``V`` floats. :class:`FastTask` packs every ground action (bitset preconditions and
-effects, linear numeric conditions and effects, conditional effects, costs) into numpy arrays once
-per task, and :func:`iw1` runs the cost-ordered IW(1) of :func:`planners.search.iw` (same successor
-semantics, same cost-aware novelty test) in compiled code. Unlike :func:`planners.search.iw`, it
-can go on after the first target state and return up to ``max_targets`` distinct target states, the
-successors that :func:`planners.search.beam_improve` branches on.
+vector of ``V`` floats (NaN: undefined). :class:`FastTask` packs every ground action (bitset
+preconditions and effects, linear numeric conditions and effects, conditional effects, costs), the
+state invariants and the numeric goal into numpy arrays once per grounding, and :func:`_search`
+runs, in compiled code, one of three searches over them (``width``):
+
+* ``1`` or ``2``: cost-ordered IW(k) (Lipovetzky & Geffner 2012): a generated state is kept only
+  if it is *novel*: it makes a fact (k=1) or a pair of facts (k=2) true for the first time, makes a
+  fact true more cheaply than before, or makes progress on a numeric resource (see below);
+* ``0``: greedy best-first search on the number of unachieved goal facts (ties: cheaper first)
+  with duplicate detection, the complete fallback.
+
+Numeric progress is visible to novelty: each numeric variable read by a condition gets a
+preferred direction (a variable that conditions only want smaller, such as a distance flown, or
+only larger, such as a battery), and a state is also novel when it brings such a variable to a
+better value than any state so far, or makes a fact true with a better value of it than the
+states that made the fact true before (a battery swapped at home makes the plots beyond reach
+novel again). A variable conditions pull both ways (or test with ``==``) has no direction.
 
 Examples
 --------
 >>> ft = FastTask(task)  # doctest: +SKIP
->>> out = ft.iw1(ft.pack(task.init), values, 0.0, keep=ft.pack(0), need=1)  # doctest: +SKIP
+>>> out = ft.search(ft.pack(task.init), values, 0.0, keep=ft.pack(0), need=1)  # doctest: +SKIP
 """
 
 from __future__ import annotations
 
+import time
+from dataclasses import dataclass
+from typing import Any
+
 import numba as nb
 import numpy as np
 
-from planners.task import EPS, LinearCondition, LinearExpr, Task, compare, indices
+from planners.task import EPS, OPERATORS, Action, LinearCondition, LinearExpr, Task, compare, indices
 
-_OPS = {"<=": 0, "<": 1, ">=": 2, ">": 3, "==": 4, "!=": 5}
-_KINDS = {"assign": 0, "increase": 1, "decrease": -1}
-_METRICS = {"plan-length": 0, "action-costs": 1, "final-value": 2}
-#: Packed action tables keyed on the (shared) action list of a cached grounding.
-_CACHE: dict[tuple, tuple[list, FastTask]] = {}
+#: Operator codes of :func:`planners.task.compare`, effect kinds and metrics as the kernels see them.
+OPS = {op: i for i, op in enumerate(OPERATORS)}
+KINDS = {"assign": 0, "increase": 1, "decrease": -1}
+METRICS = {"plan-length": 0, "action-costs": 1, "final-value": 2}
+#: Search outcomes of :func:`_search`.
+EXHAUSTED, FOUND, TIMEOUT, NODE_LIMIT = 0, 1, 2, 3
+#: Largest pair table of IW(2) (facts squared); beyond it IW(2) is skipped.
+MAX_PAIR_TABLE = 40_000_000
+#: Packed tables keyed on the (shared) action list of a cached grounding.
+_CACHE: dict[tuple, tuple[list[Action], _Packed]] = {}
 
 
 # ----------------------------------------------------------------------------- packing
 
 class _Terms:
-    """Growing CSR table of linear expressions (terms + constant)."""
+    """Growing CSR table of linear expressions (terms + constant), in floating point."""
 
     def __init__(self) -> None:
         self.ptr = [0]
@@ -42,162 +62,220 @@ class _Terms:
     def add(self, expr: LinearExpr) -> int:
         for v, c in expr.coefs.items():
             self.var.append(v)
-            self.coef.append(c)
+            self.coef.append(float(c))
         self.ptr.append(len(self.var))
-        self.const.append(expr.const)
+        self.const.append(float(expr.const))
         return len(self.const) - 1
 
 
+def directions(task: Task) -> np.ndarray:
+    """Preferred direction of each numeric variable: -1 smaller is better, +1 larger, 0 neither.
+
+    Read from every numeric condition (preconditions, conditional-effect conditions, invariants,
+    numeric goal) written as ``expr OP 0``: a positive coefficient in a ``<=``/``<`` test prefers
+    smaller values, in a ``>=``/``>`` test larger ones; ``==``/``!=`` and mixed uses give 0.
+    """
+    seen: dict[int, set[int]] = {}
+    conds: list[LinearCondition] = list(task.constraints) + list(task.goal_numeric)
+    for a in task.actions:
+        conds.extend(a.numeric_pre)
+        for ce in a.conditional:
+            conds.extend(ce.numeric_pre)
+    for c in conds:
+        for v, coef in c.expr.coefs.items():
+            if c.op in ("==", "!="):
+                d = 0
+            else:
+                d = -1 if (coef > 0) == (c.op in ("<=", "<")) else 1
+            seen.setdefault(v, set()).add(d)
+    out = np.zeros(len(task.numeric_names), np.int64)
+    for v, ds in seen.items():
+        if len(ds) == 1:
+            out[v] = ds.pop()
+    return out
+
+
+@dataclass
+class _Packed:
+    """The episode-independent arrays of a grounding (actions, invariants, metric, numeric goal)."""
+
+    n_words: int
+    n_facts: int
+    n_vars: int
+    arrays: tuple
+    index: tuple
+    goal_num: np.ndarray
+    metric: int
+    metric_expr: int
+    prefs: tuple[np.ndarray, np.ndarray]
+    forbid: tuple[np.ndarray, np.ndarray]
+
+
+def _pack(bitset: int, w: int) -> np.ndarray:
+    return np.frombuffer(bitset.to_bytes(w * 8, "little"), dtype=np.uint64).copy()
+
+
+def _build(task: Task, w: int) -> _Packed:
+    """Pack the episode-independent part of ``task``."""
+    acts = task.actions
+    n = len(acts)
+    pre = np.zeros((n, w), np.uint64)
+    neg = np.zeros((n, w), np.uint64)
+    add = np.zeros((n, w), np.uint64)
+    dele = np.zeros((n, w), np.uint64)
+    exprs = _Terms()
+    cond_expr: list[int] = []
+    cond_op: list[int] = []
+
+    def cond(c: LinearCondition) -> int:
+        cond_expr.append(exprs.add(c.expr))
+        cond_op.append(OPS[c.op])
+        return len(cond_op) - 1
+
+    eff_var: list[int] = []
+    eff_kind: list[int] = []
+    eff_expr: list[int] = []
+    npre_ptr, npre_ids = [0], []
+    eff_ptr = [0]
+    ce_ptr = [0]
+    ce_bits: list[tuple[int, int, int, int]] = []
+    ce_npre_ptr: list[int] = [0]
+    ce_npre_ids: list[int] = []
+    ce_eff_ptr = [0]
+    cost_const = np.zeros(n)
+    cost_expr = np.full(n, -1, np.int64)
+
+    def add_effects(effects: list) -> None:
+        for e in effects:
+            eff_var.append(e.var)
+            eff_kind.append(KINDS[e.kind])
+            eff_expr.append(exprs.add(e.expr))
+
+    for i, a in enumerate(acts):
+        pre[i] = _pack(a.pre, w)
+        neg[i] = _pack(a.neg_pre, w)
+        add[i] = _pack(a.add, w)
+        dele[i] = _pack(a.delete, w)
+        npre_ids.extend(cond(c) for c in a.numeric_pre)
+        npre_ptr.append(len(npre_ids))
+        add_effects(a.numeric_eff)
+        eff_ptr.append(len(eff_var))
+        for ce in a.conditional:
+            ce_bits.append((ce.pos, ce.neg, ce.add, ce.delete))
+            ce_npre_ids.extend(cond(c) for c in ce.numeric_pre)
+            ce_npre_ptr.append(len(ce_npre_ids))
+            add_effects(ce.numeric_eff)
+            ce_eff_ptr.append(len(eff_var))
+        ce_ptr.append(len(ce_bits))
+        cost_const[i] = float(a.cost)
+        if a.cost_expr is not None:
+            cost_expr[i] = exprs.add(a.cost_expr)
+    ce = np.zeros((4, max(len(ce_bits), 1), w), np.uint64)
+    for j, bits4 in enumerate(ce_bits):
+        for k in range(4):
+            ce[k, j] = _pack(bits4[k], w)
+    cons_ids = [cond(c) for c in task.constraints]
+    goal_num_ids = [cond(c) for c in task.goal_numeric]
+    metric_expr = exprs.add(task.metric_expr) if task.metric_expr is not None else -1
+    i64 = np.int64
+    arrays = (
+        pre, neg, add, dele,
+        np.array(npre_ptr, i64), np.array(npre_ids, i64),
+        np.array(eff_ptr, i64), np.array(eff_var, i64), np.array(eff_kind, i64), np.array(eff_expr, i64),
+        np.array(ce_ptr, i64), ce, np.array(ce_npre_ptr, i64), np.array(ce_npre_ids, i64),
+        np.array(ce_eff_ptr, i64),
+        np.array(cond_expr, i64), np.array(cond_op, i64),
+        np.array(exprs.ptr, i64), np.array(exprs.var, i64), np.array(exprs.coef, np.float64),
+        np.array(exprs.const, np.float64),
+        cost_const, cost_expr, np.array(cons_ids, i64),
+    )
+    # successor index: each action keyed on its rarest precondition fact
+    count: dict[int, int] = {}
+    for a in acts:
+        for f in indices(a.pre):
+            count[f] = count.get(f, 0) + 1
+    keyed: dict[int, list[int]] = {}
+    always: list[int] = []
+    for i, a in enumerate(acts):
+        fs = indices(a.pre)
+        if fs:
+            keyed.setdefault(min(fs, key=lambda f: count[f]), []).append(i)
+        else:
+            always.append(i)
+    key_ptr = [0]
+    key_act: list[int] = []
+    for f in range(w * 64):
+        key_act.extend(keyed.get(f, ()))
+        key_ptr.append(len(key_act))
+    index = (np.array(key_ptr, i64), np.array(key_act, i64), np.array(always, i64),
+             _pack(sum(1 << f for f in keyed), w))
+    dirs = directions(task)
+    pvar = np.flatnonzero(dirs).astype(i64)
+    forbid_p = np.zeros((len(task.forbidden), w), np.uint64)
+    forbid_a = np.zeros((len(task.forbidden), w), np.uint64)
+    for j, (p, q) in enumerate(task.forbidden):
+        forbid_p[j] = _pack(p, w)
+        forbid_a[j] = _pack(q, w)
+    return _Packed(w, max(task.n_facts, 1), len(task.numeric_names), arrays, index,
+                   np.array(goal_num_ids, i64), METRICS[task.metric], metric_expr,
+                   (pvar, dirs[pvar].astype(np.float64)), (forbid_p, forbid_a))
+
+
 class FastTask:
-    """A task's actions, goal and constraints as numpy arrays for the compiled kernels.
+    """A task's actions, goal, invariants and numeric goal as numpy arrays for :func:`_search`.
 
     Parameters
     ----------
     task : Task
-        The grounded task (only its actions, goal and constraints are read; the initial state is
-        passed to each search call).
+        The grounded task (only its actions, goal, invariants and metric are read; the initial
+        state is passed to each search call). The packing of the actions is shared by the episodes
+        of one cached grounding.
     """
 
-    def __new__(cls, task: Task) -> FastTask:
+    def __init__(self, task: Task) -> None:
         w = (max(task.n_facts, 1) + 63) // 64
         key = (id(task.actions), len(task.actions), w, repr(task.constraints), repr(task.goal_numeric),
-               repr(task.metric_expr), task.metric)
+               repr(task.metric_expr), task.metric, tuple(task.forbidden))
         hit = _CACHE.get(key)
         if hit is not None and hit[0] is task.actions:
-            base = hit[1]
+            packed = hit[1]
         else:
-            base = object.__new__(cls)
-            base._build(task, w)
-            _CACHE[key] = (task.actions, base)
+            packed = _build(task, w)
+            _CACHE[key] = (task.actions, packed)
             while len(_CACHE) > 8:
                 _CACHE.pop(next(iter(_CACHE)))
-        self = object.__new__(cls)
-        self.__dict__.update(base.__dict__)
+        self.packed = packed
+        self.n_words = w
         self.goal = self.pack(task.goal)
         self.goal_neg = self.pack(task.goal_neg)
-        return self
-
-    def __init__(self, task: Task) -> None:
-        pass
-
-    def _build(self, task: Task, w: int) -> None:
-        """Pack the episode-independent part (actions, constraints, metric, numeric goal)."""
-        self.n_words = w
-        self.n_vars = len(task.numeric_names)
-        acts = task.actions
-        n = len(acts)
-        self.pre = np.zeros((n, w), np.uint64)
-        self.neg = np.zeros((n, w), np.uint64)
-        self.add = np.zeros((n, w), np.uint64)
-        self.dele = np.zeros((n, w), np.uint64)
-        exprs = _Terms()
-        cond_expr: list[int] = []
-        cond_op: list[int] = []
-
-        def cond(c: LinearCondition) -> int:
-            cond_expr.append(exprs.add(c.expr))
-            cond_op.append(_OPS[c.op])
-            return len(cond_op) - 1
-
-        eff_var: list[int] = []
-        eff_kind: list[int] = []
-        eff_expr: list[int] = []
-        npre_ptr, npre_ids = [0], []
-        eff_ptr = [0]
-        ce_ptr = [0]
-        ce_bits: list[tuple[int, int, int, int]] = []
-        ce_npre_ptr, ce_npre_ids = [0], []
-        ce_eff_ptr = [0]
-        cost_const = np.zeros(n)
-        cost_expr = np.full(n, -1, np.int64)
-        def add_effects(effects: list) -> None:
-            for e in effects:
-                eff_var.append(e.var)
-                eff_kind.append(_KINDS[e.kind])
-                eff_expr.append(exprs.add(e.expr))
-
-        for i, a in enumerate(acts):
-            self.pre[i] = self.pack(a.pre)
-            self.neg[i] = self.pack(a.neg_pre)
-            self.add[i] = self.pack(a.add)
-            self.dele[i] = self.pack(a.delete)
-            npre_ids.extend(cond(c) for c in a.numeric_pre)
-            npre_ptr.append(len(npre_ids))
-            add_effects(a.numeric_eff)
-            eff_ptr.append(len(eff_var))
-            for ce in a.conditional:
-                ce_bits.append((ce.pos, ce.neg, ce.add, ce.delete))
-                ce_npre_ids.extend(cond(c) for c in ce.numeric_pre)
-                ce_npre_ptr.append(len(ce_npre_ids))
-                add_effects(ce.numeric_eff)
-                ce_eff_ptr.append(len(eff_var))
-            ce_ptr.append(len(ce_bits))
-            cost_const[i] = a.cost
-            if a.cost_expr is not None:
-                cost_expr[i] = exprs.add(a.cost_expr)
-        self.ce = np.zeros((4, max(len(ce_bits), 1), w), np.uint64)
-        for j, bits4 in enumerate(ce_bits):
-            for k in range(4):
-                self.ce[k, j] = self.pack(bits4[k])
-        cons_ids = [cond(c) for c in task.constraints]
-        goal_num_ids = [cond(c) for c in task.goal_numeric]
-        self.metric = _METRICS[task.metric]
-        self.metric_expr = exprs.add(task.metric_expr) if task.metric_expr is not None else -1
-        i64 = np.int64
-        self.arrays = (
-            self.pre, self.neg, self.add, self.dele,
-            np.array(npre_ptr, i64), np.array(npre_ids, i64),
-            np.array(eff_ptr, i64), np.array(eff_var, i64), np.array(eff_kind, i64), np.array(eff_expr, i64),
-            np.array(ce_ptr, i64), self.ce, np.array(ce_npre_ptr, i64), np.array(ce_npre_ids, i64),
-            np.array(ce_eff_ptr, i64),
-            np.array(cond_expr, i64), np.array(cond_op, i64),
-            np.array(exprs.ptr, i64), np.array(exprs.var, i64), np.array(exprs.coef, np.float64),
-            np.array(exprs.const, np.float64),
-            cost_const, cost_expr, np.array(cons_ids, i64),
-        )
-        # successor index: each action keyed on its rarest precondition fact
-        count: dict[int, int] = {}
-        for a in acts:
-            for f in indices(a.pre):
-                count[f] = count.get(f, 0) + 1
-        keyed: dict[int, list[int]] = {}
-        always: list[int] = []
-        for i, a in enumerate(acts):
-            pre = indices(a.pre)
-            if pre:
-                keyed.setdefault(min(pre, key=lambda f: count[f]), []).append(i)
-            else:
-                always.append(i)
-        key_ptr = [0]
-        key_act: list[int] = []
-        for f in range(w * 64):
-            key_act.extend(keyed.get(f, ()))
-            key_ptr.append(len(key_act))
-        self.index = (np.array(key_ptr, i64), np.array(key_act, i64), np.array(always, i64),
-                      self.pack(sum(1 << f for f in keyed)))
-        self.goal_num = np.array(goal_num_ids, i64)
 
     def pack(self, bitset: int) -> np.ndarray:
         """Words of a Python ``int`` bitset."""
-        return np.frombuffer(bitset.to_bytes(self.n_words * 8, "little"), dtype=np.uint64).copy()
+        return _pack(bitset, self.n_words)
 
     @staticmethod
     def unpack(words: np.ndarray) -> int:
         """Python ``int`` bitset of a row of words."""
         return int.from_bytes(np.ascontiguousarray(words).tobytes(), "little")
 
+    def values(self, numeric: list[Any] | tuple[Any, ...]) -> np.ndarray:
+        """Float vector of exact values (``None`` -> NaN, undefined)."""
+        return np.array([np.nan if x is None else float(x) for x in numeric], dtype=np.float64)
+
     def metric_value(self, values: np.ndarray) -> float:
         """Value of the final-value metric expression on ``values`` (0 for other metrics)."""
-        if self.metric_expr < 0:
+        p = self.packed
+        if p.metric_expr < 0:
             return 0.0
-        ptr, var, coef, const = self.arrays[17:21]
-        e = self.metric_expr
+        ptr, var, coef, const = p.arrays[17:21]
+        e = p.metric_expr
         return float(const[e] + sum(coef[t] * values[var[t]] for t in range(ptr[e], ptr[e + 1])))
 
-    def iw1(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float, keep: np.ndarray,
-            need: int = 0, full: bool = False, max_targets: int = 1, max_nodes: int = 1_000_000
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int]:
-        """Cost-ordered IW(1) from ``(facts, values)``; see :func:`_iw1`.
+    def search(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float, keep: np.ndarray,
+               need: int = 0, full: bool = False, max_targets: int = 1, width: int = 1,
+               deadline: float | None = None, tol: float = 0.0, max_nodes: int = 4_000_000
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, int]:
+        """Run :func:`_search` from ``(facts, values)``.
 
         Parameters
         ----------
@@ -215,23 +293,44 @@ class FastTask:
             Targets must satisfy the whole goal.
         max_targets : int
             Stop after this many target states.
+        width : int
+            1 or 2: IW(width); 0: greedy best-first search with duplicate detection.
+        deadline : float or None
+            ``time.perf_counter()`` limit.
+        tol : float
+            Tolerance of the numeric conditions (0: exact; negative: a safety margin).
         max_nodes : int
             Node limit.
 
         Returns
         -------
         tuple
-            ``(targets, node_facts, node_values, node_g, parent, action, expanded, generated)``;
-            ``targets`` are node ids in increasing cost order.
+            ``(targets, node_facts, node_values, node_g, parent, action, expanded, generated,
+            outcome)``; ``targets`` are node ids in the order found (increasing cost for IW),
+            ``outcome`` one of :data:`EXHAUSTED`, :data:`FOUND`, :data:`TIMEOUT`, :data:`NODE_LIMIT`.
         """
-        return _iw1(self.arrays, self.index, self.goal, self.goal_neg, self.goal_num, self.metric,
-                    self.metric_expr, metric0, facts, values, g0, keep, np.int64(need), bool(full),
-                    np.int64(max_targets), np.int64(max_nodes))
+        p = self.packed
+        if width == 2 and p.n_facts ** 2 > MAX_PAIR_TABLE:
+            empty = np.empty(0, np.int64)
+            return (empty, facts[None, :], values[None, :], np.array([g0]), np.array([-1]), np.array([-1]),
+                    0, 0, NODE_LIMIT)
+        return _search(p.arrays, p.index, self.goal, self.goal_neg, p.goal_num, p.metric, p.metric_expr,
+                       metric0, facts, values, float(g0), keep, np.int64(need), bool(full),
+                       np.int64(max_targets), np.int64(max_nodes), np.int64(width), float(tol),
+                       p.prefs[0], p.prefs[1], p.forbid[0], p.forbid[1], np.int64(p.n_facts),
+                       np.inf if deadline is None else float(deadline))
 
 
 # ----------------------------------------------------------------------------- kernels
 
 _compare = nb.njit(cache=True, inline="always")(compare)
+
+
+@nb.njit(cache=True)
+def _now() -> float:
+    with nb.objmode(t="float64"):
+        t = time.perf_counter()
+    return t
 
 
 @nb.njit(cache=True, inline="always")
@@ -254,18 +353,39 @@ def _expr(e: int, values: np.ndarray, ptr: np.ndarray, var: np.ndarray, coef: np
 @nb.njit(cache=True)
 def _holds(ids: np.ndarray, lo: int, hi: int, values: np.ndarray, cond_expr: np.ndarray,
            cond_op: np.ndarray, ptr: np.ndarray, var: np.ndarray, coef: np.ndarray,
-           const: np.ndarray) -> bool:
+           const: np.ndarray, tol: float) -> bool:
     for j in range(lo, hi):
         c = ids[j]
         v = _expr(cond_expr[c], values, ptr, var, coef, const)
-        if not _compare(v, cond_op[c]):
+        if not _compare(v, cond_op[c], tol):
             return False
     return True
 
 
 @nb.njit(cache=True)
-def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, g0,
-         keep, need, full, max_targets, max_nodes):
+def _less(a1: float, a2: float, ai: int, b1: float, b2: float, bi: int) -> bool:
+    if a1 != b1:
+        return a1 < b1
+    if a2 != b2:
+        return a2 < b2
+    return ai < bi
+
+
+@nb.njit(cache=True)
+def _state_hash(words: np.ndarray, values: np.ndarray) -> np.int64:
+    h = np.uint64(1469598103934665603)
+    for j in range(words.shape[0]):
+        h = (h ^ words[j]) * np.uint64(1099511628211)
+    bits = values.view(np.uint64)
+    for j in range(bits.shape[0]):
+        h = (h ^ bits[j]) * np.uint64(1099511628211)
+    return np.int64(h >> np.uint64(1))
+
+
+@nb.njit(cache=True)
+def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, g0,
+            keep, need, full, max_targets, max_nodes, width, tol, pvar, pdir, forbid_p, forbid_a, n_facts,
+            deadline):
     (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
      ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
      cost_expr, cons_ids) = arrays
@@ -278,54 +398,96 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
     ng = np.empty(cap, np.float64)
     parent = np.empty(cap, np.int64)
     action = np.empty(cap, np.int64)
+    chain = np.empty(cap, np.int64)
     nf[0] = facts0
     nvals[0] = values0
     ng[0] = g0
     parent[0] = -1
     action[0] = -1
+    chain[0] = -1
     n_nodes = 1
+    # novelty tables (IW) and the closed list (best-first)
     seen = facts0.copy()
     best_g = np.full(w * 64, np.inf)
-    heap_g = np.empty(cap, np.float64)
+    pairs = np.zeros((n_facts if width == 2 else 1, n_facts if width == 2 else 1), np.bool_)
+    fl = np.empty(w * 64, np.int64)
+    n_fl = 0
+    np_ = pvar.shape[0]
+    fact_best = np.full((w * 64 if np_ > 0 and width > 0 else 1, max(np_, 1)), -np.inf)
+    var_best = np.empty(max(np_, 1), np.float64)
+    for t in range(np_):
+        var_best[t] = pdir[t] * values0[pvar[t]]
+    if width == 2 or (np_ > 0 and width > 0):
+        for j in range(w):
+            x = facts0[j]
+            while x != 0:
+                low = x & (~x + np.uint64(1))
+                fl[n_fl] = j * 64 + _popcount(low - np.uint64(1))
+                n_fl += 1
+                x ^= low
+        for a_ in range(n_fl):
+            if width == 2:
+                for b_ in range(n_fl):
+                    pairs[fl[a_], fl[b_]] = True
+            for t in range(np_):
+                fact_best[fl[a_], t] = var_best[t]
+    closed = nb.typed.Dict.empty(key_type=nb.types.int64, value_type=nb.types.int64)
+    if width == 0:
+        closed[_state_hash(facts0, values0)] = 0
+    heap_a = np.empty(cap, np.float64)
+    heap_b = np.empty(cap, np.float64)
     heap_i = np.empty(cap, np.int64)
-    heap_g[0] = g0
+    if width == 0:
+        h0 = 0
+        for j in range(w):
+            h0 += _popcount(goal[j] & ~facts0[j])
+        heap_a[0] = h0
+        heap_b[0] = g0
+    else:
+        heap_a[0] = g0
+        heap_b[0] = 0.0
     heap_i[0] = 0
     hn = 1
     targets = np.empty(max_targets, np.int64)
     nt = 0
     expanded = 0
     generated = 0
+    outcome = 0
     cur = np.empty(w, np.uint64)
     addw = np.empty(w, np.uint64)
     delw = np.empty(w, np.uint64)
     res = np.empty(w, np.uint64)
     vals = np.empty(nv, np.float64)
     n_cons = cons_ids.shape[0]
+    n_forbid = forbid_p.shape[0]
     cands = np.empty(pre.shape[0] + 1, np.int64)
-    while hn > 0 and nt < max_targets:
-        # pop the cheapest (ties: the oldest, as heapq on (g, counter))
-        g = heap_g[0]
+    while hn > 0:
+        # pop the smallest key (ties: the oldest node)
         idx = heap_i[0]
         hn -= 1
         if hn > 0:
-            lg = heap_g[hn]
+            la = heap_a[hn]
+            lb = heap_b[hn]
             li = heap_i[hn]
             k = 0
             while True:
                 c = 2 * k + 1
                 if c >= hn:
                     break
-                if c + 1 < hn and (heap_g[c + 1] < heap_g[c] or
-                                   (heap_g[c + 1] == heap_g[c] and heap_i[c + 1] < heap_i[c])):
+                if c + 1 < hn and _less(heap_a[c + 1], heap_b[c + 1], heap_i[c + 1], heap_a[c], heap_b[c],
+                                        heap_i[c]):
                     c += 1
-                if heap_g[c] < lg or (heap_g[c] == lg and heap_i[c] < li):
-                    heap_g[k] = heap_g[c]
+                if _less(heap_a[c], heap_b[c], heap_i[c], la, lb, li):
+                    heap_a[k] = heap_a[c]
+                    heap_b[k] = heap_b[c]
                     heap_i[k] = heap_i[c]
                     k = c
                 else:
                     break
-            heap_g[k] = lg
+            heap_a[k] = la
+            heap_b[k] = lb
             heap_i[k] = li
+        g = ng[idx]
         for j in range(w):
             cur[j] = nf[idx, j]
         values = nvals[idx]
@@ -346,18 +508,22 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
                     ok = False
                     break
             if ok and goal_num.shape[0] > 0:
-                ok = _holds(goal_num, 0, goal_num.shape[0], values, cond_expr, cond_op, ptr, var, coef, const)
-        if ok and idx > 0:
+                ok = _holds(goal_num, 0, goal_num.shape[0], values, cond_expr, cond_op, ptr, var, coef, const,
+                            tol)
+        if ok:
             targets[nt] = idx
             nt += 1
+            if idx == 0 or nt >= max_targets:
+                outcome = 1
+                break
             continue
-        if ok and idx == 0:
-            targets[nt] = 0
-            nt += 1
-            break
         if n_nodes >= max_nodes:
+            outcome = 3
             break
         expanded += 1
+        if expanded & 511 == 0 and _now() > deadline:
+            outcome = 2
+            break
         # candidate actions: the always-list, then every keyed group whose key fact holds
         nc = 0
         for t in range(always.shape[0]):
@@ -383,7 +549,7 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
                 continue
             if npre_ptr[a + 1] > npre_ptr[a] and not _holds(
                     npre_ids, npre_ptr[a], npre_ptr[a + 1], values, cond_expr, cond_op, ptr, var, coef,
-                    const):
+                    const, tol):
                 continue
             for j in range(w):
                 addw[j] = add[a, j]
@@ -391,12 +557,14 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
             for j in range(nv):
                 vals[j] = values[j]
             changed = False
+            undefined = False
             for e in range(eff_ptr[a], eff_ptr[a + 1]):
                 v = _expr(eff_expr[e], values, ptr, var, coef, const)
-                vals[eff_var[e]] = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
+                v = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
+                undefined = undefined or v != v
+                vals[eff_var[e]] = v
                 changed = True
             for c in range(ce_ptr[a], ce_ptr[a + 1]):
-                changed = True
                 fire = True
                 for j in range(w):
                     if cur[j] & ce[0, c, j] != ce[0, c, j] or cur[j] & ce[1, c, j] != 0:
@@ -404,16 +572,35 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
                         break
                 if fire and ce_npre_ptr[c + 1] > ce_npre_ptr[c]:
                     fire = _holds(ce_npre_ids, ce_npre_ptr[c], ce_npre_ptr[c + 1], values, cond_expr,
-                                  cond_op, ptr, var, coef, const)
+                                  cond_op, ptr, var, coef, const, tol)
                 if fire:
                     for j in range(w):
                         addw[j] |= ce[2, c, j]
                         delw[j] |= ce[3, c, j]
                     for e in range(ce_eff_ptr[c], ce_eff_ptr[c + 1]):
                         v = _expr(eff_expr[e], values, ptr, var, coef, const)
-                        vals[eff_var[e]] = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
+                        v = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
+                        undefined = undefined or v != v
+                        vals[eff_var[e]] = v
+                        changed = True
+            if undefined:
+                continue  # an effect read an undefined value: not applicable
             if changed and n_cons > 0 and not _holds(cons_ids, 0, n_cons, vals, cond_expr, cond_op, ptr,
-                                                     var, coef, const):
+                                                     var, coef, const, tol):
+                continue
+            for j in range(w):
+                res[j] = (cur[j] & ~delw[j]) | addw[j]
+            bad = False
+            for q in range(n_forbid):
+                hit = True
+                for j in range(w):
+                    if res[j] & forbid_p[q, j] != forbid_p[q, j] or res[j] & forbid_a[q, j] != 0:
+                        hit = False
+                        break
+                if hit:
+                    bad = True
+                    break
+            if bad:
                 continue
             if metric == 2:
                 g2 = _expr(metric_expr, vals, ptr, var, coef, const) - metric0
@@ -425,35 +612,108 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
             else:
                 g2 = g + 1.0
             generated += 1
-            novel = False
-            for j in range(w):
-                res[j] = (cur[j] & ~delw[j]) | addw[j]
-                if res[j] & ~seen[j] != 0:
-                    novel = True
-            if not novel:
-                # cost-aware novelty: an added fact reached more cheaply than before counts as new
+            if width == 0:
+                hkey = _state_hash(res, vals)
+                dup = False
+                first = -1
+                if hkey in closed:
+                    first = closed[hkey]
+                    o = first
+                    while o >= 0:
+                        same = True
+                        for j in range(w):
+                            if nf[o, j] != res[j]:
+                                same = False
+                                break
+                        if same:
+                            ob = nvals[o].view(np.uint64)
+                            vb = vals.view(np.uint64)
+                            for j in range(nv):
+                                if ob[j] != vb[j]:
+                                    same = False
+                                    break
+                        if same:
+                            dup = True
+                            break
+                        o = chain[o]
+                if dup:
+                    continue
+            else:
+                novel = False
+                for j in range(w):
+                    if res[j] & ~seen[j] != 0:
+                        novel = True
+                        break
+                if not novel:
+                    # cost-aware novelty: an added fact reached more cheaply than before counts as new
+                    for j in range(w):
+                        x = res[j] & ~cur[j]
+                        while x != 0:
+                            low = x & (~x + np.uint64(1))
+                            b = j * 64 + _popcount(low - np.uint64(1))
+                            if g2 < best_g[b] - EPS:
+                                novel = True
+                                break
+                            for t in range(np_):
+                                if pdir[t] * vals[pvar[t]] > fact_best[b, t] + EPS:
+                                    novel = True
+                                    break
+                            if novel:
+                                break
+                            x ^= low
+                        if novel:
+                            break
+                if not novel:
+                    # numeric progress: a resource brought to a better value than ever before
+                    for t in range(np_):
+                        if pdir[t] * vals[pvar[t]] > var_best[t] + EPS:
+                            novel = True
+                            break
+                if width == 2 or np_ > 0:
+                    n_fl = 0
+                    for j in range(w):
+                        x = res[j]
+                        while x != 0:
+                            low = x & (~x + np.uint64(1))
+                            fl[n_fl] = j * 64 + _popcount(low - np.uint64(1))
+                            n_fl += 1
+                            x ^= low
+                if width == 2 and not novel:
+                    for j in range(w):
+                        x = res[j] & ~cur[j]
+                        while x != 0 and not novel:
+                            low = x & (~x + np.uint64(1))
+                            b = j * 64 + _popcount(low - np.uint64(1))
+                            for t in range(n_fl):
+                                if not pairs[b, fl[t]]:
+                                    novel = True
+                                    break
+                            x ^= low
+                        if novel:
+                            break
+                if not novel:
+                    continue
+                for t in range(np_):
+                    s = pdir[t] * vals[pvar[t]]
+                    if s > var_best[t]:
+                        var_best[t] = s
                 for j in range(w):
                     x = res[j] & ~cur[j]
                     while x != 0:
                         low = x & (~x + np.uint64(1))
                         b = j * 64 + _popcount(low - np.uint64(1))
-                        if g2 < best_g[b] - EPS:
-                            novel = True
-                            break
+                        if g2 < best_g[b]:
+                            best_g[b] = g2
+                        for t in range(np_):
+                            s = pdir[t] * vals[pvar[t]]
+                            if s > fact_best[b, t]:
+                                fact_best[b, t] = s
+                        if width == 2:
+                            for t in range(n_fl):
+                                pairs[b, fl[t]] = True
+                                pairs[fl[t], b] = True
                         x ^= low
-                    if novel:
-                        break
-            if not novel:
-                continue
-            for j in range(w):
-                x = res[j] & ~cur[j]
-                while x != 0:
-                    low = x & (~x + np.uint64(1))
-                    b = j * 64 + _popcount(low - np.uint64(1))
-                    if g2 < best_g[b]:
-                        best_g[b] = g2
-                    x ^= low
-                seen[j] |= res[j]
+                    seen[j] |= res[j]
             if n_nodes >= nf.shape[0]:
                 cap2 = nf.shape[0] * 2
                 nf2 = np.empty((cap2, w), np.uint64)
@@ -471,11 +731,17 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
                 a2 = np.empty(cap2, np.int64)
                 a2[:n_nodes] = action[:n_nodes]
                 action = a2
+                c2 = np.empty(cap2, np.int64)
+                c2[:n_nodes] = chain[:n_nodes]
+                chain = c2
                 values = nvals[idx]
-            if hn >= heap_g.shape[0]:
-                hg2 = np.empty(heap_g.shape[0] * 2, np.float64)
-                hg2[:hn] = heap_g[:hn]
-                heap_g = hg2
+            if hn >= heap_a.shape[0]:
+                ha2 = np.empty(heap_a.shape[0] * 2, np.float64)
+                ha2[:hn] = heap_a[:hn]
+                heap_a = ha2
+                hb2 = np.empty(heap_b.shape[0] * 2, np.float64)
+                hb2[:hn] = heap_b[:hn]
+                heap_b = hb2
                 hi2 = np.empty(heap_i.shape[0] * 2, np.int64)
                 hi2[:hn] = heap_i[:hn]
                 heap_i = hi2
@@ -486,18 +752,32 @@ def _iw1(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, 
             ng[nid] = g2
             parent[nid] = idx
             action[nid] = a
+            chain[nid] = -1
+            if width == 0:
+                if first >= 0:
+                    chain[nid] = first
+                closed[hkey] = nid
+                ka = 0.0
+                for j in range(w):
+                    ka += _popcount(goal[j] & ~res[j])
+                kb = g2
+            else:
+                ka = g2
+                kb = 0.0
             # push (sift up)
             k = hn
             hn += 1
             while k > 0:
                 p = (k - 1) >> 1
-                if heap_g[p] > g2 or (heap_g[p] == g2 and heap_i[p] > nid):
-                    heap_g[k] = heap_g[p]
+                if _less(ka, kb, nid, heap_a[p], heap_b[p], heap_i[p]):
+                    heap_a[k] = heap_a[p]
+                    heap_b[k] = heap_b[p]
                     heap_i[k] = heap_i[p]
                     k = p
                 else:
                     break
-            heap_g[k] = g2
+            heap_a[k] = ka
+            heap_b[k] = kb
             heap_i[k] = nid
     return (targets[:nt], nf[:n_nodes], nvals[:n_nodes], ng[:n_nodes], parent[:n_nodes],
-            action[:n_nodes], expanded, generated)
+            action[:n_nodes], expanded, generated, outcome)

@@ -41,6 +41,7 @@ from planners.task import (
     ConditionalEffect,
     LinearCondition,
     LinearExpr,
+    Number,
     NumericEffect,
     Task,
 )
@@ -50,13 +51,30 @@ class GroundingError(ValueError):
     """A construct the grounder does not support, with the context where it was met."""
 
 
+class NeedsCompilation(GroundingError):
+    """A condition unified-planning's compilers can remove first (a disjunction, a quantifier).
+
+    Parameters
+    ----------
+    message : str
+        Where it was met.
+    kinds : tuple of str
+        Names of the ``CompilationKind`` to apply, in order.
+    """
+
+    def __init__(self, message: str, kinds: tuple[str, ...] = ("QUANTIFIERS_REMOVING",
+                                                                "DISJUNCTIVE_CONDITIONS_REMOVING")) -> None:
+        super().__init__(message)
+        self.kinds = kinds
+
+
 # ----------------------------------------------------------------------------- expressions
 
-def _const_value(node: Any) -> float | None:
-    """Return the numeric value of a constant FNode, or ``None``."""
+def _const_value(node: Any) -> Number | None:
+    """Return the exact numeric value (``int`` or ``Fraction``) of a constant FNode, or ``None``."""
     if node.is_int_constant() or node.is_real_constant():
         v = node.constant_value()
-        return float(v) if not isinstance(v, Fraction) else float(v)
+        return v if isinstance(v, int | Fraction) else Fraction(v)
     return None
 
 
@@ -114,8 +132,10 @@ class GroundedDomain:
         self.var_index: dict[tuple, int] = {}
         self.var_names: list[str] = []
         self.static_vars: set[int] = set()
-        self._types = {}
-        self._index_cache: dict = {}
+        self._types: dict[str, list[str]] = {}
+        self._index_cache: dict[tuple, dict] = {}
+        #: Initial values of the episode being built: a fluent no action changes is read as a constant.
+        self._frozen: dict[tuple[str, tuple[str, ...] | None], Number | None] | None = None
         self._load_statics(problem)
         self.actions: list[Action] = []
         self.metric = "plan-length"
@@ -130,11 +150,16 @@ class GroundedDomain:
             elif name == "MinimizeExpressionOnFinalState":
                 self.metric = "final-value"
                 self.metric_expr = self._linear(metric.expression, {}, "metric")
+            elif name == "MaximizeExpressionOnFinalState":
+                self.metric = "final-value"
+                self.metric_expr = self._linear(metric.expression, {}, "metric").scale(-1)
             elif name != "MinimizeSequentialPlanLength":
                 raise GroundingError(f"metric {metric}: unsupported")
-        self.constraints = [
-            c for inv in problem.state_invariants for c in self._invariant(inv)
-        ]
+        self.constraints: list[LinearCondition] = []
+        self.forbidden: list[tuple[int, int]] = []
+        for inv in problem.state_invariants:
+            self._invariant(problem, inv)
+        self.constraints.extend(self._bounds(problem))
 
     # -- statics -------------------------------------------------------------------------
     def _objects(self, problem: Any, typ: Any) -> list[str]:
@@ -146,8 +171,8 @@ class GroundedDomain:
     def _load_statics(self, problem: Any) -> None:
         """Read static relations and tables from the initial values."""
         self.relations: dict[str, set[tuple[str, ...]]] = {}
-        self.tables: dict[str, dict[tuple[str, ...], float]] = {}
-        self.table_default: dict[str, float | None] = {}
+        self.tables: dict[str, dict[tuple[str, ...], Number | None]] = {}
+        self.table_default: dict[str, Number | None] = {}
         defaults = problem.fluents_defaults
         static = [f for f in problem.fluents if f.name in self.static]
         for f in static:
@@ -223,6 +248,9 @@ class GroundedDomain:
             out.numeric.append((node, False))
         elif node.is_not() and (node.arg(0).is_le() or node.arg(0).is_lt() or node.arg(0).is_equals()):
             out.numeric.append((node.arg(0), True))
+        elif node.is_or() or node.is_implies() or node.is_iff() or node.is_exists() or node.is_forall() or (
+                node.is_not() and not node.arg(0).is_fluent_exp()):
+            raise NeedsCompilation(f"{where}: condition {node} is not a conjunction of literals")
         else:
             raise GroundingError(f"{where}: unsupported condition {node} (only conjunctions of literals "
                                  "and linear comparisons)")
@@ -233,7 +261,7 @@ class GroundedDomain:
         """Ground ``node`` (a comparison) into a condition, or a Boolean when constant."""
         left = self._linear(node.arg(0), env, where)
         right = self._linear(node.arg(1), env, where)
-        expr = left + right.scale(-1.0)
+        expr = left + right.scale(-1)
         if node.is_le():
             op = ">" if negated else "<="
         elif node.is_lt():
@@ -258,7 +286,13 @@ class GroundedDomain:
                 if v is None:
                     raise GroundingError(f"{where}: static fluent {name}{args} has no value")
                 return LinearExpr({}, v)
-            return LinearExpr({self.var(name, args): 1.0}, 0.0)
+            if self._frozen is not None and (name, args) not in self.var_index:
+                # no action of the grounding changes it: its initial value for the whole episode
+                v = self._frozen.get((name, args), self._frozen.get((name, None)))
+                if v is None:
+                    raise GroundingError(f"{where}: numeric fluent {name}{args} has no value")
+                return LinearExpr({}, v)
+            return LinearExpr({self.var(name, args): 1}, 0)
         if node.is_plus():
             total = LinearExpr()
             for a in node.args:
@@ -267,10 +301,10 @@ class GroundedDomain:
         if node.is_minus():
             first = self._linear(node.arg(0), env, where)
             for a in node.args[1:]:
-                first = first + self._linear(a, env, where).scale(-1.0)
+                first = first + self._linear(a, env, where).scale(-1)
             return first
         if node.is_times():
-            total = LinearExpr({}, 1.0)
+            total = LinearExpr({}, 1)
             for a in node.args:
                 e = self._linear(a, env, where)
                 if e.is_constant():
@@ -285,7 +319,7 @@ class GroundedDomain:
             den = self._linear(node.arg(1), env, where)
             if not den.is_constant() or den.const == 0:
                 raise GroundingError(f"{where}: division by a non-constant {node}")
-            return num.scale(1.0 / den.const)
+            return num.scale(Fraction(1) / den.const)
         raise GroundingError(f"{where}: unsupported numeric expression {node}")
 
     # -- joins ---------------------------------------------------------------------------
@@ -422,7 +456,7 @@ class GroundedDomain:
                 act.cost = cexpr.const
                 act.cost_expr = None if cexpr.is_constant() else cexpr
             elif self.metric != "action-costs":
-                act.cost = 1.0
+                act.cost = 1
             self.actions.append(act)
 
     def _ground_effect(self, act: Action, eff: Any, cond: _Condition, env: dict[str, str],
@@ -464,16 +498,87 @@ class GroundedDomain:
             if target is not act:
                 act.conditional.append(target)
 
-    def _invariant(self, node: Any) -> list[LinearCondition]:
-        """Ground a numeric state invariant into global constraints."""
-        cond = self._split(node, "while grounding state invariant")
-        if cond.fluent_pos or cond.fluent_neg or cond.static_pos or cond.static_neg:
-            raise GroundingError(f"state invariant {node}: only numeric invariants are supported")
+    def _invariant(self, problem: Any, node: Any) -> None:
+        """Ground a state invariant into numeric constraints and forbidden partial states.
+
+        The invariant is grounded (quantifiers expanded over the objects, static atoms evaluated)
+        and put in conjunctive normal form; a clause of Boolean literals forbids the partial state
+        falsifying it, a clause made of one numeric comparison is a constraint.
+        """
+        where = f"state invariant {node}"
+        for clause in _cnf(self._formula(problem, node, {}, where), where):
+            if clause is True:
+                continue
+            present = absent = 0
+            numeric = []
+            for lit in clause:
+                if lit[0] == "fact":
+                    _, name, args, positive = lit
+                    bit = 1 << self.fact(name, args)
+                    if positive:
+                        absent |= bit
+                    else:
+                        present |= bit
+                else:
+                    numeric.append(lit[1])
+            if not numeric:
+                self.forbidden.append((present, absent))
+            elif len(numeric) == 1 and not present and not absent:
+                self.constraints.append(numeric[0])
+            else:
+                raise NeedsCompilation(f"{where}: a disjunction with a numeric condition",
+                                       ("STATE_INVARIANTS_REMOVING", "QUANTIFIERS_REMOVING",
+                                        "DISJUNCTIVE_CONDITIONS_REMOVING"))
+
+    def _formula(self, problem: Any, node: Any, env: dict[str, str], where: str) -> Any:
+        """Ground a condition into a tree of ``("and"|"or", [...])``, literals and Booleans."""
+        if node.is_bool_constant():
+            return bool(node.constant_value())
+        if node.is_and() or node.is_or():
+            return ("and" if node.is_and() else "or", [self._formula(problem, a, env, where) for a in node.args])
+        if node.is_not():
+            return _negate(self._formula(problem, node.arg(0), env, where))
+        if node.is_implies():
+            return ("or", [_negate(self._formula(problem, node.arg(0), env, where)),
+                           self._formula(problem, node.arg(1), env, where)])
+        if node.is_iff():
+            a = self._formula(problem, node.arg(0), env, where)
+            b = self._formula(problem, node.arg(1), env, where)
+            return ("and", [("or", [_negate(a), b]), ("or", [a, _negate(b)])])
+        if node.is_forall() or node.is_exists():
+            variables = node.variables()
+            parts = []
+            for combo in itertools.product(*(self._objects(problem, v.type) for v in variables)):
+                inner = dict(env)
+                inner.update({v.name: o for v, o in zip(variables, combo)})
+                parts.append(self._formula(problem, node.arg(0), inner, where))
+            return ("and" if node.is_forall() else "or", parts)
+        if node.is_fluent_exp() and node.type.is_bool_type():
+            name, spec = _atom(node, where)
+            args = _resolve(spec, env)
+            if name in self.relations:
+                return args in self.relations[name]
+            return ("fact", name, args, True)
+        if node.is_equals() and node.arg(0).type.is_user_type():
+            a = _resolve((_arg_spec(node.arg(0), where),), env)
+            b = _resolve((_arg_spec(node.arg(1), where),), env)
+            return a == b
+        if node.is_le() or node.is_lt() or node.is_equals():
+            c = self._comparison(node, False, env, where)
+            return c if isinstance(c, bool) else ("num", c)
+        raise GroundingError(f"{where}: unsupported condition {node}")
+
+    def _bounds(self, problem: Any) -> list[LinearCondition]:
+        """Constraints ``lower <= x <= upper`` of every numeric variable of a bounded type."""
         out = []
-        for n, neg in cond.numeric:
-            c = self._comparison(n, neg, {}, "state invariant")
-            if isinstance(c, LinearCondition):
-                out.append(c)
+        for (name, _args), i in self.var_index.items():
+            typ = problem.fluent(name).type
+            lower = getattr(typ, "lower_bound", None)
+            upper = getattr(typ, "upper_bound", None)
+            if lower is not None:
+                out.append(LinearCondition(LinearExpr({i: -1}, Fraction(lower)), "<="))
+            if upper is not None:
+                out.append(LinearCondition(LinearExpr({i: 1}, -Fraction(upper)), "<="))
         return out
 
     # -- episodes ------------------------------------------------------------------------
@@ -502,9 +607,8 @@ class GroundedDomain:
             return i
 
         init = 0
-        values = [0.0] * len(self.var_names)
-        known = [False] * len(self.var_names)
         defaults = problem.fluents_defaults
+        frozen: dict[tuple[str, tuple[str, ...] | None], Number | None] = {}
         for fexp, value in problem.explicit_initial_values.items():
             f = fexp.fluent()
             if f.name in self.relations or f.name in self.tables:
@@ -514,17 +618,12 @@ class GroundedDomain:
                 if value.is_true():
                     init |= 1 << fid(f.name, args)
             else:
-                i = self.var_index.get((f.name, args))
-                if i is not None:
-                    values[i] = _const_value(value)
-                    known[i] = True
-        for (name, _args), i in self.var_index.items():
-            if not known[i]:
-                f = problem.fluent(name)
-                d = defaults.get(f)
-                if d is None:
-                    raise GroundingError(f"numeric fluent {self.var_names[i]} has no initial value")
-                values[i] = _const_value(d)
+                frozen[(f.name, args)] = _const_value(value)
+        for f, d in defaults.items():
+            if not f.type.is_bool_type() and f.name not in self.tables:
+                frozen[(f.name, None)] = _const_value(d)  # the default of every other instance
+        # undefined numeric values stay None: no condition reading them holds
+        values: list[Number | None] = [frozen.get(key, frozen.get((key[0], None))) for key in self.var_index]
         bool_defaults = {f.name for f, d in defaults.items() if f.type.is_bool_type() and d.is_true()}
         if bool_defaults:
             explicit_false = {(k.fluent().name, tuple(a.object().name for a in k.args))
@@ -534,10 +633,19 @@ class GroundedDomain:
                     init |= 1 << i
         task = Task(facts=facts, numeric_names=list(self.var_names), actions=self.actions, init=init,
                     init_numeric=values, metric=self.metric, metric_expr=self.metric_expr,
-                    constraints=list(self.constraints))
+                    constraints=list(self.constraints), forbidden=list(self.forbidden))
         goal = _Condition()
         for g in problem.goals:
             self._split(g, "while grounding the goal", goal)
+        self._frozen = frozen
+        try:
+            self._episode_goal(task, goal, fid)
+        finally:
+            self._frozen = None
+        return task
+
+    def _episode_goal(self, task: Task, goal: _Condition, fid: Any) -> None:
+        """Ground the goal of an episode into ``task``."""
         if goal.false or not self._static_ok(goal, {}):
             task.unsolvable = True
         for name, spec in goal.static_pos:
@@ -555,7 +663,45 @@ class GroundedDomain:
                 task.unsolvable = True
             elif c is not True:
                 task.goal_numeric.append(c)
-        return task
+
+
+def _negate(f: Any) -> Any:
+    """Negation of a formula of :meth:`GroundedDomain._formula`, pushed down to the literals."""
+    if isinstance(f, bool):
+        return not f
+    if f[0] == "and":
+        return ("or", [_negate(x) for x in f[1]])
+    if f[0] == "or":
+        return ("and", [_negate(x) for x in f[1]])
+    if f[0] == "fact":
+        return ("fact", f[1], f[2], not f[3])
+    c = f[1]
+    neg = {"<=": ">", "<": ">=", ">=": "<", ">": "<=", "==": "!=", "!=": "=="}[c.op]
+    return ("num", LinearCondition(c.expr, neg))
+
+
+def _cnf(f: Any, where: str, limit: int = 100_000) -> list[Any]:
+    """Clauses (lists of literals) of a negation-normal formula; ``[True]`` when it is valid."""
+    if f is True:
+        return [True]
+    if f is False:
+        return [[]]
+    if f[0] == "and":
+        out = []
+        for x in f[1]:
+            out.extend(c for c in _cnf(x, where, limit) if c is not True)
+        return out or [True]
+    if f[0] == "or":
+        clauses: list[Any] = [[]]
+        for x in f[1]:
+            sub = _cnf(x, where, limit)
+            if sub == [True]:
+                return [True]
+            clauses = [a + b for a in clauses for b in sub]
+            if len(clauses) > limit:
+                raise GroundingError(f"{where}: too large in conjunctive normal form")
+        return clauses
+    return [[f]]
 
 
 def _static_fluents(problem: Any) -> set[str]:
@@ -680,11 +826,18 @@ def cache_key(problem: Any) -> tuple:
         f = fexp.fluent()
         if f.name in static and (f.arity > 0 or f.type.is_bool_type()):
             static_items.append((str(fexp), str(value)))
+    # every default a static relation or table is read with (a default-true static predicate
+    # or a static distance table's default changes the grounding as much as an explicit value)
+    static_defaults = tuple(sorted((f.name, str(d)) for f, d in problem.fluents_defaults.items()
+                                   if f.name in static and (f.arity > 0 or f.type.is_bool_type())))
     return (
         tuple(str(a) for a in problem.actions),
+        tuple(str(f) for f in problem.fluents),  # signatures and types, bounds included
+        tuple(str(t) for t in problem.user_types),
         tuple((o.name, str(o.type)) for o in problem.all_objects),
         tuple(str(m) for m in problem.quality_metrics),
         tuple(str(s) for s in problem.state_invariants),
+        static_defaults,
         frozenset(static_items),
     )
 

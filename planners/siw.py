@@ -26,8 +26,8 @@ from unified_planning.engines.results import LogLevel, LogMessage
 from unified_planning.model import ProblemKind
 from unified_planning.plans import ActionInstance, SequentialPlan
 
-from planners.grounding import GroundingError, TaskCache
-from planners.search import solve
+from planners.grounding import GroundingError, NeedsCompilation, TaskCache
+from planners.search import solve, warm_up
 
 CREDITS = Credits(
     name="siw",
@@ -44,36 +44,6 @@ CREDITS = Credits(
 #: Groundings shared by every engine instance of the process (episodes of one mission hit it).
 DEFAULT_CACHE = TaskCache(size=4)
 
-_WARM_DOMAIN = """(define (domain warm) (:requirements :typing :numeric-fluents :conditional-effects)
-  (:types spot) (:predicates (at ?s - spot) (seen ?s - spot) (next ?a ?b - spot))
-  (:functions (used) (limit))
-  (:action hop :parameters (?a ?b - spot)
-    :precondition (and (at ?a) (next ?a ?b) (<= (+ (used) 1) (limit)))
-    :effect (and (not (at ?a)) (at ?b) (increase (used) 1)))
-  (:action look :parameters (?a - spot) :precondition (at ?a)
-    :effect (and (forall (?b - spot) (when (next ?a ?b) (seen ?b))) (increase (used) 1))))"""
-_WARM_PROBLEM = """(define (problem warm1) (:domain warm) (:objects s0 s1 s2 s3 - spot)
-  (:init (at s0) (next s0 s1) (next s1 s2) (next s2 s3) (next s1 s0) (next s2 s1) (next s3 s2)
-         (= (used) 0) (= (limit) 20))
-  (:goal (and (seen s1) (seen s3))) (:metric minimize (used)))"""
-_warm = False
-
-
-def warm_up() -> None:
-    """Compile (or load from numba's disk cache) the search kernels, once per process.
-
-    The engines call it when they are created, so the first episode's time limit is not spent by
-    the JIT compiler (about 12 s on a machine whose numba cache is empty, 0.3 s once cached).
-    """
-    global _warm
-    if _warm:
-        return
-    _warm = True
-    from unified_planning.io import PDDLReader
-
-    problem = PDDLReader().parse_problem_string(_WARM_DOMAIN, _WARM_PROBLEM)
-    solve(TaskCache(size=1).task(problem), None, improve_plan=True)
-
 
 def _kind() -> ProblemKind:
     kind = ProblemKind(version=2)
@@ -82,7 +52,9 @@ def _kind() -> ProblemKind:
     kind.set_typing("HIERARCHICAL_TYPING")
     kind.set_problem_type("SIMPLE_NUMERIC_PLANNING")
     kind.set_problem_type("GENERAL_NUMERIC_PLANNING")
-    for c in ("NEGATIVE_CONDITIONS", "EQUALITIES"):
+    # disjunctions and quantifiers are compiled away by unified-planning's compilers before grounding
+    for c in ("NEGATIVE_CONDITIONS", "EQUALITIES", "DISJUNCTIVE_CONDITIONS", "EXISTENTIAL_CONDITIONS",
+              "UNIVERSAL_CONDITIONS"):
         kind.set_conditions_kind(c)
     for e in ("CONDITIONAL_EFFECTS", "INCREASE_EFFECTS", "DECREASE_EFFECTS", "FORALL_EFFECTS",
               "STATIC_FLUENTS_IN_NUMERIC_ASSIGNMENTS", "FLUENTS_IN_NUMERIC_ASSIGNMENTS"):
@@ -94,7 +66,7 @@ def _kind() -> ProblemKind:
     kind.set_numbers("BOUNDED_TYPES")
     kind.set_initial_state("UNDEFINED_INITIAL_NUMERIC")
     kind.set_constraints_kind("STATE_INVARIANTS")
-    for q in ("ACTIONS_COST", "PLAN_LENGTH", "FINAL_VALUE"):
+    for q in ("ACTIONS_COST", "PLAN_LENGTH", "FINAL_VALUE"):  # FINAL_VALUE: minimise or maximise
         kind.set_quality_metrics(q)
     for q in ("STATIC_FLUENTS_IN_ACTIONS_COST", "FLUENTS_IN_ACTIONS_COST", "INT_NUMBERS_IN_ACTIONS_COST",
               "REAL_NUMBERS_IN_ACTIONS_COST"):
@@ -163,32 +135,44 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                heuristic: Callable[[up.model.state.State], float | None] | None = None,
                timeout: float | None = None, output_stream: IO[str] | None = None) -> PlanGenerationResult:
         start = time.perf_counter()
-        logs: list[LogMessage] = []
+        kind = problem.kind
+        if not self.supports(kind):
+            extra = sorted(f for f in kind.features if f not in _kind().features)
+            return _result(Status.UNSUPPORTED_PROBLEM, self.name, f"not modelled by {self.name}: {', '.join(extra)}")
+        compiled = None
         try:
-            task = self.cache.task(problem)
+            try:
+                task = self.cache.task(problem)
+            except NeedsCompilation as need:
+                compiled = _compile(problem, need.kinds)
+                task = self.cache.task(compiled[0])
         except GroundingError as err:
-            return PlanGenerationResult(Status.UNSUPPORTED_PROBLEM, None, self.name,
-                                        log_messages=[LogMessage(LogLevel.ERROR, str(err))])
+            return _result(Status.UNSUPPORTED_PROBLEM, self.name, str(err))
         except Exception as err:  # noqa: BLE001 - an engine reports, never raises
-            return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name,
-                                        log_messages=[LogMessage(LogLevel.ERROR, f"grounding: {err!r}")])
+            return _result(Status.INTERNAL_ERROR, self.name, f"grounding: {err!r}")
         ground_s = time.perf_counter() - start
         remaining = None if timeout is None else max(0.0, timeout - ground_s)
         try:
             res = solve(task, remaining, improve_plan=self.improve, max_k=self.max_k,
                         serialize=self.serialize, fallback=self.fallback, improve_s=self.improve_s)
         except Exception as err:  # noqa: BLE001
-            return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name,
-                                        log_messages=[LogMessage(LogLevel.ERROR, f"search: {err!r}")])
+            return _result(Status.INTERNAL_ERROR, self.name, f"search: {err!r}")
         total = time.perf_counter() - start
-        for line in res.log:
-            logs.append(LogMessage(LogLevel.INFO, line))
+        logs = [LogMessage(LogLevel.INFO, line) for line in res.log]
         if output_stream is not None:
             output_stream.write("\n".join(res.log) + "\n")
         metrics = {"engine_internal_time": f"{total:.6f}", "grounding_time": f"{ground_s:.6f}",
+                   "search_time": f"{total - ground_s:.6f}",
                    "expanded": str(res.expanded), "generated": str(res.generated), "cost": f"{res.cost:.6f}"}
         if res.status == "solved":
-            plan = self._to_plan(problem, task, res.plan)
+            if compiled is None:
+                plan = self._to_plan(problem, task, res.plan)
+            else:
+                plan = self._to_plan(compiled[0], task, res.plan).replace_action_instances(compiled[1])
+                why = _invalid(problem, plan)  # compiled away by another tool: check on the original
+                if why:
+                    logs.append(LogMessage(LogLevel.ERROR, f"plan refused by the validator: {why}"))
+                    return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name, metrics, logs)
             return PlanGenerationResult(Status.SOLVED_SATISFICING, plan, self.name, metrics, logs)
         if res.status == "timeout":
             return PlanGenerationResult(Status.TIMEOUT, None, self.name, metrics, logs)
@@ -203,6 +187,64 @@ class SIWEngine(Engine, OneshotPlannerMixin):
             a = task.actions[i]
             steps.append(ActionInstance(problem.action(a.name), tuple(problem.object(n) for n in a.args)))
         return SequentialPlan(steps, problem.environment)
+
+
+def _result(status: Status, name: str, message: str) -> PlanGenerationResult:
+    return PlanGenerationResult(status, None, name, log_messages=[LogMessage(LogLevel.ERROR, message)])
+
+
+def _compile(problem: Any, kinds: tuple[str, ...]) -> tuple[Any, Callable[[Any], Any]]:
+    """Apply unified-planning's compilers ``kinds`` (those the problem needs) in order.
+
+    Returns
+    -------
+    (Problem, callable)
+        The compiled problem and the map from its action instances back to the original's.
+
+    Raises
+    ------
+    GroundingError
+        When a compiler cannot take the problem.
+    """
+    from unified_planning.engines import CompilationKind
+    from unified_planning.engines.compilers import (
+        DisjunctiveConditionsRemover,
+        QuantifiersRemover,
+        StateInvariantsRemover,
+    )
+
+    compilers = {"STATE_INVARIANTS_REMOVING": StateInvariantsRemover, "QUANTIFIERS_REMOVING": QuantifiersRemover,
+                 "DISJUNCTIVE_CONDITIONS_REMOVING": DisjunctiveConditionsRemover}
+    backs: list[Callable[[Any], Any]] = []
+    for name in kinds:
+        compiler = compilers[name]()
+        if not compiler.supports(problem.kind):
+            raise GroundingError(f"{name.lower()}: unified-planning's compiler cannot take this problem")
+        result = compiler.compile(problem, CompilationKind[name])
+        problem = result.problem
+        backs.append(result.map_back_action_instance)
+
+    def back(ai: Any) -> Any:
+        for f in reversed(backs):
+            if ai is None:
+                return None
+            ai = f(ai)
+        return ai
+
+    return problem, back
+
+
+def _invalid(problem: Any, plan: SequentialPlan) -> str:
+    """Why unified-planning's validator refuses ``plan`` ('' when it accepts it)."""
+    from unified_planning.engines.plan_validator import SequentialPlanValidator
+
+    validator = SequentialPlanValidator()
+    validator.skip_checks = True
+    try:
+        result = validator.validate(problem, plan)
+    except Exception as err:  # noqa: BLE001 - a validator that cannot check is not a refusal
+        return "" if "undefined" in str(err).lower() else repr(err)
+    return "" if result.status.name == "VALID" else str(getattr(result, "reason", None) or result.status.name)
 
 
 class IWEngine(SIWEngine):

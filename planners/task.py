@@ -18,6 +18,10 @@ Task: 2 facts, 1 numeric variables, 1 actions
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from fractions import Fraction
+
+#: An exact number of the task: constants come from the problem as ``int`` or ``Fraction``.
+Number = Fraction | int
 
 #: Comparison operators of a :class:`LinearCondition`, applied as ``expr OP 0``.
 OPERATORS = ("<=", "<", ">=", ">", "==", "!=")
@@ -65,33 +69,36 @@ def indices(bitset: int) -> list[int]:
 
 @dataclass
 class LinearExpr:
-    """A linear expression ``const + sum(coef * var)`` over numeric variables.
+    """A linear expression ``const + sum(coef * var)`` over numeric variables, with exact coefficients.
 
     Parameters
     ----------
-    coefs : dict of int to float
+    coefs : dict of int to Fraction
         Variable index -> coefficient.
-    const : float
+    const : Fraction
         Constant term.
     """
 
-    coefs: dict[int, float] = field(default_factory=dict)
-    const: float = 0.0
+    coefs: dict[int, Number] = field(default_factory=dict)
+    const: Number = 0
 
-    def evaluate(self, values: tuple[float, ...] | list[float]) -> float:
-        """Evaluate the expression on a vector of numeric values."""
+    def evaluate(self, values: tuple[Number | None, ...] | list[Number | None]) -> Number | None:
+        """Evaluate the expression exactly; ``None`` when it reads an undefined value."""
         total = self.const
         for var, coef in self.coefs.items():
-            total += coef * values[var]
+            x = values[var]
+            if x is None:
+                return None
+            total += coef * x
         return total
 
     def __add__(self, other: LinearExpr) -> LinearExpr:
         coefs = dict(self.coefs)
         for var, coef in other.coefs.items():
-            coefs[var] = coefs.get(var, 0.0) + coef
-        return LinearExpr({v: c for v, c in coefs.items() if c != 0.0}, self.const + other.const)
+            coefs[var] = coefs.get(var, 0) + coef
+        return LinearExpr({v: c for v, c in coefs.items() if c != 0}, self.const + other.const)
 
-    def scale(self, factor: float) -> LinearExpr:
+    def scale(self, factor: Number) -> LinearExpr:
         """Return ``factor * self``."""
         return LinearExpr({v: c * factor for v, c in self.coefs.items()}, self.const * factor)
 
@@ -122,20 +129,10 @@ class LinearCondition:
     expr: LinearExpr
     op: str = "<="
 
-    def holds(self, values: tuple[float, ...] | list[float], eps: float = 1e-9) -> bool:
-        """Whether the condition holds for ``values`` (with tolerance ``eps``)."""
+    def holds(self, values: tuple[Number | None, ...] | list[Number | None]) -> bool:
+        """Whether the condition holds for ``values``, exactly (false when it reads an undefined value)."""
         v = self.expr.evaluate(values)
-        if self.op == "<=":
-            return v <= eps
-        if self.op == "<":
-            return v < -eps
-        if self.op == ">=":
-            return v >= -eps
-        if self.op == ">":
-            return v > eps
-        if self.op == "==":
-            return abs(v) <= eps
-        return abs(v) > eps
+        return v is not None and compare(v, OPERATORS.index(self.op), 0.0)
 
     def text(self, names: list[str]) -> str:
         """Human-readable form."""
@@ -226,7 +223,7 @@ class Action:
     numeric_pre: list[LinearCondition] = field(default_factory=list)
     numeric_eff: list[NumericEffect] = field(default_factory=list)
     conditional: list[ConditionalEffect] = field(default_factory=list)
-    cost: float = 1.0
+    cost: Number = 1
     cost_expr: LinearExpr | None = None
     up_action: object = None
 
@@ -250,8 +247,8 @@ class Task:
         Ground actions.
     init : int
         Initial fact bitset.
-    init_numeric : list of float
-        Initial numeric values.
+    init_numeric : list of Fraction or None
+        Initial numeric values, exact (``None``: undefined until an effect assigns it).
     goal, goal_neg : int
         Goal facts required true / false.
     goal_facts : list of int
@@ -264,6 +261,9 @@ class Task:
         ``"plan-length"``, ``"action-costs"`` or ``"final-value"`` (minimise an expression).
     metric_expr : LinearExpr or None
         Expression minimised on the final state when ``metric == "final-value"``.
+    forbidden : list of (int, int)
+        Boolean state invariants as forbidden partial states ``(present, absent)``: a state holding
+        every fact of ``present`` and none of ``absent`` violates an invariant and is pruned.
     unsolvable : bool
         Set by the grounder when a goal is statically false.
     """
@@ -272,7 +272,7 @@ class Task:
     numeric_names: list[str] = field(default_factory=list)
     actions: list[Action] = field(default_factory=list)
     init: int = 0
-    init_numeric: list[float] = field(default_factory=list)
+    init_numeric: list[Number | None] = field(default_factory=list)
     goal: int = 0
     goal_neg: int = 0
     goal_facts: list[int] = field(default_factory=list)
@@ -280,6 +280,7 @@ class Task:
     constraints: list[LinearCondition] = field(default_factory=list)
     metric: str = "plan-length"
     metric_expr: LinearExpr | None = None
+    forbidden: list[tuple[int, int]] = field(default_factory=list)
     unsolvable: bool = False
 
     @property
@@ -309,7 +310,8 @@ class Task:
         metric = f" {self.metric_expr.text(names)}" if self.metric_expr is not None else ""
         lines.append(f"metric: {self.metric}{metric}")
         lines.append("init: " + " ".join(self.fact_names(self.init)))
-        lines.append("init numeric: " + ", ".join(f"{n}={v:g}" for n, v in zip(names, self.init_numeric)))
+        lines.append("init numeric: " + ", ".join(f"{n}={'undefined' if v is None else f'{float(v):g}'}"
+                                                  for n, v in zip(names, self.init_numeric)))
         lines.append("goal: " + " ".join(self.fact_names(self.goal)))
         if self.goal_neg:
             lines.append("goal (not): " + " ".join(self.fact_names(self.goal_neg)))
@@ -318,7 +320,7 @@ class Task:
         for c in self.constraints:
             lines.append("constraint: " + c.text(names))
         for a in self.actions[:max_actions]:
-            lines.append(f"action {a.label} cost={a.cost:g}")
+            lines.append(f"action {a.label} cost={float(a.cost):g}")
             lines.append("  pre: " + " ".join(self.fact_names(a.pre)))
             if a.neg_pre:
                 lines.append("  pre (not): " + " ".join(self.fact_names(a.neg_pre)))
@@ -338,24 +340,129 @@ class Task:
         return "\n".join(lines)
 
 
+#: Tolerance of the *cost* comparisons of the search's novelty test (which node is cheaper), never
+#: of a condition: conditions are decided exactly (see :func:`compare`).
 EPS = 1e-9
-"""Tolerance of numeric comparisons (budgets in metres: far below anything that matters)."""
 
 
-def compare(v: float, op: int) -> bool:
+def compare(v: float, op: int, tol: float) -> bool:
     """Whether ``v <op> 0`` holds, for the op codes ``<=, <, >=, >, ==, !=`` = ``0..5``.
 
-    Plain Python on purpose: :mod:`planners.fast` compiles this same function with numba, so the
-    interpreted and the compiled searches cannot disagree on a condition.
+    ``tol`` is 0 for an exact test. The compiled search, which works in floating point, may ask
+    for a safety margin (``tol < 0``: an inequality must hold with slack ``-tol``); every plan it
+    finds is then checked exactly by :func:`check_plan`. An undefined value (NaN) satisfies no
+    condition. Plain Python on purpose: :mod:`planners.fast` compiles this same function with
+    numba, so the exact check and the compiled search cannot disagree on the meaning of an operator.
     """
     if op == 0:
-        return v <= EPS
+        return v <= tol
     if op == 1:
-        return v < -EPS
+        return v < tol
     if op == 2:
-        return v >= -EPS
+        return v >= -tol
     if op == 3:
-        return v > EPS
+        return v > -tol
     if op == 4:
-        return abs(v) <= EPS
-    return abs(v) > EPS
+        return abs(v) <= -tol
+    return abs(v) > -tol
+
+
+def apply_effects(effects: list[NumericEffect], before: list[Number | None],
+                  after: list[Number | None]) -> bool:
+    """Apply numeric effects (right-hand sides read in ``before``) to ``after``, exactly.
+
+    Returns
+    -------
+    bool
+        False when an effect reads an undefined value (the action is then not applicable).
+    """
+    for e in effects:
+        v = e.expr.evaluate(before)
+        if v is None:
+            return False
+        if e.kind == "assign":
+            after[e.var] = v
+        else:
+            old = after[e.var]
+            if old is None:
+                return False
+            after[e.var] = old + v if e.kind == "increase" else old - v
+    return True
+
+
+def check_plan(task: Task, plan: list[int]) -> tuple[bool, str]:
+    """Replay ``plan`` on ``task`` in exact arithmetic: every precondition, invariant and the goal.
+
+    Parameters
+    ----------
+    task : Task
+        The grounded task.
+    plan : list of int
+        Action ids.
+
+    Returns
+    -------
+    (bool, str)
+        Whether the plan is valid, and why not.
+    """
+    facts = task.init
+    values: list[Number | None] = list(task.init_numeric)
+
+    def state_ok(f: int, vals: list[Number | None]) -> bool:
+        return (all(c.holds(vals) for c in task.constraints)
+                and not any(f & p == p and not f & n for p, n in task.forbidden))
+
+    if not state_ok(facts, values):
+        return False, "the initial state violates a state invariant"
+    for step, i in enumerate(plan):
+        a = task.actions[i]
+        if facts & a.pre != a.pre or facts & a.neg_pre or not all(c.holds(values) for c in a.numeric_pre):
+            return False, f"step {step + 1} {a.label}: precondition false"
+        add, dele = a.add, a.delete
+        new = list(values)
+        if not apply_effects(a.numeric_eff, values, new):
+            return False, f"step {step + 1} {a.label}: reads an undefined value"
+        for ce in a.conditional:
+            if facts & ce.pos == ce.pos and not facts & ce.neg and all(c.holds(values) for c in ce.numeric_pre):
+                add |= ce.add
+                dele |= ce.delete
+                if not apply_effects(ce.numeric_eff, values, new):
+                    return False, f"step {step + 1} {a.label}: reads an undefined value"
+        facts = (facts & ~dele) | add
+        values = new
+        if not state_ok(facts, values):
+            return False, f"step {step + 1} {a.label}: violates a state invariant"
+    if facts & task.goal != task.goal or facts & task.goal_neg:
+        return False, "goal false at the end"
+    if not all(c.holds(values) for c in task.goal_numeric):
+        return False, "numeric goal false at the end"
+    return True, ""
+
+
+def plan_cost(task: Task, plan: list[int]) -> Number:
+    """Exact cost of a valid ``plan`` under the task's metric."""
+    if task.metric == "plan-length":
+        return len(plan)
+    values: list[Number | None] = list(task.init_numeric)
+    facts = task.init
+    total: Number = 0
+    for i in plan:
+        a = task.actions[i]
+        if a.cost_expr is not None:
+            total += a.cost_expr.evaluate(values) or 0
+        else:
+            total += a.cost
+        new = list(values)
+        apply_effects(a.numeric_eff, values, new)
+        add, dele = a.add, a.delete
+        for ce in a.conditional:
+            if facts & ce.pos == ce.pos and not facts & ce.neg and all(c.holds(values) for c in ce.numeric_pre):
+                add |= ce.add
+                dele |= ce.delete
+                apply_effects(ce.numeric_eff, values, new)
+        facts = (facts & ~dele) | add
+        values = new
+    if task.metric == "final-value" and task.metric_expr is not None:
+        end, start = task.metric_expr.evaluate(values), task.metric_expr.evaluate(task.init_numeric)
+        return 0 if end is None or start is None else end - start
+    return total

@@ -285,22 +285,3 @@ def test_improvement_never_costlier_or_invalid(movement):
             assert abs(_final_value(problem, plan) - res.cost) <= 1e-6
         improved += better.cost < first.cost - 1e-9
     assert improved >= 1
-
-
-def test_fast_iw_matches_python_iw():
-    """The compiled IW(1) finds a target state of the same cost as the Python IW(1)."""
-    from planners.search import Compiled, fast_iw, iw
-
-    for movement in ("grid", "direct"):
-        task = ground(up_problem(NUMERIC, random_instance(3, 5, 5, 4, movement, slack=3.0)))
-        ct = Compiled(task)
-        values = tuple(task.init_numeric)
-        seg = iw(ct, task.init, values, 0.0, lambda f, v, goal=ct.goal: (f & goal).bit_count() >= 1, 1)
-        fast = fast_iw(ct, task.init, values, 0.0, 0, 1, False)
-        assert seg is not None and fast and abs(seg.g - fast[0].g) <= 1e-9
-        blocks = ground(PDDLReader().parse_problem(str(DATA / "blocks_domain.pddl"),
-                                                   str(DATA / "blocks_problem.pddl")))
-        cb = Compiled(blocks)
-        full = fast_iw(cb, blocks.init, tuple(blocks.init_numeric), 0.0, 0, 0, True)
-        slow = iw(cb, blocks.init, tuple(blocks.init_numeric), 0.0, cb.is_goal, 1)
-        assert (not full) == (slow is None)
