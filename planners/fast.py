@@ -135,7 +135,8 @@ def _build(task: Task, w: int) -> _Packed:
     eff_var: list[int] = []
     eff_kind: list[int] = []
     eff_expr: list[int] = []
-    npre_ptr, npre_ids = [0], []
+    npre_ptr: list[int] = [0]
+    npre_ids: list[int] = []
     eff_ptr = [0]
     ce_ptr = [0]
     ce_bits: list[tuple[int, int, int, int]] = []
@@ -170,10 +171,10 @@ def _build(task: Task, w: int) -> _Packed:
         cost_const[i] = float(a.cost)
         if a.cost_expr is not None:
             cost_expr[i] = exprs.add(a.cost_expr)
-    ce = np.zeros((4, max(len(ce_bits), 1), w), np.uint64)
+    ce_arr = np.zeros((4, max(len(ce_bits), 1), w), np.uint64)
     for j, bits4 in enumerate(ce_bits):
         for k in range(4):
-            ce[k, j] = _pack(bits4[k], w)
+            ce_arr[k, j] = _pack(bits4[k], w)
     cons_ids = [cond(c) for c in task.constraints]
     goal_num_ids = [cond(c) for c in task.goal_numeric]
     metric_expr = exprs.add(task.metric_expr) if task.metric_expr is not None else -1
@@ -182,7 +183,7 @@ def _build(task: Task, w: int) -> _Packed:
         pre, neg, add, dele,
         np.array(npre_ptr, i64), np.array(npre_ids, i64),
         np.array(eff_ptr, i64), np.array(eff_var, i64), np.array(eff_kind, i64), np.array(eff_expr, i64),
-        np.array(ce_ptr, i64), ce, np.array(ce_npre_ptr, i64), np.array(ce_npre_ids, i64),
+        np.array(ce_ptr, i64), ce_arr, np.array(ce_npre_ptr, i64), np.array(ce_npre_ids, i64),
         np.array(ce_eff_ptr, i64),
         np.array(cond_expr, i64), np.array(cond_op, i64),
         np.array(exprs.ptr, i64), np.array(exprs.var, i64), np.array(exprs.coef, np.float64),
@@ -274,7 +275,8 @@ class FastTask:
     def search(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float, keep: np.ndarray,
                need: int = 0, full: bool = False, max_targets: int = 1, width: int = 1,
                deadline: float | None = None, tol: float = 0.0, max_nodes: int = 4_000_000
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, int]:
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                          int, int, int]:
         """Run :func:`_search` from ``(facts, values)``.
 
         Parameters
@@ -432,15 +434,24 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
             for t in range(np_):
                 fact_best[fl[a_], t] = var_best[t]
     closed = nb.typed.Dict.empty(key_type=nb.types.int64, value_type=nb.types.int64)
-    if width == 0:
+    best_first = width == 0 or width == 3
+    n_goal = 0
+    for j in range(w):
+        n_goal += _popcount(goal[j])
+    # BFWS: facts seen among the states with the same number of unachieved goals
+    seen_h = np.zeros((n_goal + 1 if width == 3 else 1, w), np.uint64)
+    if best_first:
         closed[_state_hash(facts0, values0)] = 0
-    heap_a = np.empty(cap, np.float64)
-    heap_b = np.empty(cap, np.float64)
-    heap_i = np.empty(cap, np.int64)
-    if width == 0:
         h0 = 0
         for j in range(w):
             h0 += _popcount(goal[j] & ~facts0[j])
+        if width == 3:
+            for j in range(w):
+                seen_h[h0, j] = facts0[j]
+    heap_a = np.empty(cap, np.float64)
+    heap_b = np.empty(cap, np.float64)
+    heap_i = np.empty(cap, np.int64)
+    if best_first:
         heap_a[0] = h0
         heap_b[0] = g0
     else:
@@ -612,7 +623,7 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
             else:
                 g2 = g + 1.0
             generated += 1
-            if width == 0:
+            if best_first:
                 hkey = _state_hash(res, vals)
                 dup = False
                 first = -1
@@ -753,14 +764,23 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
             parent[nid] = idx
             action[nid] = a
             chain[nid] = -1
-            if width == 0:
+            if best_first:
                 if first >= 0:
                     chain[nid] = first
                 closed[hkey] = nid
-                ka = 0.0
+                hh = 0
                 for j in range(w):
-                    ka += _popcount(goal[j] & ~res[j])
+                    hh += _popcount(goal[j] & ~res[j])
+                ka = float(hh)
                 kb = g2
+                if width == 3:
+                    # novelty 1 (some fact new among states with this many unachieved goals) first
+                    novel1 = False
+                    for j in range(w):
+                        if res[j] & ~seen_h[hh, j] != 0:
+                            novel1 = True
+                        seen_h[hh, j] |= res[j]
+                    ka = float(hh) + (0.0 if novel1 else n_goal + 1.0)
             else:
                 ka = g2
                 kb = 0.0

@@ -479,7 +479,8 @@ class GroundedDomain:
             if fl is None:
                 continue
             pos, neg, nums = fl
-            target = act if not (pos or neg or nums) else ConditionalEffect(pos, neg, numeric_pre=nums)
+            target: Action | ConditionalEffect = (act if not (pos or neg or nums)
+                                                  else ConditionalEffect(pos, neg, numeric_pre=nums))
             fexp = eff.fluent
             name = fexp.fluent().name
             args = tuple(e[n] if k == "v" else n for k, n in (_arg_spec(a, where) for a in fexp.args))
@@ -495,7 +496,7 @@ class GroundedDomain:
                 kind = "increase" if eff.is_increase() else "decrease" if eff.is_decrease() else "assign"
                 target.numeric_eff.append(NumericEffect(self.var(name, args), kind,
                                                         self._linear(eff.value, e, where)))
-            if target is not act:
+            if isinstance(target, ConditionalEffect):
                 act.conditional.append(target)
 
     def _invariant(self, problem: Any, node: Any) -> None:
@@ -535,7 +536,8 @@ class GroundedDomain:
         if node.is_bool_constant():
             return bool(node.constant_value())
         if node.is_and() or node.is_or():
-            return ("and" if node.is_and() else "or", [self._formula(problem, a, env, where) for a in node.args])
+            parts = [self._formula(problem, a, env, where) for a in node.args]
+            return ("and" if node.is_and() else "or", parts)
         if node.is_not():
             return _negate(self._formula(problem, node.arg(0), env, where))
         if node.is_implies():
@@ -687,7 +689,7 @@ def _cnf(f: Any, where: str, limit: int = 100_000) -> list[Any]:
     if f is False:
         return [[]]
     if f[0] == "and":
-        out = []
+        out: list[Any] = []
         for x in f[1]:
             out.extend(c for c in _cnf(x, where, limit) if c is not True)
         return out or [True]

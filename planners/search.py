@@ -32,7 +32,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from planners.fast import EXHAUSTED, NODE_LIMIT, TIMEOUT, FastTask
+from planners.fast import NODE_LIMIT, TIMEOUT, FastTask
 from planners.task import (
     EPS,
     Action,
@@ -148,7 +148,8 @@ def run_search(ct: Compiled, facts: np.ndarray, values: np.ndarray, g0: float, k
         stats[1] += int(generated)
     if outcome == TIMEOUT:
         raise SearchTimeout
-    segs = [_Segment(_path(parent, action, int(t)), nf[t].copy(), nv[t].copy(), float(ng[t])) for t in targets]
+    segs = [_Segment(_path(parent, action, int(t)), nf[t].copy(), nv[t].copy(), float(ng[t]))
+            for t in targets]
     return segs, int(outcome)
 
 
@@ -206,7 +207,8 @@ def iw_plan(ct: Compiled, deadline: float | None = None, max_k: int = 2,
             stats: list[int] | None = None) -> list[_Segment] | None:
     """IW(1), then IW(2), on the whole goal (no serialisation): the ``"iw"`` engine."""
     for k in range(1, max_k + 1):
-        found, _ = run_search(ct, ct.init, ct.init_values, 0.0, ct.fast.pack(0), 0, True, k, 1, deadline, stats)
+        found, _ = run_search(ct, ct.init, ct.init_values, 0.0, ct.fast.pack(0), 0, True, k, 1, deadline,
+                              stats)
         if found:
             return found[:1]
     return None
@@ -308,8 +310,8 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
                         found, _ = run_search(ct, node.facts, node.values, node.g, ft.pack(0), 0, True, 1, 1,
                                               deadline, local)
                     else:
-                        found, _ = run_search(ct, node.facts, node.values, node.g, node.facts & goal, level + 1,
-                                              False, 1, branching, deadline, local)
+                        found, _ = run_search(ct, node.facts, node.values, node.g, node.facts & goal,
+                                              level + 1, False, 1, branching, deadline, local)
                     work += 12 * (local[0] - before[0]) + (local[1] - before[1])
                     for seg in found:
                         if seg.g >= best_cost - EPS:
@@ -338,15 +340,18 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
 # ----------------------------------------------------------------------------- complete fallback
 
 def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
-                    stats: list[int] | None = None) -> _Segment | None | str:
-    """Greedy best-first search on (unachieved goals, cost) with duplicate detection.
+                    stats: list[int] | None = None, novelty: bool = True) -> _Segment | None | str:
+    """Best-first search with duplicate detection: BFWS or greedy on the unachieved goals.
 
-    Complete on finite state spaces: returns ``None`` only after exhausting them,
-    ``"limit"`` when ``max_nodes`` is hit.
+    With ``novelty`` (default) the open list is ordered by novelty first, as in best-first width
+    search (Lipovetzky & Geffner 2017): states that make a fact true for the first time among the
+    states with as many unachieved goals, then the number of unachieved goals, then cost; without
+    it, by unachieved goals then cost. Complete on finite state spaces either way: returns
+    ``None`` only after exhausting them, ``"limit"`` when ``max_nodes`` is hit.
     """
     _check_deadline(deadline)
-    out = ct.fast.search(ct.init, ct.init_values, 0.0, ct.metric0, ct.fast.pack(0), 0, True, 1, 0, deadline,
-                         ct.tol, max_nodes)
+    out = ct.fast.search(ct.init, ct.init_values, 0.0, ct.metric0, ct.fast.pack(0), 0, True, 1,
+                         3 if novelty else 0, deadline, ct.tol, max_nodes)
     targets, nf, nv, ng, parent, action, expanded, generated, outcome = out
     if stats is not None:
         stats[0] += int(expanded)
@@ -363,12 +368,13 @@ def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int 
 
 def _exact_in_floats(task: Task) -> bool:
     """Whether floating point decides every condition exactly: integer data only (or none)."""
-    def ints(expr: LinearExpr) -> bool:
-        return isinstance(expr.const, int) or expr.const.denominator == 1 and all(
-            isinstance(c, int) or c.denominator == 1 for c in expr.coefs.values())
+    def integer(x: int | Fraction) -> bool:
+        return Fraction(x).denominator == 1 and abs(Fraction(x)) <= 2 ** 40
 
-    numbers = [x for x in task.init_numeric if x is not None]
-    if any(not (isinstance(x, int) or Fraction(x).denominator == 1) or abs(x) > 2 ** 40 for x in numbers):
+    def ints(expr: LinearExpr) -> bool:
+        return integer(expr.const) and all(integer(c) for c in expr.coefs.values())
+
+    if not all(integer(x) for x in task.init_numeric if x is not None):
         return False
     conds: list[LinearCondition] = list(task.constraints) + list(task.goal_numeric)
     effects: list[NumericEffect] = []
@@ -388,7 +394,8 @@ def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool,
     ct = Compiled(task, tol)
     segments = siw(ct, deadline, max_k, stats) if serialize else iw_plan(ct, deadline, max_k, stats)
     if segments is not None:
-        log.append(f"{'siw' if serialize else 'iw'}: first plan cost {segments[-1].g if segments else 0.0:.3f}")
+        first = segments[-1].g if segments else 0.0
+        log.append(f"{'siw' if serialize else 'iw'}: first plan cost {first:.3f}")
         if improve_plan and serialize and segments:
             slice_end = time.perf_counter() + improve_s
             end = slice_end if deadline is None else min(deadline, slice_end)
@@ -442,20 +449,31 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
     stats = [0, 0]
     log: list[str] = []
     exact = _exact_in_floats(task)
+    # floating point may misjudge a condition either way: a plan it accepts is checked exactly (and
+    # searched again with a safety margin if refused); an exhausted search with inexact data is
+    # searched again with a looser tolerance, its plan checked exactly too
+    tolerances = [0.0]
     try:
-        for tol in (0.0, -MARGIN):
+        while tolerances:
+            tol = tolerances.pop(0)
             plan, proof = _attempt(task, tol, deadline, improve_plan, max_k, serialize, fallback, improve_s,
                                    improve_work, stats, log)
             if plan is None:
-                # an exhausted complete search proves unsolvability only when floating point decided
-                # every condition exactly
-                return SearchResult("unsolvable", expanded=stats[0], generated=stats[1],
-                                    complete=proof and exact and tol == 0.0, log=log)
+                if proof and exact and tol == 0.0:
+                    return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], complete=True,
+                                        log=log)
+                if proof and tol == 0.0:
+                    log.append(f"exhausted with inexact data: searching again with a tolerance of {MARGIN:g}")
+                    tolerances.append(MARGIN)
+                continue
             ok, why = check_plan(task, plan)
             if ok:
                 cost = float(plan_cost(task, plan))
                 return SearchResult("solved", plan, cost, stats[0], stats[1], log=log)
-            log.append(f"exact check refused the plan ({why}): searching again with a margin of {MARGIN:g}")
+            log.append(f"exact check refused the plan ({why})")
+            if tol == 0.0:
+                log.append(f"searching again with a safety margin of {MARGIN:g}")
+                tolerances.append(-MARGIN)
         return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], log=log)
     except SearchTimeout:
         return SearchResult("timeout", expanded=stats[0], generated=stats[1], log=log)
@@ -484,5 +502,5 @@ def warm_up() -> None:
                 goal=0b10, goal_facts=[1], constraints=[LinearCondition(x + LinearExpr({}, -9), "<=")],
                 forbidden=[(0b11, 0)])
     ct = Compiled(task)
-    for width in (0, 1, 2):
+    for width in (0, 1, 2, 3):
         ct.fast.search(ct.init, ct.init_values, 0.0, 0.0, ct.fast.pack(0), 0, True, 1, width, None, 0.0)

@@ -138,7 +138,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         kind = problem.kind
         if not self.supports(kind):
             extra = sorted(f for f in kind.features if f not in _kind().features)
-            return _result(Status.UNSUPPORTED_PROBLEM, self.name, f"not modelled by {self.name}: {', '.join(extra)}")
+            return _result(Status.UNSUPPORTED_PROBLEM, self.name,
+                           f"not modelled by {self.name}: {', '.join(extra)}")
         compiled = None
         try:
             try:
@@ -213,7 +214,8 @@ def _compile(problem: Any, kinds: tuple[str, ...]) -> tuple[Any, Callable[[Any],
         StateInvariantsRemover,
     )
 
-    compilers = {"STATE_INVARIANTS_REMOVING": StateInvariantsRemover, "QUANTIFIERS_REMOVING": QuantifiersRemover,
+    compilers = {"STATE_INVARIANTS_REMOVING": StateInvariantsRemover,
+                 "QUANTIFIERS_REMOVING": QuantifiersRemover,
                  "DISJUNCTIVE_CONDITIONS_REMOVING": DisjunctiveConditionsRemover}
     backs: list[Callable[[Any], Any]] = []
     for name in kinds:

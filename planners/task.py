@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import Any
 
 #: An exact number of the task: constants come from the problem as ``int`` or ``Fraction``.
 Number = Fraction | int
@@ -132,7 +133,7 @@ class LinearCondition:
     def holds(self, values: tuple[Number | None, ...] | list[Number | None]) -> bool:
         """Whether the condition holds for ``values``, exactly (false when it reads an undefined value)."""
         v = self.expr.evaluate(values)
-        return v is not None and compare(v, OPERATORS.index(self.op), 0.0)
+        return v is not None and compare(v, OPERATORS.index(self.op), 0)
 
     def text(self, names: list[str]) -> str:
         """Human-readable form."""
@@ -345,12 +346,14 @@ class Task:
 EPS = 1e-9
 
 
-def compare(v: float, op: int, tol: float) -> bool:
+def compare(v: Any, op: int, tol: float) -> bool:
     """Whether ``v <op> 0`` holds, for the op codes ``<=, <, >=, >, ==, !=`` = ``0..5``.
 
-    ``tol`` is 0 for an exact test. The compiled search, which works in floating point, may ask
-    for a safety margin (``tol < 0``: an inequality must hold with slack ``-tol``); every plan it
-    finds is then checked exactly by :func:`check_plan`. An undefined value (NaN) satisfies no
+    ``v`` is a float in the compiled search, an exact ``Fraction`` in :func:`check_plan`; ``tol`` is
+    0 for an exact test. The compiled search, which works in floating point, may ask for a safety
+    margin (``tol < 0``: an inequality must hold with slack ``-tol``) or a looser test
+    (``tol > 0``); equalities then hold within ``abs(tol)``. Every plan it finds is checked
+    exactly by :func:`check_plan`. An undefined value (NaN) satisfies no
     condition. Plain Python on purpose: :mod:`planners.fast` compiles this same function with
     numba, so the exact check and the compiled search cannot disagree on the meaning of an operator.
     """
@@ -363,8 +366,8 @@ def compare(v: float, op: int, tol: float) -> bool:
     if op == 3:
         return v > -tol
     if op == 4:
-        return abs(v) <= -tol
-    return abs(v) > -tol
+        return abs(v) <= abs(tol)
+    return abs(v) > abs(tol)
 
 
 def apply_effects(effects: list[NumericEffect], before: list[Number | None],
@@ -390,6 +393,38 @@ def apply_effects(effects: list[NumericEffect], before: list[Number | None],
     return True
 
 
+def step(task: Task, facts: int, values: list[Number | None], action: Action
+         ) -> tuple[int, list[Number | None]] | None:
+    """Apply ``action`` to the state ``(facts, values)`` exactly, conditional effects included.
+
+    Returns
+    -------
+    (int, list) or None
+        The next state, or ``None`` when the action is not applicable (a precondition is false or
+        an effect reads an undefined value).
+    """
+    a = action
+    if facts & a.pre != a.pre or facts & a.neg_pre or not all(c.holds(values) for c in a.numeric_pre):
+        return None
+    add, dele = a.add, a.delete
+    new = list(values)
+    if not apply_effects(a.numeric_eff, values, new):
+        return None
+    for ce in a.conditional:
+        if facts & ce.pos == ce.pos and not facts & ce.neg and all(c.holds(values) for c in ce.numeric_pre):
+            add |= ce.add
+            dele |= ce.delete
+            if not apply_effects(ce.numeric_eff, values, new):
+                return None
+    return (facts & ~dele) | add, new
+
+
+def state_ok(task: Task, facts: int, values: list[Number | None]) -> bool:
+    """Whether a state satisfies every numeric and Boolean state invariant of ``task``."""
+    return (all(c.holds(values) for c in task.constraints)
+            and not any(facts & p == p and not facts & n for p, n in task.forbidden))
+
+
 def check_plan(task: Task, plan: list[int]) -> tuple[bool, str]:
     """Replay ``plan`` on ``task`` in exact arithmetic: every precondition, invariant and the goal.
 
@@ -407,31 +442,16 @@ def check_plan(task: Task, plan: list[int]) -> tuple[bool, str]:
     """
     facts = task.init
     values: list[Number | None] = list(task.init_numeric)
-
-    def state_ok(f: int, vals: list[Number | None]) -> bool:
-        return (all(c.holds(vals) for c in task.constraints)
-                and not any(f & p == p and not f & n for p, n in task.forbidden))
-
-    if not state_ok(facts, values):
+    if not state_ok(task, facts, values):
         return False, "the initial state violates a state invariant"
-    for step, i in enumerate(plan):
+    for n, i in enumerate(plan):
         a = task.actions[i]
-        if facts & a.pre != a.pre or facts & a.neg_pre or not all(c.holds(values) for c in a.numeric_pre):
-            return False, f"step {step + 1} {a.label}: precondition false"
-        add, dele = a.add, a.delete
-        new = list(values)
-        if not apply_effects(a.numeric_eff, values, new):
-            return False, f"step {step + 1} {a.label}: reads an undefined value"
-        for ce in a.conditional:
-            if facts & ce.pos == ce.pos and not facts & ce.neg and all(c.holds(values) for c in ce.numeric_pre):
-                add |= ce.add
-                dele |= ce.delete
-                if not apply_effects(ce.numeric_eff, values, new):
-                    return False, f"step {step + 1} {a.label}: reads an undefined value"
-        facts = (facts & ~dele) | add
-        values = new
-        if not state_ok(facts, values):
-            return False, f"step {step + 1} {a.label}: violates a state invariant"
+        nxt = step(task, facts, values, a)
+        if nxt is None:
+            return False, f"step {n + 1} {a.label}: not applicable"
+        facts, values = nxt
+        if not state_ok(task, facts, values):
+            return False, f"step {n + 1} {a.label}: violates a state invariant"
     if facts & task.goal != task.goal or facts & task.goal_neg:
         return False, "goal false at the end"
     if not all(c.holds(values) for c in task.goal_numeric):
@@ -443,25 +463,17 @@ def plan_cost(task: Task, plan: list[int]) -> Number:
     """Exact cost of a valid ``plan`` under the task's metric."""
     if task.metric == "plan-length":
         return len(plan)
-    values: list[Number | None] = list(task.init_numeric)
     facts = task.init
+    values: list[Number | None] = list(task.init_numeric)
     total: Number = 0
     for i in plan:
         a = task.actions[i]
-        if a.cost_expr is not None:
-            total += a.cost_expr.evaluate(values) or 0
-        else:
-            total += a.cost
-        new = list(values)
-        apply_effects(a.numeric_eff, values, new)
-        add, dele = a.add, a.delete
-        for ce in a.conditional:
-            if facts & ce.pos == ce.pos and not facts & ce.neg and all(c.holds(values) for c in ce.numeric_pre):
-                add |= ce.add
-                dele |= ce.delete
-                apply_effects(ce.numeric_eff, values, new)
-        facts = (facts & ~dele) | add
-        values = new
+        c = a.cost_expr.evaluate(values) if a.cost_expr is not None else a.cost
+        total += c if c is not None else 0
+        nxt = step(task, facts, values, a)
+        if nxt is None:
+            raise ValueError(f"{a.label} is not applicable: plan_cost takes a valid plan")
+        facts, values = nxt
     if task.metric == "final-value" and task.metric_expr is not None:
         end, start = task.metric_expr.evaluate(values), task.metric_expr.evaluate(task.init_numeric)
         return 0 if end is None or start is None else end - start
