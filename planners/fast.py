@@ -9,8 +9,9 @@ runs, in compiled code, one of three searches over them (``width``):
 * ``1`` or ``2``: cost-ordered IW(k) (Lipovetzky & Geffner 2012): a generated state is kept only
   if it is *novel*: it makes a fact (k=1) or a pair of facts (k=2) true for the first time, makes a
   fact true more cheaply than before, or makes progress on a numeric resource (see below);
-* ``0``: greedy best-first search on the number of unachieved goal facts (ties: cheaper first)
-  with duplicate detection, the complete fallback.
+* ``0``, ``3``, ``4``: best-first searches with duplicate detection (complete): greedy on the
+  number of unachieved goal facts (``0``), the same with novelty first as in best-first width
+  search (``3``, BFWS), greedy on the additive heuristic h_add of the delete relaxation (``4``).
 
 Numeric progress is visible to novelty: each numeric variable read by a condition gets a
 preferred direction (a variable that conditions only want smaller, such as a distance flown, or
@@ -109,6 +110,7 @@ class _Packed:
     metric_expr: int
     prefs: tuple[np.ndarray, np.ndarray]
     forbid: tuple[np.ndarray, np.ndarray]
+    relaxed: tuple[np.ndarray, ...]
 
 
 def _pack(bitset: int, w: int) -> np.ndarray:
@@ -219,7 +221,35 @@ def _build(task: Task, w: int) -> _Packed:
         forbid_a[j] = _pack(q, w)
     return _Packed(w, max(task.n_facts, 1), len(task.numeric_names), arrays, index,
                    np.array(goal_num_ids, i64), METRICS[task.metric], metric_expr,
-                   (pvar, dirs[pvar].astype(np.float64)), (forbid_p, forbid_a))
+                   (pvar, dirs[pvar].astype(np.float64)), (forbid_p, forbid_a), _relaxed(task))
+
+
+def _relaxed(task: Task) -> tuple[np.ndarray, ...]:
+    """Delete relaxation of ``task`` for the additive heuristic: unit-cost operators as CSR tables.
+
+    Each action gives one operator (its positive preconditions, its adds) and each conditional
+    effect one more (with the effect's condition added); numeric conditions are ignored (a
+    relaxation). Returns ``(op_of_fact_ptr, op_of_fact, n_pre, add_ptr, add_ids)``.
+    """
+    pres: list[list[int]] = []
+    adds: list[list[int]] = []
+    for a in task.actions:
+        pres.append(indices(a.pre))
+        adds.append(indices(a.add))
+        for ce in a.conditional:
+            if ce.add:
+                pres.append(sorted(set(indices(a.pre)) | set(indices(ce.pos))))
+                adds.append(indices(ce.add))
+    n_facts = max(task.n_facts, 1)
+    by_fact: list[list[int]] = [[] for _ in range(n_facts)]
+    for r, pre in enumerate(pres):
+        for f in pre:
+            by_fact[f].append(r)
+    i64 = np.int64
+    of_ptr = np.cumsum([0] + [len(x) for x in by_fact]).astype(i64)
+    add_ptr = np.cumsum([0] + [len(x) for x in adds]).astype(i64)
+    return (of_ptr, np.array([r for x in by_fact for r in x], i64), np.array([len(p) for p in pres], i64),
+            add_ptr, np.array([f for x in adds for f in x], i64))
 
 
 class FastTask:
@@ -320,7 +350,7 @@ class FastTask:
                        metric0, facts, values, float(g0), keep, np.int64(need), bool(full),
                        np.int64(max_targets), np.int64(max_nodes), np.int64(width), float(tol),
                        p.prefs[0], p.prefs[1], p.forbid[0], p.forbid[1], np.int64(p.n_facts),
-                       np.inf if deadline is None else float(deadline))
+                       np.inf if deadline is None else float(deadline), p.relaxed)
 
 
 # ----------------------------------------------------------------------------- kernels
@@ -385,9 +415,98 @@ def _state_hash(words: np.ndarray, values: np.ndarray) -> np.int64:
 
 
 @nb.njit(cache=True)
+def _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cost, unsat, opsum, qc, qf):
+    """Additive heuristic (Bonet & Geffner 2001) of a state: the sum of the goal facts' relaxed costs."""
+    n_ops = n_pre.shape[0]
+    for f in range(n_facts):
+        cost[f] = np.inf
+    qn = 0
+    for j in range(words.shape[0]):
+        x = words[j]
+        while x != 0:
+            low = x & (~x + np.uint64(1))
+            f = j * 64 + _popcount(low - np.uint64(1))
+            if f < n_facts:
+                cost[f] = 0.0
+                qc[qn] = 0.0
+                qf[qn] = f
+                qn += 1
+            x ^= low
+    for r in range(n_ops):
+        unsat[r] = n_pre[r]
+        opsum[r] = 0.0
+    # operators without preconditions fire at once
+    for r in range(n_ops):
+        if n_pre[r] == 0:
+            for t in range(add_ptr[r], add_ptr[r + 1]):
+                a = add_ids[t]
+                if 1.0 < cost[a]:
+                    cost[a] = 1.0
+                    qc[qn] = 1.0
+                    qf[qn] = a
+                    qn += 1
+    # a binary heap over (cost, fact); stale entries are skipped
+    for i in range(qn - 1, -1, -1):
+        _sift_down(qc, qf, i, qn)
+    while qn > 0:
+        c = qc[0]
+        f = qf[0]
+        qn -= 1
+        if qn > 0:
+            qc[0] = qc[qn]
+            qf[0] = qf[qn]
+            _sift_down(qc, qf, 0, qn)
+        if c > cost[f]:
+            continue
+        for t in range(of_ptr[f], of_ptr[f + 1]):
+            r = of_ops[t]
+            unsat[r] -= 1
+            opsum[r] += c
+            if unsat[r] == 0:
+                v = opsum[r] + 1.0
+                for u in range(add_ptr[r], add_ptr[r + 1]):
+                    a = add_ids[u]
+                    if v < cost[a]:
+                        cost[a] = v
+                        if qn < qc.shape[0]:
+                            k = qn
+                            qn += 1
+                            while k > 0 and qc[(k - 1) >> 1] > v:
+                                qc[k] = qc[(k - 1) >> 1]
+                                qf[k] = qf[(k - 1) >> 1]
+                                k = (k - 1) >> 1
+                            qc[k] = v
+                            qf[k] = a
+    h = 0.0
+    for i in range(goal_ids.shape[0]):
+        h += cost[goal_ids[i]]
+    return h
+
+
+@nb.njit(cache=True)
+def _sift_down(qc, qf, k, n):
+    c0 = qc[k]
+    f0 = qf[k]
+    while True:
+        c = 2 * k + 1
+        if c >= n:
+            break
+        if c + 1 < n and qc[c + 1] < qc[c]:
+            c += 1
+        if qc[c] < c0:
+            qc[k] = qc[c]
+            qf[k] = qf[c]
+            k = c
+        else:
+            break
+    qc[k] = c0
+    qf[k] = f0
+
+
+@nb.njit(cache=True)
 def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, g0,
             keep, need, full, max_targets, max_nodes, width, tol, pvar, pdir, forbid_p, forbid_a, n_facts,
-            deadline):
+            deadline, relaxed):
     (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
      ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
      cost_expr, cons_ids) = arrays
@@ -434,7 +553,23 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
             for t in range(np_):
                 fact_best[fl[a_], t] = var_best[t]
     closed = nb.typed.Dict.empty(key_type=nb.types.int64, value_type=nb.types.int64)
-    best_first = width == 0 or width == 3
+    best_first = width == 0 or width == 3 or width == 4
+    of_ptr, of_ops, n_pre, add_ptr, add_ids = relaxed
+    n_ops = n_pre.shape[0]
+    hcost = np.empty(n_facts, np.float64)
+    unsat = np.empty(n_ops, np.int64)
+    opsum = np.empty(n_ops, np.float64)
+    qc = np.empty(add_ids.shape[0] + n_facts + 1, np.float64)
+    qf = np.empty(add_ids.shape[0] + n_facts + 1, np.int64)
+    goal_ids = np.empty(w * 64, np.int64)
+    n_gi = 0
+    for j in range(w):
+        x = goal[j]
+        while x != 0:
+            low = x & (~x + np.uint64(1))
+            goal_ids[n_gi] = j * 64 + _popcount(low - np.uint64(1))
+            n_gi += 1
+            x ^= low
     n_goal = 0
     for j in range(w):
         n_goal += _popcount(goal[j])
@@ -773,6 +908,11 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                     hh += _popcount(goal[j] & ~res[j])
                 ka = float(hh)
                 kb = g2
+                if width == 4:
+                    ka = _hadd(res, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids[:n_gi], hcost,
+                               unsat, opsum, qc, qf)
+                    if ka == np.inf:
+                        continue  # a relaxed dead end: kept as a duplicate, never expanded
                 if width == 3:
                     # novelty 1 (some fact new among states with this many unachieved goals) first
                     novel1 = False

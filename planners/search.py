@@ -32,7 +32,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from planners.fast import NODE_LIMIT, TIMEOUT, FastTask
+from planners.fast import EXHAUSTED, NODE_LIMIT, TIMEOUT, FastTask
 from planners.task import (
     EPS,
     Action,
@@ -340,28 +340,33 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
 # ----------------------------------------------------------------------------- complete fallback
 
 def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
-                    stats: list[int] | None = None, novelty: bool = True) -> _Segment | None | str:
-    """Best-first search with duplicate detection: BFWS or greedy on the unachieved goals.
+                    stats: list[int] | None = None, first_nodes: int = 300_000) -> _Segment | None | str:
+    """Best-first searches with duplicate detection, the complete fallback of SIW.
 
-    With ``novelty`` (default) the open list is ordered by novelty first, as in best-first width
-    search (Lipovetzky & Geffner 2017): states that make a fact true for the first time among the
-    states with as many unachieved goals, then the number of unachieved goals, then cost; without
-    it, by unachieved goals then cost. Complete on finite state spaces either way: returns
-    ``None`` only after exhausting them, ``"limit"`` when ``max_nodes`` is hit.
+    First best-first width search (Lipovetzky & Geffner 2017: states that make a fact true for the
+    first time among the states with as many unachieved goals first, then fewer unachieved goals,
+    then cheaper), up to ``first_nodes`` nodes: fast where goals serialise badly (blocksworld);
+    then greedy best-first search on the additive heuristic (Bonet & Geffner 2001), which needs
+    fewer nodes where goals interact (logistics), up to ``max_nodes``. Complete on finite state
+    spaces: returns ``None`` only after exhausting one, ``"limit"`` when the node limits are hit.
     """
-    _check_deadline(deadline)
-    out = ct.fast.search(ct.init, ct.init_values, 0.0, ct.metric0, ct.fast.pack(0), 0, True, 1,
-                         3 if novelty else 0, deadline, ct.tol, max_nodes)
-    targets, nf, nv, ng, parent, action, expanded, generated, outcome = out
-    if stats is not None:
-        stats[0] += int(expanded)
-        stats[1] += int(generated)
-    if outcome == TIMEOUT:
-        raise SearchTimeout
-    if len(targets):
-        t = int(targets[0])
-        return _Segment(_path(parent, action, t), nf[t].copy(), nv[t].copy(), float(ng[t]))
-    return "limit" if outcome == NODE_LIMIT else None
+    outcome = NODE_LIMIT
+    for width, nodes in ((3, first_nodes), (4, max_nodes)):
+        _check_deadline(deadline)
+        out = ct.fast.search(ct.init, ct.init_values, 0.0, ct.metric0, ct.fast.pack(0), 0, True, 1, width,
+                             deadline, ct.tol, nodes)
+        targets, nf, nv, ng, parent, action, expanded, generated, outcome = out
+        if stats is not None:
+            stats[0] += int(expanded)
+            stats[1] += int(generated)
+        if outcome == TIMEOUT:
+            raise SearchTimeout
+        if len(targets):
+            t = int(targets[0])
+            return _Segment(_path(parent, action, t), nf[t].copy(), nv[t].copy(), float(ng[t]))
+        if outcome == EXHAUSTED:
+            return None
+    return "limit"
 
 
 # ----------------------------------------------------------------------------- entry point
@@ -502,5 +507,5 @@ def warm_up() -> None:
                 goal=0b10, goal_facts=[1], constraints=[LinearCondition(x + LinearExpr({}, -9), "<=")],
                 forbidden=[(0b11, 0)])
     ct = Compiled(task)
-    for width in (0, 1, 2, 3):
+    for width in (0, 1, 2, 3, 4):
         ct.fast.search(ct.init, ct.init_values, 0.0, 0.0, ct.fast.pack(0), 0, True, 1, width, None, 0.0)
