@@ -67,12 +67,13 @@ def main() -> None:
     if args.json:
         print(json.dumps(rows, indent=1))
         return
-    print(f"{'instance':18} {'FD s':>7} {'FD len':>6} {'SIW s':>7} {'SIW len':>7} {'time x':>7} {'cost x':>7} valid")
+    print(f"{'instance':18} {'FD s':>7} {'FD len':>6} {'SIW s':>7} {'SIW len':>7} {'time x':>7} "
+          f"{'cost x':>7} valid")
     for r in rows:
         fd, siw = r["fd"], r["siw"]
         print(f"{r['instance']:18} {fd['seconds']:7.2f} {fd['length'] or '-':>6} {siw['seconds']:7.2f} "
-              f"{siw['length'] or siw['status']:>7} {r.get('time_ratio', '-'):>7} {r.get('cost_ratio', '-'):>7} "
-              f"{fd['valid']}/{siw['valid']}")
+              f"{siw['length'] or siw['status']:>7} {r.get('time_ratio', '-'):>7} "
+              f"{r.get('cost_ratio', '-'):>7} {fd['valid']}/{siw['valid']}")
 
 
 if __name__ == "__main__":

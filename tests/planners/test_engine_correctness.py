@@ -209,7 +209,8 @@ def _battery_problem(n: int) -> str:
                                                                                     (f"p{i}", "p0"))]
     goals = " ".join(f"(observed p{i})" for i in range(1, n))
     return (f"(define (problem swap) (:domain uav-battery) (:objects {' '.join(plots)} - plot)\n"
-            f"  (:init (at p0) (home p0) (= (battery) 20) (= (capacity) 20) (= (flown) 0) {' '.join(links)})\n"
+            f"  (:init (at p0) (home p0) (= (battery) 20) (= (capacity) 20) (= (flown) 0)\n"
+            f"         {' '.join(links)})\n"
             f"  (:goal (and {goals})) (:metric minimize (flown)))\n")
 
 

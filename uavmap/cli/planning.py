@@ -25,12 +25,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("model", help="model: M1, M2, a TOML file or a .uai file")
     p.add_argument("--seed", type=int, default=0, help="episode seed (0: the prior, from home)")
     p.add_argument("--movement", choices=("grid", "direct"), default="direct")
-    p.add_argument("--variant", choices=("numeric", "cost"), default="numeric")
+    p.add_argument("--variant", choices=("numeric", "cost"), default=None,
+                   help="domain variant (default: the one --planner takes, else numeric)")
+    p.add_argument("--planner", default=None,
+                   help="write the variant this engine takes (e.g. fast-downward: cost)")
     p.add_argument("--domain", default=None, help="an edited domain file (default domain/uav-VARIANT.pddl)")
     p.add_argument("--goals", type=int, default=21, help="number of goal plots (default 21)")
     p.add_argument("--budget", type=float, default=4500.0, help="flight budget, metres")
     p.add_argument("--obs-cost", type=float, default=3.6, help="metres one observation costs")
     p.add_argument("--out", default=".", help="directory for domain.pddl and problem.pddl")
+    p.add_argument("--fact", action="append", default=[], metavar="ATOM",
+                   help="an extra fact an edited domain needs, e.g. \"(no-fly p12)\" (repeatable; a field "
+                        "TOML's [pddl.facts] table is read too)")
     p.set_defaults(handler=_pddl)
 
 
@@ -51,9 +57,15 @@ def _plan(args: argparse.Namespace) -> int:
     from uavmap.errors import InputError
     from uavmap.planning import solve_pddl
 
-    if not args.timeout > 0:
-        raise InputError(f"--timeout must be positive, got {args.timeout}", field="--timeout")
-    res = solve_pddl(args.domain, args.problem, args.planner, args.timeout)
+    try:
+        if not args.timeout > 0:
+            raise InputError(f"--timeout must be positive, got {args.timeout}", field="--timeout")
+        res = solve_pddl(args.domain, args.problem, args.planner, args.timeout)
+    except InputError as e:
+        if args.json:  # a refusal is still a JSON answer on stdout (and the usual line, exit 2)
+            print(json.dumps({"status": "error", "plan": [], "cost": None, "engine": args.planner,
+                              "message": str(e)}))
+        raise
     if args.json:
         print(json.dumps(res.to_json()))
     else:
@@ -68,12 +80,28 @@ def _plan(args: argparse.Namespace) -> int:
 
 
 def _pddl(args: argparse.Namespace) -> int:
+    from uavmap.errors import InputError
     from uavmap.mission.first_episode import first_episode
+    from uavmap.pddl.extra import extra_facts
     from uavmap.pddl.generator import ProblemGenerator
 
     field, state = first_episode(args.model, args.seed, args.goals, args.budget)
-    gen = ProblemGenerator(field, args.movement, args.variant, args.obs_cost, args.domain)
-    d, p = gen.write(state, args.out)
+    variant = args.variant
+    if variant is None and args.planner:
+        from uavmap.planning import EpisodeDomains, spec_for
+
+        spec_for(args.planner)
+        variant = EpisodeDomains(field, args.movement, args.obs_cost).variant_for(args.planner)
+        if variant is None:
+            raise InputError(f"planner {args.planner!r} takes neither uavmap domain variant",
+                             field="--planner")
+    gen = ProblemGenerator(field, args.movement, variant or "numeric", args.obs_cost, args.domain)
+    extra = extra_facts(args.model, field)
+    gen.check_extra(extra, args.model)
+    extra += [gen.parse_fact(t) for t in args.fact]
+    about = {"model": args.model, "seed": str(args.seed), "goals": str(args.goals)}
+    d, p = gen.write(state, args.out, about, extra)
     print(f"wrote {d} and {p} ({len(gen.objects(state))} plots as objects, {len(state.goals)} goals, "
-          f"{gen.variant} variant, {gen.movement} movement)")
+          f"{gen.variant} variant, {gen.movement} movement"
+          + (f", {len(extra)} extra facts" if extra else "") + ")")
     return 0

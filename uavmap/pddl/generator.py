@@ -151,8 +151,12 @@ class ProblemGenerator:
             out.update(int(q) for q in self.field.neighbours[int(p)])
         return out
 
-    def write(self, state: EpisodeState, out_dir: str | Path) -> tuple[Path, Path]:
+    def write(self, state: EpisodeState, out_dir: str | Path, about: dict[str, str] | None = None,
+              extra: list[tuple[str, tuple[int, ...]]] | None = None) -> tuple[Path, Path]:
         """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``.
+
+        ``about`` (model, seed, ...) goes into the problem's comment header; ``extra`` facts (see
+        :meth:`check_extra`) are written after the generator's own.
 
         Returns
         -------
@@ -164,14 +168,45 @@ class ProblemGenerator:
             out.mkdir(parents=True, exist_ok=True)
             d, p = out / "domain.pddl", out / "problem.pddl"
             d.write_text(self.domain_text)
-            p.write_text(self.text(state))
+            p.write_text(self.text(state, about, extra))
         except OSError as e:
             raise InputError(f"cannot write: {e.strerror}", out) from None
         return d, p
 
-    def text(self, state: EpisodeState) -> str:
+    def text(self, state: EpisodeState, about: dict[str, str] | None = None,
+             extra: list[tuple[str, tuple[int, ...]]] | None = None) -> str:
         """The episode's problem as PDDL text (:func:`uavmap.pddl.writer.problem_text`)."""
-        return problem_text(self, state)
+        if extra:
+            self.check_extra(extra)
+        return problem_text(self, state, about=about, extra=extra)
+
+    def check_extra(self, extra: list[tuple[str, tuple[int, ...]]], source: str | Path | None = None) -> None:
+        """Check extra facts against the domain: a declared predicate, its arity, plots of the field.
+
+        Raises
+        ------
+        InputError
+            Naming the fact and what is wrong.
+        """
+        for name, plots in extra:
+            arity = self.info.predicates.get(name.lower())
+            if arity is None:
+                raise InputError(f"extra fact ({name} ...): the domain declares no predicate {name!r}",
+                                 source, field="pddl.facts")
+            if arity != len(plots):
+                raise InputError(f"extra fact ({name} ...): {name} takes {arity} plot(s), {len(plots)} given",
+                                 source, field="pddl.facts")
+            for p in plots:
+                if not 0 <= p < self.field.n_plots:
+                    raise InputError(f"extra fact ({name} ...): {p} is not a plot of the field", source,
+                                     field="pddl.facts")
+
+    def parse_fact(self, text: str) -> tuple[str, tuple[int, ...]]:
+        """An extra fact from ``"(no-fly p12)"`` or ``"no-fly p12"`` (plot objects as written)."""
+        words = text.strip().strip("()").split()
+        if not words:
+            raise InputError(f"empty fact {text!r}", field="--fact")
+        return words[0], tuple(self.plot_of(w) for w in words[1:])
 
     # ------------------------------------------------------------------ unified-planning
     @property

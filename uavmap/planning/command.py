@@ -40,6 +40,10 @@ if TYPE_CHECKING:
 def load_pddl(domain: str | Path, problem: str | Path) -> Problem:
     """Check then parse a user's PDDL pair into a unified-planning problem.
 
+    Our reader (:func:`uavmap.pddl.reader.read_problem`, seconds on the 425-plot grid where
+    unified-planning's takes tens) reads what it can; anything outside its fragment goes to
+    unified-planning's reader.
+
     Raises
     ------
     InputError
@@ -49,6 +53,14 @@ def load_pddl(domain: str | Path, problem: str | Path) -> Problem:
     check_problem_file(problem, info)
     from unified_planning.io import PDDLReader
 
+    from uavmap.pddl.reader import read_problem
+
+    try:
+        ours = read_problem(domain, problem, environment())
+    except Exception:  # noqa: BLE001 - unified-planning's reader gives the error, with its wording
+        ours = None
+    if ours is not None:
+        return ours
     try:
         return PDDLReader(environment()).parse_problem(str(domain), str(problem))
     except Exception as e:  # noqa: BLE001
@@ -67,8 +79,16 @@ def choose_engine(kind: ProblemKind, name: str | None = None) -> str:
     if name and name != "auto":
         spec_for(name)
         if not supports(name, kind):
+            hint = ""
+            try:
+                variant = EpisodeDomains(Field.grid(3, 3, 3.0), "direct", 3.6).variant_for(name)
+            except Exception:  # noqa: BLE001
+                variant = None
+            if variant:
+                hint = (f"; for the uavmap domains it takes the {variant} variant: "
+                        f"uavmap pddl ... --planner {name} (or --variant {variant})")
             raise InputError(f"planner {name!r} does not support this problem (lacks "
-                             + ", ".join(missing_features(name, kind)) + ")", field="--planner")
+                             + ", ".join(missing_features(name, kind)) + ")" + hint, field="--planner")
         return name
     for n in preferred_engines():
         if supports(n, kind):
@@ -97,28 +117,39 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
     from unified_planning.engines.pddl_planner import PDDLPlanner
 
     t0 = time.perf_counter()
+    if planner and planner != "auto":
+        spec_for(planner)  # an unknown engine is refused before the files are read
     pb = load_pddl(domain, problem)
+    parse_s = time.perf_counter() - t0
     name = choose_engine(effective_kind(pb), planner)
     try:
         engine = new_engine(name)
     except Exception as e:  # noqa: BLE001
         return PlanResult("error", engine=name, seconds=time.perf_counter() - t0,
                           message=f"{name} cannot start: {one_line(e)}")
+    t1 = time.perf_counter()
     if isinstance(engine, PDDLPlanner):
         out = solve_files(engine, pb, domain, problem, timeout_s)
     else:
         out = solve_in_process(engine, pb, timeout_s)
+    timings = {"parse": parse_s, "engine": time.perf_counter() - t1}
+    for key, metric_name in (("ground", "grounding_time"), ("search", "search_time")):
+        if metric_name in out.metrics:
+            timings[key] = float(out.metrics[metric_name])
     cost = math.nan
     actions: list[str] = []
     plan = out.plan
     if out.status == "solved" and plan is not None:
-        ok, metric, why = validate(pb, plan)
+        t2 = time.perf_counter()
+        ok, metric, why = validate(pb, plan, restrict_to_plan=True)
+        timings["validate"] = time.perf_counter() - t2
         if not ok:
             out = Outcome("error", None, f"{name}: {why}")
         else:
             cost = metric if metric is not None else float(len(plan.actions))
             actions = [action_text(a) for a in plan.actions]
-    return PlanResult(out.status, [], actions, cost, name, time.perf_counter() - t0, out.message)
+    return PlanResult(out.status, [], actions, cost, name, time.perf_counter() - t0, out.message,
+                      timings=timings)
 
 
 def engine_table() -> list[dict[str, Any]]:

@@ -48,6 +48,9 @@ class PlanResult:
         The goals the plan covers (the episode's, minus any dropped for the budget).
     variant : str
         The domain variant the engine was given (``numeric`` or ``cost``).
+    timings : dict of str to float
+        Seconds per stage when known (``uavmap plan``: ``parse``, ``ground``, ``search``,
+        ``validate``; ``ground`` and ``search`` only from engines that report them, such as ours).
     """
 
     status: str
@@ -59,9 +62,15 @@ class PlanResult:
     message: str = ""
     goals: list[int] = dc_field(default_factory=list)
     variant: str = ""
+    timings: dict[str, float] = dc_field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
         """The ``uavmap plan --json`` object."""
         cost = None if math.isnan(self.cost_m) else round(self.cost_m, 6)
-        return {"status": self.status, "plan": list(self.actions), "cost": cost,
-                "engine": self.engine, "seconds": round(self.seconds, 4)}
+        out: dict[str, Any] = {"status": self.status, "plan": list(self.actions), "cost": cost,
+                               "engine": self.engine, "seconds": round(self.seconds, 4)}
+        if self.timings:
+            out["timings"] = {k: round(v, 4) for k, v in self.timings.items()}
+        if self.message:
+            out["message"] = self.message
+        return out

@@ -10,7 +10,7 @@ import os
 import re
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -27,6 +27,7 @@ class Outcome:
     status: str
     plan: SequentialPlan | None = None
     message: str = ""
+    metrics: dict[str, str] = field(default_factory=dict)
 
 
 _MAP = {
@@ -128,7 +129,11 @@ def solve_in_process(engine: Engine, problem: Problem, timeout: float | None) ->
     if status == "solved" and res.plan is None:
         status = "error"
     msg = "" if status == "solved" else f"{engine.name}: {res.status.name.lower()}"
-    return Outcome(status, res.plan, msg)
+    if status != "solved":
+        why = "; ".join(m.message for m in getattr(res, "log_messages", None) or []
+                        if getattr(m.level, "name", "") == "ERROR")
+        msg += f" ({one_line(Exception(why))})" if why else ""
+    return Outcome(status, res.plan, msg, dict(getattr(res, "metrics", None) or {}))
 
 
 def one_line(e: BaseException) -> str:
