@@ -10,6 +10,7 @@ writes (:func:`check_generator_needs`).
 
 from __future__ import annotations
 
+import difflib
 import re
 from dataclasses import dataclass
 from dataclasses import field as dc_field
@@ -79,6 +80,11 @@ _TOKEN = re.compile(r";[^\n]*|\(|\)|[^\s()]+|\n")
 def read_sexpr(text: str, path: str | Path | None = None) -> SList:
     """Parse PDDL text into one :class:`SList`; unbalanced parentheses raise :class:`InputError`.
 
+    A missing ``)`` is reported where the unclosed list opens, not where the reader notices it
+    (the next section, or the end of the file): while a list is open, a later line that starts at
+    its indentation or to its left is evidence it should have been closed, and the list with the
+    earliest such evidence is blamed.
+
     Parameters
     ----------
     text : str
@@ -87,20 +93,54 @@ def read_sexpr(text: str, path: str | Path | None = None) -> SList:
         Named in errors.
     """
     line = 1
+    line_start = 0
+    first_on_line = True
     stack: list[SList] = []
+    cols: list[int] = []
+    evidence: list[int | None] = []  # per open list: first line suggesting it should be closed
     top: SList | None = None
+    # lists closed although their indentation said they had ended: a missing ')' inside one of
+    # them makes a later ')' close it instead of its parent
+    suspects: list[tuple[int, int]] = []
+
+    def unclosed(default_line: int) -> InputError:
+        blamed = [(ev, stack[k].line) for k, ev in enumerate(evidence) if k > 0 and ev is not None]
+        blamed += suspects
+        if blamed:
+            ev, opened = min(blamed)
+            return InputError(f"syntax error: a ')' is missing: the '(' opened here is never closed "
+                              f"(the indentation of line {ev} says it ends before)", path, opened)
+        return InputError("syntax error: '(' never closed", path, default_line)
+
     for m in _TOKEN.finditer(text):
         t = m.group(0)
         if t == "\n":
             line += 1
-        elif t.startswith(";"):
+            line_start = m.end()
+            first_on_line = True
             continue
-        elif t == "(":
+        if t.startswith(";"):
+            continue
+        col = m.start() - line_start
+        if first_on_line and t != ")":
+            for k in range(len(stack) - 1, 0, -1):
+                if cols[k] < col:
+                    break
+                if stack[k].line < line and evidence[k] is None:
+                    evidence[k] = line
+        first_on_line = False
+        if t == "(":
             stack.append(SList([], line))
+            cols.append(col)
+            evidence.append(None)
         elif t == ")":
             if not stack:
                 raise InputError("syntax error: unexpected ')'", path, line)
             done = stack.pop()
+            cols.pop()
+            ev = evidence.pop()
+            if ev is not None and len(stack) > 1:
+                suspects.append((ev, done.line))
             if stack:
                 stack[-1].items.append(done)
             elif top is None:
@@ -111,10 +151,13 @@ def read_sexpr(text: str, path: str | Path | None = None) -> SList:
             if not stack:
                 raise InputError(f"syntax error: {t!r} outside parentheses", path, line)
             if not stack[-1].items and len(stack) > 2 and t.lower() in _SECTIONS:
-                raise InputError(f"syntax error: a ')' is missing before this ({t}", path, line)
+                err = unclosed(line)
+                if err.line == line:
+                    raise InputError(f"syntax error: a ')' is missing before this ({t}", path, line)
+                raise err
             stack[-1].items.append(Tok(t, line))
     if stack:
-        raise InputError("syntax error: '(' never closed", path, stack[-1].line)
+        raise unclosed(stack[-1].line)
     if top is None or top.head() != "define":
         raise InputError("syntax error: not a PDDL file (no '(define ...)')", path, 1)
     return top
@@ -187,7 +230,9 @@ def _check_atoms(node: Any, info: DomainInfo, where: str, path: str | None,
         for x in node.items:
             _check_atoms(x, info, where, path, objects)
         return
-    if head.startswith(":") or head in _CONNECTIVES:
+    timed = head == "at" and len(node.items) > 1 and isinstance(node.items[1], Tok) and (
+        node.items[1].text.lower() in ("start", "end") or _is_number(node.items[1].text))
+    if head.startswith(":") or (head in _CONNECTIVES and head != "at") or timed:
         if head in ("forall", "exists") and len(node.items) > 1:
             for x in node.items[2:]:
                 _check_atoms(x, info, where, path, objects)
@@ -210,6 +255,71 @@ def _check_atoms(node: Any, info: DomainInfo, where: str, path: str | None,
             raise InputError(f"unknown object '{a.text}' in {where}", path, a.line)
 
 
+REQUIREMENTS = {
+    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
+    ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl",
+    ":durative-actions", ":duration-inequalities", ":continuous-effects", ":derived-predicates",
+    ":timed-initial-literals", ":preferences", ":constraints", ":action-costs", ":hierarchy",
+    ":method-preconditions", ":time", ":processes", ":events",
+}
+"""Requirement flags of PDDL 1.2-3.1 (and PDDL+'s), the ones a reader may meet."""
+
+
+def _suggest(word: str, choices: set[str] | list[str]) -> str:
+    close = difflib.get_close_matches(word, sorted(choices), n=1)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def _typed(items: list[Any]) -> list[tuple[Tok, list[Tok]]]:
+    """``(name, [type tokens])`` of a typed list ``a b - t c - (either u v)``; untyped: no types."""
+    out: list[tuple[Tok, list[Tok]]] = []
+    pending: list[Tok] = []
+    i = 0
+    while i < len(items):
+        x = items[i]
+        if isinstance(x, Tok) and x.text == "-" and i + 1 < len(items):
+            t = items[i + 1]
+            types = [t] if isinstance(t, Tok) else [y for y in t.items[1:] if isinstance(y, Tok)]
+            out += [(n, types) for n in pending]
+            pending = []
+            i += 2
+            continue
+        if isinstance(x, Tok):
+            pending.append(x)
+        i += 1
+    return out + [(n, []) for n in pending]
+
+
+def _check_types(items: list[Any], types: set[str], where: str, path: str | None) -> None:
+    """Every type named in a typed list is declared."""
+    for _name, tys in _typed(items):
+        for t in tys:
+            if t.text.lower() not in types:
+                raise InputError(f"unknown type '{t.text}' in {where}{_suggest(t.text.lower(), types)}",
+                                 path, t.line)
+
+
+def _check_vars(node: Any, scope: set[str], types: set[str] | None, where: str, path: str | None) -> None:
+    """Every ``?variable`` is a parameter or bound by an enclosing ``forall``/``exists``."""
+    if isinstance(node, Tok):
+        if node.text.startswith("?") and node.text.lower() not in scope:
+            raise InputError(f"undeclared variable '{node.text}' in {where}"
+                             f"{_suggest(node.text.lower(), scope)}", path, node.line)
+        return
+    if not isinstance(node, SList):
+        return
+    if node.head() in ("forall", "exists") and len(node.items) > 2 and isinstance(node.items[1], SList):
+        if types is not None:
+            _check_types(node.items[1].items, types, where, path)
+        inner = scope | {n.text.lower() for n, _ in _typed(node.items[1].items)}
+        for x in node.items[2:]:
+            _check_vars(x, inner, types, where, path)
+        return
+    for x in node.items:
+        _check_vars(x, scope, types, where, path)
+
+
 def domain_info(path: str | Path) -> DomainInfo:
     """Read and check a domain file: syntax, and every atom in its actions declared.
 
@@ -229,9 +339,26 @@ def domain_info(path: str | Path) -> DomainInfo:
         raise InputError("not a domain file: no (domain NAME)", p, root.line)
     info = DomainInfo(name=dom.items[1].text if len(dom.items) > 1 else "", path=str(p))
     for s in _section(root, ":requirements"):
+        for t in s.items[1:]:
+            if isinstance(t, Tok) and t.text.lower() not in REQUIREMENTS:
+                raise InputError(f"unknown requirement '{t.text}'{_suggest(t.text.lower(), REQUIREMENTS)}",
+                                 p, t.line)
         info.requirements |= {t.text.lower() for t in s.items[1:] if isinstance(t, Tok)}
     for s in _section(root, ":types"):
         info.types |= {t.text.lower() for t in s.items[1:] if isinstance(t, Tok) and t.text != "-"}
+    typed = bool(_section(root, ":types"))
+    known_types = info.types | {"object", "number"}
+    if typed:
+        for s in _section(root, ":types"):
+            _check_types(s.items[1:], known_types, "the types", str(p))
+        for key, where in ((":constants", "the constants"), (":predicates", "a predicate"),
+                           (":functions", "a function")):
+            for s in _section(root, key):
+                if key == ":constants":
+                    _check_types(s.items[1:], known_types, where, str(p))
+                for a in s.items[1:]:
+                    if isinstance(a, SList):
+                        _check_types(a.items[1:], known_types, f"{where} ({a.head()})", str(p))
     for s in _section(root, ":constants"):
         info.constants |= set(_typed_names(s.items[1:]))
     for s in _section(root, ":predicates"):
@@ -257,8 +384,19 @@ def domain_info(path: str | Path) -> DomainInfo:
                 nxt = s.items[i + 1]
                 params = _typed_names(nxt.items) if isinstance(nxt, SList) else []
         info.actions[name] = len(params)
+        scope: set[str] = set()
+        for i, x in enumerate(s.items):
+            if isinstance(x, Tok) and x.text.lower() == ":parameters" and i + 1 < len(s.items):
+                nxt = s.items[i + 1]
+                if isinstance(nxt, SList):
+                    if typed:
+                        _check_types(nxt.items, known_types, f"action {name}", str(p))
+                    scope = {n.text.lower() for n, _ in _typed(nxt.items)}
         for x in s.items[2:]:
             _check_atoms(x, info, f"action {name}", str(p))
+        for i, x in enumerate(s.items):
+            if isinstance(x, Tok) and x.text.lower() in (":precondition", ":effect") and i + 1 < len(s.items):
+                _check_vars(s.items[i + 1], scope, known_types if typed else None, f"action {name}", str(p))
     for s in _section(root, ":derived"):
         for x in s.items[2:]:
             _check_atoms(x, info, "a derived predicate", str(p))

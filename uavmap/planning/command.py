@@ -63,9 +63,14 @@ def load_pddl(domain: str | Path, problem: str | Path) -> Problem:
         return ours
     try:
         return PDDLReader(environment()).parse_problem(str(domain), str(problem))
-    except Exception as e:  # noqa: BLE001
+    except Exception:  # noqa: BLE001
+        blamed: str | Path = problem
+        try:  # whose line is it? the domain read alone tells
+            PDDLReader(environment()).parse_problem(str(domain))
+        except Exception as de:  # noqa: BLE001
+            e, blamed = de, domain
         line = getattr(e, "lineno", None)
-        raise InputError(f"unified-planning cannot read it: {one_line(e)}", problem, line) from None
+        raise InputError(f"unified-planning cannot read it: {one_line(e)}", blamed, line) from None
 
 
 def choose_engine(kind: ProblemKind, name: str | None = None) -> str:
