@@ -33,7 +33,8 @@ def test_plan_json_on_a_user_written_problem(capsys):
     code, out, _ = _run(capsys, "plan", NUMERIC, str(DATA / "hand-problem.pddl"), "--planner", "enhsp",
                         "--json")
     res = json.loads(out)
-    assert code == 0 and set(res) == {"status", "plan", "cost", "engine", "seconds"}
+    assert code == 0 and set(res) == {"status", "plan", "cost", "engine", "seconds", "timings"}
+    assert set(res["timings"]) >= {"parse", "engine", "validate"}  # enhsp reports no ground/search split
     assert res["status"] == "solved" and res["engine"] == "enhsp"
     assert res["plan"][-1] in ("(observe c)", "(observe d)")
     assert res["cost"] == pytest.approx(6 + 4) or res["cost"] == pytest.approx(9 + 4)
@@ -46,7 +47,7 @@ def test_plan_auto_and_budget_too_small(capsys):
 
 
 @pytest.mark.parametrize("args,expect", [
-    ((str(DATA / "syntax-error.pddl"), str(DATA / "hand-problem.pddl")), "syntax-error.pddl:38:"),
+    ((str(DATA / "syntax-error.pddl"), str(DATA / "hand-problem.pddl")), "syntax-error.pddl:33:"),
     ((str(DATA / "undeclared-predicate.pddl"), str(DATA / "hand-problem.pddl")),
      "undeclared-predicate.pddl:42: undeclared predicate or function 'photographed'"),
     ((NUMERIC, str(DATA / "unknown-object.pddl")), "unknown-object.pddl:9: unknown object 'e'"),

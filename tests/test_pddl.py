@@ -77,7 +77,7 @@ def test_generator_names_what_an_edited_domain_lacks():
 
 
 @pytest.mark.parametrize("name,line,what", [
-    ("syntax-error.pddl", 38, "missing"),
+    ("syntax-error.pddl", 33, "missing"),  # the precondition whose ")" is missing, not line 38
     ("undeclared-predicate.pddl", 42, "photographed"),
 ])
 def test_bad_domains_give_file_and_line(name, line, what):
