@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import pytest
 from helpers import DATA
 
@@ -51,15 +49,25 @@ def test_generated_problem_parses_with_up_and_pddl(tmp_path, movement, variant):
             assert nums[str(k)].constant_value() == v.constant_value(), k
 
 
-def test_domain_is_parsed_once_and_episodes_are_cheap():
+def test_domain_is_parsed_once_per_generator_not_per_episode(monkeypatch):
+    """Episodes reuse the parsed domain: unified-planning's reader runs once, however many episodes."""
+    from unified_planning.io import PDDLReader
+
+    calls = []
+    real = PDDLReader.parse_problem
+
+    def counting(self, *args, **kw):
+        calls.append(args)
+        return real(self, *args, **kw)
+
+    monkeypatch.setattr(PDDLReader, "parse_problem", counting)
     gen = ProblemGenerator(paper_field(), "grid", "numeric")
-    st = EpisodeState(0, 0, list(range(30, 51)), set(), 4500.0)
-    gen.problem(st)
-    t = time.perf_counter()
-    for _ in range(5):
-        gen.problem(st)
-        gen.text(st)
-    assert (time.perf_counter() - t) / 5 < 0.2
+    for goals in (range(30, 51), range(60, 81), range(100, 121)):
+        st = EpisodeState(0, 0, list(goals), set(), 4500.0)
+        pb = gen.problem(st)
+        text = gen.text(st)
+        assert all(f"(covered p{g})" in text for g in goals) and len(pb.goals) >= 1
+    assert len(calls) <= 1
 
 
 def test_direct_model_keeps_only_the_plots_that_matter():
