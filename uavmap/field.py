@@ -584,7 +584,7 @@ def load_field(path: str | Path) -> Field:
     return field_from_dict(data["field"], str(path), text)
 
 
-TOP_LEVEL_KEYS = ("field", "model", "camera")
+TOP_LEVEL_KEYS = ("field", "model", "pddl", "camera")
 """Tables a field or model TOML file may hold."""
 
 

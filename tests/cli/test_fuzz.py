@@ -170,7 +170,7 @@ def test_bad_field_toml_names_file_line_and_key(case: tuple[dict[str, dict[str, 
         assert_refused(["infer", str(path)], d, (str(path), key), rf":{expect_line}: ")
 
 
-@given(key=key_name(("field", "model", "camera")))
+@given(key=key_name(("field", "model", "pddl", "camera")))
 def test_unknown_top_level_table_is_named(key: str) -> None:
     with scratch() as d:
         path = d / "f.toml"

@@ -7,6 +7,7 @@ Errors name the file, the line of the key and the key (``m.toml:7: model.beta: m
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -109,6 +110,23 @@ def _table(value: Any, key: str, err: Any) -> np.ndarray:
         row = int(np.flatnonzero(arr.sum(axis=1) == 0)[0])
         raise err(f"potentials of plot {row} are all zero: no class is possible", key)
     return arr
+
+
+def model_table_line(path: str | Path) -> int | None:
+    """The line of a TOML file's ``[model]`` table, or ``None`` when it has none (a plain field file).
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or is not TOML.
+    """
+    data, text = read_toml_text(path)
+    if "model" not in data:
+        return None
+    for n, line in enumerate(text.splitlines(), 1):
+        if re.match(r"^\s*\[\s*model\s*[\].]|^\s*model\s*=", line):
+            return n
+    return 1
 
 
 def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF:
