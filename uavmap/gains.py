@@ -232,13 +232,15 @@ def _window_plan(win_ptr, win_nodes, ptr, nbr, msg_in, msg_out):  # pragma: no c
 
 @njit(cache=True, nogil=True, fastmath=True, inline="always")
 def _sweep_body(k, cands, win_ptr, n_score, win_nodes, sptr, src, mat, dest, lnbr, mdir, unary, msgs,
-                base_max, tol, max_iter, out):  # pragma: no cover - numba
+                base_max, weights, tol, max_iter, out):  # pragma: no cover - numba
     """The windowed sweep for ``k`` classes (inlined, so a literal ``k`` unrolls the inner loops).
 
     All ``k`` clampings of a candidate run together as one LBP over its window: a slot holds a
     ``(k, k)`` block, row ``x`` the message under ``X_c = x``. A node is re-sent when any row of
     an incoming message moved by more than ``tol``; messages entering the window from outside
-    stay at their global values. The global ``unary`` and ``msgs`` are only read.
+    stay at their global values. The global ``unary`` and ``msgs`` are only read. With an empty
+    ``weights`` the score is the best clamping's (Eq. 4); with ``(N, K)`` weights (the marginals) it
+    is their weighted mean (the expected gain).
     """
     maxq = 1
     maxn = 1
@@ -320,6 +322,7 @@ def _sweep_body(k, cands, win_ptr, n_score, win_nodes, sptr, src, mat, dest, lnb
         for u in range(n_score[c]):
             base += base_max[win_nodes[h0 + u]]
         best = -np.inf
+        mean = 0.0
         for x in range(k):
             if unary[c, x] <= 0.0:
                 continue
@@ -337,19 +340,21 @@ def _sweep_body(k, cands, win_ptr, n_score, win_nodes, sptr, src, mat, dest, lnb
                     top = max(top, v)
                 score += top / total if total > 0.0 else 1.0 / k
             best = max(best, score)
-        out[ci] = best - base
+            if weights.shape[0] > 0:
+                mean += weights[c, x] * score
+        out[ci] = (best if weights.shape[0] == 0 else mean) - base
 
 
 @njit(cache=True, nogil=True, fastmath=True)
 def _sweep_kernel(cands, win_ptr, n_score, win_nodes, sptr, src, mat, dest, lnbr, mdir, unary, msgs,
-                  base_max, tol, max_iter, out):  # pragma: no cover - numba
+                  base_max, weights, tol, max_iter, out):  # pragma: no cover - numba
     """Gains of ``cands`` into ``out`` (see :func:`_sweep_body`); the paper's K = 4 gets unrolled code."""
     if unary.shape[1] == 4:
         _sweep_body(4, cands, win_ptr, n_score, win_nodes, sptr, src, mat, dest, lnbr, mdir, unary, msgs,
-                    base_max, tol, max_iter, out)
+                    base_max, weights, tol, max_iter, out)
     else:
         _sweep_body(unary.shape[1], cands, win_ptr, n_score, win_nodes, sptr, src, mat, dest, lnbr, mdir,
-                    unary, msgs, base_max, tol, max_iter, out)
+                    unary, msgs, base_max, weights, tol, max_iter, out)
 
 
 @njit(cache=True, nogil=True)
@@ -433,7 +438,7 @@ def _candidates(belief: Belief, plots: Iterable[int] | None) -> np.ndarray:
 
 def expected_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: Iterable[int] | None = None,
                    window_m: float | None = None, tol: float = LOCAL_TOL, max_iter: int = 100,
-                   workers: int | None = None) -> np.ndarray:
+                   workers: int | None = None, kind: str = "max") -> np.ndarray:
     """Eq. 4 (as an increase, see the module doc) for every unobserved plot, by the windowed sweep.
 
     Parameters
@@ -450,6 +455,9 @@ def expected_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: It
         Convergence of the windowed LBP runs.
     workers : int, optional
         Threads; default :func:`sweep_workers` (one for small candidate sets).
+    kind : {"max", "mean"}
+        ``max``: Eq. 4 (the best clamping); ``mean``: the clampings weighted by the plot's marginal,
+        the expected increase of the summed maximum marginals (the expected CES gain).
 
     Returns
     -------
@@ -462,8 +470,17 @@ def expected_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: It
     gains[list(belief.evidence)] = -np.inf
     cands = _candidates(belief, plots)
     if len(cands):
-        gains[cands] = _sweep(belief, hoods, cands, tol, max_iter, workers)
+        gains[cands] = _sweep(belief, hoods, cands, tol, max_iter, workers, _check_kind(kind))
     return gains
+
+
+GAIN_KINDS = ("max", "mean")
+
+
+def _check_kind(kind: str) -> str:
+    if kind not in GAIN_KINDS:
+        raise InputError(f"unknown gain kind {kind!r} (known: {', '.join(GAIN_KINDS)})", field="gain")
+    return kind
 
 
 PARALLEL_MIN = 128
@@ -507,9 +524,10 @@ def _directed(belief: Belief) -> np.ndarray:
 
 
 def _sweep(belief: Belief, hoods: Neighbourhoods, cands: np.ndarray, tol: float, max_iter: int,
-           workers: int | None = None) -> np.ndarray:
+           workers: int | None = None, kind: str = "max") -> np.ndarray:
     """Run the kernel over ``cands``, split across threads (the kernel releases the GIL)."""
     base_max = belief.marginals.max(axis=1)
+    weights = np.ascontiguousarray(belief.marginals) if kind == "mean" else np.zeros((0, belief.unary.shape[1]))
     unary, msgs, mdir = belief.unary, belief.messages, _directed(belief)
     sptr, src, mat, dest, lnbr = hoods.plan
     cands = np.ascontiguousarray(cands, dtype=np.int64)
@@ -520,12 +538,12 @@ def _sweep(belief: Belief, hoods: Neighbourhoods, cands: np.ndarray, tol: float,
         sel = np.arange(part, len(cands), workers)
         res = np.empty(len(sel))
         _sweep_kernel(cands[sel], hoods.ptr, hoods.n_score, hoods.nodes, sptr, src, mat, dest, lnbr, mdir,
-                      unary, msgs, base_max, float(tol), int(max_iter), res)
+                      unary, msgs, base_max, weights, float(tol), int(max_iter), res)
         out[sel] = res
 
     if workers == 1:
         _sweep_kernel(cands, hoods.ptr, hoods.n_score, hoods.nodes, sptr, src, mat, dest, lnbr, mdir, unary,
-                      msgs, base_max, float(tol), int(max_iter), out)
+                      msgs, base_max, weights, float(tol), int(max_iter), out)
     else:
         with ThreadPoolExecutor(workers) as pool:
             list(pool.map(run, range(workers)))
@@ -627,6 +645,8 @@ class GainTracker:
         Summed change over ``R(c)`` that makes ``c`` recomputed (``rule="sum"``).
     rule : {"sum", "plot"}
         Which test picks the plots to recompute.
+    kind : {"max", "mean"}
+        Eq. 4 or the expected gain (see :func:`expected_gains`).
     workers : int, optional
         Threads of the sweeps; default one, as a tracker serves one mission and campaigns run one
         mission process per core (``None`` = :func:`sweep_workers`' choice).
@@ -644,10 +664,11 @@ class GainTracker:
 
     def __init__(self, belief: Belief, radius_m: float = DEFAULT_RADIUS_M, tol: float = 0.01,
                  window_m: float | None = None, workers: int | None = 1, total_tol: float = 0.05,
-                 rule: str = "sum") -> None:
+                 rule: str = "sum", kind: str = "max") -> None:
         if rule not in ("sum", "plot"):
             raise InputError(f"unknown gain update rule {rule!r} (known: sum, plot)", field="rule")
         self.rule = rule
+        self.kind = _check_kind(kind)
         self.total_tol = float(total_tol)
         self.belief = belief
         self.radius_m = float(radius_m)
@@ -657,7 +678,7 @@ class GainTracker:
         self.hoods = neighbourhoods(belief.mrf, radius_m, window_m)
         self._marginals = belief.marginals.copy()
         self._observed = set(belief.evidence)
-        self.gains = expected_gains(belief, radius_m, window_m=window_m, workers=workers)
+        self.gains = expected_gains(belief, radius_m, window_m=window_m, workers=workers, kind=kind)
         self.recomputed = int(np.isfinite(self.gains).sum())
 
     def update(self, plot: int | Iterable[int] | None = None) -> np.ndarray:
@@ -689,7 +710,7 @@ class GainTracker:
             self.gains[p] = -np.inf
         cands = np.flatnonzero(hit)
         if len(cands):
-            self.gains[cands] = _sweep(self.belief, self.hoods, cands, LOCAL_TOL, 100, self.workers)
+            self.gains[cands] = _sweep(self.belief, self.hoods, cands, LOCAL_TOL, 100, self.workers, self.kind)
         self._marginals = new.copy()
         self._observed = set(evidence)
         self.recomputed = len(cands)

@@ -32,7 +32,7 @@ import numpy as np
 from uavmap.errors import InputError
 from uavmap.field import Field, field_from_dict, paper_field, read_toml
 
-PRESETS = ("M1", "M2")
+PRESETS = ("M1", "M2", "M3")
 """Names :func:`load_model` accepts as presets (case-insensitive)."""
 
 HOP_M = 3.0
@@ -219,6 +219,55 @@ def m2(field: Field | None = None, beta_t: float = 4.0, beta_o: float = 1.0, k: 
     return PairwiseMRF(np.ones((field.n_plots, k)), field.edges, pairwise, field, "M2")
 
 
+M3_BETA = 2.75
+"""M3's spatial coupling (stronger than M1's 2: weed patches are more aggregated than M1's maps)."""
+
+M3_ZERO_BONUS = 0.21
+"""M3's log unary weight of class 0 (weed-free) over the weedy classes 1..K-1."""
+
+M3_CLASS0_SHARE = (0.58, 0.72)
+"""Share of class-0 plots M3's Gibbs maps show on the paper's field (mean over maps ~0.65)."""
+
+
+def m3(field: Field | None = None, beta: float = M3_BETA, zero_bonus: float = M3_ZERO_BONUS,
+       k: int = 4) -> PairwiseMRF:
+    """Patchy weeds: mostly weed-free plots with strongly aggregated weedy patches.
+
+    ``log f_i(x_i) = zero_bonus * [x_i = 0]`` and the paper's distance potential
+    ``log f_ij = beta (1 - |x_i - x_j| / K)``, with ``beta = 2.75`` and ``zero_bonus = 0.21``: on the
+    paper's 25 x 17 field the Gibbs maps have about 65 % of class-0 plots (10-90 % of maps:
+    0.52-0.73), 30 % class 1, 6 % class 2, 1 % class 3, and neighbouring plots agree 68 % of the
+    time (M1: 46 %). M1 and M2 give the four classes symmetric shares (0.13/0.37/0.37/0.13), which
+    favours a uniform lattice; real weed maps are mostly weed-free with aggregated patches whose
+    density grows towards their core: weed populations are aggregated at every scale studied, with
+    most of a field at zero density (Cardina, Johnson & Sparrow 1997, "The nature and consequence
+    of weed spatial distribution", Weed Science 45:364-373; Rew & Cousens 2001, "Spatial
+    distribution of weeds in arable crops: are current sampling and analytical methods
+    appropriate?", Weed Research 41:1-18), and the MRF weed maps of Bonneau et al. (2014, CSDA 72)
+    are of this kind. The class shares are measured, not derived (the model sits near its
+    ordering transition, so they move quickly with ``zero_bonus``); the tests check them.
+
+    Parameters
+    ----------
+    field : Field, optional
+        Plots to model; the paper's 25 x 17 field by default.
+    beta : float
+        Spatial coupling.
+    zero_bonus : float
+        Log weight of class 0 in every unary potential.
+    k : int
+        Number of classes.
+    """
+    field = field or paper_field()
+    _check_params(beta=beta, k=k)
+    if not (isinstance(zero_bonus, (int, float)) and math.isfinite(zero_bonus)):
+        raise InputError(f"zero_bonus must be a finite number, got {zero_bonus!r}", field="model.zero_bonus")
+    unary = np.ones((field.n_plots, k))
+    unary[:, 0] = math.exp(zero_bonus)
+    pairwise = np.broadcast_to(distance_potential(beta, k), (len(field.edges), k, k)).copy()
+    return PairwiseMRF(unary, field.edges, pairwise, field, "M3")
+
+
 def _check_params(beta: float, k: int) -> None:
     if not (isinstance(beta, (int, float)) and not isinstance(beta, bool) and math.isfinite(beta)):
         raise InputError(f"beta must be a finite number, got {beta!r}", field="model.beta")
@@ -227,18 +276,21 @@ def _check_params(beta: float, k: int) -> None:
 
 
 def preset(name: str, field: Field | None = None, **params: Any) -> PairwiseMRF:
-    """A preset model by name (``"M1"`` or ``"M2"``, case-insensitive) with optional parameters."""
+    """A preset model by name (``"M1"``, ``"M2"`` or ``"M3"``, case-insensitive) with optional parameters."""
     key = name.upper()
     if key == "M1":
         return m1(field, **params)
     if key == "M2":
         return m2(field, **params)
+    if key == "M3":
+        return m3(field, **params)
     raise InputError(f"unknown preset {name!r} (known: {', '.join(PRESETS)})", field="model.preset")
 
 
 # ---------------------------------------------------------------------- TOML
 _PRESET_KEYS = {"M1": {"beta": float, "classes": int}, "M2": {"beta_t": float, "beta_o": float,
-                                                             "classes": int, "tillage": str}}
+                                                             "classes": int, "tillage": str},
+                "M3": {"beta": float, "zero_bonus": float, "classes": int}}
 
 
 def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,

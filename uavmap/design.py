@@ -1,0 +1,255 @@
+"""Static sampling designs: the best regular lattice whose whole tour fits a budget.
+
+A static design is chosen before take-off and never adapts: it is the strongest honest
+non-adaptive baseline the adaptive strategies must beat. For a budget ``B`` the candidates are
+regular lattices of plots, flown whole as a boustrophedon (never a sweep cut short):
+
+- ``plain``: every ``sx``-th column of every ``sy``-th row;
+- ``staggered``: the same with every other lattice row shifted by ``sx / 2``; with ``sx = 2 sy``
+  a true checkerboard (``sx = 2, sy = 1``: the plots with ``col + row`` even);
+
+with steps from 1 to 8 plots in quarter steps (:data:`STEPS`; a fractional step rounds each point
+to its plot, so the density can match the budget), starting at the field's edge or centred on it,
+and each flown in the cheapest of eight boustrophedon orders (along rows or columns, from
+either end, first pass either way) from the vehicle's position back home. A design fits ``B`` when
+its whole tour, its observations and the way home cost at most ``B``.
+
+Among the designs that fit, :func:`best_design` takes the one with the most plots (cheapest tour on
+ties), or, with ``prior`` samples, the one whose map is best in expectation under the prior: the
+mean CES over maps drawn from the model (never the mission's own ground truth), each estimated by
+LBP from the design's observations. Both are static: nothing observed in flight changes the design.
+
+Examples
+--------
+>>> from uavmap.field import paper_field
+>>> f = paper_field()
+>>> d = best_design(f, budget_m=1000.0, obs_cost_m=20.0)
+>>> d.cost_m <= 1000.0, len(d.plots) > 20
+(True, True)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from uavmap.field import Field
+
+
+
+@dataclass(frozen=True)
+class Design:
+    """One static design: a lattice and the order its plots are flown in.
+
+    Parameters
+    ----------
+    kind : str
+        ``plain`` or ``staggered``.
+    step : tuple of float
+        ``(sx, sy)``: plots between lattice columns and between lattice rows (rounded per point).
+    offset : tuple of float
+        ``(ox, oy)``: column and row of the lattice's first point.
+    plots : tuple of int
+        The plots in flight order.
+    cost_m : float
+        Energy of the whole tour from the start point, observations and the way home included.
+    """
+
+    kind: str
+    step: tuple[float, float]
+    offset: tuple[float, float]
+    plots: tuple[int, ...]
+    cost_m: float
+
+    def describe(self) -> dict[str, Any]:
+        """Plain JSON for the journal."""
+        return {"kind": self.kind, "step": list(self.step), "offset": list(self.offset),
+                "points": len(self.plots), "tour_m": round(self.cost_m, 1)}
+
+
+STEPS = (1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0)
+"""Lattice steps (plots) along each axis; fractional steps round each point to its nearest plot, so a
+design's density can match the budget instead of jumping from every 2nd to every 3rd plot."""
+
+
+def _line(start: float, step: float, n: int) -> np.ndarray:
+    """Plots ``round(start + k step)`` for ``k >= 0`` inside ``0..n-1``."""
+    k = np.arange(int(math.ceil((n - start) / step)) + 1)
+    idx = np.floor(start + k * step + 0.5).astype(np.int64)
+    return np.unique(idx[(idx >= 0) & (idx < n)])
+
+
+def lattice_points(field: Field, kind: str, sx: float, sy: float, ox: float, oy: float) -> np.ndarray:
+    """Boolean ``(height, width)`` mask of a lattice's points (plots of the field only).
+
+    ``plain`` puts points at ``(ox + i sx, oy + j sy)``; ``staggered`` shifts every other lattice
+    row by ``sx / 2`` (with ``sx = 2 sy`` a true checkerboard: a square lattice turned 45 degrees).
+    """
+    if kind not in ("plain", "staggered"):
+        raise ValueError(f"unknown lattice kind {kind!r}")
+    mask = np.zeros((field.height, field.width), dtype=bool)
+    for j, r in enumerate(_line(oy, sy, field.height)):
+        shift = sx / 2 if kind == "staggered" and j % 2 else 0.0
+        mask[r, _line((ox + shift) % sx, sx, field.width)] = True
+    present = field.to_grid(np.ones(field.n_plots, dtype=bool), fill=False).astype(bool)
+    return mask & present
+
+
+def lattice_specs(field: Field) -> Iterable[tuple[str, float, float, float, float]]:
+    """Every candidate ``(kind, sx, sy, ox, oy)``, each distinct point set once.
+
+    Offsets: the lattice starts at the field's first plot, or is centred on the field.
+    """
+    seen: set[bytes] = set()
+    for sx in STEPS:
+        for sy in STEPS:
+            for kind in ("plain", "staggered"):
+                if kind == "staggered" and sx < 2:
+                    continue
+                oxs = {0.0, ((field.width - 1) % sx) / 2}
+                oys = {0.0, ((field.height - 1) % sy) / 2}
+                for ox in sorted(oxs):
+                    for oy in sorted(oys):
+                        mask = lattice_points(field, kind, sx, sy, ox, oy)
+                        key = np.packbits(mask).tobytes()
+                        if key in seen or not mask.any():
+                            continue
+                        seen.add(key)
+                        yield kind, sx, sy, ox, oy
+
+
+def boustrophedons(field: Field, mask: np.ndarray) -> list[np.ndarray]:
+    """The eight boustrophedon orders of a lattice's plots (rows or columns, either end, either way)."""
+    grid = field.to_grid(np.arange(field.n_plots), fill=-1).astype(np.int64)
+    orders = []
+    for transpose in (False, True):
+        g = grid.T if transpose else grid
+        m = mask.T if transpose else mask
+        lines = [g[i][m[i]] for i in range(g.shape[0]) if m[i].any()]
+        for reverse_lines in (False, True):
+            seq = lines[::-1] if reverse_lines else lines
+            for first_back in (False, True):
+                parts = [ln[::-1] if (n % 2 == 1) != first_back else ln for n, ln in enumerate(seq)]
+                orders.append(np.concatenate(parts))
+    return orders
+
+
+def tour_energy(field: Field, movement: str, start_xy: tuple[float, float], home_xy: tuple[float, float],
+                plots: np.ndarray, obs_cost_m: float) -> float:
+    """Energy of flying from ``start_xy`` through ``plots`` (observing each) and back home."""
+    pts = np.vstack([np.asarray(start_xy)[None], field.centers[np.asarray(plots, dtype=np.int64)],
+                     np.asarray(home_xy)[None]])
+    d = np.abs(np.diff(pts, axis=0))
+    legs = d.sum(axis=1) if movement == "grid" else np.hypot(d[:, 0], d[:, 1])
+    return float(legs.sum() + obs_cost_m * len(plots))
+
+
+def designs_within(field: Field, budget_m: float, obs_cost_m: float, movement: str = "direct",
+                   start_xy: tuple[float, float] | None = None, home_xy: tuple[float, float] | None = None,
+                   observed: Iterable[int] = (), max_points: int | None = None) -> list[Design]:
+    """Every lattice design whose whole tour fits ``budget_m``, in its cheapest order.
+
+    Parameters
+    ----------
+    field : Field
+        The plots.
+    budget_m : float
+        Energy available, the way home included.
+    obs_cost_m : float
+        Energy of one observation.
+    movement : str
+        ``direct`` or ``grid`` (see :func:`uavmap.strategies.travel_cost`).
+    start_xy, home_xy : tuple of float, optional
+        Where the tour starts and ends (default: the field's home plot).
+    observed : iterable of int
+        Plots already observed: left out of every design (they need no second visit).
+    max_points : int, optional
+        Designs with more plots are not candidates (``--stop-at``): a design is never cut short.
+    """
+    hx, hy = field.centers[field.home]
+    home = (float(hx), float(hy)) if home_xy is None else home_xy
+    start = home if start_xy is None else start_xy
+    seen = np.zeros(field.n_plots, dtype=bool)
+    seen[list(observed)] = True
+    out = []
+    for spec in lattice_specs(field):
+        mask = lattice_points(field, *spec)
+        best: tuple[float, np.ndarray] | None = None
+        for order in boustrophedons(field, mask):
+            order = order[~seen[order]]
+            if len(order) == 0 or (max_points is not None and len(order) > max_points):
+                break
+            cost = tour_energy(field, movement, start, home, order, obs_cost_m)
+            if best is None or cost < best[0]:
+                best = (cost, order)
+        if best is not None and best[0] <= budget_m + 1e-6:
+            kind, sx, sy, ox, oy = spec
+            out.append(Design(kind, (sx, sy), (ox, oy), tuple(int(p) for p in best[1]), best[0]))
+    return out
+
+
+def expected_ces(mrf: Any, plots: Iterable[int], maps: np.ndarray) -> float:
+    """Mean CES over ``maps`` of the MPM map estimated by LBP from observing ``plots`` in each."""
+    from uavmap.belief import Belief
+
+    plots = list(plots)
+    total = 0.0
+    for truth in maps:
+        b = Belief(mrf, {int(p): int(truth[p]) for p in plots})
+        total += float((b.mpm() == truth).mean())
+    return total / len(maps)
+
+
+SHORTLIST_SHARE = 0.85
+"""Designs with fewer plots than this share of the largest fitting design are not scored."""
+
+PRIOR_SEED = 2_000_003
+"""Seed of the prior maps a design is scored on: far from every mission seed (fields are 0..)."""
+
+
+def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str = "direct",
+                start_xy: tuple[float, float] | None = None, home_xy: tuple[float, float] | None = None,
+                observed: Iterable[int] = (), max_points: int | None = None, mrf: Any | None = None,
+                prior_maps: int = 0, shortlist: int = 40) -> Design | None:
+    """The design to fly for a budget: the most plots, or the best expected map under the prior.
+
+    Parameters
+    ----------
+    field, budget_m, obs_cost_m, movement, start_xy, home_xy, observed, max_points
+        As :func:`designs_within`.
+    mrf : PairwiseMRF, optional
+        The model; needed to score designs by expected map quality.
+    prior_maps : int
+        Maps drawn from the model (seed :data:`PRIOR_SEED`) to score the ``shortlist`` designs with
+        the most plots by their mean CES; ``0`` takes the design with the most plots.
+    shortlist : int
+        How many of the largest designs (at least :data:`SHORTLIST_SHARE` of the most plots) are
+        scored.
+
+    Returns
+    -------
+    Design or None
+        ``None`` when no design fits.
+    """
+    cands = designs_within(field, budget_m, obs_cost_m, movement, start_xy, home_xy, observed, max_points)
+    if not cands:
+        return None
+    cands.sort(key=lambda d: (-len(d.plots), d.cost_m, d.kind, d.step, d.offset))
+    if prior_maps <= 0 or mrf is None or len(cands) == 1:
+        return cands[0]
+    from uavmap.sampling import sample_maps
+
+    maps = sample_maps(mrf, prior_maps, PRIOR_SEED)
+    floor = SHORTLIST_SHARE * len(cands[0].plots)
+    short = [d for d in cands if len(d.plots) >= floor][:shortlist]
+    scored = [(expected_ces(mrf, d.plots, maps), -i, d) for i, d in enumerate(short)]
+    return max(scored, key=lambda s: (s[0], s[1]))[2]
+
+
+def budget_fits(design: Design, budget_m: float) -> bool:
+    """Whether a design's whole tour fits a budget (the property the tests check)."""
+    return design.cost_m <= budget_m + 1e-6 and math.isfinite(design.cost_m)
