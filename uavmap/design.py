@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 
 from uavmap.field import Field
-
+from uavmap.movement import Movement
 
 
 @dataclass(frozen=True)
@@ -143,8 +143,7 @@ def tour_energy(field: Field, movement: str, start_xy: tuple[float, float], home
     """Energy of flying from ``start_xy`` through ``plots`` (observing each) and back home."""
     pts = np.vstack([np.asarray(start_xy)[None], field.centers[np.asarray(plots, dtype=np.int64)],
                      np.asarray(home_xy)[None]])
-    d = np.abs(np.diff(pts, axis=0))
-    legs = d.sum(axis=1) if movement == "grid" else np.hypot(d[:, 0], d[:, 1])
+    legs = Movement(field, movement).between(pts[:-1], pts[1:])
     return float(legs.sum() + obs_cost_m * len(plots))
 
 
@@ -190,6 +189,26 @@ def designs_within(field: Field, budget_m: float, obs_cost_m: float, movement: s
             kind, sx, sy, ox, oy = spec
             out.append(Design(kind, (sx, sy), (ox, oy), tuple(int(p) for p in best[1]), best[0]))
     return out
+
+
+def sweep_left(field: Field, budget_m: float, obs_cost_m: float, movement: str, start_xy: tuple[float, float],
+               home_xy: tuple[float, float], observed: Iterable[int]) -> Design | None:
+    """A boustrophedon over every plot not yet observed, if its whole tour fits ``budget_m``."""
+    seen = np.zeros(field.n_plots, dtype=bool)
+    seen[list(observed)] = True
+    left = int((~seen).sum())
+    if left == 0 or budget_m < left * obs_cost_m:
+        return None
+    best: tuple[float, np.ndarray] | None = None
+    for order in boustrophedons(field, field.to_grid(np.ones(field.n_plots, dtype=bool), fill=False)
+                                .astype(bool)):
+        order = order[~seen[order]]
+        cost = tour_energy(field, movement, start_xy, home_xy, order, obs_cost_m)
+        if best is None or cost < best[0]:
+            best = (cost, order)
+    if best is None or best[0] > budget_m + 1e-6:
+        return None
+    return Design("plain", (1.0, 1.0), (0.0, 0.0), tuple(int(p) for p in best[1]), best[0])
 
 
 def expected_ces(mrf: Any, plots: Iterable[int], maps: np.ndarray) -> float:
@@ -248,6 +267,31 @@ def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str 
     short = [d for d in cands if len(d.plots) >= floor][:shortlist]
     scored = [(expected_ces(mrf, d.plots, maps), -i, d) for i, d in enumerate(short)]
     return max(scored, key=lambda s: (s[0], s[1]))[2]
+
+
+_CACHE: dict[tuple[Any, ...], Design | None] = {}
+
+
+def cached_best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str,
+                       start_xy: tuple[float, float], home_xy: tuple[float, float], observed: Iterable[int],
+                       max_points: int | None, mrf: Any | None, prior_maps: int) -> Design | None:
+    """:func:`best_design`, remembered for the life of the process.
+
+    A design is a pure function of its arguments (the prior maps have a fixed seed), so a campaign
+    worker flying many fields of one model and budget computes it once; the cache never changes an
+    answer. The key holds the field's and the model's fingerprints.
+    """
+    import hashlib
+
+    h = hashlib.sha256()
+    for a in (() if mrf is None else (mrf.unary, mrf.edges, mrf.pairwise)):
+        h.update(np.ascontiguousarray(a).tobytes())
+    key = (field.fingerprint(), h.hexdigest(), round(budget_m, 6), obs_cost_m, movement, start_xy, home_xy,
+           tuple(sorted(observed)), max_points, prior_maps)
+    if key not in _CACHE:
+        _CACHE[key] = best_design(field, budget_m, obs_cost_m, movement, start_xy, home_xy, observed,
+                                  max_points, mrf, prior_maps)
+    return _CACHE[key]
 
 
 def budget_fits(design: Design, budget_m: float) -> bool:

@@ -527,7 +527,8 @@ def _sweep(belief: Belief, hoods: Neighbourhoods, cands: np.ndarray, tol: float,
            workers: int | None = None, kind: str = "max") -> np.ndarray:
     """Run the kernel over ``cands``, split across threads (the kernel releases the GIL)."""
     base_max = belief.marginals.max(axis=1)
-    weights = np.ascontiguousarray(belief.marginals) if kind == "mean" else np.zeros((0, belief.unary.shape[1]))
+    k = belief.unary.shape[1]
+    weights = np.ascontiguousarray(belief.marginals) if kind == "mean" else np.zeros((0, k))
     unary, msgs, mdir = belief.unary, belief.messages, _directed(belief)
     sptr, src, mat, dest, lnbr = hoods.plan
     cands = np.ascontiguousarray(cands, dtype=np.int64)
@@ -710,7 +711,8 @@ class GainTracker:
             self.gains[p] = -np.inf
         cands = np.flatnonzero(hit)
         if len(cands):
-            self.gains[cands] = _sweep(self.belief, self.hoods, cands, LOCAL_TOL, 100, self.workers, self.kind)
+            self.gains[cands] = _sweep(self.belief, self.hoods, cands, LOCAL_TOL, 100, self.workers,
+                                       self.kind)
         self._marginals = new.copy()
         self._observed = set(evidence)
         self.recomputed = len(cands)

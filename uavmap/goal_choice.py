@@ -41,6 +41,7 @@ from typing import Any
 import numpy as np
 
 from uavmap.field import Field
+from uavmap.movement import Movement
 
 KERNEL_REACH = 5
 """Offsets (in plots, per axis) the influence kernel is measured over."""
@@ -79,7 +80,19 @@ class Kernel:
         return csr_matrix((self.vals, (self.rows, self.cols)), shape=(self.n, self.n))
 
 
+_INFLUENCES: dict[tuple[Any, ...], Kernel] = {}
+
+
 def influence_kernel(mrf: Any, reach: int = KERNEL_REACH) -> Kernel:
+    """:func:`measure_influence`, kept per model for the life of the process (a pure function of the
+    model: the cache never changes an answer)."""
+    key = _model_key(mrf, reach) + (mrf.unary.tobytes(),)
+    if key not in _INFLUENCES:
+        _INFLUENCES[key] = measure_influence(mrf, reach)
+    return _INFLUENCES[key]
+
+
+def measure_influence(mrf: Any, reach: int = KERNEL_REACH) -> Kernel:
     """Measure ``rho(offset)``: the share of a plot's prior uncertainty an observation removes.
 
     The centre plot of the field is observed in each class in turn (weighted by its prior marginal)
@@ -203,12 +216,75 @@ class Tour:
     value: float
 
 
-def _dist(movement: str, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    d = np.abs(a - b)
-    return d.sum(axis=-1) if movement == "grid" else np.hypot(d[..., 0], d[..., 1])
+class Discounted:
+    """Values that lose ``discount[i, j]`` of themselves once ``i`` is chosen (:func:`discount_kernel`)."""
+
+    def __init__(self, values: np.ndarray, discount: Any) -> None:
+        self.v = np.where(np.isfinite(values), np.maximum(values, 0.0), 0.0).astype(float)
+        self.discount = discount
+
+    def choose(self, i: int) -> None:
+        """Take ``i``'s observation as made."""
+        idx, val = _row(self.discount, i)
+        self.v[idx] *= 1.0 - val
+        self.v[i] = 0.0
 
 
-def plan_tour(field: Field, values: np.ndarray, discount: Any, start_xy: tuple[float, float],
+DENSE_MAX = 3000
+"""Fields of at most this many plots keep dense distance and kernel matrices (faster); larger ones
+compute distances on demand and use sparse products."""
+
+
+def _row(m: Any, i: int) -> tuple[np.ndarray, np.ndarray]:
+    """Column indices and values of row ``i`` of a CSR matrix (without building a row matrix)."""
+    a, b = m.indptr[i], m.indptr[i + 1]
+    return m.indices[a:b], m.data[a:b]
+
+
+class Uncertainty:
+    """Value = uncertainty removed, ``R @ u``; choosing ``i`` removes ``R[i, j]`` of each ``u_j``.
+
+    Parameters
+    ----------
+    u : numpy.ndarray
+        ``(N,)`` uncertainty ``1 - max_k P(x_j = k | x_A)`` (0 on observed plots).
+    influence : scipy.sparse matrix
+        :func:`influence_kernel` as a CSR matrix.
+    discount : scipy.sparse matrix, optional
+        :func:`discount_kernel`: the value is also multiplied by ``1 - discount[i, j]`` for every
+        chosen ``i`` (spreads goals where the uncertainty update alone would let them crowd).
+    """
+
+    def __init__(self, u: np.ndarray, influence: Any, discount: Any | None = None) -> None:
+        self.u = np.asarray(u, dtype=float).copy()
+        self.R = influence
+        small = influence.shape[0] <= DENSE_MAX
+        self.dense_t = np.ascontiguousarray(influence.toarray().T) if small else None
+        self.D = discount
+        self.raw = np.asarray(influence @ self.u, dtype=float)
+        self.factor = np.ones(len(self.u))
+        self.v = self.raw.copy()
+
+    def choose(self, i: int) -> None:
+        """Take ``i``'s observation as made."""
+        idx, val = _row(self.R, i)
+        du = self.u[idx] * val
+        du[idx == i] = self.u[i]
+        self.u[idx] -= du
+        if self.dense_t is not None:
+            self.raw -= du @ self.dense_t[idx]
+        else:
+            full = np.zeros(len(self.u))
+            full[idx] = du
+            self.raw -= np.asarray(self.R @ full, dtype=float)
+        if self.D is not None:
+            didx, dval = _row(self.D, i)
+            self.factor[didx] *= 1.0 - dval
+        self.v[:] = self.raw * self.factor
+        self.v[i] = 0.0
+
+
+def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
               home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str = "direct",
               exclude: set[int] | None = None, max_goals: int | None = None, min_value: float = 1e-4,
               two_opt: bool = True, travel_weight: float = 1.0) -> Tour:
@@ -218,10 +294,12 @@ def plan_tour(field: Field, values: np.ndarray, discount: Any, start_xy: tuple[f
     ----------
     field : Field
         The plots.
-    values : numpy.ndarray
-        ``(N,)`` value of observing each plot now (expected gains; ``-inf``/NaN never chosen).
+    values : numpy.ndarray or Uncertainty
+        ``(N,)`` value of observing each plot now (expected gains; ``-inf``/NaN never chosen), or a
+        value model with ``v`` and ``choose(i)``.
     discount : scipy.sparse matrix
-        ``(N, N)``: once ``i`` is chosen, ``values[j] *= 1 - discount[i, j]`` (:func:`discount_kernel`).
+        ``(N, N)``: once ``i`` is chosen, ``values[j] *= 1 - discount[i, j]`` (:func:`discount_kernel`);
+        unused with a value model.
     start_xy, home_xy : tuple of float
         Where the tour starts and where it must end.
     budget_m : float
@@ -243,7 +321,9 @@ def plan_tour(field: Field, values: np.ndarray, discount: Any, start_xy: tuple[f
         detour)``: above 1 favours cheap plots (more observations per metre).
     """
     n = field.n_plots
-    v = np.where(np.isfinite(values), np.maximum(values, 0.0), 0.0).astype(float)
+    between = Movement(field, movement).between
+    model = values if isinstance(values, (Discounted, Uncertainty)) else Discounted(values, discount)
+    v = model.v
     base = v.copy()
     cand = v > min_value
     if exclude:
@@ -252,41 +332,44 @@ def plan_tour(field: Field, values: np.ndarray, discount: Any, start_xy: tuple[f
     start = np.asarray(start_xy, dtype=float)
     home = np.asarray(home_xy, dtype=float)
     cap = n if max_goals is None else max_goals
-    # the tour is a linked list over node ids: plots 0..n-1, start n, home n+1
+    # the tour is a list of node ids: plots 0..n-1, start n, home n+1
     pos = np.vstack([xy, start[None], home[None]])
-    nxt = np.full(n + 2, -1, dtype=np.int64)
-    nxt[n] = n + 1
-    state = {"legs": float(_dist(movement, start, home)), "chosen": 0}
+    dense = between(pos[:, None, :], pos[None]) if n + 2 <= DENSE_MAX else None
+
+    def dist(rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """Distances between node sets (``len(rows) x len(cols)``)."""
+        if dense is not None:
+            return dense[np.ix_(rows, cols)]
+        return between(pos[rows][:, None, :], pos[cols][None])
+
+    def legs_of(fr: np.ndarray, to: np.ndarray) -> np.ndarray:
+        """Length of each edge ``fr[k] -> to[k]``."""
+        return dense[fr, to] if dense is not None else between(pos[fr], pos[to])
+
+    tour = [n, n + 1]
+    state = {"legs": float(between(start, home)), "chosen": 0}
     best_extra = np.full(n, np.inf)
     best_from = np.full(n, -1, dtype=np.int64)
-
-    def edges() -> tuple[np.ndarray, np.ndarray]:
-        a = [n]
-        while nxt[a[-1]] != n + 1:
-            a.append(int(nxt[a[-1]]))
-        fr = np.array(a, dtype=np.int64)
-        return fr, nxt[fr]
+    plots_all = np.arange(n)
 
     def refresh(which: np.ndarray) -> None:
         """Best insertion of the plots ``which`` over every edge of the tour."""
         if len(which) == 0:
             return
-        fr, to = edges()
-        a, b = pos[fr], pos[to]
-        c = xy[which]
-        det = (_dist(movement, c[:, None, :], a[None]) + _dist(movement, c[:, None, :], b[None])
-               - _dist(movement, a, b)[None])
+        fr, to = np.array(tour[:-1]), np.array(tour[1:])
+        det = dist(which, fr) + dist(which, to) - legs_of(fr, to)[None]
         e = det.argmin(axis=1)
         best_extra[which] = det[np.arange(len(which)), e]
         best_from[which] = fr[e]
 
-    def offer(fr_node: int) -> None:
-        """Candidates may now insert on the new edge ``fr_node -> nxt[fr_node]``."""
-        a, b = pos[fr_node], pos[nxt[fr_node]]
-        det = _dist(movement, xy, a[None]) + _dist(movement, xy, b[None]) - float(_dist(movement, a, b))
+    def offer(a: int, b: int) -> None:
+        """Candidates may now insert on the new edge ``a -> b``."""
+        ab = np.array([a, b])
+        d = dense[:n, ab] if dense is not None else dist(plots_all, ab)
+        det = d[:, 0] + d[:, 1] - float(legs_of(ab[:1], ab[1:])[0])
         better = det < best_extra
         best_extra[better] = det[better]
-        best_from[better] = fr_node
+        best_from[better] = a
 
     def insert_all() -> None:
         while state["chosen"] < cap:
@@ -297,57 +380,53 @@ def plan_tour(field: Field, values: np.ndarray, discount: Any, start_xy: tuple[f
             ratio = np.where(ok, v / np.maximum(travel_weight * best_extra + obs_cost_m, 1e-9), -np.inf)
             i = int(np.argmax(ratio))
             a = int(best_from[i])
-            b = int(nxt[a])
-            nxt[i], nxt[a] = b, i
+            k = tour.index(a)
+            b = tour[k + 1]
+            tour.insert(k + 1, i)
             state["legs"] += float(best_extra[i])
             state["chosen"] += 1
             cand[i] = False
-            row = discount.getrow(i)
-            v[row.indices] *= 1.0 - row.data
+            model.choose(i)
             stale = np.flatnonzero(cand & (best_from == a))
             best_extra[stale] = np.inf
-            offer(a)
-            offer(i)
+            offer(a, i)
+            offer(i, b)
             refresh(stale)
             cand[v <= min_value] = False
 
     refresh(np.arange(n))
     insert_all()
     if two_opt and state["chosen"] > 2:
-        fr, _ = edges()
-        order = _two_opt([int(x) for x in fr] + [n + 1], lambda t: pos[t], movement)
-        for x, y in zip(order, order[1:]):
-            nxt[x] = y
-        pts = pos[np.array(order)]
-        state["legs"] = float(_dist(movement, pts[:-1], pts[1:]).sum())
+        nodes = np.array(tour)
+        tour[:] = [tour[k] for k in _two_opt(dist(nodes, nodes))]
+        pts = pos[np.array(tour)]
+        state["legs"] = float(between(pts[:-1], pts[1:]).sum())
         refresh(np.flatnonzero(cand))
         insert_all()
-    fr, _ = edges()
-    plots = [int(x) for x in fr[1:]]
+    plots = tour[1:-1]
     return Tour(plots, state["legs"] + obs_cost_m * len(plots), float(base[plots].sum()) if plots else 0.0)
 
 
-def _two_opt(tour: list[int], pos: Any, movement: str, rounds: int = 4) -> list[int]:
-    """Reverse segments of the open path ``tour[0] -> tour[-1]`` while that shortens it."""
-    pts = np.array([pos(t) for t in tour])
-    order = np.arange(len(tour))
+def _two_opt(d: np.ndarray, rounds: int = 4) -> list[int]:
+    """2-opt on an open path ``0 -> n-1`` with distance matrix ``d``; returns the new order.
+
+    Reverses segments while that shortens the path (the ends stay put), at most ``rounds`` passes.
+    """
+    order = np.arange(len(d))
     for _ in range(rounds):
         improved = False
-        p = pts[order]
         for i in range(1, len(order) - 2):
-            a, b = p[i - 1], p[i]
-            c, d = p[i + 1:-1], p[i + 2:]
-            gain = (_dist(movement, a, b) + _dist(movement, c, d)
-                    - _dist(movement, a[None], c) - _dist(movement, b[None], d))
+            a, b = order[i - 1], order[i]
+            c, e = order[i + 1:-1], order[i + 2:]
+            gain = d[a, b] + d[c, e] - d[a, c] - d[b, e]
             j = int(np.argmax(gain))
             if gain[j] > 1e-9:
                 jj = i + 1 + j
-                order[i:jj + 1] = order[i:jj + 1][::-1]
-                p = pts[order]
+                order[i:jj + 1] = order[i:jj + 1][::-1].copy()
                 improved = True
         if not improved:
             break
-    return [tour[k] for k in order]
+    return [int(k) for k in order]
 
 
 def tour_is_feasible(tour: Tour, budget_m: float) -> bool:

@@ -100,6 +100,11 @@ class Movement:
         d = self.field.centers[plots] - np.asarray(a, dtype=float)
         return np.abs(d).sum(axis=1) if self.grid else np.hypot(d[:, 0], d[:, 1])
 
+    def between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Metres between point arrays ``a`` and ``b`` (``(..., 2)``, broadcast against each other)."""
+        d = np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))
+        return d.sum(axis=-1) if self.grid else np.hypot(d[..., 0], d[..., 1])
+
     def tour_cost(self, points: list[Point]) -> float:
         """Metres to fly through ``points`` in order."""
         return sum((self.cost(a, b) for a, b in zip(points, points[1:])), 0.0)

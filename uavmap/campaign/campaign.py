@@ -8,10 +8,14 @@ not depend on the number of workers, nor on the order runs finish in (they are o
 
 Protocol
 --------
-``protocol="paper"`` (the default) reproduces the paper's Tables 1-2: ``greedy`` and
-``greedy-constrained`` fly with no distance limit and stop at ``stop_at`` (50%) of plots observed;
-``planning``, ``static`` and ``random`` fly to the budget (4500 m). ``protocol="equal-budget"`` gives
-every strategy the same budget, which answers the user's question (what map do I get from one battery?).
+``protocol="equal-budget"`` (the default) answers the user's question, what map one battery buys:
+every strategy flies once per budget of ``budgets`` (so the static design is chosen again for each
+budget, never read off a truncated curve), uses its whole budget (no coverage stop, no ``stop_at``),
+and the report gives, per model x cost model x budget, planning minus each baseline as a paired
+mean difference over the same fields. ``protocol="paper"`` reproduces the paper's Tables 1-2:
+``greedy`` and ``greedy-constrained`` fly with no distance limit and stop at ``stop_at`` (50%) of
+plots observed; the others fly to the budget; the coverage rule ends ``planning-paper`` and
+``greedy-constrained`` (unless ``use_budget``).
 
 Storage
 -------
@@ -22,9 +26,10 @@ still planned are kept, the others dropped).
 
 Examples
 --------
->>> spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning", "greedy"))
->>> [r.key for r in spec.runs()]
-['M1/paper/planning@0.6/0000', 'M1/paper/planning@0.6/0001', 'M1/paper/greedy/0000', 'M1/paper/greedy/0001']
+>>> spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning-paper", "greedy"),
+...                     cost_models=("paper",), budgets=(4500.0,), protocol="paper")
+>>> [r.key for r in spec.runs()][1:3]
+['M1/paper/4500/planning-paper@0.6/0001', 'M1/paper/inf/greedy/0000']
 >>> spec.runs()[2].budget_m
 inf
 """
@@ -47,7 +52,7 @@ from typing import Any, TextIO
 from uavmap.errors import InputError
 from uavmap.mission.strategies import STRATEGIES as _STRATEGY_CLASSES
 
-MODELS = ("M1", "M2")
+MODELS = ("M1", "M2", "M3")
 STRATEGIES = tuple(_STRATEGY_CLASSES)
 COST_MODELS = ("paper", "hover")
 PROTOCOLS = ("paper", "equal-budget")
@@ -118,8 +123,9 @@ class RunSpec:
 
     @property
     def key(self) -> str:
-        """Unique, readable run key: ``MODEL/COST/LABEL/FIELD``."""
-        return f"{model_name(self.model)}/{self.cost_model}/{self.label}/{self.field_index:04d}"
+        """Unique, readable run key: ``MODEL/COST/BUDGET/LABEL/FIELD``."""
+        return (f"{model_name(self.model)}/{self.cost_model}/{budget_text(self.budget_m)}/{self.label}/"
+                f"{self.field_index:04d}")
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready fields (an infinite budget is ``"inf"``)."""
@@ -167,14 +173,16 @@ class CampaignSpec:
         Engine and movement model of the planning strategy.
     cost_models : tuple of str
         Subset of :data:`COST_MODELS`.
-    budget_m : float
-        Distance budget (m) of budgeted strategies (see ``protocol``).
+    budgets : tuple of float
+        Energy budgets (m); every budgeted strategy flies once per budget (see ``protocol``).
     thresholds : tuple of float
-        Replanning thresholds; the planning strategy flies once per threshold (a sweep).
+        Replanning thresholds; strategies that take one (``planning-paper``) fly once per threshold.
     protocol : str
-        ``"paper"`` (greedy baselines unlimited, stopped at ``stop_at``) or ``"equal-budget"``.
+        ``"equal-budget"`` (every strategy to each budget, whole budget used) or ``"paper"``
+        (greedy baselines unlimited, stopped at ``stop_at``; the coverage rule on).
     stop_at : float or None
-        Share of plots observed that ends every mission (the paper's tables stop at 0.5).
+        Under ``protocol="paper"``: share of plots observed that ends every mission (the paper's tables
+        stop at 0.5). Ignored under ``equal-budget``: a mission there ends at its budget.
     field : str or None
         TOML file of the field (``None``: the paper's 25 x 17 field).
     n_goals : int or None
@@ -184,15 +192,15 @@ class CampaignSpec:
     """
 
     models: tuple[str, ...] = MODELS
-    fields: int = 150
+    fields: int = 20
     seed: int = 0
     strategies: tuple[str, ...] = STRATEGIES
     planner: str = "siw"
     movement: str = "direct"
-    cost_models: tuple[str, ...] = ("paper",)
-    budget_m: float = 4500.0
+    cost_models: tuple[str, ...] = COST_MODELS
+    budgets: tuple[float, ...] = (1000.0, 2000.0, 3000.0, 4500.0)
     thresholds: tuple[float, ...] = (0.6,)
-    protocol: str = "paper"
+    protocol: str = "equal-budget"
     stop_at: float | None = 0.5
     field: str | None = None
     n_goals: int | None = None
@@ -214,8 +222,10 @@ class CampaignSpec:
                              field="--protocol")
         if not isinstance(self.fields, int) or self.fields <= 0:
             raise InputError(f"need at least one field, got {self.fields}", field="--fields")
-        if not (self.budget_m > 0):
-            raise InputError(f"budget must be positive, got {self.budget_m:g}", field="--budget")
+        if not self.budgets or not all(b > 0 for b in self.budgets):
+            raise InputError(f"budgets must be positive, got {list(self.budgets)}", field="--budgets")
+        if len(set(self.budgets)) != len(self.budgets):
+            raise InputError("budgets repeat", field="--budgets")
         if not self.thresholds:
             raise InputError("give at least one threshold", field="--thresholds")
         for t in self.thresholds:
@@ -231,44 +241,73 @@ class CampaignSpec:
             raise InputError("models must have distinct names", field="--models")
         return self
 
-    def budget_for(self, strategy: str) -> float:
+    @property
+    def budget_m(self) -> float:
+        """The largest budget (the horizon of the curves)."""
+        return max(self.budgets)
+
+    def budget_for(self, strategy: str, budget_m: float) -> float:
         """Distance budget a strategy flies with under the campaign's protocol."""
         if self.protocol == "paper" and strategy in UNLIMITED_IN_PAPER:
             return math.inf
-        return self.budget_m
+        return budget_m
 
     def labels(self) -> list[str]:
-        """Strategy labels in table order (planning once per threshold)."""
+        """Strategy labels in table order (a threshold-taking strategy once per threshold)."""
         out: list[str] = []
         for s in self.strategies:
-            out += ([strategy_label(s, t, self.use_budget) for t in self.thresholds]
-                    if s == "planning" else [s])
+            out += ([strategy_label(s, t, self._use_budget(s)) for t in self.thresholds]
+                    if uses_threshold(s) else [strategy_label(s, None, self._use_budget(s))])
         return out
 
+    def _use_budget(self, strategy: str) -> bool:
+        """Whether a strategy's runs lift the coverage rule (always under equal-budget)."""
+        if self.protocol == "equal-budget":
+            return True
+        return self.use_budget and _STRATEGY_CLASSES[strategy].coverage_rule
+
     def runs(self) -> list[RunSpec]:
-        """Every run, in key order (model, cost model, strategy [threshold], field)."""
+        """Every run, in key order (model, cost model, budget, strategy [threshold], field).
+
+        Under ``protocol="paper"`` a strategy flown with no distance limit flies once, not per budget.
+        """
         out = []
+        stop_at = self.stop_at if self.protocol == "paper" else None
         for model in self.models:
             for cost in self.cost_models:
-                for strategy in self.strategies:
-                    thresholds = self.thresholds if strategy == "planning" else (None,)
-                    for t in thresholds:
-                        for i in range(self.fields):
-                            out.append(RunSpec(
-                                model=model, cost_model=cost, strategy=strategy, threshold=t,
-                                field_index=i, seed=self.seed + i, budget_m=self.budget_for(strategy),
-                                stop_at=self.stop_at, planner=self.planner, movement=self.movement,
-                                field=self.field, n_goals=self.n_goals,
-                                use_budget=self.use_budget and strategy == "planning"))
+                seen: set[tuple[str, float]] = set()
+                for budget in self.budgets:
+                    for strategy in self.strategies:
+                        b = self.budget_for(strategy, budget)
+                        if (strategy, b) in seen:
+                            continue
+                        seen.add((strategy, b))
+                        thresholds = self.thresholds if uses_threshold(strategy) else (None,)
+                        for t in thresholds:
+                            for i in range(self.fields):
+                                out.append(RunSpec(
+                                    model=model, cost_model=cost, strategy=strategy, threshold=t,
+                                    field_index=i, seed=self.seed + i, budget_m=b, stop_at=stop_at,
+                                    planner=self.planner, movement=self.movement, field=self.field,
+                                    n_goals=self.n_goals, use_budget=self._use_budget(strategy)))
         return out
 
     def manifest(self) -> dict[str, Any]:
         """The arguments as JSON, with a content hash of the field and model files."""
         d = _drop_new_defaults(dataclasses.asdict(self))
-        d["budget_m"] = _json_float(self.budget_m)
         d["field_sha256"] = _file_hash(self.field)
         d["model_sha256"] = {m: _file_hash(m) for m in self.models if m not in MODELS}
         return json.loads(json.dumps(d))  # tuples -> lists: the form read back from campaign.json
+
+
+def budget_text(budget_m: float) -> str:
+    """A budget as it appears in run keys and tables (``4500``, ``inf``)."""
+    return f"{budget_m:g}" if math.isfinite(budget_m) else "inf"
+
+
+def uses_threshold(strategy: str) -> bool:
+    """Whether a strategy takes the replanning threshold (the campaign sweeps it)."""
+    return _STRATEGY_CLASSES[strategy].uses_threshold
 
 
 def strategy_label(strategy: str, threshold: float | None, use_budget: bool = False) -> str:
@@ -786,9 +825,11 @@ def spec_from_manifest(args: dict[str, Any]) -> CampaignSpec:
     """Rebuild a :class:`CampaignSpec` from a manifest's ``arguments``."""
     names = {f.name for f in dataclasses.fields(CampaignSpec)}
     kw = {k: v for k, v in args.items() if k in names}
+    if "budgets" not in kw and "budget_m" in args:  # a campaign of an earlier version: one budget
+        kw["budgets"] = (float(args["budget_m"]),)
     for k in ("models", "strategies", "cost_models", "thresholds"):
         kw[k] = tuple(kw[k])
-    kw["budget_m"] = float(kw["budget_m"])
+    kw["budgets"] = tuple(float(b) for b in kw["budgets"])
     return CampaignSpec(**kw)
 
 

@@ -30,13 +30,14 @@ import numpy as np
 from uavmap.campaign.campaign import CampaignSpec, Record, model_name, strategy_label
 from uavmap.campaign.paper_results import paper_value
 
-STYLES = {"planning": "-", "greedy": ":", "greedy-constrained": "--", "static": "-.", "random": (0, (1, 4))}
+STYLES = {"planning": "-", "planning-paper": (0, (5, 1, 1, 1)), "greedy": ":", "greedy-constrained": "--",
+          "static": "-.", "random": (0, (1, 4))}
 """Line styles as in the paper's Fig. 4 (planning plain, greedy dotted, greedy-constrained dashed)."""
 
 
 @dataclass(frozen=True)
 class Group:
-    """The runs of one table column: one model, cost model and strategy label.
+    """The runs of one table column: one model, cost model, budget and strategy label.
 
     Attributes
     ----------
@@ -44,12 +45,15 @@ class Group:
         What the runs share.
     records : tuple of dict
         Finished runs, in field order.
+    budget_m : float
+        Their budget (``inf``: flown with no distance limit).
     """
 
     model: str
     cost_model: str
     label: str
     records: tuple[Record, ...]
+    budget_m: float = math.inf
 
     @property
     def strategy(self) -> str:
@@ -58,27 +62,42 @@ class Group:
 
 
 def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
-    """Split records by (model, cost model, label), in the campaign's table order."""
-    by: dict[tuple[str, str, str], list[Record]] = {}
+    """Split records by (model, cost model, budget, label), in the campaign's table order."""
+    by: dict[tuple[str, str, float, str], list[Record]] = {}
     for r in records:
         run = r["run"]
         label = strategy_label(run["strategy"], run["threshold"], run.get("use_budget", False))
-        by.setdefault((model_name(run["model"]), run["cost_model"], label), []).append(r)
+        key = (model_name(run["model"]), run["cost_model"], float(run["budget_m"]), label)
+        by.setdefault(key, []).append(r)
+    budgets = sorted({k[2] for k in by})
     out = []
     for m in spec.models:
         for c in spec.cost_models:
-            for lab in spec.labels():
-                recs = by.get((model_name(m), c, lab))
-                if recs:
-                    out.append(Group(model_name(m), c, lab, tuple(recs)))
+            for b in budgets:
+                for lab in spec.labels():
+                    recs = by.get((model_name(m), c, b, lab))
+                    if recs:
+                        out.append(Group(model_name(m), c, lab, tuple(recs), b))
     return out
 
 
 def display_label(spec: CampaignSpec, label: str) -> str:
-    """Label shown in tables: ``planning`` alone when there is one threshold."""
-    if len(spec.thresholds) == 1 and label.startswith("planning@"):
-        return "planning" + ("+budget" if label.endswith("+budget") else "")
+    """Label shown in tables: a threshold-taking strategy without its threshold when there is one."""
+    base, sep, rest = label.partition("@")
+    if sep and len(spec.thresholds) == 1:
+        return base + ("+budget" if rest.endswith("+budget") and spec.protocol == "paper" else "")
     return label
+
+
+def top_groups(groups: Sequence[Group]) -> list[Group]:
+    """Per model and cost model, the groups at the largest finite budget and those with none."""
+    top: dict[tuple[str, str], float] = {}
+    for g in groups:
+        if math.isfinite(g.budget_m):
+            key = (g.model, g.cost_model)
+            top[key] = max(top.get(key, 0.0), g.budget_m)
+    return [g for g in groups
+            if not math.isfinite(g.budget_m) or g.budget_m == top.get((g.model, g.cost_model))]
 
 
 # ---------------------------------------------------------------------------------------- checkpoints
@@ -202,7 +221,14 @@ HEADS = {"eps_per_plot": "eps_A/N", "ces": "CES", "distance_m": "dist (m)", "rep
 
 def _columns(group: Group) -> list[str]:
     cols = ["eps_per_plot", "ces", "distance_m"]
-    return cols + ["replans"] if group.strategy == "planning" else cols
+    return cols + ["replans"] if group.strategy in REPLANNING else cols
+
+
+REPLANNING = ("planning", "planning-paper")
+"""Strategies whose tables show replans."""
+
+PAPER_COLUMN = {"planning-paper": "planning", "greedy": "greedy", "greedy-constrained": "greedy-constrained"}
+"""Our strategy -> the paper's column it replicates (the paper's planner is ``planning-paper``)."""
 
 
 def markdown_table(spec: CampaignSpec, groups: Sequence[Group], n_plots: int) -> str:
@@ -226,7 +252,7 @@ def markdown_table(spec: CampaignSpec, groups: Sequence[Group], n_plots: int) ->
         for gi, (g, hp) in enumerate(zip(groups, has_paper)):
             m = means[gi][li]
             for c in _columns(g):
-                pv = paper_value(model, g.strategy, lev, c) if hp else None
+                pv = paper_value(model, PAPER_COLUMN[g.strategy], lev, c) if hp else None
                 row.append(_cell(None if m is None else m[c], pv, DIGITS[c], hp))
             if show_n[gi]:
                 row.append(str(int(m["n"])) if m else "0")
@@ -246,9 +272,9 @@ def markdown_table(spec: CampaignSpec, groups: Sequence[Group], n_plots: int) ->
 
 def _has_paper(spec: CampaignSpec, model: str, g: Group) -> bool:
     """Whether the paper has a column for this group (planning: the paper's threshold, or the only one)."""
-    if model not in ("M1", "M2") or g.strategy not in ("planning", "greedy", "greedy-constrained"):
+    if model not in ("M1", "M2") or g.strategy not in PAPER_COLUMN:
         return False
-    if g.strategy == "planning" and len(spec.thresholds) > 1:
+    if g.strategy == "planning-paper" and len(spec.thresholds) > 1:
         return g.records[0]["run"]["threshold"] == PAPER_THRESHOLD
     return True
 
@@ -257,6 +283,7 @@ def write_tables(spec: CampaignSpec, groups: Sequence[Group], out: Path, n_plots
                  header: str = "") -> list[Path]:
     """Write ``table_<MODEL>.md`` per model (one section per cost model)."""
     paths = []
+    groups = top_groups(groups)
     for model in dict.fromkeys(g.model for g in groups):
         number = {"M1": "Table 1", "M2": "Table 2"}.get(model)
         ref = f" against the paper's {number} (in parentheses)" if number else ""
@@ -341,11 +368,39 @@ def write_csv(path: Path, columns: Sequence[str], rows: Sequence[dict[str, Any]]
 # ---------------------------------------------------------------------------------------------- figure
 
 
+def curve_band(group: Group, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Mean and standard error over runs of the (eps_A/N, CES) curves: ``eps, eps_se, ces, ces_se``."""
+    curves = [run_curve(r["result"], grid) for r in group.records]
+    e = np.array([c[0] for c in curves])
+    c = np.array([c[1] for c in curves])
+    n = len(curves)
+    se = (lambda a: a.std(axis=0, ddof=1) / math.sqrt(n)) if n > 1 else (lambda a: np.zeros(a.shape[1]))
+    return e.mean(axis=0), se(e), c.mean(axis=0), se(c)
+
+
+def ended_early(group: Group) -> tuple[float, float, float] | None:
+    """``(mean end energy, mean final CES, mean final eps_A/N)`` if missions ended with budget left.
+
+    "Budget left" means more than one hover-cost observation plus 5 % of the budget unspent on average
+    (a mission always keeps what one more observation and the way home would cost).
+    """
+    if not math.isfinite(group.budget_m):
+        return None
+    res = [r["result"] for r in group.records]
+    end = float(np.mean([x["distance_m"] for x in res]))
+    if end >= group.budget_m * 0.95 - 20.0:
+        return None
+    return end, float(np.mean([x["ces"] for x in res])), float(np.mean([x["eps_per_plot"] for x in res]))
+
+
 def write_figures(spec: CampaignSpec, groups: Sequence[Group], out: Path, step_m: float = 25.0
                   ) -> list[Path]:
-    """Write ``quality_vs_distance_<MODEL>.png``: CES and eps_A/N against distance (the paper's Fig. 4).
+    """Write ``quality_vs_distance_<MODEL>.png``: CES and eps_A/N against energy (the paper's Fig. 4).
 
-    One row of two panels per cost model, one line per strategy, the budget shaded.
+    One row of two panels per cost model. Lines: the mean curve of each strategy's runs at the largest
+    budget (or with no limit), with a band of one standard error; points with error bars: the final
+    map of the runs flown at each smaller budget (each budget its own missions); a triangle where a
+    strategy's missions ended with budget left; the area beyond the largest budget shaded.
     """
     import matplotlib
 
@@ -353,34 +408,115 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], out: Path, step_m
     import matplotlib.pyplot as plt
 
     paths = []
+    tops = top_groups(groups)
     for model in dict.fromkeys(g.model for g in groups):
         costs = [c for c in spec.cost_models if any(g.model == model and g.cost_model == c for g in groups)]
         fig, axes = plt.subplots(len(costs), 2, figsize=(11, 3.8 * len(costs)), squeeze=False)
         for row, cost in enumerate(costs):
-            gs = [g for g in groups if g.model == model and g.cost_model == cost]
+            gs = [g for g in tops if g.model == model and g.cost_model == cost]
             grid = distance_grid(gs, spec.budget_m, step_m)
+            colours = {}
             for g in gs:
-                eps, ces = mean_curve(g, grid)
+                eps, eps_se, ces, ces_se = curve_band(g, grid)
                 style = STYLES.get(g.strategy, "-")
                 name = f"{display_label(spec, g.label)} ({len(g.records)})"
-                axes[row, 0].plot(grid, ces, linestyle=style, label=name)
-                axes[row, 1].plot(grid, eps, linestyle=style, label=name)
+                for ax, mean, se in ((axes[row, 0], ces, ces_se), (axes[row, 1], eps, eps_se)):
+                    (line,) = ax.plot(grid, mean, linestyle=style, label=name)
+                    ax.fill_between(grid, mean - se, mean + se, color=line.get_color(), alpha=0.18, lw=0)
+                    colours[g.label] = line.get_color()
+            for g in groups:
+                if g.model != model or g.cost_model != cost or g.label not in colours:
+                    continue
+                res = [r["result"] for r in g.records]
+                if g not in gs and math.isfinite(g.budget_m):
+                    for ax, key in ((axes[row, 0], "ces"), (axes[row, 1], "eps_per_plot")):
+                        vals = np.array([x[key] for x in res])
+                        se = vals.std(ddof=1) / math.sqrt(len(vals)) if len(vals) > 1 else 0.0
+                        ax.errorbar([g.budget_m], [vals.mean()], yerr=[se], fmt="o", ms=3.5, capsize=2,
+                                    color=colours[g.label])
+                early = ended_early(g)
+                if early is not None:
+                    axes[row, 0].plot([early[0]], [early[1]], marker="v", ms=7, color=colours[g.label],
+                                      linestyle="none")
+                    axes[row, 1].plot([early[0]], [early[2]], marker="v", ms=7, color=colours[g.label],
+                                      linestyle="none")
             for ax, what in zip(axes[row], ("CES (share of plots correct)", "eps_A/N (mean class error)")):
-                if math.isfinite(spec.budget_m):
-                    ax.axvspan(0, spec.budget_m, color="0.88", zorder=0,
-                               label=f"budget {spec.budget_m:.0f} m")
-                ax.set_xlabel("distance flown (m)")
+                if math.isfinite(spec.budget_m) and grid[-1] > spec.budget_m:
+                    ax.axvspan(spec.budget_m, grid[-1], color="0.88", zorder=0, label="beyond the budget")
+                ax.set_xlabel("energy spent, flight + observations (m)")
                 ax.set_ylabel(what)
                 ax.set_title(f"{model}, cost model '{cost}'")
                 ax.set_xlim(0, grid[-1])
                 ax.grid(alpha=0.3)
-            axes[row, 0].legend(fontsize=8, loc="lower right")
+            for marker, what in (("v", "ended with budget left"), ("o", "own runs at a budget")):
+                axes[row, 0].plot([], [], marker=marker, linestyle="none", color="0.3", label=what)
+            axes[row, 0].legend(fontsize=7, loc="lower right")
         fig.tight_layout()
         path = out / f"quality_vs_distance_{model}.png"
         fig.savefig(path, dpi=110)
         plt.close(fig)
         paths.append(path)
     return paths
+
+
+# ---------------------------------------------------------------------------------------- paired
+
+
+BASE_STRATEGY = "planning"
+"""The strategy the paired comparisons are about (planning minus each baseline)."""
+
+
+def paired(a: Group, b: Group, key: str = "ces") -> dict[str, float]:
+    """Paired difference ``a - b`` of a final metric over the fields both flew.
+
+    Returns
+    -------
+    dict
+        ``mean``, ``se`` (standard error of the mean difference, ``ddof=1``), ``wins`` (fields where
+        ``a`` is strictly better; for ``eps_per_plot`` better is lower), ``n`` (fields paired).
+    """
+    va = {r["run"]["field_index"]: float(r["result"][key]) for r in a.records}
+    vb = {r["run"]["field_index"]: float(r["result"][key]) for r in b.records}
+    common = sorted(set(va) & set(vb))
+    d = np.array([va[i] - vb[i] for i in common])
+    if len(d) == 0:
+        return {"mean": math.nan, "se": math.nan, "wins": 0, "n": 0}
+    se = float(d.std(ddof=1) / math.sqrt(len(d))) if len(d) > 1 else math.nan
+    wins = int((d < 0).sum()) if key == "eps_per_plot" else int((d > 0).sum())
+    return {"mean": float(d.mean()), "se": se, "wins": wins, "n": len(d)}
+
+
+def paired_rows(spec: CampaignSpec, groups: Sequence[Group]) -> list[dict[str, Any]]:
+    """Per model x cost model x budget: planning minus every other strategy at that budget (CES)."""
+    rows = []
+    for g in groups:
+        if g.strategy != BASE_STRATEGY:
+            continue
+        for h in groups:
+            if (h.model, h.cost_model, h.budget_m) != (g.model, g.cost_model, g.budget_m) or h is g:
+                continue
+            p = paired(g, h)
+            rows.append({"model": g.model, "cost_model": g.cost_model, "budget_m": g.budget_m,
+                         "versus": display_label(spec, h.label), "ces_diff": p["mean"], "se": p["se"],
+                         "wins": p["wins"], "fields": p["n"],
+                         "ces": float(np.mean([r["result"]["ces"] for r in g.records])),
+                         "ces_versus": float(np.mean([r["result"]["ces"] for r in h.records]))})
+    return rows
+
+
+def paired_text(rows: Sequence[dict[str, Any]]) -> str:
+    """The paired comparisons as a markdown table."""
+    if not rows:
+        return ""
+    lines = ["| model | cost model | budget (m) | planning minus | CES planning | CES other | "
+             "difference +- SE | wins/fields |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        flag = " **" if r["se"] == r["se"] and r["ces_diff"] > 2 * r["se"] else ""
+        lines.append(f"| {r['model']} | {r['cost_model']} | {r['budget_m']:.0f} | {r['versus']} | "
+                     f"{r['ces']:.3f} | {r['ces_versus']:.3f} | {flag.strip()}{r['ces_diff']:+.3f} +- "
+                     f"{r['se']:.3f}{flag.strip()} | {r['wins']}/{r['fields']} |")
+    return "\n".join(lines) + "\n\nPaired over the same fields (field i = the same Gibbs map for every " \
+        "strategy); SE = standard error of the mean difference; bold: more than 2 SE above zero.\n"
 
 
 # --------------------------------------------------------------------------------------------- summary
@@ -396,12 +532,13 @@ def summary(spec: CampaignSpec, groups: Sequence[Group], n_plots: int, step_m: f
             if not gs:
                 continue
             grid = distance_grid(gs, spec.budget_m, step_m)
-            horizon = spec.budget_m if math.isfinite(spec.budget_m) else float(grid[-1])
             for g in gs:
+                horizon = g.budget_m if math.isfinite(g.budget_m) else spec.budget_m
                 eps, ces = mean_curve(g, grid)
                 f = final_means(g, n_plots)
                 out.append({
-                    "model": model, "cost_model": cost, "strategy": display_label(spec, g.label),
+                    "model": model, "cost_model": cost, "budget_m": g.budget_m,
+                    "strategy": display_label(spec, g.label),
                     "threshold": g.records[0]["run"]["threshold"], "runs": len(g.records),
                     "horizon_m": horizon,
                     "ces_at_budget": at_distance(grid, ces, horizon),
@@ -415,16 +552,16 @@ def summary(spec: CampaignSpec, groups: Sequence[Group], n_plots: int, step_m: f
 
 
 def summary_text(rows: Sequence[dict[str, Any]], wall_s: float | None = None,
-                 flown: int | None = None) -> str:
-    """The printed summary: one block per model and cost model."""
+                 flown: int | None = None, pairs: Sequence[dict[str, Any]] = ()) -> str:
+    """The printed summary: one block per model, cost model and budget, then the paired differences."""
     lines: list[str] = []
     heads = ("strategy", "runs", "CES@B", "eps@B", "AUC CES", "AUC eps", "end %", "end dist", "replans",
              "mission s")
-    blocks: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    blocks: dict[tuple[str, str, float], list[dict[str, Any]]] = {}
     for r in rows:
-        blocks.setdefault((r["model"], r["cost_model"]), []).append(r)
-    for (model, cost), rs in blocks.items():
-        lines.append(f"{model}, cost model '{cost}' (B = {rs[0]['horizon_m']:.0f} m; AUC = mean over 0-B)")
+        blocks.setdefault((r["model"], r["cost_model"], r["horizon_m"]), []).append(r)
+    for (model, cost, horizon), rs in blocks.items():
+        lines.append(f"{model}, cost model '{cost}' (B = {horizon:.0f} m; AUC = mean over 0-B)")
         table = [heads]
         for r in rs:
             table.append((r["strategy"], str(r["runs"]), f"{r['ces_at_budget']:.3f}",
@@ -435,6 +572,13 @@ def summary_text(rows: Sequence[dict[str, Any]], wall_s: float | None = None,
         for row in table:
             lines.append("  " + "  ".join(c.ljust(w) if i == 0 else c.rjust(w)
                                           for i, (c, w) in enumerate(zip(row, widths))))
+        lines.append("")
+    if pairs:
+        lines.append("planning minus each strategy, final CES, paired over fields (mean +- SE, wins/fields):")
+        for p in pairs:
+            mark = "  > 2 SE" if p["se"] == p["se"] and p["ces_diff"] > 2 * p["se"] else ""
+            lines.append(f"  {p['model']} {p['cost_model']:5s} {p['budget_m']:6.0f} m  - {p['versus']:22s} "
+                         f"{p['ces_diff']:+.4f} +- {p['se']:.4f}  {p['wins']}/{p['fields']}{mark}")
         lines.append("")
     if wall_s is not None:
         lines.append(f"campaign wall time {wall_s:.1f} s" + (f" ({flown} runs flown now)" if flown is not None
@@ -493,12 +637,18 @@ def write_report(spec: CampaignSpec, records: Sequence[Record], out: str | Path,
     if figures:
         files += write_figures(spec, groups, out)
     rows = summary(spec, groups, n_plots)
-    text = summary_text(rows, wall_s, flown)
-    body = {"summary": rows, "wall_s": wall_s, "flown": flown, "command": command, "commit": commit}
+    pairs = paired_rows(spec, groups)
+    text = summary_text(rows, wall_s, flown, pairs)
+    if pairs:
+        (out / "paired.md").write_text(f"# Planning against each strategy at equal budget\n\n{header}\n"
+                                       + paired_text(pairs))
+        files.append(out / "paired.md")
+    body = {"summary": rows, "paired": pairs, "wall_s": wall_s, "flown": flown, "command": command,
+            "commit": commit}
     (out / "summary.json").write_text(json.dumps(body, indent=1, default=_nan_none) + "\n")
     (out / "summary.txt").write_text(text)
     files += [out / "summary.json", out / "summary.txt"]
-    return {"summary": rows, "text": text, "files": files}
+    return {"summary": rows, "paired": pairs, "text": text, "files": files}
 
 
 def _nan_none(x: Any) -> Any:

@@ -18,25 +18,30 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "DIR/table_<MODEL>.md beside the paper's Tables 1-2, DIR/quality_vs_distance_<MODEL>.png "
                     "(Fig. 4), runs.csv/checkpoints.csv, and print a summary. Re-running with the same "
                     "arguments resumes: finished runs are skipped.")
-    p.add_argument("--models", nargs="+", default=["M1", "M2"], metavar="MODEL",
-                   help="M1, M2 or model files (default: M1 M2)")
-    p.add_argument("--fields", type=int, default=150, help="fields per model (default 150)")
+    p.add_argument("--models", nargs="+", default=["M1", "M2", "M3"], metavar="MODEL",
+                   help="M1, M2, M3 or model files (default: M1 M2 M3)")
+    p.add_argument("--fields", type=int, default=20, help="fields per model and budget (default 20)")
     p.add_argument("--seed", type=int, default=0, help="base seed: field i uses seed S+i (default 0)")
-    p.add_argument("--strategies", nargs="+", metavar="NAME",
-                   default=["planning", "greedy", "greedy-constrained", "static", "random"],
-                   help="planning greedy greedy-constrained static random (default: all)")
+    p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
+                   help="planning planning-paper greedy greedy-constrained static random (default: all; "
+                        "with --protocol paper: planning-paper greedy greedy-constrained static random)")
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
-    p.add_argument("--cost-model", nargs="+", default=["paper"], dest="cost_models", metavar="MODEL",
-                   help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m)")
-    p.add_argument("--budget", type=float, default=4500.0, help="distance budget in m (default 4500)")
+    p.add_argument("--cost-model", nargs="+", default=["paper", "hover"], dest="cost_models", metavar="MODEL",
+                   help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m) (default both)")
+    p.add_argument("--budgets", nargs="+", type=float, default=None, metavar="M",
+                   help="energy budgets in m, each strategy flown once per budget (default 1000 2000 "
+                        "3000 4500; with --protocol paper: 4500)")
+    p.add_argument("--budget", type=float, default=None, help="one budget (same as --budgets M)")
     p.add_argument("--thresholds", nargs="+", type=float, default=[0.6], metavar="X",
                    help="replanning thresholds to sweep (default 0.6)")
-    p.add_argument("--protocol", default="paper",
-                   help="paper: greedy baselines unlimited and stopped at --stop-at, others to the budget; "
-                        "equal-budget: every strategy flies to the budget (default paper)")
+    p.add_argument("--protocol", default="equal-budget",
+                   help="equal-budget: every strategy flies each budget whole, paired differences "
+                        "reported (default); paper: the paper's Tables 1-2 (greedy baselines unlimited "
+                        "and stopped at --stop-at, the coverage rule on)")
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
-                   help="end missions at this share of plots observed; 'none' to disable (default 0.5)")
+                   help="--protocol paper: end missions at this share of plots observed; 'none' to "
+                        "disable (default 0.5; ignored at equal budget)")
     p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
     p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
     p.add_argument("--use-budget", action="store_true",
@@ -59,7 +64,7 @@ def command_line(spec: object, out: str) -> str:
     assert isinstance(spec, CampaignSpec)
     parts = ["uavmap", "benchmark", "--models", *spec.models, "--fields", str(spec.fields),
              "--seed", str(spec.seed), "--strategies", *spec.strategies, "--planner", spec.planner,
-             "--cost-model", *spec.cost_models, "--budget", f"{spec.budget_m:g}",
+             "--cost-model", *spec.cost_models, "--budgets", *(f"{b:g}" for b in spec.budgets),
              "--thresholds", *(f"{t:g}" for t in spec.thresholds), "--protocol", spec.protocol,
              "--stop-at", "none" if spec.stop_at is None else f"{spec.stop_at:g}"]
     if spec.movement != "direct":
@@ -87,10 +92,15 @@ def _run(args: argparse.Namespace) -> int:
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
     from uavmap.campaign.tables import write_report
 
+    paper = args.protocol == "paper"
+    strategies = args.strategies or (["planning-paper", "greedy", "greedy-constrained", "static", "random"]
+                                     if paper else list(CampaignSpec().strategies))
+    budgets = args.budgets or ([args.budget] if args.budget is not None else None) or \
+        ([4500.0] if paper else list(CampaignSpec().budgets))
     spec = CampaignSpec(
-        models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(args.strategies),
+        models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(strategies),
         planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
-        budget_m=float(args.budget),
+        budgets=tuple(float(b) for b in budgets),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget,
     )

@@ -17,11 +17,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Fly a mission. With no arguments: the paper's M1 field, seed 0, "
                                    "planning strategy with our SIW engine, kinematic sim, 4500 m.")
     p.add_argument("model", nargs="?", default=None,
-                   help="preset (M1, M2), model TOML or .uai file (default M1)")
+                   help="preset (M1, M2, M3), model TOML or .uai file (default M1)")
     p.add_argument("--field", help="field TOML to put a preset model on")
     p.add_argument("--seed", type=int, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help="planning | greedy | greedy-constrained | static | random")
+                   help="planning | planning-paper | greedy | greedy-constrained | static | random")
     p.add_argument("--planner", default=None, help="engine for the planning strategy (default siw)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
     p.add_argument("--budget", type=float, default=None, help="energy budget, metres (default 4500; inf)")
@@ -31,7 +31,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--threshold", type=float, default=None, help="replanning threshold per goal (0.6)")
     p.add_argument("--radius", type=float, default=None, help="expected-gain radius, metres (12)")
     p.add_argument("--stop-at", type=float, default=None, help="end once this share of plots is observed")
-    p.add_argument("--use-budget", action="store_true", help="keep sampling past coverage")
+    cover = p.add_mutually_exclusive_group()
+    cover.add_argument("--use-budget", action="store_true",
+                       help="keep sampling past coverage while budget lasts (the default)")
+    cover.add_argument("--coverage-stop", action="store_true",
+                       help="the paper's rule: end once every plot is observed or next to an observed one")
     p.add_argument("--timeout", type=float, default=None, help="planner time limit per episode, s")
     p.add_argument("--out", help="write summary.json, figures, GeoJSON and journal.jsonl here")
     p.add_argument("--journal", help="journal file (default OUT/journal.jsonl)")
@@ -61,8 +65,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)
-    if args.use_budget:
-        cfg.use_budget = True
+    if args.coverage_stop:
+        cfg.use_budget = False
     if args.n is not None and args.n <= 0:
         raise InputError(f"n must be a positive number of goals, got {args.n}", field="--n")
     return cfg

@@ -49,7 +49,9 @@ class MissionConfig:
     stop_at : float, optional
         End once this share of the plots has been observed.
     use_budget : bool
-        Keep sampling past coverage while the budget lasts.
+        Keep sampling past coverage while the budget lasts (default). ``False`` is the paper's
+        rule (``--coverage-stop``): strategies that declare it end once every plot is observed or
+        next to an observed one, with budget left.
     planner_timeout_s : float
         Time limit of one planner call.
     """
@@ -67,7 +69,7 @@ class MissionConfig:
     threshold: float = 0.6
     radius_m: float = 12.0
     stop_at: float | None = None
-    use_budget: bool = False
+    use_budget: bool = True
     planner_timeout_s: float = 10.0
 
     def validate(self) -> None:

@@ -32,7 +32,6 @@ import numpy as np
 
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.movement import plot_xy
 from uavmap.pddl.episode import EpisodeState
 from uavmap.planning.result import Step
 
@@ -89,6 +88,8 @@ class Strategy(ABC):
     rule; ``use_budget`` lifts it)."""
     uses_planner: ClassVar[bool] = False
     """Whether the mission's ``planner`` setting means anything to this strategy."""
+    uses_threshold: ClassVar[bool] = False
+    """Whether the replanning threshold means anything to this strategy (the campaign sweeps it)."""
 
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
@@ -127,8 +128,11 @@ class GreedyStrategy(Strategy):
     """Exclude plots next to visited ones (the paper's greedy-constrained)."""
 
     def next_episode(self, m: MissionState) -> Episode | None:
-        excluded = m.covered if self.constrained and not m.past_coverage else m.observed_set
         gains = m.gains()
+        if self.constrained and not m.past_coverage and m.config.use_budget and m.covered.issuperset(
+                i for i in range(m.field.n_plots) if np.isfinite(gains[i])):
+            m.past_coverage = True  # all covered, budget left: the neighbour rule is lifted
+        excluded = m.covered if self.constrained and not m.past_coverage else m.observed_set
         cand = np.array([i for i in np.argsort(-gains, kind="stable") if i not in excluded
                          and np.isfinite(gains[i])], dtype=np.int64)
         if len(cand) == 0:
@@ -164,10 +168,12 @@ class RandomStrategy(Strategy):
 
 
 class StaticStrategy(Strategy):
-    """A regular sampling lattice, chosen once, flown as a boustrophedon (a good non-adaptive design).
+    """The best regular design for the budget, chosen before take-off and flown whole (no adaptation).
 
-    Among rectangular and staggered lattices of steps 1-8 plots, the one with the most points whose
-    tour (plus observations and the way home) fits the budget, capped at ``stop_at`` of the plots.
+    :func:`uavmap.design.best_design`: among plain, staggered and checkerboard lattices (fractional
+    steps, several offsets), those whose whole boustrophedon tour, observations and way home fit the
+    budget (and hold at most ``stop_at`` of the plots: a design is never cut short), the one whose
+    map is best in expectation over :data:`STATIC_PRIOR_MAPS` maps drawn from the prior.
     """
 
     name = "static"
@@ -181,54 +187,22 @@ class StaticStrategy(Strategy):
             self.done = True
 
     def next_episode(self, m: MissionState) -> Episode | None:
+        from uavmap.design import cached_best_design
+
         if self.done:
             return None
         self.done = True
-        cap = m.field.n_plots if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
-        best: tuple[int, float, list[int]] | None = None
-        for tour in lattice_tours(m.field):
-            tour = [p for p in tour if p not in m.observed_set][:cap]
-            if not tour:
-                continue
-            cost = tour_cost(m, tour)
-            if cost <= m.budget_left_m + 1e-6 and (best is None or (len(tour), -cost) > (best[0], -best[1])):
-                best = (len(tour), cost, tour)
-        if best is None:
+        cap = None if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
+        d = m.timed("planning", cached_best_design, m.field, m.budget_left_m, m.obs_cost_m,
+                    m.config.movement, m.position_xy, m.home_xy, m.observed_set, cap, m.belief.mrf,
+                    STATIC_PRIOR_MAPS)
+        if d is None:
             return None
-        tour = best[2]
-        mpm = m.belief.mpm()
-        steps = [s for p in tour for s in (Step("goto", p), Step("observe", p))]
-        return Episode(steps, tour, {p: int(mpm[p]) for p in tour}, None, self.name,
-                       {"lattice_points": len(tour), "tour_m": round(best[1], 1)})
+        return lattice_episode(m, list(d.plots), self.name, d.describe())
 
 
-def lattice_tours(field: Field) -> list[list[int]]:
-    """Boustrophedon orders of every lattice (steps 1..8, offsets centred, plain and staggered)."""
-    tours = []
-    for sx in range(1, 9):
-        for sy in range(1, 9):
-            for stagger in (False, True):
-                if stagger and sx < 2:
-                    continue
-                rows = list(range((field.height - 1) % sy // 2, field.height, sy))
-                tour: list[int] = []
-                for n, r in enumerate(rows):
-                    shift = (sx // 2) if stagger and n % 2 else 0
-                    c0 = ((field.width - 1) % sx) // 2 + shift
-                    cols = list(range(c0 % sx, field.width, sx))
-                    for c in (cols if n % 2 == 0 else cols[::-1]):
-                        p = field.index(c, r)
-                        if p is not None:
-                            tour.append(p)
-                if tour:
-                    tours.append(tour)
-    return tours
-
-
-def tour_cost(m: MissionState, tour: list[int]) -> float:
-    """Energy of flying ``tour`` from the current position, observing each plot, then home."""
-    pts = [m.position_xy] + [plot_xy(m.field, p) for p in tour] + [m.home_xy]
-    return m.move.tour_cost(pts) + m.obs_cost_m * len(tour)
+STATIC_PRIOR_MAPS = 12
+"""Prior maps the static strategy scores its candidate designs on (0: the design with most plots)."""
 
 
 def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
@@ -280,10 +254,11 @@ class PlanningStrategy(Strategy):
         exceeds ``threshold * n_goals``: our reading of the paper's "0.6 N" (see README).
     """
 
-    name = "planning"
+    name = "planning-paper"
     counts_replans = True
     coverage_rule = True
     uses_planner = True
+    uses_threshold = True
 
     def __init__(self, planner: Any, n_goals: int, threshold: float) -> None:
         self.planner = planner
@@ -359,8 +334,144 @@ class PlanningStrategy(Strategy):
         return greedy
 
 
+TOUR_HORIZON = 5
+"""Goals the budget-aware planning strategy flies from each tour before planning again."""
+
+TOUR_VALUE = "uncertainty"
+"""Default value of a plot for the budget-aware tour."""
+
+TOUR_VALUES = ("uncertainty", "spread", "mean", "gain")
+
+
+class BudgetTourStrategy(Strategy):
+    """Budget-aware planning: plan a tour for the whole budget left, fly its first goals, plan again.
+
+    Each episode :func:`uavmap.goal_choice.plan_tour` chooses and orders observations for everything
+    left (value per metre of detour, goals spread by hallucinated observations, the way home
+    reserved); the first ``horizon`` are flown, then the tour is planned again from the new belief: a
+    receding horizon over the whole budget. See :mod:`uavmap.goal_choice`.
+
+    Parameters
+    ----------
+    horizon : int
+        Goals flown from each plan before planning again.
+    value : {"uncertainty", "spread", "mean", "gain"}
+        Value of observing a plot: the uncertainty it removes around it (``spread``: also discounted
+        near chosen goals), the expected gain (the clampings of Eq. 4 weighted by the plot's
+        marginal) or Eq. 4 itself; the last two are spread by the discount kernel.
+    travel_weight : float
+        Weight of the detour against the observation cost in the value-per-metre ratio.
+    seed_share : float
+        Share of the budget first flown as the best static design (a coarse lattice), 0 for none.
+    """
+
+    name = "planning"
+    counts_replans = True
+    coverage_rule = True
+
+    def __init__(self, horizon: int = TOUR_HORIZON, value: str = TOUR_VALUE, travel_weight: float = 1.0,
+                 seed_share: float = 0.0) -> None:
+        if value not in TOUR_VALUES:
+            raise InputError(f"unknown tour value {value!r} (known: {', '.join(TOUR_VALUES)})", field="value")
+        self.horizon = max(1, int(horizon))
+        self.value = value
+        self.travel_weight = float(travel_weight)
+        self.seed_share = float(seed_share)
+        self.seeded = False
+        self._kernel: Any = None
+        self._tracker: Any = None
+
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:
+        """A mission that already flew an episode has flown its seed design."""
+        if any(e["event"] == "episode" for e in events):
+            self.seeded = True
+
+    def kernels(self, m: MissionState) -> tuple[Any, Any]:
+        """The influence and discount kernels of the mission's model (those the value needs), built once."""
+        if self._kernel is None:
+            from uavmap.goal_choice import discount_kernel, influence_kernel
+
+            mrf = m.belief.mrf
+            spread = self.value in ("uncertainty", "spread")
+            infl = m.timed("gains", influence_kernel, mrf).matrix() if spread else None
+            disc = m.timed("gains", discount_kernel, mrf).matrix() if self.value != "uncertainty" else None
+            self._kernel = (infl, disc)
+        return self._kernel
+
+    def values(self, m: MissionState) -> Any:
+        """What observing each plot is worth now (a value model for ``uncertainty``)."""
+        from uavmap.goal_choice import Uncertainty
+
+        infl, disc = self.kernels(m)
+        if self.value in ("uncertainty", "spread"):
+            u = 1.0 - m.belief.marginals.max(axis=1)
+            u[sorted(m.observed_set)] = 0.0
+            return Uncertainty(u, infl, disc)
+        if self.value == "gain":
+            return m.gains()
+        if self._tracker is None:
+            from uavmap.gains import GainTracker
+
+            self._tracker = m.timed("gains", GainTracker, m.belief, m.config.radius_m, kind="mean")
+        else:
+            m.timed("gains", self._tracker.update)
+        # a plot's own observation always fixes its class (1 - max marginal >= 0); LBP can make the
+        # neighbours' expected change negative, an approximation error (exactly, it is >= 0)
+        return np.maximum(self._tracker.gains, 1.0 - m.belief.marginals.max(axis=1))
+
+    def next_episode(self, m: MissionState) -> Episode | None:
+        from uavmap.goal_choice import plan_tour
+
+        if not self.seeded:
+            self.seeded = True
+            if self.seed_share > 0:
+                return self.seed(m)
+        whole = self.whole_field(m)
+        if whole is not None:
+            return whole
+        values = self.values(m)
+        tour = m.timed("planning", plan_tour, m.field, values, self.kernels(m)[1], m.position_xy, m.home_xy,
+                       m.budget_left_m, m.obs_cost_m, m.config.movement, m.observed_set,
+                       travel_weight=self.travel_weight)
+        if not tour.plots:
+            return None
+        goals = tour.plots[: self.horizon]
+        return lattice_episode(m, goals, self.name, {"tour_goals": len(tour.plots),
+                                                     "tour_m": round(tour.cost_m, 1)})
+
+    @staticmethod
+    def whole_field(m: MissionState) -> Episode | None:
+        """A sweep of every plot left when one fits the budget: nothing adaptive can do better."""
+        from uavmap.design import sweep_left
+
+        d = m.timed("planning", sweep_left, m.field, m.budget_left_m, m.obs_cost_m, m.config.movement,
+                    m.position_xy, m.home_xy, m.observed_set)
+        if d is None:
+            return None
+        return lattice_episode(m, list(d.plots), "sweep", {"sweep": d.describe()})
+
+    def seed(self, m: MissionState) -> Episode | None:
+        """The first episode: the best static design for ``seed_share`` of the budget."""
+        from uavmap.design import best_design
+
+        d = m.timed("planning", best_design, m.field, self.seed_share * m.budget_left_m, m.obs_cost_m,
+                    m.config.movement, m.position_xy, m.home_xy, m.observed_set)
+        if d is None:
+            return None
+        return lattice_episode(m, list(d.plots), self.name, {"seed": d.describe()})
+
+
+def lattice_episode(m: MissionState, plots: list[int], source: str, info: dict[str, Any]) -> Episode:
+    """An episode that visits and observes ``plots`` in order (expected classes: the MPM now)."""
+    mpm = m.belief.mpm()
+    steps = [s for p in plots for s in (Step("goto", p), Step("observe", p))]
+    return Episode(steps, list(plots), {p: int(mpm[p]) for p in plots}, None, source, info)
+
+
+
 STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
-    PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy, StaticStrategy, RandomStrategy)}
+    BudgetTourStrategy, PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy, StaticStrategy,
+    RandomStrategy)}
 """Every strategy, by name: the one list (``--strategy``, the campaign, the tests read it)."""
 
 
