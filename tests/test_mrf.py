@@ -96,3 +96,18 @@ def test_pgmpy_round_trip_equals_toml(tmp_path):
     ve = VariableElimination(net).query(["x4"], show_progress=False)
     exact = ve.values / ve.values.sum()
     assert np.allclose(exact, Belief(toml_model, tol=1e-10).marginals[4], atol=0.05)
+
+
+def test_m3_gibbs_maps_have_the_stated_class_shares() -> None:
+    from uavmap.mrf import M3_CLASS0_SHARE, m1, m3
+    from uavmap.sampling import neighbour_agreement, sample_maps
+
+    mrf = m3()
+    maps = sample_maps(mrf, 60, seed=11)
+    share0 = (maps == 0).mean(axis=1)
+    lo, hi = M3_CLASS0_SHARE
+    assert lo <= share0.mean() <= hi  # class 0 (weed-free) on about 65 % of the plots
+    shares = np.bincount(maps.ravel(), minlength=4) / maps.size
+    assert shares[1] > shares[2] > shares[3]  # weedier classes rarer: patches with dense cores
+    base = m1()
+    assert neighbour_agreement(maps, mrf) > neighbour_agreement(sample_maps(base, 60, seed=11), base) + 0.15

@@ -35,6 +35,8 @@ from uavmap.errors import InputError
 
 PAPER = Path("/work/shared/paper/albore2015-online-replanning-uav-crop-mapping.txt")
 ALL = ["planning", "greedy", "greedy-constrained", "static", "random"]
+PAPER_PROTOCOL = dict(protocol="paper", cost_models=("paper",), budgets=(4500.0,))
+"""The paper's replication campaign: its protocol, cost model and budget."""
 
 
 def _env() -> dict[str, str]:
@@ -56,24 +58,35 @@ def _lines(path: Path) -> list[str]:
 
 
 def test_plan_seeds_protocol_and_sweep():
-    spec = CampaignSpec(models=("M1", "M2"), fields=3, seed=10, strategies=("planning", "greedy", "static"),
-                        thresholds=(0.3, 0.6))
+    spec = CampaignSpec(models=("M1", "M2"), fields=3, seed=10,
+                        strategies=("planning-paper", "greedy", "static"), thresholds=(0.3, 0.6),
+                        **PAPER_PROTOCOL)
     runs = spec.runs()
     assert len(runs) == 2 * 3 * (2 + 1 + 1)
-    assert [r.seed for r in runs if r.key.startswith("M2/paper/greedy/")] == [10, 11, 12]
+    assert [r.seed for r in runs if r.key.startswith("M2/paper/inf/greedy/")] == [10, 11, 12]
     by = {r.key: r for r in runs}
-    assert by["M1/paper/greedy/0000"].budget_m == math.inf and by["M1/paper/greedy/0000"].stop_at == 0.5
-    assert by["M1/paper/planning@0.3/0001"].budget_m == 4500.0
-    assert by["M1/paper/static/0002"].threshold is None
-    assert spec.labels() == ["planning@0.3", "planning@0.6", "greedy", "static"]
-    equal = CampaignSpec(models=("M1",), fields=1, strategies=("greedy",), protocol="equal-budget")
-    assert equal.runs()[0].budget_m == 4500.0
+    assert by["M1/paper/inf/greedy/0000"].budget_m == math.inf and by["M1/paper/inf/greedy/0000"].stop_at == 0.5
+    assert by["M1/paper/4500/planning-paper@0.3/0001"].budget_m == 4500.0
+    assert by["M1/paper/4500/static/0002"].threshold is None
+    assert spec.labels() == ["planning-paper@0.3", "planning-paper@0.6", "greedy", "static"]
+
+
+def test_equal_budget_flies_every_strategy_once_per_budget_whole():
+    spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning", "greedy", "static"))
+    runs = spec.runs()
+    assert spec.protocol == "equal-budget" and spec.cost_models == ("paper", "hover")
+    assert len(runs) == 2 * 4 * 3 * 2  # cost models x budgets x strategies x fields
+    assert {r.budget_m for r in runs} == {1000.0, 2000.0, 3000.0, 4500.0}
+    assert all(r.stop_at is None and r.mission_config().use_budget for r in runs)  # never cut short
+    assert {r.key for r in runs if r.field_index == 0 and r.budget_m == 2000.0 and r.cost_model == "hover"} == \
+        {"M1/hover/2000/planning/0000", "M1/hover/2000/greedy/0000", "M1/hover/2000/static/0000"}
 
 
 @pytest.mark.parametrize("kw, option", [
-    (dict(models=("M3",)), "--models"), (dict(strategies=("greedy", "astar")), "--strategies"),
+    (dict(models=("M9",)), "--models"), (dict(strategies=("greedy", "astar")), "--strategies"),
     (dict(fields=0), "--fields"), (dict(cost_models=("battery",)), "--cost-model"),
-    (dict(thresholds=(-1.0,)), "--thresholds"), (dict(budget_m=0.0), "--budget"),
+    (dict(thresholds=(-1.0,)), "--thresholds"), (dict(budgets=(0.0,)), "--budgets"),
+    (dict(budgets=(1000.0, 1000.0)), "--budgets"),
     (dict(protocol="mine"), "--protocol"), (dict(stop_at=1.5), "--stop-at"),
 ])
 def test_bad_specs_are_input_errors(kw, option):
@@ -105,7 +118,7 @@ def test_paper_tables_are_the_papers_text():
 
 
 def test_resume_flies_only_missing_runs_and_cuts_a_torn_line(tmp_path):
-    spec = CampaignSpec(models=("M1",), fields=4, strategies=("planning", "greedy"))
+    spec = CampaignSpec(models=("M1",), fields=4, strategies=("planning", "greedy"), **PAPER_PROTOCOL)
     first = run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None)
     assert (first.flown, first.skipped) == (8, 0)
     lines = _lines(tmp_path / "runs.jsonl")
@@ -118,7 +131,7 @@ def test_resume_flies_only_missing_runs_and_cuts_a_torn_line(tmp_path):
 
 
 def test_worker_count_does_not_change_results(tmp_path):
-    spec = CampaignSpec(models=("M1", "M2"), fields=3, strategies=("planning", "random"))
+    spec = CampaignSpec(models=("M1", "M2"), fields=3, strategies=("planning", "random"), **PAPER_PROTOCOL)
     one = run_campaign(spec, tmp_path / "a", workers=1, runner=fake_runner, progress=None)
     two = run_campaign(spec, tmp_path / "b", workers=2, runner=fake_runner, progress=None)
     assert [r["key"] for r in two.records] == [r.key for r in spec.runs()]
@@ -126,10 +139,10 @@ def test_worker_count_does_not_change_results(tmp_path):
 
 
 def test_other_arguments_are_refused_unless_forced(tmp_path):
-    spec = CampaignSpec(models=("M1",), fields=2, strategies=("greedy",))
+    spec = CampaignSpec(models=("M1",), fields=2, strategies=("greedy",), **PAPER_PROTOCOL)
     run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None)
     before = (tmp_path / "runs.jsonl").read_text()
-    bigger = CampaignSpec(models=("M1",), fields=3, strategies=("greedy",))
+    bigger = CampaignSpec(models=("M1",), fields=3, strategies=("greedy",), **PAPER_PROTOCOL)
     with pytest.raises(InputError, match="other arguments.*--force"):
         run_campaign(bigger, tmp_path, workers=1, runner=fake_runner, progress=None)
     assert (tmp_path / "runs.jsonl").read_text() == before
@@ -139,7 +152,7 @@ def test_other_arguments_are_refused_unless_forced(tmp_path):
 
 
 def test_failed_runs_are_reported_and_retried(tmp_path):
-    spec = CampaignSpec(models=("M1",), fields=2, strategies=("greedy", "static"))
+    spec = CampaignSpec(models=("M1",), fields=2, strategies=("greedy", "static"), **PAPER_PROTOCOL)
     out = run_campaign(spec, tmp_path, workers=1, runner=failing_runner, progress=None)
     assert out.failed == 2 and len(out.records) == 2 and "boom" in out.errors[0]
     again = run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None)
@@ -155,14 +168,34 @@ def test_progress_line_shows_done_rate_and_time_left():
 
 
 def test_report_from_fake_runs_matches_records(tmp_path):
-    spec = CampaignSpec(models=("M1",), fields=3, strategies=("planning", "greedy"), field=None)
+    spec = CampaignSpec(models=("M1",), fields=3, strategies=("planning-paper", "greedy"), field=None,
+                        **PAPER_PROTOCOL)
     out = run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None)
     rep = write_campaign_report(spec, out.records, tmp_path, figures=False)
     text = (tmp_path / "table_M1.md").read_text()
     g = [g for g in group_records(spec, out.records) if g.label == "greedy"][0]
     m = checkpoint_means(g, 10)
     assert "| 10% | " in text and f"{m['ces']:.2f} (0.45)" in text  # ours (paper's greedy M1 10%)
-    assert {r["strategy"] for r in rep["summary"]} == {"planning", "greedy"}
+    assert {r["strategy"] for r in rep["summary"]} == {"planning-paper", "greedy"}
+
+
+def test_paired_statistics_equal_a_direct_computation(tmp_path):
+    spec = CampaignSpec(models=("M1",), fields=5, strategies=("planning", "static", "greedy"),
+                        cost_models=("hover",), budgets=(1000.0, 2000.0))
+    out = run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=None)
+    rep = write_campaign_report(spec, out.records, tmp_path, figures=False)
+    ces = {r["key"]: r["result"]["ces"] for r in out.records}
+    assert len(rep["paired"]) == 2 * 2  # per budget: planning - static, planning - greedy
+    for row in rep["paired"]:
+        b, other = f"{row['budget_m']:g}", row["versus"]
+        d = np.array([ces[f"M1/hover/{b}/planning/{i:04d}"] - ces[f"M1/hover/{b}/{other}/{i:04d}"]
+                      for i in range(5)])
+        assert row["fields"] == 5 and row["wins"] == int((d > 0).sum())
+        assert row["ces_diff"] == pytest.approx(d.mean(), abs=1e-12)
+        assert row["se"] == pytest.approx(d.std(ddof=1) / np.sqrt(5), abs=1e-12)
+    text = (tmp_path / "paired.md").read_text()
+    first = rep["paired"][0]
+    assert f"{first['ces_diff']:+.3f} +- {first['se']:.3f}" in text
 
 
 # ------------------------------------------------------------------------------- real small campaign
@@ -175,7 +208,7 @@ def small_campaign(tmp_path_factory):
     field = write_field(tmp, 8, 6)
     out = tmp / "out"
     args = ["benchmark", "--models", "M1", "M2", "--fields", "2", "--field", str(field), "--strategies", *ALL,
-            "--budget", "400", "--workers", "2", "--out", str(out), "--quiet"]
+            "--budget", "400", "--cost-model", "paper", "--workers", "2", "--out", str(out), "--quiet"]
     t0 = time.perf_counter()
     assert main(args) == 0
     return {"out": out, "field": field, "args": args, "seconds": time.perf_counter() - t0}
@@ -246,7 +279,8 @@ def test_killed_campaign_resumes_with_only_the_missing_runs(tmp_path):
     field = write_field(tmp_path, 8, 6)
     out = tmp_path / "out"
     args = [sys.executable, "-m", "uavmap", "benchmark", "--models", "M1", "--fields", "15", "--field",
-            str(field), "--strategies", "greedy", "random", "--budget", "300", "--workers", "1",
+            str(field), "--strategies", "greedy", "random", "--budget", "300", "--cost-model", "paper",
+            "--workers", "1",
             "--out", str(out), "--no-figures"]
     proc = subprocess.Popen(args, cwd=ROOT, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
@@ -270,7 +304,7 @@ def test_killed_campaign_resumes_with_only_the_missing_runs(tmp_path):
 
 
 @pytest.mark.parametrize("extra, message", [
-    (["--models", "M3"], "--models: unknown value 'M3'"),
+    (["--models", "M9"], "--models: unknown value 'M9'"),
     (["--strategies", "greedy", "astar"], "--strategies: unknown value 'astar'"),
     (["--fields", "0"], "--fields: need at least one field"),
     (["--cost-model", "battery"], "--cost-model: unknown value"),
@@ -314,7 +348,8 @@ GREEDY_TOLERANCE = 0.12
 
 @pytest.mark.slow
 def test_greedy_on_m1_lands_near_the_papers_greedy_column(tmp_path):
-    spec = CampaignSpec(models=("M1",), fields=GREEDY_FIELDS, seed=0, strategies=("greedy",), stop_at=0.3)
+    spec = CampaignSpec(models=("M1",), fields=GREEDY_FIELDS, seed=0, strategies=("greedy",), stop_at=0.3,
+                        **PAPER_PROTOCOL)
     out = run_campaign(spec, tmp_path, workers=2, progress=None)
     group = group_records(spec, out.records)[0]
     worst = 0.0
@@ -328,7 +363,7 @@ def test_greedy_on_m1_lands_near_the_papers_greedy_column(tmp_path):
 
 
 def test_a_folder_in_use_by_another_campaign_is_refused(tmp_path):
-    spec = CampaignSpec(models=("M1",), fields=1, strategies=("greedy",))
+    spec = CampaignSpec(models=("M1",), fields=1, strategies=("greedy",), **PAPER_PROTOCOL)
     held = RunStore(tmp_path).lock()
     try:
         with pytest.raises(InputError, match="another campaign is running"):
@@ -341,8 +376,9 @@ def test_a_folder_in_use_by_another_campaign_is_refused(tmp_path):
 def test_use_budget_applies_to_planning_runs_only() -> None:
     from uavmap.campaign import CampaignSpec
 
-    spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning", "greedy"), use_budget=True)
+    spec = CampaignSpec(models=("M1",), fields=2, strategies=("planning-paper", "greedy"), use_budget=True,
+                        **PAPER_PROTOCOL)
     runs = spec.runs()
-    assert {r.label for r in runs} == {"planning@0.6+budget", "greedy"}
-    assert all(r.mission_config().use_budget == (r.strategy == "planning") for r in runs)
-    assert spec.labels() == ["planning@0.6+budget", "greedy"]
+    assert {r.label for r in runs} == {"planning-paper@0.6+budget", "greedy"}
+    assert all(r.mission_config().use_budget == (r.strategy == "planning-paper") for r in runs)
+    assert spec.labels() == ["planning-paper@0.6+budget", "greedy"]

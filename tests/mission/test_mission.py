@@ -38,8 +38,10 @@ def test_home_reserve_holds_when_budget_runs_out(small_field: Path) -> None:
 
 def test_low_threshold_replans_more(small_field: Path) -> None:
     low = run_mission(MissionConfig(field=str(small_field), seed=1, threshold=0.0, budget_m=400.0,
+                                    strategy="planning-paper",
                                     n_goals=6))
     high = run_mission(MissionConfig(field=str(small_field), seed=1, threshold=50.0, budget_m=400.0,
+                                     strategy="planning-paper",
                                      n_goals=6))
     assert low.replans > high.replans
 
@@ -62,7 +64,8 @@ class RaisingPlanner:
 
 def test_planner_crash_falls_back_and_is_journaled(small_field: Path, tmp_path: Path) -> None:
     journal = tmp_path / "j.jsonl"
-    r = run_mission(MissionConfig(field=str(small_field), budget_m=120.0), planner=RaisingPlanner(),
+    r = run_mission(MissionConfig(field=str(small_field), budget_m=120.0, strategy="planning-paper"),
+                    planner=RaisingPlanner(),
                     journal=journal)
     assert r.fallbacks > 0 and len(r.observed) > 0
     events = read_journal(journal)
@@ -97,7 +100,8 @@ def test_real_bridge_with_failing_engine_falls_back_in_mission(engine: str, smal
     field = load_field(small_field)
     planner = Planner(field, engine=engine, fallbacks=(), timeout_s=1.0)
     journal = tmp_path / "j.jsonl"
-    r = run_mission(MissionConfig(field=str(small_field), budget_m=120.0), planner=planner,
+    r = run_mission(MissionConfig(field=str(small_field), budget_m=120.0, strategy="planning-paper"),
+                    planner=planner,
                     journal=journal)
     assert r.fallbacks > 0 and len(r.observed) > 0 and r.distance_m <= 120.0 + 1e-6
     reasons = [e["reason"] for e in read_journal(journal) if e["event"] == "fallback"]
