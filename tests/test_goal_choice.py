@@ -46,7 +46,8 @@ def test_tours_never_exceed_the_budget_and_use_it(model, value: str, movement: s
 def test_goals_spread_instead_of_clustering(model) -> None:
     f = model.field
     b = Belief(model)
-    tour = plan_tour(f, expected_gains(b), discount_kernel(model).matrix(), (1.5, 1.5), (1.5, 1.5), 400.0, 20.0)
+    tour = plan_tour(f, expected_gains(b), discount_kernel(model).matrix(), (1.5, 1.5), (1.5, 1.5), 400.0,
+                     20.0)
     pts = f.centers[tour.plots]
     nearest = [np.sort(np.hypot(*(pts - p).T))[1] for p in pts]
     assert len(tour.plots) >= 8 and min(nearest) > f.plot_size * 1.01  # no two goals side by side

@@ -65,7 +65,8 @@ def test_plan_seeds_protocol_and_sweep():
     assert len(runs) == 2 * 3 * (2 + 1 + 1)
     assert [r.seed for r in runs if r.key.startswith("M2/paper/inf/greedy/")] == [10, 11, 12]
     by = {r.key: r for r in runs}
-    assert by["M1/paper/inf/greedy/0000"].budget_m == math.inf and by["M1/paper/inf/greedy/0000"].stop_at == 0.5
+    greedy = by["M1/paper/inf/greedy/0000"]
+    assert greedy.budget_m == math.inf and greedy.stop_at == 0.5
     assert by["M1/paper/4500/planning-paper@0.3/0001"].budget_m == 4500.0
     assert by["M1/paper/4500/static/0002"].threshold is None
     assert spec.labels() == ["planning-paper@0.3", "planning-paper@0.6", "greedy", "static"]
@@ -78,8 +79,8 @@ def test_equal_budget_flies_every_strategy_once_per_budget_whole():
     assert len(runs) == 2 * 4 * 3 * 2  # cost models x budgets x strategies x fields
     assert {r.budget_m for r in runs} == {1000.0, 2000.0, 3000.0, 4500.0}
     assert all(r.stop_at is None and r.mission_config().use_budget for r in runs)  # never cut short
-    assert {r.key for r in runs if r.field_index == 0 and r.budget_m == 2000.0 and r.cost_model == "hover"} == \
-        {"M1/hover/2000/planning/0000", "M1/hover/2000/greedy/0000", "M1/hover/2000/static/0000"}
+    keys = {r.key for r in runs if r.field_index == 0 and r.budget_m == 2000.0 and r.cost_model == "hover"}
+    assert keys == {"M1/hover/2000/planning/0000", "M1/hover/2000/greedy/0000", "M1/hover/2000/static/0000"}
 
 
 @pytest.mark.parametrize("kw, option", [

@@ -35,7 +35,8 @@ def test_the_executor_follows_a_new_strategys_declared_rules(small_field: Path, 
                                                              monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(STRATEGIES, CoveringGreedy.name, CoveringGreedy)
     journal = tmp_path / "j.jsonl"
-    cfg = MissionConfig(field=str(small_field), strategy=CoveringGreedy.name, budget_m=math.inf, use_budget=False)
+    cfg = MissionConfig(field=str(small_field), strategy=CoveringGreedy.name, budget_m=math.inf,
+                        use_budget=False)
     r = run_mission(cfg, journal=journal)
     episodes = [e for e in read_journal(journal) if e["event"] == "episode"]
     assert r.replans == len(episodes) == len(r.observed)  # counts_replans: every episode counted

@@ -431,8 +431,8 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], out: Path, step_m
                 if g not in gs and math.isfinite(g.budget_m):
                     for ax, key in ((axes[row, 0], "ces"), (axes[row, 1], "eps_per_plot")):
                         vals = np.array([x[key] for x in res])
-                        se = vals.std(ddof=1) / math.sqrt(len(vals)) if len(vals) > 1 else 0.0
-                        ax.errorbar([g.budget_m], [vals.mean()], yerr=[se], fmt="o", ms=3.5, capsize=2,
+                        err = float(vals.std(ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else 0.0
+                        ax.errorbar([g.budget_m], [vals.mean()], yerr=[err], fmt="o", ms=3.5, capsize=2,
                                     color=colours[g.label])
                 early = ended_early(g)
                 if early is not None:
