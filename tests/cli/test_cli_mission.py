@@ -73,7 +73,7 @@ def test_kill_and_resume_gives_same_observations(small_field: Path, tmp_path: Pa
     (["--n", "0"], "--n"),
     (["--n", "1000"], "--n"),
     (["--threshold", "-1"], "--threshold"),
-    (["--planner", "no-such-engine"], "no-such-engine"),
+    (["--strategy", "planning-paper", "--planner", "no-such-engine"], "no-such-engine"),
 ])
 def test_bad_arguments_one_line_exit_2(small_field: Path, args: list[str], needle: str) -> None:
     p = run_cli("mission", "--field", str(small_field), *args)
