@@ -43,18 +43,19 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="--protocol paper: end missions at this share of plots observed; 'none' to "
                         "disable (default 0.5; ignored at equal budget)")
     p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
-    p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
+    p.add_argument("--n", type=int, default=None, dest="n_goals",
+                   help="goals per planning episode (default 5%% of plots)")
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, help="local processes (default: all cores)")
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="run on a Dask cluster, e.g. tcp://127.0.0.1:8786")
+                       help="run on a Dask cluster, e.g. tcp://127.0.0.1:8786 (default: local processes)")
     p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR", help=f"output folder (default {DEFAULT_OUT})")
     p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(handler=_run)
+    p.set_defaults(handler=_run, compiles=True)
 
 
 def command_line(spec: object, out: str) -> str:

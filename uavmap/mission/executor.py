@@ -35,12 +35,24 @@ from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, s
 from uavmap.movement import plot_xy
 from uavmap.mrf import PairwiseMRF
 from uavmap.readwrite import load_model
+from uavmap.readwrite.toml_model import model_table_line
 from uavmap.sampling import sample_maps
 from uavmap.vehicle import Sensor, Vehicle
 
 
 def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
-    """The field and the MRF of a mission configuration."""
+    """The field and the MRF of a mission configuration.
+
+    A field file with its own ``[model]`` is flown with that model (``model`` naming the same file);
+    another model with it is refused rather than the file's table silently dropped.
+    """
+    if config.field and Path(config.field).suffix.lower() == ".toml" and \
+            Path(config.model).resolve() != Path(config.field).resolve():
+        line = model_table_line(config.field)
+        if line is not None:
+            raise InputError("the field file has its own model: fly it without MODEL (or give the "
+                             f"file as MODEL), or remove [model] to put {config.model} on this field",
+                             config.field, line, "model")
     field = load_field(config.field) if config.field else None
     mrf = load_model(config.model, field=field)
     if mrf.field is None:
@@ -208,7 +220,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     config : MissionConfig, optional
         The mission (default: the paper's M1 field, seed 0, planning with SIW, 4500 m).
     vehicle : Vehicle, optional
-        What flies (default: a :class:`sims.kinematic.KinematicVehicle`).
+        What flies (default: a :class:`uavmap.vehicle.KinematicVehicle`).
     sensor : Sensor, optional
         What observes (default: a semantic camera on the ground-truth map).
     journal : path, optional
@@ -227,11 +239,11 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     obs_cost = obs_cost_for(config, field)
     truth = truth_map(mrf, config.seed) if truth is None else np.asarray(truth, dtype=np.int64)
     if vehicle is None:
-        from sims.kinematic import KinematicVehicle
+        from uavmap.vehicle import KinematicVehicle
 
         vehicle = KinematicVehicle(field)
     if sensor is None:
-        from sims.camera import SemanticCamera
+        from uavmap.vehicle import SemanticCamera
 
         sensor = SemanticCamera(field, truth)
     strategy = make_strategy(config, field, obs_cost, planner)
@@ -244,7 +256,8 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
         pending = None
         if _resume is None:
             state.log("start", config=config.to_json(), field=field.fingerprint(), model=mrf.name,
-                      n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=obs_cost, n_goals=n_goals)
+                      n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=round(obs_cost, 6),
+                      n_goals=n_goals)
             state.timed("flight", vehicle.start)
         else:
             pending = _replay(state, ex, _resume, strategy)

@@ -11,9 +11,10 @@ from pathlib import Path
 
 import pytest
 
-from sims.mavlink_sim import GUIDED, MavlinkSim, SimConfig
+from sims import MavlinkSim, SimConfig
+from uavmap.vehicle.ardupilot import GUIDED
 
-pytestmark = pytest.mark.timeout(60)
+pytestmark = [pytest.mark.sitl, pytest.mark.timeout(60)]
 
 
 def make_sim(speedup: float) -> MavlinkSim:
