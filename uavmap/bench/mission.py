@@ -16,8 +16,9 @@ from typing import Any
 from uavmap.mission import MissionConfig, run_mission
 from uavmap.mission.strategies import strategy_class
 
-ROWS = (("planning", "siw", "paper"), ("planning", "siw", "hover"), ("greedy-constrained", None, "paper"),
-        ("static", None, "paper"), ("random", None, "paper"))
+ROWS = (("planning", None, "paper"), ("planning", None, "hover"), ("planning-paper", "siw", "paper"),
+        ("planning-paper", "siw", "hover"), ("greedy-constrained", None, "paper"), ("static", None, "paper"),
+        ("random", None, "paper"))
 
 
 def run(args: argparse.Namespace) -> int:
