@@ -8,8 +8,9 @@ are chosen *with* their cost, for the whole budget that is left:
 1. **Value of a plot.** ``value(i) = sum_j rho(i, j) u_j``: the uncertainty ``u_j = 1 - max_k
    P(x_j | x_A)`` that observing ``i`` is expected to remove around it, ``rho(i, j)`` being the
    share of ``j``'s uncertainty an observation of ``i`` removes in the prior model
-   (:func:`influence_kernel`: four LBP runs, measured per offset, anisotropic on M2).
-   ``value="gain"`` scales the expected quality gain of Eq. 4 by the same discount instead.
+   (:func:`influence_kernel`: four LBP runs, measured per offset, anisotropic on M2). Any other
+   value per plot (Eq. 4's gain, the expected gain) can be given instead; it is then spread by the
+   :func:`discount_kernel` (what an observation takes of its neighbours' gain).
 2. **Spread by hallucination.** Once ``i`` is chosen its observation is taken as made:
    ``u_j <- u_j (1 - rho(i, j))`` near ``i``, so plots near a chosen goal lose value (goals spread out
    like a lattice where the belief is uniform, and crowd where it is uncertain).
@@ -18,7 +19,7 @@ are chosen *with* their cost, for the whole budget that is left:
    observation), while the whole tour, observations and the way home still fit the budget; a 2-opt
    pass then shortens the tour and insertion resumes in the metres it freed.
 
-The strategy (:class:`uavmap.strategies.BudgetTourStrategy`) flies the first goals of this tour and
+The strategy (:class:`uavmap.mission.strategies.BudgetTourStrategy`) flies the first goals of this tour and
 plans again with the new observations: a receding horizon over the whole budget.
 
 Examples
@@ -26,8 +27,9 @@ Examples
 >>> from uavmap.belief import Belief
 >>> from uavmap.mrf import m1
 >>> mrf = m1()
->>> kern = influence_kernel(mrf)
->>> tour = plan_tour(Belief(mrf), kern, (1.5, 1.5), (1.5, 1.5), 1000.0, 20.0)
+>>> u = 1.0 - Belief(mrf).marginals.max(axis=1)
+>>> values = Uncertainty(u, influence_kernel(mrf).matrix())
+>>> tour = plan_tour(mrf.field, values, None, (1.5, 1.5), (1.5, 1.5), 1000.0, 20.0)
 >>> 25 <= len(tour.plots) and tour.cost_m <= 1000.0
 True
 """

@@ -11,11 +11,15 @@ A strategy also declares its own rules, so the executor never tests a strategy's
 :meth:`Strategy.resume` (what it must remember from a journal it resumes). :data:`STRATEGIES` is the
 one registry of them, by name.
 
-- ``planning``: the paper's Algorithms 1-2: n goals by expected gain, planned by a PDDL engine,
+- ``planning`` (default): budget-aware; a tour of observations for the whole budget left, chosen by
+  value per metre with hallucinated observations (:mod:`uavmap.goal_choice`), its first goals flown,
+  then planned again.
+- ``planning-paper``: the paper's Algorithms 1-2: n goals by expected gain, planned by a PDDL engine,
   abandoned and replanned when observations deviate too much from the expected ones.
 - ``greedy``: Peyrard et al. 2013: the unobserved plot of highest expected gain, ignoring distance.
 - ``greedy-constrained``: the same, excluding plots next to visited ones (the paper's variant).
-- ``static``: the densest regular lattice whose boustrophedon tour fits the budget; no adaptation.
+- ``static``: the best regular lattice whose whole boustrophedon tour fits the budget, chosen by its
+  expected map under the prior (:mod:`uavmap.design`); no adaptation.
 - ``random``: a random unobserved plot that can still be reached and returned from.
 """
 
