@@ -32,7 +32,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--budgets", nargs="+", type=float, default=None, metavar="M",
                    help="energy budgets in m, each strategy flown once per budget (default 1000 2000 "
                         "3000 4500; with --protocol paper: 4500)")
-    p.add_argument("--budget", type=float, default=None, help="one budget (same as --budgets M)")
+    p.add_argument("--budget", type=float, default=None,
+                   help="one budget, same as --budgets M (default: --budgets)")
     p.add_argument("--thresholds", nargs="+", type=float, default=[0.6], metavar="X",
                    help="replanning thresholds to sweep (default 0.6)")
     p.add_argument("--protocol", default="equal-budget",
