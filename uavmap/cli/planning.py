@@ -30,7 +30,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="numeric: budget as a numeric fluent; cost: action costs (classical engines); "
                         "default: the one --planner takes, else numeric")
     p.add_argument("--planner", default=None,
-                   help="write the variant this engine takes (e.g. fast-downward: cost)")
+                   help="write the variant this engine takes (e.g. fast-downward: cost) (default: none, "
+                        "--variant decides)")
     p.add_argument("--domain", default=None, help="an edited domain file (default domain/uav-VARIANT.pddl)")
     p.add_argument("--goals", type=int, default=21, help="number of goal plots (default 21)")
     p.add_argument("--budget", type=float, default=4500.0, help="flight budget, metres (default 4500)")
@@ -38,7 +39,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default=".", help="directory for domain.pddl and problem.pddl")
     p.add_argument("--fact", action="append", default=[], metavar="ATOM",
                    help="an extra fact an edited domain needs, e.g. \"(no-fly p12)\" (repeatable; a field "
-                        "TOML's [pddl.facts] table is read too)")
+                        "TOML's [pddl.facts] table is read too; default: none)")
     p.set_defaults(handler=_pddl, compiles=True)
 
 
