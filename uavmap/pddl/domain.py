@@ -403,8 +403,14 @@ def domain_info(path: str | Path) -> DomainInfo:
     return info
 
 
-def check_problem_file(path: str | Path, info: DomainInfo) -> None:
-    """Check a problem file against its domain: syntax, declared atoms, known objects (with lines)."""
+def check_problem_file(path: str | Path, info: DomainInfo) -> SList:
+    """Check a problem file against its domain: syntax, declared atoms, known objects (with lines).
+
+    Returns
+    -------
+    SList
+        The parsed file (for :func:`uavmap.pddl.reader.read_problem`).
+    """
     p = Path(path)
     try:
         text = p.read_text()
@@ -418,6 +424,7 @@ def check_problem_file(path: str | Path, info: DomainInfo) -> None:
         for s in _section(root, key):
             for x in s.items[1:]:
                 _check_atoms(x, info, where, str(p), objects)
+    return root
 
 
 def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:

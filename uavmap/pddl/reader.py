@@ -105,7 +105,26 @@ class _Builder:
         return self.atom(node)
 
 
-def read_problem(domain: str | Path, problem: str | Path, env: Any = None) -> Any | None:
+def _setter(pb: Any) -> Any:
+    """``set(fluent FNode, value FNode)`` for initial values: unified-planning's type check done once per
+    pair of types, then the value stored as ``Problem.set_initial_value`` stores it."""
+    store = getattr(pb, "_initial_value", None)
+    if not isinstance(store, dict):
+        return pb.set_initial_value
+    checked: set[tuple[Any, Any]] = set()
+
+    def put(fluent: Any, value: Any) -> None:
+        key = (fluent.type, value.type)
+        if key not in checked:
+            pb.set_initial_value(fluent, value)  # the full check, once
+            checked.add(key)
+        store[fluent] = value
+
+    return put
+
+
+def read_problem(domain: str | Path, problem: str | Path, env: Any = None, root: SList | None = None
+                 ) -> Any | None:
     """Read a domain and problem into a unified-planning ``Problem``, or ``None`` outside the fragment.
 
     Parameters
@@ -115,11 +134,13 @@ def read_problem(domain: str | Path, problem: str | Path, env: Any = None) -> An
         declared atoms, with lines).
     env : unified_planning.environment.Environment, optional
         Environment of the problem (default: unified-planning's).
+    root : SList, optional
+        The problem file already parsed by :func:`~uavmap.pddl.domain.read_sexpr`.
     """
     from unified_planning.io import PDDLReader
     from unified_planning.model import Object
 
-    root = read_sexpr(Path(problem).read_text(), problem)
+    root = root if root is not None else read_sexpr(Path(problem).read_text(), problem)
     sections: dict[str, list[SList]] = {}
     name = "problem"
     for x in root.items[1:]:
@@ -163,6 +184,7 @@ def read_problem(domain: str | Path, problem: str | Path, env: Any = None) -> An
         if pending:
             return None  # untyped objects: leave the typing rules to unified-planning
     b = _Builder(pb)
+    put = _setter(pb)
     removed = {"total-cost"} if "total-cost" not in b.fluents else set()
     try:
         seen: set[Any] = set()
@@ -182,7 +204,7 @@ def read_problem(domain: str | Path, problem: str | Path, env: Any = None) -> An
                 if fluent in seen:
                     return None  # a value given twice: unified-planning's reader decides what it means
                 seen.add(fluent)
-                pb.set_initial_value(fluent, const)
+                put(fluent, const)
         for s in sections.get(":goal", []):
             for g in s.items[1:]:
                 pb.add_goal(b.condition(g))

@@ -50,13 +50,13 @@ def load_pddl(domain: str | Path, problem: str | Path) -> Problem:
         Syntax errors, undeclared predicates and unknown objects with file and line.
     """
     info = domain_info(domain)
-    check_problem_file(problem, info)
+    root = check_problem_file(problem, info)
     from unified_planning.io import PDDLReader
 
     from uavmap.pddl.reader import read_problem
 
     try:
-        ours = read_problem(domain, problem, environment())
+        ours = read_problem(domain, problem, environment(), root)
     except Exception:  # noqa: BLE001 - unified-planning's reader gives the error, with its wording
         ours = None
     if ours is not None:
