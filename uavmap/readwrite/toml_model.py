@@ -118,6 +118,23 @@ def _key_line(text: str | None, table: str, key: str) -> int | None:
     return None
 
 
+def model_table_line(path: str | Path) -> int | None:
+    """The line of a TOML file's ``[model]`` table, or ``None`` when it has none (a plain field file).
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or is not TOML.
+    """
+    data = read_toml(path)
+    if "model" not in data:
+        return None
+    for n, line in enumerate(Path(path).read_text().splitlines(), 1):
+        if re.match(r"^\s*\[\s*model\s*[\].]|^\s*model\s*=", line):
+            return n
+    return 1
+
+
 def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF:
     """Read a model from a TOML file with a ``[field]`` and an optional ``[model]`` table.
 
@@ -147,7 +164,7 @@ def model_to_toml(mrf: PairwiseMRF) -> str:
     """A TOML text (``[field]`` + ``[model]``) that :func:`model_from_toml` reads back.
 
     Needs a field whose edges carry at most two distinct tables, one per axis, and a shared unary
-    (the case of every preset); other models are better written as UAI (:mod:`uavmap.uai`).
+    (the case of every preset); other models are better written as UAI (:mod:`uavmap.readwrite.uai`).
     """
     if mrf.field is None:
         raise InputError("a model without a field cannot be written as TOML; write UAI instead")
