@@ -14,8 +14,11 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
+import signal
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import IO, Any
 
 import unified_planning as up
@@ -142,11 +145,15 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                            f"not modelled by {self.name}: {', '.join(extra)}")
         compiled = None
         try:
-            try:
-                task = self.cache.task(problem)
-            except NeedsCompilation as need:
-                compiled = _compile(problem, need.kinds)
-                task = self.cache.task(compiled[0])
+            with _time_limit(timeout):
+                try:
+                    task = self.cache.task(problem)
+                except NeedsCompilation as need:
+                    compiled = _compile(problem, need.kinds)
+                    task = self.cache.task(compiled[0])
+        except _OutOfTime:
+            return _result(Status.TIMEOUT, self.name,
+                           f"grounding (and compiling) took the whole {timeout:g} s")
         except GroundingError as err:
             return _result(Status.UNSUPPORTED_PROBLEM, self.name, str(err))
         except Exception as err:  # noqa: BLE001 - an engine reports, never raises
@@ -188,6 +195,36 @@ class SIWEngine(Engine, OneshotPlannerMixin):
             a = task.actions[i]
             steps.append(ActionInstance(problem.action(a.name), tuple(problem.object(n) for n in a.args)))
         return SequentialPlan(steps, problem.environment)
+
+
+class _OutOfTime(Exception):
+    """The time limit passed while grounding or compiling (pure Python, not checked by itself)."""
+
+
+@contextlib.contextmanager
+def _time_limit(seconds: float | None) -> Iterator[None]:
+    """Raise :class:`_OutOfTime` in the block after ``seconds`` (a real-time timer, main thread only).
+
+    Grounding and unified-planning's compilers are pure Python with no deadline of their own (a
+    disjunction removed from a large quantified condition can take minutes); in another thread,
+    or without a limit, the block runs unguarded.
+    """
+    usable = (seconds is not None and hasattr(signal, "setitimer")
+              and threading.current_thread() is threading.main_thread())
+    if not usable:
+        yield
+        return
+
+    def expire(signum: int, frame: Any) -> None:
+        raise _OutOfTime
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, max(float(seconds or 0.0), 1e-3))
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 def _result(status: Status, name: str, message: str) -> PlanGenerationResult:

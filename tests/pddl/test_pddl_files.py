@@ -27,7 +27,7 @@ from uavmap.pddl import EpisodeState, ProblemGenerator
 from uavmap.pddl.reader import read_problem
 
 ups.get_environment().credits_stream = None
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 STATE = EpisodeState(position=7, home=0, goals=[29, 4, 20], observed={7}, budget_m=400.0)
 
 
