@@ -18,7 +18,8 @@ from uavmap.field import Field, check_top_level, field_from_dict, read_toml_text
 from uavmap.mrf import PRESETS, PairwiseMRF, check_model_size, preset
 
 _PRESET_KEYS = {"M1": {"beta": float, "classes": int}, "M2": {"beta_t": float, "beta_o": float,
-                                                             "classes": int, "tillage": str}}
+                                                             "classes": int, "tillage": str},
+                "M3": {"beta": float, "zero_bonus": float, "classes": int}}
 
 
 def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
