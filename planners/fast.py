@@ -556,11 +556,12 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
     best_first = width == 0 or width == 3 or width == 4
     of_ptr, of_ops, n_pre, add_ptr, add_ids = relaxed
     n_ops = n_pre.shape[0]
-    hcost = np.empty(n_facts, np.float64)
-    unsat = np.empty(n_ops, np.int64)
-    opsum = np.empty(n_ops, np.float64)
-    qc = np.empty(add_ids.shape[0] + n_facts + 1, np.float64)
-    qf = np.empty(add_ids.shape[0] + n_facts + 1, np.int64)
+    hw = width == 4  # the additive heuristic's work arrays, sized only when it is used
+    hcost = np.empty(n_facts if hw else 1, np.float64)
+    unsat = np.empty(n_ops if hw else 1, np.int64)
+    opsum = np.empty(n_ops if hw else 1, np.float64)
+    qc = np.empty(add_ids.shape[0] + n_facts + 1 if hw else 1, np.float64)
+    qf = np.empty(add_ids.shape[0] + n_facts + 1 if hw else 1, np.int64)
     goal_ids = np.empty(w * 64, np.int64)
     n_gi = 0
     for j in range(w):
@@ -815,7 +816,7 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                         if pdir[t] * vals[pvar[t]] > var_best[t] + EPS:
                             novel = True
                             break
-                if width == 2 or np_ > 0:
+                if width == 2:
                     n_fl = 0
                     for j in range(w):
                         x = res[j]
