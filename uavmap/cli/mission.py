@@ -27,7 +27,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--budget", type=float, default=None, help="energy budget, metres (default 4500; inf)")
     p.add_argument("--cost-model", default=None, help="paper (observe = 1.2 plot sides) | hover (20 m)")
     p.add_argument("--obs-cost", type=float, default=None, help="observation cost, metres")
-    p.add_argument("--n", type=int, default=None, help="goals per planning episode (default 5%% of plots)")
+    p.add_argument("--n", type=int, default=None, help="goals per planning episode, fixed")
+    p.add_argument("--horizon", default=None,
+                   help="goals per episode without --n: budget (what the budget affords, capped by "
+                        "--plan-time; default) | paper (5%% of the plots)")
+    p.add_argument("--plan-time", type=float, default=None, dest="plan_time",
+                   help="planning-time target per episode, s, of the budget horizon (1)")
     p.add_argument("--threshold", type=float, default=None, help="replanning threshold per goal (0.6)")
     p.add_argument("--radius", type=float, default=None, help="expected-gain radius, metres (12)")
     p.add_argument("--stop-at", type=float, default=None, help="end once this share of plots is observed")
@@ -57,7 +62,7 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "planner": args.planner, "movement": args.movement, "budget_m": args.budget,
              "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
-             "planner_timeout_s": args.timeout}
+             "planner_timeout_s": args.timeout, "horizon": args.horizon, "plan_time_s": args.plan_time}
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)

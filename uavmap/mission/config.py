@@ -9,6 +9,7 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field
+from uavmap.horizon import HORIZONS, goals_within_time
 from uavmap.mission.strategies import strategy_class
 from uavmap.movement import MOVEMENTS
 
@@ -41,7 +42,13 @@ class MissionConfig:
     obs_cost_m : float, optional
         Observation cost overriding the cost model.
     n_goals : int, optional
-        Goals per planning episode (default 5 % of the plots).
+        Goals per planning episode, fixed (default: set by ``horizon``).
+    horizon : str
+        How many goals an episode gets when ``n_goals`` is not set: ``budget`` (what the remaining
+        budget affords, capped by ``plan_time_s``; :func:`uavmap.horizon.goal_horizon`) or
+        ``paper`` (5 % of the plots, 21 of 425).
+    plan_time_s : float
+        Planning-time target of one episode, seconds (the ``budget`` horizon's cap).
     threshold : float
         Replanning threshold per goal (see :class:`uavmap.mission.strategies.PlanningStrategy`).
     radius_m : float
@@ -64,6 +71,8 @@ class MissionConfig:
     cost_model: str = "paper"
     obs_cost_m: float | None = None
     n_goals: int | None = None
+    horizon: str = "budget"
+    plan_time_s: float = 1.0
     threshold: float = 0.6
     radius_m: float = 12.0
     stop_at: float | None = None
@@ -82,6 +91,12 @@ class MissionConfig:
             raise InputError(f"budget must be >= 0, got {self.budget_m}", field="--budget")
         if self.obs_cost_m is not None and not self.obs_cost_m >= 0:
             raise InputError(f"observation cost must be >= 0, got {self.obs_cost_m}", field="--obs-cost")
+        if self.horizon not in HORIZONS:
+            raise InputError(f"unknown horizon {self.horizon!r} ({' or '.join(HORIZONS)})",
+                             field="--horizon")
+        if not self.plan_time_s > 0:
+            raise InputError(f"planning-time target must be > 0 s, got {self.plan_time_s}",
+                             field="--plan-time")
         if not self.threshold >= 0:
             raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
         if self.stop_at is not None and not 0 < self.stop_at <= 1:
@@ -115,8 +130,14 @@ def obs_cost_for(config: MissionConfig, field: Field) -> float:
 
 
 def n_goals_for(config: MissionConfig, field: Field) -> int:
-    """Goals per episode: the configured number, or 5 % of the plots (21 of 425)."""
-    n = config.n_goals if config.n_goals is not None else max(1, round(0.05 * field.n_plots))
+    """Most goals per episode: the configured number, else the horizon's (``paper``: 5 % of the plots,
+    21 of 425; ``budget``: the planning-time cap, which the budget left may lower per episode)."""
+    if config.n_goals is not None:
+        n = config.n_goals
+    elif config.horizon == "paper":
+        n = max(1, round(0.05 * field.n_plots))
+    else:
+        n = min(field.n_plots, goals_within_time(config.plan_time_s))
     if not 1 <= n <= field.n_plots:
         raise InputError(f"n must be between 1 and the {field.n_plots} plots, got {n}", field="--n")
     return n

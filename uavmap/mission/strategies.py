@@ -32,6 +32,7 @@ import numpy as np
 
 from uavmap.errors import InputError
 from uavmap.field import Field
+from uavmap.horizon import goal_horizon, goals_within_time
 from uavmap.movement import plot_xy
 from uavmap.pddl.episode import EpisodeState
 from uavmap.planning.result import Step
@@ -231,17 +232,17 @@ def tour_cost(m: MissionState, tour: list[int]) -> float:
     return m.move.tour_cost(pts) + m.obs_cost_m * len(tour)
 
 
-def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
-    """Energy of visiting and observing ``plots`` in nearest-neighbour order, then flying home.
+def nearest_neighbour_order(m: MissionState, plots: list[int]) -> tuple[list[int], float]:
+    """``plots`` in nearest-neighbour order from the UAV's position, and that tour's energy.
 
-    An upper bound on what an optimal plan needs, so a goal set whose bound fits the budget is sure
-    to have a plan.
+    The energy counts every leg, every observation and the way home from the last plot.
     """
     pts = m.field.centers[np.array(plots, dtype=np.int64)]
     left = np.ones(len(plots), dtype=bool)
     here = np.array(m.position_xy)
     total = 0.0
     idx = np.array(plots, dtype=np.int64)
+    order: list[int] = []
     for _ in plots:
         d = m.move.costs_from((float(here[0]), float(here[1])), idx)
         d[~left] = np.inf
@@ -249,7 +250,17 @@ def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
         total += float(d[k]) + m.obs_cost_m
         left[k] = False
         here = pts[k]
-    return total + m.move.cost((float(here[0]), float(here[1])), m.home_xy)
+        order.append(int(plots[k]))
+    return order, total + m.move.cost((float(here[0]), float(here[1])), m.home_xy)
+
+
+def nearest_neighbour_cost(m: MissionState, plots: list[int]) -> float:
+    """Energy of visiting and observing ``plots`` in nearest-neighbour order, then flying home.
+
+    An upper bound on what an optimal plan needs, so a goal set whose bound fits the budget is sure
+    to have a plan.
+    """
+    return nearest_neighbour_order(m, plots)[1]
 
 
 def fitting_goals(m: MissionState, goals: list[int]) -> list[int]:
@@ -274,10 +285,13 @@ class PlanningStrategy(Strategy):
     planner : object
         Anything with ``plan(EpisodeState) -> PlanResult`` (normally :class:`uavmap.planning.Planner`).
     n_goals : int
-        Goals per episode (the paper: 5 % of the plots).
+        Goals per episode (the paper: 5 % of the plots); the most, with a budget horizon.
     threshold : float
         Replan once the accumulated |observed - expected| class difference since the last plan
-        exceeds ``threshold * n_goals``: our reading of the paper's "0.6 N" (see README).
+        exceeds ``threshold * n_goals``: our reading of the paper's "0.6 N" (see README); with a
+        budget horizon N is the episode's own goal count.
+    plan_time_s : float, optional
+        Planning-time target of the budget horizon (:meth:`horizon`); ``None`` keeps ``n_goals``.
     """
 
     name = "planning"
@@ -285,10 +299,15 @@ class PlanningStrategy(Strategy):
     coverage_rule = True
     uses_planner = True
 
-    def __init__(self, planner: Any, n_goals: int, threshold: float) -> None:
+    def __init__(self, planner: Any, n_goals: int, threshold: float,
+                 plan_time_s: float | None = None) -> None:
         self.planner = planner
         self.n_goals = n_goals
         self.threshold = threshold
+        self.plan_time_s = plan_time_s
+        """Planning-time target of the budget horizon; ``None``: always ``n_goals`` (fixed or paper)."""
+        self.pool = n_goals
+        """Goals chosen by gain per episode (the budget horizon plans the next few of them)."""
 
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
@@ -299,7 +318,28 @@ class PlanningStrategy(Strategy):
 
             planner = Planner(field, engine=config.planner, movement=config.movement,
                               obs_cost_m=obs_cost_m, timeout_s=config.planner_timeout_s)
-        return cls(planner, n_goals, config.threshold)
+        if config.n_goals is not None or config.horizon != "budget":
+            return cls(planner, n_goals, config.threshold)
+        made = cls(planner, goals_within_time(config.plan_time_s), config.threshold, config.plan_time_s)
+        from uavmap.gains import default_n
+
+        made.pool = default_n(field.n_plots)
+        return made
+
+    def horizon(self, m: MissionState) -> int:
+        """Goals of the next episode: ``n_goals``, or the budget horizon (:func:`uavmap.horizon.goal_horizon`).
+
+        The budget horizon counts the observations the budget left affords after the way home, at the
+        mission's mean flight per observation so far (the gain radius before the first one), capped
+        by the planning-time target.
+        """
+        if self.plan_time_s is None:
+            return self.n_goals
+
+        n_obs = len(m.observed)
+        leg = (max(0.0, m.energy_m - n_obs * m.obs_cost_m) / n_obs) if n_obs else m.config.radius_m
+        spare = m.budget_left_m - m.move.cost(m.position_xy, m.home_xy)
+        return min(self.n_goals, goal_horizon(spare, m.obs_cost_m, leg, self.plan_time_s))
 
     def choose_goals(self, m: MissionState) -> list[int]:
         """The n best plots by expected gain, outside observed plots and their neighbours.
@@ -310,17 +350,33 @@ class PlanningStrategy(Strategy):
 
         gains = m.gains().copy()
         gains[~affordable(m, np.arange(m.field.n_plots))] = -np.inf  # out of reach: not a goal
+        n = self.n_goals if self.plan_time_s is None else self.pool
         if not m.past_coverage:
-            goals = [int(g) for g in best_plots(gains, m.field, sorted(m.observed_set), self.n_goals)]
+            goals = [int(g) for g in best_plots(gains, m.field, sorted(m.observed_set), n)]
             if goals or not m.config.use_budget:
-                return goals
+                return self.receding(m, goals)
             m.past_coverage = True
         order = [int(i) for i in np.argsort(-gains, kind="stable")
                  if i not in m.observed_set and np.isfinite(gains[i])]
-        return order[: self.n_goals]
+        return self.receding(m, order[:n])
+
+    def receding(self, m: MissionState, goals: list[int]) -> list[int]:
+        """The goals of this episode: all of ``goals`` (fixed n), or the budget horizon's next ones.
+
+        With a budget horizon, ``goals`` is the pool chosen by gain and the episode plans the first
+        :meth:`horizon` of them in nearest-neighbour order from the UAV (then re-sorted highest gain
+        first, the order the planner drops goals in): the next few plots of a dense pool, planned
+        well, and replanned once flown.
+        """
+        k = self.horizon(m)
+        if self.plan_time_s is None or len(goals) <= k:
+            return goals
+        rank = {g: r for r, g in enumerate(goals)}
+        return sorted(nearest_neighbour_order(m, goals)[0][:k], key=rank.__getitem__)
 
     def next_episode(self, m: MissionState) -> Episode | None:
         goals = fitting_goals(m, self.choose_goals(m))
+        per_episode = self.n_goals if self.plan_time_s is None else max(1, len(goals))
         mpm = m.belief.mpm()
         attempts: list[dict[str, Any]] = []
         while goals:
@@ -337,7 +393,7 @@ class PlanningStrategy(Strategy):
                 steps = [Step(s.kind, int(s.plot)) for s in res.steps]
                 observe = [s.plot for s in steps if s.kind == "observe"]
                 return Episode(steps, list(goals), {p: int(mpm[p]) for p in observe},
-                               self.threshold * self.n_goals, res.engine,
+                               self.threshold * per_episode, res.engine,
                                {"cost_m": res.cost_m, "attempts": attempts,
                                 "actions": len(res.actions)})
             if res.status == "unsolvable":

@@ -1,0 +1,125 @@
+"""``uavmap bench scale``: planning missions on fields of 425 to 40,000 plots, side by side.
+
+Targets (issue 10): planning per episode <= 1 s median and <= 3 s max at every size; 100 x 100 at
+9000 m in <= 30 s and <= 1 GB; 200 x 200 at 20000 m in <= 120 s and <= 2 GB; wall time per
+observation at most linear in the plots.
+
+Each field's mission runs in its own child process, so its peak memory (``ru_maxrss`` of the child)
+is its own; the child first flies a short mission on the paper field to load numba's cache and
+unified-planning, which the figures leave out. Planning time per episode is read from the mission's
+journal (the seconds of every planner call an episode made).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import resource
+import statistics
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+FIELDS = ((25, 17, 4500.0), (50, 50, 9000.0), (100, 100, 9000.0), (200, 200, 20000.0))
+"""(width, height, budget in metres) of each field measured; 25 x 17 is the paper's field."""
+
+
+def field_toml(width: int, height: int, folder: Path) -> str | None:
+    """A field TOML of ``width x height`` 3 m plots in ``folder`` (``None``: the paper's own field)."""
+    if (width, height) == (25, 17):
+        return None
+    path = folder / f"field-{width}x{height}.toml"
+    path.write_text(f'[field]\nname = "grid-{width}x{height}"\nplot_size = 3.0\n'
+                    f"width = {width}\nheight = {height}\n")
+    return str(path)
+
+
+def episode_seconds(journal: Path) -> list[dict[str, Any]]:
+    """Per planning episode of a journal: planner seconds (all its calls), goals, plan actions."""
+    from uavmap.mission import read_journal
+
+    out = []
+    for e in read_journal(journal):
+        if e["event"] == "episode" and e.get("info", {}).get("attempts") is not None:
+            attempts = e["info"]["attempts"]
+            out.append({"seconds": sum(float(a["seconds"]) for a in attempts), "goals": len(e["goals"]),
+                        "actions": int(e["info"].get("actions", 0))})
+    return out
+
+
+def measure(width: int, height: int, budget_m: float, seed: int, folder: str) -> dict[str, Any]:
+    """One planning mission (hover cost model, SIW, direct movement) and its figures (in a child)."""
+    from uavmap.mission import MissionConfig, run_mission
+
+    run_mission(MissionConfig(seed=0, budget_m=300.0))  # warm-up: numba cache, unified-planning
+    journal = Path(folder) / f"journal-{width}x{height}-{seed}.jsonl"
+    cfg = MissionConfig(field=field_toml(width, height, Path(folder)), seed=seed, cost_model="hover",
+                        budget_m=budget_m)
+    t = time.perf_counter()
+    r = run_mission(cfg, journal=journal)
+    wall = time.perf_counter() - t
+    eps = episode_seconds(journal)
+    plan = [e["seconds"] for e in eps] or [0.0]
+    return {"field": f"{width}x{height}", "plots": width * height, "budget_m": budget_m,
+            "wall_s": wall, "s_per_obs": wall / max(1, len(r.observed)),
+            "plan_median_s": statistics.median(plan), "plan_max_s": max(plan),
+            "episodes": len(eps), "max_goals": max((e["goals"] for e in eps), default=0),
+            "gains_s": r.timings["gains"], "belief_s": r.timings["belief"],
+            "planning_s": r.timings["planning"],
+            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+            "observed": len(r.observed), "distance_m": r.distance_m, "ces": r.ces,
+            "prior_ces": r.prior_ces, "stop": r.stop_reason}
+
+
+def _child(conn: Any, *args: Any) -> None:
+    try:
+        conn.send(measure(*args))
+    except BaseException as e:  # noqa: BLE001 - reported in the parent's table
+        conn.send({"error": f"{type(e).__name__}: {e}"})
+    finally:
+        conn.close()
+
+
+def in_child(width: int, height: int, budget_m: float, seed: int, folder: str) -> dict[str, Any]:
+    """:func:`measure` in a fresh (spawned) process, so peak memory is that mission's alone."""
+    ctx = mp.get_context("spawn")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_child, args=(child, width, height, budget_m, seed, folder))
+    proc.start()
+    child.close()
+    try:
+        row = parent.recv()
+    except EOFError:
+        row = {"error": f"child died (exit code {proc.exitcode})"}
+    proc.join()
+    row.setdefault("field", f"{width}x{height}")
+    return dict(row)
+
+
+def run(args: argparse.Namespace) -> int:
+    fields = FIELDS[:2] if args.quick else FIELDS
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="uavmap-scale-") as folder:
+        for w, h, budget in fields:
+            rows.append(in_child(w, h, budget, 0, folder))
+    if args.json:
+        print(json.dumps(rows, indent=1))
+        return 0
+    print("planning missions, hover cost model (observe = 20 m), SIW, direct movement, budget horizon, "
+          "seed 0; one child process per field")
+    head = (f"{'field':<9}{'plots':>7}{'budget':>7}{'wall s':>8}{'s/obs':>7}{'plan med':>9}{'plan max':>9}"
+            f"{'eps':>5}{'goals':>6}{'gains s':>8}{'belief s':>9}{'peak MB':>8}{'obs':>5}{'CES':>7}"
+            f"{'prior':>7}")
+    print(head)
+    print("-" * len(head))
+    for r in rows:
+        if "error" in r:
+            print(f"{r['field']:<9} failed: {r['error']}")
+            continue
+        print(f"{r['field']:<9}{r['plots']:>7}{r['budget_m']:>7.0f}{r['wall_s']:>8.1f}{r['s_per_obs']:>7.3f}"
+              f"{r['plan_median_s']:>9.2f}{r['plan_max_s']:>9.2f}{r['episodes']:>5}{r['max_goals']:>6}"
+              f"{r['gains_s']:>8.1f}{r['belief_s']:>9.2f}{r['peak_mb']:>8.0f}{r['observed']:>5}"
+              f"{r['ces']:>7.3f}{r['prior_ces']:>7.3f}")
+    return 0
