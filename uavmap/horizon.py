@@ -8,7 +8,11 @@ here is receding: plan the next k goals well, fly them, replan, with
 
     k = min(observations the remaining budget affords, goals planned within the time target)
 
-so k does not grow with the field. The paper's rule stays available (``--horizon paper``).
+so k does not grow with the field. The planning strategy
+(:meth:`uavmap.mission.strategies.PlanningStrategy.receding`) still chooses the paper's pool of
+goals by gain (5 % of the plots, dense enough for short legs) and gives the episode the first k of
+them in nearest-neighbour order from the UAV. The paper's rule stays available
+(``--horizon paper``: all of the pool in every episode).
 
 Examples
 --------

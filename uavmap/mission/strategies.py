@@ -327,7 +327,7 @@ class PlanningStrategy(Strategy):
         return made
 
     def horizon(self, m: MissionState) -> int:
-        """Goals of the next episode: ``n_goals``, or the budget horizon (:func:`uavmap.horizon.goal_horizon`).
+        """How many goals next: ``n_goals``, or the budget horizon (:func:`~uavmap.horizon.goal_horizon`).
 
         The budget horizon counts the observations the budget left affords after the way home, at the
         mission's mean flight per observation so far (the gain radius before the first one), capped

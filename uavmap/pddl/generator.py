@@ -16,7 +16,8 @@ Two movement models (:class:`uavmap.movement.Movement`):
     ``(home-dist p)`` the Manhattan distance home.
 ``direct``
     what a UAV flies: objects are only the plots that matter (UAV position, home, goals), every pair is
-    linked and distances are Euclidean metres.
+    linked and distances are Euclidean metres; above :data:`SPARSE_ABOVE` objects only near pairs
+    are linked (:func:`sparse_links`), so the problem grows linearly with its goals.
 
 Two variants: ``numeric`` (metres, a budget and a home reserve checked by the planner) and ``cost``
 (``:action-costs`` only, integer **decimetres**; the budget is checked by :mod:`uavmap.planning`).
@@ -53,6 +54,58 @@ Facts = list[tuple[tuple[int, ...], Any]]
 """Static facts: ``((plot, ...), value)``, value ``True`` for a predicate or metres for a function."""
 
 
+SPARSE_ABOVE = 24
+"""Direct movement: problems with more objects than this get sparse links (:func:`sparse_links`);
+the budget horizon's episodes (at most 20 goals, the UAV's plot and home) keep every pair."""
+K_NEAREST = 6
+"""Nearest objects each object is linked to in a sparse problem."""
+
+
+def sparse_links(field: Field, objs: list[int], k: int = K_NEAREST) -> list[tuple[int, int]]:
+    """Links of a sparse direct-movement problem: O(k n) ordered pairs instead of n (n - 1).
+
+    Both directions of: each object with its ``k`` nearest; the edges of a Euclidean minimum
+    spanning tree (so every object is reachable from every other); the first object (the UAV's
+    plot) with every other. Distances stay Euclidean, so they keep the triangle inequality and every
+    move of a plan on the sparse problem is a move of the full one at the same cost: a plan of the
+    sparse problem is a valid plan of the full one. Memory is O(n): one distance row at a time.
+
+    Examples
+    --------
+    >>> f = Field.grid(10, 10, 3.0)
+    >>> pairs = sparse_links(f, list(range(0, 100, 3)), k=3)
+    >>> len(pairs) < 34 * 33, (3, 0) in pairs and (0, 3) in pairs
+    (True, True)
+    """
+    import numpy as np
+
+    idx = np.asarray(objs, dtype=np.int64)
+    xy = field.centers[idx]
+    n = len(idx)
+    edges: set[tuple[int, int]] = {(0, j) for j in range(1, n)}
+    for i in range(n):
+        d = np.hypot(xy[:, 0] - xy[i, 0], xy[:, 1] - xy[i, 1])
+        d[i] = np.inf
+        near = np.argsort(d, kind="stable")[: min(k, n - 1)]
+        edges.update((min(i, int(j)), max(i, int(j))) for j in near)
+    # Prim's minimum spanning tree, one distance row at a time
+    best = np.full(n, np.inf)
+    parent = np.zeros(n, dtype=np.int64)
+    inside = np.zeros(n, dtype=bool)
+    cur = 0
+    for _ in range(n - 1):
+        inside[cur] = True
+        d = np.hypot(xy[:, 0] - xy[cur, 0], xy[:, 1] - xy[cur, 1])
+        closer = ~inside & (d < best)
+        best[closer] = d[closer]
+        parent[closer] = cur
+        cand = np.where(inside, np.inf, best)
+        cur = int(np.argmin(cand))
+        edges.add((min(cur, int(parent[cur])), max(cur, int(parent[cur]))))
+    out = [(int(idx[a]), int(idx[b])) for a, b in sorted(edges) if a != b]
+    return out + [(q, p) for p, q in out]
+
+
 class ProblemGenerator:
     """Episode problems for one field, movement model and domain, the domain parsed once.
 
@@ -69,6 +122,11 @@ class ProblemGenerator:
         Metres of flight one observation costs.
     domain : str or Path, optional
         A domain file in the same vocabulary; default ``domain/uav-<variant>.pddl``.
+    sparse_above : int
+        Direct movement: with more objects than this, link each only to its ``k_nearest`` nearest,
+        along a minimum spanning tree and to the UAV's plot (:func:`sparse_links`), not every pair.
+    k_nearest : int
+        Nearest objects each is linked to in a sparse problem.
 
     Raises
     ------
@@ -78,8 +136,13 @@ class ProblemGenerator:
     """
 
     def __init__(self, field: Field, movement: str = "direct", variant: str = "numeric",
-                 obs_cost_m: float = 3.6, domain: str | Path | None = None) -> None:
+                 obs_cost_m: float = 3.6, domain: str | Path | None = None,
+                 sparse_above: int = SPARSE_ABOVE, k_nearest: int = K_NEAREST) -> None:
         move = Movement(field, movement)
+        if k_nearest < 1:
+            raise InputError(f"k nearest must be at least 1, got {k_nearest}", field="k_nearest")
+        self.sparse_above = int(sparse_above)
+        self.k_nearest = int(k_nearest)
         if not (obs_cost_m >= 0 and math.isfinite(obs_cost_m)):
             raise InputError(f"observe cost must be a non-negative number, got {obs_cost_m}",
                              field="obs_cost_m")
@@ -138,6 +201,9 @@ class ProblemGenerator:
         if self.movement == "grid":
             link: Facts = [((p, int(q)), True) for p in objs for q in f.neighbours[p] if int(q) in inside]
             dist: Facts = [(pq, f.plot_size) for pq, _ in link]
+        elif len(objs) > self.sparse_above:
+            link = [(pq, True) for pq in sparse_links(f, objs, self.k_nearest)]
+            dist = [((p, q), float(f.distance(p, q))) for (p, q), _ in link]
         else:
             link = [((p, q), True) for p in objs for q in objs if p != q]
             dist = [((p, q), float(f.distance(p, q))) for (p, q), _ in link]
