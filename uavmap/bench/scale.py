@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing as mp
+import os
 import resource
 import statistics
 import tempfile
@@ -57,13 +58,13 @@ def measure(width: int, height: int, budget_m: float, seed: int, folder: str) ->
     journal = Path(folder) / f"journal-{width}x{height}-{seed}.jsonl"
     cfg = MissionConfig(field=field_toml(width, height, Path(folder)), seed=seed, cost_model="hover",
                         budget_m=budget_m)
-    t = time.perf_counter()
+    t, cpu = time.perf_counter(), time.process_time()
     r = run_mission(cfg, journal=journal)
-    wall = time.perf_counter() - t
+    wall, cpu = time.perf_counter() - t, time.process_time() - cpu
     eps = episode_seconds(journal)
     plan = [e["seconds"] for e in eps] or [0.0]
     return {"field": f"{width}x{height}", "plots": width * height, "budget_m": budget_m,
-            "wall_s": wall, "s_per_obs": wall / max(1, len(r.observed)),
+            "wall_s": wall, "cpu_s": cpu, "s_per_obs": wall / max(1, len(r.observed)),
             "plan_median_s": statistics.median(plan), "plan_max_s": max(plan),
             "episodes": len(eps), "max_goals": max((e["goals"] for e in eps), default=0),
             "gains_s": r.timings["gains"], "belief_s": r.timings["belief"],
@@ -100,25 +101,28 @@ def in_child(width: int, height: int, budget_m: float, seed: int, folder: str) -
 
 def run(args: argparse.Namespace) -> int:
     fields = FIELDS[:2] if args.quick else FIELDS
+    load = os.getloadavg()[0]
     rows = []
     with tempfile.TemporaryDirectory(prefix="uavmap-scale-") as folder:
         for w, h, budget in fields:
             rows.append(in_child(w, h, budget, 0, folder))
     if args.json:
-        print(json.dumps(rows, indent=1))
+        print(json.dumps({"load_average": load, "rows": rows}, indent=1))
         return 0
     print("planning missions, hover cost model (observe = 20 m), SIW, direct movement, budget horizon, "
-          "seed 0; one child process per field")
-    head = (f"{'field':<9}{'plots':>7}{'budget':>7}{'wall s':>8}{'s/obs':>7}{'plan med':>9}{'plan max':>9}"
-            f"{'eps':>5}{'goals':>6}{'gains s':>8}{'belief s':>9}{'peak MB':>8}{'obs':>5}{'CES':>7}"
-            f"{'prior':>7}")
+          f"seed 0; one child process per field; load average {load:.1f} on {os.cpu_count()} cores "
+          "(cpu s: the mission's own processor time)")
+    head = (f"{'field':<9}{'plots':>7}{'budget':>7}{'wall s':>8}{'cpu s':>7}{'s/obs':>7}{'plan med':>9}"
+            f"{'plan max':>9}{'eps':>5}{'goals':>6}{'gains s':>8}{'belief s':>9}{'peak MB':>8}{'obs':>5}"
+            f"{'CES':>7}{'prior':>7}")
     print(head)
     print("-" * len(head))
     for r in rows:
         if "error" in r:
             print(f"{r['field']:<9} failed: {r['error']}")
             continue
-        print(f"{r['field']:<9}{r['plots']:>7}{r['budget_m']:>7.0f}{r['wall_s']:>8.1f}{r['s_per_obs']:>7.3f}"
+        print(f"{r['field']:<9}{r['plots']:>7}{r['budget_m']:>7.0f}{r['wall_s']:>8.1f}{r['cpu_s']:>7.1f}"
+              f"{r['s_per_obs']:>7.3f}"
               f"{r['plan_median_s']:>9.2f}{r['plan_max_s']:>9.2f}{r['episodes']:>5}{r['max_goals']:>6}"
               f"{r['gains_s']:>8.1f}{r['belief_s']:>9.2f}{r['peak_mb']:>8.0f}{r['observed']:>5}"
               f"{r['ces']:>7.3f}{r['prior_ces']:>7.3f}")
