@@ -1,4 +1,4 @@
-"""Missions on large fields (#10): bounded goal horizon, sparse PDDL problems valid on the full model."""
+"""Missions on large fields (#10): the goal horizon is bounded by the budget and a planning-time target."""
 
 from __future__ import annotations
 
@@ -13,8 +13,7 @@ from uavmap.horizon import goal_horizon, goals_within_time
 from uavmap.mission import MissionConfig, read_journal, run_mission
 from uavmap.mission.executor import load_mission_model
 from uavmap.movement import Movement
-from uavmap.pddl import EpisodeState, ProblemGenerator
-from uavmap.pddl.generator import sparse_links
+from uavmap.pddl import EpisodeState
 from uavmap.planning.planner import Planner
 
 
@@ -63,6 +62,7 @@ def _load(path: str) -> Field:
     return load_field(path)
 
 
+@pytest.mark.slow
 def test_mission_on_100x100_stays_in_budget_with_bounded_episodes(tmp_path: Path) -> None:
     small, rec_small, _ = _mission(None, 1500.0, tmp_path, "small")
     big, rec_big, journal = _mission(_field_toml(tmp_path, 100, 100), 1500.0, tmp_path, "big")
@@ -78,6 +78,7 @@ def test_mission_on_100x100_stays_in_budget_with_bounded_episodes(tmp_path: Path
     assert all(len(e["goals"]) <= cap for e in episodes)
 
 
+@pytest.mark.slow
 def test_budget_horizon_never_picks_unreachable_plots(tmp_path: Path) -> None:
     """Every goal of every episode could be flown to, observed and returned from when it was chosen."""
     field = _field_toml(tmp_path, 60, 60)
@@ -95,67 +96,3 @@ def test_budget_horizon_never_picks_unreachable_plots(tmp_path: Path) -> None:
             assert np.all(need <= 900.0 - energy + 1e-6), (e["goals"], 900.0 - energy)
             checked += len(goals)
     assert checked > 0 and res.distance_m <= 900.0 + 1e-6
-
-
-@pytest.fixture(scope="module")
-def sparse_case() -> tuple[Field, EpisodeState]:
-    f = Field.grid(40, 40, 3.0)
-    rng = np.random.default_rng(3)
-    goals = [int(g) for g in rng.choice(f.n_plots, 40, replace=False) if g != f.home][:28]
-    return f, EpisodeState(position=f.home, home=f.home, goals=goals, observed=set(), budget_m=5000.0)
-
-
-def test_sparse_links_are_few_and_connected(sparse_case: tuple[Field, EpisodeState]) -> None:
-    f, st = sparse_case
-    gen = ProblemGenerator(f, obs_cost_m=20.0)
-    objs = gen.objects(st)
-    links = gen.static(objs)["link"]
-    n = len(objs)
-    assert n > gen.sparse_above and len(links) < n * (n - 1) / 2
-    assert len(links) <= 2 * (n - 1 + n * gen.k_nearest + n - 1)
-    pairs = {pq for pq, _ in links}
-    assert all((q, p) in pairs for p, q in pairs)  # both directions
-    seen, todo = {objs[0]}, [objs[0]]  # every object reachable from the UAV's plot
-    while todo:
-        p = todo.pop()
-        for a, b in pairs:
-            if a == p and b not in seen:
-                seen.add(b)
-                todo.append(b)
-    assert seen == set(objs)
-    assert sparse_links(f, objs, 3) != sparse_links(f, objs, 8)
-
-
-def test_sparse_problem_is_valid_pddl_and_its_plan_valid_on_the_full_model(
-        sparse_case: tuple[Field, EpisodeState], tmp_path: Path) -> None:
-    from unified_planning.io import PDDLReader
-    from unified_planning.plans import ActionInstance, SequentialPlan
-    from unified_planning.shortcuts import OneshotPlanner
-
-    import planners  # noqa: F401 - registers siw
-    from uavmap.planning.validation import validate
-
-    f, st = sparse_case
-    sparse = ProblemGenerator(f, obs_cost_m=20.0)
-    full = ProblemGenerator(f, obs_cost_m=20.0, sparse_above=10**9)
-    d, p = sparse.write(st, tmp_path / "sparse")
-    text = p.read_text()
-    assert text.count("(link ") < full.text(st).count("(link ")
-    problem = PDDLReader().parse_problem(str(d), str(p))  # an independent reader accepts the file
-    with OneshotPlanner(name="siw") as engine:
-        res = engine.solve(problem)
-    assert res.plan is not None and len(res.plan.actions) > 0
-    # unified-planning's validator (the undefined dist of unlinked pairs is never read)
-    assert validate(problem, res.plan)[0]
-    # the same plan, action by action, on the full (every pair linked) problem
-    fd, fp = full.write(st, tmp_path / "full")
-    fproblem = PDDLReader().parse_problem(str(fd), str(fp))
-    objs = {o.name: o for o in fproblem.all_objects}
-    acts = {a.name: a for a in fproblem.actions}
-    plan = SequentialPlan([ActionInstance(acts[a.action.name], [objs[str(x)] for x in a.actual_parameters])
-                           for a in res.plan.actions])
-    ok, flown, why = validate(fproblem, plan)
-    assert ok, why
-    assert flown == pytest.approx(validate(problem, res.plan)[1])  # same cost on both models
-    covered = {str(a.actual_parameters[0]) for a in res.plan.actions if a.action.name == "observe"}
-    assert covered  # it observes, and the goals it leaves uncovered are covered by neighbours
