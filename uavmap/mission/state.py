@@ -74,7 +74,8 @@ class MissionState:
         per episode (the paper's "recalculateQGains" on replanning), greedy ones at every step.
         """
         if self._tracker is None:
-            self._tracker = self.timed("gains", GainTracker, self.belief, self.config.radius_m)
+            self._tracker = self.timed("gains", GainTracker, self.belief, self.config.radius_m,
+                                       workers=None)  # threads on large sweeps (same gains)
         elif self.gains_dirty:
             self.timed("gains", self._tracker.update)
         self.gains_dirty = False
