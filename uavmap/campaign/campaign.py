@@ -45,6 +45,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from uavmap.errors import InputError
+from uavmap.horizon import HORIZONS
 from uavmap.mission.strategies import STRATEGIES as _STRATEGY_CLASSES
 
 MODELS = ("M1", "M2")
@@ -92,7 +93,10 @@ class RunSpec:
     field : str or None
         TOML file of the field, ``None`` for the paper's 25 x 17 field.
     n_goals : int or None
-        Goals per episode (``None``: the mission's default, 5% of the plots).
+        Goals per episode (``None``: set by ``horizon``).
+    horizon : str
+        The planning strategy's goal horizon without ``n_goals``: ``paper`` (5 % of the plots, the
+        replication's default) or ``budget`` (:mod:`uavmap.horizon`).
     use_budget : bool
         Planning keeps sampling past coverage while budget remains (``uavmap mission --use-budget``).
     """
@@ -110,6 +114,7 @@ class RunSpec:
     field: str | None = None
     n_goals: int | None = None
     use_budget: bool = False
+    horizon: str = "paper"
 
     @property
     def label(self) -> str:
@@ -142,7 +147,7 @@ class RunSpec:
             model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
             planner=self.planner, movement=self.movement, budget_m=self.budget_m,
             cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
-            use_budget=self.use_budget,
+            use_budget=self.use_budget, horizon=self.horizon,
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
@@ -178,7 +183,9 @@ class CampaignSpec:
     field : str or None
         TOML file of the field (``None``: the paper's 25 x 17 field).
     n_goals : int or None
-        Goals per planning episode (``None``: the mission's default).
+        Goals per planning episode (``None``: set by ``horizon``).
+    horizon : str
+        Goal horizon of the planning strategy: ``paper`` (default, the replication) or ``budget``.
     use_budget : bool
         The planning strategy samples past coverage while budget remains.
     """
@@ -197,6 +204,7 @@ class CampaignSpec:
     field: str | None = None
     n_goals: int | None = None
     use_budget: bool = False
+    horizon: str = "paper"
 
     def validate(self) -> CampaignSpec:
         """Check every argument; raise :class:`InputError` naming the first bad one.
@@ -225,6 +233,9 @@ class CampaignSpec:
             raise InputError(f"stop-at must be in (0, 1], got {self.stop_at:g}", field="--stop-at")
         if self.n_goals is not None and self.n_goals <= 0:
             raise InputError(f"n must be positive, got {self.n_goals}", field="--n")
+        if self.horizon not in HORIZONS:
+            raise InputError(f"unknown horizon {self.horizon!r} ({' or '.join(HORIZONS)})",
+                             field="--horizon")
         if self.field is not None and not Path(self.field).is_file():
             raise InputError("no such field file", self.field, field="--field")
         if len({model_name(m) for m in self.models}) != len(self.models):
@@ -259,7 +270,8 @@ class CampaignSpec:
                                 field_index=i, seed=self.seed + i, budget_m=self.budget_for(strategy),
                                 stop_at=self.stop_at, planner=self.planner, movement=self.movement,
                                 field=self.field, n_goals=self.n_goals,
-                                use_budget=self.use_budget and strategy == "planning"))
+                                use_budget=self.use_budget and strategy == "planning",
+                                horizon=self.horizon))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -296,7 +308,7 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
         raise InputError("values repeat", field=option)
 
 
-NEWER_OPTIONS = {"use_budget": False}
+NEWER_OPTIONS = {"use_budget": False, "horizon": "paper"}
 """Options added after the first campaigns were run, with their default: left out of a run's or a
 manifest's JSON while at that default, so the folders of earlier campaigns still match."""
 

@@ -41,6 +41,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--n", type=int, default=None, dest="n_goals", help="goals per planning episode")
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
+    p.add_argument("--horizon", default="paper",
+                   help="goals per planning episode without --n: paper (5%% of the plots, default) | "
+                        "budget (what the budget affords, capped for a 1 s plan)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, help="local processes (default: all cores)")
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
@@ -70,6 +73,8 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--n", str(spec.n_goals)]
     if spec.use_budget:
         parts += ["--use-budget"]
+    if spec.horizon != "paper":
+        parts += ["--horizon", spec.horizon]
     parts += ["--out", out]
     return " ".join(shlex.quote(p) for p in parts)
 
@@ -92,7 +97,7 @@ def _run(args: argparse.Namespace) -> int:
         planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
         budget_m=float(args.budget),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
-        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget,
+        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
     )
     command = command_line(spec, args.out)
     outcome = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, force=args.force,
