@@ -240,10 +240,12 @@ def tour_cost(m: MissionState, tour: list[int]) -> float:
     return m.move.tour_cost(pts) + m.obs_cost_m * len(tour)
 
 
-def nearest_neighbour_order(m: MissionState, plots: list[int]) -> tuple[list[int], float]:
+def nearest_neighbour_order(m: MissionState, plots: list[int],
+                            limit: int | None = None) -> tuple[list[int], float]:
     """``plots`` in nearest-neighbour order from the UAV's position, and that tour's energy.
 
-    The energy counts every leg, every observation and the way home from the last plot.
+    The energy counts every leg, every observation and the way home from the last plot. With
+    ``limit``, only the first ``limit`` plots of that order (and the energy of their tour).
     """
     pts = m.field.centers[np.array(plots, dtype=np.int64)]
     left = np.ones(len(plots), dtype=bool)
@@ -251,7 +253,7 @@ def nearest_neighbour_order(m: MissionState, plots: list[int]) -> tuple[list[int
     total = 0.0
     idx = np.array(plots, dtype=np.int64)
     order: list[int] = []
-    for _ in plots:
+    for _ in plots[:limit]:
         d = m.move.costs_from((float(here[0]), float(here[1])), idx)
         d[~left] = np.inf
         k = int(np.argmin(d))
@@ -328,9 +330,9 @@ class PlanningStrategy(Strategy):
                               obs_cost_m=obs_cost_m, timeout_s=config.planner_timeout_s)
         if config.n_goals is not None or config.horizon != "budget":
             return cls(planner, n_goals, config.threshold)
-        made = cls(planner, goals_within_time(config.plan_time_s), config.threshold, config.plan_time_s)
         from uavmap.gains import default_n
 
+        made = cls(planner, goals_within_time(config.plan_time_s), config.threshold, config.plan_time_s)
         made.pool = default_n(field.n_plots)
         return made
 
@@ -343,7 +345,6 @@ class PlanningStrategy(Strategy):
         """
         if self.plan_time_s is None:
             return self.n_goals
-
         n_obs = len(m.observed)
         leg = (max(0.0, m.energy_m - n_obs * m.obs_cost_m) / n_obs) if n_obs else m.config.radius_m
         spare = m.budget_left_m - m.move.cost(m.position_xy, m.home_xy)
@@ -380,7 +381,7 @@ class PlanningStrategy(Strategy):
         if self.plan_time_s is None or len(goals) <= k:
             return goals
         rank = {g: r for r, g in enumerate(goals)}
-        return sorted(nearest_neighbour_order(m, goals)[0][:k], key=rank.__getitem__)
+        return sorted(nearest_neighbour_order(m, goals, k)[0], key=rank.__getitem__)
 
     def next_episode(self, m: MissionState) -> Episode | None:
         goals = fitting_goals(m, self.choose_goals(m))
