@@ -50,7 +50,7 @@ class SizeRecorder:
 
 
 def _mission(field: str | None, budget: float, tmp_path: Path, name: str):  # noqa: ANN202
-    cfg = MissionConfig(field=field, cost_model="hover", budget_m=budget)
+    cfg = MissionConfig(field=field, cost_model="hover", budget_m=budget, strategy="planning-paper")
     rec = SizeRecorder(Planner(load_mission_model(cfg)[0], obs_cost_m=20.0))
     journal = tmp_path / f"{name}.jsonl"
     return run_mission(cfg, planner=rec, journal=journal), rec, journal

@@ -1,4 +1,4 @@
-"""``uavmap bench scale``: planning missions on fields of 425 to 40,000 plots, side by side.
+"""``uavmap bench scale``: ``planning-paper`` (PDDL) missions on fields of 425 to 40,000 plots, side by side.
 
 Targets (issue 10): planning per episode <= 1 s median and <= 3 s max at every size; 100 x 100 at
 9000 m in <= 30 s and <= 1 GB; 200 x 200 at 20000 m in <= 120 s and <= 2 GB; wall time per
@@ -23,6 +23,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+STRATEGY = "planning-paper"
+"""The strategy measured: the PDDL one (goals by expected gain, planned by SIW), with the budget horizon."""
 FIELDS = ((25, 17, 4500.0), (50, 50, 9000.0), (100, 100, 9000.0), (200, 200, 20000.0))
 """(width, height, budget in metres) of each field measured; 25 x 17 is the paper's field."""
 
@@ -54,10 +56,10 @@ def measure(width: int, height: int, budget_m: float, seed: int, folder: str) ->
     """One planning mission (hover cost model, SIW, direct movement) and its figures (in a child)."""
     from uavmap.mission import MissionConfig, run_mission
 
-    run_mission(MissionConfig(seed=0, budget_m=300.0))  # warm-up: numba cache, unified-planning
+    run_mission(MissionConfig(seed=0, budget_m=300.0, strategy=STRATEGY))  # warm-up: numba, unified-planning
     journal = Path(folder) / f"journal-{width}x{height}-{seed}.jsonl"
     cfg = MissionConfig(field=field_toml(width, height, Path(folder)), seed=seed, cost_model="hover",
-                        budget_m=budget_m)
+                        budget_m=budget_m, strategy=STRATEGY)
     t, cpu = time.perf_counter(), time.process_time()
     r = run_mission(cfg, journal=journal)
     wall, cpu = time.perf_counter() - t, time.process_time() - cpu
@@ -109,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"load_average": load, "rows": rows}, indent=1))
         return 0
-    print("planning missions, hover cost model (observe = 20 m), SIW, direct movement, budget horizon, "
+    print(f"{STRATEGY} missions, hover cost model (observe = 20 m), SIW, direct movement, budget horizon, "
           f"seed 0; one child process per field; load average {load:.1f} on {os.cpu_count()} cores "
           "(cpu s: the mission's own processor time)")
     head = (f"{'field':<9}{'plots':>7}{'budget':>7}{'wall s':>8}{'cpu s':>7}{'s/obs':>7}{'plan med':>9}"

@@ -34,15 +34,16 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Fly a mission. With no arguments: the paper's M1 field, seed 0, "
                                    "planning strategy with our SIW engine, kinematic sim, 4500 m.")
     p.add_argument("model", nargs="?", default=None, metavar="MODEL",
-                   help="preset (M1, M2), model TOML or .uai file (default: the --field file's [model] "
+                   help="preset (M1, M2, M3), model TOML or .uai file (default: the --field file's [model] "
                         "if it has one, else M1)")
     p.add_argument("--field", metavar="FILE",
                    help="field TOML; its own [model], if it has one, is the model (default: the "
                         "paper's 25 x 17 field)")
     p.add_argument("--seed", type=int, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help="planning | greedy | greedy-constrained | static | random (default planning)")
-    p.add_argument("--planner", default=None, help="engine for the planning strategy; `uavmap planners` "
+                   help="planning | planning-paper | greedy | greedy-constrained | static | random "
+                        "(default planning)")
+    p.add_argument("--planner", default=None, help="engine of planning-paper; `uavmap planners` "
                                                    "lists them (default siw)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
     p.add_argument("--budget", type=float, default=None,
@@ -63,7 +64,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--radius", type=float, default=None, help="expected-gain radius, metres (default 12)")
     p.add_argument("--stop-at", type=float, default=None,
                    help="end once this share of plots is observed (default: no limit)")
-    p.add_argument("--use-budget", action="store_true", help="keep sampling past coverage")
+    cover = p.add_mutually_exclusive_group()
+    cover.add_argument("--use-budget", action="store_true",
+                       help="keep sampling past coverage while budget lasts (the default)")
+    cover.add_argument("--coverage-stop", action="store_true",
+                       help="the paper's rule: end once every plot is observed or next to an observed one")
     p.add_argument("--timeout", type=float, default=None,
                    help="planner time limit per episode, seconds (default 10)")
     p.add_argument("--out", metavar="DIR",
@@ -137,8 +142,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)
-    if args.use_budget:
-        cfg.use_budget = True
+    if args.coverage_stop:
+        cfg.use_budget = False
     if args.n is not None and args.n <= 0:
         raise InputError(f"n must be a positive number of goals, got {args.n}", field="--n")
     if not args.realtime >= 0:
