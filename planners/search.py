@@ -393,7 +393,7 @@ def _exact_in_floats(task: Task) -> bool:
 
 
 def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool, max_k: int, serialize: bool,
-             fallback: bool, improve_s: float, improve_work: int | None, stats: list[int],
+             fallback: bool, improve_s: float | None, improve_work: int | None, stats: list[int],
              log: list[str]) -> tuple[list[int] | None, bool]:
     """One search with tolerance ``tol``: the plan (or ``None``) and whether failure is a proof."""
     ct = Compiled(task, tol)
@@ -402,8 +402,10 @@ def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool,
         first = segments[-1].g if segments else 0.0
         log.append(f"{'siw' if serialize else 'iw'}: first plan cost {first:.3f}")
         if improve_plan and serialize and segments:
-            slice_end = time.perf_counter() + improve_s
-            end = slice_end if deadline is None else min(deadline, slice_end)
+            end = deadline
+            if improve_s is not None:  # an optional wall-clock cap: it makes plans depend on load
+                slice_end = time.perf_counter() + improve_s
+                end = slice_end if deadline is None else min(deadline, slice_end)
             segments = beam_improve(ct, segments, end, log=log, stats=stats, max_expanded=improve_work)
         return _flatten(segments), False
     log.append("width-based search failed")
@@ -417,7 +419,7 @@ def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool,
 
 
 def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, max_k: int = 2,
-          serialize: bool = True, fallback: bool = True, improve_s: float = 0.25,
+          serialize: bool = True, fallback: bool = True, improve_s: float | None = None,
           improve_work: int | None = 900_000) -> SearchResult:
     """Plan for ``task`` with SIW (or IW when ``serialize`` is false), then improve.
 
@@ -435,8 +437,10 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
         SIW (true) or a single IW(1..max_k) on the whole goal (false).
     fallback : bool
         Run :func:`complete_search` when the width-based search fails.
-    improve_s : float
-        Time-slice cap of the improvement phase, seconds (``timeout`` caps it too).
+    improve_s : float or None
+        Optional wall-clock cap of the improvement phase, seconds (``timeout`` caps it too). Off by
+        default: a wall-clock cap makes the plan depend on how busy the machine is, while
+        ``improve_work`` alone gives the same plan on any machine.
     improve_work : int or None
         Work budget of the improvement phase (IW(1) work units, see :func:`beam_improve`):
         deterministic, so the same episode gives the same plan on any machine.

@@ -85,8 +85,9 @@ class SIWEngine(Engine, OneshotPlannerMixin):
     improve : bool
         Run the improvement phase (:func:`planners.search.beam_improve`: an anytime, cost-bounded
         beam search over SIW's subgoal serialisations) after the first plan (default true).
-    improve_s : float
-        Time slice of the improvement phase, seconds (cap, default 0.25; the search timeout caps it too).
+    improve_s : float or None
+        Optional wall-clock cap of the improvement phase, seconds (default none: the phase is bounded
+        by its work budget, so a plan does not depend on machine load; the search timeout caps it too).
     max_k : int
         Largest width per subgoal (default 2).
     fallback : bool
@@ -98,11 +99,11 @@ class SIWEngine(Engine, OneshotPlannerMixin):
     """
 
     def __init__(self, improve: bool = True, max_k: int = 2, fallback: bool = True, serialize: bool = True,
-                 cache: TaskCache | None = None, improve_s: float = 0.25, **options: Any) -> None:
+                 cache: TaskCache | None = None, improve_s: float | None = None, **options: Any) -> None:
         Engine.__init__(self)
         OneshotPlannerMixin.__init__(self)
         self.improve = bool(improve)
-        self.improve_s = float(improve_s)
+        self.improve_s = None if improve_s is None else float(improve_s)
         self.max_k = int(max_k)
         self.fallback = bool(fallback)
         self.serialize = bool(serialize)
