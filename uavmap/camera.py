@@ -255,6 +255,7 @@ class CameraModel:
         g = self.gsd_cm(level)
         xs = np.array([p[0] for p in self.accuracy], dtype=float)
         ys = np.array([p[1] for p in self.accuracy], dtype=float)
+        assert g is not None  # checked in __post_init__
         return float(np.interp(g, xs, ys))
 
     def confusion(self, level: int, k: int) -> np.ndarray:
