@@ -18,6 +18,12 @@ If that run did not converge, it is rerun from the same start with damping
 observed class; :meth:`Belief.observe` then restarts LBP from the previous messages (warm start),
 which needs few sweeps because only the neighbourhood of the new observation moves.
 
+Soft evidence (a noisy camera): :meth:`Belief.observe_likelihood` multiplies a likelihood vector
+``L[k] = P(observed | x_i = k)`` into the variable's unary potential instead of clamping it, so a
+plot can be observed again and each picture sharpens it further; LBP then warm-starts the same
+way. A likelihood with one positive entry (a perfect camera) *is* the clamp: it takes the hard
+path above, so an identity confusion matrix gives exactly the marginals of clamping.
+
 Examples
 --------
 >>> from uavmap.mrf import m1
@@ -31,7 +37,7 @@ Examples
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 
 import numpy as np
 
@@ -282,6 +288,7 @@ class Belief:
         self._unary = self._prior.copy()
         self._pairwise = mrf.pairwise / mrf.pairwise.max(axis=(1, 2), keepdims=True).clip(1e-300)
         self._evidence: dict[int, int] = {}
+        self._soft: dict[int, np.ndarray] = {}
         k = mrf.n_classes
         self._msgs = np.full((2 * len(mrf.edges), k), 1.0 / k)
         self._dirty = np.ones(mrf.n_vars, dtype=np.bool_)
@@ -322,6 +329,54 @@ class Belief:
         """Clamp several variables, then rerun LBP once (warm-started); returns ``self``."""
         for i, k in evidence.items():
             self._clamp(i, k)
+        return self.run()
+
+    @property
+    def soft_evidence(self) -> dict[int, np.ndarray]:
+        """Per softly observed variable, the product of its likelihoods so far (max 1; copies)."""
+        return {i: v.copy() for i, v in self._soft.items()}
+
+    def _multiply(self, i: int, likelihood: np.ndarray | list[float]) -> None:
+        n, kk = self.mrf.n_vars, self.mrf.n_classes
+        if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < n:
+            raise InputError(f"unknown variable {i!r} (the model has 0..{n - 1})", field="evidence")
+        lik = np.asarray(likelihood, dtype=np.float64)
+        if lik.shape != (kk,):
+            raise InputError(f"a likelihood of variable {i} needs {kk} numbers, got shape {lik.shape}",
+                             field="evidence")
+        if not np.all(np.isfinite(lik)) or np.any(lik < 0) or not lik.max() > 0:
+            raise InputError(f"the likelihood of variable {i} must be finite, non-negative and not all 0",
+                             field="evidence")
+        u = self._unary[i] * lik
+        total = u.sum()
+        if not total > 0:
+            raise InputError(f"the observation of variable {i} contradicts its earlier evidence or "
+                             "its prior (every class has probability 0)", field="evidence")
+        if int(i) in self._evidence:
+            return  # clamped already, and the observation agrees with it
+        positive = np.flatnonzero(u > 0)
+        if len(positive) == 1:  # certain now (a perfect camera): exactly the clamp
+            self._soft.pop(int(i), None)
+            self._clamp(int(i), int(positive[0]))
+            return
+        prod = self._soft.get(int(i), np.ones(kk)) * lik
+        self._soft[int(i)] = prod / prod.max()
+        self._unary[i] = u / total
+        self._dirty[i] = True
+
+    def observe_likelihood(self, i: int, likelihood: np.ndarray | list[float]) -> Belief:
+        """Multiply ``likelihood[k] = P(observation | x_i = k)`` into variable ``i``; rerun LBP warm.
+
+        Soft evidence: only the ratios of the likelihood matter; a variable may be observed again
+        and again. A likelihood with a single positive entry clamps (:meth:`observe`). Returns ``self``.
+        """
+        self._multiply(i, likelihood)
+        return self.run()
+
+    def observe_likelihoods(self, items: Iterable[tuple[int, np.ndarray | list[float]]]) -> Belief:
+        """Several ``(variable, likelihood)`` observations (one picture), then one warm LBP run."""
+        for i, lik in items:
+            self._multiply(i, lik)
         return self.run()
 
     # ------------------------------------------------------------------ inference
@@ -428,6 +483,7 @@ class Belief:
         other._msgs = self._msgs.copy()
         other._dirty = self._dirty.copy()
         other._evidence = dict(self._evidence)
+        other._soft = {i: v.copy() for i, v in self._soft.items()}
         other._marginals = None if self._marginals is None else self._marginals.copy()
         return other
 

@@ -1,7 +1,8 @@
 """``uavmap infer``, ``uavmap gains`` and ``uavmap fields``: the belief layer on the command line.
 
 MODEL is a preset (``M1``, ``M2``), a TOML file with ``[field]`` (and optionally ``[model]``) or a
-``.uai`` file; ``--evidence`` is a UAI ``.evid`` file. Every handler is a thin wrapper over
+``.uai`` file; ``--evidence`` is a UAI ``.evid`` file, ``--soft-evidence`` a file of likelihoods
+(:mod:`uavmap.soft_evidence`). Every handler is a thin wrapper over
 :mod:`uavmap.mrf`, :mod:`uavmap.belief`, :mod:`uavmap.gains` and :mod:`uavmap.sampling`.
 """
 
@@ -42,6 +43,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("model", metavar="MODEL", help="preset (M1, M2), field/model TOML, or .uai file")
     p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file")
+    p.add_argument("--soft-evidence", metavar="FILE",
+                   help="soft evidence: lines of VARIABLE and K likelihoods (see uavmap.soft_evidence)")
 
 
 def _belief(args: argparse.Namespace):
@@ -51,7 +54,12 @@ def _belief(args: argparse.Namespace):
 
     mrf = load_model(args.model)
     evidence = read_evid(args.evidence, mrf) if args.evidence else {}
-    return Belief(mrf, evidence)
+    b = Belief(mrf, evidence)
+    if args.soft_evidence:
+        from uavmap.soft_evidence import read_soft_evidence
+
+        b.observe_likelihoods(read_soft_evidence(args.soft_evidence, mrf, evidence))
+    return b
 
 
 def _infer(args: argparse.Namespace) -> int:
@@ -62,7 +70,8 @@ def _infer(args: argparse.Namespace) -> int:
         return 0
     mrf = b.mrf
     print(mrf.describe())
-    print(f"evidence: {len(b.evidence)} observed; LBP: {b.iterations} sweeps, "
+    soft = f", {len(b.soft_evidence)} softly" if b.soft_evidence else ""
+    print(f"evidence: {len(b.evidence)} observed{soft}; LBP: {b.iterations} sweeps, "
           f"{'converged' if b.converged else 'NOT converged'}{' (damped)' if b.damped else ''}")
     print(f"quality U = {b.quality():.3f} of {mrf.n_vars} (expected well-classified plots)")
     print(f"mean uncertainty = {b.uncertainty().mean():.3f}")
