@@ -15,7 +15,7 @@ from uavmap.cli import main
 from uavmap.errors import InputError
 from uavmap.field import Field
 from uavmap.mrf import m1, m2
-from uavmap.soft_evidence import read_soft_evidence, write_soft_evidence
+from uavmap.readwrite.soft_evidence import read_soft_evidence, write_soft_evidence
 
 
 def test_identity_confusion_is_exactly_clamping() -> None:

@@ -21,6 +21,12 @@ lies entirely inside that rectangle (1 mm slack), so a picture covers a block of
 ``rx = floor((half_width - plot_size / 2) / plot_size)`` (and the same along y). A level whose
 rectangle cannot hold one whole plot is refused for that field.
 
+Repeated pictures. A plot pictured again from the same level shows the same image content to the
+same classifier, so it gets the same reading: classifier errors are systematic, not fresh noise at
+every shot (treating them as independent would let a UAV average its errors away by hovering). Only a
+picture from another level (another GSD) is new evidence. The simulated camera
+(:class:`sims.picture_camera.NoisyCamera`) and the mission's belief both follow this rule.
+
 Presets (:func:`preset`): ``plot`` (the paper's camera: one plot, perfect; the default, and with it
 every mission is the one of before cameras existed) and ``rgb`` (see :func:`rgb`).
 

@@ -169,7 +169,8 @@ def star_expectation(prior: np.ndarray, views: list[np.ndarray]) -> np.ndarray:
     return acc.max(axis=1).sum(axis=1)
 
 
-def picture_gains(belief: Belief, camera: CameraModel, levels: list[int] | None = None) -> np.ndarray:
+def picture_gains(belief: Belief, camera: CameraModel, levels: list[int] | None = None,
+                  seen: np.ndarray | None = None) -> np.ndarray:
     """``(L, N)`` star-approximated expected quality gain of a picture over each plot from each level.
 
     Parameters
@@ -180,6 +181,9 @@ def picture_gains(belief: Belief, camera: CameraModel, levels: list[int] | None 
         Footprints and confusion matrices.
     levels : list of int, optional
         Only these levels (others are NaN); default all.
+    seen : numpy.ndarray, optional
+        ``(L, N)`` plots already read from each level: their readings from that level are no
+        news (the camera reads a plot the same again), so they are left out of the views.
     """
     mrf = belief.mrf
     field = mrf.field
@@ -193,9 +197,18 @@ def picture_gains(belief: Belief, camera: CameraModel, levels: list[int] | None 
         lay = level_layout(field, camera, lv)
         conf = camera.confusion(lv, mrf.n_classes)
         lam = cond @ conf  # (N, 4, K, K): a neighbour's reading seen through the edge
+        mask = lay.mask
+        if seen is not None and seen[lv].any():
+            nb = _cached(field, "nbr", lambda: neighbour_table(field))
+            old = seen[lv].astype(np.int64)
+            for d in range(4):
+                old |= np.where((nb[:, d] >= 0) & seen[lv][np.maximum(nb[:, d], 0)], 1 << (d + 1), 0)
+            mask = mask & ~old[lay.plot]
         value = np.zeros(len(lay.plot))
-        for m in np.unique(lay.mask).tolist():
-            rows = np.flatnonzero(lay.mask == m)
+        for m in np.unique(mask).tolist():
+            if m == 0:
+                continue
+            rows = np.flatnonzero(mask == m)
             js, inv = np.unique(lay.plot[rows], return_inverse=True)
             views = ([np.broadcast_to(conf, (len(js),) + conf.shape)] if m & 1 else []) + \
                 [lam[js, d] for d in range(4) if m >> (d + 1) & 1]

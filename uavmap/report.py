@@ -169,6 +169,8 @@ def summary_table(result: MissionResult) -> str:
         f"{r.obs_cost_m:g} m observations), replans {r.replans}, fallbacks {r.fallbacks}",
         f"  map: eps_A/N {r.eps_per_plot:.3f} (prior {r.prior_eps_per_plot:.3f}), "
         f"CES {r.ces:.3f} (prior {r.prior_ces:.3f})",
+        *([f"  camera: {r.config.camera}, {r.pictures} pictures (observations above = plots seen)"]
+          if r.config.camera != "plot" else []),
         f"  stopped: {r.stop_reason}",
         "",
         f"  {'sampling':>8} {'eps_A/N':>8} {'CES':>6} {'dist (m)':>9} {'replans':>7}",

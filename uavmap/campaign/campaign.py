@@ -45,10 +45,10 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from uavmap.errors import InputError
-from uavmap.mission.strategies import STRATEGIES as _STRATEGY_CLASSES
+from uavmap.mission.strategies import PLOT_STRATEGIES
 
 MODELS = ("M1", "M2")
-STRATEGIES = tuple(_STRATEGY_CLASSES)
+STRATEGIES = PLOT_STRATEGIES
 COST_MODELS = ("paper", "hover")
 PROTOCOLS = ("paper", "equal-budget")
 UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")

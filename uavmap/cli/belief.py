@@ -2,7 +2,7 @@
 
 MODEL is a preset (``M1``, ``M2``), a TOML file with ``[field]`` (and optionally ``[model]``) or a
 ``.uai`` file; ``--evidence`` is a UAI ``.evid`` file, ``--soft-evidence`` a file of likelihoods
-(:mod:`uavmap.soft_evidence`). Every handler is a thin wrapper over
+(:mod:`uavmap.readwrite.soft_evidence`). Every handler is a thin wrapper over
 :mod:`uavmap.mrf`, :mod:`uavmap.belief`, :mod:`uavmap.gains` and :mod:`uavmap.sampling`.
 """
 
@@ -44,7 +44,8 @@ def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("model", metavar="MODEL", help="preset (M1, M2), field/model TOML, or .uai file")
     p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file")
     p.add_argument("--soft-evidence", metavar="FILE",
-                   help="soft evidence: lines of VARIABLE and K likelihoods (see uavmap.soft_evidence)")
+                   help="soft evidence: lines of VARIABLE and K likelihoods "
+                        "(see uavmap.readwrite.soft_evidence)")
 
 
 def _belief(args: argparse.Namespace):
@@ -56,7 +57,7 @@ def _belief(args: argparse.Namespace):
     evidence = read_evid(args.evidence, mrf) if args.evidence else {}
     b = Belief(mrf, evidence)
     if args.soft_evidence:
-        from uavmap.soft_evidence import read_soft_evidence
+        from uavmap.readwrite.soft_evidence import read_soft_evidence
 
         b.observe_likelihoods(read_soft_evidence(args.soft_evidence, mrf, evidence))
     return b

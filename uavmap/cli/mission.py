@@ -21,7 +21,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--field", help="field TOML to put a preset model on")
     p.add_argument("--seed", type=int, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help="planning | greedy | greedy-constrained | static | random")
+                   help="planning | greedy | greedy-constrained | static | random; with a camera with "
+                        "altitudes also lawnmower | two-stage | camera-greedy")
+    p.add_argument("--camera", default=None, metavar="NAME|FILE",
+                   help="camera preset (plot: one plot, perfect, the default; rgb) or camera TOML")
+    p.add_argument("--level", type=int, default=None, help="altitude level of the lawnmower (0 = lowest)")
     p.add_argument("--planner", default=None, help="engine for the planning strategy (default siw)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
     p.add_argument("--budget", type=float, default=None, help="energy budget, metres (default 4500; inf)")
@@ -57,7 +61,7 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "planner": args.planner, "movement": args.movement, "budget_m": args.budget,
              "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
-             "planner_timeout_s": args.timeout}
+             "planner_timeout_s": args.timeout, "camera": args.camera, "level": args.level}
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)

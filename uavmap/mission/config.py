@@ -16,6 +16,11 @@ COST_MODELS = {"paper": None, "hover": 20.0}
 """Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
 
 
+NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None}
+"""Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
+their default."""
+
+
 @dataclass
 class MissionConfig:
     """Everything that defines a mission; journaled so a mission can be resumed or repeated.
@@ -52,6 +57,11 @@ class MissionConfig:
         Keep sampling past coverage while the budget lasts.
     planner_timeout_s : float
         Time limit of one planner call.
+    camera : str
+        A camera preset (``plot``, ``rgb``) or camera TOML file (:mod:`uavmap.camera`); ``plot``,
+        the paper's perfect one-plot camera, flies exactly the missions of before cameras.
+    level : int, optional
+        The altitude level of the ``lawnmower`` strategy (0 = lowest).
     """
 
     model: str = "M1"
@@ -69,6 +79,8 @@ class MissionConfig:
     stop_at: float | None = None
     use_budget: bool = False
     planner_timeout_s: float = 10.0
+    camera: str = "plot"
+    level: int | None = None
 
     def validate(self) -> None:
         """Refuse values no mission can run with, naming the field at fault."""
@@ -88,10 +100,19 @@ class MissionConfig:
             raise InputError(f"stop-at must be in (0, 1], got {self.stop_at}", field="--stop-at")
         if not self.radius_m >= 0:
             raise InputError(f"radius must be >= 0, got {self.radius_m}", field="--radius")
+        from uavmap.camera import load_camera
+
+        cam = load_camera(self.camera)
+        if self.level is not None and not 0 <= self.level < cam.n_levels:
+            raise InputError(f"camera {cam.name} has levels 0..{cam.n_levels - 1}, got {self.level}",
+                             field="--level")
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON (``inf`` budget as the string ``"inf"``)."""
         d = asdict(self)
+        for key, default in NEWER_DEFAULTS.items():
+            if d[key] == default:
+                del d[key]  # journals of missions without a camera read as before
         if math.isinf(d["budget_m"]):
             d["budget_m"] = "inf"
         return d

@@ -94,8 +94,8 @@ class Executor:
     def done(self) -> str:
         """Why the mission should stop now, or ``""``."""
         m = self.m
-        if len(m.observed) >= m.field.n_plots:
-            return "every plot observed"
+        if len(m.observed) >= m.field.n_plots and m.camera.is_plot:
+            return "every plot observed"  # a noisy camera may look again
         if self.stop_at_count is not None and len(m.observed) >= self.stop_at_count:
             return f"stop-at {m.config.stop_at:g} reached"
         if m.all_covered and not m.config.use_budget and self.strategy.coverage_rule:
@@ -121,7 +121,7 @@ class Executor:
                 if self.strategy.counts_replans and not episode.fallback:
                     m.replans += 1
                 m.log("episode", source=episode.source, goals=episode.goals,
-                      steps=[[s.kind, s.plot] for s in episode.steps],
+                      steps=[[s.kind, s.plot] + ([s.level] if s.level else []) for s in episode.steps],
                       expected={str(k): v for k, v in episode.expected.items()},
                       replan_after=episode.replan_after, replans=m.replans, info=episode.info)
             outcome = self.fly(episode, start, eps)
@@ -144,6 +144,20 @@ class Executor:
                 if not self.goto(step, i):
                     return "stuck" if not flown_any else "replan"
                 flown_any = True
+            elif step.kind == "observe" and not m.camera.is_plot:
+                reading = self.take_picture(step, i, eps, episode)
+                if reading is None:
+                    return "stuck" if not flown_any else "replan"
+                flown_any = True
+                eps += reading
+                if self.progress is not None:
+                    self.progress(m)
+                if self.done():
+                    return "stop"
+                if episode.replan_after is not None and eps > episode.replan_after:
+                    m.log("replan", reason=f"accumulated error {eps:g} > {episode.replan_after:g}",
+                          eps=eps, step=i)
+                    return "replan"
             elif step.kind == "observe":
                 if step.plot in m.observed_set:
                     continue
@@ -172,6 +186,33 @@ class Executor:
                           eps=eps, step=i)
                     return "replan"
         return "done"
+
+    def take_picture(self, step: Step, index: int, eps: float, episode: Episode) -> float | None:
+        """Climb or descend to the step's level, take a picture, put its readings into the belief.
+
+        The climb is charged as energy with the picture (the vehicle interface flies one altitude).
+        Returns the centre plot's |read - expected| class error, or ``None`` if it does not fit
+        the budget (after the way home).
+        """
+        m = self.m
+        if m.position_plot != step.plot and not self.goto(Step("goto", step.plot), index):
+            return None
+        cost = m.obs_cost_m + m.level_cost(step.level)
+        back = m.move.cost(m.position_xy, m.home_xy)
+        if cost + back > m.budget_left_m + 1e-6:
+            return None
+        m.timed("flight", m.vehicle.observe, cost)
+        m.level = step.level
+        readings = m.timed("flight", self.sensor.picture, *m.vehicle.position(), step.level)  # type: ignore[attr-defined]
+        m.record_picture(step.level, readings)
+        read = dict(readings).get(step.plot, 0)
+        expected = episode.expected.get(step.plot, read)
+        m.log("observation", step=index, plot=step.plot, level=step.level, cls=read,
+              expected=expected, eps=round(eps + abs(read - expected), 4),
+              readings=[[p, o] for p, o in readings], energy_m=round(m.energy_m, 4),
+              distance_m=round(m.vehicle.distance_m, 4), x=m.position_xy[0], y=m.position_xy[1])
+        self.measure()
+        return float(abs(read - expected))
 
     def goto(self, step: Step, index: int) -> bool:
         """Fly to a plot if the budget still allows coming home from it; ``False`` if not."""
@@ -231,9 +272,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
 
         vehicle = KinematicVehicle(field)
     if sensor is None:
-        from sims.camera import SemanticCamera
-
-        sensor = SemanticCamera(field, truth)
+        sensor = default_sensor(config, field, truth, mrf.n_classes)
     strategy = make_strategy(config, field, obs_cost, planner)
     jr = Journal(journal) if journal is not None else None
     t0 = time.perf_counter()
@@ -269,13 +308,28 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             prior_eps_per_plot=prior.eps_per_plot, prior_ces=prior.ces,
             checkpoints=ex.checkpoints, trace=ex.trace, timings=dict(state.timings),
             stop_reason=ex.stop_reason, fallbacks=state.fallbacks, obs_cost_m=obs_cost,
-            model_name=mrf.name, n_goals=n_goals, uncertainty=state.belief.uncertainty())
+            model_name=mrf.name, n_goals=n_goals, uncertainty=state.belief.uncertainty(),
+            pictures=state.pictures)
         state.log("end", **{k: v for k, v in result.to_json().items() if k not in ("trace",)})
         return result
     finally:
         if jr is not None:
             jr.close()
         vehicle.close()
+
+
+def default_sensor(config: MissionConfig, field: Field, truth: np.ndarray, n_classes: int) -> Sensor:
+    """The simulated sensor of a mission: the semantic camera, or a noisy camera of ``config.camera``."""
+    from uavmap.camera import load_camera
+
+    cam = load_camera(config.camera)
+    if cam.is_plot:
+        from sims.camera import SemanticCamera
+
+        return SemanticCamera(field, truth)
+    from sims.picture_camera import NoisyCamera
+
+    return NoisyCamera(field, truth, cam, config.seed, n_classes)
 
 
 def cheapest_round_trip(m: MissionState) -> float:
@@ -296,8 +350,10 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
     for e in events:
         kind = e["event"]
         if kind == "episode":
-            state.gains()  # the original asked for gains here: same refresh points, same gains
-            episode = Episode([Step(k, int(p)) for k, p in e["steps"]], list(e["goals"]),
+            if state.camera.is_plot:
+                state.gains()  # the original asked for gains here: same refresh points, same gains
+            episode = Episode([Step(k, int(p), *(int(x) for x in rest)) for k, p, *rest in e["steps"]],
+                              list(e["goals"]),
                               {int(k): int(v) for k, v in e["expected"].items()},
                               e.get("replan_after"), e.get("source", ""), e.get("info", {}))
             state.replans = int(e.get("replans", state.replans))
@@ -305,6 +361,12 @@ def _replay(state: MissionState, ex: Executor, events: list[dict[str, Any]],
         elif kind == "waypoint":
             last_pos = e
             next_step = int(e["step"]) + 1
+        elif kind == "observation" and "readings" in e:
+            state.level = int(e["level"])
+            state.record_picture(state.level, [(int(p), int(o)) for p, o in e["readings"]])
+            ex.measure()
+            last_pos = e
+            next_step, eps = int(e["step"]) + 1, float(e["eps"])
         elif kind == "observation":
             state.record_observation(int(e["plot"]), int(e["cls"]))
             ex.measure()

@@ -43,6 +43,7 @@ class MissionResult:
     model_name: str
     n_goals: int
     uncertainty: np.ndarray = dc_field(repr=False, default_factory=lambda: np.zeros(0))
+    pictures: int = 0
 
     @property
     def sampled(self) -> float:
@@ -76,4 +77,6 @@ class MissionResult:
             "stop_reason": self.stop_reason,
             "observed_plots": list(self.observed),
             "trace": [[round(d, 2), round(e, 4), round(c, 4)] for d, e, c in self.trace],
+            **({"camera": self.config.camera, "pictures": self.pictures}
+               if self.config.camera != "plot" else {}),
         }

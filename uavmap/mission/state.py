@@ -9,6 +9,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from uavmap.belief import Belief
+from uavmap.camera import load_camera
 from uavmap.field import Field
 from uavmap.gains import GainTracker
 from uavmap.mission.config import MissionConfig
@@ -55,6 +56,12 @@ class MissionState:
         self.fallbacks = 0
         self.past_coverage = False
         self.gains_dirty = False
+        self.camera = load_camera(config.camera)
+        self.level = 0
+        self.pictures = 0
+        self.read_at = np.zeros((self.camera.n_levels, field.n_plots), dtype=bool)
+        """Which plots were read from which level (a second reading from a level tells nothing new)."""
+        self._picture_gains: np.ndarray | None = None
 
     # ------------------------------------------------------------------ views for strategies
     @property
@@ -80,6 +87,22 @@ class MissionState:
         self.gains_dirty = False
         return self._tracker.gains
 
+    def picture_gains(self) -> np.ndarray:
+        """``(levels, N)`` expected gains of a picture over each plot from each level (noisy cameras)."""
+        if self._picture_gains is None:
+            from uavmap.pictures import picture_gains
+
+            self._picture_gains = self.timed("gains", picture_gains, self.belief, self.camera,
+                                             seen=self.read_at)
+        return self._picture_gains
+
+    def level_cost(self, to_level: int, from_level: int | None = None) -> float:
+        """Metres of flight a climb or descent from ``from_level`` (default: the current one) costs."""
+        cam = self.camera
+        start = self.level if from_level is None else from_level
+        dh = cam.levels[to_level].altitude_m - cam.levels[start].altitude_m
+        return dh * cam.climb_cost if dh > 0 else -dh * cam.descend_cost
+
     @property
     def all_covered(self) -> bool:
         """Every plot observed or next to an observed one (the paper's end of sampling)."""
@@ -104,10 +127,32 @@ class MissionState:
         self.fallbacks += 1
         self.log("fallback", reason=reason)
 
+    def record_picture(self, level: int, readings: list[tuple[int, int]]) -> None:
+        """Put a picture's readings (plot, class read) into the belief as soft evidence.
+
+        A plot already read from this level is skipped: the camera reads it the same again
+        (:mod:`uavmap.camera`, "Repeated pictures"), so it is no new evidence.
+        """
+        conf = self.camera.confusion(level, self.belief.mrf.n_classes)
+        fresh = [(p, o) for p, o in readings if not self.read_at[level, p]]
+        self.read_at[level, [p for p, _ in fresh]] = True
+        self.timed("belief", self.belief.observe_likelihoods, [(p, conf[:, o]) for p, o in fresh])
+        self.gains_dirty = True
+        self._picture_gains = None
+        self.pictures += 1
+        for p, o in readings:
+            if p not in self.observed_set:
+                self.observed.append(p)
+                self.classes.append(o)
+                self.observed_set.add(p)
+                self.covered.add(p)
+
     def record_observation(self, plot: int, cls: int) -> None:
         """Put an observation into the belief and the gains (also used to replay a journal)."""
         self.timed("belief", self.belief.observe, plot, cls)
         self.gains_dirty = True
+        self._picture_gains = None
+        self.read_at[0, plot] = True
         self.observed.append(plot)
         self.classes.append(cls)
         self.observed_set.add(plot)

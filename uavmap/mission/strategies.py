@@ -17,6 +17,8 @@ one registry of them, by name.
 - ``greedy-constrained``: the same, excluding plots next to visited ones (the paper's variant).
 - ``static``: the densest regular lattice whose boustrophedon tour fits the budget; no adaptation.
 - ``random``: a random unobserved plot that can still be reached and returned from.
+- ``lawnmower``, ``two-stage``, ``camera-greedy``: for cameras with altitudes
+  (:mod:`uavmap.mission.camera_strategies`).
 """
 
 from __future__ import annotations
@@ -362,6 +364,13 @@ class PlanningStrategy(Strategy):
 STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
     PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy, StaticStrategy, RandomStrategy)}
 """Every strategy, by name: the one list (``--strategy``, the campaign, the tests read it)."""
+
+PLOT_STRATEGIES = tuple(STRATEGIES)
+"""The strategies of the paper's one-plot camera (the campaign's default set)."""
+
+from uavmap.mission.camera_strategies import CAMERA_STRATEGIES  # noqa: E402  (they build on the above)
+
+STRATEGIES.update({cls.name: cls for cls in CAMERA_STRATEGIES})
 
 
 def strategy_class(name: str) -> type[Strategy]:

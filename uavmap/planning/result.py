@@ -14,10 +14,14 @@ STATUSES = ("solved", "unsolvable", "timeout", "error")
 
 @dataclass(frozen=True)
 class Step:
-    """One instruction for the executor: fly to the centre of ``plot`` (``goto``), or observe it."""
+    """One instruction for the executor: fly to the centre of ``plot`` (``goto``), or observe it.
+
+    ``level`` is the camera altitude level of an ``observe`` (0, the only one of the paper's camera).
+    """
 
     kind: str
     plot: int
+    level: int = 0
 
 
 PlanStep = Step

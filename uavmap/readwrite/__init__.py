@@ -5,7 +5,9 @@ one module here, and :func:`load_model` picks the reader from a model's name.
 
 - :mod:`uavmap.readwrite.toml_model`: ``model_from_toml``, ``model_to_toml``, ``model_from_dict``;
 - :mod:`uavmap.readwrite.uai`: ``read_uai``, ``write_uai``, ``read_evid``, ``write_evid``;
-- :mod:`uavmap.readwrite.pgmpy_model`: ``to_pgmpy``, ``from_pgmpy``.
+- :mod:`uavmap.readwrite.pgmpy_model`: ``to_pgmpy``, ``from_pgmpy``;
+- :mod:`uavmap.readwrite.soft_evidence`: ``read_soft_evidence``, ``write_soft_evidence`` (likelihoods
+  of noisy readings, for ``uavmap infer --soft-evidence``).
 """
 
 from __future__ import annotations

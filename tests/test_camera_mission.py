@@ -1,0 +1,98 @@
+"""Missions with a camera: the noisy simulated camera, the plot camera's identity, camera strategies."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sims.picture_camera import NoisyCamera
+from uavmap.camera import camera_to_toml, plot_camera, rgb
+from uavmap.cli import main
+from uavmap.field import paper_field
+from uavmap.mission import MissionConfig, run_mission
+from uavmap.mission.camera_strategies import lawnmower_tour
+from uavmap.mission.executor import resume_mission, truth_map
+from uavmap.mrf import m1
+
+
+def test_noisy_camera_reads_the_footprint_through_the_confusion_matrix() -> None:
+    f = paper_field()
+    truth = truth_map(m1(f), 3)
+    cam = rgb()
+    correct, total = 0, 0
+    for level in range(cam.n_levels):
+        sensor = NoisyCamera(f, truth, cam, seed=5, n_classes=4)
+        again = NoisyCamera(f, truth, cam, seed=5, n_classes=4)
+        x, y = f.centers[212]
+        reads = sensor.picture(float(x), float(y), level)
+        assert [p for p, _ in reads] == cam.footprint(f, 212, level).tolist()
+        assert reads == again.picture(float(x), float(y), level)  # reproducible by seed
+        assert reads == sensor.picture(float(x), float(y), level)  # same level, same reading
+        conf = cam.confusion(level, 4)
+        for p, o in reads:
+            assert conf[truth[p], o] > 0  # only readings the camera can make
+    # over every plot of the field from the top level, the share read right is the camera's
+    sensor = NoisyCamera(f, truth, cam, seed=1, n_classes=4)
+    for c in lawnmower_tour(f, cam, 3):
+        x, y = f.centers[c]
+        for p, o in sensor.picture(float(x), float(y), 3):
+            correct += int(o == truth[p])
+            total += 1
+    p_ok = cam.correct_probability(3)
+    se = np.sqrt(p_ok * (1 - p_ok) / total)
+    assert abs(correct / total - p_ok) < 4 * se
+
+
+@pytest.mark.parametrize("level", [0, 1, 2, 3])
+def test_lawnmower_pictures_cover_the_whole_field(level: int) -> None:
+    f = paper_field()
+    cam = rgb()
+    tour = lawnmower_tour(f, cam, level)
+    seen = set()
+    for c in tour:
+        seen.update(cam.footprint(f, c, level).tolist())
+    assert seen == set(range(f.n_plots))
+    rx, ry = cam.block(f, level)
+    assert len(tour) == int(np.ceil(25 / (2 * rx + 1))) * int(np.ceil(17 / (2 * ry + 1)))
+
+
+def test_the_plot_camera_flies_exactly_the_missions_of_before(tmp_path: Path) -> None:
+    own = tmp_path / "mine.toml"
+    own.write_text(camera_to_toml(plot_camera()))
+    for strategy in ("greedy", "static"):
+        base = run_mission(MissionConfig(strategy=strategy, seed=2, stop_at=0.05))
+        for camera in ("plot", str(own)):
+            r = run_mission(MissionConfig(strategy=strategy, seed=2, stop_at=0.05, camera=camera))
+            assert r.observed == base.observed and r.classes == base.classes
+            assert r.distance_m == base.distance_m and r.trace == base.trace
+    assert "camera" not in MissionConfig().to_json()  # journals without a camera read as before
+
+
+def test_camera_mission_by_cli_is_reproducible_and_within_budget(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = ["mission", "--camera", "rgb", "--strategy", "lawnmower", "--level", "1", "--budget", "800",
+            "--cost-model", "hover", "--seed", "4", "--json", "--quiet"]
+    assert main(argv) == 0
+    a = json.loads(capsys.readouterr().out)
+    assert main(argv) == 0
+    b = json.loads(capsys.readouterr().out)
+    assert a["observed_plots"] == b["observed_plots"] and a["ces"] == b["ces"]
+    assert a["distance_m"] <= 800 and a["camera"] == "rgb" and a["pictures"] > 0
+    assert 0 < a["observed"] < 425  # 800 m does not buy the whole field from 12 m
+
+
+@pytest.mark.parametrize("strategy", ["two-stage", "camera-greedy"])
+def test_camera_missions_resume_to_the_uninterrupted_result(tmp_path: Path, strategy: str) -> None:
+    cfg = MissionConfig(strategy=strategy, camera="rgb", cost_model="hover", budget_m=700, seed=1)
+    journal = tmp_path / "j.jsonl"
+    full = run_mission(cfg, journal=journal)
+    lines = journal.read_text().splitlines()
+    obs = [i for i, line in enumerate(lines) if json.loads(line)["event"] == "observation"]
+    assert len(obs) >= 4
+    cut = tmp_path / "cut.jsonl"
+    cut.write_text("\n".join(lines[: obs[len(obs) // 2] + 1]) + "\n")
+    resumed = resume_mission(cut)
+    assert resumed.observed == full.observed and resumed.ces == full.ces
+    assert resumed.pictures == full.pictures
