@@ -13,6 +13,9 @@ equal budget with the same home reserve as the others.
   footprint per metre of travel, picture and descent), nearest-first by that ratio.
 - ``camera-greedy``: adaptive: each step the affordable (plot, level) picture of highest expected
   quality gain (:func:`uavmap.pictures.picture_gains`) per metre of travel, picture and climb.
+- ``planning`` with a camera with altitudes (:class:`AltitudePlanningStrategy`): a few such
+  pictures per episode, ordered with their climbs by a PDDL planner (``domain/uav-altitude.pddl``),
+  replanned on deviation.
 """
 
 from __future__ import annotations
@@ -185,6 +188,98 @@ class CameraGreedyStrategy(Strategy):
         if best is None:
             return None
         return one_picture(m, best[1], best[2], self.name, gain=round(float(gains[best[2], best[1]]), 4))
+
+
+CAMERA_GOALS = 8
+"""Pictures per planning episode (at most; fewer when their footprints would overlap or the budget ends)."""
+
+
+def choose_pictures(m: MissionState, n: int) -> list[tuple[int, int]]:
+    """Up to ``n`` pictures ``(plot, level)`` for an episode, chosen greedily by gain per metre.
+
+    From where the UAV is, repeatedly the picture of highest expected quality gain per metre of
+    travel (from the previous choice), picture and climb, whose footprint does not overlap one
+    already chosen from the same level, and whose chain so far still leaves the way home.
+    """
+    gains = m.picture_gains()
+    field = m.field
+    plots = np.arange(field.n_plots)
+    blocks = [m.camera.block(field, lv) for lv in range(m.camera.n_levels)]
+    chosen: list[tuple[int, int]] = []
+    pos, lvl, spent = m.position_xy, m.level, 0.0
+    back_all = m.move.costs_from(m.home_xy, plots)
+    for _ in range(n):
+        go = m.move.costs_from(pos, plots)
+        best: tuple[float, int, int, float] | None = None
+        for lv in range(m.camera.n_levels):
+            cost = go + m.obs_cost_m + m.level_cost(lv, lvl)
+            ok = spent + cost + back_all <= m.budget_left_m + 1e-6
+            rx, ry = blocks[lv]
+            for c, cl in chosen:
+                if cl == lv:
+                    ok &= (np.abs(field.cols - field.cols[c]) > 2 * rx) | (np.abs(field.rows - field.rows[c]) > 2 * ry)
+            score = np.where(ok & (gains[lv] > 1e-9), gains[lv] / np.maximum(cost, 1e-9), -np.inf)
+            p = int(np.argmax(score))
+            if np.isfinite(score[p]) and (best is None or score[p] > best[0]):
+                best = (float(score[p]), p, lv, float(cost[p]))
+        if best is None:
+            break
+        _, p, lv, cost_p = best
+        chosen.append((p, lv))
+        pos, lvl, spent = (float(field.centers[p][0]), float(field.centers[p][1])), lv, spent + cost_p
+    return chosen
+
+
+class AltitudePlanningStrategy(Strategy):
+    """The paper's replanning loop with altitude: pictures by expected gain, a PDDL plan, replanning.
+
+    Goals are :func:`choose_pictures`; the plan (``domain/uav-altitude.pddl``, our SIW by default)
+    orders them and the climbs between them under the budget and home reserve; the episode is
+    abandoned once the centre plots' readings deviate from the expected classes by more than
+    ``threshold`` per picture in total.
+    """
+
+    name: ClassVar[str] = "planning"
+    counts_replans = True
+    uses_planner = True
+
+    def __init__(self, planner: Any, n_goals: int, threshold: float) -> None:
+        self.planner = planner
+        self.n_goals = n_goals
+        self.threshold = threshold
+
+    @classmethod
+    def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
+              planner: Any | None = None) -> Strategy:
+        if planner is None:
+            from uavmap.camera import load_camera
+            from uavmap.planning.altitude import AltitudePlanner
+
+            planner = AltitudePlanner(field, load_camera(config.camera), engine=config.planner,
+                                      movement=config.movement, obs_cost_m=obs_cost_m,
+                                      timeout_s=config.planner_timeout_s)
+        return cls(planner, config.n_goals or CAMERA_GOALS, config.threshold)
+
+    def next_episode(self, m: MissionState) -> Episode | None:
+        from uavmap.pddl.altitude import AltitudeEpisode
+
+        goals = choose_pictures(m, self.n_goals)
+        if not goals:
+            return None
+        mpm = m.belief.mpm()
+        state = AltitudeEpisode(m.position_plot, m.level, m.field.home, goals, m.budget_left_m)
+        res = m.timed("planning", self.planner.plan, state)
+        info = {"status": res.status, "engine": res.engine, "seconds": round(res.seconds, 4),
+                "pictures": [[p, lv] for p, lv in goals]}
+        if res.status == "solved" and res.steps:
+            observe = [s.plot for s in res.steps if s.kind == "observe"]
+            return Episode(res.steps, [p for p, _ in goals], {p: int(mpm[p]) for p in observe},
+                           self.threshold * len(goals), res.engine, dict(info, cost_m=res.cost_m))
+        m.fallback(f"altitude planner {res.engine} returned {res.status}: {res.message or 'no message'}; "
+                   "flying the first picture")
+        ep = one_picture(m, goals[0][0], goals[0][1], "picture-fallback", **info)
+        ep.fallback = True
+        return ep
 
 
 CAMERA_STRATEGIES: tuple[type[Strategy], ...] = (LawnmowerStrategy, TwoStageStrategy, CameraGreedyStrategy)

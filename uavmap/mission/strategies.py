@@ -295,7 +295,17 @@ class PlanningStrategy(Strategy):
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
               planner: Any | None = None) -> Strategy:
-        """A planning strategy with ``planner``, or a :class:`~uavmap.planning.Planner` the config names."""
+        """A planning strategy with ``planner``, or a :class:`~uavmap.planning.Planner` the config names.
+
+        With a camera with altitudes (not the paper's ``plot``), the altitude planning strategy
+        (:class:`uavmap.mission.camera_strategies.AltitudePlanningStrategy`).
+        """
+        from uavmap.camera import is_plot_spec
+
+        if not is_plot_spec(config.camera):
+            from uavmap.mission.camera_strategies import AltitudePlanningStrategy
+
+            return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
         if planner is None:
             from uavmap.planning.planner import Planner
 
