@@ -217,7 +217,8 @@ def choose_pictures(m: MissionState, n: int) -> list[tuple[int, int]]:
             rx, ry = blocks[lv]
             for c, cl in chosen:
                 if cl == lv:
-                    ok &= (np.abs(field.cols - field.cols[c]) > 2 * rx) | (np.abs(field.rows - field.rows[c]) > 2 * ry)
+                    apart_x = np.abs(field.cols - field.cols[c]) > 2 * rx
+                    ok &= apart_x | (np.abs(field.rows - field.rows[c]) > 2 * ry)
             score = np.where(ok & (gains[lv] > 1e-9), gains[lv] / np.maximum(cost, 1e-9), -np.inf)
             p = int(np.argmax(score))
             if np.isfinite(score[p]) and (best is None or score[p] > best[0]):

@@ -30,6 +30,9 @@ from uavmap.movement import Movement, plot_xy
 from uavmap.pddl.domain import DOMAIN_DIR
 from uavmap.pddl.writer import num
 
+Fact = tuple[str, tuple[str, ...], bool | float]
+"""An initial fact: fluent name, object names, value (``True`` for an atom)."""
+
 ALTITUDE_DOMAIN = DOMAIN_DIR / "uav-altitude.pddl"
 """The altitude domain users edit."""
 
@@ -110,12 +113,12 @@ class AltitudeGenerator:
         cam = self.camera
         return (cam.levels[hi].altitude_m - cam.levels[lo].altitude_m) * cam.descend_cost
 
-    def facts(self, state: AltitudeEpisode) -> tuple[list[int], list[tuple[str, tuple[str, ...], bool | float]]]:
+    def facts(self, state: AltitudeEpisode) -> tuple[list[int], list[Fact]]:
         """The plot objects and the initial facts ``(name, args, value)`` of an episode."""
         self.check(state)
         way = self.waypoints(state)
         covered: set[int] = set(way)
-        facts: list[tuple[str, tuple[str, ...], bool | float]] = [
+        facts: list[Fact] = [
             ("at", (plot_name(state.position),), True), ("at-level", (level_name(state.level),), True)]
         for lv in range(self.camera.n_levels - 1):
             lo, hi = level_name(lv), level_name(lv + 1)
@@ -133,7 +136,8 @@ class AltitudeGenerator:
             facts += [("sees", (plot_name(p), level_name(lv), plot_name(q)), True) for q in fp]
         objs = sorted(covered)
         home_xy = plot_xy(self.field, state.home)
-        facts += [("home-dist", (plot_name(p),), self.move.cost(plot_xy(self.field, p), home_xy)) for p in way]
+        facts += [("home-dist", (plot_name(p),), self.move.cost(plot_xy(self.field, p), home_xy))
+                  for p in way]
         facts += [("observe-cost", (), self.obs_cost_m), ("flown", (), 0.0),
                   ("budget", (), min(max(0.0, state.budget_m), 1e9))]
         return objs, facts

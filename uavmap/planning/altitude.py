@@ -64,8 +64,9 @@ class AltitudePlanner:
 
     def _instance(self) -> Any:
         if self._engine is None:
-            import planners  # noqa: F401 - registers our SIW with unified-planning
             from unified_planning.shortcuts import OneshotPlanner, get_environment
+
+            import planners  # noqa: F401 - registers our SIW with unified-planning
 
             get_environment().credits_stream = None
             self._engine = OneshotPlanner(name=self.engine_name)
