@@ -165,12 +165,14 @@ class AltitudeGenerator:
         if self._up is None:
             from unified_planning.io import PDDLReader
 
-            tmpl = self.text(AltitudeEpisode(self.field.home, 0, self.field.home, [(self.field.home, 0)], 1.0))
+            home = self.field.home
+            tmpl = self.text(AltitudeEpisode(home, 0, home, [(home, 0)], 1.0))
             try:
                 prob = PDDLReader().parse_problem_string(self.domain_text, tmpl)
             except Exception as e:  # noqa: BLE001 - any reader failure is the user's domain
                 msg = " ".join(str(e).split()) or type(e).__name__
-                raise InputError(f"unified-planning cannot read the domain: {msg}", self.domain_path) from None
+                raise InputError(f"unified-planning cannot read the domain: {msg}",
+                                 self.domain_path) from None
             self._up = {"env": prob.environment, "fluents": {f.name: f for f in prob.fluents},
                         "actions": list(prob.actions), "metrics": list(prob.quality_metrics),
                         "plot": prob.user_type("plot"), "spot": prob.user_type("spot"),
