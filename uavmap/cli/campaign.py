@@ -7,6 +7,7 @@ import shlex
 import sys
 
 DEFAULT_OUT = "campaign"
+_PLOT_DEFAULT = ["planning", "greedy", "greedy-constrained", "static", "random"]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -23,7 +24,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fields", type=int, default=150, help="fields per model (default 150)")
     p.add_argument("--seed", type=int, default=0, help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME",
-                   default=["planning", "greedy", "greedy-constrained", "static", "random"],
+                   default=_PLOT_DEFAULT,
                    help="planning greedy greedy-constrained static random (default: all)")
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
@@ -49,6 +50,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--camera", default=None, metavar="NAME|FILE",
+                   help="a camera with altitudes (rgb, or a camera TOML): run the camera benchmark "
+                        "(planning with altitude choice, a lawnmower per altitude, two-stage, and the "
+                        "plot camera's planning) at every --budgets, with strategies from "
+                        "planning lawnmower two-stage plot camera-greedy")
+    p.add_argument("--budgets", nargs="+", type=float, default=[1000.0, 2000.0, 3000.0, 4500.0], metavar="M",
+                   help="camera benchmark: budgets, each a mission of its own (default 1000 2000 3000 4500)")
     p.set_defaults(handler=_run)
 
 
@@ -83,7 +91,28 @@ def _stop_at(text: str) -> float | None:
         raise argparse.ArgumentTypeError(f"not a fraction: {text!r}") from None
 
 
+def _run_camera(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from uavmap.campaign.camera import DEFAULT_STRATEGIES, camera_runs, camera_table, run_camera_benchmark
+
+    strategies = args.strategies if args.strategies != _PLOT_DEFAULT else list(DEFAULT_STRATEGIES)
+    runs = camera_runs(args.models, args.fields, args.seed, args.budgets, args.camera, strategies,
+                       args.cost_models[0])
+    records = run_camera_benchmark(runs, args.out, workers=args.workers)
+    text = camera_table(records)
+    (Path(args.out) / "table_camera.md").write_text(text)
+    print(f"{len(records)} runs in {args.out}")
+    print(text, end="")
+    return 0
+
+
+
 def _run(args: argparse.Namespace) -> int:
+    from uavmap.camera import is_plot_spec
+
+    if not is_plot_spec(args.camera):
+        return _run_camera(args)
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
     from uavmap.campaign.tables import write_report
 

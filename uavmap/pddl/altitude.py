@@ -87,6 +87,7 @@ class AltitudeGenerator:
         except OSError as e:
             raise InputError(f"cannot read: {e.strerror}", self.domain_path) from None
         self._up: dict[str, Any] | None = None
+        self._kind: Any = None
 
     def check(self, state: AltitudeEpisode) -> None:
         """Refuse an episode that names plots or levels the field and camera do not have."""
@@ -183,13 +184,15 @@ class AltitudeGenerator:
         """The episode as a unified-planning ``Problem``, built from :meth:`facts` (no text parsed)."""
         from fractions import Fraction
 
-        from unified_planning.model import Object, Problem
+        from unified_planning.model import Object
+
+        from uavmap.pddl.builder import episode_problem_class
 
         d = self._domain()
         objs, facts = self.facts(state)
         env = d["env"]
         em = env.expression_manager
-        pb = Problem("uav-altitude-episode", env)
+        pb = episode_problem_class()("uav-altitude-episode", env)
         for f in d["fluents"].values():
             pb.add_fluent(f, default_initial_value=False if f.type.is_bool_type() else 0)
         for a in d["actions"]:
@@ -208,6 +211,11 @@ class AltitudeGenerator:
         for p, lv in state.goals:
             pb.add_goal(em.FluentExp(fl["pictured"], [em.ObjectExp(names[plot_name(p)]),
                                                       em.ObjectExp(names[level_name(lv)])]))
+        # every episode problem of this generator has one kind (same actions, metric, goal shape,
+        # defaults for every fluent): computed once, memoised (see EpisodeProblem)
+        if self._kind is None:
+            self._kind = pb.kind
+        pb.memo_kind(self._kind)
         return pb
 
     def write(self, state: AltitudeEpisode, out_dir: str | Path) -> tuple[Path, Path]:
