@@ -85,3 +85,18 @@ def test_paper_field_rgb_gains_grow_with_footprint() -> None:
     g = picture_gains(Belief(m1(paper_field())), rgb())
     best = np.nanmax(g, axis=1)
     assert np.all(np.diff(best) > 0) and np.all(g > 0)
+
+
+def test_readings_already_taken_from_a_level_are_no_news() -> None:
+    b = Belief(m1(paper_field()))
+    cam = rgb()
+    seen = np.zeros((cam.n_levels, 425), dtype=bool)
+    fresh = picture_gains(b, cam, seen=seen)
+    assert np.array_equal(fresh, picture_gains(b, cam))
+    seen[1] = True  # every plot read from level 1 already: a level-1 picture tells nothing
+    g = picture_gains(b, cam, seen=seen)
+    assert np.allclose(g[1], 0.0) and np.array_equal(g[[0, 2, 3]], fresh[[0, 2, 3]])
+    seen[1] = False
+    seen[2, cam.footprint(paper_field(), 212, 2)] = True
+    g = picture_gains(b, cam, seen=seen)
+    assert g[2, 212] < fresh[2, 212] and g[2, 0] == fresh[2, 0]

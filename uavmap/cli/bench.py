@@ -10,6 +10,7 @@ TARGETS = {
     "planners": "uavmap.bench.planners",
     "mission": "uavmap.bench.mission",
     "mavlink": "uavmap.bench.mavlink",
+    "camera": "uavmap.bench.camera",
 }
 
 
