@@ -20,6 +20,7 @@ def _camera(p: float) -> CameraModel:
 CASES = [((3, 2), 4, "M1"), ((3, 2), 4, "M2"), ((3, 3), 3, "M1"), ((4, 3), 2, "M2")]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("shape, k, model", CASES)
 @pytest.mark.parametrize("p", [1.0, 0.7])
 def test_star_gain_is_within_its_tolerance_of_exact_enumeration(shape: tuple[int, int], k: int, model: str,

@@ -44,8 +44,10 @@ True
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from itertools import product
+from typing import Any
 
 import numpy as np
 
@@ -112,9 +114,13 @@ def level_layout(field: Field, camera: CameraModel, level: int) -> LevelLayout:
     return _cached(field, ("layout", id(camera), level), build, keep=camera)
 
 
+_CACHE: weakref.WeakKeyDictionary[Field, dict[object, tuple[object, Any]]] = weakref.WeakKeyDictionary()
+"""Per field, values derived from its geometry (kept as long as the field lives, not written into it)."""
+
+
 def _cached(field: Field, key: object, build, keep: object = None):  # type: ignore[no-untyped-def]
-    """A value cached on the field (frozen, so in its ``__dict__``); ``keep`` pins what ``key`` names."""
-    cache = field.__dict__.setdefault("_picture_cache", {})
+    """A value cached for the field; ``keep`` pins the object ``key`` names (a camera, by id)."""
+    cache = _CACHE.setdefault(field, {})
     hit = cache.get(key)
     if hit is None or hit[0] is not keep:
         hit = (keep, build())

@@ -41,8 +41,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"first mission of the process (cold, 300 m): {cold:.2f} s")
     print(f"{'model':>5} {'missions':>8} {'episodes':>8} {'gains s/ep':>10} {'plan s/ep':>9} "
           f"{'episode s':>9}")
-    for r in rows:
-        print(f"{r['model']:>5} {r['missions']:>8d} {r['episodes']:>8d} {r['gains_s_per_episode']:>10.3f} "
-              f"{r['plan_s_per_episode']:>9.3f} {r['episode_s']:>9.3f}")
-    print(f"mean episode: {statistics.mean(r['episode_s'] for r in rows):.3f} s (target <= 0.5 s)")
+    for row in rows:
+        print(f"{row['model']:>5} {row['missions']:>8d} {row['episodes']:>8d} "
+              f"{row['gains_s_per_episode']:>10.3f} {row['plan_s_per_episode']:>9.3f} "
+              f"{row['episode_s']:>9.3f}")
+    print(f"mean episode: {statistics.mean(row['episode_s'] for row in rows):.3f} s (target <= 0.5 s)")
     return 0

@@ -46,9 +46,10 @@ from typing import Any, TextIO
 
 from uavmap.errors import InputError
 from uavmap.mission.strategies import PLOT_STRATEGIES
+from uavmap.mission.strategies import STRATEGIES as _STRATEGY_CLASSES
 
 MODELS = ("M1", "M2")
-STRATEGIES = PLOT_STRATEGIES
+STRATEGIES = tuple(_STRATEGY_CLASSES)
 COST_MODELS = ("paper", "hover")
 PROTOCOLS = ("paper", "equal-budget")
 UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")
@@ -186,7 +187,7 @@ class CampaignSpec:
     models: tuple[str, ...] = MODELS
     fields: int = 150
     seed: int = 0
-    strategies: tuple[str, ...] = STRATEGIES
+    strategies: tuple[str, ...] = PLOT_STRATEGIES
     planner: str = "siw"
     movement: str = "direct"
     cost_models: tuple[str, ...] = ("paper",)

@@ -13,8 +13,8 @@ from uavmap.camera import camera_to_toml, plot_camera, rgb
 from uavmap.cli import main
 from uavmap.field import paper_field
 from uavmap.mission import MissionConfig, run_mission
-from uavmap.mission.camera_strategies import lawnmower_tour
 from uavmap.mission.executor import resume_mission, truth_map
+from uavmap.mission.strategies import lawnmower_tour
 from uavmap.mrf import m1
 
 
@@ -83,6 +83,7 @@ def test_camera_mission_by_cli_is_reproducible_and_within_budget(capsys: pytest.
     assert 0 < a["observed"] < 425  # 800 m does not buy the whole field from 12 m
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("strategy", ["two-stage", "camera-greedy"])
 def test_camera_missions_resume_to_the_uninterrupted_result(tmp_path: Path, strategy: str) -> None:
     cfg = MissionConfig(strategy=strategy, camera="rgb", cost_model="hover", budget_m=700, seed=1)
