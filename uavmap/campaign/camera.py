@@ -180,8 +180,8 @@ def camera_table(records: list[dict[str, Any]]) -> str:
                     continue
                 seeds = sorted(set(by["planning"]) & set(by[other]))
                 d = _mean_se([by["planning"][s] - by[other][s] for s in seeds])
-                row.append(f"{d[0]:+.3f} +- {d[1]:.3f} ({d[0] / d[1]:+.1f} s.e.)" if d[1] > 0
-                           else f"{d[0]:+.3f}")
+                row.append(f"{d[0]:+.3f} +- {d[1]:.3f} ({d[0] / d[1]:+.1f} s.e.)" if d[1] > 1e-9
+                           else f"{d[0]:+.3f} +- {d[1]:.3f}")
             out.append("| " + " | ".join(row) + " |")
         plan = [r for r in recs if r["label"] == "planning"]
         if plan:
