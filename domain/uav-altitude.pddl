@@ -1,6 +1,7 @@
 ; UAV crop-field mapping with a camera that flies at several altitudes (numeric domain).
 ;
-; The UAV is over a plot and at an altitude level. `goto` flies to another plot at the same level,
+; The UAV is over a plot at an altitude level: one atom (at ?p ?l), so that reaching a picture's
+; place and height is one new fact (width 1 for SIW). `goto` flies to another plot at the same level,
 ; `climb` and `descend` move one level up or down, `observe` takes a picture over the plot below from
 ; the current level: the picture is taken, and every plot its footprint covers becomes seen. A picture
 ; from higher up covers more plots but reads them less reliably (uavmap/camera.py); which pictures
@@ -23,8 +24,7 @@
   (:requirements :typing :negative-preconditions :conditional-effects :numeric-fluents)
   (:types spot - plot plot level)   ; a spot is a plot the UAV may fly to
   (:predicates
-    (at ?p - spot)                     ; the UAV is over ?p
-    (at-level ?l - level)              ; the UAV flies at altitude level ?l
+    (at ?p - spot ?l - level)          ; the UAV is over ?p at altitude level ?l
     (up ?l ?m - level)                 ; static: ?m is the level just above ?l
     (link ?p ?q - spot)                ; static: the UAV may fly from ?p to ?q
     (sees ?p - spot ?l - level ?q - plot)  ; static: a picture over ?p from ?l covers ?q
@@ -40,29 +40,29 @@
     (observe-cost))                    ; metres of flight one picture costs (hover and capture)
 
   (:action goto
-    :parameters (?from ?to - spot)
-    :precondition (and (at ?from) (link ?from ?to)
+    :parameters (?from ?to - spot ?l - level)
+    :precondition (and (at ?from ?l) (link ?from ?to)
                        (<= (+ (flown) (+ (dist ?from ?to) (home-dist ?to))) (budget)))
-    :effect (and (not (at ?from)) (at ?to)
+    :effect (and (not (at ?from ?l)) (at ?to ?l)
                  (increase (flown) (dist ?from ?to))))
 
   (:action climb
     :parameters (?p - spot ?l ?m - level)
-    :precondition (and (at ?p) (at-level ?l) (up ?l ?m)
+    :precondition (and (at ?p ?l) (up ?l ?m)
                        (<= (+ (flown) (+ (climb-cost ?l ?m) (home-dist ?p))) (budget)))
-    :effect (and (not (at-level ?l)) (at-level ?m)
+    :effect (and (not (at ?p ?l)) (at ?p ?m)
                  (increase (flown) (climb-cost ?l ?m))))
 
   (:action descend
     :parameters (?p - spot ?m ?l - level)
-    :precondition (and (at ?p) (at-level ?m) (up ?l ?m)
+    :precondition (and (at ?p ?m) (up ?l ?m)
                        (<= (+ (flown) (+ (descend-cost ?m ?l) (home-dist ?p))) (budget)))
-    :effect (and (not (at-level ?m)) (at-level ?l)
+    :effect (and (not (at ?p ?m)) (at ?p ?l)
                  (increase (flown) (descend-cost ?m ?l))))
 
   (:action observe
     :parameters (?p - spot ?l - level)
-    :precondition (and (at ?p) (at-level ?l) (not (pictured ?p ?l))
+    :precondition (and (at ?p ?l) (not (pictured ?p ?l))
                        (<= (+ (flown) (+ (observe-cost) (home-dist ?p))) (budget)))
     :effect (and (pictured ?p ?l)
                  (forall (?q - plot) (when (sees ?p ?l ?q) (seen ?q)))

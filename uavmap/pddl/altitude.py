@@ -120,7 +120,7 @@ class AltitudeGenerator:
         way = self.waypoints(state)
         covered: set[int] = set(way)
         facts: list[Fact] = [
-            ("at", (plot_name(state.position),), True), ("at-level", (level_name(state.level),), True)]
+            ("at", (plot_name(state.position), level_name(state.level)), True)]
         for lv in range(self.camera.n_levels - 1):
             lo, hi = level_name(lv), level_name(lv + 1)
             facts += [("up", (lo, hi), True), ("climb-cost", (lo, hi), self.climb_m(lv, lv + 1)),
@@ -180,8 +180,13 @@ class AltitudeGenerator:
                         "level": prob.user_type("level")}
         return self._up
 
-    def problem(self, state: AltitudeEpisode) -> Any:
-        """The episode as a unified-planning ``Problem``, built from :meth:`facts` (no text parsed)."""
+    def problem(self, state: AltitudeEpisode, keep: set[str] | None = None) -> Any:
+        """The episode as a unified-planning ``Problem``, built from :meth:`facts` (no text parsed).
+
+        ``keep`` (object names) builds the problem restricted to those objects (every level is kept):
+        the facts over them only, what :func:`uavmap.planning.validation.restricted_problem` makes,
+        without building the whole problem first.
+        """
         from fractions import Fraction
 
         from unified_planning.model import Object
@@ -190,6 +195,10 @@ class AltitudeGenerator:
 
         d = self._domain()
         objs, facts = self.facts(state)
+        if keep is not None:
+            levels = {level_name(lv) for lv in range(self.camera.n_levels)}
+            objs = [p for p in objs if plot_name(p) in keep]
+            facts = [f for f in facts if all(a in keep or a in levels for a in f[1])]
         env = d["env"]
         em = env.expression_manager
         pb = episode_problem_class()("uav-altitude-episode", env)

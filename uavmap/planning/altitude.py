@@ -19,7 +19,7 @@ from uavmap.field import Field
 from uavmap.pddl.altitude import AltitudeEpisode, AltitudeGenerator
 from uavmap.planning.result import Step
 from uavmap.planning.runners import solve_in_process
-from uavmap.planning.validation import validate
+from uavmap.planning.validation import plan_objects, restriction_is_sound, validate
 
 
 @dataclass
@@ -80,7 +80,7 @@ class AltitudePlanner:
         if out.status != "solved" or out.plan is None:
             return AltitudePlan(out.status, engine=self.engine_name, seconds=time.perf_counter() - t0,
                                 message=out.message)
-        ok, cost, why = validate(problem, out.plan, restrict_to_plan=True)
+        ok, cost, why = self.check(problem, state, out.plan)
         if not ok:
             return AltitudePlan("error", engine=self.engine_name, seconds=time.perf_counter() - t0,
                                 message=why)
@@ -94,6 +94,19 @@ class AltitudePlanner:
         return AltitudePlan("solved", steps, cost, self.engine_name, time.perf_counter() - t0,
                             actions=[f"{ai.action.name}({', '.join(str(a) for a in ai.actual_parameters)})"
                                      for ai in out.plan.actions])
+
+    def check(self, problem: Any, state: AltitudeEpisode, plan: Any) -> tuple[bool, float | None, str]:
+        """unified-planning's validator on the plan, over the objects the plan and the goals touch.
+
+        When :func:`restriction_is_sound` proves the verdict and metric the same (it does for the
+        shipped domain: the only ``forall`` writes ``seen``, which nothing reads), the restricted
+        problem is built directly from the generator's facts over those objects; otherwise the
+        whole problem is validated.
+        """
+        if not restriction_is_sound(problem):
+            return validate(problem, plan)
+        keep = {o.name for o in plan_objects(problem, plan)}
+        return validate(self.gen.problem(state, keep), plan)
 
     def close(self) -> None:
         """Release the engine."""
