@@ -25,7 +25,7 @@ Repeated pictures. A plot pictured again from the same level shows the same imag
 same classifier, so it gets the same reading: classifier errors are systematic, not fresh noise at
 every shot (treating them as independent would let a UAV average its errors away by hovering). Only a
 picture from another level (another GSD) is new evidence. The simulated camera
-(:class:`sims.picture_camera.NoisyCamera`) and the mission's belief both follow this rule.
+(:class:`uavmap.vehicle.picture_camera.NoisyCamera`) and the mission's belief both follow this rule.
 
 Presets (:func:`preset`): ``plot`` (the paper's camera: one plot, perfect; the default, and with it
 every mission is the one of before cameras existed) and ``rgb`` (see :func:`rgb`).

@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sims.picture_camera import NoisyCamera
 from uavmap.camera import camera_to_toml, plot_camera, rgb
 from uavmap.cli import main
 from uavmap.field import paper_field
@@ -16,6 +15,7 @@ from uavmap.mission import MissionConfig, run_mission
 from uavmap.mission.executor import resume_mission, truth_map
 from uavmap.mission.strategies import lawnmower_tour
 from uavmap.mrf import m1
+from uavmap.vehicle.picture_camera import NoisyCamera
 
 
 def test_noisy_camera_reads_the_footprint_through_the_confusion_matrix() -> None:

@@ -20,14 +20,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("infer", help="LBP marginals, MPM map and quality U of a model given evidence")
     _model_args(p)
     p.add_argument("--json", action="store_true", help="print marginals, map, iterations, converged, quality")
-    p.set_defaults(handler=_infer)
+    p.set_defaults(handler=_infer, compiles=True)
 
     p = sub.add_parser("gains", help="expected quality gain (Eq. 4) of every plot and the best plots")
     _model_args(p)
     p.add_argument("--radius", type=float, default=12.0, metavar="M", help="radius r of Eq. 4 (default 12 m)")
     p.add_argument("--n", type=int, default=None, metavar="N", help="plots to choose (default 5%% of plots)")
     p.add_argument("--json", action="store_true", help="print gains, best plots, radius and n as JSON")
-    p.set_defaults(handler=_gains)
+    p.set_defaults(handler=_gains, compiles=True)
 
     p = sub.add_parser("fields", help="draw ground-truth maps from a model by Gibbs sampling")
     p.add_argument("--model", default="M1", help="preset, TOML or UAI model (default M1)")
@@ -37,12 +37,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default=None, metavar="FILE",
                    help="output .npz (default fields/<model>.npz)")
     p.add_argument("--json", action="store_true", help="print a JSON summary")
-    p.set_defaults(handler=_fields)
+    p.set_defaults(handler=_fields, compiles=True)
 
 
 def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("model", metavar="MODEL", help="preset (M1, M2), field/model TOML, or .uai file")
-    p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file")
+    p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file (default: none, the prior)")
     p.add_argument("--soft-evidence", metavar="FILE",
                    help="soft evidence: lines of VARIABLE and K likelihoods "
                         "(see uavmap.readwrite.soft_evidence)")
@@ -66,7 +66,7 @@ def _belief(args: argparse.Namespace):
 def _infer(args: argparse.Namespace) -> int:
     b = _belief(args)
     if args.json:
-        print(json.dumps({"marginals": b.marginals.tolist(), "map": b.mpm().tolist(),
+        print(json.dumps({"marginals": b.mrf.own_states(b.marginals), "map": b.mpm().tolist(),
                           "iterations": b.iterations, "converged": b.converged, "quality": b.quality()}))
         return 0
     mrf = b.mrf
@@ -100,14 +100,21 @@ def _gains(args: argparse.Namespace) -> int:
     best = best_plots(g, b.mrf, b.evidence, n)
     if args.json:
         print(json.dumps({"gains": [None if not math.isfinite(v) else float(v) for v in g],
-                          "best": best, "radius_m": args.radius, "n": n}))
+                          "best": best, "radius_m": args.radius, "n": n,
+                          "excluded": "observed plots and their neighbours"}))
         return 0
     f = b.mrf.field
+    chosen = set(best)
+    beside = {i for i in best if chosen.intersection(int(j) for j in b.mrf.neighbours[i])}
     print(f"{b.mrf.describe()}; {len(b.evidence)} observed; radius {args.radius:g} m")
     print(f"best {len(best)} plots (observed plots and their neighbours excluded):")
     for rank, i in enumerate(best, 1):
         where = f"  col {int(f.cols[i]):3d} row {int(f.rows[i]):3d}" if f is not None else ""
-        print(f"{rank:4d}. plot {i:6d}{where}  gain {g[i]:.4f}")
+        print(f"{rank:4d}. plot {i:6d}{where}  gain {g[i]:.4f}{'  *' if i in beside else ''}")
+    if beside:
+        print(f"* next to another chosen plot ({len(beside)} of {len(best)}): the coverage rule excludes "
+              "observed plots and their neighbours,\n  not the neighbours of chosen plots; a mission "
+              "chooses its goals the same way and its plan may cover adjacent goals with one observation")
     return 0
 
 

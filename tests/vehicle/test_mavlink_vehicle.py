@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 import time
@@ -11,19 +12,16 @@ from typing import Any
 
 import pytest
 
-from sims.mavlink_sim import RTL, MavlinkSim, SimConfig
+from sims import MavlinkSim, SimConfig
 from uavmap.errors import InputError
 from uavmap.field import Field, GeoReference
-from uavmap.mavlink_vehicle import (
-    BatteryReserveError,
-    MavlinkVehicle,
-    open_vehicle,
-    signing_key_bytes,
-    start_sitl,
-)
-from uavmap.vehicle import VehicleError
+from uavmap.vehicle import VehicleError, open_vehicle
+from uavmap.vehicle.launch import start_sitl
+from uavmap.vehicle.mavlink import BatteryReserveError, MavlinkVehicle
+from uavmap.vehicle.signing import signing_key_bytes
 
 pytestmark = pytest.mark.timeout(90)
+RTL_CMD = 20  # MAV_CMD_NAV_RETURN_TO_LAUNCH
 GEO = GeoReference(43.5296, 1.4990, 0.0, 10.0)
 
 
@@ -89,7 +87,7 @@ def test_field_without_geo_reference_is_one_line_input_error() -> None:
         MavlinkVehicle(Field.grid(3, 3, 3.0), "tcp:127.0.0.1:9")
     assert "\n" not in str(e.value)
     with pytest.raises(InputError, match="geo-reference"):
-        open_vehicle(Field.grid(3, 3, 3.0), start_sitl=True)
+        open_vehicle("sitl", field=Field.grid(3, 3, 3.0))
 
 
 def test_unreachable_connection_fails_clearly_and_quickly() -> None:
@@ -111,9 +109,9 @@ def test_unreachable_connection_fails_clearly_and_quickly() -> None:
 def test_never_leaving_prearm_gives_up_with_the_reason() -> None:
     f = small_field()
     sim = make_sim(f, prearm_s=1e9)
-    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", prearm_timeout_s=1.0)
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", arm_timeout_s=1.0)
     try:
-        with pytest.raises(VehicleError, match="refused to arm for 1 s: PreArm: "):
+        with pytest.raises(VehicleError, match=r"arm for 1 s \(--arm-timeout\): Need Position Estimate"):
             v.start()
     finally:
         v.close()
@@ -124,7 +122,7 @@ def test_link_cut_holds_reconnects_and_resumes() -> None:
     f = small_field()
     sim = make_sim(f, speedup=5.0, prearm_s=0.5)
     lines: list[str] = []
-    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, log=lines.append)
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, log=lambda _p, line: lines.append(line))
     try:
         v.start()
         x, y = f.centers[47]
@@ -150,16 +148,24 @@ def test_link_cut_holds_reconnects_and_resumes() -> None:
 
 def test_battery_below_home_reserve_sends_it_home() -> None:
     f = small_field()
-    sim = make_sim(f, battery_m=100.0)
-    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, reserve_m=20.0)
+    sim = make_sim(f, battery_m=150.0)
+    lines: list[tuple[str, str]] = []
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, reserve_m=20.0,
+                       log=lambda phase, line: lines.append((phase, line)))
     try:
         v.start()
-        assert v.battery_capacity_m == 100.0  # read from the SIM_BATT_M parameter
+        assert v.battery_capacity_m == 150.0  # read from the SIM_BATT_M parameter
+        assert ("battery", "150 m of flight (the simulator's SIM_BATT_M); metres left = % left x "
+                           "capacity") in lines
         with pytest.raises(BatteryReserveError, match="home reserve"):
             for _ in range(20):
                 for plot in (47, 0):
                     v.goto(*map(float, f.centers[plot]))
-        assert sim.mode == RTL
+        # sent home (RTL) and waited for the landing, with battery left: not the simulator's own LAND
+        assert sim.counters.get(f"cmd_{RTL_CMD}", 0) >= 1
+        assert sim.landed and not sim.armed and sim.copter.failsafe == ""
+        assert math.hypot(sim.pos[0], sim.pos[1]) < 1.0
+        assert [p for p, _ in lines][-2:] == ["rtl", "landed"]
     finally:
         v.close()
         sim.stop()
@@ -170,7 +176,8 @@ def test_signing_key_flies_a_signing_sim() -> None:
     f = small_field()
     sim = make_sim(f, signing_key="field-key")
     try:
-        bad = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", prearm_timeout_s=0.5, command_retries=2)
+        bad = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", arm_timeout_s=0.5, position_timeout_s=1.0,
+                             command_retries=2)
         with pytest.raises(VehicleError, match="signing"):
             bad.start()
         bad.close()
@@ -212,12 +219,12 @@ def test_start_sitl_subprocess_and_open_vehicle(tmp_path: Path) -> None:
         v.close()
     assert sitl.process.poll() is not None
     assert record.read_text().count("SET_POSITION_TARGET_GLOBAL_INT") >= 1
-    v2, sitl2 = open_vehicle(f, start_sitl=True, speedup=20.0)
-    try:
-        assert sitl2 is not None and v2.connect == sitl2.connect
-    finally:
-        v2.close()
-        sitl2.stop()
+    v2 = open_vehicle("sitl", field=f, speedup=20.0)
+    assert isinstance(v2, MavlinkVehicle) and v2.process is not None
+    process = v2.process
+    assert v2.connect == process.connect
+    v2.close()
+    assert process.process.poll() is not None
 
 
 def test_sitl_cli_bad_input_exits_2(tmp_path: Path) -> None:
@@ -231,3 +238,60 @@ def test_sitl_cli_bad_input_exits_2(tmp_path: Path) -> None:
     r = subprocess.run([sys.executable, "-m", "uavmap", "sitl", "--loss", "1.5"], cwd=root,
                        capture_output=True, text=True, timeout=30)
     assert r.returncode == 2 and "--loss" in r.stderr
+
+
+def test_connected_at_boot_waits_for_a_position_and_says_each_prearm_reason_once() -> None:
+    f = small_field()
+    sim = make_sim(f, speedup=10.0, prearm_s=8.0)  # origin at 4 s simulated, armable at 8 s
+    lines: list[tuple[str, str]] = []
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02,
+                       log=lambda phase, line: lines.append((phase, line)))
+    try:
+        v.start()
+        assert sim.armed and sim.t_sim >= 8.0
+        v.return_home()
+    finally:
+        v.close()
+        sim.stop()
+    waits = [m for p, m in lines if p == "position" and m.startswith("waiting")]
+    assert any("0, 0" in m for m in waits) and len(waits) == len(set(waits))
+    refused = [m for p, m in lines if p == "arming" and m.startswith("arming refused")]
+    assert refused == ["arming refused: Need Position Estimate"]  # refused many times, said once
+    assert sim.counters["cmd_400"] > 1  # MAV_CMD_COMPONENT_ARM_DISARM, retried
+    phases = [p for p, _ in lines]
+    assert phases.index("position") < phases.index("arming") < phases.index("takeoff") < phases.index("rtl")
+
+
+def test_an_armed_vehicle_is_refused_unless_take_over() -> None:
+    f = small_field()
+    sim = make_sim(f)
+    first = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02)
+    lines: list[str] = []
+    try:
+        first.start()  # someone else's flight: armed, in GUIDED, 10 m up
+        first.close()
+        other = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02)
+        with pytest.raises(VehicleError, match=r"already armed \(mode GUIDED.*give --take-over") as e:
+            other.start()
+        other.close()
+        assert "\n" not in str(e.value)
+        n_targets = len(sim.targets)
+        ours = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.02, take_over=True,
+                              log=lambda _p, line: lines.append(line))
+        ours.start()
+        ours.goto(*map(float, f.centers[20]))
+        ours.return_home()
+        ours.close()
+    finally:
+        sim.stop()
+    assert any("taking it over (--take-over)" in s for s in lines)
+    assert len(sim.targets) > n_targets and sim.landed  # only the one asked to took it over
+
+
+def test_bad_vehicle_options_are_one_line_input_errors() -> None:
+    f = small_field()
+    cases = (({"arm_timeout_s": 0.0}, "--arm-timeout"), ({"battery_capacity_m": -5.0}, "--battery-m"))
+    for kw, name in cases:
+        with pytest.raises(InputError, match=name) as e:
+            MavlinkVehicle(f, "tcp:127.0.0.1:9", **kw)  # type: ignore[arg-type]
+        assert "\n" not in str(e.value)

@@ -5,7 +5,7 @@ each covered plot's reading is drawn from ``P(observed | true)`` by inverting it
 uniform number fixed per (level, plot) by the seed: a mission is reproducible by seed, a resumed
 mission reads what the uninterrupted one would have read, and a plot pictured again from the same
 level gets the same reading (the camera model's rule: classifier errors are systematic). Like
-:class:`sims.camera.SemanticCamera` it answers from a position, whatever vehicle reports it.
+:class:`uavmap.vehicle.camera.SemanticCamera` it answers from a position, whatever vehicle reports it.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import numpy as np
 
 from uavmap.camera import CameraModel
 from uavmap.field import Field
-from uavmap.vehicle import Sensor, VehicleError
+from uavmap.vehicle.base import Sensor, VehicleError
 
 
 class NoisyCamera(Sensor):

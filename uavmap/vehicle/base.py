@@ -1,9 +1,9 @@
 """What the executor needs from a vehicle and a sensor, and nothing more.
 
 The mission executor flies through this interface only, so it cannot tell the kinematic simulator
-(:mod:`sims.kinematic`) from a MAVLink autopilot (:mod:`uavmap.mavlink_vehicle`). Positions are local
-field metres (see :mod:`uavmap.field`); a MAVLink implementation converts them with the field's
-geo-reference.
+(:mod:`uavmap.vehicle.kinematic`) from a MAVLink autopilot (:mod:`uavmap.vehicle.mavlink`). Positions
+are local field metres (see :mod:`uavmap.field`); a MAVLink implementation converts them with the
+field's geo-reference.
 
 Energy is counted in metres of flight, the paper's unit: flying one metre costs one, and an
 observation (hovering to stabilise and take a picture) costs the mission's observation cost.
@@ -12,6 +12,10 @@ observation (hovering to stabilise and take a picture) costs the mission's obser
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
+
+VehicleLog = Callable[[str, str], None]
+"""``log(phase, message)``: how a vehicle reports what it is doing (connect, arming, RTL...)."""
 
 
 class VehicleError(RuntimeError):
@@ -25,9 +29,21 @@ class Vehicle(ABC):
     executor is a plain sequential loop.
     """
 
+    @property
+    @abstractmethod
+    def home_xy(self) -> tuple[float, float]:
+        """Where :meth:`return_home` lands, local metres (an autopilot's own home once known)."""
+
     @abstractmethod
     def start(self) -> None:
         """Get airborne above the home plot (arm and take off where that means something)."""
+
+    @abstractmethod
+    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
+        """Resume a journaled mission instead of :meth:`start`: airborne at ``(x, y)``, odometers set.
+
+        The flight from wherever the vehicle is back to ``(x, y)`` is not charged to the mission.
+        """
 
     @abstractmethod
     def goto(self, x: float, y: float) -> None:
@@ -54,11 +70,6 @@ class Vehicle(ABC):
     @abstractmethod
     def return_home(self) -> None:
         """Fly back to the take-off point and land."""
-
-    @abstractmethod
-    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
-        """Resume a journaled mission instead of :meth:`start`: be airborne at ``(x, y)`` with the
-        journal's odometers (``distance_m`` flown, ``energy_m`` used)."""
 
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release connections; the default has nothing to release."""
