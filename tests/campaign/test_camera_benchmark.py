@@ -15,7 +15,7 @@ def test_runs_cover_every_field_budget_and_level_field_major() -> None:
     assert len({r.key for r in runs}) == len(runs)
     assert [r.seed for r in runs[:14]] == [10] * 14  # field-major: a prefix is a balanced set
     plot = [r for r in runs if r.label == "plot"]
-    assert all(r.camera == "plot" and r.strategy == "planning" for r in plot)
+    assert all(r.camera == "plot" and r.strategy == "planning-paper" for r in plot)
     assert {r.label for r in runs if r.strategy == "lawnmower"} == {"lawnmower@4m", "lawnmower@12m",
                                                                     "lawnmower@24m", "lawnmower@40m"}
     with pytest.raises(InputError, match="--strategies"):

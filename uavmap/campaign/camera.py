@@ -7,7 +7,8 @@ budget and home reserve for all):
 - ``planning``: goals by expected picture gain, planned with their climbs (altitude choice);
 - ``lawnmower@L`` for every level ``L`` of the camera (static coverage from one altitude);
 - ``two-stage``: a high survey, then low pictures where uncertain;
-- ``plot``: the paper's planning strategy with the perfect one-plot camera (a reference column);
+- ``plot``: the paper's planning strategy (``planning-paper``, with ``use_budget``) and the perfect
+  one-plot camera (a reference column);
 - optionally ``camera-greedy`` (``--strategies``).
 
 It writes ``runs.jsonl`` (one line per run, flushed at once; a re-run skips the runs it holds) and
@@ -77,8 +78,8 @@ def camera_runs(models: Iterable[str], fields: int, seed: int, budgets: Iterable
                         runs += [CameraRun(model, seed + i, float(b), _mower(cam, lv), "lawnmower", camera,
                                            lv, cost_model) for lv in range(cam.n_levels)]
                     elif s == "plot":
-                        runs.append(CameraRun(model, seed + i, float(b), "plot", "planning", "plot", None,
-                                              cost_model))
+                        runs.append(CameraRun(model, seed + i, float(b), "plot", "planning-paper", "plot",
+                                              None, cost_model))
                     else:
                         runs.append(CameraRun(model, seed + i, float(b), s, s, camera, None, cost_model))
     return runs

@@ -45,7 +45,7 @@ def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--evidence", metavar="FILE", help="UAI .evid evidence file (default: none, the prior)")
     p.add_argument("--soft-evidence", metavar="FILE",
                    help="soft evidence: lines of VARIABLE and K likelihoods "
-                        "(see uavmap.readwrite.soft_evidence)")
+                        "(see uavmap.readwrite.soft_evidence) (default: none)")
 
 
 def _belief(args: argparse.Namespace):

@@ -18,7 +18,8 @@ from uavmap.field import Field, field_from_dict, read_toml
 from uavmap.mrf import PRESETS, PairwiseMRF, preset
 
 _PRESET_KEYS = {"M1": {"beta": float, "classes": int}, "M2": {"beta_t": float, "beta_o": float,
-                                                             "classes": int, "tillage": str}}
+                                                             "classes": int, "tillage": str},
+                "M3": {"beta": float, "zero_bonus": float, "classes": int}}
 
 
 def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
