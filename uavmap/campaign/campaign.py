@@ -50,6 +50,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from uavmap.errors import InputError
+from uavmap.mission.strategies import PLOT_STRATEGIES
 from uavmap.mission.strategies import STRATEGIES as _STRATEGY_CLASSES
 
 MODELS = ("M1", "M2", "M3")
@@ -194,7 +195,7 @@ class CampaignSpec:
     models: tuple[str, ...] = MODELS
     fields: int = 20
     seed: int = 0
-    strategies: tuple[str, ...] = STRATEGIES
+    strategies: tuple[str, ...] = PLOT_STRATEGIES
     planner: str = "siw"
     movement: str = "direct"
     cost_models: tuple[str, ...] = COST_MODELS

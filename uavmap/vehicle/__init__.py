@@ -4,7 +4,8 @@
 - :mod:`~uavmap.vehicle.factory`: :func:`open_vehicle`, one string to a vehicle
   (``"kinematic"``, ``"sitl"``, ``"ardupilot"``, ``"tcp:127.0.0.1:5760"``, ...).
 - :mod:`~uavmap.vehicle.kinematic` and :mod:`~uavmap.vehicle.camera`: the instant kinematic UAV and
-  the semantic camera (the defaults of a mission).
+  the semantic camera (the defaults of a mission); :mod:`~uavmap.vehicle.picture_camera`: the noisy
+  camera with a footprint per altitude (``--camera``).
 - :mod:`~uavmap.vehicle.mavlink` (vehicle), :mod:`~uavmap.vehicle.link` (transport thread),
   :mod:`~uavmap.vehicle.ardupilot` (ArduCopter's conventions), :mod:`~uavmap.vehicle.signing`,
   :mod:`~uavmap.vehicle.launch` (start uavmap's simulator or ArduPilot SITL): flying over MAVLink.
