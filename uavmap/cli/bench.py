@@ -11,6 +11,7 @@ TARGETS = {
     "mission": "uavmap.bench.mission",
     "mavlink": "uavmap.bench.mavlink",
     "scale": "uavmap.bench.scale",
+    "camera": "uavmap.bench.camera",
 }
 
 

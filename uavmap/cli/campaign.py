@@ -59,6 +59,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--camera", default=None, metavar="NAME|FILE",
+                   help="a camera with altitudes (rgb, or a camera TOML): run the camera benchmark "
+                        "(planning with altitude choice, a lawnmower per altitude, two-stage, and the "
+                        "plot camera's planning) at every --budgets, with strategies from "
+                        "planning lawnmower two-stage plot camera-greedy (default: none, the paper's "
+                        "campaign)")
     p.set_defaults(handler=_run, compiles=True)
 
 
@@ -95,7 +101,29 @@ def _stop_at(text: str) -> float | None:
         raise argparse.ArgumentTypeError(f"not a fraction: {text!r}") from None
 
 
+def _run_camera(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from uavmap.campaign.camera import DEFAULT_STRATEGIES, camera_runs, camera_table, run_camera_benchmark
+
+    strategies = args.strategies or list(DEFAULT_STRATEGIES)
+    budgets = args.budgets or ([args.budget] if args.budget is not None else [1000.0, 2000.0, 3000.0, 4500.0])
+    runs = camera_runs(args.models, args.fields, args.seed, budgets, args.camera, strategies,
+                       args.cost_models[0])
+    records = run_camera_benchmark(runs, args.out, workers=args.workers)
+    text = camera_table(records)
+    (Path(args.out) / "table_camera.md").write_text(text)
+    print(f"{len(records)} runs in {args.out}")
+    print(text, end="")
+    return 0
+
+
+
 def _run(args: argparse.Namespace) -> int:
+    from uavmap.camera import is_plot_spec
+
+    if not is_plot_spec(args.camera):
+        return _run_camera(args)
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
     from uavmap.campaign.tables import write_campaign_report
 
