@@ -12,6 +12,8 @@ TARGETS = {
     "planners": "uavmap.bench.planners",
     "mission": "uavmap.bench.mission",
     "mavlink": "uavmap.bench.mavlink",
+    "scale": "uavmap.bench.scale",
+    "camera": "uavmap.bench.camera",
 }
 
 

@@ -52,6 +52,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="goals per planning episode (default 5%% of plots)")
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
+    p.add_argument("--horizon", default="paper",
+                   help="goals per planning episode without --n: paper (5%% of the plots, default) | "
+                        "budget (what the budget affords, capped for a 1 s plan)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=argtypes.positive_int, default=None,
                        help="local processes (default: all cores)")
@@ -61,6 +64,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true", help="reuse a folder from a campaign with other arguments")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--camera", default=None, metavar="NAME|FILE",
+                   help="a camera with altitudes (rgb, or a camera TOML): run the camera benchmark "
+                        "(planning with altitude choice, a lawnmower per altitude, two-stage, and the "
+                        "plot camera's planning) at every --budgets, with strategies from "
+                        "planning lawnmower two-stage plot camera-greedy (default: none, the paper's "
+                        "campaign)")
     p.set_defaults(handler=_run, compiles=True)
 
 
@@ -82,6 +91,8 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--n", str(spec.n_goals)]
     if spec.use_budget:
         parts += ["--use-budget"]
+    if spec.horizon != "paper":
+        parts += ["--horizon", spec.horizon]
     parts += ["--out", out]
     return " ".join(shlex.quote(p) for p in parts)
 
@@ -97,7 +108,29 @@ def _stop_at(text: str) -> float | None:
     return argtypes.fraction(text)
 
 
+def _run_camera(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from uavmap.campaign.camera import DEFAULT_STRATEGIES, camera_runs, camera_table, run_camera_benchmark
+
+    strategies = args.strategies or list(DEFAULT_STRATEGIES)
+    budgets = args.budgets or ([args.budget] if args.budget is not None else [1000.0, 2000.0, 3000.0, 4500.0])
+    runs = camera_runs(args.models, args.fields, args.seed, budgets, args.camera, strategies,
+                       args.cost_models[0])
+    records = run_camera_benchmark(runs, args.out, workers=args.workers)
+    text = camera_table(records)
+    (Path(args.out) / "table_camera.md").write_text(text)
+    print(f"{len(records)} runs in {args.out}")
+    print(text, end="")
+    return 0
+
+
+
 def _run(args: argparse.Namespace) -> int:
+    from uavmap.camera import is_plot_spec
+
+    if not is_plot_spec(args.camera):
+        return _run_camera(args)
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
     from uavmap.campaign.tables import write_campaign_report
 
@@ -111,7 +144,7 @@ def _run(args: argparse.Namespace) -> int:
         planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
         budgets=tuple(float(b) for b in budgets),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
-        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget,
+        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
     )
     command = command_line(spec, args.out)
     signal.signal(signal.SIGTERM, _interrupt)  # a terminated campaign stops its workers, as Ctrl-C does

@@ -44,7 +44,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=argtypes.seed, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
                    help="planning | planning-paper | greedy | greedy-constrained | static | random "
-                        "(default planning)")
+                        "(default planning); with a camera with altitudes also lawnmower | two-stage | "
+                        "camera-greedy")
+    p.add_argument("--camera", default=None, metavar="NAME|FILE",
+                   help="camera preset (plot: one plot, perfect; rgb) or camera TOML (default plot)")
+    p.add_argument("--level", type=int, default=None,
+                   help="altitude level of the lawnmower, 0 = lowest (default: the highest)")
     p.add_argument("--planner", default=None, help="engine of planning-paper; `uavmap planners` "
                                                    "lists them (default siw)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
@@ -55,7 +60,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--obs-cost", type=argtypes.non_negative, default=None,
                    help="observation cost, metres (default: from --cost-model)")
     p.add_argument("--n", type=argtypes.positive_int, default=None,
-                   help="goals per planning episode (default 5%% of plots)")
+                   help="goals per planning episode, fixed (default: set by --horizon)")
+    p.add_argument("--horizon", default=None,
+                   help="goals per episode without --n: budget (what the budget affords, capped by "
+                        "--plan-time) | paper (5%% of the plots) (default budget)")
+    p.add_argument("--plan-time", type=argtypes.positive, default=None, dest="plan_time",
+                   help="planning-time target per episode, seconds, of the budget horizon (default 1)")
     p.add_argument("--threshold", type=argtypes.non_negative, default=None,
                    help="replanning threshold per goal (default 0.6)")
     p.add_argument("--radius", type=argtypes.non_negative, default=None,
@@ -154,7 +164,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "planner": args.planner, "movement": args.movement, "budget_m": args.budget,
              "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
-             "planner_timeout_s": args.timeout}
+             "planner_timeout_s": args.timeout, "camera": args.camera, "level": args.level,
+             "horizon": args.horizon, "plan_time_s": args.plan_time}
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)

@@ -9,11 +9,17 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field
+from uavmap.horizon import HORIZONS, goals_within_time
 from uavmap.mission.strategies import strategy_class
 from uavmap.movement import MOVEMENTS
 
 COST_MODELS = {"paper": None, "hover": 20.0}
 """Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
+
+
+NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None}
+"""Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
+their default."""
 
 
 @dataclass
@@ -41,7 +47,13 @@ class MissionConfig:
     obs_cost_m : float, optional
         Observation cost overriding the cost model.
     n_goals : int, optional
-        Goals per planning episode (default 5 % of the plots).
+        Goals per planning episode, fixed (default: set by ``horizon``).
+    horizon : str
+        How many goals an episode gets when ``n_goals`` is not set: ``budget`` (what the remaining
+        budget affords, capped by ``plan_time_s``; :func:`uavmap.horizon.goal_horizon`) or
+        ``paper`` (5 % of the plots, 21 of 425).
+    plan_time_s : float
+        Planning-time target of one episode, seconds (the ``budget`` horizon's cap).
     threshold : float
         Replanning threshold per goal (see :class:`uavmap.mission.strategies.PlanningStrategy`).
     radius_m : float
@@ -54,6 +66,11 @@ class MissionConfig:
         next to an observed one, with budget left.
     planner_timeout_s : float
         Time limit of one planner call.
+    camera : str
+        A camera preset (``plot``, ``rgb``) or camera TOML file (:mod:`uavmap.camera`); ``plot``,
+        the paper's perfect one-plot camera, flies exactly the missions of before cameras.
+    level : int, optional
+        The altitude level of the ``lawnmower`` strategy (0 = lowest).
     """
 
     model: str = "M1"
@@ -66,11 +83,15 @@ class MissionConfig:
     cost_model: str = "paper"
     obs_cost_m: float | None = None
     n_goals: int | None = None
+    horizon: str = "budget"
+    plan_time_s: float = 1.0
     threshold: float = 0.6
     radius_m: float = 12.0
     stop_at: float | None = None
     use_budget: bool = True
     planner_timeout_s: float = 10.0
+    camera: str = "plot"
+    level: int | None = None
 
     def validate(self) -> None:
         """Refuse values no mission can run with, naming the field at fault."""
@@ -84,6 +105,12 @@ class MissionConfig:
             raise InputError(f"budget must be >= 0, got {self.budget_m}", field="--budget")
         if self.obs_cost_m is not None and not (self.obs_cost_m >= 0 and math.isfinite(self.obs_cost_m)):
             raise InputError(f"observation cost must be >= 0, got {self.obs_cost_m}", field="--obs-cost")
+        if self.horizon not in HORIZONS:
+            raise InputError(f"unknown horizon {self.horizon!r} ({' or '.join(HORIZONS)})",
+                             field="--horizon")
+        if not (self.plan_time_s > 0 and math.isfinite(self.plan_time_s)):
+            raise InputError(f"planning-time target must be > 0 s, got {self.plan_time_s}",
+                             field="--plan-time")
         if not (self.threshold >= 0 and math.isfinite(self.threshold)):
             raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
         if self.stop_at is not None and not 0 < self.stop_at <= 1:
@@ -97,10 +124,19 @@ class MissionConfig:
             raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
         if self.n_goals is not None and not self.n_goals >= 1:
             raise InputError(f"n must be a positive number of goals, got {self.n_goals}", field="--n")
+        from uavmap.camera import load_camera
+
+        cam = load_camera(self.camera)
+        if self.level is not None and not 0 <= self.level < cam.n_levels:
+            raise InputError(f"camera {cam.name} has levels 0..{cam.n_levels - 1}, got {self.level}",
+                             field="--level")
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON (``inf`` budget as the string ``"inf"``)."""
         d = asdict(self)
+        for key, default in NEWER_DEFAULTS.items():
+            if d[key] == default:
+                del d[key]  # journals of missions without a camera read as before
         if math.isinf(d["budget_m"]):
             d["budget_m"] = "inf"
         return d
@@ -120,11 +156,11 @@ class MissionConfig:
                 continue
             if key == "budget_m" and value == "inf":
                 value = math.inf
-            want = _CONFIG_TYPES[key]
-            if not _has_type(value, want):
+            want = _CONFIG_TYPES.get(key)
+            if want is not None and not _has_type(value, want):
                 names = " or ".join("null" if t is type(None) else t.__name__ for t in want)
                 raise InputError(f"must be {names}, got {value!r}", source, line, f"config.{key}")
-            kw[key] = float(value) if float in want and isinstance(value, int) else value
+            kw[key] = float(value) if want and float in want and isinstance(value, int) else value
         config = cls(**kw)
         try:
             config.validate()
@@ -159,8 +195,14 @@ def obs_cost_for(config: MissionConfig, field: Field) -> float:
 
 
 def n_goals_for(config: MissionConfig, field: Field) -> int:
-    """Goals per episode: the configured number, or 5 % of the plots (21 of 425)."""
-    n = config.n_goals if config.n_goals is not None else max(1, round(0.05 * field.n_plots))
+    """Most goals per episode: the configured number, else the horizon's (``paper``: 5 % of the plots,
+    21 of 425; ``budget``: the planning-time cap, which the budget left may lower per episode)."""
+    if config.n_goals is not None:
+        n = config.n_goals
+    elif config.horizon == "paper":
+        n = max(1, round(0.05 * field.n_plots))
+    else:
+        n = min(field.n_plots, goals_within_time(config.plan_time_s))
     if not 1 <= n <= field.n_plots:
         raise InputError(f"n must be between 1 and the {field.n_plots} plots, got {n}", field="--n")
     return n

@@ -46,6 +46,7 @@ class MissionResult:
     model_name: str
     n_goals: int
     uncertainty: np.ndarray = dc_field(repr=False, default_factory=lambda: np.zeros(0))
+    pictures: int = 0
 
     @property
     def sampled(self) -> float:
@@ -85,4 +86,6 @@ class MissionResult:
             "stop_reason": self.stop_reason,
             "observed_plots": list(self.observed),
             "trace": [dict(zip(TRACE_FIELDS, t)) for t in trace] if named_trace else trace,
+            **({"camera": self.config.camera, "pictures": self.pictures}
+               if self.config.camera != "plot" else {}),
         }
