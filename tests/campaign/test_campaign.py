@@ -233,7 +233,8 @@ def test_small_campaign_writes_tables_csv_and_figures_that_match_the_runs(small_
         if run["strategy"] in ("planning", "static", "random"):
             assert res["distance_m"] <= 400 + 1e-6
     # table cell = mean of the runs' checkpoints
-    greedy = [r["result"] for r in recs if r["key"].startswith("M1/paper/greedy/")]
+    greedy = [r["result"] for r in recs  # keys: MODEL/COST/BUDGET/STRATEGY/FIELD
+              if (lambda k: k[0] == "M1" and k[1] == "paper" and k[3] == "greedy")(r["key"].split("/"))]
     cps = [c for res in greedy for c in res["checkpoints"] if round(c["sampled"] * 100) == 25]
     table = (out / "table_M1.md").read_text()
     row = [line for line in table.splitlines() if line.startswith("| 25% |")][0].split(" | ")
