@@ -48,7 +48,7 @@ def test_the_executor_follows_a_new_strategys_declared_rules(small_field: Path, 
     assert plain.observed == r.observed  # same choices: only the declared rules differ
 
 
-@pytest.mark.parametrize("strategy", ["planning", "static", "greedy", "greedy-constrained"])
+@pytest.mark.parametrize("strategy", ["planning", "planning-sweep", "static", "greedy", "greedy-constrained"])
 def test_a_default_mission_uses_its_whole_budget(small_field: Path, strategy: str) -> None:
     from uavmap.field import load_field
 

@@ -16,6 +16,8 @@ one registry of them, by name.
   then planned again.
 - ``planning-paper``: the paper's Algorithms 1-2: n goals by expected gain, planned by a PDDL engine,
   abandoned and replanned when observations deviate too much from the expected ones.
+- ``planning-sweep``: adaptive lawnmower (:mod:`uavmap.adaptive_sweep`): the static design's tour,
+  skipping lattice points the belief has settled and inserting uncertain plots with the metres saved.
 - ``greedy``: Peyrard et al. 2013: the unobserved plot of highest expected gain, ignoring distance.
 - ``greedy-constrained``: the same, excluding plots next to visited ones (the paper's variant).
 - ``static``: the best regular lattice whose whole boustrophedon tour fits the budget, chosen by its
@@ -473,6 +475,64 @@ class BudgetTourStrategy(Strategy):
         return lattice_episode(m, list(d.plots), self.name, {"seed": d.describe()})
 
 
+class AdaptiveSweepStrategy(BudgetTourStrategy):
+    """Adaptive lawnmower: the static design's order, skipping settled points, inserting uncertain ones.
+
+    One observation per episode, decided by :func:`uavmap.adaptive_sweep.next_decision` from the
+    current belief; the remaining lattice tour and the way home always stay affordable. Once the
+    design is flown, what is left of the budget goes to the budget-aware tour (the parent class).
+
+    Parameters
+    ----------
+    skip_conf : float
+        Max-marginal at which a lattice point is skipped.
+    reserve : float
+        Share of the budget kept out of the initial design for insertions.
+    """
+
+    name = "planning-sweep"
+
+    def __init__(self, skip_conf: float | None = None, reserve: float | None = None) -> None:
+        from uavmap.adaptive_sweep import RESERVE, SKIP_CONF
+
+        super().__init__()
+        self.skip_conf = SKIP_CONF if skip_conf is None else float(skip_conf)
+        self.reserve = RESERVE if reserve is None else float(reserve)
+        self.plan: Any = None
+
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:
+        """A resumed mission re-derives its design from the plots observed (see :meth:`next_episode`)."""
+
+    def next_episode(self, m: MissionState) -> Episode | None:
+        from uavmap.adaptive_sweep import SweepPlan, next_decision
+        from uavmap.design import cached_best_design
+
+        if self.plan is None:
+            cap = None if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
+            d = m.timed("planning", cached_best_design, m.field, (1.0 - self.reserve) * m.budget_left_m,
+                        m.obs_cost_m, m.config.movement, m.position_xy, m.home_xy, m.observed_set, cap,
+                        m.belief.mrf, STATIC_PRIOR_MAPS)
+            self.plan = SweepPlan([] if d is None else list(d.plots))
+            self.seeded = True
+            whole = self.whole_field(m)
+            if whole is not None:
+                self.plan.queue = []
+                return whole
+        if self.plan.queue:
+            infl = self.kernels(m)[0]
+            u = 1.0 - m.belief.marginals.max(axis=1)
+            u[sorted(m.observed_set)] = 0.0
+            values = np.asarray(infl @ u, dtype=float)
+            values[sorted(m.observed_set)] = 0.0
+            p = m.timed("planning", next_decision, self.plan, m.belief.marginals, values, m.observed_set,
+                        m.move, m.field.centers, m.position_xy, m.home_xy, m.budget_left_m, m.obs_cost_m,
+                        self.skip_conf)
+            if p is not None:
+                return lattice_episode(m, [p], self.name, {"skipped": self.plan.skipped,
+                                                           "inserted": self.plan.inserted})
+        return super().next_episode(m)
+
+
 def lattice_episode(m: MissionState, plots: list[int], source: str, info: dict[str, Any]) -> Episode:
     """An episode that visits and observes ``plots`` in order (expected classes: the MPM now)."""
     mpm = m.belief.mpm()
@@ -482,8 +542,8 @@ def lattice_episode(m: MissionState, plots: list[int], source: str, info: dict[s
 
 
 STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
-    BudgetTourStrategy, PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy, StaticStrategy,
-    RandomStrategy)}
+    BudgetTourStrategy, AdaptiveSweepStrategy, PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy,
+    StaticStrategy, RandomStrategy)}
 """Every strategy, by name: the one list (``--strategy``, the campaign, the tests read it)."""
 
 

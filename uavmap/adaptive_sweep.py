@@ -1,0 +1,114 @@
+"""Adaptive lawnmower: fly the best static design's boustrophedon, adapting it point by point.
+
+The budget-aware tour (:mod:`uavmap.goal_choice`) chases gain across the field and flies about twice
+a lattice's metres per observation under the hover cost model. This strategy keeps the lattice's
+travel: it starts from the static baseline's design for the budget (:func:`uavmap.design.best_design`,
+the same design the ``static`` strategy flies, chosen for ``1 - reserve`` of the budget) and flies
+its order, deciding before each observation from the current belief:
+
+- **skip** the next lattice point when its max-marginal is already at least ``skip_conf`` (its
+  neighbours' observations settled it); the metres saved join the slack;
+- **insert** an extra observation ahead of it: the unobserved plot of highest value per metre of
+  detour (value = uncertainty removed around it, :class:`uavmap.goal_choice.Uncertainty`), when its
+  detour fits the slack and its value per metre beats the lattice point's own;
+- otherwise **observe** the lattice point.
+
+The slack is the budget left minus the energy of the remaining lattice tour and the way home, so the
+remaining design can always be finished and every insertion is paid from metres saved (or reserved).
+Once the design is done, what is left of the budget goes to the budget-aware tour.
+
+Examples
+--------
+>>> from uavmap.mission import MissionConfig, run_mission
+>>> r = run_mission(MissionConfig(model="M3", seed=3, strategy="planning-sweep", cost_model="hover",
+...                               budget_m=1000.0))
+>>> r.distance_m <= 1000.0 + 1e-6, len(set(r.observed)) == len(r.observed)
+(True, True)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+SKIP_CONF = 0.75
+"""A lattice point whose max-marginal reaches this is skipped."""
+
+RESERVE = 0.0
+"""Share of the budget kept out of the initial design, for insertions."""
+
+
+@dataclass
+class SweepPlan:
+    """The remaining lattice tour and the counts of decisions taken so far."""
+
+    queue: list[int]
+    skipped: int = 0
+    inserted: int = 0
+    log: list[str] = field(default_factory=list)
+
+
+def tour_left_m(move: Any, centers: np.ndarray, start: tuple[float, float], home: tuple[float, float],
+                queue: list[int], obs_cost_m: float) -> float:
+    """Energy of flying ``start -> queue -> home`` and observing every plot of ``queue``."""
+    pts = np.vstack([np.asarray(start)[None], centers[np.asarray(queue, dtype=np.int64)],
+                     np.asarray(home)[None]]) if queue else np.vstack([start, home])
+    return float(move.between(pts[:-1], pts[1:]).sum() + obs_cost_m * len(queue))
+
+
+def next_decision(plan: SweepPlan, marginals: np.ndarray, values: np.ndarray, observed: set[int],
+                  move: Any, centers: np.ndarray, position: tuple[float, float], home: tuple[float, float],
+                  budget_left_m: float, obs_cost_m: float, skip_conf: float = SKIP_CONF) -> int | None:
+    """The next plot to observe (skipping settled lattice points, maybe inserting one); ``None`` when done.
+
+    Parameters
+    ----------
+    plan : SweepPlan
+        The remaining lattice tour; skipped and observed points are removed from it.
+    marginals : numpy.ndarray
+        ``(N, K)`` current marginals.
+    values : numpy.ndarray
+        ``(N,)`` what observing each plot is worth now (0 on observed plots).
+    observed : set of int
+        Plots already observed (never chosen again).
+    move : Movement
+        The mission's travel cost.
+    centers : numpy.ndarray
+        ``(N, 2)`` plot centres.
+    position, home : tuple of float
+        Where the vehicle is and where it must end.
+    budget_left_m, obs_cost_m : float
+        Energy left (the way home included) and one observation's cost.
+    skip_conf : float
+        Max-marginal at which a lattice point is skipped.
+    """
+    conf = marginals.max(axis=1)
+    q = plan.queue
+    while q and (q[0] in observed or conf[q[0]] >= skip_conf):
+        if q[0] not in observed:
+            plan.skipped += 1
+        q.pop(0)
+    if not q:
+        return None
+    slack = budget_left_m - tour_left_m(move, centers, position, home, q, obs_cost_m)
+    p = q[0]
+    after = centers[q[1]] if len(q) > 1 else np.asarray(home)
+    here_p = move.cost(position, tuple(centers[p]))
+    own = here_p + move.cost(tuple(centers[p]), tuple(after)) - move.cost(position, tuple(after)) + obs_cost_m
+    if slack > obs_cost_m:
+        cand = np.ones(len(values), dtype=bool)
+        cand[list(observed)] = False
+        cand[q] = False
+        idx = np.flatnonzero(cand)
+        if len(idx):
+            detour = (move.costs_from(position, idx) + move.costs_from(tuple(centers[p]), idx) - here_p
+                      + obs_cost_m)
+            ratio = np.where(detour <= slack + 1e-9, values[idx] / np.maximum(detour, 1e-9), -np.inf)
+            k = int(np.argmax(ratio))
+            if np.isfinite(ratio[k]) and ratio[k] > values[p] / max(own, 1e-9):
+                plan.inserted += 1
+                return int(idx[k])
+    q.pop(0)
+    return p
