@@ -23,8 +23,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fields", type=int, default=20, help="fields per model and budget (default 20)")
     p.add_argument("--seed", type=int, default=0, help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
-                   help="planning planning-paper greedy greedy-constrained static random (default: all; "
-                        "with --protocol paper: planning-paper greedy greedy-constrained static random)")
+                   help="planning planning-sweep planning-paper greedy greedy-constrained static random "
+                        "(default: all; with --protocol paper: "
+                        "planning-paper greedy greedy-constrained static random)")
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
     p.add_argument("--cost-model", nargs="+", default=["paper", "hover"], dest="cost_models", metavar="MODEL",
