@@ -61,6 +61,13 @@ def counts_replans(strategy: str) -> bool:
     return bool(strategy_class(strategy).counts_replans)
 
 
+def uses_planner(strategy: str) -> bool:
+    """Whether a strategy hands its episodes to a planning engine (so naming the engine means something)."""
+    from uavmap.mission.strategies import strategy_class
+
+    return bool(strategy_class(strategy).uses_planner)
+
+
 def replans_text(result: MissionResult, replans: int | None = None) -> str:
     """The replan count as the tables print it: ``-`` for strategies that do not plan episodes."""
     if not counts_replans(result.config.strategy):
@@ -81,7 +88,7 @@ def _of_budget(budget_m: float) -> str:
 def mission_title(result: MissionResult) -> str:
     """One line naming the mission and its outcome, for figure titles and the report page."""
     r = result
-    planner = f" ({r.config.planner})" if counts_replans(r.config.strategy) else ""
+    planner = f" ({r.config.planner})" if uses_planner(r.config.strategy) else ""
     return (f"{r.model_name}, seed {r.config.seed}, {r.config.strategy}{planner}: "
             f"{len(r.observed)} of {r.field.n_plots} plots sampled ({100 * r.sampled:.1f} %), "
             f"CES {r.ces:.3f}")
