@@ -167,14 +167,9 @@ class Executor:
                     return "stuck" if not flown_any else "replan"
                 flown_any = True
                 eps += reading
-                if self.progress is not None:
-                    self.progress(m)
-                if self.done():
-                    return "stop"
-                if episode.replan_after is not None and eps > episode.replan_after:
-                    m.log("replan", reason=f"accumulated error {eps:g} > {episode.replan_after:g}",
-                          eps=eps, step=i)
-                    return "replan"
+                verdict = self.after_reading(episode, eps, i)
+                if verdict:
+                    return verdict
             elif step.kind == "observe":
                 if step.plot in m.observed_set:
                     continue
@@ -194,15 +189,24 @@ class Executor:
                       eps=eps, energy_m=m.energy_m, distance_m=m.vehicle.distance_m,
                       x=m.position_xy[0], y=m.position_xy[1])  # full precision: a resume restores them
                 self.measure()
-                if self.progress is not None:
-                    self.progress(m)
-                if self.done():
-                    return "stop"
-                if episode.replan_after is not None and eps > episode.replan_after:
-                    m.log("replan", reason=f"accumulated error {eps:g} > {episode.replan_after:g}",
-                          eps=eps, step=i)
-                    return "replan"
+                verdict = self.after_reading(episode, eps, i)
+                if verdict:
+                    return verdict
         return "done"
+
+    def after_reading(self, episode: Episode, eps: float, step: int) -> str:
+        """After an observation or picture: ``stop`` if the mission is done, ``replan`` if the
+        accumulated error since the plan exceeds its threshold (journaled), else ``""``."""
+        m = self.m
+        if self.progress is not None:
+            self.progress(m)
+        if self.done():
+            return "stop"
+        if episode.replan_after is not None and eps > episode.replan_after:
+            m.log("replan", reason=f"accumulated error {eps:g} > {episode.replan_after:g}",
+                  eps=eps, step=step)
+            return "replan"
+        return ""
 
     def take_picture(self, step: Step, index: int, eps: float, episode: Episode) -> float | None:
         """Climb or descend to the step's level, take a picture, put its readings into the belief.
