@@ -14,7 +14,15 @@ message ``2e`` (``i -> j``) and ``2e + 1`` (``j -> i``), each normalised to sum 
 
 Both stop when no message entry moves by more than ``tol`` in a sweep, or after ``max_iter`` sweeps.
 If that run did not converge, it is rerun from the same start with damping
-``m <- (1 - damping) m_new + damping m_old``. Evidence clamps a variable's unary potential to its
+``m <- (1 - damping) m_new + damping m_old``.
+
+libDAI's schedules (``schedule="seqfix"``, ``"seqrnd"``, ``"parall"``; the paper ran libDAI's BP)
+follow libDAI's ``BP::run`` instead: every message is updated in every pass (in a fixed order, in an
+order shuffled each pass, or all at once from the previous pass's messages), damping, if any, is
+applied to every update (libDAI's default is none), and the run stops when no variable's belief
+moved by more than ``tol`` (L-infinity) in a pass, or after ``max_iter`` passes, with no damped
+rerun. ``restart=True`` starts every run from uniform messages, as libDAI's ``init()`` does, instead
+of warm-starting from the previous observation's messages. :class:`LBPSettings` bundles the choices. Evidence clamps a variable's unary potential to its
 observed class; :meth:`Belief.observe` then restarts LBP from the previous messages (warm start),
 which needs few sweeps because only the neighbourhood of the new observation moves.
 
@@ -37,6 +45,8 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -47,6 +57,41 @@ from uavmap.mrf import PairwiseMRF, greedy_colouring
 DEFAULT_TOL = 1e-6
 DEFAULT_MAX_ITER = 300
 DEFAULT_DAMPING = 0.5
+SCHEDULES = ("sym", "seqfix", "seqrnd", "parall")
+"""LBP update schedules: ours (symmetric Gauss-Seidel over dirty nodes) and libDAI's three."""
+LIBDAI_SEED = 0
+"""Seed of the ``seqrnd`` shuffles (libDAI seeds its own generator; any fixed seed is as good)."""
+
+
+@dataclass(frozen=True)
+class LBPSettings:
+    """How LBP runs: the knobs of :class:`Belief` as one value (defaults: uavmap's LBP).
+
+    ``LBPSettings(schedule="seqrnd", tol=1e-9, max_iter=10000, damping=0.0, restart=True)`` is LBP
+    as libDAI's own example program runs it (libDAI has no default tolerance, iteration cap or
+    schedule: its ``BP`` refuses to run without them; damping defaults to 0).
+
+    Examples
+    --------
+    >>> LBPSettings().kwargs()["schedule"]
+    'sym'
+    """
+
+    tol: float = DEFAULT_TOL
+    max_iter: int = DEFAULT_MAX_ITER
+    damping: float = DEFAULT_DAMPING
+    schedule: str = "sym"
+    restart: bool = False
+
+    def __post_init__(self) -> None:
+        if self.schedule not in SCHEDULES:
+            raise InputError(f"unknown LBP schedule {self.schedule!r} (known: {', '.join(SCHEDULES)})",
+                             field="lbp-schedule")
+
+    def kwargs(self) -> dict[str, Any]:
+        """Keyword arguments of :class:`Belief`."""
+        return {"tol": self.tol, "max_iter": self.max_iter, "damping": self.damping,
+                "schedule": self.schedule, "restart": self.restart}
 
 
 # ---------------------------------------------------------------------- numba kernels
@@ -209,9 +254,13 @@ class Belief:
         Sweep cap per run (the damped rerun gets as many again).
     damping : float
         Damping in ``[0, 1)`` of the fallback rerun when the undamped run does not converge;
-        ``0`` disables the fallback.
+        ``0`` disables the fallback. With a libDAI schedule: damping of every update.
     engine : {"auto", "numba", "numpy"}
         Kernel; ``auto`` is numba when available.
+    schedule : {"sym", "seqfix", "seqrnd", "parall"}
+        ``sym``: ours (module doc); the others run libDAI's ``BP`` loop with that update order.
+    restart : bool
+        Start every run from uniform messages (libDAI's ``init()``) instead of warm.
 
     Attributes
     ----------
@@ -225,7 +274,8 @@ class Belief:
 
     def __init__(self, mrf: PairwiseMRF, evidence: Mapping[int, int] | None = None,
                  tol: float = DEFAULT_TOL, max_iter: int = DEFAULT_MAX_ITER,
-                 damping: float = DEFAULT_DAMPING, engine: str = "auto") -> None:
+                 damping: float = DEFAULT_DAMPING, engine: str = "auto", schedule: str = "sym",
+                 restart: bool = False) -> None:
         if not (tol > 0 and max_iter >= 1 and 0 <= damping < 1):
             raise InputError(f"need tol > 0, max_iter >= 1 and 0 <= damping < 1, got {tol}, {max_iter}, "
                              f"{damping}", field="belief")
@@ -234,6 +284,9 @@ class Belief:
         self.max_iter = int(max_iter)
         self.damping = float(damping)
         self.engine = check_engine(engine)
+        self.schedule = LBPSettings(schedule=schedule).schedule
+        self.restart = bool(restart)
+        self._rng = np.random.default_rng(LIBDAI_SEED)
         total = mrf.unary.sum(axis=1, keepdims=True)
         if np.any(total <= 0):
             bad = int(np.flatnonzero(total[:, 0] <= 0)[0])
@@ -336,9 +389,14 @@ class Belief:
     # ------------------------------------------------------------------ inference
     def run(self, warm: bool = True) -> Belief:
         """Run LBP from the current messages (``warm``) or from uniform ones; returns ``self``."""
-        if not warm:
+        if not warm or self.restart:
             self._msgs[:] = 1.0 / self.mrf.n_classes
             self._dirty[:] = True
+        if self.schedule != "sym":
+            it, ok = self._libdai_passes()
+            self.iterations, self.converged, self.damped = it, ok, False
+            self._marginals = None
+            return self
         start = (self._msgs.copy(), self._dirty.copy()) if self.damping > 0 else None
         it, ok = self._sweeps(self._msgs, self._dirty, 0.0)
         self.damped = False
@@ -365,6 +423,74 @@ class Belief:
         if ok:
             dirty[:] = False
         return it, ok
+
+    def _libdai_passes(self) -> tuple[int, bool]:
+        """libDAI's ``BP::run``: full passes until no belief moves by more than ``tol``."""
+        g = self.mrf.graph
+        n = self.mrf.n_vars
+        old = self._current_beliefs()
+        for it in range(self.max_iter):
+            if self.schedule == "parall":
+                self._parallel_pass()
+            else:
+                order = np.arange(n, dtype=np.int64)
+                if self.schedule == "seqrnd":
+                    self._rng.shuffle(order)
+                self._dirty[:] = True
+                if self.engine == "numba":
+                    _lbp_kernel(self._unary, self._pairwise, g.ptr, g.nbr, g.msg_in, g.msg_out, order,
+                                self._msgs, self._dirty, 0.0, 1, self.damping)
+                else:
+                    self._sequential_pass_numpy(order)
+            new = self._current_beliefs()
+            diff = float(np.abs(new - old).max()) if new.size else 0.0
+            old = new
+            if diff <= self.tol:
+                self._dirty[:] = False
+                return it + 1, True
+        return self.max_iter, False
+
+    def _current_beliefs(self) -> np.ndarray:
+        self._marginals = None
+        return self.marginals.copy()
+
+    def _parallel_pass(self) -> None:
+        """libDAI's PARALL: every message computed from the previous pass's messages at once."""
+        if self._plan is None:
+            self._plan = _NumpyPlan(self.mrf)
+        plan = self._plan
+        k = self.mrf.n_classes
+        ext = np.vstack([self._msgs, np.ones((1, k))])
+        updates = []
+        for out, src, others in plan.groups:
+            cav = self._unary[src] * ext[others].prod(axis=1)
+            new = np.einsum("gk,gkl->gl", cav, plan.mats[out])
+            total = new.sum(axis=1, keepdims=True)
+            new = np.divide(new, total, out=np.full_like(new, 1.0 / k), where=total > 0)
+            if self.damping > 0:
+                new = (1.0 - self.damping) * new + self.damping * ext[out]
+            updates.append((out, new))
+        for out, new in updates:
+            self._msgs[out] = new
+
+    def _sequential_pass_numpy(self, order: np.ndarray) -> None:
+        """One sequential pass over ``order`` without numba (slow; the numba kernel does the same)."""
+        g = self.mrf.graph
+        k = self.mrf.n_classes
+        for i in order.tolist():
+            for s in range(g.ptr[i], g.ptr[i + 1]):
+                cav = self._unary[i].copy()
+                for t in range(g.ptr[i], g.ptr[i + 1]):
+                    if t != s:
+                        cav *= self._msgs[g.msg_in[t]]
+                d = int(g.msg_out[s])
+                mat = self._pairwise[d >> 1] if d % 2 == 0 else self._pairwise[d >> 1].T
+                new = cav @ mat
+                total = new.sum()
+                new = new / total if total > 0 else np.full(k, 1.0 / k)
+                if self.damping > 0:
+                    new = (1.0 - self.damping) * new + self.damping * self._msgs[d]
+                self._msgs[d] = new
 
     @property
     def messages(self) -> np.ndarray:

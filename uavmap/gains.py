@@ -23,6 +23,11 @@ exponentially small in the margin; on the paper's field with 40 observations the
 the full-LBP reference (:func:`direct_gains`) to within 0.008 (M1) and 0.004 (M2), gains being of
 order 1; :data:`WINDOW_TOL` is the stated bound the tests check.
 
+``form="printed"`` reads Eq. 4 as printed, ``max_k sum_j max P(x_j | X_i=k, x_A) + sum_j max P(x_j | x_A)``
+(an ablation of ``uavmap benchmark --ablation eq4-plus``): the increase plus twice the current sum,
+so plots whose neighbourhood is already well known (near observations) and plots with more
+neighbours within r (away from the border) rank higher.
+
 Distances are Euclidean between plot centres for models on a field, and graph hops times
 :data:`uavmap.mrf.HOP_M` metres (one hop = one 3 m paper plot) for models without geometry (UAI).
 
@@ -460,7 +465,7 @@ def _candidates(belief: Belief, plots: Iterable[int] | None) -> np.ndarray:
 
 def expected_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: Iterable[int] | None = None,
                    window_m: float | None = None, tol: float = LOCAL_TOL, max_iter: int = 100,
-                   workers: int | None = None, kind: str = "max") -> np.ndarray:
+                   workers: int | None = None, kind: str = "max", form: str = "increase") -> np.ndarray:
     """Eq. 4 (as an increase, see the module doc) for every unobserved plot, by the windowed sweep.
 
     Parameters
@@ -480,6 +485,8 @@ def expected_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: It
     kind : {"max", "mean"}
         ``max``: Eq. 4 (the best clamping); ``mean``: the clampings weighted by the plot's marginal,
         the expected increase of the summed maximum marginals (the expected CES gain).
+    form : {"increase", "printed"}
+        Eq. 4 as an increase, or as printed with a ``+`` (:func:`as_printed`).
 
     Returns
     -------
@@ -493,10 +500,59 @@ def expected_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: It
     cands = _candidates(belief, plots)
     if len(cands):
         gains[cands] = _sweep(belief, hoods, cands, tol, max_iter, workers, _check_kind(kind))
+        if _check_form(form) == "printed":
+            gains[cands] = as_printed(belief, hoods, cands, gains[cands])
     return gains
 
 
 GAIN_KINDS = ("max", "mean")
+GAIN_FORMS = ("increase", "printed")
+"""Eq. 4 as the increase we implement, or as printed with a ``+`` (module doc)."""
+GAIN_RULES = ("sum", "plot")
+"""The tracker's update rules (:class:`GainTracker`)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class GainSettings:
+    """The choices the paper leaves open in Eq. 4 and its updates (defaults: uavmap's).
+
+    Parameters
+    ----------
+    form : {"increase", "printed"}
+        Eq. 4 as an increase, or as printed with a ``+``.
+    window_m : float, optional
+        Metric LBP window of the sweep (default: the influence window).
+    rule : {"sum", "plot"}
+        Which plots a :class:`GainTracker` recomputes after an observation (``plot``: the paper's 1 %).
+    cover : bool
+        :func:`best_plots` skips the neighbours of observed plots (the paper's coverage rule).
+    """
+
+    form: str = "increase"
+    window_m: float | None = None
+    rule: str = "sum"
+    cover: bool = True
+
+    def __post_init__(self) -> None:
+        if self.form not in GAIN_FORMS:
+            raise InputError(f"unknown Eq. 4 form {self.form!r} (known: {', '.join(GAIN_FORMS)})", field="eq4")
+        if self.rule not in GAIN_RULES:
+            raise InputError(f"unknown gain update rule {self.rule!r} (known: sum, plot)", field="rule")
+        if self.window_m is not None and not (self.window_m >= 0 and np.isfinite(self.window_m)):
+            raise InputError(f"window must be a non-negative number of metres, got {self.window_m}",
+                             field="window")
+
+
+def _check_form(form: str) -> str:
+    GainSettings(form=form)
+    return form
+
+
+def as_printed(belief: Belief, hoods: Neighbourhoods, cands: np.ndarray, increase: np.ndarray) -> np.ndarray:
+    """Eq. 4 as printed from the increase: add the current sum ``sum_{j in R(i)} max P(x_j | x_A)`` twice."""
+    sums = np.empty(belief.mrf.n_vars)
+    _score_sums(hoods.ptr, hoods.n_score, hoods.nodes, belief.marginals.max(axis=1), sums)
+    return increase + 2.0 * sums[cands]
 
 
 def _check_kind(kind: str) -> str:
@@ -574,11 +630,13 @@ def _sweep(belief: Belief, hoods: Neighbourhoods, cands: np.ndarray, tol: float,
 
 
 def direct_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: Iterable[int] | None = None,
-                 tol: float = 1e-8) -> np.ndarray:
+                 tol: float = 1e-8, form: str = "increase") -> np.ndarray:
     """Eq. 4 computed directly: clamp each class of each plot and rerun LBP on the whole model.
 
     The slow reference for :func:`expected_gains` (``N K`` full LBP runs); same return convention.
+    ``form="printed"`` adds the current sum instead of subtracting it (Eq. 4 as printed).
     """
+    sign = 1.0 if _check_form(form) == "printed" else -1.0
     mrf = belief.mrf
     hoods = neighbourhoods(mrf, radius_m)
     ref = Belief(mrf, belief.evidence, tol=tol, max_iter=10 * belief.max_iter, damping=belief.damping,
@@ -594,7 +652,7 @@ def direct_gains(belief: Belief, radius_m: float = DEFAULT_RADIUS_M, plots: Iter
                 continue
             b = ref.copy().observe(int(c), x)
             best = max(best, float(b.marginals[r].max(axis=1).sum()))
-        gains[c] = best - float(base[r].sum())
+        gains[c] = best + sign * float(base[r].sum())
     return gains
 
 
@@ -604,7 +662,7 @@ def default_n(n_plots: int) -> int:
 
 
 def best_plots(gains: np.ndarray, field_or_mrf: Field | PairwiseMRF, observed: Iterable[int],
-               n: int | None = None) -> list[int]:
+               n: int | None = None, cover: bool = True) -> list[int]:
     """The ``n`` plots of highest gain, skipping observed plots and their neighbours.
 
     Parameters
@@ -617,6 +675,8 @@ def best_plots(gains: np.ndarray, field_or_mrf: Field | PairwiseMRF, observed: I
         Plots already observed.
     n : int, optional
         How many; default 5% of the plots (:func:`default_n`).
+    cover : bool
+        Skip the neighbours of observed plots too (the coverage rule); ``False``: only observed plots.
 
     Returns
     -------
@@ -633,7 +693,8 @@ def best_plots(gains: np.ndarray, field_or_mrf: Field | PairwiseMRF, observed: I
     banned = np.zeros(len(gains), dtype=bool)
     for p in observed:
         banned[int(p)] = True
-        banned[nbrs[int(p)]] = True
+        if cover:
+            banned[nbrs[int(p)]] = True
     ok = ~banned & np.isfinite(gains)
     idx = np.flatnonzero(ok)
     order = idx[np.lexsort((idx, -gains[idx]))]
@@ -670,6 +731,9 @@ class GainTracker:
         Which test picks the plots to recompute.
     kind : {"max", "mean"}
         Eq. 4 or the expected gain (see :func:`expected_gains`).
+    form : {"increase", "printed"}
+        Eq. 4 as an increase or as printed (see :func:`expected_gains`). With ``printed`` a plot's
+        gain also moves when its own score set's current sum does, so the same update rules apply.
     workers : int, optional
         Threads of the sweeps; default one, as a tracker serves one mission and campaigns run one
         mission process per core (``None`` = :func:`sweep_workers`' choice).
@@ -687,11 +751,12 @@ class GainTracker:
 
     def __init__(self, belief: Belief, radius_m: float = DEFAULT_RADIUS_M, tol: float = 0.01,
                  window_m: float | None = None, workers: int | None = 1, total_tol: float = 0.05,
-                 rule: str = "sum", kind: str = "max") -> None:
-        if rule not in ("sum", "plot"):
+                 rule: str = "sum", kind: str = "max", form: str = "increase") -> None:
+        if rule not in GAIN_RULES:
             raise InputError(f"unknown gain update rule {rule!r} (known: sum, plot)", field="rule")
         self.rule = rule
         self.kind = _check_kind(kind)
+        self.form = _check_form(form)
         self.total_tol = float(total_tol)
         self.belief = belief
         self.radius_m = float(radius_m)
@@ -701,7 +766,7 @@ class GainTracker:
         self.hoods = neighbourhoods(belief.mrf, radius_m, window_m)
         self._marginals = belief.marginals.copy()
         self._observed = set(belief.evidence)
-        self.gains = expected_gains(belief, radius_m, window_m=window_m, workers=workers, kind=kind)
+        self.gains = expected_gains(belief, radius_m, window_m=window_m, workers=workers, kind=kind, form=form)
         self.recomputed = int(np.isfinite(self.gains).sum())
 
     def update(self, plot: int | Iterable[int] | None = None) -> np.ndarray:
@@ -735,6 +800,8 @@ class GainTracker:
         if len(cands):
             self.gains[cands] = _sweep(self.belief, self.hoods, cands, LOCAL_TOL, 100, self.workers,
                                        self.kind)
+            if self.form == "printed":
+                self.gains[cands] = as_printed(self.belief, self.hoods, cands, self.gains[cands])
         self._marginals = new.copy()
         self._observed = set(evidence)
         self.recomputed = len(cands)

@@ -108,3 +108,53 @@ class Movement:
     def tour_cost(self, points: list[Point]) -> float:
         """Metres to fly through ``points`` in order."""
         return sum((self.cost(a, b) for a, b in zip(points, points[1:])), 0.0)
+
+
+@dataclass(frozen=True)
+class FlightModel:
+    """How the distances of a mission are counted: the plain odometer (default) or a model of the
+    paper's flights, whose distances cannot come from straight legs (README, "Where uavmap departs").
+
+    The count is ``obs + leg_factor * legs + per_obs_m * n``: ``obs`` the observations' energy, ``legs``
+    the metres flown between plots (or, with ``home_between``, home -> plot -> home for every
+    observation, as if each step were flown from the start pose), ``n`` the observations. It changes
+    how distances are reported, not what the UAV chooses (the budget is still the odometer's).
+
+    Parameters
+    ----------
+    leg_factor : float
+        Metres counted per metre of leg (waypoint overshoot, a non-straight path), >= 0.
+    per_obs_m : float
+        Metres counted per observation (approach and climb of the platform), >= 0.
+    home_between : bool
+        Count a return home between observations instead of the legs flown.
+
+    Examples
+    --------
+    >>> FlightModel().distance(energy_m=120.0, flown_m=100.0, n_obs=5, home_legs_m=400.0)
+    120.0
+    >>> FlightModel(2.0, 10.0).distance(energy_m=120.0, flown_m=100.0, n_obs=5, home_legs_m=400.0)
+    270.0
+    """
+
+    leg_factor: float = 1.0
+    per_obs_m: float = 0.0
+    home_between: bool = False
+
+    def __post_init__(self) -> None:
+        for name in ("leg_factor", "per_obs_m"):
+            v = getattr(self, name)
+            if not (v >= 0 and math.isfinite(v)):
+                raise InputError(f"{name} must be a finite number >= 0, got {v}", field="flight")
+
+    @property
+    def is_odometer(self) -> bool:
+        """Whether this is the plain count (distances as flown)."""
+        return self == FlightModel()
+
+    def distance(self, energy_m: float, flown_m: float, n_obs: int, home_legs_m: float) -> float:
+        """The distance counted for a mission that spent ``energy_m`` with ``flown_m`` of legs."""
+        if self.is_odometer:
+            return float(energy_m)
+        legs = home_legs_m if self.home_between else flown_m
+        return float(energy_m - flown_m + self.leg_factor * legs + self.per_obs_m * n_obs)

@@ -368,6 +368,30 @@ def _check_params(beta: float, k: int, name: str = "beta") -> None:
         raise InputError(f"classes must be an integer >= 2, got {k!r}", field="model.classes")
 
 
+@dataclass(frozen=True)
+class PresetParams:
+    """Overrides of the presets' parameters (``None``: the paper's value), an ablation of M1/M2.
+
+    Each preset takes the ones it has (M1 and M3: ``beta``; M2: ``beta_t``, ``beta_o``,
+    ``tillage``) and ignores the others, so one setting can be flown on both models.
+
+    Examples
+    --------
+    >>> PresetParams(beta_t=2.0, beta=1.5).for_preset("M2")
+    {'beta_t': 2.0}
+    """
+
+    beta: float | None = None
+    beta_t: float | None = None
+    beta_o: float | None = None
+    tillage: str | None = None
+
+    def for_preset(self, name: str) -> dict[str, Any]:
+        """The keyword arguments of :func:`preset` ``name`` that are set."""
+        keys = {"M1": ("beta",), "M2": ("beta_t", "beta_o", "tillage"), "M3": ("beta",)}.get(name.upper(), ())
+        return {k: getattr(self, k) for k in keys if getattr(self, k) is not None}
+
+
 def preset(name: str, field: Field | None = None, **params: Any) -> PairwiseMRF:
     """A preset model by name (``"M1"``, ``"M2"`` or ``"M3"``, case-insensitive) with optional parameters."""
     key = name.upper()

@@ -21,6 +21,7 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -30,6 +31,29 @@ from uavmap.mrf import PairwiseMRF, greedy_colouring
 
 DEFAULT_SWEEPS = 200
 """Sweeps per chain; M1 and M2 on the paper's field mix well within about 50."""
+
+STARTS = ("random", "constant")
+"""Chain starts: uniformly random classes (ours), or every plot in one class drawn at random."""
+
+
+@dataclass(frozen=True)
+class GibbsSettings:
+    """How ground-truth maps are drawn (defaults: ours), an ablation of the paper's unstated sampler.
+
+    A chain is its burn-in: the map is its state after ``sweeps`` sweeps. Few sweeps from a
+    ``constant`` start give maps smoother than the model's (not yet mixed); from a ``random`` start,
+    rougher ones.
+    """
+
+    sweeps: int = DEFAULT_SWEEPS
+    start: str = "random"
+
+    def __post_init__(self) -> None:
+        if isinstance(self.sweeps, bool) or not isinstance(self.sweeps, int) or self.sweeps < 1:
+            raise InputError(f"sweeps must be a positive integer, got {self.sweeps!r}", field="gibbs-sweeps")
+        if self.start not in STARTS:
+            raise InputError(f"unknown chain start {self.start!r} (known: {', '.join(STARTS)})",
+                             field="gibbs-start")
 
 
 @njit(cache=True, nogil=True)
@@ -78,8 +102,11 @@ def _chain_streams(seed: int, count: int) -> list[np.random.Generator]:
     return [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(count)]
 
 
-def _start(rng: np.random.Generator, mrf: PairwiseMRF, sweeps: int, clamp: dict[int, int]) -> tuple:
+def _start(rng: np.random.Generator, mrf: PairwiseMRF, sweeps: int, clamp: dict[int, int],
+           start: str = "random") -> tuple:
     x = rng.integers(0, mrf.n_classes, size=mrf.n_vars).astype(np.int64)
+    if start == "constant":
+        x[:] = x[0]  # the same draws as a random start, so seeds keep their streams
     u = rng.random((sweeps, mrf.n_vars))
     for i, k in clamp.items():
         x[i] = k
@@ -87,7 +114,8 @@ def _start(rng: np.random.Generator, mrf: PairwiseMRF, sweeps: int, clamp: dict[
 
 
 def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAULT_SWEEPS,
-                evidence: Mapping[int, int] | None = None, engine: str = "auto") -> np.ndarray:
+                evidence: Mapping[int, int] | None = None, engine: str = "auto",
+                start: str = "random") -> np.ndarray:
     """Draw ``count`` maps from ``mrf`` (optionally conditioned on ``evidence``) by chromatic Gibbs.
 
     Parameters
@@ -104,6 +132,8 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
         Variables held fixed at the given classes.
     engine : {"auto", "numba", "numpy"}
         Kernel; both give the same maps up to floating-point ties.
+    start : {"random", "constant"}
+        Chain start (:class:`GibbsSettings`).
 
     Returns
     -------
@@ -114,6 +144,7 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
         raise InputError(f"count must be a non-negative integer, got {count!r}", field="--count")
     if isinstance(sweeps, bool) or not isinstance(sweeps, (int, np.integer)) or sweeps < 1:
         raise InputError(f"sweeps must be a positive integer, got {sweeps!r}", field="--sweeps")
+    GibbsSettings(int(sweeps), start)
     clamp = {int(i): int(k) for i, k in (evidence or {}).items()}
     for i, k in clamp.items():
         if not (0 <= i < mrf.n_vars and 0 <= k < mrf.n_classes):
@@ -128,16 +159,16 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
     if engine == "numba" and HAVE_NUMBA:
         g = mrf.graph
         for c, rng in enumerate(streams):
-            x, u = _start(rng, mrf, sweeps, clamp)
+            x, u = _start(rng, mrf, sweeps, clamp, start)
             _gibbs_kernel(logu, logpair, g.ptr, g.nbr, g.msg_out, order, x, u)
             out[c] = x
         return out
-    return _sample_numpy(mrf, logu, logpair, colours, free, streams, sweeps, clamp, out)
+    return _sample_numpy(mrf, logu, logpair, colours, free, streams, sweeps, clamp, out, start=start)
 
 
 def _sample_numpy(mrf: PairwiseMRF, logu: np.ndarray, logpair: np.ndarray, colours: np.ndarray,
                   free: np.ndarray, streams: list, sweeps: int, clamp: dict[int, int],
-                  out: np.ndarray, batch: int = 16) -> np.ndarray:
+                  out: np.ndarray, batch: int = 16, start: str = "random") -> np.ndarray:
     """The same chains, vectorised over the nodes of one colour and over a batch of chains."""
     g = mrf.graph
     n, k = mrf.n_vars, mrf.n_classes
@@ -154,7 +185,7 @@ def _sample_numpy(mrf: PairwiseMRF, logu: np.ndarray, logpair: np.ndarray, colou
     groups = [free[colours[free] == c] for c in np.unique(colours[free])]
     for b0 in range(0, len(streams), batch):
         chains = streams[b0:b0 + batch]
-        starts = [_start(rng, mrf, sweeps, clamp) for rng in chains]
+        starts = [_start(rng, mrf, sweeps, clamp, start) for rng in chains]
         x = np.stack([s[0] for s in starts])
         u = np.stack([s[1] for s in starts])
         rows = np.arange(len(chains))[:, None]

@@ -105,6 +105,8 @@ class RunSpec:
         replication's default) or ``budget`` (:mod:`uavmap.horizon`).
     use_budget : bool
         Planning keeps sampling past coverage while budget remains (``uavmap mission --use-budget``).
+    ablation : str
+        The fidelity ablation flown (:mod:`uavmap.campaign.ablation`; ``""``: none).
     """
 
     model: str
@@ -121,11 +123,13 @@ class RunSpec:
     n_goals: int | None = None
     use_budget: bool = False
     horizon: str = "paper"
+    ablation: str = ""
 
     @property
     def label(self) -> str:
-        """Strategy with its threshold when it has one (``"planning@0.6"``, ``"planning@0.6+budget"``)."""
-        return strategy_label(self.strategy, self.threshold, self.use_budget)
+        """Strategy with its threshold when it has one (``"planning@0.6"``, ``"planning@0.6+budget"``)
+        and its ablation (``"greedy~eq4-plus"``)."""
+        return strategy_label(self.strategy, self.threshold, self.use_budget, self.ablation)
 
     @property
     def key(self) -> str:
@@ -158,7 +162,12 @@ class RunSpec:
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
-        return MissionConfig(**kw)
+        config = MissionConfig(**kw)
+        if self.ablation:
+            from uavmap.campaign.ablation import apply_ablation
+
+            config = apply_ablation(config, self.ablation)
+        return config
 
 
 @dataclass(frozen=True)
@@ -197,6 +206,9 @@ class CampaignSpec:
         Goal horizon of the planning strategy: ``paper`` (default, the replication) or ``budget``.
     use_budget : bool
         The planning strategy samples past coverage while budget remains.
+    ablations : tuple of str
+        Fidelity ablations (:mod:`uavmap.campaign.ablation`), each flown as its own arm on the same
+        fields; ``"none"`` is the arm without one. Empty: no arms (the runs of before ablations).
     """
 
     models: tuple[str, ...] = MODELS
@@ -214,6 +226,7 @@ class CampaignSpec:
     n_goals: int | None = None
     use_budget: bool = False
     horizon: str = "paper"
+    ablations: tuple[str, ...] = ()
 
     def validate(self) -> CampaignSpec:
         """Check every argument; raise :class:`InputError` naming the first bad one.
@@ -251,7 +264,21 @@ class CampaignSpec:
             raise InputError("no such field file", self.field, field="--field")
         if len({model_name(m) for m in self.models}) != len(self.models):
             raise InputError("models must have distinct names", field="--models")
+        if self.ablations:
+            from uavmap.campaign.ablation import normalise
+
+            names = [normalise(a) for a in self.ablations]
+            if len(set(names)) != len(names):
+                raise InputError("ablations repeat", field="--ablation")
         return self
+
+    def arms(self) -> tuple[str, ...]:
+        """The ablation of each arm, normalised (``""`` for the arm without one)."""
+        if not self.ablations:
+            return ("",)
+        from uavmap.campaign.ablation import normalise
+
+        return tuple(normalise(a) for a in self.ablations)
 
     @property
     def budget_m(self) -> float:
@@ -267,9 +294,10 @@ class CampaignSpec:
     def labels(self) -> list[str]:
         """Strategy labels in table order (a threshold-taking strategy once per threshold)."""
         out: list[str] = []
-        for s in self.strategies:
-            out += ([strategy_label(s, t, self._use_budget(s)) for t in self.thresholds]
-                    if uses_threshold(s) else [strategy_label(s, None, self._use_budget(s))])
+        for a in self.arms():
+            for s in self.strategies:
+                out += ([strategy_label(s, t, self._use_budget(s), a) for t in self.thresholds]
+                        if uses_threshold(s) else [strategy_label(s, None, self._use_budget(s), a)])
         return out
 
     def _use_budget(self, strategy: str) -> bool:
@@ -295,14 +323,15 @@ class CampaignSpec:
                             continue
                         seen.add((strategy, b))
                         thresholds = self.thresholds if uses_threshold(strategy) else (None,)
-                        for t in thresholds:
-                            for i in range(self.fields):
-                                out.append(RunSpec(
-                                    model=model, cost_model=cost, strategy=strategy, threshold=t,
-                                    field_index=i, seed=self.seed + i, budget_m=b, stop_at=stop_at,
-                                    planner=self.planner, movement=self.movement, field=self.field,
-                                    n_goals=self.n_goals, use_budget=self._use_budget(strategy),
-                                    horizon=self.horizon))
+                        for arm in self.arms():
+                            for t in thresholds:
+                                for i in range(self.fields):
+                                    out.append(RunSpec(
+                                        model=model, cost_model=cost, strategy=strategy, threshold=t,
+                                        field_index=i, seed=self.seed + i, budget_m=b, stop_at=stop_at,
+                                        planner=self.planner, movement=self.movement, field=self.field,
+                                        n_goals=self.n_goals, use_budget=self._use_budget(strategy),
+                                        horizon=self.horizon, ablation=arm))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -323,11 +352,13 @@ def uses_threshold(strategy: str) -> bool:
     return _STRATEGY_CLASSES[strategy].uses_threshold
 
 
-def strategy_label(strategy: str, threshold: float | None, use_budget: bool = False) -> str:
-    """A strategy's column name: planning carries its threshold, and ``+budget`` with --use-budget."""
+def strategy_label(strategy: str, threshold: float | None, use_budget: bool = False, ablation: str = "") -> str:
+    """A strategy's column name: planning carries its threshold, and ``+budget`` with --use-budget;
+    an ablation arm adds ``~NAME`` (``greedy~eq4-plus``)."""
+    arm = f"~{ablation}" if ablation else ""
     if threshold is None:
-        return strategy
-    return f"{strategy}@{threshold:g}" + ("+budget" if use_budget else "")
+        return strategy + arm
+    return f"{strategy}@{threshold:g}" + ("+budget" if use_budget else "") + arm
 
 
 def model_name(model: str) -> str:
@@ -348,13 +379,14 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
         raise InputError("values repeat", field=option)
 
 
-NEWER_OPTIONS = {"use_budget": False, "horizon": "paper"}
+NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": []}
 """Options added after the first campaigns were run, with their default: left out of a run's or a
 manifest's JSON while at that default, so the folders of earlier campaigns still match."""
 
 
 def _drop_new_defaults(d: dict[str, Any]) -> dict[str, Any]:
-    return {k: v for k, v in d.items() if not (k in NEWER_OPTIONS and v == NEWER_OPTIONS[k])}
+    return {k: v for k, v in d.items()
+            if not (k in NEWER_OPTIONS and (list(v) if isinstance(v, tuple) else v) == NEWER_OPTIONS[k])}
 
 
 def _json_float(x: float) -> float | str:
@@ -862,6 +894,7 @@ def spec_from_manifest(args: dict[str, Any]) -> CampaignSpec:
         kw["budgets"] = (float(args["budget_m"]),)
     for k in ("models", "strategies", "cost_models", "thresholds"):
         kw[k] = tuple(kw[k])
+    kw["ablations"] = tuple(kw.get("ablations", ()))
     kw["budgets"] = tuple(float(b) for b in kw["budgets"])
     return CampaignSpec(**kw)
 

@@ -74,7 +74,7 @@ def paper_value(model: str, strategy: str, percent: int, metric: str) -> float |
     float or None
         The paper's number, or ``None`` where it prints none.
     """
-    base = strategy.split("@", 1)[0]
+    base = strategy.split("~", 1)[0].split("@", 1)[0]
     row = paper_tables()["tables"].get(model, {}).get(base, {}).get(str(int(percent)))
     if row is None:
         return None

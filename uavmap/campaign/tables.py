@@ -57,8 +57,13 @@ class Group:
 
     @property
     def strategy(self) -> str:
-        """Base strategy of the label (``"planning"`` for ``"planning@0.6"``)."""
-        return self.label.split("@", 1)[0]
+        """Base strategy of the label (``"planning"`` for ``"planning@0.6"`` and ``"planning@0.6~eq4-plus"``)."""
+        return self.label.split("~", 1)[0].split("@", 1)[0]
+
+    @property
+    def ablation(self) -> str:
+        """The ablation arm of the label (``""`` for none)."""
+        return self.label.partition("~")[2]
 
 
 def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
@@ -66,7 +71,8 @@ def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
     by: dict[tuple[str, str, float, str], list[Record]] = {}
     for r in records:
         run = r["run"]
-        label = strategy_label(run["strategy"], run["threshold"], run.get("use_budget", False))
+        label = strategy_label(run["strategy"], run["threshold"], run.get("use_budget", False),
+                               run.get("ablation", ""))
         key = (model_name(run["model"]), run["cost_model"], float(run["budget_m"]), label)
         by.setdefault(key, []).append(r)
     budgets = sorted({k[2] for k in by})
@@ -83,10 +89,11 @@ def group_records(spec: CampaignSpec, records: Sequence[Record]) -> list[Group]:
 
 def display_label(spec: CampaignSpec, label: str) -> str:
     """Label shown in tables: a threshold-taking strategy without its threshold when there is one."""
+    label, tilde, arm = label.partition("~")
     base, sep, rest = label.partition("@")
     if sep and len(spec.thresholds) == 1:
-        return base + ("+budget" if rest.endswith("+budget") and spec.protocol == "paper" else "")
-    return label
+        label = base + ("+budget" if rest.endswith("+budget") and spec.protocol == "paper" else "")
+    return label + tilde + arm
 
 
 def top_groups(groups: Sequence[Group]) -> list[Group]:

@@ -44,7 +44,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--protocol", default="equal-budget",
                    help="equal-budget: every strategy flies each budget whole, paired differences "
                         "reported (default); paper: the paper's Tables 1-2 (greedy baselines unlimited "
-                        "and stopped at --stop-at, the coverage rule on)")
+                        "and stopped at --stop-at, the coverage rule on); paper-exact: the paper's "
+                        "protocol with the ablation closest to its numbers (--ablation paper-exact)")
+    p.add_argument("--ablation", action="extend", nargs="+", default=None, metavar="NAME[=VALUE]",
+                   help="fly one arm per ablation on the same fields (repeatable; A+B combines knobs; "
+                        "'none' is the arm without one) and write DIR/ablations.md; names: "
+                        "uavmap.campaign.ablation.REGISTRY (README, 'Paper fidelity')")
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
                    help="--protocol paper: end missions at this share of plots observed; 'none' to "
                         "disable (default 0.5; ignored at equal budget)")
@@ -94,6 +99,8 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--use-budget"]
     if spec.horizon != "paper":
         parts += ["--horizon", spec.horizon]
+    if spec.ablations:
+        parts += ["--ablation", *spec.ablations]
     parts += ["--out", out]
     return " ".join(shlex.quote(p) for p in parts)
 
@@ -127,6 +134,22 @@ def _run_camera(args: argparse.Namespace) -> int:
 
 
 
+def _write_ablations(spec: object, records: list, out: str) -> str:
+    """Write DIR/ablations.md (the arms beside the paper's columns); returns its text."""
+    from pathlib import Path
+
+    from uavmap.campaign.ablation import ablation_rows, ablation_table
+    from uavmap.campaign.tables import group_records
+
+    rows = ablation_rows(group_records(spec, records))  # type: ignore[arg-type]
+    text = ""
+    for column in ("greedy", "planning", "greedy-constrained"):
+        if any(column in r for r in rows):
+            text += f"\n## {column}: CES (eps_A/N) by share of plots observed\n\n" + ablation_table(rows, column)
+    Path(out, "ablations.md").write_text("# Ablations against the paper's Tables 1-2\n" + text)
+    return text
+
+
 def _run(args: argparse.Namespace) -> int:
     from uavmap.camera import is_plot_spec
 
@@ -135,6 +158,10 @@ def _run(args: argparse.Namespace) -> int:
     from uavmap.campaign import CampaignSpec, git_commit, run_campaign
     from uavmap.campaign.tables import write_campaign_report
 
+    ablations = tuple(args.ablation or ())
+    if args.protocol == "paper-exact":
+        args.protocol = "paper"
+        ablations = ablations or ("paper-exact",)
     paper = args.protocol == "paper"
     strategies = args.strategies or (["planning-paper", "greedy", "greedy-constrained", "static", "random"]
                                      if paper else list(CampaignSpec().strategies))
@@ -146,6 +173,7 @@ def _run(args: argparse.Namespace) -> int:
         budgets=tuple(float(b) for b in budgets),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
+        ablations=ablations,
     )
     command = command_line(spec, args.out)
     signal.signal(signal.SIGTERM, _interrupt)  # a terminated campaign stops its workers, as Ctrl-C does
@@ -157,6 +185,8 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{len(outcome.records)} runs in {args.out} ({outcome.flown} flown now, {outcome.skipped} "
           f"already done)")
     print(report["text"], end="")
+    if spec.ablations:
+        print(_write_ablations(spec, outcome.records, args.out), end="")
     for err in outcome.errors[:5]:
         sys.stderr.write(f"uavmap: run failed: {err}\n")
     if outcome.errors:

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from dataclasses import field as dc_field
 from dataclasses import fields as dc_fields
 from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field
 from uavmap.horizon import HORIZONS, goals_within_time
+from uavmap.mission.knobs import Knobs
 from uavmap.mission.strategies import strategy_class
 from uavmap.movement import MOVEMENTS
 
@@ -71,6 +73,9 @@ class MissionConfig:
         the paper's perfect one-plot camera, flies exactly the missions of before cameras.
     level : int, optional
         The altitude level of the ``lawnmower`` strategy (0 = lowest).
+    knobs : Knobs
+        Fidelity knobs (:mod:`uavmap.mission.knobs`; ``uavmap benchmark --ablation``); the default
+        flies exactly the missions of before knobs.
     """
 
     model: str = "M1"
@@ -92,6 +97,7 @@ class MissionConfig:
     planner_timeout_s: float = 10.0
     camera: str = "plot"
     level: int | None = None
+    knobs: Knobs = dc_field(default_factory=Knobs)
 
     def validate(self) -> None:
         """Refuse values no mission can run with, naming the field at fault."""
@@ -134,6 +140,9 @@ class MissionConfig:
     def to_json(self) -> dict[str, Any]:
         """Plain JSON (``inf`` budget as the string ``"inf"``)."""
         d = asdict(self)
+        d["knobs"] = self.knobs.to_json()
+        if not d["knobs"]:
+            del d["knobs"]  # journals of missions without knobs read as before
         for key, default in NEWER_DEFAULTS.items():
             if d[key] == default:
                 del d[key]  # journals of missions without a camera read as before
@@ -156,6 +165,14 @@ class MissionConfig:
                 continue
             if key == "budget_m" and value == "inf":
                 value = math.inf
+            if key == "knobs":
+                if not isinstance(value, dict):
+                    raise InputError(f"must be an object, got {value!r}", source, line, "config.knobs")
+                try:
+                    kw[key] = Knobs.from_json(value)
+                except (InputError, TypeError) as e:
+                    raise InputError(str(getattr(e, "message", e)), source, line, "config.knobs") from None
+                continue
             want = _CONFIG_TYPES.get(key)
             if want is not None and not _has_type(value, want):
                 names = " or ".join("null" if t is type(None) else t.__name__ for t in want)

@@ -33,10 +33,10 @@ from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
 from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, strategy_class
 from uavmap.movement import plot_xy
-from uavmap.mrf import PairwiseMRF
+from uavmap.mrf import PRESETS, PairwiseMRF, preset
 from uavmap.readwrite import load_model
 from uavmap.readwrite.toml_model import model_table_line
-from uavmap.sampling import sample_maps
+from uavmap.sampling import GibbsSettings, sample_maps
 from uavmap.vehicle import Sensor, Vehicle
 
 
@@ -54,16 +54,18 @@ def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
                              f"file as MODEL), or remove [model] to put {config.model} on this field",
                              config.field, line, "model")
     field = load_field(config.field) if config.field else None
-    mrf = load_model(config.model, field=field)
+    params = config.knobs.model.for_preset(config.model) if config.model.upper() in PRESETS else {}
+    mrf = preset(config.model, field, **params) if params else load_model(config.model, field=field)
     if mrf.field is None:
         raise InputError("this model has no field geometry; give --field FILE with a [field] table "
                          f"of {mrf.n_vars} plots", config.model)
     return mrf.field, mrf
 
 
-def truth_map(mrf: PairwiseMRF, seed: int) -> np.ndarray:
+def truth_map(mrf: PairwiseMRF, seed: int, gibbs: GibbsSettings | None = None) -> np.ndarray:
     """The ground-truth map of a mission: one Gibbs sample of the model, reproducible by seed."""
-    return np.asarray(sample_maps(mrf, 1, seed)[0], dtype=np.int64)
+    g = gibbs or GibbsSettings()
+    return np.asarray(sample_maps(mrf, 1, seed, sweeps=g.sweeps, start=g.start)[0], dtype=np.int64)
 
 
 def make_strategy(config: MissionConfig, field: Field, obs_cost_m: float,
@@ -98,6 +100,9 @@ class Executor:
         the journal's, so a resumed mission reports the distances it really flew.
         """
         energy = self.m.energy_m if energy_m is None else energy_m
+        flight = self.m.config.knobs.flight
+        if not flight.is_odometer:
+            energy = flight.distance(energy, self.m.vehicle.distance_m, len(self.m.observed), self.m.home_legs_m)
         score = score_map(self.m.belief.mpm(), self.truth)
         self.trace.append((energy, score.eps_per_plot, score.ces))
         frac = self.clock.due(len(self.m.observed))
@@ -287,7 +292,8 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     field, mrf = load_mission_model(config)
     n_goals = n_goals_for(config, field)
     obs_cost = obs_cost_for(config, field)
-    truth = truth_map(mrf, config.seed) if truth is None else np.asarray(truth, dtype=np.int64)
+    truth = truth_map(mrf, config.seed, config.knobs.gibbs) if truth is None else \
+        np.asarray(truth, dtype=np.int64)
     if vehicle is None:
         from uavmap.vehicle import KinematicVehicle
 
@@ -491,7 +497,7 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
     if field.fingerprint() != start.get("field") or mrf.name != start.get("model"):
         raise InputError("journal is from another field or model than its configuration loads now",
                          journal, start_line)
-    truth = truth_map(mrf, config.seed)
+    truth = truth_map(mrf, config.seed, config.knobs.gibbs)
     if _sha(truth) != start.get("truth"):
         raise InputError("journal's ground-truth map differs from this model's (other seed or model)",
                          journal, start_line)

@@ -41,7 +41,7 @@ class MissionState:
         self.obs_cost_m = obs_cost_m
         self.journal = journal
         self.timings = dict.fromkeys(PHASES, 0.0)
-        self.belief = self.timed("belief", Belief, mrf)
+        self.belief = self.timed("belief", Belief, mrf, **config.knobs.lbp.kwargs())
         self._tracker: GainTracker | None = None
         self.observed: list[int] = []
         self.classes: list[int] = []
@@ -55,6 +55,8 @@ class MissionState:
         self.replans = 0
         self.fallbacks = 0
         self.past_coverage = False
+        self.home_legs_m = 0.0
+        """Metres of home -> plot -> home over the plots observed (a flight model's count)."""
         self.gains_dirty = False
         self.camera = load_camera(config.camera)
         self.level = 0
@@ -81,8 +83,10 @@ class MissionState:
         per episode (the paper's "recalculateQGains" on replanning), greedy ones at every step.
         """
         if self._tracker is None:
+            g = self.config.knobs.gains
             self._tracker = self.timed("gains", GainTracker, self.belief, self.config.radius_m,
-                                       workers=None)  # threads on large sweeps (same gains)
+                                       workers=None,  # threads on large sweeps (same gains)
+                                       window_m=g.window_m, rule=g.rule, form=g.form)
         elif self.gains_dirty:
             self.timed("gains", self._tracker.update)
         self.gains_dirty = False
@@ -159,3 +163,5 @@ class MissionState:
         self.observed_set.add(plot)
         self.covered.add(plot)
         self.covered.update(int(q) for q in self.field.neighbours[plot])
+        self.home_legs_m += 2.0 * self.move.cost(self.home_xy, (float(self.field.centers[plot][0]),
+                                                                float(self.field.centers[plot][1])))

@@ -353,7 +353,8 @@ class PlanningStrategy(Strategy):
         gains[~affordable(m, np.arange(m.field.n_plots))] = -np.inf  # out of reach: not a goal
         n = self.n_goals if self.plan_time_s is None else self.pool
         if not m.past_coverage:
-            goals = [int(g) for g in best_plots(gains, m.field, sorted(m.observed_set), n)]
+            goals = [int(g) for g in best_plots(gains, m.field, sorted(m.observed_set), n,
+                                                cover=m.config.knobs.gains.cover)]
             if goals or not m.config.use_budget:
                 return self.receding(m, goals)
             m.past_coverage = True
