@@ -22,7 +22,9 @@ order shuffled each pass, or all at once from the previous pass's messages), dam
 applied to every update (libDAI's default is none), and the run stops when no variable's belief
 moved by more than ``tol`` (L-infinity) in a pass, or after ``max_iter`` passes, with no damped
 rerun. ``restart=True`` starts every run from uniform messages, as libDAI's ``init()`` does, instead
-of warm-starting from the previous observation's messages. :class:`LBPSettings` bundles the choices. Evidence clamps a variable's unary potential to its
+of warm-starting from the previous observation's messages. :class:`LBPSettings` bundles the choices.
+
+Evidence clamps a variable's unary potential to its
 observed class; :meth:`Belief.observe` then restarts LBP from the previous messages (warm start),
 which needs few sweeps because only the neighbourhood of the new observation moves.
 

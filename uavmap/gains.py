@@ -535,7 +535,8 @@ class GainSettings:
 
     def __post_init__(self) -> None:
         if self.form not in GAIN_FORMS:
-            raise InputError(f"unknown Eq. 4 form {self.form!r} (known: {', '.join(GAIN_FORMS)})", field="eq4")
+            raise InputError(f"unknown Eq. 4 form {self.form!r} (known: {', '.join(GAIN_FORMS)})",
+                             field="eq4")
         if self.rule not in GAIN_RULES:
             raise InputError(f"unknown gain update rule {self.rule!r} (known: sum, plot)", field="rule")
         if self.window_m is not None and not (self.window_m >= 0 and np.isfinite(self.window_m)):
@@ -766,7 +767,8 @@ class GainTracker:
         self.hoods = neighbourhoods(belief.mrf, radius_m, window_m)
         self._marginals = belief.marginals.copy()
         self._observed = set(belief.evidence)
-        self.gains = expected_gains(belief, radius_m, window_m=window_m, workers=workers, kind=kind, form=form)
+        self.gains = expected_gains(belief, radius_m, window_m=window_m, workers=workers, kind=kind,
+                                    form=form)
         self.recomputed = int(np.isfinite(self.gains).sum())
 
     def update(self, plot: int | Iterable[int] | None = None) -> np.ndarray:

@@ -271,11 +271,12 @@ def apply_ablation(config: MissionConfig, text: str) -> MissionConfig:
 # ------------------------------------------------------------------------------------------ report
 
 
-def _group_key(g: Any) -> tuple[str, str]:
-    return g.model, g.ablation
+def _group_key(g: Any) -> tuple[str, str, str]:
+    return g.model, g.cost_model, g.ablation
 
 
-def ablation_rows(groups: Sequence[Any], levels: Sequence[int] = tuple(range(5, 55, 5))) -> list[dict[str, Any]]:
+def ablation_rows(groups: Sequence[Any], levels: Sequence[int] = tuple(range(5, 55, 5))
+                  ) -> list[dict[str, Any]]:
     """Per model x arm: greedy and planning means at each level, and gaps to the paper's columns.
 
     Parameters
@@ -295,9 +296,10 @@ def ablation_rows(groups: Sequence[Any], levels: Sequence[int] = tuple(range(5, 
     from uavmap.campaign.paper_results import paper_value
     from uavmap.campaign.tables import checkpoint_means, observed_count
 
-    rows: dict[tuple[str, str], dict[str, Any]] = {}
+    rows: dict[tuple[str, str, str], dict[str, Any]] = {}
     for g in groups:
-        row = rows.setdefault(_group_key(g), {"model": g.model, "ablation": g.ablation or "none"})
+        row = rows.setdefault(_group_key(g), {"model": g.model, "cost_model": g.cost_model,
+                                              "ablation": g.ablation or "none"})
         column = g.strategy.replace("planning-paper", "planning")
         if column not in ("greedy", "planning", "greedy-constrained"):
             continue
@@ -328,7 +330,8 @@ def ablation_table(rows: Sequence[dict[str, Any]], column: str = "greedy",
     """
     from uavmap.campaign.paper_results import paper_value
 
-    head = ["model", "ablation"] + [f"{lv} %" for lv in levels] + ["max gap", "bias", "end %", "dist 40 %", "n"]
+    head = (["model", "ablation"] + [f"{lv} %" for lv in levels]
+            + ["max gap", "bias", "end %", "dist 40 %", "n"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     models = sorted({r["model"] for r in rows})
     for model in models:
@@ -342,7 +345,7 @@ def ablation_table(rows: Sequence[dict[str, Any]], column: str = "greedy",
         for r in rows:
             if r["model"] != model or column not in r:
                 continue
-            cells = [model, r["ablation"]]
+            cells = [model, r["ablation"] + ("" if r["cost_model"] == "paper" else f" ({r['cost_model']})")]
             for lv in levels:
                 m = r[column][lv]
                 cells.append("-" if m is None else f"{m['ces']:.3f} ({m['eps_per_plot']:.3f})")

@@ -352,7 +352,8 @@ def uses_threshold(strategy: str) -> bool:
     return _STRATEGY_CLASSES[strategy].uses_threshold
 
 
-def strategy_label(strategy: str, threshold: float | None, use_budget: bool = False, ablation: str = "") -> str:
+def strategy_label(strategy: str, threshold: float | None, use_budget: bool = False,
+                   ablation: str = "") -> str:
     """A strategy's column name: planning carries its threshold, and ``+budget`` with --use-budget;
     an ablation arm adds ``~NAME`` (``greedy~eq4-plus``)."""
     arm = f"~{ablation}" if ablation else ""

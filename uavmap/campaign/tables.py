@@ -57,7 +57,7 @@ class Group:
 
     @property
     def strategy(self) -> str:
-        """Base strategy of the label (``"planning"`` for ``"planning@0.6"`` and ``"planning@0.6~eq4-plus"``)."""
+        """Base strategy of the label (``"planning"`` for ``"planning@0.6"``, ``"planning@0.6~eq4-plus"``)."""
         return self.label.split("~", 1)[0].split("@", 1)[0]
 
     @property

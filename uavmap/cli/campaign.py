@@ -145,7 +145,8 @@ def _write_ablations(spec: object, records: list, out: str) -> str:
     text = ""
     for column in ("greedy", "planning", "greedy-constrained"):
         if any(column in r for r in rows):
-            text += f"\n## {column}: CES (eps_A/N) by share of plots observed\n\n" + ablation_table(rows, column)
+            text += (f"\n## {column}: CES (eps_A/N) by share of plots observed\n\n"
+                     + ablation_table(rows, column))
     Path(out, "ablations.md").write_text("# Ablations against the paper's Tables 1-2\n" + text)
     return text
 

@@ -102,7 +102,8 @@ class Executor:
         energy = self.m.energy_m if energy_m is None else energy_m
         flight = self.m.config.knobs.flight
         if not flight.is_odometer:
-            energy = flight.distance(energy, self.m.vehicle.distance_m, len(self.m.observed), self.m.home_legs_m)
+            energy = flight.distance(energy, self.m.vehicle.distance_m, len(self.m.observed),
+                                     self.m.home_legs_m)
         score = score_map(self.m.belief.mpm(), self.truth)
         self.trace.append((energy, score.eps_per_plot, score.ces))
         frac = self.clock.due(len(self.m.observed))
