@@ -2,7 +2,7 @@
 
 ``uavmap benchmark --ablation NAME[=VALUE] ...`` flies one arm per ablation on the same fields
 (``none`` is the arm without one); ``A+B`` combines knobs into one arm, and a few named
-combinations (``libdai``, ``paper-exact``) stand for several. Each :class:`Ablation` says what it
+combinations (``libdai``, ``closest``) stand for several. Each :class:`Ablation` says what it
 changes, in which layer, and which words of the paper it reads differently; it only sets the typed
 knobs of that layer (:mod:`uavmap.mission.knobs`) or a mission setting (``radius_m``, ``n_goals``),
 so every default is today's behaviour.
@@ -150,8 +150,9 @@ LIBDAI = ("lbp-schedule=seqrnd", "lbp-tol=1e-9", "lbp-maxiter=10000", "lbp-dampi
 """LBP as libDAI's example program runs its BP (libDAI's BP has no defaults for these: it refuses
 to run without tol, maxiter, updates and logdomain; damping defaults to 0)."""
 
-PAPER_EXACT: tuple[str, ...] = ("eq4-plus",)
-"""The combination of readings closest to the paper's Tables 1-2 (README, "Paper fidelity")."""
+CLOSEST: tuple[str, ...] = ("eq4-plus",)
+"""The reading closest to the paper's greedy column (README, "Paper fidelity"); it does not reach
+it within 0.02 CES at every 5 % step, so there is no ``--protocol paper-exact``."""
 
 REGISTRY: dict[str, Ablation] = {a.name: a for a in (
     Ablation("none", "-", "nothing: the arm of today's uavmap", "-", _none),
@@ -216,8 +217,8 @@ REGISTRY: dict[str, Ablation] = {a.name: a for a in (
     Ablation("flight-home", "movement", "count home -> plot -> home for every observation",
              "the greedy's distance per observation (about 100 m, more than the 91 m diagonal)",
              _knob("flight", home_between=True)),
-    Ablation("paper-exact", "all", "the combination closest to the paper: " + " ".join(PAPER_EXACT),
-             "Tables 1-2", _combination(*PAPER_EXACT)),
+    Ablation("closest", "all", "the reading closest to the paper's greedy column: " + " ".join(CLOSEST),
+             "Tables 1-2", _combination(*CLOSEST)),
 )}
 """Every ablation, by name."""
 
@@ -362,5 +363,6 @@ def registry_table() -> str:
     lines = ["| ablation | layer | changes | the paper says |", "|---|---|---|---|"]
     for a in REGISTRY.values():
         name = a.name + ("=VALUE" if a.parse is not None else "")
-        lines.append(f"| `{name}` | {a.layer} | {a.changes} | {a.paper} |")
+        cells = [f"`{name}`", a.layer, a.changes, a.paper]
+        lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(lines) + "\n"

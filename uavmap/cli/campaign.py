@@ -44,8 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--protocol", default="equal-budget",
                    help="equal-budget: every strategy flies each budget whole, paired differences "
                         "reported (default); paper: the paper's Tables 1-2 (greedy baselines unlimited "
-                        "and stopped at --stop-at, the coverage rule on); paper-exact: the paper's "
-                        "protocol with the ablation closest to its numbers (--ablation paper-exact)")
+                        "and stopped at --stop-at, the coverage rule on)")
     p.add_argument("--ablation", action="extend", nargs="+", default=None, metavar="NAME[=VALUE]",
                    help="fly one arm per ablation on the same fields (repeatable; A+B combines knobs; "
                         "'none' is the arm without one) and write DIR/ablations.md; names: "
@@ -160,9 +159,6 @@ def _run(args: argparse.Namespace) -> int:
     from uavmap.campaign.tables import write_campaign_report
 
     ablations = tuple(args.ablation or ())
-    if args.protocol == "paper-exact":
-        args.protocol = "paper"
-        ablations = ablations or ("paper-exact",)
     paper = args.protocol == "paper"
     strategies = args.strategies or (["planning-paper", "greedy", "greedy-constrained", "static", "random"]
                                      if paper else list(CampaignSpec().strategies))
