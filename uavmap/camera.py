@@ -55,6 +55,7 @@ import numpy as np
 
 from uavmap.errors import InputError
 from uavmap.field import Field, read_toml
+from uavmap.movement import ClimbCost
 
 PRESETS = ("plot", "rgb")
 """Names :func:`load_camera` accepts as presets."""
@@ -197,6 +198,15 @@ class CameraModel:
                              field="camera.pixels")
 
     # ------------------------------------------------------------------ geometry
+    @property
+    def climb(self) -> ClimbCost:
+        """The camera's climb and descent costs as the one altitude-cost rule (:mod:`uavmap.movement`)."""
+        return ClimbCost(self.climb_cost, self.descend_cost)
+
+    def altitude_cost(self, from_level: int, to_level: int) -> float:
+        """Metres of flight going from level ``from_level`` to ``to_level`` costs."""
+        return self.climb.cost(self.levels[from_level].altitude_m, self.levels[to_level].altitude_m)
+
     @property
     def n_levels(self) -> int:
         """Number of altitudes."""

@@ -11,6 +11,11 @@ The PDDL generator (distances of the problem), the planner (what a plan flies, w
 reached), the strategies (what is affordable, what a tour costs) and the executor (the waypoints it
 flies, the budget check) all use one :class:`Movement`, so they cannot disagree.
 
+Altitude changes cost what :class:`ClimbCost` says (metres of flight per metre climbed or
+descended): the camera's costs (:attr:`uavmap.camera.CameraModel.climb`) for the planner, the PDDL
+generator and the executor, and the same object for the vehicles that fly the climbs
+(:attr:`uavmap.vehicle.Vehicle.climb`), so what is planned is what is charged.
+
 Examples
 --------
 >>> from uavmap.field import Field
@@ -35,6 +40,33 @@ MOVEMENTS = ("grid", "direct")
 """The movement models."""
 
 Point = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class ClimbCost:
+    """What a change of altitude costs, in metres of flight: the one rule everyone charges.
+
+    Parameters
+    ----------
+    climb : float
+        Metres of flight one metre of climb costs.
+    descend : float
+        Metres of flight one metre of descent costs.
+
+    Examples
+    --------
+    >>> rule = ClimbCost(1.0, 0.5)
+    >>> rule.cost(4.0, 12.0), rule.cost(12.0, 4.0), rule.cost(12.0, 12.0)
+    (8.0, 4.0, 0.0)
+    """
+
+    climb: float = 1.0
+    descend: float = 0.5
+
+    def cost(self, from_m: float, to_m: float) -> float:
+        """Metres of flight going from altitude ``from_m`` to ``to_m`` (metres) costs."""
+        dh = to_m - from_m
+        return dh * self.climb if dh > 0 else -dh * self.descend if dh < 0 else 0.0
 
 
 def plot_xy(field: Field, plot: int) -> Point:

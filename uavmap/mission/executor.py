@@ -37,7 +37,7 @@ from uavmap.mrf import PairwiseMRF
 from uavmap.readwrite import load_model
 from uavmap.readwrite.toml_model import model_table_line
 from uavmap.sampling import sample_maps
-from uavmap.vehicle import Sensor, Vehicle
+from uavmap.vehicle import Sensor, Vehicle, VehicleSentHome
 
 
 def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
@@ -141,7 +141,11 @@ class Executor:
                       steps=[[s.kind, s.plot] + ([s.level] if s.level else []) for s in episode.steps],
                       expected={str(k): v for k, v in episode.expected.items()},
                       replan_after=episode.replan_after, replans=m.replans, info=episode.info)
-            outcome = self.fly(episode, start, eps)
+            try:
+                outcome = self.fly(episode, start, eps)
+            except VehicleSentHome as e:  # e.g. the battery reserve: landed at home, a normal end
+                reason = f"the vehicle went home: {e}"
+                break
             if outcome == "stuck":
                 reason = "no step fits the remaining budget"
                 break
@@ -211,9 +215,9 @@ class Executor:
     def take_picture(self, step: Step, index: int, eps: float, episode: Episode) -> float | None:
         """Climb or descend to the step's level, take a picture, put its readings into the belief.
 
-        The climb is charged as energy with the picture (the vehicle interface flies one altitude).
-        Returns the centre plot's |read - expected| class error, or ``None`` if it does not fit
-        the budget (after the way home).
+        The vehicle flies the climb and charges it by the camera's climb rule (the one the budget
+        check here and the planner use). Returns the centre plot's |read - expected| class error, or
+        ``None`` if it does not fit the budget (after the way home).
         """
         m = self.m
         if m.position_plot != step.plot and not self.goto(Step("goto", step.plot), index):
@@ -222,7 +226,9 @@ class Executor:
         back = m.move.cost(m.position_xy, m.home_xy)
         if cost + back > m.budget_left_m + 1e-6:
             return None
-        m.timed("flight", m.vehicle.observe, cost)
+        if step.level != m.level:
+            m.timed("flight", m.vehicle.goto, *m.position_xy, level_alt(m, step.level))
+        m.timed("flight", m.vehicle.observe, m.obs_cost_m)
         m.level = step.level
         readings = m.timed("flight", self.sensor.picture, *m.vehicle.position(), step.level)  # type: ignore[attr-defined]
         m.record_picture(step.level, readings)
@@ -231,7 +237,8 @@ class Executor:
         m.log("observation", step=index, plot=step.plot, level=step.level, cls=read,
               expected=expected, eps=round(eps + abs(read - expected), 4),
               readings=[[p, o] for p, o in readings], energy_m=round(m.energy_m, 4),
-              distance_m=round(m.vehicle.distance_m, 4), x=m.position_xy[0], y=m.position_xy[1])
+              distance_m=round(m.vehicle.distance_m, 4), x=m.position_xy[0], y=m.position_xy[1],
+              alt=round(m.vehicle.altitude_m(), 2))
         self.measure()
         return float(abs(read - expected))
 
@@ -252,6 +259,25 @@ class Executor:
         m.log("waypoint", step=index, plot=step.plot, x=target[0], y=target[1],
               energy_m=m.energy_m, distance_m=m.vehicle.distance_m)
         return True
+
+
+def level_alt(m: MissionState, level: int | None = None) -> float | None:
+    """Height above home of a camera level (default the present one); ``None`` for the plot camera,
+    whose missions fly the vehicle's own height."""
+    if m.camera.is_plot:
+        return None
+    return m.camera.levels[m.level if level is None else level].altitude_m
+
+
+def _take_off(m: MissionState) -> None:
+    """Start the vehicle at the present level's height; the mission starts from the vehicle's home."""
+    m.vehicle.climb = m.camera.climb  # the vehicle charges climbs as the planner budgets them
+    m.timed("flight", m.vehicle.start, level_alt(m))
+    home = m.home_xy
+    plot = m.field.plot_at(*home)
+    m.position_xy = home
+    m.position_plot = plot if plot is not None else m.position_plot
+    m.path[0] = home
 
 
 def _sha(a: np.ndarray) -> str:
@@ -306,7 +332,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             state.log("start", config=config.to_json(), field=field.fingerprint(), model=mrf.name,
                       n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=round(obs_cost, 6),
                       n_goals=n_goals)
-            state.timed("flight", vehicle.start)
+            _take_off(state)
         else:
             state.journal = None  # a replay re-derives what the journal holds: it writes nothing
             try:
@@ -400,9 +426,11 @@ def _replay(state: MissionState, ex: Executor, numbered: list[tuple[int, dict[st
         state.position_xy = (x, y)
         state.position_plot = int(last_pos["plot"])
         state.path.append((x, y))
-        state.vehicle.restore(x, y, float(last_pos["distance_m"]), float(last_pos["energy_m"]))
+        state.vehicle.climb = state.camera.climb
+        state.vehicle.restore(x, y, float(last_pos["distance_m"]), float(last_pos["energy_m"]),
+                              level_alt(state))
     else:
-        state.timed("flight", state.vehicle.start)
+        _take_off(state)
     if episode is not None and next_step < len(episode.steps):
         return episode, next_step, eps
     return None

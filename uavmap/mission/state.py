@@ -47,8 +47,6 @@ class MissionState:
         self.classes: list[int] = []
         self.observed_set: set[int] = set()
         self.covered: set[int] = set()
-        hx, hy = field.centers[field.home]
-        self.home_xy = (float(hx), float(hy))
         self.position_xy = self.home_xy
         self.position_plot = field.home
         self.path: list[tuple[float, float]] = [self.home_xy]
@@ -64,6 +62,12 @@ class MissionState:
         self._picture_gains: np.ndarray | None = None
 
     # ------------------------------------------------------------------ views for strategies
+    @property
+    def home_xy(self) -> tuple[float, float]:
+        """Where the way home ends: the vehicle's home (an autopilot's HOME_POSITION once known, where
+        its RTL lands; the home plot's centre for the kinematic UAV and before that)."""
+        return self.vehicle.home_xy
+
     @property
     def energy_m(self) -> float:
         """Energy spent so far, metres (a resumed vehicle takes up the journal's odometers)."""
@@ -99,10 +103,7 @@ class MissionState:
 
     def level_cost(self, to_level: int, from_level: int | None = None) -> float:
         """Metres of flight a climb or descent from ``from_level`` (default: the current one) costs."""
-        cam = self.camera
-        start = self.level if from_level is None else from_level
-        dh = cam.levels[to_level].altitude_m - cam.levels[start].altitude_m
-        return dh * cam.climb_cost if dh > 0 else -dh * cam.descend_cost
+        return self.camera.altitude_cost(self.level if from_level is None else from_level, to_level)
 
     @property
     def all_covered(self) -> bool:

@@ -106,13 +106,11 @@ class AltitudeGenerator:
 
     def climb_m(self, lo: int, hi: int) -> float:
         """Metres of flight climbing from level ``lo`` to ``hi`` costs."""
-        cam = self.camera
-        return (cam.levels[hi].altitude_m - cam.levels[lo].altitude_m) * cam.climb_cost
+        return self.camera.altitude_cost(lo, hi)
 
     def descend_m(self, hi: int, lo: int) -> float:
         """Metres of flight descending from level ``hi`` to ``lo`` costs."""
-        cam = self.camera
-        return (cam.levels[hi].altitude_m - cam.levels[lo].altitude_m) * cam.descend_cost
+        return self.camera.altitude_cost(hi, lo)
 
     def facts(self, state: AltitudeEpisode) -> tuple[list[int], list[Fact]]:
         """The plot objects and the initial facts ``(name, args, value)`` of an episode."""

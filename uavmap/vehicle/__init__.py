@@ -13,9 +13,10 @@
 The MAVLink modules import pymavlink; importing this package does not.
 """
 
-from uavmap.vehicle.base import Sensor, Vehicle, VehicleError
+from uavmap.vehicle.base import Sensor, Vehicle, VehicleError, VehicleSentHome
 from uavmap.vehicle.camera import SemanticCamera
 from uavmap.vehicle.factory import open_vehicle
 from uavmap.vehicle.kinematic import KinematicVehicle
 
-__all__ = ["KinematicVehicle", "SemanticCamera", "Sensor", "Vehicle", "VehicleError", "open_vehicle"]
+__all__ = ["KinematicVehicle", "SemanticCamera", "Sensor", "Vehicle", "VehicleError", "VehicleSentHome",
+           "open_vehicle"]

@@ -5,14 +5,19 @@ The mission executor flies through this interface only, so it cannot tell the ki
 are local field metres (see :mod:`uavmap.field`); a MAVLink implementation converts them with the
 field's geo-reference.
 
-Energy is counted in metres of flight, the paper's unit: flying one metre costs one, and an
-observation (hovering to stabilise and take a picture) costs the mission's observation cost.
+Energy is counted in metres of flight, the paper's unit: flying one metre costs one, an
+observation (hovering to stabilise and take a picture) costs the mission's observation cost, and a
+change of altitude costs what the vehicle's :attr:`Vehicle.climb` rule says
+(:class:`uavmap.movement.ClimbCost`; the executor gives it the mission camera's costs, so the vehicle
+charges exactly what the planner budgeted). Altitudes are metres above home.
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Callable
+
+from uavmap.movement import ClimbCost
 
 VehicleLog = Callable[[str, str], None]
 """``log(phase, message)``: how a vehicle reports what it is doing (connect, arming, RTL...)."""
@@ -22,6 +27,14 @@ class VehicleError(RuntimeError):
     """The vehicle could not do what it was asked (link lost for good, refused to arm, ...)."""
 
 
+class VehicleSentHome(VehicleError):
+    """The vehicle ended the flight itself by going home and landing (e.g. its battery reserve).
+
+    Not a failure: the executor ends the mission there as a normal stop, with this message as the
+    reason (journaled, exit 0).
+    """
+
+
 class Vehicle(ABC):
     """A UAV the executor can command.
 
@@ -29,25 +42,39 @@ class Vehicle(ABC):
     executor is a plain sequential loop.
     """
 
+    climb: ClimbCost = ClimbCost()
+    """What a metre of climb and of descent costs in metres of flight (the mission sets its camera's)."""
+
     @property
     @abstractmethod
     def home_xy(self) -> tuple[float, float]:
         """Where :meth:`return_home` lands, local metres (an autopilot's own home once known)."""
 
     @abstractmethod
-    def start(self) -> None:
-        """Get airborne above the home plot (arm and take off where that means something)."""
+    def start(self, alt_m: float | None = None) -> None:
+        """Get airborne above the home plot (arm and take off where that means something).
+
+        ``alt_m``: take-off height above home (default: the vehicle's own flight height).
+        """
 
     @abstractmethod
-    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
-        """Resume a journaled mission instead of :meth:`start`: airborne at ``(x, y)``, odometers set.
+    def restore(self, x: float, y: float, distance_m: float, energy_m: float,
+                alt_m: float | None = None) -> None:
+        """Resume a journaled mission instead of :meth:`start`: airborne at ``(x, y)`` (and
+        ``alt_m`` if given), odometers set.
 
         The flight from wherever the vehicle is back to ``(x, y)`` is not charged to the mission.
         """
 
     @abstractmethod
-    def goto(self, x: float, y: float) -> None:
-        """Fly in a straight line to local point ``(x, y)`` metres and wait there."""
+    def goto(self, x: float, y: float, alt_m: float | None = None) -> None:
+        """Fly in a straight line to local point ``(x, y)`` metres, at ``alt_m`` metres above home
+        (default: the present height), and wait there. A climb or descent is charged by :attr:`climb`.
+        """
+
+    @abstractmethod
+    def altitude_m(self) -> float:
+        """Current height above home, metres (as the vehicle reports it)."""
 
     @abstractmethod
     def observe(self, cost_m: float) -> None:
@@ -65,7 +92,7 @@ class Vehicle(ABC):
     @property
     @abstractmethod
     def energy_m(self) -> float:
-        """Energy used since :meth:`start`, in metres of flight: distance plus observations."""
+        """Energy used since :meth:`start`, in metres of flight: distance, climbs and observations."""
 
     @abstractmethod
     def return_home(self) -> None:

@@ -1,8 +1,13 @@
-"""A kinematic UAV: straight lines at constant speed, observations charged their energy cost.
+"""A kinematic UAV: straight 3-D legs at constant speeds, observations charged their energy cost.
 
 It is the vehicle of campaigns and tests: exact, deterministic and instant (no wall-clock sleep
 unless asked), and it implements the same :class:`~uavmap.vehicle.Vehicle` interface as the MAVLink
 vehicle, so the executor cannot tell them apart.
+
+A leg from ``(x, y, h)`` to ``(x', y', h')`` costs its horizontal length plus the climb rule's cost of
+``h -> h'`` (:class:`uavmap.movement.ClimbCost`, the mission camera's costs), and takes
+``max(horizontal / speed, climb / climb rate)`` simulated seconds (descents at the descent rate): a
+multirotor moves along and up at once, as ArduCopter's position controller and uavmap's simulator do.
 """
 
 from __future__ import annotations
@@ -13,9 +18,12 @@ import time
 from uavmap.field import Field
 from uavmap.vehicle.base import Vehicle, VehicleError
 
+DEFAULT_ALT_M = 10.0
+"""Flight height of a field without a geo-reference, metres above home."""
+
 
 class KinematicVehicle(Vehicle):
-    """Fly straight lines at ``speed_mps``; hover ``hover_s`` seconds per observation.
+    """Fly straight legs at ``speed_mps`` and the climb and descent rates; hover ``hover_s`` per observation.
 
     Parameters
     ----------
@@ -29,26 +37,40 @@ class KinematicVehicle(Vehicle):
         If positive, sleep ``simulated seconds / realtime`` so a demo looks alive; 0 never sleeps.
     geofence_margin_m : float
         How far outside the field a target may be before it is refused.
+    alt_m : float, optional
+        Flight height above home (default: the field's ``[field.geo] alt``, else 10 m).
+    climb_mps, descent_mps : float
+        Vertical speeds (ArduCopter's WPNAV_SPEED_UP / _DN defaults: 2.5 and 1.5 m/s).
+    max_alt_m : float
+        Highest target accepted (the altitude fence).
     """
 
     def __init__(self, field: Field, speed_mps: float = 5.0, hover_s: float = 2.0,
-                 realtime: float = 0.0, geofence_margin_m: float = 10.0) -> None:
+                 realtime: float = 0.0, geofence_margin_m: float = 10.0, alt_m: float | None = None,
+                 climb_mps: float = 2.5, descent_mps: float = 1.5, max_alt_m: float = 120.0) -> None:
         self.field = field
         self.speed_mps = speed_mps
         self.hover_s = hover_s
         self.realtime = realtime
         self.margin = geofence_margin_m
+        self.alt_m = float(alt_m if alt_m is not None else field.geo.alt_m if field.geo else DEFAULT_ALT_M)
+        self.climb_mps = climb_mps
+        self.descent_mps = descent_mps
+        self.max_alt_m = max_alt_m
         hx, hy = field.centers[field.home]
         self._home = (float(hx), float(hy))
         self._xy = self._home
+        self._z = 0.0
         self._distance = 0.0
         self._energy = 0.0
         self.sim_time_s = 0.0
         self.airborne = False
 
-    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
+    def restore(self, x: float, y: float, distance_m: float, energy_m: float,
+                alt_m: float | None = None) -> None:
         """Put the vehicle back where a journal says it was (mission resume)."""
         self._xy = (float(x), float(y))
+        self._z = float(alt_m if alt_m is not None else self.alt_m)
         self._distance = float(distance_m)
         self._energy = float(energy_m)
         self.airborne = True
@@ -58,19 +80,33 @@ class KinematicVehicle(Vehicle):
         """The home plot's centre."""
         return self._home
 
-    def start(self) -> None:
+    def start(self, alt_m: float | None = None) -> None:
+        """Take off (uncharged, as the MAVLink vehicle's odometer starts after take-off) to ``alt_m``."""
+        if alt_m is not None:
+            self._check_alt(float(alt_m))
+        self._z = float(alt_m if alt_m is not None else self.alt_m)
         self.airborne = True
 
-    def goto(self, x: float, y: float) -> None:
+    def _check_alt(self, z: float) -> None:
+        if not 0.0 < z <= self.max_alt_m:
+            raise VehicleError(f"altitude {z:g} m is outside the altitude fence (0, {self.max_alt_m:g}] m")
+
+    def goto(self, x: float, y: float, alt_m: float | None = None) -> None:
         if not self.airborne:
             raise VehicleError("goto before start")
         if self.field.distance_outside(x, y) > self.margin:
             raise VehicleError(f"target ({x:.1f}, {y:.1f}) m is outside the geofence")
+        z = self._z if alt_m is None else float(alt_m)
+        if alt_m is not None:
+            self._check_alt(z)
         d = math.hypot(x - self._xy[0], y - self._xy[1])
+        dz = z - self._z
         self._xy = (float(x), float(y))
         self._distance += d
-        self._energy += d
-        self._advance(d / self.speed_mps)
+        self._energy += d + self.climb.cost(self._z, z) if dz else d
+        self._z = z
+        rate = self.climb_mps if dz > 0 else self.descent_mps
+        self._advance(max(d / self.speed_mps, abs(dz) / rate))
 
     def observe(self, cost_m: float) -> None:
         self._energy += cost_m
@@ -78,6 +114,9 @@ class KinematicVehicle(Vehicle):
 
     def position(self) -> tuple[float, float]:
         return self._xy
+
+    def altitude_m(self) -> float:
+        return self._z if self.airborne else 0.0
 
     @property
     def distance_m(self) -> float:

@@ -17,8 +17,12 @@ How it flies
   each distinct ``PreArm:`` reason reported once; gives up after ``arm_timeout_s``), NAV_TAKEOFF
   to the geo-reference's altitude.
 - Each :meth:`goto` sends SET_POSITION_TARGET_GLOBAL_INT (position only, type_mask 0x0FF8, frame
-  GLOBAL_RELATIVE_ALT_INT), resent every ``resend_s`` (no ack exists for it), and waits until the
-  reported position is within ``arrival_radius_m``: GUIDED sends no MISSION_ITEM_REACHED.
+  GLOBAL_RELATIVE_ALT_INT: ``alt`` in metres above home, ArduCopter's GUIDED convention), resent every
+  ``resend_s`` (no ack exists for it), and waits until the reported position is within
+  ``arrival_radius_m`` and the reported height above home (GLOBAL_POSITION_INT ``relative_alt``)
+  within ``arrival_alt_m`` of the target's: GUIDED sends no MISSION_ITEM_REACHED. A goto with an
+  altitude flies the climb or descent (ArduCopter moves along and up at once) and charges it by the
+  :attr:`~uavmap.vehicle.Vehicle.climb` rule, from the commanded height to the new one.
 - :meth:`observe` hovers ``hover_s``; :meth:`return_home` commands RTL and waits for the landing.
 
 Failsafes
@@ -27,10 +31,13 @@ Failsafes
   (for up to ``reconnect_timeout_s``), put the vehicle back in GUIDED (re-arming and taking off if it
   landed, e.g. after the autopilot's own GCS failsafe RTL) and resume the same target.
 - Battery: if the metres left (:class:`~uavmap.vehicle.battery.BatteryGauge`: ``battery_capacity_m``,
-  the simulator's SIM_BATT_M, or the autopilot's BATT_CAPACITY and current draw) fall below the way
-  home (to the autopilot's HOME_POSITION) times ``reserve_factor`` plus ``reserve_m`` -> RTL, wait
-  for the landing, :class:`BatteryReserveError`.
-- Geofence: a target farther than ``geofence_margin_m`` from every plot is refused before sending.
+  the simulator's SIM_BATT_M, or the autopilot's BATT_CAPACITY and current draw) fall below what
+  the autopilot's RTL will use from here (:mod:`uavmap.vehicle.rtl`: climb to RTL_ALT, fly to its
+  HOME_POSITION, hover RTL_LOIT_TIME, land; from its parameters where it answers) times
+  ``reserve_factor`` plus ``reserve_m`` -> RTL, wait for the landing, :class:`BatteryReserveError`
+  (a :class:`~uavmap.vehicle.VehicleSentHome`: the executor ends the mission there, normally).
+- Geofence: a target farther than ``geofence_margin_m`` from every plot, or at a height outside
+  ``(min_alt_m, max_alt_m]``, is refused before sending.
 
 Examples
 --------
@@ -57,10 +64,11 @@ from uavmap.vehicle.ardupilot import (
     RTL,
     mode_name,
 )
-from uavmap.vehicle.base import Vehicle, VehicleError, VehicleLog
+from uavmap.vehicle.base import Vehicle, VehicleError, VehicleLog, VehicleSentHome
 from uavmap.vehicle.battery import BatteryGauge, BatteryReading
 from uavmap.vehicle.launch import SitlProcess
 from uavmap.vehicle.link import Link
+from uavmap.vehicle.rtl import RtlProfile
 from uavmap.vehicle.signing import signing_key_bytes
 
 
@@ -73,8 +81,8 @@ def require_geo(field: Field) -> GeoReference:
     return field.geo
 
 
-class BatteryReserveError(VehicleError):
-    """The battery fell to the reserve needed to get home; the vehicle was sent home (RTL)."""
+class BatteryReserveError(VehicleSentHome):
+    """The battery fell to the reserve needed to get home; the vehicle was sent home (RTL) and landed."""
 
 
 class _LinkLost(Exception):
@@ -92,13 +100,17 @@ class MavlinkVehicle(Vehicle):
         pymavlink connection string: ``tcp:127.0.0.1:5760`` (ArduPilot SITL, uavmap's sim),
         ``udpin:0.0.0.0:14550``, ``udpout:HOST:PORT``, ``/dev/ttyACM0``...
     alt_m : float, optional
-        Flight height above home; default the geo-reference's ``alt_m``.
+        Flight height above home when a goto gives none; default the geo-reference's ``alt_m``.
     speed_mps : float, optional
         Cruise speed sent with DO_CHANGE_SPEED at start; default the autopilot's own.
     signing_key : str, optional
         MAVLink2 signing passphrase (or 64 hex digits), as MAVProxy's ``signing setup``.
     arrival_radius_m : float
         Horizontal distance to a target that counts as arrived.
+    arrival_alt_m : float
+        Vertical distance to a target's height that counts as arrived.
+    min_alt_m, max_alt_m : float
+        The altitude fence: target heights above home outside ``(min_alt_m, max_alt_m]`` are refused.
     hover_s : float
         Wall seconds to hover per observation.
     connect_timeout_s, position_timeout_s, arm_timeout_s, link_timeout_s, reconnect_timeout_s : float
@@ -112,7 +124,7 @@ class MavlinkVehicle(Vehicle):
         ``SIM_BATT_M``, else the autopilot's ``BATT_CAPACITY`` with its current draw (see
         :mod:`uavmap.vehicle.battery`); if none exists the reserve check is off and says so.
     reserve_factor, reserve_m : float
-        The home reserve: ``distance home x reserve_factor + reserve_m`` metres.
+        The home reserve: what RTL uses from here x ``reserve_factor`` + ``reserve_m`` metres.
     take_over : bool
         Fly a vehicle that is already armed when we connect (otherwise refused).
     log : callable, optional
@@ -122,7 +134,8 @@ class MavlinkVehicle(Vehicle):
 
     def __init__(self, field: Field, connect: str = "tcp:127.0.0.1:5760", *, alt_m: float | None = None,
                  speed_mps: float | None = None, signing_key: str | bytes | None = None,
-                 arrival_radius_m: float = 0.5, hover_s: float = 0.5, connect_timeout_s: float = 10.0,
+                 arrival_radius_m: float = 0.5, arrival_alt_m: float = 0.5, min_alt_m: float = 1.0,
+                 max_alt_m: float = 120.0, hover_s: float = 0.5, connect_timeout_s: float = 10.0,
                  position_timeout_s: float = 120.0, arm_timeout_s: float = 120.0,
                  link_timeout_s: float = 2.0, reconnect_timeout_s: float = 30.0,
                  command_timeout_s: float = 0.3, command_retries: int = 10, resend_s: float = 0.25,
@@ -143,6 +156,13 @@ class MavlinkVehicle(Vehicle):
         self.speed_mps = speed_mps
         self.key = None if signing_key in (None, "") else signing_key_bytes(signing_key)  # type: ignore[arg-type]
         self.arrival_radius_m = arrival_radius_m
+        self.arrival_alt_m = arrival_alt_m
+        self.min_alt_m = min_alt_m
+        self.max_alt_m = max_alt_m
+        self._target_alt = self.alt_m
+        self._climb_energy = 0.0
+        self.rtl = RtlProfile()
+        """What the autopilot's RTL flies (its parameters, read with the battery source)."""
         self.hover_s = hover_s
         self.connect_timeout_s = connect_timeout_s
         self.position_timeout_s = position_timeout_s
@@ -411,9 +431,10 @@ class MavlinkVehicle(Vehicle):
         if not flying:
             if not s.armed:
                 self._arm()
-            self.log("takeoff", f"taking off to {self.alt_m:g} m")
+            alt = self._target_alt
+            self.log("takeoff", f"taking off to {alt:g} m")
             for _ in range(10):
-                result = self.command(m.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, self.alt_m)
+                result = self.command(m.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt)
                 if result == m.MAV_RESULT_ACCEPTED or self._taking_off():
                     break  # an ACK lost on a lossy link: a repeat is denied once the climb began
                 if not s.armed:
@@ -421,8 +442,8 @@ class MavlinkVehicle(Vehicle):
                 time.sleep(0.1)
             else:
                 raise VehicleError("the vehicle refused to take off (NAV_TAKEOFF)")
-            self._wait(lambda: s.rel_alt >= self.alt_m - 0.3, self.goto_timeout_s,
-                       f"take-off to {self.alt_m:g} m did not complete")
+            self._wait(lambda: s.rel_alt >= alt - 0.3, self.goto_timeout_s,
+                       f"take-off to {alt:g} m did not complete")
             self.log("takeoff", f"at {s.rel_alt:.1f} m above home")
             self.battery.took_off(self._battery_reading(), self.energy_m)
         if self.speed_mps:
@@ -483,15 +504,19 @@ class MavlinkVehicle(Vehicle):
                            f"not taking over a vehicle in use; give --take-over to fly it anyway")
 
     def _read_param(self, name: str) -> float | None:
+        return self._read_params([name]).get(name)
+
+    def _read_params(self, names: list[str]) -> dict[str, float]:
+        """The values of ``names`` the autopilot answers within 3 x 0.3 s (all asked at once)."""
         link = self._require_link()
         for _ in range(3):
-            link.send("param_request_read", self.target_system, 1, name.encode(), -1)
+            missing = [n for n in names if n not in link.state.params]
+            for name in missing:
+                link.send("param_request_read", self.target_system, 1, name.encode(), -1)
             t = time.monotonic()
-            while time.monotonic() - t < 0.3:
-                if name in link.state.params:
-                    return link.state.params[name]
+            while time.monotonic() - t < 0.3 and any(n not in link.state.params for n in missing):
                 time.sleep(0.005)
-        return None
+        return {n: link.state.params[n] for n in names if n in link.state.params}
 
     def _setup_battery(self) -> None:
         """Choose the battery source (see :mod:`uavmap.vehicle.battery`) and say which."""
@@ -501,7 +526,8 @@ class MavlinkVehicle(Vehicle):
             self.battery = BatteryGauge(capacity_m=self.battery_capacity_m, source="--battery-m")
         elif (sim_m := self._read_param("SIM_BATT_M")) is not None and sim_m > 0:
             self.battery_capacity_m = sim_m
-            self.battery = BatteryGauge(capacity_m=sim_m, source="the simulator's SIM_BATT_M")
+            self.battery = BatteryGauge(capacity_m=sim_m, source="the simulator's SIM_BATT_M",
+                                        hover_mps=self._read_param("SIM_HOVER_MPS"))
         elif (mah := self._read_param("BATT_CAPACITY")) is not None and mah > 0 \
                 and self._read_param("BATT_MONITOR") != 0:
             wpnav = self._read_param("WPNAV_SPEED")
@@ -511,13 +537,19 @@ class MavlinkVehicle(Vehicle):
         else:
             self.battery = BatteryGauge(source="no --battery-m, no BATT_CAPACITY from the autopilot")
         self.log("battery", self.battery.describe())
+        if self.battery.enabled:
+            self.rtl = RtlProfile.read(self._read_params)
+            self.log("battery", f"home reserve = what RTL uses from here x {self.reserve_factor:g} + "
+                                f"{self.reserve_m:g} m; {self.rtl.describe()}")
 
     # ------------------------------------------------------------------ Vehicle interface
-    def start(self) -> None:
-        """Connect, wait for a usable position, GUIDED, arm (through PreArm), take off above home."""
-        self._start(resuming=False)
+    def start(self, alt_m: float | None = None) -> None:
+        """Connect, wait for a usable position, GUIDED, arm (through PreArm), take off above home
+        to ``alt_m`` (default ``alt_m`` of the constructor)."""
+        self._start(resuming=False, alt_m=alt_m)
 
-    def _start(self, resuming: bool) -> None:
+    def _start(self, resuming: bool, alt_m: float | None = None) -> None:
+        self._target_alt = self.alt_m if alt_m is None else self._checked_alt(alt_m)
         if self._link is None:
             self.open_link()
             self._refuse_take_over(resuming)
@@ -539,29 +571,50 @@ class MavlinkVehicle(Vehicle):
         self._odo_on = True
         self._started = True
 
-    def restore(self, x: float, y: float, distance_m: float, energy_m: float) -> None:
-        """Resume a journaled mission: take off (or take the flying vehicle back), fly to ``(x, y)``.
+    def restore(self, x: float, y: float, distance_m: float, energy_m: float,
+                alt_m: float | None = None) -> None:
+        """Resume a journaled mission: take off (or take the flying vehicle back), fly to ``(x, y)``
+        at ``alt_m`` (default the flight height).
 
         The executor calls this instead of :meth:`start` on ``--resume``. The flight back to where
         the mission stopped is not charged to the mission (the battery check still sees it). A vehicle
         still armed from the interrupted mission is taken over without ``take_over``.
         """
-        self._start(resuming=True)
-        self.log("resume", f"flying back to ({x:.1f}, {y:.1f}) m, where the mission stopped")
+        self._start(resuming=True, alt_m=alt_m)
+        self.log("resume", f"flying back to ({x:.1f}, {y:.1f}) m at {self._target_alt:g} m, where the "
+                           f"mission stopped")
         self.goto(x, y)
         with self._pos_lock:
             self._distance = float(distance_m)
+        self._climb_energy = 0.0
         self._obs_energy = float(energy_m) - float(distance_m)
         self.battery.took_off(self._battery_reading(), self.energy_m)  # learn metres per mAh from here
 
-    def goto(self, x: float, y: float) -> None:
-        """Fly to ``(x, y)`` local metres at flight height; return once within the arrival radius."""
+    def _checked_alt(self, alt_m: float) -> float:
+        """``alt_m`` as a float if inside the altitude fence, else a :class:`VehicleError`."""
+        alt = float(alt_m)
+        if not (math.isfinite(alt) and self.min_alt_m < alt <= self.max_alt_m):
+            raise VehicleError(f"target height {alt:g} m is outside the altitude fence "
+                               f"({self.min_alt_m:g}, {self.max_alt_m:g}] m above home; not sent")
+        return alt
+
+    def goto(self, x: float, y: float, alt_m: float | None = None) -> None:
+        """Fly to ``(x, y)`` local metres at ``alt_m`` above home (default: the present target height);
+        return once within the arrival radius and height."""
         if not self._started:
             raise VehicleError("goto before start")
         if not self.inside_geofence(x, y):
             raise VehicleError(f"target ({x:.1f}, {y:.1f}) m is outside the geofence "
                                f"(field + {self.margin:g} m); not sent")
+        before = self._target_alt
+        self._target_alt = before if alt_m is None else self._checked_alt(alt_m)
         self._with_link(lambda: self._fly_to(float(x), float(y)))
+        if self._target_alt != before:
+            self._climb_energy += self.climb.cost(before, self._target_alt)
+
+    def altitude_m(self) -> float:
+        """Height above home from the last GLOBAL_POSITION_INT (``relative_alt``), metres."""
+        return self._require_link().state.rel_alt
 
     def _fly_to(self, x: float, y: float) -> None:
         link = self._require_link()
@@ -577,14 +630,16 @@ class MavlinkVehicle(Vehicle):
                 self._get_airborne()
             self._check_battery()
             now = time.monotonic()
+            alt = self._target_alt
             if now - last_sent >= self.resend_s:
                 link.send("set_position_target_global_int", 0, self.target_system, 1,
                           FRAME_RELATIVE_ALT_INT, POSITION_ONLY, int(round(lat * 1e7)),
-                          int(round(lon * 1e7)), self.alt_m, 0, 0, 0, 0, 0, 0, 0, 0)
+                          int(round(lon * 1e7)), alt, 0, 0, 0, 0, 0, 0, 0, 0)
                 self.targets_sent += 1
                 last_sent = now
             px, py = self.position()
-            if math.hypot(px - x, py - y) <= self.arrival_radius_m and abs(s.rel_alt - self.alt_m) < 1.0:
+            if math.hypot(px - x, py - y) <= self.arrival_radius_m and \
+                    abs(s.rel_alt - alt) <= self.arrival_alt_m:
                 return
             if now > deadline:
                 raise VehicleError(f"did not reach ({x:.1f}, {y:.1f}) m within {self.goto_timeout_s:g} s")
@@ -602,9 +657,7 @@ class MavlinkVehicle(Vehicle):
         left = self.battery_left_m()
         if left is None:
             return
-        px, py = self.position()
-        hx, hy = self.home_xy
-        need = math.hypot(px - hx, py - hy) * self.reserve_factor + self.reserve_m
+        need = self.reserve_need_m()
         if left >= need:
             return
         pct = self._require_link().state.battery_pct
@@ -615,6 +668,15 @@ class MavlinkVehicle(Vehicle):
         self._started = False
         self._odo_on = False
         raise BatteryReserveError(line)
+
+    def reserve_need_m(self) -> float:
+        """The home reserve now: what RTL will use from here (its legs priced by the battery source)
+        x ``reserve_factor`` + ``reserve_m``, metres."""
+        px, py = self.position()
+        hx, hy = self.home_xy
+        legs = self.rtl.legs(math.hypot(px - hx, py - hy), max(0.0, self._require_link().state.rel_alt))
+        rtl_m = self.battery.rtl_need_m(legs, self._battery_reading(), self.energy_m, self._cruise_mps)
+        return rtl_m * self.reserve_factor + self.reserve_m
 
     def observe(self, cost_m: float) -> None:
         """Hover ``hover_s`` to take the picture; charge ``cost_m``."""
@@ -640,8 +702,8 @@ class MavlinkVehicle(Vehicle):
 
     @property
     def energy_m(self) -> float:
-        """Distance plus observation costs."""
-        return self._distance + self._obs_energy
+        """Distance plus climbs (by the climb rule) plus observation costs."""
+        return self._distance + self._climb_energy + self._obs_energy
 
     def _rtl_and_land(self, timeout_s: float) -> None:
         link = self._require_link()
