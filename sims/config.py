@@ -19,6 +19,11 @@ class SimConfig:
         Cruise speed (WPNAV_SPEED), climb and descent rates, final landing speed.
     rtl_alt_m : float
         RTL climbs to this height above home first if lower (RTL_ALT).
+    rtl_loiter_s : float
+        RTL hovers this long above home before landing (RTL_LOIT_TIME; ArduPilot's default is 5 s,
+        ours 0 so that tests land at once).
+    land_alt_low_m : float
+        Below this height the landing slows to ``land_mps`` (LAND_ALT_LOW; ArduPilot's is 10 m).
     speedup : float
         Simulated seconds per wall second.
     prearm_s : float
@@ -52,6 +57,8 @@ class SimConfig:
     descent_mps: float = 1.5
     land_mps: float = 0.5
     rtl_alt_m: float = 15.0
+    rtl_loiter_s: float = 0.0
+    land_alt_low_m: float = 2.0
     speedup: float = 1.0
     prearm_s: float = 40.0
     origin_s: float | None = None

@@ -54,6 +54,7 @@ class Copter:
         self.vel_target: tuple[float, float, float, float] | None = None  # vx, vy, vz, until t_sim
         self.landed = True
         self.rtl_phase = ""
+        self._loiter_until = 0.0
         self.speed = config.speed_mps
         self.flown_m = 0.0
         self.battery_used_m = 0.0
@@ -212,16 +213,25 @@ class Copter:
             self.set_mode(LAND)
 
     def _rtl_step(self, dt: float) -> None:
+        """ArduCopter's RTL: climb to RTL_ALT, fly home, hover RTL_LOIT_TIME, land (LAND_SPEED below
+        LAND_ALT_LOW); the parameters are read live, as ArduPilot does."""
         hx, hy = (self.home[0], self.home[1]) if self.home is not None else (0.0, 0.0)
-        climb_to = max(self.pos[2], self.cfg.rtl_alt_m) if self.rtl_phase == "climb" else self.pos[2]
+        rtl_alt = self.params.get("RTL_ALT", self.cfg.rtl_alt_m * 100) / 100.0
+        climb_to = max(self.pos[2], rtl_alt) if self.rtl_phase == "climb" else self.pos[2]
         if self.rtl_phase == "climb":
             if self._move_to((self.pos[0], self.pos[1], climb_to), dt):
                 self.rtl_phase = "return"
         elif self.rtl_phase == "return":
             if self._move_to((hx, hy, self.pos[2]), dt):
+                self.rtl_phase = "loiter"
+                self._loiter_until = self.t_sim + self.params.get("RTL_LOIT_TIME", 0.0) / 1000.0
+        elif self.rtl_phase == "loiter":
+            self.vel = [0.0, 0.0, 0.0]
+            if self.t_sim >= self._loiter_until:
                 self.rtl_phase = "land"
         else:
-            self._move_to((hx, hy, 0.0), dt, self.cfg.land_mps if self.pos[2] < 2 else None)
+            low = self.params.get("LAND_ALT_LOW", 200.0) / 100.0
+            self._move_to((hx, hy, 0.0), dt, self.cfg.land_mps if self.pos[2] < low else None)
 
     def _move_to(self, tgt: tuple[float, float, float], dt: float, vz_max: float | None = None) -> bool:
         """Straight towards ``tgt`` at cruise speed and climb rate; True once there."""

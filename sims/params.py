@@ -13,11 +13,17 @@ from sims.links import Peer
 
 
 def default_params(c: SimConfig) -> dict[str, float]:
-    """ArduCopter's parameters the simulator honours, plus its own ``SIM_*`` ones."""
+    """ArduCopter's parameters the simulator honours, plus its own ``SIM_*`` ones.
+
+    ``WPNAV_ACCEL`` is 0: the simulated copter changes speed at once (no acceleration limit).
+    """
     return {"SYSID_THISMAV": float(c.sysid), "SYSID_MYGCS": 255.0, "FRAME_CLASS": 1.0,
             "WPNAV_SPEED": c.speed_mps * 100, "WPNAV_SPEED_UP": c.climb_mps * 100,
             "WPNAV_SPEED_DN": c.descent_mps * 100, "LAND_SPEED": c.land_mps * 100,
-            "RTL_ALT": c.rtl_alt_m * 100, "FS_GCS_ENABLE": 1.0, "FS_GCS_TIMEOUT": c.gcs_timeout_s,
+            "RTL_ALT": c.rtl_alt_m * 100, "RTL_CLIMB_MIN": 0.0, "RTL_SPEED": 0.0, "RTL_ALT_FINAL": 0.0,
+            "RTL_LOIT_TIME": c.rtl_loiter_s * 1000, "LAND_SPEED_HIGH": 0.0,
+            "LAND_ALT_LOW": c.land_alt_low_m * 100,
+            "WPNAV_ACCEL": 0.0, "FS_GCS_ENABLE": 1.0, "FS_GCS_TIMEOUT": c.gcs_timeout_s,
             "BATT_CAPACITY": 5200.0, "PILOT_TKOFF_ALT": 0.0, "ARMING_CHECK": 1.0,
             "SIM_SPEEDUP": c.speedup, "SIM_BATT_M": c.battery_m, "SIM_HOVER_MPS": c.hover_mps}
 

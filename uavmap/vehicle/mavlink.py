@@ -684,6 +684,7 @@ class MavlinkVehicle(Vehicle):
             t = time.monotonic()
             while time.monotonic() - t < self.hover_s:
                 self._check_link()
+                self._check_battery()
                 time.sleep(0.005)
         self._with_link(hover)
         self._obs_energy += float(cost_m)

@@ -1,0 +1,99 @@
+"""Camera missions over MAVLink fly each picture at its level; the reserve ends a mission normally;
+the way home is the autopilot's home."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import pytest
+from conftest import write_field
+
+from sims import MavlinkSim, SimConfig
+from uavmap.camera import preset
+from uavmap.field import Field, load_field
+from uavmap.mission import MissionConfig, run_mission
+from uavmap.movement import Movement
+from uavmap.vehicle.mavlink import MavlinkVehicle
+
+pytestmark = pytest.mark.timeout(120)
+
+
+@pytest.fixture(scope="module")
+def field_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return write_field(tmp_path_factory.mktemp("alt"))
+
+
+def sim_at(f: Field, plot: int, **kw: Any) -> MavlinkSim:
+    lat, lon = f.wgs84(plot)
+    sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], home_lat=lat, home_lon=lon, prearm_s=1.0,
+                               speedup=40.0, **kw))
+    sim.start_thread()
+    return sim
+
+
+def test_camera_mission_reaches_each_pictures_level_and_the_reserve_ends_it_normally(
+        field_path: Path, tmp_path: Path) -> None:
+    f = load_field(field_path)
+    cam = preset("rgb")
+    sim = sim_at(f, f.home, battery_m=190.0)
+    heights: list[float] = []  # the simulator's own height at each picture
+    rtl: dict[str, float] = {}
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.01)
+
+    def log(phase: str, message: str) -> None:
+        if phase == "battery" and "below the home reserve" in message:  # priced before RTL is sent
+            hx, hy = v.home_xy
+            px, py = v.position()
+            legs = v.rtl.legs(math.hypot(px - hx, py - hy), v.altitude_m())
+            rtl["predicted_m"] = v.battery.rtl_need_m(legs, v._battery_reading(), v.energy_m, v._cruise_mps)
+            rtl["used_before_m"] = sim.copter.battery_used_m
+
+    v.log = log
+    journal = tmp_path / "journal.jsonl"
+    try:
+        r = run_mission(MissionConfig(field=str(field_path), seed=0, strategy="camera-greedy", budget_m=600.0,
+                                      camera="rgb"), vehicle=v, journal=journal,
+                        progress=lambda m: heights.append(sim.pos[2]))
+        assert sim.landed and not sim.armed and sim.copter.failsafe == ""
+        rtl_used = sim.copter.battery_used_m - rtl["used_before_m"]
+    finally:
+        v.close()
+        sim.stop()
+    events = [json.loads(s) for s in journal.read_text().splitlines()]
+    pictures = [e for e in events if e["event"] == "observation"]
+    levels = {e["level"] for e in pictures}
+    assert len(levels) >= 2 and len(pictures) == len(heights) >= 3
+    for e, h in zip(pictures, heights):  # reported by the vehicle (journal) and by the simulator
+        want = cam.levels[e["level"]].altitude_m
+        assert abs(e["alt"] - want) <= 0.5 and abs(h - want) <= 0.5
+    assert {round(t.alt_rel, 3) for t in sim.targets} >= {cam.levels[n].altitude_m for n in levels}
+    # the reserve sent it home mid-mission: a normal stop, journaled, with what RTL used priced right
+    assert r.stop_reason.startswith("the vehicle went home: battery") and "home reserve" in r.stop_reason
+    assert events[-1]["event"] == "end" and events[-1]["stop_reason"] == r.stop_reason
+    assert 0.8 * rtl["predicted_m"] <= rtl_used <= 1.05 * rtl["predicted_m"]
+
+
+def test_the_way_home_is_the_autopilots_home(field_path: Path) -> None:
+    f = load_field(field_path)
+    far = f.n_plots - 1  # the autopilot armed over the far corner, not over the field's home plot
+    sim = sim_at(f, far)
+    v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.01)
+    budget = 150.0
+    try:
+        r = run_mission(MissionConfig(field=str(field_path), seed=0, strategy="greedy", budget_m=budget),
+                        vehicle=v)
+        home = v.home_xy
+    finally:
+        v.close()
+        sim.stop()
+    corner = tuple(map(float, f.centers[far]))
+    assert math.dist(home, corner) < 0.1 and math.dist(home, tuple(f.centers[f.home])) > 20.0
+    assert r.path[0] == home and r.path[-1] == home  # flight.png's way out and back
+    # the budget held with the real way home (RTL to where it armed): planned against the field's
+    # home plot, the last observations would have left the long way back unpaid
+    back = Movement(f).cost(r.path[-2], home)
+    assert r.stop_reason == "no step fits the remaining budget"
+    assert r.distance_m <= budget + 2.0 and back > 5.0
