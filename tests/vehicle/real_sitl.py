@@ -49,12 +49,17 @@ def ardupilot(f: Field, speedup: float = 10.0) -> Iterator[SitlProcess]:
 class Observer:
     """A second MAVLink client on another SITL port: what the autopilot did, as it reports it.
 
-    Records every POSITION_TARGET_GLOBAL_INT (the target the autopilot follows), the armed flag, the
-    landed state and the last position.
+    Records every POSITION_TARGET_GLOBAL_INT (the target the autopilot follows, and its height in
+    ``target_alts``, metres above home), the armed flag, the landed state, the last position and
+    height above home, and the mAh the battery has used (BATTERY_STATUS).
     """
 
     connect: str
     targets: list[tuple[float, float]] = field(default_factory=list)
+    target_alts: list[float] = field(default_factory=list)
+    rel_alt: float | None = None
+    home_amsl: float | None = None
+    consumed_mah: float | None = None
     positions: int = 0
     armed: bool | None = None
     landed_state: int | None = None
@@ -100,9 +105,17 @@ class Observer:
             kind = msg.get_type()
             if kind == "POSITION_TARGET_GLOBAL_INT":
                 self.targets.append((msg.lat_int / 1e7, msg.lon_int / 1e7))
+                amsl = msg.coordinate_frame in (mavutil.mavlink.MAV_FRAME_GLOBAL,
+                                                mavutil.mavlink.MAV_FRAME_GLOBAL_INT)
+                if not amsl or self.home_amsl is not None:  # ArduPilot reports targets above sea level
+                    self.target_alts.append(float(msg.alt) - (self.home_amsl or 0.0 if amsl else 0.0))
             elif kind == "GLOBAL_POSITION_INT" and (msg.lat or msg.lon):
                 self.lat, self.lon = msg.lat / 1e7, msg.lon / 1e7
+                self.rel_alt = msg.relative_alt / 1000.0
+                self.home_amsl = (msg.alt - msg.relative_alt) / 1000.0
                 self.positions += 1
+            elif kind == "BATTERY_STATUS" and msg.id == 0 and msg.current_consumed >= 0:
+                self.consumed_mah = float(msg.current_consumed)
             elif kind == "HEARTBEAT" and msg.type != m.MAV_TYPE_GCS:
                 self.armed = bool(msg.base_mode & m.MAV_MODE_FLAG_SAFETY_ARMED)
             elif kind == "EXTENDED_SYS_STATE":

@@ -37,7 +37,8 @@ def test_kinematic_legs_charge_the_climb_rule_and_take_the_slower_axis() -> None
 def test_camera_climbs_are_one_rule_for_planner_and_vehicle(tmp_path: Path) -> None:
     cam = preset("rgb")
     assert cam.climb == ClimbCost(cam.climb_cost, cam.descend_cost)
-    assert cam.altitude_cost(0, 3) == 36.0 * cam.climb_cost and cam.altitude_cost(3, 1) == 28.0 * cam.descend_cost
+    assert cam.altitude_cost(0, 3) == 36.0 * cam.climb_cost
+    assert cam.altitude_cost(3, 1) == 28.0 * cam.descend_cost
     journal = tmp_path / "j.jsonl"
     v = KinematicVehicle(Field.grid(8, 6, 3.0), hover_s=0.0)
     r = run_mission(MissionConfig(field=str(write_field(tmp_path)), seed=0, strategy="camera-greedy",
@@ -69,7 +70,8 @@ def test_rtl_legs_follow_ardupilots_parameters() -> None:
 def test_the_reserve_prices_rtl_in_the_batterys_terms() -> None:
     legs = RtlProfile().legs(30.0, 10.0)
     sim = BatteryGauge(capacity_m=500.0, hover_mps=0.5)  # uavmap's simulator: metres moved + hover
-    assert sim.rtl_need_m(legs, BatteryReading(pct=50.0), 0.0, 5.0) == pytest.approx(30.0 + 0.5 * legs.seconds)
+    need = sim.rtl_need_m(legs, BatteryReading(pct=50.0), 0.0, 5.0)
+    assert need == pytest.approx(30.0 + 0.5 * legs.seconds)
     mah = BatteryGauge(capacity_mah=1000.0)  # an autopilot's mAh: seconds at the present draw
     mah.took_off(BatteryReading(consumed_mah=0.0), 0.0)
     now = BatteryReading(current_a=20.0, consumed_mah=200.0)

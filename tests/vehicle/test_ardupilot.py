@@ -18,6 +18,7 @@ import pytest
 from conftest import write_field
 from real_sitl import Observer, TcpRelay, ardupilot, needs_ardupilot
 
+from uavmap.camera import preset
 from uavmap.field import Field, load_field
 from uavmap.mission import MissionConfig, run_mission
 from uavmap.vehicle.mavlink import MavlinkVehicle
@@ -166,26 +167,45 @@ def test_killed_mission_resumes_from_its_journal(field_path: Path, kinematic: An
     assert {"connect", "position", "arming", "takeoff", "observe", "rtl", "landed", "resume"} <= phases
 
 
-def test_battery_reserve_sends_it_home_on_ardupilots_battery(field_path: Path, tmp_path: Path) -> None:
+CAPACITY_MAH = 1500.0
+
+
+def test_camera_levels_and_a_reserve_that_covers_rtl_on_ardupilots_battery(field_path: Path,
+                                                                           tmp_path: Path) -> None:
+    """One flight for two things: a camera mission reaches each picture's altitude, and the reserve,
+    priced from ArduPilot's RTL parameters, sends it home with battery to spare as a normal stop."""
     f = load_field(field_path)
+    cam = preset("rgb")
     journal = tmp_path / "journal.jsonl"
     with ardupilot(f, SPEEDUP) as sitl:
         eyes = Observer(sitl.connect)  # SERIAL0 boots SITL and sets the battery; the mission flies on SERIAL1
         try:
             assert eyes.wait(lambda: eyes.armed is not None, 15.0)
-            eyes.set_param("BATT_CAPACITY", 450.0)
-            cfg = ["--field", str(field_path), "--seed", "0", "--strategy", "greedy", "--budget", "600",
-                   "--journal", str(journal), "--vehicle", "mavlink", "--connect", str(sitl.observer)]
+            eyes.set_param("BATT_CAPACITY", CAPACITY_MAH)
+            cfg = ["--field", str(field_path), "--seed", "0", "--strategy", "camera-greedy",
+                   "--camera", "rgb", "--budget", "600", "--journal", str(journal), "--vehicle", "mavlink",
+                   "--connect", str(sitl.observer)]
             done = subprocess.run(_uavmap(*cfg), capture_output=True, text=True, timeout=180)
             assert_landed_home(f, eyes)
+            assert eyes.wait(lambda: eyes.consumed_mah is not None, 5.0)
+            consumed = eyes.consumed_mah
+            followed = set(eyes.target_alts)
         finally:
             eyes.close()
-    assert done.returncode == 1 and "home reserve" in done.stderr and "RTL" in done.stderr
-    assert "Traceback" not in done.stderr
+    assert done.returncode == 0, done.stderr  # a normal stop, not a vehicle error
+    assert "Traceback" not in done.stderr and "stopped: the vehicle went home: battery" in done.stdout
     events = _events(journal)
     said = [(e["phase"], e["message"]) for e in events if e["event"] == "vehicle"]
-    assert ("battery", "450 mAh (the autopilot's BATT_CAPACITY); metres left = mAh left x metres per mAh "
+    assert ("battery", f"{CAPACITY_MAH:g} mAh (the autopilot's BATT_CAPACITY); metres left = mAh left x metres per mAh "
                        "flown so far (before 10 m: endurance at the present draw x cruise speed)") in said
+    assert any("RTL climbs to 15 m" in m and "(the autopilot's parameters)" in m for _, m in said)
     assert [p for p, _ in said][-3:] == ["battery", "rtl", "landed"]
-    n = sum(e["event"] == "observation" for e in events)
-    assert 1 <= n < 48  # sent home mid-mission, not at the end
+    assert events[-1]["event"] == "end" and "home reserve" in events[-1]["stop_reason"]
+    pictures = [e for e in events if e["event"] == "observation"]
+    levels = {e["level"] for e in pictures}
+    assert len(pictures) >= 3 and len(levels) >= 2  # sent home mid-mission, after pictures at two heights
+    for e in pictures:  # ArduPilot's own reported height above home at each picture
+        assert abs(e["alt"] - cam.levels[e["level"]].altitude_m) <= 0.5
+    for n in levels:  # the targets ArduPilot followed had each level's height
+        assert any(abs(a - cam.levels[n].altitude_m) < 0.2 for a in followed), (n, sorted(followed))
+    assert consumed is not None and consumed < CAPACITY_MAH  # RTL and landing were paid for
