@@ -196,8 +196,9 @@ def test_camera_levels_and_a_reserve_that_covers_rtl_on_ardupilots_battery(field
     assert "Traceback" not in done.stderr and "stopped: the vehicle went home: battery" in done.stdout
     events = _events(journal)
     said = [(e["phase"], e["message"]) for e in events if e["event"] == "vehicle"]
-    assert ("battery", f"{CAPACITY_MAH:g} mAh (the autopilot's BATT_CAPACITY); metres left = mAh left x metres per mAh "
-                       "flown so far (before 10 m: endurance at the present draw x cruise speed)") in said
+    assert ("battery", f"{CAPACITY_MAH:g} mAh (the autopilot's BATT_CAPACITY); metres left = mAh left x "
+                       "metres per mAh flown so far (before 10 m: endurance at the present draw x cruise "
+                       "speed)") in said
     assert any("RTL climbs to 15 m" in m and "(the autopilot's parameters)" in m for _, m in said)
     assert [p for p, _ in said][-3:] == ["battery", "rtl", "landed"]
     assert events[-1]["event"] == "end" and "home reserve" in events[-1]["stop_reason"]
