@@ -7,6 +7,9 @@ Figures measured in one run, on 127.0.0.1 over TCP:
 - a 10-observation mission (greedy, 8 x 6 field of 3 m plots, ``--stop-at 0.2``) at speed-up 5,
   connected right after the autopilot starts: wall time from connection to airborne (boot, GPS/EKF,
   PreArm), of the flight (take-off height to landed and disarmed), and in all;
+- climbs and descents between the ``rgb`` camera's levels (4 -> 12 -> 40 -> 4 -> 24 m above home,
+  over the home plot) as a camera mission flies them: wall seconds at speed-up 5 until the vehicle
+  reports the height (within 0.5 m), the height it reported then, and the energy charged;
 - the simulator's achieved speed-up while a MavlinkVehicle flies.
 
 ArduPilot's row is measured when ``../shared/ardupilot-sitl`` (or ``$UAVMAP_ARDUPILOT_SITL``) holds
@@ -111,8 +114,36 @@ def mission_wall(connect: str, field_path: str) -> dict[str, Any]:
             "total_s": total}
 
 
+CLIMB_LEVELS_M = (4.0, 12.0, 40.0, 4.0, 24.0)
+"""Heights the climb figures fly through, metres above home (the ``rgb`` camera's levels)."""
+
+
+def climbs(connect: str, field_path: str) -> list[dict[str, float]]:
+    """Fly :data:`CLIMB_LEVELS_M` over the home plot; per change: wall s, reported height, energy."""
+    from uavmap.camera import preset
+    from uavmap.field import load_field
+    from uavmap.vehicle.mavlink import MavlinkVehicle
+
+    field = load_field(field_path)
+    v = MavlinkVehicle(field, connect, hover_s=0.0)
+    v.climb = preset("rgb").climb
+    x, y = map(float, field.centers[field.home])
+    out = []
+    try:
+        v.start(CLIMB_LEVELS_M[0])
+        for alt in CLIMB_LEVELS_M[1:]:
+            h0, e0, t0 = v.altitude_m(), v.energy_m, time.monotonic()
+            v.goto(x, y, alt)
+            out.append({"from_m": h0, "to_m": alt, "wall_s": time.monotonic() - t0,
+                        "reached_m": v.altitude_m(), "energy_m": v.energy_m - e0})
+        v.return_home()
+    finally:
+        v.close()
+    return out
+
+
 def compare(kind: str, field_path: str, n: int, speedup: float) -> dict[str, Any]:
-    """Round trip and mission on a fresh autopilot of ``kind`` (``sim`` or ``ardupilot``)."""
+    """Round trip, mission and climbs on fresh autopilots of ``kind`` (``sim`` or ``ardupilot``)."""
     from uavmap.field import load_field
 
     field = load_field(field_path)
@@ -120,7 +151,9 @@ def compare(kind: str, field_path: str, n: int, speedup: float) -> dict[str, Any
         mission = mission_wall(connect, field_path)
     with _autopilot(kind, field, speedup) as connect:
         rt = round_trip(connect, n)
-    return {"autopilot": kind, "speedup": speedup, "round_trip": rt, "mission": mission}
+    with _autopilot(kind, field, speedup) as connect:
+        legs = climbs(connect, field_path)
+    return {"autopilot": kind, "speedup": speedup, "round_trip": rt, "mission": mission, "climbs": legs}
 
 
 def speedup_achieved(speedup: float, wall_s: float = 2.0) -> dict[str, float]:
@@ -184,6 +217,16 @@ def run(args: argparse.Namespace) -> int:
         print(f"| {names[row['autopilot']]} | {rt['median_ms']:.2f} / {rt['p99_ms']:.2f} "
               f"({rt['n']} commands) | {ms['to_airborne_s']:.1f} / {ms['flight_s']:.1f} / "
               f"{ms['total_s']:.1f} ({ms['observed']} observed) |")
+    print("\n| autopilot | " + " | ".join(f"{a:g} -> {b:g} m" for a, b in
+                                          zip(CLIMB_LEVELS_M, CLIMB_LEVELS_M[1:])) + " |")
+    print("|---|" + "---|" * (len(CLIMB_LEVELS_M) - 1))
+    for row in rows:
+        if "climbs" in row:
+            cells = [f"{c['wall_s']:.1f} s, at {c['reached_m']:.2f} m, {c['energy_m']:.0f} m"
+                     for c in row["climbs"]]
+            print(f"| {names[row['autopilot']]} | " + " | ".join(cells) + " |")
+    print("(wall seconds at speed-up 5 until the reported height is within 0.5 m; the height reported then; "
+          "energy charged by the rgb camera's climb rule)")
     for s in speeds:
         print(f"simulator speedup {s['requested']:g}x requested: {s['achieved']:.2f}x achieved "
               f"({s['legs']} legs, {s['flown_m']:.0f} m flown)")
