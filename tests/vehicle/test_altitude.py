@@ -42,7 +42,7 @@ def test_camera_climbs_are_one_rule_for_planner_and_vehicle(tmp_path: Path) -> N
     journal = tmp_path / "j.jsonl"
     v = KinematicVehicle(Field.grid(8, 6, 3.0), hover_s=0.0)
     r = run_mission(MissionConfig(field=str(write_field(tmp_path)), seed=0, strategy="camera-greedy",
-                                  budget_m=200.0, camera="rgb"), vehicle=v, journal=journal)
+                                  budget_m=120.0, camera="rgb"), vehicle=v, journal=journal)
     pictures = [json.loads(s) for s in journal.read_text().splitlines() if '"observation"' in s]
     assert len({e["level"] for e in pictures}) >= 2 and r.pictures == len(pictures)
     climbs, level = 0.0, 0

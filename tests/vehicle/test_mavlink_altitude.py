@@ -38,7 +38,7 @@ def test_camera_mission_reaches_each_pictures_level_and_the_reserve_ends_it_norm
         field_path: Path, tmp_path: Path) -> None:
     f = load_field(field_path)
     cam = preset("rgb")
-    sim = sim_at(f, f.home, battery_m=190.0)
+    sim = sim_at(f, f.home, battery_m=100.0, hover_mps=0.05)  # battery spent by flying, not by load
     heights: list[float] = []  # the simulator's own height at each picture
     rtl: dict[str, float] = {}
     v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.01)

@@ -661,13 +661,12 @@ class MavlinkVehicle(Vehicle):
         if left >= need:
             return
         pct = self._require_link().state.battery_pct
-        line = (f"battery {pct:.0f}% (~{left:.0f} m of flight) is below the home reserve ({need:.0f} m): "
-                f"the vehicle was sent home (RTL)")
-        self.log("battery", line)
+        why = f"battery {pct:.0f}% (~{left:.0f} m of flight) is below the home reserve ({need:.0f} m)"
+        self.log("battery", f"{why}: the vehicle was sent home (RTL)")
         self._rtl_and_land(self.goto_timeout_s)
         self._started = False
         self._odo_on = False
-        raise BatteryReserveError(line)
+        raise BatteryReserveError(f"{why}; RTL landed it at home")
 
     def reserve_need_m(self) -> float:
         """The home reserve now: what RTL will use from here (its legs priced by the battery source)
