@@ -533,8 +533,10 @@ def summary_table(result: MissionResult) -> str:
         f"mission: {r.config.strategy} on {r.field.describe()}, model {r.model_name}, seed {r.config.seed}",
         f"  observed {len(r.observed)} plots ({100 * r.sampled:.1f} %), "
         f"distance {r.distance_m:.1f} m{_of_budget(r.config.budget_m)} = flight {r.flown_m:.1f} m + "
-        f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations; replans {replans_text(r)}, "
-        f"fallbacks {r.fallbacks}",
+        + (f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations" if r.config.camera == "plot" else
+           f"climbs {r.distance_m - r.flown_m - r.pictures * r.obs_cost_m:.1f} m + {r.pictures} x "
+           f"{r.obs_cost_m:.3g} m pictures")
+        + f"; replans {replans_text(r)}, fallbacks {r.fallbacks}",
         f"  map: eps_A/N {r.eps_per_plot:.3f} (prior {r.prior_eps_per_plot:.3f}), "
         f"CES {r.ces:.3f} (prior {r.prior_ces:.3f})",
         *([f"  camera: {r.config.camera}, {r.pictures} pictures (observations above = plots seen)"]
