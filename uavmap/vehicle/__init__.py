@@ -8,7 +8,9 @@
   camera with a footprint per altitude (``--camera``).
 - :mod:`~uavmap.vehicle.mavlink` (vehicle), :mod:`~uavmap.vehicle.link` (transport thread),
   :mod:`~uavmap.vehicle.ardupilot` (ArduCopter's conventions), :mod:`~uavmap.vehicle.signing`,
-  :mod:`~uavmap.vehicle.launch` (start uavmap's simulator or ArduPilot SITL): flying over MAVLink.
+  :mod:`~uavmap.vehicle.launch` (start uavmap's simulator or ArduPilot SITL): flying over MAVLink;
+  :mod:`~uavmap.vehicle.battery` and :mod:`~uavmap.vehicle.rtl`: the battery left and what the
+  autopilot's RTL will use, the home reserve.
 
 The MAVLink modules import pymavlink; importing this package does not.
 """
