@@ -77,6 +77,9 @@ def test_geofence_refuses_before_sending(flight: tuple[Field, MavlinkSim, Mavlin
     v.start()
     with pytest.raises(VehicleError, match="geofence"):
         v.goto(24.0 + 30.0, 5.0)
+    for alt in (500.0, 0.5, float("nan")):  # and the altitude fence, (1, 120] m above home
+        with pytest.raises(VehicleError, match="altitude fence"):
+            v.goto(5.0, 5.0, alt)
     assert not sim.targets
     assert f.distance_outside(1.0, 1.0) == 0.0
     assert f.distance_outside(-4.0, 1.0) == pytest.approx(4.0)
