@@ -43,6 +43,7 @@ from typing import Any
 import numpy as np
 
 from uavmap.field import Field
+from uavmap.kernels import njit
 from uavmap.movement import Movement
 
 KERNEL_REACH = 5
@@ -255,13 +256,19 @@ class Uncertainty:
     discount : scipy.sparse matrix, optional
         :func:`discount_kernel`: the value is also multiplied by ``1 - discount[i, j]`` for every
         chosen ``i`` (spreads goals where the uncertainty update alone would let them crowd).
+    influence_t : scipy.sparse matrix, optional
+        ``influence.T`` as CSR (fields of more than :data:`DENSE_MAX` plots; built here when not
+        given): a choice then updates only the values it changes, the plots within the kernel's
+        reach of the uncertainties it lowered, instead of a product over the whole field.
     """
 
-    def __init__(self, u: np.ndarray, influence: Any, discount: Any | None = None) -> None:
+    def __init__(self, u: np.ndarray, influence: Any, discount: Any | None = None,
+                 influence_t: Any | None = None) -> None:
         self.u = np.asarray(u, dtype=float).copy()
         self.R = influence
         small = influence.shape[0] <= DENSE_MAX
         self.dense_t = np.ascontiguousarray(influence.toarray().T) if small else None
+        self.Rt = None if small else (influence.T.tocsr() if influence_t is None else influence_t)
         self.D = discount
         self.raw = np.asarray(influence @ self.u, dtype=float)
         self.factor = np.ones(len(self.u))
@@ -275,21 +282,40 @@ class Uncertainty:
         self.u[idx] -= du
         if self.dense_t is not None:
             self.raw -= du @ self.dense_t[idx]
+            if self.D is not None:
+                didx, dval = _row(self.D, i)
+                self.factor[didx] *= 1.0 - dval
+            self.v[:] = self.raw * self.factor
         else:
-            full = np.zeros(len(self.u))
-            full[idx] = du
-            self.raw -= np.asarray(self.R @ full, dtype=float)
-        if self.D is not None:
-            didx, dval = _row(self.D, i)
-            self.factor[didx] *= 1.0 - dval
-        self.v[:] = self.raw * self.factor
+            if self.D is not None:
+                didx, dval = _row(self.D, i)
+                self.factor[didx] *= 1.0 - dval
+                self.v[didx] = self.raw[didx] * self.factor[didx]
+            rt: Any = self.Rt
+            _scatter_sub(self.raw, self.v, self.factor, rt.indptr, rt.indices, rt.data, idx, du)
         self.v[i] = 0.0
+
+
+@njit(cache=True, nogil=True)
+def _scatter_sub(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, indptr: np.ndarray, indices: np.ndarray,
+                 data: np.ndarray, idx: np.ndarray, du: np.ndarray) -> None:  # pragma: no cover - compiled
+    """``raw -= Rt[idx].T @ du`` over the stored entries only, and ``v = raw * factor`` where it changed."""
+    for t in range(len(idx)):
+        k = idx[t]
+        for s in range(indptr[k], indptr[k + 1]):
+            raw[indices[s]] -= du[t] * data[s]
+    for t in range(len(idx)):
+        k = idx[t]
+        for s in range(indptr[k], indptr[k + 1]):
+            j = indices[s]
+            v[j] = raw[j] * factor[j]
 
 
 def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
               home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str = "direct",
               exclude: set[int] | None = None, max_goals: int | None = None, min_value: float = 1e-4,
-              two_opt: bool = True, travel_weight: float = 1.0) -> Tour:
+              two_opt: bool = True, travel_weight: float = 1.0, local: bool = True,
+              max_candidates: int | None = None, keep_edges: int | None = None) -> Tour:
     """Choose and order observations for the whole budget (see the module doc).
 
     Parameters
@@ -321,7 +347,31 @@ def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, f
     travel_weight : float
         Weight of the detour against the observation in the ratio ``value / (observation + w
         detour)``: above 1 favours cheap plots (more observations per metre).
+    local : bool
+        Build the tour over a bounded candidate set with cached distances and compiled insertion
+        steps (:func:`_plan_tour_local`, the default); ``False``: the reference path over every plot
+        and every edge. With every plot a candidate (fields of up to :data:`CANDIDATE_FLOOR` plots)
+        both give the same tour, bit for bit.
+    max_candidates : int, optional
+        Candidates of the local path (default :func:`candidate_count`).
+    keep_edges : int, optional
+        Insertion edges each candidate of the local path keeps (default :data:`KEEP_EDGES` when the
+        candidates were cut, else 0: every broken best edge refreshed over the whole tour).
     """
+    if local:
+        return _plan_tour_local(field, values, discount, start_xy, home_xy, budget_m, obs_cost_m, movement,
+                                exclude, max_goals, min_value, two_opt, travel_weight, max_candidates,
+                                keep_edges)
+    return _plan_tour_exact(field, values, discount, start_xy, home_xy, budget_m, obs_cost_m, movement,
+                            exclude, max_goals, min_value, two_opt, travel_weight)
+
+
+def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
+                     home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str,
+                     exclude: set[int] | None, max_goals: int | None, min_value: float, two_opt: bool,
+                     travel_weight: float) -> Tour:
+    """:func:`plan_tour` over every plot, every insertion over every edge: the reference the local path
+    is checked against (its work per insertion grows with the field)."""
     n = field.n_plots
     between = Movement(field, movement).between
     model = values if isinstance(values, (Discounted, Uncertainty)) else Discounted(values, discount)
@@ -407,6 +457,366 @@ def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, f
         insert_all()
     plots = tour[1:-1]
     return Tour(plots, state["legs"] + obs_cost_m * len(plots), float(base[plots].sum()) if plots else 0.0)
+
+
+
+CANDIDATE_FLOOR = DENSE_MAX
+"""The local tour keeps at least this many candidates, so it bounds nothing on fields of up to
+:data:`DENSE_MAX` plots (the paper's field keeps its exact tours)."""
+
+CANDIDATE_FACTOR = 4
+"""Candidates per observation the budget affords (the budget over the observation cost)."""
+
+KEEP_EDGES = 8
+"""Cheapest insertion edges each candidate keeps when candidates were cut (see :func:`_plan_tour_local`)."""
+
+NEAR_SHARE = 0.25
+"""Share of the candidates taken as the plots nearest the tour's start (the goals flown next)."""
+
+
+def candidate_count(n_eligible: int, budget_m: float, obs_cost_m: float, max_goals: int | None) -> int:
+    """How many plots the local tour considers: ``CANDIDATE_FACTOR`` per affordable observation, at
+    least :data:`CANDIDATE_FLOOR`, at most the eligible plots."""
+    affordable = float("inf") if obs_cost_m <= 0 else budget_m / obs_cost_m
+    if max_goals is not None:
+        affordable = min(affordable, float(max_goals))
+    want = CANDIDATE_FACTOR * affordable
+    return int(min(n_eligible, max(CANDIDATE_FLOOR, want if math.isfinite(want) else n_eligible)))
+
+
+_SPREAD: dict[str, np.ndarray] = {}
+
+
+def spread_rank(field: Field) -> np.ndarray:
+    """A rank per plot that visits the field coarse to fine (bit-reversed Morton code of column and row).
+
+    Used to break ties between equal values when candidates are cut: the first ``k`` plots of this
+    order are spread evenly over the field at any ``k``, never the first rows.
+    """
+    key = field.fingerprint()
+    if key not in _SPREAD:
+        c = field.cols.astype(np.uint64)
+        r = field.rows.astype(np.uint64)
+        code = np.zeros(field.n_plots, dtype=np.uint64)
+        for bit in range(16):
+            code |= ((c >> np.uint64(bit)) & np.uint64(1)) << np.uint64(2 * bit)
+            code |= ((r >> np.uint64(bit)) & np.uint64(1)) << np.uint64(2 * bit + 1)
+        rev = np.zeros(field.n_plots, dtype=np.uint64)
+        for bit in range(32):
+            rev |= ((code >> np.uint64(bit)) & np.uint64(1)) << np.uint64(31 - bit)
+        _SPREAD[key] = np.argsort(np.argsort(rev, kind="stable"), kind="stable")
+    return _SPREAD[key]
+
+
+def choose_candidates(field: Field, v: np.ndarray, eligible: np.ndarray, start_xy: tuple[float, float],
+                      between: Any, m: int) -> np.ndarray:
+    """At most ``m`` eligible plots, ascending: the nearest to the start, then the most valuable.
+
+    ``NEAR_SHARE`` of them are the eligible plots nearest ``start_xy`` (where the next goals are);
+    the rest the highest values, equal values (to 1e-6 of the largest) taken in :func:`spread_rank`
+    order.
+    """
+    idx = np.flatnonzero(eligible)
+    if len(idx) <= m:
+        return idx
+    d = between(field.centers[idx], np.asarray(start_xy, dtype=float)[None])
+    k = int(NEAR_SHARE * m)
+    near = idx[np.argsort(d, kind="stable")[:k]]
+    rest = np.setdiff1d(idx, near, assume_unique=True)
+    top = float(v[rest].max()) if len(rest) else 0.0
+    q = np.floor(v[rest] / max(top * 1e-6, 1e-300))
+    order = np.lexsort((spread_rank(field)[rest], -q))
+    return np.sort(np.concatenate([near, rest[order[: m - k]]]))
+
+
+def _plan_tour_local(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
+                     home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str,
+                     exclude: set[int] | None, max_goals: int | None, min_value: float, two_opt: bool,
+                     travel_weight: float, max_candidates: int | None, keep_edges: int | None) -> Tour:
+    """:func:`plan_tour` over a bounded candidate set: work per insertion that does not grow with the field.
+
+    The same insertion rule as the all-plots path (same ratio, same first-in-tour-order ties), on
+    ``m`` candidates (:func:`choose_candidates`); distances from every candidate to every tour node
+    are computed once, when the node joins the tour, into an ``(m, goals + 2)`` table, and the
+    best-insertion refresh and the offer of new edges run compiled over that table. Memory is
+    ``O(m x goals)``, never ``O(N^2)``.
+
+    With ``keep_edges = K > 0`` (default when candidates were cut) each candidate also keeps its ``K``
+    cheapest insertion edges: when an insertion breaks its best edge, the next one still in the tour
+    is its best (exact: an edge left out of the list costs at least every edge kept), and only a
+    candidate whose ``K`` edges are all broken is refreshed over the whole tour. Equal detours may
+    then resolve to another edge than the all-plots path's first in tour order.
+    """
+    n = field.n_plots
+    between = Movement(field, movement).between
+    model = values if isinstance(values, (Discounted, Uncertainty)) else Discounted(values, discount)
+    v = model.v
+    base = v.copy()
+    eligible = v > min_value
+    if exclude:
+        eligible[list(exclude)] = False
+    cap = n if max_goals is None else max_goals
+    m = max_candidates if max_candidates is not None else candidate_count(int(eligible.sum()), budget_m,
+                                                                           obs_cost_m, max_goals)
+    cidx = choose_candidates(field, v, eligible, start_xy, between, max(1, m))
+    mc = len(cidx)
+    keep = (KEEP_EDGES if mc < int(eligible.sum()) else 0) if keep_edges is None else int(keep_edges)
+    topd = np.full((mc, max(keep, 1)), np.inf)
+    topf = np.full((mc, max(keep, 1)), -1, dtype=np.int64)
+    topt = np.full((mc, max(keep, 1)), -1, dtype=np.int64)
+    nxt = np.full(n + 2, -1, dtype=np.int64)
+    cand = np.ones(mc, dtype=bool)
+    pos = np.vstack([field.centers, np.asarray(start_xy, dtype=float)[None],
+                     np.asarray(home_xy, dtype=float)[None]])
+    cpos = pos[cidx]
+    most = min(mc, cap, int(budget_m // obs_cost_m) + 1 if obs_cost_m > 0 and math.isfinite(budget_m) else mc)
+    table = np.empty((mc, most + 2), order="F")  # a column per tour node, written once
+    slot = np.full(n + 2, -1, dtype=np.int64)
+    joined = [0]
+
+    def join(node: int) -> None:
+        """Distances from every candidate to a node joining the tour (its column of the table)."""
+        slot[node] = joined[0]
+        _column(table, joined[0], cpos, float(pos[node, 0]), float(pos[node, 1]), movement == "grid")
+        joined[0] += 1
+
+    tour = [n, n + 1]
+    join(n)
+    join(n + 1)
+    state = {"legs": float(between(pos[n], pos[n + 1])), "chosen": 0}
+    best_extra = np.full(mc, np.inf)
+    best_from = np.full(mc, -1, dtype=np.int64)
+
+    def refresh(rows: np.ndarray) -> None:
+        """Best insertion of the candidates ``rows`` over every edge of the tour."""
+        if len(rows) == 0:
+            return
+        nodes = np.array(tour)
+        legs = between(pos[nodes[:-1]], pos[nodes[1:]])
+        if keep:
+            _keep_edges(table, rows, slot[nodes[:-1]], slot[nodes[1:]], nodes[:-1], nodes[1:], legs, topd,
+                        topf, topt, best_extra, best_from)
+        else:
+            _best_edges(table, rows, slot[nodes[:-1]], slot[nodes[1:]], nodes[:-1], legs, best_extra,
+                        best_from)
+
+    def insert_all() -> None:
+        while state["chosen"] < cap:
+            spare = budget_m - state["legs"] - obs_cost_m * (state["chosen"] + 1)
+            r = _pick(v, cidx, cand, best_extra, spare + 1e-6, travel_weight, obs_cost_m)
+            if r < 0:
+                break
+            i = int(cidx[r])
+            a = int(best_from[r])
+            k = tour.index(a)
+            b = tour[k + 1]
+            tour.insert(k + 1, i)
+            state["legs"] += float(best_extra[r])
+            state["chosen"] += 1
+            cand[r] = False
+            model.choose(i)
+            join(i)
+            stale = _rows_from(cand, best_from, a)
+            nxt[a], nxt[i] = i, b
+            if keep:
+                stale = stale[_next_kept(stale, nxt, topd, topf, topt, best_extra, best_from)]
+            else:
+                best_extra[stale] = np.inf
+            legs = between(pos[[a, i]], pos[[i, b]])
+            for x, y, leg in ((a, i, float(legs[0])), (i, b, float(legs[1]))):
+                if keep:
+                    _offer_kept(table, int(slot[x]), int(slot[y]), leg, x, y, topd, topf, topt, best_extra,
+                                best_from)
+                else:
+                    _offer(table, int(slot[x]), int(slot[y]), leg, x, best_extra, best_from)
+            refresh(stale)
+            _prune(v, cidx, cand, min_value)
+
+    nxt[n] = n + 1
+    refresh(np.arange(mc))
+    insert_all()
+    if two_opt and state["chosen"] > 2:
+        nodes = np.array(tour)
+        pts = pos[nodes]
+        tour[:] = [tour[k] for k in _two_opt_kernel(between(pts[:, None, :], pts[None]), 4)]
+        nxt[np.array(tour[:-1])] = tour[1:]
+        pts = pos[np.array(tour)]
+        state["legs"] = float(between(pts[:-1], pts[1:]).sum())
+        refresh(np.flatnonzero(cand))
+        insert_all()
+    plots = tour[1:-1]
+    return Tour(plots, state["legs"] + obs_cost_m * len(plots), float(base[plots].sum()) if plots else 0.0)
+
+
+@njit(cache=True, nogil=True)
+def _pick(v: np.ndarray, cidx: np.ndarray, cand: np.ndarray, best_extra: np.ndarray, spare: float,
+          weight: float, obs: float) -> int:  # pragma: no cover - compiled
+    """The candidate row of highest ``value / max(weight detour + obs, 1e-9)`` whose detour fits
+    ``spare`` (the first on ties), or -1."""
+    r = -1
+    best = -np.inf
+    for t in range(len(cidx)):
+        if cand[t] and best_extra[t] <= spare:
+            x = v[cidx[t]] / max(weight * best_extra[t] + obs, 1e-9)
+            if r < 0 or x > best:
+                best = x
+                r = t
+    return r
+
+
+@njit(cache=True, nogil=True)
+def _rows_from(cand: np.ndarray, best_from: np.ndarray, a: int) -> np.ndarray:  # pragma: no cover
+    """Candidate rows whose best insertion edge starts at node ``a``."""
+    out = np.empty(len(cand), dtype=np.int64)
+    n = 0
+    for t in range(len(cand)):
+        if cand[t] and best_from[t] == a:
+            out[n] = t
+            n += 1
+    return out[:n]
+
+
+@njit(cache=True, nogil=True)
+def _prune(v: np.ndarray, cidx: np.ndarray, cand: np.ndarray, min_value: float) -> None:  # pragma: no cover
+    """Candidates worth at most ``min_value`` now are dropped."""
+    for t in range(len(cidx)):
+        if v[cidx[t]] <= min_value:
+            cand[t] = False
+
+
+@njit(cache=True, nogil=True)
+def _best_edges(table: np.ndarray, rows: np.ndarray, fr: np.ndarray, to: np.ndarray, fr_nodes: np.ndarray,
+                legs: np.ndarray, best_extra: np.ndarray, best_from: np.ndarray) -> None:  # pragma: no cover
+    """For each candidate row, its cheapest insertion over the edges ``fr[e] -> to[e]`` (first on ties)."""
+    for t in range(len(rows)):
+        w = rows[t]
+        best = np.inf
+        arg = 0
+        for e in range(len(fr)):
+            det = table[w, fr[e]] + table[w, to[e]] - legs[e]
+            if det < best:
+                best = det
+                arg = e
+        best_extra[w] = best
+        best_from[w] = fr_nodes[arg]
+
+
+@njit(cache=True, nogil=True)
+def _offer(table: np.ndarray, sa: int, sb: int, leg: float, a: int, best_extra: np.ndarray,
+           best_from: np.ndarray) -> None:  # pragma: no cover - compiled
+    """Candidates whose insertion on the new edge ``a -> b`` (table columns ``sa``, ``sb``) is cheaper."""
+    for w in range(table.shape[0]):
+        det = table[w, sa] + table[w, sb] - leg
+        if det < best_extra[w]:
+            best_extra[w] = det
+            best_from[w] = a
+
+
+@njit(cache=True, nogil=True)
+def _keep_edges(table: np.ndarray, rows: np.ndarray, fr: np.ndarray, to: np.ndarray, fr_nodes: np.ndarray,
+                to_nodes: np.ndarray, legs: np.ndarray, topd: np.ndarray, topf: np.ndarray, topt: np.ndarray,
+                best_extra: np.ndarray, best_from: np.ndarray) -> None:  # pragma: no cover - compiled
+    """:func:`_best_edges`, also keeping each row's ``K`` cheapest edges, cheapest first (earlier on ties)."""
+    kk = topd.shape[1]
+    for t in range(len(rows)):
+        w = rows[t]
+        for k in range(kk):
+            topd[w, k] = np.inf
+            topf[w, k] = -1
+            topt[w, k] = -1
+        for e in range(len(fr)):
+            det = table[w, fr[e]] + table[w, to[e]] - legs[e]
+            if det < topd[w, kk - 1]:
+                _keep(topd, topf, topt, w, det, fr_nodes[e], to_nodes[e])
+        best_extra[w] = topd[w, 0]
+        best_from[w] = topf[w, 0]
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _keep(topd: np.ndarray, topf: np.ndarray, topt: np.ndarray, w: int, det: float, a: int,
+          b: int) -> None:  # pragma: no cover - compiled
+    """Put edge ``a -> b`` (detour ``det``) into row ``w``'s sorted list, after equal detours."""
+    p = topd.shape[1] - 1
+    while p > 0 and det < topd[w, p - 1]:
+        topd[w, p] = topd[w, p - 1]
+        topf[w, p] = topf[w, p - 1]
+        topt[w, p] = topt[w, p - 1]
+        p -= 1
+    topd[w, p] = det
+    topf[w, p] = a
+    topt[w, p] = b
+
+
+@njit(cache=True, nogil=True)
+def _offer_kept(table: np.ndarray, sa: int, sb: int, leg: float, a: int, b: int, topd: np.ndarray,
+                topf: np.ndarray, topt: np.ndarray, best_extra: np.ndarray,
+                best_from: np.ndarray) -> None:  # pragma: no cover - compiled
+    """:func:`_offer`, also keeping the new edge in each row's list when it is among its cheapest."""
+    kk = topd.shape[1]
+    for w in range(table.shape[0]):
+        det = table[w, sa] + table[w, sb] - leg
+        if det < topd[w, kk - 1]:
+            _keep(topd, topf, topt, w, det, a, b)
+        if det < best_extra[w]:
+            best_extra[w] = det
+            best_from[w] = a
+
+
+@njit(cache=True, nogil=True)
+def _next_kept(rows: np.ndarray, nxt: np.ndarray, topd: np.ndarray, topf: np.ndarray, topt: np.ndarray,
+               best_extra: np.ndarray, best_from: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
+    """Rows whose best edge broke take their next kept edge still in the tour; returns a mask of the
+    rows with none left (to refresh over the whole tour)."""
+    lost = np.zeros(len(rows), dtype=np.bool_)
+    for t in range(len(rows)):
+        w = rows[t]
+        lost[t] = True
+        for k in range(topd.shape[1]):
+            f = topf[w, k]
+            if f >= 0 and nxt[f] == topt[w, k]:
+                best_extra[w] = topd[w, k]
+                best_from[w] = f
+                lost[t] = False
+                break
+    return lost
+
+
+@njit(cache=True, nogil=True)
+def _column(table: np.ndarray, s: int, cpos: np.ndarray, x: float, y: float,
+            grid: bool) -> None:  # pragma: no cover - compiled
+    """``table[:, s]`` = metres from each candidate to ``(x, y)`` (:meth:`Movement.between`'s formula)."""
+    for w in range(cpos.shape[0]):
+        dx = abs(cpos[w, 0] - x)
+        dy = abs(cpos[w, 1] - y)
+        table[w, s] = dx + dy if grid else np.hypot(dx, dy)
+
+
+@njit(cache=True, nogil=True)
+def _two_opt_kernel(d: np.ndarray, rounds: int) -> np.ndarray:  # pragma: no cover - compiled
+    """:func:`_two_opt` compiled (the same passes, gains and first-best ties)."""
+    n = d.shape[0]
+    order = np.arange(n)
+    for _ in range(rounds):
+        improved = False
+        for i in range(1, n - 2):
+            a = order[i - 1]
+            b = order[i]
+            best = -np.inf
+            arg = -1
+            for j in range(n - i - 2):
+                c = order[i + 1 + j]
+                e = order[i + 2 + j]
+                g = d[a, b] + d[c, e] - d[a, c] - d[b, e]
+                if arg < 0 or g > best:
+                    best = g
+                    arg = j
+            if arg >= 0 and best > 1e-9:
+                jj = i + 1 + arg
+                order[i:jj + 1] = order[i:jj + 1][::-1].copy()
+                improved = True
+        if not improved:
+            break
+    return order
 
 
 def _two_opt(d: np.ndarray, rounds: int = 4) -> list[int]:

@@ -24,6 +24,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seeds", type=argtypes.positive_int, default=3,
                    help="seeds / repetitions where it applies (default 3)")
     p.add_argument("--json", action="store_true", help="print figures as JSON")
+    p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
+                   help="scale: strategies to fly (default: the default strategy, then planning-paper)")
+    p.add_argument("--fields", nargs="+", metavar="WxH", default=None,
+                   help="scale: fields to fly, of 25x17 50x50 100x100 200x200 (default: all; --quick: the "
+                        "first two)")
     p.set_defaults(handler=_run, compiles=True)
 
 

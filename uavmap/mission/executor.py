@@ -129,7 +129,9 @@ class Executor:
                 episode, start, eps = pending
                 pending = None
             else:
+                t_decide = time.perf_counter()
                 chosen = self.strategy.next_episode(m)
+                decide_s = time.perf_counter() - t_decide
                 if chosen is None:
                     reason = "no step fits the remaining budget" if self.any_plot_left() else \
                         "nothing left worth observing"
@@ -140,7 +142,8 @@ class Executor:
                 m.log("episode", source=episode.source, goals=episode.goals,
                       steps=[[s.kind, s.plot] + ([s.level] if s.level else []) for s in episode.steps],
                       expected={str(k): v for k, v in episode.expected.items()},
-                      replan_after=episode.replan_after, replans=m.replans, info=episode.info)
+                      replan_after=episode.replan_after, replans=m.replans, info=episode.info,
+                      seconds=round(decide_s, 4))
             outcome = self.fly(episode, start, eps)
             if outcome == "stuck":
                 reason = "no step fits the remaining budget"

@@ -734,6 +734,7 @@ class BudgetTourStrategy(Strategy):
         self.seed_share = float(seed_share)
         self.seeded = False
         self._kernel: Any = None
+        self._kernel_t: Any = None
         self._tracker: Any = None
 
     @classmethod
@@ -765,13 +766,15 @@ class BudgetTourStrategy(Strategy):
 
     def values(self, m: MissionState) -> Any:
         """What observing each plot is worth now (a value model for ``uncertainty``)."""
-        from uavmap.goal_choice import Uncertainty
+        from uavmap.goal_choice import DENSE_MAX, Uncertainty
 
         infl, disc = self.kernels(m)
         if self.value in ("uncertainty", "spread"):
             u = 1.0 - m.belief.marginals.max(axis=1)
             u[sorted(m.observed_set)] = 0.0
-            return Uncertainty(u, infl, disc)
+            if self._kernel_t is None and infl.shape[0] > DENSE_MAX:
+                self._kernel_t = infl.T.tocsr()  # large fields update values locally (built once)
+            return Uncertainty(u, infl, disc, self._kernel_t)
         if self.value == "gain":
             return m.gains()
         if self._tracker is None:
