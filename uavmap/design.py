@@ -89,13 +89,24 @@ def lattice_points(field: Field, kind: str, sx: float, sy: float, ox: float, oy:
     ``plain`` puts points at ``(ox + i sx, oy + j sy)``; ``staggered`` shifts every other lattice
     row by ``sx / 2`` (with ``sx = 2 sy`` a true checkerboard: a square lattice turned 45 degrees).
     """
+    return _lattice_mask(field, _present(field), kind, sx, sy, ox, oy)
+
+
+def _present(field: Field) -> np.ndarray:
+    """``(height, width)`` mask of the cells that are plots."""
+    return field.to_grid(np.ones(field.n_plots, dtype=bool), fill=False).astype(bool)
+
+
+def _lattice_mask(field: Field, present: np.ndarray, kind: str, sx: float, sy: float, ox: float,
+                  oy: float) -> np.ndarray:
+    """:func:`lattice_points` with the plots' mask given (lattice rows of one parity share columns)."""
     if kind not in ("plain", "staggered"):
         raise ValueError(f"unknown lattice kind {kind!r}")
     mask = np.zeros((field.height, field.width), dtype=bool)
-    for j, r in enumerate(_line(oy, sy, field.height)):
-        shift = sx / 2 if kind == "staggered" and j % 2 else 0.0
-        mask[r, _line((ox + shift) % sx, sx, field.width)] = True
-    present = field.to_grid(np.ones(field.n_plots, dtype=bool), fill=False).astype(bool)
+    rows = _line(oy, sy, field.height)
+    for parity in (0, 1):
+        shift = sx / 2 if kind == "staggered" and parity else 0.0
+        mask[np.ix_(rows[parity::2], _line((ox + shift) % sx, sx, field.width))] = True
     return mask & present
 
 
@@ -104,7 +115,14 @@ def lattice_specs(field: Field) -> Iterable[tuple[str, float, float, float, floa
 
     Offsets: the lattice starts at the field's first plot, or is centred on the field.
     """
+    for spec, _ in _lattice_masks(field):
+        yield spec
+
+
+def _lattice_masks(field: Field) -> Iterable[tuple[tuple[str, float, float, float, float], np.ndarray]]:
+    """:func:`lattice_specs` with each spec's mask (computed once)."""
     seen: set[bytes] = set()
+    present = _present(field)
     for sx in STEPS:
         for sy in STEPS:
             for kind in ("plain", "staggered"):
@@ -114,12 +132,12 @@ def lattice_specs(field: Field) -> Iterable[tuple[str, float, float, float, floa
                 oys = {0.0, ((field.height - 1) % sy) / 2}
                 for ox in sorted(oxs):
                     for oy in sorted(oys):
-                        mask = lattice_points(field, kind, sx, sy, ox, oy)
+                        mask = _lattice_mask(field, present, kind, sx, sy, ox, oy)
                         key = np.packbits(mask).tobytes()
                         if key in seen or not mask.any():
                             continue
                         seen.add(key)
-                        yield kind, sx, sy, ox, oy
+                        yield (kind, sx, sy, ox, oy), mask
 
 
 def boustrophedons(field: Field, mask: np.ndarray) -> list[np.ndarray]:
@@ -174,9 +192,12 @@ def designs_within(field: Field, budget_m: float, obs_cost_m: float, movement: s
     start = home if start_xy is None else start_xy
     seen = np.zeros(field.n_plots, dtype=bool)
     seen[list(observed)] = True
+    left_grid = field.to_grid(~seen, fill=False).astype(bool)
     out = []
-    for spec in lattice_specs(field):
-        mask = lattice_points(field, *spec)
+    for spec, mask in _lattice_masks(field):
+        points = int(np.count_nonzero(mask & left_grid))
+        if points and (max_points is None or points <= max_points) and obs_cost_m * points > budget_m + 1e-6:
+            continue  # its observations alone break the budget: it cannot fit (the same answer, sooner)
         best: tuple[float, np.ndarray] | None = None
         for order in boustrophedons(field, mask):
             order = order[~seen[order]]
@@ -262,11 +283,54 @@ def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str 
         return cands[0]
     from uavmap.sampling import sample_maps
 
-    maps = sample_maps(mrf, prior_maps, PRIOR_SEED)
     floor = SHORTLIST_SHARE * len(cands[0].plots)
     short = [d for d in cands if len(d.plots) >= floor][:shortlist]
-    scored = [(expected_ces(mrf, d.plots, maps), -i, d) for i, d in enumerate(short)]
+    window = scoring_window(mrf, SCORE_MAX_PLOTS)
+    if window is None:
+        maps = sample_maps(mrf, prior_maps, PRIOR_SEED)
+        scored = [(expected_ces(mrf, d.plots, maps), -i, d) for i, d in enumerate(short)]
+    else:
+        sub, index = window
+        maps = sample_maps(sub, prior_maps, PRIOR_SEED)
+        scored = [(expected_ces(sub, [int(index[p]) for p in d.plots if index[p] >= 0], maps), -i, d)
+                  for i, d in enumerate(short)]
     return max(scored, key=lambda s: (s[0], s[1]))[2]
+
+
+SCORE_MAX_PLOTS = 2500
+"""Designs are scored on at most this many plots: a larger field scores them on a centred square
+window of it (:func:`scoring_window`), so choosing a design costs the same on any field. Fields of up
+to this size (the paper's, 50 x 50) are scored whole, as before."""
+
+
+def scoring_window(mrf: Any, max_plots: int) -> tuple[Any, np.ndarray] | None:
+    """The model restricted to a centred square window of at most ``max_plots`` plots, or ``None``
+    when the field is no larger.
+
+    Returns
+    -------
+    (PairwiseMRF, numpy.ndarray) or None
+        The window's model (its own field, plots renumbered) and, per plot of the field, its index in
+        the window (-1 outside). A lattice is periodic, so its map quality on the window stands for
+        the whole field's.
+    """
+    from uavmap.mrf import PairwiseMRF
+
+    field: Field = mrf.field
+    if field.n_plots <= max_plots:
+        return None
+    side = max(1, int(math.isqrt(max_plots)))
+    c0 = max(0, (field.width - side) // 2)
+    r0 = max(0, (field.height - side) // 2)
+    keep = (field.cols >= c0) & (field.cols < c0 + side) & (field.rows >= r0) & (field.rows < r0 + side)
+    index = np.full(field.n_plots, -1, dtype=np.int64)
+    index[keep] = np.arange(int(keep.sum()))
+    both = keep[mrf.edges[:, 0]] & keep[mrf.edges[:, 1]]
+    sub_field = Field(field.cols[keep] - c0, field.rows[keep] - r0, field.plot_size)
+    cards = None if mrf.cards is None else tuple(int(c) for c in np.asarray(mrf.cards)[keep])
+    sub = PairwiseMRF(mrf.unary[keep], index[mrf.edges[both]], mrf.pairwise[both], sub_field,
+                      f"{mrf.name} window", cards=cards)
+    return sub, index
 
 
 _CACHE: dict[tuple[Any, ...], Design | None] = {}
