@@ -119,12 +119,13 @@ def lattice_specs(field: Field) -> Iterable[tuple[str, float, float, float, floa
         yield spec
 
 
-def _lattice_masks(field: Field) -> Iterable[tuple[tuple[str, float, float, float, float], np.ndarray]]:
-    """:func:`lattice_specs` with each spec's mask (computed once)."""
+def _lattice_masks(field: Field, steps: tuple[float, ...] = STEPS
+                   ) -> Iterable[tuple[tuple[str, float, float, float, float], np.ndarray]]:
+    """:func:`lattice_specs` (over ``steps``) with each spec's mask (computed once)."""
     seen: set[bytes] = set()
     present = _present(field)
-    for sx in STEPS:
-        for sy in STEPS:
+    for sx in steps:
+        for sy in steps:
             for kind in ("plain", "staggered"):
                 if kind == "staggered" and sx < 2:
                     continue
@@ -192,9 +193,24 @@ def designs_within(field: Field, budget_m: float, obs_cost_m: float, movement: s
     start = home if start_xy is None else start_xy
     seen = np.zeros(field.n_plots, dtype=bool)
     seen[list(observed)] = True
+    out = _fitting(field, STEPS, budget_m, obs_cost_m, movement, start, home, seen, max_points)
+    if not out:  # a large field or a small budget: coarser lattices (never tried when a standard one fits)
+        out = _fitting(field, COARSE_STEPS, budget_m, obs_cost_m, movement, start, home, seen, max_points)
+    return out
+
+
+COARSE_STEPS = (10.0, 12.0, 14.0, 16.0, 20.0, 24.0, 28.0, 32.0, 40.0, 48.0, 64.0)
+"""Lattice steps tried only when no design of :data:`STEPS` fits (a field far larger than the budget
+can sample densely: 200 x 200 plots at 20 km, where every 8th plot is already too many)."""
+
+
+def _fitting(field: Field, steps: tuple[float, ...], budget_m: float, obs_cost_m: float, movement: str,
+             start: tuple[float, float], home: tuple[float, float], seen: np.ndarray,
+             max_points: int | None) -> list[Design]:
+    """The designs over lattices of ``steps`` that fit (see :func:`designs_within`)."""
     left_grid = field.to_grid(~seen, fill=False).astype(bool)
     out = []
-    for spec, mask in _lattice_masks(field):
+    for spec, mask in _lattice_masks(field, steps):
         points = int(np.count_nonzero(mask & left_grid))
         if points and (max_points is None or points <= max_points) and obs_cost_m * points > budget_m + 1e-6:
             continue  # its observations alone break the budget: it cannot fit (the same answer, sooner)
