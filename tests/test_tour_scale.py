@@ -127,3 +127,18 @@ def test_a_field_too_large_for_every_standard_lattice_still_gets_a_whole_design(
     f = Field.grid(60, 60, 3.0)  # every 8th plot of every 8th row: 64 observations, 1280 m > 1000 m
     d = best_design(f, 1000.0, 20.0)
     assert d is not None and d.cost_m <= 1000.0 + 1e-6 and max(d.step) > 8
+
+
+def test_marginals_after_observations_recompute_only_changed_rows_and_equal_a_full_pass() -> None:
+    b = Belief(m1(Field.grid(60, 60, 3.0)))
+    held = b.marginals
+    rng = np.random.default_rng(4)
+    for p in rng.choice(3600, 15, replace=False).tolist():
+        before = b.marginals.copy()
+        b.observe(p, int(rng.integers(4)))
+        part = b.marginals
+        b._marginals, b._previous = None, None  # force the full pass over every plot
+        full = b.marginals
+        assert np.array_equal(part, full) and not np.array_equal(part, before)
+        assert np.count_nonzero(np.any(part != before, axis=1)) < 3600 // 2  # the update stayed local
+    assert held is not b.marginals and np.all(held.sum(axis=1) > 0.999)  # callers' arrays never change

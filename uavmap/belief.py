@@ -51,7 +51,8 @@ DEFAULT_DAMPING = 0.5
 
 # ---------------------------------------------------------------------- numba kernels
 @njit(cache=True, nogil=True, fastmath=True)
-def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, tol, max_iter, damping):
+def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, tol, max_iter, damping,
+                touched):
     """Sequential LBP sweeps over ``order``, updating ``msgs`` in place; ``(sweeps, converged)``.
 
     Sweeps alternate forwards and backwards through ``order`` (symmetric Gauss-Seidel), which
@@ -59,6 +60,7 @@ def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, 
     send; a node is flagged again when one of its incoming messages moves by more than ``tol``.
     The run has converged when a sweep leaves no node flagged.
     Message ``d`` of edge ``e = d >> 1`` uses ``pairwise[e]`` forwards (even ``d``) or transposed.
+    A node whose incoming message changed at all is marked in ``touched`` (its marginal changed).
     """
     k = unary.shape[1]
     cav = np.empty(k)
@@ -106,6 +108,8 @@ def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, 
                         v = (1.0 - damping) * v + damping * msgs[d, b]
                     diff = max(diff, abs(v - msgs[d, b]))
                     msgs[d, b] = v
+                if diff > 0.0:
+                    touched[nbr[s]] = True
                 if diff > tol:
                     dirty[nbr[s]] = True
                     busy = True
@@ -119,6 +123,23 @@ def _beliefs_kernel(unary, ptr, msg_in, msgs, out):
     """Normalised beliefs ``unary_i * prod(incoming messages)`` into ``out``."""
     n, k = unary.shape
     for i in range(n):
+        total = 0.0
+        for a in range(k):
+            v = unary[i, a]
+            for t in range(ptr[i], ptr[i + 1]):
+                v *= msgs[msg_in[t], a]
+            out[i, a] = v
+            total += v
+        for a in range(k):
+            out[i, a] = out[i, a] / total if total > 0.0 else 1.0 / k
+
+
+@njit(cache=True, nogil=True)
+def _belief_rows_kernel(unary, ptr, msg_in, msgs, out, rows):
+    """:func:`_beliefs_kernel` for the variables ``rows`` only (the same arithmetic per row)."""
+    k = unary.shape[1]
+    for r in range(rows.shape[0]):
+        i = rows[r]
         total = 0.0
         for a in range(k):
             v = unary[i, a]
@@ -246,7 +267,9 @@ class Belief:
         k = mrf.n_classes
         self._msgs = np.full((2 * len(mrf.edges), k), 1.0 / k)
         self._dirty = np.ones(mrf.n_vars, dtype=np.bool_)
+        self._touched = np.ones(mrf.n_vars, dtype=np.bool_)  # marginals to recompute (changed inputs)
         self._marginals: np.ndarray | None = None
+        self._previous: np.ndarray | None = None  # the last marginals computed, for a partial update
         self._plan: _NumpyPlan | None = None
         self.iterations = 0
         self.converged = True
@@ -273,6 +296,7 @@ class Belief:
         self._unary[i, k] = 1.0
         self._evidence[int(i)] = int(k)
         self._dirty[i] = True
+        self._touched[i] = True
 
     def observe(self, i: int, k: int) -> Belief:
         """Clamp variable ``i`` to class ``k`` and rerun LBP warm-started; returns ``self``."""
@@ -317,6 +341,7 @@ class Belief:
         self._soft[int(i)] = prod / prod.max()
         self._unary[i] = u / total
         self._dirty[i] = True
+        self._touched[i] = True
 
     def observe_likelihood(self, i: int, likelihood: np.ndarray | list[float]) -> Belief:
         """Multiply ``likelihood[k] = P(observation | x_i = k)`` into variable ``i``; rerun LBP warm.
@@ -339,6 +364,7 @@ class Belief:
         if not warm:
             self._msgs[:] = 1.0 / self.mrf.n_classes
             self._dirty[:] = True
+            self._touched[:] = True
         start = (self._msgs.copy(), self._dirty.copy()) if self.damping > 0 else None
         it, ok = self._sweeps(self._msgs, self._dirty, 0.0)
         self.damped = False
@@ -349,6 +375,8 @@ class Belief:
             it += it2
             self.damped = True
         self.iterations, self.converged = int(it), bool(ok)
+        if self._marginals is not None:
+            self._previous = self._marginals
         self._marginals = None
         return self
 
@@ -357,8 +385,9 @@ class Belief:
             g = self.mrf.graph
             order = np.arange(self.mrf.n_vars, dtype=np.int64)
             it, ok = _lbp_kernel(self._unary, self._pairwise, g.ptr, g.nbr, g.msg_in, g.msg_out, order,
-                                 msgs, dirty, self.tol, self.max_iter, damping)
+                                 msgs, dirty, self.tol, self.max_iter, damping, self._touched)
             return int(it), bool(ok)
+        self._touched[:] = True
         if self._plan is None:
             self._plan = _NumpyPlan(self.mrf)
         it, ok = _lbp_numpy(self._plan, self._unary, msgs, self.tol, self.max_iter, damping)
@@ -386,9 +415,17 @@ class Belief:
         """``(N, K)`` approximate conditional marginals ``P(x_i = k | x_A)``; observed rows are one-hot."""
         if self._marginals is None:
             if self.engine == "numba":
-                out = np.empty_like(self._unary)
                 g = self.mrf.graph
-                _beliefs_kernel(self._unary, g.ptr, g.msg_in, self._msgs, out)
+                rows = np.flatnonzero(self._touched)
+                if self._previous is not None and len(rows) < self.mrf.n_vars // 2:
+                    # only the rows whose unary or incoming messages changed: the same numbers as a
+                    # full pass (each row is computed alone), in a new array (callers keep the old one)
+                    out = self._previous.copy()
+                    _belief_rows_kernel(self._unary, g.ptr, g.msg_in, self._msgs, out, rows)
+                else:
+                    out = np.empty_like(self._unary)
+                    _beliefs_kernel(self._unary, g.ptr, g.msg_in, self._msgs, out)
+                self._touched[:] = False
             else:
                 if self._plan is None:
                     self._plan = _NumpyPlan(self.mrf)
@@ -436,6 +473,7 @@ class Belief:
         other._unary = self._unary.copy()
         other._msgs = self._msgs.copy()
         other._dirty = self._dirty.copy()
+        other._touched = self._touched.copy()
         other._evidence = dict(self._evidence)
         other._soft = {i: v.copy() for i, v in self._soft.items()}
         other._marginals = None if self._marginals is None else self._marginals.copy()
