@@ -97,3 +97,17 @@ def test_camera_missions_resume_to_the_uninterrupted_result(tmp_path: Path, stra
     resumed = resume_mission(cut)
     assert resumed.observed == full.observed and resumed.ces == full.ces
     assert resumed.pictures == full.pictures
+
+
+def test_planning_flies_the_lowest_covering_pass_then_plans_pictures(tmp_path: Path) -> None:
+    from uavmap.mission.journal import read_journal
+
+    cfg = MissionConfig(strategy="planning", camera="rgb", cost_model="hover", budget_m=700, seed=3)
+    journal = tmp_path / "j.jsonl"
+    r = run_mission(cfg, journal=journal)
+    episodes = [e for e in read_journal(journal) if e["event"] == "episode"]
+    # 700 m: the 12 m pass (54 pictures, 1575 m) does not fit, the 24 m one (9 pictures) does
+    first = episodes[0]
+    assert first["source"] == "survey" and first["info"]["level"] == 2 and first["info"]["pictures"] == 9
+    assert len(episodes) > 1 and all(e["source"] == "siw" for e in episodes[1:])
+    assert r.distance_m <= 700 and r.pictures > 9

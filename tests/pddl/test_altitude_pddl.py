@@ -86,3 +86,29 @@ def test_an_edited_domain_changes_the_plans(tmp_path: Path) -> None:
     climb = (rgb().levels[3].altitude_m - rgb().levels[0].altitude_m) * rgb().climb_cost
     assert plain.cost_m is not None and mine.cost_m is not None
     assert mine.cost_m == pytest.approx(plain.cost_m + climb)
+
+
+def test_cli_pddl_camera_writes_the_first_altitude_episode(tmp_path: Path) -> None:
+    from uavmap.cli import main
+
+    toml = tmp_path / "field.toml"
+    toml.write_text("[field]\nplot_size = 3.0\nwidth = 7\nheight = 5\nhome = [0, 0]\n")
+    out = tmp_path / "ep"
+    argv = ["pddl", str(toml), "--camera", "rgb", "--goals", "2", "--budget", "400", "--obs-cost", "20",
+            "--out", str(out)]
+    assert main(argv) == 0
+    dom, prob = out / "domain.pddl", out / "problem.pddl"
+    assert dom.read_text() == ALTITUDE_DOMAIN.read_text()
+    d, p = pddl.parse_domain(str(dom)), pddl.parse_problem(str(prob))
+    assert p.domain_name == d.name and len(p.goal.operands) == 2
+    parsed = PDDLReader().parse_problem(str(dom), str(prob))
+    field = Field.grid(7, 5)
+    goals = [(int(str(g.arg(0))[1:]), int(str(g.arg(1))[1:])) for g in parsed.goals[0].args]
+    assert len(set(goals)) == 2
+    text = prob.read_text()
+    assert text.startswith("; model: ") and "; camera: rgb" in text
+    for plot, level in goals:  # the footprint facts follow the camera's geometry
+        fp = rgb().footprint(field, plot, level)
+        assert all(f"(sees p{plot} l{level} p{q})" in text for q in fp)
+        assert text.count(f"(sees p{plot} l{level} ") == len(fp)
+    assert main(argv + ["--variant", "cost"]) == 2  # one domain, no variants

@@ -9,12 +9,15 @@ budget and home reserve for all):
 - ``two-stage``: a high survey, then low pictures where uncertain;
 - ``plot``: the paper's planning strategy (``planning-paper``, with ``use_budget``) and the perfect
   one-plot camera (a reference column);
-- optionally ``camera-greedy`` (``--strategies``).
+- optionally ``camera-greedy`` and ``planning-adaptive`` (the planner without its covering pass)
+  (``--strategies``).
 
 It writes ``runs.jsonl`` (one line per run, flushed at once; a re-run skips the runs it holds) and
 ``table_camera.md``: per model and budget, CES and eps_A/N (mean +- standard error over fields) of
 every strategy, and the paired difference in CES of ``planning`` against the best single-altitude
-lawnmower (best by mean at that budget) and against ``two-stage``.
+lawnmower (best by mean at that budget), against ``two-stage`` and, when flown, against
+``planning-adaptive``. Each strategy's cells are over the fields it was flown on; a paired difference
+is over the fields both were flown on (its count is printed).
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ import numpy as np
 
 from uavmap.errors import InputError
 
-CAMERA_STRATEGIES = ("planning", "lawnmower", "two-stage", "plot", "camera-greedy")
+CAMERA_STRATEGIES = ("planning", "lawnmower", "two-stage", "plot", "camera-greedy", "planning-adaptive")
 """Strategy names the camera benchmark knows (``lawnmower`` stands for one run per level)."""
 
 DEFAULT_STRATEGIES = ("planning", "lawnmower", "two-stage", "plot")
@@ -106,20 +109,37 @@ def run_camera(run: CameraRun) -> dict[str, Any]:
             "gains_s_per_episode": r.timings.get("gains", 0.0) / episodes}
 
 
-def run_camera_benchmark(runs: list[CameraRun], out: str | Path,
-                         workers: int | None = None) -> list[dict[str, Any]]:
-    """Fly the runs not yet in ``out/runs.jsonl`` (local processes), then return every record."""
-    folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / "runs.jsonl"
+def read_runs(out: str | Path) -> dict[str, dict[str, Any]]:
+    """The records of ``out/runs.jsonl`` by key (a line cut short by a crash is skipped)."""
+    path = Path(out) / "runs.jsonl"
     done: dict[str, dict[str, Any]] = {}
     if path.exists():
         for line in path.read_text().splitlines():
             try:
                 rec = json.loads(line)
             except json.JSONDecodeError:
-                continue  # a line cut short by a crash
+                continue
             done[rec["key"]] = rec
+    return done
+
+
+def folder_records(out: str | Path, camera: str, cost_model: str) -> list[dict[str, Any]]:
+    """Every record of the folder flown with ``camera`` (or the plot camera) and ``cost_model``.
+
+    Campaigns into one folder add up: a later command with more fields or other strategies adds
+    its runs, and the tables cover them all.
+    """
+    return [r for r in read_runs(out).values()
+            if r["cost_model"] == cost_model and r["camera"] in (camera, "plot")]
+
+
+def run_camera_benchmark(runs: list[CameraRun], out: str | Path,
+                         workers: int | None = None) -> list[dict[str, Any]]:
+    """Fly the runs not yet in ``out/runs.jsonl`` (local processes), then return every record."""
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / "runs.jsonl"
+    done = read_runs(folder)
     todo = [r for r in runs if r.key not in done]
     workers = workers or min(2, os.cpu_count() or 1)
     os.environ.setdefault("UAVMAP_GAIN_THREADS", "1")
@@ -146,6 +166,18 @@ def _mean_se(values: list[float]) -> tuple[float, float]:
     return float(a.mean()), float(a.std(ddof=1) / math.sqrt(len(a))) if len(a) > 1 else math.nan
 
 
+def paired_cell(by: dict[str, dict[int, float]], a: str, b: str | None) -> str:
+    """``mean +- s.e. (t s.e., n fields)`` of ``a - b`` over the fields both were flown on, or ``-``."""
+    if b is None or a not in by or b not in by:
+        return "-"
+    seeds = sorted(set(by[a]) & set(by[b]))
+    if not seeds:
+        return "-"
+    d = _mean_se([by[a][s] - by[b][s] for s in seeds])
+    t = f", {d[0] / d[1]:+.1f} s.e." if d[1] > 1e-9 else ""
+    return f"{d[0]:+.3f} +- {d[1]:.3f} ({len(seeds)} fields{t})"
+
+
 def camera_table(records: list[dict[str, Any]]) -> str:
     """The markdown tables: CES and eps_A/N per budget and strategy, and the paired differences."""
     out = []
@@ -162,27 +194,22 @@ def camera_table(records: list[dict[str, Any]]) -> str:
         for b in budgets:
             cells = []
             for lab in labels:
-                ces = _mean_se([r["ces"] for r in recs if r["budget_m"] == b and r["label"] == lab])
-                eps = _mean_se([r["eps_per_plot"] for r in recs if r["budget_m"] == b and r["label"] == lab])
-                cells.append(f"{ces[0]:.3f} +- {ces[1]:.3f} / {eps[0]:.3f}")
+                cell = [r for r in recs if r["budget_m"] == b and r["label"] == lab]
+                ces = _mean_se([r["ces"] for r in cell])
+                eps = _mean_se([r["eps_per_plot"] for r in cell])
+                n = f" ({len(cell)} fields)" if len(cell) != n_fields else ""
+                cells.append(f"{ces[0]:.3f} +- {ces[1]:.3f} / {eps[0]:.3f}{n}")
             out.append(f"| {b:g} | " + " | ".join(cells) + " |")
+        others = ["two-stage"] + [lab for lab in ("planning-adaptive",) if lab in labels]
         out += ["", "| budget (m) | best lawnmower | planning - best lawnmower (CES, paired) | "
-                "planning - two-stage (CES, paired) |", "|---|---|---|---|"]
+                + " | ".join(f"planning - {o} (CES, paired)" for o in others) + " |",
+                "|---|---|---|" + "---|" * len(others)]
         for b in budgets:
             at = [r for r in recs if r["budget_m"] == b]
             by = {lab: {r["seed"]: r["ces"] for r in at if r["label"] == lab} for lab in labels}
-            mows = [lab for lab in labels if lab.startswith("lawnmower@")]
-            row = [f"{b:g}"]
+            mows = [lab for lab in labels if lab.startswith("lawnmower@") and by[lab]]
             best = max(mows, key=lambda lab: np.mean(list(by[lab].values()))) if mows else None
-            row.append(best or "-")
-            for other in (best, "two-stage"):
-                if other is None or other not in by or "planning" not in by:
-                    row.append("-")
-                    continue
-                seeds = sorted(set(by["planning"]) & set(by[other]))
-                d = _mean_se([by["planning"][s] - by[other][s] for s in seeds])
-                row.append(f"{d[0]:+.3f} +- {d[1]:.3f} ({d[0] / d[1]:+.1f} s.e.)" if d[1] > 1e-9
-                           else f"{d[0]:+.3f} +- {d[1]:.3f}")
+            row = [f"{b:g}", best or "-"] + [paired_cell(by, "planning", o) for o in [best, *others]]
             out.append("| " + " | ".join(row) + " |")
         plan = [r for r in recs if r["label"] == "planning"]
         if plan:

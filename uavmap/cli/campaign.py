@@ -69,8 +69,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="a camera with altitudes (rgb, or a camera TOML): run the camera benchmark "
                         "(planning with altitude choice, a lawnmower per altitude, two-stage, and the "
                         "plot camera's planning) at every --budgets, with strategies from "
-                        "planning lawnmower two-stage plot camera-greedy (default: none, the paper's "
-                        "campaign)")
+                        "planning lawnmower two-stage plot camera-greedy planning-adaptive (default: "
+                        "none, the paper's campaign)")
     p.set_defaults(handler=_run, compiles=True)
 
 
@@ -112,16 +112,23 @@ def _stop_at(text: str) -> float | None:
 def _run_camera(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from uavmap.campaign.camera import DEFAULT_STRATEGIES, camera_runs, camera_table, run_camera_benchmark
+    from uavmap.campaign.camera import (
+        DEFAULT_STRATEGIES,
+        camera_runs,
+        camera_table,
+        folder_records,
+        run_camera_benchmark,
+    )
 
     strategies = args.strategies or list(DEFAULT_STRATEGIES)
     budgets = args.budgets or ([args.budget] if args.budget is not None else [1000.0, 2000.0, 3000.0, 4500.0])
     runs = camera_runs(args.models, args.fields, args.seed, budgets, args.camera, strategies,
                        args.cost_models[0])
-    records = run_camera_benchmark(runs, args.out, workers=args.workers)
+    run_camera_benchmark(runs, args.out, workers=args.workers)
+    records = folder_records(args.out, args.camera, args.cost_models[0])
     text = camera_table(records)
     (Path(args.out) / "table_camera.md").write_text(text)
-    print(f"{len(records)} runs in {args.out}")
+    print(f"{len(runs)} runs asked, {len(records)} in {args.out}")
     print(text, end="")
     return 0
 

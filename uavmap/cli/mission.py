@@ -45,7 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--strategy", default=None,
                    help="planning | planning-paper | greedy | greedy-constrained | static | random "
                         "(default planning); with a camera with altitudes also lawnmower | two-stage | "
-                        "camera-greedy")
+                        "camera-greedy | planning-adaptive")
     p.add_argument("--camera", default=None, metavar="NAME|FILE",
                    help="camera preset (plot: one plot, perfect; rgb) or camera TOML (default plot)")
     p.add_argument("--level", type=int, default=None,

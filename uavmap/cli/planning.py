@@ -37,13 +37,17 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="write the variant this engine takes (e.g. fast-downward: cost) (default: none, "
                         "--variant decides)")
     p.add_argument("--domain", default=None, help="an edited domain file (default domain/uav-VARIANT.pddl)")
-    p.add_argument("--goals", type=argtypes.positive_int, default=21,
-                   help="number of goal plots (default 21)")
+    p.add_argument("--goals", type=argtypes.positive_int, default=None,
+                   help="number of goal plots (default 21; with --camera, goal pictures, default 8)")
     p.add_argument("--budget", type=argtypes.non_negative, default=4500.0,
                    help="flight budget, metres (default 4500)")
     p.add_argument("--obs-cost", type=argtypes.non_negative, default=3.6,
                    help="metres one observation costs (default 3.6)")
     p.add_argument("--out", default=".", help="directory for domain.pddl and problem.pddl")
+    p.add_argument("--camera", default=None, metavar="NAME|FILE",
+                   help="a camera with altitudes (rgb, or a camera TOML): write the first altitude-choice "
+                        "episode for domain/uav-altitude.pddl (pictures (plot, level) and their footprint "
+                        "facts) (default: plot, the one-plot domains)")
     p.add_argument("--fact", action="append", default=[], metavar="ATOM",
                    help="an extra fact an edited domain needs, e.g. \"(no-fly p12)\" (repeatable; a field "
                         "TOML's [pddl.facts] table is read too; default: none)")
@@ -102,12 +106,15 @@ def _plan(args: argparse.Namespace) -> int:
 
 
 def _pddl(args: argparse.Namespace) -> int:
+    from uavmap.camera import is_plot_spec
     from uavmap.errors import InputError
     from uavmap.mission.first_episode import first_episode
     from uavmap.pddl.extra import extra_facts
     from uavmap.pddl.generator import ProblemGenerator
 
-    field, state = first_episode(args.model, args.seed, args.goals, args.budget)
+    if not is_plot_spec(args.camera):
+        return _pddl_camera(args)
+    field, state = first_episode(args.model, args.seed, 21 if args.goals is None else args.goals, args.budget)
     variant = args.variant
     if variant is None and args.planner:
         from uavmap.planning import EpisodeDomains, spec_for
@@ -125,9 +132,35 @@ def _pddl(args: argparse.Namespace) -> int:
     extra = extra_facts(args.model, field)
     gen.check_extra(extra, args.model)
     extra += [gen.parse_fact(t) for t in args.fact]
-    about = {"model": args.model, "seed": str(args.seed), "goals": str(args.goals)}
+    about = {"model": args.model, "seed": str(args.seed), "goals": str(len(state.goals))}
     d, p = gen.write(state, args.out, about, extra)
     print(f"wrote {d} and {p} ({len(gen.objects(state))} plots as objects, {len(state.goals)} goals, "
           f"{gen.variant} variant, {gen.movement} movement"
           + (f", {len(extra)} extra facts" if extra else "") + ")")
+    return 0
+
+
+def _pddl_camera(args: argparse.Namespace) -> int:
+    """``uavmap pddl --camera``: the first altitude-choice episode for ``domain/uav-altitude.pddl``."""
+    from uavmap.camera import load_camera
+    from uavmap.errors import InputError
+    from uavmap.mission.first_episode import first_picture_episode
+    from uavmap.pddl.altitude import AltitudeGenerator
+
+    for flag, value in (("--variant", args.variant), ("--planner", args.planner), ("--fact", args.fact)):
+        if value:
+            raise InputError("the altitude domain has one variant and no extra facts; drop it with --camera",
+                             field=flag)
+    camera = load_camera(args.camera)
+    goals = 8 if args.goals is None else args.goals
+    field, state = first_picture_episode(args.model, camera, args.seed, goals, args.budget, args.obs_cost,
+                                         args.movement)
+    gen = AltitudeGenerator(field, camera, args.movement, args.obs_cost, args.domain)
+    about = {"model": args.model, "seed": str(args.seed), "camera": camera.name,
+             "budget": f"{args.budget:g} m", "observe cost": f"{args.obs_cost:g} m"}
+    d, p = gen.write(state, args.out, about)
+    levels = sorted({lv for _, lv in state.goals})
+    print(f"wrote {d} and {p} ({len(state.goals)} pictures from levels "
+          f"{', '.join(f'{camera.levels[lv].altitude_m:g} m' for lv in levels)}, camera {camera.name}, "
+          f"{args.movement} movement)")
     return 0

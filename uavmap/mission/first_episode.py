@@ -6,12 +6,16 @@ episode is handed to :mod:`uavmap.pddl` as a plain :class:`~uavmap.pddl.episode.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from uavmap.belief import Belief
+from uavmap.camera import CameraModel
 from uavmap.errors import InputError
 from uavmap.field import Field
 from uavmap.gains import best_plots, expected_gains
+from uavmap.pddl.altitude import AltitudeEpisode
 from uavmap.pddl.episode import EpisodeState
 from uavmap.readwrite import load_model
 
@@ -42,6 +46,14 @@ def first_episode(model: str, seed: int = 0, n_goals: int = 21, budget_m: float 
     fld = mrf.field if getattr(mrf, "field", None) is not None else field
     if fld is None:
         raise InputError("the model has no field geometry to plan over", model)
+    belief, position = _seeded_belief(mrf, fld, seed)
+    observed = set(belief.evidence)
+    goals = best_plots(expected_gains(belief), fld, observed, n_goals)
+    return fld, EpisodeState(position, fld.home, [int(g) for g in goals], observed, budget_m)
+
+
+def _seeded_belief(mrf: Any, fld: Field, seed: int) -> tuple[Belief, int]:
+    """The prior belief and home (seed 0), or five seeded observations and the last one's plot."""
     belief = Belief(mrf)
     position = fld.home
     if seed:
@@ -51,6 +63,35 @@ def first_episode(model: str, seed: int = 0, n_goals: int = 21, budget_m: float 
             p = belief.marginals[int(i)]
             belief.observe(int(i), int(rng.choice(len(p), p=p / p.sum())))
         position = int(plots[-1])
-    observed = set(belief.evidence)
-    goals = best_plots(expected_gains(belief), fld, observed, n_goals)
-    return fld, EpisodeState(position, fld.home, [int(g) for g in goals], observed, budget_m)
+    return belief, position
+
+
+def first_picture_episode(model: str, camera: CameraModel, seed: int = 0, n_goals: int = 8,
+                          budget_m: float = 4500.0, obs_cost_m: float = 20.0, movement: str = "direct",
+                          field: Field | None = None) -> tuple[Field, AltitudeEpisode]:
+    """The first planned episode of a mission with a camera with altitudes (``uavmap pddl --camera``).
+
+    The belief is :func:`first_episode`'s (seed 0: the prior, from home at the lowest level); the
+    goals are the pictures ``(plot, level)`` the altitude-choice planner would pick there
+    (:func:`uavmap.mission.strategies.pick_pictures`: expected gain per metre, footprints of one
+    level apart, the way home kept).
+    """
+    from uavmap.mission.strategies import pick_pictures
+    from uavmap.movement import Movement, plot_xy
+    from uavmap.pictures import picture_gains
+
+    if n_goals < 1:
+        raise InputError(f"--goals must be at least 1, got {n_goals}", field="--goals")
+    mrf = load_model(model, field)
+    fld = mrf.field if getattr(mrf, "field", None) is not None else field
+    if fld is None:
+        raise InputError("the model has no field geometry to plan over", model)
+    belief, position = _seeded_belief(mrf, fld, seed)
+    seen = np.zeros((camera.n_levels, fld.n_plots), dtype=bool)
+    seen[0, list(belief.evidence)] = True  # the seeded observations: read from the lowest level
+    gains = picture_gains(belief, camera, seen=seen)
+    goals = pick_pictures(gains, fld, camera, Movement(fld, movement), plot_xy(fld, position), 0,
+                          plot_xy(fld, fld.home), budget_m, obs_cost_m, n_goals)
+    if not goals:
+        raise InputError(f"no picture fits a budget of {budget_m:g} m", field="--budget")
+    return fld, AltitudeEpisode(position, 0, fld.home, goals, budget_m)

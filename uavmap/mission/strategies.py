@@ -23,8 +23,8 @@ one registry of them, by name.
 - ``static``: the best regular lattice whose whole boustrophedon tour fits the budget, chosen by its
   expected map under the prior (:mod:`uavmap.design`); no adaptation.
 - ``random``: a random unobserved plot that can still be reached and returned from.
-- ``lawnmower``, ``two-stage``, ``camera-greedy``, and ``planning`` with altitude choice: for cameras
-  with altitudes (section "cameras with altitudes" below).
+- ``lawnmower``, ``two-stage``, ``camera-greedy``, ``planning-adaptive`` and ``planning`` with altitude
+  choice: for cameras with altitudes (section "cameras with altitudes" below).
 """
 
 from __future__ import annotations
@@ -48,6 +48,7 @@ from uavmap.planning.result import PlanResult, Step
 if TYPE_CHECKING:
     from uavmap.mission.config import MissionConfig
     from uavmap.mission.state import MissionState
+    from uavmap.movement import Movement
 
 __all__ = ["STRATEGIES", "Episode", "EpisodePlanner", "GreedyConstrainedStrategy", "GreedyStrategy",
            "PlanningStrategy", "RandomStrategy", "StaticStrategy", "Step", "Strategy", "strategy_class"]
@@ -434,9 +435,10 @@ class PlanningStrategy(Strategy):
 #   footprint per metre of travel, picture and descent), nearest-first by that ratio.
 # - ``camera-greedy``: adaptive: each step the affordable (plot, level) picture of highest expected
 #   quality gain (:func:`uavmap.pictures.picture_gains`) per metre of travel, picture and climb.
-# - ``planning`` with a camera with altitudes (:class:`AltitudePlanningStrategy`): a few such
-#   pictures per episode, ordered with their climbs by a PDDL planner (``domain/uav-altitude.pddl``),
-#   replanned on deviation.
+# - ``planning`` with a camera with altitudes (:class:`AltitudePlanningStrategy`): first the lawnmower
+#   pass of the lowest level that fits the budget, then a few such pictures per episode, ordered with
+#   their climbs by a PDDL planner (``domain/uav-altitude.pddl``), replanned on deviation;
+#   ``planning-adaptive`` is the same without the pass.
 
 MAX_PASSES = 1
 """Passes of the lawnmower (a second pass from the same level reads every plot the same again)."""
@@ -546,6 +548,7 @@ class TwoStageStrategy(Strategy):
 
     def __init__(self) -> None:
         self.surveyed = False
+        self.npass = 0
 
     def resume(self, events: Any) -> None:
         self.surveyed = any(e["event"] == "episode" for e in events)
@@ -607,19 +610,41 @@ def choose_pictures(m: MissionState, n: int) -> list[tuple[int, int]]:
     travel (from the previous choice), picture and climb, whose footprint does not overlap one
     already chosen from the same level, and whose chain so far still leaves the way home.
     """
-    gains = m.picture_gains()
-    field = m.field
+    return pick_pictures(m.picture_gains(), m.field, m.camera, m.move, m.position_xy, m.level, m.home_xy,
+                         m.budget_left_m, m.obs_cost_m, n)
+
+
+def pick_pictures(gains: np.ndarray, field: Field, camera: CameraModel, move: Movement,
+                  start_xy: tuple[float, float], level: int, home_xy: tuple[float, float],
+                  budget_m: float, obs_cost_m: float, n: int) -> list[tuple[int, int]]:
+    """:func:`choose_pictures` from explicit parts: ``(levels, N)`` gains, where the UAV is, the budget.
+
+    Parameters
+    ----------
+    gains : numpy.ndarray
+        Expected gain of a picture over each plot from each level.
+    field, camera, move : Field, CameraModel, Movement
+        Where, with what and how the UAV flies.
+    start_xy, level, home_xy : tuple, int, tuple
+        Where and how high the UAV is, and where it must get back to.
+    budget_m, obs_cost_m : float
+        Metres left (the way home included) and one picture's cost.
+    n : int
+        Pictures at most.
+    """
     plots = np.arange(field.n_plots)
-    blocks = [m.camera.block(field, lv) for lv in range(m.camera.n_levels)]
+    blocks = [camera.block(field, lv) for lv in range(camera.n_levels)]
+    alt = np.array([lv.altitude_m for lv in camera.levels])
     chosen: list[tuple[int, int]] = []
-    pos, lvl, spent = m.position_xy, m.level, 0.0
-    back_all = m.move.costs_from(m.home_xy, plots)
+    pos, lvl, spent = start_xy, level, 0.0
+    back_all = move.costs_from(home_xy, plots)
     for _ in range(n):
-        go = m.move.costs_from(pos, plots)
+        go = move.costs_from(pos, plots)
         best: tuple[float, int, int, float] | None = None
-        for lv in range(m.camera.n_levels):
-            cost = go + m.obs_cost_m + m.level_cost(lv, lvl)
-            ok = spent + cost + back_all <= m.budget_left_m + 1e-6
+        for lv in range(camera.n_levels):
+            dh = alt[lv] - alt[lvl]
+            cost = go + obs_cost_m + (dh * camera.climb_cost if dh > 0 else -dh * camera.descend_cost)
+            ok = spent + cost + back_all <= budget_m + 1e-6
             rx, ry = blocks[lv]
             for c, cl in chosen:
                 if cl == lv:
@@ -637,23 +662,39 @@ def choose_pictures(m: MissionState, n: int) -> list[tuple[int, int]]:
     return chosen
 
 
-class AltitudePlanningStrategy(Strategy):
-    """The paper's replanning loop with altitude: pictures by expected gain, a PDDL plan, replanning.
+def covering_level(m: MissionState) -> int | None:
+    """The lowest level whose one lawnmower pass (from here, then home) fits the budget left, if any."""
+    for lv in range(m.camera.n_levels):
+        if tour_energy(m, lawnmower_tour(m.field, m.camera, lv), lv) <= m.budget_left_m:
+            return lv
+    return None
 
-    Goals are :func:`choose_pictures`; the plan (``domain/uav-altitude.pddl``, our SIW by default)
-    orders them and the climbs between them under the budget and home reserve; the episode is
+
+class AltitudePlanningStrategy(Strategy):
+    """The paper's replanning loop with altitude, after a covering pass: a hybrid of coverage and adaptivity.
+
+    The first episode is the lawnmower pass of the lowest level that fits the budget
+    (:func:`covering_level`; none if no pass fits): the strongest static design the budget affords,
+    flown with the lawnmower's tiling, which travels about 40 % less per picture than pictures chosen
+    one by one. Then, for the budget left, goals are :func:`choose_pictures` (expected gain per
+    metre, knowing what the pass read); the plan (``domain/uav-altitude.pddl``, our SIW by default)
+    orders them and the climbs between them under the budget and home reserve; an episode is
     abandoned once the centre plots' readings deviate from the expected classes by more than
-    ``threshold`` per picture in total.
+    ``threshold`` per picture in total. ``survey=False`` skips the pass (the planner of before:
+    adaptive from the first picture, the ``planning-adaptive`` strategy).
     """
 
     name: ClassVar[str] = "planning"
     counts_replans = True
     uses_planner = True
+    survey: ClassVar[bool] = True
+    """Whether the mission starts with the covering pass."""
 
     def __init__(self, planner: Any, n_goals: int, threshold: float) -> None:
         self.planner = planner
         self.n_goals = n_goals
         self.threshold = threshold
+        self.surveyed = not self.survey
 
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
@@ -667,9 +708,21 @@ class AltitudePlanningStrategy(Strategy):
                                       timeout_s=config.planner_timeout_s)
         return cls(planner, config.n_goals or CAMERA_GOALS, config.threshold)
 
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:
+        """A mission that flew an episode has flown its covering pass (if it was to fly one)."""
+        self.surveyed = self.surveyed or any(e["event"] == "episode" for e in events)
+
     def next_episode(self, m: MissionState) -> Episode | None:
         from uavmap.pddl.altitude import AltitudeEpisode
 
+        if not self.surveyed:
+            self.surveyed = True
+            level = covering_level(m)
+            if level is not None:
+                tour = lawnmower_tour(m.field, m.camera, level)
+                mpm = m.belief.mpm()
+                return Episode(picture_steps(tour, level), tour, {p: int(mpm[p]) for p in tour}, None,
+                               "survey", {"stage": "survey", "level": level, "pictures": len(tour)})
         goals = choose_pictures(m, self.n_goals)
         if not goals:
             return None
@@ -687,6 +740,13 @@ class AltitudePlanningStrategy(Strategy):
         ep = one_picture(m, goals[0][0], goals[0][1], "picture-fallback", **info)
         ep.fallback = True
         return ep
+
+
+class AdaptiveAltitudePlanningStrategy(AltitudePlanningStrategy):
+    """:class:`AltitudePlanningStrategy` without the covering pass: adaptive from the first picture."""
+
+    name: ClassVar[str] = "planning-adaptive"
+    survey: ClassVar[bool] = False
 
 
 TOUR_HORIZON = 5
@@ -898,7 +958,8 @@ PLOT_STRATEGIES = ("planning", "planning-sweep", "planning-paper", "greedy", "gr
 
 STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
     BudgetTourStrategy, AdaptiveSweepStrategy, PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy,
-    StaticStrategy, RandomStrategy, LawnmowerStrategy, TwoStageStrategy, CameraGreedyStrategy)}
+    StaticStrategy, RandomStrategy, LawnmowerStrategy, TwoStageStrategy, CameraGreedyStrategy,
+    AdaptiveAltitudePlanningStrategy)}
 """Every strategy, by name: the one list (``--strategy``, the campaign, the tests read it)."""
 
 

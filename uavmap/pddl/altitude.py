@@ -227,14 +227,19 @@ class AltitudeGenerator:
         pb.memo_kind(self._kind)
         return pb
 
-    def write(self, state: AltitudeEpisode, out_dir: str | Path) -> tuple[Path, Path]:
-        """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``."""
+    def write(self, state: AltitudeEpisode, out_dir: str | Path,
+              about: dict[str, str] | None = None) -> tuple[Path, Path]:
+        """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``.
+
+        ``about`` becomes the problem's header, one ``; key: value`` comment line each.
+        """
         out = Path(out_dir)
+        head = "".join(f"; {k}: {v}\n" for k, v in (about or {}).items())
         try:
             out.mkdir(parents=True, exist_ok=True)
             dom, prob = out / "domain.pddl", out / "problem.pddl"
             dom.write_text(self.domain_text)
-            prob.write_text(self.text(state))
+            prob.write_text(head + self.text(state))
         except OSError as e:
             raise InputError(f"cannot write: {e.strerror}", out, field="--out") from None
         return dom, prob
