@@ -2,8 +2,10 @@
 
 Target (issue 16): a planning episode with altitude choice (picture gains, goal choice, problem,
 SIW, plan validation) on the 425-plot field in <= 0.5 s. Episodes are taken from real missions
-(the ``rgb`` camera, hover cost model, 2000 m, M1 and M2, seeds 0..S-1); the first mission of the
-process pays the domain parse and numba's cache load and is reported apart ("cold").
+(the ``rgb`` camera, hover cost model, 2000 m, M1 and M2, seeds 0..S-1); the covering lawnmower
+pass each mission starts with is not a planning episode and is not counted (its journal says which
+episodes were planned); the first mission of the process pays the domain parse and numba's cache
+load and is reported apart ("cold").
 """
 
 from __future__ import annotations
@@ -11,10 +13,13 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import tempfile
 import time
+from pathlib import Path
 from typing import Any
 
 from uavmap.mission import MissionConfig, run_mission
+from uavmap.mission.journal import read_journal
 
 
 def run(args: argparse.Namespace) -> int:
@@ -26,9 +31,13 @@ def run(args: argparse.Namespace) -> int:
     for model in ("M1", "M2"):
         gains, plans, episodes = [], [], 0
         for s in seeds:
-            r = run_mission(MissionConfig(model=model, seed=s, strategy="planning", camera="rgb",
-                                          cost_model="hover", budget_m=2000.0))
-            episodes += max(r.replans, 1)
+            with tempfile.TemporaryDirectory() as tmp:
+                journal = Path(tmp) / "journal.jsonl"
+                r = run_mission(MissionConfig(model=model, seed=s, strategy="planning", camera="rgb",
+                                              cost_model="hover", budget_m=2000.0), journal=journal)
+                # the covering pass is an episode without gains or planning: not counted
+                episodes += max(1, sum(1 for e in read_journal(journal)
+                                       if e["event"] == "episode" and e["source"] != "survey"))
             gains.append(r.timings["gains"])
             plans.append(r.timings["planning"])
         rows.append({"model": model, "missions": len(gains), "episodes": episodes,

@@ -214,6 +214,7 @@ def camera_table(records: list[dict[str, Any]]) -> str:
         plan = [r for r in recs if r["label"] == "planning"]
         if plan:
             per_ep = _mean_se([r["planning_s_per_episode"] + r["gains_s_per_episode"] for r in plan])
-            out += ["", f"planning episode (gains + plan), mean over missions: {per_ep[0]:.2f} s; "
+            out += ["", f"planning seconds (gains + plan) per episode, the covering pass counted as one, "
+                    f"mean over missions: {per_ep[0]:.2f} s; "
                     f"mission wall time planning {np.mean([r['seconds'] for r in plan]):.1f} s", ""]
     return "\n".join(out) + "\n"
