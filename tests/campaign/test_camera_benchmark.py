@@ -37,3 +37,20 @@ def test_table_pairs_planning_with_the_best_lawnmower_and_two_stage() -> None:
     text = camera_table(recs)
     assert "| 1000 | lawnmower@24m | +0.050 +- 0.017" in text  # differences 0.05, 0.08, 0.02
     assert "+0.030 +- 0.006" in text  # planning - two-stage: (0.04, 0.02, 0.03)
+
+
+def test_table_pairs_over_the_fields_both_flew_and_reads_every_run_of_the_folder(tmp_path) -> None:
+    import json
+
+    from uavmap.campaign.camera import folder_records
+
+    recs = [_rec(s, "planning", 0.90 + 0.01 * s) for s in range(4)]
+    recs += [_rec(s, "lawnmower@12m", 0.85) for s in range(4)] + [_rec(s, "two-stage", 0.80) for s in range(4)]
+    recs += [_rec(s, "planning-adaptive", 0.89) for s in range(2)]  # a later command flew two fields
+    recs.append(dict(_rec(0, "planning", 0.1), cost_model="paper"))  # another cost model: not read
+    (tmp_path / "runs.jsonl").write_text("".join(json.dumps(dict(r, key=str(i))) + "\n"
+                                                 for i, r in enumerate(recs)) + '{"cut sho')
+    text = camera_table(folder_records(tmp_path, "rgb", "hover"))
+    assert "0.890 +- 0.000 / 0.110 (2 fields)" in text  # planning-adaptive's cell
+    assert "+0.065 +- 0.006 (4 fields" in text  # planning - lawnmower@12m: 0.05 .. 0.08
+    assert "+0.015 +- 0.005 (2 fields" in text  # planning - planning-adaptive: 0.01, 0.02
