@@ -48,6 +48,10 @@ class AltitudeEpisode:
     budget_m: float
 
 
+_PARSED: dict[str, dict[str, Any]] = {}
+"""The parsed pieces of each domain text read in this process (one or two texts: never evicted)."""
+
+
 def plot_name(plot: int) -> str:
     """The PDDL object of a plot."""
     return f"p{plot}"
@@ -162,7 +166,13 @@ class AltitudeGenerator:
         return "\n".join(lines) + "\n"
 
     def _domain(self) -> dict[str, Any]:
-        """The domain parsed by unified-planning once (with a one-picture template problem)."""
+        """The domain parsed by unified-planning once per domain text in a process (a template problem).
+
+        What is kept (fluents, actions, metrics, types) depends on the domain text only, not on the
+        field or camera of the template, so generators of later missions reuse it (:data:`_PARSED`).
+        """
+        if self._up is None:
+            self._up = _PARSED.get(self.domain_text)
         if self._up is None:
             from unified_planning.io import PDDLReader
 
@@ -178,6 +188,7 @@ class AltitudeGenerator:
                         "actions": list(prob.actions), "metrics": list(prob.quality_metrics),
                         "plot": prob.user_type("plot"), "spot": prob.user_type("spot"),
                         "level": prob.user_type("level")}
+            _PARSED[self.domain_text] = self._up
         return self._up
 
     def problem(self, state: AltitudeEpisode, keep: set[str] | None = None) -> Any:
