@@ -229,7 +229,7 @@ def _relaxed(task: Task) -> tuple[np.ndarray, ...]:
 
     Each action gives one operator (its positive preconditions, its adds) and each conditional
     effect one more (with the effect's condition added); numeric conditions are ignored (a
-    relaxation). Returns ``(op_of_fact_ptr, op_of_fact, n_pre, add_ptr, add_ids)``.
+    relaxation). Returns ``(op_of_fact_ptr, op_of_fact, n_pre, add_ptr, add_ids, pre_ptr, pre_ids)``.
     """
     pres: list[list[int]] = []
     adds: list[list[int]] = []
@@ -248,8 +248,10 @@ def _relaxed(task: Task) -> tuple[np.ndarray, ...]:
     i64 = np.int64
     of_ptr = np.cumsum([0] + [len(x) for x in by_fact]).astype(i64)
     add_ptr = np.cumsum([0] + [len(x) for x in adds]).astype(i64)
+    pre_ptr = np.cumsum([0] + [len(x) for x in pres]).astype(i64)
     return (of_ptr, np.array([r for x in by_fact for r in x], i64), np.array([len(p) for p in pres], i64),
-            add_ptr, np.array([f for x in adds for f in x], i64))
+            add_ptr, np.array([f for x in adds for f in x], i64), pre_ptr,
+            np.array([f for x in pres for f in x], i64))
 
 
 class FastTask:
@@ -302,9 +304,26 @@ class FastTask:
         e = p.metric_expr
         return float(const[e] + sum(coef[t] * values[var[t]] for t in range(ptr[e], ptr[e + 1])))
 
+    def trajectory(self, facts: np.ndarray, values: np.ndarray, metric0: float, plan: list[int],
+                   tol: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+        """States (words, values) and costs along ``plan`` (:func:`_trajectory`), and how many."""
+        p = self.packed
+        return _trajectory(p.arrays, p.metric, p.metric_expr, metric0, facts, values,
+                           np.array(plan, np.int64), p.forbid[0], p.forbid[1], float(tol))
+
+    def eliminate(self, facts: np.ndarray, values: np.ndarray, metric0: float, plan: list[int],
+                  tol: float = 0.0) -> list[int]:
+        """``plan`` after greedy action elimination (:func:`_eliminate`) from ``(facts, values)``."""
+        p = self.packed
+        arr = np.array(plan, np.int64)
+        kept = _eliminate(p.arrays, self.goal, self.goal_neg, p.goal_num, p.metric, p.metric_expr, metric0,
+                          facts, values, arr, p.forbid[0], p.forbid[1], float(tol))
+        return [int(a) for a in arr[kept]]
+
     def search(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float, keep: np.ndarray,
                need: int = 0, full: bool = False, max_targets: int = 1, width: int = 1,
-               deadline: float | None = None, tol: float = 0.0, max_nodes: int = 4_000_000
+               deadline: float | None = None, tol: float = 0.0, max_nodes: int = 4_000_000,
+               target: tuple[int, int] | None = None, bound: float = np.inf, protect: int = 0
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                           int, int, int]:
         """Run :func:`_search` from ``(facts, values)``.
@@ -333,6 +352,13 @@ class FastTask:
             Tolerance of the numeric conditions (0: exact; negative: a safety margin).
         max_nodes : int
             Node limit.
+        target : (int, int) or None
+            Facts that must hold and facts that must not hold (bitsets) in a ``full`` target state
+            instead of the task's goal (whose numeric part is then not required either).
+        bound : float
+            Successors costing this much or more are not generated (branch and bound).
+        protect : int
+            Facts (bitset) no successor may lose: successors that delete one are not generated.
 
         Returns
         -------
@@ -346,11 +372,17 @@ class FastTask:
             empty = np.empty(0, np.int64)
             return (empty, facts[None, :], values[None, :], np.array([g0]), np.array([-1]), np.array([-1]),
                     0, 0, NODE_LIMIT)
-        return _search(p.arrays, p.index, self.goal, self.goal_neg, p.goal_num, p.metric, p.metric_expr,
+        goal, goal_neg, goal_num = self.goal, self.goal_neg, p.goal_num
+        if target is not None:
+            goal, goal_neg, goal_num = self.pack(target[0]), self.pack(target[1]), goal_num[:0]
+        rplan = (_relaxed_plan(facts, goal, np.int64(p.n_facts), p.relaxed) if width == 5
+                 else np.zeros(self.n_words, np.uint64))
+        return _search(p.arrays, p.index, goal, goal_neg, goal_num, p.metric, p.metric_expr,
                        metric0, facts, values, float(g0), keep, np.int64(need), bool(full),
                        np.int64(max_targets), np.int64(max_nodes), np.int64(width), float(tol),
                        p.prefs[0], p.prefs[1], p.forbid[0], p.forbid[1], np.int64(p.n_facts),
-                       np.inf if deadline is None else float(deadline), p.relaxed)
+                       np.inf if deadline is None else float(deadline), p.relaxed, rplan, float(bound),
+                       self.pack(protect))
 
 
 # ----------------------------------------------------------------------------- kernels
@@ -415,11 +447,15 @@ def _state_hash(words: np.ndarray, values: np.ndarray) -> np.int64:
 
 
 @nb.njit(cache=True)
-def _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cost, unsat, opsum, qc, qf):
-    """Additive heuristic (Bonet & Geffner 2001) of a state: the sum of the goal facts' relaxed costs."""
+def _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cost, unsat, opsum, qc, qf, sup):
+    """Additive heuristic (Bonet & Geffner 2001) of a state: the sum of the goal facts' relaxed costs.
+
+    ``sup[f]`` receives the operator that reaches fact ``f`` most cheaply (-1: true in the state).
+    """
     n_ops = n_pre.shape[0]
     for f in range(n_facts):
         cost[f] = np.inf
+        sup[f] = -1
     qn = 0
     for j in range(words.shape[0]):
         x = words[j]
@@ -442,6 +478,7 @@ def _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cos
                 a = add_ids[t]
                 if 1.0 < cost[a]:
                     cost[a] = 1.0
+                    sup[a] = r
                     qc[qn] = 1.0
                     qf[qn] = a
                     qn += 1
@@ -468,6 +505,7 @@ def _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cos
                     a = add_ids[u]
                     if v < cost[a]:
                         cost[a] = v
+                        sup[a] = r
                         if qn < qc.shape[0]:
                             k = qn
                             qn += 1
@@ -481,6 +519,72 @@ def _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cos
     for i in range(goal_ids.shape[0]):
         h += cost[goal_ids[i]]
     return h
+
+
+@nb.njit(cache=True)
+def _relaxed_plan(words, goal, n_facts, relaxed):
+    """Facts added by a relaxed plan from state ``words`` to ``goal`` (h_add's best supporters).
+
+    The plan is extracted backwards from the goal facts (Hoffmann & Nebel 2001, with the supporters
+    of h_add); facts already true are left out. Returns a row of words.
+    """
+    of_ptr, of_ops, n_pre, add_ptr, add_ids, pre_ptr, pre_ids = relaxed
+    n_ops = n_pre.shape[0]
+    w = words.shape[0]
+    cost = np.empty(n_facts, np.float64)
+    sup = np.empty(n_facts, np.int64)
+    unsat = np.empty(n_ops, np.int64)
+    opsum = np.empty(n_ops, np.float64)
+    qc = np.empty(add_ids.shape[0] + n_facts + 1, np.float64)
+    qf = np.empty(add_ids.shape[0] + n_facts + 1, np.int64)
+    stack = np.empty(n_facts + pre_ids.shape[0] + 1, np.int64)
+    ns = 0
+    for j in range(w):
+        x = goal[j]
+        while x != 0:
+            low = x & (~x + np.uint64(1))
+            stack[ns] = j * 64 + _popcount(low - np.uint64(1))
+            ns += 1
+            x ^= low
+    goal_ids = stack[:ns].copy()
+    _hadd(words, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids, cost, unsat, opsum, qc, qf, sup)
+    out = np.zeros(w, np.uint64)
+    done = np.zeros(n_facts, np.bool_)
+    used = np.zeros(max(n_ops, 1), np.bool_)
+    while ns > 0:
+        ns -= 1
+        f = stack[ns]
+        if f >= n_facts or done[f] or cost[f] == np.inf:
+            continue
+        done[f] = True
+        r = sup[f]
+        if r < 0 or used[r]:
+            continue
+        used[r] = True
+        for t in range(add_ptr[r], add_ptr[r + 1]):
+            a = add_ids[t]
+            out[a >> 6] |= np.uint64(1) << np.uint64(a & 63)
+        for t in range(pre_ptr[r], pre_ptr[r + 1]):
+            stack[ns] = pre_ids[t]
+            ns += 1
+    for j in range(w):
+        out[j] &= ~words[j]
+    return out
+
+
+@nb.njit(cache=True, inline="always")
+def _pair_seen(pbits, mask, pk, a, b, n_facts):
+    """Mark the pair ``{a, b}`` seen in partition ``pk`` of a hashed bit table; whether it was new."""
+    if a > b:
+        a, b = b, a
+    h = np.uint64((pk * n_facts + a) * n_facts + b) * np.uint64(0x9E3779B97F4A7C15)
+    h = (h ^ (h >> np.uint64(29))) & mask
+    wd = h >> np.uint64(6)
+    bit = np.uint64(1) << (h & np.uint64(63))
+    if pbits[wd] & bit != 0:
+        return False
+    pbits[wd] |= bit
+    return True
 
 
 @nb.njit(cache=True)
@@ -503,10 +607,171 @@ def _sift_down(qc, qf, k, n):
     qf[k] = f0
 
 
+@nb.njit(cache=True, inline="always")
+def _successor(a, cur, values, g, res, vals, addw, delw, arrays, forbid_p, forbid_a, metric, metric_expr,
+               metric0, tol):
+    """Apply action ``a`` to ``(cur, values)`` with cost so far ``g``: the successor goes to ``res`` and
+    ``vals``; returns ``(ok, cost)``, ``ok`` false when ``a`` is not applicable, reads an undefined
+    value, or leads to a state that breaks an invariant."""
+    (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
+     ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
+     cost_expr, cons_ids) = arrays
+    w = cur.shape[0]
+    nv = values.shape[0]
+    n_cons = cons_ids.shape[0]
+    n_forbid = forbid_p.shape[0]
+    for j in range(w):
+        if cur[j] & pre[a, j] != pre[a, j] or cur[j] & neg[a, j] != 0:
+            return False, 0.0
+    if npre_ptr[a + 1] > npre_ptr[a] and not _holds(
+            npre_ids, npre_ptr[a], npre_ptr[a + 1], values, cond_expr, cond_op, ptr, var, coef,
+            const, tol):
+        return False, 0.0
+    for j in range(w):
+        addw[j] = add[a, j]
+        delw[j] = dele[a, j]
+    for j in range(nv):
+        vals[j] = values[j]
+    changed = False
+    undefined = False
+    for e in range(eff_ptr[a], eff_ptr[a + 1]):
+        v = _expr(eff_expr[e], values, ptr, var, coef, const)
+        v = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
+        undefined = undefined or v != v
+        vals[eff_var[e]] = v
+        changed = True
+    for c in range(ce_ptr[a], ce_ptr[a + 1]):
+        fire = True
+        for j in range(w):
+            if cur[j] & ce[0, c, j] != ce[0, c, j] or cur[j] & ce[1, c, j] != 0:
+                fire = False
+                break
+        if fire and ce_npre_ptr[c + 1] > ce_npre_ptr[c]:
+            fire = _holds(ce_npre_ids, ce_npre_ptr[c], ce_npre_ptr[c + 1], values, cond_expr,
+                          cond_op, ptr, var, coef, const, tol)
+        if fire:
+            for j in range(w):
+                addw[j] |= ce[2, c, j]
+                delw[j] |= ce[3, c, j]
+            for e in range(ce_eff_ptr[c], ce_eff_ptr[c + 1]):
+                v = _expr(eff_expr[e], values, ptr, var, coef, const)
+                v = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
+                undefined = undefined or v != v
+                vals[eff_var[e]] = v
+                changed = True
+    if undefined:
+        return False, 0.0  # an effect read an undefined value: not applicable
+    if changed and n_cons > 0 and not _holds(cons_ids, 0, n_cons, vals, cond_expr, cond_op, ptr,
+                                             var, coef, const, tol):
+        return False, 0.0
+    for j in range(w):
+        res[j] = (cur[j] & ~delw[j]) | addw[j]
+    for q in range(n_forbid):
+        hit = True
+        for j in range(w):
+            if res[j] & forbid_p[q, j] != forbid_p[q, j] or res[j] & forbid_a[q, j] != 0:
+                hit = False
+                break
+        if hit:
+            return False, 0.0
+    if metric == 2:
+        return True, _expr(metric_expr, vals, ptr, var, coef, const) - metric0
+    if metric == 1:
+        if cost_expr[a] >= 0:
+            return True, g + _expr(cost_expr[a], values, ptr, var, coef, const)
+        return True, g + cost_const[a]
+    return True, g + 1.0
+
+
+@nb.njit(cache=True)
+def _trajectory(arrays, metric, metric_expr, metric0, facts0, values0, plan, forbid_p, forbid_a, tol):
+    """The states and costs along ``plan`` from ``(facts0, values0)``; stops early where an action
+    is not applicable (the number of states reached is returned too)."""
+    n = plan.shape[0]
+    w = facts0.shape[0]
+    nv = values0.shape[0]
+    facts = np.empty((n + 1, w), np.uint64)
+    values = np.empty((n + 1, nv), np.float64)
+    g = np.zeros(n + 1, np.float64)
+    facts[0] = facts0
+    values[0] = values0
+    addw = np.empty(w, np.uint64)
+    delw = np.empty(w, np.uint64)
+    for k in range(n):
+        ok, g2 = _successor(plan[k], facts[k], values[k], g[k], facts[k + 1], values[k + 1], addw, delw,
+                            arrays, forbid_p, forbid_a, metric, metric_expr, metric0, tol)
+        if not ok:
+            return facts, values, g, k + 1
+        g[k + 1] = g2
+    return facts, values, g, n + 1
+
+
+@nb.njit(cache=True)
+def _eliminate(arrays, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, plan,
+               forbid_p, forbid_a, tol):
+    """Greedy action elimination (Fink & Yang 1992; Nakhost & Mueller 2010) of ``plan``.
+
+    For each action in turn: drop it, replay the rest and drop every action that is no longer
+    applicable; keep the drops when the goal still holds at the end at no higher cost. Returns the
+    mask of the actions kept.
+    """
+    (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
+     ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
+     cost_expr, cons_ids) = arrays
+    n = plan.shape[0]
+    w = facts0.shape[0]
+    nv = values0.shape[0]
+    kept = np.ones(n, np.bool_)
+    trial = np.empty(n, np.bool_)
+    cur = np.empty(w, np.uint64)
+    res = np.empty(w, np.uint64)
+    addw = np.empty(w, np.uint64)
+    delw = np.empty(w, np.uint64)
+    values = np.empty(nv, np.float64)
+    vals = np.empty(nv, np.float64)
+    best = np.inf
+    for i in range(-1, n):  # i = -1: the cost of the plan as given
+        if i >= 0 and not kept[i]:
+            continue
+        trial[:] = kept
+        if i >= 0:
+            trial[i] = False
+        cur[:] = facts0
+        values[:] = values0
+        g = 0.0
+        for k in range(n):
+            if not trial[k]:
+                continue
+            ok, g2 = _successor(plan[k], cur, values, g, res, vals, addw, delw, arrays, forbid_p, forbid_a,
+                                metric, metric_expr, metric0, tol)
+            if not ok:
+                trial[k] = False
+                continue
+            cur[:] = res
+            values[:] = vals
+            g = g2
+        ok = True
+        for j in range(w):
+            if cur[j] & goal[j] != goal[j] or cur[j] & goal_neg[j] != 0:
+                ok = False
+                break
+        if ok and goal_num.shape[0] > 0:
+            ok = _holds(goal_num, 0, goal_num.shape[0], values, cond_expr, cond_op, ptr, var, coef, const,
+                        tol)
+        if i < 0:
+            if not ok:
+                return kept  # the plan itself fails in floating point: leave it to the exact check
+            best = g
+        elif ok and g <= best + EPS:
+            kept[:] = trial
+            best = g
+    return kept
+
+
 @nb.njit(cache=True)
 def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, g0,
             keep, need, full, max_targets, max_nodes, width, tol, pvar, pdir, forbid_p, forbid_a, n_facts,
-            deadline, relaxed):
+            deadline, relaxed, rplan, bound, protect):
     (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
      ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
      cost_expr, cons_ids) = arrays
@@ -553,11 +818,12 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
             for t in range(np_):
                 fact_best[fl[a_], t] = var_best[t]
     closed = nb.typed.Dict.empty(key_type=nb.types.int64, value_type=nb.types.int64)
-    best_first = width == 0 or width == 3 or width == 4
-    of_ptr, of_ops, n_pre, add_ptr, add_ids = relaxed
+    best_first = width == 0 or width == 3 or width == 4 or width == 5
+    of_ptr, of_ops, n_pre, add_ptr, add_ids, pre_ptr, pre_ids = relaxed
     n_ops = n_pre.shape[0]
     hw = width == 4  # the additive heuristic's work arrays, sized only when it is used
     hcost = np.empty(n_facts if hw else 1, np.float64)
+    hsup = np.empty(n_facts if hw else 1, np.int64)
     unsat = np.empty(n_ops if hw else 1, np.int64)
     opsum = np.empty(n_ops if hw else 1, np.float64)
     qc = np.empty(add_ids.shape[0] + n_facts + 1 if hw else 1, np.float64)
@@ -576,6 +842,26 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
         n_goal += _popcount(goal[j])
     # BFWS: facts seen among the states with the same number of unachieved goals
     seen_h = np.zeros((n_goal + 1 if width == 3 else 1, w), np.uint64)
+    # BFWS(f5): per node the relaxed-plan facts made true on its path and its partition (#g, #r); per
+    # partition the facts seen (exact) and the pairs seen (a hashed bit table: a collision can only
+    # make a novel node look older, which changes the order of the search, never its completeness)
+    bfws = width == 5
+    racc = np.zeros((cap if bfws else 1, w), np.uint64)
+    npk = np.zeros(cap if bfws else 1, np.int64)
+    nanc = np.zeros(cap if bfws else 1, np.int64)
+    # relaxed plans: of the start state, and of each state that achieves a goal its parent lacked
+    rtab = np.zeros((16 if bfws else 1, w), np.uint64)
+    rtab[0] = rplan
+    n_rtab = 1
+    n_r = n_facts
+    slots = nb.typed.Dict.empty(key_type=nb.types.int64, value_type=nb.types.int64)
+    seen1 = np.zeros((64 if bfws else 1, w), np.uint64)
+    pbits_n = 1 << 16
+    while bfws and pbits_n < 64 * n_facts * n_facts and pbits_n < (1 << 27):
+        pbits_n <<= 1
+    pbits = np.zeros(pbits_n // 64 if bfws else 1, np.uint64)
+    pmask = np.uint64(pbits_n - 1)
+    nw = np.empty(w * 64, np.int64)
     if best_first:
         closed[_state_hash(facts0, values0)] = 0
         h0 = 0
@@ -584,6 +870,22 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
         if width == 3:
             for j in range(w):
                 seen_h[h0, j] = facts0[j]
+        if bfws:
+            npk[0] = h0 * (n_r + 1)
+            slots[npk[0]] = 0
+            for j in range(w):
+                seen1[0, j] = facts0[j]
+            n_fl = 0
+            for j in range(w):
+                x = facts0[j]
+                while x != 0:
+                    low = x & (~x + np.uint64(1))
+                    fl[n_fl] = j * 64 + _popcount(low - np.uint64(1))
+                    n_fl += 1
+                    x ^= low
+            for t in range(n_fl):
+                for u in range(t + 1, n_fl):
+                    _pair_seen(pbits, pmask, npk[0], fl[t], fl[u], n_facts)
     heap_a = np.empty(cap, np.float64)
     heap_b = np.empty(cap, np.float64)
     heap_i = np.empty(cap, np.int64)
@@ -605,8 +907,6 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
     delw = np.empty(w, np.uint64)
     res = np.empty(w, np.uint64)
     vals = np.empty(nv, np.float64)
-    n_cons = cons_ids.shape[0]
-    n_forbid = forbid_p.shape[0]
     cands = np.empty(pre.shape[0] + 1, np.int64)
     while hn > 0:
         # pop the smallest key (ties: the oldest node)
@@ -687,77 +987,24 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                 x ^= low
         for ci in range(nc):
             a = cands[ci]
-            app = True
+            lost = False
             for j in range(w):
-                if cur[j] & pre[a, j] != pre[a, j] or cur[j] & neg[a, j] != 0:
-                    app = False
+                if dele[a, j] & protect[j] != 0:
+                    lost = True
                     break
-            if not app:
+            if lost:
                 continue
-            if npre_ptr[a + 1] > npre_ptr[a] and not _holds(
-                    npre_ids, npre_ptr[a], npre_ptr[a + 1], values, cond_expr, cond_op, ptr, var, coef,
-                    const, tol):
+            ok, g2 = _successor(a, cur, values, g, res, vals, addw, delw, arrays, forbid_p, forbid_a, metric,
+                                metric_expr, metric0, tol)
+            if not ok or g2 >= bound - EPS:
                 continue
+            lost = False
             for j in range(w):
-                addw[j] = add[a, j]
-                delw[j] = dele[a, j]
-            for j in range(nv):
-                vals[j] = values[j]
-            changed = False
-            undefined = False
-            for e in range(eff_ptr[a], eff_ptr[a + 1]):
-                v = _expr(eff_expr[e], values, ptr, var, coef, const)
-                v = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
-                undefined = undefined or v != v
-                vals[eff_var[e]] = v
-                changed = True
-            for c in range(ce_ptr[a], ce_ptr[a + 1]):
-                fire = True
-                for j in range(w):
-                    if cur[j] & ce[0, c, j] != ce[0, c, j] or cur[j] & ce[1, c, j] != 0:
-                        fire = False
-                        break
-                if fire and ce_npre_ptr[c + 1] > ce_npre_ptr[c]:
-                    fire = _holds(ce_npre_ids, ce_npre_ptr[c], ce_npre_ptr[c + 1], values, cond_expr,
-                                  cond_op, ptr, var, coef, const, tol)
-                if fire:
-                    for j in range(w):
-                        addw[j] |= ce[2, c, j]
-                        delw[j] |= ce[3, c, j]
-                    for e in range(ce_eff_ptr[c], ce_eff_ptr[c + 1]):
-                        v = _expr(eff_expr[e], values, ptr, var, coef, const)
-                        v = v if eff_kind[e] == 0 else vals[eff_var[e]] + eff_kind[e] * v
-                        undefined = undefined or v != v
-                        vals[eff_var[e]] = v
-                        changed = True
-            if undefined:
-                continue  # an effect read an undefined value: not applicable
-            if changed and n_cons > 0 and not _holds(cons_ids, 0, n_cons, vals, cond_expr, cond_op, ptr,
-                                                     var, coef, const, tol):
-                continue
-            for j in range(w):
-                res[j] = (cur[j] & ~delw[j]) | addw[j]
-            bad = False
-            for q in range(n_forbid):
-                hit = True
-                for j in range(w):
-                    if res[j] & forbid_p[q, j] != forbid_p[q, j] or res[j] & forbid_a[q, j] != 0:
-                        hit = False
-                        break
-                if hit:
-                    bad = True
+                if res[j] & protect[j] != protect[j]:
+                    lost = True
                     break
-            if bad:
+            if lost:
                 continue
-            if metric == 2:
-                g2 = _expr(metric_expr, vals, ptr, var, coef, const) - metric0
-            elif metric == 1:
-                if cost_expr[a] >= 0:
-                    g2 = g + _expr(cost_expr[a], values, ptr, var, coef, const)
-                else:
-                    g2 = g + cost_const[a]
-            else:
-                g2 = g + 1.0
             generated += 1
             if best_first:
                 hkey = _state_hash(res, vals)
@@ -779,8 +1026,8 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                                 if ob[j] != vb[j]:
                                     same = False
                                     break
-                        if same:
-                            dup = True
+                        if same and (bound == np.inf or ng[o] <= g2 + EPS):
+                            dup = True  # under a cost bound a cheaper path to a state is kept (reopened)
                             break
                         o = chain[o]
                 if dup:
@@ -881,6 +1128,16 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                 c2 = np.empty(cap2, np.int64)
                 c2[:n_nodes] = chain[:n_nodes]
                 chain = c2
+                if bfws:
+                    r2 = np.empty((cap2, w), np.uint64)
+                    r2[:n_nodes] = racc[:n_nodes]
+                    racc = r2
+                    k2 = np.empty(cap2, np.int64)
+                    k2[:n_nodes] = npk[:n_nodes]
+                    npk = k2
+                    k3 = np.empty(cap2, np.int64)
+                    k3[:n_nodes] = nanc[:n_nodes]
+                    nanc = k3
                 values = nvals[idx]
             if hn >= heap_a.shape[0]:
                 ha2 = np.empty(heap_a.shape[0] * 2, np.float64)
@@ -911,7 +1168,7 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                 kb = g2
                 if width == 4:
                     ka = _hadd(res, n_facts, of_ptr, of_ops, n_pre, add_ptr, add_ids, goal_ids[:n_gi], hcost,
-                               unsat, opsum, qc, qf)
+                               unsat, opsum, qc, qf, hsup)
                     if ka == np.inf:
                         continue  # a relaxed dead end: kept as a duplicate, never expanded
                 if width == 3:
@@ -922,6 +1179,65 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                             novel1 = True
                         seen_h[hh, j] |= res[j]
                     ka = float(hh) + (0.0 if novel1 else n_goal + 1.0)
+                if bfws:
+                    # f5 = <w_{#g,#r}, #g> (Lipovetzky & Geffner 2017), ties broken by cost so far
+                    # #r: facts of the relaxed plan of the last state on the path that achieved a goal
+                    nr = 0
+                    if hh < npk[idx] // (n_r + 1):
+                        if n_rtab >= rtab.shape[0]:
+                            t2 = np.zeros((rtab.shape[0] * 2, w), np.uint64)
+                            t2[:n_rtab] = rtab[:n_rtab]
+                            rtab = t2
+                        rtab[n_rtab] = _relaxed_plan(res, goal, n_facts, relaxed)
+                        nanc[nid] = n_rtab
+                        n_rtab += 1
+                        for j in range(w):
+                            racc[nid, j] = 0
+                    else:
+                        an = nanc[idx]
+                        nanc[nid] = an
+                        for j in range(w):
+                            racc[nid, j] = racc[idx, j] | (res[j] & rtab[an, j])
+                            nr += _popcount(racc[nid, j])
+                    pk = hh * (n_r + 1) + nr
+                    npk[nid] = pk
+                    if pk in slots:
+                        sl = slots[pk]
+                    else:
+                        sl = len(slots)
+                        slots[pk] = sl
+                        if sl >= seen1.shape[0]:
+                            s2 = np.zeros((seen1.shape[0] * 2, w), np.uint64)
+                            s2[:sl] = seen1[:sl]
+                            seen1 = s2
+                    novel1 = False
+                    for j in range(w):
+                        if res[j] & ~seen1[sl, j] != 0:
+                            novel1 = True
+                        seen1[sl, j] |= res[j]
+                    n_fl = 0
+                    n_nw = 0
+                    for j in range(w):
+                        x = res[j]
+                        y = res[j] & ~cur[j]
+                        while x != 0:
+                            low = x & (~x + np.uint64(1))
+                            fl[n_fl] = j * 64 + _popcount(low - np.uint64(1))
+                            if low & y != 0:
+                                nw[n_nw] = fl[n_fl]
+                                n_nw += 1
+                            n_fl += 1
+                            x ^= low
+                    # novelty 2 is judged on the pairs with a fact the action added: in the parent's
+                    # partition the parent's own pairs are registered already; in another partition
+                    # this underestimates novelty (a cheaper test that only reorders the search)
+                    novel2 = False
+                    for t in range(n_nw):
+                        for u in range(n_fl):
+                            if fl[u] != nw[t] and _pair_seen(pbits, pmask, pk, nw[t], fl[u], n_facts):
+                                novel2 = True
+                    wv = 1 if novel1 else (2 if novel2 else 3)
+                    ka = float(wv * (n_goal + 1) + hh)
             else:
                 ka = g2
                 kb = 0.0

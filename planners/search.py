@@ -46,6 +46,8 @@ from planners.task import (
 
 #: Safety margin of the second attempt when floating point misjudged a condition.
 MARGIN = 1e-7
+#: Smallest work budget (generated nodes) of :func:`shorten` after a search.
+SHORTEN_MIN_WORK = 100_000
 
 
 class SearchTimeout(Exception):
@@ -132,7 +134,7 @@ def _path(parent: np.ndarray, action: np.ndarray, node: int) -> list[int]:
 
 def run_search(ct: Compiled, facts: np.ndarray, values: np.ndarray, g0: float, keep: np.ndarray, need: int,
                full: bool, width: int = 1, max_targets: int = 1, deadline: float | None = None,
-               stats: list[int] | None = None) -> tuple[list[_Segment], int]:
+               stats: list[int] | None = None, max_nodes: int = 4_000_000) -> tuple[list[_Segment], int]:
     """One compiled search (:meth:`FastTask.search`) from a state, as plan segments.
 
     A target state contains every fact of ``keep``, at least ``need`` goal facts and, when ``full``,
@@ -141,7 +143,7 @@ def run_search(ct: Compiled, facts: np.ndarray, values: np.ndarray, g0: float, k
     """
     _check_deadline(deadline)
     out = ct.fast.search(facts, values, g0, ct.metric0, keep, need, full, max_targets, width, deadline,
-                         ct.tol)
+                         ct.tol, max_nodes)
     targets, nf, nv, ng, parent, action, expanded, generated, outcome = out
     if stats is not None:
         stats[0] += int(expanded)
@@ -160,7 +162,7 @@ def _goal_count(ct: Compiled, facts: np.ndarray) -> int:
 
 
 def siw(ct: Compiled, deadline: float | None = None, max_k: int = 2,
-        stats: list[int] | None = None) -> list[_Segment] | None:
+        stats: list[int] | None = None, bfws_nodes: int | None = None) -> list[_Segment] | None:
     """Serialized IW: one more goal fact at a time, goals achieved so far kept.
 
     Parameters
@@ -173,12 +175,15 @@ def siw(ct: Compiled, deadline: float | None = None, max_k: int = 2,
         Largest width tried per subgoal.
     stats : list or None
         ``[expanded, generated]`` counters.
+    bfws_nodes : int or None
+        When IW(1..max_k) misses a subgoal, a best-first width search BFWS(f5) (Lipovetzky &
+        Geffner 2017: novelty over the partitions of unachieved goals and relaxed-plan progress, then
+        unachieved goals) looks for it, up to this many nodes; ``None``: no such search.
 
     Returns
     -------
     list of _Segment or None
-        The segments of the plan, or ``None`` if a subgoal could not be reached within width
-        ``max_k``.
+        The segments of the plan, or ``None`` if a subgoal could not be reached.
     """
     facts, values, g = ct.init, ct.init_values, 0.0
     segments: list[_Segment] = []
@@ -190,8 +195,9 @@ def siw(ct: Compiled, deadline: float | None = None, max_k: int = 2,
         else:
             keep, need, full = empty, 0, True
         seg = None
-        for k in range(1, max_k + 1):
-            found, _ = run_search(ct, facts, values, g, keep, need, full, k, 1, deadline, stats)
+        for k in [*range(1, max_k + 1), *([5] if bfws_nodes else [])]:
+            found, _ = run_search(ct, facts, values, g, keep, need, full, k, 1, deadline, stats,
+                                  bfws_nodes or 4_000_000)
             if found:
                 seg = found[0]
                 break
@@ -293,6 +299,7 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
     c0 = _goal_count(ct, root.facts)
     work = 0
     local = [0, 0]
+    t0 = time.perf_counter()
     try:
         for width in widths:
             layers: list[dict[bytes, _BeamNode]] = [{} for _ in range(ct.n_goal + 1)]
@@ -327,7 +334,8 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
                         if old is None or seg.g < old.g - EPS:
                             layers[lvl][key] = child
             if log is not None:
-                log.append(f"beam: width {width}: best cost {best_cost:.3f}")
+                log.append(f"beam: width {width}: best cost {best_cost:.3f} "
+                           f"({time.perf_counter() - t0:.2f} s)")
     except SearchTimeout:
         if log is not None:
             log.append("beam: stopped at the deadline or work budget")
@@ -337,21 +345,130 @@ def beam_improve(ct: Compiled, segments: list[_Segment], deadline: float | None,
     return best
 
 
+# ----------------------------------------------------------------------------- plan shortening
+
+def _regressions(task: Task, states: list[int], plan: list[int]) -> list[tuple[int, int]]:
+    """What the rest of ``plan`` needs after each step: ``(facts true, facts false)`` bitsets.
+
+    Backwards from the goal, each step removes what its action adds (deletes) and adds its
+    preconditions; a conditional effect that fired on the way (``states[k]`` is the state before step
+    ``k``) and adds a needed fact needs its conditions too. Numeric conditions are left out: a
+    shortened plan is replayed in full before it is kept.
+    """
+    need, neg = task.goal, task.goal_neg
+    out = [(need, neg)]
+    for k in range(len(plan) - 1, -1, -1):
+        a = task.actions[plan[k]]
+        s = states[k]
+        add, dele, pos, npos = a.add, a.delete, a.pre, a.neg_pre
+        for ce in a.conditional:
+            if ce.pos & s == ce.pos and ce.neg & s == 0:
+                if ce.add & need or ce.delete & neg:
+                    pos |= ce.pos
+                    npos |= ce.neg
+                add |= ce.add
+                dele |= ce.delete
+        need = (need & ~add) | pos
+        neg = (neg & ~dele) | npos
+        out.append((need, neg))
+    out.reverse()
+    return out
+
+
+def shorten(ct: Compiled, plan: list[int], deadline: float | None = None, lengths: tuple[int, ...] = (8, 16),
+            window_nodes: int = 1500, max_work: int = 3_000_000, log: list[str] | None = None,
+            stats: list[int] | None = None) -> list[int]:
+    """A cheaper plan by local re-planning over windows, then greedy action elimination.
+
+    For each window of ``lengths`` steps (sliding by half a window), a greedy best-first search
+    with branch and bound looks, from the state before the window, for a state that has what the
+    rest of the plan needs (:func:`_regressions`) at a lower cost than the window's, never deleting
+    a needed fact the window leaves alone (which keeps the neighbourhood local); a replacement
+    is kept only when the whole plan replays to the goal at a lower cost (Balyo, Bartak & Surynek
+    2012 re-plan windows optimally; this is the satisficing variant). Then
+    :meth:`~planners.fast.FastTask.eliminate` drops actions the goal does not need (Nakhost &
+    Mueller 2010). Bounded by ``window_nodes`` per window and ``max_work`` generated nodes in all,
+    so the result does not depend on the machine. Never returns a costlier plan (in floating
+    point: the caller checks the result exactly).
+    """
+    ft = ct.fast
+    task = ct.task
+    work = 0
+    t0 = time.perf_counter()
+
+    def replay(p: list[int]) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
+        nf, nv, g, reached = ft.trajectory(ct.init, ct.init_values, ct.metric0, p, ct.tol)
+        ok = reached == len(p) + 1
+        if ok:
+            last = nf[len(p)]
+            ok = bool(np.all(last & ft.goal == ft.goal) and not np.any(last & ft.goal_neg))
+            ok = ok and (not task.goal_numeric or check_plan(task, p)[0])
+        return nf, nv, g, ok
+
+    nf, nv, g, ok = replay(plan)
+    if not ok:
+        return plan
+    start_cost = float(g[len(plan)])
+    try:
+        for length in lengths:
+            states = [ft.unpack(nf[k]) for k in range(len(plan) + 1)]
+            regress = _regressions(task, states, plan)
+            i = 0
+            while i + 2 <= len(plan) and work < max_work:
+                j = min(i + length, len(plan))
+                _check_deadline(deadline)
+                touched = 0  # facts the window deletes; the others it needs later stay true inside it
+                for a in plan[i:j]:
+                    touched |= task.actions[a].delete
+                    for ce in task.actions[a].conditional:
+                        touched |= ce.delete
+                out = ft.search(nf[i], nv[i], float(g[i]), ct.metric0, ft.pack(0), 0, True, 1, 0, deadline,
+                                ct.tol,
+                                window_nodes, target=regress[j], bound=float(g[j]),
+                                protect=regress[j][0] & states[i] & ~touched)
+                targets, tf, tv, tg, parent, action, expanded, generated, outcome = out
+                work += int(generated)
+                if stats is not None:
+                    stats[0] += int(expanded)
+                    stats[1] += int(generated)
+                if outcome == TIMEOUT:
+                    raise SearchTimeout
+                if len(targets):
+                    cand = plan[:i] + _path(parent, action, int(targets[0])) + plan[j:]
+                    cf, cv, cg, cok = replay(cand)
+                    if cok and cg[len(cand)] < g[len(plan)] - EPS:
+                        plan, nf, nv, g = cand, cf, cv, cg
+                        states = [ft.unpack(nf[k]) for k in range(len(plan) + 1)]
+                        regress = _regressions(task, states, plan)
+                        continue
+                i += max(length // 2, 1)
+    except SearchTimeout:
+        pass
+    shorter = ft.eliminate(ct.init, ct.init_values, ct.metric0, plan, ct.tol)
+    nf2, nv2, g2, ok2 = replay(shorter)
+    if ok2 and g2[len(shorter)] <= g[len(plan)] + EPS:
+        plan, g = shorter, g2
+    if log is not None:
+        log.append(f"shorten: cost {start_cost:.3f} -> {float(g[len(plan)]):.3f} ({work} nodes, "
+                   f"{time.perf_counter() - t0:.2f} s)")
+    return plan
+
+
 # ----------------------------------------------------------------------------- complete fallback
 
 def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
                     stats: list[int] | None = None, first_nodes: int = 300_000) -> _Segment | None | str:
     """Best-first searches with duplicate detection, the complete fallback of SIW.
 
-    First best-first width search (Lipovetzky & Geffner 2017: states that make a fact true for the
-    first time among the states with as many unachieved goals first, then fewer unachieved goals,
-    then cheaper), up to ``first_nodes`` nodes: fast where goals serialise badly (blocksworld);
+    First best-first width search BFWS(f5) (Lipovetzky & Geffner 2017: states of novelty 1, then 2,
+    among the states with as many unachieved goals and relaxed-plan facts reached, first; then
+    fewer unachieved goals; then cheaper), up to ``first_nodes`` nodes;
     then greedy best-first search on the additive heuristic (Bonet & Geffner 2001), which needs
     fewer nodes where goals interact (logistics), up to ``max_nodes``. Complete on finite state
     spaces: returns ``None`` only after exhausting one, ``"limit"`` when the node limits are hit.
     """
     outcome = NODE_LIMIT
-    for width, nodes in ((3, first_nodes), (4, max_nodes)):
+    for width, nodes in ((5, first_nodes), (4, max_nodes)):
         _check_deadline(deadline)
         out = ct.fast.search(ct.init, ct.init_values, 0.0, ct.metric0, ct.fast.pack(0), 0, True, 1, width,
                              deadline, ct.tol, nodes)
@@ -392,35 +509,51 @@ def _exact_in_floats(task: Task) -> bool:
     return all(ints(c.expr) for c in conds) and all(ints(e.expr) for e in effects)
 
 
+def _capped(deadline: float | None, seconds: float) -> float:
+    """The earlier of ``deadline`` and ``seconds`` from now."""
+    end = time.perf_counter() + seconds
+    return end if deadline is None else min(deadline, end)
+
+
 def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool, max_k: int, serialize: bool,
              fallback: bool, improve_s: float | None, improve_work: int | None, stats: list[int],
-             log: list[str]) -> tuple[list[int] | None, bool]:
+             log: list[str], bfws_nodes: int | None = None) -> tuple[list[int] | None, bool]:
     """One search with tolerance ``tol``: the plan (or ``None``) and whether failure is a proof."""
     ct = Compiled(task, tol)
-    segments = siw(ct, deadline, max_k, stats) if serialize else iw_plan(ct, deadline, max_k, stats)
+    end = deadline  # of the improvement phases; improve_s, a wall-clock cap, makes plans depend on load
+    plan: list[int] | None = None
+    t0 = time.perf_counter()
+    segments = (siw(ct, deadline, max_k, stats, bfws_nodes) if serialize
+                else iw_plan(ct, deadline, max_k, stats))
     if segments is not None:
         first = segments[-1].g if segments else 0.0
-        log.append(f"{'siw' if serialize else 'iw'}: first plan cost {first:.3f}")
+        log.append(f"{'siw' if serialize else 'iw'}: first plan cost {first:.3f} "
+                   f"({time.perf_counter() - t0:.2f} s)")
+        if improve_s is not None:
+            end = _capped(deadline, improve_s)
         if improve_plan and serialize and segments:
-            end = deadline
-            if improve_s is not None:  # an optional wall-clock cap: it makes plans depend on load
-                slice_end = time.perf_counter() + improve_s
-                end = slice_end if deadline is None else min(deadline, slice_end)
             segments = beam_improve(ct, segments, end, log=log, stats=stats, max_expanded=improve_work)
-        return _flatten(segments), False
-    log.append("width-based search failed")
-    if not fallback:
-        return None, False
-    seg = complete_search(ct, deadline, stats=stats)
-    if isinstance(seg, _Segment):
-        log.append(f"complete search: plan cost {seg.g:.3f}")
-        return seg.plan, False
-    return None, seg is None
+        plan = _flatten(segments)
+    else:
+        log.append("width-based search failed")
+        if not fallback:
+            return None, False
+        seg = complete_search(ct, deadline, stats=stats)
+        if not isinstance(seg, _Segment):
+            return None, seg is None
+        log.append(f"complete search: plan cost {seg.g:.3f} ({time.perf_counter() - t0:.2f} s)")
+        plan = seg.plan
+        if improve_s is not None:
+            end = _capped(deadline, improve_s)
+    if improve_plan and plan:
+        # the shortening budget follows the work the plan took (deterministic, like the beam's)
+        plan = shorten(ct, plan, end, max_work=max(SHORTEN_MIN_WORK, stats[1]), log=log, stats=stats)
+    return plan, False
 
 
 def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, max_k: int = 2,
           serialize: bool = True, fallback: bool = True, improve_s: float | None = None,
-          improve_work: int | None = 900_000) -> SearchResult:
+          improve_work: int | None = 900_000, bfws_nodes: int | None = None) -> SearchResult:
     """Plan for ``task`` with SIW (or IW when ``serialize`` is false), then improve.
 
     Parameters
@@ -444,6 +577,9 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
     improve_work : int or None
         Work budget of the improvement phase (IW(1) work units, see :func:`beam_improve`):
         deterministic, so the same episode gives the same plan on any machine.
+    bfws_nodes : int or None
+        Node limit of the BFWS(f5) search SIW runs for a subgoal IW(1..max_k) misses (see
+        :func:`siw`); ``None``: none.
 
     Returns
     -------
@@ -466,7 +602,7 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
         while tolerances:
             tol = tolerances.pop(0)
             plan, proof = _attempt(task, tol, deadline, improve_plan, max_k, serialize, fallback, improve_s,
-                                   improve_work, stats, log)
+                                   improve_work, stats, log, bfws_nodes)
             if plan is None:
                 if proof and exact and tol == 0.0:
                     return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], complete=True,
@@ -511,5 +647,6 @@ def warm_up() -> None:
                 goal=0b10, goal_facts=[1], constraints=[LinearCondition(x + LinearExpr({}, -9), "<=")],
                 forbidden=[(0b11, 0)])
     ct = Compiled(task)
-    for width in (0, 1, 2, 3, 4):
+    for width in (0, 1, 2, 3, 4, 5):
         ct.fast.search(ct.init, ct.init_values, 0.0, 0.0, ct.fast.pack(0), 0, True, 1, width, None, 0.0)
+    shorten(ct, [0, 0], lengths=(2,))  # the replay, window and elimination kernels

@@ -83,13 +83,16 @@ class SIWEngine(Engine, OneshotPlannerMixin):
     Parameters
     ----------
     improve : bool
-        Run the improvement phase (:func:`planners.search.beam_improve`: an anytime, cost-bounded
-        beam search over SIW's subgoal serialisations) after the first plan (default true).
+        Run the improvement phases after the first plan (default true): an anytime, cost-bounded
+        beam search over SIW's subgoal serialisations (:func:`planners.search.beam_improve`), then
+        local re-planning over windows and action elimination (:func:`planners.search.shorten`).
     improve_s : float or None
         Optional wall-clock cap of the improvement phase, seconds (default none: the phase is bounded
         by its work budget, so a plan does not depend on machine load; the search timeout caps it too).
     max_k : int
-        Largest width per subgoal (default 2).
+        Largest width of IW per subgoal (default 1; the ``"iw"`` engine: 2).
+    bfws_nodes : int
+        Node limit of the BFWS(f5) search for a subgoal IW misses (default 400,000; 0: IW only).
     fallback : bool
         Run a complete greedy best-first search when SIW fails (default true).
     serialize : bool
@@ -98,13 +101,15 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         Groundings to share; default the module-wide :data:`DEFAULT_CACHE`.
     """
 
-    def __init__(self, improve: bool = True, max_k: int = 2, fallback: bool = True, serialize: bool = True,
-                 cache: TaskCache | None = None, improve_s: float | None = None, **options: Any) -> None:
+    def __init__(self, improve: bool = True, max_k: int = 1, fallback: bool = True, serialize: bool = True,
+                 cache: TaskCache | None = None, improve_s: float | None = None, bfws_nodes: int = 400_000,
+                 **options: Any) -> None:
         Engine.__init__(self)
         OneshotPlannerMixin.__init__(self)
         self.improve = bool(improve)
         self.improve_s = None if improve_s is None else float(improve_s)
         self.max_k = int(max_k)
+        self.bfws_nodes = int(bfws_nodes) or None
         self.fallback = bool(fallback)
         self.serialize = bool(serialize)
         self.cache = cache if cache is not None else DEFAULT_CACHE
@@ -163,7 +168,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         remaining = None if timeout is None else max(0.0, timeout - ground_s)
         try:
             res = solve(task, remaining, improve_plan=self.improve, max_k=self.max_k,
-                        serialize=self.serialize, fallback=self.fallback, improve_s=self.improve_s)
+                        serialize=self.serialize, fallback=self.fallback, improve_s=self.improve_s,
+                        bfws_nodes=self.bfws_nodes)
         except Exception as err:  # noqa: BLE001
             return _result(Status.INTERNAL_ERROR, self.name, f"search: {err!r}")
         total = time.perf_counter() - start
@@ -293,6 +299,7 @@ class IWEngine(SIWEngine):
     def __init__(self, **options: Any) -> None:
         options.setdefault("serialize", False)
         options.setdefault("improve", False)
+        options.setdefault("max_k", 2)
         super().__init__(**options)
 
     @property
