@@ -17,6 +17,9 @@ The slack is the budget left minus the energy of the remaining lattice tour and 
 remaining design can always be finished and every insertion is paid from metres saved (or reserved).
 Once the design is done, what is left of the budget goes to the budget-aware tour.
 
+:func:`prior_choice` is how the default ``planning`` strategy picks, before take-off, between this
+sweep and the tour: whichever's plan maps drawn from the prior better.
+
 Examples
 --------
 >>> from uavmap.mission import MissionConfig, run_mission
@@ -112,3 +115,54 @@ def next_decision(plan: SweepPlan, marginals: np.ndarray, values: np.ndarray, ob
                 return int(idx[k])
     q.pop(0)
     return p
+
+
+def prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float, obs_cost_m: float,
+                 movement: str, start: tuple[float, float], home: tuple[float, float],
+                 prior_maps: int) -> tuple[str, float, float]:
+    """``"tour"`` or ``"sweep"``: the plan whose prior version maps the field better in expectation.
+
+    Both candidates are scored as static plans, before take-off, on the same ``prior_maps`` maps drawn
+    from the model (:data:`uavmap.design.PRIOR_SEED`, never the mission's field): the budget-aware
+    tour's first whole-budget plan (:func:`uavmap.goal_choice.plan_tour` from the prior) and the
+    static design the sweep flies. Each score is the mean CES of LBP's map from observing the
+    plan's plots (:func:`uavmap.design.expected_ces`). The tour is chosen only when its plan scores
+    strictly higher: the sweep, which keeps the lattice's travel, is the safer default.
+
+    Returns
+    -------
+    tuple
+        ``(choice, tour score, design score)``.
+    """
+    from uavmap.belief import Belief
+    from uavmap.design import PRIOR_SEED, expected_ces
+    from uavmap.goal_choice import Uncertainty, influence_kernel, plan_tour
+    from uavmap.sampling import sample_maps
+
+    maps = sample_maps(mrf, prior_maps, PRIOR_SEED)
+    u = 1.0 - Belief(mrf, {}).marginals.max(axis=1)
+    tour = plan_tour(field, Uncertainty(u, influence_kernel(mrf).matrix(), None), None, start, home,
+                     budget_m, obs_cost_m, movement, set())
+    t = expected_ces(mrf, tour.plots, maps)
+    d = expected_ces(mrf, design_plots, maps)
+    return ("tour" if t > d else "sweep"), float(t), float(d)
+
+
+_CHOICES: dict[tuple[Any, ...], tuple[str, float, float]] = {}
+
+
+def cached_prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float, obs_cost_m: float,
+                        movement: str, start: tuple[float, float], home: tuple[float, float],
+                        prior_maps: int) -> tuple[str, float, float]:
+    """:func:`prior_choice`, remembered for the life of the process (a pure function of its arguments)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for a in (mrf.unary, mrf.edges, mrf.pairwise, np.asarray(design_plots, dtype=np.int64)):
+        h.update(np.ascontiguousarray(a).tobytes())
+    key = (field.fingerprint(), h.hexdigest(), round(budget_m, 6), obs_cost_m, movement, start, home,
+           prior_maps)
+    if key not in _CHOICES:
+        _CHOICES[key] = prior_choice(field, mrf, design_plots, budget_m, obs_cost_m, movement, start, home,
+                                     prior_maps)
+    return _CHOICES[key]

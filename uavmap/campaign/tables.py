@@ -30,8 +30,9 @@ import numpy as np
 from uavmap.campaign.campaign import CampaignSpec, Record, model_name, strategy_label
 from uavmap.campaign.paper_results import paper_value
 
-STYLES = {"planning": "-", "planning-sweep": (0, (3, 1)), "planning-paper": (0, (5, 1, 1, 1)), "greedy": ":",
-          "greedy-constrained": "--", "static": "-.", "random": (0, (1, 4))}
+STYLES = {"planning": "-", "planning-tour": (0, (1, 1)), "planning-sweep": (0, (3, 1)),
+          "planning-paper": (0, (5, 1, 1, 1)), "greedy": ":", "greedy-constrained": "--", "static": "-.",
+          "random": (0, (1, 4))}
 """Line styles as in the paper's Fig. 4 (planning plain, greedy dotted, greedy-constrained dashed)."""
 
 

@@ -27,7 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=argtypes.seed, default=0,
                    help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
-                   help="planning planning-sweep planning-paper greedy greedy-constrained static random "
+                   help="planning planning-tour planning-sweep planning-paper greedy greedy-constrained "
+                        "static random "
                         "(default: all; with --protocol paper: "
                         "planning-paper greedy greedy-constrained static random)")
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")

@@ -11,9 +11,11 @@ A strategy also declares its own rules, so the executor never tests a strategy's
 :meth:`Strategy.resume` (what it must remember from a journal it resumes). :data:`STRATEGIES` is the
 one registry of them, by name.
 
-- ``planning`` (default): budget-aware; a tour of observations for the whole budget left, chosen by
-  value per metre with hallucinated observations (:mod:`uavmap.goal_choice`), its first goals flown,
-  then planned again.
+- ``planning`` (default): budget-aware; before take-off it scores the tour's first plan and the
+  sweep's design on maps drawn from the prior (:func:`uavmap.adaptive_sweep.prior_choice`) and flies
+  the better of ``planning-tour`` and ``planning-sweep``.
+- ``planning-tour``: a tour of observations for the whole budget left, chosen by value per metre with
+  hallucinated observations (:mod:`uavmap.goal_choice`), its first goals flown, then planned again.
 - ``planning-paper``: the paper's Algorithms 1-2: n goals by expected gain, planned by a PDDL engine,
   abandoned and replanned when observations deviate too much from the expected ones.
 - ``planning-sweep``: adaptive lawnmower (:mod:`uavmap.adaptive_sweep`): the static design's tour,
@@ -699,7 +701,8 @@ TOUR_VALUES = ("uncertainty", "spread", "mean", "gain")
 
 
 class BudgetTourStrategy(Strategy):
-    """Budget-aware planning: plan a tour for the whole budget left, fly its first goals, plan again.
+    """Budget-aware tour (``planning-tour``): plan a tour for the whole budget left, fly its first goals,
+    plan again.
 
     Each episode :func:`uavmap.goal_choice.plan_tour` chooses and orders observations for everything
     left (value per metre of detour, goals spread by hallucinated observations, the way home
@@ -720,7 +723,7 @@ class BudgetTourStrategy(Strategy):
         Share of the budget first flown as the best static design (a coarse lattice), 0 for none.
     """
 
-    name = "planning"
+    name = "planning-tour"
     counts_replans = True
     coverage_rule = True
 
@@ -831,7 +834,8 @@ class AdaptiveSweepStrategy(BudgetTourStrategy):
 
     One observation per episode, decided by :func:`uavmap.adaptive_sweep.next_decision` from the
     current belief; the remaining lattice tour and the way home always stay affordable. Once the
-    design is flown, what is left of the budget goes to the budget-aware tour (the parent class).
+    design is flown, what is left of the budget goes to the budget-aware tour (``planning-tour``, the
+    parent class).
 
     Parameters
     ----------
@@ -884,6 +888,53 @@ class AdaptiveSweepStrategy(BudgetTourStrategy):
         return super().next_episode(m)
 
 
+class ChoosingStrategy(AdaptiveSweepStrategy):
+    """Default ``planning``: chooses, before take-off, between the budget-aware tour and the adaptive sweep.
+
+    :func:`uavmap.adaptive_sweep.prior_choice` scores the tour's first plan and the sweep's static
+    design as static plans on maps drawn from the prior (never the mission's field) and flies the
+    strategy whose plan scores higher: the tour where the budget buys many cheap observations (the
+    paper cost model), the sweep where observations are dear and a lattice's travel wins (hover).
+    The choice and both scores are journaled in the first episode.
+    """
+
+    name = "planning"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.choice: str | None = None
+
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:
+        """Take up the choice journaled in the first episode."""
+        for e in events:
+            if e["event"] == "episode" and "choice" in e.get("info", {}):
+                self.choice = str(e["info"]["choice"])
+                self.seeded = True
+                return
+
+    def next_episode(self, m: MissionState) -> Episode | None:
+        from uavmap.adaptive_sweep import cached_prior_choice
+        from uavmap.design import cached_best_design
+
+        info: dict[str, Any] = {}
+        if self.choice is None:
+            cap = None if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
+            d = m.timed("planning", cached_best_design, m.field, m.budget_left_m, m.obs_cost_m,
+                        m.config.movement, m.position_xy, m.home_xy, m.observed_set, cap, m.belief.mrf,
+                        STATIC_PRIOR_MAPS)
+            if d is None:
+                self.choice = "tour"
+            else:
+                self.choice, t, s = m.timed("planning", cached_prior_choice, m.field, m.belief.mrf,
+                                            list(d.plots), m.budget_left_m, m.obs_cost_m, m.config.movement,
+                                            m.position_xy, m.home_xy, STATIC_PRIOR_MAPS)
+                info = {"choice": self.choice, "tour_score": t, "design_score": s}
+        ep = BudgetTourStrategy.next_episode(self, m) if self.choice == "tour" else super().next_episode(m)
+        if ep is not None and info:
+            ep.info = {**ep.info, **info}
+        return ep
+
+
 def lattice_episode(m: MissionState, plots: list[int], source: str, info: dict[str, Any]) -> Episode:
     """An episode that visits and observes ``plots`` in order (expected classes: the MPM now)."""
     mpm = m.belief.mpm()
@@ -892,13 +943,14 @@ def lattice_episode(m: MissionState, plots: list[int], source: str, info: dict[s
 
 
 
-PLOT_STRATEGIES = ("planning", "planning-sweep", "planning-paper", "greedy", "greedy-constrained", "static",
-                   "random")
+PLOT_STRATEGIES = ("planning", "planning-tour", "planning-sweep", "planning-paper", "greedy",
+                   "greedy-constrained", "static", "random")
 """The strategies of the paper's one-plot camera (the campaign's default set)."""
 
 STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
-    BudgetTourStrategy, AdaptiveSweepStrategy, PlanningStrategy, GreedyStrategy, GreedyConstrainedStrategy,
-    StaticStrategy, RandomStrategy, LawnmowerStrategy, TwoStageStrategy, CameraGreedyStrategy)}
+    BudgetTourStrategy, AdaptiveSweepStrategy, ChoosingStrategy, PlanningStrategy, GreedyStrategy,
+    GreedyConstrainedStrategy, StaticStrategy, RandomStrategy, LawnmowerStrategy, TwoStageStrategy,
+    CameraGreedyStrategy)}
 """Every strategy, by name: the one list (``--strategy``, the campaign, the tests read it)."""
 
 
