@@ -16,7 +16,8 @@ from typing import Any
 from uavmap.mission import MissionConfig, run_mission
 from uavmap.mission.strategies import strategy_class
 
-ROWS = (("planning", None, "paper"), ("planning", None, "hover"), ("planning-paper", "siw", "paper"),
+ROWS = (("planning", None, "paper"), ("planning", None, "hover"), ("planning-tour", None, "hover"),
+        ("planning-sweep", None, "hover"), ("planning-paper", "siw", "paper"),
         ("planning-paper", "siw", "hover"), ("greedy-constrained", None, "paper"), ("static", None, "paper"),
         ("random", None, "paper"))
 
