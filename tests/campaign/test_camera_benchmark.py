@@ -45,7 +45,8 @@ def test_table_pairs_over_the_fields_both_flew_and_reads_every_run_of_the_folder
     from uavmap.campaign.camera import folder_records
 
     recs = [_rec(s, "planning", 0.90 + 0.01 * s) for s in range(4)]
-    recs += [_rec(s, "lawnmower@12m", 0.85) for s in range(4)] + [_rec(s, "two-stage", 0.80) for s in range(4)]
+    recs += [_rec(s, "lawnmower@12m", 0.85) for s in range(4)]
+    recs += [_rec(s, "two-stage", 0.80) for s in range(4)]
     recs += [_rec(s, "planning-adaptive", 0.89) for s in range(2)]  # a later command flew two fields
     recs.append(dict(_rec(0, "planning", 0.1), cost_model="paper"))  # another cost model: not read
     (tmp_path / "runs.jsonl").write_text("".join(json.dumps(dict(r, key=str(i))) + "\n"
