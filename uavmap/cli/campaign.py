@@ -27,7 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=argtypes.seed, default=0,
                    help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
-                   help="planning planning-sweep planning-paper greedy greedy-constrained static random "
+                   help="planning planning-tour planning-sweep planning-paper greedy greedy-constrained "
+                        "static random "
                         "(default: all; with --protocol paper: "
                         "planning-paper greedy greedy-constrained static random)")
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")
@@ -48,7 +49,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ablation", action="extend", nargs="+", default=None, metavar="NAME[=VALUE]",
                    help="fly one arm per ablation on the same fields (repeatable; A+B combines knobs; "
                         "'none' is the arm without one) and write DIR/ablations.md; names: "
-                        "uavmap.campaign.ablation.REGISTRY (README, 'Paper fidelity')")
+                        "uavmap.campaign.ablation.REGISTRY (README, 'Paper fidelity')"
+                        "; default none: no ablation arms")
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
                    help="--protocol paper: end missions at this share of plots observed; 'none' to "
                         "disable (default 0.5; ignored at equal budget)")
@@ -73,8 +75,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="a camera with altitudes (rgb, or a camera TOML): run the camera benchmark "
                         "(planning with altitude choice, a lawnmower per altitude, two-stage, and the "
                         "plot camera's planning) at every --budgets, with strategies from "
-                        "planning lawnmower two-stage plot camera-greedy (default: none, the paper's "
-                        "campaign)")
+                        "planning lawnmower two-stage plot camera-greedy planning-adaptive (default: "
+                        "none, the paper's campaign)")
     p.set_defaults(handler=_run, compiles=True)
 
 
@@ -118,16 +120,23 @@ def _stop_at(text: str) -> float | None:
 def _run_camera(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from uavmap.campaign.camera import DEFAULT_STRATEGIES, camera_runs, camera_table, run_camera_benchmark
+    from uavmap.campaign.camera import (
+        DEFAULT_STRATEGIES,
+        camera_runs,
+        camera_table,
+        folder_records,
+        run_camera_benchmark,
+    )
 
     strategies = args.strategies or list(DEFAULT_STRATEGIES)
     budgets = args.budgets or ([args.budget] if args.budget is not None else [1000.0, 2000.0, 3000.0, 4500.0])
     runs = camera_runs(args.models, args.fields, args.seed, budgets, args.camera, strategies,
                        args.cost_models[0])
-    records = run_camera_benchmark(runs, args.out, workers=args.workers)
+    run_camera_benchmark(runs, args.out, workers=args.workers)
+    records = folder_records(args.out, args.camera, args.cost_models[0])
     text = camera_table(records)
     (Path(args.out) / "table_camera.md").write_text(text)
-    print(f"{len(records)} runs in {args.out}")
+    print(f"{len(runs)} runs asked, {len(records)} in {args.out}")
     print(text, end="")
     return 0
 
