@@ -146,7 +146,7 @@ def _write_ablations(spec: object, records: list, out: str) -> str:
     """Write DIR/ablations.md (the arms beside the paper's columns); returns its text."""
     from pathlib import Path
 
-    from uavmap.campaign.ablation import ablation_rows, ablation_table
+    from uavmap.campaign.ablation_report import ablation_rows, ablation_table
     from uavmap.campaign.tables import group_records
 
     rows = ablation_rows(group_records(spec, records))  # type: ignore[arg-type]
