@@ -19,6 +19,11 @@ are chosen *with* their cost, for the whole budget that is left:
    observation), while the whole tour, observations and the way home still fit the budget; a 2-opt
    pass then shortens the tour and insertion resumes in the metres it freed.
 
+On large fields the work per insertion must not grow with the field: :func:`plan_tour` builds the
+tour over at most :func:`candidate_count` candidates (bounded by the observations the budget affords,
+never fewer than :data:`CANDIDATE_FLOOR`, so the paper's field cuts nothing and its tours are the
+reference path's, bit for bit), with a candidate-to-tour-node distance table and compiled steps.
+
 The strategy (:class:`uavmap.mission.strategies.BudgetTourStrategy`) flies the first goals of this tour and
 plans again with the new observations: a receding horizon over the whole budget.
 
