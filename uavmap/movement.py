@@ -11,6 +11,11 @@ The PDDL generator (distances of the problem), the planner (what a plan flies, w
 reached), the strategies (what is affordable, what a tour costs) and the executor (the waypoints it
 flies, the budget check) all use one :class:`Movement`, so they cannot disagree.
 
+Altitude changes cost what :class:`ClimbCost` says (metres of flight per metre climbed or
+descended): the camera's costs (:attr:`uavmap.camera.CameraModel.climb`) for the planner, the PDDL
+generator and the executor, and the same object for the vehicles that fly the climbs
+(:attr:`uavmap.vehicle.Vehicle.climb`), so what is planned is what is charged.
+
 Examples
 --------
 >>> from uavmap.field import Field
@@ -35,6 +40,33 @@ MOVEMENTS = ("grid", "direct")
 """The movement models."""
 
 Point = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class ClimbCost:
+    """What a change of altitude costs, in metres of flight: the one rule everyone charges.
+
+    Parameters
+    ----------
+    climb : float
+        Metres of flight one metre of climb costs.
+    descend : float
+        Metres of flight one metre of descent costs.
+
+    Examples
+    --------
+    >>> rule = ClimbCost(1.0, 0.5)
+    >>> rule.cost(4.0, 12.0), rule.cost(12.0, 4.0), rule.cost(12.0, 12.0)
+    (8.0, 4.0, 0.0)
+    """
+
+    climb: float = 1.0
+    descend: float = 0.5
+
+    def cost(self, from_m: float, to_m: float) -> float:
+        """Metres of flight going from altitude ``from_m`` to ``to_m`` (metres) costs."""
+        dh = to_m - from_m
+        return dh * self.climb if dh > 0 else -dh * self.descend if dh < 0 else 0.0
 
 
 def plot_xy(field: Field, plot: int) -> Point:
@@ -108,3 +140,53 @@ class Movement:
     def tour_cost(self, points: list[Point]) -> float:
         """Metres to fly through ``points`` in order."""
         return sum((self.cost(a, b) for a, b in zip(points, points[1:])), 0.0)
+
+
+@dataclass(frozen=True)
+class FlightModel:
+    """How the distances of a mission are counted: the plain odometer (default) or a model of the
+    paper's flights, whose distances cannot come from straight legs (README, "Where uavmap departs").
+
+    The count is ``obs + leg_factor * legs + per_obs_m * n``: ``obs`` the observations' energy, ``legs``
+    the metres flown between plots (or, with ``home_between``, home -> plot -> home for every
+    observation, as if each step were flown from the start pose), ``n`` the observations. It changes
+    how distances are reported, not what the UAV chooses (the budget is still the odometer's).
+
+    Parameters
+    ----------
+    leg_factor : float
+        Metres counted per metre of leg (waypoint overshoot, a non-straight path), >= 0.
+    per_obs_m : float
+        Metres counted per observation (approach and climb of the platform), >= 0.
+    home_between : bool
+        Count a return home between observations instead of the legs flown.
+
+    Examples
+    --------
+    >>> FlightModel().distance(energy_m=120.0, flown_m=100.0, n_obs=5, home_legs_m=400.0)
+    120.0
+    >>> FlightModel(2.0, 10.0).distance(energy_m=120.0, flown_m=100.0, n_obs=5, home_legs_m=400.0)
+    270.0
+    """
+
+    leg_factor: float = 1.0
+    per_obs_m: float = 0.0
+    home_between: bool = False
+
+    def __post_init__(self) -> None:
+        for name in ("leg_factor", "per_obs_m"):
+            v = getattr(self, name)
+            if not (v >= 0 and math.isfinite(v)):
+                raise InputError(f"{name} must be a finite number >= 0, got {v}", field="flight")
+
+    @property
+    def is_odometer(self) -> bool:
+        """Whether this is the plain count (distances as flown)."""
+        return self == FlightModel()
+
+    def distance(self, energy_m: float, flown_m: float, n_obs: int, home_legs_m: float) -> float:
+        """The distance counted for a mission that spent ``energy_m`` with ``flown_m`` of legs."""
+        if self.is_odometer:
+            return float(energy_m)
+        legs = home_legs_m if self.home_between else flown_m
+        return float(energy_m - flown_m + self.leg_factor * legs + self.per_obs_m * n_obs)

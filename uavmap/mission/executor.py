@@ -33,11 +33,11 @@ from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
 from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, strategy_class
 from uavmap.movement import plot_xy
-from uavmap.mrf import PairwiseMRF
+from uavmap.mrf import PRESETS, PairwiseMRF, preset
 from uavmap.readwrite import load_model
 from uavmap.readwrite.toml_model import model_table_line
-from uavmap.sampling import sample_maps
-from uavmap.vehicle import Sensor, Vehicle
+from uavmap.sampling import GibbsSettings, sample_maps
+from uavmap.vehicle import Sensor, Vehicle, VehicleSentHome
 
 
 def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
@@ -54,16 +54,18 @@ def load_mission_model(config: MissionConfig) -> tuple[Field, PairwiseMRF]:
                              f"file as MODEL), or remove [model] to put {config.model} on this field",
                              config.field, line, "model")
     field = load_field(config.field) if config.field else None
-    mrf = load_model(config.model, field=field)
+    params = config.knobs.model.for_preset(config.model) if config.model.upper() in PRESETS else {}
+    mrf = preset(config.model, field, **params) if params else load_model(config.model, field=field)
     if mrf.field is None:
         raise InputError("this model has no field geometry; give --field FILE with a [field] table "
                          f"of {mrf.n_vars} plots", config.model)
     return mrf.field, mrf
 
 
-def truth_map(mrf: PairwiseMRF, seed: int) -> np.ndarray:
+def truth_map(mrf: PairwiseMRF, seed: int, gibbs: GibbsSettings | None = None) -> np.ndarray:
     """The ground-truth map of a mission: one Gibbs sample of the model, reproducible by seed."""
-    return np.asarray(sample_maps(mrf, 1, seed)[0], dtype=np.int64)
+    g = gibbs or GibbsSettings()
+    return np.asarray(sample_maps(mrf, 1, seed, sweeps=g.sweeps, start=g.start)[0], dtype=np.int64)
 
 
 def make_strategy(config: MissionConfig, field: Field, obs_cost_m: float,
@@ -98,6 +100,10 @@ class Executor:
         the journal's, so a resumed mission reports the distances it really flew.
         """
         energy = self.m.energy_m if energy_m is None else energy_m
+        flight = self.m.config.knobs.flight
+        if not flight.is_odometer:
+            energy = flight.distance(energy, self.m.vehicle.distance_m, len(self.m.observed),
+                                     self.m.home_legs_m)
         score = score_map(self.m.belief.mpm(), self.truth)
         self.trace.append((energy, score.eps_per_plot, score.ces))
         frac = self.clock.due(len(self.m.observed))
@@ -144,7 +150,11 @@ class Executor:
                       expected={str(k): v for k, v in episode.expected.items()},
                       replan_after=episode.replan_after, replans=m.replans, info=episode.info,
                       seconds=round(decide_s, 4))
-            outcome = self.fly(episode, start, eps)
+            try:
+                outcome = self.fly(episode, start, eps)
+            except VehicleSentHome as e:  # e.g. the battery reserve: landed at home, a normal end
+                reason = f"the vehicle went home: {e}"
+                break
             if outcome == "stuck":
                 reason = "no step fits the remaining budget"
                 break
@@ -214,9 +224,9 @@ class Executor:
     def take_picture(self, step: Step, index: int, eps: float, episode: Episode) -> float | None:
         """Climb or descend to the step's level, take a picture, put its readings into the belief.
 
-        The climb is charged as energy with the picture (the vehicle interface flies one altitude).
-        Returns the centre plot's |read - expected| class error, or ``None`` if it does not fit
-        the budget (after the way home).
+        The vehicle flies the climb and charges it by the camera's climb rule (the one the budget
+        check here and the planner use). Returns the centre plot's |read - expected| class error, or
+        ``None`` if it does not fit the budget (after the way home).
         """
         m = self.m
         if m.position_plot != step.plot and not self.goto(Step("goto", step.plot), index):
@@ -225,7 +235,9 @@ class Executor:
         back = m.move.cost(m.position_xy, m.home_xy)
         if cost + back > m.budget_left_m + 1e-6:
             return None
-        m.timed("flight", m.vehicle.observe, cost)
+        if step.level != m.level:
+            m.timed("flight", m.vehicle.goto, *m.position_xy, level_alt(m, step.level))
+        m.timed("flight", m.vehicle.observe, m.obs_cost_m)
         m.level = step.level
         readings = m.timed("flight", self.sensor.picture, *m.vehicle.position(), step.level)  # type: ignore[attr-defined]
         m.record_picture(step.level, readings)
@@ -234,7 +246,8 @@ class Executor:
         m.log("observation", step=index, plot=step.plot, level=step.level, cls=read,
               expected=expected, eps=round(eps + abs(read - expected), 4),
               readings=[[p, o] for p, o in readings], energy_m=round(m.energy_m, 4),
-              distance_m=round(m.vehicle.distance_m, 4), x=m.position_xy[0], y=m.position_xy[1])
+              distance_m=round(m.vehicle.distance_m, 4), x=m.position_xy[0], y=m.position_xy[1],
+              alt=round(m.vehicle.altitude_m(), 2))
         self.measure()
         return float(abs(read - expected))
 
@@ -255,6 +268,25 @@ class Executor:
         m.log("waypoint", step=index, plot=step.plot, x=target[0], y=target[1],
               energy_m=m.energy_m, distance_m=m.vehicle.distance_m)
         return True
+
+
+def level_alt(m: MissionState, level: int | None = None) -> float | None:
+    """Height above home of a camera level (default the present one); ``None`` for the plot camera,
+    whose missions fly the vehicle's own height."""
+    if m.camera.is_plot:
+        return None
+    return m.camera.levels[m.level if level is None else level].altitude_m
+
+
+def _take_off(m: MissionState) -> None:
+    """Start the vehicle at the present level's height; the mission starts from the vehicle's home."""
+    m.vehicle.climb = m.camera.climb  # the vehicle charges climbs as the planner budgets them
+    m.timed("flight", m.vehicle.start, level_alt(m))
+    home = m.home_xy
+    plot = m.field.plot_at(*home)
+    m.position_xy = home
+    m.position_plot = plot if plot is not None else m.position_plot
+    m.path[0] = home
 
 
 def _sha(a: np.ndarray) -> str:
@@ -290,7 +322,8 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     field, mrf = load_mission_model(config)
     n_goals = n_goals_for(config, field)
     obs_cost = obs_cost_for(config, field)
-    truth = truth_map(mrf, config.seed) if truth is None else np.asarray(truth, dtype=np.int64)
+    truth = truth_map(mrf, config.seed, config.knobs.gibbs) if truth is None else \
+        np.asarray(truth, dtype=np.int64)
     if vehicle is None:
         from uavmap.vehicle import KinematicVehicle
 
@@ -309,7 +342,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             state.log("start", config=config.to_json(), field=field.fingerprint(), model=mrf.name,
                       n_plots=field.n_plots, truth=_sha(truth), obs_cost_m=round(obs_cost, 6),
                       n_goals=n_goals)
-            state.timed("flight", vehicle.start)
+            _take_off(state)
         else:
             state.journal = None  # a replay re-derives what the journal holds: it writes nothing
             try:
@@ -403,9 +436,11 @@ def _replay(state: MissionState, ex: Executor, numbered: list[tuple[int, dict[st
         state.position_xy = (x, y)
         state.position_plot = int(last_pos["plot"])
         state.path.append((x, y))
-        state.vehicle.restore(x, y, float(last_pos["distance_m"]), float(last_pos["energy_m"]))
+        state.vehicle.climb = state.camera.climb
+        state.vehicle.restore(x, y, float(last_pos["distance_m"]), float(last_pos["energy_m"]),
+                              level_alt(state))
     else:
-        state.timed("flight", state.vehicle.start)
+        _take_off(state)
     if episode is not None and next_step < len(episode.steps):
         return episode, next_step, eps
     return None
@@ -494,7 +529,7 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
     if field.fingerprint() != start.get("field") or mrf.name != start.get("model"):
         raise InputError("journal is from another field or model than its configuration loads now",
                          journal, start_line)
-    truth = truth_map(mrf, config.seed)
+    truth = truth_map(mrf, config.seed, config.knobs.gibbs)
     if _sha(truth) != start.get("truth"):
         raise InputError("journal's ground-truth map differs from this model's (other seed or model)",
                          journal, start_line)

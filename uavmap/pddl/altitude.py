@@ -48,6 +48,10 @@ class AltitudeEpisode:
     budget_m: float
 
 
+_PARSED: dict[str, dict[str, Any]] = {}
+"""The parsed pieces of each domain text read in this process (one or two texts: never evicted)."""
+
+
 def plot_name(plot: int) -> str:
     """The PDDL object of a plot."""
     return f"p{plot}"
@@ -106,13 +110,11 @@ class AltitudeGenerator:
 
     def climb_m(self, lo: int, hi: int) -> float:
         """Metres of flight climbing from level ``lo`` to ``hi`` costs."""
-        cam = self.camera
-        return (cam.levels[hi].altitude_m - cam.levels[lo].altitude_m) * cam.climb_cost
+        return self.camera.altitude_cost(lo, hi)
 
     def descend_m(self, hi: int, lo: int) -> float:
         """Metres of flight descending from level ``hi`` to ``lo`` costs."""
-        cam = self.camera
-        return (cam.levels[hi].altitude_m - cam.levels[lo].altitude_m) * cam.descend_cost
+        return self.camera.altitude_cost(hi, lo)
 
     def facts(self, state: AltitudeEpisode) -> tuple[list[int], list[Fact]]:
         """The plot objects and the initial facts ``(name, args, value)`` of an episode."""
@@ -162,7 +164,13 @@ class AltitudeGenerator:
         return "\n".join(lines) + "\n"
 
     def _domain(self) -> dict[str, Any]:
-        """The domain parsed by unified-planning once (with a one-picture template problem)."""
+        """The domain parsed by unified-planning once per domain text in a process (a template problem).
+
+        What is kept (fluents, actions, metrics, types) depends on the domain text only, not on the
+        field or camera of the template, so generators of later missions reuse it (:data:`_PARSED`).
+        """
+        if self._up is None:
+            self._up = _PARSED.get(self.domain_text)
         if self._up is None:
             from unified_planning.io import PDDLReader
 
@@ -178,6 +186,7 @@ class AltitudeGenerator:
                         "actions": list(prob.actions), "metrics": list(prob.quality_metrics),
                         "plot": prob.user_type("plot"), "spot": prob.user_type("spot"),
                         "level": prob.user_type("level")}
+            _PARSED[self.domain_text] = self._up
         return self._up
 
     def problem(self, state: AltitudeEpisode, keep: set[str] | None = None) -> Any:
@@ -227,14 +236,19 @@ class AltitudeGenerator:
         pb.memo_kind(self._kind)
         return pb
 
-    def write(self, state: AltitudeEpisode, out_dir: str | Path) -> tuple[Path, Path]:
-        """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``."""
+    def write(self, state: AltitudeEpisode, out_dir: str | Path,
+              about: dict[str, str] | None = None) -> tuple[Path, Path]:
+        """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``.
+
+        ``about`` becomes the problem's header, one ``; key: value`` comment line each.
+        """
         out = Path(out_dir)
+        head = "".join(f"; {k}: {v}\n" for k, v in (about or {}).items())
         try:
             out.mkdir(parents=True, exist_ok=True)
             dom, prob = out / "domain.pddl", out / "problem.pddl"
             dom.write_text(self.domain_text)
-            prob.write_text(self.text(state))
+            prob.write_text(head + self.text(state))
         except OSError as e:
             raise InputError(f"cannot write: {e.strerror}", out, field="--out") from None
         return dom, prob
