@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
+from uavmap.adaptive_sweep import choice_maps
 from uavmap.belief import Belief
 from uavmap.design import SCORE_MAX_PLOTS, best_design, scoring_window, tour_energy
 from uavmap.field import Field
@@ -66,6 +67,7 @@ def test_candidates_are_bounded_by_the_budget_not_the_field() -> None:
     assert candidate_count(40_000, 20_000.0, 20.0, None) == candidate_count(90_000, 20_000.0, 20.0, None)
     assert candidate_count(40_000, 20_000.0, 20.0, None) < 40_000 // 5
     assert CANDIDATE_FLOOR >= 425 and CANDIDATE_FLOOR >= DENSE_MAX
+    assert choice_maps(12, 425) == choice_maps(12, 2500) == 12 and choice_maps(12, 40_000) == 1
 
 
 def test_cut_candidates_spread_over_a_uniform_field_and_include_the_start() -> None:

@@ -139,13 +139,24 @@ def prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float,
     from uavmap.goal_choice import Uncertainty, influence_kernel, plan_tour
     from uavmap.sampling import sample_maps
 
-    maps = sample_maps(mrf, prior_maps, PRIOR_SEED)
+    maps = sample_maps(mrf, choice_maps(prior_maps, field.n_plots), PRIOR_SEED)
     u = 1.0 - Belief(mrf, {}).marginals.max(axis=1)
     tour = plan_tour(field, Uncertainty(u, influence_kernel(mrf).matrix(), None), None, start, home,
                      budget_m, obs_cost_m, movement, set())
     t = expected_ces(mrf, tour.plots, maps)
     d = expected_ces(mrf, design_plots, maps)
     return ("tour" if t > d else "sweep"), float(t), float(d)
+
+
+def choice_maps(prior_maps: int, n_plots: int) -> int:
+    """Prior maps :func:`prior_choice` scores on: ``prior_maps``, fewer on fields of more than
+    :data:`uavmap.design.SCORE_MAX_PLOTS` plots so the maps hold about as many plots in all (each map
+    of a large field already averages its CES over many plots); at least one."""
+    from uavmap.design import SCORE_MAX_PLOTS
+
+    if n_plots <= SCORE_MAX_PLOTS:
+        return prior_maps
+    return max(1, min(prior_maps, round(prior_maps * SCORE_MAX_PLOTS / n_plots)))
 
 
 _CHOICES: dict[tuple[Any, ...], tuple[str, float, float]] = {}
