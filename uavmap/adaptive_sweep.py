@@ -150,13 +150,14 @@ def prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float,
 
 def choice_maps(prior_maps: int, n_plots: int) -> int:
     """Prior maps :func:`prior_choice` scores on: ``prior_maps``, fewer on fields of more than
-    :data:`uavmap.design.SCORE_MAX_PLOTS` plots so the maps hold about as many plots in all (each map
-    of a large field already averages its CES over many plots); at least one."""
-    from uavmap.design import SCORE_MAX_PLOTS
+    :data:`uavmap.design.SCORE_MAX_PLOTS` plots so the maps hold about as many plots in all as a
+    design's scoring window (each map of a large field already averages its CES over many plots); at
+    least one."""
+    from uavmap.design import SCORE_MAX_PLOTS, WINDOW_MAPS
 
     if n_plots <= SCORE_MAX_PLOTS:
         return prior_maps
-    return max(1, min(prior_maps, round(prior_maps * SCORE_MAX_PLOTS / n_plots)))
+    return max(1, round(min(prior_maps, WINDOW_MAPS) * SCORE_MAX_PLOTS / n_plots))
 
 
 _CHOICES: dict[tuple[Any, ...], tuple[str, float, float]] = {}

@@ -307,9 +307,9 @@ def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str 
         scored = [(expected_ces(mrf, d.plots, maps), -i, d) for i, d in enumerate(short)]
     else:
         sub, index = window
-        maps = sample_maps(sub, prior_maps, PRIOR_SEED)
+        maps = sample_maps(sub, min(prior_maps, WINDOW_MAPS), PRIOR_SEED)
         scored = [(expected_ces(sub, [int(index[p]) for p in d.plots if index[p] >= 0], maps), -i, d)
-                  for i, d in enumerate(short)]
+                  for i, d in enumerate(short[:WINDOW_SHORTLIST])]
     return max(scored, key=lambda s: (s[0], s[1]))[2]
 
 
@@ -317,6 +317,13 @@ SCORE_MAX_PLOTS = 2500
 """Designs are scored on at most this many plots: a larger field scores them on a centred square
 window of it (:func:`scoring_window`), so choosing a design costs the same on any field. Fields of up
 to this size (the paper's, 50 x 50) are scored whole, as before."""
+
+
+WINDOW_MAPS = 6
+"""At most this many prior maps score designs on a window (a large field's choice before take-off)."""
+
+WINDOW_SHORTLIST = 20
+"""At most this many designs are scored on a window."""
 
 
 def scoring_window(mrf: Any, max_plots: int) -> tuple[Any, np.ndarray] | None:
