@@ -16,6 +16,8 @@ from uavmap.camera import preset
 from uavmap.field import Field, load_field
 from uavmap.mission import MissionConfig, run_mission
 from uavmap.movement import Movement
+from uavmap.vehicle.ardupilot import RTL
+from uavmap.vehicle.battery import BatteryReading
 from uavmap.vehicle.mavlink import MavlinkVehicle
 
 pytestmark = pytest.mark.timeout(120)
@@ -40,25 +42,28 @@ def test_camera_mission_reaches_each_pictures_level_and_the_reserve_ends_it_norm
     cam = preset("rgb")
     sim = sim_at(f, f.home, battery_m=100.0, hover_mps=0.05)  # battery spent by flying, not by load
     heights: list[float] = []  # the simulator's own height at each picture
-    rtl: dict[str, float] = {}
+    rtl: dict[str, Any] = {}
+    set_mode = sim.copter.set_mode
+
+    def spy(mode: int) -> int:  # the simulator's state as RTL begins (the telemetry lags at 40x)
+        if mode == RTL and not rtl:
+            rtl.update(pos=list(sim.copter.pos), used=sim.copter.battery_used_m)
+        return set_mode(mode)
+
+    sim.copter.set_mode = spy  # type: ignore[method-assign]
     v = MavlinkVehicle(f, f"tcp:127.0.0.1:{sim.port}", hover_s=0.01)
-
-    def log(phase: str, message: str) -> None:
-        if phase == "battery" and "below the home reserve" in message:  # priced before RTL is sent
-            hx, hy = v.home_xy
-            px, py = v.position()
-            legs = v.rtl.legs(math.hypot(px - hx, py - hy), v.altitude_m())
-            rtl["predicted_m"] = v.battery.rtl_need_m(legs, v._battery_reading(), v.energy_m, v._cruise_mps)
-            rtl["used_before_m"] = sim.copter.battery_used_m
-
-    v.log = log
     journal = tmp_path / "journal.jsonl"
     try:
         r = run_mission(MissionConfig(field=str(field_path), seed=0, strategy="camera-greedy", budget_m=600.0,
                                       camera="rgb"), vehicle=v, journal=journal,
                         progress=lambda m: heights.append(sim.pos[2]))
-        assert sim.landed and not sim.armed and sim.copter.failsafe == ""
-        rtl_used = sim.copter.battery_used_m - rtl["used_before_m"]
+        assert sim.landed and not sim.armed and sim.copter.failsafe == "" and sim.copter.battery_pct > 0
+        rtl_used = sim.copter.battery_used_m - rtl["used"]
+        assert sim.copter.home is not None
+        (x, y, z), (hx, hy, _) = rtl["pos"], sim.copter.home
+        legs = v.rtl.legs(math.hypot(x - hx, y - hy), z)
+        assert v.battery.hover_mps == pytest.approx(0.05)  # SIM_HOVER_MPS: priced as its battery charges
+        predicted = v.battery.rtl_need_m(legs, BatteryReading(), 0.0, 5.0)
     finally:
         v.close()
         sim.stop()
@@ -73,7 +78,7 @@ def test_camera_mission_reaches_each_pictures_level_and_the_reserve_ends_it_norm
     # the reserve sent it home mid-mission: a normal stop, journaled, with what RTL used priced right
     assert r.stop_reason.startswith("the vehicle went home: battery") and "home reserve" in r.stop_reason
     assert events[-1]["event"] == "end" and events[-1]["stop_reason"] == r.stop_reason
-    assert 0.8 * rtl["predicted_m"] <= rtl_used <= 1.05 * rtl["predicted_m"]
+    assert 0.9 * predicted <= rtl_used <= 1.01 * predicted
 
 
 def test_the_way_home_is_the_autopilots_home(field_path: Path) -> None:
