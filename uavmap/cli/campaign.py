@@ -147,8 +147,7 @@ def _write_ablations(spec: object, records: list, out: str) -> str:
     """Write DIR/ablations.md (the arms beside the paper's columns); returns its text."""
     from pathlib import Path
 
-    from uavmap.campaign.ablation import ablation_rows, ablation_table
-    from uavmap.campaign.tables import group_records
+    from uavmap.campaign.tables import ablation_rows, ablation_table, group_records
 
     rows = ablation_rows(group_records(spec, records))  # type: ignore[arg-type]
     text = ""
