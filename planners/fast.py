@@ -28,12 +28,16 @@ Examples
 
 from __future__ import annotations
 
+import sys
 import time
 from dataclasses import dataclass
 from typing import Any
 
 import numba as nb
 import numpy as np
+from llvmlite import ir
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from planners.task import EPS, OPERATORS, Action, LinearCondition, LinearExpr, Task, compare, indices
 
@@ -390,11 +394,35 @@ class FastTask:
 _compare = nb.njit(cache=True, inline="always")(compare)
 
 
-@nb.njit(cache=True)
-def _now() -> float:
-    with nb.objmode(t="float64"):
-        t = time.perf_counter()
-    return t
+if sys.platform.startswith("linux"):
+    @intrinsic
+    def _monotonic(typingctx: Any) -> Any:
+        """``clock_gettime(CLOCK_MONOTONIC)`` in seconds: the clock of ``time.perf_counter()`` on Linux.
+
+        Called by symbol name, so a kernel using it is cached by numba like any other (an
+        ``objmode`` block is compiled again in every process, about 0.2 s).
+        """
+        def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+            i32, i64, f64 = ir.IntType(32), ir.IntType(64), ir.DoubleType()
+            spec = ir.LiteralStructType([i64, i64])
+            fnty = ir.FunctionType(i32, [i32, spec.as_pointer()])
+            fn = cgutils.get_or_insert_function(builder.module, fnty, "clock_gettime")
+            ts = cgutils.alloca_once(builder, spec)
+            builder.call(fn, [ir.Constant(i32, 1), ts])  # CLOCK_MONOTONIC
+            sec = builder.sitofp(builder.load(cgutils.gep_inbounds(builder, ts, 0, 0)), f64)
+            nsec = builder.sitofp(builder.load(cgutils.gep_inbounds(builder, ts, 0, 1)), f64)
+            return builder.fadd(sec, builder.fmul(nsec, ir.Constant(f64, 1e-9)))
+        return nb.types.float64(), codegen
+
+    @nb.njit(cache=True)
+    def _now() -> float:
+        return _monotonic()  # type: ignore[call-arg]  # numba supplies typingctx
+else:
+    @nb.njit(cache=True)
+    def _now() -> float:
+        with nb.objmode(t="float64"):
+            t = time.perf_counter()
+        return t
 
 
 @nb.njit(cache=True, inline="always")

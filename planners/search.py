@@ -377,8 +377,11 @@ def _regressions(task: Task, states: list[int], plan: list[int]) -> list[tuple[i
 
 def shorten(ct: Compiled, plan: list[int], deadline: float | None = None, lengths: tuple[int, ...] = (8, 16),
             window_nodes: int = 1500, max_work: int = 3_000_000, log: list[str] | None = None,
-            stats: list[int] | None = None) -> list[int]:
+            stats: list[int] | None = None, width: int = 0) -> list[int]:
     """A cheaper plan by local re-planning over windows, then greedy action elimination.
+
+    ``width`` picks the window search (0: greedy best-first on the unachieved target facts; 5:
+    BFWS(f5)); tests on logistics gave 120 against 119 steps for f5 at twice the time.
 
     For each window of ``lengths`` steps (sliding by half a window), a greedy best-first search
     with branch and bound looks, from the state before the window, for a state that has what the
@@ -422,9 +425,8 @@ def shorten(ct: Compiled, plan: list[int], deadline: float | None = None, length
                     touched |= task.actions[a].delete
                     for ce in task.actions[a].conditional:
                         touched |= ce.delete
-                out = ft.search(nf[i], nv[i], float(g[i]), ct.metric0, ft.pack(0), 0, True, 1, 0, deadline,
-                                ct.tol,
-                                window_nodes, target=regress[j], bound=float(g[j]),
+                out = ft.search(nf[i], nv[i], float(g[i]), ct.metric0, ft.pack(0), 0, True, 1, width,
+                                deadline, ct.tol, window_nodes, target=regress[j], bound=float(g[j]),
                                 protect=regress[j][0] & states[i] & ~touched)
                 targets, tf, tv, tg, parent, action, expanded, generated, outcome = out
                 work += int(generated)

@@ -16,6 +16,7 @@ from unified_planning.engines.plan_validator import SequentialPlanValidator
 from unified_planning.io import PDDLReader
 
 from planners.siw import SIWEngine
+from planners.task import check_plan
 
 sys.path.insert(0, str(Path(__file__).parent))
 import ipc  # noqa: E402
@@ -41,3 +42,54 @@ def test_generators_are_reproducible():
     assert ipc.logistics(3, 3, 4, 1, seed=4) != ipc.logistics(3, 3, 4, 1, seed=5)
     domain, problem = ipc.gripper(3)
     assert problem.count("(at ball") == 6  # 3 in the initial state, 3 in the goal
+
+
+def _compiled(texts):
+    from planners.grounding import ground
+    from planners.search import Compiled
+
+    problem = PDDLReader().parse_problem_string(*texts)
+    return problem, Compiled(ground(problem))
+
+
+def test_shortening_finds_two_balls_per_trip_in_gripper():
+    # SIW serialises one ball per trip (4n - 1 steps); the window re-planning must find the optimal
+    # structure of gripper, two balls per trip: 3n - 1 steps
+    from planners.search import shorten, siw
+
+    n = 10
+    problem, ct = _compiled(ipc.gripper(n))
+    first = [a for seg in siw(ct, None, 2) for a in seg.plan]
+    assert len(first) == 4 * n - 1
+    short = shorten(ct, first)
+    assert len(short) == 3 * n - 1
+    ok, why = check_plan(ct.task, short)
+    assert ok, why
+
+
+def test_action_elimination_drops_a_detour():
+    from planners.search import siw
+
+    problem, ct = _compiled(ipc.blocksworld(8, seed=1))
+    plan = [a for seg in siw(ct, None, 2) for a in seg.plan]
+    names = [ct.task.actions[a] for a in plan]
+    # a detour: pick up the block just put down on the table, and put it down again
+    k = next(i for i, a in enumerate(names) if a.name == "putdown")
+    up_down = [next(j for j, a in enumerate(ct.task.actions) if a.name == n and a.args == names[k].args)
+               for n in ("pickup", "putdown")]
+    detour = plan[:k + 1] + up_down + plan[k + 1:]
+    assert check_plan(ct.task, detour)[0]
+    kept = ct.fast.eliminate(ct.init, ct.init_values, ct.metric0, detour)
+    assert len(kept) <= len(plan) and check_plan(ct.task, kept)[0]
+
+
+@pytest.mark.parametrize("texts", [ipc.logistics(2, 3, 4, 1, seed=0), ipc.blocksworld(10, seed=3)])
+def test_bfws_f5_fallback_plans_are_valid(texts):
+    from planners.search import complete_search
+
+    problem, ct = _compiled(texts)
+    seg = complete_search(ct)
+    assert seg is not None and not isinstance(seg, str)
+    assert check_plan(ct.task, seg.plan)[0]
+    plan = SIWEngine._to_plan(problem, ct.task, seg.plan)
+    assert SequentialPlanValidator().validate(problem, plan).status.name == "VALID"
