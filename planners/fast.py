@@ -282,9 +282,28 @@ class FastTask:
             while len(_CACHE) > 8:
                 _CACHE.pop(next(iter(_CACHE)))
         self.packed = packed
+        self.index = packed.index
         self.n_words = w
         self.goal = self.pack(task.goal)
         self.goal_neg = self.pack(task.goal_neg)
+
+    def restrict(self, init: np.ndarray) -> int:
+        """Leave out of the successor index the actions no state reachable from ``init`` can apply.
+
+        A cached grounding keeps every action of its objects, so that other episodes (other
+        initial states) can reuse it; from one initial state, an action whose positive
+        preconditions are not all reachable in the delete relaxation (every conditional add
+        counted) is never applicable, so leaving it out changes no search, only its speed.
+        Returns the number of actions kept.
+        """
+        p = self.packed
+        pre, add, ce_ptr, ce = p.arrays[0], p.arrays[2], p.arrays[10], p.arrays[11]
+        ok = _relaxed_applicable(pre, add, ce_ptr, ce, init)
+        key_ptr, key_act, always, keymask = p.index
+        keep = ok[key_act]
+        new_ptr = np.concatenate(([0], np.cumsum(keep))).astype(np.int64)[key_ptr]  # kept before each group
+        self.index = (new_ptr, key_act[keep], always[ok[always]], keymask)
+        return int(ok.sum())
 
     def pack(self, bitset: int) -> np.ndarray:
         """Words of a Python ``int`` bitset."""
@@ -381,7 +400,7 @@ class FastTask:
             goal, goal_neg, goal_num = self.pack(target[0]), self.pack(target[1]), goal_num[:0]
         rplan = (_relaxed_plan(facts, goal, np.int64(p.n_facts), p.relaxed) if width == 5
                  else np.zeros(self.n_words, np.uint64))
-        return _search(p.arrays, p.index, goal, goal_neg, goal_num, p.metric, p.metric_expr,
+        return _search(p.arrays, self.index, goal, goal_neg, goal_num, p.metric, p.metric_expr,
                        metric0, facts, values, float(g0), keep, np.int64(need), bool(full),
                        np.int64(max_targets), np.int64(max_nodes), np.int64(width), float(tol),
                        p.prefs[0], p.prefs[1], p.forbid[0], p.forbid[1], np.int64(p.n_facts),
@@ -712,6 +731,35 @@ def _successor(a, cur, values, g, res, vals, addw, delw, arrays, forbid_p, forbi
 
 
 @nb.njit(cache=True)
+def _relaxed_applicable(pre, add, ce_ptr, ce, init):
+    """Which actions can become applicable from ``init`` in the delete relaxation (a fixpoint)."""
+    n, w = pre.shape
+    reach = init.copy()
+    ok = np.zeros(n, np.bool_)
+    changed = True
+    while changed:
+        changed = False
+        for a in range(n):
+            if ok[a]:
+                continue
+            app = True
+            for j in range(w):
+                if reach[j] & pre[a, j] != pre[a, j]:
+                    app = False
+                    break
+            if not app:
+                continue
+            ok[a] = True
+            changed = True
+            for j in range(w):
+                reach[j] |= add[a, j]
+            for c in range(ce_ptr[a], ce_ptr[a + 1]):
+                for j in range(w):
+                    reach[j] |= ce[2, c, j]
+    return ok
+
+
+@nb.njit(cache=True)
 def _trajectory(arrays, metric, metric_expr, metric0, facts0, values0, plan, forbid_p, forbid_a, tol):
     """The states and costs along ``plan`` from ``(facts0, values0)``; stops early where an action
     is not applicable (the number of states reached is returned too)."""
@@ -885,7 +933,7 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
     slots = nb.typed.Dict.empty(key_type=nb.types.int64, value_type=nb.types.int64)
     seen1 = np.zeros((64 if bfws else 1, w), np.uint64)
     pbits_n = 1 << 16
-    while bfws and pbits_n < 64 * n_facts * n_facts and pbits_n < (1 << 27):
+    while bfws and pbits_n < 16 * n_facts * n_facts and pbits_n < (1 << 26):
         pbits_n <<= 1
     pbits = np.zeros(pbits_n // 64 if bfws else 1, np.uint64)
     pmask = np.uint64(pbits_n - 1)
@@ -1256,11 +1304,12 @@ def _search(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric
                                 n_nw += 1
                             n_fl += 1
                             x ^= low
-                    # novelty 2 is judged on the pairs with a fact the action added: in the parent's
-                    # partition the parent's own pairs are registered already; in another partition
-                    # this underestimates novelty (a cheaper test that only reorders the search)
+                    # novelty 2 is judged (only when novelty 1 fails) on the pairs with a fact the
+                    # action added: in the parent's partition the parent's own pairs are registered
+                    # already; elsewhere this underestimates novelty (a cheaper test that can only
+                    # reorder the search)
                     novel2 = False
-                    for t in range(n_nw):
+                    for t in range(0 if novel1 else n_nw):
                         for u in range(n_fl):
                             if fl[u] != nw[t] and _pair_seen(pbits, pmask, pk, nw[t], fl[u], n_facts):
                                 novel2 = True

@@ -73,6 +73,7 @@ class Compiled:
         self.tol = tol
         self.goal = task.goal
         self.init = self.fast.pack(task.init)
+        self.fast.restrict(self.init)
         self.init_values = self.fast.values(task.init_numeric)
         self.metric0 = self.fast.metric_value(self.init_values)
         self.n_goal = task.goal.bit_count()
