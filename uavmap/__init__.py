@@ -7,7 +7,3 @@ The data flow reads from the module and package names (README, "How it is built"
 """
 
 __version__ = "0.1.0"
-
-from uavmap._lazy_deps import defer_configspace as _defer_configspace
-
-_defer_configspace()  # unified-planning imports ConfigSpace (scipy.stats, ~1 s) for engine tuning only

@@ -1,4 +1,4 @@
-"""Defer unified-planning's import of ConfigSpace (and so of scipy.stats) until it is used.
+"""Defer unified-planning's import of ConfigSpace (and scipy.stats) until used; the CLI installs it.
 
 ``unified_planning.engines.engine`` does ``from ConfigSpace import ConfigurationSpace`` at import
 time, for the default of ``Engine.get_configuration_space()`` (engine tuning, which uavmap never
