@@ -148,7 +148,7 @@ def boustrophedons(field: Field, mask: np.ndarray) -> list[np.ndarray]:
     for transpose in (False, True):
         g = grid.T if transpose else grid
         m = mask.T if transpose else mask
-        lines = [g[i][m[i]] for i in range(g.shape[0]) if m[i].any()]
+        lines = [g[i][m[i]] for i in np.flatnonzero(m.any(axis=1))]
         for reverse_lines in (False, True):
             seq = lines[::-1] if reverse_lines else lines
             for first_back in (False, True):
