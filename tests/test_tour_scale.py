@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from uavmap.adaptive_sweep import choice_maps
 from uavmap.belief import Belief
-from uavmap.design import SCORE_MAX_PLOTS, best_design, scoring_window, tour_energy
+from uavmap.design import SCORE_MAX_PLOTS, best_design, prior_sample, scoring_window, tour_energy
 from uavmap.field import Field
 from uavmap.gains import expected_gains
 from uavmap.goal_choice import (
@@ -67,7 +66,6 @@ def test_candidates_are_bounded_by_the_budget_not_the_field() -> None:
     assert candidate_count(40_000, 20_000.0, 20.0, None) == candidate_count(90_000, 20_000.0, 20.0, None)
     assert candidate_count(40_000, 20_000.0, 20.0, None) < 40_000 // 5
     assert CANDIDATE_FLOOR >= 425 and CANDIDATE_FLOOR >= DENSE_MAX
-    assert choice_maps(12, 425) == choice_maps(12, 2500) == 12 and choice_maps(12, 40_000) == 1
 
 
 def test_cut_candidates_spread_over_a_uniform_field_and_include_the_start() -> None:
@@ -144,3 +142,13 @@ def test_marginals_after_observations_recompute_only_changed_rows_and_equal_a_fu
         assert np.array_equal(part, full) and not np.array_equal(part, before)
         assert np.count_nonzero(np.any(part != before, axis=1)) < 3600 // 2  # the update stayed local
     assert held is not b.marginals and np.all(held.sum(axis=1) > 0.999)  # callers' arrays never change
+
+
+def test_prior_maps_are_drawn_once_and_are_the_samplers_maps() -> None:
+    from uavmap.design import PRIOR_SEED
+    from uavmap.sampling import sample_maps
+
+    model = m1(Field.grid(12, 9, 3.0))
+    first = prior_sample(model, 3)
+    assert prior_sample(model, 3) is first  # the design and the choice share one draw
+    assert np.array_equal(first, sample_maps(model, 3, PRIOR_SEED))  # the cache changes no map

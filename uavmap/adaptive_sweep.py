@@ -126,8 +126,11 @@ def prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float,
     from the model (:data:`uavmap.design.PRIOR_SEED`, never the mission's field): the budget-aware
     tour's first whole-budget plan (:func:`uavmap.goal_choice.plan_tour` from the prior) and the
     static design the sweep flies. Each score is the mean CES of LBP's map from observing the
-    plan's plots (:func:`uavmap.design.expected_ces`). The tour is chosen only when its plan scores
-    strictly higher: the sweep, which keeps the lattice's travel, is the safer default.
+    plan's plots (:func:`uavmap.design.expected_ces`). On a field of more than
+    :data:`uavmap.design.SCORE_MAX_PLOTS` plots both plans are scored, like the designs, on the
+    centred window and its maps (drawn once, :func:`uavmap.design.prior_sample`), so the choice
+    costs about the same on any field. The tour is chosen only when its plan scores strictly higher:
+    the sweep, which keeps the lattice's travel, is the safer default.
 
     Returns
     -------
@@ -135,29 +138,23 @@ def prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float,
         ``(choice, tour score, design score)``.
     """
     from uavmap.belief import Belief
-    from uavmap.design import PRIOR_SEED, expected_ces
+    from uavmap.design import SCORE_MAX_PLOTS, WINDOW_MAPS, expected_ces, prior_sample, scoring_window
     from uavmap.goal_choice import Uncertainty, influence_kernel, plan_tour
-    from uavmap.sampling import sample_maps
 
-    maps = sample_maps(mrf, choice_maps(prior_maps, field.n_plots), PRIOR_SEED)
     u = 1.0 - Belief(mrf, {}).marginals.max(axis=1)
     tour = plan_tour(field, Uncertainty(u, influence_kernel(mrf).matrix(), None), None, start, home,
                      budget_m, obs_cost_m, movement, set())
-    t = expected_ces(mrf, tour.plots, maps)
-    d = expected_ces(mrf, design_plots, maps)
+    window = scoring_window(mrf, SCORE_MAX_PLOTS)
+    if window is None:
+        maps = prior_sample(mrf, prior_maps)
+        t = expected_ces(mrf, tour.plots, maps)
+        d = expected_ces(mrf, design_plots, maps)
+    else:  # a large field: both plans scored on the design's window and maps (drawn once)
+        sub, index = window
+        maps = prior_sample(sub, min(prior_maps, WINDOW_MAPS))
+        t = expected_ces(sub, [int(index[p]) for p in tour.plots if index[p] >= 0], maps)
+        d = expected_ces(sub, [int(index[p]) for p in design_plots if index[p] >= 0], maps)
     return ("tour" if t > d else "sweep"), float(t), float(d)
-
-
-def choice_maps(prior_maps: int, n_plots: int) -> int:
-    """Prior maps :func:`prior_choice` scores on: ``prior_maps``, fewer on fields of more than
-    :data:`uavmap.design.SCORE_MAX_PLOTS` plots so the maps hold about as many plots in all as a
-    design's scoring window (each map of a large field already averages its CES over many plots); at
-    least one."""
-    from uavmap.design import SCORE_MAX_PLOTS, WINDOW_MAPS
-
-    if n_plots <= SCORE_MAX_PLOTS:
-        return prior_maps
-    return max(1, round(min(prior_maps, WINDOW_MAPS) * SCORE_MAX_PLOTS / n_plots))
 
 
 _CHOICES: dict[tuple[Any, ...], tuple[str, float, float]] = {}

@@ -141,9 +141,18 @@ def _lattice_masks(field: Field, steps: tuple[float, ...] = STEPS
                         yield (kind, sx, sy, ox, oy), mask
 
 
-def boustrophedons(field: Field, mask: np.ndarray) -> list[np.ndarray]:
-    """The eight boustrophedon orders of a lattice's plots (rows or columns, either end, either way)."""
-    grid = field.to_grid(np.arange(field.n_plots), fill=-1).astype(np.int64)
+def plot_grid(field: Field) -> np.ndarray:
+    """``(height, width)`` plot indices of the field's grid, ``-1`` off the field."""
+    return field.to_grid(np.arange(field.n_plots), fill=-1).astype(np.int64)
+
+
+def boustrophedons(field: Field, mask: np.ndarray, grid: np.ndarray | None = None) -> list[np.ndarray]:
+    """The eight boustrophedon orders of a lattice's plots (rows or columns, either end, either way).
+
+    ``grid`` is :func:`plot_grid` of ``field`` when the caller already has it (one per enumeration).
+    """
+    if grid is None:
+        grid = plot_grid(field)
     orders = []
     for transpose in (False, True):
         g = grid.T if transpose else grid
@@ -209,13 +218,14 @@ def _fitting(field: Field, steps: tuple[float, ...], budget_m: float, obs_cost_m
              max_points: int | None) -> list[Design]:
     """The designs over lattices of ``steps`` that fit (see :func:`designs_within`)."""
     left_grid = field.to_grid(~seen, fill=False).astype(bool)
+    grid = plot_grid(field)
     out = []
     for spec, mask in _lattice_masks(field, steps):
         points = int(np.count_nonzero(mask & left_grid))
         if points and (max_points is None or points <= max_points) and obs_cost_m * points > budget_m + 1e-6:
             continue  # its observations alone break the budget: it cannot fit (the same answer, sooner)
         best: tuple[float, np.ndarray] | None = None
-        for order in boustrophedons(field, mask):
+        for order in boustrophedons(field, mask, grid):
             order = order[~seen[order]]
             if len(order) == 0 or (max_points is not None and len(order) > max_points):
                 break
@@ -297,17 +307,15 @@ def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str 
     cands.sort(key=lambda d: (-len(d.plots), d.cost_m, d.kind, d.step, d.offset))
     if prior_maps <= 0 or mrf is None or len(cands) == 1:
         return cands[0]
-    from uavmap.sampling import sample_maps
-
     floor = SHORTLIST_SHARE * len(cands[0].plots)
     short = [d for d in cands if len(d.plots) >= floor][:shortlist]
     window = scoring_window(mrf, SCORE_MAX_PLOTS)
     if window is None:
-        maps = sample_maps(mrf, prior_maps, PRIOR_SEED)
+        maps = prior_sample(mrf, prior_maps)
         scored = [(expected_ces(mrf, d.plots, maps), -i, d) for i, d in enumerate(short)]
     else:
         sub, index = window
-        maps = sample_maps(sub, min(prior_maps, WINDOW_MAPS), PRIOR_SEED)
+        maps = prior_sample(sub, min(prior_maps, WINDOW_MAPS))
         scored = [(expected_ces(sub, [int(index[p]) for p in d.plots if index[p] >= 0], maps), -i, d)
                   for i, d in enumerate(short[:WINDOW_SHORTLIST])]
     return max(scored, key=lambda s: (s[0], s[1]))[2]
@@ -324,6 +332,29 @@ WINDOW_MAPS = 6
 
 WINDOW_SHORTLIST = 20
 """At most this many designs are scored on a window."""
+
+
+_PRIOR_MAPS: dict[tuple[str, int], np.ndarray] = {}
+
+
+def prior_sample(mrf: Any, count: int) -> np.ndarray:
+    """``count`` maps drawn from ``mrf`` with :data:`PRIOR_SEED`, remembered for the life of the process.
+
+    The design choice and the default strategy's tour-or-sweep choice score on the same maps, so
+    they are drawn once per model (Gibbs on a 200 x 200 field takes about a second). A pure function
+    of the model and ``count``: the cache never changes a map.
+    """
+    import hashlib
+
+    from uavmap.sampling import sample_maps
+
+    h = hashlib.sha256()
+    for a in (mrf.unary, mrf.edges, mrf.pairwise):
+        h.update(np.ascontiguousarray(a).tobytes())
+    key = (h.hexdigest(), int(count))
+    if key not in _PRIOR_MAPS:
+        _PRIOR_MAPS[key] = sample_maps(mrf, count, PRIOR_SEED)
+    return _PRIOR_MAPS[key]
 
 
 def scoring_window(mrf: Any, max_plots: int) -> tuple[Any, np.ndarray] | None:
