@@ -41,20 +41,20 @@ class MissionState:
         self.obs_cost_m = obs_cost_m
         self.journal = journal
         self.timings = dict.fromkeys(PHASES, 0.0)
-        self.belief = self.timed("belief", Belief, mrf)
+        self.belief = self.timed("belief", Belief, mrf, **config.knobs.lbp.kwargs())
         self._tracker: GainTracker | None = None
         self.observed: list[int] = []
         self.classes: list[int] = []
         self.observed_set: set[int] = set()
         self.covered: set[int] = set()
-        hx, hy = field.centers[field.home]
-        self.home_xy = (float(hx), float(hy))
         self.position_xy = self.home_xy
         self.position_plot = field.home
         self.path: list[tuple[float, float]] = [self.home_xy]
         self.replans = 0
         self.fallbacks = 0
         self.past_coverage = False
+        self.home_legs_m = 0.0
+        """Metres of home -> plot -> home over the plots observed (a flight model's count)."""
         self.gains_dirty = False
         self.camera = load_camera(config.camera)
         self.level = 0
@@ -64,6 +64,12 @@ class MissionState:
         self._picture_gains: np.ndarray | None = None
 
     # ------------------------------------------------------------------ views for strategies
+    @property
+    def home_xy(self) -> tuple[float, float]:
+        """Where the way home ends: the vehicle's home (an autopilot's HOME_POSITION once known, where
+        its RTL lands; the home plot's centre for the kinematic UAV and before that)."""
+        return self.vehicle.home_xy
+
     @property
     def energy_m(self) -> float:
         """Energy spent so far, metres (a resumed vehicle takes up the journal's odometers)."""
@@ -81,8 +87,10 @@ class MissionState:
         per episode (the paper's "recalculateQGains" on replanning), greedy ones at every step.
         """
         if self._tracker is None:
+            g = self.config.knobs.gains
             self._tracker = self.timed("gains", GainTracker, self.belief, self.config.radius_m,
-                                       workers=None)  # threads on large sweeps (same gains)
+                                       workers=None,  # threads on large sweeps (same gains)
+                                       window_m=g.window_m, rule=g.rule, form=g.form)
         elif self.gains_dirty:
             self.timed("gains", self._tracker.update)
         self.gains_dirty = False
@@ -99,10 +107,7 @@ class MissionState:
 
     def level_cost(self, to_level: int, from_level: int | None = None) -> float:
         """Metres of flight a climb or descent from ``from_level`` (default: the current one) costs."""
-        cam = self.camera
-        start = self.level if from_level is None else from_level
-        dh = cam.levels[to_level].altitude_m - cam.levels[start].altitude_m
-        return dh * cam.climb_cost if dh > 0 else -dh * cam.descend_cost
+        return self.camera.altitude_cost(self.level if from_level is None else from_level, to_level)
 
     @property
     def all_covered(self) -> bool:
@@ -159,3 +164,5 @@ class MissionState:
         self.observed_set.add(plot)
         self.covered.add(plot)
         self.covered.update(int(q) for q in self.field.neighbours[plot])
+        self.home_legs_m += 2.0 * self.move.cost(self.home_xy, (float(self.field.centers[plot][0]),
+                                                                float(self.field.centers[plot][1])))
