@@ -637,7 +637,6 @@ def pick_pictures(gains: np.ndarray, field: Field, camera: CameraModel, move: Mo
     """
     plots = np.arange(field.n_plots)
     blocks = [camera.block(field, lv) for lv in range(camera.n_levels)]
-    alt = np.array([lv.altitude_m for lv in camera.levels])
     chosen: list[tuple[int, int]] = []
     pos, lvl, spent = start_xy, level, 0.0
     back_all = move.costs_from(home_xy, plots)
@@ -645,8 +644,7 @@ def pick_pictures(gains: np.ndarray, field: Field, camera: CameraModel, move: Mo
         go = move.costs_from(pos, plots)
         best: tuple[float, int, int, float] | None = None
         for lv in range(camera.n_levels):
-            dh = alt[lv] - alt[lvl]
-            cost = go + obs_cost_m + (dh * camera.climb_cost if dh > 0 else -dh * camera.descend_cost)
+            cost = go + obs_cost_m + camera.altitude_cost(lvl, lv)
             ok = spent + cost + back_all <= budget_m + 1e-6
             rx, ry = blocks[lv]
             for c, cl in chosen:
