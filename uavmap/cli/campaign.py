@@ -50,7 +50,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ablation", action="extend", nargs="+", default=None, metavar="NAME[=VALUE]",
                    help="fly one arm per ablation on the same fields (repeatable; A+B combines knobs; "
                         "'none' is the arm without one) and write DIR/ablations.md; names: "
-                        "uavmap.campaign.ablation.REGISTRY (README, 'Paper fidelity')")
+                        "uavmap.campaign.ablation.REGISTRY (README, 'Paper fidelity')"
+                        "; default none: no ablation arms")
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
                    help="--protocol paper: end missions at this share of plots observed; 'none' to "
                         "disable (default 0.5; ignored at equal budget)")
@@ -146,8 +147,7 @@ def _write_ablations(spec: object, records: list, out: str) -> str:
     """Write DIR/ablations.md (the arms beside the paper's columns); returns its text."""
     from pathlib import Path
 
-    from uavmap.campaign.ablation import ablation_rows, ablation_table
-    from uavmap.campaign.tables import group_records
+    from uavmap.campaign.tables import ablation_rows, ablation_table, group_records
 
     rows = ablation_rows(group_records(spec, records))  # type: ignore[arg-type]
     text = ""
