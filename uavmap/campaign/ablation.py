@@ -7,7 +7,7 @@ changes, in which layer, and which words of the paper it reads differently; it o
 knobs of that layer (:mod:`uavmap.mission.knobs`) or a mission setting (``radius_m``, ``n_goals``),
 so every default is today's behaviour.
 
-:mod:`uavmap.campaign.ablation_report` puts the arms beside the paper's Tables 1-2.
+:func:`uavmap.campaign.tables.ablation_table` puts the arms beside the paper's Tables 1-2.
 
 Examples
 --------
