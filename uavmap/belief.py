@@ -168,17 +168,7 @@ def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, 
 @njit(cache=True, nogil=True)
 def _beliefs_kernel(unary, ptr, msg_in, msgs, out):
     """Normalised beliefs ``unary_i * prod(incoming messages)`` into ``out``."""
-    n, k = unary.shape
-    for i in range(n):
-        total = 0.0
-        for a in range(k):
-            v = unary[i, a]
-            for t in range(ptr[i], ptr[i + 1]):
-                v *= msgs[msg_in[t], a]
-            out[i, a] = v
-            total += v
-        for a in range(k):
-            out[i, a] = out[i, a] / total if total > 0.0 else 1.0 / k
+    _belief_rows_kernel(unary, ptr, msg_in, msgs, out, np.arange(unary.shape[0]))
 
 
 @njit(cache=True, nogil=True)

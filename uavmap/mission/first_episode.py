@@ -40,6 +40,14 @@ def first_episode(model: str, seed: int = 0, n_goals: int = 21, budget_m: float 
     field : Field, optional
         The field for a preset model (default: the paper's).
     """
+    fld, belief, position = _start(model, field, seed, n_goals)
+    observed = set(belief.evidence)
+    goals = best_plots(expected_gains(belief), fld, observed, n_goals)
+    return fld, EpisodeState(position, fld.home, [int(g) for g in goals], observed, budget_m)
+
+
+def _start(model: str, field: Field | None, seed: int, n_goals: int) -> tuple[Field, Belief, int]:
+    """The field, the seeded belief and the UAV's plot a first episode starts from (inputs checked)."""
     if n_goals < 1:
         raise InputError(f"--goals must be at least 1, got {n_goals}", field="--goals")
     mrf = load_model(model, field)
@@ -47,9 +55,7 @@ def first_episode(model: str, seed: int = 0, n_goals: int = 21, budget_m: float 
     if fld is None:
         raise InputError("the model has no field geometry to plan over", model)
     belief, position = _seeded_belief(mrf, fld, seed)
-    observed = set(belief.evidence)
-    goals = best_plots(expected_gains(belief), fld, observed, n_goals)
-    return fld, EpisodeState(position, fld.home, [int(g) for g in goals], observed, budget_m)
+    return fld, belief, position
 
 
 def _seeded_belief(mrf: Any, fld: Field, seed: int) -> tuple[Belief, int]:
@@ -80,13 +86,7 @@ def first_picture_episode(model: str, camera: CameraModel, seed: int = 0, n_goal
     from uavmap.movement import Movement, plot_xy
     from uavmap.pictures import picture_gains
 
-    if n_goals < 1:
-        raise InputError(f"--goals must be at least 1, got {n_goals}", field="--goals")
-    mrf = load_model(model, field)
-    fld = mrf.field if getattr(mrf, "field", None) is not None else field
-    if fld is None:
-        raise InputError("the model has no field geometry to plan over", model)
-    belief, position = _seeded_belief(mrf, fld, seed)
+    fld, belief, position = _start(model, field, seed, n_goals)
     seen = np.zeros((camera.n_levels, fld.n_plots), dtype=bool)
     seen[0, list(belief.evidence)] = True  # the seeded observations: read from the lowest level
     gains = picture_gains(belief, camera, seen=seen)
