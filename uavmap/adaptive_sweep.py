@@ -164,13 +164,8 @@ def cached_prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m:
                         movement: str, start: tuple[float, float], home: tuple[float, float],
                         prior_maps: int) -> tuple[str, float, float]:
     """:func:`prior_choice`, remembered for the life of the process (a pure function of its arguments)."""
-    import hashlib
-
-    h = hashlib.sha256()
-    for a in (mrf.unary, mrf.edges, mrf.pairwise, np.asarray(design_plots, dtype=np.int64)):
-        h.update(np.ascontiguousarray(a).tobytes())
-    key = (field.fingerprint(), h.hexdigest(), round(budget_m, 6), obs_cost_m, movement, start, home,
-           prior_maps)
+    key = (field.fingerprint(), mrf.fingerprint(), tuple(int(p) for p in design_plots), round(budget_m, 6),
+           obs_cost_m, movement, start, home, prior_maps)
     if key not in _CHOICES:
         _CHOICES[key] = prior_choice(field, mrf, design_plots, budget_m, obs_cost_m, movement, start, home,
                                      prior_maps)

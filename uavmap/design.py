@@ -352,14 +352,9 @@ def prior_sample(mrf: Any, count: int) -> np.ndarray:
     they are drawn once per model (Gibbs on a 200 x 200 field takes about a second). A pure function
     of the model and ``count``: the cache never changes a map.
     """
-    import hashlib
-
     from uavmap.sampling import sample_maps
 
-    h = hashlib.sha256()
-    for a in (mrf.unary, mrf.edges, mrf.pairwise):
-        h.update(np.ascontiguousarray(a).tobytes())
-    key = (h.hexdigest(), int(count))
+    key = (mrf.fingerprint(), int(count))
     if key not in _PRIOR_MAPS:
         _PRIOR_MAPS[key] = sample_maps(mrf, count, PRIOR_SEED)
     return _PRIOR_MAPS[key]
@@ -407,12 +402,8 @@ def cached_best_design(field: Field, budget_m: float, obs_cost_m: float, movemen
     worker flying many fields of one model and budget computes it once; the cache never changes an
     answer. The key holds the field's and the model's fingerprints.
     """
-    import hashlib
-
-    h = hashlib.sha256()
-    for a in (() if mrf is None else (mrf.unary, mrf.edges, mrf.pairwise)):
-        h.update(np.ascontiguousarray(a).tobytes())
-    key = (field.fingerprint(), h.hexdigest(), round(budget_m, 6), obs_cost_m, movement, start_xy, home_xy,
+    key = (field.fingerprint(), None if mrf is None else mrf.fingerprint(), round(budget_m, 6), obs_cost_m,
+           movement, start_xy, home_xy,
            tuple(sorted(observed)), max_points, prior_maps)
     if key not in _CACHE:
         _CACHE[key] = best_design(field, budget_m, obs_cost_m, movement, start_xy, home_xy, observed,

@@ -159,6 +159,19 @@ class PairwiseMRF:
             frontier = nxt
         return dist
 
+    def fingerprint(self) -> str:
+        """SHA-256 of the potentials and the edges: equal for models that give the same beliefs.
+
+        The key of the process-wide caches of values that are pure functions of the model (prior
+        maps, designs, the tour-or-sweep choice).
+        """
+        import hashlib
+
+        h = hashlib.sha256()
+        for a in (self.unary, self.edges, self.pairwise):
+            h.update(np.ascontiguousarray(a).tobytes())
+        return h.hexdigest()
+
     def describe(self) -> str:
         """One line for humans."""
         where = f" on {self.field.describe()}" if self.field is not None else ""
