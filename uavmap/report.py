@@ -26,6 +26,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from uavmap.glossary import UNCERTAINTY_FORMULA, UNCERTAINTY_LABEL, glossary_html
+
 if TYPE_CHECKING:
     from uavmap.mission import MissionResult
 
@@ -94,6 +96,32 @@ def mission_title(result: MissionResult) -> str:
             f"CES {r.ces:.3f}")
 
 
+def plural(n: int, noun: str) -> str:
+    """``1 episode``, ``2 episodes``: a count with its noun in the right number.
+
+    Examples
+    --------
+    >>> plural(1, "episode"), plural(0, "episode"), plural(3, "episode")
+    ('1 episode', '0 episodes', '3 episodes')
+    """
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
+TITLE_WIDTH = 88
+"""Characters per line of a figure title; longer titles (long strategy names) wrap, never cut."""
+
+
+def flight_title(result: MissionResult, n_episodes: int) -> str:
+    """The title of ``flight.png``: the mission, then how the budget was spent, wrapped to fit."""
+    import textwrap
+
+    spent = (f"flight {result.flown_m:.0f} m + {len(result.observed)} x {result.obs_cost_m:.3g} m "
+             f"observations = {result.distance_m:.0f} m{_of_budget(result.config.budget_m)}"
+             + (f", {plural(n_episodes, 'episode')}"
+                if n_episodes and counts_replans(result.config.strategy) else ""))
+    return "\n".join(textwrap.fill(line, TITLE_WIDTH) for line in (mission_title(result), spent))
+
+
 def class_labels(k: int) -> list[str]:
     """Colour-bar labels of ``k`` abundance classes, the ends named."""
     if k == 1:
@@ -157,16 +185,18 @@ def plot_maps(result: MissionResult, path: Path) -> Path:
     im2 = _show(axes[2], field, unc, "uncertainty of the estimate", cmap=UNCERTAINTY_CMAP,
                 vmin=0.0, vmax=1.0 - 1.0 / k)
     cb = fig.colorbar(im2, ax=axes[2], shrink=0.9, pad=0.02)
-    cb.ax.set_title("uncertainty", fontsize=9, loc="left")
-    cb.set_label(r"$1 - \max_k\,P(x_i = k \mid \mathrm{observations})$")
+    cb.set_label(UNCERTAINTY_LABEL)
     obs = _observed_xy(result)
     for ax in axes[1:]:
         ax.scatter(obs[:, 0], obs[:, 1], s=7, c="black", marker="o", linewidths=0,
                    label=f"observed plot ({len(obs)})")
     axes[0].set_ylabel("y (m)")
     fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", fontsize=8,
-               frameon=False)
+               frameon=False, title_fontsize=8,
+               title=f"uncertainty = {UNCERTAINTY_FORMULA}: 0 where the map is sure of a plot's class "
+                     "(every observed plot), highest where all classes are equally likely")
     fig.suptitle(mission_title(result), fontsize=11)
+
     fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
@@ -263,12 +293,7 @@ def plot_flight(result: MissionResult, path: Path, events: list[dict[str, Any]] 
     ax.set_xlim(-0.5 * side, (field.width + 0.5) * side)
     ax.set_ylim(-0.5 * side, (field.height + 0.5) * side)
     ax.set_ylabel("y (m)")
-    n_ep = len(starts)
-    ax.set_title(f"{mission_title(result)}\nflight {result.flown_m:.0f} m + "
-                 f"{len(result.observed)} x {result.obs_cost_m:.3g} m observations = "
-                 f"{result.distance_m:.0f} m{_of_budget(result.config.budget_m)}"
-                 + (f", {n_ep} episodes" if n_ep and counts_replans(result.config.strategy) else ""),
-                 fontsize=9.5)
+    ax.set_title(flight_title(result, len(starts)), fontsize=9.5)
     fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=8, frameon=False)
     fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
@@ -441,7 +466,8 @@ def report_html(result: MissionResult, summary: dict[str, Any], paths: dict[str,
     figures = "".join(
         f'<figure><img src="{esc(paths[name].name)}" alt="{esc(alt)}"><figcaption>{esc(alt)}</figcaption>'
         "</figure>" for name, alt in (
-            ("maps", "true map, estimated map and uncertainty"),
+            ("maps", "true map, estimated (MPM) map and uncertainty; uncertainty = "
+                     f"{UNCERTAINTY_FORMULA}, 0 = certain"),
             ("flight", "flight path over the estimated map"),
             ("quality", "map quality against distance")) if name in paths)
     files = " · ".join(f'<a href="{esc(p.name)}">{esc(p.name)}</a>' for name, p in paths.items()
@@ -451,7 +477,7 @@ def report_html(result: MissionResult, summary: dict[str, Any], paths: dict[str,
     return _PAGE.format(title=esc(mission_title(result)), where=esc(result.field.describe()),
                         summary="".join(rows), checkpoints=cps, split=split, figures=figures,
                         events=_events_html(events, counts_replans(result.config.strategy)),
-                        files=files)
+                        files=files, glossary=glossary_html())
 
 
 def _events_html(events: list[dict[str, Any]], episodes: bool = True) -> str:
@@ -504,6 +530,7 @@ figcaption {{ font-size: 0.85em; color: #555; }}
 .bar {{ display: inline-block; height: 0.8em; background: #4a7; }}
 .cols {{ display: flex; gap: 2em; flex-wrap: wrap; }}
 .events {{ max-height: 30em; overflow-y: auto; display: block; }}
+dt {{ font-weight: bold; margin-top: 0.4em; }} dd {{ margin-left: 1.5em; font-size: 0.92em; }}
 </style>
 </head>
 <body>
@@ -521,6 +548,8 @@ figcaption {{ font-size: 0.85em; color: #555; }}
 <h2>Journal</h2>
 {events}
 <p>Files: {files}</p>
+<h2>Glossary</h2>
+{glossary}
 </body>
 </html>
 """
