@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from contextlib import AbstractContextManager, nullcontext
 from typing import Any
 
+from uavmap.cli.args import STRATEGY_LIST, strategy_list
 from uavmap.errors import InputError
 from uavmap.vehicle import VehicleError
 
@@ -33,6 +34,8 @@ class _Help(argparse.HelpFormatter):
 
     def _get_help_string(self, action: argparse.Action) -> str | None:
         text = action.help or ""
+        if STRATEGY_LIST in text:
+            text = text.replace(STRATEGY_LIST, strategy_list().replace("%", "%%"))
         if "default" in text.lower() or action.default is None or action.default is False \
                 or action.default == argparse.SUPPRESS or action.required:
             return text
@@ -47,7 +50,8 @@ class _Parser(argparse.ArgumentParser):
         super().__init__(*args, **kw)
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        sys.stderr.write(f"uavmap: error: {self.prog}: {message}\n")
+        command = self.prog.removeprefix("uavmap").strip()
+        sys.stderr.write(f"uavmap: error: {command + ': ' if command else ''}{message}\n")
         raise SystemExit(2)
 
 

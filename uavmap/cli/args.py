@@ -2,7 +2,7 @@
 
 Each function is an ``argparse`` ``type=``: it turns the text into a value or raises
 :class:`argparse.ArgumentTypeError`, which the parser prints as one line
-(``uavmap: error: uavmap mission: argument --seed: must be an integer >= 0, got '-1'``) with exit
+(``uavmap: error: mission: argument --seed: must be an integer >= 0, got '-1'``) with exit
 code 2. Checks that need two arguments together (``--speedup`` only with a MAVLink vehicle) are
 functions over the parsed namespace, raising :class:`~uavmap.errors.InputError`.
 
@@ -210,3 +210,20 @@ def home_point(text: str) -> tuple[float, ...]:
     if not (-90 <= parts[0] <= 90 and -180 <= parts[1] <= 180):
         raise argparse.ArgumentTypeError(f"latitude must be in -90..90, longitude in -180..180, got {text!r}")
     return parts
+
+
+STRATEGY_LIST = "{strategies}"
+"""Placed in a help text, replaced by :func:`strategy_list` when the help is shown (``--help`` only:
+reading the registry imports :mod:`uavmap.mission`, which other commands need not pay for)."""
+
+
+def strategy_list() -> str:
+    """Every strategy of :data:`uavmap.mission.STRATEGIES`, the ones that need a camera with altitudes
+    said apart (the campaign's camera strategies not flown with the one-plot camera)."""
+    from uavmap.campaign.camera import CAMERA_STRATEGIES
+    from uavmap.mission import STRATEGIES
+    from uavmap.mission.strategies import PLOT_STRATEGIES
+
+    camera = [s for s in STRATEGIES if s in CAMERA_STRATEGIES and s not in PLOT_STRATEGIES]
+    plain = sorted((s for s in STRATEGIES if s not in camera), key=lambda s: s != "planning")
+    return f"{' | '.join(plain)}; with a camera with altitudes (--camera) also {' | '.join(camera)}"

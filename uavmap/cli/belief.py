@@ -19,12 +19,17 @@ from uavmap.cli import args as argtypes
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the belief-layer sub-commands to the ``uavmap`` parser."""
-    p = sub.add_parser("infer", help="LBP marginals, MPM map and quality U of a model given evidence")
+    p = sub.add_parser("infer", help="LBP marginals, MPM map and quality U of a model given evidence",
+                       description="Infer a model's belief given evidence: each plot's class marginals by "
+                                   "loopy belief propagation, the most probable (MPM) map and the map "
+                                   "quality U.")
     _model_args(p)
     p.add_argument("--json", action="store_true", help="print marginals, map, iterations, converged, quality")
     p.set_defaults(handler=_infer, compiles=True)
 
-    p = sub.add_parser("gains", help="expected quality gain (Eq. 4) of every plot and the best plots")
+    p = sub.add_parser("gains", help="expected quality gain (Eq. 4) of every plot and the best plots",
+                       description="Compute the expected quality gain (the paper's Eq. 4) of observing each"
+                                   " plot, and the plots a planning episode would take as goals.")
     _model_args(p)
     p.add_argument("--radius", type=argtypes.non_negative, default=12.0, metavar="M",
                    help="radius r of Eq. 4 (default 12 m; beyond the field it is the field)")
@@ -33,7 +38,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print gains, best plots, radius and n as JSON")
     p.set_defaults(handler=_gains, compiles=True)
 
-    p = sub.add_parser("fields", help="draw ground-truth maps from a model by Gibbs sampling")
+    p = sub.add_parser("fields", help="draw ground-truth maps from a model by Gibbs sampling",
+                       description="Draw ground-truth weed maps from a model by Gibbs sampling "
+                                   "(reproducible by seed) and save them as an .npz file.")
     p.add_argument("--model", default="M1", help="preset, TOML or UAI model (default M1)")
     p.add_argument("--count", type=argtypes.positive_int, default=150, help="number of maps (default 150)")
     p.add_argument("--seed", type=argtypes.seed, default=0, help="random seed (default 0)")

@@ -19,7 +19,10 @@ TARGETS = {
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("bench", help="run a benchmark and print its figures")
+    p = sub.add_parser("bench", help="run a benchmark and print its figures",
+                       description="Measure the speed of one layer (belief, planners, plan, mission, "
+                                   "mavlink, scale, camera) and print its figures beside their targets; "
+                                   "--json for a machine-readable copy.")
     p.add_argument("target", choices=sorted(TARGETS), help="what to measure")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     p.add_argument("--seeds", type=argtypes.positive_int, default=3,

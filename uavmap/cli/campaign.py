@@ -27,9 +27,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=argtypes.seed, default=0,
                    help="base seed: field i uses seed S+i (default 0)")
     p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
-                   help="planning planning-tour planning-sweep planning-paper greedy greedy-constrained "
-                        "static random "
-                        "(default: all; with --protocol paper: "
+                   help=f"{argtypes.STRATEGY_LIST} "
+                        "(default: planning planning-tour planning-sweep planning-paper greedy "
+                        "greedy-constrained static random; with --protocol paper: "
                         "planning-paper greedy greedy-constrained static random)")
     p.add_argument("--planner", default="siw", help="planning engine (default siw)")
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
@@ -60,8 +60,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
     p.add_argument("--horizon", default="paper",
-                   help="goals per planning episode without --n: paper (5%% of the plots, default) | "
-                        "budget (what the budget affords, capped for a 1 s plan)")
+                   help="goals per planning episode without --n: paper (5%% of the plots, default: the "
+                        "paper's protocol, so the tables compare with its Tables 1-2; `uavmap mission` "
+                        "defaults to budget) | budget (what the budget affords, capped for a 1 s plan)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=argtypes.positive_int, default=None,
                        help="local processes (default: all cores)")

@@ -33,8 +33,9 @@ DEFAULT_ARM_TIMEOUT = 120.0
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("mission", help="fly a mapping mission and report its map",
-                       description="Fly a mission. With no arguments: the paper's M1 field, seed 0, "
-                                   "planning strategy with our SIW engine, kinematic sim, 4500 m.")
+                       description="Fly one battery over a field and write its map and report. With no "
+                                   "arguments: the paper's 25 x 17 field, model M1, seed 0, the default "
+                                   "planning strategy, kinematic simulator, 4500 m budget.")
     p.add_argument("model", nargs="?", default=None, metavar="MODEL",
                    help="preset (M1, M2, M3), model TOML or .uai file (default: the --field file's [model] "
                         "if it has one, else M1)")
@@ -43,9 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "paper's 25 x 17 field)")
     p.add_argument("--seed", type=argtypes.seed, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help="planning | planning-paper | greedy | greedy-constrained | static | random "
-                        "(default planning); with a camera with altitudes also lawnmower | two-stage | "
-                        "camera-greedy | planning-adaptive")
+                   help=f"{argtypes.STRATEGY_LIST} (default planning)")
     p.add_argument("--camera", default=None, metavar="NAME|FILE",
                    help="camera preset (plot: one plot, perfect; rgb) or camera TOML (default plot)")
     p.add_argument("--level", type=int, default=None,
@@ -63,7 +62,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="goals per planning episode, fixed (default: set by --horizon)")
     p.add_argument("--horizon", default=None,
                    help="goals per episode without --n: budget (what the budget affords, capped by "
-                        "--plan-time) | paper (5%% of the plots) (default budget)")
+                        "--plan-time) | paper (5%% of the plots) (default budget: one mission plans "
+                        "the next few goals well; `uavmap benchmark` defaults to paper, to replicate "
+                        "the paper's tables)")
     p.add_argument("--plan-time", type=argtypes.positive, default=None, dest="plan_time",
                    help="planning-time target per episode, seconds, of the budget horizon (default 1)")
     p.add_argument("--threshold", type=argtypes.non_negative, default=None,

@@ -12,11 +12,16 @@ from uavmap.cli import args as argtypes
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the planning sub-commands."""
-    p = sub.add_parser("planners", help="list the installed planning engines and what they take")
+    p = sub.add_parser("planners", help="list the installed planning engines and what they take",
+                       description="List the planning engines: which are installed, which PDDL variant each"
+                                   " takes (numeric, cost, orienteering) and how to install the missing "
+                                   "ones.")
     p.add_argument("--json", action="store_true", help="print the table as JSON")
     p.set_defaults(handler=_planners)
 
-    p = sub.add_parser("plan", help="solve a PDDL domain and problem with any engine")
+    p = sub.add_parser("plan", help="solve a PDDL domain and problem with any engine",
+                       description="Solve a PDDL domain and problem with one engine (or the first that "
+                                   "takes the problem's kind), validate the plan and print it.")
     p.add_argument("domain", help="PDDL domain file")
     p.add_argument("problem", help="PDDL problem file")
     p.add_argument("--planner", default=None, help="engine name (default: chosen from the problem)")
@@ -25,7 +30,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(handler=_plan, compiles=True, fast_exit=True)
 
-    p = sub.add_parser("pddl", help="write the first planning episode of a mission as PDDL files")
+    p = sub.add_parser("pddl", help="write the first planning episode of a mission as PDDL files",
+                       description="Write the first planning episode of a mission as PDDL files "
+                                   "(domain.pddl and problem.pddl), in the variant an engine takes, to "
+                                   "read, edit or solve elsewhere.")
     p.add_argument("model", help="model: M1, M2, a TOML file or a .uai file")
     p.add_argument("--seed", type=argtypes.seed, default=0,
                    help="episode seed (default 0: the prior, from home)")
