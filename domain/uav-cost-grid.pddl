@@ -2,7 +2,7 @@
 ;
 ; The same model as uav-numeric.pddl for planners without numeric fluents (Fast Downward, SymK):
 ; every action adds its length to (total-cost) and the plan minimises it. There is no budget here:
-; the bridge (uavmap/planning.py) checks the plan against the budget and the home reserve itself,
+; the bridge (uavmap/planning/planner.py) checks the plan against the budget and the home reserve itself,
 ; and drops the lowest-gain goal and replans when a plan does not fit.
 ; Costs are integers (Fast Downward and SymK refuse fractional costs): DECIMETRES, not metres.
 ; This is the grid-movement form of uav-cost.pddl: every move is between 4-neighbours and one plot

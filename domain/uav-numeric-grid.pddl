@@ -13,7 +13,7 @@
 ; (dist p q) over all pairs of the paper's 425 plots would be 180,625 of them).
 ; The problem generator (uavmap/pddl/) writes: objects all plots, (link p q) for 4-neighbours,
 ; (near p q), (= (step) plot side), (home-dist p) the Manhattan metres home.
-; Edit freely: the generator only needs the names it writes (see `uavmap pddl --help`).
+; Edit freely: the generator only needs the names it writes (listed in docs/pddl.md, "Editing a domain").
 (define (domain uav-mapping-grid)
   (:requirements :typing :negative-preconditions :conditional-effects :numeric-fluents)
   (:types plot)

@@ -7,12 +7,12 @@
 ; take it above (budget) while keeping enough in reserve to fly from where it ends back home.
 ; Observing costs (observe-cost) metres of flight: stabilising to take a picture.
 ;
-; The problem generator (uavmap/pddl.py) writes the objects and facts for two movement models:
+; The problem generator (uavmap/pddl/generator.py) writes the objects and facts for two movement models:
 ;   grid   -- objects are all plots, (link p q) for 4-neighbours, (dist p q) = plot side
 ;             (the shipped grid form, uav-numeric-grid.pddl, moves by one (step) instead);
 ;   direct -- objects are the plots that matter (UAV, home, goals), every pair linked,
 ;             (dist p q) = straight-line metres.
-; Edit freely: the generator only needs the names it writes (see `uavmap pddl --help`).
+; Edit freely: the generator only needs the names it writes (listed in docs/pddl.md, "Editing a domain").
 (define (domain uav-mapping)
   (:requirements :typing :negative-preconditions :conditional-effects :numeric-fluents)
   (:types plot)
