@@ -6,8 +6,8 @@ import argparse
 import re
 
 import pytest
-
 from helpers.cli import run
+
 from uavmap.cli import build_parser
 
 

@@ -639,6 +639,54 @@ def _hms(seconds: float) -> str:
     return f"{s // 3600}:{s % 3600 // 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
 
 
+RUN_SECONDS = {"planning": 3.0, "planning-tour": 4.0, "planning-sweep": 1.0, "planning-net-benefit": 10.0,
+               "planning-paper": 10.0, "greedy": 1.8, "greedy-constrained": 1.6, "static": 0.4, "random": 0.1}
+"""Rough seconds one run of a strategy takes on one core: the mean mission times of the campaigns in
+``docs/results/`` (equal-budget and paper protocol, 2-core machine at load 7-10), for the estimate a
+campaign prints before it starts. A strategy not listed counts :data:`RUN_SECONDS_OTHER`."""
+
+RUN_SECONDS_OTHER = 3.0
+
+LONG_CAMPAIGN_S = 600.0
+"""Above this estimate the announcement suggests a quick variant."""
+
+
+def estimate_seconds(runs: list[RunSpec], workers: int) -> float:
+    """Rough wall time of ``runs`` on ``workers`` processes, from :data:`RUN_SECONDS`.
+
+    Examples
+    --------
+    >>> spec = CampaignSpec(models=("M1",), fields=10, strategies=("static",), budgets=(1000.0,),
+    ...                     cost_models=("paper",))
+    >>> round(estimate_seconds(spec.runs(), 2), 3)
+    2.0
+    """
+    return sum(RUN_SECONDS.get(r.strategy, RUN_SECONDS_OTHER) for r in runs) / max(1, workers)
+
+
+def announcement(todo: int, done: int, seconds: float, where: str) -> str:
+    """The line a campaign prints before it starts: its run count and a rough duration.
+
+    Examples
+    --------
+    >>> line = announcement(3840, 0, 5700.0, "2 workers")
+    >>> line[:57]
+    'campaign: 3840 runs to fly on 2 workers, about 1 h 35 min'
+    >>> "quick look" in line, "quick look" in announcement(32, 0, 44.0, "2 workers")
+    (True, False)
+    """
+    if seconds >= 3600:
+        took = f"{int(seconds // 3600)} h {int(seconds % 3600 // 60):02d} min"
+    elif seconds >= 60:
+        took = f"{int(round(seconds / 60))} min"
+    else:
+        took = f"{int(round(seconds))} s"
+    already = f" ({done} already done)" if done else ""
+    quick = "; for a quick look use fewer --fields and --budgets" if seconds > LONG_CAMPAIGN_S else ""
+    return (f"campaign: {todo} runs to fly{already} on {where}, about {took} "
+            f"(rough; Ctrl-C stops it, the same command resumes it{quick})")
+
+
 # --------------------------------------------------------------------------------------- execution
 
 
@@ -841,6 +889,13 @@ def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = N
         store.write_manifest(spec, {"command": command, "uavmap": _version(), "commit": git_commit()})
         todo = [r for r in planned if r.key not in done]
         bar = Progress(len(todo), len(planned) - len(todo), progress)
+        if todo and progress is not None:
+            n_workers = 1 if client is not None else workers or os.cpu_count() or 1
+            where = f"the Dask cluster at {scheduler} (estimate for one worker)" if client is not None \
+                else f"{n_workers} worker{'s' if n_workers > 1 else ''}"
+            progress.write(announcement(len(todo), len(planned) - len(todo),
+                                        estimate_seconds(todo, n_workers), where) + "\n")
+            progress.flush()
         if todo:
             bar.draw()
         errors: list[str] = []
