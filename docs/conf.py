@@ -44,3 +44,37 @@ html_theme = "alabaster"
 html_title = "uavmap"
 html_static_path: list[str] = []
 html_theme_options = {"nosidebar": False, "page_width": "1200px", "body_max_width": "none"}
+
+
+def _glossary_directive():  # type: ignore[no-untyped-def]
+    """``{uavmap-glossary}``: the glossary of :mod:`uavmap.glossary` as a Sphinx glossary.
+
+    The report (``report.html``) prints the same list, so the page and the report cannot differ.
+    """
+    from docutils.statemachine import StringList
+    from sphinx.util.docutils import SphinxDirective
+
+    from uavmap.glossary import GLOSSARY
+
+    class GlossaryDirective(SphinxDirective):
+        has_content = False
+
+        def run(self):  # type: ignore[no-untyped-def]
+            lines = ["```{glossary}"]  # the page is Markdown: MyST parses what is nested here
+            for term, text in GLOSSARY:
+                lines += [term, f"   {text}", ""]
+            lines += ["```"]
+            from docutils import nodes
+
+            node = nodes.section()
+            node.document = self.state.document
+            self.state.nested_parse(StringList(lines, source="uavmap.glossary"), self.content_offset, node)
+            return node.children
+
+    return GlossaryDirective
+
+
+def setup(app):  # type: ignore[no-untyped-def]
+    """Register the ``uavmap-glossary`` directive."""
+    app.add_directive("uavmap-glossary", _glossary_directive())
+    return {"parallel_read_safe": True}

@@ -23,6 +23,7 @@ from uavmap.mission.journal import read_journal
 
 
 def run(args: argparse.Namespace) -> int:
+    """Time a camera planning episode and print its figures (a table, or JSON with ``--json``)."""
     seeds = range(1 if args.quick else max(1, args.seeds))
     t = time.perf_counter()
     run_mission(MissionConfig(strategy="planning", camera="rgb", cost_model="hover", budget_m=300.0))

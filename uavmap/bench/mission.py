@@ -23,6 +23,7 @@ ROWS = (("planning", None, "paper"), ("planning", None, "hover"), ("planning-tou
 
 
 def run(args: argparse.Namespace) -> int:
+    """Fly whole missions per strategy and cost model and print their times and map quality."""
     seeds = range(1 if args.quick else max(1, args.seeds))
     t = time.perf_counter()
     run_mission(MissionConfig(seed=0, budget_m=300.0))

@@ -143,6 +143,7 @@ def chosen(args: argparse.Namespace) -> tuple[list[str], list[tuple[int, int, fl
 
 
 def run(args: argparse.Namespace) -> int:
+    """Fly missions on fields of growing size, one child process each, and print time and memory."""
     names, fields = chosen(args)
     load = os.getloadavg()[0]
     rows = []

@@ -19,6 +19,7 @@ TARGETS = {
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``uavmap bench TARGET`` to the ``uavmap`` parser."""
     p = sub.add_parser("bench", help="run a benchmark and print its figures",
                        description="Measure the speed of one layer (belief, planners, plan, mission, "
                                    "mavlink, scale, camera) and print its figures beside their targets; "

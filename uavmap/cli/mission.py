@@ -32,6 +32,7 @@ DEFAULT_ARM_TIMEOUT = 120.0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``uavmap mission`` to the ``uavmap`` parser."""
     p = sub.add_parser("mission", help="fly a mapping mission and report its map",
                        description="Fly one battery over a field and write its map and report. With no "
                                    "arguments: the paper's 25 x 17 field, model M1, seed 0, the default "
@@ -296,6 +297,7 @@ def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Handler of ``uavmap mission``: fly (or resume) the mission, print its summary, write its report."""
     from uavmap.mission import resume_mission, run_mission
     from uavmap.report import summary_table, write_report
 

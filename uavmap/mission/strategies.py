@@ -458,7 +458,7 @@ def tile_centres(n: int, r: int) -> list[int]:
     """Centres along one axis of ``n`` cells so that blocks of half-size ``r`` tile it (last clipped in).
 
     >>> tile_centres(25, 1), tile_centres(17, 5), tile_centres(3, 4)
-    ([1, 4, 7, 10, 13, 16, 19, 22, 24], [5, 11, 16], [1])
+    ([1, 4, 7, 10, 13, 16, 19, 22, 23], [5, 11], [1])
     """
     if 2 * r + 1 >= n:
         return [n // 2]

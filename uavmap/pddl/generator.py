@@ -27,7 +27,10 @@ Examples
 >>> from uavmap.field import Field
 >>> gen = ProblemGenerator(Field.grid(3, 3, 3.0), movement="direct")
 >>> st = EpisodeState(position=0, home=0, goals=[8, 2], observed=set(), budget_m=100.0)
->>> print(gen.text(st).splitlines()[0])
+>>> text = gen.text(st)
+>>> text.splitlines()[0]  # a comment header: model, budget, how plots are named
+'; uavmap episode problem'
+>>> print(next(line for line in text.splitlines() if line.startswith("(define")))
 (define (problem uav-episode)
 >>> len(list(gen.problem(st).objects(gen.plot_type)))
 3
@@ -196,6 +199,13 @@ class ProblemGenerator:
         return self.move.plot_cost(a, b)
 
     def check_state(self, state: EpisodeState) -> None:
+        """Refuse an episode whose position, home or goals are not plots of the field, or that has no goal.
+
+        Raises
+        ------
+        InputError
+            Naming the first bad plot.
+        """
         n = self.field.n_plots
         for what, p in [("position", state.position), ("home", state.home)] + \
                 [("goal", g) for g in state.goals]:
