@@ -111,10 +111,29 @@ def test_main_command_writes_the_files_the_readme_lists(tmp_path: Path) -> None:
     assert "report.html" in p.stdout
 
 
-def test_bench_belief_targets_match_the_readme() -> None:
+def test_readme_is_a_front_page() -> None:
+    """At most 250 lines; the rest lives in docs/ (issue #25), and every page it links to exists."""
+    assert len(README.splitlines()) <= 250
+    for target in re.findall(r"\]\((docs/[^)#]+)", README):
+        assert (ROOT / target).exists(), target
+    assert "## Results" in README and "| question" in README
+
+
+def test_tour_lines_over_two_minutes_say_so_with_a_quick_variant() -> None:
+    """A tour line that runs for long says it in capitals and names a quick variant."""
+    for raw in _block("tour").splitlines():
+        comment = raw.split(" #", 1)[1] if " #" in raw else ""
+        assert re.match(r"\s*(\d|about|seconds|until|OVER)", comment), f"say how long it runs: {raw}"
+        if "OVER" in comment:
+            assert "quick" in comment, raw
+    assert "uavmap benchmark --out campaign/" in _block("tour")
+
+
+def test_bench_belief_targets_match_the_docs() -> None:
     from uavmap.bench.belief import TARGETS_S, target_note
 
-    table = README[README.index("`uavmap bench belief`"):]
+    speed = (ROOT / "docs" / "speed.md").read_text()
+    table = speed[speed.index("`uavmap bench belief`"):]
     table = table[:table.index("\n\n", table.index("|"))]
     stated = re.findall(r"\|\s*<= ([\d.]+) (ms|s)\s*\|", table)
     assert sorted(float(v) * (1e-3 if u == "ms" else 1.0) for v, u in stated) == sorted(TARGETS_S.values())
