@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import html
 import json
 import math
 from html.parser import HTMLParser
@@ -177,3 +178,28 @@ def test_no_geojson_without_geo_reference(tmp_path: Path) -> None:
     assert estimate_geojson(r) is None
     paths = write_report(r, tmp_path)
     assert "geojson" not in paths and paths["html"].is_file()
+
+
+def test_report_html_ends_with_the_glossary_and_captions_the_uncertainty(mission) -> None:
+    from uavmap.glossary import GLOSSARY, UNCERTAINTY_FORMULA
+
+    _, paths, _ = mission
+    text = paths["html"].read_text()
+    assert '<dl id="glossary">' in text
+    for term, _ in GLOSSARY:
+        assert f"<dt>{html.escape(term)}</dt>" in text, term
+    assert html.escape(UNCERTAINTY_FORMULA) in text and "0 = certain" in text
+
+
+def test_flight_title_counts_episodes_in_the_singular_and_wraps_long_names(mission) -> None:
+    import dataclasses
+
+    from uavmap.report import TITLE_WIDTH, flight_title
+
+    result, _, _ = mission
+    one = flight_title(result, 1)
+    assert "1 episodes" not in one and ("1 episode" in one or "episode" not in one)
+    assert "2 episodes" in flight_title(result, 2) or "episode" not in one
+    config = dataclasses.replace(result.config, strategy="planning-net-benefit")
+    long = dataclasses.replace(result, config=config)
+    assert all(len(line) <= TITLE_WIDTH for line in flight_title(long, 12).splitlines())
