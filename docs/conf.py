@@ -39,6 +39,7 @@ autodoc_mock_imports: list[str] = []
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
 napoleon_use_rtype = False
+napoleon_use_ivar = True  # "Attributes" as fields of their class, not objects a property would duplicate
 
 html_theme = "alabaster"
 html_title = "uavmap"

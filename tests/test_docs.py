@@ -48,8 +48,8 @@ def test_docstring_examples_run(name: str) -> None:
 
 
 def test_every_public_module_is_in_the_api_reference() -> None:
-    pages = "".join(p.read_text() for p in (DOCS / "api").glob("*.md"))
-    missing = [m for m in public_modules() if f"{{automodule}} {m}\n" not in pages]
+    pages = "".join(p.read_text() for p in (DOCS / "api").glob("*.rst"))
+    missing = [m for m in public_modules() if f".. automodule:: {m}\n" not in pages]
     assert not missing, f"add to docs/api/: {missing}"
 
 

@@ -159,7 +159,7 @@ class Movement:
 @dataclass(frozen=True)
 class FlightModel:
     """How the distances of a mission are counted: the plain odometer (default) or a model of the
-    paper's flights, whose distances cannot come from straight legs (README, "Where uavmap departs").
+    paper's flights, whose distances cannot come from straight legs (docs/paper.md, "Where uavmap departs").
 
     The count is ``obs + leg_factor * legs + per_obs_m * n``: ``obs`` the observations' energy, ``legs``
     the metres flown between plots (or, with ``home_between``, home -> plot -> home for every

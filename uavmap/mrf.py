@@ -259,7 +259,7 @@ BYTES_PER_ENTRY = 64
 """Memory per potential entry once inferred (tables, messages, window copies), bytes; a low estimate."""
 
 MAX_BETA = 50.0
-"""Largest coupling |beta| a preset takes: ``exp(50)`` products across a node's messages stay finite."""
+"""Largest coupling ``|beta|`` a preset takes: ``exp(50)`` products across a node's messages stay finite."""
 
 
 def check_model_size(n: int, e: int, k: int, source: str | None = None) -> None:

@@ -201,7 +201,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 TARGETS_S = {"lbp_425": 2e-3, "gain_sweep": 0.2, "lbp_300x300": 0.5, "gibbs_150": 3.0}
-"""The speed targets, seconds (the README's "target" column): one LBP run on the paper's field, a full
+"""The speed targets, seconds (the "target" column of docs/speed.md): one LBP run on the paper's field, a full
 gain sweep, one LBP run on 90,000 plots, 150 Gibbs maps."""
 
 

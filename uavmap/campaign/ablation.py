@@ -147,7 +147,7 @@ LIBDAI = ("lbp-schedule=seqrnd", "lbp-tol=1e-9", "lbp-maxiter=10000", "lbp-dampi
 to run without tol, maxiter, updates and logdomain; damping defaults to 0)."""
 
 CLOSEST: tuple[str, ...] = ("eq4-plus",)
-"""The reading closest to the paper's greedy column (README, "Paper fidelity"); it does not reach
+"""The reading closest to the paper's greedy column (docs/paper.md, "Paper fidelity"); it does not reach
 it within 0.02 CES at every 5 % step, so there is no ``--protocol paper-exact``."""
 
 REGISTRY: dict[str, Ablation] = {a.name: a for a in (

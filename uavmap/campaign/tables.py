@@ -685,7 +685,7 @@ def ablation_rows(groups: Sequence[Any], levels: Sequence[int] = tuple(range(5, 
     -------
     list of dict
         ``{"model", "ablation", "greedy": {level: means}, "planning": {...}, "greedy_gap",
-        "greedy_bias", "planning_end", "n"}``; ``greedy_gap`` is the largest |ours - paper| CES of the
+        "greedy_bias", "planning_end", "n"}``; ``greedy_gap`` is the largest ``|ours - paper|`` CES of the
         greedy column over ``levels`` (where both have a value), ``greedy_bias`` the mean signed gap.
     """
     rows: dict[tuple[str, str, str], dict[str, Any]] = {}

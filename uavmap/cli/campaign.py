@@ -49,7 +49,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ablation", action="extend", nargs="+", default=None, metavar="NAME[=VALUE]",
                    help="fly one arm per ablation on the same fields (repeatable; A+B combines knobs; "
                         "'none' is the arm without one) and write DIR/ablations.md; names: "
-                        "uavmap.campaign.ablation.REGISTRY (README, 'Paper fidelity')"
+                        "uavmap.campaign.ablation.REGISTRY (docs/paper.md, 'Paper fidelity')"
                         "; default none: no ablation arms")
     p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
                    help="--protocol paper: end missions at this share of plots observed; 'none' to "

@@ -1,7 +1,7 @@
 """A mission, end to end: the executor that flies a strategy's episodes and keeps the belief.
 
 The loop is the paper's Algorithm 1 (choose goals, plan, execute) with Algorithm 2 inside
-(after each observation: update the belief, add |observed - expected| to the accumulated error and
+(after each observation: update the belief, add ``|observed - expected|`` to the accumulated error and
 replan when it exceeds the threshold). It ends when no step fits the remaining budget (after the
 reserve to fly home), when every plot is observed or covered, or at ``stop_at``; then the vehicle
 flies home. Every event goes to the journal as it happens, so :func:`resume_mission` can finish a
@@ -225,7 +225,7 @@ class Executor:
         """Climb or descend to the step's level, take a picture, put its readings into the belief.
 
         The vehicle flies the climb and charges it by the camera's climb rule (the one the budget
-        check here and the planner use). Returns the centre plot's |read - expected| class error, or
+        check here and the planner use). Returns the centre plot's ``|read - expected|`` class error, or
         ``None`` if it does not fit the budget (after the way home).
         """
         m = self.m

@@ -81,7 +81,7 @@ class Episode:
     expected : dict
         Expected class per plot to observe (the MPM when the episode was made).
     replan_after : float or None
-        Abandon the episode once the accumulated |observed - expected| exceeds this; ``None`` never.
+        Abandon the episode once the accumulated ``|observed - expected|`` exceeds this; ``None`` never.
     source : str
         Who made it (an engine name, ``greedy``, ...), for the journal.
     info : dict
@@ -287,8 +287,8 @@ class PlanningStrategy(Strategy):
     n_goals : int
         Goals per episode (the paper: 5 % of the plots); the most, with a budget horizon.
     threshold : float
-        Replan once the accumulated |observed - expected| class difference since the last plan
-        exceeds ``threshold * n_goals``: our reading of the paper's "0.6 N" (see README); with a
+        Replan once the accumulated ``|observed - expected|`` class difference since the last plan
+        exceeds ``threshold * n_goals``: our reading of the paper's "0.6 N" (see docs/missions.md); with a
         budget horizon N is the episode's own goal count.
     plan_time_s : float, optional
         Planning-time target of the budget horizon (:meth:`horizon`); ``None`` keeps ``n_goals``.
