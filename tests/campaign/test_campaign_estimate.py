@@ -16,7 +16,8 @@ def test_the_first_line_counts_the_runs_and_estimates_their_time(tmp_path) -> No
     stream = io.StringIO()
     run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=stream)
     first = stream.getvalue().splitlines()[0]
-    assert first.startswith("campaign: 6 runs to fly on 1 worker, about ") and "resumes" in first
+    assert first.startswith("campaign: 6 runs to fly on 1 worker")
+    assert ", about " in first and "resumes" in first
     again = io.StringIO()
     run_campaign(spec, tmp_path, workers=1, runner=fake_runner, progress=again)
     assert "runs to fly" not in again.getvalue()  # nothing left to fly: no announcement

@@ -641,9 +641,10 @@ def _hms(seconds: float) -> str:
 
 RUN_SECONDS = {"planning": 3.0, "planning-tour": 4.0, "planning-sweep": 1.0, "planning-net-benefit": 10.0,
                "planning-paper": 10.0, "greedy": 1.8, "greedy-constrained": 1.6, "static": 0.4, "random": 0.1}
-"""Rough seconds one run of a strategy takes on one core: the mean mission times of the campaigns in
-``docs/results/`` (equal-budget and paper protocol, 2-core machine at load 7-10), for the estimate a
-campaign prints before it starts. A strategy not listed counts :data:`RUN_SECONDS_OTHER`."""
+"""Rough seconds one run of a strategy takes on one core of an otherwise quiet machine: the mean
+mission times of the campaigns in ``docs/results/`` (equal-budget and paper protocol, 2-core machine),
+for the estimate a campaign prints before it starts, scaled by :func:`machine_slowdown`. A strategy
+not listed counts :data:`RUN_SECONDS_OTHER`."""
 
 RUN_SECONDS_OTHER = 3.0
 
@@ -651,8 +652,19 @@ LONG_CAMPAIGN_S = 600.0
 """Above this estimate the announcement suggests a quick variant."""
 
 
-def estimate_seconds(runs: list[RunSpec], workers: int) -> float:
-    """Rough wall time of ``runs`` on ``workers`` processes, from :data:`RUN_SECONDS`.
+def machine_slowdown() -> float:
+    """How much slower than usual runs will be on this machine now: the load average per core, at
+    least 1 (a campaign on a 2-core machine at load 10 runs about 5 times slower)."""
+    try:
+        load = os.getloadavg()[0]
+    except OSError:
+        return 1.0
+    return max(1.0, load / (os.cpu_count() or 1))
+
+
+def estimate_seconds(runs: list[RunSpec], workers: int, slowdown: float = 1.0) -> float:
+    """Rough wall time of ``runs`` on ``workers`` processes, from :data:`RUN_SECONDS`, times
+    ``slowdown`` (see :func:`machine_slowdown`).
 
     Examples
     --------
@@ -661,7 +673,7 @@ def estimate_seconds(runs: list[RunSpec], workers: int) -> float:
     >>> round(estimate_seconds(spec.runs(), 2), 3)
     2.0
     """
-    return sum(RUN_SECONDS.get(r.strategy, RUN_SECONDS_OTHER) for r in runs) / max(1, workers)
+    return slowdown * sum(RUN_SECONDS.get(r.strategy, RUN_SECONDS_OTHER) for r in runs) / max(1, workers)
 
 
 def announcement(todo: int, done: int, seconds: float, where: str) -> str:
@@ -893,8 +905,11 @@ def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = N
             n_workers = 1 if client is not None else workers or os.cpu_count() or 1
             where = f"the Dask cluster at {scheduler} (estimate for one worker)" if client is not None \
                 else f"{n_workers} worker{'s' if n_workers > 1 else ''}"
+            slow = 1.0 if client is not None else machine_slowdown()
+            if slow > 1.5:
+                where += f" at load {slow * (os.cpu_count() or 1):.0f}"
             progress.write(announcement(len(todo), len(planned) - len(todo),
-                                        estimate_seconds(todo, n_workers), where) + "\n")
+                                        estimate_seconds(todo, n_workers, slow), where) + "\n")
             progress.flush()
         if todo:
             bar.draw()
