@@ -42,8 +42,8 @@ GLOSSARY: tuple[tuple[str, str], ...] = (
      "belief."),
     ("uncertainty",
      f"How unsure the estimate is about a plot: {UNCERTAINTY_FORMULA}, i.e. one minus the probability "
-     "of its most probable class. 0 = certain (an observed plot); the largest value, 1 - 1/K, means all "
-     "classes are equally likely."),
+     "of its most probable class. 0 = certain (a plot observed with a perfect camera); the largest value, "
+     "1 - 1/K, means all classes are equally likely."),
     ("quality U",
      "The expected number of plots the estimated map gets right: the sum over plots of the probability "
      "of each plot's most probable class (the paper's Eq. 2). Observing plots raises it."),
