@@ -1,6 +1,6 @@
 """In-house planners registered with unified-planning.
 
-``import planners`` registers ``"siw"``, ``"iw"``, ``"net-benefit"``, ``"lapkt-siw"`` and
+``import planners`` registers ``"siw"``, ``"iw"``, ``"net-benefit"``, ``"orienteer"``, ``"lapkt-siw"`` and
 ``"lapkt-bfws"`` on the default unified-planning environment (cheap: the factory
 imports an engine module only when that engine is asked for).
 
@@ -19,6 +19,7 @@ ENGINES = {
     "siw": ("planners.siw", "SIWEngine"),
     "iw": ("planners.siw", "IWEngine"),
     "net-benefit": ("planners.net_benefit", "NetBenefitEngine"),
+    "orienteer": ("planners.orienteer", "OrienteerEngine"),
     "lapkt-siw": ("planners.lapkt", "LapktSIWEngine"),
     "lapkt-bfws": ("planners.lapkt", "LapktBFWSEngine"),
 }

@@ -88,7 +88,7 @@ def _of_budget(budget_m: float) -> str:
 def mission_title(result: MissionResult) -> str:
     """One line naming the mission and its outcome, for figure titles and the report page."""
     r = result
-    planner = f" ({r.config.planner})" if uses_planner(r.config.strategy) else ""
+    planner = f" ({r.engine}{' on ' + r.planning['domain'] if r.planning else ''})" if r.engine else ""
     return (f"{r.model_name}, seed {r.config.seed}, {r.config.strategy}{planner}: "
             f"{len(r.observed)} of {r.field.n_plots} plots sampled ({100 * r.sampled:.1f} %), "
             f"CES {r.ces:.3f}")
@@ -395,7 +395,8 @@ def _read_events(path: Path) -> list[dict[str, Any]]:
 
 
 SUMMARY_ROWS = (
-    ("strategy", "strategy"), ("planner", "planner"), ("model", "model"), ("seed", "seed"),
+    ("strategy", "strategy"), ("planner", "planner"), ("domain", "domain"),
+    ("domain_sha256", "domain sha256"), ("model", "model"), ("seed", "seed"),
     ("movement", "movement"), ("cost_model", "cost model"), ("obs_cost_m", "observation cost (m)"),
     ("n_plots", "plots"), ("observed", "plots observed"), ("sampled", "share sampled"),
     ("distance_m", "distance (m, flight + observations)"), ("flown_m", "distance flown (m)"),
@@ -541,6 +542,8 @@ def summary_table(result: MissionResult) -> str:
         f"CES {r.ces:.3f} (prior {r.prior_ces:.3f})",
         *([f"  camera: {r.config.camera}, {r.pictures} pictures (observations above = plots seen)"]
           if r.config.camera != "plot" else []),
+        *([f"  planned by: {r.engine} on {r.planning['domain']} (sha256 {r.planning['domain_sha256']})"]
+          if r.planning else []),
         f"  stopped: {r.stop_reason}",
         "",
         f"  {'sampling':>8} {'eps_A/N':>8} {'CES':>6} {'dist (m)':>9} {'replans':>7}",

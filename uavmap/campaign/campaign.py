@@ -117,7 +117,7 @@ class RunSpec:
     seed: int
     budget_m: float
     stop_at: float | None
-    planner: str = "siw"
+    planner: str = "default"
     movement: str = "direct"
     field: str | None = None
     n_goals: int | None = None
@@ -156,8 +156,8 @@ class RunSpec:
 
         kw: dict[str, Any] = dict(
             model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
-            planner=self.planner, movement=self.movement, budget_m=self.budget_m,
-            cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
+            planner=None if self.planner == "default" else self.planner, movement=self.movement,
+            budget_m=self.budget_m, cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
             use_budget=self.use_budget, horizon=self.horizon,
         )
         if self.threshold is not None:
@@ -215,7 +215,7 @@ class CampaignSpec:
     fields: int = 20
     seed: int = 0
     strategies: tuple[str, ...] = PLOT_STRATEGIES
-    planner: str = "siw"
+    planner: str = "default"
     movement: str = "direct"
     cost_models: tuple[str, ...] = COST_MODELS
     budgets: tuple[float, ...] = (1000.0, 2000.0, 3000.0, 4500.0)

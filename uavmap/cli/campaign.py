@@ -31,7 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "static random "
                         "(default: all; with --protocol paper: "
                         "planning-paper greedy greedy-constrained static random)")
-    p.add_argument("--planner", default="siw", help="planning engine (default siw)")
+    p.add_argument("--planner", default="default",
+                   help="engine of the planning strategies (default: each strategy's own: orienteer for "
+                        "planning, siw for planning-paper)")
     p.add_argument("--movement", default="direct", help="direct or grid (default direct)")
     p.add_argument("--cost-model", nargs="+", default=["paper", "hover"], dest="cost_models", metavar="MODEL",
                    help="paper (observe = 1.2 plot sides) and/or hover (observe = 20 m) (default both)")

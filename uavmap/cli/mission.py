@@ -34,7 +34,9 @@ DEFAULT_ARM_TIMEOUT = 120.0
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("mission", help="fly a mapping mission and report its map",
                        description="Fly a mission. With no arguments: the paper's M1 field, seed 0, "
-                                   "planning strategy with our SIW engine, kinematic sim, 4500 m.")
+                                   "the planning strategy (every episode a problem of "
+                                   "domain/uav-coverage.pddl solved by the orienteer engine), "
+                                   "kinematic sim, 4500 m.")
     p.add_argument("model", nargs="?", default=None, metavar="MODEL",
                    help="preset (M1, M2, M3), model TOML or .uai file (default: the --field file's [model] "
                         "if it has one, else M1)")
@@ -43,15 +45,21 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "paper's 25 x 17 field)")
     p.add_argument("--seed", type=argtypes.seed, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help="planning | planning-paper | greedy | greedy-constrained | static | random "
-                        "(default planning); with a camera with altitudes also lawnmower | two-stage | "
-                        "camera-greedy | planning-adaptive")
+                   help=" | ".join(_strategy_names()) + " (default planning; lawnmower, two-stage, "
+                        "camera-greedy and planning-adaptive need a camera with altitudes)")
     p.add_argument("--camera", default=None, metavar="NAME|FILE",
                    help="camera preset (plot: one plot, perfect; rgb) or camera TOML (default plot)")
     p.add_argument("--level", type=int, default=None,
                    help="altitude level of the lawnmower, 0 = lowest (default: the highest)")
-    p.add_argument("--planner", default=None, help="engine of planning-paper; `uavmap planners` "
-                                                   "lists them (default siw)")
+    p.add_argument("--planner", default=None,
+                   help="engine of the planning strategies; `uavmap planners` lists them (default: "
+                        "orienteer for planning, siw for planning-paper)")
+    p.add_argument("--domain", default=None, metavar="FILE",
+                   help="PDDL domain every episode of planning is a problem of (default "
+                        "domain/uav-coverage.pddl; examples/domains/ holds edited ones)")
+    p.add_argument("--energy-threshold", type=argtypes.non_negative, default=None, dest="energy_threshold",
+                   metavar="SHARE", help="planning: replan once the energy measured departs from the "
+                                         "plan's prediction by more than this share (default 0.05)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
     p.add_argument("--budget", type=argtypes.non_negative_or_inf, default=None,
                    help="energy budget, metres, home reserve included; inf for none (default 4500)")
@@ -83,6 +91,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="write summary.json, report.html, figures, GeoJSON and journal.jsonl here "
                         "(default: print only)")
     p.add_argument("--journal", metavar="FILE", help="journal file (default OUT/journal.jsonl)")
+    p.add_argument("--problems", metavar="DIR",
+                   help="planning: write every episode's problem here (DIR/domain.pddl, DIR/NNNN.pddl; "
+                        "`uavmap plan DIR/domain.pddl DIR/0001.pddl` re-plans an episode)")
     p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal (default: "
                                                        "a new mission)")
     p.add_argument("--vehicle", choices=("kinematic", "mavlink"), default="kinematic",
@@ -129,6 +140,9 @@ def check_vehicle_options(args: argparse.Namespace) -> None:
 
 CONFIG_ARGS = {"model": ("MODEL", "model"), "field": ("--field", "field"), "seed": ("--seed", "seed"),
                "strategy": ("--strategy", "strategy"), "planner": ("--planner", "planner"),
+               "domain": ("--domain", "domain"),
+               "energy_threshold": ("--energy-threshold", "energy_threshold"),
+               "horizon": ("--horizon", "horizon"), "plan_time_s": ("--plan-time", "plan_time"),
                "movement": ("--movement", "movement"), "budget_m": ("--budget", "budget"),
                "cost_model": ("--cost-model", "cost_model"), "obs_cost_m": ("--obs-cost", "obs_cost"),
                "n_goals": ("--n", "n"), "threshold": ("--threshold", "threshold"),
@@ -165,7 +179,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
              "planner_timeout_s": args.timeout, "camera": args.camera, "level": args.level,
-             "horizon": args.horizon, "plan_time_s": args.plan_time}
+             "horizon": args.horizon, "plan_time_s": args.plan_time, "domain": args.domain,
+             "energy_threshold": args.energy_threshold}
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)
@@ -177,7 +192,33 @@ def config_from_args(args: argparse.Namespace) -> Any:
         raise InputError(f"must be >= 0, got {args.realtime}", field="--realtime")
     if not args.speedup > 0:
         raise InputError(f"must be > 0, got {args.speedup}", field="--speedup")
+    refuse_unused_options(given_config(args), cfg)
     return cfg
+
+
+PLANNING_OPTIONS = ("planner", "domain", "n_goals", "horizon", "plan_time_s", "threshold", "radius_m",
+                    "planner_timeout_s", "energy_threshold")
+"""MissionConfig keys that only some strategies read (:attr:`Strategy.options`)."""
+
+
+def _strategy_names() -> list[str]:
+    from uavmap.mission import STRATEGIES
+
+    return list(STRATEGIES)
+
+
+def refuse_unused_options(given: dict[str, Any], cfg: Any) -> None:
+    """Refuse a planning option the chosen strategy would ignore, naming the strategies it applies to."""
+    from uavmap.mission import STRATEGIES
+    from uavmap.mission.strategies import strategy_options
+
+    reads = strategy_options(cfg)
+    for key in PLANNING_OPTIONS:
+        if key in given and key not in reads:
+            users = [n for n, c in STRATEGIES.items() if key in c.options]
+            flag = CONFIG_ARGS[key][0]
+            raise InputError(f"{cfg.strategy} does not use it; it applies to "
+                             f"{', '.join(users) or 'no strategy'}", field=flag)
 
 
 def refuse_changes_on_resume(args: argparse.Namespace, journaled: Any) -> None:
@@ -310,6 +351,15 @@ def run(args: argparse.Namespace) -> int:
         config = MissionConfig.from_json(start["config"], args.resume, line)
         refuse_changes_on_resume(args, config)
     check_outputs(args)
+    if args.problems is not None:
+        from uavmap.mission.strategies import strategy_class
+
+        if not getattr(strategy_class(config.strategy), "uses_domain", False):
+            raise InputError(f"{config.strategy} writes no problems; --problems applies to planning",
+                             field="--problems")
+        if args.resume:
+            raise InputError("a resumed mission writes no problems (fly it again with --problems)",
+                             field="--problems")
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
     if journal is not None and not args.resume:
         from uavmap.mission.journal import journal_in_use
@@ -330,7 +380,8 @@ def run(args: argparse.Namespace) -> int:
         if args.resume:
             result = resume_mission(args.resume, vehicle=vehicle, progress=hook)
         else:
-            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook)
+            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook,
+                                 problems=args.problems)
     finally:
         progress.close()
         if vehicle is not None:  # already closed by the mission, unless it failed before flying

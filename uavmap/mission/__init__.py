@@ -21,6 +21,7 @@ Examples
 """
 
 from uavmap.mission.config import COST_MODELS, MissionConfig, n_goals_for, obs_cost_for
+from uavmap.mission.coverage import CoverageStrategy
 from uavmap.mission.executor import (
     Executor,
     cheapest_round_trip,
@@ -48,7 +49,8 @@ from uavmap.mission.strategies import (
     strategy_class,
 )
 
-__all__ = ["COST_MODELS", "PHASES", "STRATEGIES", "Episode", "Executor", "GreedyConstrainedStrategy",
+__all__ = ["COST_MODELS", "CoverageStrategy", "PHASES", "STRATEGIES", "Episode", "Executor",
+           "GreedyConstrainedStrategy",
            "GreedyStrategy", "Journal", "MissionConfig", "MissionResult", "MissionState",
            "NetBenefitStrategy",
            "PlanningStrategy", "RandomStrategy", "StaticStrategy", "Step", "Strategy",

@@ -6,6 +6,7 @@ import math
 from dataclasses import asdict, dataclass
 from dataclasses import field as dc_field
 from dataclasses import fields as dc_fields
+from pathlib import Path
 from typing import Any
 
 from uavmap.errors import InputError
@@ -19,7 +20,7 @@ COST_MODELS = {"paper": None, "hover": 20.0}
 """Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
 
 
-NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None}
+NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None, "domain": None, "energy_threshold": 0.05}
 """Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
 their default."""
 
@@ -38,8 +39,11 @@ class MissionConfig:
         Seed of the ground-truth map (Gibbs-sampled from the model) and of random choices.
     strategy : str
         One of :data:`uavmap.mission.strategies.STRATEGIES`.
-    planner : str
-        Engine name for the planning strategy (``siw``, ``fast-downward``, ``auto``, ...).
+    planner : str, optional
+        Engine of the strategy (``orienteer``, ``siw``, ``enhsp``, ...); ``None``: the strategy's own
+        default (``orienteer`` for ``planning``, ``siw`` for ``planning-paper``).
+    domain : str, optional
+        The PDDL domain file ``planning`` plans its episodes in (default ``domain/uav-coverage.pddl``).
     movement : str
         ``direct`` (straight lines between plots) or ``grid`` (4-neighbour moves).
     budget_m : float
@@ -73,6 +77,9 @@ class MissionConfig:
         the paper's perfect one-plot camera, flies exactly the missions of before cameras.
     level : int, optional
         The altitude level of the ``lawnmower`` strategy (0 = lowest).
+    energy_threshold : float
+        Replan once the energy measured since an episode's start departs from its plan's prediction
+        by more than this share of the prediction (plus 1 m).
     knobs : Knobs
         Fidelity knobs (:mod:`uavmap.mission.knobs`; ``uavmap benchmark --ablation``); the default
         flies exactly the missions of before knobs.
@@ -82,7 +89,7 @@ class MissionConfig:
     field: str | None = None
     seed: int = 0
     strategy: str = "planning"
-    planner: str = "siw"
+    planner: str | None = None
     movement: str = "direct"
     budget_m: float = 4500.0
     cost_model: str = "paper"
@@ -97,6 +104,8 @@ class MissionConfig:
     planner_timeout_s: float = 10.0
     camera: str = "plot"
     level: int | None = None
+    domain: str | None = None
+    energy_threshold: float = 0.05
     knobs: Knobs = dc_field(default_factory=Knobs)
 
     def validate(self) -> None:
@@ -126,6 +135,11 @@ class MissionConfig:
         if not (self.planner_timeout_s > 0 and math.isfinite(self.planner_timeout_s)):
             raise InputError(f"timeout must be a finite number of seconds > 0, got {self.planner_timeout_s}",
                              field="--timeout")
+        if not (self.energy_threshold >= 0 and math.isfinite(self.energy_threshold)):
+            raise InputError(f"energy threshold must be a finite share >= 0, got {self.energy_threshold}",
+                             field="--energy-threshold")
+        if self.domain is not None and not Path(self.domain).is_file():
+            raise InputError("no such domain file", self.domain, field="--domain")
         if not (self.seed >= 0):
             raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
         if self.n_goals is not None and not self.n_goals >= 1:
@@ -187,7 +201,8 @@ class MissionConfig:
 
 
 _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
-    "model": (str,), "field": (str, type(None)), "seed": (int,), "strategy": (str,), "planner": (str,),
+    "model": (str,), "field": (str, type(None)), "seed": (int,), "strategy": (str,),
+    "planner": (str, type(None)), "domain": (str, type(None)), "energy_threshold": (float,),
     "movement": (str,), "budget_m": (float,), "cost_model": (str,), "obs_cost_m": (float, type(None)),
     "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),

@@ -91,6 +91,8 @@ class Executor:
         self.stop_at_count = (None if state.config.stop_at is None
                               else int(round(state.config.stop_at * state.field.n_plots)))
         self.stop_reason = ""
+        self.episode_energy: float | None = None
+        """The energy spent when the episode being flown began (its plan's predictions start there)."""
 
     # ------------------------------------------------------------------ metrics
     def measure(self, energy_m: float | None = None) -> None:
@@ -168,12 +170,16 @@ class Executor:
         """Fly an episode from step ``start``; returns ``done``, ``replan``, ``stop`` or ``stuck``."""
         m = self.m
         flown_any = False
+        if start == 0 or self.episode_energy is None:
+            self.episode_energy = m.energy_m
         for i in range(start, len(episode.steps)):
             step = episode.steps[i]
             if step.kind == "goto":
                 if not self.goto(step, i):
                     return "stuck" if not flown_any else "replan"
                 flown_any = True
+                if self.energy_departs(episode, i):
+                    return "replan"
             elif step.kind == "observe" and not m.camera.is_plot:
                 reading = self.take_picture(step, i, eps, episode)
                 if reading is None:
@@ -190,10 +196,11 @@ class Executor:
                     if not self.goto(Step("goto", step.plot), i):
                         return "stuck" if not flown_any else "replan"
                 back = m.move.cost(m.position_xy, m.home_xy)
-                if m.obs_cost_m + back > m.budget_left_m + 1e-6:
+                cost = m.obs_cost_m if step.cost_m is None else step.cost_m  # what the plan's domain charges
+                if cost + back > m.budget_left_m + 1e-6:
                     return "stuck"
                 flown_any = True
-                m.timed("flight", m.vehicle.observe, m.obs_cost_m)
+                m.timed("flight", m.vehicle.observe, cost)
                 cls = m.timed("flight", self.sensor.read, *m.vehicle.position())
                 m.record_observation(step.plot, cls)
                 expected = episode.expected.get(step.plot, cls)
@@ -205,7 +212,23 @@ class Executor:
                 verdict = self.after_reading(episode, eps, i)
                 if verdict:
                     return verdict
+                if self.energy_departs(episode, i):
+                    return "replan"
         return "done"
+
+    def energy_departs(self, episode: Episode, step: int) -> bool:
+        """Whether the energy spent since the episode began departs from its plan's prediction after
+        ``step`` by more than the mission's ``energy_threshold`` (journaled as a replan)."""
+        plan = episode.energy_plan
+        if plan is None or step >= len(plan) or self.episode_energy is None:
+            return False
+        spent = self.m.energy_m - self.episode_energy
+        expect = plan[step]
+        if abs(spent - expect) <= self.m.config.energy_threshold * expect + 1.0:
+            return False
+        self.m.log("replan", reason=f"energy {spent:.1f} m spent where the plan predicts {expect:.1f} m",
+                   step=step, energy_m=self.m.energy_m, predicted_m=round(expect, 3))
+        return True
 
     def after_reading(self, episode: Episode, eps: float, step: int) -> str:
         """After an observation or picture: ``stop`` if the mission is done, ``replan`` if the
@@ -297,6 +320,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
                 sensor: Sensor | None = None, journal: str | Path | None = None,
                 progress: Callable[[MissionState], None] | None = None,
                 planner: EpisodePlanner | None = None, truth: np.ndarray | None = None,
+                problems: str | Path | None = None,
                 _resume: list[tuple[int, dict[str, Any]]] | None = None) -> MissionResult:
     """Fly one mission and return its result.
 
@@ -316,6 +340,9 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
         A planner to use instead of building one from ``config.planner`` (tests, custom engines).
     truth : numpy.ndarray, optional
         Ground-truth map (default: Gibbs-sampled from the model with ``config.seed``).
+    problems : path, optional
+        A folder to write every episode's planning problem into (strategies that plan in a PDDL
+        domain: ``domain.pddl`` and ``NNNN.pddl``, named in the journal).
     """
     config = config or MissionConfig()
     config.validate()
@@ -331,6 +358,8 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     if sensor is None:
         sensor = default_sensor(config, field, truth, mrf.n_classes)
     strategy = make_strategy(config, field, obs_cost, planner)
+    if problems is not None and hasattr(strategy, "keep_problems"):
+        strategy.keep_problems(problems)
     jr = Journal(journal, fresh=_resume is None) if journal is not None else None
     t0 = time.perf_counter()
     try:
@@ -379,7 +408,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             checkpoints=ex.checkpoints, trace=ex.trace, timings=dict(state.timings),
             stop_reason=ex.stop_reason, fallbacks=state.fallbacks, obs_cost_m=obs_cost,
             model_name=mrf.name, n_goals=n_goals, uncertainty=state.belief.uncertainty(),
-            pictures=state.pictures)
+            pictures=state.pictures, planning=strategy.provenance())
         state.log("end", **{k: v for k, v in result.to_json().items() if k not in ("trace",)})
         return result
     finally:

@@ -47,6 +47,17 @@ class MissionResult:
     n_goals: int
     uncertainty: np.ndarray = dc_field(repr=False, default_factory=lambda: np.zeros(0))
     pictures: int = 0
+    planning: dict[str, Any] | None = None
+    """What planned the flight (engine, domain file and sha256) when a planning problem did."""
+
+    @property
+    def engine(self) -> str | None:
+        """The engine that planned the flight (``None`` for strategies that use none)."""
+        if self.planning is not None:
+            return self.planning.get("engine")
+        if not strategy_class(self.config.strategy).uses_planner:
+            return None
+        return self.config.planner or "siw"
 
     @property
     def sampled(self) -> float:
@@ -66,7 +77,9 @@ class MissionResult:
             "strategy": self.config.strategy,
             "model": self.model_name,
             "seed": self.config.seed,
-            "planner": self.config.planner if strategy_class(self.config.strategy).uses_planner else None,
+            "planner": self.engine,
+            "domain": None if self.planning is None else self.planning.get("domain"),
+            "domain_sha256": None if self.planning is None else self.planning.get("domain_sha256"),
             "movement": self.config.movement,
             "cost_model": self.config.cost_model,
             "obs_cost_m": round(self.obs_cost_m, 6),

@@ -88,6 +88,10 @@ class Episode:
         Anything worth journaling (plan cost, planner seconds, fallbacks).
     fallback : bool
         A stand-in for an episode the strategy could not make (never counted as a replan).
+    energy_plan : list of float, optional
+        The energy the plan predicts spent after each step, metres from the episode's start: the
+        executor replans when what it measures departs from it by more than the mission's
+        ``energy_threshold``.
     """
 
     steps: list[Step]
@@ -97,6 +101,7 @@ class Episode:
     source: str = ""
     info: dict[str, Any] = dc_field(default_factory=dict)
     fallback: bool = False
+    energy_plan: list[float] | None = None
 
 
 class Strategy(ABC):
@@ -115,6 +120,10 @@ class Strategy(ABC):
     """Whether the mission's ``planner`` setting means anything to this strategy."""
     uses_threshold: ClassVar[bool] = False
     """Whether the replanning threshold means anything to this strategy (the campaign sweeps it)."""
+    options: ClassVar[frozenset[str]] = frozenset()
+    """The :class:`~uavmap.mission.MissionConfig` keys of planning options (engine, domain, goals per
+    episode, horizon, threshold, radius, time limits) this strategy reads; ``uavmap mission`` refuses
+    the others, naming the strategies they apply to."""
 
     @classmethod
     def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
@@ -128,6 +137,10 @@ class Strategy(ABC):
 
     def resume(self, events: Sequence[dict[str, Any]]) -> None:  # noqa: B027 - optional hook
         """Take up what this strategy decided before, from the journal of the mission resumed."""
+
+    def provenance(self) -> dict[str, Any] | None:
+        """What planned the flight (engine, domain and its sha256) when a planning problem did."""
+        return None
 
 
 # ---------------------------------------------------------------------------------------- helpers
@@ -149,6 +162,7 @@ class GreedyStrategy(Strategy):
     """Fly to the affordable unobserved plot of highest expected gain (Peyrard et al. 2013)."""
 
     name = "greedy"
+    options = frozenset({"radius_m"})
     constrained: ClassVar[bool] = False
     """Exclude plots next to visited ones (the paper's greedy-constrained)."""
 
@@ -299,6 +313,8 @@ class PlanningStrategy(Strategy):
     coverage_rule = True
     uses_planner = True
     uses_threshold = True
+    options = frozenset({"planner", "n_goals", "horizon", "plan_time_s", "threshold", "radius_m",
+                         "planner_timeout_s"})
 
     def __init__(self, planner: EpisodePlanner, n_goals: int, threshold: float,
                  plan_time_s: float | None = None) -> None:
@@ -325,7 +341,7 @@ class PlanningStrategy(Strategy):
         if planner is None:
             from uavmap.planning.planner import Planner
 
-            planner = Planner(field, engine=config.planner, movement=config.movement,
+            planner = Planner(field, engine=config.planner or "siw", movement=config.movement,
                               obs_cost_m=obs_cost_m, timeout_s=config.planner_timeout_s)
         if config.n_goals is not None or config.horizon != "budget":
             return cls(planner, n_goals, config.threshold)
@@ -692,6 +708,7 @@ class AltitudePlanningStrategy(Strategy):
     name: ClassVar[str] = "planning"
     counts_replans = True
     uses_planner = True
+    options = frozenset({"planner", "n_goals", "threshold", "radius_m", "planner_timeout_s"})
     survey: ClassVar[bool] = True
     """Whether the mission starts with the covering pass."""
 
@@ -708,7 +725,7 @@ class AltitudePlanningStrategy(Strategy):
             from uavmap.camera import load_camera
             from uavmap.planning.altitude import AltitudePlanner
 
-            planner = AltitudePlanner(field, load_camera(config.camera), engine=config.planner,
+            planner = AltitudePlanner(field, load_camera(config.camera), engine=config.planner or "siw",
                                       movement=config.movement, obs_cost_m=obs_cost_m,
                                       timeout_s=config.planner_timeout_s)
         return cls(planner, config.n_goals or CAMERA_GOALS, config.threshold)
@@ -958,7 +975,8 @@ class AdaptiveSweepStrategy(BudgetTourStrategy):
 
 
 class ChoosingStrategy(AdaptiveSweepStrategy):
-    """Default ``planning``: chooses, before take-off, between the budget-aware tour and the adaptive sweep.
+    """``planning-choice`` (the default until the PDDL road, :mod:`uavmap.mission.coverage`): chooses,
+    before take-off, between the budget-aware tour and the adaptive sweep.
 
     :func:`uavmap.adaptive_sweep.prior_choice` scores the tour's first plan and the sweep's static
     design as static plans on maps drawn from the prior (never the mission's field) and flies the
@@ -967,7 +985,7 @@ class ChoosingStrategy(AdaptiveSweepStrategy):
     The choice and both scores are journaled in the first episode.
     """
 
-    name = "planning"
+    name = "planning-choice"
 
     def __init__(self) -> None:
         super().__init__()
@@ -1012,7 +1030,8 @@ def lattice_episode(m: MissionState, plots: list[int], source: str, info: dict[s
 
 
 
-PLOT_STRATEGIES = ("planning", "planning-tour", "planning-sweep", "planning-paper", "greedy",
+PLOT_STRATEGIES = ("planning", "planning-choice", "planning-tour", "planning-sweep", "planning-paper",
+                   "greedy",
                    "greedy-constrained", "static", "random")
 """The strategies of the paper's one-plot camera (the campaign's default set)."""
 
@@ -1025,6 +1044,17 @@ STRATEGIES: dict[str, type[Strategy]] = {cls.name: cls for cls in (
 
 Strategies defined in modules of their own add themselves with :func:`register` (importing
 :mod:`uavmap.mission` imports them, so the list is whole before anyone reads it)."""
+
+
+def strategy_options(config: MissionConfig) -> frozenset[str]:
+    """The planning options the strategy a configuration names reads (with a camera with altitudes,
+    ``planning`` is :class:`AltitudePlanningStrategy`)."""
+    from uavmap.camera import is_plot_spec
+
+    cls = strategy_class(config.strategy)
+    if config.strategy == "planning" and not is_plot_spec(config.camera):
+        return AltitudePlanningStrategy.options
+    return cls.options
 
 
 def register(cls: type[Strategy]) -> type[Strategy]:

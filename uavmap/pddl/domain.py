@@ -38,6 +38,12 @@ NEEDS: dict[str, dict[str, dict[str, int]]] = {
         "functions": {"total-cost": 0, "dist": 2, "observe-cost": 0},
         "actions": {"goto": 2, "observe": 1},
     },
+    "coverage": {
+        "predicates": {"at": 1, "observed": 1, "link": 2, "informs": 2},
+        "functions": {"flown": 0, "budget": 0, "dist": 2, "home-dist": 1, "observe-cost": 1, "share": 2,
+                      "uncertainty": 1, "collected": 0},
+        "actions": {"goto": 2, "observe": 1},
+    },
     "orienteering": {
         "predicates": {"at": 1, "observed": 1, "link": 2},
         "functions": {"flown": 0, "budget": 0, "dist": 2, "home-dist": 1, "observe-cost": 0, "reward": 1,
@@ -54,7 +60,9 @@ so a grid problem writes every value the domain reads (``domain/uav-<variant>-gr
 
 def default_domain(variant: str = "numeric", movement: str = "direct") -> Path:
     """The shipped domain file of a variant: ``domain/uav-<variant>.pddl``, its grid form for grid
-    movement (``domain/uav-<variant>-grid.pddl``)."""
+    movement (``domain/uav-<variant>-grid.pddl``); ``coverage`` (the default mission's) has one form."""
+    if variant == "coverage":
+        return DOMAIN_DIR / "uav-coverage.pddl"
     if variant not in VARIANTS:
         raise InputError(f"unknown variant {variant!r}: choose one of {', '.join(VARIANTS)}",
                          field="variant")
@@ -234,8 +242,11 @@ class DomainInfo:
 
     @property
     def variant(self) -> str:
-        """``"orienteering"`` for a domain with ``(reward ?p)`` and ``(collected)``, ``"cost"`` for one with
+        """``"coverage"`` for a domain with ``(share ?p ?q)``, ``(uncertainty ?q)`` and ``(collected)``,
+        ``"orienteering"`` for a domain with ``(reward ?p)`` and ``(collected)``, ``"cost"`` for one with
         ``(total-cost)`` and no ``(flown)``, else ``"numeric"``."""
+        if "share" in self.functions and "uncertainty" in self.functions and "collected" in self.functions:
+            return "coverage"
         if "reward" in self.functions and "collected" in self.functions:
             return "orienteering"
         return "cost" if "total-cost" in self.functions and "flown" not in self.functions else "numeric"

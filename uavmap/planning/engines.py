@@ -66,6 +66,8 @@ PRESETS: dict[str, EngineSpec] = {s.name: s for s in (
     EngineSpec("siw", "siw", {"improve_s": math.inf},
                about="ours: Serialized Iterated Width, numeric budget pruning (the paper's planner)"),
     EngineSpec("iw", "iw", about="ours: Iterated Width"),
+    EngineSpec("orienteer", "orienteer",
+               about="ours: route planning for collected-reward metrics (the default mission's engine)"),
     EngineSpec("net-benefit", "net-benefit",
                about="ours: anytime net-benefit (maximise collected reward; the orienteering variant)"),
     EngineSpec("lapkt-siw", "lapkt-siw", about="LAPKT SIW (plan length)",

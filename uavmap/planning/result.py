@@ -17,11 +17,14 @@ class Step:
     """One instruction for the executor: fly to the centre of ``plot`` (``goto``), or observe it.
 
     ``level`` is the camera altitude level of an ``observe`` (0, the only one of the paper's camera).
+    ``cost_m`` is the energy an ``observe`` costs when the plan's domain charges it per plot (the
+    executor charges exactly that); ``None``: the mission's observation cost.
     """
 
     kind: str
     plot: int
     level: int = 0
+    cost_m: float | None = None
 
 
 PlanStep = Step

@@ -1,0 +1,834 @@
+"""``OrienteerEngine``: route planning for problems that maximise what a route collects within a budget.
+
+Registered as ``"orienteer"`` by :func:`planners.register`, as a one-shot planner and as a
+unified-planning *replanner* (:class:`~unified_planning.engines.mixins.ReplannerMixin`: ground once,
+then update the initial state and solve again, the loop of an online mission). It takes numeric
+problems whose metric is a final value to maximise, such as ``domain/uav-coverage.pddl``, and knows
+nothing of UAVs. On the grounded task (:mod:`planners.grounding`) it finds, by analysis alone:
+
+1. **A token.** A predicate of which the initial state holds exactly one fact and that every action
+   keeps at one (deletes one it requires when it adds one): ``(at ?p)``. Its facts are *places*.
+2. **Moves and events.** A *move* changes the token (from one place to another) and nothing but
+   resources; an *event* requires a place and leaves it, and either raises the metric or adds a goal
+   fact (a hard goal). Everything else is ignored.
+3. **A resource and its bound.** The variable every move increases by a constant, and the variable
+   its conditions compare it against (``(<= (+ (flown) ...) (budget))``): the bound on the route's
+   total. Costs between places are the cheapest chains of moves (Dijkstra over the move graph), so
+   a user's domain that links only some places, or forbids some, is routed around.
+4. **Rewards that depend on the state.** An event's reward is its change of the metric, a linear
+   expression of the state (``(* (share ?p ?q) (uncertainty ?q))``); its other effects change that
+   state (an observation removes uncertainty its neighbours would otherwise collect). The search
+   evaluates every reward in the state after the events already chosen, so events that overlap do
+   not count the same value twice.
+
+The search is orienteering by insertion (Tsiligirides 1984; Vansteenwegen et al. 2011): hard goals
+first at their cheapest place, then repeatedly the event of highest reward per unit of added
+resource (the event's own cost plus its cheapest detour) while the route stays within the bound;
+then 2-opt (asymmetric costs allowed) and insertion again into what it freed. The route is expanded
+into moves and events and replayed in exact arithmetic (:func:`planners.task.check_plan`) before it
+is returned: events are dropped from its end until it replays, so every plan returned is valid.
+Not optimal: the status is ``SOLVED_SATISFICING``.
+
+Examples
+--------
+>>> import planners  # doctest: +SKIP
+>>> from unified_planning.shortcuts import OneshotPlanner  # doctest: +SKIP
+>>> with OneshotPlanner(name="orienteer") as planner:  # doctest: +SKIP
+...     result = planner.solve(problem, timeout=5.0)
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from dataclasses import field as dc_field
+from typing import IO, Any
+
+import numpy as np
+import unified_planning as up
+from unified_planning.engines import Credits, Engine, PlanGenerationResult
+from unified_planning.engines import PlanGenerationResultStatus as Status
+from unified_planning.engines.mixins import OneshotPlannerMixin, ReplannerMixin
+from unified_planning.engines.results import LogLevel, LogMessage
+from unified_planning.model import ProblemKind
+from unified_planning.plans import ActionInstance, SequentialPlan
+
+from planners.grounding import GroundedDomain, GroundingError, TaskCache
+from planners.task import Action, Task, check_plan
+
+from numba import njit
+
+CREDITS = Credits(
+    name="orienteer",
+    author="uavmap",
+    contact="uavmap maintainers",
+    website="https://github.com/",
+    license="MIT",
+    short_description="Route planning for collected-reward metrics: insertion by reward per resource, 2-opt.",
+    long_description="Finds places, moves, events and a budgeted resource in the grounded task, and "
+                     "builds a route of events by insertion with state-dependent rewards, every plan "
+                     "replayed exactly.",
+)
+
+MIN_REWARD = 1e-9
+"""Events worth no more than this are never inserted."""
+
+
+def _kind() -> ProblemKind:
+    kind = ProblemKind(version=2)
+    kind.set_problem_class("ACTION_BASED")
+    kind.set_typing("FLAT_TYPING")
+    kind.set_typing("HIERARCHICAL_TYPING")
+    kind.set_problem_type("SIMPLE_NUMERIC_PLANNING")
+    kind.set_problem_type("GENERAL_NUMERIC_PLANNING")
+    for c in ("NEGATIVE_CONDITIONS", "EQUALITIES"):
+        kind.set_conditions_kind(c)
+    for e in ("INCREASE_EFFECTS", "DECREASE_EFFECTS", "STATIC_FLUENTS_IN_NUMERIC_ASSIGNMENTS",
+              "FLUENTS_IN_NUMERIC_ASSIGNMENTS", "CONDITIONAL_EFFECTS", "FORALL_EFFECTS"):
+        kind.set_effects_kind(e)
+    for f in ("INT_FLUENTS", "REAL_FLUENTS"):
+        kind.set_fluents_type(f)
+    kind.set_numbers("CONTINUOUS_NUMBERS")
+    kind.set_numbers("DISCRETE_NUMBERS")
+    kind.set_quality_metrics("FINAL_VALUE")
+    kind.set_initial_state("UNDEFINED_INITIAL_NUMERIC")
+    return kind
+
+
+class Unsupported(GroundingError):
+    """The task has no structure this engine plans for (reported as ``UNSUPPORTED_PROBLEM``)."""
+
+
+def _head(fact: str) -> str:
+    return fact[1:].split(" ", 1)[0].rstrip(")")
+
+
+@dataclass
+class Route:
+    """A task seen as places, moves between them, events at them, a resource and its bound.
+
+    Built once per grounding (:meth:`of`); :meth:`plan` then works on any initial state of it.
+    """
+
+    task: Task
+    places: list[int]
+    """Fact ids of the token's facts; a place is an index into this list."""
+    move_of: dict[tuple[int, int], int]
+    """(from place, to place) -> cheapest move action."""
+    dist: np.ndarray
+    """``(P, P)`` cheapest chain of moves, resource units."""
+    pred: np.ndarray
+    """``(P, P)`` predecessor of the cheapest chains (``-9999``: none)."""
+    events: list[int]
+    """Action ids of the events."""
+    event_place: np.ndarray
+    event_cost: np.ndarray
+    resource: int
+    bound: int | None
+    """The variable the resource is compared against (``None``: no bound found)."""
+    gain: Any
+    """``(E, V)`` sparse: an event's metric gain is ``gain @ x + gain0``."""
+    gain0: np.ndarray
+    touches: Any
+    """``(V, E)`` sparse pattern: which events' gains read each variable."""
+    collected: float | None = None
+    """The metric the last plan collects (floating point; the plan itself was replayed exactly)."""
+    timed_out: bool = False
+    """Whether the last search stopped at its time limit."""
+    _relevant: set[int] | None = None
+    _filtered: dict[int, Action] = dc_field(default_factory=dict)
+    _compiled: dict[int, Any] = dc_field(default_factory=dict)
+
+    @classmethod
+    def of(cls, task: Task) -> Route:
+        """Analyse ``task`` (steps 1-3 of the module doc).
+
+        Raises
+        ------
+        Unsupported
+            When the task has no final-value metric, no token, no moves, or a move whose cost depends
+            on the state.
+        """
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import dijkstra
+
+        if task.metric != "final-value" or task.metric_expr is None:
+            raise Unsupported("orienteer plans for a final-value metric (maximise what a route collects)")
+        token = _token(task)
+        places = [i for i, f in enumerate(task.facts) if _head(f) == token]
+        index = {f: k for k, f in enumerate(places)}
+        pmask = sum(1 << f for f in places)
+        metric_vars = set(task.metric_expr.coefs)
+        moves: dict[tuple[int, int], tuple[float, int]] = {}
+        events: list[int] = []
+        resource: int | None = None
+        for ai, a in enumerate(task.actions):
+            adds, dels = a.add & pmask, a.delete & pmask
+            touches_metric = any(e.var in metric_vars for e in a.numeric_eff)
+            if adds and dels:
+                if touches_metric or a.conditional:
+                    continue
+                consts = [(e.var, e.expr.const if e.kind == "increase" else -e.expr.const)
+                          for e in a.numeric_eff if e.kind != "assign" and not e.expr.coefs]
+                if len(consts) != len(a.numeric_eff) or not consts:
+                    continue
+                var, cost = consts[0]
+                resource = var if resource is None else resource
+                if var != resource or cost < 0:
+                    continue
+                key = (index[dels.bit_length() - 1], index[adds.bit_length() - 1])
+                if key not in moves or float(cost) < moves[key][0]:
+                    moves[key] = (float(cost), ai)
+            elif not adds and not dels and a.pre & pmask:
+                if touches_metric or a.add & task.goal:
+                    events.append(ai)
+        if resource is None or not moves:
+            raise Unsupported(f"orienteer found no moves of the token ({token} ...) that spend a resource")
+        n = len(places)
+        rows = [k[0] for k in moves]
+        cols = [k[1] for k in moves]
+        vals = [max(v[0], 1e-12) for v in moves.values()]
+        graph = csr_matrix((vals, (rows, cols)), shape=(n, n))
+        dist, pred = dijkstra(graph, directed=True, return_predecessors=True)
+        eplace = np.array([index[(task.actions[e].pre & pmask).bit_length() - 1] for e in events],
+                          dtype=np.int64)
+        ecost = np.array([_const_increase(task.actions[e], resource) for e in events], dtype=float)
+        gain, gain0 = _gains(task, events)
+        touches = (gain.T != 0).tocsr()
+        return cls(task, places, {k: v[1] for k, v in moves.items()}, dist, pred, events, eplace, ecost,
+                   resource, _bound(task, resource, [v[1] for v in moves.values()]), gain, gain0, touches)
+
+    # ------------------------------------------------------------------ the search
+    def plan(self, task: Task, deadline: float, log: list[str]) -> list[int]:
+        """A valid plan of ``task`` (this route's grounding with its own initial state)."""
+        x = np.array([np.nan if v is None else float(v) for v in task.init_numeric])
+        start = self._place(task.init)
+        goal_places = [k for k, f in enumerate(self.places) if task.goal >> f & 1]
+        end = goal_places[0] if goal_places else None
+        limit = np.inf
+        if self.bound is not None:
+            limit = float(x[self.bound] - x[self.resource])
+        pmask = sum(1 << f for f in self.places)
+        done = np.array([not self._applicable(task, e, pmask) for e in self.events], dtype=bool)
+        order = self._insert(task, x, start, end, limit, done, deadline, log)
+        plan = self._expand(start, end, order)
+        while True:
+            ok, why = self.check(task, plan)
+            if ok or not order:
+                if not ok:
+                    log.append(f"no route replays: {why}")
+                    return []
+                self.collected = self._collected(task, order)
+                return plan
+            log.append(f"route of {len(order)} events failed its exact replay ({why}); dropping the last")
+            order = order[:-1]
+            plan = self._expand(start, end, order)
+
+    def check(self, task: Task, plan: list[int]) -> tuple[bool, str]:
+        """:func:`planners.task.check_plan` on the variables that decide validity.
+
+        A variable no condition, invariant or goal reads, directly or through the effects on the
+        variables they read (here the uncertainties and the metric), cannot make a plan invalid:
+        its effects are left out of the exact replay, whose fractions would otherwise grow with
+        every multiplicative update.
+        """
+        if self._relevant is None:
+            self._relevant = _relevant_vars(self.task)
+        keep = self._relevant
+        view = _Actions(self.task.actions, keep, self._filtered)
+        import dataclasses
+
+        return check_plan(dataclasses.replace(task, actions=view), plan)  # type: ignore[arg-type]
+
+    def _collected(self, task: Task, order: list[int]) -> float:
+        """What the events of ``order`` collect, in that order, from ``task``'s initial values."""
+        x = np.nan_to_num(np.array([np.nan if v is None else float(v) for v in task.init_numeric]))
+        where = {e: i for i, e in enumerate(self.events)}
+        total = 0.0
+        for e in order:
+            i = where[e]
+            total += self._reward_of(i, x)
+            self._apply(i, x)
+        return total
+
+    def _applicable(self, task: Task, e: int, pmask: int) -> bool:
+        """Whether event ``e``'s fact preconditions other than its place hold initially (an event
+        already done, such as an observation of a plot ``(observed p)``, does not)."""
+        a = self.task.actions[e]
+        pre = a.pre & ~pmask
+        return task.init & pre == pre and not a.neg_pre & task.init
+
+    def _place(self, facts: int) -> int:
+        for k, f in enumerate(self.places):
+            if facts >> f & 1:
+                return k
+        raise Unsupported("the initial state holds no place")
+
+    # the state-dependent rewards
+    def _effects(self, i: int) -> tuple[np.ndarray, np.ndarray, Any, np.ndarray]:
+        """Event ``i``'s numeric effects compiled: targets, signs (+1 increase, -1 decrease, 0 assign),
+        the sparse matrix of their right-hand sides and its constants."""
+        got = self._compiled.get(i)
+        if got is None:
+            from scipy.sparse import csr_matrix
+
+            effs = self.task.actions[self.events[i]].numeric_eff
+            tv = np.array([e.var for e in effs], dtype=np.int64)
+            sign = np.array([1.0 if e.kind == "increase" else -1.0 if e.kind == "decrease" else 0.0
+                             for e in effs])
+            rows = [r for r, e in enumerate(effs) for _ in e.expr.coefs]
+            cols = [v for e in effs for v in e.expr.coefs]
+            vals = [float(c) for e in effs for c in e.expr.coefs.values()]
+            mat = csr_matrix((vals, (rows, cols)), shape=(len(effs), len(self.task.numeric_names)))
+            const = np.array([float(e.expr.const) for e in effs])
+            got = self._compiled[i] = (tv, sign, mat, const)
+        return got
+
+    def _apply(self, i: int, x: np.ndarray) -> np.ndarray:
+        """Apply event ``i``'s numeric effects to ``x`` (right-hand sides read before); the targets."""
+        tv, sign, mat, const = self._effects(i)
+        if not len(tv):
+            return tv
+        val = mat @ x + const
+        assign = sign == 0
+        if assign.any():
+            x[tv[assign]] = val[assign]
+        inc = ~assign
+        np.add.at(x, tv[inc], sign[inc] * val[inc])
+        return tv
+
+    def _reward_of(self, i: int, x: np.ndarray) -> float:
+        g = self.gain
+        a, b = g.indptr[i], g.indptr[i + 1]
+        return float(g.data[a:b] @ x[g.indices[a:b]]) + float(self.gain0[i])
+
+    def _choose(self, i: int, x: np.ndarray, reward: np.ndarray) -> None:
+        """Take event ``i`` as done: apply its effects to ``x`` and re-value the events they touch."""
+        changed = self._apply(i, x)
+        if len(changed):
+            g = self.gain
+            cs = np.concatenate([[0.0], np.cumsum(g.data * x[g.indices])])
+            reward[:] = cs[g.indptr[1:]] - cs[g.indptr[:-1]] + self.gain0
+        reward[i] = 0.0
+
+    # insertion
+    def _insert(self, task: Task, x: np.ndarray, start: int, end: int | None, limit: float,
+                done: np.ndarray, deadline: float, log: list[str]) -> list[int]:
+        """Event indices in route order (the search of the module doc)."""
+        d = self.dist
+        closed = end is not None
+        tour = _Tour(d, self.event_place, start, start if end is None else end, closed)
+        if closed and not np.isfinite(d[start, end]):
+            log.append("the goal place is not reachable")
+            return []
+        x = np.nan_to_num(x)
+        reward = np.asarray(self.gain @ x + self.gain0, dtype=float)
+        avail = ~done & np.isfinite(d[start, self.event_place])
+        for i in [i for i, e in enumerate(self.events)
+                  if avail[i] and self.task.actions[e].add & task.goal & ~task.init]:
+            tour.insert(i, float(self.event_cost[i]))  # hard goals first, at their cheapest place
+            avail[i] = False
+            self._choose(i, x, reward)
+        if tour.total > limit + 1e-9:
+            log.append(f"hard goals need {tour.total:g}, more than the {limit:g} the bound allows")
+        for rnd in range(3):
+            added = self._greedy(tour, x, reward, avail, limit, deadline)
+            if not added or rnd == 2 or time.perf_counter() >= deadline:
+                break
+            if not tour.two_opt():
+                break
+        self.timed_out = time.perf_counter() >= deadline
+        log.append(f"route: {len(tour.events())} events, cost {tour.total:.6g} of {limit:.6g}"
+                   + (" (time limit reached)" if self.timed_out else ""))
+        return [self.events[i] for i in tour.events()]
+
+    def _greedy(self, tour: _Tour, x: np.ndarray, reward: np.ndarray, avail: np.ndarray, limit: float,
+                deadline: float) -> bool:
+        """Insert events by reward per unit of added resource while they fit; ``True`` if any was."""
+        tour.refresh(self.event_cost)
+        added = False
+        while time.perf_counter() < deadline:
+            extra = tour.best + self.event_cost
+            fits = avail & (reward > MIN_REWARD) & (tour.total + extra <= limit + 1e-9)
+            if not fits.any():
+                break
+            ratio = np.where(fits, reward / np.maximum(extra, 1e-12), -np.inf)
+            i = int(np.argmax(ratio))
+            tour.insert(i, float(self.event_cost[i]))
+            avail[i] = False
+            self._choose(i, x, reward)
+            added = True
+        return added
+
+    def _expand(self, start: int, end: int | None, order: list[int]) -> list[int]:
+        """The route as ground actions: the cheapest chain of moves to each event, the event, and home."""
+        where = dict(zip(self.events, self.event_place.tolist()))
+        plan: list[int] = []
+        here = start
+        for e in order:
+            there = int(where[e])
+            plan += self._chain(here, there)
+            plan.append(e)
+            here = there
+        if end is not None:
+            plan += self._chain(here, end)
+        return plan
+
+    def _chain(self, a: int, b: int) -> list[int]:
+        if a == b:
+            return []
+        path = [b]
+        while path[-1] != a:
+            p = int(self.pred[a, path[-1]])
+            if p < 0:
+                raise Unsupported("no chain of moves between two places of the route")
+            path.append(p)
+        path.reverse()
+        return [self.move_of[(u, v)] for u, v in zip(path[:-1], path[1:])]
+
+
+class _Tour:
+    """A route of events over places as a linked list, with every free event's cheapest insertion.
+
+    Node 0 is the start, node 1 the end (the goal place; for an open route a free end: the leg into
+    it costs nothing). ``best[i]``/``after[i]``: event ``i``'s cheapest detour and the node it
+    would follow.
+    """
+
+    def __init__(self, d: np.ndarray, place: np.ndarray, start: int, end: int, closed: bool) -> None:
+        self.d, self.place, self.closed = d, place, closed
+        self.loc = [start, end]
+        self.nxt = [1, -1]
+        self.ev = [-1, -1]
+        self.total = float(d[start, end]) if closed else 0.0
+        """Legs and events' own costs."""
+        self.spent = 0.0
+        """The events' own costs."""
+        self.best = np.full(len(place), np.inf)
+        self.after = np.zeros(len(place), dtype=np.int64)
+
+    def _leg(self, a: int, b: int) -> float:
+        return float(self.d[self.loc[a], self.loc[b]]) if (self.closed or b != 1) else 0.0
+
+    def _edges(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        fr, to, node = [], [], []
+        a = 0
+        while a != 1:
+            b = self.nxt[a]
+            fr.append(self.loc[a])
+            to.append(self.loc[b])
+            node.append(a)
+            a = b
+        return np.array(fr), np.array(to), np.array(node)
+
+    def _detours(self, cand: np.ndarray, fr: np.ndarray, to: np.ndarray, free_last: bool) -> np.ndarray:
+        """``(edges, candidates)`` detours; ``free_last``: the last edge goes into the free end."""
+        pc = self.place[cand]
+        d = self.d
+        det = d[fr][:, pc] + d[pc][:, to].T - d[fr, to][:, None]
+        if free_last:
+            det[-1] = d[fr[-1], pc]  # the leg into the free end is not flown
+        return det
+
+    def refresh(self, _cost: np.ndarray) -> None:
+        """Every event's cheapest insertion over the whole route."""
+        fr, to, node = self._edges()
+        cand = np.arange(len(self.place))
+        det = self._detours(cand, fr, to, not self.closed)
+        k = np.argmin(det, axis=0)
+        self.best = det[k, cand]
+        self.after = node[k]
+
+    def insert(self, i: int, cost: float) -> None:
+        """Insert event ``i`` (its own cost ``cost``) at its cheapest place and bring every insertion
+        up to date."""
+        if not np.isfinite(self.best[i]):
+            self.refresh(self.place)
+        a = int(self.after[i])
+        b = self.nxt[a]
+        n = len(self.loc)
+        self.loc.append(int(self.place[i]))
+        self.nxt.append(b)
+        self.ev.append(i)
+        self.nxt[a] = n
+        self.total += self._leg(a, n) + self._leg(n, b) - self._leg(a, b) + cost
+        self.spent += cost
+        self.best[i] = np.inf
+        stale = np.flatnonzero(self.after == a)
+        cand = np.arange(len(self.place))
+        fr = np.array([self.loc[a], self.loc[n]])
+        to = np.array([self.loc[n], self.loc[b]])
+        det = self._detours(cand, fr, to, not self.closed and b == 1)
+        if len(stale):
+            efr, eto, enode = self._edges()
+            sd = self._detours(stale, efr, eto, not self.closed)
+            k = np.argmin(sd, axis=0)
+            self.best[stale] = sd[k, np.arange(len(stale))]
+            self.after[stale] = enode[k]
+        for row, node in ((0, a), (1, n)):
+            better = det[row] < self.best
+            self.best[better] = det[row][better]
+            self.after[better] = node
+        self.best[i] = np.inf
+
+    def events(self) -> list[int]:
+        """The events in route order."""
+        out = []
+        a = self.nxt[0]
+        while a != 1:
+            out.append(self.ev[a])
+            a = self.nxt[a]
+        return out
+
+    def two_opt(self) -> bool:
+        """Shorten the route by segment reversals; ``True`` if it changed (insertions then refreshed)."""
+        order = [0]
+        a = 0
+        while a != 1:
+            a = self.nxt[a]
+            order.append(a)
+        idx = np.array([self.loc[k] for k in order], dtype=np.int64)
+        if len(idx) < 4:
+            return False
+        p = np.ascontiguousarray(self.d[np.ix_(idx, idx)])
+        if not self.closed:
+            p[:, -1] = 0.0
+        perm = _two_opt_kernel(p)
+        if np.array_equal(perm, np.arange(len(idx))):
+            return False
+        nodes = [order[k] for k in perm]
+        for u, v in zip(nodes[:-1], nodes[1:]):
+            self.nxt[u] = v
+        self.nxt[nodes[-1]] = -1
+        self.total = sum(self._leg(u, v) for u, v in zip(nodes[:-1], nodes[1:])) + self.spent
+        return True
+
+
+class _Actions:
+    """``task.actions`` as the exact check sees it: numeric effects on irrelevant variables dropped."""
+
+    def __init__(self, actions: list[Action], keep: set[int], cache: dict[int, Action]) -> None:
+        self.actions, self.keep, self.cache = actions, keep, cache
+
+    def __getitem__(self, i: int) -> Action:
+        a = self.cache.get(i)
+        if a is None:
+            import dataclasses
+
+            src = self.actions[i]
+            a = self.cache[i] = dataclasses.replace(
+                src, numeric_eff=[e for e in src.numeric_eff if e.var in self.keep])
+        return a
+
+    def __len__(self) -> int:
+        return len(self.actions)
+
+
+def _relevant_vars(task: Task) -> set[int]:
+    """Variables that conditions, invariants and goals read, closed under the effects that set them."""
+    conds = [c for a in task.actions for c in a.numeric_pre]
+    conds += [c for a in task.actions for ce in a.conditional for c in ce.numeric_pre]
+    conds += list(task.constraints) + list(task.goal_numeric)
+    keep = {v for c in conds for v in c.expr.coefs}
+    effects = [e for a in task.actions for e in a.numeric_eff]
+    effects += [e for a in task.actions for ce in a.conditional for e in ce.numeric_eff]
+    while True:
+        more = {v for e in effects if e.var in keep for v in e.expr.coefs} - keep
+        if not more:
+            return keep
+        keep |= more
+
+
+def _token(task: Task) -> str:
+    """The predicate kept at exactly one fact (see the module doc), the one with the most facts."""
+    heads: dict[str, int] = {}
+    for i, f in enumerate(task.facts):
+        heads[_head(f)] = heads.get(_head(f), 0) | (1 << i)
+    best: tuple[int, str] | None = None
+    for h, mask in heads.items():
+        if bin(task.init & mask).count("1") != 1:
+            continue
+        ok = True
+        for a in task.actions:
+            adds, dels = a.add & mask, a.delete & mask
+            if bin(adds).count("1") != bin(dels).count("1") or bin(adds).count("1") > 1 or dels & ~a.pre \
+                    or any(c.add & mask or c.delete & mask for c in a.conditional):
+                ok = False
+                break
+        if ok and (best is None or bin(mask).count("1") > best[0]):
+            best = (bin(mask).count("1"), h)
+    if best is None or best[0] < 2:
+        raise Unsupported("orienteer found no token predicate (one fact true at a time, like (at ?p))")
+    return best[1]
+
+
+def _const_increase(a: Action, var: int) -> float:
+    total = 0.0
+    for e in a.numeric_eff:
+        if e.var == var and e.kind != "assign" and not e.expr.coefs:
+            total += float(e.expr.const) * (1 if e.kind == "increase" else -1)
+    return total
+
+
+def _gains(task: Task, events: list[int]) -> tuple[Any, np.ndarray]:
+    """Each event's change of the maximised metric as a linear function of the state."""
+    from scipy.sparse import csr_matrix
+
+    assert task.metric_expr is not None
+    w = {v: -float(c) for v, c in task.metric_expr.coefs.items()}  # metric is minimised: gain = -change
+    rows: list[int] = []
+    cols: list[int] = []
+    vals: list[float] = []
+    g0 = np.zeros(len(events))
+    for r, e in enumerate(events):
+        for eff in task.actions[e].numeric_eff:
+            if eff.var not in w or eff.kind == "assign":
+                continue
+            sign = w[eff.var] * (1 if eff.kind == "increase" else -1)
+            g0[r] += sign * float(eff.expr.const)
+            for v, c in eff.expr.coefs.items():
+                rows.append(r)
+                cols.append(v)
+                vals.append(sign * float(c))
+    return csr_matrix((vals, (rows, cols)), shape=(len(events), len(task.numeric_names))), g0
+
+
+def _bound(task: Task, resource: int, moves: list[int]) -> int | None:
+    """The variable the moves' conditions bound the resource by (coefficient +1 against -1)."""
+    for ai in moves:
+        for c in task.actions[ai].numeric_pre:
+            if c.op in ("<=", "<") and c.expr.coefs.get(resource) == 1:
+                for v, k in c.expr.coefs.items():
+                    if v != resource and k == -1:
+                        return v
+    return None
+
+
+@njit(cache=True)
+def _two_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
+    """A permutation of positions ``0..n-1`` (ends fixed) shortening the route whose leg costs are
+    ``p[i, j]``, by segment reversals while one shortens it; ``p`` may be asymmetric."""
+    n = p.shape[0]
+    s = np.arange(n)
+    improved = True
+    rounds = 0
+    while improved and rounds < 50:
+        improved = False
+        rounds += 1
+        for i in range(1, n - 2):
+            for j in range(i + 1, n - 1):
+                before = p[s[i - 1], s[i]] + p[s[j], s[j + 1]]
+                after = p[s[i - 1], s[j]] + p[s[i], s[j + 1]]
+                for k in range(i, j):
+                    before += p[s[k], s[k + 1]]
+                    after += p[s[k + 1], s[k]]
+                if after < before - 1e-9:
+                    a, b = i, j
+                    while a < b:
+                        t = s[a]
+                        s[a] = s[b]
+                        s[b] = t
+                        a += 1
+                        b -= 1
+                    improved = True
+    return s
+
+
+_CACHE = TaskCache(size=2)
+"""Groundings of one-shot problems (an episode that changes only the initial state is not re-grounded)."""
+
+
+class OrienteerEngine(Engine, OneshotPlannerMixin, ReplannerMixin):
+    """Route planning for collected-reward metrics, one-shot or as a replanner (see the module doc).
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem, optional
+        The problem to replan (given by ``Replanner(problem, name="orienteer")``); none for a one-shot
+        planner.
+    """
+
+    def __init__(self, problem: Any = None, error_on_failed_checks: bool = True, **options: Any) -> None:
+        Engine.__init__(self)
+        OneshotPlannerMixin.__init__(self)
+        self._domain: GroundedDomain | None = None
+        self._route: Route | None = None
+        self._task: Task | None = None
+        self._pending: list[tuple[Any, Any]] = []
+        if problem is not None:
+            ReplannerMixin.__init__(self, problem, error_on_failed_checks)
+            try:  # a replanner grounds when it is made, so that no resolve spends its time limit on it
+                self._domain = _CACHE.domain(self._problem)
+            except GroundingError:
+                self._domain = None  # reported by the first resolve
+
+    @property
+    def name(self) -> str:
+        """Engine name."""
+        return "orienteer"
+
+    @staticmethod
+    def supported_kind() -> ProblemKind:
+        """Problem features this engine plans for."""
+        return _kind()
+
+    @staticmethod
+    def supports(problem_kind: ProblemKind) -> bool:
+        """Whether ``problem_kind`` is within :meth:`supported_kind`."""
+        return problem_kind <= OrienteerEngine.supported_kind()
+
+    @staticmethod
+    def satisfies(optimality_guarantee: Any) -> bool:
+        """No optimality guarantee."""
+        return False
+
+    @staticmethod
+    def get_credits(**kwargs: Any) -> Credits:
+        """Engine credits."""
+        return CREDITS
+
+    # ------------------------------------------------------------------ one-shot
+    def _solve(self, problem: up.model.AbstractProblem,
+               heuristic: Callable[[up.model.state.State], float | None] | None = None,
+               timeout: float | None = None, output_stream: IO[str] | None = None) -> PlanGenerationResult:
+        kind = problem.kind
+        if not self.supports(kind):
+            extra = sorted(f for f in kind.features if f not in _kind().features)
+            return _result(Status.UNSUPPORTED_PROBLEM, f"not modelled by orienteer: {', '.join(extra)}")
+        return self._plan(problem, lambda: _CACHE.domain(problem), timeout, output_stream)
+
+    # ------------------------------------------------------------------ replanner
+    def _resolve(self, timeout: float | None = None,
+                 output_stream: IO[str] | None = None) -> PlanGenerationResult:
+        def domain() -> GroundedDomain:
+            if self._domain is None:
+                self._domain = _CACHE.domain(self._problem)
+            return self._domain
+        return self._plan(self._problem, domain, timeout, output_stream)
+
+    def _update_initial_value(self, fluent: Any, value: Any) -> None:
+        fexp, val = self._problem.environment.expression_manager.auto_promote(fluent, value)
+        if not fexp.is_fluent_exp() or not val.is_constant():
+            self._problem.set_initial_value(fexp, val)  # UP's own checks (and message) for the unusual
+            self._task = None
+            return
+        if self._problem.initial_value(fexp) is not val:
+            self._problem.set_initial_value(fexp, val)
+            self._pending.append((fexp, val))
+
+    def _task_of(self, dom: GroundedDomain) -> Task:
+        """The replanned problem's task: the last one with the updates applied since (a full pass over
+        the initial values only when an update names a fact or variable the grounding lacks)."""
+        task, pending, self._pending = self._task, self._pending, []
+        if task is None or task.actions is not dom.actions:
+            task = dom.episode(self._problem)
+        else:
+            task = _updated(task, dom, pending)
+            if task is None:
+                task = dom.episode(self._problem)
+        self._task = task
+        return task
+
+    def _add_goal(self, goal: Any) -> None:
+        self._problem.add_goal(goal)
+        self._domain = None
+        self._route = None
+
+    def _remove_goal(self, goal: Any) -> None:
+        goals = [g for g in self._problem.goals if g != goal]
+        if len(goals) == len(self._problem.goals):
+            raise up.exceptions.UPUsageError(f"goal {goal} is not in the problem")
+        self._problem.clear_goals()
+        for g in goals:
+            self._problem.add_goal(g)
+        self._domain = None
+        self._route = None
+
+    def _add_action(self, action: Any) -> None:
+        self._problem.add_action(action)
+        self._domain = None
+        self._route = None
+
+    def _remove_action(self, name: str) -> None:
+        actions = [a for a in self._problem.actions if a.name != name]
+        self._problem.clear_actions()
+        for a in actions:
+            self._problem.add_action(a)
+        self._domain = None
+        self._route = None
+
+    # ------------------------------------------------------------------ both
+    def _plan(self, problem: Any, domain: Callable[[], GroundedDomain], timeout: float | None,
+              output_stream: IO[str] | None) -> PlanGenerationResult:
+        start = time.perf_counter()
+        deadline = start + (timeout if timeout is not None else 60.0)
+        try:
+            dom = domain()
+            task = self._task_of(dom) if problem is getattr(self, "_problem", None) else dom.episode(problem)
+            route = self._route if self._route is not None and self._route.task is not None \
+                and self._domain is dom else None
+            if route is None:
+                route = Route.of(task)
+                if self._domain is dom:
+                    self._route = route
+        except GroundingError as err:
+            return _result(Status.UNSUPPORTED_PROBLEM, str(err))
+        except Exception as err:  # noqa: BLE001 - an engine reports, never raises
+            return _result(Status.INTERNAL_ERROR, f"grounding: {err!r}")
+        log: list[str] = []
+        try:
+            plan = route.plan(task, deadline, log)
+        except GroundingError as err:
+            return _result(Status.UNSUPPORTED_PROBLEM, str(err))
+        except Exception as err:  # noqa: BLE001 - an engine reports, never raises
+            return _result(Status.INTERNAL_ERROR, f"search: {err!r}")
+        if not plan and route.timed_out:
+            return PlanGenerationResult(Status.TIMEOUT, None, self.name,
+                                        log_messages=[LogMessage(LogLevel.INFO, m) for m in log])
+        if not plan:
+            ok, _ = check_plan(task, [])
+            if not ok:
+                return PlanGenerationResult(Status.UNSOLVABLE_INCOMPLETELY, None, self.name,
+                                            log_messages=[LogMessage(LogLevel.INFO, m) for m in log])
+        metrics = {"engine_internal_time": f"{time.perf_counter() - start:.6f}"}
+        if route.collected is not None:
+            metrics["metric"] = f"{route.collected:.9g}"
+        if output_stream is not None:
+            output_stream.write("\n".join(log) + "\n")
+        objects = {o.name: o for o in problem.all_objects}
+        steps = [ActionInstance(problem.action(task.actions[i].name),
+                                tuple(objects[n] for n in task.actions[i].args)) for i in plan]
+        return PlanGenerationResult(Status.SOLVED_SATISFICING, SequentialPlan(steps, problem.environment),
+                                    self.name, metrics, [LogMessage(LogLevel.INFO, x) for x in log])
+
+
+def _updated(task: Task, dom: GroundedDomain, pending: list[tuple[Any, Any]]) -> Task | None:
+    """``task`` with the initial values of ``pending`` changed, or ``None`` when one is not a fact or
+    variable of the grounding (a static one, say: the grounding itself would change)."""
+    import dataclasses
+
+    init = task.init
+    values = list(task.init_numeric)
+    for fexp, val in pending:
+        key = (fexp.fluent().name, tuple(a.object().name for a in fexp.args))
+        if fexp.fluent().name in dom.relations or fexp.fluent().name in dom.tables:
+            return None
+        if val.is_bool_constant():
+            i = dom.fact_index.get(key)
+            if i is None:
+                continue  # a fact no action reads or changes
+            init = init | (1 << i) if val.is_true() else init & ~(1 << i)
+        else:
+            v = dom.var_index.get(key)
+            if v is None:
+                return None  # read as a constant by the grounding
+            values[v] = val.constant_value()
+    return dataclasses.replace(task, init=init, init_numeric=values)
+
+
+def _result(status: Status, message: str) -> PlanGenerationResult:
+    return PlanGenerationResult(status, None, "orienteer", log_messages=[LogMessage(LogLevel.ERROR, message)])
+
+
+__all__ = ["OrienteerEngine", "Route", "Unsupported"]

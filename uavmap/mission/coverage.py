@@ -1,0 +1,283 @@
+"""``planning`` (the default): every episode a problem of the user's domain, solved by an engine, flown.
+
+Each episode, the strategy writes what the belief says into a problem of ``domain/uav-coverage.pddl``
+(or the ``--domain`` the user gives): every plot with the uncertainty left there, what an
+observation of each plot removes around it (the model's influence kernel,
+:func:`uavmap.goal_choice.influence_kernel`), the budget left with the way home, the UAV's plot,
+and what the field TOML adds (``[pddl.facts]``, ``[pddl.values]``, ``[pddl.goals]``). A
+unified-planning engine (``--planner``; ``orienteer`` by default, :mod:`planners.orienteer`) solves
+it: as a replanner (:class:`~unified_planning.engines.mixins.ReplannerMixin`: the problem is grounded
+once and each episode only updates its initial state) when the engine is one, else as a one-shot
+planner on the whole problem. The plan is replayed with the mission's own costs (the budget, the
+way home, the links, the no-fly plots) before anything flies, and its steps up to its
+:data:`HORIZON`-th observation are flown; then the next episode is planned from the new belief. The
+lattice-like spacing and the whole-field sweep come out of the formulation (overlapping
+observations share the uncertainty they remove) and the engine's search, not from code here.
+
+When the engine gives no plan, or one that fails the replay, the episode is a one-observation
+stand-in (the affordable plot of most uncertainty per metre), journaled as a fallback with the
+engine's reason. Every episode's journal entry names the engine, the domain's sha256, the plan, the
+replay's verdict and the problem's sha256; ``uavmap pddl --journal J --episode K`` writes the problem
+again, and ``uavmap plan`` re-plans it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, ClassVar
+
+import numpy as np
+
+from uavmap.errors import InputError
+from uavmap.mission.strategies import Episode, Strategy, affordable, register
+from uavmap.planning.result import Step
+
+if TYPE_CHECKING:
+    from uavmap.field import Field
+    from uavmap.mission.config import MissionConfig
+    from uavmap.mission.state import MissionState
+    from uavmap.pddl.coverage import CoverageEpisode, CoverageGenerator
+
+HORIZON = 5
+"""Observations flown from each plan before planning again."""
+
+ENGINE = "orienteer"
+"""The default engine of ``planning``."""
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())[:300]
+
+
+@register
+class CoverageStrategy(Strategy):
+    """The default strategy (``planning``): see the module doc.
+
+    Parameters
+    ----------
+    engine : str
+        Our or unified-planning's name of the engine.
+    domain : path, optional
+        The domain (default ``domain/uav-coverage.pddl``).
+    timeout_s : float
+        Time limit of one engine call.
+    threshold : float, optional
+        Abandon an episode once the accumulated class error exceeds ``threshold`` per observation
+        planned (``None``: fly the horizon whatever is observed).
+    """
+
+    name: ClassVar[str] = "planning"
+    counts_replans: ClassVar[bool] = True
+    coverage_rule: ClassVar[bool] = True
+    uses_planner: ClassVar[bool] = True
+    uses_threshold: ClassVar[bool] = True
+    uses_domain: ClassVar[bool] = True
+    options: ClassVar[frozenset[str]] = frozenset({"planner", "domain", "threshold", "planner_timeout_s",
+                                                   "energy_threshold"})
+
+    def __init__(self, engine: str = ENGINE, domain: str | Path | None = None, timeout_s: float = 10.0,
+                 threshold: float | None = None, horizon: int = HORIZON) -> None:
+        self.engine = engine
+        self.domain = domain
+        self.timeout_s = float(timeout_s)
+        self.threshold = threshold
+        self.horizon = max(1, int(horizon))
+        self._gen: CoverageGenerator | None = None
+        self._replanner: Any = None
+        self._oneshot: Any = None
+        self._sent: dict[Any, Any] | None = None
+        self.episodes = 0
+        self.problems_dir: Path | None = None
+
+    def keep_problems(self, folder: str | Path) -> None:
+        """Write every episode's problem into ``folder`` (``domain.pddl`` once, ``NNNN.pddl`` each)."""
+        self.problems_dir = Path(folder)
+        self.problems_dir.mkdir(parents=True, exist_ok=True)
+
+    @classmethod
+    def build(cls, config: MissionConfig, field: Field, obs_cost_m: float, n_goals: int,
+              planner: Any = None) -> Strategy:
+        """The strategy of a configuration; with a camera with altitudes, the altitude planning strategy
+        (:class:`~uavmap.mission.strategies.AltitudePlanningStrategy`, its own domain)."""
+        from uavmap.camera import is_plot_spec
+
+        if not is_plot_spec(config.camera):
+            from uavmap.mission.strategies import AltitudePlanningStrategy
+
+            if config.domain is not None:
+                raise InputError("a camera with altitudes plans with domain/uav-altitude.pddl; "
+                                 "--domain applies to the plot camera", field="--domain")
+            return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
+        from uavmap.planning.engines import spec_for
+
+        engine = config.planner or ENGINE
+        spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
+        return cls(engine, config.domain, config.planner_timeout_s, config.threshold)
+
+    # ------------------------------------------------------------------ the problem
+    def generator(self, m: MissionState) -> CoverageGenerator:
+        """The mission's problem generator (the domain parsed and checked once)."""
+        if self._gen is None:
+            from uavmap.goal_choice import influence_kernel
+            from uavmap.pddl.coverage import CoverageGenerator, mission_extras
+
+            share = m.timed("gains", influence_kernel, m.belief.mrf).matrix()
+            extras = mission_extras(m.config.field, m.field)
+            self._gen = CoverageGenerator(m.field, m.move, m.obs_cost_m, share, self.domain, extras,
+                                          home=m.field.home)
+        return self._gen
+
+    def episode_state(self, m: MissionState) -> CoverageEpisode:
+        """What this episode's problem starts from."""
+        from uavmap.pddl.coverage import CoverageEpisode
+
+        u = 1.0 - m.belief.marginals.max(axis=1)
+        return CoverageEpisode(m.position_plot, m.field.home, set(m.observed_set), u, m.budget_left_m)
+
+    # ------------------------------------------------------------------ the engine
+    def _engine(self, m: MissionState, ep: CoverageEpisode) -> tuple[Any, bool]:
+        """The engine object, and whether it replans (built on the first episode)."""
+        if self._replanner is not None:
+            return self._replanner, True
+        if self._oneshot is not None:
+            return self._oneshot, False
+        from uavmap.planning.engines import engine_class, environment, missing_features, spec_for
+
+        gen = self.generator(m)
+        problem = m.timed("planning", gen.problem, ep)
+        spec = spec_for(self.engine)
+        cls = engine_class(self.engine)
+        missing = missing_features(self.engine, problem.kind)
+        if missing:
+            raise InputError(f"engine {self.engine} cannot plan the {gen.domain_path.name} problem: it does "
+                             f"not support {', '.join(missing)}", field="--planner")
+        if cls.is_replanner():
+            from unified_planning.shortcuts import Replanner
+
+            environment()
+            self._replanner = Replanner(problem, name=spec.up_name, params=dict(spec.params) or None)
+            self._sent = gen.dynamic(ep)
+            return self._replanner, True
+        from uavmap.planning.engines import new_engine
+
+        self._oneshot = new_engine(self.engine)
+        return self._oneshot, False
+
+    def solve(self, m: MissionState, ep: CoverageEpisode) -> tuple[Any, dict[str, Any]]:
+        """The engine's plan of ``ep`` (or ``None``) and what to journal of it."""
+        gen = self.generator(m)
+        engine, replans = self._engine(m, ep)
+        info: dict[str, Any] = {"engine": self.engine, "domain": gen.domain_path.name,
+                                "domain_sha256": gen.domain_sha}
+        try:
+            if replans:
+                ups, self._sent = gen.updates(self._sent, ep)
+                for fl, v in ups:
+                    engine.update_initial_value(fl, v)
+                res = engine.resolve(timeout=self.timeout_s)
+            else:
+                res = engine.solve(gen.problem(ep), timeout=self.timeout_s)
+        except Exception as e:  # noqa: BLE001 - a planner must never kill a mission
+            info["status"] = f"error: {type(e).__name__}: {_one_line(str(e))}"
+            return None, info
+        info["status"] = res.status.name
+        if res.plan is None:
+            msgs = "; ".join(_one_line(x.message) for x in res.log_messages or [])
+            if msgs:
+                info["message"] = msgs
+        if res.metrics and "metric" in res.metrics:
+            info["metric"] = float(res.metrics["metric"])
+        return res.plan, info
+
+    # ------------------------------------------------------------------ an episode
+    def next_episode(self, m: MissionState) -> Episode | None:
+        from uavmap.pddl.coverage import replay
+
+        gen = self.generator(m)
+        ep = self.episode_state(m)
+        plan, info = m.timed("planning", self.solve, m, ep)
+        self.episodes += 1
+        if m.field.n_plots <= SHA_MAX_PLOTS or self.problems_dir is not None:
+            text = gen.text(ep, {"episode": str(self.episodes), "seed": str(m.config.seed)})
+            info["problem_sha256"] = hashlib.sha256(text.encode()).hexdigest()
+            if self.problems_dir is not None:
+                dom = self.problems_dir / "domain.pddl"
+                if not dom.exists():
+                    dom.write_bytes(gen.domain_path.read_bytes())
+                name = f"{self.episodes:04d}.pddl"
+                (self.problems_dir / name).write_text(text)
+                info["problem_file"] = name
+        if plan is not None:
+            steps = gen.steps_of(plan)
+            info["plan"] = [_text(a) for a in plan.actions]
+            ok, why, energy = replay(gen, ep, steps)
+            info["replay"] = "ok" if ok else why
+            if ok:
+                return self._episode(m, gen, steps, energy, info)
+            reason = f"{self.engine}'s plan fails the replay: {why}"
+        else:
+            reason = f"{self.engine} gave no plan ({info.get('status')}" + \
+                (f": {info['message']}" if info.get("message") else "") + ")"
+        return self.fallback_step(m, gen, reason, info)
+
+    def _episode(self, m: MissionState, gen: CoverageGenerator, steps: list[tuple[str, int]],
+                 energy: list[float], info: dict[str, Any]) -> Episode | None:
+        """The plan's steps up to its :attr:`horizon`-th observation."""
+        flown: list[Step] = []
+        goals: list[int] = []
+        for kind, p in steps:
+            flown.append(Step(kind, p, cost_m=float(gen.obs_cost[p]) if kind == "observe" else None))
+            if kind == "observe":
+                goals.append(p)
+                if len(goals) >= self.horizon:
+                    break
+        if not goals:
+            return None  # the engine's best plan observes nothing: nothing worth the metres left
+        info["planned_observations"] = sum(1 for k, _ in steps if k == "observe")
+        mpm = m.belief.mpm()
+        ep = Episode(flown, goals, {p: int(mpm[p]) for p in goals},
+                     None if self.threshold is None else self.threshold * len(goals), self.engine, info)
+        ep.energy_plan = energy[: len(flown)]
+        return ep
+
+    def fallback_step(self, m: MissionState, gen: CoverageGenerator, reason: str,
+                      info: dict[str, Any]) -> Episode | None:
+        """One observation, the affordable plot of most uncertainty per metre (journaled as a fallback)."""
+        n = m.field.n_plots
+        ok = affordable(m, np.arange(n))
+        ok[sorted(m.observed_set)] = False
+        ok[sorted(gen.no_fly)] = False
+        if not ok.any():
+            return None
+        u = 1.0 - m.belief.marginals.max(axis=1)
+        go = m.move.costs_from(m.position_xy, np.arange(n))
+        score = np.where(ok, u / (go + gen.obs_cost + 1e-9), -np.inf)
+        p = int(np.argmax(score))
+        m.fallback(reason)
+        info["fallback"] = reason
+        steps = [Step("goto", p), Step("observe", p, cost_m=float(gen.obs_cost[p]))]
+        return Episode(steps, [p], {p: int(m.belief.mpm()[p])}, None, "fallback", info, fallback=True)
+
+    def resume(self, events: Sequence[dict[str, Any]]) -> None:
+        """Nothing to take up: every episode is planned from the belief and the budget left."""
+
+    def provenance(self) -> dict[str, Any]:
+        """What planned the flight: engine, domain and its sha256 (the summary and the report show it)."""
+        if self._gen is None:
+            from uavmap.pddl.domain import default_domain
+
+            path = Path(self.domain) if self.domain else default_domain("coverage")
+            sha = hashlib.sha256(path.read_bytes()).hexdigest() if path.is_file() else None
+            return {"engine": self.engine, "domain": path.name, "domain_sha256": sha}
+        return {"engine": self.engine, "domain": self._gen.domain_path.name,
+                "domain_sha256": self._gen.domain_sha}
+
+
+SHA_MAX_PLOTS = 5000
+"""Fields up to this many plots journal each episode's problem sha256 (the text costs more above)."""
+
+
+def _text(a: Any) -> str:
+    return "(" + " ".join([a.action.name] + [str(p) for p in a.actual_parameters]) + ")"
