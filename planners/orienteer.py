@@ -47,6 +47,7 @@ from typing import IO, Any
 
 import numpy as np
 import unified_planning as up
+from numba import njit
 from unified_planning.engines import Credits, Engine, PlanGenerationResult
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.engines.mixins import OneshotPlannerMixin, ReplannerMixin
@@ -56,8 +57,6 @@ from unified_planning.plans import ActionInstance, SequentialPlan
 
 from planners.grounding import GroundedDomain, GroundingError, TaskCache
 from planners.task import Action, Task, check_plan
-
-from numba import njit
 
 CREDITS = Credits(
     name="orienteer",
