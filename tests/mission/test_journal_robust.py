@@ -83,7 +83,8 @@ def test_resume_from_any_point_is_the_same_mission(reference: tuple[MissionConfi
 
 def test_sigkill_before_the_first_episode_then_resume_writes_the_right_summary(field_file: Path,
                                                                               tmp_path: Path) -> None:
-    common = ["mission", "--field", str(field_file), "--budget", "300", "--seed", "3", "--n", "4", "--quiet"]
+    common = ["mission", "--field", str(field_file), "--budget", "300", "--seed", "3", "--n", "4", "--quiet",
+              "--strategy", "planning-paper"]
     whole = tmp_path / "whole"
     assert run([*common, "--out", str(whole)])[0] == 0
     out = tmp_path / "killed"
@@ -140,7 +141,8 @@ def test_resume_with_the_journals_own_values_is_accepted(reference: tuple[Missio
 # ------------------------------------------------------------------------------ one writer per journal
 def test_a_second_mission_or_resume_on_a_busy_journal_is_refused(field_file: Path, tmp_path: Path) -> None:
     out = tmp_path / "busy"
-    common = ["mission", "--field", str(field_file), "--budget", "300", "--seed", "3", "--n", "4", "--quiet"]
+    common = ["mission", "--field", str(field_file), "--budget", "300", "--seed", "3", "--n", "4", "--quiet",
+              "--strategy", "planning-paper"]
     first = subprocess.Popen([*UAVMAP, *common, "--out", str(out), "--realtime", "20"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:

@@ -123,6 +123,7 @@ class RunSpec:
     n_goals: int | None = None
     use_budget: bool = False
     horizon: str = "paper"
+    domain: str | None = None
     ablation: str = ""
 
     @property
@@ -158,7 +159,7 @@ class RunSpec:
             model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
             planner=None if self.planner == "default" else self.planner, movement=self.movement,
             budget_m=self.budget_m, cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
-            use_budget=self.use_budget, horizon=self.horizon,
+            use_budget=self.use_budget, horizon=self.horizon, domain=self.domain,
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
@@ -226,6 +227,7 @@ class CampaignSpec:
     n_goals: int | None = None
     use_budget: bool = False
     horizon: str = "paper"
+    domain: str | None = None
     ablations: tuple[str, ...] = ()
 
     def validate(self) -> CampaignSpec:
@@ -331,7 +333,8 @@ class CampaignSpec:
                                         field_index=i, seed=self.seed + i, budget_m=b, stop_at=stop_at,
                                         planner=self.planner, movement=self.movement, field=self.field,
                                         n_goals=self.n_goals, use_budget=self._use_budget(strategy),
-                                        horizon=self.horizon, ablation=arm))
+                                        horizon=self.horizon, ablation=arm,
+                                        domain=self.domain if strategy == "planning" else None))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -380,7 +383,8 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
         raise InputError("values repeat", field=option)
 
 
-NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": []}
+NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": [],
+                                 "domain": None}
 """Options added after the first campaigns were run, with their default: left out of a run's or a
 manifest's JSON while at that default, so the folders of earlier campaigns still match."""
 

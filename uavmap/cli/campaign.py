@@ -31,6 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "static random "
                         "(default: all; with --protocol paper: "
                         "planning-paper greedy greedy-constrained static random)")
+    p.add_argument("--domain", default=None, metavar="FILE",
+                   help="PDDL domain the planning strategy plans its episodes in (default "
+                        "domain/uav-coverage.pddl)")
     p.add_argument("--planner", default="default",
                    help="engine of the planning strategies (default: each strategy's own: orienteer for "
                         "planning, siw for planning-paper)")
@@ -100,6 +103,8 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--n", str(spec.n_goals)]
     if spec.use_budget:
         parts += ["--use-budget"]
+    if spec.domain:
+        parts += ["--domain", spec.domain]
     if spec.horizon != "paper":
         parts += ["--horizon", spec.horizon]
     if spec.ablations:
@@ -160,6 +165,28 @@ def _write_ablations(spec: object, records: list, out: str) -> str:
     return text
 
 
+def refuse_unread(args: argparse.Namespace, strategies: list[str]) -> None:
+    """Refuse ``--planner``, ``--domain`` and ``--n`` when none of the strategies flown reads them."""
+    from uavmap.errors import InputError
+    from uavmap.mission import STRATEGIES
+    from uavmap.mission.strategies import strategy_class
+
+    reads: set[str] = set()
+    for s in strategies:
+        reads |= strategy_class(s).options
+    for key, flag, given in (("planner", "--planner", args.planner != "default"),
+                             ("domain", "--domain", args.domain is not None),
+                             ("n_goals", "--n", args.n_goals is not None)):
+        if given and key not in reads:
+            users = [n for n, c in STRATEGIES.items() if key in c.options]
+            raise InputError(f"no strategy flown reads it; it applies to {', '.join(users)}", field=flag)
+    if args.domain is not None:
+        from pathlib import Path
+
+        if not Path(args.domain).is_file():
+            raise InputError("no such domain file", args.domain, field="--domain")
+
+
 def _run(args: argparse.Namespace) -> int:
     from uavmap.camera import is_plot_spec
 
@@ -172,6 +199,7 @@ def _run(args: argparse.Namespace) -> int:
     paper = args.protocol == "paper"
     strategies = args.strategies or (["planning-paper", "greedy", "greedy-constrained", "static", "random"]
                                      if paper else list(CampaignSpec().strategies))
+    refuse_unread(args, strategies)
     budgets = args.budgets or ([args.budget] if args.budget is not None else None) or \
         ([4500.0] if paper else list(CampaignSpec().budgets))
     spec = CampaignSpec(
@@ -180,7 +208,7 @@ def _run(args: argparse.Namespace) -> int:
         budgets=tuple(float(b) for b in budgets),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
-        ablations=ablations,
+        ablations=ablations, domain=args.domain,
     )
     command = command_line(spec, args.out)
     signal.signal(signal.SIGTERM, _interrupt)  # a terminated campaign stops its workers, as Ctrl-C does

@@ -52,7 +52,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--level", type=int, default=None,
                    help="altitude level of the lawnmower, 0 = lowest (default: the highest)")
     p.add_argument("--planner", default=None,
-                   help="engine of the planning strategies; `uavmap planners` lists them (default: "
+                   help="engine of the planning strategies; `uavmap planners` lists them (default "
                         "orienteer for planning, siw for planning-paper)")
     p.add_argument("--domain", default=None, metavar="FILE",
                    help="PDDL domain every episode of planning is a problem of (default "
