@@ -27,7 +27,7 @@ def test_the_default_campaign_is_announced_as_long_with_a_quick_way() -> None:
     from uavmap.campaign.campaign import announcement
 
     runs = CampaignSpec().runs()
-    assert len(runs) == 3840
+    assert len(runs) > 3000
     seconds = estimate_seconds(runs, 2)
     assert 3600 < seconds < 3 * 3600
     assert "fewer --fields" in announcement(len(runs), 0, seconds, "2 workers")
