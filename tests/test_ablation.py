@@ -168,8 +168,8 @@ def test_settings_refuse_bad_values():
     assert dataclasses.replace(Knobs(), lbp=LBPSettings(tol=1e-3)).to_json() == {"lbp": {"tol": 1e-3}}
 
 
-def test_readme_lists_the_registry_as_it_is():
+def test_docs_list_the_registry_as_it_is():
     from pathlib import Path
 
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    assert "<!-- ablation-registry -->\n" + registry_table() in readme
+    page = (Path(__file__).resolve().parents[1] / "docs" / "paper.md").read_text()
+    assert "<!-- ablation-registry -->\n" + registry_table() in page

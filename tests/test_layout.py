@@ -106,7 +106,7 @@ def test_no_import_cycle_in_uavmap_and_sims():
     assert _cycles(ours) == []
 
 
-# lower layers never import higher ones (README, "How it is built")
+# lower layers never import higher ones (docs/design.md, "How it is built")
 BELOW = {
     "uavmap.errors": (),
     "uavmap.field": ("uavmap.errors",),

@@ -345,7 +345,7 @@ def test_folder_from_other_arguments_is_refused_and_kept(small_campaign):
 
 GREEDY_FIELDS = 2
 GREEDY_TOLERANCE = 0.12
-"""Observed |ours - paper| on CES and eps_A/N of the greedy M1 column, 2 fields: see README Results."""
+"""Observed |ours - paper| on CES and eps_A/N of the greedy M1 column, 2 fields: see docs/paper.md."""
 
 
 @pytest.mark.slow
