@@ -916,3 +916,8 @@ class TaskCache:
     def task(self, problem: Any) -> Task:
         """The task of ``problem``, grounding only on a cache miss."""
         return self.domain(problem).episode(problem)
+
+
+SHARED = TaskCache(size=4)
+"""A cache any caller may share (the ``orienteer`` engine and uavmap's reading of action costs ground
+the same problem once)."""

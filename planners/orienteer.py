@@ -55,7 +55,7 @@ from unified_planning.engines.results import LogLevel, LogMessage
 from unified_planning.model import ProblemKind
 from unified_planning.plans import ActionInstance, SequentialPlan
 
-from planners.grounding import GroundedDomain, GroundingError, TaskCache
+from planners.grounding import SHARED, GroundedDomain, GroundingError
 from planners.task import Action, Task, check_plan
 
 CREDITS = Credits(
@@ -634,8 +634,8 @@ def _two_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
     return s
 
 
-_CACHE = TaskCache(size=2)
-"""Groundings of one-shot problems (an episode that changes only the initial state is not re-grounded)."""
+_CACHE = SHARED
+"""Groundings of problems (an episode that changes only the initial state is not re-grounded)."""
 
 
 class OrienteerEngine(Engine, OneshotPlannerMixin, ReplannerMixin):

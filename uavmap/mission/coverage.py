@@ -90,6 +90,8 @@ class CoverageStrategy(Strategy):
         self._sent: dict[Any, Any] | None = None
         self.episodes = 0
         self.problems_dir: Path | None = None
+        self._problem0: Any = None
+        self._costs: Any = None
 
     def keep_problems(self, folder: str | Path) -> None:
         """Write every episode's problem into ``folder`` (``domain.pddl`` once, ``NNNN.pddl`` each)."""
@@ -147,6 +149,7 @@ class CoverageStrategy(Strategy):
 
         gen = self.generator(m)
         problem = m.timed("planning", gen.problem, ep)
+        self._problem0 = problem
         spec = spec_for(self.engine)
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
@@ -210,25 +213,32 @@ class CoverageStrategy(Strategy):
                 (self.problems_dir / name).write_text(text)
                 info["problem_file"] = name
         if plan is not None:
+            from uavmap.pddl.coverage import ActionCosts
+
             steps = gen.steps_of(plan)
             info["plan"] = [_text(a) for a in plan.actions]
-            ok, why, energy = replay(gen, ep, steps)
+            if self._costs is None:
+                self._costs = m.timed("planning", ActionCosts, self._problem0)
+            costs = m.timed("planning", self._costs, plan)
+            ours = [c for a, c in zip(plan.actions, costs) if a.action.name in ("goto", "observe")]
+            ok, why, energy = replay(gen, ep, steps, ours)
             info["replay"] = "ok" if ok else why
             if ok:
-                return self._episode(m, gen, steps, energy, info)
+                return self._episode(m, steps, energy, info)
             reason = f"{self.engine}'s plan fails the replay: {why}"
         else:
             reason = f"{self.engine} gave no plan ({info.get('status')}" + \
                 (f": {info['message']}" if info.get("message") else "") + ")"
         return self.fallback_step(m, gen, reason, info)
 
-    def _episode(self, m: MissionState, gen: CoverageGenerator, steps: list[tuple[str, int]],
-                 energy: list[float], info: dict[str, Any]) -> Episode | None:
+    def _episode(self, m: MissionState, steps: list[tuple[str, int]], energy: list[float],
+                 info: dict[str, Any]) -> Episode | None:
         """The plan's steps up to its :attr:`horizon`-th observation."""
         flown: list[Step] = []
         goals: list[int] = []
-        for kind, p in steps:
-            flown.append(Step(kind, p, cost_m=float(gen.obs_cost[p]) if kind == "observe" else None))
+        for k, (kind, p) in enumerate(steps):
+            cost = energy[k] - (energy[k - 1] if k else 0.0)
+            flown.append(Step(kind, p, cost_m=cost if kind == "observe" else None))
             if kind == "observe":
                 goals.append(p)
                 if len(goals) >= self.horizon:

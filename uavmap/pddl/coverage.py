@@ -488,15 +488,61 @@ def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
                   tuple(facts_from_table(goals, field, field_toml)), str(field_toml))
 
 
-def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[str, int]]
-           ) -> tuple[bool, str, list[float]]:
-    """Replay ``steps`` with the mission's own costs: the budget and the way home after every step.
+class ActionCosts:
+    """What each action of a plan adds to ``resource``, read from the domain's own effects.
 
-    Returns ``(ok, why, energy)``: ``energy[k]`` the metres spent after step ``k`` (what the executor
-    will be charged, the domain's own costs), ``why`` the first step that breaks the budget, the way
-    home, a link or a no-fly plot.
+    The problem is grounded once (:mod:`planners.grounding`, shared with the ``orienteer`` engine's
+    cache) and each ground action's increase of ``(flown)`` evaluated: an edited domain that charges
+    a canopy plot twice, or a goto more than its distance, is charged so. Effects that read the
+    state are evaluated in the first problem's initial state.
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem
+        Any episode's problem of the mission (its static facts are what matters).
+    resource : str
+        The 0-ary numeric fluent the budget bounds.
     """
-    here, spent = ep.position, 0.0
+
+    def __init__(self, problem: Problem, resource: str = "flown") -> None:
+        from planners.grounding import SHARED
+
+        self.problem = problem
+        self.dom = SHARED.domain(problem)
+        self.index = {(a.name, a.args): a for a in self.dom.actions}
+        self.var = self.dom.var_index.get((resource, ()))
+        self._init: list[Any] | None = None
+
+    def __call__(self, plan: Any) -> list[float]:
+        """The cost of every action of ``plan``, in order."""
+        out: list[float] = []
+        for ai in plan.actions:
+            key = (ai.action.name, tuple(p.object().name for p in ai.actual_parameters))
+            act = self.index.get(key)
+            cost = 0.0
+            if act is not None and self.var is not None:
+                for e in act.numeric_eff:
+                    if e.var != self.var or e.kind == "assign":
+                        continue
+                    if e.expr.coefs and self._init is None:
+                        self._init = self.dom.episode(self.problem).init_numeric
+                    v = e.expr.evaluate(self._init or []) if e.expr.coefs else e.expr.const
+                    cost += float(v or 0) * (1 if e.kind == "increase" else -1)
+            out.append(cost)
+        return out
+
+
+def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[str, int]],
+           costs: Sequence[float] | None = None) -> tuple[bool, str, list[float]]:
+    """Replay ``steps`` as the executor will fly them: the budget and the way home after every step.
+
+    A goto is charged the leg the vehicle flies (the movement model) or the domain's cost if that is
+    more, an observe what the domain charges (``costs``, from :class:`ActionCosts`; default the
+    generator's observation costs). Returns ``(ok, why, energy)``: ``energy[k]`` the metres the
+    plan predicts spent after step ``k`` (the domain's costs), ``why`` the first step that breaks
+    the budget, the way home, a link or a no-fly plot.
+    """
+    here, spent, predicted = ep.position, 0.0, 0.0
     linked = gen.linked
     out: list[float] = []
     seen = set(ep.observed)
@@ -506,20 +552,23 @@ def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[st
                 return False, f"step {k + 1}: goto {name(here)} {name(p)} is not a link", out
             if p in gen.no_fly:
                 return False, f"step {k + 1}: goto {name(p)}, a no-fly plot", out
-            spent += float(gen.leg_m(here, p))
+            leg = float(gen.leg_m(here, p))
+            dom = leg if costs is None else costs[k]
+            spent += max(leg, dom)
+            predicted += dom
             here = p
         else:
             if p != here or p in seen:
                 return False, f"step {k + 1}: observe {name(p)} away from the UAV or observed again", out
-            spent += float(gen.obs_cost[p])
+            c = float(gen.obs_cost[p]) if costs is None else costs[k]
+            spent += c
+            predicted += c
             seen.add(p)
         if spent + float(gen.home_m(here)) > ep.budget_m + 1e-6:
             return False, (f"step {k + 1}: {spent:.1f} m spent, {float(gen.home_m(here)):.1f} m home, "
                            f"{ep.budget_m:.1f} m budget"), out
-        out.append(spent)
-    if here != gen.home and steps:
-        pass  # the episode's flown prefix need not end home; the whole plan's replay checks the goal
+        out.append(predicted)
     return True, "", out
 
 
-__all__ += ["mission_extras", "replay"]
+__all__ += ["ActionCosts", "mission_extras", "replay"]
