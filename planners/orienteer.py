@@ -162,17 +162,27 @@ class Route:
         moves: dict[tuple[int, int], tuple[float, int]] = {}
         events: list[int] = []
         resource: int | None = None
+        changed = {e.var for a in task.actions for e in a.numeric_eff}
+        changed |= {e.var for a in task.actions for c in a.conditional for e in c.numeric_eff}
+
+        def fixed(e: Any) -> float | None:
+            """An effect's amount when it reads no variable an action changes (its initial value)."""
+            if e.kind == "assign" or set(e.expr.coefs) & changed:
+                return None
+            v = e.expr.evaluate(task.init_numeric)
+            return None if v is None else float(v) * (1 if e.kind == "increase" else -1)
+
         for ai, a in enumerate(task.actions):
             adds, dels = a.add & pmask, a.delete & pmask
             touches_metric = any(e.var in metric_vars for e in a.numeric_eff)
             if adds and dels:
                 if touches_metric or a.conditional:
                     continue
-                consts = [(e.var, e.expr.const if e.kind == "increase" else -e.expr.const)
-                          for e in a.numeric_eff if e.kind != "assign" and not e.expr.coefs]
-                if len(consts) != len(a.numeric_eff) or not consts:
+                consts = [(e.var, fixed(e)) for e in a.numeric_eff]
+                if not consts or any(c is None for _, c in consts):
                     continue
-                var, cost = consts[0]
+                var, amount = consts[0]
+                cost = float(amount or 0.0)
                 resource = var if resource is None else resource
                 if var != resource or cost < 0:
                     continue
@@ -192,7 +202,8 @@ class Route:
         dist, pred = dijkstra(graph, directed=True, return_predecessors=True)
         eplace = np.array([index[(task.actions[e].pre & pmask).bit_length() - 1] for e in events],
                           dtype=np.int64)
-        ecost = np.array([_const_increase(task.actions[e], resource) for e in events], dtype=float)
+        ecost = np.array([sum(fixed(x) or 0.0 for x in task.actions[e].numeric_eff if x.var == resource)
+                          for e in events], dtype=float)
         gain, gain0 = _gains(task, events)
         touches = (gain.T != 0).tocsr()
         return cls(task, places, {k: v[1] for k, v in moves.items()}, dist, pred, events, eplace, ecost,
@@ -560,14 +571,6 @@ def _token(task: Task) -> str:
     if best is None or best[0] < 2:
         raise Unsupported("orienteer found no token predicate (one fact true at a time, like (at ?p))")
     return best[1]
-
-
-def _const_increase(a: Action, var: int) -> float:
-    total = 0.0
-    for e in a.numeric_eff:
-        if e.var == var and e.kind != "assign" and not e.expr.coefs:
-            total += float(e.expr.const) * (1 if e.kind == "increase" else -1)
-    return total
 
 
 def _gains(task: Task, events: list[int]) -> tuple[Any, np.ndarray]:

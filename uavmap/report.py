@@ -534,7 +534,10 @@ def summary_table(result: MissionResult) -> str:
         f"mission: {r.config.strategy} on {r.field.describe()}, model {r.model_name}, seed {r.config.seed}",
         f"  observed {len(r.observed)} plots ({100 * r.sampled:.1f} %), "
         f"distance {r.distance_m:.1f} m{_of_budget(r.config.budget_m)} = flight {r.flown_m:.1f} m + "
-        + (f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations" if r.config.camera == "plot" else
+        + ((f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations"
+            if abs(r.distance_m - r.flown_m - len(r.observed) * r.obs_cost_m) < 0.05 else
+            f"{r.distance_m - r.flown_m:.1f} m for {len(r.observed)} observations (the domain's costs)")
+           if r.config.camera == "plot" else
            f"climbs {r.distance_m - r.flown_m - r.pictures * r.obs_cost_m:.1f} m + {r.pictures} x "
            f"{r.obs_cost_m:.3g} m pictures")
         + f"; replans {replans_text(r)}, fallbacks {r.fallbacks}",

@@ -244,6 +244,11 @@ class CoverageStrategy(Strategy):
                 if len(goals) >= self.horizon:
                     break
         if not goals:
+            if self.episodes == 1 and affordable(m, np.arange(m.field.n_plots)).any():
+                raise InputError(f"engine {self.engine} returned a plan that observes nothing although "
+                                 "observations fit the budget: it stops at the first plan reaching the goal "
+                                 "(the UAV starts home) and does not maximise (collected); use orienteer",
+                                 field="--planner")
             return None  # the engine's best plan observes nothing: nothing worth the metres left
         info["planned_observations"] = sum(1 for k, _ in steps if k == "observe")
         mpm = m.belief.mpm()

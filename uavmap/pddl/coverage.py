@@ -475,8 +475,14 @@ def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
     vals: list[tuple[str, tuple[int, ...], float]] = []
     for fn, entries in values.items():
         where = f"pddl.values.{fn}"
+        if isinstance(entries, (int, float)) and not isinstance(entries, bool):
+            if not (math.isfinite(float(entries)) and float(entries) >= 0):
+                raise InputError(f"{entries!r} is not a finite value >= 0", field_toml, field=where)
+            vals.append((fn, (), float(entries)))  # a 0-ary function
+            continue
         if not isinstance(entries, list):
-            raise InputError("expected a list of [[col, row], value] pairs", field_toml, field=where)
+            raise InputError("expected a number or a list of [[col, row], value] pairs", field_toml,
+                             field=where)
         for e in entries:
             if not (isinstance(e, list) and len(e) == 2 and isinstance(e[1], (int, float))
                     and not isinstance(e[1], bool) and math.isfinite(float(e[1])) and float(e[1]) >= 0):
