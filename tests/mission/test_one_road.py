@@ -87,7 +87,8 @@ def test_a_hard_goal_from_the_field_toml_is_observed(default_run: Path) -> None:
 
 
 @pytest.mark.parametrize("movement", ["direct", "grid"])
-def test_no_fly_plots_are_never_a_waypoint_and_grid_legs_never_cross_them(tmp_path: Path, movement: str) -> None:
+def test_no_fly_plots_are_never_a_waypoint_and_grid_legs_never_cross_them(tmp_path: Path,
+                                                                           movement: str) -> None:
     d = EXAMPLES / "no-fly"
     out = fly(tmp_path, movement, "--field", str(d / "field.toml"), "--domain", str(d / "domain.pddl"),
               "--budget", "500", "--movement", movement)
