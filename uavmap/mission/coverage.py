@@ -202,23 +202,22 @@ class CoverageStrategy(Strategy):
         ep = self.episode_state(m)
         plan, info = m.timed("planning", self.solve, m, ep)
         self.episodes += 1
-        if m.field.n_plots <= SHA_MAX_PLOTS or self.problems_dir is not None:
-            text = gen.text(ep, {"episode": str(self.episodes), "seed": str(m.config.seed)})
-            info["problem_sha256"] = hashlib.sha256(text.encode()).hexdigest()
-            if self.problems_dir is not None:
-                dom = self.problems_dir / "domain.pddl"
-                if not dom.exists():
-                    dom.write_bytes(gen.domain_path.read_bytes())
-                name = f"{self.episodes:04d}.pddl"
-                (self.problems_dir / name).write_text(text)
-                info["problem_file"] = name
+        about = {"episode": str(self.episodes), "seed": str(m.config.seed)}
+        info["problem_sha256"] = m.timed("planning", gen.sha256, ep, about)
+        if self.problems_dir is not None:
+            dom = self.problems_dir / "domain.pddl"
+            if not dom.exists():
+                dom.write_bytes(gen.domain_path.read_bytes())
+            name = f"{self.episodes:04d}.pddl"
+            (self.problems_dir / name).write_text(gen.text(ep, about))
+            info["problem_file"] = name
         if plan is not None:
             from uavmap.pddl.coverage import ActionCosts
 
             steps = gen.steps_of(plan)
             info["plan"] = [_text(a) for a in plan.actions]
             if self._costs is None:
-                self._costs = m.timed("planning", ActionCosts, self._problem0)
+                self._costs = m.timed("planning", ActionCosts, self._problem0, memo=gen.up())
             costs = m.timed("planning", self._costs, plan)
             ours = [c for a, c in zip(plan.actions, costs) if a.action.name in ("goto", "observe")]
             ok, why, energy = replay(gen, ep, steps, ours)
@@ -288,10 +287,6 @@ class CoverageStrategy(Strategy):
             return {"engine": self.engine, "domain": path.name, "domain_sha256": sha}
         return {"engine": self.engine, "domain": self._gen.domain_path.name,
                 "domain_sha256": self._gen.domain_sha}
-
-
-SHA_MAX_PLOTS = 5000
-"""Fields up to this many plots journal each episode's problem sha256 (the text costs more above)."""
 
 
 def _text(a: Any) -> str:

@@ -228,7 +228,6 @@ class CoverageGenerator:
         self.no_fly = self.extras.plots_of("no-fly")
         self.domain_sha = hashlib.sha256(self.domain_path.read_bytes()).hexdigest()
         self._statics: dict[str, Any] | None = None
-        self._text_static: list[str] | None = None
 
     # ------------------------------------------------------------------ numbers
     def leg_m(self, p: int, q: int) -> Fraction:
@@ -323,26 +322,35 @@ class CoverageGenerator:
         return out, now
 
     # ------------------------------------------------------------------ PDDL text
+    def _prefix(self) -> tuple[str, Any]:
+        """The text every episode's problem starts with (objects, static facts) and its running sha256."""
+        d = self.up()
+        if "text" not in d:
+            f = self.field
+            lines = [f"(define (problem uav-coverage-episode) (:domain {self.info.name})",
+                     "  (:objects " + " ".join(name(p) for p in range(f.n_plots)) + " - plot)",
+                     "  (:init"]
+            lines += [f"    ({fn} {' '.join(name(p) for p in args)})" if v is True else
+                      f"    (= ({fn}{''.join(' ' + name(p) for p in args)}) {_txt(v)})"
+                      for fn, args, v in self.static_facts()]
+            text = "\n".join(lines) + "\n"
+            d["text"] = (text, hashlib.sha256(text.encode()))
+        return d["text"]
+
     def text(self, ep: CoverageEpisode, about: dict[str, str] | None = None) -> str:
         """The episode as PDDL problem text (read back by unified-planning, the same problem)."""
-        if self._text_static is None:
-            d = self.up()
-            if "text" not in d:
-                d["text"] = [f"    ({f} {' '.join(name(p) for p in args)})" if v is True else
-                             f"    (= ({f}{''.join(' ' + name(p) for p in args)}) {_txt(v)})"
-                             for f, args, v in self.static_facts()]
-            self._text_static = d["text"]
+        return self._prefix()[0] + self._suffix(ep, about)
+
+    def sha256(self, ep: CoverageEpisode, about: dict[str, str] | None = None) -> str:
+        """The sha256 of :meth:`text` (the static part hashed once per mission)."""
+        h = self._prefix()[1].copy()
+        h.update(self._suffix(ep, about).encode())
+        return h.hexdigest()
+
+    def _suffix(self, ep: CoverageEpisode, about: dict[str, str] | None) -> str:
+        """The episode's own part of the text: its initial values, goals, metric and what made it."""
         f = self.field
-        ident = ", ".join(f"{k} {v}" for k, v in (about or {}).items())
-        lines = [f"; uavmap coverage episode{': ' + ident if ident else ''}",
-                 f"; domain {self.domain_path.name} sha256 {self.domain_sha[:16]}, "
-                 f"{self.movement.kind} movement,"
-                 f" budget {_txt(_q(ep.budget_m))} m, UAV at {name(ep.position)}, home {name(self.home)}",
-                 f"; p<i> is plot i of the field ({f.n_plots} plots; [col, row] of each: the field file)",
-                 f"(define (problem uav-coverage-episode) (:domain {self.info.name})",
-                 "  (:objects " + " ".join(name(p) for p in range(f.n_plots)) + " - plot)",
-                 "  (:init"]
-        lines += self._text_static
+        lines = []
         for (fn, args), v in self.dynamic(ep).items():
             atom = f"({fn}{''.join(' ' + name(p) for p in args)})"
             lines.append(f"    {atom}" if v is True else f"    (= {atom} {_txt(v)})")
@@ -351,6 +359,12 @@ class CoverageGenerator:
         lines.append(f"  (:goal (and {goals}))")
         lines.append("  (:metric maximize (collected))")
         lines.append(")")
+        ident = ", ".join(f"{k} {v}" for k, v in (about or {}).items())
+        lines += [f"; uavmap coverage episode{': ' + ident if ident else ''}",
+                  f"; domain {self.domain_path.name} sha256 {self.domain_sha[:16]}, {self.movement.kind} "
+                  f"movement, budget {_txt(_q(ep.budget_m))} m, UAV at {name(ep.position)}, "
+                  f"home {name(self.home)}",
+                  f"; p<i> is plot i of the field ({f.n_plots} plots; [col, row] of each: the field file)"]
         return "\n".join(lines) + "\n"
 
     # ------------------------------------------------------------------ plans
@@ -510,12 +524,15 @@ class ActionCosts:
         The 0-ary numeric fluent the budget bounds.
     """
 
-    def __init__(self, problem: Problem, resource: str = "flown") -> None:
+    def __init__(self, problem: Problem, resource: str = "flown", memo: dict[str, Any] | None = None) -> None:
         from planners.grounding import SHARED
 
         self.problem = problem
-        self.dom = SHARED.domain(problem)
-        self.index = {(a.name, a.args): a for a in self.dom.actions}
+        memo = {} if memo is None else memo
+        if "grounded" not in memo:  # once per static facts (a generator's statics entry is the memo)
+            dom = SHARED.domain(problem)
+            memo["grounded"] = (dom, {(a.name, a.args): a for a in dom.actions})
+        self.dom, self.index = memo["grounded"]
         self.var = self.dom.var_index.get((resource, ()))
         self._init: list[Any] | None = None
 
