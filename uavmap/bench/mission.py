@@ -1,7 +1,8 @@
 """``uavmap bench mission``: whole missions on the paper's field, with the per-phase time split.
 
 Target (issue 4): one planning-strategy mission on the 425-plot field to the 4500 m budget in <= 5 s
-with our engine. The first mission of a process also pays numba's cache load and the domain parse;
+with our engine. ``planning`` (every episode an engine's plan) and ``planning-choice`` (the default
+before it) are flown side by side in one run, so their ratio is measured on one machine state. The first mission of a process also pays numba's cache load and the domain parse;
 it is reported apart ("cold") from the following ones ("warm").
 """
 
@@ -16,7 +17,8 @@ from typing import Any
 from uavmap.mission import MissionConfig, run_mission
 from uavmap.mission.strategies import strategy_class
 
-ROWS = (("planning", None, "paper"), ("planning", None, "hover"), ("planning-tour", None, "hover"),
+ROWS = (("planning", None, "paper"), ("planning-choice", None, "paper"), ("planning", None, "hover"),
+        ("planning-choice", None, "hover"), ("planning-tour", None, "hover"),
         ("planning-sweep", None, "hover"), ("planning-paper", "siw", "paper"),
         ("planning-paper", "siw", "hover"), ("greedy-constrained", None, "paper"), ("static", None, "paper"),
         ("random", None, "paper"))
@@ -29,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
     cold = time.perf_counter() - t
     rows: list[dict[str, Any]] = []
     for strategy, planner, cost_model in ROWS:
-        results = [run_mission(MissionConfig(seed=s, strategy=strategy, planner=planner or "siw",
+        results = [run_mission(MissionConfig(seed=s, strategy=strategy, planner=planner,
                                              cost_model=cost_model)) for s in seeds]
         timings = {k: statistics.mean(r.timings[k] for r in results)
                    for k in ("total", "belief", "gains", "planning", "flight")}
