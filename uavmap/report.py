@@ -88,7 +88,8 @@ def _of_budget(budget_m: float) -> str:
 def mission_title(result: MissionResult) -> str:
     """One line naming the mission and its outcome, for figure titles and the report page."""
     r = result
-    planner = f" ({r.engine}{' on ' + r.planning['domain'] if r.planning else ''})" if r.engine else ""
+    on = f" on {r.planning['domain']} {str(r.planning.get('domain_sha256'))[:8]}" if r.planning else ""
+    planner = f" ({r.engine}{on})" if r.engine else ""
     return (f"{r.model_name}, seed {r.config.seed}, {r.config.strategy}{planner}: "
             f"{len(r.observed)} of {r.field.n_plots} plots sampled ({100 * r.sampled:.1f} %), "
             f"CES {r.ces:.3f}")

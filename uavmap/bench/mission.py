@@ -2,8 +2,9 @@
 
 Target (issue 4): one planning-strategy mission on the 425-plot field to the 4500 m budget in <= 5 s
 with our engine. ``planning`` (every episode an engine's plan) and ``planning-choice`` (the default
-before it) are flown side by side in one run, so their ratio is measured on one machine state. The first mission of a process also pays numba's cache load and the domain parse;
-it is reported apart ("cold") from the following ones ("warm").
+before it) are flown side by side in one run, so their ratio is measured on one machine state. The
+first mission of a process also pays numba's cache load and the domain parse; it is reported apart
+("cold") from the following ones ("warm").
 """
 
 from __future__ import annotations

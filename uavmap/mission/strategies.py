@@ -424,6 +424,13 @@ class PlanningStrategy(Strategy):
             if res.status == "unsolvable":
                 goals = goals[: len(goals) // 2]
                 continue
+            if res.status == "solved" and not res.steps:
+                # every goal already holds (each is covered): past coverage the paper's planner has
+                # nothing to plan, a normal end of its method, not a failure: one greedy step
+                step = self.greedy_step(m, attempts)
+                if step is not None:
+                    step.source = "greedy-covered"
+                return step
             m.fallback(f"planner {res.engine or 'bridge'} returned {res.status}: "
                        f"{res.message or 'no message'}; flying one greedy step")
             return self.greedy_step(m, attempts)
@@ -431,7 +438,8 @@ class PlanningStrategy(Strategy):
 
     @staticmethod
     def greedy_step(m: MissionState, attempts: list[dict[str, Any]]) -> Episode | None:
-        """The fallback when no engine gave a plan: one greedy-constrained step."""
+        """One greedy-constrained step: the fallback when no engine gave a plan, and the step past
+        coverage (never counted as a replan)."""
         greedy = GreedyConstrainedStrategy().next_episode(m)
         if greedy is not None:
             greedy.info["attempts"] = attempts
