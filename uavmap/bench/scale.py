@@ -57,10 +57,10 @@ def episode_seconds(journal: Path) -> list[dict[str, Any]]:
 
 
 def default_strategy() -> str:
-    """The strategy a mission flies when none is named."""
-    from uavmap.mission import MissionConfig
-
-    return MissionConfig().strategy
+    """The strategy measured first: ``planning-choice``, the default before the PDDL road (whose
+    problem holds every plot and is bounded at :data:`uavmap.mission.coverage.ROAD_MAX_PLOTS`, below
+    this benchmark's larger fields)."""
+    return "planning-choice"
 
 
 def measure(width: int, height: int, budget_m: float, seed: int, folder: str,

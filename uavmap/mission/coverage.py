@@ -46,6 +46,11 @@ HORIZON = 5
 ENGINE = "orienteer"
 """The default engine of ``planning``."""
 
+ROAD_MAX_PLOTS = 3000
+"""The largest field ``planning`` takes: its problem holds every plot (36 links and the influence
+kernel's entries each), built and grounded once per mission; larger fields are refused in one line
+(a windowed problem that stays bounded is future work, docs/one-road.md)."""
+
 
 def _one_line(text: str) -> str:
     return " ".join(str(text).split())[:300]
@@ -114,6 +119,11 @@ class CoverageStrategy(Strategy):
             return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
         from uavmap.planning.engines import spec_for
 
+        if field.n_plots > ROAD_MAX_PLOTS:
+            raise InputError(f"planning plans every plot in one problem, at most {ROAD_MAX_PLOTS} plots; "
+                             f"this field has {field.n_plots}: fly --strategy planning-choice (or "
+                             "planning-paper)",
+                             field="--strategy")
         engine = config.planner or ENGINE
         spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
         return cls(engine, config.domain, config.planner_timeout_s)
