@@ -69,7 +69,8 @@ def test_a_killed_campaign_ends_its_workers(field_file: Path, tmp_path: Path) ->
 
 
 def test_two_identical_campaigns_give_identical_runs(field_file: Path, tmp_path: Path) -> None:
-    """Planning runs on two workers, twice: the same plots in the same order, the same distances."""
+    """Planning runs (the paper's and the PDDL road) on two workers, twice: the same plots in the same
+    order, the same distances."""
     args = ["benchmark", "--models", "M1", "--fields", "3", "--field", str(field_file), "--strategies",
             "planning-paper", "planning", "--cost-model", "paper", "--budget", "300", "--n", "4",
             "--workers", "2",
@@ -82,4 +83,4 @@ def test_two_identical_campaigns_give_identical_runs(field_file: Path, tmp_path:
         records = [json.loads(line) for line in (tmp_path / name / "runs.jsonl").read_text().splitlines()]
         runs.append({r["key"]: [r["result"][k] for k in ("observed_plots", "distance_m", "replans")]
                      for r in records})
-    assert len(runs[0]) == 3 and runs[0] == runs[1]
+    assert len(runs[0]) == 6 and runs[0] == runs[1]

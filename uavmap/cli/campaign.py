@@ -169,11 +169,11 @@ def refuse_unread(args: argparse.Namespace, strategies: list[str]) -> None:
     """Refuse ``--planner``, ``--domain`` and ``--n`` when none of the strategies flown reads them."""
     from uavmap.errors import InputError
     from uavmap.mission import STRATEGIES
-    from uavmap.mission.strategies import strategy_class
 
     reads: set[str] = set()
     for s in strategies:
-        reads |= strategy_class(s).options
+        if s in STRATEGIES:  # an unknown name is the campaign's own error to report
+            reads |= STRATEGIES[s].options
     for key, flag, given in (("planner", "--planner", args.planner != "default"),
                              ("domain", "--domain", args.domain is not None),
                              ("n_goals", "--n", args.n_goals is not None)):

@@ -45,7 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "paper's 25 x 17 field)")
     p.add_argument("--seed", type=argtypes.seed, default=None, help="ground-truth map seed (default 0)")
     p.add_argument("--strategy", default=None,
-                   help=" | ".join(_strategy_names()) + " (default planning; lawnmower, two-stage, "
+                   help=" | ".join(_strategy_names()) + " (default planning) (lawnmower, two-stage, "
                         "camera-greedy and planning-adaptive need a camera with altitudes)")
     p.add_argument("--camera", default=None, metavar="NAME|FILE",
                    help="camera preset (plot: one plot, perfect; rgb) or camera TOML (default plot)")
@@ -93,7 +93,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--journal", metavar="FILE", help="journal file (default OUT/journal.jsonl)")
     p.add_argument("--problems", metavar="DIR",
                    help="planning: write every episode's problem here (DIR/domain.pddl, DIR/NNNN.pddl; "
-                        "`uavmap plan DIR/domain.pddl DIR/0001.pddl` re-plans an episode)")
+                        "`uavmap plan DIR/domain.pddl DIR/0001.pddl` re-plans an episode) (default: none, "
+                        "each episode's sha256 is journaled)")
     p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal (default: "
                                                        "a new mission)")
     p.add_argument("--vehicle", choices=("kinematic", "mavlink"), default="kinematic",
