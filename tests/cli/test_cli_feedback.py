@@ -43,7 +43,8 @@ def test_mission_help_defaults_are_the_library_defaults() -> None:
     text = _commands()["mission"].format_help()
     help_text = " ".join(text[text.index("options:"):].split())
     cfg = MissionConfig()
-    for flag, value in (("--strategy", cfg.strategy), ("--planner", "orienteer for planning"),
+    engines = "orienteer for planning, siw for planning-paper"
+    for flag, value in (("--strategy", cfg.strategy), ("--planner", engines),
                         ("--movement", cfg.movement), ("--budget", f"{cfg.budget_m:g}"),
                         ("--cost-model", cfg.cost_model), ("--threshold", f"{cfg.threshold:g}"),
                         ("--radius", f"{cfg.radius_m:g}"), ("--timeout", f"{cfg.planner_timeout_s:g}"),
