@@ -10,7 +10,8 @@ it: as a replanner (:class:`~unified_planning.engines.mixins.ReplannerMixin`: th
 once and each episode only updates its initial state) when the engine is one, else as a one-shot
 planner on the whole problem. The plan is replayed with the mission's own costs (the budget, the
 way home, the links, the no-fly plots) before anything flies, and its steps up to its
-:data:`HORIZON`-th observation are flown; then the next episode is planned from the new belief. The
+:data:`HORIZON`-th observation are flown (all of them when it observes every plot left: nothing is
+learnt on the way that could change it); then the next episode is planned from the new belief. The
 lattice-like spacing and the whole-field sweep come out of the formulation (overlapping
 observations share the uncertainty they remove) and the engine's search, not from code here.
 
@@ -245,12 +246,15 @@ class CoverageStrategy(Strategy):
         """The plan's steps up to its :attr:`horizon`-th observation."""
         flown: list[Step] = []
         goals: list[int] = []
+        planned = sum(1 for kind, _ in steps if kind == "observe")
+        # a plan that observes every plot left has nothing to learn on the way: it is flown whole
+        horizon = planned if planned >= m.field.n_plots - len(m.observed_set) else self.horizon
         for k, (kind, p) in enumerate(steps):
             cost = energy[k] - (energy[k - 1] if k else 0.0)
             flown.append(Step(kind, p, cost_m=cost if kind == "observe" else None))
             if kind == "observe":
                 goals.append(p)
-                if len(goals) >= self.horizon:
+                if len(goals) >= horizon:
                     break
         if not goals:
             if self.episodes == 1 and affordable(m, np.arange(m.field.n_plots)).any():
@@ -259,7 +263,7 @@ class CoverageStrategy(Strategy):
                                  "(the UAV starts home) and does not maximise (collected); use orienteer",
                                  field="--planner")
             return None  # the engine's best plan observes nothing: nothing worth the metres left
-        info["planned_observations"] = sum(1 for k, _ in steps if k == "observe")
+        info["planned_observations"] = planned
         mpm = m.belief.mpm()
         ep = Episode(flown, goals, {p: int(mpm[p]) for p in goals},
                      None if self.threshold is None else self.threshold * len(goals), self.engine, info)
