@@ -165,6 +165,114 @@ def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, 
     return max_iter, False
 
 
+BLOCK_SHIFT = 6
+"""Nodes are grouped in blocks of ``2 ** BLOCK_SHIFT`` for the sweeps: a block with no dirty node is
+skipped whole, so a warm update costs what it changes, not a pass over every plot."""
+
+
+@njit(cache=True, nogil=True, fastmath=True)
+def _lbp_blocks(unary, pairwise, ptr, nbr, msg_in, msg_out, msgs, dirty, tol, max_iter, damping,
+                touched, logged, log_idx, log_val, nlog):  # pragma: no cover - compiled
+    """:func:`_lbp_kernel` over every node in index order, skipping blocks without a dirty node.
+
+    The same sweeps, nodes, messages and arithmetic as ``_lbp_kernel(..., order=arange(N), ...)``,
+    so the same messages bit for bit; a per-block count of dirty nodes lets a sweep jump over the
+    untouched part of the field. With a log (``log_idx`` not empty), the first write of each message
+    in the run saves its old value (``logged`` marks it), so the run can be undone without a copy of
+    every message; returns ``(sweeps, converged, entries logged)``, the last ``-1`` when the log is
+    full (the run stopped at a consistent point: undo it and run again with a larger log).
+    """
+    n = unary.shape[0]
+    k = unary.shape[1]
+    nb = (n + (1 << BLOCK_SHIFT) - 1) >> BLOCK_SHIFT
+    count = np.zeros(nb, np.int64)
+    for i in range(n):
+        if dirty[i]:
+            count[i >> BLOCK_SHIFT] += 1
+    cap = log_idx.shape[0]
+    cav = np.empty(k)
+    new = np.empty(k)
+    for it in range(max_iter):
+        busy = False
+        for bb in range(nb):
+            blk = bb if it % 2 == 0 else nb - 1 - bb
+            if count[blk] == 0:
+                continue
+            lo = blk << BLOCK_SHIFT
+            hi = min(lo + (1 << BLOCK_SHIFT), n)
+            for jj in range(hi - lo):
+                i = lo + jj if it % 2 == 0 else hi - 1 - jj
+                if not dirty[i]:
+                    continue
+                dirty[i] = False
+                count[blk] -= 1
+                p0, p1 = ptr[i], ptr[i + 1]
+                for s in range(p0, p1):
+                    for a in range(k):
+                        cav[a] = unary[i, a]
+                    for t in range(p0, p1):
+                        if t != s:
+                            m = msg_in[t]
+                            for a in range(k):
+                                cav[a] *= msgs[m, a]
+                    d = msg_out[s]
+                    e = d >> 1
+                    total = 0.0
+                    if d & 1 == 0:
+                        for b in range(k):
+                            acc = 0.0
+                            for a in range(k):
+                                acc += cav[a] * pairwise[e, a, b]
+                            new[b] = acc
+                            total += acc
+                    else:
+                        for b in range(k):
+                            acc = 0.0
+                            for a in range(k):
+                                acc += cav[a] * pairwise[e, b, a]
+                            new[b] = acc
+                            total += acc
+                    if cap > 0 and not logged[d]:
+                        if nlog == cap:
+                            dirty[i] = True  # not sent: the undo restores the start's flags anyway
+                            return it + 1, False, -1
+                        logged[d] = True
+                        log_idx[nlog] = d
+                        for b in range(k):
+                            log_val[nlog, b] = msgs[d, b]
+                        nlog += 1
+                    diff = 0.0
+                    inv = 1.0 / total if total > 0.0 else 0.0
+                    for b in range(k):
+                        v = new[b] * inv if total > 0.0 else 1.0 / k
+                        if damping > 0.0:
+                            v = (1.0 - damping) * v + damping * msgs[d, b]
+                        diff = max(diff, abs(v - msgs[d, b]))
+                        msgs[d, b] = v
+                    if diff > 0.0:
+                        touched[nbr[s]] = True
+                    if diff > tol:
+                        j = nbr[s]
+                        if not dirty[j]:
+                            dirty[j] = True
+                            count[j >> BLOCK_SHIFT] += 1
+                        busy = True
+        if not busy:
+            return it + 1, True, nlog
+    return max_iter, False, nlog
+
+
+@njit(cache=True, nogil=True)
+def _undo_log(msgs, logged, log_idx, log_val, nlog, restore):  # pragma: no cover - compiled
+    """Put the logged messages back (``restore``) and clear their ``logged`` marks."""
+    for t in range(nlog):
+        d = log_idx[t]
+        if restore:
+            for b in range(msgs.shape[1]):
+                msgs[d, b] = log_val[t, b]
+        logged[d] = False
+
+
 @njit(cache=True, nogil=True)
 def _beliefs_kernel(unary, ptr, msg_in, msgs, out):
     """Normalised beliefs ``unary_i * prod(incoming messages)`` into ``out``."""
@@ -326,6 +434,12 @@ class Belief:
         self._marginals: np.ndarray | None = None
         self._previous: np.ndarray | None = None  # the last marginals computed, for a partial update
         self._plan: _NumpyPlan | None = None
+        self._log_cap = LOG_START
+        self._logged: np.ndarray | None = None  # undo-log marks, one per message (numba runs)
+        self._log: tuple[np.ndarray, np.ndarray] | None = None
+        self._mpm: np.ndarray | None = None  # the MPM map of ``_mpm_of`` (patched row by row)
+        self._mpm_of: np.ndarray | None = None
+        self._changed: list[np.ndarray] | None = []  # rows recomputed since ``_mpm_of`` (None: all)
         self.iterations = 0
         self.converged = True
         self.damped = False
@@ -426,20 +540,75 @@ class Belief:
             self._marginals = None
             self._touched[:] = True
             return self
-        start = (self._msgs.copy(), self._dirty.copy()) if self.damping > 0 else None
-        it, ok = self._sweeps(self._msgs, self._dirty, 0.0)
-        self.damped = False
-        if not ok and start is not None:
-            self._msgs[:] = start[0]
-            self._dirty[:] = start[1]
-            it2, ok = self._sweeps(self._msgs, self._dirty, self.damping)
-            it += it2
-            self.damped = True
+        if self.engine == "numba":
+            it, ok, self.damped = self._run_blocks()
+        else:
+            start = (self._msgs.copy(), self._dirty.copy()) if self.damping > 0 else None
+            it, ok = self._sweeps(self._msgs, self._dirty, 0.0)
+            self.damped = False
+            if not ok and start is not None:
+                self._msgs[:] = start[0]
+                self._dirty[:] = start[1]
+                it2, ok = self._sweeps(self._msgs, self._dirty, self.damping)
+                it += it2
+                self.damped = True
         self.iterations, self.converged = int(it), bool(ok)
         if self._marginals is not None:
             self._previous = self._marginals
         self._marginals = None
         return self
+
+    def _run_blocks(self) -> tuple[int, bool, bool]:
+        """The numba run (``sym``): sweeps over the dirty blocks, then, if they did not converge, the
+        damped rerun from the same start; ``(sweeps, converged, damped)``.
+
+        The start is kept as an undo log of the messages the run writes (:func:`_lbp_blocks`), not a
+        copy of every message: a warm update after one observation writes a few hundred messages of
+        millions. A run that writes more than the log holds is undone and run again with a log four
+        times larger; one that starts with many dirty nodes (the first run) copies the messages.
+        """
+        g = self.mrf.graph
+        msgs, dirty, touched = self._msgs, self._dirty, self._touched
+        head = (self._unary, self._pairwise, g.ptr, g.nbr, g.msg_in, g.msg_out, msgs, dirty, self.tol,
+                self.max_iter)
+        no_log = _no_log(self.mrf.n_classes)
+        if self.damping <= 0:
+            it, ok, _ = _lbp_blocks(*head, 0.0, touched, *no_log, 0)
+            return int(it), bool(ok), False
+        start_dirty = dirty.copy()
+        wide = np.count_nonzero(dirty) * LOG_DIRTY_SHARE > len(dirty)
+        while True:
+            if wide or self._log_cap >= len(msgs):
+                full = msgs.copy()
+                it, ok, _ = _lbp_blocks(*head, 0.0, touched, *no_log, 0)
+                log = None
+                break
+            log = self._log_arrays()
+            it, ok, nlog = _lbp_blocks(*head, 0.0, touched, *log, 0)
+            if nlog >= 0:
+                break
+            _undo_log(msgs, *log, len(log[1]), True)
+            dirty[:] = start_dirty
+            self._log_cap *= 4
+            self._log = None
+        if log is not None:
+            _undo_log(msgs, *log, nlog, not ok)
+        if ok:
+            return int(it), True, False
+        if log is None:
+            msgs[:] = full
+        dirty[:] = start_dirty
+        it2, ok, _ = _lbp_blocks(*head, self.damping, touched, *no_log, 0)
+        return int(it + it2), bool(ok), True
+
+    def _log_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The undo log of :meth:`_run_blocks` (``logged`` marks per message, indices, old values)."""
+        if self._log is None:
+            if self._logged is None:
+                self._logged = np.zeros(len(self._msgs), dtype=np.bool_)
+            self._log = (np.empty(self._log_cap, dtype=np.int64),
+                         np.empty((self._log_cap, self.mrf.n_classes)))
+        return self._logged, self._log[0], self._log[1]
 
     def _sweeps(self, msgs: np.ndarray, dirty: np.ndarray, damping: float) -> tuple[int, bool]:
         if self.engine == "numba":
@@ -549,17 +718,23 @@ class Belief:
                 rows = np.flatnonzero(self._touched)
                 if self._previous is not None and len(rows) < self.mrf.n_vars // 2:
                     # only the rows whose unary or incoming messages changed: the same numbers as a
-                    # full pass (each row is computed alone), in a new array (callers keep the old one)
-                    out = self._previous.copy()
+                    # full pass (each row is computed alone), in a new array when a caller still holds
+                    # the old one, else in place (no one can see the difference)
+                    out = self._previous if _unshared(self._previous, 3) else self._previous.copy()
+                    self._previous = None
                     _belief_rows_kernel(self._unary, g.ptr, g.msg_in, self._msgs, out, rows)
+                    if self._changed is not None:
+                        self._changed.append(rows)
                 else:
                     out = np.empty_like(self._unary)
                     _beliefs_kernel(self._unary, g.ptr, g.msg_in, self._msgs, out)
+                    self._changed = None
                 self._touched[:] = False
             else:
                 if self._plan is None:
                     self._plan = _NumpyPlan(self.mrf)
                 out = _beliefs_numpy(self._plan, self._unary, self._msgs)
+                self._changed = None
             self._marginals = out
         return self._marginals
 
@@ -579,8 +754,22 @@ class Belief:
         return np.divide(pm, total, out=np.zeros_like(pm), where=total > 0)
 
     def mpm(self) -> np.ndarray:
-        """``(N,)`` the Maximum Posterior Marginals map: each variable's most probable class."""
-        return np.argmax(self.marginals, axis=1)
+        """``(N,)`` the Maximum Posterior Marginals map: each variable's most probable class.
+
+        Kept between calls and patched on the rows whose marginals were recomputed (``argmax`` of
+        each row, so the same map as ``np.argmax(marginals, axis=1)``); a new array when the caller
+        still holds the last one.
+        """
+        p = self.marginals
+        if self._mpm is None or self._changed is None or self._mpm_of is not p:
+            self._mpm = np.argmax(p, axis=1)
+        elif self._changed:
+            if not _unshared(self._mpm, 3):
+                self._mpm = self._mpm.copy()
+            rows = np.unique(np.concatenate(self._changed))
+            self._mpm[rows] = np.argmax(p[rows], axis=1)
+        self._mpm_of, self._changed = p, []
+        return self._mpm
 
     def uncertainty(self) -> np.ndarray:
         """``(N,)`` probability that the MPM class is wrong, ``1 - max_k P(x_i = k | x_A)``."""
@@ -607,7 +796,33 @@ class Belief:
         other._evidence = dict(self._evidence)
         other._soft = {i: v.copy() for i, v in self._soft.items()}
         other._marginals = None if self._marginals is None else self._marginals.copy()
+        other._logged, other._log = None, None  # each copy its own undo log (copies may run in threads)
+        other._mpm, other._mpm_of, other._changed = None, None, None
         return other
+
+
+LOG_START = 1 << 14
+"""Messages the undo log of a warm run first holds (it grows four-fold when a run writes more)."""
+
+LOG_DIRTY_SHARE = 16
+"""A run starting with more than one node in this many dirty copies the messages instead of logging."""
+
+_NO_LOGS: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+
+def _no_log(k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Empty undo-log arrays (a run that keeps no log)."""
+    if k not in _NO_LOGS:
+        _NO_LOGS[k] = (np.zeros(0, dtype=np.bool_), np.zeros(0, dtype=np.int64), np.zeros((0, k)))
+    return _NO_LOGS[k]
+
+
+def _unshared(a: np.ndarray, refs: int) -> bool:
+    """Whether ``a`` is referenced only by its owner (``refs``: the count :func:`sys.getrefcount`
+    sees then, from the caller's frame) and has no view: it can be changed in place unseen."""
+    import sys
+
+    return sys.getrefcount(a) <= refs
 
 
 class ClampedRuns:

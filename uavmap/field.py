@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from dataclasses import field as dc_field
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
@@ -121,8 +121,11 @@ class Field:
         if not 0 <= self.home < len(self.cols):
             raise InputError(f"home plot {self.home} is not a plot of the field", self.source,
                              field="field.home")
-        keys = set(zip(self.cols.tolist(), self.rows.tolist()))
-        if len(keys) != len(self.cols):
+        c = np.asarray(self.cols, dtype=np.int64)
+        r = np.asarray(self.rows, dtype=np.int64)
+        keys = (c - c.min()) * (int(r.max() - r.min()) + 1) + (r - r.min())
+        keys.sort()
+        if np.any(keys[1:] == keys[:-1]):
             raise InputError("two plots share a lattice cell", self.source)
 
     # ------------------------------------------------------------------ construction
@@ -200,23 +203,32 @@ class Field:
                                 (self.rows + 0.5) * self.plot_size])
 
     @cached_property
-    def _index(self) -> dict[tuple[int, int], int]:
-        return {(int(c), int(r)): i for i, (c, r) in enumerate(zip(self.cols, self.rows))}
+    def _lookup(self) -> np.ndarray:
+        """``(height, width)`` plot index of each lattice cell, -1 off the field (8 bytes a cell)."""
+        grid = np.full((self.height, self.width), -1, dtype=np.int64)
+        grid[self.rows, self.cols] = np.arange(self.n_plots)
+        return grid
 
     def index(self, col: int, row: int) -> int | None:
         """The plot at lattice cell ``(col, row)``, or ``None``."""
-        return self._index.get((int(col), int(row)))
+        c, r = int(col), int(row)
+        if not (0 <= c < self.width and 0 <= r < self.height):
+            return None
+        i = int(self._lookup[r, c])
+        return None if i < 0 else i
 
     @cached_property
     def edges(self) -> np.ndarray:
-        """``(E, 2)`` pairs ``i < j`` of 4-neighbour plots, horizontal pairs first."""
-        pairs: list[tuple[int, int]] = []
+        """``(E, 2)`` pairs ``i < j`` of 4-neighbour plots, horizontal pairs first (each direction's
+        pairs in plot order)."""
+        parts = []
         for dc, dr in ((1, 0), (0, 1)):
-            for i, (c, r) in enumerate(zip(self.cols.tolist(), self.rows.tolist())):
-                j = self._index.get((c + dc, r + dr))
-                if j is not None:
-                    pairs.append((i, j))
-        return np.array(pairs, dtype=np.int64).reshape(-1, 2)
+            tc, tr = self.cols + dc, self.rows + dr
+            inside = np.flatnonzero((tc < self.width) & (tr < self.height))
+            j = self._lookup[tr[inside], tc[inside]]
+            ok = j >= 0
+            parts.append(np.column_stack([inside[ok], j[ok]]))
+        return np.concatenate(parts).astype(np.int64).reshape(-1, 2)
 
     @cached_property
     def edge_axis(self) -> np.ndarray:
@@ -225,13 +237,15 @@ class Field:
         return (self.cols[e[:, 0]] == self.cols[e[:, 1]]).astype(np.int64)
 
     @cached_property
-    def neighbours(self) -> tuple[np.ndarray, ...]:
-        """Per plot, the array of its 4-neighbours."""
-        adj: list[list[int]] = [[] for _ in range(self.n_plots)]
-        for i, j in self.edges.tolist():
-            adj[i].append(j)
-            adj[j].append(i)
-        return tuple(np.array(sorted(a), dtype=np.int64) for a in adj)
+    def neighbours(self) -> Neighbours:
+        """Per plot, the sorted array of its 4-neighbours (``neighbours[i]``)."""
+        e = self.edges
+        src = np.concatenate([e[:, 0], e[:, 1]])
+        dst = np.concatenate([e[:, 1], e[:, 0]])
+        order = np.lexsort((dst, src))
+        ptr = np.zeros(self.n_plots + 1, dtype=np.int64)
+        np.cumsum(np.bincount(src, minlength=self.n_plots), out=ptr[1:])
+        return Neighbours(ptr, dst[order].astype(np.int64))
 
     def distance(self, i: int | np.ndarray, j: int | np.ndarray) -> np.ndarray:
         """Euclidean distance in metres between plot centres (broadcasts)."""
@@ -252,6 +266,8 @@ class Field:
 
         The geofence test: a vehicle is never sent further than a margin outside the field.
         """
+        if self.plot_at(x, y) is not None:
+            return 0.0  # inside a plot's square (a waypoint is a plot's centre): no pass over the plots
         half = self.plot_size / 2.0
         d = np.maximum(np.abs(self.centers - np.array([x, y])) - half, 0.0)
         return float(np.hypot(d[:, 0], d[:, 1]).min())
@@ -318,6 +334,39 @@ def _points_in_polygon(x: np.ndarray, y: np.ndarray, poly: np.ndarray) -> np.nda
         inside ^= crosses & (x < xint)
         xj, yj = xi, yi
     return inside
+
+
+class Neighbours(Sequence[np.ndarray]):
+    """Each plot's neighbours, stored as one index array and its row pointers (no array per plot).
+
+    ``neighbours[i]`` is plot ``i``'s sorted neighbours (a read-only view); ``len`` and iteration as
+    a tuple of arrays.
+    """
+
+    def __init__(self, ptr: np.ndarray, idx: np.ndarray) -> None:
+        self.ptr = ptr
+        self.idx = idx
+        self.idx.flags.writeable = False
+
+    def __len__(self) -> int:
+        return len(self.ptr) - 1
+
+    @overload
+    def __getitem__(self, i: int) -> np.ndarray: ...
+
+    @overload
+    def __getitem__(self, i: slice) -> Sequence[np.ndarray]: ...
+
+    def __getitem__(self, i: int | slice) -> np.ndarray | Sequence[np.ndarray]:
+        if isinstance(i, slice):
+            return tuple(self[k] for k in range(*i.indices(len(self))))
+        n = len(self)
+        k = int(i)
+        if k < 0:
+            k += n
+        if not 0 <= k < n:
+            raise IndexError(f"plot {i} is outside 0..{n - 1}")
+        return self.idx[self.ptr[k]:self.ptr[k + 1]]
 
 
 def paper_field(geo: GeoReference | None = None) -> Field:

@@ -89,10 +89,10 @@ class Kernel:
         return csr_matrix((self.vals, (self.rows, self.cols)), shape=(self.n, self.n))
 
 
-_INFLUENCES: dict[tuple[Any, ...], Kernel] = {}
+_INFLUENCES: dict[tuple[Any, ...], Kernel | StencilKernel] = {}
 
 
-def influence_kernel(mrf: Any, reach: int = KERNEL_REACH) -> Kernel:
+def influence_kernel(mrf: Any, reach: int = KERNEL_REACH) -> Kernel | StencilKernel:
     """:func:`measure_influence`, kept per model for the life of the process (a pure function of the
     model: the cache never changes an answer)."""
     key = _model_key(mrf, reach) + (mrf.unary.tobytes(),)
@@ -101,7 +101,7 @@ def influence_kernel(mrf: Any, reach: int = KERNEL_REACH) -> Kernel:
     return _INFLUENCES[key]
 
 
-def measure_influence(mrf: Any, reach: int = KERNEL_REACH) -> Kernel:
+def measure_influence(mrf: Any, reach: int = KERNEL_REACH) -> Kernel | StencilKernel:
     """Measure ``rho(offset)``: the share of a plot's prior uncertainty an observation removes.
 
     The centre plot of the field is observed in each class in turn (weighted by its prior marginal)
@@ -138,7 +138,7 @@ def _expected_after(prior: Any, c: int, value: Callable[[Any], np.ndarray]) -> n
     return after
 
 
-_DISCOUNTS: dict[tuple[Any, ...], Kernel] = {}
+_DISCOUNTS: dict[tuple[Any, ...], Kernel | StencilKernel] = {}
 
 
 def _model_key(mrf: Any, reach: int) -> tuple[Any, ...]:
@@ -150,7 +150,7 @@ def _model_key(mrf: Any, reach: int) -> tuple[Any, ...]:
     return (mrf.field.fingerprint(), h.hexdigest(), reach)
 
 
-def discount_kernel(mrf: Any, reach: int = DISCOUNT_REACH) -> Kernel:
+def discount_kernel(mrf: Any, reach: int = DISCOUNT_REACH) -> Kernel | StencilKernel:
     """:func:`measure_discount`, kept per model and field for the life of the process (it is a pure
     function of the pairwise potentials, so the cache never changes an answer)."""
     key = _model_key(mrf, reach)
@@ -159,7 +159,7 @@ def discount_kernel(mrf: Any, reach: int = DISCOUNT_REACH) -> Kernel:
     return _DISCOUNTS[key]
 
 
-def measure_discount(mrf: Any, reach: int = DISCOUNT_REACH) -> Kernel:
+def measure_discount(mrf: Any, reach: int = DISCOUNT_REACH) -> Kernel | StencilKernel:
     """Measure how much an observation lowers the expected gain of the plots around it.
 
     On the model's pairwise part with flat unary potentials (so the kernel depends only on the spatial
@@ -200,12 +200,19 @@ def _centre(field: Field) -> int:
     return int(np.argmin(np.abs(field.cols - cc[0]) + np.abs(field.rows - cc[1])))
 
 
-def _lay(field: Field, c: int, share: np.ndarray, reach: int, floor: float) -> Kernel:
-    """Lay the per-offset values ``share`` measured around plot ``c`` on every plot of the field."""
+def _lay(field: Field, c: int, share: np.ndarray, reach: int, floor: float) -> Kernel | StencilKernel:
+    """Lay the per-offset values ``share`` measured around plot ``c`` on every plot of the field.
+
+    On a field of more than :data:`STENCIL_MIN_PLOTS` plots numbered row by row, the kernel stays one
+    share per offset (:class:`StencilKernel`), never laid out as an ``(N, N)`` matrix.
+    """
     dcol = field.cols - field.cols[c]
     drow = field.rows - field.rows[c]
     keep = (np.abs(dcol) <= reach) & (np.abs(drow) <= reach) & (share >= floor)
     lookup = field.to_grid(np.arange(field.n_plots), fill=-1).astype(np.int64)
+    if field.n_plots > STENCIL_MIN_PLOTS and _row_major(field):
+        return StencilKernel(field, dcol[keep].astype(np.int64), drow[keep].astype(np.int64),
+                             share[keep].astype(np.float64))
     rows, cols, vals = _lay_offsets(field.cols.astype(np.int64), field.rows.astype(np.int64), lookup,
                                     dcol[keep].astype(np.int64), drow[keep].astype(np.int64),
                                     share[keep].astype(np.float64))
@@ -238,6 +245,188 @@ def _lay_offsets(pc: np.ndarray, pr: np.ndarray, lookup: np.ndarray, dcs: np.nda
     return rows, cols, vals
 
 
+STENCIL_MIN_PLOTS = 250_000
+"""Fields of more than this many plots keep the influence and discount kernels as stencils (one share
+per offset, :class:`Stencil`): laid as a matrix on a million plots, the 121 offsets of the influence
+kernel are 121 million stored entries, 1.5 GB in CSR, its transpose as much again and 2.9 GB more
+while they are built. Smaller fields keep the CSR matrices (the same numbers, bit for bit)."""
+
+
+def _row_major(field: Field) -> bool:
+    """Whether the plots are numbered row by row, left to right (then ascending plot index in a row of
+    the kernel is ascending ``(row offset, column offset)``, the order the stencil sums in)."""
+    key = field.rows.astype(np.int64) * (field.width + 1) + field.cols.astype(np.int64)
+    return bool(np.all(key[1:] > key[:-1]))
+
+
+class StencilKernel:
+    """A kernel measured per offset and laid on every plot, stored as the offsets (see :class:`Stencil`).
+
+    Parameters
+    ----------
+    field : Field
+        The plots (numbered row by row).
+    dcs, drs : numpy.ndarray
+        Column and row offsets, in ascending ``(row, column)`` order.
+    vals : numpy.ndarray
+        The share at each offset.
+    """
+
+    def __init__(self, field: Field, dcs: np.ndarray, drs: np.ndarray, vals: np.ndarray) -> None:
+        self.n = field.n_plots
+        self._stencil = Stencil(field, dcs, drs, vals)
+
+    def matrix(self) -> Stencil:
+        """The kernel as a :class:`Stencil` (the same object on every call, so its product memo is shared)."""
+        return self._stencil
+
+
+class Stencil:
+    """A kernel laid on every plot, one share per offset, used as the ``(N, N)`` CSR matrix it stands for.
+
+    Row ``i`` holds ``vals[k]`` at the plot ``offsets[k]`` away from ``i`` (when that cell is a plot),
+    in ascending plot order: the CSR matrix's entries in its order, so ``stencil @ u``, :meth:`row`
+    and the transposed stencil's updates give that matrix's numbers bit for bit (the tests check it).
+    Memory is ``O(N)`` (the field's lookup grid), whatever the kernel's reach.
+
+    ``stencil @ u`` remembers its last ``u`` and product: the next product recomputes only the rows
+    within reach of the entries of ``u`` that changed (each row summed alone, in the same order), so a
+    belief that moved around a few observations costs what moved, not a pass over the field.
+    """
+
+    def __init__(self, field: Field, dcs: np.ndarray, drs: np.ndarray, vals: np.ndarray,
+                 lookup: np.ndarray | None = None) -> None:
+        self.dcs = np.ascontiguousarray(dcs, dtype=np.int64)
+        self.drs = np.ascontiguousarray(drs, dtype=np.int64)
+        self.vals = np.ascontiguousarray(vals, dtype=np.float64)
+        self.field = field
+        self.lookup = (field.to_grid(np.arange(field.n_plots), fill=-1).astype(np.int64)
+                       if lookup is None else lookup)
+        self.pc = field.cols.astype(np.int64)
+        self.pr = field.rows.astype(np.int64)
+        self.shape = (field.n_plots, field.n_plots)
+        self._t: Stencil | None = None
+        self._memo: tuple[np.ndarray, np.ndarray] | None = None
+
+    @property
+    def T(self) -> Stencil:
+        """The transposed kernel (offsets negated, in the order that keeps rows ascending)."""
+        if self._t is None:
+            self._t = Stencil(self.field, -self.dcs[::-1], -self.drs[::-1], self.vals[::-1], self.lookup)
+            self._t._t = self
+        return self._t
+
+    def tocsr(self) -> Stencil:
+        """Itself (what ``matrix.T.tocsr()`` gives a CSR caller)."""
+        return self
+
+    def row(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Column indices and values of row ``i`` (ascending columns)."""
+        return _stencil_row(self.lookup, self.pc, self.pr, self.dcs, self.drs, self.vals, int(i))
+
+    def __matmul__(self, u: np.ndarray) -> np.ndarray:
+        u = np.asarray(u, dtype=np.float64)
+        n = self.shape[0]
+        if self._memo is not None and self._memo[0].shape == u.shape:
+            last, raw = self._memo
+            changed = np.flatnonzero(last != u)
+            if len(changed) <= n // 8:
+                t = self.T
+                rows = _stencil_reach(t.lookup, t.pc, t.pr, t.dcs, t.drs, changed)
+                _stencil_rows(self.lookup, self.pc, self.pr, self.dcs, self.drs, self.vals, u, rows, raw)
+                last[changed] = u[changed]
+                return raw.copy()
+        raw = np.zeros(n)
+        _stencil_rows(self.lookup, self.pc, self.pr, self.dcs, self.drs, self.vals, u,
+                      np.arange(n, dtype=np.int64), raw)
+        self._memo = (u.copy(), raw)
+        return raw.copy()
+
+
+@njit(cache=True, nogil=True)
+def _stencil_row(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray,
+                 vals: np.ndarray, i: int) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """Row ``i`` of a stencil: the plots at its offsets and their shares."""
+    h, w = lookup.shape
+    idx = np.empty(dcs.shape[0], np.int64)
+    val = np.empty(dcs.shape[0], np.float64)
+    n = 0
+    for k in range(dcs.shape[0]):
+        c, r = pc[i] + dcs[k], pr[i] + drs[k]
+        if 0 <= c < w and 0 <= r < h and lookup[r, c] >= 0:
+            idx[n] = lookup[r, c]
+            val[n] = vals[k]
+            n += 1
+    return idx[:n], val[:n]
+
+
+@njit(cache=True, nogil=True)
+def _stencil_rows(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray,
+                  vals: np.ndarray, u: np.ndarray, rows: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
+    """``out[i] = sum_k vals[k] u[plot at offset k from i]`` for ``i`` in ``rows`` (in offset order,
+    from 0.0: CSR's ``matvec`` arithmetic)."""
+    h, w = lookup.shape
+    for t in range(rows.shape[0]):
+        i = rows[t]
+        acc = 0.0
+        for k in range(dcs.shape[0]):
+            c, r = pc[i] + dcs[k], pr[i] + drs[k]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0:
+                    acc += vals[k] * u[j]
+        out[i] = acc
+
+
+@njit(cache=True, nogil=True)
+def _stencil_reach(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray,
+                   plots: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
+    """The plots at an offset of ``plots`` (ascending, each once)."""
+    h, w = lookup.shape
+    mark = np.zeros(pc.shape[0], np.bool_)
+    count = 0
+    for t in range(plots.shape[0]):
+        i = plots[t]
+        for k in range(dcs.shape[0]):
+            c, r = pc[i] + dcs[k], pr[i] + drs[k]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0 and not mark[j]:
+                    mark[j] = True
+                    count += 1
+    out = np.empty(count, np.int64)
+    n = 0
+    for j in range(pc.shape[0]):
+        if mark[j]:
+            out[n] = j
+            n += 1
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _scatter_sub_stencil(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, lookup: np.ndarray, pc: np.ndarray,
+                         pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray, vals: np.ndarray, idx: np.ndarray,
+                         du: np.ndarray) -> None:  # pragma: no cover - compiled
+    """:func:`_scatter_sub` with the transposed kernel as a stencil (the same updates, in the same order)."""
+    h, w = lookup.shape
+    for t in range(len(idx)):
+        k = idx[t]
+        for s in range(dcs.shape[0]):
+            c, r = pc[k] + dcs[s], pr[k] + drs[s]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0:
+                    raw[j] -= du[t] * vals[s]
+    for t in range(len(idx)):
+        k = idx[t]
+        for s in range(dcs.shape[0]):
+            c, r = pc[k] + dcs[s], pr[k] + drs[s]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0:
+                    v[j] = raw[j] * factor[j]
+
+
 @dataclass(frozen=True)
 class Tour:
     """A planned tour: plots in flight order and its energy (observations and the way home included)."""
@@ -267,7 +456,10 @@ compute distances on demand and use sparse products."""
 
 
 def _row(m: Any, i: int) -> tuple[np.ndarray, np.ndarray]:
-    """Column indices and values of row ``i`` of a CSR matrix (without building a row matrix)."""
+    """Column indices and values of row ``i`` of a CSR matrix (without building a row matrix) or a
+    :class:`Stencil`."""
+    if isinstance(m, Stencil):
+        return m.row(i)
     a, b = m.indptr[i], m.indptr[i + 1]
     return m.indices[a:b], m.data[a:b]
 
@@ -321,7 +513,11 @@ class Uncertainty:
                 self.factor[didx] *= 1.0 - dval
                 self.v[didx] = self.raw[didx] * self.factor[didx]
             rt: Any = self.Rt
-            _scatter_sub(self.raw, self.v, self.factor, rt.indptr, rt.indices, rt.data, idx, du)
+            if isinstance(rt, Stencil):
+                _scatter_sub_stencil(self.raw, self.v, self.factor, rt.lookup, rt.pc, rt.pr, rt.dcs, rt.drs,
+                                     rt.vals, idx, du)
+            else:
+                _scatter_sub(self.raw, self.v, self.factor, rt.indptr, rt.indices, rt.data, idx, du)
         self.v[i] = 0.0
 
 
@@ -528,6 +724,7 @@ def candidate_count(n_eligible: int, budget_m: float, obs_cost_m: float, max_goa
 
 
 _SPREAD: dict[str, np.ndarray] = {}
+_SPREAD_LAST: list[Any] = []
 
 
 def spread_rank(field: Field) -> np.ndarray:
@@ -536,6 +733,8 @@ def spread_rank(field: Field) -> np.ndarray:
     Used to break ties between equal values when candidates are cut: the first ``k`` plots of this
     order are spread evenly over the field at any ``k``, never the first rows.
     """
+    if _SPREAD_LAST and _SPREAD_LAST[0] is field:
+        return _SPREAD_LAST[1]
     key = field.fingerprint()
     if key not in _SPREAD:
         c = field.cols.astype(np.uint64)
@@ -548,6 +747,7 @@ def spread_rank(field: Field) -> np.ndarray:
         for bit in range(32):
             rev |= ((code >> np.uint64(bit)) & np.uint64(1)) << np.uint64(31 - bit)
         _SPREAD[key] = np.argsort(np.argsort(rev, kind="stable"), kind="stable")
+    _SPREAD_LAST[:] = [field, _SPREAD[key]]  # the field asked last: no fingerprint at every decision
     return _SPREAD[key]
 
 
@@ -564,12 +764,32 @@ def choose_candidates(field: Field, v: np.ndarray, eligible: np.ndarray, start_x
         return idx
     d = between(field.centers[idx], np.asarray(start_xy, dtype=float)[None])
     k = int(NEAR_SHARE * m)
-    near = idx[np.argsort(d, kind="stable")[:k]]
-    rest = np.setdiff1d(idx, near, assume_unique=True)
+    pick = _first_smallest(d, k)  # the first k of a stable argsort, as a set
+    left = np.ones(len(idx), dtype=bool)
+    left[pick] = False
+    near, rest = idx[pick], idx[left]
     top = float(v[rest].max()) if len(rest) else 0.0
     q = np.floor(v[rest] / max(top * 1e-6, 1e-300))
-    order = np.lexsort((spread_rank(field)[rest], -q))
-    return np.sort(np.concatenate([near, rest[order[: m - k]]]))
+    best = _first_smallest(-q, m - k, spread_rank(field)[rest])  # the first m - k of the lexsort
+    return np.sort(np.concatenate([near, rest[best]]))
+
+
+def _first_smallest(key: np.ndarray, k: int, tie: np.ndarray | None = None) -> np.ndarray:
+    """Positions of the ``k`` smallest ``key``, equal keys taken by smallest ``tie`` (default: position),
+    in no particular order: the set ``np.lexsort((tie, key))[:k]`` holds (``tie`` distinct), found by
+    partitioning instead of sorting the whole array (a million plots at every decision)."""
+    n = len(key)
+    if k <= 0:
+        return np.zeros(0, dtype=np.int64)
+    if k >= n:
+        return np.arange(n, dtype=np.int64)
+    thr = np.partition(key, k - 1)[k - 1]
+    below = np.flatnonzero(key < thr)
+    equal = np.flatnonzero(key == thr)
+    need = k - len(below)
+    if tie is not None and need < len(equal):
+        equal = equal[np.argpartition(tie[equal], need - 1)[:need]]
+    return np.concatenate([below, equal[:need]]).astype(np.int64)
 
 
 def _plan_tour_local(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],

@@ -33,6 +33,9 @@ from uavmap.mrf import PairwiseMRF, greedy_colouring
 DEFAULT_SWEEPS = 200
 """Sweeps per chain; M1 and M2 on the paper's field mix well within about 50."""
 
+UNIFORM_CHUNK = 16
+"""Sweeps whose uniforms a compiled chain draws at a time (the stream is the same in any chunks)."""
+
 STARTS = ("random", "constant")
 """Chain starts: uniformly random classes (ours), or every plot in one class drawn at random."""
 
@@ -153,7 +156,9 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
     engine = check_engine(engine)
     logu, logpair = _logs(mrf)
     colours = greedy_colouring(mrf)
-    free = np.array([i for i in range(mrf.n_vars) if i not in clamp], dtype=np.int64)
+    held = np.zeros(mrf.n_vars, dtype=bool)
+    held[list(clamp)] = True
+    free = np.flatnonzero(~held).astype(np.int64)
     order = free[np.argsort(colours[free], kind="stable")]
     out = np.empty((count, mrf.n_vars), dtype=np.int64)
     streams = _chain_streams(int(seed), int(count))
@@ -161,8 +166,14 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
         g = mrf.graph
 
         def chain(c: int) -> None:  # one chain on its own stream: the same map in any thread
-            x, u = _start(streams[c], mrf, sweeps, clamp, start)
+            # the uniforms drawn a few sweeps at a time: the same stream as one (sweeps, N) draw,
+            # without holding sweeps x N numbers (1.6 GB on a million plots)
+            rng = streams[c]
+            x, u = _start(rng, mrf, min(sweeps, UNIFORM_CHUNK), clamp, start)
             _gibbs_kernel(logu, logpair, g.ptr, g.nbr, g.msg_out, order, x, u)
+            for done in range(UNIFORM_CHUNK, sweeps, UNIFORM_CHUNK):
+                u = rng.random((min(UNIFORM_CHUNK, sweeps - done), mrf.n_vars))
+                _gibbs_kernel(logu, logpair, g.ptr, g.nbr, g.msg_out, order, x, u)
             out[c] = x
 
         threads = min(worker_threads(), count)
