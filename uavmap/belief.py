@@ -437,9 +437,8 @@ class Belief:
         self._log_cap = LOG_START
         self._logged: np.ndarray | None = None  # undo-log marks, one per message (numba runs)
         self._log: tuple[np.ndarray, np.ndarray] | None = None
-        self._mpm: np.ndarray | None = None  # the MPM map of ``_mpm_of`` (patched row by row)
-        self._mpm_of: np.ndarray | None = None
-        self._changed: list[np.ndarray] | None = []  # rows recomputed since ``_mpm_of`` (None: all)
+        self._mpm: np.ndarray | None = None  # the last MPM map (patched row by row)
+        self._changed: list[np.ndarray] | None = []  # rows recomputed since ``_mpm`` (None: all)
         self.iterations = 0
         self.converged = True
         self.damped = False
@@ -603,9 +602,9 @@ class Belief:
 
     def _log_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The undo log of :meth:`_run_blocks` (``logged`` marks per message, indices, old values)."""
+        if self._logged is None:
+            self._logged = np.zeros(len(self._msgs), dtype=np.bool_)
         if self._log is None:
-            if self._logged is None:
-                self._logged = np.zeros(len(self._msgs), dtype=np.bool_)
             self._log = (np.empty(self._log_cap, dtype=np.int64),
                          np.empty((self._log_cap, self.mrf.n_classes)))
         return self._logged, self._log[0], self._log[1]
@@ -761,14 +760,14 @@ class Belief:
         still holds the last one.
         """
         p = self.marginals
-        if self._mpm is None or self._changed is None or self._mpm_of is not p:
+        if self._mpm is None or self._changed is None:
             self._mpm = np.argmax(p, axis=1)
         elif self._changed:
             if not _unshared(self._mpm, 3):
                 self._mpm = self._mpm.copy()
             rows = np.unique(np.concatenate(self._changed))
             self._mpm[rows] = np.argmax(p[rows], axis=1)
-        self._mpm_of, self._changed = p, []
+        self._changed = []
         return self._mpm
 
     def uncertainty(self) -> np.ndarray:
@@ -797,7 +796,7 @@ class Belief:
         other._soft = {i: v.copy() for i, v in self._soft.items()}
         other._marginals = None if self._marginals is None else self._marginals.copy()
         other._logged, other._log = None, None  # each copy its own undo log (copies may run in threads)
-        other._mpm, other._mpm_of, other._changed = None, None, None
+        other._mpm, other._changed = None, None
         return other
 
 

@@ -362,7 +362,8 @@ def _stencil_row(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.nda
 
 @njit(cache=True, nogil=True)
 def _stencil_rows(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray,
-                  vals: np.ndarray, u: np.ndarray, rows: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
+                  vals: np.ndarray, u: np.ndarray, rows: np.ndarray,
+                  out: np.ndarray) -> None:  # pragma: no cover - compiled
     """``out[i] = sum_k vals[k] u[plot at offset k from i]`` for ``i`` in ``rows`` (in offset order,
     from 0.0: CSR's ``matvec`` arithmetic)."""
     h, w = lookup.shape
@@ -404,9 +405,9 @@ def _stencil_reach(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.n
 
 
 @njit(cache=True, nogil=True)
-def _scatter_sub_stencil(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, lookup: np.ndarray, pc: np.ndarray,
-                         pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray, vals: np.ndarray, idx: np.ndarray,
-                         du: np.ndarray) -> None:  # pragma: no cover - compiled
+def _scatter_sub_stencil(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, lookup: np.ndarray,
+                         pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray, vals: np.ndarray,
+                         idx: np.ndarray, du: np.ndarray) -> None:  # pragma: no cover - compiled
     """:func:`_scatter_sub` with the transposed kernel as a stencil (the same updates, in the same order)."""
     h, w = lookup.shape
     for t in range(len(idx)):

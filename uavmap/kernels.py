@@ -65,3 +65,19 @@ def worker_threads(cap: int = 4) -> int:
         return max(1, min(cap, int(env))) if env.isdigit() else 1
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     return max(1, min(cap, cpus))
+
+
+def per_edge(pairwise: Any, fn: Callable[[Any], Any]) -> Any:
+    """``fn(pairwise)`` for an ``(E, K, K)`` table per edge, computed once when every edge has the same
+    table (M1, M3: one Potts table) and returned as a read-only broadcast view of that one result.
+
+    ``fn`` must act on each edge's table alone (an elementwise map, a per-table scaling), so the view
+    holds exactly the numbers ``fn(pairwise)`` would: the Gibbs kernel reads the same values from one
+    ``K x K`` table instead of ``E`` copies (256 MB each on a million plots). Not for LBP: its
+    ``fastmath`` kernel, compiled for a broadcast view, sums in another order (other last bits).
+    """
+    import numpy as np
+
+    if len(pairwise) > 1 and pairwise.strides[0] != 0 and bool(np.all(pairwise == pairwise[:1])):
+        return np.broadcast_to(fn(pairwise[:1]), pairwise.shape)
+    return fn(pairwise)

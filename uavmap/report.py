@@ -9,8 +9,12 @@
   order, where each planning episode began (and which ones a surprise triggered), the way home;
 - ``quality.png``: CES and eps_A/N against the energy spent, each on its own axis, the budget shaded
   as in the campaign figure and the end of the mission marked;
+- ``estimate.tif``: the estimate, its uncertainty and the observed plots as a Cloud-Optimized GeoTIFF
+  (:mod:`uavmap.readwrite.geotiff`; EPSG:4326 when the field is geo-referenced, local metres
+  otherwise), when rasterio is installed;
 - ``estimate.geojson``: one polygon per plot with its class, probability, uncertainty and whether it
-  was observed (RFC 7946), when the field is geo-referenced;
+  was observed (RFC 7946), when the field is geo-referenced and has at most
+  :data:`GEOJSON_MAX_PLOTS` plots, or on request (``geojson=True``);
 - ``report.html``: one page with the figures, the summary, the time split and the journal's events;
   it references the PNGs beside it and needs no server.
 """
@@ -43,6 +47,14 @@ GEOJSON_DECIMALS = 7
 """Decimals of the GeoJSON coordinates: 1e-7 degree is about 1 cm, well below a 3 m plot."""
 
 DPI = 110
+
+GEOJSON_MAX_PLOTS = 40_000
+"""Fields of more plots get no GeoJSON unless asked (a polygon per plot: about 300 MB on a million
+plots); the GeoTIFF holds the same map."""
+
+FIGURE_CELLS = 400
+"""Map figures show at most this many cells per side: a larger field is drawn downsampled (the
+majority class or the mean uncertainty of each block of plots), the observed plots marked on top."""
 
 
 def _pyplot() -> Any:
@@ -118,12 +130,53 @@ def _class_colorbar(fig: Any, image: Any, ax: Any, k: int, label: str) -> Any:
     return cb
 
 
-def _show(ax: Any, field: Any, values: np.ndarray, title: str, **style: Any) -> Any:
-    """Draw per-plot values on their lattice cells (gaps blank), axes in metres."""
-    grid = field.to_grid(np.asarray(values, dtype=float))
+def downsample(grid: np.ndarray, factor: int, classes: int | None = None) -> np.ndarray:
+    """``grid`` reduced by ``factor`` per side: each block's majority class (``classes`` given: the
+    smallest class among the most frequent) or mean value, NaN where the block holds no plot.
+
+    Examples
+    --------
+    >>> g = np.array([[0, 0, 1, 1], [0, 1, 1, 1]], dtype=float)
+    >>> downsample(g, 2, classes=2).tolist(), downsample(g, 2).tolist()
+    ([[0.0, 1.0]], [[0.25, 1.0]])
+    """
+    if factor <= 1:
+        return grid
+    h, w = grid.shape
+    hb, wb = -(-h // factor), -(-w // factor)
+    pad = np.full((hb * factor, wb * factor), np.nan)
+    pad[:h, :w] = grid
+    blocks = pad.reshape(hb, factor, wb, factor).transpose(0, 2, 1, 3).reshape(hb, wb, -1)
+    present = np.isfinite(blocks)
+    with np.errstate(invalid="ignore"):
+        if classes is None:
+            out = np.nanmean(np.where(present, blocks, np.nan), axis=2) if present.any() else \
+                np.full((hb, wb), np.nan)
+        else:
+            counts = np.stack([(blocks == k).sum(axis=2) for k in range(classes)], axis=2)
+            out = np.argmax(counts, axis=2).astype(float)
+    out[~present.any(axis=2)] = np.nan
+    return out
+
+
+def figure_factor(field: Any) -> int:
+    """Plots per side of a figure cell: 1 up to :data:`FIGURE_CELLS` cells per side, more beyond."""
+    return max(1, -(-max(field.width, field.height) // FIGURE_CELLS))
+
+
+def _show(ax: Any, field: Any, values: np.ndarray, title: str, classes: int | None = None,
+          **style: Any) -> Any:
+    """Draw per-plot values on their lattice cells (gaps blank), axes in metres; on a field of more
+    than :data:`FIGURE_CELLS` plots per side, downsampled (:func:`downsample`; ``classes``: values
+    are classes, shown by majority)."""
+    f = figure_factor(field)
+    grid = downsample(field.to_grid(np.asarray(values, dtype=float)), f, classes)
+    if f > 1:
+        title = f"{title} ({f} x {f} plots per cell)" if title else title
     s = field.plot_size
     im = ax.imshow(np.ma.masked_invalid(grid), origin="lower",
-                   extent=(0, field.width * s, 0, field.height * s), interpolation="nearest", **style)
+                   extent=(0, grid.shape[1] * f * s, 0, grid.shape[0] * f * s), interpolation="nearest",
+                   **style)
     ax.set_title(title, fontsize=10)
     ax.set_xlabel("x (m)")
     ax.set_aspect("equal")
@@ -149,9 +202,9 @@ def plot_maps(result: MissionResult, path: Path) -> Path:
     panel_w = 4.0
     fig, axes = plt.subplots(1, 3, figsize=(3 * panel_w + 2.6, _panel_size(field, panel_w) + 1.5),
                              constrained_layout=True, sharey=True)
-    im = _show(axes[0], field, result.truth, "true map", cmap=cmap, norm=norm)
+    im = _show(axes[0], field, result.truth, "true map", k, cmap=cmap, norm=norm)
     _show(axes[1], field, result.estimate, f"estimated map (MPM): CES {result.ces:.3f}, "
-          f"eps_A/N {result.eps_per_plot:.3f}", cmap=cmap, norm=norm)
+          f"eps_A/N {result.eps_per_plot:.3f}", k, cmap=cmap, norm=norm)
     _class_colorbar(fig, im, list(axes[:2]), k, "abundance\nclass")
     unc = 1.0 - result.marginals.max(axis=1)
     im2 = _show(axes[2], field, unc, "uncertainty of the estimate", cmap=UNCERTAINTY_CMAP,
@@ -215,7 +268,7 @@ def plot_flight(result: MissionResult, path: Path, events: list[dict[str, Any]] 
     field, k = result.field, result.marginals.shape[1]
     cmap, norm = _class_style(plt, k)
     fig, ax = plt.subplots(figsize=(8.6, _panel_size(field, 6.2) + 1.9), constrained_layout=True)
-    bg = _show(ax, field, result.estimate, "", cmap=cmap, norm=norm, alpha=0.55)
+    bg = _show(ax, field, result.estimate, "", k, cmap=cmap, norm=norm, alpha=0.55)
     _class_colorbar(fig, bg, ax, k, "estimated\nclass")
     handles: list[Any] = []
     pts = np.array(result.path, dtype=float).reshape(-1, 2)
@@ -347,8 +400,9 @@ def estimate_geojson(result: MissionResult) -> dict[str, Any] | None:
 
 
 def write_report(result: MissionResult, out_dir: str | Path,
-                 journal: str | Path | None = None) -> dict[str, Path]:
-    """Write the summary, figures, GeoJSON and ``report.html`` of a mission into ``out_dir``.
+                 journal: str | Path | None = None, geojson: bool | None = None,
+                 geotiff: bool | None = None) -> dict[str, Path]:
+    """Write the summary, figures, GeoTIFF, GeoJSON and ``report.html`` of a mission into ``out_dir``.
 
     Parameters
     ----------
@@ -359,11 +413,18 @@ def write_report(result: MissionResult, out_dir: str | Path,
     journal : str or Path, optional
         The mission's journal, for the episodes in ``flight.png`` and the events of the report
         (default ``out_dir/journal.jsonl`` when it exists).
+    geojson : bool, optional
+        Write ``estimate.geojson`` (needs a geo-reference); default: when the field has at most
+        :data:`GEOJSON_MAX_PLOTS` plots.
+    geotiff : bool, optional
+        Write ``estimate.tif`` (:func:`uavmap.readwrite.geotiff.write_map_cog`); default: when
+        rasterio is installed.
 
     Returns
     -------
     dict
-        Name (``summary``, ``maps``, ``flight``, ``quality``, ``geojson``, ``html``) to path.
+        Name (``summary``, ``maps``, ``flight``, ``quality``, ``geotiff``, ``geojson``, ``html``) to
+        path.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -375,7 +436,13 @@ def write_report(result: MissionResult, out_dir: str | Path,
     paths["maps"] = plot_maps(result, out / "maps.png")
     paths["flight"] = plot_flight(result, out / "flight.png", events)
     paths["quality"] = plot_quality(result, out / "quality.png")
-    gj = estimate_geojson(result)
+    from uavmap.readwrite.geotiff import cog_available, write_map_cog
+
+    if geotiff or (geotiff is None and cog_available()):
+        paths["geotiff"] = write_map_cog(result.field, result.estimate, 1.0 - result.marginals.max(axis=1),
+                                         dict(zip(result.observed, result.classes)), out / "estimate.tif")
+    small = result.field.n_plots <= GEOJSON_MAX_PLOTS
+    gj = estimate_geojson(result) if (geojson or (geojson is None and small)) else None
     if gj is not None:
         paths["geojson"] = out / "estimate.geojson"
         paths["geojson"].write_text(json.dumps(gj, separators=(",", ":")) + "\n")

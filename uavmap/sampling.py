@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from uavmap.errors import InputError
-from uavmap.kernels import HAVE_NUMBA, check_engine, njit, worker_threads
+from uavmap.kernels import HAVE_NUMBA, check_engine, njit, per_edge, worker_threads
 from uavmap.mrf import PairwiseMRF, greedy_colouring
 
 DEFAULT_SWEEPS = 200
@@ -99,7 +99,7 @@ def _gibbs_kernel(logu, logpair, ptr, nbr, msg_out, order, x, uniforms):
 
 def _logs(mrf: PairwiseMRF) -> tuple[np.ndarray, np.ndarray]:
     with np.errstate(divide="ignore"):
-        return np.log(mrf.unary), np.log(mrf.pairwise)
+        return np.log(mrf.unary), per_edge(mrf.pairwise, np.log)
 
 
 def _chain_streams(seed: int, count: int) -> list[np.random.Generator]:

@@ -1,4 +1,4 @@
-"""``uavmap bench scale``: missions on fields of 425 to 40,000 plots, side by side, per strategy.
+"""``uavmap bench scale``: missions on fields of 425 to a million plots, side by side, per strategy.
 
 By default the default strategy (``planning``, the budget-aware tour) and ``planning-paper`` (the PDDL
 strategy with the budget horizon); ``--strategies`` names others (``planning-sweep``, ``static``...)
@@ -6,7 +6,13 @@ and ``--fields`` a subset of the fields (``100x100`` ...).
 
 Targets (issue 10): planning per episode <= 1 s median and <= 3 s max at every size; 100 x 100 at
 9000 m in <= 30 s and <= 1 GB; 200 x 200 at 20000 m in <= 120 s and <= 2 GB; wall time per
-observation at most linear in the plots.
+observation at most linear in the plots. Issue 27: 1000 x 1000 plots of 1 m (100 ha) at 20000 m in
+<= 60 s and <= 2 GB, <= 2 s per decision and <= 5 s for the first one (see ``docs/scale.md``).
+
+The fields are rectangles of 3 m plots, except 1000 x 1000 (1 m); ``--plot-size`` sets another size
+for every field measured (the paper's own field is flown only at 3 m). The wall time includes the
+simulated ground truth (one Gibbs map of the model, :func:`uavmap.mission.executor.truth_map`), which
+a real mission does not have; its seconds are shown apart (``truth s``).
 
 Each field's mission runs in its own child process, so its peak memory (``ru_maxrss`` of the child)
 is its own; the child first flies a short mission on the paper field to load numba's cache and
@@ -31,16 +37,19 @@ from typing import Any
 EXTRA_STRATEGY = "planning-paper"
 """Measured after the default strategy: the PDDL one (goals by expected gain, planned by SIW), with the
 budget horizon."""
-FIELDS = ((25, 17, 4500.0), (50, 50, 9000.0), (100, 100, 9000.0), (200, 200, 20000.0))
-"""(width, height, budget in metres) of each field measured; 25 x 17 is the paper's field."""
+FIELDS = ((25, 17, 4500.0, 3.0), (50, 50, 9000.0, 3.0), (100, 100, 9000.0, 3.0), (200, 200, 20000.0, 3.0),
+          (1000, 1000, 20000.0, 1.0))
+"""(width, height, budget in metres, plot size in metres) of each field measured; 25 x 17 is the paper's
+field, 1000 x 1000 a 100-hectare field at 1 m (``examples/field_100ha.toml``)."""
 
 
-def field_toml(width: int, height: int, folder: Path) -> str | None:
-    """A field TOML of ``width x height`` 3 m plots in ``folder`` (``None``: the paper's own field)."""
-    if (width, height) == (25, 17):
+def field_toml(width: int, height: int, folder: Path, plot_size: float = 3.0) -> str | None:
+    """A field TOML of ``width x height`` plots of ``plot_size`` m in ``folder`` (``None``: the paper's
+    own field, 25 x 17 plots of 3 m)."""
+    if (width, height, plot_size) == (25, 17, 3.0):
         return None
-    path = folder / f"field-{width}x{height}.toml"
-    path.write_text(f'[field]\nname = "grid-{width}x{height}"\nplot_size = 3.0\n'
+    path = folder / f"field-{width}x{height}-{plot_size:g}m.toml"
+    path.write_text(f'[field]\nname = "grid-{width}x{height}"\nplot_size = {plot_size:g}\n'
                     f"width = {width}\nheight = {height}\n")
     return str(path)
 
@@ -64,23 +73,39 @@ def default_strategy() -> str:
 
 
 def measure(width: int, height: int, budget_m: float, seed: int, folder: str,
-            strategy: str) -> dict[str, Any]:
+            strategy: str, plot_size: float = 3.0) -> dict[str, Any]:
     """One mission (hover cost model, SIW, direct movement) and its figures (in a child)."""
-    from uavmap.mission import MissionConfig, run_mission
+    from uavmap.mission import MissionConfig, executor, run_mission
 
     for warm in dict.fromkeys((strategy, "planning-paper")):  # numba caches, unified-planning
         run_mission(MissionConfig(seed=0, budget_m=300.0, strategy=warm))
     journal = Path(folder) / f"journal-{strategy}-{width}x{height}-{seed}.jsonl"
-    cfg = MissionConfig(field=field_toml(width, height, Path(folder)), seed=seed, cost_model="hover",
-                        budget_m=budget_m, strategy=strategy)
-    t, cpu = time.perf_counter(), time.process_time()
-    r = run_mission(cfg, journal=journal)
-    wall, cpu = time.perf_counter() - t, time.process_time() - cpu
+    cfg = MissionConfig(field=field_toml(width, height, Path(folder), plot_size), seed=seed,
+                        cost_model="hover", budget_m=budget_m, strategy=strategy)
+    truth_s = [0.0]
+    simulate = executor.truth_map
+
+    def timed_truth(*a: Any, **kw: Any) -> Any:  # the simulator's ground truth, timed apart
+        t0 = time.perf_counter()
+        try:
+            return simulate(*a, **kw)
+        finally:
+            truth_s[0] += time.perf_counter() - t0
+
+    executor.truth_map = timed_truth  # type: ignore[assignment]
+    try:
+        t, cpu = time.perf_counter(), time.process_time()
+        r = run_mission(cfg, journal=journal)
+        wall, cpu = time.perf_counter() - t, time.process_time() - cpu
+    finally:
+        executor.truth_map = simulate  # type: ignore[assignment]
     eps = episode_seconds(journal)
     plan = [e["seconds"] for e in eps] or [0.0]
-    return {"strategy": strategy, "field": f"{width}x{height}", "plots": width * height, "budget_m": budget_m,
-            "wall_s": wall, "cpu_s": cpu, "s_per_obs": wall / max(1, len(r.observed)),
-            "plan_median_s": statistics.median(plan), "plan_max_s": max(plan),
+    return {"strategy": strategy, "field": f"{width}x{height}", "plot_size_m": plot_size,
+            "plots": width * height, "budget_m": budget_m,
+            "wall_s": wall, "cpu_s": cpu, "truth_s": truth_s[0],
+            "s_per_obs": wall / max(1, len(r.observed)),
+            "plan_first_s": plan[0], "plan_median_s": statistics.median(plan), "plan_max_s": max(plan),
             "episodes": len(eps), "max_goals": max((e["goals"] for e in eps), default=0),
             "gains_s": r.timings["gains"], "belief_s": r.timings["belief"],
             "planning_s": r.timings["planning"],
@@ -99,11 +124,12 @@ def _child(conn: Any, *args: Any) -> None:
 
 
 def in_child(width: int, height: int, budget_m: float, seed: int, folder: str,
-             strategy: str) -> dict[str, Any]:
+             strategy: str, plot_size: float = 3.0) -> dict[str, Any]:
     """:func:`measure` in a fresh (spawned) process, so peak memory is that mission's alone."""
     ctx = mp.get_context("spawn")
     parent, child = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(child, width, height, budget_m, seed, folder, strategy))
+    proc = ctx.Process(target=_child,
+                       args=(child, width, height, budget_m, seed, folder, strategy, plot_size))
     proc.start()
     child.close()
     try:
@@ -116,8 +142,8 @@ def in_child(width: int, height: int, budget_m: float, seed: int, folder: str,
     return dict(row)
 
 
-def chosen(args: argparse.Namespace) -> tuple[list[str], list[tuple[int, int, float]]]:
-    """The strategies and fields to measure (``--strategies``, ``--fields``, ``--quick``).
+def chosen(args: argparse.Namespace) -> tuple[list[str], list[tuple[int, int, float, float]]]:
+    """The strategies and fields to measure (``--strategies``, ``--fields``, ``--quick``, ``--plot-size``).
 
     Raises
     ------
@@ -132,14 +158,19 @@ def chosen(args: argparse.Namespace) -> tuple[list[str], list[tuple[int, int, fl
         if name not in STRATEGIES:
             raise InputError(f"unknown strategy {name!r} (choose from {', '.join(STRATEGIES)})",
                              field="--strategies")
-    known = {f"{w}x{h}": (w, h, b) for w, h, b in FIELDS}
+    known = {f"{w}x{h}": (w, h, b, s) for w, h, b, s in FIELDS}
     wanted = getattr(args, "fields", None)
+    size = getattr(args, "plot_size", None)
+    if size is not None and not (0.1 <= size <= 100.0):
+        raise InputError(f"must be between 0.1 and 100 m, got {size:g}", field="--plot-size")
     if wanted:
         for name in wanted:
             if name not in known:
                 raise InputError(f"unknown field {name!r} (choose from {', '.join(known)})", field="--fields")
-        return names, [known[n] for n in wanted]
-    return names, list(FIELDS[:2] if args.quick else FIELDS)
+        fields = [known[n] for n in wanted]
+    else:
+        fields = list(FIELDS[:2] if args.quick else FIELDS)
+    return names, [(w, h, b, s if size is None else float(size)) for w, h, b, s in fields]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -147,9 +178,9 @@ def run(args: argparse.Namespace) -> int:
     load = os.getloadavg()[0]
     rows = []
     with tempfile.TemporaryDirectory(prefix="uavmap-scale-") as folder:
-        for w, h, budget in fields:
+        for w, h, budget, size in fields:
             for name in names:
-                rows.append(in_child(w, h, budget, 0, folder, name))
+                rows.append(in_child(w, h, budget, 0, folder, name, size))
     load_after = os.getloadavg()[0]
     if args.json:
         print(json.dumps({"load_average": [load, load_after], "rows": rows}, indent=1))
@@ -157,19 +188,21 @@ def run(args: argparse.Namespace) -> int:
     print(f"missions, hover cost model (observe = 20 m), SIW where a strategy plans with it, direct "
           f"movement, seed 0; one child process per mission; load average {load:.1f} before, "
           f"{load_after:.1f} after, on {os.cpu_count()} cores (cpu s: the mission's own processor time; "
-          "plan: seconds to decide an episode)")
-    head = (f"{'field':<9}{'strategy':<16}{'plots':>7}{'budget':>7}{'wall s':>8}{'cpu s':>7}{'s/obs':>7}"
-            f"{'plan med':>9}{'plan max':>9}{'eps':>5}{'goals':>6}{'gains s':>8}{'belief s':>9}{'peak MB':>8}"
-            f"{'obs':>5}{'CES':>7}{'prior':>7}")
+          "plan: seconds to decide an episode; truth s: the simulated ground truth, part of wall s)")
+    head = (f"{'field':<10}{'plot':>5}{'strategy':<16}{'plots':>8}{'budget':>7}{'wall s':>8}{'cpu s':>7}"
+            f"{'truth s':>8}{'s/obs':>7}{'plan 1st':>9}{'plan med':>9}{'plan max':>9}{'eps':>5}{'goals':>6}"
+            f"{'gains s':>8}{'belief s':>9}{'peak MB':>8}{'obs':>5}{'CES':>7}{'prior':>7}")
     print(head)
     print("-" * len(head))
     for r in rows:
         if "error" in r:
-            print(f"{r['field']:<9}{r['strategy']:<16} failed: {r['error']}")
+            print(f"{r['field']:<10}{'':>5}{r['strategy']:<16} failed: {r['error']}")
             continue
-        print(f"{r['field']:<9}{r['strategy']:<16}{r['plots']:>7}{r['budget_m']:>7.0f}{r['wall_s']:>8.1f}"
-              f"{r['cpu_s']:>7.1f}{r['s_per_obs']:>7.3f}"
-              f"{r['plan_median_s']:>9.2f}{r['plan_max_s']:>9.2f}{r['episodes']:>5}{r['max_goals']:>6}"
+        print(f"{r['field']:<10}{r['plot_size_m']:>4g}m {r['strategy']:<15}{r['plots']:>8}"
+              f"{r['budget_m']:>7.0f}"
+              f"{r['wall_s']:>8.1f}{r['cpu_s']:>7.1f}{r['truth_s']:>8.1f}{r['s_per_obs']:>7.3f}"
+              f"{r['plan_first_s']:>9.2f}{r['plan_median_s']:>9.2f}{r['plan_max_s']:>9.2f}{r['episodes']:>5}"
+              f"{r['max_goals']:>6}"
               f"{r['gains_s']:>8.1f}{r['belief_s']:>9.2f}{r['peak_mb']:>8.0f}{r['observed']:>5}"
               f"{r['ces']:>7.3f}{r['prior_ces']:>7.3f}")
     return 0

@@ -28,8 +28,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
                    help="scale: strategies to fly (default: the default strategy, then planning-paper)")
     p.add_argument("--fields", nargs="+", metavar="WxH", default=None,
-                   help="scale: fields to fly, of 25x17 50x50 100x100 200x200 (default: all; --quick: the "
-                        "first two)")
+                   help="scale: fields to fly, of 25x17 50x50 100x100 200x200 1000x1000 (default: all; "
+                        "--quick: the first two)")
+    p.add_argument("--plot-size", type=float, metavar="M", default=None,
+                   help="scale: plot size in metres of every field flown (default: 3 m, 1 m for 1000x1000)")
     p.set_defaults(handler=_run, compiles=True)
 
 
