@@ -81,6 +81,19 @@ def test_held_marginals_and_mpm_are_never_changed_in_place() -> None:
     assert b.mpm()[212] == 3 and np.array_equal(b.mpm(), np.argmax(b.marginals, axis=1))
 
 
+def test_kept_prior_run_is_the_run(monkeypatch) -> None:
+    mrf = m1(Field.grid(40, 30))
+    monkeypatch.setattr(belief_mod, "PRIOR_CACHE_MIN", 10**9)
+    fresh = Belief(mrf).observe(5, 1)
+    monkeypatch.setattr(belief_mod, "PRIOR_CACHE_MIN", 10)
+    first, again = Belief(mrf), Belief(mrf)  # the second takes up the first's run
+    assert belief_mod._PRIORS["last"][0]() is mrf
+    for b in (first, again):
+        b.observe(5, 1)
+        assert np.array_equal(b.messages, fresh.messages) and np.array_equal(b.marginals, fresh.marginals)
+        assert b.iterations == fresh.iterations
+
+
 # ---------------------------------------------------------------------- kernels as stencils
 @pytest.mark.parametrize("model", ["M1", "M2", "M3"])
 def test_stencil_kernels_give_the_csr_numbers_and_tours(monkeypatch, model) -> None:
@@ -192,7 +205,7 @@ def test_geotiff_is_read_back_with_the_field_georeference(tmp_path: Path, geo) -
                 assert src.crs.to_epsg() == 4326 and (x, y) == pytest.approx((lon, lat), abs=1e-10)
         assert bands[2, f.height - 1 - int(f.rows[4]), int(f.cols[4])] == 3
         assert bands[2, f.height - 1 - int(f.rows[5]), int(f.cols[5])] == NOT_OBSERVED
-        assert np.isnan(bands[:, f.height - 1, 5]).all()  # the masked cell: nodata
+        assert np.isnan(bands[:, 0, 5]).all()  # the masked cell (top row, first string): nodata
     rio = shutil.which("rio") or str(Path(sys.executable).with_name("rio"))
     if Path(rio).exists():
         info = json.loads(subprocess.run([rio, "info", str(path)], capture_output=True, text=True,

@@ -362,11 +362,29 @@ def _beliefs_numpy(plan: _NumpyPlan, unary: np.ndarray, msgs: np.ndarray) -> np.
 def _normalised(mrf: PairwiseMRF) -> tuple[np.ndarray, np.ndarray]:
     """The unary potentials normalised per variable and the pairwise ones scaled to a maximum of 1.
 
+    The arrays of the model asked last are shared by every belief of it (they are only read): a
+    mission's belief and the influence kernel's prior on a million plots would hold 290 MB each.
+
     Raises
     ------
     InputError
         For a variable whose unary potentials are all 0.
     """
+    import weakref
+
+    held = _NORMALISED.get("last")
+    if held is not None and held[0]() is mrf:
+        return held[1]
+    out = _normalise(mrf)
+    _NORMALISED["last"] = (weakref.ref(mrf), out)
+    return out
+
+
+_NORMALISED: dict[str, tuple[Any, tuple[np.ndarray, np.ndarray]]] = {}
+
+
+def _normalise(mrf: PairwiseMRF) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_normalised`, computed."""
     total = mrf.unary.sum(axis=1, keepdims=True)
     if np.any(total <= 0):
         bad = int(np.flatnonzero(total[:, 0] <= 0)[0])
@@ -444,7 +462,34 @@ class Belief:
         self.damped = False
         for i, x in (evidence or {}).items():
             self._clamp(i, x)
+        if not evidence and self._prior_run():
+            return
         self.run()
+
+    def _prior_run(self) -> bool:
+        """Take up the prior run of a large model from :data:`_PRIORS` (``True``), or run it and keep
+        it there (``False`` when not kept: a small model, or settings other than the ``sym`` schedule).
+
+        The first run, from uniform messages with every node dirty and no evidence, is a pure function
+        of the model and the LBP settings, so its result copied is the run itself: the mission's prior
+        belief and the influence kernel's, on the same model, cost one run instead of two.
+        """
+        import weakref
+
+        if self.mrf.n_vars < PRIOR_CACHE_MIN or self.schedule != "sym" or self.engine != "numba":
+            return False
+        key = (self.tol, self.max_iter, self.damping)
+        held = _PRIORS.get("last")
+        if held is not None and held[0]() is self.mrf and held[1] == key:
+            msgs, dirty, it, ok, damped = held[2]
+            self._msgs[:] = msgs
+            self._dirty[:] = dirty
+            self.iterations, self.converged, self.damped = it, ok, damped
+            return True
+        self.run()
+        _PRIORS["last"] = (weakref.ref(self.mrf), key,
+                           (self._msgs.copy(), self._dirty.copy(), self.iterations, self.converged, self.damped))
+        return True
 
     # ------------------------------------------------------------------ evidence
     @property
@@ -799,6 +844,12 @@ class Belief:
         other._mpm, other._changed = None, None
         return other
 
+
+PRIOR_CACHE_MIN = 100_000
+"""Models of at least this many variables keep their prior run for the next :class:`Belief` of the same
+model (one model at a time); smaller ones run it again (it costs milliseconds)."""
+
+_PRIORS: dict[str, tuple[Any, tuple[float, int, float], tuple[np.ndarray, np.ndarray, int, bool, bool]]] = {}
 
 LOG_START = 1 << 14
 """Messages the undo log of a warm run first holds (it grows four-fold when a run writes more)."""

@@ -112,6 +112,16 @@ def _lattice_mask(field: Field, present: np.ndarray, kind: str, sx: float, sy: f
     return mask & present
 
 
+def _lattice_count(field: Field, kind: str, sx: float, sy: float, ox: float, oy: float) -> int:
+    """The points of :func:`_lattice_mask` on a rectangular field, counted from its lines."""
+    rows = _line(oy, sy, field.height)
+    total = 0
+    for parity in (0, 1):
+        shift = sx / 2 if kind == "staggered" and parity else 0.0
+        total += len(rows[parity::2]) * len(_line((ox + shift) % sx, sx, field.width))
+    return total
+
+
 _LINES: dict[tuple[float, float, int], np.ndarray] = {}
 
 
@@ -135,9 +145,18 @@ def lattice_specs(field: Field) -> Iterable[tuple[str, float, float, float, floa
         yield spec
 
 
-def _lattice_masks(field: Field, steps: tuple[float, ...] = STEPS
+def _lattice_masks(field: Field, steps: tuple[float, ...] = STEPS,
+                   affordable: tuple[float, float] | None = None, max_points: int | None = None
                    ) -> Iterable[tuple[tuple[str, float, float, float, float], np.ndarray]]:
-    """:func:`lattice_specs` (over ``steps``) with each spec's mask (computed once)."""
+    """:func:`lattice_specs` (over ``steps``) with each spec's mask (computed once).
+
+    With ``affordable`` (a whole rectangular field, nothing observed: the budget and the observation
+    cost), a lattice whose observations alone break the budget, of at most ``max_points``, is left out
+    before its mask
+    is built: :func:`_fitting` would drop it for its observations alone, and a later lattice of the
+    same mask has the same points, so it is dropped too. The same designs, without a field-sized mask
+    per lattice (2,000 masks of a million cells on a 100-hectare field).
+    """
     seen: set[bytes] = set()
     present = _present(field)
     for sx in steps:
@@ -149,6 +168,11 @@ def _lattice_masks(field: Field, steps: tuple[float, ...] = STEPS
                 oys = {0.0, ((field.height - 1) % sy) / 2}
                 for ox in sorted(oxs):
                     for oy in sorted(oys):
+                        if affordable is not None:
+                            points = _lattice_count(field, kind, sx, sy, ox, oy)
+                            if points and (max_points is None or points <= max_points) and \
+                                    affordable[1] * points > affordable[0] + 1e-6:
+                                continue
                         mask = _lattice_mask(field, present, kind, sx, sy, ox, oy)
                         key = np.packbits(mask).tobytes()
                         if key in seen or not mask.any():
@@ -253,7 +277,8 @@ def _fitting(field: Field, steps: tuple[float, ...], budget_m: float, obs_cost_m
     left_grid = field.to_grid(~seen, fill=False).astype(bool)
     grid = plot_grid(field)
     out = []
-    for spec, mask in _lattice_masks(field, steps):
+    whole = field.is_rectangle and not seen.any()
+    for spec, mask in _lattice_masks(field, steps, (budget_m, obs_cost_m) if whole else None, max_points):
         points = int(np.count_nonzero(mask & left_grid))
         if points and (max_points is None or points <= max_points) and obs_cost_m * points > budget_m + 1e-6:
             continue  # its observations alone break the budget: it cannot fit (the same answer, sooner)
