@@ -487,8 +487,8 @@ class Belief:
             self.iterations, self.converged, self.damped = it, ok, damped
             return True
         self.run()
-        _PRIORS["last"] = (weakref.ref(self.mrf), key,
-                           (self._msgs.copy(), self._dirty.copy(), self.iterations, self.converged, self.damped))
+        run = (self._msgs.copy(), self._dirty.copy(), self.iterations, self.converged, self.damped)
+        _PRIORS["last"] = (weakref.ref(self.mrf), key, run)
         return True
 
     # ------------------------------------------------------------------ evidence
