@@ -164,6 +164,12 @@ def figure_factor(field: Any) -> int:
     return max(1, -(-max(field.width, field.height) // FIGURE_CELLS))
 
 
+def downsampled_note(field: Any) -> str:
+    """What a figure title says of a downsampled map (``""`` at full resolution)."""
+    f = figure_factor(field)
+    return f"\nmaps downsampled: {f} x {f} plots per cell (majority class, mean uncertainty)" if f > 1 else ""
+
+
 def _show(ax: Any, field: Any, values: np.ndarray, title: str, classes: int | None = None,
           **style: Any) -> Any:
     """Draw per-plot values on their lattice cells (gaps blank), axes in metres; on a field of more
@@ -171,8 +177,6 @@ def _show(ax: Any, field: Any, values: np.ndarray, title: str, classes: int | No
     are classes, shown by majority)."""
     f = figure_factor(field)
     grid = downsample(field.to_grid(np.asarray(values, dtype=float)), f, classes)
-    if f > 1:
-        title = f"{title} ({f} x {f} plots per cell)" if title else title
     s = field.plot_size
     im = ax.imshow(np.ma.masked_invalid(grid), origin="lower",
                    extent=(0, grid.shape[1] * f * s, 0, grid.shape[0] * f * s), interpolation="nearest",
@@ -219,7 +223,7 @@ def plot_maps(result: MissionResult, path: Path) -> Path:
     axes[0].set_ylabel("y (m)")
     fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", fontsize=8,
                frameon=False)
-    fig.suptitle(mission_title(result), fontsize=11)
+    fig.suptitle(mission_title(result) + downsampled_note(field), fontsize=11)
     fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
@@ -320,7 +324,8 @@ def plot_flight(result: MissionResult, path: Path, events: list[dict[str, Any]] 
     ax.set_title(f"{mission_title(result)}\nflight {result.flown_m:.0f} m + "
                  f"{len(result.observed)} x {result.obs_cost_m:.3g} m observations = "
                  f"{result.distance_m:.0f} m{_of_budget(result.config.budget_m)}"
-                 + (f", {n_ep} episodes" if n_ep and counts_replans(result.config.strategy) else ""),
+                 + (f", {n_ep} episodes" if n_ep and counts_replans(result.config.strategy) else "")
+                 + downsampled_note(field),
                  fontsize=9.5)
     fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=8, frameon=False)
     fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)

@@ -336,8 +336,7 @@ def run(args: argparse.Namespace) -> int:
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
             vehicle.close()
         flight_log.close()
-    if args.out:
-        write_report(result, args.out, args.resume or journal)
+    written = write_report(result, args.out, args.resume or journal) if args.out else {}
     if args.json:
         data = result.to_json()
         data.pop("trace", None)
@@ -345,8 +344,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(summary_table(result))
         if args.out:
-            print(f"\n  report: {args.out}/report.html (with summary.json, maps.png, flight.png, "
-                  f"quality.png{', estimate.geojson' if result.field.geo else ''})")
+            files = ", ".join(p.name for name, p in written.items() if name != "html")
+            print(f"\n  report: {args.out}/report.html (with {files})")
     if result.stop_reason.startswith("budget too small"):
         sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
         return 2
