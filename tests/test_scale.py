@@ -196,7 +196,7 @@ def test_geotiff_is_read_back_with_the_field_georeference(tmp_path: Path, geo) -
         for i in (0, 4, 7, f.n_plots - 1):
             r, c = f.height - 1 - int(f.rows[i]), int(f.cols[i])
             assert bands[0, r, c] == est[i] and bands[1, r, c] == pytest.approx(unc[i], abs=1e-7)
-            x, y = src.transform * (c + 0.5, r + 0.5)
+            x, y = src.xy(r, c)  # the pixel centre
             cx, cy = f.centers[i]
             if geo is None:
                 assert src.crs is None and (x, y) == pytest.approx((cx, cy), abs=1e-9)

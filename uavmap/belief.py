@@ -96,53 +96,6 @@ class LBPSettings:
                 "schedule": self.schedule, "restart": self.restart}
 
 
-@njit(inline="always", fastmath=True)
-def _message(i, s, p0, p1, unary, pairwise, msg_in, msg_out, msgs, cav, new):  # pragma: no cover - compiled
-    """The unnormalised message of node ``i``'s slot ``s`` into ``new`` (from its other incoming
-    messages); ``(message index, total)``. Inlined into both LBP kernels, so both compute it alike."""
-    k = unary.shape[1]
-    for a in range(k):
-        cav[a] = unary[i, a]
-    for t in range(p0, p1):
-        if t != s:
-            m = msg_in[t]
-            for a in range(k):
-                cav[a] *= msgs[m, a]
-    d = msg_out[s]
-    e = d >> 1
-    total = 0.0
-    if d & 1 == 0:
-        for b in range(k):
-            acc = 0.0
-            for a in range(k):
-                acc += cav[a] * pairwise[e, a, b]
-            new[b] = acc
-            total += acc
-    else:
-        for b in range(k):
-            acc = 0.0
-            for a in range(k):
-                acc += cav[a] * pairwise[e, b, a]
-            new[b] = acc
-            total += acc
-    return d, total
-
-
-@njit(inline="always", fastmath=True)
-def _write(d, total, new, msgs, damping):  # pragma: no cover - compiled
-    """Normalise ``new`` (damped) into message ``d``; the largest change of an entry."""
-    k = new.shape[0]
-    diff = 0.0
-    inv = 1.0 / total if total > 0.0 else 0.0
-    for b in range(k):
-        v = new[b] * inv if total > 0.0 else 1.0 / k
-        if damping > 0.0:
-            v = (1.0 - damping) * v + damping * msgs[d, b]
-        diff = max(diff, abs(v - msgs[d, b]))
-        msgs[d, b] = v
-    return diff
-
-
 # ---------------------------------------------------------------------- numba kernels
 @njit(cache=True, nogil=True, fastmath=True)
 def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, tol, max_iter, damping,
@@ -170,8 +123,38 @@ def _lbp_kernel(unary, pairwise, ptr, nbr, msg_in, msg_out, order, msgs, dirty, 
             dirty[i] = False
             p0, p1 = ptr[i], ptr[i + 1]
             for s in range(p0, p1):
-                d, total = _message(i, s, p0, p1, unary, pairwise, msg_in, msg_out, msgs, cav, new)
-                diff = _write(d, total, new, msgs, damping)
+                for a in range(k):
+                    cav[a] = unary[i, a]
+                for t in range(p0, p1):
+                    if t != s:
+                        m = msg_in[t]
+                        for a in range(k):
+                            cav[a] *= msgs[m, a]
+                d = msg_out[s]
+                e = d >> 1
+                total = 0.0
+                if d & 1 == 0:
+                    for b in range(k):
+                        acc = 0.0
+                        for a in range(k):
+                            acc += cav[a] * pairwise[e, a, b]
+                        new[b] = acc
+                        total += acc
+                else:
+                    for b in range(k):
+                        acc = 0.0
+                        for a in range(k):
+                            acc += cav[a] * pairwise[e, b, a]
+                        new[b] = acc
+                        total += acc
+                diff = 0.0
+                inv = 1.0 / total if total > 0.0 else 0.0
+                for b in range(k):
+                    v = new[b] * inv if total > 0.0 else 1.0 / k
+                    if damping > 0.0:
+                        v = (1.0 - damping) * v + damping * msgs[d, b]
+                    diff = max(diff, abs(v - msgs[d, b]))
+                    msgs[d, b] = v
                 if diff > 0.0:
                     touched[nbr[s]] = True
                 if diff > tol:
@@ -225,7 +208,30 @@ def _lbp_blocks(unary, pairwise, ptr, nbr, msg_in, msg_out, msgs, dirty, tol, ma
                 count[blk] -= 1
                 p0, p1 = ptr[i], ptr[i + 1]
                 for s in range(p0, p1):
-                    d, total = _message(i, s, p0, p1, unary, pairwise, msg_in, msg_out, msgs, cav, new)
+                    for a in range(k):
+                        cav[a] = unary[i, a]
+                    for t in range(p0, p1):
+                        if t != s:
+                            m = msg_in[t]
+                            for a in range(k):
+                                cav[a] *= msgs[m, a]
+                    d = msg_out[s]
+                    e = d >> 1
+                    total = 0.0
+                    if d & 1 == 0:
+                        for b in range(k):
+                            acc = 0.0
+                            for a in range(k):
+                                acc += cav[a] * pairwise[e, a, b]
+                            new[b] = acc
+                            total += acc
+                    else:
+                        for b in range(k):
+                            acc = 0.0
+                            for a in range(k):
+                                acc += cav[a] * pairwise[e, b, a]
+                            new[b] = acc
+                            total += acc
                     if cap > 0 and not logged[d]:
                         if nlog == cap:
                             dirty[i] = True  # not sent: the undo restores the start's flags anyway
@@ -235,7 +241,14 @@ def _lbp_blocks(unary, pairwise, ptr, nbr, msg_in, msg_out, msgs, dirty, tol, ma
                         for b in range(k):
                             log_val[nlog, b] = msgs[d, b]
                         nlog += 1
-                    diff = _write(d, total, new, msgs, damping)
+                    diff = 0.0
+                    inv = 1.0 / total if total > 0.0 else 0.0
+                    for b in range(k):
+                        v = new[b] * inv if total > 0.0 else 1.0 / k
+                        if damping > 0.0:
+                            v = (1.0 - damping) * v + damping * msgs[d, b]
+                        diff = max(diff, abs(v - msgs[d, b]))
+                        msgs[d, b] = v
                     if diff > 0.0:
                         touched[nbr[s]] = True
                     if diff > tol:

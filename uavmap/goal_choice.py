@@ -343,26 +343,18 @@ class Stencil:
         return raw.copy()
 
 
-@njit(inline="always")
-def _at(lookup: np.ndarray, c: int, r: int) -> int:  # pragma: no cover - compiled
-    """The plot at lattice cell ``(c, r)``, -1 off the lattice or off the field."""
-    h, w = lookup.shape
-    if 0 <= c < w and 0 <= r < h:
-        return int(lookup[r, c])
-    return -1
-
-
 @njit(cache=True, nogil=True)
 def _stencil_row(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray,
                  vals: np.ndarray, i: int) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled
     """Row ``i`` of a stencil: the plots at its offsets and their shares."""
+    h, w = lookup.shape
     idx = np.empty(dcs.shape[0], np.int64)
     val = np.empty(dcs.shape[0], np.float64)
     n = 0
     for k in range(dcs.shape[0]):
-        j = _at(lookup, pc[i] + dcs[k], pr[i] + drs[k])
-        if j >= 0:
-            idx[n] = j
+        c, r = pc[i] + dcs[k], pr[i] + drs[k]
+        if 0 <= c < w and 0 <= r < h and lookup[r, c] >= 0:
+            idx[n] = lookup[r, c]
             val[n] = vals[k]
             n += 1
     return idx[:n], val[:n]
@@ -374,13 +366,16 @@ def _stencil_rows(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.nd
                   out: np.ndarray) -> None:  # pragma: no cover - compiled
     """``out[i] = sum_k vals[k] u[plot at offset k from i]`` for ``i`` in ``rows`` (in offset order,
     from 0.0: CSR's ``matvec`` arithmetic)."""
+    h, w = lookup.shape
     for t in range(rows.shape[0]):
         i = rows[t]
         acc = 0.0
         for k in range(dcs.shape[0]):
-            j = _at(lookup, pc[i] + dcs[k], pr[i] + drs[k])
-            if j >= 0:
-                acc += vals[k] * u[j]
+            c, r = pc[i] + dcs[k], pr[i] + drs[k]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0:
+                    acc += vals[k] * u[j]
         out[i] = acc
 
 
@@ -388,15 +383,18 @@ def _stencil_rows(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.nd
 def _stencil_reach(lookup: np.ndarray, pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray,
                    plots: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
     """The plots at an offset of ``plots`` (ascending, each once)."""
+    h, w = lookup.shape
     mark = np.zeros(pc.shape[0], np.bool_)
     count = 0
     for t in range(plots.shape[0]):
         i = plots[t]
         for k in range(dcs.shape[0]):
-            j = _at(lookup, pc[i] + dcs[k], pr[i] + drs[k])
-            if j >= 0 and not mark[j]:
-                mark[j] = True
-                count += 1
+            c, r = pc[i] + dcs[k], pr[i] + drs[k]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0 and not mark[j]:
+                    mark[j] = True
+                    count += 1
     out = np.empty(count, np.int64)
     n = 0
     for j in range(pc.shape[0]):
@@ -411,18 +409,23 @@ def _scatter_sub_stencil(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, loo
                          pc: np.ndarray, pr: np.ndarray, dcs: np.ndarray, drs: np.ndarray, vals: np.ndarray,
                          idx: np.ndarray, du: np.ndarray) -> None:  # pragma: no cover - compiled
     """:func:`_scatter_sub` with the transposed kernel as a stencil (the same updates, in the same order)."""
+    h, w = lookup.shape
     for t in range(len(idx)):
         k = idx[t]
         for s in range(dcs.shape[0]):
-            j = _at(lookup, pc[k] + dcs[s], pr[k] + drs[s])
-            if j >= 0:
-                raw[j] -= du[t] * vals[s]
+            c, r = pc[k] + dcs[s], pr[k] + drs[s]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0:
+                    raw[j] -= du[t] * vals[s]
     for t in range(len(idx)):
         k = idx[t]
         for s in range(dcs.shape[0]):
-            j = _at(lookup, pc[k] + dcs[s], pr[k] + drs[s])
-            if j >= 0:
-                v[j] = raw[j] * factor[j]
+            c, r = pc[k] + dcs[s], pr[k] + drs[s]
+            if 0 <= c < w and 0 <= r < h:
+                j = lookup[r, c]
+                if j >= 0:
+                    v[j] = raw[j] * factor[j]
 
 
 @dataclass(frozen=True)
