@@ -160,6 +160,18 @@ def test_chunked_gibbs_uniforms_give_the_same_maps(monkeypatch) -> None:
     assert np.array_equal(whole, sampling.sample_maps(mrf, 3, seed=4, sweeps=37, evidence={5: 2}))
 
 
+@pytest.mark.parametrize("model", ["M1", "M2"])
+def test_gibbs_colours_split_among_threads_give_the_same_map(monkeypatch, model) -> None:
+    import uavmap.sampling as sampling
+
+    mrf = preset(model, Field.grid(40, 30))
+    monkeypatch.setattr(sampling, "SPLIT_MIN_PLOTS", 10**9)
+    one = sampling.sample_maps(mrf, 1, seed=2, sweeps=21, evidence={3: 1})
+    monkeypatch.setattr(sampling, "SPLIT_MIN_PLOTS", 0)
+    monkeypatch.setenv("UAVMAP_GAIN_THREADS", "2")
+    assert np.array_equal(one, sampling.sample_maps(mrf, 1, seed=2, sweeps=21, evidence={3: 1}))
+
+
 def test_vectorised_edges_and_neighbours() -> None:
     f = Field.from_mask(["##.###", "######", ".####.", "###..#"])
     pairs = []

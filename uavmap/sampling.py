@@ -36,6 +36,10 @@ DEFAULT_SWEEPS = 200
 UNIFORM_CHUNK = 16
 """Sweeps whose uniforms a compiled chain draws at a time (the stream is the same in any chunks)."""
 
+SPLIT_MIN_PLOTS = 200_000
+"""A single chain on at least this many free plots runs each colour's nodes in several threads (they are
+independent given the other colours, so the map is the same); smaller ones run in one."""
+
 STARTS = ("random", "constant")
 """Chain starts: uniformly random classes (ours), or every plot in one class drawn at random."""
 
@@ -165,19 +169,38 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
     if engine == "numba" and HAVE_NUMBA:
         g = mrf.graph
 
-        def chain(c: int) -> None:  # one chain on its own stream: the same map in any thread
-            # the uniforms drawn a few sweeps at a time: the same stream as one (sweeps, N) draw,
-            # without holding sweeps x N numbers (1.6 GB on a million plots)
+        threads = min(worker_threads(), count)
+        split = worker_threads() if count == 1 and len(order) >= SPLIT_MIN_PLOTS else 1
+        parts = _colour_parts(colours[order], split)
+
+        def sweeps_of(x: np.ndarray, u: np.ndarray, pool: ThreadPoolExecutor | None) -> None:
+            if pool is None:
+                _gibbs_kernel(logu, logpair, g.ptr, g.nbr, g.msg_out, order, x, u)
+                return
+            for sw in range(u.shape[0]):  # a colour's nodes are independent: its parts run at once
+                row = u[sw:sw + 1]
+                for colour in parts:
+                    jobs = [pool.submit(_gibbs_kernel, logu, logpair, g.ptr, g.nbr, g.msg_out, order[a:b], x, row)
+                            for a, b in colour]
+                    for job in jobs:
+                        job.result()
+
+        def chain(c: int, pool: ThreadPoolExecutor | None = None) -> None:
+            # one chain on its own stream: the same map in any thread. The uniforms are drawn a few
+            # sweeps at a time: the same stream as one (sweeps, N) draw, without holding sweeps x N
+            # numbers (1.6 GB on a million plots)
             rng = streams[c]
             x, u = _start(rng, mrf, min(sweeps, UNIFORM_CHUNK), clamp, start)
-            _gibbs_kernel(logu, logpair, g.ptr, g.nbr, g.msg_out, order, x, u)
+            sweeps_of(x, u, pool)
             for done in range(UNIFORM_CHUNK, sweeps, UNIFORM_CHUNK):
                 u = rng.random((min(UNIFORM_CHUNK, sweeps - done), mrf.n_vars))
-                _gibbs_kernel(logu, logpair, g.ptr, g.nbr, g.msg_out, order, x, u)
+                sweeps_of(x, u, pool)
             out[c] = x
 
-        threads = min(worker_threads(), count)
-        if threads <= 1:
+        if split > 1:  # one large chain (a mission's ground truth): each colour shared among threads
+            with ThreadPoolExecutor(max_workers=split) as pool:
+                chain(0, pool)
+        elif threads <= 1:
             for c in range(count):
                 chain(c)
         else:  # the kernel releases the GIL
@@ -185,6 +208,17 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
                 list(pool.map(chain, range(count)))
         return out
     return _sample_numpy(mrf, logu, logpair, colours, free, streams, sweeps, clamp, out, start=start)
+
+
+def _colour_parts(sorted_colours: np.ndarray, parts: int) -> list[list[tuple[int, int]]]:
+    """Per colour (in order), its run of ``order`` cut into ``parts`` contiguous ``(start, stop)``."""
+    cuts = np.flatnonzero(np.diff(sorted_colours)) + 1
+    bounds = np.concatenate([[0], cuts, [len(sorted_colours)]]).astype(int)
+    out = []
+    for lo, hi in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
+        edges = np.linspace(lo, hi, parts + 1).round().astype(int).tolist()
+        out.append([(a, b) for a, b in zip(edges[:-1], edges[1:]) if b > a])
+    return out
 
 
 def _sample_numpy(mrf: PairwiseMRF, logu: np.ndarray, logpair: np.ndarray, colours: np.ndarray,
