@@ -180,8 +180,8 @@ def sample_maps(mrf: PairwiseMRF, count: int, seed: int = 0, sweeps: int = DEFAU
             for sw in range(u.shape[0]):  # a colour's nodes are independent: its parts run at once
                 row = u[sw:sw + 1]
                 for colour in parts:
-                    jobs = [pool.submit(_gibbs_kernel, logu, logpair, g.ptr, g.nbr, g.msg_out, order[a:b], x, row)
-                            for a, b in colour]
+                    jobs = [pool.submit(_gibbs_kernel, logu, logpair, g.ptr, g.nbr, g.msg_out, order[a:b], x,
+                                        row) for a, b in colour]
                     for job in jobs:
                         job.result()
 
