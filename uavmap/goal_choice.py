@@ -410,6 +410,8 @@ def _scatter_sub_stencil(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, loo
                          idx: np.ndarray, du: np.ndarray) -> None:  # pragma: no cover - compiled
     """:func:`_scatter_sub` with the transposed kernel as a stencil (the same updates, in the same order)."""
     h, w = lookup.shape
+    hit = np.empty(len(idx) * dcs.shape[0], np.int64)  # the plots whose raw value moved, in order
+    n = 0
     for t in range(len(idx)):
         k = idx[t]
         for s in range(dcs.shape[0]):
@@ -418,14 +420,10 @@ def _scatter_sub_stencil(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, loo
                 j = lookup[r, c]
                 if j >= 0:
                     raw[j] -= du[t] * vals[s]
-    for t in range(len(idx)):
-        k = idx[t]
-        for s in range(dcs.shape[0]):
-            c, r = pc[k] + dcs[s], pr[k] + drs[s]
-            if 0 <= c < w and 0 <= r < h:
-                j = lookup[r, c]
-                if j >= 0:
-                    v[j] = raw[j] * factor[j]
+                    hit[n] = j
+                    n += 1
+    for t in range(n):
+        v[hit[t]] = raw[hit[t]] * factor[hit[t]]
 
 
 @dataclass(frozen=True)
