@@ -37,6 +37,9 @@ from typing import Any
 EXTRA_STRATEGY = "planning-paper"
 """Measured after the default strategy: the PDDL one (goals by expected gain, planned by SIW), with the
 budget horizon."""
+EXTRA_MAX_PLOTS = 40_000
+"""Fields of more plots fly :data:`EXTRA_STRATEGY` only when ``--strategies`` names it."""
+
 FIELDS = ((25, 17, 4500.0, 3.0), (50, 50, 9000.0, 3.0), (100, 100, 9000.0, 3.0), (200, 200, 20000.0, 3.0),
           (1000, 1000, 20000.0, 1.0))
 """(width, height, budget in metres, plot size in metres) of each field measured; 25 x 17 is the paper's
@@ -180,6 +183,9 @@ def run(args: argparse.Namespace) -> int:
     with tempfile.TemporaryDirectory(prefix="uavmap-scale-") as folder:
         for w, h, budget, size in fields:
             for name in names:
+                if name == EXTRA_STRATEGY and w * h > EXTRA_MAX_PLOTS and not getattr(args, "strategies",
+                                                                                      None):
+                    continue  # not by default on a million plots (its candidates are not bounded there)
                 rows.append(in_child(w, h, budget, 0, folder, name, size))
     load_after = os.getloadavg()[0]
     if args.json:
