@@ -710,14 +710,16 @@ class OrienteerEngine(Engine, OneshotPlannerMixin, ReplannerMixin):
         return self._plan(self._problem, domain, timeout, output_stream)
 
     def _update_initial_value(self, fluent: Any, value: Any) -> None:
-        fexp, val = self._problem.environment.expression_manager.auto_promote(fluent, value)
-        if not fexp.is_fluent_exp() or not val.is_constant():
-            self._problem.set_initial_value(fexp, val)  # UP's own checks (and message) for the unusual
+        from unified_planning.model import FNode
+
+        if not (isinstance(fluent, FNode) and isinstance(value, FNode) and fluent.is_fluent_exp()
+                and value.is_constant() and fluent.type.is_compatible(value.type)):
+            self._problem.set_initial_value(fluent, value)  # UP's own checks (and message) for the rest
             self._task = None
             return
-        if self._problem.initial_value(fexp) is not val:
-            self._problem.set_initial_value(fexp, val)
-            self._pending.append((fexp, val))
+        # a ground fluent and a constant of its type, the checks done: set it as set_initial_value would
+        self._problem._initial_value[fluent] = value
+        self._pending.append((fluent, value))
 
     def _task_of(self, dom: GroundedDomain) -> Task:
         """The replanned problem's task: the last one with the updates applied since (a full pass over
