@@ -176,3 +176,12 @@ def test_options_the_strategy_does_not_use_are_refused(tmp_path: Path, argv: lis
                                                        needle: str) -> None:
     assert_refused(["mission", "--field", str(plain_field(tmp_path)), "--budget", "100",
                     "--out", str(tmp_path / "x"), *argv], None, (flag, needle))
+
+
+@pytest.mark.parametrize("domain", ["domain/uav-coverage.pddl", "examples/domains/no-fly/domain.pddl",
+                                    "examples/domains/canopy/domain.pddl"])
+def test_shipped_and_example_domains_are_read_by_the_independent_parser(domain: str) -> None:
+    from pddl import parse_domain
+
+    d = parse_domain(ROOT / domain)
+    assert {a.name for a in d.actions} == {"goto", "observe"}
