@@ -105,7 +105,7 @@ def test_main_command_writes_the_files_the_readme_lists(tmp_path: Path) -> None:
     assert p.returncode == 0, p.stderr
     sentence = README[README.index("`runs/first/` then holds"):]
     sentence = sentence[:sentence.index("\n\n")]
-    listed = set(re.findall(r"`([\w.]+\.(?:html|json|png|geojson|jsonl))`", sentence))
+    listed = set(re.findall(r"`([\w.]+\.(?:html|json|png|geojson|jsonl|tif))`", sentence))
     written = {f.name for f in (tmp_path / "runs" / "first").iterdir()}
     assert listed == written
     assert "report.html" in p.stdout
