@@ -12,8 +12,15 @@ What the grounder does, in order:
    atom constrains;
 3. grounds ``forall ... when`` effects the same way (the static condition
    ``(near ?p ?q)`` folds into an unconditional add of each ``(covered q)``);
-4. turns numeric conditions and effects into linear expressions;
-5. optionally prunes actions not relaxed-reachable from the initial state.
+4. turns numeric conditions and effects into linear expressions; a ground action that reads a
+   numeric value that is never set (a static table without that entry, such as ``(drive-cost ?from
+   ?to)`` between places that are not connected) is left out: PDDL makes it inapplicable;
+5. leaves out the updates of a *write-only* numeric fluent (one that no condition, goal, effect,
+   metric or bounded type reads, such as ``(total-cost)`` without a metric): they cannot change
+   which plans reach the goal, and keeping them would make every state new. Without an initial
+   value it is planned as IPC planners (Fast Downward, ENHSP) do, as if it started at 0; the task
+   says so in :attr:`planners.task.Task.notes`;
+6. optionally prunes actions not relaxed-reachable from the initial state.
 
 :class:`TaskCache` keeps the grounding of steps 1-4 keyed on the problem's
 actions, objects and static facts, so that an episode that only changes the
@@ -53,6 +60,11 @@ from planners.task import (
 
 class GroundingError(ValueError):
     """A construct the grounder does not support, with the context where it was met."""
+
+
+class UndefinedValue(GroundingError):
+    """A ground expression reads a numeric value the problem never sets (PDDL: the action is
+    inapplicable, the goal false)."""
 
 
 class GroundingTimeout(Exception):
@@ -159,6 +171,13 @@ class GroundedDomain:
     def __init__(self, problem: Any) -> None:
         self._problem_ref = problem
         self.static = _static_fluents(problem)
+        #: Numeric fluents only ever updated, never read (their updates are not grounded).
+        self.write_only = write_only_fluents(problem)
+        #: Ground variables of :attr:`write_only` some action updates (``(name, args)``).
+        self.dropped: set[tuple[str, tuple[str, ...]]] = set()
+        #: Ground actions left out because they read an undefined value (one example kept).
+        self.undefined_actions = 0
+        self.undefined_example = ""
         self.fact_index: dict[tuple, int] = {}
         self.facts: list[str] = []
         self.var_index: dict[tuple, int] = {}
@@ -316,13 +335,13 @@ class GroundedDomain:
             if name in self.tables:
                 v = self.tables[name].get(args, self.table_default[name])
                 if v is None:
-                    raise GroundingError(f"{where}: static fluent {name}{args} has no value")
+                    raise UndefinedValue(f"{where}: static fluent {name}{args} has no value")
                 return LinearExpr({}, v)
             if self._frozen is not None and (name, args) not in self.var_index:
                 # no action of the grounding changes it: its initial value for the whole episode
                 v = self._frozen.get((name, args), self._frozen.get((name, None)))
                 if v is None:
-                    raise GroundingError(f"{where}: numeric fluent {name}{args} has no value")
+                    raise UndefinedValue(f"{where}: numeric fluent {name}{args} has no value")
                 return LinearExpr({}, v)
             return LinearExpr({self.var(name, args): 1}, 0)
         if node.is_plus():
@@ -476,22 +495,40 @@ class GroundedDomain:
             env = dict(zip(order, row))
             if not self._static_ok(pre, env):
                 continue
-            fl = self._fluent_part(pre, env, where)
-            if fl is None:
-                continue
             args = tuple(env[n] for n in pnames)
-            act = Action(action.name, args, pre=fl[0], neg_pre=fl[1], numeric_pre=fl[2], up_action=action)
-            for eff, econd in effects:
-                self._ground_effect(act, eff, econd, env, where)
-            if act.pre & act.neg_pre:
+            try:
+                act = self._instance(action, args, pre, effects, env, where, cost_node)
+            except UndefinedValue as err:  # PDDL: an action that reads an undefined value is inapplicable
+                self.undefined_actions += 1
+                self.undefined_example = self.undefined_example or str(err)
                 continue
-            if cost_node is not None:
-                cexpr = self._linear(cost_node, env, where)
-                act.cost = cexpr.const
-                act.cost_expr = None if cexpr.is_constant() else cexpr
-            elif self.metric != "action-costs":
-                act.cost = 1
-            self.actions.append(act)
+            if act is not None:
+                self.actions.append(act)
+
+    def _instance(self, action: Any, args: tuple[str, ...], pre: _Condition, effects: list,
+                  env: dict[str, str], where: str, cost_node: Any) -> Action | None:
+        """One ground action of ``action`` under ``env`` (``None`` when its preconditions are false).
+
+        Raises
+        ------
+        UndefinedValue
+            When one of its conditions, effects or its cost reads a value never set.
+        """
+        fl = self._fluent_part(pre, env, where)
+        if fl is None:
+            return None
+        act = Action(action.name, args, pre=fl[0], neg_pre=fl[1], numeric_pre=fl[2], up_action=action)
+        for eff, econd in effects:
+            self._ground_effect(act, eff, econd, env, where)
+        if act.pre & act.neg_pre:
+            return None
+        if cost_node is not None:
+            cexpr = self._linear(cost_node, env, where)
+            act.cost = cexpr.const
+            act.cost_expr = None if cexpr.is_constant() else cexpr
+        elif self.metric != "action-costs":
+            act.cost = 1
+        return act
 
     def _ground_effect(self, act: Action, eff: Any, cond: _Condition, env: dict[str, str],
                        where: str) -> None:
@@ -526,6 +563,8 @@ class GroundedDomain:
                     target.add |= bit
                 else:
                     target.delete |= bit
+            elif name in self.write_only:
+                self.dropped.add((name, args))  # read by nothing: cannot change which plans reach the goal
             else:
                 kind = "increase" if eff.is_increase() else "decrease" if eff.is_decrease() else "assign"
                 target.numeric_eff.append(NumericEffect(self.var(name, args), kind,
@@ -670,6 +709,15 @@ class GroundedDomain:
         task = Task(facts=facts, numeric_names=list(self.var_names), actions=self.actions, init=init,
                     init_numeric=values, metric=self.metric, metric_expr=self.metric_expr,
                     constraints=list(self.constraints), forbidden=list(self.forbidden))
+        unset = sorted({name for name, args in self.dropped
+                        if frozen.get((name, args), frozen.get((name, None))) is None})
+        if unset:
+            task.notes.append(f"{', '.join(unset)}: updated, never read, and without an initial value: "
+                              "planned as if it started at 0 (as IPC planners do; unified-planning's "
+                              "validator refuses a plan that updates an undefined value)")
+        if self.undefined_actions:
+            task.notes.append(f"{self.undefined_actions} ground actions read a value never set and are "
+                              f"inapplicable (first: {self.undefined_example})")
         goal = _Condition()
         for g in problem.goals:
             self._split(g, "while grounding the goal", goal)
@@ -694,7 +742,10 @@ class GroundedDomain:
         for name, spec in goal.fluent_neg:
             task.goal_neg |= 1 << fid(name, _resolve(spec, {}))
         for node, neg in goal.numeric:
-            c = self._comparison(node, neg, {}, "goal")
+            try:
+                c = self._comparison(node, neg, {}, "goal")
+            except UndefinedValue:  # a comparison of an undefined value is false
+                c = False
             if c is False:
                 task.unsolvable = True
             elif c is not True:
@@ -747,6 +798,71 @@ def _static_fluents(problem: Any) -> set[str]:
         for e in a.effects:
             changed.add(e.fluent.fluent().name)
     return {f.name for f in problem.fluents if f.name not in changed}
+
+
+def _reads(node: Any, out: set[str]) -> None:
+    """Add to ``out`` the names of the fluents ``node`` reads (arguments and quantified bodies too)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n.is_fluent_exp():
+            out.add(n.fluent().name)
+        stack.extend(n.args)
+
+
+def write_only_fluents(problem: Any) -> frozenset[str]:
+    """Numeric fluents some effect updates and nothing reads: no condition, goal, effect value,
+    state invariant, metric or action cost, and no bounded type (whose range is a condition).
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem
+        The problem.
+
+    Returns
+    -------
+    frozenset of str
+        Their names (``total-cost`` in a problem without a metric, for one).
+
+    Examples
+    --------
+    >>> from unified_planning.shortcuts import Fluent, InstantaneousAction, Problem, RealType, BoolType
+    >>> p, cost = Fluent("p", BoolType()), Fluent("total-cost", RealType())
+    >>> a = InstantaneousAction("a")
+    >>> a.add_effect(p, True)
+    >>> a.add_increase_effect(cost, 1)
+    >>> problem = Problem("x")
+    >>> problem.add_fluent(p, default_initial_value=False)
+    >>> problem.add_fluent(cost)
+    >>> problem.add_action(a)
+    >>> problem.add_goal(p)
+    >>> sorted(write_only_fluents(problem))
+    ['total-cost']
+    """
+    read: set[str] = set()
+    written: set[str] = set()
+    for a in problem.actions:
+        for c in a.preconditions:
+            _reads(c, read)
+        for e in a.effects:
+            written.add(e.fluent.fluent().name)
+            _reads(e.condition, read)
+            _reads(e.value, read)
+            for arg in e.fluent.args:
+                _reads(arg, read)
+    for node in (*problem.goals, *problem.state_invariants):
+        _reads(node, read)
+    for m in problem.quality_metrics:
+        for node in (getattr(m, "expression", None), *getattr(m, "costs", {}).values()):
+            if node is not None:
+                _reads(node, read)
+    out = set()
+    for f in problem.fluents:
+        t = f.type
+        bounded = getattr(t, "lower_bound", None) is not None or getattr(t, "upper_bound", None) is not None
+        if f.name in written and f.name not in read and (t.is_int_type() or t.is_real_type()) and not bounded:
+            out.add(f.name)
+    return frozenset(out)
 
 
 def _make_domain(problem: Any) -> GroundedDomain:
@@ -875,6 +991,7 @@ def cache_key(problem: Any) -> tuple:
         tuple(str(s) for s in problem.state_invariants),
         static_defaults,
         frozenset(static_items),
+        write_only_fluents(problem),  # goals read fluents too: a goal may make one read
     )
 
 

@@ -173,7 +173,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         except Exception as err:  # noqa: BLE001
             return _result(Status.INTERNAL_ERROR, self.name, f"search: {err!r}")
         total = time.perf_counter() - start
-        logs = [LogMessage(LogLevel.INFO, line) for line in res.log]
+        logs = [LogMessage(LogLevel.WARNING, note) for note in task.notes]
+        logs += [LogMessage(LogLevel.INFO, line) for line in res.log]
         if output_stream is not None:
             output_stream.write("\n".join(res.log) + "\n")
         metrics = {"engine_internal_time": f"{total:.6f}", "grounding_time": f"{ground_s:.6f}",

@@ -267,6 +267,9 @@ class Task:
         every fact of ``present`` and none of ``absent`` violates an invariant and is pruned.
     unsolvable : bool
         Set by the grounder when a goal is statically false.
+    notes : list of str
+        What the grounder wants the user to know (ground actions left out as inapplicable, a
+        write-only fluent without an initial value).
     """
 
     facts: list[str] = field(default_factory=list)
@@ -283,6 +286,7 @@ class Task:
     metric_expr: LinearExpr | None = None
     forbidden: list[tuple[int, int]] = field(default_factory=list)
     unsolvable: bool = False
+    notes: list[str] = field(default_factory=list)
 
     @property
     def n_facts(self) -> int:
