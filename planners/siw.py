@@ -15,7 +15,8 @@ Examples
 from __future__ import annotations
 
 import contextlib
-import signal
+import gc
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -29,6 +30,7 @@ from unified_planning.engines.results import LogLevel, LogMessage
 from unified_planning.model import ProblemKind
 from unified_planning.plans import ActionInstance, SequentialPlan
 
+from planners.fast import FastTask
 from planners.grounding import GroundingError, GroundingTimeout, NeedsCompilation, TaskCache, time_limit
 from planners.search import solve, warm_up
 
@@ -69,7 +71,9 @@ def _kind() -> ProblemKind:
     kind.set_numbers("BOUNDED_TYPES")
     kind.set_initial_state("UNDEFINED_INITIAL_NUMERIC")
     kind.set_constraints_kind("STATE_INVARIANTS")
-    for q in ("ACTIONS_COST", "PLAN_LENGTH", "FINAL_VALUE"):  # FINAL_VALUE: minimise or maximise
+    # not FINAL_VALUE: unified-planning's kind has one feature for a final value minimised and
+    # maximised, and siw searches for the first only (SIWEngine.MINIMISES_FINAL_VALUE)
+    for q in ("ACTIONS_COST", "PLAN_LENGTH"):
         kind.set_quality_metrics(q)
     for q in ("STATIC_FLUENTS_IN_ACTIONS_COST", "FLUENTS_IN_ACTIONS_COST", "INT_NUMBERS_IN_ACTIONS_COST",
               "REAL_NUMBERS_IN_ACTIONS_COST"):
@@ -125,10 +129,25 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         """Problem features this engine plans for."""
         return _kind()
 
+    #: A minimised final value (``(:metric minimize (flown))``) is searched for (cost-ordered IW, the
+    #: beam), though :meth:`supported_kind` does not claim ``FINAL_VALUE``, which would claim a
+    #: maximised one too: a maximised value is refused (``net-benefit`` searches for it).
+    MINIMISES_FINAL_VALUE = True
+
     @staticmethod
     def supports(problem_kind: ProblemKind) -> bool:
         """Whether ``problem_kind`` is within :meth:`supported_kind`."""
         return problem_kind <= SIWEngine.supported_kind()
+
+    def _refused(self, problem: Any) -> str:
+        """Why this engine does not plan for ``problem`` ('' when it does)."""
+        extra = set(problem.kind.features) - set(_kind().features)
+        maximised = [m for m in problem.quality_metrics if m.is_maximize_expression_on_final_state()]
+        if maximised:
+            return (f"not modelled by {self.name}: {maximised[0]} (it searches for the first plan "
+                    "reaching the goal, not for a final value to maximise; net-benefit does)")
+        extra.discard("FINAL_VALUE")  # minimised: searched for
+        return f"not modelled by {self.name}: {', '.join(sorted(extra))}" if extra else ""
 
     @staticmethod
     def satisfies(optimality_guarantee: Any) -> bool:
@@ -140,23 +159,57 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         """Engine credits."""
         return CREDITS
 
+    def solve(self, problem: up.model.AbstractProblem,
+              heuristic: Callable[[up.model.state.State], float | None] | None = None,
+              timeout: float | None = None, output_stream: IO[str] | None = None,
+              warm_start_plan: Any = None, **kwargs: Any) -> PlanGenerationResult:
+        """Plan for ``problem`` within ``timeout`` seconds (unified-planning's ``solve``).
+
+        unified-planning's own ``solve`` computes ``problem.kind`` and checks it before the engine
+        starts its clock; here the check (:meth:`_refused`, which tells a minimised final value from
+        a maximised one) runs inside the time limit, like every other step before the search.
+
+        Raises
+        ------
+        unified_planning.exceptions.UPUsageError
+            For a problem this engine does not model, when ``error_on_failed_checks`` is set.
+        """
+        if self.error_on_failed_checks and not self.skip_checks:
+            why = self._refused(problem)
+            if why:
+                raise up.exceptions.UPUsageError(why)
+        return self._solve(problem, heuristic, timeout, output_stream)
+
     def _solve(self, problem: up.model.AbstractProblem,
                heuristic: Callable[[up.model.state.State], float | None] | None = None,
                timeout: float | None = None, output_stream: IO[str] | None = None) -> PlanGenerationResult:
+        with _no_full_collection():
+            return self._plan(problem, timeout, output_stream)
+
+    def _plan(self, problem: up.model.AbstractProblem, timeout: float | None,
+              output_stream: IO[str] | None) -> PlanGenerationResult:
+        """:meth:`_solve`: every step before the search within the limit, then the search."""
         start = time.perf_counter()
-        kind = problem.kind
-        if not self.supports(kind):
-            extra = sorted(f for f in kind.features if f not in _kind().features)
-            return _result(Status.UNSUPPORTED_PROBLEM, self.name,
-                           f"not modelled by {self.name}: {', '.join(extra)}")
+        deadline = None if timeout is None else start + timeout
+
+        def left() -> float | None:
+            return None if deadline is None else deadline - time.perf_counter()
+
         compiled = None
         try:
-            with _time_limit(timeout), time_limit(timeout):
+            with _time_limit(left()):
+                why = self._refused(problem)  # problem.kind: pure Python, a walk of every expression
+            if why:
+                return _result(Status.UNSUPPORTED_PROBLEM, self.name, why)
+            with time_limit(left()):  # grounding checks its clock itself (a profile hook costs 5x)
                 try:
                     task = self.cache.task(problem)
                 except NeedsCompilation as need:
-                    compiled = _compile(problem, need.kinds)
+                    with _time_limit(left()):
+                        compiled = _compile(problem, need.kinds)
                     task = self.cache.task(compiled[0])
+            with _time_limit(left()):
+                FastTask(task)  # the search's packing of the actions (cached for the search)
         except (_OutOfTime, GroundingTimeout):
             return _result(Status.TIMEOUT, self.name,
                            f"grounding (and compiling) took the whole {timeout:g} s")
@@ -205,34 +258,66 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         return SequentialPlan(steps, problem.environment)
 
 
-class _OutOfTime(Exception):
-    """The time limit passed while grounding or compiling (pure Python, not checked by itself)."""
+class _OutOfTime(BaseException):
+    """The time limit passed before the search (a ``BaseException``: no ``except Exception`` of
+    unified-planning's compilers swallows it)."""
 
 
 @contextlib.contextmanager
 def _time_limit(seconds: float | None) -> Iterator[None]:
-    """Raise :class:`_OutOfTime` in the block after ``seconds`` (a real-time timer, main thread only).
+    """Raise :class:`_OutOfTime` in the block once ``seconds`` have passed, in any thread.
 
-    Grounding and unified-planning's compilers are pure Python (a disjunction removed from a
-    large quantified condition can take minutes). In another thread only the grounding is guarded
-    (:func:`planners.grounding.time_limit`, checked between ground actions); the compilers are not.
+    unified-planning's compilers and its kind computation are pure Python that checks no clock (a
+    disjunction removed from a large quantified condition can take minutes). A profile hook of
+    this thread (``sys.setprofile``) reads the clock at every Python call and raises there: no
+    signal (main thread only) and no timer thread (starved for seconds on a loaded machine). When
+    a profiler is already installed (``cProfile``), it is left alone and the block runs unguarded.
     """
-    usable = (seconds is not None and hasattr(signal, "setitimer")
-              and threading.current_thread() is threading.main_thread())
-    if not usable:
+    if seconds is None or sys.getprofile() is not None:
         yield
         return
-
-    def expire(signum: int, frame: Any) -> None:
+    if seconds <= 0:
         raise _OutOfTime
+    at = time.perf_counter() + seconds
+    clock = time.perf_counter
 
-    previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, max(float(seconds or 0.0), 1e-3))
+    def hook(frame: Any, event: str, arg: Any) -> None:
+        if event == "call" and clock() > at:
+            raise _OutOfTime
+
+    sys.setprofile(hook)
     try:
         yield
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0.0)
-        signal.signal(signal.SIGALRM, previous)
+        sys.setprofile(None)
+
+
+class _Collector:
+    """Engine calls in progress and the collector thresholds they found."""
+
+    lock = threading.Lock()
+    users = 0
+    saved: tuple[int, ...] = (700, 10, 10)
+
+
+@contextlib.contextmanager
+def _no_full_collection() -> Iterator[None]:
+    """No full (generation-2) garbage collection in the block: one pass over every object of a
+    large problem takes 0.2-0.7 s, uninterruptible, and lands wherever the grounding's
+    allocations trigger it. Younger generations are still collected; the thresholds are restored
+    when the last engine call of the process leaves."""
+    with _Collector.lock:
+        if _Collector.users == 0:
+            _Collector.saved = gc.get_threshold()
+            gc.set_threshold(_Collector.saved[0], _Collector.saved[1], 1 << 30)
+        _Collector.users += 1
+    try:
+        yield
+    finally:
+        with _Collector.lock:
+            _Collector.users -= 1
+            if _Collector.users == 0:
+                gc.set_threshold(*_Collector.saved)
 
 
 def _result(status: Status, name: str, message: str) -> PlanGenerationResult:

@@ -128,7 +128,7 @@ def test_numeric_goal_on_a_fluent_no_action_touches():
     assert _run(problem).status == Status.UNSOLVABLE_PROVEN
 
 
-def test_maximise_final_value_and_undefined_numeric():
+def test_final_value_minimised_not_maximised_and_undefined_numeric():
     w = ups.Fluent("w", ups.IntType(0, 10))
     u = ups.Fluent("u", ups.IntType())  # never given a value: UNDEFINED_INITIAL_NUMERIC
     h = ups.Fluent("h")
@@ -147,11 +147,25 @@ def test_maximise_final_value_and_undefined_numeric():
     done.add_effect(h, True)
     problem.add_actions([inc, bad, done])
     problem.add_goal(h)
-    problem.add_quality_metric(ups.MaximizeExpressionOnFinalState(w))
-    assert SIWEngine.supports(problem.kind)
-    res = _run(problem)
+    problem.add_quality_metric(ups.MinimizeExpressionOnFinalState(w))
+    res = _run(problem)  # a minimised final value is searched for, though the kind does not claim it
     assert res.status == Status.SOLVED_SATISFICING and _valid(problem, res.plan)
-    assert [a.action.name for a in res.plan.actions][-1] == "done"
+    assert [a.action.name for a in res.plan.actions] == ["inc", "inc", "done"]
+    # B3: a maximised one is not searched for (the first plan reaching the goal would be returned):
+    # refused, and not claimed, so unified-planning's factory never picks siw or iw for it
+    problem.clear_quality_metrics()
+    problem.add_quality_metric(ups.MaximizeExpressionOnFinalState(w))
+    assert not SIWEngine.supports(problem.kind) and not IWEngine.supports(problem.kind)
+    for engine in (SIWEngine, IWEngine):
+        res = _run(problem, engine)
+        assert res.status == Status.UNSUPPORTED_PROBLEM and "maximi" in res.log_messages[0].message
+    from unified_planning.exceptions import UPNoSuitableEngineAvailableException
+
+    try:  # here none of the installed engines takes it (bounded types and a maximised value)
+        with ups.OneshotPlanner(problem_kind=problem.kind) as chosen:
+            assert chosen.name not in ("siw", "iw")
+    except UPNoSuitableEngineAvailableException:
+        pass
 
 
 def test_processes_are_unsupported_through_solve():
@@ -206,6 +220,47 @@ def test_time_limit_respected_while_grounding_in_another_thread():
     status, elapsed = out[0]
     assert status == Status.TIMEOUT
     assert elapsed < 0.9
+
+
+def _dnf_problem(n: int):
+    """``go`` needs ``forall x, y: p(x) or q(y) or not p(y)`` over ``n`` objects: unified-planning's
+    compilers (quantifiers, then disjunctions to DNF) take minutes for ``n = 3``."""
+    t = ups.UserType("T")
+    p, q = ups.Fluent("p", ups.BoolType(), x=t), ups.Fluent("q", ups.BoolType(), x=t)
+    done = ups.Fluent("done")
+    problem = ups.Problem("dnf")
+    problem.add_fluent(p, default_initial_value=False)
+    problem.add_fluent(q, default_initial_value=True)
+    problem.add_fluent(done, default_initial_value=False)
+    problem.add_objects([ups.Object(f"o{i}", t) for i in range(n)])
+    go = ups.InstantaneousAction("go")
+    x, y = ups.Variable("x", t), ups.Variable("y", t)
+    go.add_precondition(ups.Forall(ups.Or(p(x), q(y), ups.Not(p(y))), x, y))
+    go.add_effect(done, True)
+    problem.add_action(go)
+    problem.add_goal(done)
+    return problem
+
+
+def test_time_limit_respected_while_compiling_in_another_thread():
+    """B4: unified-planning's compilers, in a thread (no signal timer), stop at the limit too."""
+    import threading
+
+    problem = _dnf_problem(3)
+    out: list = []
+
+    def run() -> None:
+        start = time.perf_counter()
+        out.append((SIWEngine(cache=TaskCache(size=1))._solve(problem, timeout=0.3).status,
+                    time.perf_counter() - start))
+
+    worker = threading.Thread(target=run)
+    worker.start()
+    worker.join(30.0)
+    status, elapsed = out[0]
+    assert status == Status.TIMEOUT
+    assert elapsed < 0.9
+
 
 BATTERY_DOMAIN = """(define (domain uav-battery)
   (:requirements :typing :numeric-fluents :negative-preconditions)

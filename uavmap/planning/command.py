@@ -8,7 +8,9 @@ unified-planning, an engine is chosen from the problem's kind, and the plan is v
 from __future__ import annotations
 
 import math
+import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -85,9 +87,21 @@ def choose_engine(kind: ProblemKind, name: str | None = None, maximise: bool = F
     InputError
         Unknown name, or an engine (or no engine) that supports the problem, naming what is missing.
     """
+    return candidate_engines(kind, name, maximise)[0]
+
+
+def candidate_engines(kind: ProblemKind, name: str | None = None, maximise: bool = False) -> list[str]:
+    """The engines to try, in order: ``[name]`` when named, else every installed one that supports
+    the problem, in the preference order (:func:`choose_engine` takes the first).
+
+    Raises
+    ------
+    InputError
+        As :func:`choose_engine`.
+    """
     if name and name != "auto":
         spec_for(name)
-        if not supports(name, kind):
+        if not supports(name, kind, maximise):
             hint = ""
             try:
                 variant = EpisodeDomains(Field.grid(3, 3, 3.0), "direct", 3.6).variant_for(name)
@@ -97,15 +111,16 @@ def choose_engine(kind: ProblemKind, name: str | None = None, maximise: bool = F
                 hint = (f"; for the uavmap domains it takes the {variant} variant: "
                         f"uavmap pddl ... --planner {name} (or --variant {variant})")
             raise InputError(f"planner {name!r} does not support this problem (lacks "
-                             + ", ".join(missing_features(name, kind)) + ")" + hint, field="--planner")
-        return name
+                             + ", ".join(missing_features(name, kind, maximise)) + ")" + hint,
+                             field="--planner")
+        return [name]
     order = preferred_engines()
     if maximise and "net-benefit" in order:
         order = ["net-benefit"] + [n for n in order if n != "net-benefit"]
-    for n in order:
-        if supports(n, kind):
-            return n
-    raise InputError("no installed planner supports this problem", field="--planner")
+    found = [n for n in order if supports(n, kind, maximise)]
+    if not found:
+        raise InputError("no installed planner supports this problem", field="--planner")
+    return found
 
 
 def _maximises(problem: Problem) -> bool:
@@ -115,9 +130,17 @@ def _maximises(problem: Problem) -> bool:
     return any(isinstance(m, MaximizeExpressionOnFinalState) for m in problem.quality_metrics)
 
 
+def _stderr(line: str) -> None:
+    sys.stderr.write(line + "\n")
+
+
 def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = None,
-               timeout_s: float = 60.0) -> PlanResult:
+               timeout_s: float = 60.0, notify: Callable[[str], None] | None = _stderr) -> PlanResult:
     """Solve any PDDL pair with any engine; the plan is validated, its cost is the metric's value.
+
+    Without ``planner``, an engine that errs (crashes, refuses the problem once it has read it, or
+    returns a plan the validator refuses) hands over to the next installed engine that supports
+    the problem's kind, within what is left of ``timeout_s``; ``notify`` is told so in one line.
 
     Parameters
     ----------
@@ -126,38 +149,60 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
     planner : str, optional
         An engine name; default: chosen from the problem's kind.
     timeout_s : float
-        Time limit.
+        Time limit (of all the engines tried).
+    notify : callable or None
+        Gets one line per hand-over (default: written to stderr; ``None``: silent).
 
     Returns
     -------
     PlanResult
-        ``steps`` is empty (the objects need not be plots); ``actions`` holds the plan.
+        ``steps`` is empty (the objects need not be plots); ``actions`` holds the plan. ``message``
+        names the engines that erred before the one that answered.
     """
-    from unified_planning.engines.pddl_planner import PDDLPlanner
-
     t0 = time.perf_counter()
     if planner and planner != "auto":
         spec_for(planner)  # an unknown engine is refused before the files are read
     pb = load_pddl(domain, problem)
     parse_s = time.perf_counter() - t0
-    name = choose_engine(effective_kind(pb), planner, maximise=_maximises(pb))
+    names = candidate_engines(effective_kind(pb), planner, maximise=_maximises(pb))
+    failed: list[str] = []
+    for i, name in enumerate(names):
+        left = timeout_s - (time.perf_counter() - t0 - parse_s)
+        out, cost, actions, timings = _run(name, pb, domain, problem, left)
+        if out.status != "error" or i + 1 == len(names) or left - timings["engine"] <= 0:
+            break
+        failed.append(f"{name}: {out.message}")
+        if notify is not None:
+            notify(f"uavmap plan: {name} failed ({out.message}); trying {names[i + 1]}")
+    timings["parse"] = parse_s
+    message = "; ".join(([out.message] if out.message else []) + [f"after {f}" for f in failed])
+    return PlanResult(out.status, [], actions, cost, name, time.perf_counter() - t0, message,
+                      timings=timings)
+
+
+def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeout_s: float
+         ) -> tuple[Outcome, float, list[str], dict[str, float]]:
+    """One engine on the problem: the outcome (``error`` when the validator refuses the plan), the
+    plan's cost and actions, and the seconds of its stages."""
+    from unified_planning.engines.pddl_planner import PDDLPlanner
+
     t1 = time.perf_counter()
+    cost = math.nan
+    actions: list[str] = []
     try:
         engine = new_engine(name)  # ours loads its compiled kernels here
     except Exception as e:  # noqa: BLE001
-        return PlanResult("error", engine=name, seconds=time.perf_counter() - t0,
-                          message=f"{name} cannot start: {one_line(e)}")
+        return (Outcome("error", None, f"{name} cannot start: {one_line(e)}"), cost, actions,
+                {"engine": time.perf_counter() - t1})
     t2 = time.perf_counter()
     if isinstance(engine, PDDLPlanner):
         out = solve_files(engine, pb, domain, problem, timeout_s)
     else:
         out = solve_in_process(engine, pb, timeout_s)
-    timings = {"parse": parse_s, "start": t2 - t1, "engine": time.perf_counter() - t2}
+    timings = {"start": t2 - t1, "engine": time.perf_counter() - t2}
     for key, metric_name in (("ground", "grounding_time"), ("search", "search_time")):
         if metric_name in out.metrics:
             timings[key] = float(out.metrics[metric_name])
-    cost = math.nan
-    actions: list[str] = []
     plan = out.plan
     if out.status == "solved" and plan is not None:
         t3 = time.perf_counter()
@@ -168,8 +213,7 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
         else:
             cost = metric if metric is not None else float(len(plan.actions))
             actions = [action_text(a) for a in plan.actions]
-    return PlanResult(out.status, [], actions, cost, name, time.perf_counter() - t0, out.message,
-                      timings=timings)
+    return out, cost, actions, timings
 
 
 def engine_table() -> list[dict[str, Any]]:

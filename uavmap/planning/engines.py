@@ -182,15 +182,27 @@ def preferred_engines() -> list[str]:
     return [n for n in dict.fromkeys(order) if n in installed]
 
 
-def supports(name: str, kind: ProblemKind) -> bool:
-    """Whether engine ``name``'s ``supported_kind()`` covers ``kind`` (our own check)."""
-    return bool(kind <= engine_class(name).supported_kind())
+def supports(name: str, kind: ProblemKind, maximise: bool = False) -> bool:
+    """Whether engine ``name``'s ``supported_kind()`` covers ``kind`` (our own check).
+
+    unified-planning's kind has one ``FINAL_VALUE`` for a final value minimised or maximised; an
+    engine class with ``MINIMISES_FINAL_VALUE = True`` (ours: ``siw``, ``iw``) does not claim it,
+    so the factory never picks it to maximise, but takes a minimised one: ``maximise`` says which.
+    """
+    if kind <= engine_class(name).supported_kind():
+        return True
+    return not missing_features(name, kind, maximise)
 
 
-def missing_features(name: str, kind: ProblemKind) -> list[str]:
-    """The features of ``kind`` engine ``name`` does not support."""
-    sup = engine_class(name).supported_kind()
-    return sorted(set(kind.features) - set(sup.features))
+def missing_features(name: str, kind: ProblemKind, maximise: bool = False) -> list[str]:
+    """The features of ``kind`` engine ``name`` does not support (see :func:`supports`)."""
+    cls = engine_class(name)
+    missing = set(kind.features) - set(cls.supported_kind().features)
+    if "FINAL_VALUE" in missing and getattr(cls, "MINIMISES_FINAL_VALUE", False):
+        missing.discard("FINAL_VALUE")
+        if maximise:
+            missing.add("FINAL_VALUE (maximised)")
+    return sorted(missing)
 
 
 def new_engine(name: str) -> Engine:
