@@ -171,9 +171,9 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
         out, cost, actions, timings = _run(name, pb, domain, problem, left)
         if out.status != "error" or i + 1 == len(names) or left - timings["engine"] <= 0:
             break
-        failed.append(f"{name}: {out.message}")
+        failed.append(out.message or f"{name}: error")  # messages start with the engine's name
         if notify is not None:
-            notify(f"uavmap plan: {name} failed ({out.message}); trying {names[i + 1]}")
+            notify(f"uavmap plan: {failed[-1]}; trying {names[i + 1]}")
     timings["parse"] = parse_s
     message = "; ".join(([out.message] if out.message else []) + [f"after {f}" for f in failed])
     return PlanResult(out.status, [], actions, cost, name, time.perf_counter() - t0, message,
