@@ -15,6 +15,7 @@ TARGETS = {
     "mavlink": "uavmap.bench.mavlink",
     "scale": "uavmap.bench.scale",
     "camera": "uavmap.bench.camera",
+    "engines": "uavmap.bench.engines",
 }
 
 
@@ -30,6 +31,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fields", nargs="+", metavar="WxH", default=None,
                    help="scale: fields to fly, of 25x17 50x50 100x100 200x200 (default: all; --quick: the "
                         "first two)")
+    p.add_argument("--folder", default=None, metavar="DIR",
+                   help="engines: a benchmark folder (DOMAIN/domain.pddl + DOMAIN/instances/*.pddl, or "
+                        "INSTANCE/domain.pddl + INSTANCE/problem.pddl)")
+    p.add_argument("--engines", nargs="+", metavar="NAME", default=None,
+                   help="engines: unified-planning engine names, the first compared to the others "
+                        "(default: siw enhsp)")
+    p.add_argument("--instances", nargs="+", metavar="STEM", default=None,
+                   help="engines: instance file stems to run, e.g. pfile1 pfile2 (default: all)")
+    p.add_argument("--timeout", type=argtypes.positive, default=None,
+                   help="engines: seconds per run (default 60; --quick: 10 and pfile1 only)")
     p.set_defaults(handler=_run, compiles=True)
 
 
