@@ -100,6 +100,67 @@ def directions(task: Task) -> np.ndarray:
     return out
 
 
+BIG = 1000.0
+"""Numeric cost of a violated condition no single action improves in the current state."""
+IMPROVEMENT_ENTRIES = 2_000_000
+"""Largest improvement table built for preconditions too (else the numeric goal only)."""
+_NO_IMP = (np.zeros(1, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.float64))
+_IMP_CACHE: dict[tuple[int, str, str], tuple[Any, tuple[tuple[np.ndarray, ...], bool]]] = {}
+
+
+def improvements(task: Task) -> tuple[tuple[np.ndarray, ...], bool]:
+    """Which effects move each numeric condition of the packing of ``task``, for :func:`_hnum`.
+
+    Conditions are numbered as :func:`_build` numbers them. For condition ``c``, entries
+    ``ptr[c]..ptr[c+1]`` give ``(action, effect id, coefficient of the effect's variable in c)``,
+    grouped by action (conditional effects are left out). Built for the numeric goal and, when
+    the table stays under :data:`IMPROVEMENT_ENTRIES` entries, for every action's numeric
+    preconditions (the second value says so).
+    """
+    key = (id(task.actions), repr(task.constraints), repr(task.goal_numeric))
+    hit = _IMP_CACHE.get(key)
+    if hit is not None and hit[0] is task.actions:
+        return hit[1]
+    effects_of: dict[int, list[tuple[int, int]]] = {}
+    conds: list[LinearCondition] = []
+    eff_id = 0
+    for i, a in enumerate(task.actions):
+        conds.extend(a.numeric_pre)
+        for e in a.numeric_eff:
+            effects_of.setdefault(e.var, []).append((i, eff_id))
+            eff_id += 1
+        for ce in a.conditional:
+            conds.extend(ce.numeric_pre)
+            eff_id += len(ce.numeric_eff)
+    n_pre = len(conds)
+    conds.extend(task.constraints)
+    first_goal = len(conds)
+    conds.extend(task.goal_numeric)
+
+    def entries(c: LinearCondition) -> list[tuple[int, int, float]]:
+        out = [(i, f, float(k)) for v, k in c.expr.coefs.items() for i, f in effects_of.get(v, ())]
+        return sorted(out)
+
+    total = sum(len(effects_of.get(v, ())) for c in conds[:n_pre] for v in c.expr.coefs)
+    with_pre = total <= IMPROVEMENT_ENTRIES
+    ptr = [0]
+    act: list[int] = []
+    eff: list[int] = []
+    coef: list[float] = []
+    for k, c in enumerate(conds):
+        if k >= first_goal or (with_pre and k < n_pre):
+            for i, f, x in entries(c):
+                act.append(i)
+                eff.append(f)
+                coef.append(x)
+        ptr.append(len(act))
+    i64 = np.int64
+    out = ((np.array(ptr, i64), np.array(act, i64), np.array(eff, i64), np.array(coef, np.float64)), with_pre)
+    _IMP_CACHE.clear()
+    _IMP_CACHE[key] = (task.actions, out)
+    return out
+
+
 @dataclass
 class _Packed:
     """The episode-independent arrays of a grounding (actions, invariants, metric, numeric goal)."""
@@ -275,6 +336,7 @@ class FastTask:
     """
 
     def __init__(self, task: Task) -> None:
+        self.task = task
         w = (max(task.n_facts, 1) + 63) // 64
         key = (id(task.actions), len(task.actions), w, repr(task.constraints), repr(task.goal_numeric),
                repr(task.metric_expr), task.metric, tuple(task.forbidden))
@@ -350,17 +412,20 @@ class FastTask:
 
     def gbfs(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float,
              deadline: float | None = None, tol: float = 0.0, max_nodes: int = 4_000_000,
-             bound: float = np.inf, boost: int = 1000) -> tuple[np.ndarray, ...]:
+             bound: float = np.inf, boost: int = 1000, numeric: bool = False) -> tuple[np.ndarray, ...]:
         """Greedy best-first search on h_FF with preferred operators (:func:`_gbfs`) to the goal.
 
         ``bound``: successors costing this much or more are not generated; ``boost``: extra turns
-        of the preferred queue after each new best h. Returns what :meth:`search` returns.
+        of the preferred queue after each new best h; ``numeric``: add the numeric conditions' cost
+        (:func:`_hnum`) to h_FF. Returns what :meth:`search` returns.
         """
         p = self.packed
+        imp, num_pre = improvements(self.task) if numeric else (_NO_IMP, False)
         return _gbfs(p.arrays, self.index, self.goal, self.goal_neg, p.goal_num, p.metric, p.metric_expr,
                      metric0, facts, values, float(g0), np.int64(max_nodes), float(tol), p.forbid[0],
                      p.forbid[1], np.int64(p.n_facts), np.inf if deadline is None else float(deadline),
-                     p.relaxed, p.op_action, float(bound), np.int64(boost))
+                     p.relaxed, p.op_action, float(bound), np.int64(boost), imp,
+                     float(BIG if numeric else 0.0), bool(num_pre))
 
     def search(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float, keep: np.ndarray,
                need: int = 0, full: bool = False, max_targets: int = 1, width: int = 1,
@@ -1406,6 +1471,61 @@ def _hff(words, n_facts, relaxed, goal_ids, cost, sup, unsat, opsum, qc, qf, sta
     return float(n), n
 
 
+@nb.njit(cache=True)
+def _hnum(values, ids, lo, hi, arrays, imp, tol, pstamp, stamp, big):
+    """Numeric part of the heuristic: for each condition ``ids[lo:hi]`` that ``values`` violate,
+    the number of applications of the single action that improves it most in this state (its
+    violation over the improvement, rounded up), or ``big`` when no action improves it now (an
+    increment by a rate still 0). The improving actions are marked helpful (``pstamp``)."""
+    cond_expr, cond_op, ptr, var, coef, const = (arrays[15], arrays[16], arrays[17], arrays[18],
+                                                 arrays[19], arrays[20])
+    eff_var, eff_kind, eff_expr = arrays[7], arrays[8], arrays[9]
+    imp_ptr, imp_act, imp_eff, imp_coef = imp
+    h = 0.0
+    for j in range(lo, hi):
+        c = ids[j]
+        e = _expr(cond_expr[c], values, ptr, var, coef, const)
+        op = cond_op[c]
+        if _compare(e, op, tol):
+            continue
+        if e != e:  # reads a value not set yet (an effect may set it): no dead end
+            h += big
+            continue
+        if op == 5:
+            h += 1.0
+            continue
+        sign = -1.0 if (op == 0 or op == 1 or (op == 4 and e > 0)) else 1.0
+        need = abs(e) if abs(e) > 1e-9 else 1e-9
+        best = 0.0
+        best_a = -1
+        cur_a = -1
+        acc = 0.0
+        for t in range(imp_ptr[c], imp_ptr[c + 1] + 1):
+            a = imp_act[t] if t < imp_ptr[c + 1] else -2
+            if a != cur_a:
+                if cur_a >= 0 and acc > best:
+                    best = acc
+                    best_a = cur_a
+                cur_a = a
+                acc = 0.0
+            if a < 0:
+                break
+            f = imp_eff[t]
+            dv = _expr(eff_expr[f], values, ptr, var, coef, const)
+            if eff_kind[f] == 0:
+                dv = dv - values[eff_var[f]]
+            else:
+                dv = eff_kind[f] * dv
+            if dv == dv:
+                acc += sign * imp_coef[t] * dv
+        if best > 1e-12:
+            h += np.ceil(need / best - 1e-9)
+            pstamp[best_a] = stamp
+        else:
+            h += big
+    return h
+
+
 @nb.njit(cache=True, inline="always")
 def _heap_push(hk, hi, n, key, node):
     """Push ``(key, node)`` on the binary heap ``hk``/``hi`` of ``n`` entries (capacity checked by the
@@ -1468,7 +1588,8 @@ def _grow_f(a, n):
 
 @nb.njit(cache=True)
 def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, g0,
-          max_nodes, tol, forbid_p, forbid_a, n_facts, deadline, relaxed, op_action, bound, boost):
+          max_nodes, tol, forbid_p, forbid_a, n_facts, deadline, relaxed, op_action, bound, boost, imp, big,
+          num_pre):
     """Lazy greedy best-first search on h_FF with preferred operators (a dual queue), as in FD's
     lama-first without landmarks (Richter & Helmert 2009): a node enters the queues with its
     parent's h and is evaluated when it is taken out; the successors through a helpful action
@@ -1476,6 +1597,10 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
     the preferred queue too; the queues alternate, and each new best h gives the preferred queue
     ``boost`` more turns. Duplicates (same facts and values) are dropped when generated; states
     whose relaxed plan does not exist are dead ends. Same outputs as :func:`_search`.
+
+    With ``big > 0`` the heuristic adds the numeric cost (:func:`_hnum`, tables ``imp``) of the
+    numeric goal and, with ``num_pre``, of the numeric preconditions of the relaxed plan's actions,
+    which h_FF ignores; the actions that improve a violated condition most are helpful too.
     """
     (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
      ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
@@ -1574,6 +1699,15 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
                        stamp, ops_out)
         if h == np.inf:
             continue
+        if big > 0:
+            h += _hnum(values, goal_num, 0, goal_num.shape[0], arrays, imp, tol, pstamp, stamp, big)
+            if num_pre:
+                for t in range(n_rp):
+                    a_ = op_action[ops_out[t]]
+                    h += _hnum(values, npre_ids, npre_ptr[a_], npre_ptr[a_ + 1], arrays, imp, tol, pstamp,
+                               stamp, big)
+            if h == np.inf:
+                continue
         if h < best_h:
             best_h = h
             prio1 -= boost

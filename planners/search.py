@@ -55,6 +55,9 @@ GBFS_NODES = 500_000
 #: each subgoal's BFWS(f5) there (SIW then either finds its plan quickly or gives up quickly).
 SIW_AFTER_GBFS_NODES = 1_000_000
 SIW_AFTER_GBFS_BFWS = 30_000
+#: Node limit of the numeric greedy search run when SIW fails on a task with numeric conditions
+#: (then the complete search).
+NUMERIC_GBFS_NODES = 2_000_000
 
 
 class SearchTimeout(Exception):
@@ -480,15 +483,17 @@ def shorten(ct: Compiled, plan: list[int], deadline: float | None = None, length
 # ----------------------------------------------------------------------------- complete fallback
 
 def gbfs_plan(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
-              stats: list[int] | None = None) -> _Segment | None | str:
+              stats: list[int] | None = None, numeric: bool = False) -> _Segment | None | str:
     """Greedy best-first search on h_FF with preferred operators (:meth:`FastTask.gbfs`) to the goal.
 
     Complete on finite state spaces: returns the plan's segment, ``None`` after exhausting the
     state space (a proof when the data are exact) or ``"limit"`` at the node limit; raises
-    :class:`SearchTimeout` at the deadline.
+    :class:`SearchTimeout` at the deadline. ``numeric``: h_FF plus the cost of the violated
+    numeric conditions (:func:`planners.fast._hnum`).
     """
     _check_deadline(deadline)
-    out = ct.fast.gbfs(ct.init, ct.init_values, 0.0, ct.metric0, deadline, ct.tol, max_nodes)
+    out = ct.fast.gbfs(ct.init, ct.init_values, 0.0, ct.metric0, deadline, ct.tol, max_nodes,
+                       numeric=numeric)
     segs, outcome = _segments(out, stats)
     if segs:
         return segs[0]
@@ -587,14 +592,15 @@ def _shortened(ct: Compiled, plan: list[int], end: float | None, improve_plan: b
 
 def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, improve_plan: bool, max_k: int,
                improve_work: int | None, stats: list[int], log: list[str],
-               bfws_nodes: int | None) -> tuple[list[int] | None, bool, bool]:
-    """On a task without numeric conditions: greedy search on h_FF, then SIW, the cheaper plan.
+               bfws_nodes: int | None, numeric: bool = False) -> tuple[list[int] | None, bool, bool]:
+    """On a task without numeric conditions (or with a numeric goal, ``numeric``: h_FF plus the
+    numeric conditions' cost): greedy search on h_FF, then SIW, the cheaper plan.
 
     Returns ``(plan, proof, tried)``: ``proof`` when the greedy search exhausted the state space,
     ``tried`` false when neither found a plan (the caller runs the complete fallback).
     """
     t0 = time.perf_counter()
-    seg = gbfs_plan(ct, deadline, GBFS_NODES, stats)
+    seg = gbfs_plan(ct, deadline, GBFS_NODES, stats, numeric=numeric)
     if seg is None:
         log.append("greedy search (h_FF) exhausted the state space")
         return None, True, True
@@ -640,9 +646,11 @@ def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool,
     """
     ct = Compiled(task, tol)
     t0 = time.perf_counter()
-    if serialize and _numeric_free(task):
+    if serialize and (_numeric_free(task) or task.goal_numeric):
+        # a numeric goal is no subgoal of SIW's serialisation (goal facts): the numeric greedy search
+        # opens the portfolio there (uavmap's goals are facts: SIW alone, as before)
         plan, proof, tried = _portfolio(ct, deadline, improve_s, improve_plan, max_k, improve_work, stats,
-                                        log, bfws_nodes)
+                                        log, bfws_nodes, numeric=not _numeric_free(task))
         if tried:
             return plan, proof
     elif serialize:
@@ -660,6 +668,18 @@ def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool,
     log.append("width-based search failed")
     if not fallback:
         return None, False
+    if not _numeric_free(task):
+        # h_FF is blind to numeric conditions: a greedy search that also counts the steps each
+        # violated one needs (Scala et al.'s numeric heuristics in a single-action form)
+        seg = gbfs_plan(ct, deadline, NUMERIC_GBFS_NODES, stats, numeric=True)
+        if seg is None:
+            log.append("numeric greedy search exhausted the state space")
+            return None, True
+        if isinstance(seg, _Segment):
+            log.append(f"numeric greedy search: plan cost {seg.g:.3f} ({time.perf_counter() - t0:.2f} s)")
+            end = _end(deadline, improve_s)
+            return _shortened(ct, seg.plan, end, improve_plan, stats, stats[1], log), False
+        log.append(f"numeric greedy search: node limit ({NUMERIC_GBFS_NODES})")
     seg = complete_search(ct, deadline, stats=stats)
     if not isinstance(seg, _Segment):
         return None, seg is None
@@ -766,4 +786,5 @@ def warm_up() -> None:
     for width in (0, 1, 2, 3, 4, 5):
         ct.fast.search(ct.init, ct.init_values, 0.0, 0.0, ct.fast.pack(0), 0, True, 1, width, None, 0.0)
     ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0)
+    ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0, numeric=True)
     shorten(ct, [0, 0], lengths=(2,))  # the replay, window and elimination kernels

@@ -139,7 +139,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         """Whether ``problem_kind`` is within :meth:`supported_kind`."""
         return problem_kind <= SIWEngine.supported_kind()
 
-    def _refused(self, problem: Any) -> str:
+    def refusal(self, problem: Any) -> str:
         """Why this engine does not plan for ``problem`` ('' when it does)."""
         extra = set(problem.kind.features) - set(_kind().features)
         maximised = [m for m in problem.quality_metrics if m.is_maximize_expression_on_final_state()]
@@ -166,7 +166,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         """Plan for ``problem`` within ``timeout`` seconds (unified-planning's ``solve``).
 
         unified-planning's own ``solve`` computes ``problem.kind`` and checks it before the engine
-        starts its clock; here the check (:meth:`_refused`, which tells a minimised final value from
+        starts its clock; here the check (:meth:`refusal`, which tells a minimised final value from
         a maximised one) runs inside the time limit, like every other step before the search.
 
         Raises
@@ -175,7 +175,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
             For a problem this engine does not model, when ``error_on_failed_checks`` is set.
         """
         if self.error_on_failed_checks and not self.skip_checks:
-            why = self._refused(problem)
+            why = self.refusal(problem)
             if why:
                 raise up.exceptions.UPUsageError(why)
         return self._solve(problem, heuristic, timeout, output_stream)
@@ -198,7 +198,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         compiled = None
         try:
             with _time_limit(left()):
-                why = self._refused(problem)  # problem.kind: pure Python, a walk of every expression
+                why = self.refusal(problem)  # problem.kind: pure Python, a walk of every expression
             if why:
                 return _result(Status.UNSUPPORTED_PROBLEM, self.name, why)
             with time_limit(left()):  # grounding checks its clock itself (a profile hook costs 5x)

@@ -40,7 +40,7 @@ def test_every_example_answered_correctly(engine):
             wrong.append(f"{name}: crash {[m.message for m in result.log_messages]}")
         if result.plan is not None and not _valid(problem, result.plan):
             wrong.append(f"{name}: invalid plan {result.plan}")
-        if engine.supports(problem.kind):
+        if not planner.refusal(problem):  # the kind, a minimised final value included
             claimed += 1
             if status not in ANSWERS:
                 wrong.append(f"{name}: claimed kind, answered {status.name}")

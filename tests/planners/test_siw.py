@@ -225,7 +225,12 @@ def test_registered_names_and_kind():
     names = ups.get_environment().factory.engines
     assert "siw" in names and "iw" in names
     problem = PDDLReader().parse_problem(str(NUMERIC), str(DATA / "grid5_numeric.pddl"))
-    assert planners.siw.SIWEngine.supports(problem.kind)
+    # (:metric minimize (flown)) is FINAL_VALUE, which the kind no longer claims (it would claim
+    # maximising too); the engine and uavmap's dispatch take it
+    assert not planners.siw.SIWEngine().refusal(problem)
+    from uavmap.planning.engines import supports
+
+    assert supports("siw", problem.kind) and not supports("siw", problem.kind, maximise=True)
     assert planners.register() == []  # idempotent
 
 

@@ -208,8 +208,7 @@ def run(args: argparse.Namespace) -> int:
         for engine in engines:
             row = {"instance": label, "engine": engine, **_run_isolated(engine, domain, problem, timeout)}
             rows.append(row)
-            if not args.json:
-                print(_line(row), flush=True)
+            print(_line(row), flush=True, file=sys.stderr if args.json else sys.stdout)
     total = summary(rows, engines)
     if args.json:
         print(json.dumps({"timeout_s": timeout, "rows": rows, "summary": total}, indent=1))
