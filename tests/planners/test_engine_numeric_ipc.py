@@ -122,3 +122,40 @@ def test_action_reading_an_undefined_static_value_is_inapplicable():
             assert [str(a) for a in res.plan.actions] == ["cross(b1)"]
         else:
             assert res.status == Status.UNSOLVABLE_PROVEN, [m.message for m in res.log_messages]
+
+
+def _walk_problem(n: int, gx: int, gy: int):
+    """A point on an ``n x n`` grid (moves of 1 inside its bounds) must reach ``(gx, gy)``: numeric goals
+    only, which h_FF cannot see."""
+    x, y = ups.Fluent("x", ups.IntType()), ups.Fluent("y", ups.IntType())
+    problem = ups.Problem("walk")
+    problem.add_fluent(x, default_initial_value=0)
+    problem.add_fluent(y, default_initial_value=0)
+    for name, f, step in (("right", x, 1), ("left", x, -1), ("up", y, 1), ("down", y, -1)):
+        a = ups.InstantaneousAction(name)
+        a.add_precondition(ups.LE(ups.Plus(f, step), n - 1) if step > 0 else ups.GE(ups.Plus(f, step), 0))
+        a.add_increase_effect(f, step)
+        problem.add_action(a)
+    problem.add_goal(ups.Equals(x, gx))
+    problem.add_goal(ups.Equals(y, gy))
+    return problem
+
+
+def test_numeric_greedy_search_follows_the_numeric_goal():
+    """The numeric term of the greedy search's heuristic walks straight to the goal (37 + 23 steps),
+    where h_FF alone (0 everywhere: no goal fact) searches blindly."""
+    from planners.search import Compiled, _Segment, gbfs_plan, solve
+    from planners.siw import SIWEngine
+
+    problem = _walk_problem(60, 37, 23)
+    task = ground(problem)
+    stats = [0, 0]
+    seg = gbfs_plan(Compiled(task), numeric=True, stats=stats)
+    assert isinstance(seg, _Segment) and len(seg.plan) == 60
+    assert stats[0] <= 100  # one expansion per step (and a few ties)
+    blind = [0, 0]
+    assert isinstance(gbfs_plan(Compiled(task), stats=blind), _Segment) and blind[0] > 10 * stats[0]
+    res = solve(task, timeout=10.0)
+    assert res.status == "solved" and len(res.plan) == 60
+    plan = SIWEngine._to_plan(problem, task, res.plan)
+    assert _status(problem, plan) == "VALID"
