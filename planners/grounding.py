@@ -817,7 +817,7 @@ def write_only_fluents(problem: Any) -> frozenset[str]:
     Parameters
     ----------
     problem : unified_planning.model.Problem
-        The problem.
+        Its actions, goals, invariants and metrics are read.
 
     Returns
     -------

@@ -202,22 +202,27 @@ def test_time_limit_respected():
 
 
 
-def test_time_limit_respected_while_grounding_in_another_thread():
-    """No signal timer outside the main thread: the grounding checks the limit itself."""
+def _solve_in_thread(problem, timeout: float):
+    """A fresh engine's answer to ``problem`` in another thread (no signal timer there), and its seconds."""
     import threading
 
-    problem = PDDLReader().parse_problem_string(*ipc.logistics(8, 4, 20, 3, seed=1))  # 15,296 actions
     engine = SIWEngine(cache=TaskCache(size=1))
     out: list = []
 
     def run() -> None:
         start = time.perf_counter()
-        out.append((engine._solve(problem, timeout=0.2).status, time.perf_counter() - start))
+        out.append((engine._solve(problem, timeout=timeout).status, time.perf_counter() - start))
 
     worker = threading.Thread(target=run)
     worker.start()
     worker.join(30.0)
-    status, elapsed = out[0]
+    return out[0]
+
+
+def test_time_limit_respected_while_grounding_in_another_thread():
+    """No signal timer outside the main thread: the grounding checks the limit itself."""
+    problem = PDDLReader().parse_problem_string(*ipc.logistics(8, 4, 20, 3, seed=1))  # 15,296 actions
+    status, elapsed = _solve_in_thread(problem, 0.2)
     assert status == Status.TIMEOUT
     assert elapsed < 0.9
 
@@ -244,20 +249,7 @@ def _dnf_problem(n: int):
 
 def test_time_limit_respected_while_compiling_in_another_thread():
     """B4: unified-planning's compilers, in a thread (no signal timer), stop at the limit too."""
-    import threading
-
-    problem = _dnf_problem(3)
-    out: list = []
-
-    def run() -> None:
-        start = time.perf_counter()
-        out.append((SIWEngine(cache=TaskCache(size=1))._solve(problem, timeout=0.3).status,
-                    time.perf_counter() - start))
-
-    worker = threading.Thread(target=run)
-    worker.start()
-    worker.join(30.0)
-    status, elapsed = out[0]
+    status, elapsed = _solve_in_thread(_dnf_problem(3), 0.3)
     assert status == Status.TIMEOUT
     assert elapsed < 0.9
 
