@@ -27,6 +27,7 @@ Examples
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
@@ -55,9 +56,12 @@ GBFS_NODES = 500_000
 #: each subgoal's BFWS(f5) there (SIW then either finds its plan quickly or gives up quickly).
 SIW_AFTER_GBFS_NODES = 1_000_000
 SIW_AFTER_GBFS_BFWS = 30_000
-#: Node limit of the numeric greedy search run when SIW fails on a task with numeric conditions
-#: (then the complete search).
-NUMERIC_GBFS_NODES = 2_000_000
+#: Node limit and share of the remaining time of the numeric greedy search that opens the portfolio
+#: on a task with a numeric goal (SIW next, then the complete search if SIW fails).
+NUMERIC_FIRST_NODES = 200_000
+NUMERIC_FIRST_SHARE = 0.25
+#: Node limit of the BFWS(f5) of the quick round after SIW fails on a numeric task.
+QUICK_BFWS_NODES = 30_000
 
 
 class SearchTimeout(Exception):
@@ -501,7 +505,8 @@ def gbfs_plan(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_00
 
 
 def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
-                    stats: list[int] | None = None, first_nodes: int = 300_000) -> _Segment | None | str:
+                    stats: list[int] | None = None, first_nodes: int = 300_000,
+                    numeric: bool = False) -> _Segment | None | str:
     """Best-first searches with duplicate detection, the complete fallback of SIW.
 
     First best-first width search BFWS(f5) (Lipovetzky & Geffner 2017: states of novelty 1, then 2,
@@ -510,6 +515,7 @@ def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int 
     search on FF's heuristic with preferred operators (:func:`gbfs_plan`), which needs far fewer
     nodes where goals interact (blocksworld, logistics), up to ``max_nodes``. Complete on finite
     state spaces: returns ``None`` only after exhausting one, ``"limit"`` when the node limits are hit.
+    ``numeric``: the greedy search adds the numeric conditions' cost to h_FF (:func:`gbfs_plan`).
     """
     _check_deadline(deadline)
     out = ct.fast.search(ct.init, ct.init_values, 0.0, ct.metric0, ct.fast.pack(0), 0, True, 1, 5,
@@ -519,7 +525,7 @@ def complete_search(ct: Compiled, deadline: float | None = None, max_nodes: int 
         return segs[0]
     if outcome == EXHAUSTED:
         return None
-    return gbfs_plan(ct, deadline, max_nodes, stats)
+    return gbfs_plan(ct, deadline, max_nodes, stats, numeric=numeric)
 
 
 # ----------------------------------------------------------------------------- entry point
@@ -549,6 +555,21 @@ def _capped(deadline: float | None, seconds: float) -> float:
     """The earlier of ``deadline`` and ``seconds`` from now."""
     end = time.perf_counter() + seconds
     return end if deadline is None else min(deadline, end)
+
+
+def _quick(deadline: float | None, search: Callable[[float | None], _Segment | None | str]
+           ) -> _Segment | None | str:
+    """``search(end)`` with ``end`` a share (:data:`NUMERIC_FIRST_SHARE`) of the time left; its
+    timeout at ``end`` is a ``"limit"`` (what follows gets the rest), at ``deadline`` it is raised."""
+    if deadline is None:
+        return search(None)
+    end = _capped(deadline, NUMERIC_FIRST_SHARE * max(0.0, deadline - time.perf_counter()))
+    try:
+        return search(end)
+    except SearchTimeout:
+        if end == deadline:
+            raise
+        return "limit"
 
 
 def _numeric_free(task: Task) -> bool:
@@ -600,12 +621,17 @@ def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, im
     ``tried`` false when neither found a plan (the caller runs the complete fallback).
     """
     t0 = time.perf_counter()
-    seg = gbfs_plan(ct, deadline, GBFS_NODES, stats, numeric=numeric)
+    if numeric:  # a share of the time, then SIW (which may need only a fraction of a second)
+        nodes = NUMERIC_FIRST_NODES
+        seg = _quick(deadline, lambda end: gbfs_plan(ct, end, nodes, stats, numeric=True))
+    else:
+        nodes = GBFS_NODES
+        seg = gbfs_plan(ct, deadline, nodes, stats)
     if seg is None:
         log.append("greedy search (h_FF) exhausted the state space")
         return None, True, True
     if not isinstance(seg, _Segment):
-        log.append(f"greedy search (h_FF): node limit ({GBFS_NODES})")
+        log.append(f"greedy search (h_FF{' + numeric' * numeric}): node or time limit ({nodes} nodes)")
         plan, end = _siw_plan(ct, deadline, improve_s, improve_plan, max_k, improve_work, stats, log,
                               bfws_nodes)
         if plan is None:
@@ -668,19 +694,15 @@ def _attempt(task: Task, tol: float, deadline: float | None, improve_plan: bool,
     log.append("width-based search failed")
     if not fallback:
         return None, False
-    if not _numeric_free(task):
-        # h_FF is blind to numeric conditions: a greedy search that also counts the steps each
-        # violated one needs (Scala et al.'s numeric heuristics in a single-action form)
-        seg = gbfs_plan(ct, deadline, NUMERIC_GBFS_NODES, stats, numeric=True)
-        if seg is None:
-            log.append("numeric greedy search exhausted the state space")
-            return None, True
-        if isinstance(seg, _Segment):
-            log.append(f"numeric greedy search: plan cost {seg.g:.3f} ({time.perf_counter() - t0:.2f} s)")
-            end = _end(deadline, improve_s)
-            return _shortened(ct, seg.plan, end, improve_plan, stats, stats[1], log), False
-        log.append(f"numeric greedy search: node limit ({NUMERIC_GBFS_NODES})")
-    seg = complete_search(ct, deadline, stats=stats)
+    seg: _Segment | None | str = "limit"
+    numeric = not _numeric_free(task)
+    if numeric:
+        # a quick round first (BFWS(f5) on few nodes, then the greedy search that also counts the
+        # steps each violated numeric condition needs, on a share of the time), then the full one
+        seg = _quick(deadline, lambda end: complete_search(ct, end, NUMERIC_FIRST_NODES, stats,
+                                                          QUICK_BFWS_NODES, numeric=True))
+    if seg == "limit":
+        seg = complete_search(ct, deadline, stats=stats, numeric=numeric)
     if not isinstance(seg, _Segment):
         return None, seg is None
     log.append(f"complete search: plan cost {seg.g:.3f} ({time.perf_counter() - t0:.2f} s)")
