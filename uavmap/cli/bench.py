@@ -33,7 +33,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "first two)")
     p.add_argument("--folder", default=None, metavar="DIR",
                    help="engines: a benchmark folder (DOMAIN/domain.pddl + DOMAIN/instances/*.pddl, or "
-                        "INSTANCE/domain.pddl + INSTANCE/problem.pddl)")
+                        "INSTANCE/domain.pddl + INSTANCE/problem.pddl); default: none, engines needs one")
     p.add_argument("--engines", nargs="+", metavar="NAME", default=None,
                    help="engines: unified-planning engine names, the first compared to the others "
                         "(default: siw enhsp)")
