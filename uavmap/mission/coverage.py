@@ -236,6 +236,9 @@ class CoverageStrategy(Strategy):
             if ok:
                 return self._episode(m, steps, energy, info)
             reason = f"{self.engine}'s plan fails the replay: {why}"
+        elif info.get("status") == "UNSUPPORTED_PROBLEM":
+            raise InputError(f"engine {self.engine} cannot plan the {gen.domain_path.name} problem: "
+                             f"{info.get('message', 'unsupported')}", field="--planner")
         else:
             reason = f"{self.engine} gave no plan ({info.get('status')}" + \
                 (f": {info['message']}" if info.get("message") else "") + ")"
