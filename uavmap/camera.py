@@ -543,6 +543,9 @@ def load_camera(spec: str | None) -> CameraModel:
     """
     if spec is None:
         return plot_camera()
+    if not spec.strip():
+        raise InputError(f"names no camera: give a preset ({', '.join(PRESETS)}) or a camera TOML",
+                         field="--camera")
     if spec.lower() in PRESETS:
         return preset(spec)
     p = Path(spec)

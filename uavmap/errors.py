@@ -62,8 +62,9 @@ class InputError(ValueError):
 def read_text(path: str | Path, what: str = "") -> str:
     """The text of a user's file, or one :class:`InputError` saying why it cannot be read.
 
-    A missing or unreadable file, a directory, bytes that are not UTF-8 and binary content (NUL
-    bytes) are each refused with the file and, for bad bytes, the line they stand on.
+    A missing or unreadable file, a directory, a FIFO or device (never opened for reading: it would
+    block), bytes that are not UTF-8 and binary content (NUL bytes) are each refused with the file
+    and, for bad bytes, the line they stand on.
 
     Parameters
     ----------
@@ -83,14 +84,10 @@ def read_text(path: str | Path, what: str = "") -> str:
     ...     print(e.line, e.message)
     2 not a field TOML: byte 0xff is not UTF-8 text
     """
+    from uavmap.files import read_regular_bytes
+
     p = Path(path)
-    noun = f"{what} " if what else ""
-    try:
-        data = p.read_bytes()
-    except IsADirectoryError:
-        raise InputError(f"is a directory, not a {noun}file".replace("a  ", "a "), p) from None
-    except OSError as e:
-        raise InputError(f"cannot read {noun}file: {e.strerror or e}".replace("  ", " "), p) from None
+    data = read_regular_bytes(p, what)
     kind = what or "text file"
     if b"\0" in data:
         at = data.index(b"\0")
@@ -105,7 +102,11 @@ def read_text(path: str | Path, what: str = "") -> str:
 
 def refuse_beyond_memory(nbytes: float, what: str, path: str | Path | None = None,
                          field: str | None = None) -> None:
-    """Refuse, with the reason, a size whose arrays could not fit in this machine's memory.
+    """Refuse, with the reason, a size whose arrays would not fit in the memory budget.
+
+    The budget is :data:`MEMORY_SHARE` of the memory free when the command starts (``MemAvailable``;
+    the physical memory where that cannot be read): the machine is shared, and the estimates are
+    lower bounds (LBP's messages and temporaries come on top).
 
     Parameters
     ----------
@@ -116,16 +117,29 @@ def refuse_beyond_memory(nbytes: float, what: str, path: str | Path | None = Non
     path, field : optional
         Where the size was given, as for :class:`InputError`.
     """
-    total = _memory_bytes()
-    if nbytes > total:
+    free = _memory_bytes()
+    if nbytes > MEMORY_SHARE * free:
         raise InputError(f"{what} needs about {_size(nbytes)} of memory, more than this machine's "
-                         f"{_size(total)}", path, field=field)
+                         f"budget of {_size(MEMORY_SHARE * free)} (half of the {_size(free)} free)",
+                         path, field=field)
+
+
+MEMORY_SHARE = 0.5
+"""Share of the free memory one command may plan to use (see :func:`refuse_beyond_memory`)."""
 
 
 def _memory_bytes() -> float:
-    """Physical memory of this machine, bytes (16 GB if it cannot be told)."""
+    """Memory free on this machine (``MemAvailable``), else its physical memory, bytes (16 GB if
+    neither can be told)."""
     import os
 
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return float(line.split()[1]) * 1024.0
+    except (OSError, ValueError, IndexError):
+        pass
     try:
         return float(os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
     except (ValueError, OSError, AttributeError):

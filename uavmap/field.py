@@ -531,6 +531,8 @@ def read_toml_text(path: str | Path) -> tuple[dict[str, Any], str]:
     text = read_text(p, "TOML file")
     try:
         return tomllib.loads(text), text
+    except RecursionError:
+        raise InputError("malformed TOML: arrays or tables nested too deeply", p) from None
     except tomllib.TOMLDecodeError as e:
         msg = str(e)
         line = None

@@ -364,6 +364,10 @@ def m3(field: Field | None = None, beta: float = M3_BETA, zero_bonus: float = M3
     _check_params(beta=beta, k=k)
     if not (isinstance(zero_bonus, (int, float)) and math.isfinite(zero_bonus)):
         raise InputError(f"zero_bonus must be a finite number, got {zero_bonus!r}", field="model.zero_bonus")
+    if abs(zero_bonus) > MAX_BETA:
+        raise InputError(f"zero_bonus must be between -{MAX_BETA:g} and {MAX_BETA:g} (a log-potential: "
+                         "beyond, class 0 is certain or impossible and exp() overflows)",
+                         field="model.zero_bonus")
     check_model_size(field.n_plots, len(field.edges), k)
     unary = np.ones((field.n_plots, k))
     unary[:, 0] = math.exp(zero_bonus)

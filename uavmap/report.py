@@ -167,7 +167,7 @@ def plot_maps(result: MissionResult, path: Path) -> Path:
     fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", fontsize=8,
                frameon=False)
     fig.suptitle(mission_title(result), fontsize=11)
-    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
+    fig.savefig(path, format="png", dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
@@ -270,7 +270,7 @@ def plot_flight(result: MissionResult, path: Path, events: list[dict[str, Any]] 
                  + (f", {n_ep} episodes" if n_ep and counts_replans(result.config.strategy) else ""),
                  fontsize=9.5)
     fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=8, frameon=False)
-    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
+    fig.savefig(path, format="png", dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
@@ -308,7 +308,7 @@ def plot_quality(result: MissionResult, path: Path) -> Path:
     ax.patch.set_visible(False)
     ax.legend(handles=lines, loc="upper center", fontsize=8, ncols=3, framealpha=0.9)
     ax.set_title(mission_title(result), fontsize=9.5)
-    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.05)
+    fig.savefig(path, format="png", dpi=DPI, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
@@ -365,24 +365,49 @@ def write_report(result: MissionResult, out_dir: str | Path,
     dict
         Name (``summary``, ``maps``, ``flight``, ``quality``, ``geojson``, ``html``) to path.
     """
+    from uavmap.files import atomic_write, write_error, write_text_atomic
+
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise write_error(e, out, "--out") from None
     jpath = Path(journal) if journal is not None else out / "journal.jsonl"
     events = _read_events(jpath)
-    paths = {"summary": out / "summary.json"}
+    paths = {name: out / file for name, file in REPORT_FILES.items()
+             if name != "geojson" or result.field.geo is not None}
     summary = result.to_json(named_trace=True)
-    paths["summary"].write_text(json.dumps(summary, indent=1) + "\n")
-    paths["maps"] = plot_maps(result, out / "maps.png")
-    paths["flight"] = plot_flight(result, out / "flight.png", events)
-    paths["quality"] = plot_quality(result, out / "quality.png")
+    write_text_atomic(paths["summary"], json.dumps(summary, indent=1) + "\n")
+    with atomic_write(paths["maps"]) as tmp:
+        plot_maps(result, tmp)
+    with atomic_write(paths["flight"]) as tmp:
+        plot_flight(result, tmp, events)
+    with atomic_write(paths["quality"]) as tmp:
+        plot_quality(result, tmp)
     gj = estimate_geojson(result)
     if gj is not None:
-        paths["geojson"] = out / "estimate.geojson"
-        paths["geojson"].write_text(json.dumps(gj, separators=(",", ":")) + "\n")
-    paths["html"] = out / "report.html"
-    paths["html"].write_text(report_html(result, summary, paths, events,
-                                         jpath if jpath.exists() else None))
+        write_text_atomic(paths["geojson"], json.dumps(gj, separators=(",", ":")) + "\n")
+    # the page last: once it is there, every file it links to is whole
+    write_text_atomic(paths["html"], report_html(result, summary, paths, events,
+                                                 jpath if jpath.exists() else None))
     return paths
+
+
+REPORT_FILES = {"summary": "summary.json", "maps": "maps.png", "flight": "flight.png",
+                "quality": "quality.png", "geojson": "estimate.geojson", "html": "report.html"}
+"""The files :func:`write_report` writes, by name (``estimate.geojson`` for geo-referenced fields
+only); each is written whole or not at all, ``report.html`` last."""
+
+
+def missing_report_files(out_dir: str | Path, geo: bool = True) -> list[str]:
+    """The report files absent from ``out_dir`` (all of them if it is no folder).
+
+    A report written by :func:`write_report` is whole file by file, so what is missing is what a
+    kill interrupted; ``mission --resume`` of an ended journal writes them again.
+    """
+    out = Path(out_dir)
+    return [f for name, f in REPORT_FILES.items()
+            if (geo or name != "geojson") and not (out / f).is_file()]
 
 
 def _read_events(path: Path) -> list[dict[str, Any]]:

@@ -43,6 +43,7 @@ import math
 import os
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
@@ -64,6 +65,8 @@ UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")
 MANIFEST = "campaign.json"
 RUNS = "runs.jsonl"
 SCHEDULER_TIMEOUT_S = 3.0
+SCHEDULER_GRACE_S = 2.0
+"""Seconds past the connect timeout that a scheduler's handshake may take before it is given up."""
 
 Record = dict[str, Any]
 Runner = Callable[["RunSpec"], Record]
@@ -727,12 +730,30 @@ def connect_scheduler(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S) -> A
     import logging
 
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
-    try:
-        return Client(address, timeout=f"{timeout_s}s", set_as_default=False)
-    except (OSError, TimeoutError, ValueError) as e:
+    # Dask's timeout covers the connection, not a peer that accepts it and never answers the
+    # handshake: the client is made in a daemon thread and waited for at most that long
+    box: dict[str, Any] = {}
+
+    def connect() -> None:
+        try:
+            box["client"] = Client(address, timeout=f"{timeout_s}s", set_as_default=False)
+        except Exception as e:  # noqa: BLE001 - reported below, in the caller's thread
+            box["error"] = e
+
+    worker = threading.Thread(target=connect, name="uavmap-dask-connect", daemon=True)
+    worker.start()
+    worker.join(timeout_s + SCHEDULER_GRACE_S)
+    if worker.is_alive():
+        raise InputError(f"the peer at {address} accepts connections but does not answer as a Dask "
+                         f"scheduler within {timeout_s + SCHEDULER_GRACE_S:g} s", field="--scheduler")
+    e = box.get("error")
+    if isinstance(e, (OSError, TimeoutError, ValueError)):
         reason = str(e).splitlines()[0] if str(e) else type(e).__name__
         raise InputError(f"cannot reach Dask scheduler at {address} within {timeout_s:g} s ({reason})",
                          field="--scheduler") from None
+    if e is not None:
+        raise e
+    return box["client"]
 
 
 def execute_dask(specs: list[RunSpec], runner: Runner, client: Any) -> Iterator[Record]:

@@ -86,29 +86,78 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
+    from uavmap.environment import check_environment
+
     with warnings.catch_warnings(record=True) as caught:
         try:
+            check_environment()
             with _compile_notice(args):
                 code = int(args.handler(args) or 0)
+            _flush_stdout()
         except InputError as e:  # the error is the one line: warnings on the way to it are noise
-            sys.stderr.write(f"uavmap: error: {e.render()}\n")
-            return 2
+            return _fail(f"uavmap: error: {e.render()}", 2)
         except MemoryError:
-            sys.stderr.write("uavmap: error: out of memory: the field, model or count asked for is too "
-                             "large for this machine\n")
-            return 2
+            return _fail("uavmap: error: out of memory: the field, model or count asked for is too "
+                         "large for this machine", 2)
         except VehicleError as e:
-            sys.stderr.write(f"uavmap: vehicle error: {e}\n")
-            return 1
+            return _fail(f"uavmap: vehicle error: {e}", 1)
         except KeyboardInterrupt:
-            sys.stderr.write("uavmap: interrupted\n")
-            return 130
+            return _fail("uavmap: interrupted", 130)
         except BrokenPipeError:
             return 0
+        except OSError as e:  # a file or the output that cannot be written (disk full, name too long)
+            return _fail(f"uavmap: error: {_os_error(e)}", 2)
+        except RecursionError:
+            return _fail("uavmap: error: an input is nested too deeply to be read", 2)
     for w in caught:  # a command that succeeded shows its warnings, after its output
-        warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+        try:
+            warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+        except OSError:
+            break
     if argv is None and getattr(args, "fast_exit", False):
         _exit_now(code)
+    return code
+
+
+class _OutputError(OSError):
+    """Standard output could not take the command's answer (``> /dev/full``, a closed descriptor)."""
+
+
+def _flush_stdout() -> None:
+    """Push the answer out now, so a failed write is an error of this command, not of the exit.
+
+    On failure the descriptor is pointed at ``/dev/null`` so the interpreter's own flush at exit
+    does not fail again (and turn exit 2 into 120).
+    """
+    import os
+
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as e:
+        try:
+            fd = sys.stdout.fileno()
+            os.dup2(os.open(os.devnull, os.O_WRONLY), fd)
+        except (OSError, ValueError, AttributeError):
+            pass
+        raise _OutputError(e.errno, e.strerror) from None
+
+
+def _os_error(e: OSError) -> str:
+    """One line for an operating-system error no reader turned into an :class:`InputError`."""
+    if isinstance(e, _OutputError) or (e.filename is None and e.errno is not None):
+        return f"cannot write the output: {e.strerror or e}"
+    return f"{e.filename}: {e.strerror or e}"
+
+
+def _fail(line: str, code: int) -> int:
+    """Say ``line`` on stderr (if stderr can still be written) and return ``code``."""
+    try:
+        sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+    except OSError:
+        pass
     return code
 
 

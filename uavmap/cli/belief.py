@@ -16,6 +16,9 @@ from typing import Any
 
 from uavmap.cli import args as argtypes
 
+MAX_GIBBS_UPDATES = 1e9
+"""Most Gibbs site updates one ``uavmap fields`` runs (maps x sweeps x plots; ~1e7 a second here)."""
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the belief-layer sub-commands to the ``uavmap`` parser."""
@@ -127,16 +130,26 @@ def _fields(args: argparse.Namespace) -> int:
     import numpy as np
 
     from uavmap.errors import InputError, refuse_beyond_memory
+    from uavmap.files import check_regular
+    from uavmap.kernels import worker_threads
     from uavmap.readwrite import load_model
     from uavmap.sampling import DEFAULT_SWEEPS, neighbour_agreement, sample_maps
 
     mrf = load_model(args.model)
     refuse_beyond_memory(16.0 * args.count * mrf.n_vars, f"{args.count} maps of {mrf.n_vars} plots",
                          field="--count")
+    sweeps = DEFAULT_SWEEPS if args.sweeps is None else args.sweeps
+    refuse_beyond_memory(8.0 * sweeps * mrf.n_vars * worker_threads(),  # each chain's uniforms
+                         f"{sweeps} sweeps of {mrf.n_vars} plots", field="--sweeps")
+    updates = float(args.count) * sweeps * mrf.n_vars
+    if updates > MAX_GIBBS_UPDATES:
+        raise InputError(f"{args.count} maps x {sweeps} sweeps x {mrf.n_vars} plots is {updates:.3g} Gibbs "
+                         f"updates, more than the {MAX_GIBBS_UPDATES:.0e} one command runs (about two "
+                         "minutes here): draw fewer maps per call or fewer sweeps", field="--count")
     out = Path(args.out) if args.out else Path("fields") / f"{Path(args.model).stem.lower()}.npz"
     if out.is_dir():
         raise InputError("is a directory: give a file name such as maps.npz", out, field="--out")
-    sweeps = DEFAULT_SWEEPS if args.sweeps is None else args.sweeps
+    check_regular(out, "maps .npz", "--out")  # a FIFO would block the write for ever
     maps = sample_maps(mrf, args.count, args.seed, sweeps)
     try:
         out.parent.mkdir(parents=True, exist_ok=True)

@@ -8,6 +8,7 @@ import math
 import os
 import sys
 import time
+from contextlib import nullcontext
 from typing import Any
 
 from uavmap.cli import args as argtypes
@@ -29,6 +30,8 @@ VEHICLE_OPTIONS = {
 DEFAULT_CONNECT = "tcp:127.0.0.1:5760"
 DEFAULT_SPEEDUP = 20.0
 DEFAULT_ARM_TIMEOUT = 120.0
+MIN_REALTIME = 0.01
+"""Slowest kinematic clock (``--realtime``): slower, a mission would outlast any session."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -83,8 +86,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="write summary.json, report.html, figures, GeoJSON and journal.jsonl here "
                         "(default: print only)")
     p.add_argument("--journal", metavar="FILE", help="journal file (default OUT/journal.jsonl)")
-    p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal (default: "
-                                                       "a new mission)")
+    p.add_argument("--resume", metavar="JOURNAL", help="finish the mission of this journal, or write "
+                   "again the report a kill cut short if it has ended (default: a new mission)")
+    p.add_argument("--force", action="store_true",
+                   help="start anew where a finished mission left its journal and report: keep its "
+                        "journal as journal.N.jsonl and replace the report (default: refused)")
     p.add_argument("--vehicle", choices=("kinematic", "mavlink"), default="kinematic",
                    help="kinematic: uavmap's simulated multirotor, in-process; mavlink: an autopilot "
                         "(ArduPilot GUIDED) at --connect, or our simulator with --start-sitl "
@@ -173,8 +179,10 @@ def config_from_args(args: argparse.Namespace) -> Any:
         cfg.use_budget = False
     if args.n is not None and args.n <= 0:
         raise InputError(f"n must be a positive number of goals, got {args.n}", field="--n")
-    if not args.realtime >= 0:
-        raise InputError(f"must be >= 0, got {args.realtime}", field="--realtime")
+    if not (args.realtime == 0 or args.realtime >= MIN_REALTIME):
+        raise InputError(f"must be 0 (as fast as possible) or at least {MIN_REALTIME:g} (100 times slower "
+                         f"than real time: a 4500 m flight then lasts 25 h), got {args.realtime:g}",
+                         field="--realtime")
     if not args.speedup > 0:
         raise InputError(f"must be > 0, got {args.speedup}", field="--speedup")
     return cfg
@@ -201,19 +209,37 @@ def refuse_changes_on_resume(args: argparse.Namespace, journaled: Any) -> None:
 
 
 def check_outputs(args: argparse.Namespace) -> None:
-    """Refuse, before flying, outputs that could not be written at the end."""
+    """Refuse, before flying, outputs that could not be written at the end.
+
+    ``--out`` must be a folder we can write into, without a special file (a FIFO, a device, a
+    directory) where a report file goes; the journal a regular file; and a new mission does not
+    replace another's report without ``--force``.
+    """
     from pathlib import Path
 
+    from uavmap.files import check_regular
+    from uavmap.report import REPORT_FILES
+
+    if args.out == "":
+        raise InputError("names no folder: give the folder of the report, or drop --out", field="--out")
     if args.out:
         out = Path(args.out)
+        check_regular(out / "report.html", field="--out")  # a name too long is refused here
         if out.exists() and not out.is_dir():
             raise InputError("exists and is not a folder: --out names the folder of the report",
                              out, field="--out")
         probe = out if out.exists() else next((q for q in out.parents if q.exists()), Path("."))
         if not os.access(probe, os.W_OK):
             raise InputError(f"cannot write into {probe}", out, field="--out")
-    if args.journal and Path(args.journal).is_dir():
-        raise InputError("is a directory, not a journal file", args.journal, field="--journal")
+        for name in REPORT_FILES.values():
+            check_regular(out / name, field="--out")
+        present = [name for name in REPORT_FILES.values() if (out / name).exists()]
+        if present and not args.resume and not args.force:
+            raise InputError(f"holds the report of another mission ({present[0]}): choose another "
+                             "--out, or give --force to replace it (its journal is kept as "
+                             "journal.N.jsonl)", out, field="--out")
+    if args.journal is not None:
+        check_regular(args.journal, "journal", "--journal")
 
 
 class Progress:
@@ -294,22 +320,70 @@ def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
                         take_over=args.take_over, log=log)
 
 
+def report_folder(args: argparse.Namespace) -> str | None:
+    """Where a mission's report goes: ``--out``; on a resume without it, the folder of a journal
+    named ``journal.jsonl`` (where ``--out`` put it); else nowhere."""
+    from pathlib import Path
+
+    if args.out is not None or not args.resume:
+        return args.out
+    journal = Path(args.resume)
+    return str(journal.parent) if journal.name == "journal.jsonl" else None
+
+
 def run(args: argparse.Namespace) -> int:
-    from uavmap.mission import resume_mission, run_mission
-    from uavmap.report import summary_table, write_report
+    from uavmap.files import locked_folder
 
     config = config_from_args(args)
     config.validate()
+    ended, out_given = False, args.out is not None
     if args.resume:
         from uavmap.mission import MissionConfig
         from uavmap.mission.journal import read_journal_lines
 
         if args.journal:
             raise InputError("--resume appends to the journal it names; drop --journal", field="--journal")
-        line, start = read_journal_lines(args.resume)[0]
+        numbered = read_journal_lines(args.resume)
+        line, start = numbered[0]
         config = MissionConfig.from_json(start["config"], args.resume, line)
         refuse_changes_on_resume(args, config)
+        ended = any(e["event"] == "end" for _, e in numbered)
+        args.out = report_folder(args)
     check_outputs(args)
+    if ended:
+        refuse_whole_report(args, out_given)
+    with locked_folder(args.out) if args.out else nullcontext():
+        return _report_again(args) if ended else _fly(args, config)
+
+
+def refuse_whole_report(args: argparse.Namespace, out_given: bool) -> None:
+    """An ended journal is resumed only to write its report again: refused when there is nothing
+    to write (no folder given or found, or, without ``--out``, a whole report already there)."""
+    from uavmap.report import missing_report_files
+
+    if args.out is None:
+        raise InputError("this mission already ended; nothing to resume (give --out DIR to write its "
+                         "report there)", args.resume)
+    if not out_given and not missing_report_files(args.out, geo=False):
+        raise InputError(f"this mission already ended; nothing to resume (its report in {args.out} is "
+                         "whole)", args.resume)
+
+
+def _report_again(args: argparse.Namespace) -> int:
+    """Write the report of an ended mission again, from its journal (a kill cut the first short)."""
+    from uavmap.mission.executor import ended_result
+    from uavmap.report import write_report
+
+    result = ended_result(args.resume)
+    write_report(result, args.out, args.resume)
+    return _answer(args, result, again=True)
+
+
+def _fly(args: argparse.Namespace, config: Any) -> int:
+    """Fly a new or resumed mission, then write its report and print its summary."""
+    from uavmap.mission import resume_mission, run_mission
+    from uavmap.report import write_report
+
     journal = args.journal or (f"{args.out}/journal.jsonl" if args.out else None)
     if journal is not None and not args.resume:
         from uavmap.mission.journal import journal_in_use
@@ -330,7 +404,8 @@ def run(args: argparse.Namespace) -> int:
         if args.resume:
             result = resume_mission(args.resume, vehicle=vehicle, progress=hook)
         else:
-            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook)
+            result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook,
+                                 replace_journal=args.force)
     finally:
         progress.close()
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
@@ -338,6 +413,13 @@ def run(args: argparse.Namespace) -> int:
         flight_log.close()
     if args.out:
         write_report(result, args.out, args.resume or journal)
+    return _answer(args, result)
+
+
+def _answer(args: argparse.Namespace, result: Any, again: bool = False) -> int:
+    """Print a mission's summary (``--json`` or the table) and its exit code."""
+    from uavmap.report import summary_table
+
     if args.json:
         data = result.to_json()
         data.pop("trace", None)
@@ -345,8 +427,9 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(summary_table(result))
         if args.out:
-            print(f"\n  report: {args.out}/report.html (with summary.json, maps.png, flight.png, "
-                  f"quality.png{', estimate.geojson' if result.field.geo else ''})")
+            print(f"\n  report{' written again' if again else ''}: {args.out}/report.html (with "
+                  f"summary.json, maps.png, flight.png, quality.png"
+                  f"{', estimate.geojson' if result.field.geo else ''})")
     if result.stop_reason.startswith("budget too small"):
         sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
         return 2

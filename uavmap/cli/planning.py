@@ -88,6 +88,9 @@ def _plan(args: argparse.Namespace) -> int:
     from uavmap.errors import InputError
     from uavmap.planning import solve_pddl
 
+    if args.planner is not None and not args.planner.strip():
+        raise InputError("names no engine: give one `uavmap planners` lists, or drop --planner for "
+                         "the automatic choice", field="--planner")
     restore = _one_shot_gc()
     try:
         res = solve_pddl(args.domain, args.problem, args.planner, args.timeout)
@@ -149,12 +152,17 @@ def _one_shot_gc() -> Callable[[], None]:
 
 
 def _pddl(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
     from uavmap.camera import is_plot_spec
     from uavmap.errors import InputError
+    from uavmap.files import check_regular
     from uavmap.mission.first_episode import first_episode
     from uavmap.pddl.extra import extra_facts
     from uavmap.pddl.generator import ProblemGenerator
 
+    for name in ("domain.pddl", "problem.pddl"):  # a FIFO there would block the write for ever
+        check_regular(Path(args.out) / name, field="--out")
     if not is_plot_spec(args.camera):
         return _pddl_camera(args)
     if args.variant == "orienteering" or (args.domain and _domain_variant(args.domain) == "orienteering"):

@@ -27,7 +27,13 @@ def run(args: argparse.Namespace) -> int:
     from uavmap.field import load_field
 
     check_sim_args(args)
+    if args.record is not None:
+        from uavmap.files import check_regular
+
+        check_regular(args.record, "record", "--record")
     home = None
+    if args.field and args.home:
+        raise InputError("the home is the --field file's home plot: drop --home or --field", field="--home")
     if args.field:
         field = load_field(args.field)
         if field.geo is None:

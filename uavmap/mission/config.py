@@ -114,18 +114,18 @@ class MissionConfig:
         if self.horizon not in HORIZONS:
             raise InputError(f"unknown horizon {self.horizon!r} ({' or '.join(HORIZONS)})",
                              field="--horizon")
-        if not (self.plan_time_s > 0 and math.isfinite(self.plan_time_s)):
-            raise InputError(f"planning-time target must be > 0 s, got {self.plan_time_s}",
-                             field="--plan-time")
+        if not (0 < self.plan_time_s <= MAX_SECONDS):
+            raise InputError(f"planning-time target must be > 0 s and at most {MAX_SECONDS:g} s (a day), "
+                             f"got {self.plan_time_s}", field="--plan-time")
         if not (self.threshold >= 0 and math.isfinite(self.threshold)):
             raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
         if self.stop_at is not None and not 0 < self.stop_at <= 1:
             raise InputError(f"stop-at must be in (0, 1], got {self.stop_at}", field="--stop-at")
         if not (self.radius_m >= 0 and math.isfinite(self.radius_m)):
             raise InputError(f"radius must be a finite number >= 0, got {self.radius_m}", field="--radius")
-        if not (self.planner_timeout_s > 0 and math.isfinite(self.planner_timeout_s)):
-            raise InputError(f"timeout must be a finite number of seconds > 0, got {self.planner_timeout_s}",
-                             field="--timeout")
+        if not (0 < self.planner_timeout_s <= MAX_SECONDS):
+            raise InputError(f"timeout must be a number of seconds > 0 and at most {MAX_SECONDS:g} (a "
+                             f"day), got {self.planner_timeout_s}", field="--timeout")
         if not (self.seed >= 0):
             raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
         if self.n_goals is not None and not self.n_goals >= 1:
@@ -186,11 +186,16 @@ class MissionConfig:
         return config
 
 
+MAX_SECONDS = 86400.0
+"""Longest planning-time target and planner time limit: a day (longer ones overflow the horizon's
+goal count and the timers, and no mission waits that long)."""
+
 _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "model": (str,), "field": (str, type(None)), "seed": (int,), "strategy": (str,), "planner": (str,),
     "movement": (str,), "budget_m": (float,), "cost_model": (str,), "obs_cost_m": (float, type(None)),
     "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
+    "camera": (str,), "level": (int, type(None)), "horizon": (str,), "plan_time_s": (float,),
 }
 """The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
 

@@ -297,6 +297,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
                 sensor: Sensor | None = None, journal: str | Path | None = None,
                 progress: Callable[[MissionState], None] | None = None,
                 planner: EpisodePlanner | None = None, truth: np.ndarray | None = None,
+                replace_journal: bool = False,
                 _resume: list[tuple[int, dict[str, Any]]] | None = None) -> MissionResult:
     """Fly one mission and return its result.
 
@@ -316,6 +317,9 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
         A planner to use instead of building one from ``config.planner`` (tests, custom engines).
     truth : numpy.ndarray, optional
         Ground-truth map (default: Gibbs-sampled from the model with ``config.seed``).
+    replace_journal : bool
+        A finished mission's journal at ``journal`` is kept as ``NAME.N.jsonl`` and a new one begun
+        (default: refused, see :class:`~uavmap.mission.journal.Journal`).
     """
     config = config or MissionConfig()
     config.validate()
@@ -331,7 +335,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     if sensor is None:
         sensor = default_sensor(config, field, truth, mrf.n_classes)
     strategy = make_strategy(config, field, obs_cost, planner)
-    jr = Journal(journal, fresh=_resume is None) if journal is not None else None
+    jr = Journal(journal, fresh=_resume is None, replace=replace_journal) if journal is not None else None
     t0 = time.perf_counter()
     try:
         state = MissionState(config, field, mrf, vehicle, obs_cost, jr)
@@ -357,9 +361,12 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
                 if cp.observed not in logged:
                     state.log("checkpoint", **cp.to_json())
         cheapest = cheapest_round_trip(state)
+        # the mission's first check only: once it has flown, the loop says why it stops, as the
+        # uninterrupted mission's did (a kill after the last observation must end the same way)
+        flown = _resume is not None and any(e["event"] in ("waypoint", "observation") for _, e in _resume)
         if sent_home:
             ex.stop_reason = sent_home
-        elif cheapest > state.budget_left_m + 1e-6:
+        elif not flown and cheapest > state.budget_left_m + 1e-6:
             ex.stop_reason = (f"budget too small: {state.budget_left_m:g} m left is below the cheapest "
                               f"observation and return ({cheapest:.1f} m)")
             state.log("budget", message=ex.stop_reason)
@@ -519,11 +526,21 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
         field or model is refused before anything is written.
     """
     numbered = read_journal_lines(journal)
-    start_line, start = numbered[0]
     ended = next((n for n, e in numbered if e["event"] == "end"), None)
     if ended is not None:
         raise InputError("this mission already ended; nothing to resume (the journal is left as it is)",
                          journal, ended)
+    config, _, _, truth = _journal_mission(journal, numbered, expect)
+    return run_mission(config, vehicle=vehicle, sensor=sensor, journal=journal, progress=progress,
+                       planner=planner, truth=truth, _resume=numbered)
+
+
+def _journal_mission(journal: str | Path, numbered: list[tuple[int, dict[str, Any]]],
+                     expect: dict[str, Any] | None = None
+                     ) -> tuple[MissionConfig, Field, PairwiseMRF, np.ndarray]:
+    """The configuration, field, model and ground truth of a journal's mission, checked against what
+    its configuration loads now (the same field, model and truth, or an :class:`InputError`)."""
+    start_line, start = numbered[0]
     config = MissionConfig.from_json(start["config"], str(journal), start_line)
     for key, want in (expect or {}).items():
         if want is not None and getattr(config, key) != want:
@@ -537,5 +554,54 @@ def resume_mission(journal: str | Path, *, expect: dict[str, Any] | None = None,
     if _sha(truth) != start.get("truth"):
         raise InputError("journal's ground-truth map differs from this model's (other seed or model)",
                          journal, start_line)
-    return run_mission(config, vehicle=vehicle, sensor=sensor, journal=journal, progress=progress,
-                       planner=planner, truth=truth, _resume=numbered)
+    return config, field, mrf, truth
+
+
+def ended_result(journal: str | Path) -> MissionResult:
+    """The result of a mission whose journal has ended, rebuilt from the journal without flying.
+
+    The observations are replayed into the belief as :func:`resume_mission` does (same order, same
+    warm starts), so the map, marginals, trace and checkpoints are the mission's; the distances,
+    time split, replans and stop reason are the ``end`` event's; the path is every waypoint's legs.
+    This is how ``mission --resume`` writes again a report that a kill cut short.
+
+    Raises
+    ------
+    InputError
+        If the journal has not ended (resume it instead), or as :func:`resume_mission` does.
+    """
+    from uavmap.vehicle import KinematicVehicle
+
+    numbered = read_journal_lines(journal)
+    end_at = next((i for i, (_, e) in enumerate(numbered) if e["event"] == "end"), None)
+    if end_at is None:
+        raise InputError("this mission has not ended: resume it to finish it", journal)
+    config, field, mrf, truth = _journal_mission(journal, numbered)
+    end = numbered[end_at][1]
+    obs_cost = obs_cost_for(config, field)
+    state = MissionState(config, field, mrf, KinematicVehicle(field), obs_cost, None)
+    ex = Executor(state, make_strategy(config, field, obs_cost), default_sensor(config, field, truth,
+                                                                                mrf.n_classes), truth)
+    try:
+        _replay(state, ex, numbered[:end_at], ex.strategy, journal)
+        path = [state.home_xy]
+        for _, e in numbered[:end_at]:
+            if e["event"] == "waypoint":
+                path += state.move.path(path[-1], int(e["plot"]))
+        return MissionResult(
+            config=config, field=field, truth=truth, estimate=state.belief.mpm(),
+            marginals=state.belief.marginals.copy(), observed=list(state.observed),
+            classes=list(state.classes), path=[*path, state.home_xy], distance_m=float(end["distance_m"]),
+            flown_m=float(end["flown_m"]), replans=int(end["replans"]),
+            eps_per_plot=float(end["eps_per_plot"]), ces=float(end["ces"]),
+            prior_eps_per_plot=float(end["prior"]["eps_per_plot"]), prior_ces=float(end["prior"]["ces"]),
+            checkpoints=ex.checkpoints, trace=ex.trace,
+            timings={k: float(v) for k, v in end["timings"].items()}, stop_reason=str(end["stop_reason"]),
+            fallbacks=int(end["fallbacks"]), obs_cost_m=obs_cost, model_name=mrf.name,
+            n_goals=n_goals_for(config, field), uncertainty=state.belief.uncertainty(),
+            pictures=state.pictures)
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        if isinstance(err, InputError):
+            raise
+        raise InputError(f"malformed 'end' event ({type(err).__name__}: {err})", journal,
+                         numbered[end_at][0]) from None

@@ -8,8 +8,10 @@ A journal loses nothing and is never shared:
   are detected and refused with the line (journals written before ``seq`` existed are still read);
 - a writer holds an exclusive lock (``flock``) on the file for as long as it is open, so a second
   mission or a second resume of the same journal is refused instead of interleaving events;
-- a new mission never appends to another's journal: a finished one is kept beside as
-  ``NAME.1.jsonl`` (``.2``, ...), an unfinished one is refused (resume it).
+- a new mission never appends to another's journal, nor moves it silently: a finished one is
+  refused unless the caller asks to replace it (``mission --force``), then kept beside as
+  ``NAME.1.jsonl`` (``.2``, ...); an unfinished one is refused (resume it);
+- the journal must be a regular file: ``/dev/null``, a FIFO or a device is refused.
 """
 
 from __future__ import annotations
@@ -34,20 +36,27 @@ class Journal:
     durable : bool
         ``fsync`` after every event, so even a power cut keeps what was written.
     fresh : bool
-        A new mission: a finished journal already at ``path`` is kept as ``NAME.N.jsonl`` and a new
-        one begun; an unfinished one is refused. Otherwise (a resume) events are appended.
+        A new mission: a journal already at ``path`` is refused (an unfinished one: resume it; a
+        finished one: unless ``replace``). Otherwise (a resume) events are appended.
+    replace : bool
+        With ``fresh``: a finished journal at ``path`` is kept as ``NAME.N.jsonl`` and a new one
+        begun.
 
     Raises
     ------
     InputError
-        If another process holds the journal, if ``path`` is a directory, or (``fresh``) if an
-        unfinished mission's journal is there. Nothing is changed then.
+        If another process holds the journal, if ``path`` is not a regular file (a directory,
+        ``/dev/null``, a FIFO), or (``fresh``) if a mission's journal is there. Nothing is changed
+        then.
     """
 
-    def __init__(self, path: str | Path, durable: bool = True, *, fresh: bool = False) -> None:
+    def __init__(self, path: str | Path, durable: bool = True, *, fresh: bool = False,
+                 replace: bool = False) -> None:
+        from uavmap.files import check_regular
+
         self.path = Path(path)
-        if self.path.is_dir():
-            raise InputError("is a directory, not a journal file", self.path, field="--journal")
+        check_regular(self.path, "journal", "--journal")
+        self.replace = replace
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as e:
@@ -82,6 +91,11 @@ class Journal:
             self._file.close()
             raise InputError("an unfinished mission's journal is here: resume it with --resume, or "
                              "choose another --out/--journal", self.path)
+        if not self.replace:
+            self._file.close()
+            raise InputError("a finished mission's journal is here (with its report, if it had --out): "
+                             "choose another --out/--journal, or give --force to keep it as "
+                             f"{self.path.stem}.N{self.path.suffix} and replace the report", self.path)
         n = 1
         while (kept := self.path.with_name(f"{self.path.stem}.{n}{self.path.suffix}")).exists():
             n += 1

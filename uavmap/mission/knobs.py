@@ -60,12 +60,34 @@ class Knobs:
         """Inverse of :meth:`to_json`; an unknown group or knob is refused."""
         kw: dict[str, Any] = {}
         for name, values in d.items():
-            if name not in PARTS or not isinstance(values, dict):
+            if name not in PARTS:
                 raise InputError(f"unknown knob group {name!r} (known: {', '.join(PARTS)})", field="knobs")
+            if not isinstance(values, dict):
+                raise InputError(f"knob group {name} must be an object, got {values!r}", field="knobs")
             known = {f.name for f in dataclasses.fields(PARTS[name])}
             bad = sorted(set(values) - known)
             if bad:
                 raise InputError(f"unknown knob {name}.{bad[0]} (known: {', '.join(sorted(known))})",
                                  field="knobs")
+            default = PARTS[name]()
+            for key, value in values.items():
+                want = getattr(default, key)
+                if not _same_type(value, want):
+                    raise InputError(f"knob {name}.{key} must be {type(want).__name__}, got {value!r}",
+                                     field="knobs")
             kw[name] = PARTS[name](**values)
         return cls(**kw)
+
+
+def _same_type(value: Any, default: Any) -> bool:
+    """Whether a journaled knob value has its default's JSON type (an int is a float too; a knob
+    whose default is ``None`` takes any value its class accepts)."""
+    if default is None:
+        return True
+    if isinstance(default, bool) or isinstance(value, bool):
+        return type(value) is type(default)
+    if isinstance(default, float):
+        return isinstance(value, (int, float))
+    if isinstance(default, (tuple, list)):
+        return isinstance(value, (tuple, list))
+    return isinstance(value, type(default))

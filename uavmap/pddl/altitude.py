@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from uavmap.camera import CameraModel
-from uavmap.errors import InputError
+from uavmap.errors import InputError, read_text
 from uavmap.field import Field
 from uavmap.movement import Movement, plot_xy
 from uavmap.pddl.domain import DOMAIN_DIR
@@ -86,10 +86,7 @@ class AltitudeGenerator:
         self.move = Movement(field, movement)
         self.obs_cost_m = float(obs_cost_m)
         self.domain_path = Path(domain) if domain is not None else ALTITUDE_DOMAIN
-        try:
-            self.domain_text = self.domain_path.read_text()
-        except OSError as e:
-            raise InputError(f"cannot read: {e.strerror}", self.domain_path) from None
+        self.domain_text = read_text(self.domain_path, "PDDL domain")
         self._up: dict[str, Any] | None = None
         self._kind: Any = None
 

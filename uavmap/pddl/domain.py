@@ -92,6 +92,10 @@ class SList:
 
 _SECTIONS = {":action", ":predicates", ":functions", ":types", ":constants", ":requirements",
              ":derived", ":objects", ":init", ":goal", ":metric", ":durative-action"}
+MAX_DEPTH = 200
+"""Deepest nesting of parentheses read: real domains and problems nest a few dozen deep, and the
+readers after ours (unified-planning's, the engines') recurse once per level."""
+
 _TOKEN = re.compile(r";[^\n]*|\(|\)|[^\s()]+|\n")
 
 
@@ -148,6 +152,9 @@ def read_sexpr(text: str, path: str | Path | None = None) -> SList:
                     evidence[k] = line
         first_on_line = False
         if t == "(":
+            if len(stack) >= MAX_DEPTH:
+                raise InputError(f"nested more than {MAX_DEPTH} parentheses deep (no PDDL reader "
+                                 "takes that)", path, line)
             stack.append(SList([], line))
             cols.append(col)
             evidence.append(None)
@@ -354,7 +361,9 @@ def domain_info(path: str | Path) -> DomainInfo:
     dom = next((x for x in root.items if isinstance(x, SList) and x.head() == "domain"), None)
     if dom is None:
         raise InputError("not a domain file: no (domain NAME)", p, root.line)
-    info = DomainInfo(name=dom.items[1].text if len(dom.items) > 1 else "", path=str(p))
+    if len(dom.items) != 2 or not isinstance(dom.items[1], Tok):
+        raise InputError("syntax error: (domain NAME) takes one name", p, dom.line)
+    info = DomainInfo(name=dom.items[1].text, path=str(p))
     for s in _section(root, ":requirements"):
         for t in s.items[1:]:
             if isinstance(t, Tok) and t.text.lower() not in REQUIREMENTS:

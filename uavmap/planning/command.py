@@ -63,7 +63,8 @@ def load_pddl(domain: str | Path, problem: str | Path) -> Problem:
         return ours
     try:
         return PDDLReader(environment()).parse_problem(str(domain), str(problem))
-    except Exception:  # noqa: BLE001
+    except Exception as pe:  # noqa: BLE001
+        e: BaseException = pe
         blamed: str | Path = problem
         try:  # whose line is it? the domain read alone tells
             PDDLReader(environment()).parse_problem(str(domain))

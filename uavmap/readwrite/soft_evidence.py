@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from uavmap.errors import InputError
+from uavmap.errors import InputError, read_text
 from uavmap.mrf import PairwiseMRF
 
 
@@ -57,10 +57,7 @@ def read_soft_evidence(path: str | Path, mrf: PairwiseMRF,
         leaves its variable no possible class.
     """
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as e:
-        raise InputError(f"cannot read: {e.strerror}", p) from None
+    text = read_text(p, "soft-evidence")
     n, k = mrf.n_vars, mrf.n_classes
     belief = mrf.unary / mrf.unary.sum(axis=1, keepdims=True).clip(1e-300)
     state: dict[int, np.ndarray] = {}

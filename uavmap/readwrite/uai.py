@@ -63,8 +63,8 @@ class _Tokens:
         tok = self.next(what)
         try:
             return line, kind(tok)
-        except ValueError:
-            raise InputError(f"expected {what} ({noun}), got {tok!r}", self.path, line) from None
+        except ValueError:  # a word, or an integer of more digits than Python converts
+            raise InputError(f"expected {what} ({noun}), got {_shown(tok)}", self.path, line) from None
 
     def int(self, what: str, lo: int = 0, hi: int | None = None) -> int:
         line, v = self._number(what, int, "an integer")
@@ -188,9 +188,10 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
     if not t.items:
         return {}
     raw = [tok for tok, _ in t.items]
-    if not all(re.fullmatch(r"-?\d+", tok) for tok in raw):
-        bad = next(i for i, tok in enumerate(raw) if not re.fullmatch(r"-?\d+", tok))
-        raise InputError(f"expected integers, got {raw[bad]!r}", p, t.items[bad][1])
+    if not all(re.fullmatch(r"-?\d{1,18}", tok) for tok in raw):  # 18 digits: any index or value
+        bad = next(i for i, tok in enumerate(raw) if not re.fullmatch(r"-?\d{1,18}", tok))
+        raise InputError(f"expected integers of at most 18 digits, got {_shown(raw[bad])}", p,
+                         t.items[bad][1])
     nums = [int(x) for x in raw]
     if len(nums) == 2 + 2 * nums[1] and nums[0] == 1 and len(nums) != 1 + 2 * nums[0]:
         t.pos = 1  # legacy form: a sample count of 1, then one sample
@@ -222,3 +223,8 @@ def write_evid(evidence: dict[int, int], path: str | Path) -> None:
     """Write ``{variable: class}`` as a one-line UAI ``.evid`` file."""
     items = sorted((int(v), int(x)) for v, x in evidence.items())
     Path(path).write_text(" ".join([str(len(items))] + [f"{v} {x}" for v, x in items]) + "\n")
+
+
+def _shown(tok: str, width: int = 40) -> str:
+    """A token as an error message quotes it: cut to ``width`` characters (a 5000-digit number)."""
+    return repr(tok) if len(tok) <= width else f"{tok[:width]!r}... ({len(tok)} characters)"
