@@ -179,8 +179,9 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
-            raise InputError("another uavmap mission is writing into this folder; wait for it to end "
-                             "or choose another --out", folder, field=field) from None
+            raise InputError("the folder is in use by another running uavmap mission (flying or "
+                             "writing its report); wait for it to end or choose another --out", folder,
+                             field=field) from None
         yield folder
     finally:
         os.close(fd)

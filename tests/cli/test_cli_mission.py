@@ -113,13 +113,18 @@ def test_truncated_journal_line_is_tolerated(small_field: Path, tmp_path: Path) 
 
 
 @pytest.mark.slow
-def test_rerun_keeps_a_finished_journal_and_refuses_an_unfinished_one(small_field: Path,
-                                                                       tmp_path: Path) -> None:
+def test_rerun_needs_force_to_keep_a_finished_journal_and_refuses_an_unfinished_one(
+        small_field: Path, tmp_path: Path) -> None:
     out = tmp_path / "out"
     args = ("mission", "--field", str(small_field), "--budget", "80", "--out", str(out), "--quiet")
     assert run_cli(*args).returncode == 0
     first = (out / "journal.jsonl").read_bytes()
-    assert run_cli(*args).returncode == 0
+    report = (out / "summary.json").read_bytes()
+    p = run_cli(*args)  # a second mission into the folder of a finished one: refused, nothing moved
+    assert p.returncode == 2 and "--force" in p.stderr and "Traceback" not in p.stderr
+    assert (out / "journal.jsonl").read_bytes() == first and (out / "summary.json").read_bytes() == report
+    assert not (out / "journal.1.jsonl").exists()
+    assert run_cli(*args, "--force").returncode == 0
     assert (out / "journal.1.jsonl").read_bytes() == first
     lines = (out / "journal.jsonl").read_text().splitlines(keepends=True)
     (out / "journal.jsonl").write_text("".join(lines[:-1]))  # as if killed before its end

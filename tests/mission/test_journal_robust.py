@@ -112,7 +112,7 @@ def test_resume_of_a_finished_journal_changes_nothing(field_file: Path, tmp_path
             str(out), "--quiet"]
     assert run(args)[0] == 0
     assert_refused(["mission", "--resume", str(out / "journal.jsonl"), "--quiet"], out, ("already ended",))
-    assert run(args)[0] == 0, "the folder must not be stuck after a refused resume"
+    assert run([*args, "--force"])[0] == 0, "the folder must not be stuck after a refused resume"
     assert (out / "journal.1.jsonl").exists() and read_journal(out / "journal.jsonl")[-1]["event"] == "end"
 
 

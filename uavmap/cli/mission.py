@@ -234,7 +234,7 @@ def check_outputs(args: argparse.Namespace) -> None:
         for name in REPORT_FILES.values():
             check_regular(out / name, field="--out")
         present = [name for name in REPORT_FILES.values() if (out / name).exists()]
-        if present and not args.resume and not args.force:
+        if present and not args.resume and not args.force and not _unfinished(out / "journal.jsonl"):
             raise InputError(f"holds the report of another mission ({present[0]}): choose another "
                              "--out, or give --force to replace it (its journal is kept as "
                              "journal.N.jsonl)", out, field="--out")
@@ -318,6 +318,16 @@ def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
     return open_vehicle(spec, field=field, speedup=args.speedup, signing_key=args.signing_key,
                         arm_timeout_s=args.arm_timeout, battery_capacity_m=args.battery_m,
                         take_over=args.take_over, log=log)
+
+
+def _unfinished(journal: Any) -> bool:
+    """Whether an unfinished mission's journal is at ``journal`` (its writer says to resume it)."""
+    from uavmap.mission.journal import read_journal
+
+    try:
+        return journal.is_file() and not any(e["event"] == "end" for e in read_journal(journal))
+    except InputError:
+        return False
 
 
 def report_folder(args: argparse.Namespace) -> str | None:
