@@ -20,11 +20,30 @@ from sims.copter import Copter
 from sims.links import Peer
 from sims.telemetry import Telemetry
 from uavmap.field import GeoReference
-from uavmap.vehicle.ardupilot import FORCE_ARM_MAGIC, GUIDED, LAND, RTL
+from uavmap.vehicle.ardupilot import FORCE_ARM_MAGIC, GUIDED, LAND, MAX_SPEED_MPS, RTL
 
 POS_IGNORE = 0b111
 VEL_IGNORE = 0b111 << 3
 
+FENCE_RADIUS_M = 50_000.0
+"""Farthest position target from home obeyed, metres (ArduPilot's circular fence, FENCE_RADIUS)."""
+ALT_MIN_M, ALT_MAX_M = -100.0, 1_000.0
+"""Lowest and highest target height above home obeyed (FENCE_ALT_MIN, FENCE_ALT_MAX)."""
+
+
+def _finite(*values: float) -> bool:
+    """Whether every value is a finite number (a NaN or an infinity in a command is refused)."""
+    return all(isinstance(v, (int, float)) and math.isfinite(v) for v in values)
+
+
+
+_USED_PARAMS: dict[int, tuple[int, ...]] = {
+    mavlink.MAV_CMD_COMPONENT_ARM_DISARM: (0, 1), mavlink.MAV_CMD_DO_SET_MODE: (0, 1),
+    mavlink.MAV_CMD_NAV_TAKEOFF: (6,), mavlink.MAV_CMD_DO_CHANGE_SPEED: (1,),
+    mavlink.MAV_CMD_SET_MESSAGE_INTERVAL: (0, 1),
+    mavlink.MAV_CMD_REQUEST_MESSAGE: (0,),
+}
+"""The parameters (0-based) each command reads; NaN in the others means "unchanged", as in MAVLink."""
 
 class Commander:
     """Turns commands and targets into calls on the copter.
@@ -70,18 +89,24 @@ class Commander:
         C = mavlink
         k = self.copter
         self.count(f"cmd_{cmd}")
+        used = _USED_PARAMS.get(cmd, ())
+        if not _finite(*(p[i] for i in used)):  # ArduPilot refuses NaN and infinite parameters
+            self.count("commands_refused")
+            self.ack(peer, cmd, C.MAV_RESULT_FAILED)
+            return
         if cmd == C.MAV_CMD_COMPONENT_ARM_DISARM:
             self.ack(peer, cmd, k.arm(p[0] > 0.5, int(round(p[1])) == FORCE_ARM_MAGIC))
         elif cmd == C.MAV_CMD_DO_SET_MODE:
             self.ack(peer, cmd, k.set_mode(int(p[1])) if int(p[0]) & 1 else C.MAV_RESULT_DENIED)
         elif cmd == C.MAV_CMD_NAV_TAKEOFF:
-            self.ack(peer, cmd, k.takeoff(p[6]))
+            ok = ALT_MIN_M <= p[6] <= ALT_MAX_M
+            self.ack(peer, cmd, k.takeoff(p[6]) if ok else C.MAV_RESULT_FAILED)
         elif cmd == C.MAV_CMD_NAV_RETURN_TO_LAUNCH:
             self.ack(peer, cmd, k.set_mode(RTL))
         elif cmd == C.MAV_CMD_NAV_LAND:
             self.ack(peer, cmd, k.set_mode(LAND))
         elif cmd == C.MAV_CMD_DO_CHANGE_SPEED:
-            ok = p[1] > 0
+            ok = 0 < p[1] <= MAX_SPEED_MPS
             if ok:
                 k.speed = float(p[1])
             self.ack(peer, cmd, C.MAV_RESULT_ACCEPTED if ok else C.MAV_RESULT_FAILED)
@@ -108,8 +133,12 @@ class Commander:
         k = self.copter
         if k.mode != GUIDED and k.armed and not k.landed:
             k.set_mode(GUIDED)  # ArduCopter switches to GUIDED for DO_REPOSITION when flying
-        ok = self.guided_target("DO_REPOSITION", lat, lon, frame, alt)
-        if ok and p[0] > 0:
+        if not self.valid_target(lat, lon, None if not math.isfinite(alt) else self._relative_alt(
+                frame, alt)) or (math.isfinite(p[0]) and p[0] > MAX_SPEED_MPS):
+            self.count("targets_refused")
+            return mavlink.MAV_RESULT_DENIED
+        ok = self.guided_target("DO_REPOSITION", lat, lon, frame, alt if math.isfinite(alt) else None)
+        if ok and math.isfinite(p[0]) and p[0] > 0:
             k.speed = float(p[0])
         return mavlink.MAV_RESULT_ACCEPTED if ok else mavlink.MAV_RESULT_FAILED
 
@@ -124,12 +153,27 @@ class Commander:
         rel = None if alt is None else self._relative_alt(frame, alt)
         return self._accept(kind, lat, lon, rel)
 
+    def valid_target(self, lat: float, lon: float, rel_alt: float | None) -> bool:
+        """Whether a target is one ArduPilot would fly to: finite, on the globe, inside the fence
+        (:data:`FENCE_RADIUS_M` from home, heights :data:`ALT_MIN_M`..:data:`ALT_MAX_M`)."""
+        if not (_finite(lat, lon) and -90.0 <= lat <= 90.0 and -180.0 <= lon <= 180.0):
+            return False
+        if rel_alt is not None and not (_finite(rel_alt) and ALT_MIN_M <= rel_alt <= ALT_MAX_M):
+            return False
+        x, y = self.geo.from_wgs84(lat, lon)
+        home = self.copter.home
+        hx, hy = (home[0], home[1]) if home is not None else (0.0, 0.0)
+        return _finite(x, y) and math.hypot(x - hx, y - hy) <= FENCE_RADIUS_M
+
     def _accept(self, kind: str, lat: float, lon: float, rel_alt: float | None) -> bool:
         k = self.copter
-        ok = k.accepts_targets()
+        valid = self.valid_target(lat, lon, rel_alt)
+        ok = valid and k.accepts_targets()
         alt = k.pos[2] if rel_alt is None else rel_alt
         self._record(kind, lat, lon, alt, ok)
-        if ok:
+        if not valid:
+            self.count("targets_refused")
+        elif ok:
             x, y = self.geo.from_wgs84(lat, lon)
             k.target = (x, y, alt)
             k.vel_target = None
@@ -178,5 +222,7 @@ class Commander:
             self.count("targets_empty")
 
     def _velocity(self, vn: float, ve: float, vd: float) -> None:
-        if not self.copter.velocity(vn, ve, vd):
+        if not (_finite(vn, ve, vd) and math.hypot(vn, ve, vd) <= MAX_SPEED_MPS):
+            self.count("targets_refused")
+        elif not self.copter.velocity(vn, ve, vd):
             self.count("targets_ignored")

@@ -24,11 +24,13 @@ from typing import Any
 
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
-MAX_TCP_CLIENTS = 16
-"""TCP clients the simulator serves at once (a GCS, a mission, a MAVProxy or two, with room to spare)."""
+MAX_TCP_CLIENTS = 32
+"""TCP clients that talk (sent a MAVLink packet) served at once: a GCS, a mission, MAVProxies, with
+room to spare; when a 33rd starts talking, the stalest talker (oldest last packet) makes room."""
 
-GRACE_S = 1.0
-"""Wall seconds a new TCP client has to send its first MAVLink packet before a newcomer may replace it."""
+SILENT_SLOTS = 16
+"""TCP connections that have not sent a MAVLink packet yet, held at once: a newcomer beyond them
+takes the place of the oldest silent one. A flood of idle connections churns only these slots."""
 
 IDLE_TIMEOUT_S = 30.0
 """Wall seconds of silence after which a TCP client is dropped (GCS heartbeat: 1 s)."""
@@ -148,9 +150,16 @@ class LinkHub:
         to a listening GCS, and hear its replies) or ``udpin:HOST:PORT`` (answer whoever sends).
         Port 0 binds a free port; :attr:`bound` tells which.
     max_clients : int
-        TCP clients served at once. When full, a new client takes the place of the oldest one that
-        never sent a MAVLink packet (after a grace of :data:`GRACE_S`), or is closed if there is none:
-        a flood of silent connections cannot push out a GCS that talks, nor keep one out for long.
+        TCP clients that talk served at once. The policy, so that a new ground station always gets in
+        (its first packet makes it a talker, and it hears the next heartbeat) whatever the mix:
+
+        - every connection is accepted as *silent*; beyond ``silent_slots`` silent ones, the oldest
+          silent one that had a poll round to speak in is closed (a flood of idle connections pushes
+          out only idle connections; in a burst larger than the slots, the newest are closed);
+        - a silent client that sends a MAVLink packet becomes a *talker*; beyond ``max_clients``
+          talkers, the stalest talker (the one whose last packet is oldest) is closed.
+    silent_slots : int
+        Connections held before their first MAVLink packet (see ``max_clients``).
     idle_s : float
         A TCP client silent this long (wall seconds) is dropped; a GCS heartbeats at 1 Hz.
     loss : float
@@ -166,8 +175,12 @@ class LinkHub:
 
     def __init__(self, endpoints: list[str], loss: float = 0.0, seed: int = 0,
                  secret_key: bytes | None = None, sysid: int = 1, compid: int = 1,
-                 max_clients: int = MAX_TCP_CLIENTS, idle_s: float = IDLE_TIMEOUT_S) -> None:
+                 max_clients: int = MAX_TCP_CLIENTS, idle_s: float = IDLE_TIMEOUT_S,
+                 silent_slots: int = SILENT_SLOTS) -> None:
         self.max_clients = int(max_clients)
+        self.silent_slots = max(1, int(silent_slots))
+        self._round = 0
+        """Polls so far; a connection taken in this one has not had a chance to speak yet."""
         self.idle_s = float(idle_s)
         self.loss = float(loss)
         self.rng = random.Random(seed)
@@ -229,7 +242,10 @@ class LinkHub:
             events = poller.poll(max(timeout_s, 0.0) * 1000.0)
         except OSError:
             events = []
-        ready = [by_fd[fd] for fd, _ in events if fd in by_fd]
+        # clients are read before newcomers are taken: a GCS whose first heartbeat is waiting becomes a
+        # talker before a flood of connections in the same round could push it out
+        ready = sorted((by_fd[fd] for fd, _ in events if fd in by_fd), key=lambda s: s in self._listeners)
+        self._round += 1
         out: list[tuple[Peer, Any]] = []
         for s in ready:
             if s in self._listeners:
@@ -256,20 +272,31 @@ class LinkHub:
     def _take(self, conn: socket.socket) -> None:
         conn.setblocking(False)
         conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-        clients = [p for p in self.peers if p.kind == "tcp" and p.alive]
-        if len(clients) >= self.max_clients:
-            # full: the newcomer takes the place of the oldest client that never sent a MAVLink packet
-            # in its first GRACE_S seconds; a client that talks (a GCS) is never pushed out
-            now = time.monotonic()
-            silent = [p for p in clients if not p.talked and now - p.since > GRACE_S]
+        silent = [p for p in self.peers if p.kind == "tcp" and p.alive and not p.talked]
+        if len(silent) >= self.silent_slots:
+            # the oldest idle connection that had a round to speak in makes room; none: the newcomer
+            # is closed (a burst larger than the slots cannot push out a client before it is read)
+            heard = [p for p in silent if p.extra.get("round", 0) < self._round]
             self.stats.tcp_dropped += 1
-            if not silent:
+            if not heard:
                 conn.close()
                 return
-            min(silent, key=lambda p: p.since).alive = False
+            min(heard, key=lambda p: p.since).alive = False
             self._reap()
-        self.peers.append(Peer(self, "tcp", conn))
+        peer = Peer(self, "tcp", conn)
+        peer.extra["round"] = self._round
+        self.peers.append(peer)
         self.connected = True
+
+    def _promote(self, peer: Peer) -> None:
+        """``peer`` sent its first MAVLink packet: a talker now; the stalest talker goes if too many."""
+        peer.talked = True
+        if peer.kind != "tcp":
+            return
+        talkers = [p for p in self.peers if p.kind == "tcp" and p.alive and p.talked and p is not peer]
+        if len(talkers) >= self.max_clients:
+            min(talkers, key=lambda p: p.last_rx).alive = False
+            self.stats.tcp_dropped += 1
 
     def _drop_idle(self) -> None:
         """Drop TCP clients that sent nothing for :attr:`idle_s` wall seconds."""
@@ -330,7 +357,8 @@ class LinkHub:
                 self.stats.rx_lost += 1
                 continue
             self.stats.rx_packets += 1
-            peer.talked = True
+            if not peer.talked:
+                self._promote(peer)
             out.append((peer, m))
 
     def _reap(self) -> None:

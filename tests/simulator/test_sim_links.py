@@ -20,7 +20,7 @@ def test_a_flood_of_silent_connections_cannot_lock_out_a_gcs() -> None:
 
     from sims.links import LinkHub
 
-    hub = LinkHub(["tcpin:127.0.0.1:0"], max_clients=4, idle_s=0.5)
+    hub = LinkHub(["tcpin:127.0.0.1:0"], max_clients=4, idle_s=0.5, silent_slots=2)
     port = int(hub.bound[0].rsplit(":", 1)[1])
     flood: list[socket.socket] = []
     try:
@@ -34,9 +34,9 @@ def test_a_flood_of_silent_connections_cannot_lock_out_a_gcs() -> None:
                 flood.append(socket.create_connection(("127.0.0.1", port)))
             gcs.sendall(beat)
             heard += sum(1 for _, m in hub.poll(0.02) if m.get_type() == "HEARTBEAT")
-            assert sum(p.kind == "tcp" for p in hub.peers) <= 4
+            assert sum(p.kind == "tcp" for p in hub.peers) <= 4 + 2
         assert heard > 10, "the GCS was locked out"
-        assert hub.stats.tcp_dropped >= len(flood) - 4
+        assert hub.stats.tcp_dropped >= len(flood) - 2
         flood_left = list(flood)  # still open, never a word: idle
         heard = 0
         deadline = time.monotonic() + 1.5  # silent ones are dropped after 0.5 s; the GCS beats at 10 Hz

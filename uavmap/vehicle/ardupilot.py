@@ -24,6 +24,8 @@ FRAME_RELATIVE_ALT_INT = 6
 """MAV_FRAME_GLOBAL_RELATIVE_ALT_INT: altitude above home."""
 FORCE_ARM_MAGIC = 21196
 """param2 of MAV_CMD_COMPONENT_ARM_DISARM that skips the pre-arm checks."""
+MAX_SPEED_MPS = 50.0
+"""Fastest speed either side of a link sends or obeys (ArduCopter's WPNAV_SPEED tops out at 20 m/s)."""
 PREARM_PREFIXES = ("PreArm:", "Arm:")
 """STATUSTEXT prefixes that explain a refused arming."""
 

@@ -60,6 +60,7 @@ from uavmap.field import Field, GeoReference
 from uavmap.vehicle.ardupilot import (
     FRAME_RELATIVE_ALT_INT,
     GUIDED,
+    MAX_SPEED_MPS,
     POSITION_ONLY,
     PREARM_PREFIXES,
     RTL,
@@ -150,6 +151,9 @@ class MavlinkVehicle(Vehicle):
         for name, value in (("--arm-timeout", arm_timeout_s), ("--battery-m", battery_capacity_m)):
             if value is not None and not value > 0:
                 raise InputError(f"must be a positive number, got {value:g}", field=name)
+        if speed_mps is not None and not (math.isfinite(speed_mps) and 0 < speed_mps <= MAX_SPEED_MPS):
+            raise InputError(f"cruise speed must be in (0, {MAX_SPEED_MPS:g}] m/s, got {speed_mps:g}",
+                             field="speed_mps")
         self.field = field
         self.geo = geo
         self.connect = connect
@@ -206,7 +210,10 @@ class MavlinkVehicle(Vehicle):
         return self.geo.to_wgs84(x, y)
 
     def inside_geofence(self, x: float, y: float) -> bool:
-        """Whether ``(x, y)`` is within ``geofence_margin_m`` of some plot of the field."""
+        """Whether ``(x, y)`` is within ``geofence_margin_m`` of some plot of the field (a non-finite
+        point never is)."""
+        if not (math.isfinite(x) and math.isfinite(y)):
+            return False
         return self.field.distance_outside(x, y) <= self.margin + 1e-9
 
     @property
@@ -626,6 +633,10 @@ class MavlinkVehicle(Vehicle):
     def _fly_to(self, x: float, y: float) -> None:
         link = self._require_link()
         lat, lon = self.to_wgs84(x, y)
+        alt = self._target_alt
+        if not (math.isfinite(lat) and math.isfinite(lon) and math.isfinite(alt)
+                and -90.0 <= lat <= 90.0 and -180.0 <= lon <= 180.0):  # the last guard before the radio
+            raise VehicleError(f"target {lat:g}, {lon:g} at {alt:g} m is not a place on the globe; not sent")
         deadline = time.monotonic() + self.goto_timeout_s
         last_sent = 0.0
         while True:
