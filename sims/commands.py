@@ -134,7 +134,7 @@ class Commander:
         if k.mode != GUIDED and k.armed and not k.landed:
             k.set_mode(GUIDED)  # ArduCopter switches to GUIDED for DO_REPOSITION when flying
         if not self.valid_target(lat, lon, None if not math.isfinite(alt) else self._relative_alt(
-                frame, alt)) or (math.isfinite(p[0]) and p[0] > MAX_SPEED_MPS):
+                frame, alt)) or not (math.isnan(p[0]) or p[0] <= MAX_SPEED_MPS):
             self.count("targets_refused")
             return mavlink.MAV_RESULT_DENIED
         ok = self.guided_target("DO_REPOSITION", lat, lon, frame, alt if math.isfinite(alt) else None)
