@@ -331,7 +331,8 @@ def test_a_kill_during_the_report_leaves_no_partial_file_and_resume_writes_it_ag
     assert _summary(other) == _summary(out)
 
 
-def test_sigkill_at_the_end_event_then_resume_gives_the_whole_report(small_field: Path, tmp_path: Path) -> None:
+def test_sigkill_at_the_end_event_then_resume_gives_the_whole_report(small_field: Path,
+                                                                     tmp_path: Path) -> None:
     out = tmp_path / "out"
     args = ["mission", "--field", str(small_field), "--budget", "200", "--seed", "2", "--quiet"]
     proc = subprocess.Popen([*UAVMAP, *args, "--out", str(out)], stdout=subprocess.DEVNULL,
