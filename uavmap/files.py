@@ -185,3 +185,21 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
         yield folder
     finally:
         os.close(fd)
+
+
+def remove_stale_temporaries(folder: str | Path) -> None:
+    """Remove the temporary files :func:`atomic_write` left in ``folder`` when its process was killed.
+
+    Only ``.NAME.PID.tmp`` files whose process no longer runs are removed; call it while holding the
+    folder (:func:`locked_folder`), so no live writer's file is touched.
+    """
+    for tmp in Path(folder).glob(".*.tmp"):
+        pid = tmp.name.rsplit(".", 2)[-2]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            tmp.unlink(missing_ok=True)
+        except OSError:
+            continue

@@ -348,6 +348,8 @@ def test_sigkill_at_the_end_event_then_resume_gives_the_whole_report(small_field
     code, _, err = run(["mission", "--resume", str(journal), "--quiet"])
     assert code in (0, 2), err  # 2: nothing was missing ("already ended"), the report already whole
     _as_ended(out)
+    if code == 0:
+        assert not [p.name for p in out.iterdir() if p.name.endswith(".tmp")], "a temporary file stayed"
 
 
 def test_resume_after_a_kill_between_the_last_observation_and_the_end(small_field: Path,

@@ -185,7 +185,8 @@ def check_sim_args(ns: argparse.Namespace) -> None:
     """
     checks: list[tuple[str, str, Callable[[str], object]]] = [
         ("--port", "port", port), ("--host", "host", host), ("--udpout", "udpout", udp_target),
-        ("--speedup", "speedup", speedup), ("--speed", "speed", positive), ("--loss", "loss", probability),
+        ("--speedup", "speedup", speedup), ("--speed", "speed", cruise_speed),
+        ("--loss", "loss", probability),
         ("--battery-m", "battery_m", positive), ("--prearm-seconds", "prearm_seconds", non_negative),
         ("--seed", "seed", seed), ("--home", "home", home_point),
     ]
@@ -209,4 +210,14 @@ def home_point(text: str) -> tuple[float, ...]:
         raise argparse.ArgumentTypeError(f"must be LAT,LON or LAT,LON,AMSL finite numbers, got {text!r}")
     if not (-90 <= parts[0] <= 90 and -180 <= parts[1] <= 180):
         raise argparse.ArgumentTypeError(f"latitude must be in -90..90, longitude in -180..180, got {text!r}")
+    if len(parts) == 3 and not -500.0 <= parts[2] <= 9000.0:
+        raise argparse.ArgumentTypeError(f"AMSL must be in -500..9000 m (the Dead Sea to Everest), "
+                                         f"got {text!r}")
     return parts
+
+
+def cruise_speed(text: str) -> float:
+    """A cruise speed in ``(0, MAX_SPEED_MPS]`` m/s (the simulator obeys no faster one)."""
+    from uavmap.vehicle.ardupilot import MAX_SPEED_MPS
+
+    return _float(text, lambda v: 0 < v <= MAX_SPEED_MPS, f"a speed > 0 and at most {MAX_SPEED_MPS:g} m/s")

@@ -160,6 +160,10 @@ def _write_ablations(spec: object, records: list, out: str) -> str:
 
 def _run(args: argparse.Namespace) -> int:
     from uavmap.camera import is_plot_spec
+    from uavmap.errors import InputError
+
+    if args.budgets and args.budget is not None:  # one would be dropped without a word
+        raise InputError("--budget is one budget, --budgets several: give one of them", field="--budget")
 
     if not is_plot_spec(args.camera):
         return _run_camera(args)

@@ -342,7 +342,7 @@ def report_folder(args: argparse.Namespace) -> str | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from uavmap.files import locked_folder
+    from uavmap.files import locked_folder, remove_stale_temporaries
 
     config = config_from_args(args)
     config.validate()
@@ -363,6 +363,8 @@ def run(args: argparse.Namespace) -> int:
     if ended:
         refuse_whole_report(args, out_given)
     with locked_folder(args.out) if args.out else nullcontext():
+        if args.out:
+            remove_stale_temporaries(args.out)  # what a kill during an earlier report left
         return _report_again(args) if ended else _fly(args, config)
 
 

@@ -54,6 +54,8 @@ def _start(model: str, field: Field | None, seed: int, n_goals: int) -> tuple[Fi
     fld = mrf.field if getattr(mrf, "field", None) is not None else field
     if fld is None:
         raise InputError("the model has no field geometry to plan over", model)
+    if n_goals > fld.n_plots:  # as gains --n and mission --n refuse it, not capped silently
+        raise InputError(f"must be at most the field's {fld.n_plots} plots, got {n_goals}", field="--goals")
     belief, position = _seeded_belief(mrf, fld, seed)
     return fld, belief, position
 

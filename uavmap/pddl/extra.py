@@ -55,7 +55,14 @@ def extra_facts(path: str | Path | None, field: Field) -> list[tuple[str, tuple[
     """The ``[pddl.facts]`` of a field TOML (none for presets, UAI models or a TOML without it)."""
     if path is None or Path(path).suffix.lower() != ".toml":
         return []
-    table = read_toml(path).get("pddl", {}).get("facts", {})
+    pddl = read_toml(path).get("pddl", {})
+    if not isinstance(pddl, dict):
+        raise InputError("[pddl] must be a table", path, field="pddl")
+    unknown = sorted(set(pddl) - {"facts"})
+    if unknown:  # unknown keys are refused everywhere else
+        raise InputError(f"unknown key {unknown[0]!r} ([pddl] holds only [pddl.facts])", path,
+                         field=f"pddl.{unknown[0]}")
+    table = pddl.get("facts", {})
     if not isinstance(table, dict):
         raise InputError("[pddl.facts] must be a table", path, field="pddl.facts")
     return facts_from_table(table, field, path)

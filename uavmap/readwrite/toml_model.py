@@ -146,7 +146,12 @@ def model_from_toml(path: str | Path, field: Field | None = None) -> PairwiseMRF
     if "field" in data:
         if not isinstance(data["field"], dict):
             raise InputError("[field] must be a table", p, toml_key_line(text, "", "field"), "field")
-        field = field_from_dict(data["field"], str(p), text)
+        own = field_from_dict(data["field"], str(p), text)
+        if field is not None and own.fingerprint() != field.fingerprint():
+            raise InputError("the model file has its own [field], not the field given beside it (--field): "
+                             "drop --field, or remove [field] from the model file", p,
+                             toml_key_line(text, "", "field"), "field")
+        field = own
     elif field is None:
         raise InputError("no [field] table", p)
     model = data.get("model", {"preset": "M1"})
