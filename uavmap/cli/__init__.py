@@ -83,6 +83,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as e:  # a usage error (one line already written, code 2), --help or --version
         return e.code if isinstance(e.code, int) else 0
+    except OSError:  # the usage error could not even be said (stderr on /dev/full)
+        return 2
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
