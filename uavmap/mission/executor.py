@@ -613,6 +613,10 @@ def ended_result(journal: str | Path) -> MissionResult:
                                                                                 mrf.n_classes), truth)
     try:
         _replay(state, ex, numbered[:end_at], ex.strategy, journal)
+        # what planned the flight, as the end event says (the domain file may have changed since)
+        planning = {"engine": end.get("planner"), "domain": end["domain"],
+                    "domain_sha256": end.get("domain_sha256")} if end.get("domain") else \
+            ex.strategy.provenance()
         path = [state.home_xy]
         for _, e in numbered[:end_at]:
             if e["event"] == "waypoint":
@@ -628,7 +632,7 @@ def ended_result(journal: str | Path) -> MissionResult:
             timings={k: float(v) for k, v in end["timings"].items()}, stop_reason=str(end["stop_reason"]),
             fallbacks=int(end["fallbacks"]), obs_cost_m=obs_cost, model_name=mrf.name,
             n_goals=n_goals_for(config, field), uncertainty=state.belief.uncertainty(),
-            pictures=state.pictures)
+            pictures=state.pictures, planning=planning)
     except (KeyError, TypeError, ValueError, AttributeError) as err:
         if isinstance(err, InputError):
             raise
