@@ -10,9 +10,10 @@ imports. Those are checked once, before anything runs (:func:`check_environment`
 - the encoding of stdout and stderr (``PYTHONIOENCODING=ascii``, a C locale): a character they
   cannot encode (a field named ``champ-été``) is written escaped instead of raising;
 - ``PYTHONWARNINGS=error``: warnings (a float overflow in huge potentials) stay warnings, shown
-  after the output, instead of becoming tracebacks.
+  after the output, instead of becoming tracebacks (:func:`keep_warnings_warnings`).
 
-Only :func:`uavmap.cli.main` calls it: a library user's process is left alone.
+Only :func:`uavmap.cli.main` calls them, before it builds its parser (which imports the strategies,
+and numba with them): a library user's process is left alone.
 """
 
 from __future__ import annotations
@@ -53,5 +54,12 @@ def check_environment() -> None:
                 reconfigure(errors="backslashreplace")
             except (ValueError, OSError):
                 pass
+
+
+def keep_warnings_warnings() -> None:
+    """``PYTHONWARNINGS=error`` (or ``-W error``): warnings stay warnings for this command.
+
+    Call it inside the command's ``warnings.catch_warnings()``, which restores the filters after.
+    """
     if any(f[0] == "error" for f in warnings.filters):
         warnings.simplefilter("default")

@@ -179,7 +179,7 @@ def test_environment_values_numba_cannot_parse_are_refused(name: str, value: str
 def test_the_environment_is_neutralised_where_it_is_harmless(monkeypatch: pytest.MonkeyPatch) -> None:
     import warnings
 
-    from uavmap.environment import check_environment
+    from uavmap.environment import check_environment, keep_warnings_warnings
 
     monkeypatch.setenv("MPLBACKEND", "bogus")
     ascii_out = io.TextIOWrapper(io.BytesIO(), encoding="ascii")
@@ -187,6 +187,7 @@ def test_the_environment_is_neutralised_where_it_is_harmless(monkeypatch: pytest
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("error")  # PYTHONWARNINGS=error
         check_environment()
+        keep_warnings_warnings()
         warnings.warn("a float overflow in huge potentials", RuntimeWarning, stacklevel=1)
     assert len(caught) == 1, "a warning stays a warning"
     if "matplotlib" not in sys.modules:

@@ -78,6 +78,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     # ConfigSpace (scipy.stats, ~1 s of CPU) for engine tuning and networkx for causal graphs, numba
     # scipy.linalg to learn that BLAS is there; each is imported when first used instead
     defer_configspace() if plain_imports() else defer_unused()
+    from uavmap.environment import check_environment, keep_warnings_warnings
+
+    try:
+        check_environment()  # before the parser: building it imports numba, which reads NUMBA_*
+    except InputError as e:
+        return _fail(f"uavmap: error: {e.render()}", 2)
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -88,11 +94,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
-    from uavmap.environment import check_environment
-
     with warnings.catch_warnings(record=True) as caught:
         try:
-            check_environment()
+            keep_warnings_warnings()
             with _compile_notice(args):
                 code = int(args.handler(args) or 0)
             _flush_stdout()
