@@ -31,6 +31,10 @@ import math
 HORIZONS = ("budget", "paper")
 """Goal horizons: ``budget`` (:func:`goal_horizon`) or ``paper`` (5 % of the plots)."""
 
+MAX_SECONDS = 86400.0
+"""Longest planning-time target and planner time limit: a day (longer ones overflow the goal count
+of :func:`goals_within_time` and the engines' timers, and no mission waits that long)."""
+
 SECONDS_PER_GOAL_PAIR = 1.0 / 400.0
 """Planning seconds per squared goal count of one episode (objects, moves and the plan check grow
 with the pairs of goals), measured with our SIW engine on the direct movement model on this

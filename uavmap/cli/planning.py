@@ -86,8 +86,12 @@ def engine_lines(rows: list[dict]) -> str:
 
 def _plan(args: argparse.Namespace) -> int:
     from uavmap.errors import InputError
+    from uavmap.horizon import MAX_SECONDS
     from uavmap.planning import solve_pddl
 
+    if args.timeout > MAX_SECONDS:  # an engine's timer overflows long before
+        raise InputError(f"must be at most {MAX_SECONDS:g} s (a day), got {args.timeout:g}",
+                         field="--timeout")
     if args.planner is not None and not args.planner.strip():
         raise InputError("names no engine: give one `uavmap planners` lists, or drop --planner for "
                          "the automatic choice", field="--planner")

@@ -11,7 +11,7 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.horizon import HORIZONS, goals_within_time
+from uavmap.horizon import HORIZONS, MAX_SECONDS, goals_within_time
 from uavmap.mission.knobs import Knobs
 from uavmap.mission.strategies import strategy_class
 from uavmap.movement import MOVEMENTS
@@ -199,10 +199,6 @@ class MissionConfig:
             raise InputError(e.message, source, line, f"config ({e.field or 'value'})") from None
         return config
 
-
-MAX_SECONDS = 86400.0
-"""Longest planning-time target and planner time limit: a day (longer ones overflow the horizon's
-goal count and the timers, and no mission waits that long)."""
 
 _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "model": (str,), "field": (str, type(None)), "seed": (int,), "strategy": (str,),
