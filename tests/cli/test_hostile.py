@@ -230,6 +230,7 @@ def test_limits_are_stated_in_one_line(small_field: Path, tmp_path: Path) -> Non
     for argv, flag in ((["mission", "--field", str(small_field), "--plan-time", "1e308"], "--plan-time"),
                        (["mission", "--field", str(small_field), "--timeout", "1e308"], "--timeout"),
                        (["mission", "--field", str(small_field), "--realtime", "1e-9"], "--realtime"),
+                       (["plan", NUMERIC, str(HAND), "--timeout", "1e308"], "--timeout"),
                        (["fields", "--count", "100000", "--out", str(tmp_path / "f.npz")], "--count"),
                        (["fields", "--count", "2", "--sweeps", "1000000000", "--out",
                          str(tmp_path / "f.npz")], "--sweeps")):
