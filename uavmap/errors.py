@@ -7,6 +7,8 @@ traceback. Library code raises it with as much context as it knows.
 
 from __future__ import annotations
 
+import os
+import stat
 from pathlib import Path
 
 
@@ -84,8 +86,6 @@ def read_text(path: str | Path, what: str = "") -> str:
     ...     print(e.line, e.message)
     2 not a field TOML: byte 0xff is not UTF-8 text
     """
-    from uavmap.files import read_regular_bytes
-
     p = Path(path)
     data = read_regular_bytes(p, what)
     kind = what or "text file"
@@ -98,6 +98,47 @@ def read_text(path: str | Path, what: str = "") -> str:
         raise InputError(f"not a {kind}: byte 0x{data[e.start]:02x} is not UTF-8 text", p,
                          data.count(b"\n", 0, e.start) + 1) from None
     return text.removeprefix("\ufeff")
+
+
+FILE_KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"), (stat.S_ISCHR, "a character device"),
+              (stat.S_ISBLK, "a block device"), (stat.S_ISDIR, "a directory"))
+"""What a non-regular file is, for the messages (tested in this order on its mode)."""
+
+
+def mode_kind(mode: int) -> str:
+    """What a file of this ``st_mode`` is: ``"file"`` for a regular one, else ``"a FIFO"``, ..."""
+    if stat.S_ISREG(mode):
+        return "file"
+    return next((kind for test, kind in FILE_KINDS if test(mode)), "not a regular file")
+
+
+def read_regular_bytes(path: str | Path, what: str = "") -> bytes:
+    """The bytes of a regular file; a FIFO, device or directory is refused without blocking.
+
+    The file is opened without blocking (``O_NONBLOCK``: opening a FIFO would wait for a writer)
+    and checked on the open descriptor, so a file swapped in between cannot slip through.
+    """
+    noun = f"{what.removesuffix(' file')} " if what else ""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+    except IsADirectoryError:
+        raise InputError(f"is a directory, not a {noun}file".replace("a  ", "a "), path) from None
+    except OSError as e:
+        raise InputError(f"cannot read {noun}file: {e.strerror or e}".replace("  ", " "), path) from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        kind = mode_kind(mode)
+        if kind == "a directory":
+            raise InputError(f"is a directory, not a {noun}file".replace("a  ", "a "), path)
+        raise InputError(f"not a regular file ({kind}): give a {noun}file".replace("a  ", "a "), path)
+    with os.fdopen(fd, "rb") as f:
+        os.set_blocking(fd, True)
+        try:
+            return f.read()
+        except OSError as e:
+            raise InputError(f"cannot read {noun}file: {e.strerror or e}".replace("  ", " "),
+                             path) from None
 
 
 def refuse_beyond_memory(nbytes: float, what: str, path: str | Path | None = None,

@@ -4,7 +4,8 @@ Three rules, one place each:
 
 1. **Regular files only.** A FIFO, a socket or a device given as an input or an output (``--field
    FIFO``, ``--journal /dev/null``, a report file that is a symlink to ``/dev/full``) would block
-   forever or fail half-way; :func:`check_regular` refuses it at once, naming the file.
+   forever or fail half-way; :func:`check_regular` refuses it at once, naming the file (readers go
+   through :func:`uavmap.errors.read_text`, which opens without blocking and checks the descriptor).
 2. **Atomic outputs.** :func:`atomic_write` writes into a temporary file beside the target and
    renames it over the target, so a process killed mid-write leaves the old file or none, never a
    partial one (the report of a killed mission can be regenerated, see ``mission --resume``).
@@ -31,15 +32,11 @@ from __future__ import annotations
 
 import errno
 import os
-import stat
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from uavmap.errors import InputError
-
-_KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"), (stat.S_ISCHR, "a character device"),
-          (stat.S_ISBLK, "a block device"), (stat.S_ISDIR, "a directory"))
+from uavmap.errors import InputError, mode_kind
 
 
 def file_kind(path: str | Path) -> str:
@@ -52,9 +49,7 @@ def file_kind(path: str | Path) -> str:
         mode = os.stat(path).st_mode
     except OSError as e:
         return "a name too long" if e.errno == errno.ENAMETOOLONG else "missing"
-    if stat.S_ISREG(mode):
-        return "file"
-    return next((kind for test, kind in _KINDS if test(mode)), "not a regular file")
+    return mode_kind(mode)
 
 
 def check_regular(path: str | Path, what: str = "", field: str | None = None, *,
@@ -83,35 +78,6 @@ def check_regular(path: str | Path, what: str = "", field: str | None = None, *,
     if kind == "a name too long":
         raise InputError("file name too long (a name is at most 255 bytes)", path, field=field)
     raise InputError(f"not a regular file ({kind}): give a {noun}", path, field=field)
-
-
-def read_regular_bytes(path: str | Path, what: str = "") -> bytes:
-    """The bytes of a regular file; a FIFO, device or directory is refused without blocking.
-
-    The file is opened without blocking (``O_NONBLOCK``: opening a FIFO would wait for a writer)
-    and checked on the open descriptor, so a file swapped in between cannot slip through.
-    """
-    noun = f"{what.removesuffix(' file')} " if what else ""
-    try:
-        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
-    except IsADirectoryError:
-        raise InputError(f"is a directory, not a {noun}file".replace("a  ", "a "), path) from None
-    except OSError as e:
-        raise InputError(f"cannot read {noun}file: {e.strerror or e}".replace("  ", " "), path) from None
-    mode = os.fstat(fd).st_mode
-    if not stat.S_ISREG(mode):
-        os.close(fd)
-        kind = next((k for test, k in _KINDS if test(mode)), "not a regular file")
-        if kind == "a directory":
-            raise InputError(f"is a directory, not a {noun}file".replace("a  ", "a "), path)
-        raise InputError(f"not a regular file ({kind}): give a {noun}file".replace("a  ", "a "), path)
-    with os.fdopen(fd, "rb") as f:
-        os.set_blocking(fd, True)
-        try:
-            return f.read()
-        except OSError as e:
-            raise InputError(f"cannot read {noun}file: {e.strerror or e}".replace("  ", " "),
-                             path) from None
 
 
 def write_error(e: OSError, path: str | Path, field: str | None = None) -> InputError:

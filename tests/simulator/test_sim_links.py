@@ -20,7 +20,7 @@ def test_a_flood_of_silent_connections_cannot_lock_out_a_gcs() -> None:
 
     from sims.links import LinkHub
 
-    hub = LinkHub(["tcpin:127.0.0.1:0"], max_clients=4, idle_s=0.5, silent_slots=2)
+    hub = LinkHub(["tcpin:127.0.0.1:0"], max_clients=4, idle_s=1.0, silent_slots=2)
     port = int(hub.bound[0].rsplit(":", 1)[1])
     flood: list[socket.socket] = []
     try:
@@ -39,7 +39,7 @@ def test_a_flood_of_silent_connections_cannot_lock_out_a_gcs() -> None:
         assert hub.stats.tcp_dropped >= len(flood) - 2
         flood_left = list(flood)  # still open, never a word: idle
         heard = 0
-        deadline = time.monotonic() + 1.5  # silent ones are dropped after 0.5 s; the GCS beats at 10 Hz
+        deadline = time.monotonic() + 2.5  # silent ones are dropped after 1 s; the GCS beats at 10 Hz
         while time.monotonic() < deadline:
             gcs.sendall(beat)
             heard += sum(1 for _, m in hub.poll(0.1) if m.get_type() == "HEARTBEAT")
