@@ -88,7 +88,8 @@ def _of_budget(budget_m: float) -> str:
 def mission_title(result: MissionResult) -> str:
     """One line naming the mission and its outcome, for figure titles and the report page."""
     r = result
-    planner = f" ({r.engine}{' on ' + r.planning['domain'] if r.planning else ''})" if r.engine else ""
+    on = f" on {r.planning['domain']} {str(r.planning.get('domain_sha256'))[:8]}" if r.planning else ""
+    planner = f" ({r.engine}{on})" if r.engine else ""
     return (f"{r.model_name}, seed {r.config.seed}, {r.config.strategy}{planner}: "
             f"{len(r.observed)} of {r.field.n_plots} plots sampled ({100 * r.sampled:.1f} %), "
             f"CES {r.ces:.3f}")
@@ -559,7 +560,10 @@ def summary_table(result: MissionResult) -> str:
         f"mission: {r.config.strategy} on {r.field.describe()}, model {r.model_name}, seed {r.config.seed}",
         f"  observed {len(r.observed)} plots ({100 * r.sampled:.1f} %), "
         f"distance {r.distance_m:.1f} m{_of_budget(r.config.budget_m)} = flight {r.flown_m:.1f} m + "
-        + (f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations" if r.config.camera == "plot" else
+        + ((f"{len(r.observed)} x {r.obs_cost_m:.3g} m observations"
+            if abs(r.distance_m - r.flown_m - len(r.observed) * r.obs_cost_m) < 0.05 else
+            f"{r.distance_m - r.flown_m:.1f} m for {len(r.observed)} observations (the domain's costs)")
+           if r.config.camera == "plot" else
            f"climbs {r.distance_m - r.flown_m - r.pictures * r.obs_cost_m:.1f} m + {r.pictures} x "
            f"{r.obs_cost_m:.3g} m pictures")
         + f"; replans {replans_text(r)}, fallbacks {r.fallbacks}",
