@@ -438,8 +438,8 @@ def _report_again(args: argparse.Namespace) -> int:
     from uavmap.report import write_report
 
     result = ended_result(args.resume)
-    write_report(result, args.out, args.resume)
-    return _answer(args, result, again=True)
+    written = write_report(result, args.out, args.resume)
+    return _answer(args, result, written, again=True)
 
 
 def _fly(args: argparse.Namespace, config: Any) -> int:
@@ -474,12 +474,11 @@ def _fly(args: argparse.Namespace, config: Any) -> int:
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
             vehicle.close()
         flight_log.close()
-    if args.out:
-        write_report(result, args.out, args.resume or journal)
-    return _answer(args, result)
+    written = write_report(result, args.out, args.resume or journal) if args.out else {}
+    return _answer(args, result, written)
 
 
-def _answer(args: argparse.Namespace, result: Any, again: bool = False) -> int:
+def _answer(args: argparse.Namespace, result: Any, written: dict[str, Any], again: bool = False) -> int:
     """Print a mission's summary (``--json`` or the table) and its exit code."""
     from uavmap.report import summary_table
 
@@ -490,9 +489,8 @@ def _answer(args: argparse.Namespace, result: Any, again: bool = False) -> int:
     else:
         print(summary_table(result))
         if args.out:
-            print(f"\n  report{' written again' if again else ''}: {args.out}/report.html (with "
-                  f"summary.json, maps.png, flight.png, quality.png"
-                  f"{', estimate.geojson' if result.field.geo else ''})")
+            files = ", ".join(p.name for name, p in written.items() if name != "html")
+            print(f"\n  report{' written again' if again else ''}: {args.out}/report.html (with {files})")
     if result.stop_reason.startswith("budget too small"):
         sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
         return 2
