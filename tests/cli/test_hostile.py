@@ -325,9 +325,9 @@ def test_a_kill_during_the_report_leaves_no_partial_file_and_resume_writes_it_ag
     code, stdout, err = run(["mission", "--resume", str(out / "journal.jsonl"), "--quiet"])
     assert code == 0 and "written again" in stdout, err
     assert (out / "journal.jsonl").read_bytes() == journal, "the journal is left as it is"
-    assert sorted(p.name for p in out.iterdir()) == ["estimate.geojson", "flight.png", "journal.jsonl",
-                                                     "maps.png", "quality.png", "report.html",
-                                                     "summary.json"]
+    assert sorted(p.name for p in out.iterdir() if p.name != "estimate.tif") == [  # the GeoTIFF: rasterio
+        "estimate.geojson", "flight.png", "journal.jsonl", "maps.png", "quality.png", "report.html",
+        "summary.json"]
     _as_ended(out)
     assert_refused(["mission", "--resume", str(out / "journal.jsonl"), "--quiet"], out, ("already ended",))
     other = tmp_path / "other"
