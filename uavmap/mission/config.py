@@ -11,7 +11,7 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.horizon import HORIZONS, goals_within_time
+from uavmap.horizon import HORIZONS, MAX_SECONDS, goals_within_time
 from uavmap.mission.knobs import Knobs
 from uavmap.mission.strategies import strategy_class
 from uavmap.movement import MOVEMENTS
@@ -123,18 +123,18 @@ class MissionConfig:
         if self.horizon not in HORIZONS:
             raise InputError(f"unknown horizon {self.horizon!r} ({' or '.join(HORIZONS)})",
                              field="--horizon")
-        if not (self.plan_time_s > 0 and math.isfinite(self.plan_time_s)):
-            raise InputError(f"planning-time target must be > 0 s, got {self.plan_time_s}",
-                             field="--plan-time")
+        if not (0 < self.plan_time_s <= MAX_SECONDS):
+            raise InputError(f"planning-time target must be > 0 s and at most {MAX_SECONDS:g} s (a day), "
+                             f"got {self.plan_time_s}", field="--plan-time")
         if not (self.threshold >= 0 and math.isfinite(self.threshold)):
             raise InputError(f"threshold must be >= 0, got {self.threshold}", field="--threshold")
         if self.stop_at is not None and not 0 < self.stop_at <= 1:
             raise InputError(f"stop-at must be in (0, 1], got {self.stop_at}", field="--stop-at")
         if not (self.radius_m >= 0 and math.isfinite(self.radius_m)):
             raise InputError(f"radius must be a finite number >= 0, got {self.radius_m}", field="--radius")
-        if not (self.planner_timeout_s > 0 and math.isfinite(self.planner_timeout_s)):
-            raise InputError(f"timeout must be a finite number of seconds > 0, got {self.planner_timeout_s}",
-                             field="--timeout")
+        if not (0 < self.planner_timeout_s <= MAX_SECONDS):
+            raise InputError(f"timeout must be a number of seconds > 0 and at most {MAX_SECONDS:g} (a "
+                             f"day), got {self.planner_timeout_s}", field="--timeout")
         if not (self.energy_threshold >= 0 and math.isfinite(self.energy_threshold)):
             raise InputError(f"energy threshold must be a finite share >= 0, got {self.energy_threshold}",
                              field="--energy-threshold")
@@ -206,6 +206,7 @@ _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "movement": (str,), "budget_m": (float,), "cost_model": (str,), "obs_cost_m": (float, type(None)),
     "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
+    "camera": (str,), "level": (int, type(None)), "horizon": (str,), "plan_time_s": (float,),
 }
 """The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
 
