@@ -1,4 +1,4 @@
-"""Default planning: the prior-scored choice between the tour and the sweep, flown exactly as chosen."""
+"""planning-choice, the former default: the prior-scored choice of tour or sweep, flown as chosen."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ def test_planning_flies_the_strategy_whose_prior_plan_scores_higher(tmp_path: Pa
     field = write_field(tmp_path, 10, 8)
     choices = set()
     for cost, budget in (("paper", 100.0), ("hover", 300.0)):
-        cfg = MissionConfig(model="M1", field=str(field), strategy="planning", cost_model=cost,
+        cfg = MissionConfig(model="M1", field=str(field), strategy="planning-choice", cost_model=cost,
                             budget_m=budget)
         journal = tmp_path / f"{cost}.jsonl"
         r = run_mission(cfg, journal=journal)
