@@ -106,7 +106,7 @@ def next_decision(plan: SweepPlan, marginals: np.ndarray, values: np.ndarray, ob
         cand[q] = False
         idx = np.flatnonzero(cand)
         if len(idx):
-            detour = (move.costs_from(position, idx) + move.costs_from(tuple(centers[p]), idx) - here_p
+            detour = (move.costs_from(position, idx) + move.costs_to(idx, tuple(centers[p])) - here_p
                       + obs_cost_m)
             ratio = np.where(detour <= slack + 1e-9, values[idx] / np.maximum(detour, 1e-9), -np.inf)
             k = int(np.argmax(ratio))
@@ -118,7 +118,7 @@ def next_decision(plan: SweepPlan, marginals: np.ndarray, values: np.ndarray, ob
 
 
 def prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float, obs_cost_m: float,
-                 movement: str, start: tuple[float, float], home: tuple[float, float],
+                 movement: Any, start: tuple[float, float], home: tuple[float, float],
                  prior_maps: int) -> tuple[str, float, float]:
     """``"tour"`` or ``"sweep"``: the plan whose prior version maps the field better in expectation.
 
@@ -161,11 +161,11 @@ _CHOICES: dict[tuple[Any, ...], tuple[str, float, float]] = {}
 
 
 def cached_prior_choice(field: Any, mrf: Any, design_plots: list[int], budget_m: float, obs_cost_m: float,
-                        movement: str, start: tuple[float, float], home: tuple[float, float],
+                        movement: Any, start: tuple[float, float], home: tuple[float, float],
                         prior_maps: int) -> tuple[str, float, float]:
     """:func:`prior_choice`, remembered for the life of the process (a pure function of its arguments)."""
     key = (field.fingerprint(), mrf.fingerprint(), tuple(int(p) for p in design_plots), round(budget_m, 6),
-           obs_cost_m, movement, start, home, prior_maps)
+           obs_cost_m, getattr(movement, "key", movement), start, home, prior_maps)
     if key not in _CHOICES:
         _CHOICES[key] = prior_choice(field, mrf, design_plots, budget_m, obs_cost_m, movement, start, home,
                                      prior_maps)

@@ -40,7 +40,7 @@ import numpy as np
 
 from uavmap.field import Field
 from uavmap.kernels import worker_threads
-from uavmap.movement import Movement
+from uavmap.movement import Movement, MovementLike, as_movement
 
 
 @dataclass(frozen=True)
@@ -187,16 +187,18 @@ def boustrophedons(field: Field, mask: np.ndarray, grid: np.ndarray | None = Non
     return orders
 
 
-def tour_energy(field: Field, movement: str, start_xy: tuple[float, float], home_xy: tuple[float, float],
+def tour_energy(field: Field, movement: MovementLike, start_xy: tuple[float, float],
+                home_xy: tuple[float, float],
                 plots: np.ndarray, obs_cost_m: float) -> float:
     """Energy of flying from ``start_xy`` through ``plots`` (observing each) and back home."""
     pts = np.vstack([np.asarray(start_xy)[None], field.centers[np.asarray(plots, dtype=np.int64)],
                      np.asarray(home_xy)[None]])
-    legs = Movement(field, movement).between(pts[:-1], pts[1:])
+    legs = as_movement(field, movement).between(pts[:-1], pts[1:])
     return float(legs.sum() + obs_cost_m * len(plots))
 
 
-def tour_energies(field: Field, movement: str, start_xy: tuple[float, float], home_xy: tuple[float, float],
+def tour_energies(field: Field, movement: MovementLike, start_xy: tuple[float, float],
+                  home_xy: tuple[float, float],
                   orders: np.ndarray, obs_cost_m: float) -> np.ndarray:
     """:func:`tour_energy` of each row of ``orders`` (``(R, L)`` plots; the same numbers, in one pass)."""
     r, n = orders.shape
@@ -204,11 +206,11 @@ def tour_energies(field: Field, movement: str, start_xy: tuple[float, float], ho
     pts[:, 0] = start_xy
     pts[:, 1:-1] = field.centers[orders]
     pts[:, -1] = home_xy
-    legs = Movement(field, movement).between(pts[:, :-1], pts[:, 1:])
+    legs = as_movement(field, movement).between(pts[:, :-1], pts[:, 1:])
     return np.asarray(legs.sum(axis=1) + obs_cost_m * n, dtype=float)
 
 
-def designs_within(field: Field, budget_m: float, obs_cost_m: float, movement: str = "direct",
+def designs_within(field: Field, budget_m: float, obs_cost_m: float, movement: MovementLike = "direct",
                    start_xy: tuple[float, float] | None = None, home_xy: tuple[float, float] | None = None,
                    observed: Iterable[int] = (), max_points: int | None = None) -> list[Design]:
     """Every lattice design whose whole tour fits ``budget_m``, in its cheapest order.
@@ -246,7 +248,8 @@ COARSE_STEPS = (10.0, 12.0, 14.0, 16.0, 20.0, 24.0, 28.0, 32.0, 40.0, 48.0, 64.0
 can sample densely: 200 x 200 plots at 20 km, where every 8th plot is already too many)."""
 
 
-def _fitting(field: Field, steps: tuple[float, ...], budget_m: float, obs_cost_m: float, movement: str,
+def _fitting(field: Field, steps: tuple[float, ...], budget_m: float, obs_cost_m: float,
+             movement: MovementLike,
              start: tuple[float, float], home: tuple[float, float], seen: np.ndarray,
              max_points: int | None) -> list[Design]:
     """The designs over lattices of ``steps`` that fit (see :func:`designs_within`)."""
@@ -268,7 +271,8 @@ def _fitting(field: Field, steps: tuple[float, ...], budget_m: float, obs_cost_m
     return out
 
 
-def sweep_left(field: Field, budget_m: float, obs_cost_m: float, movement: str, start_xy: tuple[float, float],
+def sweep_left(field: Field, budget_m: float, obs_cost_m: float, movement: MovementLike,
+               start_xy: tuple[float, float],
                home_xy: tuple[float, float], observed: Iterable[int]) -> Design | None:
     """A boustrophedon over every plot not yet observed, if its whole tour fits ``budget_m``."""
     seen = np.zeros(field.n_plots, dtype=bool)
@@ -355,7 +359,7 @@ PRIOR_SEED = 2_000_003
 """Seed of the prior maps a design is scored on: far from every mission seed (fields are 0..)."""
 
 
-def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str = "direct",
+def best_design(field: Field, budget_m: float, obs_cost_m: float, movement: MovementLike = "direct",
                 start_xy: tuple[float, float] | None = None, home_xy: tuple[float, float] | None = None,
                 observed: Iterable[int] = (), max_points: int | None = None, mrf: Any | None = None,
                 prior_maps: int = 0, shortlist: int = 40) -> Design | None:
@@ -473,7 +477,7 @@ def scoring_window(mrf: Any, max_plots: int) -> tuple[Any, np.ndarray] | None:
 _CACHE: dict[tuple[Any, ...], Design | None] = {}
 
 
-def cached_best_design(field: Field, budget_m: float, obs_cost_m: float, movement: str,
+def cached_best_design(field: Field, budget_m: float, obs_cost_m: float, movement: MovementLike,
                        start_xy: tuple[float, float], home_xy: tuple[float, float], observed: Iterable[int],
                        max_points: int | None, mrf: Any | None, prior_maps: int) -> Design | None:
     """:func:`best_design`, remembered for the life of the process.
@@ -483,7 +487,7 @@ def cached_best_design(field: Field, budget_m: float, obs_cost_m: float, movemen
     answer. The key holds the field's and the model's fingerprints.
     """
     key = (field.fingerprint(), None if mrf is None else mrf.fingerprint(), round(budget_m, 6), obs_cost_m,
-           movement, start_xy, home_xy,
+           movement.key if isinstance(movement, Movement) else movement, start_xy, home_xy,
            tuple(sorted(observed)), max_points, prior_maps)
     if key not in _CACHE:
         _CACHE[key] = best_design(field, budget_m, obs_cost_m, movement, start_xy, home_xy, observed,

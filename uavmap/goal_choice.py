@@ -50,7 +50,7 @@ import numpy as np
 
 from uavmap.field import Field
 from uavmap.kernels import njit
-from uavmap.movement import Movement
+from uavmap.movement import MovementLike, as_movement
 
 KERNEL_REACH = 5
 """Offsets (in plots, per axis) the influence kernel is measured over."""
@@ -355,7 +355,8 @@ def _scatter_sub(raw: np.ndarray, v: np.ndarray, factor: np.ndarray, indptr: np.
 
 
 def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
-              home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str = "direct",
+              home_xy: tuple[float, float], budget_m: float, obs_cost_m: float,
+              movement: MovementLike = "direct",
               exclude: set[int] | None = None, max_goals: int | None = None, min_value: float = 1e-4,
               two_opt: bool = True, travel_weight: float = 1.0, local: bool = True,
               max_candidates: int | None = None, keep_edges: int | None = None) -> Tour:
@@ -401,7 +402,7 @@ def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, f
         Insertion edges each candidate of the local path keeps (default :data:`KEEP_EDGES` when the
         candidates were cut, else 0: every broken best edge refreshed over the whole tour).
     """
-    if local:
+    if local and as_movement(field, movement).calm:  # the compiled path assumes symmetric legs
         return _plan_tour_local(field, values, discount, start_xy, home_xy, budget_m, obs_cost_m, movement,
                                 exclude, max_goals, min_value, two_opt, travel_weight, max_candidates,
                                 keep_edges)
@@ -410,13 +411,13 @@ def plan_tour(field: Field, values: Any, discount: Any, start_xy: tuple[float, f
 
 
 def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
-                     home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str,
+                     home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: MovementLike,
                      exclude: set[int] | None, max_goals: int | None, min_value: float, two_opt: bool,
                      travel_weight: float) -> Tour:
     """:func:`plan_tour` over every plot, every insertion over every edge: the reference the local path
     is checked against (its work per insertion grows with the field)."""
     n = field.n_plots
-    between = Movement(field, movement).between
+    between = as_movement(field, movement).between
     model = values if isinstance(values, (Discounted, Uncertainty)) else Discounted(values, discount)
     v = model.v
     base = v.copy()
@@ -452,7 +453,7 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
         if len(which) == 0:
             return
         fr, to = np.array(tour[:-1]), np.array(tour[1:])
-        det = dist(which, fr) + dist(which, to) - legs_of(fr, to)[None]
+        det = dist(fr, which).T + dist(which, to) - legs_of(fr, to)[None]  # fr -> w -> to
         e = det.argmin(axis=1)
         best_extra[which] = det[np.arange(len(which)), e]
         best_from[which] = fr[e]
@@ -460,8 +461,9 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
     def offer(a: int, b: int) -> None:
         """Candidates may now insert on the new edge ``a -> b``."""
         ab = np.array([a, b])
-        d = dense[:n, ab] if dense is not None else dist(plots_all, ab)
-        det = d[:, 0] + d[:, 1] - float(legs_of(ab[:1], ab[1:])[0])
+        d_in = dense[a, :n] if dense is not None else dist(ab[:1], plots_all)[0]
+        d_out = dense[:n, b] if dense is not None else dist(plots_all, ab[1:])[:, 0]
+        det = d_in + d_out - float(legs_of(ab[:1], ab[1:])[0])
         better = det < best_extra
         best_extra[better] = det[better]
         best_from[better] = a
@@ -493,9 +495,12 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
     insert_all()
     if two_opt and state["chosen"] > 2:
         nodes = np.array(tour)
+        before = list(tour), state["legs"]
         tour[:] = [tour[k] for k in _two_opt(dist(nodes, nodes))]
         pts = pos[np.array(tour)]
         state["legs"] = float(between(pts[:-1], pts[1:]).sum())
+        if state["legs"] > before[1]:  # 2-opt reverses legs: in a wind (asymmetric) that may cost more
+            tour[:], state["legs"] = before
         refresh(np.flatnonzero(cand))
         insert_all()
     plots = tour[1:-1]
@@ -573,7 +578,7 @@ def choose_candidates(field: Field, v: np.ndarray, eligible: np.ndarray, start_x
 
 
 def _plan_tour_local(field: Field, values: Any, discount: Any, start_xy: tuple[float, float],
-                     home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: str,
+                     home_xy: tuple[float, float], budget_m: float, obs_cost_m: float, movement: MovementLike,
                      exclude: set[int] | None, max_goals: int | None, min_value: float, two_opt: bool,
                      travel_weight: float, max_candidates: int | None, keep_edges: int | None) -> Tour:
     """:func:`plan_tour` over a bounded candidate set: work per insertion that does not grow with the field.
@@ -591,7 +596,8 @@ def _plan_tour_local(field: Field, values: Any, discount: Any, start_xy: tuple[f
     then resolve to another edge than the all-plots path's first in tour order.
     """
     n = field.n_plots
-    between = Movement(field, movement).between
+    between = as_movement(field, movement).between
+    grid = as_movement(field, movement).grid
     model = values if isinstance(values, (Discounted, Uncertainty)) else Discounted(values, discount)
     v = model.v
     base = v.copy()
@@ -620,7 +626,7 @@ def _plan_tour_local(field: Field, values: Any, discount: Any, start_xy: tuple[f
     def join(node: int) -> None:
         """Distances from every candidate to a node joining the tour (its column of the table)."""
         slot[node] = joined[0]
-        _column(table, joined[0], cpos, float(pos[node, 0]), float(pos[node, 1]), movement == "grid")
+        _column(table, joined[0], cpos, float(pos[node, 0]), float(pos[node, 1]), grid)
         joined[0] += 1
 
     tour = [n, n + 1]

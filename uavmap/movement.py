@@ -11,6 +11,20 @@ The PDDL generator (distances of the problem), the planner (what a plan flies, w
 reached), the strategies (what is affordable, what a tour costs) and the executor (the waypoints it
 flies, the budget check) all use one :class:`Movement`, so they cannot disagree.
 
+**Wind** (:class:`Wind`, :func:`wind_leg_cost`). In a uniform wind a leg's energy is the time in the air
+at the commanded airspeed ``V``, with the ground speed ``g`` along the track from the wind triangle,
+converted to the budget's unit, metres of still-air flight: ``cost = length x V / g``. The power model is
+constant power at a constant airspeed (the multirotor's power is a function of its airspeed only:
+Di Franco & Buttazzo, *Energy-aware coverage path planning of UAVs*, ICARSC 2015, measured power
+against speed; the wind triangle as in the FAA *Pilot's Handbook of Aeronautical Knowledge*,
+FAA-H-8083-25B, ch. 16): energy = P(V) x time, and one metre of budget is the energy of one metre
+at V in still air, P(V) / V. With a tail wind ``g > V`` and a leg costs less than its length, against
+the wind more; a leg whose track cannot be held (crosswind >= V, or ``g <= 0``) costs ``inf`` and
+every budget check refuses it. Costs are asymmetric (a->b is not b->a): ask :meth:`Movement.costs_to`
+for the way home, never :meth:`Movement.costs_from` from home. Observations (hover) and climbs keep
+their still-air costs. At zero wind every function takes its still-air code path, so costs are
+today's bit for bit.
+
 Altitude changes cost what :class:`ClimbCost` says (metres of flight per metre climbed, the
 descent to come included; the take-off is a climb from the ground): the camera's costs
 (:attr:`uavmap.camera.CameraModel.climb`) for the planner, the PDDL generator and the executor, and
@@ -30,6 +44,7 @@ Examples
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,6 +56,170 @@ MOVEMENTS = ("grid", "direct")
 """The movement models."""
 
 Point = tuple[float, float]
+
+AIRSPEED_MPS = 12.0
+"""Commanded airspeed of the wind model, m/s (a survey multirotor's cruise; ``[wind] airspeed``)."""
+
+WIND_KEYS = ("speed", "direction", "gust", "airspeed")
+"""The keys of a ``[wind]`` table (speed m/s, meteorological "from" direction in degrees, gust m/s)."""
+
+
+@dataclass(frozen=True)
+class Wind:
+    """A uniform horizontal wind: the forecast a plan is made on, or the wind a simulator flies in.
+
+    Parameters
+    ----------
+    speed_mps : float
+        Mean wind speed, m/s, >= 0.
+    from_deg : float
+        Meteorological direction the wind blows **from**, degrees clockwise from true north, 0-360
+        (270: a westerly, blowing towards the east).
+    gust_mps : float
+        Standard deviation of the gusts (turbulence) around the mean, m/s per axis; a simulator draws
+        them from its seed, a plan ignores them.
+
+    Raises
+    ------
+    InputError
+        For a negative, NaN or infinite speed or gust, or a direction outside 0-360 (naming the key).
+
+    Examples
+    --------
+    >>> w = Wind(10.0, 270.0)          # from the west: it blows towards +x (east) on a field heading north
+    >>> [round(v, 9) + 0.0 for v in w.vector()]
+    [10.0, 0.0]
+    >>> Wind.parse("8@90:1.5")
+    Wind(speed_mps=8.0, from_deg=90.0, gust_mps=1.5)
+    """
+
+    speed_mps: float = 0.0
+    from_deg: float = 0.0
+    gust_mps: float = 0.0
+
+    def __post_init__(self) -> None:
+        for key, v in (("speed", self.speed_mps), ("gust", self.gust_mps)):
+            if not (_is_number(v) and v >= 0):
+                raise InputError(f"must be a finite number of m/s >= 0, got {v!r}", field=f"wind.{key}")
+        d = self.from_deg
+        if not (_is_number(d) and 0 <= d <= 360):
+            raise InputError(f"must be a direction in degrees between 0 and 360, got {d!r}",
+                             field="wind.direction")
+
+    @property
+    def calm(self) -> bool:
+        """No mean wind (a plan's costs are then the still-air ones)."""
+        return self.speed_mps == 0
+
+    def vector(self, heading_deg: float = 0.0) -> tuple[float, float]:
+        """The air's velocity (where it blows **to**) in field metres per second, for a field whose +y
+        axis points ``heading_deg`` clockwise from north (:class:`uavmap.field.GeoReference`)."""
+        t = math.radians(self.from_deg)
+        east, north = -self.speed_mps * math.sin(t), -self.speed_mps * math.cos(t)
+        h = math.radians(heading_deg)
+        return east * math.cos(h) - north * math.sin(h), east * math.sin(h) + north * math.cos(h)
+
+    def label(self) -> str:
+        """``SPEED@DIRECTION[:GUST]``, the form :meth:`parse` reads."""
+        g = f":{self.gust_mps:g}" if self.gust_mps else ""
+        return f"{self.speed_mps:g}@{self.from_deg:g}{g}"
+
+    @classmethod
+    def parse(cls, text: str, option: str = "--wind") -> Wind:
+        """A wind from ``SPEED@DIRECTION[:GUST]`` (m/s, degrees from, m/s), e.g. ``8@270`` or ``8@270:2``."""
+        m = re.fullmatch(r"\s*([^@:]+)@([^@:]+)(?::([^@:]+))?\s*", str(text))
+        if m is None:
+            raise InputError(f"expected SPEED@DIRECTION[:GUST] (m/s @ degrees from north), got {text!r}",
+                             field=option)
+        try:
+            nums = [float(v) for v in m.groups() if v is not None]
+        except ValueError:
+            raise InputError(f"expected numbers in SPEED@DIRECTION[:GUST], got {text!r}",
+                             field=option) from None
+        try:
+            return cls(*nums)
+        except InputError as e:
+            raise InputError(f"{e.field}: {e.message}", field=option) from None
+
+    @classmethod
+    def from_table(cls, d: object, source: str | None = None, text: str | None = None) -> tuple[Wind, float]:
+        """The ``[wind]`` table of a field file: ``speed`` (m/s), ``direction`` (degrees from), optional
+        ``gust`` (m/s) and ``airspeed`` (m/s); returns the wind and the airspeed. Bad input is one
+        :class:`InputError` naming the key and its line."""
+        from uavmap.field import toml_key_line
+
+        def err(msg: str, key: str = "") -> InputError:
+            return InputError(msg, source, toml_key_line(text, "wind", key) if key else None,
+                              f"wind.{key}" if key else "wind")
+
+        if not isinstance(d, dict):
+            raise err(f"must be a table with speed and direction, got {d!r}")
+        for key in d:
+            if key not in WIND_KEYS:
+                raise err(f"unknown key (known: {', '.join(WIND_KEYS)})", key)
+        for key in ("speed", "direction"):
+            if key not in d:
+                raise err(f"the wind needs {key}")
+        for key in d:
+            v = d[key]
+            if not _is_number(v):
+                raise err(f"must be a finite number, got {v!r}", key)
+        air = float(d.get("airspeed", AIRSPEED_MPS))
+        if not air > 0:
+            raise err(f"must be > 0 m/s, got {air!r}", "airspeed")
+        try:
+            return cls(float(d["speed"]), float(d["direction"]), float(d.get("gust", 0.0))), air
+        except InputError as e:
+            key = (e.field or "wind").removeprefix("wind.")
+            raise err(e.message, key) from None
+
+
+def _is_number(v: object) -> bool:
+    """A finite int or float that is not a bool."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+CALM = Wind()
+"""No wind: every cost is the still-air one."""
+
+
+def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
+                  grid: bool = False) -> np.ndarray:
+    """Energy (metres of still-air flight) of legs of displacement ``(dx, dy)`` metres in a wind.
+
+    ``length x V / g``, with ``g`` the ground speed along the track from the wind triangle
+    (``g = w.u + sqrt(V^2 - (w x u)^2)``); ``inf`` where the track cannot be held. A ``grid`` leg is
+    flown along x, then along y.
+
+    Examples
+    --------
+    >>> float(wind_leg_cost(np.array(100.0), np.array(0.0), (-4.0, 0.0), 12.0))   # against 4 m/s
+    150.0
+    >>> float(wind_leg_cost(np.array(-100.0), np.array(0.0), (-4.0, 0.0), 12.0))  # with it
+    75.0
+    """
+    dx, dy = np.asarray(dx, dtype=float), np.asarray(dy, dtype=float)
+    wx, wy = wind_xy
+    if grid:
+        return _axis_cost(dx, wx, wy, airspeed) + _axis_cost(dy, wy, wx, airspeed)
+    d = np.hypot(dx, dy)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        along = np.where(d > 0, (wx * dx + wy * dy) / np.where(d > 0, d, 1.0), 0.0)
+        return _triangle(d, along, wx * wx + wy * wy - along * along, airspeed)
+
+
+def _axis_cost(s: np.ndarray, w_along: float, w_across: float, airspeed: float) -> np.ndarray:
+    """Energy of legs of signed length ``s`` along one axis."""
+    return _triangle(np.abs(s), np.sign(s) * w_along, np.full(np.shape(s), w_across * w_across), airspeed)
+
+
+def _triangle(d: np.ndarray, along: np.ndarray, across2: np.ndarray, airspeed: float) -> np.ndarray:
+    """``d x V / g`` for track length ``d``, wind ``along`` the track and squared wind ``across2`` it."""
+    room = airspeed * airspeed - across2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        g = along + np.sqrt(np.maximum(room, 0.0))
+        cost = np.where((room > 0) & (g > 0), d * airspeed / np.where(g > 0, g, 1.0), np.inf)
+    return np.where(d > 0, cost, 0.0)
 
 
 @dataclass(frozen=True)
@@ -99,15 +278,28 @@ class Movement:
         The field flown over.
     kind : {"direct", "grid"}
         The movement model.
+    wind : Wind
+        The wind the costs are priced in (default calm: still-air metres, the paper's distances).
+    airspeed_mps : float
+        Commanded airspeed of the wind model, m/s.
 
     Raises
     ------
     InputError
         For an unknown model.
+
+    Examples
+    --------
+    >>> from uavmap.field import Field
+    >>> mv = Movement(Field.grid(10, 1, 10.0), "direct", Wind(4.0, 270.0), 12.0)   # blowing to +x
+    >>> mv.cost((5.0, 5.0), (95.0, 5.0)), mv.cost((95.0, 5.0), (5.0, 5.0))
+    (67.5, 135.0)
     """
 
     field: Field
     kind: str = "direct"
+    wind: Wind = CALM
+    airspeed_mps: float = AIRSPEED_MPS
 
     def __post_init__(self) -> None:
         if self.kind not in MOVEMENTS:
@@ -119,13 +311,42 @@ class Movement:
         """Whether moves follow the grid (Manhattan legs)."""
         return self.kind == "grid"
 
+    @property
+    def calm(self) -> bool:
+        """No wind: the still-air costs (the paper's distances)."""
+        return self.wind.calm
+
+    @property
+    def wind_xy(self) -> tuple[float, float]:
+        """The wind's velocity in field metres per second (where it blows to)."""
+        return self.wind.vector(self.field.geo.heading_deg if self.field.geo else 0.0)
+
+    @property
+    def key(self) -> object:
+        """What identifies these costs (a cache key): the kind in still air, with the wind otherwise."""
+        return self.kind if self.calm else (self.kind, self.wind.speed_mps, self.wind.from_deg,
+                                            self.airspeed_mps)
+
+    def with_wind(self, wind: Wind) -> Movement:
+        """The same movement priced in another wind (a new forecast or the vehicle's estimate)."""
+        return Movement(self.field, self.kind, wind, self.airspeed_mps)
+
+    def _legs(self, d: np.ndarray) -> np.ndarray:
+        """Energy of legs of displacements ``d`` (``(..., 2)``, from -> to) in the wind."""
+        return wind_leg_cost(d[..., 0], d[..., 1], self.wind_xy, self.airspeed_mps, self.grid)
+
     def cost(self, a: Point, b: Point) -> float:
-        """Metres to fly from point ``a`` to point ``b``."""
+        """Metres (of still-air flight) to fly from point ``a`` to point ``b``."""
+        if not self.calm:
+            return float(self._legs(np.array([b[0] - a[0], b[1] - a[1]], dtype=float)))
         dx, dy = abs(a[0] - b[0]), abs(a[1] - b[1])
         return dx + dy if self.grid else math.hypot(dx, dy)
 
     def plot_cost(self, a: int, b: int) -> float:
         """Metres to fly from the centre of plot ``a`` to that of plot ``b``."""
+        if not self.calm:
+            c = self.field.centers
+            return float(self._legs(c[b] - c[a]))
         f = self.field.manhattan if self.grid else self.field.distance
         return float(f(a, b))
 
@@ -144,16 +365,44 @@ class Movement:
     def costs_from(self, a: Point, plots: np.ndarray) -> np.ndarray:
         """Metres from point ``a`` to the centre of each of ``plots`` (an index array)."""
         d = self.field.centers[plots] - np.asarray(a, dtype=float)
+        if not self.calm:
+            return self._legs(d)
         return np.abs(d).sum(axis=1) if self.grid else np.hypot(d[:, 0], d[:, 1])
 
+    def costs_to(self, plots: np.ndarray, b: Point) -> np.ndarray:
+        """Metres from the centre of each of ``plots`` to point ``b`` (the way home of each)."""
+        if self.calm:
+            return self.costs_from(b, plots)
+        return self._legs(np.asarray(b, dtype=float) - self.field.centers[plots])
+
     def between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Metres between point arrays ``a`` and ``b`` (``(..., 2)``, broadcast against each other)."""
+        """Metres from point arrays ``a`` to ``b`` (``(..., 2)``, broadcast against each other)."""
+        if not self.calm:
+            return self._legs(np.asarray(b, dtype=float) - np.asarray(a, dtype=float))
         d = np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))
         return d.sum(axis=-1) if self.grid else np.hypot(d[..., 0], d[..., 1])
 
     def tour_cost(self, points: list[Point]) -> float:
         """Metres to fly through ``points`` in order."""
         return sum((self.cost(a, b) for a, b in zip(points, points[1:])), 0.0)
+
+
+MovementLike = str | Movement
+"""A movement model given by name (still air) or as a :class:`Movement` (its wind kept)."""
+
+
+def as_movement(field: Field, movement: MovementLike) -> Movement:
+    """The movement model a caller gave (a :class:`Movement`, its wind kept) or named (still air),
+    on ``field``."""
+    if isinstance(movement, Movement):
+        return movement if movement.field is field else Movement(field, movement.kind, movement.wind,
+                                                                 movement.airspeed_mps)
+    return Movement(field, movement)
+
+
+def movement_kind(movement: MovementLike) -> str:
+    """The model's name (``direct`` or ``grid``) of a movement given either way."""
+    return movement.kind if isinstance(movement, Movement) else movement
 
 
 @dataclass(frozen=True)

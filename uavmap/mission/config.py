@@ -13,13 +13,14 @@ from uavmap.field import Field
 from uavmap.horizon import HORIZONS, goals_within_time
 from uavmap.mission.knobs import Knobs
 from uavmap.mission.strategies import strategy_class
-from uavmap.movement import MOVEMENTS
+from uavmap.movement import AIRSPEED_MPS, MOVEMENTS, Movement, Wind
 
 COST_MODELS = {"paper": None, "hover": 20.0}
 """Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
 
 
-NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None}
+NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None, "wind": None, "wind_met": None,
+                                  "wind_seed": None}
 """Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
 their default."""
 
@@ -73,6 +74,14 @@ class MissionConfig:
         the paper's perfect one-plot camera, flies exactly the missions of before cameras.
     level : int, optional
         The altitude level of the ``lawnmower`` strategy (0 = lowest).
+    wind : str, optional
+        The forecast the mission plans on, ``SPEED@DIRECTION[:GUST]`` (m/s, meteorological degrees
+        from; :meth:`uavmap.movement.Wind.parse`; ``--wind``); default the field file's ``[wind]``
+        table, else calm (the missions of before wind, bit for bit).
+    wind_met : str, optional
+        The wind the simulated vehicle meets (``--wind-met``, with its gusts); default the forecast.
+    wind_seed : int, optional
+        Seed of the met wind's gusts (default: the mission's seed).
     knobs : Knobs
         Fidelity knobs (:mod:`uavmap.mission.knobs`; ``uavmap benchmark --ablation``); the default
         flies exactly the missions of before knobs.
@@ -97,7 +106,34 @@ class MissionConfig:
     planner_timeout_s: float = 10.0
     camera: str = "plot"
     level: int | None = None
+    wind: str | None = None
+    wind_met: str | None = None
+    wind_seed: int | None = None
     knobs: Knobs = dc_field(default_factory=Knobs)
+
+    def forecast(self) -> tuple[Wind, float]:
+        """The wind the mission plans on and the airspeed of the wind model: ``wind``, else the field
+        file's ``[wind]`` table, else calm."""
+        from uavmap.field import read_toml_text
+
+        air = AIRSPEED_MPS
+        table = None
+        if self.field and str(self.field).lower().endswith(".toml"):
+            data, text = read_toml_text(self.field)
+            if "wind" in data:
+                table, air = Wind.from_table(data["wind"], str(self.field), text)
+        if self.wind is not None:
+            return Wind.parse(self.wind, "--wind"), air
+        return (table or Wind()), air
+
+    def met_wind(self) -> Wind:
+        """The wind the simulated vehicle flies in: ``wind_met``, else the forecast."""
+        return Wind.parse(self.wind_met, "--wind-met") if self.wind_met is not None else self.forecast()[0]
+
+    def movement_model(self, field: Field) -> Movement:
+        """The mission's one movement model: its kind, priced in the forecast wind."""
+        wind, air = self.forecast()
+        return Movement(field, self.movement, wind, air)
 
     def validate(self) -> None:
         """Refuse values no mission can run with, naming the field at fault."""
@@ -130,6 +166,11 @@ class MissionConfig:
             raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
         if self.n_goals is not None and not self.n_goals >= 1:
             raise InputError(f"n must be a positive number of goals, got {self.n_goals}", field="--n")
+        self.forecast()
+        self.met_wind()
+        if self.wind_seed is not None and not (isinstance(self.wind_seed, int) and self.wind_seed >= 0):
+            raise InputError(f"wind seed must be an integer >= 0, got {self.wind_seed!r}",
+                             field="--wind-seed")
         from uavmap.camera import load_camera
 
         cam = load_camera(self.camera)
@@ -191,6 +232,7 @@ _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "movement": (str,), "budget_m": (float,), "cost_model": (str,), "obs_cost_m": (float, type(None)),
     "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
+    "wind": (str, type(None)), "wind_met": (str, type(None)), "wind_seed": (int, type(None)),
 }
 """The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
 

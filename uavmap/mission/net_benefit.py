@@ -112,7 +112,7 @@ class NetBenefitStrategy(BudgetTourStrategy):
         if self._gen is None:
             from uavmap.pddl.orienteering import OrienteeringGenerator
 
-            self._gen = OrienteeringGenerator(m.field, m.config.movement, m.obs_cost_m)
+            self._gen = OrienteeringGenerator(m.field, m.move, m.obs_cost_m)
         return self._gen
 
     def candidates(self, m: MissionState, tour: list[int]) -> OrienteeringEpisode:
@@ -170,7 +170,7 @@ class NetBenefitStrategy(BudgetTourStrategy):
         if whole is not None:
             return whole
         tour = m.timed("planning", plan_tour, m.field, self.values(m), self.kernels(m)[1], m.position_xy,
-                       m.home_xy, m.budget_left_m, m.obs_cost_m, m.config.movement, m.observed_set,
+                       m.home_xy, m.budget_left_m, m.obs_cost_m, m.move, m.observed_set,
                        travel_weight=self.travel_weight)
         if not tour.plots:
             return None
@@ -187,7 +187,7 @@ class NetBenefitStrategy(BudgetTourStrategy):
 
 def first_orienteering_episode(model: str, seed: int = 0, n_goals: int = TOUR_CANDIDATES,
                                budget_m: float = 4500.0, obs_cost_m: float = 3.6,
-                               movement: str = "direct") -> tuple[Any, OrienteeringEpisode]:
+                               movement: Any = "direct") -> tuple[Any, OrienteeringEpisode]:
     """A mission's first orienteering episode (``uavmap pddl --variant orienteering``).
 
     The belief and the UAV's plot are :func:`uavmap.mission.first_episode.first_episode`'s (seed 0:
@@ -200,7 +200,7 @@ def first_orienteering_episode(model: str, seed: int = 0, n_goals: int = TOUR_CA
     """
     from uavmap.goal_choice import Uncertainty, influence_kernel, plan_tour
     from uavmap.mission.first_episode import _start
-    from uavmap.movement import Movement
+    from uavmap.movement import as_movement
     from uavmap.pddl.orienteering import OrienteeringEpisode, integer_rewards
 
     fld, belief, position = _start(model, None, seed, n_goals)
@@ -215,9 +215,9 @@ def first_orienteering_episode(model: str, seed: int = 0, n_goals: int = TOUR_CA
     xy = (float(fld.centers[position, 0]), float(fld.centers[position, 1]))
     home = (float(fld.centers[fld.home, 0]), float(fld.centers[fld.home, 1]))
     tour = plan_tour(fld, values(), None, xy, home, budget_m, obs_cost_m, movement, observed)
-    move = Movement(fld, movement)
+    move = as_movement(fld, movement)
     plots = np.arange(fld.n_plots)
-    ok = move.costs_from(xy, plots) + obs_cost_m + move.costs_from(home, plots) <= budget_m + 1e-6
+    ok = move.costs_from(xy, plots) + obs_cost_m + move.costs_to(plots, home) <= budget_m + 1e-6
     ok[sorted(observed)] = False
     value = candidate_values(values(), tour.plots, ok, n_goals, EXTRA_CANDIDATES)
     rewards = integer_rewards(value, list(value))

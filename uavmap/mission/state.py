@@ -14,7 +14,6 @@ from uavmap.field import Field
 from uavmap.gains import GainTracker
 from uavmap.mission.config import MissionConfig
 from uavmap.mission.journal import Journal
-from uavmap.movement import Movement
 from uavmap.mrf import PairwiseMRF
 from uavmap.vehicle import Vehicle
 
@@ -36,7 +35,7 @@ class MissionState:
                  obs_cost_m: float, journal: Journal | None) -> None:
         self.config = config
         self.field = field
-        self.move = Movement(field, config.movement)
+        self.move = config.movement_model(field)
         self.vehicle = vehicle
         self.obs_cost_m = obs_cost_m
         self.journal = journal

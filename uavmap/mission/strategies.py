@@ -134,7 +134,7 @@ class Strategy(ABC):
 def affordable(m: MissionState, candidates: np.ndarray) -> np.ndarray:
     """Which candidate plots can be flown to, observed and returned home from within the budget."""
     go = m.move.costs_from(m.position_xy, candidates)
-    back = m.move.costs_from(m.home_xy, candidates)
+    back = m.move.costs_to(candidates, m.home_xy)
     return go + m.obs_cost_m + back <= m.budget_left_m + 1e-6
 
 
@@ -219,7 +219,7 @@ class StaticStrategy(Strategy):
         self.done = True
         cap = None if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
         d = m.timed("planning", cached_best_design, m.field, m.budget_left_m, m.obs_cost_m,
-                    m.config.movement, m.position_xy, m.home_xy, m.observed_set, cap, m.belief.mrf,
+                    m.move, m.position_xy, m.home_xy, m.observed_set, cap, m.belief.mrf,
                     STATIC_PRIOR_MAPS)
         if d is None:
             return None
@@ -325,7 +325,7 @@ class PlanningStrategy(Strategy):
         if planner is None:
             from uavmap.planning.planner import Planner
 
-            planner = Planner(field, engine=config.planner, movement=config.movement,
+            planner = Planner(field, engine=config.planner, movement=config.movement_model(field),
                               obs_cost_m=obs_cost_m, timeout_s=config.planner_timeout_s)
         if config.n_goals is not None or config.horizon != "budget":
             return cls(planner, n_goals, config.threshold)
@@ -499,7 +499,7 @@ def picture_steps(tour: list[int], level: int) -> list[Step]:
 def affordable_pictures(m: MissionState, plots: np.ndarray, level: int) -> tuple[np.ndarray, np.ndarray]:
     """Cost of a picture over each plot from ``level`` (travel + picture + climb) and whether it fits."""
     go = m.move.costs_from(m.position_xy, plots)
-    back = m.move.costs_from(m.home_xy, plots)
+    back = m.move.costs_to(plots, m.home_xy)
     cost = go + m.obs_cost_m + m.level_cost(level)
     return cost, cost + back <= m.budget_left_m + 1e-6
 
@@ -643,7 +643,7 @@ def pick_pictures(gains: np.ndarray, field: Field, camera: CameraModel, move: Mo
     blocks = [camera.block(field, lv) for lv in range(camera.n_levels)]
     chosen: list[tuple[int, int]] = []
     pos, lvl, spent = start_xy, level, 0.0
-    back_all = move.costs_from(home_xy, plots)
+    back_all = move.costs_to(plots, home_xy)
     for _ in range(n):
         go = move.costs_from(pos, plots)
         best: tuple[float, int, int, float] | None = None
@@ -709,7 +709,7 @@ class AltitudePlanningStrategy(Strategy):
             from uavmap.planning.altitude import AltitudePlanner
 
             planner = AltitudePlanner(field, load_camera(config.camera), engine=config.planner,
-                                      movement=config.movement, obs_cost_m=obs_cost_m,
+                                      movement=config.movement_model(field), obs_cost_m=obs_cost_m,
                                       timeout_s=config.planner_timeout_s)
         return cls(planner, config.n_goals or CAMERA_GOALS, config.threshold)
 
@@ -868,7 +868,7 @@ class BudgetTourStrategy(Strategy):
             return whole
         values = self.values(m)
         tour = m.timed("planning", plan_tour, m.field, values, self.kernels(m)[1], m.position_xy, m.home_xy,
-                       m.budget_left_m, m.obs_cost_m, m.config.movement, m.observed_set,
+                       m.budget_left_m, m.obs_cost_m, m.move, m.observed_set,
                        travel_weight=self.travel_weight)
         if not tour.plots:
             return None
@@ -881,7 +881,7 @@ class BudgetTourStrategy(Strategy):
         """A sweep of every plot left when one fits the budget: nothing adaptive can do better."""
         from uavmap.design import sweep_left
 
-        d = m.timed("planning", sweep_left, m.field, m.budget_left_m, m.obs_cost_m, m.config.movement,
+        d = m.timed("planning", sweep_left, m.field, m.budget_left_m, m.obs_cost_m, m.move,
                     m.position_xy, m.home_xy, m.observed_set)
         if d is None:
             return None
@@ -892,7 +892,7 @@ class BudgetTourStrategy(Strategy):
         from uavmap.design import best_design
 
         d = m.timed("planning", best_design, m.field, self.seed_share * m.budget_left_m, m.obs_cost_m,
-                    m.config.movement, m.position_xy, m.home_xy, m.observed_set)
+                    m.move, m.position_xy, m.home_xy, m.observed_set)
         if d is None:
             return None
         return lattice_episode(m, list(d.plots), self.name, {"seed": d.describe()})
@@ -934,7 +934,7 @@ class AdaptiveSweepStrategy(BudgetTourStrategy):
         if self.plan is None:
             cap = None if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
             d = m.timed("planning", cached_best_design, m.field, (1.0 - self.reserve) * m.budget_left_m,
-                        m.obs_cost_m, m.config.movement, m.position_xy, m.home_xy, m.observed_set, cap,
+                        m.obs_cost_m, m.move, m.position_xy, m.home_xy, m.observed_set, cap,
                         m.belief.mrf, STATIC_PRIOR_MAPS)
             self.plan = SweepPlan([] if d is None else list(d.plots))
             self.seeded = True
@@ -989,13 +989,13 @@ class ChoosingStrategy(AdaptiveSweepStrategy):
         if self.choice is None:
             cap = None if m.config.stop_at is None else int(round(m.config.stop_at * m.field.n_plots))
             d = m.timed("planning", cached_best_design, m.field, m.budget_left_m, m.obs_cost_m,
-                        m.config.movement, m.position_xy, m.home_xy, m.observed_set, cap, m.belief.mrf,
+                        m.move, m.position_xy, m.home_xy, m.observed_set, cap, m.belief.mrf,
                         STATIC_PRIOR_MAPS)
             if d is None:
                 self.choice = "tour"
             else:
                 self.choice, t, s = m.timed("planning", cached_prior_choice, m.field, m.belief.mrf,
-                                            list(d.plots), m.budget_left_m, m.obs_cost_m, m.config.movement,
+                                            list(d.plots), m.budget_left_m, m.obs_cost_m, m.move,
                                             m.position_xy, m.home_xy, STATIC_PRIOR_MAPS)
                 info = {"choice": self.choice, "tour_score": t, "design_score": s}
         ep = BudgetTourStrategy.next_episode(self, m) if self.choice == "tour" else super().next_episode(m)

@@ -19,6 +19,7 @@ True
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,7 +27,7 @@ from typing import Any
 from uavmap.camera import CameraModel
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.movement import Movement, plot_xy
+from uavmap.movement import Movement, as_movement, plot_xy
 from uavmap.pddl.domain import DOMAIN_DIR
 from uavmap.pddl.writer import num
 
@@ -79,11 +80,11 @@ class AltitudeGenerator:
         The domain file (default ``domain/uav-altitude.pddl``).
     """
 
-    def __init__(self, field: Field, camera: CameraModel, movement: str = "direct", obs_cost_m: float = 3.6,
-                 domain: str | Path | None = None) -> None:
+    def __init__(self, field: Field, camera: CameraModel, movement: str | Movement = "direct",
+                 obs_cost_m: float = 3.6, domain: str | Path | None = None) -> None:
         self.field = field
         self.camera = camera
-        self.move = Movement(field, movement)
+        self.move = as_movement(field, movement)
         self.obs_cost_m = float(obs_cost_m)
         self.domain_path = Path(domain) if domain is not None else ALTITUDE_DOMAIN
         try:
@@ -129,8 +130,8 @@ class AltitudeGenerator:
                       ("descend-cost", (hi, lo), self.descend_m(lv + 1, lv))]
         for p in way:
             for q in way:
-                if p != q:
-                    d = self.move.cost(plot_xy(self.field, p), plot_xy(self.field, q))
+                d = self.move.cost(plot_xy(self.field, p), plot_xy(self.field, q)) if p != q else math.inf
+                if math.isfinite(d):  # a leg the wind forbids has no link
                     facts += [("link", (plot_name(p), plot_name(q)), True),
                               ("dist", (plot_name(p), plot_name(q)), d)]
         for p, lv in sorted(set(state.goals)):

@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 
 from uavmap.errors import InputError, read_text
 from uavmap.field import Field
-from uavmap.movement import Movement
+from uavmap.movement import Movement, as_movement
 from uavmap.pddl.builder import ProblemBuilder
 from uavmap.pddl.domain import check_generator_needs, default_domain, domain_info, is_step_form
 from uavmap.pddl.episode import EpisodeState
@@ -138,10 +138,11 @@ class ProblemGenerator:
         the generator writes (naming it).
     """
 
-    def __init__(self, field: Field, movement: str = "direct", variant: str = "numeric",
+    def __init__(self, field: Field, movement: str | Movement = "direct", variant: str = "numeric",
                  obs_cost_m: float = 3.6, domain: str | Path | None = None,
                  sparse_above: int = SPARSE_ABOVE, k_nearest: int = K_NEAREST) -> None:
-        move = Movement(field, movement)
+        move = as_movement(field, movement)
+        movement = move.kind
         if k_nearest < 1:
             raise InputError(f"k nearest must be at least 1, got {k_nearest}", field="k_nearest")
         self.sparse_above = int(sparse_above)
@@ -166,6 +167,10 @@ class ProblemGenerator:
             raise InputError("the domain moves by (step), one plot side (a grid form): direct movement "
                              "needs (dist ?p ?q); use --movement grid or a domain with dist",
                              self.domain_path, field="movement")
+        if self.step_form and not move.calm:
+            raise InputError("the domain moves by (step), one cost for every move: in a wind a move's "
+                             "cost depends on its direction; use a domain with (dist ?p ?q)",
+                             self.domain_path, field="wind")
         self.domain_text = read_text(self.domain_path, "PDDL domain")
         self.up = ProblemBuilder(self)
 
@@ -223,6 +228,10 @@ class ProblemGenerator:
         else:
             link = [((p, q), True) for p in objs for q in objs if p != q]
             dist = [((p, q), float(f.distance(p, q))) for (p, q), _ in link]
+        if not self.move.calm:  # (dist ?p ?q) is the leg's energy in the wind; a leg it forbids has no link
+            dist = [((p, q), self.move.plot_cost(p, q)) for (p, q), _ in link]
+            link = [(pq, True) for pq, d in dist if math.isfinite(d)]
+            dist = [(pq, d) for pq, d in dist if math.isfinite(d)]
         return {"near": near, "link": link, "dist": dist}
 
     def covered(self, state: EpisodeState) -> set[int]:

@@ -39,7 +39,7 @@ import numpy as np
 
 from uavmap.errors import InputError, read_text
 from uavmap.field import Field
-from uavmap.movement import Movement
+from uavmap.movement import Movement, as_movement
 from uavmap.pddl.domain import check_generator_needs, default_domain, domain_info
 from uavmap.pddl.writer import num
 
@@ -122,14 +122,14 @@ class OrienteeringGenerator:
 
     variant = "orienteering"
 
-    def __init__(self, field: Field, movement: str = "direct", obs_cost_m: float = 3.6,
+    def __init__(self, field: Field, movement: str | Movement = "direct", obs_cost_m: float = 3.6,
                  domain: str | Path | None = None) -> None:
         if not (obs_cost_m >= 0 and math.isfinite(obs_cost_m)):
             raise InputError(f"observe cost must be a non-negative number, got {obs_cost_m}",
                              field="obs_cost_m")
         self.field = field
-        self.movement = movement
-        self.move = Movement(field, movement)
+        self.move = as_movement(field, movement)
+        self.movement = self.move.kind
         self.obs_cost_m = float(obs_cost_m)
         self.domain_path = Path(domain) if domain is not None else default_domain(self.variant)
         self.info = domain_info(self.domain_path)

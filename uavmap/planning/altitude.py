@@ -64,7 +64,7 @@ class AltitudePlanner:
         The domain file (default ``domain/uav-altitude.pddl``).
     """
 
-    def __init__(self, field: Field, camera: CameraModel, engine: str = "siw", movement: str = "direct",
+    def __init__(self, field: Field, camera: CameraModel, engine: str = "siw", movement: Any = "direct",
                  obs_cost_m: float = 3.6, timeout_s: float = 10.0, domain: Any = None) -> None:
         self.gen = AltitudeGenerator(field, camera, movement, obs_cost_m, domain)
         self.engine_name = engine

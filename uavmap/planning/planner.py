@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING
 
 from uavmap.errors import InputError
 from uavmap.field import Field
-from uavmap.movement import Movement
+from uavmap.movement import Movement, as_movement
 from uavmap.pddl.episode import EpisodeState
 from uavmap.pddl.generator import ProblemGenerator
 from uavmap.planning.engines import (
@@ -69,7 +69,7 @@ class EpisodeDomains:
         ``{"numeric": path, "cost": path}`` to plan with edited domains (parsed and checked now).
     """
 
-    def __init__(self, field: Field, movement: str = "direct", obs_cost_m: float = 3.6,
+    def __init__(self, field: Field, movement: str | Movement = "direct", obs_cost_m: float = 3.6,
                  domains: dict[str, str | Path] | None = None) -> None:
         self.field = field
         self.movement = movement
@@ -136,13 +136,13 @@ class Planner:
         For an unknown engine name or a domain the generator cannot use.
     """
 
-    def __init__(self, field: Field, engine: str = "siw", movement: str = "direct",
+    def __init__(self, field: Field, engine: str = "siw", movement: str | Movement = "direct",
                  obs_cost_m: float = 3.6, timeout_s: float = 10.0,
                  fallbacks: tuple[str, ...] | list[str] = DEFAULT_FALLBACKS,
                  domains: dict[str, str | Path] | None = None) -> None:
         self.field = field
         self.movement = movement
-        self.move = Movement(field, movement)
+        self.move = as_movement(field, movement)
         self.obs_cost_m = float(obs_cost_m)
         self.timeout_s = float(timeout_s)
         self.domains = EpisodeDomains(field, movement, obs_cost_m, domains)
