@@ -179,6 +179,21 @@ def _is_number(v: object) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
+def wind_from_vector(v: tuple[float, float], heading_deg: float = 0.0, gust_mps: float = 0.0) -> Wind:
+    """The :class:`Wind` whose :meth:`Wind.vector` on a field of heading ``heading_deg`` is ``v``
+    (field metres per second, where the air blows to).
+
+    >>> wind_from_vector(Wind(6.0, 200.0).vector(30.0), 30.0)
+    Wind(speed_mps=6.0, from_deg=200.0, gust_mps=0.0)
+    """
+    h = math.radians(heading_deg)
+    east = v[0] * math.cos(h) + v[1] * math.sin(h)
+    north = -v[0] * math.sin(h) + v[1] * math.cos(h)
+    speed = math.hypot(east, north)
+    frm = math.degrees(math.atan2(-east, -north)) % 360.0 if speed > 0 else 0.0
+    return Wind(round(speed, 9), round(frm, 9) % 360.0, gust_mps)
+
+
 CALM = Wind()
 """No wind: every cost is the still-air one."""
 

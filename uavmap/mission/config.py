@@ -20,7 +20,8 @@ COST_MODELS = {"paper": None, "hover": 20.0}
 
 
 NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None, "wind": None, "wind_met": None,
-                                  "wind_seed": None}
+                                  "wind_seed": None,
+                                  "wind_replan_mps": 1.5}
 """Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
 their default."""
 
@@ -82,6 +83,9 @@ class MissionConfig:
         The wind the simulated vehicle meets (``--wind-met``, with its gusts); default the forecast.
     wind_seed : int, optional
         Seed of the met wind's gusts (default: the mission's seed).
+    wind_replan_mps : float
+        Replan when the vehicle's wind estimate differs from the wind the costs are priced in by more
+        than this (m/s, vector difference; ``inf`` never: a wind-blind mission).
     knobs : Knobs
         Fidelity knobs (:mod:`uavmap.mission.knobs`; ``uavmap benchmark --ablation``); the default
         flies exactly the missions of before knobs.
@@ -109,6 +113,7 @@ class MissionConfig:
     wind: str | None = None
     wind_met: str | None = None
     wind_seed: int | None = None
+    wind_replan_mps: float = 1.5
     knobs: Knobs = dc_field(default_factory=Knobs)
 
     def forecast(self) -> tuple[Wind, float]:
@@ -168,6 +173,8 @@ class MissionConfig:
             raise InputError(f"n must be a positive number of goals, got {self.n_goals}", field="--n")
         self.forecast()
         self.met_wind()
+        if not self.wind_replan_mps > 0:
+            raise InputError(f"must be > 0 m/s, got {self.wind_replan_mps}", field="--wind-replan")
         if self.wind_seed is not None and not (isinstance(self.wind_seed, int) and self.wind_seed >= 0):
             raise InputError(f"wind seed must be an integer >= 0, got {self.wind_seed!r}",
                              field="--wind-seed")
@@ -187,8 +194,9 @@ class MissionConfig:
         for key, default in NEWER_DEFAULTS.items():
             if d[key] == default:
                 del d[key]  # journals of missions without a camera read as before
-        if math.isinf(d["budget_m"]):
-            d["budget_m"] = "inf"
+        for key in ("budget_m", "wind_replan_mps"):
+            if key in d and math.isinf(d[key]):
+                d[key] = "inf"
         return d
 
     @classmethod
@@ -204,7 +212,7 @@ class MissionConfig:
         for key, value in d.items():
             if key not in known:
                 continue
-            if key == "budget_m" and value == "inf":
+            if key in ("budget_m", "wind_replan_mps") and value == "inf":
                 value = math.inf
             if key == "knobs":
                 if not isinstance(value, dict):
@@ -233,6 +241,7 @@ _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
     "wind": (str, type(None)), "wind_met": (str, type(None)), "wind_seed": (int, type(None)),
+    "wind_replan_mps": (float,),
 }
 """The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
 

@@ -17,6 +17,7 @@ Examples
 from __future__ import annotations
 
 import hashlib
+import math
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -32,7 +33,7 @@ from uavmap.mission.journal import Journal, read_journal_lines
 from uavmap.mission.result import MissionResult
 from uavmap.mission.state import MissionState
 from uavmap.mission.strategies import Episode, EpisodePlanner, Step, Strategy, strategy_class
-from uavmap.movement import plot_xy
+from uavmap.movement import Wind, plot_xy
 from uavmap.mrf import PRESETS, PairwiseMRF, preset
 from uavmap.readwrite import load_model
 from uavmap.readwrite.toml_model import model_table_line
@@ -91,6 +92,12 @@ class Executor:
         self.stop_at_count = (None if state.config.stop_at is None
                               else int(round(state.config.stop_at * state.field.n_plots)))
         self.stop_reason = ""
+        self.windy = not (state.move.calm and state.config.met_wind() == Wind())
+        """Whether wind is in play (forecast or met): then energies are journaled per episode."""
+        self.planned_m = 0.0
+        """Energy the movement model priced for what was flown (legs, observations, climbs)."""
+        self.episodes: list[list[float]] = []
+        self._mark = (0.0, 0.0)
 
     # ------------------------------------------------------------------ metrics
     def measure(self, energy_m: float | None = None) -> None:
@@ -130,6 +137,7 @@ class Executor:
         m = self.m
         if not self.trace:
             self.measure()
+        self._mark = (self.planned_m, m.energy_m)  # the take-off (or a resume's flight back) is no episode's
         while not (reason := self.done()):
             if pending is not None:
                 episode, start, eps = pending
@@ -143,6 +151,7 @@ class Executor:
                         "nothing left worth observing"
                     break
                 episode, start, eps = chosen, 0, 0.0
+                self.episode_energy()
                 if self.strategy.counts_replans and not episode.fallback:
                     m.replans += 1
                 m.log("episode", source=episode.source, goals=episode.goals,
@@ -174,6 +183,8 @@ class Executor:
                 if not self.goto(step, i):
                     return "stuck" if not flown_any else "replan"
                 flown_any = True
+                if self.wind_changed(i):
+                    return "replan"
             elif step.kind == "observe" and not m.camera.is_plot:
                 reading = self.take_picture(step, i, eps, episode)
                 if reading is None:
@@ -194,6 +205,7 @@ class Executor:
                     return "stuck"
                 flown_any = True
                 m.timed("flight", m.vehicle.observe, m.obs_cost_m)
+                self.planned_m += m.obs_cost_m
                 cls = m.timed("flight", self.sensor.read, *m.vehicle.position())
                 m.record_observation(step.plot, cls)
                 expected = episode.expected.get(step.plot, cls)
@@ -221,6 +233,49 @@ class Executor:
             return "replan"
         return ""
 
+    # ------------------------------------------------------------------ wind
+    def wind_changed(self, step: int) -> bool:
+        """Whether the vehicle's wind estimate moved more than ``wind_replan_mps`` (vector difference)
+        from the wind the costs are priced in; if so the mission's movement takes the estimate and the
+        replan is journaled."""
+        m = self.m
+        est = m.vehicle.wind_estimate()
+        limit = m.config.wind_replan_mps
+        if est is None or not math.isfinite(limit):
+            return False
+        (ax, ay), (bx, by) = m.move.wind_xy, m.move.with_wind(est).wind_xy
+        change = math.hypot(ax - bx, ay - by)
+        if change <= limit:
+            return False
+        old = m.move.wind.label()
+        m.move = m.move.with_wind(Wind(est.speed_mps, est.from_deg))
+        m.log("replan", reason=f"wind estimate {m.move.wind.label()} differs from {old} by {change:.2f} m/s "
+              f"> {limit:g} m/s", wind=m.move.wind.label(), step=step)
+        return True
+
+    def episode_energy(self, final: bool = False) -> None:
+        """Close the energy record of the episode flown since the last mark (in wind only): the energy
+        the movement model priced for it against the energy the vehicle spent, journaled."""
+        m = self.m
+        planned, flown = self.planned_m - self._mark[0], m.energy_m - self._mark[1]
+        self._mark = (self.planned_m, m.energy_m)
+        if not self.windy or (planned == 0 and flown == 0):
+            return
+        self.episodes.append([round(planned, 3), round(flown, 3)])
+        m.log("energy", planned_m=round(planned, 3), flown_m=round(flown, 3), home=final,
+              wind=m.move.wind.label())
+
+    def wind_summary(self) -> dict[str, Any] | None:
+        """The ``wind`` entry of the summary (``None`` in calm air)."""
+        if not self.windy:
+            return None
+        c = self.m.config
+        planned, flown = sum(p for p, _ in self.episodes), sum(f for _, f in self.episodes)
+        return {"forecast": c.forecast()[0].label(), "met": c.met_wind().label(),
+                "estimate": self.m.move.wind.label(), "airspeed_mps": c.forecast()[1],
+                "planned_m": round(planned, 3), "flown_m": round(flown, 3),
+                "episodes": self.episodes}
+
     def take_picture(self, step: Step, index: int, eps: float, episode: Episode) -> float | None:
         """Climb or descend to the step's level, take a picture, put its readings into the belief.
 
@@ -238,6 +293,7 @@ class Executor:
         if step.level != m.level:
             m.timed("flight", m.vehicle.goto, *m.position_xy, level_alt(m, step.level))
         m.timed("flight", m.vehicle.observe, m.obs_cost_m)
+        self.planned_m += cost
         m.level = step.level
         readings = m.timed("flight", self.sensor.picture, *m.vehicle.position(), step.level)  # type: ignore[attr-defined]
         m.record_picture(step.level, readings)
@@ -258,8 +314,14 @@ class Executor:
         legs = m.move.path(m.position_xy, step.plot)
         cost = m.move.path_cost(m.position_xy, step.plot)
         back = m.move.cost(target, m.home_xy)
+        if not math.isfinite(cost + back):
+            m.log("refused", step=index, plot=step.plot, wind=m.move.wind.label(),
+                  reason=f"the leg to plot {step.plot} or the way home cannot be flown in the wind "
+                         f"({m.move.wind.label()} against {m.move.airspeed_mps:g} m/s airspeed)")
+            return False
         if cost + back > m.budget_left_m + 1e-6:
             return False
+        self.planned_m += cost
         for x, y in legs:
             m.timed("flight", m.vehicle.goto, x, y)
             m.path.append((x, y))
@@ -327,7 +389,7 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
     if vehicle is None:
         from uavmap.vehicle import KinematicVehicle
 
-        vehicle = KinematicVehicle(field)
+        vehicle = KinematicVehicle(field, **wind_kw(config))
     if sensor is None:
         sensor = default_sensor(config, field, truth, mrf.n_classes)
     strategy = make_strategy(config, field, obs_cost, planner)
@@ -365,7 +427,10 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             state.log("budget", message=ex.stop_reason)
         else:
             ex.run(pending)
+        ex.episode_energy()
+        ex.planned_m += state.move.cost(state.position_xy, state.home_xy)
         state.timed("flight", vehicle.return_home)
+        ex.episode_energy(final=True)
         state.path.append(state.home_xy)
         state.timings["total"] = time.perf_counter() - t0
         final = score_map(state.belief.mpm(), truth)
@@ -379,13 +444,23 @@ def run_mission(config: MissionConfig | None = None, *, vehicle: Vehicle | None 
             checkpoints=ex.checkpoints, trace=ex.trace, timings=dict(state.timings),
             stop_reason=ex.stop_reason, fallbacks=state.fallbacks, obs_cost_m=obs_cost,
             model_name=mrf.name, n_goals=n_goals, uncertainty=state.belief.uncertainty(),
-            pictures=state.pictures)
+            pictures=state.pictures, wind=ex.wind_summary())
         state.log("end", **{k: v for k, v in result.to_json().items() if k not in ("trace",)})
         return result
     finally:
         if jr is not None:
             jr.close()
         vehicle.close()
+
+
+def wind_kw(config: MissionConfig) -> dict[str, Any]:
+    """The wind a simulated vehicle of ``config`` meets: ``wind``, ``airspeed_mps``, ``wind_seed``
+    (empty in calm air, so calm missions build the vehicle of before wind)."""
+    met = config.met_wind()
+    if met == Wind():
+        return {}
+    return {"wind": met, "airspeed_mps": config.forecast()[1],
+            "wind_seed": config.seed if config.wind_seed is None else config.wind_seed}
 
 
 def default_sensor(config: MissionConfig, field: Field, truth: np.ndarray, n_classes: int) -> Sensor:
@@ -408,7 +483,7 @@ def cheapest_round_trip(m: MissionState) -> float:
     if len(left) == 0:
         return 0.0
     go = m.move.costs_from(m.position_xy, left)
-    back = m.move.costs_from(m.home_xy, left)
+    back = m.move.costs_to(left, m.home_xy)
     return float((go + back).min() + m.obs_cost_m)
 
 

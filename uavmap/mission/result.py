@@ -47,6 +47,8 @@ class MissionResult:
     n_goals: int
     uncertainty: np.ndarray = dc_field(repr=False, default_factory=lambda: np.zeros(0))
     pictures: int = 0
+    wind: dict[str, Any] | None = None
+    """In wind: the forecast, the wind met and each episode's planned and flown energy (``None`` calm)."""
 
     @property
     def sampled(self) -> float:
@@ -88,4 +90,5 @@ class MissionResult:
             "trace": [dict(zip(TRACE_FIELDS, t)) for t in trace] if named_trace else trace,
             **({"camera": self.config.camera, "pictures": self.pictures}
                if self.config.camera != "plot" else {}),
+            **({"wind": self.wind} if self.wind is not None else {}),
         }

@@ -18,7 +18,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 
-from uavmap.movement import ClimbCost
+from uavmap.movement import ClimbCost, Wind
 
 VehicleLog = Callable[[str, str], None]
 """``log(phase, message)``: how a vehicle reports what it is doing (connect, arming, RTL...)."""
@@ -100,6 +100,10 @@ class Vehicle(ABC):
     @abstractmethod
     def return_home(self) -> None:
         """Fly back to the take-off point and land."""
+
+    def wind_estimate(self) -> Wind | None:
+        """The vehicle's own estimate of the wind (an autopilot's ``WIND``), or ``None`` if it has none."""
+        return None
 
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release connections; the default has nothing to release."""

@@ -9,6 +9,16 @@ A leg from ``(x, y, h)`` to ``(x', y', h')`` costs its horizontal length plus th
 from the ground, and pays the landing), and takes
 ``max(horizontal / speed, climb / climb rate)`` simulated seconds (descents at the descent rate): a
 multirotor moves along and up at once, as ArduCopter's position controller and uavmap's simulator do.
+
+**In wind** (``wind``, the wind met: :class:`uavmap.movement.Wind`) the vehicle flies its legs at the
+airspeed ``airspeed_mps``, crabbing to hold the track, and a leg costs what the movement model says
+(:func:`uavmap.movement.wind_leg_cost`, time in the air x airspeed), flown in chunks of
+:data:`GUST_STEP_M` each met in the mean wind plus a gust drawn from ``wind_seed`` (an AR(1)
+process of standard deviation ``gust_mps`` per axis, correlated over :data:`GUST_TIME_S`). A gust
+the airspeed cannot hold the track against slows the vehicle to :data:`MIN_GROUND_MPS` over the
+ground (it is charged that time). Its wind estimate (:meth:`wind_estimate`) follows the wind met
+with a lag of :data:`ESTIMATE_TIME_S`. In calm air (no mean wind, no gusts)
+nothing changes: the odometer's metres, bit for bit.
 """
 
 from __future__ import annotations
@@ -16,8 +26,23 @@ from __future__ import annotations
 import math
 import time
 
+import numpy as np
+
 from uavmap.field import Field
+from uavmap.movement import AIRSPEED_MPS, CALM, Wind, wind_from_vector
 from uavmap.vehicle.base import Vehicle, VehicleError
+
+GUST_STEP_M = 10.0
+"""Length of track over which one gust holds, metres (about a second of flight)."""
+
+GUST_TIME_S = 5.0
+"""Correlation time of the gusts, seconds (an AR(1) process sampled every chunk)."""
+
+ESTIMATE_TIME_S = 20.0
+"""Time constant of the vehicle's wind estimate, seconds."""
+
+MIN_GROUND_MPS = 0.5
+"""Slowest ground speed of the simulated vehicle in a gust it cannot fly against, m/s."""
 
 DEFAULT_ALT_M = 10.0
 """Flight height of a field without a geo-reference, metres above home."""
@@ -44,12 +69,25 @@ class KinematicVehicle(Vehicle):
         Vertical speeds (ArduCopter's WPNAV_SPEED_UP / _DN defaults: 2.5 and 1.5 m/s).
     max_alt_m : float
         Highest target accepted (the altitude fence).
+    wind : Wind
+        The wind the vehicle flies in (its gusts drawn from ``wind_seed``); calm by default.
+    airspeed_mps : float
+        Airspeed the legs are flown at in wind (the movement model's).
+    wind_seed : int
+        Seed of the gusts.
     """
 
     def __init__(self, field: Field, speed_mps: float = 5.0, hover_s: float = 2.0,
                  realtime: float = 0.0, geofence_margin_m: float = 10.0, alt_m: float | None = None,
-                 climb_mps: float = 2.5, descent_mps: float = 1.5, max_alt_m: float = 120.0) -> None:
+                 climb_mps: float = 2.5, descent_mps: float = 1.5, max_alt_m: float = 120.0,
+                 wind: Wind = CALM, airspeed_mps: float = AIRSPEED_MPS, wind_seed: int = 0) -> None:
         self.field = field
+        self.wind = wind
+        self.airspeed_mps = float(airspeed_mps)
+        self._wind_xy = wind.vector(field.geo.heading_deg if field.geo else 0.0)
+        self._gusts = np.random.default_rng(wind_seed)
+        self._felt: tuple[float, float] | None = None
+        self._gust = np.zeros(2)
         self.speed_mps = speed_mps
         self.hover_s = hover_s
         self.realtime = realtime
@@ -104,12 +142,50 @@ class KinematicVehicle(Vehicle):
             self._check_alt(z)
         d = math.hypot(x - self._xy[0], y - self._xy[1])
         dz = z - self._z
+        calm = self.wind.calm and not self.wind.gust_mps
+        air, seconds = ((d, d / self.speed_mps) if calm
+                        else self._windy_leg(x - self._xy[0], y - self._xy[1], d))
         self._xy = (float(x), float(y))
         self._distance += d
-        self._energy += d + self.climb.cost(self._z, z) if dz else d
+        self._energy += air + self.climb.cost(self._z, z) if dz else air
         self._z = z
         rate = self.climb_mps if dz > 0 else self.descent_mps
-        self._advance(max(d / self.speed_mps, abs(dz) / rate))
+        self._advance(max(seconds, abs(dz) / rate))
+
+    def _windy_leg(self, dx: float, dy: float, d: float) -> tuple[float, float]:
+        """Energy (still-air metres) and seconds of a leg flown at the airspeed in the gusty wind."""
+        if d == 0:
+            return 0.0, 0.0
+        n = max(1, math.ceil(d / GUST_STEP_M))
+        rho = math.exp(-d / n / self.airspeed_mps / GUST_TIME_S)
+        kick = self.wind.gust_mps * math.sqrt(1 - rho * rho) * self._gusts.standard_normal((n, 2))
+        gust = np.empty((n, 2))
+        for k in range(n):  # an AR(1) gust, correlated over GUST_TIME_S, carried from leg to leg
+            self._gust = rho * self._gust + kick[k]
+            gust[k] = self._gust
+        w = np.asarray(self._wind_xy) + gust
+        ux, uy = dx / d, dy / d
+        along = w[:, 0] * ux + w[:, 1] * uy
+        across2 = (w * w).sum(axis=1) - along * along
+        room = self.airspeed_mps ** 2 - across2
+        g = np.where(room > 0, along + np.sqrt(np.maximum(room, 0.0)), 0.0)
+        g = np.maximum(g, MIN_GROUND_MPS)
+        chunk = d / n
+        seconds = float((chunk / g).sum())
+        felt = w.mean(axis=0)
+        if self._felt is None:
+            self._felt = (float(felt[0]), float(felt[1]))
+        else:  # the estimate follows the wind met with ESTIMATE_TIME_S of lag, as an EKF's does
+            keep = math.exp(-seconds / ESTIMATE_TIME_S)
+            self._felt = (keep * self._felt[0] + (1 - keep) * float(felt[0]),
+                          keep * self._felt[1] + (1 - keep) * float(felt[1]))
+        return seconds * self.airspeed_mps, seconds
+
+    def wind_estimate(self) -> Wind | None:
+        """The wind met, smoothed over :data:`ESTIMATE_TIME_S` (``None`` before a leg in wind or gusts)."""
+        if self._felt is None:
+            return None
+        return wind_from_vector(self._felt, self.field.geo.heading_deg if self.field.geo else 0.0)
 
     def observe(self, cost_m: float) -> None:
         self._energy += cost_m
