@@ -107,6 +107,8 @@ class RunSpec:
         Planning keeps sampling past coverage while budget remains (``uavmap mission --use-budget``).
     ablation : str
         The fidelity ablation flown (:mod:`uavmap.campaign.ablation`; ``""``: none).
+    wind, wind_met : str, optional
+        The forecast planned on and the wind met (``SPEED@DIRECTION[:GUST]``; ``uavmap mission --wind``).
     """
 
     model: str
@@ -124,6 +126,8 @@ class RunSpec:
     use_budget: bool = False
     horizon: str = "paper"
     ablation: str = ""
+    wind: str | None = None
+    wind_met: str | None = None
 
     @property
     def label(self) -> str:
@@ -158,7 +162,7 @@ class RunSpec:
             model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
             planner=self.planner, movement=self.movement, budget_m=self.budget_m,
             cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
-            use_budget=self.use_budget, horizon=self.horizon,
+            use_budget=self.use_budget, horizon=self.horizon, wind=self.wind, wind_met=self.wind_met,
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
@@ -209,6 +213,8 @@ class CampaignSpec:
     ablations : tuple of str
         Fidelity ablations (:mod:`uavmap.campaign.ablation`), each flown as its own arm on the same
         fields; ``"none"`` is the arm without one. Empty: no arms (the runs of before ablations).
+    wind, wind_met : str, optional
+        The forecast every run plans on and the wind its vehicle meets (``--wind``, ``--wind-met``).
     """
 
     models: tuple[str, ...] = MODELS
@@ -227,6 +233,8 @@ class CampaignSpec:
     use_budget: bool = False
     horizon: str = "paper"
     ablations: tuple[str, ...] = ()
+    wind: str | None = None
+    wind_met: str | None = None
 
     def validate(self) -> CampaignSpec:
         """Check every argument; raise :class:`InputError` naming the first bad one.
@@ -262,6 +270,12 @@ class CampaignSpec:
                              field="--horizon")
         if self.field is not None and not Path(self.field).is_file():
             raise InputError("no such field file", self.field, field="--field")
+        from uavmap.movement import Wind
+
+        if self.wind is not None:
+            Wind.parse(self.wind, "--wind")
+        if self.wind_met is not None:
+            Wind.parse(self.wind_met, "--wind-met")
         if len({model_name(m) for m in self.models}) != len(self.models):
             raise InputError("models must have distinct names", field="--models")
         if self.ablations:
@@ -331,7 +345,8 @@ class CampaignSpec:
                                         field_index=i, seed=self.seed + i, budget_m=b, stop_at=stop_at,
                                         planner=self.planner, movement=self.movement, field=self.field,
                                         n_goals=self.n_goals, use_budget=self._use_budget(strategy),
-                                        horizon=self.horizon, ablation=arm))
+                                        horizon=self.horizon, ablation=arm, wind=self.wind,
+                                        wind_met=self.wind_met))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -380,7 +395,8 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
         raise InputError("values repeat", field=option)
 
 
-NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": []}
+NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": [],
+                                 "wind": None, "wind_met": None}
 """Options added after the first campaigns were run, with their default: left out of a run's or a
 manifest's JSON while at that default, so the folders of earlier campaigns still match."""
 

@@ -210,3 +210,33 @@ def home_point(text: str) -> tuple[float, ...]:
     if not (-90 <= parts[0] <= 90 and -180 <= parts[1] <= 180):
         raise argparse.ArgumentTypeError(f"latitude must be in -90..90, longitude in -180..180, got {text!r}")
     return parts
+
+
+def wind(text: str) -> str:
+    """A wind ``SPEED@DIRECTION[:GUST]`` (m/s, meteorological degrees from, m/s), checked and kept as text.
+
+    >>> wind("8@270:2")
+    '8@270:2'
+    """
+    from uavmap.movement import Wind
+
+    try:
+        Wind.parse(text)
+    except InputError as e:
+        raise argparse.ArgumentTypeError(e.message) from None
+    return text
+
+
+def add_wind_options(p: argparse.ArgumentParser, replan: bool = True) -> None:
+    """The wind options of ``mission`` and ``benchmark``, in one block (docs/wind.md)."""
+    p.add_argument("--wind", type=wind, default=None, metavar="SPEED@DIR[:GUST]",
+                   help="the forecast planned on: m/s @ degrees the wind blows from, e.g. 6@270 "
+                        "(default: the field file's [wind] table, else calm)")
+    p.add_argument("--wind-met", type=wind, default=None, metavar="SPEED@DIR[:GUST]",
+                   help="the wind the simulated vehicle flies in, with gusts (default: the forecast)")
+    if replan:
+        p.add_argument("--wind-seed", type=seed, default=None, metavar="S",
+                       help="seed of the met wind's gusts (default: the mission's --seed)")
+        p.add_argument("--wind-replan", type=non_negative_or_inf, default=None, metavar="M/S",
+                       help="replan when the vehicle's wind estimate moves more than this from the "
+                            "wind planned on (default 1.5; inf: never, a wind-blind mission)")

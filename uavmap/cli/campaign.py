@@ -8,6 +8,7 @@ import signal
 import sys
 
 from uavmap.cli import args as argtypes
+from uavmap.cli.args import add_wind_options
 
 DEFAULT_OUT = "campaign"
 
@@ -62,6 +63,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--horizon", default="paper",
                    help="goals per planning episode without --n: paper (5%% of the plots, default) | "
                         "budget (what the budget affords, capped for a 1 s plan)")
+    add_wind_options(p, replan=False)
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=argtypes.positive_int, default=None,
                        help="local processes (default: all cores)")
@@ -102,6 +104,9 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--horizon", spec.horizon]
     if spec.ablations:
         parts += ["--ablation", *spec.ablations]
+    for flag, value in (("--wind", spec.wind), ("--wind-met", spec.wind_met)):
+        if value is not None:
+            parts += [flag, value]
     parts += ["--out", out]
     return " ".join(shlex.quote(p) for p in parts)
 
@@ -178,7 +183,7 @@ def _run(args: argparse.Namespace) -> int:
         budgets=tuple(float(b) for b in budgets),
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
-        ablations=ablations,
+        ablations=ablations, wind=args.wind, wind_met=args.wind_met,
     )
     command = command_line(spec, args.out)
     signal.signal(signal.SIGTERM, _interrupt)  # a terminated campaign stops its workers, as Ctrl-C does

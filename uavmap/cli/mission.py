@@ -106,6 +106,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="mavlink: battery capacity in metres of flight (default: from the autopilot)")
     p.add_argument("--take-over", action="store_true",
                    help="mavlink: fly a vehicle that is already armed when we connect")
+    argtypes.add_wind_options(p)
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress lines, no compile notice")
     p.set_defaults(handler=run, compiles=True)
@@ -134,7 +135,9 @@ CONFIG_ARGS = {"model": ("MODEL", "model"), "field": ("--field", "field"), "seed
                "n_goals": ("--n", "n"), "threshold": ("--threshold", "threshold"),
                "radius_m": ("--radius", "radius"), "stop_at": ("--stop-at", "stop_at"),
                "planner_timeout_s": ("--timeout", "timeout"),
-               "use_budget": ("--use-budget/--coverage-stop", "use_budget")}
+               "use_budget": ("--use-budget/--coverage-stop", "use_budget"),
+               "wind": ("--wind", "wind"), "wind_met": ("--wind-met", "wind_met"),
+               "wind_seed": ("--wind-seed", "wind_seed"), "wind_replan_mps": ("--wind-replan", "wind_replan")}
 """Each MissionConfig key: the argument that sets it and that argument's attribute."""
 
 
@@ -165,7 +168,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "cost_model": args.cost_model, "obs_cost_m": args.obs_cost, "n_goals": args.n,
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
              "planner_timeout_s": args.timeout, "camera": args.camera, "level": args.level,
-             "horizon": args.horizon, "plan_time_s": args.plan_time}
+             "horizon": args.horizon, "plan_time_s": args.plan_time, "wind": args.wind,
+             "wind_met": args.wind_met, "wind_seed": args.wind_seed, "wind_replan_mps": args.wind_replan}
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)
