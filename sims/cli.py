@@ -35,6 +35,10 @@ def add_sim_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--record", metavar="FILE", help="append every position target received (JSON "
                    "lines) (default: none)")
     p.add_argument("--seed", type=int, default=0, help="seed of the packet-loss generator")
+    p.add_argument("--wind", default=None, metavar="SPEED@DIR[:GUST]",
+                   help="fly in this wind: m/s @ degrees it blows from, gust standard deviation m/s "
+                        "(SIM_WIND_SPD, SIM_WIND_DIR, SIM_WIND_TURB; default calm)")
+    p.add_argument("--wind-seed", type=int, default=0, help="seed of the gusts")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -50,7 +54,16 @@ def config_from_args(args: argparse.Namespace, home: tuple[float, float] | None 
 
     cfg = SimConfig(speed_mps=args.speed, loss=args.loss, signing_key=args.signing_key,
                     speedup=args.speedup, prearm_s=args.prearm_seconds, battery_m=args.battery_m,
-                    record_path=args.record, seed=args.seed)
+                    record_path=args.record, seed=args.seed, wind_seed=args.wind_seed)
+    if args.wind is not None:
+        from uavmap.errors import InputError
+        from uavmap.movement import Wind
+
+        try:
+            w = Wind.parse(args.wind)
+        except InputError as e:
+            raise ValueError(f"--wind: {e.message}") from None
+        cfg.wind_mps, cfg.wind_from_deg, cfg.wind_turb_mps = w.speed_mps, w.from_deg, w.gust_mps
     if not 0.0 <= args.loss < 1.0:
         raise ValueError(f"--loss must be in [0, 1), got {args.loss}")
     if not args.speedup > 0 or not args.speed > 0:

@@ -47,6 +47,11 @@ class SimConfig:
         Where to listen and send (see :class:`sims.links.LinkHub`).
     record_path : str, optional
         JSON-lines file where every received position target is appended.
+    wind_mps, wind_from_deg, wind_turb_mps : float
+        The wind flown in (ArduPilot's SIM_WIND_SPD, SIM_WIND_DIR, SIM_WIND_TURB: m/s, degrees it
+        blows from, gust standard deviation m/s); parameters, so they can be changed in flight.
+    wind_seed : int
+        Seed of the gusts.
     """
 
     home_lat: float = 43.5296
@@ -72,6 +77,10 @@ class SimConfig:
     record_path: str | None = None
     sysid: int = 1
     compid: int = 1
+    wind_mps: float = 0.0
+    wind_from_deg: float = 0.0
+    wind_turb_mps: float = 0.0
+    wind_seed: int = 0
 
     @property
     def origin_time_s(self) -> float:

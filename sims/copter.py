@@ -8,11 +8,20 @@ happens through ``say(severity, text)``, ArduPilot's STATUSTEXT.
 Positions are local metres from where it booted: east (x), north (y), up (z). As in ArduPilot,
 there is no home until the EKF has an origin, home is then set there and moved to wherever the
 copter arms, and RTL returns to it.
+
+**Wind** (``SIM_WIND_SPD``, ``SIM_WIND_DIR``, ``SIM_WIND_TURB``, read live as ArduPilot's SITL does):
+the copter flies its legs at WPNAV_SPEED through the air, crabbing to hold the track, so its ground
+speed comes from the wind triangle and its battery pays the time in the air at that airspeed
+(uavmap's movement model, :func:`uavmap.movement.wind_leg_cost`). The turbulence is an AR(1) gust
+of that standard deviation per axis, correlated over :data:`GUST_TIME_S` and drawn from the wind
+seed; its cross-track part drifts the copter off its line (the controller steers back). WIND
+(ardupilotmega) reports the wind low-passed over :data:`WIND_ESTIMATE_S`, as an EKF's estimate.
 """
 
 from __future__ import annotations
 
 import math
+import random
 from collections.abc import Callable
 
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
@@ -24,6 +33,18 @@ SUPPORTED_MODES = (STABILIZE, GUIDED, LOITER, RTL, LAND)
 ARMABLE_MODES = (STABILIZE, GUIDED, LOITER)
 
 Say = Callable[[int, str], None]
+
+GUST_TIME_S = 5.0
+"""Correlation time of the simulated gusts, seconds."""
+
+WIND_ESTIMATE_S = 20.0
+"""Time constant of the wind estimate WIND reports, seconds."""
+
+MIN_GROUND_MPS = 0.5
+"""Slowest ground speed in a gust the copter cannot fly against, m/s."""
+
+DRIFT_SHARE = 0.5
+"""Share of the cross-track gust the position controller lets through as drift."""
 
 
 class Copter:
@@ -58,6 +79,12 @@ class Copter:
         self.speed = config.speed_mps
         self.flown_m = 0.0
         self.battery_used_m = 0.0
+        self._gusts = random.Random(config.wind_seed)
+        self._gust = [0.0, 0.0]
+        self.wind_estimate = [0.0, 0.0]
+        """The wind the copter reports (east, north m/s, where it blows to), low-passed."""
+        self._w: tuple[float, float] | None = None
+        self._estimated = False
         self.failsafe = ""
         self.home: tuple[float, float, float] | None = None
         self.home_changes = 0
@@ -187,6 +214,7 @@ class Copter:
         if not self._ready_told and self.t_sim >= self.cfg.prearm_s:
             self._ready_told = True
             self.say(mavlink.MAV_SEVERITY_INFO, "EKF3 IMU0 is using GPS")
+        self._w = self.wind(dt)  # the wind blows (and is estimated) on the ground too
         if not self.armed or self.landed:
             self.vel = [0.0, 0.0, 0.0]
             return
@@ -233,15 +261,45 @@ class Copter:
             low = self.params.get("LAND_ALT_LOW", 200.0) / 100.0
             self._move_to((hx, hy, 0.0), dt, self.cfg.land_mps if self.pos[2] < low else None)
 
+    def wind(self, dt: float) -> tuple[float, float] | None:
+        """The wind now (east, north m/s, where it blows to; mean plus gust), ``None`` in calm air;
+        advances the gust and the reported estimate by ``dt`` seconds."""
+        spd = self.params.get("SIM_WIND_SPD", 0.0)
+        turb = self.params.get("SIM_WIND_TURB", 0.0)
+        if spd <= 0 and turb <= 0:
+            return None
+        t = math.radians(self.params.get("SIM_WIND_DIR", 0.0))
+        rho = math.exp(-dt / GUST_TIME_S)
+        kick = turb * math.sqrt(1.0 - rho * rho)
+        self._gust = [rho * g + kick * self._gusts.gauss(0.0, 1.0) for g in self._gust]
+        w = (-spd * math.sin(t) + self._gust[0], -spd * math.cos(t) + self._gust[1])
+        keep = math.exp(-dt / WIND_ESTIMATE_S) if self._estimated else 0.0
+        self._estimated = True
+        self.wind_estimate = [keep * e + (1 - keep) * v for e, v in zip(self.wind_estimate, w)]
+        return w
+
     def _move_to(self, tgt: tuple[float, float, float], dt: float, vz_max: float | None = None) -> bool:
         """Straight towards ``tgt`` at cruise speed and climb rate; True once there."""
         dx, dy, dz = tgt[0] - self.pos[0], tgt[1] - self.pos[1], tgt[2] - self.pos[2]
         dh = math.hypot(dx, dy)
-        step_h = min(dh, self.speed * dt)
         vmax = vz_max if vz_max is not None else (self.cfg.climb_mps if dz > 0 else self.cfg.descent_mps)
         step_z = max(-vmax * dt, min(vmax * dt, dz))
         ux, uy = (dx / dh, dy / dh) if dh > 1e-9 else (0.0, 0.0)
-        self._advance(ux * step_h, uy * step_h, step_z, dt)
+        w = self._w
+        if w is None or dh <= 1e-9:
+            step_h = min(dh, self.speed * dt)
+            self._advance(ux * step_h, uy * step_h, step_z, dt)
+        else:  # at WPNAV_SPEED through the air: the wind triangle gives the speed along the track
+            along = w[0] * ux + w[1] * uy
+            room = self.speed ** 2 - (w[0] ** 2 + w[1] ** 2 - along ** 2)
+            g = max(along + math.sqrt(room), MIN_GROUND_MPS) if room > 0 else MIN_GROUND_MPS
+            step_h = min(dh, g * dt)
+            gx, gy = self._gust
+            g_along = gx * ux + gy * uy  # the gust across the track drifts the copter off it
+            drift = (DRIFT_SHARE * dt * (gx - g_along * ux), DRIFT_SHARE * dt * (gy - g_along * uy))
+            before = self.battery_used_m
+            self._advance(ux * step_h + drift[0], uy * step_h + drift[1], step_z, dt)
+            self.battery_used_m = before + self.speed * step_h / g  # time in the air x airspeed
         if dh > 1e-9:
             self.yaw = math.atan2(ux, uy)
         return dh - step_h < 1e-6 and abs(dz - step_z) < 1e-6

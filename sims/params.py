@@ -25,7 +25,8 @@ def default_params(c: SimConfig) -> dict[str, float]:
             "LAND_ALT_LOW": c.land_alt_low_m * 100,
             "WPNAV_ACCEL": 0.0, "FS_GCS_ENABLE": 1.0, "FS_GCS_TIMEOUT": c.gcs_timeout_s,
             "BATT_CAPACITY": 5200.0, "PILOT_TKOFF_ALT": 0.0, "ARMING_CHECK": 1.0,
-            "SIM_SPEEDUP": c.speedup, "SIM_BATT_M": c.battery_m, "SIM_HOVER_MPS": c.hover_mps}
+            "SIM_SPEEDUP": c.speedup, "SIM_BATT_M": c.battery_m, "SIM_HOVER_MPS": c.hover_mps,
+            "SIM_WIND_SPD": c.wind_mps, "SIM_WIND_DIR": c.wind_from_deg, "SIM_WIND_TURB": c.wind_turb_mps}
 
 
 def _name(value: str | bytes) -> str:

@@ -288,12 +288,14 @@ def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
     if spec == "kinematic" and args.realtime <= 0:
         return None
     from uavmap.mission import load_mission_model
+    from uavmap.mission.executor import wind_kw
     from uavmap.vehicle import open_vehicle
 
     field, _ = load_mission_model(config)
     if spec == "kinematic":
-        return open_vehicle(spec, field=field, realtime=args.realtime)
+        return open_vehicle(spec, field=field, realtime=args.realtime, sim_wind=wind_kw(config))
     return open_vehicle(spec, field=field, speedup=args.speedup, signing_key=args.signing_key,
+                        sim_wind=wind_kw(config),
                         arm_timeout_s=args.arm_timeout, battery_capacity_m=args.battery_m,
                         take_over=args.take_over, log=log)
 

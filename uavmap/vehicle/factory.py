@@ -19,7 +19,8 @@ KINDS = ("kinematic", "sitl", "ardupilot[:INSTANCE]", "tcp:HOST:PORT", "udpin:HO
 
 
 def open_vehicle(spec: str, *, field: Field, speedup: float = 20.0, signing_key: str | None = None,
-                 loss: float = 0.0, realtime: float = 0.0, **vehicle_kw: Any) -> Vehicle:
+                 loss: float = 0.0, realtime: float = 0.0, sim_wind: dict[str, Any] | None = None,
+                 **vehicle_kw: Any) -> Vehicle:
     """The vehicle named by ``spec``, over ``field``.
 
     Parameters
@@ -37,6 +38,10 @@ def open_vehicle(spec: str, *, field: Field, speedup: float = 20.0, signing_key:
         For the simulators this function starts.
     signing_key : str, optional
         MAVLink2 signing passphrase.
+    sim_wind : dict, optional
+        The wind a simulator started here flies in: ``wind`` (:class:`~uavmap.movement.Wind`),
+        ``airspeed_mps`` and ``wind_seed`` (:func:`uavmap.mission.executor.wind_kw`); uavmap's MAVLink
+        simulator then cruises at that airspeed.
     **vehicle_kw
         Passed to :class:`~uavmap.vehicle.mavlink.MavlinkVehicle` (``log``, ``arm_timeout_s``, ...).
 
@@ -50,7 +55,7 @@ def open_vehicle(spec: str, *, field: Field, speedup: float = 20.0, signing_key:
     if spec == "kinematic":
         from uavmap.vehicle.kinematic import KinematicVehicle
 
-        return KinematicVehicle(field, realtime=realtime)
+        return KinematicVehicle(field, realtime=realtime, **(sim_wind or {}))
     from uavmap.vehicle.launch import SitlProcess, start_ardupilot, start_sitl
     from uavmap.vehicle.mavlink import MavlinkVehicle, require_geo
 
@@ -58,7 +63,12 @@ def open_vehicle(spec: str, *, field: Field, speedup: float = 20.0, signing_key:
     process: SitlProcess | None = None
     connect = spec
     if spec == "sitl":
-        process = start_sitl(field, speedup=speedup, signing_key=signing_key, loss=loss)
+        extra, speed = [], 5.0
+        if sim_wind:
+            extra = ["--wind", sim_wind["wind"].label(), "--wind-seed", str(sim_wind["wind_seed"])]
+            speed = float(sim_wind["airspeed_mps"])
+        process = start_sitl(field, speedup=speedup, signing_key=signing_key, loss=loss, speed_mps=speed,
+                             extra=extra)
         vehicle_kw.setdefault("hover_s", 1.0 / max(speedup, 1.0))
     elif spec == "ardupilot" or spec.startswith("ardupilot:"):
         instance = spec.partition(":")[2] or "0"

@@ -44,6 +44,8 @@ class LinkState:
     texts: list[str] = dc_field(default_factory=list)
     n_texts: int = 0
     params: dict[str, float] = dc_field(default_factory=dict)
+    wind: tuple[float, float] | None = None
+    """The autopilot's wind estimate from WIND (ardupilotmega): speed m/s, degrees it blows from."""
 
 
 def _text(value: str | bytes) -> str:
@@ -173,6 +175,8 @@ class Link:
                 s.texts.append(_text(msg.text))
                 s.n_texts += 1
                 del s.texts[:-50]
+            elif kind == "WIND":  # ArduPilot: direction the wind comes from, -180..180 degrees
+                s.wind = (max(0.0, float(msg.speed)), float(msg.direction) % 360.0)
             elif kind == "PARAM_VALUE":
                 s.params[_text(msg.param_id)] = float(msg.param_value)
         if pos is not None:

@@ -57,6 +57,7 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field, GeoReference
+from uavmap.movement import Wind, wind_leg_cost
 from uavmap.vehicle.ardupilot import (
     FRAME_RELATIVE_ALT_INT,
     GUIDED,
@@ -193,6 +194,7 @@ class MavlinkVehicle(Vehicle):
         self._xy: tuple[float, float] | None = None
         self._odo_on = False
         self._distance = 0.0
+        self._wind_extra = 0.0
         self._obs_energy = 0.0
         self._texts_read = 0
         self._cruise_mps = speed_mps or 5.0
@@ -221,8 +223,28 @@ class MavlinkVehicle(Vehicle):
         x, y = self.geo.from_wgs84(lat, lon)
         with self._pos_lock:
             if self._xy is not None and self._odo_on and rel_alt > 0.5:
-                self._distance += math.hypot(x - self._xy[0], y - self._xy[1])
+                d = math.hypot(x - self._xy[0], y - self._xy[1])
+                self._distance += d
+                self._wind_extra += self._in_wind(x - self._xy[0], y - self._xy[1], d)
             self._xy = (x, y)
+
+    def _in_wind(self, dx: float, dy: float, d: float) -> float:
+        """Metres a move of ``(dx, dy)`` costs beyond its length in the estimated wind (the movement
+        model at the cruise airspeed; a move it forbids is charged at 0.5 m/s over the ground)."""
+        est = self.wind_estimate()
+        if est is None or est.calm or d == 0:
+            return 0.0
+        w = est.vector(self.geo.heading_deg)
+        cost = float(wind_leg_cost(dx, dy, w, self._cruise_mps))  # type: ignore[arg-type]
+        return (cost if math.isfinite(cost) else d * self._cruise_mps / 0.5) - d
+
+    def wind_estimate(self) -> Wind | None:
+        """The autopilot's wind estimate (its last WIND message), ``None`` before one is heard."""
+        link = self._link
+        if link is None or link.state.wind is None:
+            return None
+        spd, frm = link.state.wind
+        return Wind(round(spd, 3), round(frm, 3) % 360.0)
 
     # ------------------------------------------------------------------ link
     def _open(self, timeout_s: float) -> Link:
@@ -593,6 +615,7 @@ class MavlinkVehicle(Vehicle):
         finally:  # the journal's odometers, also when the reserve sent it home on the way back
             with self._pos_lock:
                 self._distance = float(distance_m)
+                self._wind_extra = 0.0
             self._climb_energy = 0.0
             self._obs_energy = float(energy_m) - float(distance_m)
         self.battery.took_off(self._battery_reading(), self.energy_m)  # learn metres per mAh from here
@@ -710,7 +733,7 @@ class MavlinkVehicle(Vehicle):
     @property
     def energy_m(self) -> float:
         """Distance plus climbs (by the climb rule) plus observation costs."""
-        return self._distance + self._climb_energy + self._obs_energy
+        return self._distance + self._wind_extra + self._climb_energy + self._obs_energy
 
     def _rtl_and_land(self, timeout_s: float) -> None:
         link = self._require_link()
