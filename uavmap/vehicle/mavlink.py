@@ -198,6 +198,7 @@ class MavlinkVehicle(Vehicle):
         self._obs_energy = 0.0
         self._texts_read = 0
         self._cruise_mps = speed_mps or 5.0
+        self._airspeed_mps = self._cruise_mps
         self.reconnects = 0
         self.targets_sent = 0
         self._started = False
@@ -230,13 +231,13 @@ class MavlinkVehicle(Vehicle):
 
     def _in_wind(self, dx: float, dy: float, d: float) -> float:
         """Metres a move of ``(dx, dy)`` costs beyond its length in the estimated wind (the movement
-        model at the cruise airspeed; a move it forbids is charged at 0.5 m/s over the ground)."""
+        model at the autopilot's WPNAV_SPEED; a move it forbids is charged at 0.5 m/s over the ground)."""
         est = self.wind_estimate()
         if est is None or est.calm or d == 0:
             return 0.0
         w = est.vector(self.geo.heading_deg)
-        cost = float(wind_leg_cost(dx, dy, w, self._cruise_mps))  # type: ignore[arg-type]
-        return (cost if math.isfinite(cost) else d * self._cruise_mps / 0.5) - d
+        cost = float(wind_leg_cost(dx, dy, w, self._airspeed_mps))  # type: ignore[arg-type]
+        return (cost if math.isfinite(cost) else d * self._airspeed_mps / 0.5) - d
 
     def wind_estimate(self) -> Wind | None:
         """The autopilot's wind estimate (its last WIND message), ``None`` before one is heard."""
@@ -586,6 +587,8 @@ class MavlinkVehicle(Vehicle):
                                f"{self.field.distance_outside(x, y):.0f} m from the field: start SITL "
                                f"at the field home (sim_vehicle.py -l {hlat:.6f},{hlon:.6f},0,0)")
         self._setup_battery()
+        wpnav = self._with_link(lambda: self._read_param("WPNAV_SPEED"))
+        self._airspeed_mps = wpnav / 100.0 if wpnav else self._cruise_mps  # its legs' airspeed in wind
         if not resuming:  # the take-off's climb (and the landing it owes), before the battery's baseline
             self._climb_energy = self.climb.take_off(self._target_alt)
         self._with_link(self._get_airborne)
