@@ -20,7 +20,7 @@ from uavmap.mission.state import MissionState
 from uavmap.mission.strategies import Step
 from uavmap.movement import Movement, Wind, plot_xy, wind_from_vector
 from uavmap.mrf import preset
-from uavmap.pddl import EpisodeState, ProblemGenerator
+from uavmap.pddl import ProblemGenerator
 from uavmap.vehicle import KinematicVehicle
 
 DATA = Path(__file__).parent / "data"
@@ -155,7 +155,8 @@ def test_bad_wind_table_is_refused_in_one_line_naming_the_key(tmp_path, table, n
 
 
 @pytest.mark.parametrize("value, needle", [("5", "SPEED@DIRECTION"), ("-3@90", ">= 0"),
-                                           ("5@400", "0 and 360"), ("nan@90", "finite"), ("5@90:x", "numbers")])
+                                           ("5@400", "0 and 360"), ("nan@90", "finite"),
+                                           ("5@90:x", "numbers")])
 def test_bad_wind_option_is_refused(tmp_path, value, needle):
     assert_refused(["mission", f"--wind={value}", "--out", str(tmp_path / "o")], needles=("--wind", needle))
 
