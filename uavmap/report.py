@@ -259,6 +259,7 @@ def plot_flight(result: MissionResult, path: Path, events: list[dict[str, Any]] 
     if len(pts):
         ax.scatter([pts[0, 0]], [pts[0, 1]], marker="s", s=80, c="black", zorder=6)
         handles.append(Line2D([], [], ls="", marker="s", color="black", label="take-off / home"))
+    handles += _wind_arrows(ax, result)
     side = field.plot_size
     ax.set_xlim(-0.5 * side, (field.width + 0.5) * side)
     ax.set_ylim(-0.5 * side, (field.height + 0.5) * side)
@@ -410,6 +411,63 @@ def _cell(value: Any) -> str:
     return "-" if value is None else html.escape(str(value))
 
 
+def _wind_arrows(ax: Any, result: MissionResult) -> list[Any]:
+    """Arrows (where the air blows to) of the wind met and, if it differs, the forecast, in the
+    upper left corner of the flight; their legend entries."""
+    if not result.wind:
+        return []
+    from matplotlib.lines import Line2D
+
+    from uavmap.movement import Wind
+
+    field = result.field
+    heading = field.geo.heading_deg if field.geo else 0.0
+    span = 0.18 * max(field.width, field.height) * field.plot_size
+    x0, y0 = 0.12 * field.width * field.plot_size, 0.85 * field.height * field.plot_size
+    out = []
+    for key, color, width in (("met", "tab:blue", 3.0), ("forecast", "tab:orange", 1.6)):
+        w = Wind.parse(result.wind[key])
+        if (key == "forecast" and result.wind["forecast"] == result.wind["met"]) or w.calm:
+            continue
+        u, v = w.vector(heading)
+        top = max(Wind.parse(result.wind["met"]).speed_mps, Wind.parse(result.wind["forecast"]).speed_mps)
+        k = span / max(top, 1e-9)
+        ax.annotate("", xy=(x0 + k * u, y0 + k * v), xytext=(x0, y0), zorder=7,
+                    arrowprops={"arrowstyle": "-|>", "color": color, "lw": width})
+        out.append(Line2D([], [], color=color, lw=width,
+                          label=f"wind {key}: {w.speed_mps:g} m/s from {w.from_deg:g} deg"
+                                + (f", gusts {w.gust_mps:g}" if w.gust_mps else "")))
+    return out
+
+
+def _wind_html(summary: dict[str, Any]) -> str:
+    """The report's wind section: an arrow of the wind met, and energy planned against flown per episode."""
+    w = summary.get("wind")
+    if not w:
+        return ""
+    from uavmap.movement import Wind
+
+    esc = html.escape
+    met, fc = Wind.parse(w["met"]), Wind.parse(w["forecast"])
+    to = (met.from_deg + 180.0) % 360.0  # an arrow pointing where the air goes, north up
+    rows = "".join(f"<tr><td>{i + 1}</td><td>{p:.1f}</td><td>{f:.1f}</td>"
+                   f"<td>{100 * (f - p) / p if p else 0.0:+.1f} %</td></tr>"
+                   for i, (p, f) in enumerate(w["episodes"]))
+    return (f'<h2>Wind</h2><p><svg width="70" height="70" viewBox="-35 -35 70 70" role="img" '
+            f'aria-label="wind arrow"><circle r="33" fill="none" stroke="#999"/><text y="-24" '
+            f'text-anchor="middle" font-size="9">N</text><g transform="rotate({to:.1f})">'
+            '<line y1="20" y2="-18" stroke="#1f77b4" stroke-width="4"/>'
+            '<polygon points="0,-28 -8,-14 8,-14" fill="#1f77b4"/></g></svg> '
+            f'met <span data-key="wind.met">{esc(w["met"])}</span> (m/s @ degrees from; '
+            f'{met.speed_mps:g} m/s blowing towards {to:g} deg), forecast '
+            f'<span data-key="wind.forecast">{esc(w["forecast"])}</span>'
+            f'{" (calm)" if fc.calm else ""}, estimate at the end {esc(w["estimate"])}, airspeed '
+            f'{w["airspeed_mps"]:g} m/s. Energy planned <span data-key="wind.planned_m">{w["planned_m"]:.1f}'
+            f'</span> m, flown <span data-key="wind.flown_m">{w["flown_m"]:.1f}</span> m.</p>'
+            "<table><tr><th>episode</th><th>planned (m)</th><th>flown (m)</th><th>flown - planned</th>"
+            f"</tr>{rows}</table>")
+
+
 def report_html(result: MissionResult, summary: dict[str, Any], paths: dict[str, Path],
                 events: list[dict[str, Any]], journal: Path | None) -> str:
     """The one-page report: figures, summary, checkpoints, time split and journal events.
@@ -451,7 +509,7 @@ def report_html(result: MissionResult, summary: dict[str, Any], paths: dict[str,
     return _PAGE.format(title=esc(mission_title(result)), where=esc(result.field.describe()),
                         summary="".join(rows), checkpoints=cps, split=split, figures=figures,
                         events=_events_html(events, counts_replans(result.config.strategy)),
-                        files=files)
+                        files=files).replace("<!-- wind -->", _wind_html(summary))
 
 
 def _events_html(events: list[dict[str, Any]], episodes: bool = True) -> str:
@@ -518,6 +576,7 @@ figcaption {{ font-size: 0.85em; color: #555; }}
 </div>
 <h2>Figures</h2>
 {figures}
+<!-- wind -->
 <h2>Journal</h2>
 {events}
 <p>Files: {files}</p>

@@ -702,11 +702,13 @@ class MavlinkVehicle(Vehicle):
         raise BatteryReserveError(f"{why}; RTL landed it at home")
 
     def reserve_need_m(self) -> float:
-        """The home reserve now: what RTL will use from here (its legs priced by the battery source)
-        x ``reserve_factor`` + ``reserve_m``, metres."""
+        """The home reserve now: what RTL will use from here (its legs priced by the battery source,
+        the way home in the estimated wind) x ``reserve_factor`` + ``reserve_m``, metres."""
         px, py = self.position()
         hx, hy = self.home_xy
-        legs = self.rtl.legs(math.hypot(px - hx, py - hy), max(0.0, self._require_link().state.rel_alt))
+        way = math.hypot(px - hx, py - hy)
+        way += self._in_wind(hx - px, hy - py, way)  # in the estimated wind: its still-air metres
+        legs = self.rtl.legs(way, max(0.0, self._require_link().state.rel_alt))
         rtl_m = self.battery.rtl_need_m(legs, self._battery_reading(), self.energy_m, self._cruise_mps)
         return rtl_m * self.reserve_factor + self.reserve_m
 
