@@ -236,8 +236,10 @@ class Executor:
     # ------------------------------------------------------------------ wind
     def wind_changed(self, step: int) -> bool:
         """Whether the vehicle's wind estimate moved more than ``wind_replan_mps`` (vector difference)
-        from the wind the costs are priced in; if so the mission's movement takes the estimate and the
-        replan is journaled."""
+        from the wind the costs are priced in; if so the mission's movement takes the estimate (every
+        budget check from now on prices legs in it) and, for a strategy whose episodes are plans
+        (:attr:`~uavmap.mission.strategies.Strategy.counts_replans`), the replan is journaled and
+        ``True`` returned; the others (greedy, static, random) fly on."""
         m = self.m
         est = m.vehicle.wind_estimate()
         limit = m.config.wind_replan_mps
@@ -249,8 +251,11 @@ class Executor:
             return False
         old = m.move.wind.label()
         m.move = m.move.with_wind(Wind(est.speed_mps, est.from_deg))
-        m.log("replan", reason=f"wind estimate {m.move.wind.label()} differs from {old} by {change:.2f} m/s "
-              f"> {limit:g} m/s", wind=m.move.wind.label(), step=step)
+        why = f"wind estimate {m.move.wind.label()} differs from {old} by {change:.2f} m/s > {limit:g} m/s"
+        if not self.strategy.counts_replans:
+            m.log("wind", reason=why, wind=m.move.wind.label(), step=step)
+            return False
+        m.log("replan", reason=why, wind=m.move.wind.label(), step=step)
         return True
 
     def episode_energy(self, final: bool = False) -> None:
