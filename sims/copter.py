@@ -27,6 +27,7 @@ from collections.abc import Callable
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
 from sims.config import SimConfig
+from uavmap.movement import MIN_GROUND_MPS, ground_speed
 from uavmap.vehicle.ardupilot import GUIDED, LAND, LOITER, RTL, STABILIZE, mode_name
 
 SUPPORTED_MODES = (STABILIZE, GUIDED, LOITER, RTL, LAND)
@@ -40,8 +41,8 @@ GUST_TIME_S = 5.0
 WIND_ESTIMATE_S = 20.0
 """Time constant of the wind estimate WIND reports, seconds."""
 
-MIN_GROUND_MPS = 0.5
-"""Slowest ground speed in a gust the copter cannot fly against, m/s."""
+HOLD_M = 0.3
+"""Within this of its target the copter holds the point: no drift, its hover paid as in calm air."""
 
 DRIFT_SHARE = 0.5
 """Share of the cross-track gust the position controller lets through as drift."""
@@ -286,13 +287,11 @@ class Copter:
         step_z = max(-vmax * dt, min(vmax * dt, dz))
         ux, uy = (dx / dh, dy / dh) if dh > 1e-9 else (0.0, 0.0)
         w = self._w
-        if w is None or dh <= 1e-9:
+        if w is None or dh <= HOLD_M:  # holding a point: the hover's energy is the observation's
             step_h = min(dh, self.speed * dt)
             self._advance(ux * step_h, uy * step_h, step_z, dt)
         else:  # at WPNAV_SPEED through the air: the wind triangle gives the speed along the track
-            along = w[0] * ux + w[1] * uy
-            room = self.speed ** 2 - (w[0] ** 2 + w[1] ** 2 - along ** 2)
-            g = max(along + math.sqrt(room), MIN_GROUND_MPS) if room > 0 else MIN_GROUND_MPS
+            g = float(ground_speed(ux, uy, w, self.speed, MIN_GROUND_MPS))  # type: ignore[arg-type]
             step_h = min(dh, g * dt)
             gx, gy = self._gust
             g_along = gx * ux + gy * uy  # the gust across the track drifts the copter off it

@@ -108,8 +108,8 @@ class Wind:
 
     @property
     def calm(self) -> bool:
-        """No mean wind (a plan's costs are then the still-air ones)."""
-        return self.speed_mps == 0
+        """No wind and no gusts (a plan's costs are then the still-air ones)."""
+        return self.speed_mps == 0 and self.gust_mps == 0
 
     def vector(self, heading_deg: float = 0.0) -> tuple[float, float]:
         """The air's velocity (where it blows **to**) in field metres per second, for a field whose +y
@@ -198,13 +198,24 @@ CALM = Wind()
 """No wind: every cost is the still-air one."""
 
 
+MIN_GROUND_MPS = 0.5
+"""Slowest ground speed of a vehicle in a gust it cannot fly against, m/s (it is charged that time)."""
+
+GUST_NODES = ((0.0, 2.0 / 3.0), (3.0 ** 0.5, 1.0 / 6.0), (-(3.0 ** 0.5), 1.0 / 6.0))
+"""Gauss-Hermite nodes and weights of a standard normal (exact for polynomials of degree 5)."""
+
+
 def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
-                  grid: bool = False) -> np.ndarray:
+                  grid: bool = False, gust_mps: float = 0.0) -> np.ndarray:
     """Energy (metres of still-air flight) of legs of displacement ``(dx, dy)`` metres in a wind.
 
     ``length x V / g``, with ``g`` the ground speed along the track from the wind triangle
-    (``g = w.u + sqrt(V^2 - (w x u)^2)``); ``inf`` where the track cannot be held. A ``grid`` leg is
-    flown along x, then along y.
+    (``g = w.u + sqrt(V^2 - (w x u)^2)``); ``inf`` where the track cannot be held in the mean wind. A
+    ``grid`` leg is flown along x, then along y. With gusts (``gust_mps``, a normal gust of that
+    standard deviation per axis that changes in time as the vehicle flies through the air) the
+    vehicle covers the leg at its time-averaged ground speed, so ``g`` is the expectation of the
+    ground speed over the gust (3 x 3 Gauss-Hermite nodes), each gust the airspeed cannot fly against
+    slowing it to :data:`MIN_GROUND_MPS`, as the simulators do.
 
     Examples
     --------
@@ -212,29 +223,59 @@ def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], 
     150.0
     >>> float(wind_leg_cost(np.array(-100.0), np.array(0.0), (-4.0, 0.0), 12.0))  # with it
     75.0
+    >>> round(float(wind_leg_cost(np.array(100.0), np.array(0.0), (-4.0, 0.0), 12.0, gust_mps=1.0)), 2)
+    150.79
     """
     dx, dy = np.asarray(dx, dtype=float), np.asarray(dy, dtype=float)
-    wx, wy = wind_xy
     if grid:
-        return _axis_cost(dx, wx, wy, airspeed) + _axis_cost(dy, wy, wx, airspeed)
+        return (_axis_cost(dx, wind_xy[0], wind_xy[1], airspeed, gust_mps)
+                + _axis_cost(dy, wind_xy[1], wind_xy[0], airspeed, gust_mps))
     d = np.hypot(dx, dy)
+    safe = np.where(d > 0, d, 1.0)
+    ux, uy = np.where(d > 0, dx / safe, 1.0), np.where(d > 0, dy / safe, 0.0)
+    return _cost(d, ux, uy, wind_xy, airspeed, gust_mps)
+
+
+def _axis_cost(s: np.ndarray, w_along: float, w_across: float, airspeed: float,
+               gust_mps: float) -> np.ndarray:
+    """Energy of legs of signed length ``s`` along one axis (``w_along`` the wind along that axis)."""
+    return _cost(np.abs(s), np.where(s < 0, -1.0, 1.0), np.zeros(np.shape(s)), (w_along, w_across), airspeed,
+                 gust_mps)
+
+
+def _cost(d: np.ndarray, ux: np.ndarray, uy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
+          gust_mps: float) -> np.ndarray:
+    """``d x V / g`` along unit tracks ``(ux, uy)``: ``g`` in the mean wind (``inf`` cost where it
+    cannot be held), or its expectation over the gusts."""
+    g = ground_speed(ux, uy, wind_xy, airspeed, None)
+    if gust_mps > 0:
+        mean = np.zeros(np.shape(g))
+        for ex, px in GUST_NODES:
+            for ey, py in GUST_NODES:
+                w = (wind_xy[0] + gust_mps * ex, wind_xy[1] + gust_mps * ey)
+                mean = mean + px * py * ground_speed(ux, uy, w, airspeed, MIN_GROUND_MPS)
+        g = np.where(g > 0, mean, g)
     with np.errstate(divide="ignore", invalid="ignore"):
-        along = np.where(d > 0, (wx * dx + wy * dy) / np.where(d > 0, d, 1.0), 0.0)
-        return _triangle(d, along, wx * wx + wy * wy - along * along, airspeed)
-
-
-def _axis_cost(s: np.ndarray, w_along: float, w_across: float, airspeed: float) -> np.ndarray:
-    """Energy of legs of signed length ``s`` along one axis."""
-    return _triangle(np.abs(s), np.sign(s) * w_along, np.full(np.shape(s), w_across * w_across), airspeed)
-
-
-def _triangle(d: np.ndarray, along: np.ndarray, across2: np.ndarray, airspeed: float) -> np.ndarray:
-    """``d x V / g`` for track length ``d``, wind ``along`` the track and squared wind ``across2`` it."""
-    room = airspeed * airspeed - across2
-    with np.errstate(divide="ignore", invalid="ignore"):
-        g = along + np.sqrt(np.maximum(room, 0.0))
-        cost = np.where((room > 0) & (g > 0), d * airspeed / np.where(g > 0, g, 1.0), np.inf)
+        cost = np.where(g > 0, d * airspeed / np.where(g > 0, g, 1.0), np.inf)
     return np.where(d > 0, cost, 0.0)
+
+
+def ground_speed(ux: np.ndarray, uy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
+                 floor: float | None = None) -> np.ndarray:
+    """Ground speed along unit tracks ``(ux, uy)`` at ``airspeed`` in a steady wind (the wind
+    triangle, crabbing to hold the track); where the track cannot be held, 0 (or with a ``floor``,
+    that speed: the slowest a simulator lets a vehicle go).
+
+    >>> round(float(ground_speed(np.array(1.0), np.array(0.0), (0.0, 4.0), 12.0)) ** 2, 9)  # crosswind: crab
+    128.0
+    """
+    wx, wy = wind_xy
+    along = wx * ux + wy * uy
+    room = airspeed * airspeed - (wx * wx + wy * wy - along * along)
+    g = np.where(room > 0, along + np.sqrt(np.maximum(room, 0.0)), 0.0)
+    if floor is not None:
+        return np.maximum(g, floor)
+    return np.where(g > 0, g, 0.0)
 
 
 @dataclass(frozen=True)
@@ -340,15 +381,17 @@ class Movement:
     def key(self) -> object:
         """What identifies these costs (a cache key): the kind in still air, with the wind otherwise."""
         return self.kind if self.calm else (self.kind, self.wind.speed_mps, self.wind.from_deg,
-                                            self.airspeed_mps)
+                                            self.wind.gust_mps, self.airspeed_mps)
 
     def with_wind(self, wind: Wind) -> Movement:
         """The same movement priced in another wind (a new forecast or the vehicle's estimate)."""
         return Movement(self.field, self.kind, wind, self.airspeed_mps)
 
     def _legs(self, d: np.ndarray) -> np.ndarray:
-        """Energy of legs of displacements ``d`` (``(..., 2)``, from -> to) in the wind."""
-        return wind_leg_cost(d[..., 0], d[..., 1], self.wind_xy, self.airspeed_mps, self.grid)
+        """Energy of legs of displacements ``d`` (``(..., 2)``, from -> to) in the wind (its gusts'
+        expectation included)."""
+        return wind_leg_cost(d[..., 0], d[..., 1], self.wind_xy, self.airspeed_mps, self.grid,
+                             self.wind.gust_mps)
 
     def cost(self, a: Point, b: Point) -> float:
         """Metres (of still-air flight) to fly from point ``a`` to point ``b``."""

@@ -250,7 +250,7 @@ class Executor:
         if change <= limit:
             return False
         old = m.move.wind.label()
-        m.move = m.move.with_wind(Wind(est.speed_mps, est.from_deg))
+        m.move = m.move.with_wind(Wind(est.speed_mps, est.from_deg, m.move.wind.gust_mps))  # forecast gusts
         why = f"wind estimate {m.move.wind.label()} differs from {old} by {change:.2f} m/s > {limit:g} m/s"
         if not self.strategy.counts_replans:
             m.log("wind", reason=why, wind=m.move.wind.label(), step=step)

@@ -12,8 +12,8 @@ multirotor moves along and up at once, as ArduCopter's position controller and u
 
 **In wind** (``wind``, the wind met: :class:`uavmap.movement.Wind`) the vehicle flies its legs at the
 airspeed ``airspeed_mps``, crabbing to hold the track, and a leg costs what the movement model says
-(:func:`uavmap.movement.wind_leg_cost`, time in the air x airspeed), flown in chunks of
-:data:`GUST_STEP_M` each met in the mean wind plus a gust drawn from ``wind_seed`` (an AR(1)
+(:func:`uavmap.movement.wind_leg_cost`, time in the air x airspeed), flown in steps of
+:data:`GUST_STEP_S` each met in the mean wind plus a gust drawn from ``wind_seed`` (an AR(1)
 process of standard deviation ``gust_mps`` per axis, correlated over :data:`GUST_TIME_S`). A gust
 the airspeed cannot hold the track against slows the vehicle to :data:`MIN_GROUND_MPS` over the
 ground (it is charged that time). Its wind estimate (:meth:`wind_estimate`) follows the wind met
@@ -29,11 +29,11 @@ import time
 import numpy as np
 
 from uavmap.field import Field
-from uavmap.movement import AIRSPEED_MPS, CALM, Wind, wind_from_vector
+from uavmap.movement import AIRSPEED_MPS, CALM, MIN_GROUND_MPS, Wind, ground_speed, wind_from_vector
 from uavmap.vehicle.base import Vehicle, VehicleError
 
-GUST_STEP_M = 10.0
-"""Length of track over which one gust holds, metres (about a second of flight)."""
+GUST_STEP_S = 1.0
+"""Seconds over which one gust holds (the AR(1) process's step)."""
 
 GUST_TIME_S = 5.0
 """Correlation time of the gusts, seconds (an AR(1) process sampled every chunk)."""
@@ -41,8 +41,6 @@ GUST_TIME_S = 5.0
 ESTIMATE_TIME_S = 20.0
 """Time constant of the vehicle's wind estimate, seconds."""
 
-MIN_GROUND_MPS = 0.5
-"""Slowest ground speed of the simulated vehicle in a gust it cannot fly against, m/s."""
 
 DEFAULT_ALT_M = 10.0
 """Flight height of a field without a geo-reference, metres above home."""
@@ -153,26 +151,23 @@ class KinematicVehicle(Vehicle):
         self._advance(max(seconds, abs(dz) / rate))
 
     def _windy_leg(self, dx: float, dy: float, d: float) -> tuple[float, float]:
-        """Energy (still-air metres) and seconds of a leg flown at the airspeed in the gusty wind."""
+        """Energy (still-air metres) and seconds of a leg flown at the airspeed in the gusty wind, in
+        steps of :data:`GUST_STEP_S` each flown in the mean wind plus the gust of that moment."""
         if d == 0:
             return 0.0, 0.0
-        n = max(1, math.ceil(d / GUST_STEP_M))
-        rho = math.exp(-d / n / self.airspeed_mps / GUST_TIME_S)
-        kick = self.wind.gust_mps * math.sqrt(1 - rho * rho) * self._gusts.standard_normal((n, 2))
-        gust = np.empty((n, 2))
-        for k in range(n):  # an AR(1) gust, correlated over GUST_TIME_S, carried from leg to leg
-            self._gust = rho * self._gust + kick[k]
-            gust[k] = self._gust
-        w = np.asarray(self._wind_xy) + gust
-        ux, uy = dx / d, dy / d
-        along = w[:, 0] * ux + w[:, 1] * uy
-        across2 = (w * w).sum(axis=1) - along * along
-        room = self.airspeed_mps ** 2 - across2
-        g = np.where(room > 0, along + np.sqrt(np.maximum(room, 0.0)), 0.0)
-        g = np.maximum(g, MIN_GROUND_MPS)
-        chunk = d / n
-        seconds = float((chunk / g).sum())
-        felt = w.mean(axis=0)
+        u = (np.array(dx / d), np.array(dy / d))
+        rho = math.exp(-GUST_STEP_S / GUST_TIME_S)
+        kick = self.wind.gust_mps * math.sqrt(1 - rho * rho)
+        left, seconds, felt = d, 0.0, np.zeros(2)
+        while left > 0:  # an AR(1) gust, correlated over GUST_TIME_S, carried from leg to leg
+            self._gust = rho * self._gust + kick * self._gusts.standard_normal(2)
+            w = np.asarray(self._wind_xy) + self._gust
+            g = float(ground_speed(*u, (float(w[0]), float(w[1])), self.airspeed_mps, MIN_GROUND_MPS))
+            dt = min(GUST_STEP_S, left / g)
+            left = left - g * dt if dt == GUST_STEP_S else 0.0
+            seconds += dt
+            felt += w * dt
+        felt /= seconds
         if self._felt is None:
             self._felt = (float(felt[0]), float(felt[1]))
         else:  # the estimate follows the wind met with ESTIMATE_TIME_S of lag, as an EKF's does
