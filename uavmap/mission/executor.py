@@ -200,7 +200,7 @@ class Executor:
                 if m.position_plot != step.plot:
                     if not self.goto(Step("goto", step.plot), i):
                         return "stuck" if not flown_any else "replan"
-                back = m.move.cost(m.position_xy, m.home_xy)
+                back = m.way_home_m()
                 if m.obs_cost_m + back > m.budget_left_m + 1e-6:
                     return "stuck"
                 flown_any = True
@@ -292,7 +292,7 @@ class Executor:
         if m.position_plot != step.plot and not self.goto(Step("goto", step.plot), index):
             return None
         cost = m.obs_cost_m + m.level_cost(step.level)
-        back = m.move.cost(m.position_xy, m.home_xy)
+        back = m.way_home_m()
         if cost + back > m.budget_left_m + 1e-6:
             return None
         if step.level != m.level:
@@ -318,7 +318,7 @@ class Executor:
         target = plot_xy(m.field, step.plot)
         legs = m.move.path(m.position_xy, step.plot)
         cost = m.move.path_cost(m.position_xy, step.plot)
-        back = m.move.cost(target, m.home_xy)
+        back = m.way_home_m(target)
         if not math.isfinite(cost + back):
             m.log("refused", step=index, plot=step.plot, wind=m.move.wind.label(),
                   reason=f"the leg to plot {step.plot} or the way home cannot be flown in the wind "

@@ -22,6 +22,9 @@ T = TypeVar("T")
 PHASES = ("belief", "gains", "planning", "flight")
 """The phases a mission's wall time is split into."""
 
+WIND_HOME_MARGIN = 0.1
+"""Share of the way home's cost the executor keeps on top of it in wind (a gust allowance)."""
+
 
 class MissionState:
     """The executor's view of a mission in flight; what strategies read to decide.
@@ -78,6 +81,13 @@ class MissionState:
     def budget_left_m(self) -> float:
         """Energy left before the budget, metres; the way home is still to be paid from it."""
         return self.config.budget_m - self.energy_m
+
+    def way_home_m(self, xy: tuple[float, float] | None = None) -> float:
+        """Energy the budget checks keep for the way home from ``xy`` (default: here): its cost by the
+        mission's movement, plus :data:`WIND_HOME_MARGIN` of it in wind (gusts make the last legs
+        vary); in still air exactly its cost."""
+        back = self.move.cost(self.position_xy if xy is None else xy, self.home_xy)
+        return back if self.move.calm else back * (1.0 + WIND_HOME_MARGIN)
 
     def gains(self) -> np.ndarray:
         """Current expected quality gains (``-inf`` on observed plots).

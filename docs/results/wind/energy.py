@@ -1,6 +1,7 @@
 """Energy planned against energy flown per episode, kinematic sim, 0-10 m/s (docs/wind.md).
 
-Forecast = the met wind's mean (from 270 deg); the met wind adds gusts of GUST m/s (AR(1), 5 s).
+Forecast = the met wind (from 270 deg, gusts of GUST m/s: AR(1), 5 s); the plan prices their
+expectation, the simulator draws them.
 Run: .venv/bin/python docs/results/wind/energy.py [GUST] > docs/results/wind/energy_gustG.txt
 """
 
@@ -24,9 +25,9 @@ for model in ("M1", "M3"):
         for speed in (0, 2, 4, 6, 8, 10):
             errs, whole = [], []
             for seed in SEEDS:
-                w = f"{speed}@270"
+                w = f"{speed}@270:{GUST:g}"  # the forecast is the wind met, its gusts included
                 r = run_mission(MissionConfig(model=model, strategy=strategy, seed=seed, cost_model="hover",
-                                              budget_m=2000.0, wind=w, wind_met=f"{w}:{GUST:g}"))
+                                              budget_m=2000.0, wind=w, wind_met=w))
                 info = r.to_json()["wind"]
                 errs += [abs(f - p) / p for p, f in info["episodes"] if p > 0]
                 whole.append(abs(info["flown_m"] - info["planned_m"]) / info["planned_m"])

@@ -19,20 +19,20 @@ from uavmap.field import paper_field
 from uavmap.mission import MissionConfig, run_mission
 from uavmap.vehicle.mavlink import MavlinkVehicle
 
-BUDGET, RESERVE_SHARE, AIRSPEED = 1500.0, 0.10, 12.0
+BUDGET, RESERVE_SHARE, AIRSPEED, SPEEDUP = 1500.0, 0.10, 12.0, 10.0
 SEEDS = range(int(sys.argv[1]) if len(sys.argv) > 1 else 10)
 field = paper_field()
 lat, lon = field.wgs84(field.home)
-print(f"# uavmap sitl (in-process MavlinkSim over TCP 127.0.0.1), paper field, M1, hover cost, budget "
-      f"{BUDGET:g} m, battery {BUDGET * (1 + RESERVE_SHARE):g} m, wind 8@270 gust 1.5, airspeed {AIRSPEED:g}")
+print(f"# uavmap sitl (in-process MavlinkSim over TCP 127.0.0.1, speedup {SPEEDUP:g}), paper field, M1, "
+      f"hover, budget {BUDGET:g} m, battery {BUDGET * (1 + RESERVE_SHARE):g} m, wind 8@270 gust 1.5, airspeed {AIRSPEED:g}")
 print("| seed | planning | observed | energy flown (m) | flown / budget | battery left (m) | reserve RTL | "
       "kept reserve | wall s |")
 print("|---|---|---|---|---|---|---|---|---|")
 for seed in SEEDS:
     for arm, forecast, replan in (("wind-aware", "8@270:1.5", 1.5), ("wind-blind", None, float("inf"))):
         sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], home_lat=lat, home_lon=lon, prearm_s=1.0,
-                                   speedup=40.0, speed_mps=AIRSPEED, battery_m=BUDGET * (1 + RESERVE_SHARE),
-                                   hover_mps=0.0, wind_mps=8.0, wind_from_deg=270.0, wind_turb_mps=1.5,
+                                   speedup=SPEEDUP, speed_mps=AIRSPEED,
+                                   battery_m=BUDGET * (1 + RESERVE_SHARE), hover_mps=0.0, wind_mps=8.0, wind_from_deg=270.0, wind_turb_mps=1.5,
                                    wind_seed=seed))
         sim.start_thread()
         t0 = time.monotonic()
