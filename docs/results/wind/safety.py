@@ -24,7 +24,8 @@ SEEDS = range(int(sys.argv[1]) if len(sys.argv) > 1 else 10)
 field = paper_field()
 lat, lon = field.wgs84(field.home)
 print(f"# uavmap sitl (in-process MavlinkSim over TCP 127.0.0.1, speedup {SPEEDUP:g}), paper field, M1, "
-      f"hover, budget {BUDGET:g} m, battery {BUDGET * (1 + RESERVE_SHARE):g} m, wind 8@270 gust 1.5, airspeed {AIRSPEED:g}")
+      f"hover, budget {BUDGET:g} m, battery {BUDGET * (1 + RESERVE_SHARE):g} m, wind 8@270 gust 1.5, "
+      f"airspeed {AIRSPEED:g}")
 print("| seed | planning | observed | energy flown (m) | flown / budget | battery left (m) | reserve RTL | "
       "kept reserve | wall s |")
 print("|---|---|---|---|---|---|---|---|---|")
@@ -32,8 +33,8 @@ for seed in SEEDS:
     for arm, forecast, replan in (("wind-aware", "8@270:1.5", 1.5), ("wind-blind", None, float("inf"))):
         sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], home_lat=lat, home_lon=lon, prearm_s=1.0,
                                    speedup=SPEEDUP, speed_mps=AIRSPEED,
-                                   battery_m=BUDGET * (1 + RESERVE_SHARE), hover_mps=0.0, wind_mps=8.0, wind_from_deg=270.0, wind_turb_mps=1.5,
-                                   wind_seed=seed))
+                                   battery_m=BUDGET * (1 + RESERVE_SHARE), hover_mps=0.0, wind_mps=8.0,
+                                   wind_from_deg=270.0, wind_turb_mps=1.5, wind_seed=seed))
         sim.start_thread()
         t0 = time.monotonic()
         try:
