@@ -201,9 +201,6 @@ CALM = Wind()
 MIN_GROUND_MPS = 0.5
 """Slowest ground speed of a vehicle in a gust it cannot fly against, m/s (it is charged that time)."""
 
-GUST_NODES = ((0.0, 2.0 / 3.0), (3.0 ** 0.5, 1.0 / 6.0), (-(3.0 ** 0.5), 1.0 / 6.0))
-"""Gauss-Hermite nodes and weights of a standard normal (exact for polynomials of degree 5)."""
-
 
 def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
                   grid: bool = False, gust_mps: float = 0.0) -> np.ndarray:
@@ -212,10 +209,13 @@ def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], 
     ``length x V / g``, with ``g`` the ground speed along the track from the wind triangle
     (``g = w.u + sqrt(V^2 - (w x u)^2)``); ``inf`` where the track cannot be held in the mean wind. A
     ``grid`` leg is flown along x, then along y. With gusts (``gust_mps``, a normal gust of that
-    standard deviation per axis that changes in time as the vehicle flies through the air) the
-    vehicle covers the leg at its time-averaged ground speed, so ``g`` is the expectation of the
-    ground speed over the gust (3 x 3 Gauss-Hermite nodes), each gust the airspeed cannot fly against
-    slowing it to :data:`MIN_GROUND_MPS`, as the simulators do.
+    standard deviation per axis that changes in time as the vehicle flies through the air), the gust
+    along the track averages out over the leg (to first order: the simulators draw it in time) and the
+    gust across it is held off at the cost of airspeed, so ``g`` is the ground speed at the airspeed
+    ``sqrt(V^2 - gust^2)`` while the energy is still paid at ``V``. The cost of a displacement is
+    then ``V`` x the time to cover it, the gauge of a disc around the wind: it keeps the triangle
+    inequality (a detour never costs less than the direct leg), which planners over a link graph
+    rely on.
 
     Examples
     --------
@@ -246,15 +246,10 @@ def _axis_cost(s: np.ndarray, w_along: float, w_across: float, airspeed: float,
 def _cost(d: np.ndarray, ux: np.ndarray, uy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
           gust_mps: float) -> np.ndarray:
     """``d x V / g`` along unit tracks ``(ux, uy)``: ``g`` in the mean wind (``inf`` cost where it
-    cannot be held), or its expectation over the gusts."""
-    g = ground_speed(ux, uy, wind_xy, airspeed, None)
-    if gust_mps > 0:
-        mean = np.zeros(np.shape(g))
-        for ex, px in GUST_NODES:
-            for ey, py in GUST_NODES:
-                w = (wind_xy[0] + gust_mps * ex, wind_xy[1] + gust_mps * ey)
-                mean = mean + px * py * ground_speed(ux, uy, w, airspeed, MIN_GROUND_MPS)
-        g = np.where(g > 0, mean, g)
+    cannot be held); with gusts, ``g`` at the airspeed left along the track once the gust across it
+    is held off, ``sqrt(V^2 - gust^2)``."""
+    held = math.sqrt(max(airspeed * airspeed - gust_mps * gust_mps, 0.0)) if gust_mps > 0 else airspeed
+    g = ground_speed(ux, uy, wind_xy, held, None)
     with np.errstate(divide="ignore", invalid="ignore"):
         cost = np.where(g > 0, d * airspeed / np.where(g > 0, g, 1.0), np.inf)
     return np.where(d > 0, cost, 0.0)

@@ -119,12 +119,13 @@ class RunSpec:
     seed: int
     budget_m: float
     stop_at: float | None
-    planner: str = "siw"
+    planner: str = "default"
     movement: str = "direct"
     field: str | None = None
     n_goals: int | None = None
     use_budget: bool = False
     horizon: str = "paper"
+    domain: str | None = None
     ablation: str = ""
     wind: str | None = None
     wind_met: str | None = None
@@ -160,9 +161,10 @@ class RunSpec:
 
         kw: dict[str, Any] = dict(
             model=self.model, field=self.field, seed=self.seed, strategy=self.strategy,
-            planner=self.planner, movement=self.movement, budget_m=self.budget_m,
-            cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
-            use_budget=self.use_budget, horizon=self.horizon, wind=self.wind, wind_met=self.wind_met,
+            planner=None if self.planner == "default" else self.planner, movement=self.movement,
+            budget_m=self.budget_m, cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
+            use_budget=self.use_budget, horizon=self.horizon, domain=self.domain, wind=self.wind,
+            wind_met=self.wind_met,
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
@@ -221,7 +223,7 @@ class CampaignSpec:
     fields: int = 20
     seed: int = 0
     strategies: tuple[str, ...] = PLOT_STRATEGIES
-    planner: str = "siw"
+    planner: str = "default"
     movement: str = "direct"
     cost_models: tuple[str, ...] = COST_MODELS
     budgets: tuple[float, ...] = (1000.0, 2000.0, 3000.0, 4500.0)
@@ -232,6 +234,7 @@ class CampaignSpec:
     n_goals: int | None = None
     use_budget: bool = False
     horizon: str = "paper"
+    domain: str | None = None
     ablations: tuple[str, ...] = ()
     wind: str | None = None
     wind_met: str | None = None
@@ -345,8 +348,9 @@ class CampaignSpec:
                                         field_index=i, seed=self.seed + i, budget_m=b, stop_at=stop_at,
                                         planner=self.planner, movement=self.movement, field=self.field,
                                         n_goals=self.n_goals, use_budget=self._use_budget(strategy),
-                                        horizon=self.horizon, ablation=arm, wind=self.wind,
-                                        wind_met=self.wind_met))
+                                        horizon=self.horizon, ablation=arm,
+                                        domain=self.domain if strategy == "planning" else None,
+                                        wind=self.wind, wind_met=self.wind_met))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -396,7 +400,7 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
 
 
 NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": [],
-                                 "wind": None, "wind_met": None}
+                                 "domain": None, "wind": None, "wind_met": None}
 """Options added after the first campaigns were run, with their default: left out of a run's or a
 manifest's JSON while at that default, so the folders of earlier campaigns still match."""
 
