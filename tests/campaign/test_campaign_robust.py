@@ -71,8 +71,8 @@ def test_a_killed_campaign_ends_its_workers(field_file: Path, tmp_path: Path) ->
 def test_two_identical_campaigns_give_identical_runs(field_file: Path, tmp_path: Path) -> None:
     """Planning runs on two workers, twice: the same plots in the same order, the same distances."""
     args = ["benchmark", "--models", "M1", "--fields", "3", "--field", str(field_file), "--strategies",
-            "planning-paper", "planning", "--cost-model", "paper", "--budget", "300", "--n", "4", "--workers", "2",
-            "--no-figures", "--quiet"]
+            "planning-paper", "planning", "--cost-model", "paper", "--budget", "300", "--n", "4",
+            "--workers", "2", "--no-figures", "--quiet"]
     runs = []
     for name in ("a", "b"):
         p = subprocess.run([*UAVMAP, *args, "--out", str(tmp_path / name)], capture_output=True, text=True,

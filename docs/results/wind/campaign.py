@@ -7,7 +7,7 @@ Forecast 4 m/s from 270 with 1 m/s gusts; met 2, 4 or 8 m/s from 270 (0 deg off)
           in flight its budget checks take the wind estimate and it flies home when its energy runs short;
   blind   planning in still air, never re-priced (--wind-replan inf): the executor still counts the energy
           the vehicle spent, but prices every leg and the way home in still air.
-Run: .venv/bin/python docs/results/wind/campaign.py N_FIELDS > docs/results/wind/campaign.txt
+Run: .venv/bin/python docs/results/wind/campaign.py N_FIELDS [STRATEGY [MET,...]] > OUT.txt
 """
 
 from __future__ import annotations
@@ -19,23 +19,26 @@ import numpy as np
 from uavmap.mission import MissionConfig, run_mission
 
 N = int(sys.argv[1]) if len(sys.argv) > 1 else 5
+PLANNING = sys.argv[2] if len(sys.argv) > 2 else "planning"
+ALL_METS = ["2@270:1", "4@270:1", "8@270:1", "2@315:1", "4@315:1", "8@315:1"]
+METS = sys.argv[3].split(",") if len(sys.argv) > 3 else ALL_METS
 FORECAST = "4@270:1"
-ARMS = {"aware": dict(strategy="planning", wind=FORECAST),
+ARMS = {"aware": dict(strategy=PLANNING, wind=FORECAST),
         "static": dict(strategy="static", wind=FORECAST),
-        "blind": dict(strategy="planning", wind=None, wind_replan_mps=float("inf"))}
+        "blind": dict(strategy=PLANNING, wind=None, wind_replan_mps=float("inf"))}
 
 
 def se(x: np.ndarray) -> float:
     return float(x.std(ddof=1) / np.sqrt(len(x))) if len(x) > 1 else float("nan")
 
 
-print(f"# kinematic sim, forecast {FORECAST}, hover cost, budget 2000 m, airspeed 12 m/s, "
-      f"fields (seeds) 0-{N - 1}")
+print(f"# {PLANNING} against static and wind-blind {PLANNING}; kinematic sim, forecast {FORECAST}, hover, "
+      f"budget 2000 m, airspeed 12 m/s, fields (seeds) 0-{N - 1}")
 print("| model | met | aware CES | static CES | blind CES | aware - static (SE) | aware - blind (SE) | "
       "energy/budget max: aware, static, blind |")
 print("|---|---|---|---|---|---|---|---|")
 for model in ("M1", "M3"):
-    for met in ("2@270:1", "4@270:1", "8@270:1", "2@315:1", "4@315:1", "8@315:1"):
+    for met in METS:
         ces: dict[str, list[float]] = {a: [] for a in ARMS}
         over: dict[str, list[float]] = {a: [] for a in ARMS}
         for seed in range(N):

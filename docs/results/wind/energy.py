@@ -2,7 +2,7 @@
 
 Forecast = the met wind (from 270 deg, gusts of GUST m/s: AR(1), 5 s); the plan prices their
 expectation, the simulator draws them.
-Run: .venv/bin/python docs/results/wind/energy.py [GUST] > docs/results/wind/energy_gustG.txt
+Run: .venv/bin/python docs/results/wind/energy.py [GUST [STRATEGY,... [N_SEEDS]]] > OUT.txt
 """
 
 from __future__ import annotations
@@ -14,14 +14,15 @@ import numpy as np
 from uavmap.mission import MissionConfig, run_mission
 
 GUST = float(sys.argv[1]) if len(sys.argv) > 1 else 1.0
-SEEDS = range(5)
+STRATEGIES = sys.argv[2].split(",") if len(sys.argv) > 2 else ["planning", "planning-choice", "planning-tour"]
+SEEDS = range(int(sys.argv[3]) if len(sys.argv) > 3 else 5)
 print(f"# kinematic sim, wind from 270, gust sd {GUST:g} m/s, airspeed 12 m/s, hover cost, budget 2000 m, "
       f"seeds {SEEDS.start}-{SEEDS.stop - 1}")
 print("| model | strategy | wind m/s | episodes | within 3 % | median abs err | p95 abs err | "
       "mission err (mean, max) |")
 print("|---|---|---|---|---|---|---|---|")
 for model in ("M1", "M3"):
-    for strategy in ("planning", "planning-tour"):
+    for strategy in STRATEGIES:
         for speed in (0, 2, 4, 6, 8, 10):
             errs, whole = [], []
             for seed in SEEDS:
