@@ -581,10 +581,6 @@ def load_field(path: str | Path) -> Field:
     check_top_level(data, text, path)
     if "field" not in data or not isinstance(data["field"], dict):
         raise InputError("no [field] table", path, toml_key_line(text, "", "field"), "field")
-    if "wind" in data:  # checked wherever the file is read, flown or not
-        from uavmap.movement import Wind
-
-        Wind.from_table(data["wind"], str(path), text)
     return field_from_dict(data["field"], str(path), text)
 
 

@@ -194,6 +194,17 @@ def wind_from_vector(v: tuple[float, float], heading_deg: float = 0.0, gust_mps:
     return Wind(round(speed, 9), round(frm, 9) % 360.0, gust_mps)
 
 
+def load_wind(path: str | None) -> tuple[Wind, float] | None:
+    """The ``[wind]`` table of a field TOML file (:meth:`Wind.from_table`) and its airspeed, or ``None``
+    without one (or without a file); bad input is one :class:`InputError` naming the key."""
+    if not path or not str(path).lower().endswith(".toml"):
+        return None
+    from uavmap.field import read_toml_text
+
+    data, text = read_toml_text(path)
+    return Wind.from_table(data["wind"], str(path), text) if "wind" in data else None
+
+
 CALM = Wind()
 """No wind: every cost is the still-air one."""
 

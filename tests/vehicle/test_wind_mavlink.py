@@ -26,7 +26,7 @@ def test_wind_from_uavmap_sitl_is_parsed_and_a_wind_change_replans(tmp_path: Pat
         v = MavlinkVehicle(field, sim.connect, hover_s=0.01)
         j = tmp_path / "j.jsonl"
         t0 = time.monotonic()
-        r = run_mission(MissionConfig(field=str(path), strategy="greedy", budget_m=400.0, stop_at=0.2,
+        r = run_mission(MissionConfig(field=str(path), strategy="planning-tour", budget_m=400.0, stop_at=0.2,
                                       wind_met="6@270:0.3"), vehicle=v, journal=j)
         took = time.monotonic() - t0
     finally:

@@ -30,6 +30,9 @@ def run(args: argparse.Namespace) -> int:
     home = None
     if args.field:
         field = load_field(args.field)
+        from uavmap.movement import load_wind
+
+        load_wind(args.field)  # a bad [wind] table is refused here too, though the simulator's is --wind
         if field.geo is None:
             raise InputError("the field has no geo-reference: add a [field.geo] table with lat and lon "
                              "(degrees) to its TOML file", args.field, field="field.geo")

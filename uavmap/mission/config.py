@@ -14,7 +14,7 @@ from uavmap.field import Field
 from uavmap.horizon import HORIZONS, goals_within_time
 from uavmap.mission.knobs import Knobs
 from uavmap.mission.strategies import strategy_class
-from uavmap.movement import AIRSPEED_MPS, MOVEMENTS, Movement, Wind
+from uavmap.movement import AIRSPEED_MPS, MOVEMENTS, Movement, Wind, load_wind
 
 COST_MODELS = {"paper": None, "hover": 20.0}
 """Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
@@ -127,14 +127,8 @@ class MissionConfig:
     def forecast(self) -> tuple[Wind, float]:
         """The wind the mission plans on and the airspeed of the wind model: ``wind``, else the field
         file's ``[wind]`` table, else calm."""
-        from uavmap.field import read_toml_text
-
-        air = AIRSPEED_MPS
-        table = None
-        if self.field and str(self.field).lower().endswith(".toml"):
-            data, text = read_toml_text(self.field)
-            if "wind" in data:
-                table, air = Wind.from_table(data["wind"], str(self.field), text)
+        loaded = load_wind(self.field)
+        table, air = loaded if loaded is not None else (None, AIRSPEED_MPS)
         if self.wind is not None:
             return Wind.parse(self.wind, "--wind"), air
         return (table or Wind()), air

@@ -14,6 +14,7 @@ from uavmap.field import Field
 from uavmap.gains import GainTracker
 from uavmap.mission.config import MissionConfig
 from uavmap.mission.journal import Journal
+from uavmap.movement import Movement
 from uavmap.mrf import PairwiseMRF
 from uavmap.vehicle import Vehicle
 
@@ -38,7 +39,7 @@ class MissionState:
                  obs_cost_m: float, journal: Journal | None) -> None:
         self.config = config
         self.field = field
-        self.move = config.movement_model(field)
+        self.move: Movement = config.movement_model(field)
         self.vehicle = vehicle
         self.obs_cost_m = obs_cost_m
         self.journal = journal
