@@ -46,6 +46,11 @@ HORIZON = 5
 ENGINE = "orienteer"
 """The default engine of ``planning``."""
 
+ROAD_MAX_PLOTS = 3000
+"""The largest field ``planning`` takes: its problem holds every plot (36 links and the influence
+kernel's entries each), built and grounded once per mission; larger fields are refused in one line
+(a windowed problem that stays bounded is future work, docs/one-road.md)."""
+
 
 def _one_line(text: str) -> str:
     return " ".join(str(text).split())[:300]
@@ -90,6 +95,8 @@ class CoverageStrategy(Strategy):
         self._sent: dict[Any, Any] | None = None
         self.episodes = 0
         self.problems_dir: Path | None = None
+        self._problem0: Any = None
+        self._costs: Any = None
 
     def keep_problems(self, folder: str | Path) -> None:
         """Write every episode's problem into ``folder`` (``domain.pddl`` once, ``NNNN.pddl`` each)."""
@@ -112,6 +119,11 @@ class CoverageStrategy(Strategy):
             return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
         from uavmap.planning.engines import spec_for
 
+        if field.n_plots > ROAD_MAX_PLOTS:
+            raise InputError(f"planning plans every plot in one problem, at most {ROAD_MAX_PLOTS} plots; "
+                             f"this field has {field.n_plots}: fly --strategy planning-choice (or "
+                             "planning-paper)",
+                             field="--strategy")
         engine = config.planner or ENGINE
         spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
         return cls(engine, config.domain, config.planner_timeout_s)
@@ -120,7 +132,7 @@ class CoverageStrategy(Strategy):
     def generator(self, m: MissionState) -> CoverageGenerator:
         """The mission's problem generator (the domain parsed and checked once)."""
         if self._gen is None or self._gen.movement is not m.move:  # a new wind estimate re-prices
-            self._replanner = self._oneshot = None  # their static (dist) facts were the old wind's
+            self._replanner = self._oneshot = self._costs = None  # their (dist) facts were the old wind's
             from uavmap.goal_choice import influence_kernel
             from uavmap.pddl.coverage import CoverageGenerator, mission_extras
 
@@ -148,6 +160,7 @@ class CoverageStrategy(Strategy):
 
         gen = self.generator(m)
         problem = m.timed("planning", gen.problem, ep)
+        self._problem0 = problem
         spec = spec_for(self.engine)
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
@@ -200,41 +213,52 @@ class CoverageStrategy(Strategy):
         ep = self.episode_state(m)
         plan, info = m.timed("planning", self.solve, m, ep)
         self.episodes += 1
-        if m.field.n_plots <= SHA_MAX_PLOTS or self.problems_dir is not None:
-            text = gen.text(ep, {"episode": str(self.episodes), "seed": str(m.config.seed)})
-            info["problem_sha256"] = hashlib.sha256(text.encode()).hexdigest()
-            if self.problems_dir is not None:
-                dom = self.problems_dir / "domain.pddl"
-                if not dom.exists():
-                    dom.write_bytes(gen.domain_path.read_bytes())
-                name = f"{self.episodes:04d}.pddl"
-                (self.problems_dir / name).write_text(text)
-                info["problem_file"] = name
+        about = {"episode": str(self.episodes), "seed": str(m.config.seed)}
+        info["problem_sha256"] = m.timed("planning", gen.sha256, ep, about)
+        if self.problems_dir is not None:
+            dom = self.problems_dir / "domain.pddl"
+            if not dom.exists():
+                dom.write_bytes(gen.domain_path.read_bytes())
+            name = f"{self.episodes:04d}.pddl"
+            (self.problems_dir / name).write_text(gen.text(ep, about))
+            info["problem_file"] = name
         if plan is not None:
+            from uavmap.pddl.coverage import ActionCosts
+
             steps = gen.steps_of(plan)
             info["plan"] = [_text(a) for a in plan.actions]
-            ok, why, energy = replay(gen, ep, steps)
+            if self._costs is None:
+                self._costs = m.timed("planning", ActionCosts, self._problem0, memo=gen.up())
+            costs = m.timed("planning", self._costs, plan)
+            ours = [c for a, c in zip(plan.actions, costs) if a.action.name in ("goto", "observe")]
+            ok, why, energy = replay(gen, ep, steps, ours)
             info["replay"] = "ok" if ok else why
             if ok:
-                return self._episode(m, gen, steps, energy, info)
+                return self._episode(m, steps, energy, info)
             reason = f"{self.engine}'s plan fails the replay: {why}"
         else:
             reason = f"{self.engine} gave no plan ({info.get('status')}" + \
                 (f": {info['message']}" if info.get("message") else "") + ")"
         return self.fallback_step(m, gen, reason, info)
 
-    def _episode(self, m: MissionState, gen: CoverageGenerator, steps: list[tuple[str, int]],
-                 energy: list[float], info: dict[str, Any]) -> Episode | None:
+    def _episode(self, m: MissionState, steps: list[tuple[str, int]], energy: list[float],
+                 info: dict[str, Any]) -> Episode | None:
         """The plan's steps up to its :attr:`horizon`-th observation."""
         flown: list[Step] = []
         goals: list[int] = []
-        for kind, p in steps:
-            flown.append(Step(kind, p, cost_m=float(gen.obs_cost[p]) if kind == "observe" else None))
+        for k, (kind, p) in enumerate(steps):
+            cost = energy[k] - (energy[k - 1] if k else 0.0)
+            flown.append(Step(kind, p, cost_m=cost if kind == "observe" else None))
             if kind == "observe":
                 goals.append(p)
                 if len(goals) >= self.horizon:
                     break
         if not goals:
+            if self.episodes == 1 and affordable(m, np.arange(m.field.n_plots)).any():
+                raise InputError(f"engine {self.engine} returned a plan that observes nothing although "
+                                 "observations fit the budget: it stops at the first plan reaching the goal "
+                                 "(the UAV starts home) and does not maximise (collected); use orienteer",
+                                 field="--planner")
             return None  # the engine's best plan observes nothing: nothing worth the metres left
         info["planned_observations"] = sum(1 for k, _ in steps if k == "observe")
         mpm = m.belief.mpm()
@@ -274,10 +298,6 @@ class CoverageStrategy(Strategy):
             return {"engine": self.engine, "domain": path.name, "domain_sha256": sha}
         return {"engine": self.engine, "domain": self._gen.domain_path.name,
                 "domain_sha256": self._gen.domain_sha}
-
-
-SHA_MAX_PLOTS = 5000
-"""Fields up to this many plots journal each episode's problem sha256 (the text costs more above)."""
 
 
 def _text(a: Any) -> str:

@@ -232,7 +232,6 @@ class CoverageGenerator:
         self.no_fly = self.extras.plots_of("no-fly")
         self.domain_sha = hashlib.sha256(self.domain_path.read_bytes()).hexdigest()
         self._statics: dict[str, Any] | None = None
-        self._text_static: list[str] | None = None
 
     # ------------------------------------------------------------------ numbers
     def leg_m(self, p: int, q: int) -> Fraction:
@@ -328,26 +327,35 @@ class CoverageGenerator:
         return out, now
 
     # ------------------------------------------------------------------ PDDL text
+    def _prefix(self) -> tuple[str, Any]:
+        """The text every episode's problem starts with (objects, static facts) and its running sha256."""
+        d = self.up()
+        if "text" not in d:
+            f = self.field
+            lines = [f"(define (problem uav-coverage-episode) (:domain {self.info.name})",
+                     "  (:objects " + " ".join(name(p) for p in range(f.n_plots)) + " - plot)",
+                     "  (:init"]
+            lines += [f"    ({fn} {' '.join(name(p) for p in args)})" if v is True else
+                      f"    (= ({fn}{''.join(' ' + name(p) for p in args)}) {_txt(v)})"
+                      for fn, args, v in self.static_facts()]
+            text = "\n".join(lines) + "\n"
+            d["text"] = (text, hashlib.sha256(text.encode()))
+        return d["text"]
+
     def text(self, ep: CoverageEpisode, about: dict[str, str] | None = None) -> str:
         """The episode as PDDL problem text (read back by unified-planning, the same problem)."""
-        if self._text_static is None:
-            d = self.up()
-            if "text" not in d:
-                d["text"] = [f"    ({f} {' '.join(name(p) for p in args)})" if v is True else
-                             f"    (= ({f}{''.join(' ' + name(p) for p in args)}) {_txt(v)})"
-                             for f, args, v in self.static_facts()]
-            self._text_static = d["text"]
+        return self._prefix()[0] + self._suffix(ep, about)
+
+    def sha256(self, ep: CoverageEpisode, about: dict[str, str] | None = None) -> str:
+        """The sha256 of :meth:`text` (the static part hashed once per mission)."""
+        h = self._prefix()[1].copy()
+        h.update(self._suffix(ep, about).encode())
+        return h.hexdigest()
+
+    def _suffix(self, ep: CoverageEpisode, about: dict[str, str] | None) -> str:
+        """The episode's own part of the text: its initial values, goals, metric and what made it."""
         f = self.field
-        ident = ", ".join(f"{k} {v}" for k, v in (about or {}).items())
-        lines = [f"; uavmap coverage episode{': ' + ident if ident else ''}",
-                 f"; domain {self.domain_path.name} sha256 {self.domain_sha[:16]}, "
-                 f"{self.movement.kind} movement,"
-                 f" budget {_txt(_q(ep.budget_m))} m, UAV at {name(ep.position)}, home {name(self.home)}",
-                 f"; p<i> is plot i of the field ({f.n_plots} plots; [col, row] of each: the field file)",
-                 f"(define (problem uav-coverage-episode) (:domain {self.info.name})",
-                 "  (:objects " + " ".join(name(p) for p in range(f.n_plots)) + " - plot)",
-                 "  (:init"]
-        lines += self._text_static
+        lines = []
         for (fn, args), v in self.dynamic(ep).items():
             atom = f"({fn}{''.join(' ' + name(p) for p in args)})"
             lines.append(f"    {atom}" if v is True else f"    (= {atom} {_txt(v)})")
@@ -356,6 +364,12 @@ class CoverageGenerator:
         lines.append(f"  (:goal (and {goals}))")
         lines.append("  (:metric maximize (collected))")
         lines.append(")")
+        ident = ", ".join(f"{k} {v}" for k, v in (about or {}).items())
+        lines += [f"; uavmap coverage episode{': ' + ident if ident else ''}",
+                  f"; domain {self.domain_path.name} sha256 {self.domain_sha[:16]}, {self.movement.kind} "
+                  f"movement, budget {_txt(_q(ep.budget_m))} m, UAV at {name(ep.position)}, "
+                  f"home {name(self.home)}",
+                  f"; p<i> is plot i of the field ({f.n_plots} plots; [col, row] of each: the field file)"]
         return "\n".join(lines) + "\n"
 
     # ------------------------------------------------------------------ plans
@@ -480,8 +494,14 @@ def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
     vals: list[tuple[str, tuple[int, ...], float]] = []
     for fn, entries in values.items():
         where = f"pddl.values.{fn}"
+        if isinstance(entries, (int, float)) and not isinstance(entries, bool):
+            if not (math.isfinite(float(entries)) and float(entries) >= 0):
+                raise InputError(f"{entries!r} is not a finite value >= 0", field_toml, field=where)
+            vals.append((fn, (), float(entries)))  # a 0-ary function
+            continue
         if not isinstance(entries, list):
-            raise InputError("expected a list of [[col, row], value] pairs", field_toml, field=where)
+            raise InputError("expected a number or a list of [[col, row], value] pairs", field_toml,
+                             field=where)
         for e in entries:
             if not (isinstance(e, list) and len(e) == 2 and isinstance(e[1], (int, float))
                     and not isinstance(e[1], bool) and math.isfinite(float(e[1])) and float(e[1]) >= 0):
@@ -493,15 +513,64 @@ def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
                   tuple(facts_from_table(goals, field, field_toml)), str(field_toml))
 
 
-def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[str, int]]
-           ) -> tuple[bool, str, list[float]]:
-    """Replay ``steps`` with the mission's own costs: the budget and the way home after every step.
+class ActionCosts:
+    """What each action of a plan adds to ``resource``, read from the domain's own effects.
 
-    Returns ``(ok, why, energy)``: ``energy[k]`` the metres spent after step ``k`` (what the executor
-    will be charged, the domain's own costs), ``why`` the first step that breaks the budget, the way
-    home, a link or a no-fly plot.
+    The problem is grounded once (:mod:`planners.grounding`, shared with the ``orienteer`` engine's
+    cache) and each ground action's increase of ``(flown)`` evaluated: an edited domain that charges
+    a canopy plot twice, or a goto more than its distance, is charged so. Effects that read the
+    state are evaluated in the first problem's initial state.
+
+    Parameters
+    ----------
+    problem : unified_planning.model.Problem
+        Any episode's problem of the mission (its static facts are what matters).
+    resource : str
+        The 0-ary numeric fluent the budget bounds.
     """
-    here, spent = ep.position, 0.0
+
+    def __init__(self, problem: Problem, resource: str = "flown", memo: dict[str, Any] | None = None) -> None:
+        from planners.grounding import SHARED
+
+        self.problem = problem
+        memo = {} if memo is None else memo
+        if "grounded" not in memo:  # once per static facts (a generator's statics entry is the memo)
+            dom = SHARED.domain(problem)
+            memo["grounded"] = (dom, {(a.name, a.args): a for a in dom.actions})
+        self.dom, self.index = memo["grounded"]
+        self.var = self.dom.var_index.get((resource, ()))
+        self._init: list[Any] | None = None
+
+    def __call__(self, plan: Any) -> list[float]:
+        """The cost of every action of ``plan``, in order."""
+        out: list[float] = []
+        for ai in plan.actions:
+            key = (ai.action.name, tuple(p.object().name for p in ai.actual_parameters))
+            act = self.index.get(key)
+            cost = 0.0
+            if act is not None and self.var is not None:
+                for e in act.numeric_eff:
+                    if e.var != self.var or e.kind == "assign":
+                        continue
+                    if e.expr.coefs and self._init is None:
+                        self._init = self.dom.episode(self.problem).init_numeric
+                    v = e.expr.evaluate(self._init or []) if e.expr.coefs else e.expr.const
+                    cost += float(v or 0) * (1 if e.kind == "increase" else -1)
+            out.append(cost)
+        return out
+
+
+def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[str, int]],
+           costs: Sequence[float] | None = None) -> tuple[bool, str, list[float]]:
+    """Replay ``steps`` as the executor will fly them: the budget and the way home after every step.
+
+    A goto is charged the leg the vehicle flies (the movement model) or the domain's cost if that is
+    more, an observe what the domain charges (``costs``, from :class:`ActionCosts`; default the
+    generator's observation costs). Returns ``(ok, why, energy)``: ``energy[k]`` the metres the
+    plan predicts spent after step ``k`` (the domain's costs), ``why`` the first step that breaks
+    the budget, the way home, a link or a no-fly plot.
+    """
+    here, spent, predicted = ep.position, 0.0, 0.0
     linked = gen.linked
     out: list[float] = []
     seen = set(ep.observed)
@@ -511,20 +580,23 @@ def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[st
                 return False, f"step {k + 1}: goto {name(here)} {name(p)} is not a link", out
             if p in gen.no_fly:
                 return False, f"step {k + 1}: goto {name(p)}, a no-fly plot", out
-            spent += float(gen.leg_m(here, p))
+            leg = float(gen.leg_m(here, p))
+            dom = leg if costs is None else costs[k]
+            spent += max(leg, dom)
+            predicted += dom
             here = p
         else:
             if p != here or p in seen:
                 return False, f"step {k + 1}: observe {name(p)} away from the UAV or observed again", out
-            spent += float(gen.obs_cost[p])
+            c = float(gen.obs_cost[p]) if costs is None else costs[k]
+            spent += c
+            predicted += c
             seen.add(p)
         if spent + float(gen.home_m(here)) > ep.budget_m + 1e-6:
             return False, (f"step {k + 1}: {spent:.1f} m spent, {float(gen.home_m(here)):.1f} m home, "
                            f"{ep.budget_m:.1f} m budget"), out
-        out.append(spent)
-    if here != gen.home and steps:
-        pass  # the episode's flown prefix need not end home; the whole plan's replay checks the goal
+        out.append(predicted)
     return True, "", out
 
 
-__all__ += ["mission_extras", "replay"]
+__all__ += ["ActionCosts", "mission_extras", "replay"]
