@@ -36,6 +36,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("the home is the --field file's home plot: drop --home or --field", field="--home")
     if args.field:
         field = load_field(args.field)
+        from uavmap.movement import load_wind
+
+        load_wind(args.field)  # a bad [wind] table is refused here too, though the simulator's is --wind
         if field.geo is None:
             raise InputError("the field has no geo-reference: add a [field.geo] table with lat and lon "
                              "(degrees) to its TOML file", args.field, field="field.geo")

@@ -49,6 +49,8 @@ class MissionResult:
     pictures: int = 0
     planning: dict[str, Any] | None = None
     """What planned the flight (engine, domain file and sha256) when a planning problem did."""
+    wind: dict[str, Any] | None = None
+    """In wind: the forecast, the wind met and each episode's planned and flown energy (``None`` calm)."""
 
     @property
     def engine(self) -> str | None:
@@ -101,4 +103,5 @@ class MissionResult:
             "trace": [dict(zip(TRACE_FIELDS, t)) for t in trace] if named_trace else trace,
             **({"camera": self.config.camera, "pictures": self.pictures}
                if self.config.camera != "plot" else {}),
+            **({"wind": self.wind} if self.wind is not None else {}),
         }

@@ -78,6 +78,10 @@ def name(plot: int) -> str:
     return f"p{plot}"
 
 
+NO_WAY_HOME_M = 1e9
+"""``(home-dist p)`` of a plot the wind forbids flying home from: no budget affords it."""
+
+
 def _q(x: float) -> Fraction:
     """``x`` rounded to :data:`DIGITS` decimals, exactly."""
     return Fraction(round(float(x) * 10 ** DIGITS), 10 ** DIGITS)
@@ -246,12 +250,13 @@ class CoverageGenerator:
         pts = self.field.centers
         d = self.movement.between(pts[rows], pts[cols])
         for p, q, x in zip(rows.tolist(), cols.tolist(), d.tolist()):
-            yield "link", (p, q), True
-            yield "dist", (p, q), _q(x)
-        hd = self.movement.costs_from((float(pts[self.home, 0]), float(pts[self.home, 1])),
-                                      np.arange(self.field.n_plots))
+            if math.isfinite(x):  # a leg the wind forbids has no link
+                yield "link", (p, q), True
+                yield "dist", (p, q), _q(x)
+        hd = self.movement.costs_to(np.arange(self.field.n_plots),
+                                    (float(pts[self.home, 0]), float(pts[self.home, 1])))
         for p in range(self.field.n_plots):
-            yield "home-dist", (p,), _q(hd[p])
+            yield "home-dist", (p,), _q(hd[p] if math.isfinite(hd[p]) else NO_WAY_HOME_M)
             yield "observe-cost", (p,), _q(self.obs_cost[p])
         s = self.share
         for p in range(self.field.n_plots):
@@ -405,7 +410,7 @@ def _statics(gen: CoverageGenerator) -> dict[str, Any]:
     """Parse the domain (with a one-plot template problem, so unified-planning reads the metric) and
     build every static fact's expressions, once per key of :data:`_STATICS`."""
     s = gen.share
-    key = (gen.field.fingerprint(), gen.movement.kind, gen.domain_sha, gen.home, gen.obs_cost.tobytes(),
+    key = (gen.field.fingerprint(), gen.movement.key, gen.domain_sha, gen.home, gen.obs_cost.tobytes(),
            hashlib.sha256(s.indptr.tobytes() + s.indices.tobytes() + s.data.tobytes()).hexdigest(),
            gen.extras.fingerprint())
     hit = _STATICS.get(key)
