@@ -126,6 +126,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="mavlink: battery capacity in metres of flight (default: from the autopilot)")
     p.add_argument("--take-over", action="store_true",
                    help="mavlink: fly a vehicle that is already armed when we connect")
+    argtypes.add_wind_options(p)
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress lines, no compile notice")
     p.set_defaults(handler=run, compiles=True)
@@ -157,7 +158,9 @@ CONFIG_ARGS = {"model": ("MODEL", "model"), "field": ("--field", "field"), "seed
                "n_goals": ("--n", "n"), "threshold": ("--threshold", "threshold"),
                "radius_m": ("--radius", "radius"), "stop_at": ("--stop-at", "stop_at"),
                "planner_timeout_s": ("--timeout", "timeout"),
-               "use_budget": ("--use-budget/--coverage-stop", "use_budget")}
+               "use_budget": ("--use-budget/--coverage-stop", "use_budget"),
+               "wind": ("--wind", "wind"), "wind_met": ("--wind-met", "wind_met"),
+               "wind_seed": ("--wind-seed", "wind_seed"), "wind_replan_mps": ("--wind-replan", "wind_replan")}
 """Each MissionConfig key: the argument that sets it and that argument's attribute."""
 
 
@@ -189,7 +192,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
              "planner_timeout_s": args.timeout, "camera": args.camera, "level": args.level,
              "horizon": args.horizon, "plan_time_s": args.plan_time, "domain": args.domain,
-             "energy_threshold": args.energy_threshold}
+             "energy_threshold": args.energy_threshold, "wind": args.wind, "wind_met": args.wind_met,
+             "wind_seed": args.wind_seed, "wind_replan_mps": args.wind_replan}
     for key, value in pairs.items():
         if value is not None:
             setattr(cfg, key, value)
@@ -348,12 +352,14 @@ def _vehicle(args: argparse.Namespace, config: Any, log: Any) -> Any:
     if spec == "kinematic" and args.realtime <= 0:
         return None
     from uavmap.mission import load_mission_model
+    from uavmap.mission.executor import wind_kw
     from uavmap.vehicle import open_vehicle
 
     field, _ = load_mission_model(config)
     if spec == "kinematic":
-        return open_vehicle(spec, field=field, realtime=args.realtime)
+        return open_vehicle(spec, field=field, realtime=args.realtime, sim_wind=wind_kw(config))
     return open_vehicle(spec, field=field, speedup=args.speedup, signing_key=args.signing_key,
+                        sim_wind=wind_kw(config),
                         arm_timeout_s=args.arm_timeout, battery_capacity_m=args.battery_m,
                         take_over=args.take_over, log=log)
 

@@ -14,13 +14,14 @@ from uavmap.field import Field
 from uavmap.horizon import HORIZONS, MAX_SECONDS, goals_within_time
 from uavmap.mission.knobs import Knobs
 from uavmap.mission.strategies import strategy_class
-from uavmap.movement import MOVEMENTS
+from uavmap.movement import AIRSPEED_MPS, MOVEMENTS, Movement, Wind, load_wind
 
 COST_MODELS = {"paper": None, "hover": 20.0}
 """Observation cost per cost model, metres: ``paper`` is 1.2 plot sides (set from the field)."""
 
 
-NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None, "domain": None, "energy_threshold": 0.05}
+NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None, "domain": None, "energy_threshold": 0.05,
+                                  "wind": None, "wind_met": None, "wind_seed": None, "wind_replan_mps": 1.5}
 """Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
 their default."""
 
@@ -80,6 +81,17 @@ class MissionConfig:
     energy_threshold : float
         Replan once the energy measured since an episode's start departs from its plan's prediction
         by more than this share of the prediction (plus 1 m).
+    wind : str, optional
+        The forecast the mission plans on, ``SPEED@DIRECTION[:GUST]`` (m/s, meteorological degrees
+        from; :meth:`uavmap.movement.Wind.parse`; ``--wind``); default the field file's ``[wind]``
+        table, else calm (the missions of before wind, bit for bit).
+    wind_met : str, optional
+        The wind the simulated vehicle meets (``--wind-met``, with its gusts); default the forecast.
+    wind_seed : int, optional
+        Seed of the met wind's gusts (default: the mission's seed).
+    wind_replan_mps : float
+        Replan when the vehicle's wind estimate differs from the wind the costs are priced in by more
+        than this (m/s, vector difference; ``inf`` never: a wind-blind mission).
     knobs : Knobs
         Fidelity knobs (:mod:`uavmap.mission.knobs`; ``uavmap benchmark --ablation``); the default
         flies exactly the missions of before knobs.
@@ -106,7 +118,29 @@ class MissionConfig:
     level: int | None = None
     domain: str | None = None
     energy_threshold: float = 0.05
+    wind: str | None = None
+    wind_met: str | None = None
+    wind_seed: int | None = None
+    wind_replan_mps: float = 1.5
     knobs: Knobs = dc_field(default_factory=Knobs)
+
+    def forecast(self) -> tuple[Wind, float]:
+        """The wind the mission plans on and the airspeed of the wind model: ``wind``, else the field
+        file's ``[wind]`` table, else calm."""
+        loaded = load_wind(self.field)
+        table, air = loaded if loaded is not None else (None, AIRSPEED_MPS)
+        if self.wind is not None:
+            return Wind.parse(self.wind, "--wind"), air
+        return (table or Wind()), air
+
+    def met_wind(self) -> Wind:
+        """The wind the simulated vehicle flies in: ``wind_met``, else the forecast."""
+        return Wind.parse(self.wind_met, "--wind-met") if self.wind_met is not None else self.forecast()[0]
+
+    def movement_model(self, field: Field) -> Movement:
+        """The mission's one movement model: its kind, priced in the forecast wind."""
+        wind, air = self.forecast()
+        return Movement(field, self.movement, wind, air)
 
     def validate(self) -> None:
         """Refuse values no mission can run with, naming the field at fault."""
@@ -144,6 +178,13 @@ class MissionConfig:
             raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
         if self.n_goals is not None and not self.n_goals >= 1:
             raise InputError(f"n must be a positive number of goals, got {self.n_goals}", field="--n")
+        self.forecast()
+        self.met_wind()
+        if not self.wind_replan_mps > 0:
+            raise InputError(f"must be > 0 m/s, got {self.wind_replan_mps}", field="--wind-replan")
+        if self.wind_seed is not None and not (isinstance(self.wind_seed, int) and self.wind_seed >= 0):
+            raise InputError(f"wind seed must be an integer >= 0, got {self.wind_seed!r}",
+                             field="--wind-seed")
         from uavmap.camera import load_camera
 
         cam = load_camera(self.camera)
@@ -160,8 +201,9 @@ class MissionConfig:
         for key, default in NEWER_DEFAULTS.items():
             if d[key] == default:
                 del d[key]  # journals of missions without a camera read as before
-        if math.isinf(d["budget_m"]):
-            d["budget_m"] = "inf"
+        for key in ("budget_m", "wind_replan_mps"):
+            if key in d and math.isinf(d[key]):
+                d[key] = "inf"
         return d
 
     @classmethod
@@ -177,7 +219,7 @@ class MissionConfig:
         for key, value in d.items():
             if key not in known:
                 continue
-            if key == "budget_m" and value == "inf":
+            if key in ("budget_m", "wind_replan_mps") and value == "inf":
                 value = math.inf
             if key == "knobs":
                 if not isinstance(value, dict):
@@ -207,6 +249,8 @@ _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "n_goals": (int, type(None)), "threshold": (float,), "radius_m": (float,),
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
     "camera": (str,), "level": (int, type(None)), "horizon": (str,), "plan_time_s": (float,),
+    "wind": (str, type(None)), "wind_met": (str, type(None)), "wind_seed": (int, type(None)),
+    "wind_replan_mps": (float,),
 }
 """The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
 

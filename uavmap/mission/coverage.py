@@ -132,7 +132,8 @@ class CoverageStrategy(Strategy):
     # ------------------------------------------------------------------ the problem
     def generator(self, m: MissionState) -> CoverageGenerator:
         """The mission's problem generator (the domain parsed and checked once)."""
-        if self._gen is None:
+        if self._gen is None or self._gen.movement is not m.move:  # a new wind estimate re-prices
+            self._replanner = self._oneshot = self._costs = None  # their (dist) facts were the old wind's
             from uavmap.goal_choice import influence_kernel
             from uavmap.pddl.coverage import CoverageGenerator, mission_extras
 

@@ -57,6 +57,7 @@ from typing import Any
 
 from uavmap.errors import InputError
 from uavmap.field import Field, GeoReference
+from uavmap.movement import Wind, wind_leg_cost
 from uavmap.vehicle.ardupilot import (
     FRAME_RELATIVE_ALT_INT,
     GUIDED,
@@ -197,9 +198,11 @@ class MavlinkVehicle(Vehicle):
         self._xy: tuple[float, float] | None = None
         self._odo_on = False
         self._distance = 0.0
+        self._wind_extra = 0.0
         self._obs_energy = 0.0
         self._texts_read = 0
         self._cruise_mps = speed_mps or 5.0
+        self._airspeed_mps = self._cruise_mps
         self.reconnects = 0
         self.targets_sent = 0
         self._started = False
@@ -228,8 +231,28 @@ class MavlinkVehicle(Vehicle):
         x, y = self.geo.from_wgs84(lat, lon)
         with self._pos_lock:
             if self._xy is not None and self._odo_on and rel_alt > 0.5:
-                self._distance += math.hypot(x - self._xy[0], y - self._xy[1])
+                d = math.hypot(x - self._xy[0], y - self._xy[1])
+                self._distance += d
+                self._wind_extra += self._in_wind(x - self._xy[0], y - self._xy[1], d)
             self._xy = (x, y)
+
+    def _in_wind(self, dx: float, dy: float, d: float) -> float:
+        """Metres a move of ``(dx, dy)`` costs beyond its length in the estimated wind (the movement
+        model at the autopilot's WPNAV_SPEED; a move it forbids is charged at 0.5 m/s over the ground)."""
+        est = self.wind_estimate()
+        if est is None or est.calm or d == 0:
+            return 0.0
+        w = est.vector(self.geo.heading_deg)
+        cost = float(wind_leg_cost(dx, dy, w, self._airspeed_mps))  # type: ignore[arg-type]
+        return (cost if math.isfinite(cost) else d * self._airspeed_mps / 0.5) - d
+
+    def wind_estimate(self) -> Wind | None:
+        """The autopilot's wind estimate (its last WIND message), ``None`` before one is heard."""
+        link = self._link
+        if link is None or link.state.wind is None:
+            return None
+        spd, frm = link.state.wind
+        return Wind(round(spd, 3), round(frm, 3) % 360.0)
 
     # ------------------------------------------------------------------ link
     def _open(self, timeout_s: float) -> Link:
@@ -571,6 +594,8 @@ class MavlinkVehicle(Vehicle):
                                f"{self.field.distance_outside(x, y):.0f} m from the field: start SITL "
                                f"at the field home (sim_vehicle.py -l {hlat:.6f},{hlon:.6f},0,0)")
         self._setup_battery()
+        wpnav = self._with_link(lambda: self._read_param("WPNAV_SPEED"))
+        self._airspeed_mps = wpnav / 100.0 if wpnav else self._cruise_mps  # its legs' airspeed in wind
         if not resuming:  # the take-off's climb (and the landing it owes), before the battery's baseline
             self._climb_energy = self.climb.take_off(self._target_alt)
         self._with_link(self._get_airborne)
@@ -600,6 +625,7 @@ class MavlinkVehicle(Vehicle):
         finally:  # the journal's odometers, also when the reserve sent it home on the way back
             with self._pos_lock:
                 self._distance = float(distance_m)
+                self._wind_extra = 0.0
             self._climb_energy = 0.0
             self._obs_energy = float(energy_m) - float(distance_m)
         self.battery.took_off(self._battery_reading(), self.energy_m)  # learn metres per mAh from here
@@ -687,11 +713,13 @@ class MavlinkVehicle(Vehicle):
         raise BatteryReserveError(f"{why}; RTL landed it at home")
 
     def reserve_need_m(self) -> float:
-        """The home reserve now: what RTL will use from here (its legs priced by the battery source)
-        x ``reserve_factor`` + ``reserve_m``, metres."""
+        """The home reserve now: what RTL will use from here (its legs priced by the battery source,
+        the way home in the estimated wind) x ``reserve_factor`` + ``reserve_m``, metres."""
         px, py = self.position()
         hx, hy = self.home_xy
-        legs = self.rtl.legs(math.hypot(px - hx, py - hy), max(0.0, self._require_link().state.rel_alt))
+        way = math.hypot(px - hx, py - hy)
+        way += self._in_wind(hx - px, hy - py, way)  # in the estimated wind: its still-air metres
+        legs = self.rtl.legs(way, max(0.0, self._require_link().state.rel_alt))
         rtl_m = self.battery.rtl_need_m(legs, self._battery_reading(), self.energy_m, self._cruise_mps)
         return rtl_m * self.reserve_factor + self.reserve_m
 
@@ -721,7 +749,7 @@ class MavlinkVehicle(Vehicle):
     @property
     def energy_m(self) -> float:
         """Distance plus climbs (by the climb rule) plus observation costs."""
-        return self._distance + self._climb_energy + self._obs_energy
+        return self._distance + self._wind_extra + self._climb_energy + self._obs_energy
 
     def _rtl_and_land(self, timeout_s: float) -> None:
         link = self._require_link()
