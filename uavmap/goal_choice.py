@@ -613,6 +613,7 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
     is checked against (its work per insertion grows with the field)."""
     n = field.n_plots
     between = as_movement(field, movement).between
+    calm = as_movement(field, movement).calm  # symmetric legs: the sums of before, to the last bit
     model = values if isinstance(values, (Discounted, Uncertainty)) else Discounted(values, discount)
     v = model.v
     base = v.copy()
@@ -648,7 +649,8 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
         if len(which) == 0:
             return
         fr, to = np.array(tour[:-1]), np.array(tour[1:])
-        det = dist(fr, which).T + dist(which, to) - legs_of(fr, to)[None]  # fr -> w -> to
+        into = dist(which, fr) if calm else dist(fr, which).T
+        det = into + dist(which, to) - legs_of(fr, to)[None]  # fr -> w -> to
         e = det.argmin(axis=1)
         best_extra[which] = det[np.arange(len(which)), e]
         best_from[which] = fr[e]
@@ -656,7 +658,10 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
     def offer(a: int, b: int) -> None:
         """Candidates may now insert on the new edge ``a -> b``."""
         ab = np.array([a, b])
-        d_in = dense[a, :n] if dense is not None else dist(ab[:1], plots_all)[0]
+        if calm:
+            d_in = dense[:n, a] if dense is not None else dist(plots_all, ab[:1])[:, 0]
+        else:
+            d_in = dense[a, :n] if dense is not None else dist(ab[:1], plots_all)[0]
         d_out = dense[:n, b] if dense is not None else dist(plots_all, ab[1:])[:, 0]
         det = d_in + d_out - float(legs_of(ab[:1], ab[1:])[0])
         better = det < best_extra
@@ -694,7 +699,7 @@ def _plan_tour_exact(field: Field, values: Any, discount: Any, start_xy: tuple[f
         tour[:] = [tour[k] for k in _two_opt(dist(nodes, nodes))]
         pts = pos[np.array(tour)]
         state["legs"] = float(between(pts[:-1], pts[1:]).sum())
-        if state["legs"] > before[1]:  # 2-opt reverses legs: in a wind (asymmetric) that may cost more
+        if not calm and state["legs"] > before[1]:  # 2-opt reverses legs: in a wind that may cost more
             tour[:], state["legs"] = before
         refresh(np.flatnonzero(cand))
         insert_all()
