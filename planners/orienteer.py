@@ -75,22 +75,13 @@ MIN_REWARD = 1e-9
 
 
 def _kind() -> ProblemKind:
-    kind = ProblemKind(version=2)
-    kind.set_problem_class("ACTION_BASED")
-    kind.set_typing("FLAT_TYPING")
-    kind.set_typing("HIERARCHICAL_TYPING")
-    kind.set_problem_type("SIMPLE_NUMERIC_PLANNING")
-    kind.set_problem_type("GENERAL_NUMERIC_PLANNING")
-    for c in ("NEGATIVE_CONDITIONS", "EQUALITIES"):
-        kind.set_conditions_kind(c)
-    for e in ("INCREASE_EFFECTS", "DECREASE_EFFECTS", "STATIC_FLUENTS_IN_NUMERIC_ASSIGNMENTS",
-              "FLUENTS_IN_NUMERIC_ASSIGNMENTS", "CONDITIONAL_EFFECTS", "FORALL_EFFECTS"):
+    """net-benefit's kind (numeric, a final value, increase/decrease effects), with conditional and
+    quantified effects and undefined initial values (links not written have no distance)."""
+    from planners.net_benefit import _kind as net_benefit_kind
+
+    kind = net_benefit_kind()
+    for e in ("CONDITIONAL_EFFECTS", "FORALL_EFFECTS"):
         kind.set_effects_kind(e)
-    for f in ("INT_FLUENTS", "REAL_FLUENTS"):
-        kind.set_fluents_type(f)
-    kind.set_numbers("CONTINUOUS_NUMBERS")
-    kind.set_numbers("DISCRETE_NUMBERS")
-    kind.set_quality_metrics("FINAL_VALUE")
     kind.set_initial_state("UNDEFINED_INITIAL_NUMERIC")
     return kind
 
