@@ -86,6 +86,7 @@ def test_budget_too_small_ends_at_once_with_report(small_field: Path, tmp_path: 
     out = tmp_path / "tiny"
     p = run_cli("mission", "--field", str(small_field), "--budget", "1", "--out", str(out))
     assert p.returncode == 2 and "budget too small" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and "observed" not in p.stdout  # no summary first
     summary = json.loads((out / "summary.json").read_text())
     assert summary["observed"] == 0 and summary["distance_m"] == 0
 

@@ -485,6 +485,9 @@ def _answer(args: argparse.Namespace, result: Any, written: dict[str, Any], agai
     """Print a mission's summary (``--json`` or the table) and its exit code."""
     from uavmap.report import summary_table
 
+    if result.stop_reason.startswith("budget too small"):  # one line, no summary of a mission never flown
+        sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
+        return 2
     if args.json:
         data = result.to_json()
         data.pop("trace", None)
@@ -494,7 +497,4 @@ def _answer(args: argparse.Namespace, result: Any, written: dict[str, Any], agai
         if args.out:
             files = ", ".join(p.name for name, p in written.items() if name != "html")
             print(f"\n  report{' written again' if again else ''}: {args.out}/report.html (with {files})")
-    if result.stop_reason.startswith("budget too small"):
-        sys.stderr.write(f"uavmap: error: --budget: {result.stop_reason}\n")
-        return 2
     return 0
