@@ -188,10 +188,11 @@ def test_iw2_solves_gripper_where_iw1_cannot():
 
 
 def test_time_limit_respected():
-    """A problem SIW cannot finish in 1 s comes back as TIMEOUT within about that time."""
+    """A problem SIW cannot finish in 1 s comes back as TIMEOUT within about that time (100 blocks: the
+    portfolio's numeric greedy search solves 60 in about 0.9 s on an idle machine, too close to 1 s)."""
     from planners.search import warm_up
 
-    problem = PDDLReader().parse_problem_string(*ipc.blocksworld(60, seed=3))
+    problem = PDDLReader().parse_problem_string(*ipc.blocksworld(100, seed=3))
     task = TaskCache().task(problem)
     warm_up()  # loading the compiled kernels is not search time (solve starts its clock after it)
     start = time.perf_counter()
