@@ -347,7 +347,7 @@ class Route:
     def _greedy(self, tour: _Tour, x: np.ndarray, reward: np.ndarray, avail: np.ndarray, limit: float,
                 deadline: float) -> bool:
         """Insert events by reward per unit of added resource while they fit; ``True`` if any was."""
-        tour.refresh(self.event_cost)
+        tour.refresh()
         added = False
         while time.perf_counter() < deadline:
             extra = tour.best + self.event_cost
@@ -432,7 +432,7 @@ class _Tour:
             det[-1] = d[fr[-1], pc]  # the leg into the free end is not flown
         return det
 
-    def refresh(self, _cost: np.ndarray) -> None:
+    def refresh(self) -> None:
         """Every event's cheapest insertion over the whole route."""
         fr, to, node = self._edges()
         cand = np.arange(len(self.place))
@@ -445,7 +445,7 @@ class _Tour:
         """Insert event ``i`` (its own cost ``cost``) at its cheapest place and bring every insertion
         up to date."""
         if not np.isfinite(self.best[i]):
-            self.refresh(self.place)
+            self.refresh()
         a = int(self.after[i])
         b = self.nxt[a]
         n = len(self.loc)
@@ -761,8 +761,7 @@ class OrienteerEngine(Engine, OneshotPlannerMixin, ReplannerMixin):
         try:
             dom = domain()
             task = self._task_of(dom) if problem is getattr(self, "_problem", None) else dom.episode(problem)
-            route = self._route if self._route is not None and self._route.task is not None \
-                and self._domain is dom else None
+            route = self._route if self._domain is dom else None
             if route is None:
                 route = Route.of(task)
                 if self._domain is dom:
