@@ -24,7 +24,12 @@ nothing of UAVs. On the grounded task (:mod:`planners.grounding`) it finds, by a
 The search is orienteering by insertion (Tsiligirides 1984; Vansteenwegen et al. 2011): hard goals
 first at their cheapest place, then repeatedly the event of highest reward per unit of added
 resource (the event's own cost plus its cheapest detour) while the route stays within the bound;
-then 2-opt (asymmetric costs allowed) and insertion again into what it freed. The route is expanded
+then 2-opt (asymmetric costs allowed) and insertion again into what it freed. Then
+:data:`RUIN_ROUNDS` rounds of ruin and recreate (Schrimpf et al. 2000; Shaw 1998's related removal):
+the events nearest a random one of the route are removed, the route is rebuilt by the same
+insertion, and kept if it collects more. Where rewards overlap, insertion by ratio crowds events
+near the start (each one is the best next step); the rounds trade those for events that spread
+the route, which is what a budget shared by overlapping rewards wants. The route is expanded
 into moves and events and replayed in exact arithmetic (:func:`planners.task.check_plan`) before it
 is returned: events are dropped from its end until it replays, so every plan returned is valid.
 Not optimal: the status is ``SOLVED_SATISFICING``.
@@ -72,6 +77,15 @@ CREDITS = Credits(
 
 MIN_REWARD = 1e-9
 """Events worth no more than this are never inserted."""
+
+RUIN_ROUNDS = 60
+"""Rounds of ruin and recreate after the first route (:meth:`Route._ruin_recreate`)."""
+
+RUIN_SHARE = 0.15
+"""Share of the route's events one round removes (times a uniform 0.5-1.5)."""
+
+RUIN_SEED = 0
+"""Seed of the rounds' random choices (the same problem always gets the same plan)."""
 
 
 def _kind() -> ProblemKind:
@@ -126,9 +140,11 @@ class Route:
     """The metric the last plan collects (floating point; the plan itself was replayed exactly)."""
     timed_out: bool = False
     """Whether the last search stopped at its time limit."""
+    improve: bool = True
+    """Whether the first route is improved by ruin and recreate."""
+    _flat_cache: _Flat | None = None
     _relevant: set[int] | None = None
     _filtered: dict[int, Action] = dc_field(default_factory=dict)
-    _compiled: dict[int, Any] = dc_field(default_factory=dict)
 
     @classmethod
     def of(cls, task: Task) -> Route:
@@ -267,37 +283,17 @@ class Route:
         raise Unsupported("the initial state holds no place")
 
     # the state-dependent rewards
-    def _effects(self, i: int) -> tuple[np.ndarray, np.ndarray, Any, np.ndarray]:
-        """Event ``i``'s numeric effects compiled: targets, signs (+1 increase, -1 decrease, 0 assign),
-        the sparse matrix of their right-hand sides and its constants."""
-        got = self._compiled.get(i)
-        if got is None:
-            from scipy.sparse import csr_matrix
-
-            effs = self.task.actions[self.events[i]].numeric_eff
-            tv = np.array([e.var for e in effs], dtype=np.int64)
-            sign = np.array([1.0 if e.kind == "increase" else -1.0 if e.kind == "decrease" else 0.0
-                             for e in effs])
-            rows = [r for r, e in enumerate(effs) for _ in e.expr.coefs]
-            cols = [v for e in effs for v in e.expr.coefs]
-            vals = [float(c) for e in effs for c in e.expr.coefs.values()]
-            mat = csr_matrix((vals, (rows, cols)), shape=(len(effs), len(self.task.numeric_names)))
-            const = np.array([float(e.expr.const) for e in effs])
-            got = self._compiled[i] = (tv, sign, mat, const)
-        return got
+    def _flat(self) -> _Flat:
+        """The events' numeric effects and gains as flat arrays for the compiled kernels."""
+        if self._flat_cache is None:
+            self._flat_cache = _Flat.of(self.task, self.events, self.gain, self.gain0)
+        return self._flat_cache
 
     def _apply(self, i: int, x: np.ndarray) -> np.ndarray:
         """Apply event ``i``'s numeric effects to ``x`` (right-hand sides read before); the targets."""
-        tv, sign, mat, const = self._effects(i)
-        if not len(tv):
-            return tv
-        val = mat @ x + const
-        assign = sign == 0
-        if assign.any():
-            x[tv[assign]] = val[assign]
-        inc = ~assign
-        np.add.at(x, tv[inc], sign[inc] * val[inc])
-        return tv
+        f = self._flat()
+        n = _apply_kernel(i, x, f.ptr, f.tv, f.sign, f.cptr, f.cvar, f.cval, f.const, f.vars, f.delta)
+        return f.vars[:n].copy()
 
     def _reward_of(self, i: int, x: np.ndarray) -> float:
         g = self.gain
@@ -306,11 +302,9 @@ class Route:
 
     def _choose(self, i: int, x: np.ndarray, reward: np.ndarray) -> None:
         """Take event ``i`` as done: apply its effects to ``x`` and re-value the events they touch."""
-        changed = self._apply(i, x)
-        if len(changed):
-            g = self.gain
-            cs = np.concatenate([[0.0], np.cumsum(g.data * x[g.indices])])
-            reward[:] = cs[g.indptr[1:]] - cs[g.indptr[:-1]] + self.gain0
+        f = self._flat()
+        _choose_kernel(i, x, reward, f.ptr, f.tv, f.sign, f.cptr, f.cvar, f.cval, f.const, f.vars, f.delta,
+                       f.rptr, f.rev, f.rval)
         reward[i] = 0.0
 
     # insertion
@@ -333,16 +327,78 @@ class Route:
             self._choose(i, x, reward)
         if tour.total > limit + 1e-9:
             log.append(f"hard goals need {tour.total:g}, more than the {limit:g} the bound allows")
+        base = (x.copy(), avail.copy(), tour.events())
+        self._build(tour, x, reward, avail, limit, deadline)
+        if self.improve and time.perf_counter() < deadline:
+            tour = self._ruin_recreate(tour, base, start, end, limit, deadline, log)
+        self.timed_out = time.perf_counter() >= deadline
+        log.append(f"route: {len(tour.events())} events, cost {tour.total:.6g} of {limit:.6g}"
+                   + (" (time limit reached)" if self.timed_out else ""))
+        return [self.events[i] for i in tour.events()]
+
+    def _build(self, tour: _Tour, x: np.ndarray, reward: np.ndarray, avail: np.ndarray, limit: float,
+               deadline: float) -> None:
+        """Insertion, 2-opt and insertion again into what it freed (at most three rounds)."""
         for rnd in range(3):
             added = self._greedy(tour, x, reward, avail, limit, deadline)
             if not added or rnd == 2 or time.perf_counter() >= deadline:
                 break
             if not tour.two_opt():
                 break
-        self.timed_out = time.perf_counter() >= deadline
-        log.append(f"route: {len(tour.events())} events, cost {tour.total:.6g} of {limit:.6g}"
-                   + (" (time limit reached)" if self.timed_out else ""))
-        return [self.events[i] for i in tour.events()]
+
+    def _value(self, x0: np.ndarray, order: list[int], skip: set[int], inplace: bool = False) -> float:
+        """What the events ``order`` (indices into :attr:`events`) but ``skip`` (already in ``x0``)
+        collect from the state ``x0`` (left there, their effects applied, when ``inplace``)."""
+        f = self._flat()
+        seq = np.array([i for i in order if i not in skip], dtype=np.int64)
+        x = x0 if inplace else x0.copy()
+        return float(_value_kernel(seq, x, f.gptr, f.gidx, f.gval, f.gain0, f.ptr, f.tv, f.sign, f.cptr,
+                                   f.cvar, f.cval, f.const, f.vars, f.delta))
+
+    def _ruin_recreate(self, tour: _Tour, base: tuple[np.ndarray, np.ndarray, list[int]], start: int,
+                       end: int | None, limit: float, deadline: float, log: list[str]) -> _Tour:
+        """Large-neighbourhood search on the route: remove the events nearest a random one of it,
+        rebuild by insertion (the removed ones allowed back only once the others are in), keep the
+        route if it collects more (Shaw 1998's related removal; Schrimpf et al. 2000's ruin and
+        recreate). A fixed number of rounds from a fixed seed, so the answer does not depend on the
+        machine's speed; the deadline only cuts it short."""
+        x0, avail0, fixed = base
+        keep_fixed = set(fixed)
+        best = tour.events()
+        best_val = self._value(x0, best, keep_fixed)
+        rng = np.random.default_rng(RUIN_SEED)
+        d, place = self.dist, self.event_place
+        rounds = 0
+        while rounds < RUIN_ROUNDS:
+            if time.perf_counter() >= deadline:
+                break
+            rounds += 1
+            free = [i for i in best if i not in keep_fixed]
+            if len(free) < 2:
+                break
+            centre = place[free[int(rng.integers(len(free)))]]
+            k = max(2, int(np.ceil(RUIN_SHARE * len(free) * rng.uniform(0.5, 1.5))))
+            near = d[centre, place[free]] + d[place[free], centre]
+            removed = {free[j] for j in np.argsort(near, kind="stable")[:k]}
+            kept = [i for i in best if i not in removed]
+            t = _Tour.following(d, place, start, start if end is None else end, end is not None, kept,
+                                self.event_cost)
+            x = x0.copy()
+            self._value(x, kept, keep_fixed, inplace=True)
+            reward = np.asarray(self.gain @ x + self.gain0, dtype=float)
+            avail = avail0.copy()
+            avail[kept] = False
+            blocked = np.zeros(len(avail), dtype=bool)
+            blocked[list(removed)] = True
+            self._build(t, x, reward, avail & ~blocked, limit, deadline)
+            avail &= ~np.isin(np.arange(len(avail)), t.events())
+            self._build(t, x, reward, avail, limit, deadline)
+            order = t.events()
+            val = self._value(x0, order, keep_fixed)
+            if val > best_val * (1 + 1e-9) + 1e-12 and t.total <= limit + 1e-9:
+                best, best_val, tour = order, val, t
+        log.append(f"ruin and recreate: {rounds} rounds, collected {best_val:.6g}")
+        return tour
 
     def _greedy(self, tour: _Tour, x: np.ndarray, reward: np.ndarray, avail: np.ndarray, limit: float,
                 deadline: float) -> bool:
@@ -389,19 +445,124 @@ class Route:
         return [self.move_of[(u, v)] for u, v in zip(path[:-1], path[1:])]
 
 
+@dataclass
+class _Flat:
+    """Events' numeric effects (``ptr``: effects of event ``i``; targets, signs: +1 increase, -1
+    decrease, 0 assign; right-hand sides as sparse rows ``cptr/cvar/cval`` plus ``const``) and gains
+    (rows ``gptr/gidx/gval``, and by variable ``rptr/rev/rval``), for the compiled kernels."""
+
+    ptr: np.ndarray
+    tv: np.ndarray
+    sign: np.ndarray
+    cptr: np.ndarray
+    cvar: np.ndarray
+    cval: np.ndarray
+    const: np.ndarray
+    gptr: np.ndarray
+    gidx: np.ndarray
+    gval: np.ndarray
+    gain0: np.ndarray
+    rptr: np.ndarray
+    rev: np.ndarray
+    rval: np.ndarray
+    vars: np.ndarray
+    delta: np.ndarray
+
+    @classmethod
+    def of(cls, task: Task, events: list[int], gain: Any, gain0: np.ndarray) -> _Flat:
+        ptr, tv, sign, cptr, cvar, cval, const = [0], [], [], [0], [], [], []
+        for e in events:
+            effs = task.actions[e].numeric_eff
+            for x in effs:
+                tv.append(x.var)
+                sign.append(1.0 if x.kind == "increase" else -1.0 if x.kind == "decrease" else 0.0)
+                for v, c in x.expr.coefs.items():
+                    cvar.append(v)
+                    cval.append(float(c))
+                cptr.append(len(cvar))
+                const.append(float(x.expr.const))
+            ptr.append(len(tv))
+        g = gain.tocsr()
+        gt = g.T.tocsr()
+        widest = max((ptr[k + 1] - ptr[k] for k in range(len(events))), default=0)
+        i64, f64 = np.int64, np.float64
+        return cls(np.array(ptr, i64), np.array(tv, i64), np.array(sign, f64), np.array(cptr, i64),
+                   np.array(cvar, i64), np.array(cval, f64), np.array(const, f64),
+                   g.indptr.astype(i64), g.indices.astype(i64), g.data.astype(f64),
+                   np.asarray(gain0, f64), gt.indptr.astype(i64), gt.indices.astype(i64),
+                   gt.data.astype(f64), np.zeros(widest, i64), np.zeros(widest, f64))
+
+
+@njit(cache=True)
+def _apply_kernel(i, x, ptr, tv, sign, cptr, cvar, cval, const, out_vars, out_delta):  # pragma: no cover
+    """Event ``i``'s effects on ``x`` (every right-hand side read first, assignments before
+    increases); the changed variables and their changes in ``out_*``, their count returned."""
+    a, b = ptr[i], ptr[i + 1]
+    vals = np.empty(b - a)
+    for r in range(a, b):
+        v = const[r]
+        for c in range(cptr[r], cptr[r + 1]):
+            v += cval[c] * x[cvar[c]]
+        vals[r - a] = v
+    n = 0
+    for phase in range(2):
+        for r in range(a, b):
+            if (sign[r] == 0.0) != (phase == 0):
+                continue
+            t = tv[r]
+            old = x[t]
+            x[t] = vals[r - a] if phase == 0 else old + sign[r] * vals[r - a]
+            out_vars[n] = t
+            out_delta[n] = x[t] - old
+            n += 1
+    return n
+
+
+@njit(cache=True)
+def _choose_kernel(i, x, reward, ptr, tv, sign, cptr, cvar, cval, const, out_vars, out_delta,
+                   rptr, rev, rval):  # pragma: no cover - compiled
+    """:func:`_apply_kernel`, then every reward that reads a changed variable brought up to date."""
+    n = _apply_kernel(i, x, ptr, tv, sign, cptr, cvar, cval, const, out_vars, out_delta)
+    for k in range(n):
+        t = out_vars[k]
+        dt = out_delta[k]
+        if dt != 0.0:
+            for j in range(rptr[t], rptr[t + 1]):
+                reward[rev[j]] += rval[j] * dt
+
+
+@njit(cache=True)
+def _value_kernel(order, x, gptr, gidx, gval, gain0, ptr, tv, sign, cptr, cvar, cval, const,
+                  out_vars, out_delta):  # pragma: no cover - compiled
+    """What the events ``order`` collect from ``x`` (changed in place), each valued in the state the
+    ones before left."""
+    total = 0.0
+    for i in order:
+        r = gain0[i]
+        for j in range(gptr[i], gptr[i + 1]):
+            r += gval[j] * x[gidx[j]]
+        total += r
+        _apply_kernel(i, x, ptr, tv, sign, cptr, cvar, cval, const, out_vars, out_delta)
+    return total
+
+
 class _Tour:
     """A route of events over places as a linked list, with every free event's cheapest insertion.
 
     Node 0 is the start, node 1 the end (the goal place; for an open route a free end: the leg into
     it costs nothing). ``best[i]``/``after[i]``: event ``i``'s cheapest detour and the node it
-    would follow.
+    would follow. Nodes live in arrays sized for every event, so the compiled scans
+    (:func:`_scan_kernel`) walk them directly.
     """
 
     def __init__(self, d: np.ndarray, place: np.ndarray, start: int, end: int, closed: bool) -> None:
         self.d, self.place, self.closed = d, place, closed
-        self.loc = [start, end]
-        self.nxt = [1, -1]
-        self.ev = [-1, -1]
+        cap = len(place) + 2
+        self.loc = np.zeros(cap, dtype=np.int64)
+        self.nxt = np.full(cap, -1, dtype=np.int64)
+        self.ev = np.full(cap, -1, dtype=np.int64)
+        self.loc[0], self.loc[1], self.nxt[0] = start, end, 1
+        self.size = 2
         self.total = float(d[start, end]) if closed else 0.0
         """Legs and events' own costs."""
         self.spent = 0.0
@@ -409,37 +570,33 @@ class _Tour:
         self.best = np.full(len(place), np.inf)
         self.after = np.zeros(len(place), dtype=np.int64)
 
+    @classmethod
+    def following(cls, d: np.ndarray, place: np.ndarray, start: int, end: int, closed: bool,
+                  order: list[int], cost: np.ndarray) -> _Tour:
+        """The route visiting the events ``order`` in that order (insertions then refreshed)."""
+        t = cls(d, place, start, end, closed)
+        last = 0
+        for i in order:
+            n = t.size
+            t.loc[n], t.ev[n], t.nxt[n], t.nxt[last] = place[i], i, 1, n
+            t.size += 1
+            t.spent += float(cost[i])
+            last = n
+        nodes = [0] + list(range(2, t.size)) + [1]
+        t.total = sum(t._leg(u, v) for u, v in zip(nodes[:-1], nodes[1:])) + t.spent
+        t.refresh()
+        return t
+
     def _leg(self, a: int, b: int) -> float:
         return float(self.d[self.loc[a], self.loc[b]]) if (self.closed or b != 1) else 0.0
 
-    def _edges(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        fr, to, node = [], [], []
-        a = 0
-        while a != 1:
-            b = self.nxt[a]
-            fr.append(self.loc[a])
-            to.append(self.loc[b])
-            node.append(a)
-            a = b
-        return np.array(fr), np.array(to), np.array(node)
-
-    def _detours(self, cand: np.ndarray, fr: np.ndarray, to: np.ndarray, free_last: bool) -> np.ndarray:
-        """``(edges, candidates)`` detours; ``free_last``: the last edge goes into the free end."""
-        pc = self.place[cand]
-        d = self.d
-        det = d[fr][:, pc] + d[pc][:, to].T - d[fr, to][:, None]
-        if free_last:
-            det[-1] = d[fr[-1], pc]  # the leg into the free end is not flown
-        return det
+    def _scan(self, cand: np.ndarray) -> None:
+        """``best``/``after`` of the events ``cand`` over every edge of the route."""
+        _scan_kernel(self.d, self.loc, self.nxt, self.closed, self.place, cand, self.best, self.after)
 
     def refresh(self) -> None:
         """Every event's cheapest insertion over the whole route."""
-        fr, to, node = self._edges()
-        cand = np.arange(len(self.place))
-        det = self._detours(cand, fr, to, not self.closed)
-        k = np.argmin(det, axis=0)
-        self.best = det[k, cand]
-        self.after = node[k]
+        self._scan(np.arange(len(self.place), dtype=np.int64))
 
     def insert(self, i: int, cost: float) -> None:
         """Insert event ``i`` (its own cost ``cost``) at its cheapest place and bring every insertion
@@ -447,39 +604,23 @@ class _Tour:
         if not np.isfinite(self.best[i]):
             self.refresh()
         a = int(self.after[i])
-        b = self.nxt[a]
-        n = len(self.loc)
-        self.loc.append(int(self.place[i]))
-        self.nxt.append(b)
-        self.ev.append(i)
-        self.nxt[a] = n
+        b = int(self.nxt[a])
+        n = self.size
+        self.loc[n], self.nxt[n], self.ev[n], self.nxt[a] = self.place[i], b, i, n
+        self.size += 1
         self.total += self._leg(a, n) + self._leg(n, b) - self._leg(a, b) + cost
         self.spent += cost
         self.best[i] = np.inf
-        stale = np.flatnonzero(self.after == a)
-        cand = np.arange(len(self.place))
-        fr = np.array([self.loc[a], self.loc[n]])
-        to = np.array([self.loc[n], self.loc[b]])
-        det = self._detours(cand, fr, to, not self.closed and b == 1)
-        if len(stale):
-            efr, eto, enode = self._edges()
-            sd = self._detours(stale, efr, eto, not self.closed)
-            k = np.argmin(sd, axis=0)
-            self.best[stale] = sd[k, np.arange(len(stale))]
-            self.after[stale] = enode[k]
-        for row, node in ((0, a), (1, n)):
-            better = det[row] < self.best
-            self.best[better] = det[row][better]
-            self.after[better] = node
+        _insert_kernel(self.d, self.loc, self.nxt, self.closed, self.place, a, n, b, self.best, self.after)
         self.best[i] = np.inf
 
     def events(self) -> list[int]:
         """The events in route order."""
         out = []
-        a = self.nxt[0]
+        a = int(self.nxt[0])
         while a != 1:
-            out.append(self.ev[a])
-            a = self.nxt[a]
+            out.append(int(self.ev[a]))
+            a = int(self.nxt[a])
         return out
 
     def two_opt(self) -> bool:
@@ -487,9 +628,9 @@ class _Tour:
         order = [0]
         a = 0
         while a != 1:
-            a = self.nxt[a]
+            a = int(self.nxt[a])
             order.append(a)
-        idx = np.array([self.loc[k] for k in order], dtype=np.int64)
+        idx = self.loc[np.array(order, dtype=np.int64)]
         if len(idx) < 4:
             return False
         p = np.ascontiguousarray(self.d[np.ix_(idx, idx)])
@@ -504,6 +645,61 @@ class _Tour:
         self.nxt[nodes[-1]] = -1
         self.total = sum(self._leg(u, v) for u, v in zip(nodes[:-1], nodes[1:])) + self.spent
         return True
+
+
+@njit(cache=True)
+def _detour(d, loc, closed, place_c, a, b):  # pragma: no cover - compiled
+    """The added cost of visiting ``place_c`` between nodes ``a`` and ``b`` (``b == 1`` of an open
+    route: the free end, whose leg is not flown)."""
+    if not closed and b == 1:
+        return d[loc[a], place_c]
+    return d[loc[a], place_c] + d[place_c, loc[b]] - d[loc[a], loc[b]]
+
+
+@njit(cache=True)
+def _scan_kernel(d, loc, nxt, closed, place, cand, best, after):  # pragma: no cover - compiled
+    """Every event of ``cand``: its cheapest detour over the route's edges (the first edge of the
+    route wins a tie)."""
+    for k in range(cand.shape[0]):
+        c = cand[k]
+        pc = place[c]
+        bv = np.inf
+        bn = 0
+        a = 0
+        while a != 1:
+            b = nxt[a]
+            v = _detour(d, loc, closed, pc, a, b)
+            if v < bv:
+                bv = v
+                bn = a
+            a = b
+        best[c] = bv
+        after[c] = bn
+
+
+@njit(cache=True)
+def _insert_kernel(d, loc, nxt, closed, place, a, n, b, best, after):  # pragma: no cover - compiled
+    """After node ``n`` went in between ``a`` and ``b``: the events whose cheapest edge was
+    ``a -> b`` are scanned again, and the two new edges offered to every other."""
+    m = place.shape[0]
+    stale = np.empty(m, dtype=np.int64)
+    ns = 0
+    for c in range(m):
+        if after[c] == a and np.isfinite(best[c]):
+            stale[ns] = c
+            ns += 1
+    if ns:
+        _scan_kernel(d, loc, nxt, closed, place, stale[:ns], best, after)
+    for c in range(m):
+        pc = place[c]
+        v = _detour(d, loc, closed, pc, a, n)
+        if v < best[c]:
+            best[c] = v
+            after[c] = a
+        v = _detour(d, loc, closed, pc, n, b)
+        if v < best[c]:
+            best[c] = v
+            after[c] = n
 
 
 class _Actions:
