@@ -16,6 +16,7 @@ TARGETS = {
     "scale": "uavmap.bench.scale",
     "camera": "uavmap.bench.camera",
     "engines": "uavmap.bench.engines",
+    "peers": "uavmap.bench.peers",
 }
 
 
@@ -23,8 +24,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add ``uavmap bench TARGET`` to the ``uavmap`` parser."""
     p = sub.add_parser("bench", help="run a benchmark and print its figures",
                        description="Measure the speed of one layer (belief, planners, plan, mission, "
-                                   "mavlink, scale, camera) and print its figures beside their targets; "
-                                   "--json for a machine-readable copy.")
+                                   "mavlink, scale, camera), or our engines against peers (engines: PDDL "
+                                   "benchmarks; peers: routing solvers on the episode problem), and print "
+                                   "the figures beside their targets; --json for a machine-readable copy.")
     p.add_argument("target", choices=sorted(TARGETS), help="what to measure")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     p.add_argument("--seeds", type=argtypes.positive_int, default=3,
