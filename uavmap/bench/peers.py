@@ -111,12 +111,13 @@ class Spec:
 
 
 FULL = (Spec(9, 7, "M1", "paper", 150.0, (0, 10)),
-        Spec(14, 9, "M3", "paper", 300.0, (0, 20)),
+        Spec(14, 9, "M2", "paper", 300.0, (0, 20)),
         Spec(18, 12, "M1", "hover", 1200.0, (0, 25)),
         Spec(22, 14, "M3", "paper", 700.0, (0, 30)),
         Spec(25, 17, "M1", "paper", 800.0, (30, 60)),
-        Spec(25, 17, "M3", "hover", 2000.0, (30, 90)))
-"""The instances of a full run: 12 episodes of about 50 to 400 candidates."""
+        Spec(25, 17, "M2", "hover", 2000.0, (30, 60)))
+"""The instances of a full run: 12 episodes of about 50 to 400 candidates (M3's shares are the plot
+itself only, so its true objective is the additive one)."""
 QUICK = (Spec(8, 7, "M1", "paper", 120.0, (0, 6)),)
 """The instances of ``--quick``."""
 TINY = tuple(Spec(w, h, m, "paper", b, (0, 3), seed=w * h + int(b), movement=mv)
