@@ -13,8 +13,8 @@ copter arms, and RTL returns to it.
 the copter flies its legs at WPNAV_SPEED through the air, crabbing to hold the track, so its ground
 speed comes from the wind triangle and its battery pays the time in the air at that airspeed
 (uavmap's movement model, :func:`uavmap.movement.wind_leg_cost`). The turbulence is an AR(1) gust
-of that standard deviation per axis, correlated over :data:`GUST_TIME_S` and drawn from the wind
-seed; its cross-track part drifts the copter off its line (the controller steers back). WIND
+of that standard deviation per axis, correlated over :data:`uavmap.movement.GUST_TIME_S` and drawn
+from the wind seed; its cross-track part drifts the copter off its line (the controller steers back). WIND
 (ardupilotmega) reports the wind low-passed over :data:`WIND_ESTIMATE_S`, as an EKF's estimate.
 """
 
@@ -27,7 +27,7 @@ from collections.abc import Callable
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
 from sims.config import SimConfig
-from uavmap.movement import MIN_GROUND_MPS, ground_speed
+from uavmap.movement import GUST_TIME_S, MIN_GROUND_MPS, ground_speed
 from uavmap.vehicle.ardupilot import GUIDED, LAND, LOITER, RTL, STABILIZE, mode_name
 
 SUPPORTED_MODES = (STABILIZE, GUIDED, LOITER, RTL, LAND)
@@ -35,8 +35,6 @@ ARMABLE_MODES = (STABILIZE, GUIDED, LOITER)
 
 Say = Callable[[int, str], None]
 
-GUST_TIME_S = 5.0
-"""Correlation time of the simulated gusts, seconds."""
 
 WIND_ESTIMATE_S = 20.0
 """Time constant of the wind estimate WIND reports, seconds."""

@@ -23,17 +23,18 @@ from uavmap.vehicle.ardupilot import GUIDED, LAND, RTL
 ON_GROUND, IN_AIR, TAKEOFF, LANDING = (mavlink.MAV_LANDED_STATE_ON_GROUND, mavlink.MAV_LANDED_STATE_IN_AIR,
                                        mavlink.MAV_LANDED_STATE_TAKEOFF, mavlink.MAV_LANDED_STATE_LANDING)
 STREAMED = ("SYS_STATUS", "GPS_RAW_INT", "GLOBAL_POSITION_INT", "LOCAL_POSITION_NED", "ATTITUDE",
-            "VFR_HUD", "EXTENDED_SYS_STATE", "HOME_POSITION", "WIND")
+            "VFR_HUD", "EXTENDED_SYS_STATE", "HOME_POSITION", "WIND", "BATTERY_STATUS")
 DATA_STREAMS = {
     mavlink.MAV_DATA_STREAM_EXTENDED_STATUS: ("SYS_STATUS", "GPS_RAW_INT", "EXTENDED_SYS_STATE"),
     mavlink.MAV_DATA_STREAM_POSITION: ("GLOBAL_POSITION_INT", "LOCAL_POSITION_NED"),
     mavlink.MAV_DATA_STREAM_EXTRA1: ("ATTITUDE",),
     mavlink.MAV_DATA_STREAM_EXTRA2: ("VFR_HUD",),
-    mavlink.MAV_DATA_STREAM_EXTRA3: ("HOME_POSITION", "WIND"),
+    mavlink.MAV_DATA_STREAM_EXTRA3: ("HOME_POSITION", "WIND", "BATTERY_STATUS"),
 }
 DEFAULT_RATES_HZ = {"SYS_STATUS": 2.0, "GPS_RAW_INT": 2.0, "GLOBAL_POSITION_INT": 10.0,
                     "LOCAL_POSITION_NED": 4.0, "ATTITUDE": 4.0, "VFR_HUD": 4.0,
-                    "EXTENDED_SYS_STATE": 1.0, "HOME_POSITION": 0.2, "WIND": 1.0}
+                    "EXTENDED_SYS_STATE": 1.0, "HOME_POSITION": 0.2, "WIND": 1.0,
+                    "BATTERY_STATUS": 1.0}
 """The rates SET_MESSAGE_INTERVAL with interval 0 restores (nothing streams before a request)."""
 MSG_IDS = {getattr(mavlink, f"MAVLINK_MSG_ID_{n}"): n for n in STREAMED}
 
@@ -139,6 +140,13 @@ class Telemetry:
         if name == "WIND":  # ArduPilot's: the direction it blows from, atan2(-east, -north), -180..180
             we, wn = k.wind_estimate
             return C.MAVLink_wind_message(math.degrees(math.atan2(-we, -wn)), math.hypot(we, wn), 0.0)
+        if name == "BATTERY_STATUS":  # the battery of SIM_BATT_M metres holds BATT_CAPACITY mAh
+            cap = self.copter.params.get("BATT_CAPACITY", 0.0)
+            used = int(k.battery_used_m / self.cfg.battery_m * cap) if cap > 0 else -1
+            volt = int((10.5 + 2.1 * k.battery_pct / 100.0) * 1000)
+            return C.MAVLink_battery_status_message(0, C.MAV_BATTERY_FUNCTION_ALL, C.MAV_BATTERY_TYPE_LIPO,
+                                                    32767, [volt] + [65535] * 9, 1500 if k.armed else 50,
+                                                    used, -1, int(k.battery_pct))
         if name == "GPS_GLOBAL_ORIGIN":
             return C.MAVLink_gps_global_origin_message(int(round(self.cfg.home_lat * 1e7)),
                                                        int(round(self.cfg.home_lon * 1e7)),

@@ -212,9 +212,35 @@ CALM = Wind()
 MIN_GROUND_MPS = 0.5
 """Slowest ground speed of a vehicle in a gust it cannot fly against, m/s (it is charged that time)."""
 
+GUST_TIME_S = 5.0
+"""Correlation time of the gust model, seconds: the simulators draw gusts as an AR(1) (discrete
+Ornstein-Uhlenbeck) process of standard deviation ``gust_mps`` per axis with this time constant."""
+
+GUST_Z = 2.0
+"""Standard deviations of the along-track gust the home reserve is kept against (one-sided: under the
+gust model a way home costs more than its reserve in at most about 2.3 % of flights)."""
+
+
+def gust_mean_sd(seconds: np.ndarray | float, gust_mps: float, tau_s: float = GUST_TIME_S) -> np.ndarray:
+    """Standard deviation of the time average over ``seconds`` of one axis of the gust model.
+
+    For an Ornstein-Uhlenbeck gust of standard deviation ``s`` and correlation time ``tau`` the mean
+    over ``T`` seconds has variance ``s^2 * 2/x * (1 - (1 - exp(-x)) / x)`` with ``x = T / tau``
+    (the integral of the exponential autocorrelation): ``s`` for a short leg, ``s * sqrt(2 tau / T)``
+    for a long one. This is how much the ground speed averaged over a leg departs from the plan's.
+
+    >>> round(float(gust_mean_sd(0.0, 1.5)), 6), round(float(gust_mean_sd(500.0, 1.5)), 3)
+    (1.5, 0.212)
+    """
+    x = np.asarray(seconds, dtype=float) / tau_s
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(x > 1e-6, 2.0 / np.where(x > 1e-6, x, 1.0)
+                     * (1.0 - (1.0 - np.exp(-x)) / np.where(x > 1e-6, x, 1.0)), 1.0)
+    return gust_mps * np.sqrt(np.clip(f, 0.0, 1.0))
+
 
 def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
-                  grid: bool = False, gust_mps: float = 0.0) -> np.ndarray:
+                  grid: bool = False, gust_mps: float = 0.0, z: float = 0.0) -> np.ndarray:
     """Energy (metres of still-air flight) of legs of displacement ``(dx, dy)`` metres in a wind.
 
     ``length x V / g``, with ``g`` the ground speed along the track from the wind triangle
@@ -226,7 +252,9 @@ def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], 
     ``sqrt(V^2 - gust^2)`` while the energy is still paid at ``V``. The cost of a displacement is
     then ``V`` x the time to cover it, the gauge of a disc around the wind: it keeps the triangle
     inequality (a detour never costs less than the direct leg), which planners over a link graph
-    rely on.
+    rely on. With ``z > 0`` the leg is priced as if the along-track gust, averaged over the leg's
+    time, blew ``z`` of its standard deviations against it (:func:`gust_mean_sd`): the cost a home
+    reserve keeps against the gusts.
 
     Examples
     --------
@@ -239,28 +267,34 @@ def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], 
     """
     dx, dy = np.asarray(dx, dtype=float), np.asarray(dy, dtype=float)
     if grid:
-        return (_axis_cost(dx, wind_xy[0], wind_xy[1], airspeed, gust_mps)
-                + _axis_cost(dy, wind_xy[1], wind_xy[0], airspeed, gust_mps))
+        return (_axis_cost(dx, wind_xy[0], wind_xy[1], airspeed, gust_mps, z)
+                + _axis_cost(dy, wind_xy[1], wind_xy[0], airspeed, gust_mps, z))
     d = np.hypot(dx, dy)
     safe = np.where(d > 0, d, 1.0)
     ux, uy = np.where(d > 0, dx / safe, 1.0), np.where(d > 0, dy / safe, 0.0)
-    return _cost(d, ux, uy, wind_xy, airspeed, gust_mps)
+    return _cost(d, ux, uy, wind_xy, airspeed, gust_mps, z)
 
 
 def _axis_cost(s: np.ndarray, w_along: float, w_across: float, airspeed: float,
-               gust_mps: float) -> np.ndarray:
+               gust_mps: float, z: float = 0.0) -> np.ndarray:
     """Energy of legs of signed length ``s`` along one axis (``w_along`` the wind along that axis)."""
     return _cost(np.abs(s), np.where(s < 0, -1.0, 1.0), np.zeros(np.shape(s)), (w_along, w_across), airspeed,
-                 gust_mps)
+                 gust_mps, z)
 
 
 def _cost(d: np.ndarray, ux: np.ndarray, uy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,
-          gust_mps: float) -> np.ndarray:
+          gust_mps: float, z: float = 0.0) -> np.ndarray:
     """``d x V / g`` along unit tracks ``(ux, uy)``: ``g`` in the mean wind (``inf`` cost where it
     cannot be held); with gusts, ``g`` at the airspeed left along the track once the gust across it
-    is held off, ``sqrt(V^2 - gust^2)``."""
+    is held off, ``sqrt(V^2 - gust^2)``; with ``z > 0``, ``g`` lowered by ``z`` standard deviations of
+    the along-track gust averaged over the leg's time (:func:`gust_mean_sd`; no slower than
+    :data:`MIN_GROUND_MPS`, as the simulators fly)."""
     held = math.sqrt(max(airspeed * airspeed - gust_mps * gust_mps, 0.0)) if gust_mps > 0 else airspeed
     g = ground_speed(ux, uy, wind_xy, held, None)
+    if z > 0 and gust_mps > 0:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            seconds = np.where(g > 0, d / np.where(g > 0, g, 1.0), 0.0)
+        g = np.where(g > 0, np.maximum(g - z * gust_mean_sd(seconds, gust_mps), MIN_GROUND_MPS), g)
     with np.errstate(divide="ignore", invalid="ignore"):
         cost = np.where(g > 0, d * airspeed / np.where(g > 0, g, 1.0), np.inf)
     return np.where(d > 0, cost, 0.0)
@@ -414,6 +448,15 @@ class Movement:
         f = self.field.manhattan if self.grid else self.field.distance
         return float(f(a, b))
 
+    def reserve_cost(self, a: Point, b: Point, z: float = GUST_Z) -> float:
+        """Metres to keep for flying from ``a`` to ``b`` (the way home) against the gusts: the leg
+        priced with its along-track gust ``z`` standard deviations against it
+        (:func:`wind_leg_cost`); without gusts (or in still air) exactly :meth:`cost`."""
+        if self.calm or self.wind.gust_mps == 0:
+            return self.cost(a, b)
+        return float(wind_leg_cost(np.array(b[0] - a[0]), np.array(b[1] - a[1]), self.wind_xy,
+                                   self.airspeed_mps, self.grid, self.wind.gust_mps, z))
+
     def path(self, a: Point, b: int) -> list[Point]:
         """Waypoints from point ``a`` to plot ``b``: straight (``direct``) or an L along the grid."""
         bx, by = plot_xy(self.field, b)
@@ -438,6 +481,16 @@ class Movement:
         if self.calm:
             return self.costs_from(b, plots)
         return self._legs(np.asarray(b, dtype=float) - self.field.centers[plots])
+
+    def home_costs(self, plots: np.ndarray, b: Point, z: float = GUST_Z) -> np.ndarray:
+        """Metres to keep for the way home from the centre of each of ``plots`` to point ``b``: each
+        leg as :meth:`reserve_cost` prices it (with the gust margin); without gusts exactly
+        :meth:`costs_to`. What every budget check and planner keeps for the way home."""
+        if self.calm or self.wind.gust_mps == 0:
+            return self.costs_to(plots, b)
+        d = np.asarray(b, dtype=float) - self.field.centers[plots]
+        return wind_leg_cost(d[..., 0], d[..., 1], self.wind_xy, self.airspeed_mps, self.grid,
+                             self.wind.gust_mps, z)
 
     def between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Metres from point arrays ``a`` to ``b`` (``(..., 2)``, broadcast against each other)."""

@@ -16,6 +16,7 @@ TARGETS = {
     "scale": "uavmap.bench.scale",
     "camera": "uavmap.bench.camera",
     "engines": "uavmap.bench.engines",
+    "wind": "uavmap.bench.wind",
 }
 
 
@@ -23,7 +24,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add ``uavmap bench TARGET`` to the ``uavmap`` parser."""
     p = sub.add_parser("bench", help="run a benchmark and print its figures",
                        description="Measure the speed of one layer (belief, planners, plan, mission, "
-                                   "mavlink, scale, camera) and print its figures beside their targets; "
+                                   "mavlink, scale, camera, engines), or the energy planned against the "
+                                   "energy flown in wind (wind), and print its figures beside their targets; "
                                    "--json for a machine-readable copy.")
     p.add_argument("target", choices=sorted(TARGETS), help="what to measure")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
@@ -31,7 +33,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="seeds / repetitions where it applies (default 3)")
     p.add_argument("--json", action="store_true", help="print figures as JSON")
     p.add_argument("--strategies", nargs="+", metavar="NAME", default=None,
-                   help="scale: strategies to fly (default: the default strategy, then planning-paper)")
+                   help="scale, wind: strategies to fly (default: the default strategy, then "
+                        "planning-paper; wind: planning)")
     p.add_argument("--fields", nargs="+", metavar="WxH", default=None,
                    help="scale: fields to fly, of 25x17 50x50 100x100 200x200 1000x1000 (default: all; "
                         "--quick: the first two)")

@@ -522,7 +522,7 @@ def cheapest_round_trip(m: MissionState) -> float:
     if len(left) == 0:
         return 0.0
     go = m.move.costs_from(m.position_xy, left)
-    back = m.move.costs_to(left, m.home_xy)
+    back = m.move.home_costs(left, m.home_xy)
     return float((go + back).min() + m.obs_cost_m)
 
 

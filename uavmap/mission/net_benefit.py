@@ -217,7 +217,7 @@ def first_orienteering_episode(model: str, seed: int = 0, n_goals: int = TOUR_CA
     tour = plan_tour(fld, values(), None, xy, home, budget_m, obs_cost_m, movement, observed)
     move = as_movement(fld, movement)
     plots = np.arange(fld.n_plots)
-    ok = move.costs_from(xy, plots) + obs_cost_m + move.costs_to(plots, home) <= budget_m + 1e-6
+    ok = move.costs_from(xy, plots) + obs_cost_m + move.home_costs(plots, home) <= budget_m + 1e-6
     ok[sorted(observed)] = False
     value = candidate_values(values(), tour.plots, ok, n_goals, EXTRA_CANDIDATES)
     rewards = integer_rewards(value, list(value))

@@ -23,9 +23,6 @@ T = TypeVar("T")
 PHASES = ("belief", "gains", "planning", "flight")
 """The phases a mission's wall time is split into."""
 
-WIND_HOME_MARGIN = 0.1
-"""Share of the way home's cost the executor keeps on top of it in wind (a gust allowance)."""
-
 
 class MissionState:
     """The executor's view of a mission in flight; what strategies read to decide.
@@ -84,11 +81,12 @@ class MissionState:
         return self.config.budget_m - self.energy_m
 
     def way_home_m(self, xy: tuple[float, float] | None = None) -> float:
-        """Energy the budget checks keep for the way home from ``xy`` (default: here): its cost by the
-        mission's movement, plus :data:`WIND_HOME_MARGIN` of it in wind (gusts make the last legs
-        vary); in still air exactly its cost."""
-        back = self.move.cost(self.position_xy if xy is None else xy, self.home_xy)
-        return back if self.move.calm else back * (1.0 + WIND_HOME_MARGIN)
+        """Energy the budget checks keep for the way home from ``xy`` (default: here), priced by the
+        mission's movement in the wind it knows (the forecast, then the vehicle's estimate): in gusts
+        with the along-track gust :data:`~uavmap.movement.GUST_Z` standard deviations against it
+        (:meth:`~uavmap.movement.Movement.reserve_cost`); without gusts, and in still air, exactly
+        its cost."""
+        return self.move.reserve_cost(self.position_xy if xy is None else xy, self.home_xy)
 
     def gains(self) -> np.ndarray:
         """Current expected quality gains (``-inf`` on observed plots).

@@ -147,7 +147,7 @@ class Strategy(ABC):
 def affordable(m: MissionState, candidates: np.ndarray) -> np.ndarray:
     """Which candidate plots can be flown to, observed and returned home from within the budget."""
     go = m.move.costs_from(m.position_xy, candidates)
-    back = m.move.costs_to(candidates, m.home_xy)
+    back = m.move.home_costs(candidates, m.home_xy)
     return go + m.obs_cost_m + back <= m.budget_left_m + 1e-6
 
 
@@ -523,7 +523,7 @@ def picture_steps(tour: list[int], level: int) -> list[Step]:
 def affordable_pictures(m: MissionState, plots: np.ndarray, level: int) -> tuple[np.ndarray, np.ndarray]:
     """Cost of a picture over each plot from ``level`` (travel + picture + climb) and whether it fits."""
     go = m.move.costs_from(m.position_xy, plots)
-    back = m.move.costs_to(plots, m.home_xy)
+    back = m.move.home_costs(plots, m.home_xy)
     cost = go + m.obs_cost_m + m.level_cost(level)
     return cost, cost + back <= m.budget_left_m + 1e-6
 
@@ -667,7 +667,7 @@ def pick_pictures(gains: np.ndarray, field: Field, camera: CameraModel, move: Mo
     blocks = [camera.block(field, lv) for lv in range(camera.n_levels)]
     chosen: list[tuple[int, int]] = []
     pos, lvl, spent = start_xy, level, 0.0
-    back_all = move.costs_to(plots, home_xy)
+    back_all = move.home_costs(plots, home_xy)
     for _ in range(n):
         go = move.costs_from(pos, plots)
         best: tuple[float, int, int, float] | None = None

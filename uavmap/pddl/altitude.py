@@ -137,7 +137,7 @@ class AltitudeGenerator:
             facts += [("sees", (plot_name(p), level_name(lv), plot_name(q)), True) for q in fp]
         objs = sorted(covered)
         home_xy = plot_xy(self.field, state.home)
-        facts += [("home-dist", (plot_name(p),), self.move.cost(plot_xy(self.field, p), home_xy))
+        facts += [("home-dist", (plot_name(p),), self.move.reserve_cost(plot_xy(self.field, p), home_xy))
                   for p in way]
         facts += [("observe-cost", (), self.obs_cost_m), ("flown", (), 0.0),
                   ("budget", (), min(max(0.0, state.budget_m), 1e9))]

@@ -253,8 +253,8 @@ class CoverageGenerator:
             if math.isfinite(x):  # a leg the wind forbids has no link
                 yield "link", (p, q), True
                 yield "dist", (p, q), _q(x)
-        hd = self.movement.costs_to(np.arange(self.field.n_plots),
-                                    (float(pts[self.home, 0]), float(pts[self.home, 1])))
+        hd = self.movement.home_costs(np.arange(self.field.n_plots),
+                                      (float(pts[self.home, 0]), float(pts[self.home, 1])))
         for p in range(self.field.n_plots):
             yield "home-dist", (p,), _q(hd[p] if math.isfinite(hd[p]) else NO_WAY_HOME_M)
             yield "observe-cost", (p,), _q(self.obs_cost[p])

@@ -14,7 +14,8 @@ multirotor moves along and up at once, as ArduCopter's position controller and u
 airspeed ``airspeed_mps``, crabbing to hold the track, and a leg costs what the movement model says
 (:func:`uavmap.movement.wind_leg_cost`, time in the air x airspeed), flown in steps of
 :data:`GUST_STEP_S` each met in the mean wind plus a gust drawn from ``wind_seed`` (an AR(1)
-process of standard deviation ``gust_mps`` per axis, correlated over :data:`GUST_TIME_S`). A gust
+process of standard deviation ``gust_mps`` per axis, correlated over
+:data:`uavmap.movement.GUST_TIME_S`, the gust model's). A gust
 the airspeed cannot hold the track against slows the vehicle to :data:`MIN_GROUND_MPS` over the
 ground (it is charged that time). Its wind estimate (:meth:`wind_estimate`) follows the wind met
 with a lag of :data:`ESTIMATE_TIME_S`. In calm air (no mean wind, no gusts)
@@ -29,14 +30,20 @@ import time
 import numpy as np
 
 from uavmap.field import Field
-from uavmap.movement import AIRSPEED_MPS, CALM, MIN_GROUND_MPS, Wind, ground_speed, wind_from_vector
+from uavmap.movement import (
+    AIRSPEED_MPS,
+    CALM,
+    GUST_TIME_S,
+    MIN_GROUND_MPS,
+    Wind,
+    ground_speed,
+    wind_from_vector,
+)
 from uavmap.vehicle.base import Vehicle, VehicleError
 
 GUST_STEP_S = 1.0
 """Seconds over which one gust holds (the AR(1) process's step)."""
 
-GUST_TIME_S = 5.0
-"""Correlation time of the gusts, seconds (an AR(1) process sampled every chunk)."""
 
 ESTIMATE_TIME_S = 20.0
 """Time constant of the vehicle's wind estimate, seconds."""

@@ -40,6 +40,10 @@ class LinkState:
     battery_pct: float | None = None
     current_a: float | None = None
     consumed_mah: float | None = None
+    battery_readings: int = 0
+    """BATTERY_STATUS reports of consumed mAh heard (a new one is a new measurement)."""
+    boot_s: float = 0.0
+    """The autopilot's clock at the last GLOBAL_POSITION_INT (``time_boot_ms``), seconds."""
     acks: dict[int, tuple[float, int]] = dc_field(default_factory=dict)
     texts: list[str] = dc_field(default_factory=list)
     n_texts: int = 0
@@ -145,6 +149,7 @@ class Link:
                 s.system_status = int(msg.system_status)
             elif kind == "GLOBAL_POSITION_INT":
                 s.rel_alt = msg.relative_alt / 1000.0
+                s.boot_s = msg.time_boot_ms / 1000.0
                 if msg.lat == 0 and msg.lon == 0:  # no EKF origin yet: not a position
                     s.zero_positions += 1
                 else:
@@ -169,6 +174,7 @@ class Link:
                     s.battery_pct = float(msg.battery_remaining)
                 if msg.id == 0 and msg.current_consumed >= 0:
                     s.consumed_mah = float(msg.current_consumed)
+                    s.battery_readings += 1
             elif kind == "COMMAND_ACK":
                 s.acks[int(msg.command)] = (now, int(msg.result))
             elif kind == "STATUSTEXT":

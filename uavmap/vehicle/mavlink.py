@@ -200,6 +200,13 @@ class MavlinkVehicle(Vehicle):
         self._distance = 0.0
         self._wind_extra = 0.0
         self._obs_energy = 0.0
+        self._m_per_mah: float | None = None
+        """Metres of flight per mAh of a battery whose capacity is known in both (uavmap's simulator)."""
+        self._batt_ref: tuple[float, float, float] | None = None  # (mAh used, boot s, modelled metres)
+        self._batt_seen = 0
+        self._measured = 0.0
+        """Battery-measured flight minus the modelled flight since the reference (in wind only)."""
+        self._windy = False
         self._texts_read = 0
         self._cruise_mps = speed_mps or 5.0
         self._airspeed_mps = self._cruise_mps
@@ -230,11 +237,40 @@ class MavlinkVehicle(Vehicle):
     def _on_position(self, lat: float, lon: float, rel_alt: float) -> None:
         x, y = self.geo.from_wgs84(lat, lon)
         with self._pos_lock:
+            if self._odo_on:
+                self._measure_flight()
             if self._xy is not None and self._odo_on and rel_alt > 0.5:
                 d = math.hypot(x - self._xy[0], y - self._xy[1])
                 self._distance += d
                 self._wind_extra += self._in_wind(x - self._xy[0], y - self._xy[1], d)
             self._xy = (x, y)
+
+    def _measure_flight(self) -> None:
+        """In wind, take the flight's energy from the battery (called with each position, under the
+        position lock): at each new BATTERY_STATUS the energy flown since the reference is the mAh
+        used x metres per mAh, less the battery's hover charge (``SIM_HOVER_MPS`` x seconds on the
+        autopilot's clock); between readings the movement model prices the moves in the estimated
+        wind, so the count is measured at every reading and modelled only since the last one. Only
+        a battery known in both mAh and metres (uavmap's simulator: ``SIM_BATT_M`` and
+        ``BATT_CAPACITY``) measures metres; otherwise (and in still air) the count is the model's."""
+        link = self._link
+        if self._m_per_mah is None or link is None:
+            return
+        s = link.state
+        if s.consumed_mah is None or s.battery_readings == self._batt_seen:
+            return
+        self._batt_seen = s.battery_readings
+        model = self._distance + self._wind_extra
+        if self._batt_ref is None:
+            self._batt_ref = (s.consumed_mah, s.boot_s, model)
+            return
+        est = self.wind_estimate()
+        self._windy = self._windy or (est is not None and not est.calm)
+        if not self._windy:
+            return
+        mah, boot, model0 = self._batt_ref
+        hover = (self.battery.hover_mps or 0.0) * max(0.0, s.boot_s - boot)
+        self._measured = (s.consumed_mah - mah) * self._m_per_mah - hover - (model - model0)
 
     def _in_wind(self, dx: float, dy: float, d: float) -> float:
         """Metres a move of ``(dx, dy)`` costs beyond its length in the estimated wind (the movement
@@ -306,7 +342,8 @@ class MavlinkVehicle(Vehicle):
                         (m.MAV_DATA_STREAM_EXTRA3, 2)):  # ArduPilot: BATTERY_STATUS is in EXTRA3
             link.send("request_data_stream", self.target_system, 1, sid, hz, 1)
         for msg_id, hz in ((m.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 20),
-                           (m.MAVLINK_MSG_ID_EXTENDED_SYS_STATE, 2)):  # in no ArduPilot stream group
+                           (m.MAVLINK_MSG_ID_EXTENDED_SYS_STATE, 2),  # in no ArduPilot stream group
+                           (m.MAVLINK_MSG_ID_BATTERY_STATUS, 10)):  # the energy measured in wind
             link.send("command_long", self.target_system, 1, m.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
                       msg_id, int(1e6 / hz), 0, 0, 0, 0, 0)
         self._request_home()
@@ -557,6 +594,8 @@ class MavlinkVehicle(Vehicle):
             self.battery = BatteryGauge(capacity_m=self.battery_capacity_m, source="--battery-m")
         elif (sim_m := self._read_param("SIM_BATT_M")) is not None and sim_m > 0:
             self.battery_capacity_m = sim_m
+            if (mah := self._read_param("BATT_CAPACITY")) is not None and mah > 0:
+                self._m_per_mah = sim_m / mah
             self.battery = BatteryGauge(capacity_m=sim_m, source="the simulator's SIM_BATT_M",
                                         hover_mps=self._read_param("SIM_HOVER_MPS"))
         elif (mah := self._read_param("BATT_CAPACITY")) is not None and mah > 0 \
@@ -603,6 +642,8 @@ class MavlinkVehicle(Vehicle):
         self.log("home", f"home (the RTL point) at ({hx:.1f}, {hy:.1f}) m, "
                          f"{math.hypot(hx - self.home_plot_xy[0], hy - self.home_plot_xy[1]):.1f} m from "
                          f"the home plot's centre")
+        with self._pos_lock:
+            self._batt_ref, self._measured = None, 0.0  # the battery's count starts with the odometer's
         self._odo_on = True
         self._started = True
 
@@ -626,6 +667,7 @@ class MavlinkVehicle(Vehicle):
             with self._pos_lock:
                 self._distance = float(distance_m)
                 self._wind_extra = 0.0
+                self._batt_ref, self._measured = None, 0.0
             self._climb_energy = 0.0
             self._obs_energy = float(energy_m) - float(distance_m)
         self.battery.took_off(self._battery_reading(), self.energy_m)  # learn metres per mAh from here
@@ -748,8 +790,10 @@ class MavlinkVehicle(Vehicle):
 
     @property
     def energy_m(self) -> float:
-        """Distance plus climbs (by the climb rule) plus observation costs."""
-        return self._distance + self._wind_extra + self._climb_energy + self._obs_energy
+        """Flight (the odometer; in wind the movement model in the estimated wind, measured by the
+        battery where it can: :meth:`_measure_flight`) plus climbs (by the climb rule) plus
+        observation costs."""
+        return self._distance + self._wind_extra + self._measured + self._climb_energy + self._obs_energy
 
     def _rtl_and_land(self, timeout_s: float) -> None:
         link = self._require_link()

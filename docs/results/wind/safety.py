@@ -5,7 +5,8 @@ mission seed): wind-aware (forecast 8@270, replanning on the WIND estimate) and 
 still air, never replanning on wind). The battery holds the budget plus RESERVE_SHARE of it; SIM_HOVER_MPS
 is 0 so the battery pays the flight alone (air metres at the airspeed, the movement model with the gusts
 met). The energy flown is the simulator's battery use plus the observations' charge. A mission keeps its
-reserve when it lands with energy flown <= budget and no reserve RTL fired.
+reserve when it lands with energy flown <= budget and no reserve RTL fired. "counted" is the vehicle's own
+count (the executor's energy: flight measured by the battery in wind, climbs, observations).
 Run: .venv/bin/python docs/results/wind/safety.py > docs/results/wind/safety.txt
 """
 
@@ -27,8 +28,8 @@ print(f"# uavmap sitl (in-process MavlinkSim over TCP 127.0.0.1, speedup {SPEEDU
       f"hover, budget {BUDGET:g} m, battery {BUDGET * (1 + RESERVE_SHARE):g} m, wind 8@270 gust 1.5, "
       f"airspeed {AIRSPEED:g}")
 print("| seed | planning | observed | energy flown (m) | flown / budget | battery left (m) | reserve RTL | "
-      "kept reserve | wall s |")
-print("|---|---|---|---|---|---|---|---|---|")
+      "kept reserve | counted (m) | wall s |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for seed in SEEDS:
     for arm, forecast, replan in (("wind-aware", "8@270:1.5", 1.5), ("wind-blind", None, float("inf"))):
         sim = MavlinkSim(SimConfig(endpoints=["tcpin:127.0.0.1:0"], home_lat=lat, home_lon=lon, prearm_s=1.0,
@@ -49,5 +50,5 @@ for seed in SEEDS:
         kept = flown <= BUDGET + 1e-6 and not rtl
         print(f"| {seed} | {arm} | {len(r.observed)} | {flown:.1f} | {flown / BUDGET:.3f} | "
               f"{BUDGET * (1 + RESERVE_SHARE) - used:.1f} | {'yes' if rtl else 'no'} | "
-              f"{'yes' if kept else 'NO'} | "
+              f"{'yes' if kept else 'NO'} | {r.distance_m:.1f} | "
               f"{time.monotonic() - t0:.0f} |", flush=True)
