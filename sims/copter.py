@@ -40,7 +40,8 @@ WIND_ESTIMATE_S = 20.0
 """Time constant of the wind estimate WIND reports, seconds."""
 
 HOLD_M = 0.3
-"""Within this of its target the copter holds the point: no drift, its hover paid as in calm air."""
+"""Within this of its target (and at a target once reached) the copter holds the point: no drift, its
+hover paid as in calm air (SIM_HOVER_MPS): the gusts do not push it off and charge the way back."""
 
 DRIFT_SHARE = 0.5
 """Share of the cross-track gust the position controller lets through as drift."""
@@ -83,6 +84,7 @@ class Copter:
         self.wind_estimate = [0.0, 0.0]
         """The wind the copter reports (east, north m/s, where it blows to), low-passed."""
         self._w: tuple[float, float] | None = None
+        self._held: tuple[float, float, float] | None = None  # a target reached: held without drift
         self._estimated = False
         self.failsafe = ""
         self.home: tuple[float, float, float] | None = None
@@ -285,8 +287,8 @@ class Copter:
         step_z = max(-vmax * dt, min(vmax * dt, dz))
         ux, uy = (dx / dh, dy / dh) if dh > 1e-9 else (0.0, 0.0)
         w = self._w
-        if w is None or dh <= HOLD_M:  # holding a point: the hover's energy is the observation's
-            step_h = min(dh, self.speed * dt)
+        if w is None or dh <= HOLD_M or tgt == self._held:  # holding a point: the hover's energy is the
+            step_h = min(dh, self.speed * dt)                # observation's (or SIM_HOVER_MPS)
             self._advance(ux * step_h, uy * step_h, step_z, dt)
         else:  # at WPNAV_SPEED through the air: the wind triangle gives the speed along the track
             g = float(ground_speed(ux, uy, w, self.speed, MIN_GROUND_MPS))  # type: ignore[arg-type]
@@ -299,7 +301,10 @@ class Copter:
             self.battery_used_m = before + self.speed * step_h / g  # time in the air x airspeed
         if dh > 1e-9:
             self.yaw = math.atan2(ux, uy)
-        return dh - step_h < 1e-6 and abs(dz - step_z) < 1e-6
+        reached = dh - step_h < 1e-6 and abs(dz - step_z) < 1e-6
+        if reached:
+            self._held = tgt
+        return reached
 
     def _advance(self, ex: float, ny: float, up: float, dt: float) -> None:
         self.pos[0] += ex

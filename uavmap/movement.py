@@ -217,8 +217,11 @@ GUST_TIME_S = 5.0
 Ornstein-Uhlenbeck) process of standard deviation ``gust_mps`` per axis with this time constant."""
 
 GUST_Z = 2.0
-"""Standard deviations of the along-track gust the home reserve is kept against (one-sided: under the
-gust model a way home costs more than its reserve in at most about 2.3 % of flights)."""
+"""Radius, in standard deviations of the leg-averaged gust, of the gusts the home reserve is kept
+against (any direction). A 2-D normal gust falls outside it with probability exp(-z^2/2) = 13.5 %,
+and only its slowing side counts, so under the gust model a way home costs more than its reserve
+in between 2.3 % (a gust along the track only) and 13.5 % of flights; measured on the kinematic
+vehicle's gusts: ``tests/test_wind_reserve.py``."""
 
 
 def gust_mean_sd(seconds: np.ndarray | float, gust_mps: float, tau_s: float = GUST_TIME_S) -> np.ndarray:
@@ -252,9 +255,9 @@ def wind_leg_cost(dx: np.ndarray, dy: np.ndarray, wind_xy: tuple[float, float], 
     ``sqrt(V^2 - gust^2)`` while the energy is still paid at ``V``. The cost of a displacement is
     then ``V`` x the time to cover it, the gauge of a disc around the wind: it keeps the triangle
     inequality (a detour never costs less than the direct leg), which planners over a link graph
-    rely on. With ``z > 0`` the leg is priced as if the along-track gust, averaged over the leg's
-    time, blew ``z`` of its standard deviations against it (:func:`gust_mean_sd`): the cost a home
-    reserve keeps against the gusts.
+    rely on. With ``z > 0`` the leg is priced at the slowest ground speed the gust, averaged over
+    the leg's time, gives within ``z`` of its standard deviations (:func:`_gust_low`): the cost a
+    home reserve keeps against the gusts.
 
     Examples
     --------
@@ -286,18 +289,37 @@ def _cost(d: np.ndarray, ux: np.ndarray, uy: np.ndarray, wind_xy: tuple[float, f
           gust_mps: float, z: float = 0.0) -> np.ndarray:
     """``d x V / g`` along unit tracks ``(ux, uy)``: ``g`` in the mean wind (``inf`` cost where it
     cannot be held); with gusts, ``g`` at the airspeed left along the track once the gust across it
-    is held off, ``sqrt(V^2 - gust^2)``; with ``z > 0``, ``g`` lowered by ``z`` standard deviations of
-    the along-track gust averaged over the leg's time (:func:`gust_mean_sd`; no slower than
-    :data:`MIN_GROUND_MPS`, as the simulators fly)."""
+    is held off, ``sqrt(V^2 - gust^2)``; with ``z > 0``, ``g`` the slowest within ``z`` standard
+    deviations of the gust averaged over the leg (:func:`_gust_low`)."""
     held = math.sqrt(max(airspeed * airspeed - gust_mps * gust_mps, 0.0)) if gust_mps > 0 else airspeed
     g = ground_speed(ux, uy, wind_xy, held, None)
     if z > 0 and gust_mps > 0:
-        with np.errstate(divide="ignore", invalid="ignore"):
-            seconds = np.where(g > 0, d / np.where(g > 0, g, 1.0), 0.0)
-        g = np.where(g > 0, np.maximum(g - z * gust_mean_sd(seconds, gust_mps), MIN_GROUND_MPS), g)
+        g = np.where(g > 0, _gust_low(d, ux, uy, g, wind_xy, airspeed, gust_mps, z), g)
     with np.errstate(divide="ignore", invalid="ignore"):
         cost = np.where(g > 0, d * airspeed / np.where(g > 0, g, 1.0), np.inf)
     return np.where(d > 0, cost, 0.0)
+
+
+GUST_DIRECTIONS = 32
+"""Directions of the gust on the circle :func:`_gust_low` searches."""
+
+
+def _gust_low(d: np.ndarray, ux: np.ndarray, uy: np.ndarray, g: np.ndarray, wind_xy: tuple[float, float],
+              airspeed: float, gust_mps: float, z: float) -> np.ndarray:
+    """The slowest ground speed along tracks ``(ux, uy)`` of length ``d`` when the gust averaged over
+    the leg lies anywhere within ``z`` of its standard deviations (:func:`gust_mean_sd`, over the
+    leg's time at the plan's ground speed ``g``) of the mean wind, at the full airspeed; never below
+    :data:`MIN_GROUND_MPS`. The gust across the track counts as well as the one along it: in a strong
+    crosswind it is what slows the vehicle most (holding the track takes more of the airspeed). The
+    ground speed is concave in the wind, so the slowest point is on the circle, searched at
+    :data:`GUST_DIRECTIONS` directions."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        seconds = np.where(g > 0, d / np.where(g > 0, g, 1.0), 0.0)
+    r = (z * gust_mean_sd(seconds, gust_mps))[..., None]
+    a = np.linspace(0.0, 2.0 * math.pi, GUST_DIRECTIONS, endpoint=False)
+    wx, wy = wind_xy[0] + r * np.cos(a), wind_xy[1] + r * np.sin(a)
+    gs = ground_speed(ux[..., None], uy[..., None], (wx, wy), airspeed, None)  # type: ignore[arg-type]
+    return np.maximum(gs.min(axis=-1), MIN_GROUND_MPS)
 
 
 def ground_speed(ux: np.ndarray, uy: np.ndarray, wind_xy: tuple[float, float], airspeed: float,

@@ -634,7 +634,8 @@ class MavlinkVehicle(Vehicle):
                                f"at the field home (sim_vehicle.py -l {hlat:.6f},{hlon:.6f},0,0)")
         self._setup_battery()
         wpnav = self._with_link(lambda: self._read_param("WPNAV_SPEED"))
-        self._airspeed_mps = wpnav / 100.0 if wpnav else self._cruise_mps  # its legs' airspeed in wind
+        # its legs' airspeed in wind: the cruise speed it is told (DO_CHANGE_SPEED), else WPNAV_SPEED
+        self._airspeed_mps = self.speed_mps or (wpnav / 100.0 if wpnav else self._cruise_mps)
         if not resuming:  # the take-off's climb (and the landing it owes), before the battery's baseline
             self._climb_energy = self.climb.take_off(self._target_alt)
         self._with_link(self._get_airborne)
