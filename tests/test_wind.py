@@ -107,11 +107,12 @@ def test_kinematic_sim_spends_what_was_planned_in_a_steady_wind():
 
 def test_a_wind_estimate_change_replans_and_is_journaled(tmp_path):
     j = tmp_path / "j.jsonl"
-    r = run_mission(MissionConfig(strategy="planning-tour", wind="2@270", wind_met="7@0:0.5", stop_at=0.06,
+    r = run_mission(MissionConfig(strategy="planning-tour", wind="2@270", wind_met="7@0:0.5", stop_at=0.15,
                                   cost_model="hover", budget_m=2000.0), journal=j)
     events = [json.loads(line) for line in j.read_text().splitlines()]
     wind_replans = [e for e in events if e["event"] == "replan" and "wind estimate" in e["reason"]]
-    assert wind_replans, "the met wind differs from the forecast by ~7 m/s: the first waypoint replans"
+    assert wind_replans, ("the met wind differs from the forecast by ~7 m/s: the first waypoint after the "
+                          "vehicle's estimate has converged (20 s in the air) replans")
     assert r.to_json()["wind"]["estimate"] != "2@270"
 
 

@@ -65,7 +65,7 @@ def test_the_reserve_covers_the_way_home_in_gusts_and_the_plain_cost_does_not(st
 def test_wind_aware_missions_keep_their_budget_in_gusts_where_wind_blind_ones_overspend():
     """Kinematic sim, 8 m/s with 1.5 m/s gusts: planned on the forecast the missions land within the
     budget; planned in still air (never re-priced) the same missions overspend it."""
-    budget = 600.0
+    budget = 400.0
     for seed in (1, 2):
         aware = run_mission(MissionConfig(strategy="greedy", seed=seed, cost_model="hover", budget_m=budget,
                                           wind="8@270:1.5"))

@@ -345,7 +345,7 @@ class Executor:
                   reason=f"the leg to plot {step.plot} or the way home cannot be flown in the wind "
                          f"({m.move.wind.label()} against {m.move.airspeed_mps:g} m/s airspeed)")
             return False
-        if self.leg_reserve(legs) + back > m.budget_left_m + 1e-6:
+        if cost + back > m.budget_left_m + 1e-6:
             return False
         self.planned_m += cost
         for x, y in legs:
@@ -356,14 +356,6 @@ class Executor:
         m.log("waypoint", step=index, plot=step.plot, x=target[0], y=target[1],
               energy_m=m.energy_m, distance_m=m.vehicle.distance_m)
         return True
-
-
-    def leg_reserve(self, legs: list[tuple[float, float]]) -> float:
-        """What the budget check keeps for flying ``legs`` from here: their cost, and in gusts each
-        leg priced against the gusts as the way home is (:meth:`~uavmap.movement.Movement.reserve_cost`),
-        since a gust that slows this leg is still blowing on the way home (5 s of memory)."""
-        m = self.m
-        return sum((m.move.reserve_cost(p, q) for p, q in zip([m.position_xy, *legs], legs)), 0.0)
 
 
 def level_alt(m: MissionState, level: int | None = None) -> float | None:

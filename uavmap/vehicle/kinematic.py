@@ -92,6 +92,7 @@ class KinematicVehicle(Vehicle):
         self._wind_xy = wind.vector(field.geo.heading_deg if field.geo else 0.0)
         self._gusts = np.random.default_rng(wind_seed)
         self._felt: tuple[float, float] | None = None
+        self._felt_s = 0.0
         self._gust = np.zeros(2)
         self.speed_mps = speed_mps
         self.hover_s = hover_s
@@ -177,15 +178,22 @@ class KinematicVehicle(Vehicle):
         felt /= seconds
         if self._felt is None:
             self._felt = (float(felt[0]), float(felt[1]))
+        elif self._felt_s < ESTIMATE_TIME_S:  # converging: the mean of the wind felt so far
+            keep = self._felt_s / (self._felt_s + seconds)
+            self._felt = (keep * self._felt[0] + (1 - keep) * float(felt[0]),
+                          keep * self._felt[1] + (1 - keep) * float(felt[1]))
         else:  # the estimate follows the wind met with ESTIMATE_TIME_S of lag, as an EKF's does
             keep = math.exp(-seconds / ESTIMATE_TIME_S)
             self._felt = (keep * self._felt[0] + (1 - keep) * float(felt[0]),
                           keep * self._felt[1] + (1 - keep) * float(felt[1]))
+        self._felt_s += seconds
         return seconds * self.airspeed_mps, seconds
 
     def wind_estimate(self) -> Wind | None:
-        """The wind met, smoothed over :data:`ESTIMATE_TIME_S` (``None`` before a leg in wind or gusts)."""
-        if self._felt is None:
+        """The wind met, smoothed over :data:`ESTIMATE_TIME_S`: ``None`` until that long has been flown
+        in wind (an estimator converging: a first short leg's gust is no estimate of the wind), the
+        mean of the wind felt over that time then, and a low-pass of it after."""
+        if self._felt is None or self._felt_s < ESTIMATE_TIME_S:
             return None
         return wind_from_vector(self._felt, self.field.geo.heading_deg if self.field.geo else 0.0)
 
