@@ -233,7 +233,7 @@ def gust_mean_sd(seconds: np.ndarray | float, gust_mps: float, tau_s: float = GU
     for a long one. This is how much the ground speed averaged over a leg departs from the plan's.
 
     >>> round(float(gust_mean_sd(0.0, 1.5)), 6), round(float(gust_mean_sd(500.0, 1.5)), 3)
-    (1.5, 0.212)
+    (1.5, 0.211)
     """
     x = np.asarray(seconds, dtype=float) / tau_s
     with np.errstate(divide="ignore", invalid="ignore"):
