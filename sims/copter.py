@@ -13,8 +13,8 @@ copter arms, and RTL returns to it.
 the copter flies its legs at WPNAV_SPEED through the air, crabbing to hold the track, so its ground
 speed comes from the wind triangle and its battery pays the time in the air at that airspeed
 (uavmap's movement model, :func:`uavmap.movement.wind_leg_cost`). The turbulence is an AR(1) gust
-of that standard deviation per axis, correlated over :data:`GUST_TIME_S` and drawn from the wind
-seed; its cross-track part drifts the copter off its line (the controller steers back). WIND
+of that standard deviation per axis, correlated over :data:`uavmap.movement.GUST_TIME_S` and drawn
+from the wind seed; its cross-track part drifts the copter off its line (the controller steers back). WIND
 (ardupilotmega) reports the wind low-passed over :data:`WIND_ESTIMATE_S`, as an EKF's estimate.
 """
 
@@ -27,7 +27,7 @@ from collections.abc import Callable
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
 from sims.config import SimConfig
-from uavmap.movement import MIN_GROUND_MPS, ground_speed
+from uavmap.movement import GUST_TIME_S, MIN_GROUND_MPS, ground_speed
 from uavmap.vehicle.ardupilot import GUIDED, LAND, LOITER, RTL, STABILIZE, mode_name
 
 SUPPORTED_MODES = (STABILIZE, GUIDED, LOITER, RTL, LAND)
@@ -35,14 +35,13 @@ ARMABLE_MODES = (STABILIZE, GUIDED, LOITER)
 
 Say = Callable[[int, str], None]
 
-GUST_TIME_S = 5.0
-"""Correlation time of the simulated gusts, seconds."""
 
 WIND_ESTIMATE_S = 20.0
 """Time constant of the wind estimate WIND reports, seconds."""
 
 HOLD_M = 0.3
-"""Within this of its target the copter holds the point: no drift, its hover paid as in calm air."""
+"""Within this of its target (and at a target once reached) the copter holds the point: no drift, its
+hover paid as in calm air (SIM_HOVER_MPS): the gusts do not push it off and charge the way back."""
 
 DRIFT_SHARE = 0.5
 """Share of the cross-track gust the position controller lets through as drift."""
@@ -85,6 +84,7 @@ class Copter:
         self.wind_estimate = [0.0, 0.0]
         """The wind the copter reports (east, north m/s, where it blows to), low-passed."""
         self._w: tuple[float, float] | None = None
+        self._held: tuple[float, float, float] | None = None  # a target reached: held without drift
         self._estimated = False
         self.failsafe = ""
         self.home: tuple[float, float, float] | None = None
@@ -287,8 +287,8 @@ class Copter:
         step_z = max(-vmax * dt, min(vmax * dt, dz))
         ux, uy = (dx / dh, dy / dh) if dh > 1e-9 else (0.0, 0.0)
         w = self._w
-        if w is None or dh <= HOLD_M:  # holding a point: the hover's energy is the observation's
-            step_h = min(dh, self.speed * dt)
+        if w is None or dh <= HOLD_M or tgt == self._held:  # holding a point: the hover's energy is the
+            step_h = min(dh, self.speed * dt)                # observation's (or SIM_HOVER_MPS)
             self._advance(ux * step_h, uy * step_h, step_z, dt)
         else:  # at WPNAV_SPEED through the air: the wind triangle gives the speed along the track
             g = float(ground_speed(ux, uy, w, self.speed, MIN_GROUND_MPS))  # type: ignore[arg-type]
@@ -301,7 +301,10 @@ class Copter:
             self.battery_used_m = before + self.speed * step_h / g  # time in the air x airspeed
         if dh > 1e-9:
             self.yaw = math.atan2(ux, uy)
-        return dh - step_h < 1e-6 and abs(dz - step_z) < 1e-6
+        reached = dh - step_h < 1e-6 and abs(dz - step_z) < 1e-6
+        if reached:
+            self._held = tgt
+        return reached
 
     def _advance(self, ex: float, ny: float, up: float, dt: float) -> None:
         self.pos[0] += ex

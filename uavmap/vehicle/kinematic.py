@@ -14,7 +14,8 @@ multirotor moves along and up at once, as ArduCopter's position controller and u
 airspeed ``airspeed_mps``, crabbing to hold the track, and a leg costs what the movement model says
 (:func:`uavmap.movement.wind_leg_cost`, time in the air x airspeed), flown in steps of
 :data:`GUST_STEP_S` each met in the mean wind plus a gust drawn from ``wind_seed`` (an AR(1)
-process of standard deviation ``gust_mps`` per axis, correlated over :data:`GUST_TIME_S`). A gust
+process of standard deviation ``gust_mps`` per axis, correlated over
+:data:`uavmap.movement.GUST_TIME_S`, the gust model's). A gust
 the airspeed cannot hold the track against slows the vehicle to :data:`MIN_GROUND_MPS` over the
 ground (it is charged that time). Its wind estimate (:meth:`wind_estimate`) follows the wind met
 with a lag of :data:`ESTIMATE_TIME_S`. In calm air (no mean wind, no gusts)
@@ -29,14 +30,20 @@ import time
 import numpy as np
 
 from uavmap.field import Field
-from uavmap.movement import AIRSPEED_MPS, CALM, MIN_GROUND_MPS, Wind, ground_speed, wind_from_vector
+from uavmap.movement import (
+    AIRSPEED_MPS,
+    CALM,
+    GUST_TIME_S,
+    MIN_GROUND_MPS,
+    Wind,
+    ground_speed,
+    wind_from_vector,
+)
 from uavmap.vehicle.base import Vehicle, VehicleError
 
 GUST_STEP_S = 1.0
 """Seconds over which one gust holds (the AR(1) process's step)."""
 
-GUST_TIME_S = 5.0
-"""Correlation time of the gusts, seconds (an AR(1) process sampled every chunk)."""
 
 ESTIMATE_TIME_S = 20.0
 """Time constant of the vehicle's wind estimate, seconds."""
@@ -85,6 +92,7 @@ class KinematicVehicle(Vehicle):
         self._wind_xy = wind.vector(field.geo.heading_deg if field.geo else 0.0)
         self._gusts = np.random.default_rng(wind_seed)
         self._felt: tuple[float, float] | None = None
+        self._felt_s = 0.0
         self._gust = np.zeros(2)
         self.speed_mps = speed_mps
         self.hover_s = hover_s
@@ -170,15 +178,22 @@ class KinematicVehicle(Vehicle):
         felt /= seconds
         if self._felt is None:
             self._felt = (float(felt[0]), float(felt[1]))
+        elif self._felt_s < ESTIMATE_TIME_S:  # converging: the mean of the wind felt so far
+            keep = self._felt_s / (self._felt_s + seconds)
+            self._felt = (keep * self._felt[0] + (1 - keep) * float(felt[0]),
+                          keep * self._felt[1] + (1 - keep) * float(felt[1]))
         else:  # the estimate follows the wind met with ESTIMATE_TIME_S of lag, as an EKF's does
             keep = math.exp(-seconds / ESTIMATE_TIME_S)
             self._felt = (keep * self._felt[0] + (1 - keep) * float(felt[0]),
                           keep * self._felt[1] + (1 - keep) * float(felt[1]))
+        self._felt_s += seconds
         return seconds * self.airspeed_mps, seconds
 
     def wind_estimate(self) -> Wind | None:
-        """The wind met, smoothed over :data:`ESTIMATE_TIME_S` (``None`` before a leg in wind or gusts)."""
-        if self._felt is None:
+        """The wind met, smoothed over :data:`ESTIMATE_TIME_S`: ``None`` until that long has been flown
+        in wind (an estimator converging: a first short leg's gust is no estimate of the wind), the
+        mean of the wind felt over that time then, and a low-pass of it after."""
+        if self._felt is None or self._felt_s < ESTIMATE_TIME_S:
             return None
         return wind_from_vector(self._felt, self.field.geo.heading_deg if self.field.geo else 0.0)
 
