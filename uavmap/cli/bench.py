@@ -27,8 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Measure the speed of one layer (belief, planners, plan, mission, "
                                    "mavlink, scale, camera), our engines against peers (engines: PDDL "
                                    "benchmarks; peers: routing solvers on the episode problem), or the "
-                                   "energy planned against the energy flown in wind (wind), and print the figures "
-                                   "beside their targets; --json for a machine-readable copy.")
+                                   "energy planned against the energy flown in wind (wind), and print the "
+                                   "figures beside their targets; --json for a machine-readable copy.")
     p.add_argument("target", choices=sorted(TARGETS), help="what to measure")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     p.add_argument("--seeds", type=argtypes.positive_int, default=3,
