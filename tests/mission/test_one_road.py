@@ -171,7 +171,7 @@ sys.exit(main(sys.argv[1:]))
     (["--strategy", "static", "--domain", "domain/uav-coverage.pddl"], "--domain", "planning"),
     (["--planner", "no-such-engine"], "--planner", "no-such-engine"),
     (["--planner", "fast-downward"], "--planner", "does not support"),
-    (["--planner", "siw", "--plan-time", "60"], "--planner", "maximise"),
+    (["--planner", "siw", "--timeout", "60"], "--planner", "maximise"),
 ])
 def test_options_the_strategy_does_not_use_are_refused(tmp_path: Path, argv: list[str], flag: str,
                                                        needle: str) -> None:
