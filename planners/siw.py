@@ -212,7 +212,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                 FastTask(task)  # the search's packing of the actions (cached for the search)
         except (_OutOfTime, GroundingTimeout):
             return _result(Status.TIMEOUT, self.name,
-                           f"grounding (and compiling) took the whole {timeout:g} s")
+                           f"grounding (and compiling) took the whole {timeout:.3g} s")
         except GroundingError as err:
             return _result(Status.UNSUPPORTED_PROBLEM, self.name, str(err))
         except Exception as err:  # noqa: BLE001 - an engine reports, never raises

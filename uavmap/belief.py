@@ -54,7 +54,7 @@ import numpy as np
 
 from uavmap.errors import InputError
 from uavmap.kernels import HAVE_NUMBA, check_engine, njit
-from uavmap.mrf import PairwiseMRF, greedy_colouring
+from uavmap.mrf import PairwiseMRF, greedy_colouring, zero_partition
 
 DEFAULT_TOL = 1e-6
 DEFAULT_MAX_ITER = 300
@@ -462,6 +462,11 @@ class Belief:
         self.damped = False
         for i, x in (evidence or {}).items():
             self._clamp(i, x)
+        if self._evidence:  # observations a model's zero potentials forbid together: no posterior
+            why = zero_partition(mrf.unary, mrf.edges, mrf.pairwise, self._evidence)
+            if why is not None:
+                raise InputError(f"the evidence is impossible under the model (zero probability): {why}",
+                                 field="evidence")
         if not evidence and self._prior_run():
             return
         self.run()

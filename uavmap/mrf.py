@@ -114,6 +114,9 @@ class PairwiseMRF:
         object.__setattr__(self, "edges", edges)
         object.__setattr__(self, "pairwise", pairwise)
         object.__setattr__(self, "cards", _check_cards(self.cards, unary, src))
+        why = zero_partition(unary, edges, pairwise)
+        if why is not None:
+            raise InputError(f"the model is infeasible (its partition function is zero): {why}", src)
 
     @property
     def n_vars(self) -> int:
@@ -253,6 +256,66 @@ def _check_potential(values: np.ndarray, what: str, source: str | None) -> None:
             i = int(np.flatnonzero(totals == 0)[0])
             noun = "variable" if what == "unary" else "edge"
             raise InputError(f"{what} potentials of {noun} {i} are all zero: no state is possible", source)
+
+
+SUPPORT_SWEEPS = 1000
+"""Most sweeps :func:`zero_partition` makes (each removes a state or ends it); beyond, it says nothing."""
+
+
+def zero_partition(unary: np.ndarray, edges: np.ndarray, pairwise: np.ndarray,
+                   evidence: dict[int, int] | None = None) -> str | None:
+    """Why no joint state has positive probability, if arc consistency shows it; else ``None``.
+
+    A state of a variable is possible only if its unary potential is positive and, for every edge,
+    some possible state of the neighbour pairs with it at a positive potential. Removing the states
+    that fail until none does (arc consistency, AC-3) and finding a variable with no state left
+    proves the partition function zero: no map is possible, and loopy belief propagation would
+    still report converged marginals (normalising messages that are all zero). Potentials that
+    are all positive (every preset) return at once; the check is sound, not complete (a model
+    that passes may still be infeasible in rare cyclic cases).
+
+    Parameters
+    ----------
+    unary, edges, pairwise : numpy.ndarray
+        As :class:`PairwiseMRF` holds them.
+    evidence : dict of int to int, optional
+        Variables clamped to a class.
+
+    Examples
+    --------
+    >>> u = np.array([[1.0, 0.0], [1.0, 0.0]])
+    >>> zero_partition(u, np.array([[0, 1]]), np.array([[[0.0, 1.0], [1.0, 0.0]]]))
+    "variable 0 has no state that its unary and pairwise potentials allow together with its neighbours'"
+
+    """
+    if not evidence and unary.min() > 0 and (pairwise.size == 0 or pairwise.min() > 0):
+        return None
+    possible = unary > 0
+    for i, x in (evidence or {}).items():
+        keep = possible[i, x]
+        possible[i] = False
+        possible[i, x] = keep
+    empty = np.flatnonzero(~possible.any(axis=1))
+    if len(empty):
+        what = "the observed class" if evidence and int(empty[0]) in evidence else "any state"
+        return f"variable {int(empty[0])} has a unary potential of 0 for {what}"
+    if pairwise.size == 0 or pairwise.min() > 0:
+        return None  # every pair of states is allowed: the unary potentials alone decide
+    allowed = pairwise > 0
+    lo, hi = edges[:, 0], edges[:, 1]
+    for _ in range(SUPPORT_SWEEPS):
+        before = int(possible.sum())
+        # a state a of lo keeps a supporter b of hi (and the other way round)
+        for this, other, table in ((lo, hi, allowed), (hi, lo, allowed.transpose(0, 2, 1))):
+            supported = (table & possible[other][:, None, :]).any(axis=2)
+            np.logical_and.at(possible, this, supported)
+            empty = np.flatnonzero(~possible.any(axis=1))
+            if len(empty):
+                return (f"variable {int(empty[0])} has no state that its unary and pairwise potentials "
+                        "allow together with its neighbours'")
+        if int(possible.sum()) == before:
+            return None
+    return None
 
 
 BYTES_PER_ENTRY = 64

@@ -65,12 +65,16 @@ def _model_args(p: argparse.ArgumentParser) -> None:
 
 def _belief(args: argparse.Namespace):
     from uavmap.belief import Belief
+    from uavmap.errors import InputError
     from uavmap.readwrite import load_model
     from uavmap.readwrite.uai import read_evid
 
     mrf = load_model(args.model)
     evidence = read_evid(args.evidence, mrf) if args.evidence else {}
-    b = Belief(mrf, evidence)
+    try:
+        b = Belief(mrf, evidence)
+    except InputError as e:  # evidence the model makes impossible: the file's fault
+        raise e.at(args.evidence, "--evidence") if args.evidence else e from None
     if args.soft_evidence:
         from uavmap.readwrite.soft_evidence import read_soft_evidence
 

@@ -28,7 +28,7 @@ from uavmap.camera import CameraModel
 from uavmap.errors import InputError, read_text
 from uavmap.field import Field
 from uavmap.movement import Movement, as_movement, plot_xy
-from uavmap.pddl.domain import DOMAIN_DIR
+from uavmap.pddl.domain import DOMAIN_DIR, check_generator_needs, domain_info
 from uavmap.pddl.writer import num
 
 Fact = tuple[str, tuple[str, ...], bool | float]
@@ -77,7 +77,14 @@ class AltitudeGenerator:
     obs_cost_m : float
         Metres of flight one picture costs.
     domain : path, optional
-        The domain file (default ``domain/uav-altitude.pddl``).
+        The domain file (default ``domain/uav-altitude.pddl``); an edited one must declare the types,
+        predicates, functions and actions the problems use (:data:`uavmap.pddl.domain.NEEDS`
+        ``["altitude"]``), and the problems name its domain.
+
+    Raises
+    ------
+    InputError
+        A domain that lacks what the problems need, naming each missing piece.
     """
 
     def __init__(self, field: Field, camera: CameraModel, movement: str | Movement = "direct",
@@ -88,6 +95,10 @@ class AltitudeGenerator:
         self.obs_cost_m = float(obs_cost_m)
         self.domain_path = Path(domain) if domain is not None else ALTITUDE_DOMAIN
         self.domain_text = read_text(self.domain_path, "PDDL domain")
+        # an edited domain must declare what the problems use (a one-plot domain given with a
+        # camera would otherwise get a problem of another domain's vocabulary beside it)
+        self.info = domain_info(self.domain_path)
+        check_generator_needs(self.info, "altitude")
         self._up: dict[str, Any] | None = None
         self._kind: Any = None
 
@@ -149,7 +160,7 @@ class AltitudeGenerator:
         levels = [level_name(lv) for lv in range(self.camera.n_levels)]
         way = set(self.waypoints(state))
         rest = [p for p in objs if p not in way]
-        lines = ["(define (problem uav-altitude-episode)", "  (:domain uav-mapping-altitude)",
+        lines = ["(define (problem uav-altitude-episode)", f"  (:domain {self.info.name})",
                  "  (:objects " + " ".join(plot_name(p) for p in sorted(way)) + " - spot",
                  *(["            " + " ".join(plot_name(p) for p in rest) + " - plot"] if rest else []),
                  "            " + " ".join(levels) + " - level)", "  (:init"]

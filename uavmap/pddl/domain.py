@@ -50,8 +50,17 @@ NEEDS: dict[str, dict[str, dict[str, int]]] = {
                       "collected": 0},
         "actions": {"goto": 2, "observe": 1},
     },
+    "altitude": {
+        "predicates": {"at": 2, "up": 2, "link": 2, "sees": 3, "pictured": 2},
+        "functions": {"flown": 0, "budget": 0, "dist": 2, "home-dist": 1, "climb-cost": 2,
+                      "descend-cost": 2, "observe-cost": 0},
+        "actions": {"goto": 3, "observe": 2},
+    },
 }
 
+
+GENERATOR_TYPES: dict[str, tuple[str, ...]] = {"altitude": ("plot", "spot", "level")}
+"""The types a generator's objects are declared with, where not just ``plot``."""
 
 STEP_FORM = {"step": 0}
 """The grid form of a domain: one ``(step)`` (every move is one plot side) instead of ``(dist ?p ?q)``,
@@ -478,9 +487,7 @@ def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:
     if is_step_form(info):  # the grid form: (step) stands for (dist ?p ?q)
         need = {**need, "functions": {**{k: v for k, v in need["functions"].items() if k != "dist"},
                                       **STEP_FORM}}
-    missing: list[str] = []
-    if "plot" not in info.types:
-        missing.append("type plot")
+    missing = [f"type {t}" for t in GENERATOR_TYPES.get(variant, ("plot",)) if t not in info.types]
     for kind, have in (("predicate", info.predicates), ("function", info.functions),
                        ("action", info.actions)):
         for name, arity in need[kind + "s" if kind != "function" else "functions"].items():
@@ -490,6 +497,11 @@ def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:
                 wrong = "" if name not in have else f" (declared with {have[name]} argument(s))"
                 missing.append(f"{kind} {what}{wrong}")
     if missing:
-        raise InputError(f"the {variant} problem generator needs " + ", ".join(missing),
+        hint = ""
+        if variant == "altitude":
+            hint = " (a domain with altitude levels, such as domain/uav-altitude.pddl; or drop --camera)"
+        elif "pictured" in info.predicates:
+            hint = " (it looks like an altitude domain: give a camera, --camera rgb)"
+        raise InputError(f"the {variant} problem generator needs " + ", ".join(missing) + hint,
                          info.path)
     return variant

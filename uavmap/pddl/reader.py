@@ -128,6 +128,39 @@ def _setter(pb: Any) -> Any:
     return put
 
 
+def _object_adder(pb: Any) -> Any:
+    """``add(objects) -> bool``: add objects to ``pb`` in time linear in their number.
+
+    unified-planning's ``Problem.add_object`` scans every object already added for a name clash,
+    so 10^5 objects took hours (``uavmap plan --timeout`` could not end it). The clash check here
+    uses a set of the names in use (objects, actions, fluents, types); the objects are then stored
+    as ``add_object`` stores them. ``False`` means a name is taken (nothing of that batch added).
+    """
+    objects = getattr(pb, "_objects", None)
+    add_type = getattr(pb, "_add_user_type_method", None)
+    if not isinstance(objects, list) or add_type is None:
+        def plain(batch: list[Any]) -> bool:
+            pb.add_objects(batch)
+            return True
+
+        return plain
+    taken = {o.name for o in objects} | {a.name for a in pb.actions} | {f.name for f in pb.fluents}
+    taken |= {str(getattr(t, "name", "")) for t in pb.user_types}
+
+    def add(batch: list[Any]) -> bool:
+        names = [o.name for o in batch]
+        if len(set(names)) != len(names) or not taken.isdisjoint(names):
+            return False
+        taken.update(names)
+        objects.extend(batch)
+        for t in {o.type for o in batch}:
+            if t.is_user_type():
+                add_type(t)
+        return True
+
+    return add
+
+
 def read_problem(domain: str | Path, problem: str | Path, env: Any = None, root: SList | None = None
                  ) -> Any | None:
     """Read a domain and problem into a unified-planning ``Problem``, or ``None`` outside the fragment.
@@ -165,6 +198,7 @@ def read_problem(domain: str | Path, problem: str | Path, env: Any = None, root:
     template = (f"(define (problem {name}) (:domain {dom}) (:init {' '.join(cost_init)}) (:goal (and)) "
                 f"{metric})")
     pb = PDDLReader(env).parse_problem_string(Path(domain).read_text(), template)
+    add_objects = _object_adder(pb)
     for s in sections.get(":objects", []):
         pending: list[str] = []
         items = s.items[1:]
@@ -180,7 +214,8 @@ def read_problem(domain: str | Path, problem: str | Path, env: Any = None, root:
                 if not pb.has_type(tname):
                     return None
                 typ = pb.user_type(tname)
-                pb.add_objects([Object(o, typ, pb.environment) for o in pending])
+                if not add_objects([Object(o, typ, pb.environment) for o in pending]):
+                    return None  # a name used twice: unified-planning's reader says so
                 pending = []
                 i += 2
                 continue

@@ -10,7 +10,8 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -135,6 +136,48 @@ def _stderr(line: str) -> None:
     sys.stderr.write(line + "\n")
 
 
+HARD_GRACE_S = 1.0
+"""Seconds past ``timeout_s`` after which :func:`solve_pddl` stops whatever it is doing (reading,
+grounding, validating): the engines get what is left of ``timeout_s`` and end by themselves first."""
+
+
+class TimeUp(BaseException):
+    """The hard limit of :func:`solve_pddl` passed (a ``BaseException``: no ``except Exception`` on
+    the way, in unified-planning or an engine, can swallow it)."""
+
+
+@contextmanager
+def hard_limit(seconds: float) -> Iterator[bool]:
+    """Raise :class:`TimeUp` in the main thread once ``seconds`` pass; yield whether it is armed.
+
+    An interval timer (``SIGALRM``) interrupts pure-Python work of any length (unified-planning's
+    reader, a grounder, a validator); compiled code is interrupted when it returns to Python, and
+    our compiled searches watch the same deadline. It is armed only in the main thread and only
+    when no one else handles ``SIGALRM`` (a caller's own alarm is left alone); the previous
+    handler and timer are put back on the way out.
+    """
+    import signal
+    import threading
+
+    armed = (hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
+             and signal.getsignal(signal.SIGALRM) in (signal.SIG_DFL, None)
+             and signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0))
+    if not armed:
+        yield False
+        return
+
+    def ring(signum: int, frame: Any) -> None:
+        raise TimeUp
+
+    signal.signal(signal.SIGALRM, ring)
+    signal.setitimer(signal.ITIMER_REAL, max(seconds, 1e-3))
+    try:
+        yield True
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+
+
 def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = None,
                timeout_s: float = 60.0, notify: Callable[[str], None] | None = _stderr) -> PlanResult:
     """Solve any PDDL pair with any engine; the plan is validated, its cost is the metric's value.
@@ -142,6 +185,10 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
     Without ``planner``, an engine that errs (crashes, refuses the problem once it has read it, or
     returns a plan the validator refuses) hands over to the next installed engine that supports
     the problem's kind, within what is left of ``timeout_s``; ``notify`` is told so in one line.
+
+    ``timeout_s`` counts from the call: reading the files is part of it, and a problem too large to
+    read and ground in time ends as ``timeout`` by ``timeout_s +`` :data:`HARD_GRACE_S` at the
+    latest, whatever its size (:func:`hard_limit`; in the main thread).
 
     Parameters
     ----------
@@ -163,13 +210,31 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
     t0 = time.perf_counter()
     if planner and planner != "auto":
         spec_for(planner)  # an unknown engine is refused before the files are read
+    stage = ["reading the problem", planner or "auto"]
+    try:
+        with hard_limit(timeout_s + HARD_GRACE_S):
+            return _solve_pddl(domain, problem, planner, timeout_s, notify, t0, stage)
+    except TimeUp:
+        return PlanResult("timeout", [], [], math.nan, stage[1], time.perf_counter() - t0,
+                          f"no plan within {timeout_s:g} s (--timeout): still {stage[0]}")
+
+
+def _solve_pddl(domain: str | Path, problem: str | Path, planner: str | None, timeout_s: float,
+                notify: Callable[[str], None] | None, t0: float, stage: list[str]) -> PlanResult:
+    """:func:`solve_pddl` under its hard limit; ``stage`` is kept up to date for the timeout's message."""
     pb = load_pddl(domain, problem)
     parse_s = time.perf_counter() - t0
+    stage[0] = "choosing an engine"
     names = candidate_engines(effective_kind(pb), planner, maximise=_maximises(pb))
     failed: list[str] = []
     for i, name in enumerate(names):
-        left = timeout_s - (time.perf_counter() - t0 - parse_s)
-        out, cost, actions, timings = _run(name, pb, domain, problem, left)
+        left = timeout_s - (time.perf_counter() - t0)
+        if left <= 0:
+            return PlanResult("timeout", [], [], math.nan, name, time.perf_counter() - t0,
+                              f"no plan within {timeout_s:g} s (--timeout): reading the problem took "
+                              f"{parse_s:.1f} s", timings={"parse": parse_s})
+        stage[:] = [f"grounding or searching with {name}", name]
+        out, cost, actions, timings = _run(name, pb, domain, problem, left, stage)
         if out.status != "error" or i + 1 == len(names) or left - timings["engine"] <= 0:
             break
         failed.append(out.message or f"{name}: error")  # messages start with the engine's name
@@ -181,8 +246,8 @@ def solve_pddl(domain: str | Path, problem: str | Path, planner: str | None = No
                       timings=timings)
 
 
-def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeout_s: float
-         ) -> tuple[Outcome, float, list[str], dict[str, float]]:
+def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeout_s: float,
+         stage: list[str] | None = None) -> tuple[Outcome, float, list[str], dict[str, float]]:
     """One engine on the problem: the outcome (``error`` when the validator refuses the plan), the
     plan's cost and actions, and the seconds of its stages."""
     from unified_planning.engines.pddl_planner import PDDLPlanner
@@ -206,6 +271,8 @@ def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeou
             timings[key] = float(out.metrics[metric_name])
     plan = out.plan
     if out.status == "solved" and plan is not None:
+        if stage is not None:
+            stage[0] = f"validating the plan of {name}"
         t3 = time.perf_counter()
         ok, metric, why = validate(pb, plan, restrict_to_plan=True)
         timings["validate"] = time.perf_counter() - t3

@@ -19,7 +19,9 @@ computes them. A field without one gets **no CRS** and the local transform ``x =
 GIS tools then show it in field metres, and it can be placed later with a georeferencer.
 
 The file is written as a plain tiled GeoTIFF in memory, then copied by GDAL's ``COG`` driver
-(DEFLATE, internal overviews), so it streams from a web server like any COG.
+(DEFLATE, internal overviews), so it streams from a web server like any COG. The copy goes to a
+temporary file in the same folder that one ``os.replace`` puts in place
+(:func:`uavmap.files.atomic_write`): a killed writer leaves the old file or none.
 
 Examples
 --------
@@ -127,13 +129,15 @@ def write_map_cog(field: Field, estimate: np.ndarray, uncertainty: np.ndarray, o
     Raises
     ------
     InputError
-        Without rasterio.
+        Without rasterio, or when ``path`` cannot be written (a directory, a read-only folder).
     """
     if not cog_available():
         raise InputError("writing a GeoTIFF needs rasterio: pip install rasterio", field="geotiff")
     import rasterio
     from rasterio.io import MemoryFile
     from rasterio.shutil import copy as rio_copy
+
+    from uavmap.files import atomic_write
 
     path = Path(path)
     bands = map_bands(field, estimate, uncertainty, observed)
@@ -149,7 +153,9 @@ def write_map_cog(field: Field, estimate: np.ndarray, uncertainty: np.ndarray, o
             dst.update_tags(field=field.name, plot_size_m=f"{field.plot_size:g}",
                             georeference="EPSG:4326 tangent plane" if crs is not None else
                             "none: local metres from the corner of plot (0, 0)")
-        with mem.open() as src:
-            rio_copy(src, str(path), driver="COG", compress="DEFLATE", predictor="2",
+        with mem.open() as src, atomic_write(path) as tmp:
+            # GDAL writes a temporary file beside the target; one rename puts it in place, so a
+            # kill mid-write leaves the old map or none, never a partial one (like every report file)
+            rio_copy(src, str(tmp), driver="COG", compress="DEFLATE", predictor="2",
                      blocksize=256, overview_resampling="nearest")
     return path

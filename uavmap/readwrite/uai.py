@@ -129,8 +129,11 @@ def read_uai(path: str | Path) -> PairwiseMRF:
             states = " x ".join(str(c) for c in shape)
             raise InputError(f"factor {f} over variable(s) {' '.join(map(str, scope))} with {states} states "
                              f"needs {want} entries, the file says {count}", p, line)
-        vals = pad_states(np.array([t.float(f"entry {e} of factor {f}") for e in range(count)])
-                          .reshape(shape), k)
+        table = np.array([t.float(f"entry {e} of factor {f}") for e in range(count)])
+        if count and not table.any():
+            raise InputError(f"the table of factor {f} (over variable(s) {' '.join(map(str, scope))}) is all "
+                             "zero: no state is possible", p, line)
+        vals = pad_states(table.reshape(shape), k)
         if len(scope) == 1:
             unary[scope[0]] *= vals
         else:
@@ -144,6 +147,10 @@ def read_uai(path: str | Path) -> PairwiseMRF:
     keys = sorted(pair)
     edges = np.array(keys, dtype=np.int64).reshape(-1, 2)
     pairwise = np.array([pair[key] for key in keys]).reshape(-1, k, k)
+    for v in np.flatnonzero(~unary.any(axis=1)).tolist():  # tables that each allow something, not together
+        lines = [str(ln) for scope, ln in scopes if scope == [v]]
+        raise InputError(f"the unary factors of variable {v} multiply to all zero: no state is possible "
+                         f"(their scopes on line(s) {', '.join(lines)})", p, int(lines[0]))
     return PairwiseMRF(unary, edges, pairwise, None, p.stem, str(p), tuple(cards))
 
 

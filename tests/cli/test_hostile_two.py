@@ -1,0 +1,194 @@
+"""Regressions of issue 24's second pass: what the held-out corpus (``tests/helpers/hostile_corpus.py``)
+and the last session's leftovers found, one fast test each.
+
+The corpus itself stays out of the default run (about 100 processes); each finding it had is pinned
+here, through :func:`uavmap.cli.main` in this process unless it needs a real one (a hard time limit is
+a ``SIGALRM``, which pytest-timeout holds in this process).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from helpers import DATA, ROOT
+from helpers.cli import assert_refused, run, snapshot
+
+pytestmark = pytest.mark.timeout(120)
+UAVMAP = [sys.executable, "-m", "uavmap"]
+NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
+HAND = DATA / "hand-problem.pddl"
+
+
+def _with_objects(path: Path, n: int, typed: bool) -> Path:
+    """The hand-written problem plus ``n`` unused plots (typed, or untyped: unified-planning's reader)."""
+    extra = " ".join(f"q{i}" for i in range(n))
+    objects = f"(:objects a b c d {extra} - plot)" if typed else f"(:objects a b c d - plot {extra})"
+    path.write_text(HAND.read_text().replace("(:objects a b c d - plot)", objects, 1))
+    return path
+
+
+def test_our_reader_adds_10e5_objects_in_linear_time(tmp_path: Path) -> None:
+    from uavmap.pddl.reader import read_problem
+
+    p = _with_objects(tmp_path / "p.pddl", 100_000, typed=True)
+    t0 = time.perf_counter()
+    pb = read_problem(NUMERIC, p)
+    assert pb is not None and len(pb.all_objects) == 100_004  # unified-planning's add_object: hours
+    assert time.perf_counter() - t0 < 8.0
+    dup = tmp_path / "dup.pddl"
+    dup.write_text(HAND.read_text().replace("(:objects a b c d - plot)", "(:objects a b c d a - plot)", 1))
+    assert read_problem(NUMERIC, dup) is None  # a name twice: unified-planning's reader says so
+
+
+def test_plan_timeout_holds_while_unified_planning_reads_10e5_objects(tmp_path: Path) -> None:
+    p = _with_objects(tmp_path / "p.pddl", 100_000, typed=False)  # quadratic in unified-planning's reader
+    t0 = time.perf_counter()
+    out = subprocess.run([*UAVMAP, "plan", NUMERIC, str(p), "--timeout", "1", "--json"], capture_output=True,
+                         text=True, timeout=60)
+    wall = time.perf_counter() - t0
+    res = json.loads(out.stdout)
+    assert out.returncode == 1 and res["status"] == "timeout", (out.stdout, out.stderr)
+    assert "still reading the problem" in res["message"] and "Traceback" not in out.stderr
+    # the limit, its one-second grace and the interpreter's start (imports: about 2 s here)
+    assert wall < 1.0 + 1.0 + 8.0, wall
+
+
+def test_plan_timeout_counts_the_reading(tmp_path: Path) -> None:
+    from uavmap.planning.command import hard_limit, solve_pddl
+
+    res = solve_pddl(NUMERIC, HAND, "siw", timeout_s=30.0)
+    assert res.status == "solved" and res.timings["parse"] < res.seconds <= 30.0 + 1.0
+    with hard_limit(5.0) as armed:  # pytest-timeout holds SIGALRM here: the limit steps aside
+        assert armed is False
+
+
+def test_pddl_with_a_camera_refuses_a_one_plot_domain_and_writes_nothing(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert_refused(["pddl", "M1", "--camera", "rgb", "--domain", NUMERIC, "--out", str(out)], tmp_path,
+                   ("uav-numeric.pddl", "altitude problem generator needs", "type spot", "--camera"))
+    assert not out.exists()
+
+
+def test_pddl_with_a_camera_names_an_edited_domain_and_the_pair_plans(tmp_path: Path) -> None:
+    d = tmp_path / "alt.pddl"
+    d.write_text((ROOT / "domain" / "uav-altitude.pddl").read_text().replace(
+        "(domain uav-mapping-altitude)", "(domain my-altitude)", 1))
+    code, _, err = run(["pddl", "M1", "--camera", "rgb", "--domain", str(d), "--out", str(tmp_path / "o")])
+    assert code == 0, err
+    assert "(:domain my-altitude)" in (tmp_path / "o" / "problem.pddl").read_text()
+    code, out, err = run(["plan", str(tmp_path / "o" / "domain.pddl"), str(tmp_path / "o" / "problem.pddl"),
+                          "--timeout", "20"])
+    assert code == 0 and out.startswith("solved"), (out, err)
+
+
+def test_pddl_without_a_camera_hints_at_it_for_an_altitude_domain(tmp_path: Path) -> None:
+    assert_refused(["pddl", "M1", "--domain", str(ROOT / "domain" / "uav-altitude.pddl"), "--out",
+                    str(tmp_path / "o")], tmp_path, ("numeric problem generator", "--camera rgb"))
+
+
+INFEASIBLE = """MARKOV
+3
+2 2 2
+5
+1 0
+1 1
+1 2
+2 0 1
+2 1 2
+2
+1 0
+2
+1 0
+2
+1 0
+4
+0 1 1 0
+4
+0 1 1 0
+"""
+
+
+def test_an_infeasible_uai_is_refused_not_converged(tmp_path: Path) -> None:
+    p = tmp_path / "inf.uai"
+    p.write_text(INFEASIBLE)
+    line = assert_refused(["infer", str(p)], tmp_path,
+                          ("inf.uai", "infeasible", "partition function is zero"))
+    assert "variable" in line
+    # feasible: 010 and 101
+    p.write_text(INFEASIBLE.replace("1 0\n2\n1 0\n2\n1 0\n", "1 1\n2\n1 1\n2\n1 1\n", 1))
+    code, out, _ = run(["infer", str(p), "--json"])
+    assert code == 0 and json.loads(out)["map"] in ([0, 0, 0], [0, 1, 0], [1, 0, 1])
+    e = tmp_path / "e.evid"
+    e.write_text("2 0 0 1 0\n")  # two neighbours in the forbidden equal pair
+    assert_refused(["infer", str(p), "--evidence", str(e)], tmp_path, ("e.evid", "impossible"))
+
+
+def test_zero_partition_is_sound_on_random_small_models() -> None:
+    from itertools import product
+
+    from uavmap.mrf import zero_partition
+
+    rng = np.random.default_rng(3)
+    refused = 0
+    for _ in range(200):
+        n, k = 3, 2
+        edges = np.array([[0, 1], [1, 2], [0, 2]])
+        unary = rng.integers(0, 2, (n, k)).astype(float)
+        unary[unary.sum(axis=1) == 0, 0] = 1.0
+        pair = rng.integers(0, 2, (3, k, k)).astype(float)
+        pair[pair.reshape(3, -1).sum(axis=1) == 0] = 1.0
+        z = sum(np.prod([unary[i, x[i]] for i in range(n)]) * np.prod(
+            [pair[e, x[i], x[j]] for e, (i, j) in enumerate(edges)]) for x in product(range(k), repeat=n))
+        if zero_partition(unary, edges, pair) is not None:
+            assert z == 0  # never refuses a model some map is possible under
+            refused += 1
+    assert refused > 10
+
+
+def test_uai_tables_of_zeros_are_blamed_on_their_line(tmp_path: Path) -> None:
+    p = tmp_path / "z.uai"
+    p.write_text("MARKOV\n2\n2 2\n1\n1 0\n2\n0 0\n")
+    assert_refused(["infer", str(p)], tmp_path, ("z.uai:6:", "factor 0", "all zero"))
+    p.write_text("MARKOV\n2\n2 2\n2\n1 0\n1 0\n2\n0 1\n2\n1 0\n")
+    assert_refused(["infer", str(p)], tmp_path, ("z.uai:5:", "multiply to all zero"))
+
+
+rasterio = pytest.importorskip("rasterio")
+
+
+def test_estimate_tif_is_replaced_in_one_rename(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import rasterio.shutil
+
+    from uavmap.field import Field
+    from uavmap.readwrite.geotiff import write_map_cog
+
+    f = Field.grid(5, 4, 2.0)
+    target = tmp_path / "estimate.tif"
+    target.write_bytes(b"the old map")
+    real = rasterio.shutil.copy
+    seen: list[bytes] = []
+
+    def copy(src, dst, **kw):  # the real GDAL copy; the target is checked while it writes
+        seen.append(target.read_bytes())
+        assert Path(dst).parent == tmp_path and Path(dst) != target
+        return real(src, dst, **kw)
+
+    monkeypatch.setattr(rasterio.shutil, "copy", copy)
+    write_map_cog(f, np.zeros(20, int), np.zeros(20), {}, target)
+    assert seen == [b"the old map"]
+    with rasterio.open(target) as src:
+        assert src.count == 3
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["estimate.tif"]  # no temporary left
+    (tmp_path / "d.tif").mkdir()
+    before = snapshot(tmp_path)
+    from uavmap.errors import InputError
+
+    with pytest.raises(InputError, match="d.tif"):
+        write_map_cog(f, np.zeros(20, int), np.zeros(20), {}, tmp_path / "d.tif")
+    assert snapshot(tmp_path) == before
