@@ -80,6 +80,27 @@ def check_regular(path: str | Path, what: str = "", field: str | None = None, *,
     raise InputError(f"not a regular file ({kind}): give a {noun}", path, field=field)
 
 
+def check_folder(path: str | Path, field: str | None = None, what: str = "folder") -> None:
+    """Refuse a folder to create or write into when it, or a folder above it, is not a folder.
+
+    ``--problems x.txt`` (a file), ``--journal notes.txt/j.jsonl`` (under a file) and ``--record
+    a/b/r.jsonl`` (``a`` a file) are refused before anything is written, naming the entry at fault,
+    instead of failing half-way with ``File exists`` or ``Not a directory``.
+    """
+    p = Path(path)
+    for q in (p, *p.parents):
+        kind = file_kind(q)
+        if kind == "missing":
+            continue
+        if kind == "a directory":
+            return
+        if kind == "a name too long":
+            raise InputError("file name too long (a name is at most 255 bytes)", q, field=field)
+        noun = "is" if q == p else f"is above the {what} and is"
+        raise InputError(f"{noun} {'a regular file' if kind == 'file' else kind}, not a folder", q,
+                         field=field)
+
+
 def write_error(e: OSError, path: str | Path, field: str | None = None) -> InputError:
     """The one-line error of a failed write to ``path``."""
     if isinstance(e, IsADirectoryError):

@@ -314,7 +314,83 @@ def zero_partition(unary: np.ndarray, edges: np.ndarray, pairwise: np.ndarray,
                 return (f"variable {int(empty[0])} has no state that its unary and pairwise potentials "
                         "allow together with its neighbours'")
         if int(possible.sum()) == before:
-            return None
+            break
+    else:
+        return None
+    return _search_for_a_map(possible, edges, allowed)
+
+
+SEARCH_NODES = 200_000
+"""Most assignments :func:`_search_for_a_map` tries before it says nothing (a fraction of a second)."""
+
+
+def _search_for_a_map(possible: np.ndarray, edges: np.ndarray, allowed: np.ndarray,
+                      max_nodes: int = SEARCH_NODES) -> str | None:
+    """Look for one map every factor allows, over the edges whose tables hold a zero; say why none.
+
+    Arc consistency misses what only a whole cycle forbids (three plots in a triangle that must
+    each differ from their neighbours, with two classes). Only edges with a zero constrain; each
+    connected set of them is searched depth first with forward checking, variables in breadth-first
+    order. ``None``: a map exists, or the search ran out of ``max_nodes`` (nothing is claimed).
+    """
+    zero = np.flatnonzero(~allowed.reshape(len(allowed), -1).all(axis=1))
+    if not len(zero):
+        return None
+    nbrs: dict[int, list[tuple[int, np.ndarray]]] = {}
+    for e in zero.tolist():
+        i, j = int(edges[e, 0]), int(edges[e, 1])
+        nbrs.setdefault(i, []).append((j, allowed[e]))
+        nbrs.setdefault(j, []).append((i, allowed[e].T))
+    dom = possible.copy()
+    nodes = 0
+    seen: set[int] = set()
+    for root in sorted(nbrs):
+        if root in seen:
+            continue
+        order, at = [root], {root: 0}
+        seen.add(root)
+        for v in order:  # breadth first: each variable next to one already placed
+            for u, _ in nbrs[v]:
+                if u not in at:
+                    at[u] = len(order)
+                    order.append(u)
+                    seen.add(u)
+        choice = [-1] * len(order)
+        marks = [0] * len(order)
+        trail: list[tuple[int, int]] = []
+        pos = 0
+        while 0 <= pos < len(order):
+            v = order[pos]
+            if choice[pos] >= 0:  # undo what the last choice here removed
+                while len(trail) > marks[pos]:
+                    u, t = trail.pop()
+                    dom[u, t] = True
+            left = np.flatnonzero(dom[v, choice[pos] + 1:])
+            if not len(left):
+                choice[pos] = -1
+                pos -= 1
+                continue
+            a = choice[pos] = choice[pos] + 1 + int(left[0])
+            nodes += 1
+            if nodes > max_nodes:
+                return None
+            marks[pos] = len(trail)
+            ok = True
+            for u, table in nbrs[v]:
+                if at[u] > pos:
+                    gone = np.flatnonzero(dom[u] & ~table[a])
+                    dom[u, gone] = False
+                    trail.extend((u, int(t)) for t in gone)
+                    if not dom[u].any():
+                        ok = False
+                        break
+            if ok:
+                pos += 1
+                if pos < len(order):
+                    choice[pos] = -1
+        if pos < 0:
+            return (f"no map gives the {len(order)} variables joined by zero pairwise potentials around "
+                    f"variable {root} an allowed state each (an exhaustive search)")
     return None
 
 

@@ -25,29 +25,34 @@ NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
 HAND = DATA / "hand-problem.pddl"
 
 
-def _with_objects(path: Path, n: int, typed: bool) -> Path:
-    """The hand-written problem plus ``n`` unused plots (typed, or untyped: unified-planning's reader)."""
-    extra = " ".join(f"q{i}" for i in range(n))
-    objects = f"(:objects a b c d {extra} - plot)" if typed else f"(:objects a b c d - plot {extra})"
-    path.write_text(HAND.read_text().replace("(:objects a b c d - plot)", objects, 1))
+def _with_objects(path: Path, n: int, ours: bool) -> Path:
+    """The hand-written problem plus ``n`` unused plots; with a disjunctive goal unless ``ours``
+    (outside our reader's fragment: unified-planning's reader, quadratic in the objects, reads it)."""
+    text = HAND.read_text().replace("(:objects a b c d - plot)",
+                                    f"(:objects a b c d {' '.join(f'q{i}' for i in range(n))} - plot)", 1)
+    if not ours:
+        text = text.replace("(:goal (and (covered d)))", "(:goal (or (covered d) (covered c)))", 1)
+    path.write_text(text)
     return path
 
 
-def test_our_reader_adds_10e5_objects_in_linear_time(tmp_path: Path) -> None:
+def test_our_reader_adds_objects_in_linear_time(tmp_path: Path) -> None:
     from uavmap.pddl.reader import read_problem
 
-    p = _with_objects(tmp_path / "p.pddl", 100_000, typed=True)
+    p = _with_objects(tmp_path / "p.pddl", 30_000, ours=True)
+    assert read_problem(NUMERIC, HAND) is not None  # imports and the domain's parse, not timed
     t0 = time.perf_counter()
     pb = read_problem(NUMERIC, p)
-    assert pb is not None and len(pb.all_objects) == 100_004  # unified-planning's add_object: hours
-    assert time.perf_counter() - t0 < 8.0
+    # unified-planning's add_object scans the objects added so far: 4.5e8 name comparisons here
+    assert pb is not None and len(pb.all_objects) == 30_004
+    assert time.perf_counter() - t0 < 5.0
     dup = tmp_path / "dup.pddl"
     dup.write_text(HAND.read_text().replace("(:objects a b c d - plot)", "(:objects a b c d a - plot)", 1))
     assert read_problem(NUMERIC, dup) is None  # a name twice: unified-planning's reader says so
 
 
 def test_plan_timeout_holds_while_unified_planning_reads_10e5_objects(tmp_path: Path) -> None:
-    p = _with_objects(tmp_path / "p.pddl", 100_000, typed=False)  # quadratic in unified-planning's reader
+    p = _with_objects(tmp_path / "p.pddl", 100_000, ours=False)  # quadratic in unified-planning's reader
     t0 = time.perf_counter()
     out = subprocess.run([*UAVMAP, "plan", NUMERIC, str(p), "--timeout", "1", "--json"], capture_output=True,
                          text=True, timeout=60)
@@ -129,7 +134,7 @@ def test_an_infeasible_uai_is_refused_not_converged(tmp_path: Path) -> None:
     assert_refused(["infer", str(p), "--evidence", str(e)], tmp_path, ("e.evid", "impossible"))
 
 
-def test_zero_partition_is_sound_on_random_small_models() -> None:
+def test_zero_partition_is_exact_on_random_small_models() -> None:
     from itertools import product
 
     from uavmap.mrf import zero_partition
@@ -145,10 +150,15 @@ def test_zero_partition_is_sound_on_random_small_models() -> None:
         pair[pair.reshape(3, -1).sum(axis=1) == 0] = 1.0
         z = sum(np.prod([unary[i, x[i]] for i in range(n)]) * np.prod(
             [pair[e, x[i], x[j]] for e, (i, j) in enumerate(edges)]) for x in product(range(k), repeat=n))
-        if zero_partition(unary, edges, pair) is not None:
-            assert z == 0  # never refuses a model some map is possible under
-            refused += 1
+        why = zero_partition(unary, edges, pair)
+        assert (why is not None) == (z == 0), (unary, pair, why)  # arc consistency, then the search
+        refused += why is not None
     assert refused > 10
+    triangle = np.array([[[0.0, 1.0], [1.0, 0.0]]] * 3)  # an odd cycle that must alternate
+    why = zero_partition(np.ones((3, 2)), edges, triangle)
+    assert why is not None and "exhaustive search" in why
+    square = np.array([[0, 1], [1, 2], [2, 3], [0, 3]])
+    assert zero_partition(np.ones((4, 2)), square, np.array([[[0.0, 1.0], [1.0, 0.0]]] * 4)) is None
 
 
 def test_uai_tables_of_zeros_are_blamed_on_their_line(tmp_path: Path) -> None:

@@ -196,8 +196,12 @@ def run(args: argparse.Namespace) -> int:
     from uavmap.errors import InputError
 
     folder = Path(args.folder) if args.folder else None
-    if folder is None or not folder.is_dir():
+    if folder is None:
         raise InputError("bench engines needs --folder, a benchmark folder", field="--folder")
+    if not folder.is_dir():
+        what = "no such folder" if not folder.exists() else "not a folder"
+        raise InputError(f"{what}: --folder names a benchmark folder (DOMAIN/domain.pddl and its "
+                         "problems)", folder, field="--folder")
     engines = list(args.engines or DEFAULT_ENGINES)
     timeout = float(args.timeout or (10.0 if args.quick else 60.0))
     picked = instances(folder, args.instances or (["pfile1"] if args.quick else None))

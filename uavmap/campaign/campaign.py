@@ -727,6 +727,11 @@ def announcement(todo: int, done: int, seconds: float, where: str) -> str:
 # --------------------------------------------------------------------------------------- execution
 
 
+MAX_WORKERS = 1024
+"""Most local worker processes ``--workers`` takes (each is an interpreter of ~200 MB; 10^6 was
+accepted and the pool never finished starting)."""
+
+
 def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterator[Record]:
     """Run specs on a local process pool (in this process when ``workers == 1``), yielding as they end.
 
@@ -744,6 +749,7 @@ def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterato
     dict
         Records in completion order.
     """
+    workers = min(workers, len(specs))  # a process per run at most: more would only start and wait
     if workers <= 1 or len(specs) <= 1:
         for spec in specs:
             yield runner(spec)
@@ -929,6 +935,9 @@ def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = N
     spec.validate()
     if workers is not None and workers <= 0:
         raise InputError(f"need at least one worker, got {workers}", field="--workers")
+    if workers is not None and workers > MAX_WORKERS:
+        raise InputError(f"at most {MAX_WORKERS} local processes, got {workers} (this machine has "
+                         f"{os.cpu_count() or 1} cores; for more, use --scheduler)", field="--workers")
     runner = runner or run_one
     store = RunStore(out)
     replaced = store.check_manifest(spec, force)

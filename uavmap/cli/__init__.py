@@ -49,6 +49,12 @@ class _Parser(argparse.ArgumentParser):
         kw.setdefault("formatter_class", _Help)
         super().__init__(*args, **kw)
 
+    def _print_message(self, message: str, file: Any = None) -> None:
+        """Write help, version or usage; a failed write is raised (argparse would drop it silently
+        and exit 0 with the answer lost), and :func:`main` makes it the one-line error, exit 2."""
+        if message:
+            (file or sys.stderr).write(message)
+
     def error(self, message: str) -> None:  # type: ignore[override]
         command = self.prog.removeprefix("uavmap").strip()
         sys.stderr.write(f"uavmap: error: {command + ': ' if command else ''}{message}\n")
@@ -92,9 +98,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser.parse_args(argv)
     except SystemExit as e:  # a usage error (one line already written, code 2), --help or --version
-        return e.code if isinstance(e.code, int) else 0
-    except OSError:  # the usage error could not even be said (stderr on /dev/full)
-        return 2
+        code = e.code if isinstance(e.code, int) else 0
+        if code == 0:  # the help or version must reach stdout, or it is an error like any answer's
+            try:
+                _flush_stdout()
+            except BrokenPipeError:
+                return 0
+            except OSError as oe:
+                return _fail(f"uavmap: error: {_os_error(oe)}", 2)
+        return code
+    except OSError as oe:  # --help or --version on a full stdout, or the usage error on a full stderr
+        if isinstance(oe, BrokenPipeError):
+            return 0
+        return _fail(f"uavmap: error: {_os_error(oe)}", 2)
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2

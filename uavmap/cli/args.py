@@ -188,7 +188,7 @@ def check_sim_args(ns: argparse.Namespace) -> None:
         ("--speedup", "speedup", speedup), ("--speed", "speed", cruise_speed),
         ("--loss", "loss", probability),
         ("--battery-m", "battery_m", positive), ("--prearm-seconds", "prearm_seconds", non_negative),
-        ("--seed", "seed", seed), ("--home", "home", home_point),
+        ("--seed", "seed", seed), ("--home", "home", home_point), ("--wind", "wind", wind),
     ]
     for flag, attr, check in checks:
         value = getattr(ns, attr, None)
@@ -232,10 +232,18 @@ def wind(text: str) -> str:
     from uavmap.movement import Wind
 
     try:
-        Wind.parse(text)
+        w = Wind.parse(text)
     except InputError as e:
         raise argparse.ArgumentTypeError(e.message) from None
+    if w.speed_mps + w.gust_mps > MAX_WIND_MPS:
+        raise argparse.ArgumentTypeError(f"a wind of {w.speed_mps:g} m/s (gusts {w.gust_mps:g}) is beyond "
+                                         f"the {MAX_WIND_MPS:g} m/s anything flies in")
     return text
+
+
+MAX_WIND_MPS = 100.0
+"""Strongest wind (mean plus gust) ``--wind`` takes: beyond any storm a UAV meets; 1e308 overflowed
+the leg costs and was refused by the planner after take-off, blaming ``--planner``."""
 
 
 def add_wind_options(p: argparse.ArgumentParser, replan: bool = True) -> None:

@@ -63,13 +63,30 @@ def _model_args(p: argparse.ArgumentParser) -> None:
                         "(see uavmap.readwrite.soft_evidence) (default: none)")
 
 
+def load_whole_model(spec: str) -> Any:
+    """``load_model(spec)``, and a field TOML's other tables checked as ``mission`` checks them.
+
+    ``infer`` and ``gains`` use no ``[wind]`` or ``[pddl.facts]``, but the file is one the user
+    will fly: a malformed table is refused here as it would be at take-off, not passed over.
+    """
+    from uavmap.readwrite import load_model
+
+    mrf = load_model(spec)
+    if spec.lower().endswith(".toml") and mrf.field is not None:
+        from uavmap.movement import load_wind
+        from uavmap.pddl.extra import extra_facts
+
+        load_wind(spec)
+        extra_facts(spec, mrf.field)
+    return mrf
+
+
 def _belief(args: argparse.Namespace):
     from uavmap.belief import Belief
     from uavmap.errors import InputError
-    from uavmap.readwrite import load_model
     from uavmap.readwrite.uai import read_evid
 
-    mrf = load_model(args.model)
+    mrf = load_whole_model(args.model)
     evidence = read_evid(args.evidence, mrf) if args.evidence else {}
     try:
         b = Belief(mrf, evidence)
@@ -141,12 +158,11 @@ def _fields(args: argparse.Namespace) -> int:
     import numpy as np
 
     from uavmap.errors import InputError, refuse_beyond_memory
-    from uavmap.files import check_regular
+    from uavmap.files import atomic_write, check_folder, check_regular, write_error
     from uavmap.kernels import worker_threads
-    from uavmap.readwrite import load_model
     from uavmap.sampling import DEFAULT_SWEEPS, neighbour_agreement, sample_maps
 
-    mrf = load_model(args.model)
+    mrf = load_whole_model(args.model)
     refuse_beyond_memory(16.0 * args.count * mrf.n_vars, f"{args.count} maps of {mrf.n_vars} plots",
                          field="--count")
     sweeps = DEFAULT_SWEEPS if args.sweeps is None else args.sweeps
@@ -161,17 +177,19 @@ def _fields(args: argparse.Namespace) -> int:
     if out.is_dir():
         raise InputError("is a directory: give a file name such as maps.npz", out, field="--out")
     check_regular(out, "maps .npz", "--out")  # a FIFO would block the write for ever
+    check_folder(out.parent, "--out")  # before the sampling, not after it
     maps = sample_maps(mrf, args.count, args.seed, sweeps)
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
-        extra: dict[str, Any] = {}
-        if mrf.field is not None:
-            extra = {"cols": mrf.field.cols, "rows": mrf.field.rows, "plot_size": mrf.field.plot_size}
-        with open(out, "wb") as fh:  # a file object: numpy writes exactly this name (no .npz added)
-            np.savez_compressed(fh, maps=maps.astype(np.int16), model=args.model, seed=args.seed,
-                                sweeps=sweeps, n_classes=mrf.n_classes, **extra)
     except OSError as e:
-        raise InputError(f"cannot write: {e.strerror}", out, field="--out") from None
+        raise write_error(e, out.parent, "--out") from None
+    extra: dict[str, Any] = {}
+    if mrf.field is not None:
+        extra = {"cols": mrf.field.cols, "rows": mrf.field.rows, "plot_size": mrf.field.plot_size}
+    with atomic_write(out, "--out") as tmp, open(tmp, "wb") as fh:  # whole or not at all; a file
+        # object: numpy writes exactly this name (no .npz added)
+        np.savez_compressed(fh, maps=maps.astype(np.int16), model=args.model, seed=args.seed,
+                            sweeps=sweeps, n_classes=mrf.n_classes, **extra)
     shares = (np.bincount(maps.ravel(), minlength=mrf.n_classes) / max(maps.size, 1)).tolist()
     agree = neighbour_agreement(maps, mrf) if len(mrf.edges) and len(maps) else float("nan")
     if args.json:

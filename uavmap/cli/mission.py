@@ -259,7 +259,7 @@ def check_outputs(args: argparse.Namespace) -> None:
     """
     from pathlib import Path
 
-    from uavmap.files import check_regular
+    from uavmap.files import check_folder, check_regular
     from uavmap.report import REPORT_FILES
 
     if args.out == "":
@@ -273,7 +273,7 @@ def check_outputs(args: argparse.Namespace) -> None:
         probe = out if out.exists() else next((q for q in out.parents if q.exists()), Path("."))
         if not os.access(probe, os.W_OK):
             raise InputError(f"cannot write into {probe}", out, field="--out")
-        for name in REPORT_FILES.values():
+        for name in (*REPORT_FILES.values(), "estimate.tif"):
             check_regular(out / name, field="--out")
         present = [name for name in REPORT_FILES.values() if (out / name).exists()]
         if present and not args.resume and not args.force and not _unfinished(out / "journal.jsonl"):
@@ -282,6 +282,9 @@ def check_outputs(args: argparse.Namespace) -> None:
                              "journal.N.jsonl)", out, field="--out")
     if args.journal is not None:
         check_regular(args.journal, "journal", "--journal")
+        check_folder(Path(args.journal).parent, "--journal", "journal")
+    if getattr(args, "problems", None) is not None:
+        check_folder(args.problems, "--problems")
 
 
 class Progress:
@@ -396,6 +399,9 @@ def run(args: argparse.Namespace) -> int:
         from uavmap.mission import MissionConfig
         from uavmap.mission.journal import read_journal_lines
 
+        if args.force:
+            raise InputError("--resume continues the journal's mission, --force starts anew: give one",
+                             field="--force")
         if args.journal:
             raise InputError("--resume appends to the journal it names; drop --journal", field="--journal")
         numbered = read_journal_lines(args.resume)

@@ -196,7 +196,9 @@ def _pddl(args: argparse.Namespace) -> int:
                          f"{flag} or give a domain of that variant", field=flag)
     extra = extra_facts(args.model, field)
     gen.check_extra(extra, args.model)
-    extra += [gen.parse_fact(t) for t in args.fact]
+    given = [gen.parse_fact(t) for t in args.fact]
+    gen.check_extra(given, field="--fact")
+    extra += given
     about = {"model": args.model, "seed": str(args.seed), "goals": str(len(state.goals))}
     d, p = gen.write(state, args.out, about, extra)
     print(f"wrote {d} and {p} ({len(gen.objects(state))} plots as objects, {len(state.goals)} goals, "

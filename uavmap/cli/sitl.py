@@ -31,6 +31,14 @@ def run(args: argparse.Namespace) -> int:
         from uavmap.files import check_regular
 
         check_regular(args.record, "record", "--record")
+        from pathlib import Path
+
+        from uavmap.files import check_folder
+
+        check_folder(Path(args.record).parent, "--record", "record")
+        if not Path(args.record).parent.is_dir():
+            raise InputError("no such folder for the record file", Path(args.record).parent,
+                             field="--record")
     home = None
     if args.field and args.home:
         raise InputError("the home is the --field file's home plot: drop --home or --field", field="--home")

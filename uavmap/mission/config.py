@@ -237,8 +237,11 @@ class MissionConfig:
         config = cls(**kw)
         try:
             config.validate()
-        except InputError as e:
-            raise InputError(e.message, source, line, f"config ({e.field or 'value'})") from None
+        except InputError as e:  # in the journal's line; a file it names keeps its own place
+            own = e.path is not None and e.path != str(source)
+            inner = f"{e.path}{f':{e.line}' if e.line else ''}: " if own else ""
+            raise InputError(inner + e.message, source, line,
+                             f"config ({e.field})" if e.field else "config") from None
         return config
 
 

@@ -251,13 +251,7 @@ class AltitudeGenerator:
 
         ``about`` becomes the problem's header, one ``; key: value`` comment line each.
         """
-        out = Path(out_dir)
+        from uavmap.pddl.writer import write_pair
+
         head = "".join(f"; {k}: {v}\n" for k, v in (about or {}).items())
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-            dom, prob = out / "domain.pddl", out / "problem.pddl"
-            dom.write_text(self.domain_text)
-            prob.write_text(head + self.text(state))
-        except OSError as e:
-            raise InputError(f"cannot write: {e.strerror}", out, field="--out") from None
-        return dom, prob
+        return write_pair(out_dir, self.domain_text, head + self.text(state))

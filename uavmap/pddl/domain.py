@@ -467,6 +467,15 @@ def check_problem_file(path: str | Path, info: DomainInfo) -> SList:
     objects = set(info.constants)
     for s in _section(root, ":objects"):
         objects |= set(_typed_names(s.items[1:]))
+        if info.types:  # a typed domain: every object has a declared type (unified-planning's
+            # reader fails on an untyped one with a bare KeyError: 'object')
+            _check_types(s.items[1:], info.types | {"object"}, "the objects", str(p))
+            untyped = [n for n, tys in _typed(s.items[1:]) if not tys]
+            if untyped:
+                n = untyped[0]
+                more = f" (and {len(untyped) - 1} more)" if len(untyped) > 1 else ""
+                raise InputError(f"object '{n.text}'{more} has no type, and the domain is typed: write "
+                                 f"'{n.text} - TYPE' (types: {', '.join(sorted(info.types))})", p, n.line)
     for key, where in ((":init", "the initial state"), (":goal", "the goal")):
         for s in _section(root, key):
             for x in s.items[1:]:

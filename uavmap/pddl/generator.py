@@ -264,15 +264,9 @@ class ProblemGenerator:
         (Path, Path)
             The domain and problem paths.
         """
-        out = Path(out_dir)
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-            d, p = out / "domain.pddl", out / "problem.pddl"
-            d.write_text(self.domain_text)
-            p.write_text(self.text(state, about, extra))
-        except OSError as e:
-            raise InputError(f"cannot write: {e.strerror}", out) from None
-        return d, p
+        from uavmap.pddl.writer import write_pair
+
+        return write_pair(out_dir, self.domain_text, self.text(state, about, extra))
 
     def text(self, state: EpisodeState, about: dict[str, str] | None = None,
              extra: list[tuple[str, tuple[int, ...]]] | None = None) -> str:
@@ -281,8 +275,11 @@ class ProblemGenerator:
             self.check_extra(extra)
         return problem_text(self, state, about=about, extra=extra)
 
-    def check_extra(self, extra: list[tuple[str, tuple[int, ...]]], source: str | Path | None = None) -> None:
+    def check_extra(self, extra: list[tuple[str, tuple[int, ...]]], source: str | Path | None = None,
+                    field: str = "pddl.facts") -> None:
         """Check extra facts against the domain: a declared predicate, its arity, plots of the field.
+
+        ``field`` names where they came from in the messages (``--fact`` for the command line's).
 
         Raises
         ------
@@ -293,18 +290,25 @@ class ProblemGenerator:
             arity = self.info.predicates.get(name.lower())
             if arity is None:
                 raise InputError(f"extra fact ({name} ...): the domain declares no predicate {name!r}",
-                                 source, field="pddl.facts")
+                                 source, field=field)
             if arity != len(plots):
                 raise InputError(f"extra fact ({name} ...): {name} takes {arity} plot(s), {len(plots)} given",
-                                 source, field="pddl.facts")
+                                 source, field=field)
             for p in plots:
                 if not 0 <= p < self.field.n_plots:
                     raise InputError(f"extra fact ({name} ...): {p} is not a plot of the field", source,
-                                     field="pddl.facts")
+                                     field=field)
 
     def parse_fact(self, text: str) -> tuple[str, tuple[int, ...]]:
         """An extra fact from ``"(no-fly p12)"`` or ``"no-fly p12"`` (plot objects as written)."""
-        words = text.strip().strip("()").split()
+        body = text.strip()
+        if body.startswith("("):
+            if not body.endswith(")") or body.count("(") != 1 or body.count(")") != 1:
+                raise InputError(f"expected one atom such as (no-fly p12), got {text!r}", field="--fact")
+            body = body[1:-1]
+        elif "(" in body or ")" in body:
+            raise InputError(f"expected one atom such as (no-fly p12), got {text!r}", field="--fact")
+        words = body.split()
         if not words:
             raise InputError(f"empty fact {text!r}", field="--fact")
         return words[0], tuple(self.plot_of(w) for w in words[1:])

@@ -220,16 +220,9 @@ class OrienteeringGenerator:
     def write(self, ep: OrienteeringEpisode, out_dir: str | Path,
               about: dict[str, str] | None = None) -> tuple[Path, Path]:
         """Write ``domain.pddl`` (the domain file as is) and ``problem.pddl`` into ``out_dir``."""
-        out = Path(out_dir)
-        text = self.text(ep, about)
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-            d, p = out / "domain.pddl", out / "problem.pddl"
-            d.write_text(self.domain_text)
-            p.write_text(text)
-        except OSError as e:
-            raise InputError(f"cannot write: {e.strerror}", out) from None
-        return d, p
+        from uavmap.pddl.writer import write_pair
+
+        return write_pair(out_dir, self.domain_text, self.text(ep, about))
 
     # ------------------------------------------------------------------ unified-planning
     def _domain(self) -> dict[str, Any]:

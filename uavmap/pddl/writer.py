@@ -15,11 +15,34 @@ neighbours alone: no ``goto`` links other pairs, and all pairs of the 425-plot f
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from uavmap.pddl.episode import EpisodeState
     from uavmap.pddl.generator import ProblemGenerator
+
+def write_pair(out_dir: str | Path, domain_text: str, problem_text: str) -> tuple[Path, Path]:
+    """Write ``domain.pddl`` and ``problem.pddl`` into ``out_dir``, each whole or not at all.
+
+    Both texts exist before either file is touched, so a problem that cannot be written (a bad
+    extra fact, a value out of range) leaves the folder as it was, never a new domain beside an old
+    problem; a file that cannot be written is one :class:`~uavmap.errors.InputError` naming it
+    (``--out``).
+    """
+    from uavmap.files import check_folder, write_error, write_text_atomic
+
+    out = Path(out_dir)
+    check_folder(out, "--out")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise write_error(e, out, "--out") from None
+    d, p = out / "domain.pddl", out / "problem.pddl"
+    write_text_atomic(p, problem_text, "--out")
+    write_text_atomic(d, domain_text, "--out")
+    return d, p
+
 
 DM_PER_M = 10
 """The cost variant counts integer decimetres (FD and SymK refuse fractional costs)."""

@@ -200,7 +200,7 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
         raise InputError(f"expected integers of at most 18 digits, got {_shown(raw[bad])}", p,
                          t.items[bad][1])
     nums = [int(x) for x in raw]
-    if len(nums) == 2 + 2 * nums[1] and nums[0] == 1 and len(nums) != 1 + 2 * nums[0]:
+    if len(nums) >= 2 and len(nums) == 2 + 2 * nums[1] and nums[0] == 1 and len(nums) != 1 + 2 * nums[0]:
         t.pos = 1  # legacy form: a sample count of 1, then one sample
     count = t.int("the number of observed variables", 0)
     remaining = len(t.items) - t.pos
