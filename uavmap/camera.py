@@ -58,6 +58,10 @@ from uavmap.field import Field, read_toml
 from uavmap.movement import ClimbCost
 
 PRESETS = ("plot", "rgb")
+
+MAX_LEVELS = 64
+"""Most altitude levels a camera takes: every episode weighs each plot at each level (about 0.08 s a
+level on the paper field), so 1,000 levels ran for minutes before the first picture."""
 """Names :func:`load_camera` accepts as presets."""
 
 SLACK_M = 1e-3
@@ -135,6 +139,10 @@ class CameraModel:
         src = self.source
         if not self.levels:
             raise InputError("a camera needs at least one level", src, field="camera.level")
+        if len(self.levels) > MAX_LEVELS:
+            raise InputError(f"a camera has at most {MAX_LEVELS} altitude levels, got {len(self.levels)} "
+                             "(each level is a picture choice every episode weighs)", src,
+                             field="camera.level")
         alts = [lv.altitude_m for lv in self.levels]
         if not all(isinstance(a, (int, float)) and math.isfinite(a) and a > 0 for a in alts):
             raise InputError(f"altitudes must be positive numbers of metres, got {alts}", src,

@@ -48,7 +48,7 @@ class InputError(ValueError):
         elif self.line is not None:
             where = f"line {self.line}: "
         if self.field is not None:
-            where += f"{self.field}: "
+            where += f"{shorten(self.field)}: "
         return (where + self.message).replace("\n", " ")
 
     def at(self, path: str | Path | None = None, field: str | None = None) -> InputError:
@@ -59,6 +59,22 @@ class InputError(ValueError):
             self.line,
             self.field if self.field is not None else field,
         )
+
+
+FIELD_WIDTH = 80
+"""Longest field (key, argument) an error line shows whole; a longer one is cut in the middle."""
+
+
+def shorten(text: str, width: int = FIELD_WIDTH) -> str:
+    """``text`` if short, else its start and end around ``...`` and its length (a 10^5-character key).
+
+    >>> shorten("k" * 100, 20)
+    'kkkkkkkk...kkkkkkkk (100 characters)'
+    """
+    if len(text) <= width:
+        return text
+    half = (width - 4) // 2
+    return f"{text[:half]}...{text[-half:]} ({len(text)} characters)"
 
 
 def read_text(path: str | Path, what: str = "") -> str:
@@ -89,6 +105,10 @@ def read_text(path: str | Path, what: str = "") -> str:
     p = Path(path)
     data = read_regular_bytes(p, what)
     kind = what or "text file"
+    for bom, name in ((b"\xff\xfe\0\0", "UTF-32"), (b"\0\0\xfe\xff", "UTF-32"), (b"\xff\xfe", "UTF-16"),
+                      (b"\xfe\xff", "UTF-16")):
+        if data.startswith(bom):
+            raise InputError(f"not a {kind}: {name} text (uavmap reads UTF-8: save the file as UTF-8)", p, 1)
     if b"\0" in data:
         at = data.index(b"\0")
         raise InputError(f"not a {kind}: binary data (a NUL byte)", p, data.count(b"\n", 0, at) + 1)

@@ -157,6 +157,7 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
     import fcntl
 
     folder = Path(path)
+    made = [q for q in (folder, *folder.parents) if not q.exists()]  # the folders this call creates
     try:
         folder.mkdir(parents=True, exist_ok=True)
         fd = os.open(folder, os.O_RDONLY | os.O_DIRECTORY)
@@ -170,6 +171,13 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
                              "writing its report); wait for it to end or choose another --out", folder,
                              field=field) from None
         yield folder
+    except InputError:  # refused before writing anything: the folders made for it go again
+        for q in made:
+            try:
+                q.rmdir()  # only if still empty
+            except OSError:
+                break
+        raise
     finally:
         os.close(fd)
 

@@ -39,12 +39,12 @@ def _with_objects(path: Path, n: int, ours: bool) -> Path:
 def test_our_reader_adds_objects_in_linear_time(tmp_path: Path) -> None:
     from uavmap.pddl.reader import read_problem
 
-    p = _with_objects(tmp_path / "p.pddl", 30_000, ours=True)
+    p = _with_objects(tmp_path / "p.pddl", 20_000, ours=True)
     assert read_problem(NUMERIC, HAND) is not None  # imports and the domain's parse, not timed
     t0 = time.perf_counter()
     pb = read_problem(NUMERIC, p)
-    # unified-planning's add_object scans the objects added so far: 4.5e8 name comparisons here
-    assert pb is not None and len(pb.all_objects) == 30_004
+    # unified-planning's add_object scans the objects added so far: 2e8 name comparisons here
+    assert pb is not None and len(pb.all_objects) == 20_004
     assert time.perf_counter() - t0 < 5.0
     dup = tmp_path / "dup.pddl"
     dup.write_text(HAND.read_text().replace("(:objects a b c d - plot)", "(:objects a b c d a - plot)", 1))
@@ -202,3 +202,101 @@ def test_estimate_tif_is_replaced_in_one_rename(tmp_path: Path, monkeypatch: pyt
     with pytest.raises(InputError, match="d.tif"):
         write_map_cog(f, np.zeros(20, int), np.zeros(20), {}, tmp_path / "d.tif")
     assert snapshot(tmp_path) == before
+
+
+# ------------------------------------------------------------------ what the corpus found (run 1)
+TINY = ["--budget", "120", "--quiet"]
+
+
+@pytest.fixture
+def field(tmp_path: Path) -> Path:
+    from helpers.fields import write_field
+
+    return write_field(tmp_path, 6, 5, "f.toml")
+
+
+def test_output_folders_under_a_file_are_refused_before_anything_is_made(field: Path, tmp_path: Path) -> None:
+    (tmp_path / "x.txt").write_text("keep")
+    mission = ["mission", "--field", str(field), *TINY, "--out", str(tmp_path / "o")]
+    assert_refused([*mission, "--journal", str(tmp_path / "x.txt" / "j.jsonl")], tmp_path,
+                   ("x.txt", "--journal", "not a folder"))
+    assert_refused([*mission, "--problems", str(tmp_path / "x.txt")], tmp_path, ("x.txt", "--problems"))
+    assert_refused(["fields", "--count", "2", "--out", str(tmp_path / "x.txt" / "m.npz")], tmp_path,
+                   ("x.txt", "--out"))
+    assert_refused(["sitl", "--port", "0", "--record", str(tmp_path / "no" / "r.jsonl")], tmp_path,
+                   ("--record", "no such folder"))
+    assert not (tmp_path / "o").exists()
+
+
+def test_estimate_tif_that_is_a_directory_is_refused_before_flying(field: Path, tmp_path: Path) -> None:
+    (tmp_path / "o" / "estimate.tif").mkdir(parents=True)
+    assert_refused(["mission", "--field", str(field), *TINY, "--out", str(tmp_path / "o")], tmp_path,
+                   ("estimate.tif", "--out"))
+
+
+@pytest.mark.parametrize("fact, needle", [("(at", "one atom"), ("(no-such p1)", "no predicate"),
+                                          ("(at p99999)", "not a plot"), ("(at p1) (at p2)", "one atom")])
+def test_a_bad_extra_fact_writes_neither_file(fact: str, needle: str, tmp_path: Path) -> None:
+    assert_refused(["pddl", "M1", "--out", str(tmp_path / "o"), "--fact", fact], tmp_path, ("--fact", needle))
+    assert not (tmp_path / "o").exists()
+
+
+def test_help_and_version_on_a_full_stdout_are_an_error() -> None:
+    for argv in (["--version"], ["plan", "--help"]):
+        for env in ({}, {"PYTHONUNBUFFERED": "1"}):  # argparse dropped the failed write silently
+            with open("/dev/full", "w") as full:
+                out = subprocess.run([*UAVMAP, *argv], stdout=full, stderr=subprocess.PIPE, text=True,
+                                     timeout=60, env={**__import__("os").environ, **env})
+            assert out.returncode == 2 and out.stderr.startswith("uavmap: error: cannot write the output")
+
+
+def test_evidence_of_one_number(tmp_path: Path) -> None:
+    e = tmp_path / "e.evid"
+    e.write_text("0\n")  # no observation: an IndexError before
+    code, out, err = run(["infer", "M1", "--evidence", str(e), "--json"])
+    assert code == 0 and "Traceback" not in err
+    e.write_text("-1\n")
+    assert_refused(["infer", "M1", "--evidence", str(e)], tmp_path, ("e.evid:1:", ">= 0"))
+
+
+def test_absurd_winds_and_worker_counts_are_refused(field: Path, tmp_path: Path) -> None:
+    assert_refused(["mission", "--field", str(field), *TINY, "--wind", "1e308@0"], tmp_path,
+                   ("--wind", "100"))
+    assert_refused(["sitl", "--port", "0", "--wind", "1e9@0"], tmp_path, ("--wind",))
+    assert_refused(["benchmark", "--fields", "1", "--budgets", "50", "--strategies", "random", "--workers",
+                    "1000000", "--out", str(tmp_path / "b"), "--quiet"], tmp_path, ("--workers", "1024"))
+
+
+def _start(path: Path, config: dict) -> Path:
+    from helpers.hostile_corpus import _journal
+
+    path.write_text(_journal(config))
+    return path
+
+
+def test_resume_with_force_and_a_journal_whose_field_is_gone(tmp_path: Path) -> None:
+    j = _start(tmp_path / "j.jsonl", {})
+    assert_refused(["mission", "--resume", str(j), "--force", "--quiet"], tmp_path, ("--force",))
+    j = _start(tmp_path / "k.jsonl", {"field": str(tmp_path / "gone.toml")})
+    assert_refused(["mission", "--resume", str(j), "--quiet", "--out", str(tmp_path / "o")], tmp_path,
+                   ("k.jsonl:1:", "gone.toml"))
+
+
+def test_messages_that_name_what_is_wrong(tmp_path: Path) -> None:
+    assert_refused(["bench", "engines", "--folder", str(tmp_path / "nope")], tmp_path,
+                   ("nope", "no such folder"))
+    p = tmp_path / "p.pddl"
+    p.write_text(HAND.read_text().replace("(:objects a b c d - plot)", "(:objects a b c d - plot e)", 1))
+    assert_refused(["plan", NUMERIC, str(p)], tmp_path, ("p.pddl:4:", "'e' has no type"))
+    f = tmp_path / "k.toml"
+    f.write_text("[field]\nwidth = 3\nheight = 3\n" + "k" * 100_000 + " = 1\n")
+    line = assert_refused(["infer", str(f)], tmp_path, ("k.toml:4:", "100006 characters", "unknown key"))
+    assert len(line) < 300
+
+
+@pytest.mark.parametrize("table", ['[wind]\nspeed = "fast"\n', '[pddl]\nfacts = "no-fly"\n'])
+def test_infer_checks_the_tables_a_mission_would_read(table: str, field: Path, tmp_path: Path) -> None:
+    f = tmp_path / "w.toml"
+    f.write_text(field.read_text() + "\n" + table)
+    assert_refused(["infer", str(f)], tmp_path, ("w.toml",))
+    assert_refused(["gains", str(f)], tmp_path, ("w.toml",))

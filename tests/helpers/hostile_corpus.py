@@ -1,3 +1,4 @@
+# ruff: noqa: E501 - a table of cases, one a line
 """A held-out hostile corpus for ``uavmap`` (issue 24): each case one process, 30 s, classified.
 
 None of these cases is taken from ``tests/cli/test_fuzz.py`` or ``tests/cli/test_hostile.py``; they
@@ -178,7 +179,7 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
     add(Case("outputs", "fields --out /dev/stdout (a pipe here)", ["fields", "--count", "2", "--out",
                                                                    "/dev/stdout"], needles=("/dev/stdout",)))
     add(Case("outputs", "sitl --record in a missing folder", ["sitl", "--record", "no/such/r.jsonl", "--port",
-                                                              "0"], needles=("r.jsonl",)))
+                                                              "0"], needles=("no/such", "--record")))
     add(Case("outputs", "mission --problems is a regular file", [*mission, "--out", "o", "--problems", "p.txt"],
              {"p.txt": "keep"}, needles=("p.txt",)))
     add(Case("outputs", "mission --problems is a FIFO", [*mission, "--out", "o", "--problems", "pp"],
@@ -248,10 +249,15 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
                         " (:durative-action go :parameters () :duration (= ?duration 1)\n"
                         "  :condition (and) :effect (at end (done))))\n",
               "p.pddl": "(define (problem q) (:domain t) (:init) (:goal (done)))\n"}, expect="handled"))
-    add(Case("plan", "problem of 10^5 unused untyped objects, --timeout 2",
-             ["plan", NUMERIC, "p.pddl", "--timeout", "2"],
+    add(Case("plan", "10^5 untyped objects in a typed domain", ["plan", NUMERIC, "p.pddl", "--timeout", "2"],
              {"p.pddl": _pddl_edit("(:objects a b c d - plot)", "(:objects a b c d - plot "
                                    + " ".join(f"u{i}" for i in range(100_000)) + ")")},
+             needles=("p.pddl:4:", "u0")))
+    add(Case("plan", "10^5 unused objects and a disjunctive goal (unified-planning's reader), --timeout 2",
+             ["plan", NUMERIC, "p.pddl", "--timeout", "2"],
+             {"p.pddl": _pddl_edit("(:objects a b c d - plot)", "(:objects a b c d "
+                                   + " ".join(f"u{i}" for i in range(100_000)) + " - plot)").replace(
+                 "(:goal (and (covered d)))", "(:goal (or (covered d) (covered c)))")},
              expect="exit1", check=lambda d, r: None if r.seconds < 2 + 1 + 10 else f"took {r.seconds:.0f} s"))
     add(Case("plan", "domain in UTF-16", ["plan", "d.pddl", "p.pddl"],
              {"d.pddl": Path(NUMERIC).read_text().encode("utf-16"), "p.pddl": HAND}, needles=("d.pddl",)))
@@ -284,7 +290,7 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
     def fld(name: str, text: str, needles: tuple[str, ...] = ("f2.toml",), expect: str = "refuse") -> None:
         add(Case("field", name, ["infer", "f2.toml"], {"f2.toml": text}, expect=expect, needles=needles))
 
-    fld("width 3.5", FIELD.replace("width = 6", "width = 3.5"), ("f2.toml:5", "width"))
+    fld("width 3.5", FIELD.replace("width = 6", "width = 3.5"), ("f2.toml:4", "width"))
     fld("plot size 1e-300", FIELD.replace("plot_size = 3.0", "plot_size = 1e-300"), ("plot_size",))
     fld("plot size 1e300", FIELD.replace("plot_size = 3.0", "plot_size = 1e300"), ("plot_size",))
     fld("empty mask", FIELD.replace("width = 6\nheight = 5", "mask = []"), ("mask",))
@@ -298,7 +304,7 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
     fld("longitude nan", FIELD.replace("lon = 1.4990", "lon = nan"), ("lon",))
     fld("heading inf", FIELD.replace("heading = 0.0", "heading = inf"), ("heading",))
     fld("altitude -5", FIELD.replace("alt = 10.0", "alt = -5.0"), ("alt",))
-    fld("width twice", FIELD.replace("width = 6", "width = 6\nwidth = 7"), ("f2.toml:6",))
+    fld("width twice", FIELD.replace("width = 6", "width = 6\nwidth = 7"), ("f2.toml:5",))
     fld("model only", "[model]\npreset = \"M1\"\n", ("field",))
     fld("a polygon of two points", FIELD.replace("width = 6\nheight = 5", "polygon = [[0, 0], [10, 0]]"),
         ("polygon",))
@@ -313,6 +319,27 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
         ("f2.toml:7",))
     fld("Latin-1 name", FIELD.replace('"corpus"', '"champ é"').encode("latin-1"), ("f2.toml:2",))  # type: ignore
     fld("[wind] of a string", FIELD + '\n[wind]\nspeed = "fast"\n', ("wind",))
+
+    # ------------------------------------------------------------------------------- camera TOML
+    def cam(name: str, text: str, needles: tuple[str, ...] = ("c.toml",), expect: str = "refuse") -> None:
+        add(Case("camera", name, ["pddl", "M1", "--camera", "c.toml", "--out", "o"], {"c.toml": text},
+                 expect=expect, needles=needles))
+
+    lv = "[[camera.level]]\naltitude = {a}\nfootprint = [3, 3]\ncorrect = 0.9\n"
+    head = '[camera]\nname = "c"\n'
+    cam("no [camera] table", "[cam]\nname = 1\n")
+    cam("levels not increasing", head + lv.format(a=20) + lv.format(a=10), ("c.toml",))
+    cam("an even footprint", head + lv.format(a=10).replace("[3, 3]", "[2, 3]"), ("footprint",))
+    cam("correct nan", head + lv.format(a=10).replace("0.9", "nan"), ("correct",))
+    cam("confusion rows that do not sum to 1", head + "[[camera.level]]\naltitude = 10\nfootprint = [1, 1]\n"
+        "confusion = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 0.5]]\n", ("confusion",))
+    cam("a field of view of 180 degrees", head + "fov_deg = [180, 60]\npixels = [100, 100]\n"
+        + "[[camera.level]]\naltitude = 10\ncorrect = 0.9\n", ("fov_deg",))
+    cam("an accuracy above 1", head + "fov_deg = [60, 60]\npixels = [100, 100]\naccuracy = [[1, 1.5]]\n"
+        + "[[camera.level]]\naltitude = 10\n", ("accuracy",))
+    cam("an altitude of -10 m", head + lv.format(a=-10), ("altitude",))
+    cam("1000 levels", head + "".join(lv.format(a=10 + i) for i in range(1000)), expect="handled")
+    cam("a climb cost of -1", head + "climb_cost = -1.0\n" + lv.format(a=10), ("climb_cost",))
 
     # --------------------------------------------------------------------------------- model TOML
     def mdl(name: str, model: str, needles: tuple[str, ...] = ("f2.toml",), expect: str = "refuse") -> None:
@@ -407,11 +434,11 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
     ms("speedup 0", ["--vehicle", "mavlink", "--start-sitl", "--speedup", "0"], ("--speedup",))
     ms("battery nan", ["--vehicle", "mavlink", "--start-sitl", "--battery-m", "nan"], ("--battery-m",))
     ms("problems with random", ["--strategy", "random", "--problems", "pp"], ("--problems",))
-    ms("a positional argument", ["M1"], ("M1",))
+    ms("a positional model that is none", ["M9"], ("M9",))
     ms("n goals 10^9", ["--n", "1000000000"], ("--n",))
     ms("plan-time -1", ["--plan-time", "-1"], ("--plan-time",))
     ms("cost-model nosuch", ["--cost-model", "nosuch"], ("--cost-model",))
-    ms("energy-threshold 2", ["--energy-threshold", "2"], ("--energy-threshold",))
+    ms("energy-threshold nan", ["--energy-threshold", "nan"], ("--energy-threshold",))
     ms("a domain of the cost variant", ["--domain", COST], ("--domain",), expect="handled")
     ms("signing key without mavlink", ["--signing-key", "k"], ("--signing-key",))
 
@@ -428,7 +455,8 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
              expect="ok", check=lambda d, r: None if (d / "maps.bin").is_file() else "maps.bin not written"))
 
     # ------------------------------------------------------------------------------- benchmark
-    bm = ["benchmark", "--fields", "1", "--budgets", "50", "--quiet", "--out", "b", "--workers", "1"]
+    bm = ["benchmark", "--fields", "1", "--budgets", "50", "--quiet", "--out", "b", "--workers", "1", "--strategies",
+          "random"]
     add(Case("benchmark", "models M9", [*bm, "--models", "M9"], needles=("M9",)))
     add(Case("benchmark", "fields 0", ["benchmark", "--fields", "0", "--out", "b"], needles=("--fields",)))
     add(Case("benchmark", "workers 0", [*bm, "--workers", "0"], needles=("--workers",)))
@@ -438,7 +466,7 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
     add(Case("benchmark", "budget -5", ["benchmark", "--budgets", "-5", "--out", "b"], needles=("--budgets",)))
     add(Case("benchmark", "an unknown ablation", [*bm, "--ablation", "nosuch"], needles=("--ablation",)))
     add(Case("benchmark", "an unknown strategy", [*bm, "--strategies", "nosuch"], needles=("nosuch",)))
-    add(Case("benchmark", "threshold 2", [*bm, "--thresholds", "2"], needles=("--thresholds",)))
+    add(Case("benchmark", "threshold nan", [*bm, "--thresholds", "nan"], needles=("--thresholds",)))
     add(Case("benchmark", "a field that is missing", [*bm, "--field", "gone.toml"], needles=("gone.toml",)))
 
     # ------------------------------------------------------------------------------------ sitl
@@ -477,8 +505,7 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
     envc("COLUMNS=0", {"COLUMNS": "0"}, ["plan", "--help"])
     envc("LC_ALL=C and a non-ASCII file name", {"LC_ALL": "C", "LANG": "C"}, ["infer", "champ-é.toml"],
          expect="ok")
-    envc("NUMBA_NUM_THREADS=10^6", {"NUMBA_NUM_THREADS": "1000000"}, expect="refuse",
-         needles=("NUMBA_NUM_THREADS",))
+    envc("NUMBA_NUM_THREADS=10^6", {"NUMBA_NUM_THREADS": "1000000"}, [*mission, "--out", "o"])
     envc("PYTHONWARNINGS=error::DeprecationWarning", {"PYTHONWARNINGS": "error::DeprecationWarning"},
          ["plan", NUMERIC, "p.pddl"])
 
@@ -487,7 +514,8 @@ def cases() -> list[Case]:  # noqa: PLR0915 - a table, one case a line
                                                      "--out", "b"], needles=("--budget",)))
     add(Case("accepted", "a MODEL TOML with its own field and --field", [*bm, "--models", "f2.toml", "--field",
                                                                           "f.toml"],
-             {"f2.toml": FIELD + '\n[model]\npreset = "M2"\n'}, needles=("--field",)))
+             {"f2.toml": FIELD.replace("width = 6", "width = 7") + '\n[model]\npreset = "M2"\n'},
+             needles=("--field",)))
     add(Case("accepted", "soft evidence of two likelihoods beside empty evidence",
              ["infer", "M1", "--soft-evidence", "s.sevid", "--evidence", "e.evid"],
              {"s.sevid": "0 1 0\n", "e.evid": "0\n"}, needles=("s.sevid:1",)))

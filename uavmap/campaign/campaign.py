@@ -290,7 +290,21 @@ class CampaignSpec:
             names = [normalise(a) for a in self.ablations]
             if len(set(names)) != len(names):
                 raise InputError("ablations repeat", field="--ablation")
+        self._check_model_files()
         return self
+
+    def _check_model_files(self) -> None:
+        """Read each model file once (with ``--field`` when given), before any folder or run exists:
+        a bad file, or a model TOML whose own ``[field]`` is not ``--field``, is one line now."""
+        files = [m for m in self.models if m not in MODELS and Path(m).suffix.lower() in (".toml", ".uai")]
+        if not files:
+            return
+        from uavmap.field import load_field
+        from uavmap.readwrite import load_model
+
+        fld = load_field(self.field) if self.field is not None else None
+        for m in files:
+            load_model(m, fld)
 
     def arms(self) -> tuple[str, ...]:
         """The ablation of each arm, normalised (``""`` for the arm without one)."""
