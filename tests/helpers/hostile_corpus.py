@@ -22,7 +22,10 @@ without effect, messages, data loss, the simulator's command line). Every case r
     exit 2 but not one ``uavmap: error:`` line, or a line that does not name what it should, or
     a line over 1,000 characters;
 ``wrong-exit``
-    any other exit code than the case expects.
+    any other exit code than the case expects;
+``data-loss``
+    (the kill cases) a mission killed with SIGKILL after its journal holds N events, then
+    ``--resume``-d, that does not end with the uninterrupted run's summary and a whole report.
 
 It is slow (about 130 processes) and stays out of the default test run; run it by hand::
 
@@ -54,7 +57,8 @@ COST = str(ROOT / "domain" / "uav-cost.pddl")
 ALTITUDE = str(ROOT / "domain" / "uav-altitude.pddl")
 HAND = (ROOT / "tests" / "data" / "hand-problem.pddl").read_text()
 LIMIT_S = 30.0
-OUTCOMES = ("clean", "traceback", "accepted-bad", "hang", "changed-files", "unclear-message", "wrong-exit")
+OUTCOMES = ("clean", "traceback", "accepted-bad", "hang", "changed-files", "unclear-message", "wrong-exit",
+            "data-loss")
 
 FIELD = """[field]
 name = "corpus"
@@ -659,6 +663,74 @@ def classify(case: Case, r: Run, d: Path, before: dict[str, object]) -> tuple[st
     return "clean", (lines[0][:200] if lines else f"exit {r.code}")
 
 
+KILL_AFTER = (1, 3, 6, 10, 16, "end")
+"""Kill points of the kill cases: after this many journal events, or once the end event is written."""
+
+SUMMARY_KEYS = ("observed", "distance_m", "ces", "eps_per_plot", "stop_reason", "replans")
+
+
+def _events(journal: Path) -> tuple[int, bool]:
+    try:
+        data = journal.read_bytes()
+    except OSError:
+        return 0, False
+    return data.count(b"\n"), b'"event":"end"' in data
+
+
+def run_kill_case(after: int | str, reference: dict[str, object], limit_s: float = 60.0) -> tuple[str, str]:
+    """Kill a mission after ``after`` journal events, resume it, compare with ``reference``."""
+    d = Path(tempfile.mkdtemp(prefix="corpus-kill-"))
+    try:
+        (d / "f.toml").write_text(FIELD)
+        env = {**os.environ, "PYTHONPATH": str(ROOT)}
+        argv = [sys.executable, "-m", "uavmap", *KILL_MISSION, "--out", "o"]
+        proc = subprocess.Popen(argv, cwd=d, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
+        journal = d / "o" / "journal.jsonl"
+        deadline = time.monotonic() + limit_s
+        while time.monotonic() < deadline and proc.poll() is None:
+            n, ended = _events(journal)
+            if (after == "end" and ended) or (after != "end" and n >= int(after)):
+                break
+            time.sleep(0.002)
+        finished = proc.poll() is not None
+        if not finished:
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=10)
+        if not journal.exists():
+            return "clean", "killed before the journal existed (nothing to resume)"
+        r = subprocess.run([sys.executable, "-m", "uavmap", "mission", "--resume", "o/journal.jsonl", "--quiet"],
+                           cwd=d, env=env, capture_output=True, text=True, timeout=limit_s)
+        if "Traceback" in r.stderr:
+            return "traceback", r.stderr.strip().splitlines()[-1][:200]
+        if r.returncode not in (0, 2) or (r.returncode == 2 and "already ended" not in r.stderr):
+            return "data-loss", f"resume exit {r.returncode}: {r.stderr.strip()[:200]}"
+        if not (d / "o" / "report.html").is_file():
+            return "data-loss", "no report.html after resume"
+        got = json.loads((d / "o" / "summary.json").read_text())
+        diff = [k for k in SUMMARY_KEYS if got.get(k) != reference.get(k)]
+        if diff:
+            return "data-loss", f"ends otherwise than uninterrupted: {[(k, got.get(k), reference.get(k)) for k in diff]}"
+        return "clean", f"{'finished before the kill; ' if finished else ''}resumed to the same end"
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+KILL_MISSION = ["mission", "--field", "f.toml", "--budget", "150", "--seed", "1", "--quiet"]
+
+
+def kill_reference() -> dict[str, object]:
+    """The uninterrupted mission's ``summary.json``."""
+    d = Path(tempfile.mkdtemp(prefix="corpus-ref-"))
+    try:
+        (d / "f.toml").write_text(FIELD)
+        subprocess.run([sys.executable, "-m", "uavmap", *KILL_MISSION, "--out", "o"], cwd=d, check=True,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True, timeout=120)
+        return dict(json.loads((d / "o" / "summary.json").read_text()))
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the corpus (or the cases whose name holds ``--only``), print one line a case and the counts."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -666,6 +738,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", default=None, help="write every case's outcome to this file")
     args = ap.parse_args(argv)
     chosen = [k for k in cases() if args.only is None or args.only in k.name or args.only == k.kind]
+    chosen = [] if args.only == "kill" else chosen
     results = []
     counts: Counter[str] = Counter()
     t0 = time.perf_counter()
@@ -675,6 +748,17 @@ def main(argv: list[str] | None = None) -> int:
         results.append({"kind": case.kind, "name": case.name, "outcome": outcome, "exit": r.code,
                         "seconds": round(r.seconds, 2), "why": why})
         print(f"{i:3d} {outcome:15s} {r.seconds:5.1f}s  [{case.kind}] {case.name}: {why}", flush=True)
+    if args.only is None or args.only == "kill":
+        reference = kill_reference()
+        for after in KILL_AFTER:
+            t1 = time.perf_counter()
+            outcome, why = run_kill_case(after, reference)
+            counts[outcome] += 1
+            chosen.append(Case("kill", f"SIGKILL after {after} journal events, then --resume", []))
+            results.append({"kind": "kill", "name": chosen[-1].name, "outcome": outcome, "exit": None,
+                            "seconds": round(time.perf_counter() - t1, 2), "why": why})
+            print(f"{len(chosen):3d} {outcome:15s} {time.perf_counter() - t1:5.1f}s  [kill] {chosen[-1].name}: "
+                  f"{why}", flush=True)
     total = len(chosen)
     print(f"\n{total} cases in {time.perf_counter() - t0:.0f} s: "
           + ", ".join(f"{k} {counts[k]}" for k in OUTCOMES if counts[k]))
