@@ -80,6 +80,27 @@ def check_regular(path: str | Path, what: str = "", field: str | None = None, *,
     raise InputError(f"not a regular file ({kind}): give a {noun}", path, field=field)
 
 
+def check_folder(path: str | Path, field: str | None = None, what: str = "folder") -> None:
+    """Refuse a folder to create or write into when it, or a folder above it, is not a folder.
+
+    ``--problems x.txt`` (a file), ``--journal notes.txt/j.jsonl`` (under a file) and ``--record
+    a/b/r.jsonl`` (``a`` a file) are refused before anything is written, naming the entry at fault,
+    instead of failing half-way with ``File exists`` or ``Not a directory``.
+    """
+    p = Path(path)
+    for q in (p, *p.parents):
+        kind = file_kind(q)
+        if kind == "missing":
+            continue
+        if kind == "a directory":
+            return
+        if kind == "a name too long":
+            raise InputError("file name too long (a name is at most 255 bytes)", q, field=field)
+        noun = "is" if q == p else f"is above the {what} and is"
+        raise InputError(f"{noun} {'a regular file' if kind == 'file' else kind}, not a folder", q,
+                         field=field)
+
+
 def write_error(e: OSError, path: str | Path, field: str | None = None) -> InputError:
     """The one-line error of a failed write to ``path``."""
     if isinstance(e, IsADirectoryError):
@@ -136,6 +157,7 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
     import fcntl
 
     folder = Path(path)
+    made = [q for q in (folder, *folder.parents) if not q.exists()]  # the folders this call creates
     try:
         folder.mkdir(parents=True, exist_ok=True)
         fd = os.open(folder, os.O_RDONLY | os.O_DIRECTORY)
@@ -149,6 +171,13 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
                              "writing its report); wait for it to end or choose another --out", folder,
                              field=field) from None
         yield folder
+    except InputError:  # refused before writing anything: the folders made for it go again
+        for q in made:
+            try:
+                q.rmdir()  # only if still empty
+            except OSError:
+                break
+        raise
     finally:
         os.close(fd)
 

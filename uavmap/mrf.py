@@ -114,6 +114,9 @@ class PairwiseMRF:
         object.__setattr__(self, "edges", edges)
         object.__setattr__(self, "pairwise", pairwise)
         object.__setattr__(self, "cards", _check_cards(self.cards, unary, src))
+        why = zero_partition(unary, edges, pairwise)
+        if why is not None:
+            raise InputError(f"the model is infeasible (its partition function is zero): {why}", src)
 
     @property
     def n_vars(self) -> int:
@@ -253,6 +256,142 @@ def _check_potential(values: np.ndarray, what: str, source: str | None) -> None:
             i = int(np.flatnonzero(totals == 0)[0])
             noun = "variable" if what == "unary" else "edge"
             raise InputError(f"{what} potentials of {noun} {i} are all zero: no state is possible", source)
+
+
+SUPPORT_SWEEPS = 1000
+"""Most sweeps :func:`zero_partition` makes (each removes a state or ends it); beyond, it says nothing."""
+
+
+def zero_partition(unary: np.ndarray, edges: np.ndarray, pairwise: np.ndarray,
+                   evidence: dict[int, int] | None = None) -> str | None:
+    """Why no joint state has positive probability, if arc consistency shows it; else ``None``.
+
+    A state of a variable is possible only if its unary potential is positive and, for every edge,
+    some possible state of the neighbour pairs with it at a positive potential. Removing the states
+    that fail until none does (arc consistency, AC-3) and finding a variable with no state left
+    proves the partition function zero: no map is possible, and loopy belief propagation would
+    still report converged marginals (normalising messages that are all zero). Potentials that
+    are all positive (every preset) return at once; the check is sound, not complete (a model
+    that passes may still be infeasible in rare cyclic cases).
+
+    Parameters
+    ----------
+    unary, edges, pairwise : numpy.ndarray
+        As :class:`PairwiseMRF` holds them.
+    evidence : dict of int to int, optional
+        Variables clamped to a class.
+
+    Examples
+    --------
+    >>> u = np.array([[1.0, 0.0], [1.0, 0.0]])
+    >>> zero_partition(u, np.array([[0, 1]]), np.array([[[0.0, 1.0], [1.0, 0.0]]]))
+    "variable 0 has no state that its unary and pairwise potentials allow together with its neighbours'"
+
+    """
+    if not evidence and unary.min() > 0 and (pairwise.size == 0 or pairwise.min() > 0):
+        return None
+    possible = unary > 0
+    for i, x in (evidence or {}).items():
+        keep = possible[i, x]
+        possible[i] = False
+        possible[i, x] = keep
+    empty = np.flatnonzero(~possible.any(axis=1))
+    if len(empty):
+        what = "the observed class" if evidence and int(empty[0]) in evidence else "any state"
+        return f"variable {int(empty[0])} has a unary potential of 0 for {what}"
+    if pairwise.size == 0 or pairwise.min() > 0:
+        return None  # every pair of states is allowed: the unary potentials alone decide
+    allowed = pairwise > 0
+    lo, hi = edges[:, 0], edges[:, 1]
+    for _ in range(SUPPORT_SWEEPS):
+        before = int(possible.sum())
+        # a state a of lo keeps a supporter b of hi (and the other way round)
+        for this, other, table in ((lo, hi, allowed), (hi, lo, allowed.transpose(0, 2, 1))):
+            supported = (table & possible[other][:, None, :]).any(axis=2)
+            np.logical_and.at(possible, this, supported)
+            empty = np.flatnonzero(~possible.any(axis=1))
+            if len(empty):
+                return (f"variable {int(empty[0])} has no state that its unary and pairwise potentials "
+                        "allow together with its neighbours'")
+        if int(possible.sum()) == before:
+            break
+    else:
+        return None
+    return _search_for_a_map(possible, edges, allowed)
+
+
+SEARCH_NODES = 200_000
+"""Most assignments :func:`_search_for_a_map` tries before it says nothing (a fraction of a second)."""
+
+
+def _search_for_a_map(possible: np.ndarray, edges: np.ndarray, allowed: np.ndarray,
+                      max_nodes: int = SEARCH_NODES) -> str | None:
+    """Look for one map every factor allows, over the edges whose tables hold a zero; say why none.
+
+    Arc consistency misses what only a whole cycle forbids (three plots in a triangle that must
+    each differ from their neighbours, with two classes). Only edges with a zero constrain; each
+    connected set of them is searched depth first with forward checking, variables in breadth-first
+    order. ``None``: a map exists, or the search ran out of ``max_nodes`` (nothing is claimed).
+    """
+    zero = np.flatnonzero(~allowed.reshape(len(allowed), -1).all(axis=1))
+    if not len(zero):
+        return None
+    nbrs: dict[int, list[tuple[int, np.ndarray]]] = {}
+    for e in zero.tolist():
+        i, j = int(edges[e, 0]), int(edges[e, 1])
+        nbrs.setdefault(i, []).append((j, allowed[e]))
+        nbrs.setdefault(j, []).append((i, allowed[e].T))
+    dom = possible.copy()
+    nodes = 0
+    seen: set[int] = set()
+    for root in sorted(nbrs):
+        if root in seen:
+            continue
+        order, at = [root], {root: 0}
+        seen.add(root)
+        for v in order:  # breadth first: each variable next to one already placed
+            for u, _ in nbrs[v]:
+                if u not in at:
+                    at[u] = len(order)
+                    order.append(u)
+                    seen.add(u)
+        choice = [-1] * len(order)
+        marks = [0] * len(order)
+        trail: list[tuple[int, int]] = []
+        pos = 0
+        while 0 <= pos < len(order):
+            v = order[pos]
+            if choice[pos] >= 0:  # undo what the last choice here removed
+                while len(trail) > marks[pos]:
+                    u, t = trail.pop()
+                    dom[u, t] = True
+            left = np.flatnonzero(dom[v, choice[pos] + 1:])
+            if not len(left):
+                choice[pos] = -1
+                pos -= 1
+                continue
+            a = choice[pos] = choice[pos] + 1 + int(left[0])
+            nodes += 1
+            if nodes > max_nodes:
+                return None
+            marks[pos] = len(trail)
+            ok = True
+            for u, table in nbrs[v]:
+                if at[u] > pos:
+                    gone = np.flatnonzero(dom[u] & ~table[a])
+                    dom[u, gone] = False
+                    trail.extend((u, int(t)) for t in gone)
+                    if not dom[u].any():
+                        ok = False
+                        break
+            if ok:
+                pos += 1
+                if pos < len(order):
+                    choice[pos] = -1
+        if pos < 0:
+            return (f"no map gives the {len(order)} variables joined by zero pairwise potentials around "
+                    f"variable {root} an allowed state each (an exhaustive search)")
+    return None
 
 
 BYTES_PER_ENTRY = 64

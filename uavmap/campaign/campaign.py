@@ -290,7 +290,21 @@ class CampaignSpec:
             names = [normalise(a) for a in self.ablations]
             if len(set(names)) != len(names):
                 raise InputError("ablations repeat", field="--ablation")
+        self._check_model_files()
         return self
+
+    def _check_model_files(self) -> None:
+        """Read each model file once (with ``--field`` when given), before any folder or run exists:
+        a bad file, or a model TOML whose own ``[field]`` is not ``--field``, is one line now."""
+        files = [m for m in self.models if m not in MODELS and Path(m).suffix.lower() in (".toml", ".uai")]
+        if not files:
+            return
+        from uavmap.field import load_field
+        from uavmap.readwrite import load_model
+
+        fld = load_field(self.field) if self.field is not None else None
+        for m in files:
+            load_model(m, fld)
 
     def arms(self) -> tuple[str, ...]:
         """The ablation of each arm, normalised (``""`` for the arm without one)."""
@@ -727,6 +741,11 @@ def announcement(todo: int, done: int, seconds: float, where: str) -> str:
 # --------------------------------------------------------------------------------------- execution
 
 
+MAX_WORKERS = 1024
+"""Most local worker processes ``--workers`` takes (each is an interpreter of ~200 MB; 10^6 was
+accepted and the pool never finished starting)."""
+
+
 def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterator[Record]:
     """Run specs on a local process pool (in this process when ``workers == 1``), yielding as they end.
 
@@ -744,6 +763,7 @@ def execute_local(specs: list[RunSpec], runner: Runner, workers: int) -> Iterato
     dict
         Records in completion order.
     """
+    workers = min(workers, len(specs))  # a process per run at most: more would only start and wait
     if workers <= 1 or len(specs) <= 1:
         for spec in specs:
             yield runner(spec)
@@ -929,6 +949,9 @@ def run_campaign(spec: CampaignSpec, out: str | Path, *, workers: int | None = N
     spec.validate()
     if workers is not None and workers <= 0:
         raise InputError(f"need at least one worker, got {workers}", field="--workers")
+    if workers is not None and workers > MAX_WORKERS:
+        raise InputError(f"at most {MAX_WORKERS} local processes, got {workers} (this machine has "
+                         f"{os.cpu_count() or 1} cores; for more, use --scheduler)", field="--workers")
     runner = runner or run_one
     store = RunStore(out)
     replaced = store.check_manifest(spec, force)

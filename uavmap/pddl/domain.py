@@ -50,8 +50,17 @@ NEEDS: dict[str, dict[str, dict[str, int]]] = {
                       "collected": 0},
         "actions": {"goto": 2, "observe": 1},
     },
+    "altitude": {
+        "predicates": {"at": 2, "up": 2, "link": 2, "sees": 3, "pictured": 2},
+        "functions": {"flown": 0, "budget": 0, "dist": 2, "home-dist": 1, "climb-cost": 2,
+                      "descend-cost": 2, "observe-cost": 0},
+        "actions": {"goto": 3, "observe": 2},
+    },
 }
 
+
+GENERATOR_TYPES: dict[str, tuple[str, ...]] = {"altitude": ("plot", "spot", "level")}
+"""The types a generator's objects are declared with, where not just ``plot``."""
 
 STEP_FORM = {"step": 0}
 """The grid form of a domain: one ``(step)`` (every move is one plot side) instead of ``(dist ?p ?q)``,
@@ -458,6 +467,15 @@ def check_problem_file(path: str | Path, info: DomainInfo) -> SList:
     objects = set(info.constants)
     for s in _section(root, ":objects"):
         objects |= set(_typed_names(s.items[1:]))
+        if info.types:  # a typed domain: every object has a declared type (unified-planning's
+            # reader fails on an untyped one with a bare KeyError: 'object')
+            _check_types(s.items[1:], info.types | {"object"}, "the objects", str(p))
+            untyped = [n for n, tys in _typed(s.items[1:]) if not tys]
+            if untyped:
+                n = untyped[0]
+                more = f" (and {len(untyped) - 1} more)" if len(untyped) > 1 else ""
+                raise InputError(f"object '{n.text}'{more} has no type, and the domain is typed: write "
+                                 f"'{n.text} - TYPE' (types: {', '.join(sorted(info.types))})", p, n.line)
     for key, where in ((":init", "the initial state"), (":goal", "the goal")):
         for s in _section(root, key):
             for x in s.items[1:]:
@@ -478,9 +496,7 @@ def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:
     if is_step_form(info):  # the grid form: (step) stands for (dist ?p ?q)
         need = {**need, "functions": {**{k: v for k, v in need["functions"].items() if k != "dist"},
                                       **STEP_FORM}}
-    missing: list[str] = []
-    if "plot" not in info.types:
-        missing.append("type plot")
+    missing = [f"type {t}" for t in GENERATOR_TYPES.get(variant, ("plot",)) if t not in info.types]
     for kind, have in (("predicate", info.predicates), ("function", info.functions),
                        ("action", info.actions)):
         for name, arity in need[kind + "s" if kind != "function" else "functions"].items():
@@ -490,6 +506,11 @@ def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:
                 wrong = "" if name not in have else f" (declared with {have[name]} argument(s))"
                 missing.append(f"{kind} {what}{wrong}")
     if missing:
-        raise InputError(f"the {variant} problem generator needs " + ", ".join(missing),
+        hint = ""
+        if variant == "altitude":
+            hint = " (a domain with altitude levels, such as domain/uav-altitude.pddl; or drop --camera)"
+        elif "pictured" in info.predicates:
+            hint = " (it looks like an altitude domain: give a camera, --camera rgb)"
+        raise InputError(f"the {variant} problem generator needs " + ", ".join(missing) + hint,
                          info.path)
     return variant

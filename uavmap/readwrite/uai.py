@@ -129,8 +129,11 @@ def read_uai(path: str | Path) -> PairwiseMRF:
             states = " x ".join(str(c) for c in shape)
             raise InputError(f"factor {f} over variable(s) {' '.join(map(str, scope))} with {states} states "
                              f"needs {want} entries, the file says {count}", p, line)
-        vals = pad_states(np.array([t.float(f"entry {e} of factor {f}") for e in range(count)])
-                          .reshape(shape), k)
+        table = np.array([t.float(f"entry {e} of factor {f}") for e in range(count)])
+        if count and not table.any():
+            raise InputError(f"the table of factor {f} (over variable(s) {' '.join(map(str, scope))}) is all "
+                             "zero: no state is possible", p, line)
+        vals = pad_states(table.reshape(shape), k)
         if len(scope) == 1:
             unary[scope[0]] *= vals
         else:
@@ -144,6 +147,10 @@ def read_uai(path: str | Path) -> PairwiseMRF:
     keys = sorted(pair)
     edges = np.array(keys, dtype=np.int64).reshape(-1, 2)
     pairwise = np.array([pair[key] for key in keys]).reshape(-1, k, k)
+    for v in np.flatnonzero(~unary.any(axis=1)).tolist():  # tables that each allow something, not together
+        lines = [str(ln) for scope, ln in scopes if scope == [v]]
+        raise InputError(f"the unary factors of variable {v} multiply to all zero: no state is possible "
+                         f"(their scopes on line(s) {', '.join(lines)})", p, int(lines[0]))
     return PairwiseMRF(unary, edges, pairwise, None, p.stem, str(p), tuple(cards))
 
 
@@ -193,7 +200,7 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
         raise InputError(f"expected integers of at most 18 digits, got {_shown(raw[bad])}", p,
                          t.items[bad][1])
     nums = [int(x) for x in raw]
-    if len(nums) == 2 + 2 * nums[1] and nums[0] == 1 and len(nums) != 1 + 2 * nums[0]:
+    if len(nums) >= 2 and len(nums) == 2 + 2 * nums[1] and nums[0] == 1 and len(nums) != 1 + 2 * nums[0]:
         t.pos = 1  # legacy form: a sample count of 1, then one sample
     count = t.int("the number of observed variables", 0)
     remaining = len(t.items) - t.pos
