@@ -165,9 +165,11 @@ class CoverageStrategy(Strategy):
         spec = spec_for(self.engine)
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
-        if missing:
-            raise InputError(f"engine {self.engine} cannot plan the {gen.domain_path.name} problem: it does "
-                             f"not support {', '.join(missing)}", field="--planner")
+        if missing:  # e.g. no numeric fluents: the soft-goal compilation, or a one-line refusal
+            from uavmap.pddl.soft_goals import classical_planner
+
+            self._oneshot = classical_planner(self.engine, problem, missing, gen.up(), self.problems_dir)
+            return self._oneshot, False
         if cls.is_replanner():
             from unified_planning.shortcuts import Replanner
 
@@ -198,6 +200,7 @@ class CoverageStrategy(Strategy):
             info["status"] = f"error: {type(e).__name__}: {_one_line(str(e))}"
             return None, info
         info["status"] = res.status.name
+        info.update(getattr(engine, "journal", None) or {})  # what the soft-goal compilation did
         if res.plan is None:
             msgs = "; ".join(_one_line(x.message) for x in res.log_messages or [])
             if msgs:
