@@ -35,7 +35,8 @@ def fd_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A short mission with --planner fast-downward (hover cost, 150 m: a few episodes)."""
     tmp = tmp_path_factory.mktemp("classical")
     out = tmp / "run"
-    code, _, err = run(["mission", "--field", str(plain_field(tmp)), "--cost-model", "hover", "--budget", "150",
+    code, _, err = run(["mission", "--field", str(plain_field(tmp)), "--cost-model", "hover",
+                        "--budget", "150",
                         "--planner", "fast-downward", "--quiet", "--out", str(out),
                         "--problems", str(tmp / "problems")])
     assert code == 0, err
@@ -69,9 +70,11 @@ def test_the_compiled_pddl_is_read_by_unified_planning_and_the_pddl_parser(fd_ru
     dom, prob = folder / "0001-classical-domain.pddl", folder / "0001-classical.pddl"
     pb = PDDLReader().parse_problem(str(dom), str(prob))
     assert {a.name for a in pb.actions} == {"goto", "observe", "end", "collect", "forgo"}
-    assert not any(f.type.is_real_type() for f in pb.fluents)
+    # numbers only as static action costs (UP reads PDDL's untyped functions as reals)
+    assert "ACTIONS_COST" in pb.kind.features
+    assert not {"NUMERIC_FLUENTS", "INT_FLUENTS", "REAL_FLUENTS"} & pb.kind.features
     assert {a.name for a in parse_domain(dom).actions} == {"goto", "observe", "end", "collect", "forgo"}
-    assert len(parse_problem(prob).goals.operands) >= 2  # (done p) for the candidates, home
+    assert len(parse_problem(prob).goal.operands) >= 2  # (done p) for the candidates, home
     code, out, err = run(["plan", str(dom), str(prob), "--planner", "fast-downward", "--json"])
     assert code == 0, err
     plan = json.loads(out)["plan"]
@@ -114,7 +117,7 @@ def test_the_lagrangian_search_never_returns_an_over_budget_plan() -> None:
     from uavmap.pddl.soft_goals import SoftGoalPlanner
 
     gen, ep, pb = _episode(120.0)
-    planner = SoftGoalPlanner("fast-downward", pb, gen.up(), first_weight=1e-4)
+    planner = SoftGoalPlanner("fast-downward", pb, gen.up(), first_weight=0.25)
     res = planner.solve(pb, timeout=20.0)
     tries = planner.journal["weights"]
     assert tries[0]["fits"] is False, tries[0]

@@ -63,7 +63,6 @@ import heapq
 import math
 import time
 from dataclasses import dataclass, field
-
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -189,7 +188,7 @@ def classical_domain(env: Any = None) -> dict[str, Any]:
 
 
 def compiled_kind_ok(engine: str) -> list[str]:
-    """Features of the compiled problem's kind that engine ``engine`` does not support (``[]``: it plans it)."""
+    """Features of the compiled problem's kind that ``engine`` does not support (``[]``: it plans it)."""
     from uavmap.planning.engines import missing_features
 
     pb = _classical_problem(classical_domain(), ["p0", "p1"], "p0", "p0", {"p1": 1}, {("p0", "p1"): 1,
@@ -315,8 +314,8 @@ class SoftGoalCompiler:
             elif act.name == "observe":
                 self.observe[act.args[0]] = (self._cost(act, init), act)
             elif act.add or act.delete or any(ce.add or ce.delete for ce in act.conditional):
-                raise InputError(f"the soft-goal compilation knows the actions goto and observe; the domain's "
-                                 f"action {act.name} changes facts", field="--planner")
+                raise InputError(f"the soft-goal compilation knows the actions goto and observe; the "
+                                 f"domain's action {act.name} changes facts", field="--planner")
         first: dict[str, float] = {}
         for (a, _), (c, _) in self.goto.items():
             first[a] = min(first.get(a, math.inf), c)
@@ -525,8 +524,9 @@ class SoftGoalCompiler:
         """Ground actions as a unified-planning plan of ``problem`` (the episode's own actions)."""
         from unified_planning.plans import ActionInstance, SequentialPlan
 
-        return SequentialPlan([ActionInstance(problem.action(a.name), tuple(problem.object(x) for x in a.args))
-                               for a in acts], environment=problem.environment)
+        return SequentialPlan([ActionInstance(problem.action(a.name),
+                                              tuple(problem.object(x) for x in a.args)) for a in acts],
+                              environment=problem.environment)
 
 
 # ----------------------------------------------------------------------------- the planner
@@ -613,7 +613,6 @@ class SoftGoalPlanner:
         tries: list[dict[str, Any]] = []
         self.journal = {"compiled": "soft goals to action costs (Keyder & Geffner 2009), Lagrangian budget",
                         "candidates": len(ep.rewards), "reachable": ep.considered, "weights": tries}
-        total = sum(ep.rewards.values())
         best: tuple[float, list[Any], float, float] | None = None  # (value, acts, metres, weight)
         lo, hi = 0.0, math.inf  # weights known to overspend / to fit
         # warm start: the weight of the previous episode (the budget drains slowly between episodes)
@@ -665,13 +664,15 @@ class SoftGoalPlanner:
         self.journal["seconds"] = round(time.monotonic() - t0, 3)
         if best is None or not any(a.name == "observe" for a in best[1]):
             # the next episode starts where this search would have gone on
-            self.weight = lo * STEP if math.isinf(hi) and lo > 0 else (hi / STEP if math.isfinite(hi) else None)
+            self.weight = (lo * STEP if math.isinf(hi) and lo > 0
+                           else (hi / STEP if math.isfinite(hi) else None))
         if best is not None and not any(a.name == "observe" for a in best[1]) and ep.rewards:
             status, best = status or "TIMEOUT", None  # observing nothing would end the mission: fall back
         if best is None:
             why = "no plan within the budget" + (f" ({status})" if status else f" in {len(tries)} weights")
-            return PlanGenerationResult(Status.TIMEOUT if status == "TIMEOUT" else Status.UNSOLVABLE_INCOMPLETELY,
-                                        None, self.engine, log_messages=[LogMessage(LogLevel.INFO, why)])
+            failed = Status.TIMEOUT if status == "TIMEOUT" else Status.UNSOLVABLE_INCOMPLETELY
+            return PlanGenerationResult(failed, None, self.engine,
+                                        log_messages=[LogMessage(LogLevel.INFO, why)])
         value, acts, metres, w = best
         self.weight = w
         self.journal.update({"weight": round(w, 6), "metres": round(metres, 2)})
@@ -686,7 +687,11 @@ class SoftGoalPlanner:
         assert self.folder is not None
         self.folder.mkdir(parents=True, exist_ok=True)
         w = PDDLWriter(pb)
-        w.write_domain(str(self.folder / f"{self.calls:04d}-classical-domain.pddl"))
+        # the leg, observe and forgo costs are static functions: PDDL 3.1 asks :numeric-fluents for
+        # them (the `pddl` parser refuses them under :action-costs alone); the kind stays classical
+        domain = w.get_domain().replace("(:requirements :strips :typing :action-costs)",
+                                        "(:requirements :strips :typing :numeric-fluents :action-costs)", 1)
+        (self.folder / f"{self.calls:04d}-classical-domain.pddl").write_text(domain)
         w.write_problem(str(self.folder / f"{self.calls:04d}-classical.pddl"))
         self.journal["classical_file"] = f"{self.calls:04d}-classical.pddl"
 

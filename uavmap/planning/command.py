@@ -246,6 +246,26 @@ def _solve_pddl(domain: str | Path, problem: str | Path, planner: str | None, ti
                       timings=timings)
 
 
+NUMBER_REQUIREMENTS = (":numeric-fluents", ":fluents")
+"""Requirements that declare numbers; a classical engine's translator refuses them by name."""
+
+
+def _declares_unused_numbers(domain: str | Path, pb: Problem) -> bool:
+    """Whether ``domain`` declares numeric fluents that ``pb`` does not use (static action costs
+    only, as the `pddl` parser asks them to be declared): such files go through unified-planning's
+    writer, which declares what the problem uses, instead of straight to the engine, so that the
+    shortcut never changes an answer."""
+    if pb.kind.has_numeric_fluents() or pb.kind.has_int_fluents() or pb.kind.has_real_fluents():
+        return False
+    try:
+        head = Path(domain).read_text(encoding="utf-8-sig", errors="replace")[:20000].lower()
+    except OSError:
+        return False
+    at = head.find(":requirements")
+    section = head[at: head.find(")", at)] if at >= 0 else ""
+    return any(r in section.split() for r in NUMBER_REQUIREMENTS)
+
+
 def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeout_s: float,
          stage: list[str] | None = None) -> tuple[Outcome, float, list[str], dict[str, float]]:
     """One engine on the problem: the outcome (``error`` when the validator refuses the plan), the
@@ -261,7 +281,7 @@ def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeou
         return (Outcome("error", None, f"{name} cannot start: {one_line(e)}"), cost, actions,
                 {"engine": time.perf_counter() - t1})
     t2 = time.perf_counter()
-    if isinstance(engine, PDDLPlanner):
+    if isinstance(engine, PDDLPlanner) and not _declares_unused_numbers(domain, pb):
         out = solve_files(engine, pb, domain, problem, timeout_s)
     else:
         out = solve_in_process(engine, pb, timeout_s)
