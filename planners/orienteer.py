@@ -797,9 +797,15 @@ def _bound(task: Task, resource: int, moves: list[int]) -> int | None:
 @njit(cache=True)
 def _two_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
     """A permutation of positions ``0..n-1`` (ends fixed) shortening the route whose leg costs are
-    ``p[i, j]``, by segment reversals while one shortens it; ``p`` may be asymmetric."""
+    ``p[i, j]``, by segment reversals while one shortens it; ``p`` may be asymmetric.
+
+    A segment's cost forwards and backwards comes from prefix sums over the current order (renewed
+    after each reversal), so a pass is O(n^2) rather than O(n^3)."""
     n = p.shape[0]
     s = np.arange(n)
+    fwd = np.zeros(n)
+    bwd = np.zeros(n)
+    _two_opt_sums(p, s, fwd, bwd, 0)
     improved = True
     rounds = 0
     while improved and rounds < 50:
@@ -807,11 +813,8 @@ def _two_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
         rounds += 1
         for i in range(1, n - 2):
             for j in range(i + 1, n - 1):
-                before = p[s[i - 1], s[i]] + p[s[j], s[j + 1]]
-                after = p[s[i - 1], s[j]] + p[s[i], s[j + 1]]
-                for k in range(i, j):
-                    before += p[s[k], s[k + 1]]
-                    after += p[s[k + 1], s[k]]
+                before = p[s[i - 1], s[i]] + p[s[j], s[j + 1]] + (fwd[j] - fwd[i])
+                after = p[s[i - 1], s[j]] + p[s[i], s[j + 1]] + (bwd[j] - bwd[i])
                 if after < before - 1e-9:
                     a, b = i, j
                     while a < b:
@@ -820,8 +823,18 @@ def _two_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
                         s[b] = t
                         a += 1
                         b -= 1
+                    _two_opt_sums(p, s, fwd, bwd, i)
                     improved = True
     return s
+
+
+@njit(cache=True)
+def _two_opt_sums(p, s, fwd, bwd, i):  # pragma: no cover - compiled
+    """Prefix sums of the legs of order ``s`` from position ``i`` on: ``fwd[k]`` the cost of
+    ``s[0] .. s[k]`` flown forwards, ``bwd[k]`` of the same legs flown backwards."""
+    for k in range(max(i, 1), s.shape[0]):
+        fwd[k] = fwd[k - 1] + p[s[k - 1], s[k]]
+        bwd[k] = bwd[k - 1] + p[s[k], s[k - 1]]
 
 
 _CACHE = SHARED
