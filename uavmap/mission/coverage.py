@@ -25,6 +25,7 @@ again, and ``uavmap plan`` re-plans it.
 from __future__ import annotations
 
 import hashlib
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
@@ -185,6 +186,7 @@ class CoverageStrategy(Strategy):
     def solve(self, m: MissionState, ep: CoverageEpisode) -> tuple[Any, dict[str, Any]]:
         """The engine's plan of ``ep`` (or ``None``) and what to journal of it."""
         gen = self.generator(m)
+        t0 = time.perf_counter()
         engine, replans = self._engine(m, ep)
         info: dict[str, Any] = {"engine": self.engine, "domain": gen.domain_path.name,
                                 "domain_sha256": gen.domain_sha}
@@ -200,6 +202,8 @@ class CoverageStrategy(Strategy):
             info["status"] = f"error: {type(e).__name__}: {_one_line(str(e))}"
             return None, info
         info["status"] = res.status.name
+        # the engine's wall time this episode (the first one includes building and grounding it)
+        info["seconds"] = round(time.perf_counter() - t0, 4)
         info.update(getattr(engine, "journal", None) or {})  # what the soft-goal compilation did
         if res.plan is None:
             msgs = "; ".join(_one_line(x.message) for x in res.log_messages or [])
