@@ -11,23 +11,9 @@ import numpy as np
 import pytest
 
 from tests.helpers.cli import run
-
-ROOT = Path(__file__).resolve().parents[2]
-EXAMPLES = ROOT / "examples" / "domains"
+from tests.helpers.domains import events, plain_field
 
 pytest.importorskip("up_fast_downward")
-
-
-def plain_field(tmp_path: Path) -> Path:
-    """The examples' 12 x 8 field of 3 m plots without their [pddl] tables."""
-    text = (EXAMPLES / "no-fly" / "field.toml").read_text()
-    path = tmp_path / "plain.toml"
-    path.write_text(text[: text.index("[pddl.facts]")])
-    return path
-
-
-def events(journal: Path, kind: str) -> list[dict]:
-    return [e for e in map(json.loads, journal.read_text().splitlines()) if e["event"] == kind]
 
 
 @pytest.fixture(scope="module")

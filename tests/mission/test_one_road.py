@@ -11,22 +11,11 @@ from pathlib import Path
 import pytest
 
 from tests.helpers.cli import assert_refused, run
+from tests.helpers.domains import events, plain_field
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples" / "domains"
 UAVMAP = [sys.executable, "-m", "uavmap"]
-
-
-def plain_field(tmp_path: Path) -> Path:
-    """The examples' 12 x 8 field without their [pddl] tables (for the shipped domain)."""
-    text = (EXAMPLES / "no-fly" / "field.toml").read_text()
-    path = tmp_path / "plain.toml"
-    path.write_text(text[: text.index("[pddl.facts]")])
-    return path
-
-
-def events(journal: Path, kind: str) -> list[dict]:
-    return [e for e in map(json.loads, journal.read_text().splitlines()) if e["event"] == kind]
 
 
 def fly(tmp_path: Path, name: str, *args: str) -> Path:
@@ -170,7 +159,8 @@ sys.exit(main(sys.argv[1:]))
     (["--strategy", "greedy", "--planner", "siw"], "--planner", "planning"),
     (["--strategy", "static", "--domain", "domain/uav-coverage.pddl"], "--domain", "planning"),
     (["--planner", "no-such-engine"], "--planner", "no-such-engine"),
-    (["--planner", "fast-downward"], "--planner", "does not support"),
+    (["--planner", "net-benefit"], "--planner", "does not support"),
+    (["--planner", "lapkt-bfws"], "--planner", "shortest plan"),
     (["--planner", "siw", "--timeout", "60"], "--planner", "maximise"),
 ])
 def test_options_the_strategy_does_not_use_are_refused(tmp_path: Path, argv: list[str], flag: str,

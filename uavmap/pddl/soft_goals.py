@@ -709,6 +709,13 @@ def classical_planner(engine: str, problem: Problem, missing: list[str], memo: d
     missing : list of str
         The features of ``problem`` the engine does not support (for the refusal).
     """
+    from uavmap.planning.engines import spec_for
+
+    if not spec_for(engine).minimises_cost:
+        raise InputError(f"engine {engine} cannot plan the coverage problem: it does not support "
+                         f"{', '.join(missing)}, and it searches for the shortest plan whatever the action "
+                         "costs, so the soft-goal compilation (a cost for each goal forgone) would forgo "
+                         "them all", field="--planner")
     lacks = compiled_kind_ok(engine)
     if lacks:
         raise InputError(f"engine {engine} cannot plan the coverage problem: it does not support "

@@ -47,6 +47,9 @@ class EngineSpec:
         One line for humans.
     install : str
         How to get it when it is missing (``uavmap planners`` says so).
+    minimises_cost : bool
+        Whether its search minimises action costs (``False``: plan length only, whatever the
+        problem's costs); the soft-goal compilation needs it.
     """
 
     name: str
@@ -54,6 +57,7 @@ class EngineSpec:
     params: dict[str, Any] = dc_field(default_factory=dict)
     about: str = ""
     install: str = ""
+    minimises_cost: bool = True
 
 
 ENGINES_EXTRA = "pip install -e '.[engines]'"
@@ -71,9 +75,9 @@ PRESETS: dict[str, EngineSpec] = {s.name: s for s in (
     EngineSpec("net-benefit", "net-benefit",
                about="ours: anytime net-benefit (maximise collected reward; the orienteering variant)"),
     EngineSpec("lapkt-siw", "lapkt-siw", about="LAPKT SIW (plan length)",
-               install=f"{ENGINES_EXTRA} (or: pip install lapkt==0.2.1)"),
+               install=f"{ENGINES_EXTRA} (or: pip install lapkt==0.2.1)", minimises_cost=False),
     EngineSpec("lapkt-bfws", "lapkt-bfws", about="LAPKT BFWS (plan length)",
-               install=f"{ENGINES_EXTRA} (or: pip install lapkt==0.2.1)"),
+               install=f"{ENGINES_EXTRA} (or: pip install lapkt==0.2.1)", minimises_cost=False),
     EngineSpec("fast-downward", "fast-downward", {"fast_downward_alias": "lama-first"},
                about="Fast Downward, lama-first (satisficing, action costs)",
                install="pip install up-fast-downward (a uavmap dependency)"),
