@@ -25,6 +25,7 @@ again, and ``uavmap plan`` re-plans it.
 from __future__ import annotations
 
 import hashlib
+import math
 import time
 from collections.abc import Sequence
 from pathlib import Path
@@ -43,7 +44,16 @@ if TYPE_CHECKING:
     from uavmap.pddl.coverage import CoverageEpisode, CoverageGenerator
 
 HORIZON = 5
-"""Observations flown from each plan before planning again."""
+"""Observations flown from each plan before planning again, at the least."""
+
+HORIZON_SHARE = 1.0
+"""Share of the plan's observations flown before planning again, when more than :data:`HORIZON`:
+the whole plan (``1.0``), unless the energy measured departs from the plan's (``--energy-threshold``).
+Chosen on seeds 800-802 over 8 cells (M1-M3, hover and paper, 1000-4500 m) against 5 observations,
+20 and a quarter of the plan: flying the plan whole mapped better in 6 of 8 cells (+0.02 to +0.035
+on M2 and M1 under hover and M2 paper 1000 m, where stitching the first observations of successive
+near-equal plans broke their spacing) and worse on M3 paper 1000 m (-0.022) and M2 hover 1000 m
+(-0.009), where re-planning after surprises pays (docs/one-road.md)."""
 
 ENGINE = "orienteer"
 """The default engine of ``planning``."""
@@ -259,7 +269,8 @@ class CoverageStrategy(Strategy):
         goals: list[int] = []
         planned = sum(1 for kind, _ in steps if kind == "observe")
         # a plan that observes every plot left has nothing to learn on the way: it is flown whole
-        horizon = planned if planned >= m.field.n_plots - len(m.observed_set) else self.horizon
+        horizon = planned if planned >= m.field.n_plots - len(m.observed_set) else \
+            max(self.horizon, math.ceil(HORIZON_SHARE * planned))
         for k, (kind, p) in enumerate(steps):
             cost = energy[k] - (energy[k - 1] if k else 0.0)
             flown.append(Step(kind, p, cost_m=cost if kind == "observe" else None))
