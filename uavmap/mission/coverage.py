@@ -46,14 +46,10 @@ if TYPE_CHECKING:
 HORIZON = 5
 """Observations flown from each plan before planning again, at the least."""
 
-HORIZON_SHARE = 1.0
-"""Share of the plan's observations flown before planning again, when more than :data:`HORIZON`:
-the whole plan (``1.0``), unless the energy measured departs from the plan's (``--energy-threshold``).
-Chosen on seeds 800-802 over 8 cells (M1-M3, hover and paper, 1000-4500 m) against 5 observations,
-20 and a quarter of the plan: flying the plan whole mapped better in 6 of 8 cells (+0.02 to +0.035
-on M2 and M1 under hover and M2 paper 1000 m, where stitching the first observations of successive
-near-equal plans broke their spacing) and worse on M3 paper 1000 m (-0.022) and M2 hover 1000 m
-(-0.009), where re-planning after surprises pays (docs/one-road.md)."""
+HORIZON_SHARE = 0.0
+"""Share of the plan's observations flown before planning again, when more than :data:`HORIZON`
+(``1.0``: the whole plan, unless the energy measured departs from the plan's). Measured against
+5 observations in docs/one-road.md ("How much of each plan to fly")."""
 
 ENGINE = "orienteer"
 """The default engine of ``planning``."""
