@@ -36,7 +36,8 @@ def main() -> None:
     _, mrf = load_mission_model(MissionConfig(model=model, cost_model=cost, budget_m=budget, seed=seed))
     e_ours, e_lat = expected_ces_many(mrf, [ours.order, lattice], prior_sample(mrf, 48))
     print(f"{model} {cost} {budget:g} m: metric engine {P.true_value(inst, ours.order):.3f} "
-          f"({len(ours.order)} obs) lattice {P.true_value(inst, lattice):.3f} ({len(lattice)} obs); expected CES over 48 prior maps "
+          f"({len(ours.order)} obs) lattice {P.true_value(inst, lattice):.3f} ({len(lattice)} obs); "
+          f"expected CES over 48 prior maps "
           f"engine {e_ours:.4f} lattice {e_lat:.4f}")
 
 
