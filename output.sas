@@ -4,7 +4,7 @@ end_version
 begin_metric
 1
 end_metric
-288
+246
 begin_variable
 var0
 -1
@@ -15,2156 +15,1841 @@ end_variable
 begin_variable
 var1
 -1
-145
+124
 Atom at(p0)
-Atom at(p104)
-Atom at(p107)
-Atom at(p110)
-Atom at(p112)
-Atom at(p115)
-Atom at(p12)
+Atom at(p105)
+Atom at(p108)
+Atom at(p111)
+Atom at(p116)
 Atom at(p120)
-Atom at(p124)
-Atom at(p130)
-Atom at(p133)
-Atom at(p136)
-Atom at(p139)
-Atom at(p14)
-Atom at(p142)
+Atom at(p122)
+Atom at(p128)
+Atom at(p13)
+Atom at(p131)
+Atom at(p134)
+Atom at(p138)
+Atom at(p140)
 Atom at(p144)
 Atom at(p148)
-Atom at(p153)
-Atom at(p156)
-Atom at(p159)
-Atom at(p16)
+Atom at(p154)
+Atom at(p158)
 Atom at(p162)
-Atom at(p165)
-Atom at(p168)
+Atom at(p164)
+Atom at(p167)
 Atom at(p170)
 Atom at(p172)
-Atom at(p175)
-Atom at(p178)
-Atom at(p18)
+Atom at(p174)
+Atom at(p176)
 Atom at(p181)
-Atom at(p183)
+Atom at(p182)
+Atom at(p184)
 Atom at(p186)
-Atom at(p188)
+Atom at(p19)
+Atom at(p190)
 Atom at(p193)
-Atom at(p199)
-Atom at(p201)
+Atom at(p196)
+Atom at(p202)
 Atom at(p205)
-Atom at(p209)
-Atom at(p21)
-Atom at(p214)
+Atom at(p213)
 Atom at(p216)
-Atom at(p217)
+Atom at(p22)
 Atom at(p220)
-Atom at(p221)
 Atom at(p223)
-Atom at(p227)
+Atom at(p225)
 Atom at(p229)
-Atom at(p23)
-Atom at(p233)
-Atom at(p236)
-Atom at(p238)
-Atom at(p240)
-Atom at(p244)
-Atom at(p247)
-Atom at(p250)
-Atom at(p252)
+Atom at(p232)
+Atom at(p234)
+Atom at(p237)
+Atom at(p242)
+Atom at(p246)
+Atom at(p249)
+Atom at(p251)
+Atom at(p253)
 Atom at(p256)
-Atom at(p257)
 Atom at(p260)
-Atom at(p262)
 Atom at(p264)
-Atom at(p267)
-Atom at(p27)
+Atom at(p266)
+Atom at(p269)
 Atom at(p272)
-Atom at(p274)
-Atom at(p278)
-Atom at(p280)
+Atom at(p277)
 Atom at(p284)
-Atom at(p29)
-Atom at(p291)
-Atom at(p294)
+Atom at(p287)
+Atom at(p290)
 Atom at(p296)
+Atom at(p298)
 Atom at(p30)
 Atom at(p300)
-Atom at(p301)
 Atom at(p304)
 Atom at(p306)
 Atom at(p308)
 Atom at(p311)
 Atom at(p313)
-Atom at(p314)
-Atom at(p317)
+Atom at(p316)
+Atom at(p318)
 Atom at(p320)
-Atom at(p323)
 Atom at(p327)
-Atom at(p33)
-Atom at(p332)
-Atom at(p334)
-Atom at(p337)
-Atom at(p340)
-Atom at(p343)
+Atom at(p330)
+Atom at(p335)
+Atom at(p339)
+Atom at(p34)
+Atom at(p342)
 Atom at(p347)
 Atom at(p349)
-Atom at(p35)
 Atom at(p351)
-Atom at(p355)
-Atom at(p360)
-Atom at(p363)
-Atom at(p367)
+Atom at(p353)
+Atom at(p356)
+Atom at(p359)
+Atom at(p36)
+Atom at(p362)
+Atom at(p365)
+Atom at(p368)
 Atom at(p370)
 Atom at(p373)
 Atom at(p375)
-Atom at(p377)
 Atom at(p379)
-Atom at(p381)
-Atom at(p383)
-Atom at(p384)
-Atom at(p387)
-Atom at(p389)
+Atom at(p382)
+Atom at(p385)
+Atom at(p388)
 Atom at(p39)
 Atom at(p391)
-Atom at(p393)
 Atom at(p394)
-Atom at(p397)
+Atom at(p396)
 Atom at(p399)
 Atom at(p401)
 Atom at(p403)
-Atom at(p407)
-Atom at(p410)
-Atom at(p413)
-Atom at(p417)
-Atom at(p42)
-Atom at(p420)
+Atom at(p406)
+Atom at(p408)
+Atom at(p41)
+Atom at(p411)
+Atom at(p414)
+Atom at(p418)
 Atom at(p423)
+Atom at(p43)
 Atom at(p45)
-Atom at(p46)
-Atom at(p49)
-Atom at(p53)
-Atom at(p56)
-Atom at(p59)
-Atom at(p6)
-Atom at(p61)
-Atom at(p63)
+Atom at(p48)
+Atom at(p55)
+Atom at(p58)
+Atom at(p62)
 Atom at(p65)
-Atom at(p69)
-Atom at(p73)
-Atom at(p77)
-Atom at(p80)
-Atom at(p83)
-Atom at(p88)
-Atom at(p9)
-Atom at(p91)
+Atom at(p67)
+Atom at(p71)
+Atom at(p74)
+Atom at(p79)
+Atom at(p82)
+Atom at(p85)
+Atom at(p89)
 Atom at(p93)
-Atom at(p96)
-Atom at(p97)
+Atom at(p98)
 end_variable
 begin_variable
-var286
+var244
 -1
 2
-Atom observed(p104)
-NegatedAtom observed(p104)
+Atom observed(p105)
+NegatedAtom observed(p105)
 end_variable
 begin_variable
-var287
+var245
 -1
 2
-Atom done(p104)
-NegatedAtom done(p104)
+Atom done(p105)
+NegatedAtom done(p105)
 end_variable
 begin_variable
-var284
+var242
 -1
 2
-Atom observed(p107)
-NegatedAtom observed(p107)
+Atom observed(p108)
+NegatedAtom observed(p108)
 end_variable
 begin_variable
-var285
+var243
 -1
 2
-Atom done(p107)
-NegatedAtom done(p107)
+Atom done(p108)
+NegatedAtom done(p108)
 end_variable
 begin_variable
-var282
+var240
 -1
 2
-Atom observed(p110)
-NegatedAtom observed(p110)
+Atom observed(p111)
+NegatedAtom observed(p111)
 end_variable
 begin_variable
-var283
+var241
 -1
 2
-Atom done(p110)
-NegatedAtom done(p110)
+Atom done(p111)
+NegatedAtom done(p111)
 end_variable
 begin_variable
-var280
+var238
 -1
 2
-Atom observed(p112)
-NegatedAtom observed(p112)
+Atom observed(p116)
+NegatedAtom observed(p116)
 end_variable
 begin_variable
-var281
+var239
 -1
 2
-Atom done(p112)
-NegatedAtom done(p112)
+Atom done(p116)
+NegatedAtom done(p116)
 end_variable
 begin_variable
-var278
--1
-2
-Atom observed(p115)
-NegatedAtom observed(p115)
-end_variable
-begin_variable
-var279
--1
-2
-Atom done(p115)
-NegatedAtom done(p115)
-end_variable
-begin_variable
-var276
--1
-2
-Atom observed(p12)
-NegatedAtom observed(p12)
-end_variable
-begin_variable
-var277
--1
-2
-Atom done(p12)
-NegatedAtom done(p12)
-end_variable
-begin_variable
-var274
+var236
 -1
 2
 Atom observed(p120)
 NegatedAtom observed(p120)
 end_variable
 begin_variable
-var275
+var237
 -1
 2
 Atom done(p120)
 NegatedAtom done(p120)
 end_variable
 begin_variable
-var272
+var234
 -1
 2
-Atom observed(p124)
-NegatedAtom observed(p124)
+Atom observed(p122)
+NegatedAtom observed(p122)
 end_variable
 begin_variable
-var273
+var235
 -1
 2
-Atom done(p124)
-NegatedAtom done(p124)
+Atom done(p122)
+NegatedAtom done(p122)
 end_variable
 begin_variable
-var270
+var232
 -1
 2
-Atom observed(p130)
-NegatedAtom observed(p130)
+Atom observed(p128)
+NegatedAtom observed(p128)
 end_variable
 begin_variable
-var271
+var233
 -1
 2
-Atom done(p130)
-NegatedAtom done(p130)
+Atom done(p128)
+NegatedAtom done(p128)
 end_variable
 begin_variable
-var268
+var230
 -1
 2
-Atom observed(p133)
-NegatedAtom observed(p133)
+Atom observed(p13)
+NegatedAtom observed(p13)
 end_variable
 begin_variable
-var269
+var231
 -1
 2
-Atom done(p133)
-NegatedAtom done(p133)
+Atom done(p13)
+NegatedAtom done(p13)
 end_variable
 begin_variable
-var266
+var228
 -1
 2
-Atom observed(p136)
-NegatedAtom observed(p136)
+Atom observed(p131)
+NegatedAtom observed(p131)
 end_variable
 begin_variable
-var267
+var229
 -1
 2
-Atom done(p136)
-NegatedAtom done(p136)
+Atom done(p131)
+NegatedAtom done(p131)
 end_variable
 begin_variable
-var264
+var226
 -1
 2
-Atom observed(p139)
-NegatedAtom observed(p139)
+Atom observed(p134)
+NegatedAtom observed(p134)
 end_variable
 begin_variable
-var265
+var227
 -1
 2
-Atom done(p139)
-NegatedAtom done(p139)
+Atom done(p134)
+NegatedAtom done(p134)
 end_variable
 begin_variable
-var262
+var224
 -1
 2
-Atom observed(p14)
-NegatedAtom observed(p14)
+Atom observed(p138)
+NegatedAtom observed(p138)
 end_variable
 begin_variable
-var263
+var225
 -1
 2
-Atom done(p14)
-NegatedAtom done(p14)
+Atom done(p138)
+NegatedAtom done(p138)
 end_variable
 begin_variable
-var260
+var222
 -1
 2
-Atom observed(p142)
-NegatedAtom observed(p142)
+Atom observed(p140)
+NegatedAtom observed(p140)
 end_variable
 begin_variable
-var261
+var223
 -1
 2
-Atom done(p142)
-NegatedAtom done(p142)
+Atom done(p140)
+NegatedAtom done(p140)
 end_variable
 begin_variable
-var258
+var220
 -1
 2
 Atom observed(p144)
 NegatedAtom observed(p144)
 end_variable
 begin_variable
-var259
+var221
 -1
 2
 Atom done(p144)
 NegatedAtom done(p144)
 end_variable
 begin_variable
-var256
+var218
 -1
 2
 Atom observed(p148)
 NegatedAtom observed(p148)
 end_variable
 begin_variable
-var257
+var219
 -1
 2
 Atom done(p148)
 NegatedAtom done(p148)
 end_variable
 begin_variable
-var254
+var216
 -1
 2
-Atom observed(p153)
-NegatedAtom observed(p153)
+Atom observed(p154)
+NegatedAtom observed(p154)
 end_variable
 begin_variable
-var255
+var217
 -1
 2
-Atom done(p153)
-NegatedAtom done(p153)
+Atom done(p154)
+NegatedAtom done(p154)
 end_variable
 begin_variable
-var252
+var214
 -1
 2
-Atom observed(p156)
-NegatedAtom observed(p156)
+Atom observed(p158)
+NegatedAtom observed(p158)
 end_variable
 begin_variable
-var253
+var215
 -1
 2
-Atom done(p156)
-NegatedAtom done(p156)
+Atom done(p158)
+NegatedAtom done(p158)
 end_variable
 begin_variable
-var250
--1
-2
-Atom observed(p159)
-NegatedAtom observed(p159)
-end_variable
-begin_variable
-var251
--1
-2
-Atom done(p159)
-NegatedAtom done(p159)
-end_variable
-begin_variable
-var248
--1
-2
-Atom observed(p16)
-NegatedAtom observed(p16)
-end_variable
-begin_variable
-var249
--1
-2
-Atom done(p16)
-NegatedAtom done(p16)
-end_variable
-begin_variable
-var246
+var212
 -1
 2
 Atom observed(p162)
 NegatedAtom observed(p162)
 end_variable
 begin_variable
-var247
+var213
 -1
 2
 Atom done(p162)
 NegatedAtom done(p162)
 end_variable
 begin_variable
-var244
+var210
 -1
 2
-Atom observed(p165)
-NegatedAtom observed(p165)
+Atom observed(p164)
+NegatedAtom observed(p164)
 end_variable
 begin_variable
-var245
+var211
 -1
 2
-Atom done(p165)
-NegatedAtom done(p165)
+Atom done(p164)
+NegatedAtom done(p164)
 end_variable
 begin_variable
-var242
+var208
 -1
 2
-Atom observed(p168)
-NegatedAtom observed(p168)
+Atom observed(p167)
+NegatedAtom observed(p167)
 end_variable
 begin_variable
-var243
+var209
 -1
 2
-Atom done(p168)
-NegatedAtom done(p168)
+Atom done(p167)
+NegatedAtom done(p167)
 end_variable
 begin_variable
-var240
+var206
 -1
 2
 Atom observed(p170)
 NegatedAtom observed(p170)
 end_variable
 begin_variable
-var241
+var207
 -1
 2
 Atom done(p170)
 NegatedAtom done(p170)
 end_variable
 begin_variable
-var238
+var204
 -1
 2
 Atom observed(p172)
 NegatedAtom observed(p172)
 end_variable
 begin_variable
-var239
+var205
 -1
 2
 Atom done(p172)
 NegatedAtom done(p172)
 end_variable
 begin_variable
-var236
+var202
 -1
 2
-Atom observed(p175)
-NegatedAtom observed(p175)
+Atom observed(p174)
+NegatedAtom observed(p174)
 end_variable
 begin_variable
-var237
+var203
 -1
 2
-Atom done(p175)
-NegatedAtom done(p175)
+Atom done(p174)
+NegatedAtom done(p174)
 end_variable
 begin_variable
-var234
+var200
 -1
 2
-Atom observed(p178)
-NegatedAtom observed(p178)
+Atom observed(p176)
+NegatedAtom observed(p176)
 end_variable
 begin_variable
-var235
+var201
 -1
 2
-Atom done(p178)
-NegatedAtom done(p178)
+Atom done(p176)
+NegatedAtom done(p176)
 end_variable
 begin_variable
-var232
--1
-2
-Atom observed(p18)
-NegatedAtom observed(p18)
-end_variable
-begin_variable
-var233
--1
-2
-Atom done(p18)
-NegatedAtom done(p18)
-end_variable
-begin_variable
-var230
+var198
 -1
 2
 Atom observed(p181)
 NegatedAtom observed(p181)
 end_variable
 begin_variable
-var231
+var199
 -1
 2
 Atom done(p181)
 NegatedAtom done(p181)
 end_variable
 begin_variable
-var228
+var196
 -1
 2
-Atom observed(p183)
-NegatedAtom observed(p183)
+Atom observed(p182)
+NegatedAtom observed(p182)
 end_variable
 begin_variable
-var229
+var197
 -1
 2
-Atom done(p183)
-NegatedAtom done(p183)
+Atom done(p182)
+NegatedAtom done(p182)
 end_variable
 begin_variable
-var226
+var194
+-1
+2
+Atom observed(p184)
+NegatedAtom observed(p184)
+end_variable
+begin_variable
+var195
+-1
+2
+Atom done(p184)
+NegatedAtom done(p184)
+end_variable
+begin_variable
+var192
 -1
 2
 Atom observed(p186)
 NegatedAtom observed(p186)
 end_variable
 begin_variable
-var227
+var193
 -1
 2
 Atom done(p186)
 NegatedAtom done(p186)
 end_variable
 begin_variable
-var224
+var190
 -1
 2
-Atom observed(p188)
-NegatedAtom observed(p188)
+Atom observed(p19)
+NegatedAtom observed(p19)
 end_variable
 begin_variable
-var225
+var191
 -1
 2
-Atom done(p188)
-NegatedAtom done(p188)
+Atom done(p19)
+NegatedAtom done(p19)
 end_variable
 begin_variable
-var222
+var188
+-1
+2
+Atom observed(p190)
+NegatedAtom observed(p190)
+end_variable
+begin_variable
+var189
+-1
+2
+Atom done(p190)
+NegatedAtom done(p190)
+end_variable
+begin_variable
+var186
 -1
 2
 Atom observed(p193)
 NegatedAtom observed(p193)
 end_variable
 begin_variable
-var223
+var187
 -1
 2
 Atom done(p193)
 NegatedAtom done(p193)
 end_variable
 begin_variable
-var220
+var184
 -1
 2
-Atom observed(p199)
-NegatedAtom observed(p199)
+Atom observed(p196)
+NegatedAtom observed(p196)
 end_variable
 begin_variable
-var221
+var185
 -1
 2
-Atom done(p199)
-NegatedAtom done(p199)
+Atom done(p196)
+NegatedAtom done(p196)
 end_variable
 begin_variable
-var218
+var182
 -1
 2
-Atom observed(p201)
-NegatedAtom observed(p201)
+Atom observed(p202)
+NegatedAtom observed(p202)
 end_variable
 begin_variable
-var219
+var183
 -1
 2
-Atom done(p201)
-NegatedAtom done(p201)
+Atom done(p202)
+NegatedAtom done(p202)
 end_variable
 begin_variable
-var216
+var180
 -1
 2
 Atom observed(p205)
 NegatedAtom observed(p205)
 end_variable
 begin_variable
-var217
+var181
 -1
 2
 Atom done(p205)
 NegatedAtom done(p205)
 end_variable
 begin_variable
-var214
+var178
 -1
 2
-Atom observed(p209)
-NegatedAtom observed(p209)
+Atom observed(p213)
+NegatedAtom observed(p213)
 end_variable
 begin_variable
-var215
+var179
 -1
 2
-Atom done(p209)
-NegatedAtom done(p209)
+Atom done(p213)
+NegatedAtom done(p213)
 end_variable
 begin_variable
-var212
--1
-2
-Atom observed(p21)
-NegatedAtom observed(p21)
-end_variable
-begin_variable
-var213
--1
-2
-Atom done(p21)
-NegatedAtom done(p21)
-end_variable
-begin_variable
-var210
--1
-2
-Atom observed(p214)
-NegatedAtom observed(p214)
-end_variable
-begin_variable
-var211
--1
-2
-Atom done(p214)
-NegatedAtom done(p214)
-end_variable
-begin_variable
-var208
+var176
 -1
 2
 Atom observed(p216)
 NegatedAtom observed(p216)
 end_variable
 begin_variable
-var209
+var177
 -1
 2
 Atom done(p216)
 NegatedAtom done(p216)
 end_variable
 begin_variable
-var206
+var174
 -1
 2
-Atom observed(p217)
-NegatedAtom observed(p217)
+Atom observed(p22)
+NegatedAtom observed(p22)
 end_variable
 begin_variable
-var207
+var175
 -1
 2
-Atom done(p217)
-NegatedAtom done(p217)
+Atom done(p22)
+NegatedAtom done(p22)
 end_variable
 begin_variable
-var204
+var172
 -1
 2
 Atom observed(p220)
 NegatedAtom observed(p220)
 end_variable
 begin_variable
-var205
+var173
 -1
 2
 Atom done(p220)
 NegatedAtom done(p220)
 end_variable
 begin_variable
-var202
--1
-2
-Atom observed(p221)
-NegatedAtom observed(p221)
-end_variable
-begin_variable
-var203
--1
-2
-Atom done(p221)
-NegatedAtom done(p221)
-end_variable
-begin_variable
-var200
+var170
 -1
 2
 Atom observed(p223)
 NegatedAtom observed(p223)
 end_variable
 begin_variable
-var201
+var171
 -1
 2
 Atom done(p223)
 NegatedAtom done(p223)
 end_variable
 begin_variable
-var198
+var168
 -1
 2
-Atom observed(p227)
-NegatedAtom observed(p227)
+Atom observed(p225)
+NegatedAtom observed(p225)
 end_variable
 begin_variable
-var199
+var169
 -1
 2
-Atom done(p227)
-NegatedAtom done(p227)
+Atom done(p225)
+NegatedAtom done(p225)
 end_variable
 begin_variable
-var196
+var166
 -1
 2
 Atom observed(p229)
 NegatedAtom observed(p229)
 end_variable
 begin_variable
-var197
+var167
 -1
 2
 Atom done(p229)
 NegatedAtom done(p229)
 end_variable
 begin_variable
-var194
+var164
 -1
 2
-Atom observed(p23)
-NegatedAtom observed(p23)
+Atom observed(p232)
+NegatedAtom observed(p232)
 end_variable
 begin_variable
-var195
+var165
 -1
 2
-Atom done(p23)
-NegatedAtom done(p23)
+Atom done(p232)
+NegatedAtom done(p232)
 end_variable
 begin_variable
-var192
+var162
 -1
 2
-Atom observed(p233)
-NegatedAtom observed(p233)
+Atom observed(p234)
+NegatedAtom observed(p234)
 end_variable
 begin_variable
-var193
+var163
 -1
 2
-Atom done(p233)
-NegatedAtom done(p233)
+Atom done(p234)
+NegatedAtom done(p234)
 end_variable
 begin_variable
-var190
+var160
 -1
 2
-Atom observed(p236)
-NegatedAtom observed(p236)
+Atom observed(p237)
+NegatedAtom observed(p237)
 end_variable
 begin_variable
-var191
+var161
 -1
 2
-Atom done(p236)
-NegatedAtom done(p236)
+Atom done(p237)
+NegatedAtom done(p237)
 end_variable
 begin_variable
-var188
+var158
 -1
 2
-Atom observed(p238)
-NegatedAtom observed(p238)
+Atom observed(p242)
+NegatedAtom observed(p242)
 end_variable
 begin_variable
-var189
+var159
 -1
 2
-Atom done(p238)
-NegatedAtom done(p238)
+Atom done(p242)
+NegatedAtom done(p242)
 end_variable
 begin_variable
-var186
+var156
 -1
 2
-Atom observed(p240)
-NegatedAtom observed(p240)
+Atom observed(p246)
+NegatedAtom observed(p246)
 end_variable
 begin_variable
-var187
+var157
 -1
 2
-Atom done(p240)
-NegatedAtom done(p240)
+Atom done(p246)
+NegatedAtom done(p246)
 end_variable
 begin_variable
-var184
+var154
 -1
 2
-Atom observed(p244)
-NegatedAtom observed(p244)
+Atom observed(p249)
+NegatedAtom observed(p249)
 end_variable
 begin_variable
-var185
+var155
 -1
 2
-Atom done(p244)
-NegatedAtom done(p244)
+Atom done(p249)
+NegatedAtom done(p249)
 end_variable
 begin_variable
-var182
+var152
 -1
 2
-Atom observed(p247)
-NegatedAtom observed(p247)
+Atom observed(p251)
+NegatedAtom observed(p251)
 end_variable
 begin_variable
-var183
+var153
 -1
 2
-Atom done(p247)
-NegatedAtom done(p247)
+Atom done(p251)
+NegatedAtom done(p251)
 end_variable
 begin_variable
-var180
+var150
 -1
 2
-Atom observed(p250)
-NegatedAtom observed(p250)
+Atom observed(p253)
+NegatedAtom observed(p253)
 end_variable
 begin_variable
-var181
+var151
 -1
 2
-Atom done(p250)
-NegatedAtom done(p250)
+Atom done(p253)
+NegatedAtom done(p253)
 end_variable
 begin_variable
-var178
--1
-2
-Atom observed(p252)
-NegatedAtom observed(p252)
-end_variable
-begin_variable
-var179
--1
-2
-Atom done(p252)
-NegatedAtom done(p252)
-end_variable
-begin_variable
-var176
+var148
 -1
 2
 Atom observed(p256)
 NegatedAtom observed(p256)
 end_variable
 begin_variable
-var177
+var149
 -1
 2
 Atom done(p256)
 NegatedAtom done(p256)
 end_variable
 begin_variable
-var174
--1
-2
-Atom observed(p257)
-NegatedAtom observed(p257)
-end_variable
-begin_variable
-var175
--1
-2
-Atom done(p257)
-NegatedAtom done(p257)
-end_variable
-begin_variable
-var172
+var146
 -1
 2
 Atom observed(p260)
 NegatedAtom observed(p260)
 end_variable
 begin_variable
-var173
+var147
 -1
 2
 Atom done(p260)
 NegatedAtom done(p260)
 end_variable
 begin_variable
-var170
--1
-2
-Atom observed(p262)
-NegatedAtom observed(p262)
-end_variable
-begin_variable
-var171
--1
-2
-Atom done(p262)
-NegatedAtom done(p262)
-end_variable
-begin_variable
-var168
+var144
 -1
 2
 Atom observed(p264)
 NegatedAtom observed(p264)
 end_variable
 begin_variable
-var169
+var145
 -1
 2
 Atom done(p264)
 NegatedAtom done(p264)
 end_variable
 begin_variable
-var166
+var142
 -1
 2
-Atom observed(p267)
-NegatedAtom observed(p267)
+Atom observed(p266)
+NegatedAtom observed(p266)
 end_variable
 begin_variable
-var167
+var143
 -1
 2
-Atom done(p267)
-NegatedAtom done(p267)
+Atom done(p266)
+NegatedAtom done(p266)
 end_variable
 begin_variable
-var164
+var140
 -1
 2
-Atom observed(p27)
-NegatedAtom observed(p27)
+Atom observed(p269)
+NegatedAtom observed(p269)
 end_variable
 begin_variable
-var165
+var141
 -1
 2
-Atom done(p27)
-NegatedAtom done(p27)
+Atom done(p269)
+NegatedAtom done(p269)
 end_variable
 begin_variable
-var162
+var138
 -1
 2
 Atom observed(p272)
 NegatedAtom observed(p272)
 end_variable
 begin_variable
-var163
+var139
 -1
 2
 Atom done(p272)
 NegatedAtom done(p272)
 end_variable
 begin_variable
-var160
+var136
 -1
 2
-Atom observed(p274)
-NegatedAtom observed(p274)
+Atom observed(p277)
+NegatedAtom observed(p277)
 end_variable
 begin_variable
-var161
+var137
 -1
 2
-Atom done(p274)
-NegatedAtom done(p274)
+Atom done(p277)
+NegatedAtom done(p277)
 end_variable
 begin_variable
-var158
--1
-2
-Atom observed(p278)
-NegatedAtom observed(p278)
-end_variable
-begin_variable
-var159
--1
-2
-Atom done(p278)
-NegatedAtom done(p278)
-end_variable
-begin_variable
-var156
--1
-2
-Atom observed(p280)
-NegatedAtom observed(p280)
-end_variable
-begin_variable
-var157
--1
-2
-Atom done(p280)
-NegatedAtom done(p280)
-end_variable
-begin_variable
-var154
+var134
 -1
 2
 Atom observed(p284)
 NegatedAtom observed(p284)
 end_variable
 begin_variable
-var155
+var135
 -1
 2
 Atom done(p284)
 NegatedAtom done(p284)
 end_variable
 begin_variable
-var152
+var132
 -1
 2
-Atom observed(p29)
-NegatedAtom observed(p29)
+Atom observed(p287)
+NegatedAtom observed(p287)
 end_variable
 begin_variable
-var153
+var133
 -1
 2
-Atom done(p29)
-NegatedAtom done(p29)
+Atom done(p287)
+NegatedAtom done(p287)
 end_variable
 begin_variable
-var150
+var130
 -1
 2
-Atom observed(p291)
-NegatedAtom observed(p291)
+Atom observed(p290)
+NegatedAtom observed(p290)
 end_variable
 begin_variable
-var151
+var131
 -1
 2
-Atom done(p291)
-NegatedAtom done(p291)
+Atom done(p290)
+NegatedAtom done(p290)
 end_variable
 begin_variable
-var148
--1
-2
-Atom observed(p294)
-NegatedAtom observed(p294)
-end_variable
-begin_variable
-var149
--1
-2
-Atom done(p294)
-NegatedAtom done(p294)
-end_variable
-begin_variable
-var146
+var128
 -1
 2
 Atom observed(p296)
 NegatedAtom observed(p296)
 end_variable
 begin_variable
-var147
+var129
 -1
 2
 Atom done(p296)
 NegatedAtom done(p296)
 end_variable
 begin_variable
-var144
+var126
+-1
+2
+Atom observed(p298)
+NegatedAtom observed(p298)
+end_variable
+begin_variable
+var127
+-1
+2
+Atom done(p298)
+NegatedAtom done(p298)
+end_variable
+begin_variable
+var124
 -1
 2
 Atom observed(p30)
 NegatedAtom observed(p30)
 end_variable
 begin_variable
-var145
+var125
 -1
 2
 Atom done(p30)
 NegatedAtom done(p30)
 end_variable
 begin_variable
-var142
+var122
 -1
 2
 Atom observed(p300)
 NegatedAtom observed(p300)
 end_variable
 begin_variable
-var143
+var123
 -1
 2
 Atom done(p300)
 NegatedAtom done(p300)
 end_variable
 begin_variable
-var140
--1
-2
-Atom observed(p301)
-NegatedAtom observed(p301)
-end_variable
-begin_variable
-var141
--1
-2
-Atom done(p301)
-NegatedAtom done(p301)
-end_variable
-begin_variable
-var138
+var120
 -1
 2
 Atom observed(p304)
 NegatedAtom observed(p304)
 end_variable
 begin_variable
-var139
+var121
 -1
 2
 Atom done(p304)
 NegatedAtom done(p304)
 end_variable
 begin_variable
-var136
+var118
 -1
 2
 Atom observed(p306)
 NegatedAtom observed(p306)
 end_variable
 begin_variable
-var137
+var119
 -1
 2
 Atom done(p306)
 NegatedAtom done(p306)
 end_variable
 begin_variable
-var134
+var116
 -1
 2
 Atom observed(p308)
 NegatedAtom observed(p308)
 end_variable
 begin_variable
-var135
+var117
 -1
 2
 Atom done(p308)
 NegatedAtom done(p308)
 end_variable
 begin_variable
-var132
+var114
 -1
 2
 Atom observed(p311)
 NegatedAtom observed(p311)
 end_variable
 begin_variable
-var133
+var115
 -1
 2
 Atom done(p311)
 NegatedAtom done(p311)
 end_variable
 begin_variable
-var130
+var112
 -1
 2
 Atom observed(p313)
 NegatedAtom observed(p313)
 end_variable
 begin_variable
-var131
+var113
 -1
 2
 Atom done(p313)
 NegatedAtom done(p313)
 end_variable
 begin_variable
-var128
+var110
 -1
 2
-Atom observed(p314)
-NegatedAtom observed(p314)
+Atom observed(p316)
+NegatedAtom observed(p316)
 end_variable
 begin_variable
-var129
+var111
 -1
 2
-Atom done(p314)
-NegatedAtom done(p314)
+Atom done(p316)
+NegatedAtom done(p316)
 end_variable
 begin_variable
-var126
+var108
 -1
 2
-Atom observed(p317)
-NegatedAtom observed(p317)
+Atom observed(p318)
+NegatedAtom observed(p318)
 end_variable
 begin_variable
-var127
+var109
 -1
 2
-Atom done(p317)
-NegatedAtom done(p317)
+Atom done(p318)
+NegatedAtom done(p318)
 end_variable
 begin_variable
-var124
+var106
 -1
 2
 Atom observed(p320)
 NegatedAtom observed(p320)
 end_variable
 begin_variable
-var125
+var107
 -1
 2
 Atom done(p320)
 NegatedAtom done(p320)
 end_variable
 begin_variable
-var122
--1
-2
-Atom observed(p323)
-NegatedAtom observed(p323)
-end_variable
-begin_variable
-var123
--1
-2
-Atom done(p323)
-NegatedAtom done(p323)
-end_variable
-begin_variable
-var120
+var104
 -1
 2
 Atom observed(p327)
 NegatedAtom observed(p327)
 end_variable
 begin_variable
-var121
+var105
 -1
 2
 Atom done(p327)
 NegatedAtom done(p327)
 end_variable
 begin_variable
-var118
+var102
 -1
 2
-Atom observed(p33)
-NegatedAtom observed(p33)
+Atom observed(p330)
+NegatedAtom observed(p330)
 end_variable
 begin_variable
-var119
+var103
 -1
 2
-Atom done(p33)
-NegatedAtom done(p33)
+Atom done(p330)
+NegatedAtom done(p330)
 end_variable
 begin_variable
-var116
+var100
 -1
 2
-Atom observed(p332)
-NegatedAtom observed(p332)
+Atom observed(p335)
+NegatedAtom observed(p335)
 end_variable
 begin_variable
-var117
+var101
 -1
 2
-Atom done(p332)
-NegatedAtom done(p332)
+Atom done(p335)
+NegatedAtom done(p335)
 end_variable
 begin_variable
-var114
+var98
 -1
 2
-Atom observed(p334)
-NegatedAtom observed(p334)
+Atom observed(p339)
+NegatedAtom observed(p339)
 end_variable
 begin_variable
-var115
+var99
 -1
 2
-Atom done(p334)
-NegatedAtom done(p334)
+Atom done(p339)
+NegatedAtom done(p339)
 end_variable
 begin_variable
-var112
+var96
 -1
 2
-Atom observed(p337)
-NegatedAtom observed(p337)
+Atom observed(p342)
+NegatedAtom observed(p342)
 end_variable
 begin_variable
-var113
+var97
 -1
 2
-Atom done(p337)
-NegatedAtom done(p337)
+Atom done(p342)
+NegatedAtom done(p342)
 end_variable
 begin_variable
-var110
--1
-2
-Atom observed(p340)
-NegatedAtom observed(p340)
-end_variable
-begin_variable
-var111
--1
-2
-Atom done(p340)
-NegatedAtom done(p340)
-end_variable
-begin_variable
-var108
--1
-2
-Atom observed(p343)
-NegatedAtom observed(p343)
-end_variable
-begin_variable
-var109
--1
-2
-Atom done(p343)
-NegatedAtom done(p343)
-end_variable
-begin_variable
-var106
+var94
 -1
 2
 Atom observed(p347)
 NegatedAtom observed(p347)
 end_variable
 begin_variable
-var107
+var95
 -1
 2
 Atom done(p347)
 NegatedAtom done(p347)
 end_variable
 begin_variable
-var104
+var92
 -1
 2
 Atom observed(p349)
 NegatedAtom observed(p349)
 end_variable
 begin_variable
-var105
+var93
 -1
 2
 Atom done(p349)
 NegatedAtom done(p349)
 end_variable
 begin_variable
-var102
--1
-2
-Atom observed(p35)
-NegatedAtom observed(p35)
-end_variable
-begin_variable
-var103
--1
-2
-Atom done(p35)
-NegatedAtom done(p35)
-end_variable
-begin_variable
-var100
+var90
 -1
 2
 Atom observed(p351)
 NegatedAtom observed(p351)
 end_variable
 begin_variable
-var101
+var91
 -1
 2
 Atom done(p351)
 NegatedAtom done(p351)
 end_variable
 begin_variable
-var98
+var88
 -1
 2
-Atom observed(p355)
-NegatedAtom observed(p355)
+Atom observed(p353)
+NegatedAtom observed(p353)
 end_variable
 begin_variable
-var99
+var89
 -1
 2
-Atom done(p355)
-NegatedAtom done(p355)
+Atom done(p353)
+NegatedAtom done(p353)
 end_variable
 begin_variable
-var96
+var86
 -1
 2
-Atom observed(p360)
-NegatedAtom observed(p360)
+Atom observed(p356)
+NegatedAtom observed(p356)
 end_variable
 begin_variable
-var97
+var87
 -1
 2
-Atom done(p360)
-NegatedAtom done(p360)
+Atom done(p356)
+NegatedAtom done(p356)
 end_variable
 begin_variable
-var94
+var84
 -1
 2
-Atom observed(p363)
-NegatedAtom observed(p363)
+Atom observed(p359)
+NegatedAtom observed(p359)
 end_variable
 begin_variable
-var95
+var85
 -1
 2
-Atom done(p363)
-NegatedAtom done(p363)
+Atom done(p359)
+NegatedAtom done(p359)
 end_variable
 begin_variable
-var92
+var82
 -1
 2
-Atom observed(p367)
-NegatedAtom observed(p367)
+Atom observed(p36)
+NegatedAtom observed(p36)
 end_variable
 begin_variable
-var93
+var83
 -1
 2
-Atom done(p367)
-NegatedAtom done(p367)
+Atom done(p36)
+NegatedAtom done(p36)
 end_variable
 begin_variable
-var90
+var80
+-1
+2
+Atom observed(p362)
+NegatedAtom observed(p362)
+end_variable
+begin_variable
+var81
+-1
+2
+Atom done(p362)
+NegatedAtom done(p362)
+end_variable
+begin_variable
+var78
+-1
+2
+Atom observed(p365)
+NegatedAtom observed(p365)
+end_variable
+begin_variable
+var79
+-1
+2
+Atom done(p365)
+NegatedAtom done(p365)
+end_variable
+begin_variable
+var76
+-1
+2
+Atom observed(p368)
+NegatedAtom observed(p368)
+end_variable
+begin_variable
+var77
+-1
+2
+Atom done(p368)
+NegatedAtom done(p368)
+end_variable
+begin_variable
+var74
 -1
 2
 Atom observed(p370)
 NegatedAtom observed(p370)
 end_variable
 begin_variable
-var91
+var75
 -1
 2
 Atom done(p370)
 NegatedAtom done(p370)
 end_variable
 begin_variable
-var88
+var72
 -1
 2
 Atom observed(p373)
 NegatedAtom observed(p373)
 end_variable
 begin_variable
-var89
+var73
 -1
 2
 Atom done(p373)
 NegatedAtom done(p373)
 end_variable
 begin_variable
-var86
+var70
 -1
 2
 Atom observed(p375)
 NegatedAtom observed(p375)
 end_variable
 begin_variable
-var87
+var71
 -1
 2
 Atom done(p375)
 NegatedAtom done(p375)
 end_variable
 begin_variable
-var84
--1
-2
-Atom observed(p377)
-NegatedAtom observed(p377)
-end_variable
-begin_variable
-var85
--1
-2
-Atom done(p377)
-NegatedAtom done(p377)
-end_variable
-begin_variable
-var82
+var68
 -1
 2
 Atom observed(p379)
 NegatedAtom observed(p379)
 end_variable
 begin_variable
-var83
+var69
 -1
 2
 Atom done(p379)
 NegatedAtom done(p379)
 end_variable
 begin_variable
-var80
+var66
 -1
 2
-Atom observed(p381)
-NegatedAtom observed(p381)
+Atom observed(p382)
+NegatedAtom observed(p382)
 end_variable
 begin_variable
-var81
+var67
 -1
 2
-Atom done(p381)
-NegatedAtom done(p381)
+Atom done(p382)
+NegatedAtom done(p382)
 end_variable
 begin_variable
-var78
+var64
 -1
 2
-Atom observed(p383)
-NegatedAtom observed(p383)
+Atom observed(p385)
+NegatedAtom observed(p385)
 end_variable
 begin_variable
-var79
+var65
 -1
 2
-Atom done(p383)
-NegatedAtom done(p383)
+Atom done(p385)
+NegatedAtom done(p385)
 end_variable
 begin_variable
-var76
+var62
 -1
 2
-Atom observed(p384)
-NegatedAtom observed(p384)
+Atom observed(p388)
+NegatedAtom observed(p388)
 end_variable
 begin_variable
-var77
+var63
 -1
 2
-Atom done(p384)
-NegatedAtom done(p384)
+Atom done(p388)
+NegatedAtom done(p388)
 end_variable
 begin_variable
-var74
--1
-2
-Atom observed(p387)
-NegatedAtom observed(p387)
-end_variable
-begin_variable
-var75
--1
-2
-Atom done(p387)
-NegatedAtom done(p387)
-end_variable
-begin_variable
-var72
--1
-2
-Atom observed(p389)
-NegatedAtom observed(p389)
-end_variable
-begin_variable
-var73
--1
-2
-Atom done(p389)
-NegatedAtom done(p389)
-end_variable
-begin_variable
-var70
+var60
 -1
 2
 Atom observed(p39)
 NegatedAtom observed(p39)
 end_variable
 begin_variable
-var71
+var61
 -1
 2
 Atom done(p39)
 NegatedAtom done(p39)
 end_variable
 begin_variable
-var68
+var58
 -1
 2
 Atom observed(p391)
 NegatedAtom observed(p391)
 end_variable
 begin_variable
-var69
+var59
 -1
 2
 Atom done(p391)
 NegatedAtom done(p391)
 end_variable
 begin_variable
-var66
--1
-2
-Atom observed(p393)
-NegatedAtom observed(p393)
-end_variable
-begin_variable
-var67
--1
-2
-Atom done(p393)
-NegatedAtom done(p393)
-end_variable
-begin_variable
-var64
+var56
 -1
 2
 Atom observed(p394)
 NegatedAtom observed(p394)
 end_variable
 begin_variable
-var65
+var57
 -1
 2
 Atom done(p394)
 NegatedAtom done(p394)
 end_variable
 begin_variable
-var62
+var54
 -1
 2
-Atom observed(p397)
-NegatedAtom observed(p397)
+Atom observed(p396)
+NegatedAtom observed(p396)
 end_variable
 begin_variable
-var63
+var55
 -1
 2
-Atom done(p397)
-NegatedAtom done(p397)
+Atom done(p396)
+NegatedAtom done(p396)
 end_variable
 begin_variable
-var60
+var52
 -1
 2
 Atom observed(p399)
 NegatedAtom observed(p399)
 end_variable
 begin_variable
-var61
+var53
 -1
 2
 Atom done(p399)
 NegatedAtom done(p399)
 end_variable
 begin_variable
-var58
+var50
 -1
 2
 Atom observed(p401)
 NegatedAtom observed(p401)
 end_variable
 begin_variable
-var59
+var51
 -1
 2
 Atom done(p401)
 NegatedAtom done(p401)
 end_variable
 begin_variable
-var56
+var48
 -1
 2
 Atom observed(p403)
 NegatedAtom observed(p403)
 end_variable
 begin_variable
-var57
+var49
 -1
 2
 Atom done(p403)
 NegatedAtom done(p403)
 end_variable
 begin_variable
-var54
--1
-2
-Atom observed(p407)
-NegatedAtom observed(p407)
-end_variable
-begin_variable
-var55
--1
-2
-Atom done(p407)
-NegatedAtom done(p407)
-end_variable
-begin_variable
-var52
--1
-2
-Atom observed(p410)
-NegatedAtom observed(p410)
-end_variable
-begin_variable
-var53
--1
-2
-Atom done(p410)
-NegatedAtom done(p410)
-end_variable
-begin_variable
-var50
--1
-2
-Atom observed(p413)
-NegatedAtom observed(p413)
-end_variable
-begin_variable
-var51
--1
-2
-Atom done(p413)
-NegatedAtom done(p413)
-end_variable
-begin_variable
-var48
--1
-2
-Atom observed(p417)
-NegatedAtom observed(p417)
-end_variable
-begin_variable
-var49
--1
-2
-Atom done(p417)
-NegatedAtom done(p417)
-end_variable
-begin_variable
 var46
 -1
 2
-Atom observed(p42)
-NegatedAtom observed(p42)
+Atom observed(p406)
+NegatedAtom observed(p406)
 end_variable
 begin_variable
 var47
 -1
 2
-Atom done(p42)
-NegatedAtom done(p42)
+Atom done(p406)
+NegatedAtom done(p406)
 end_variable
 begin_variable
 var44
 -1
 2
-Atom observed(p420)
-NegatedAtom observed(p420)
+Atom observed(p408)
+NegatedAtom observed(p408)
 end_variable
 begin_variable
 var45
 -1
 2
-Atom done(p420)
-NegatedAtom done(p420)
+Atom done(p408)
+NegatedAtom done(p408)
 end_variable
 begin_variable
 var42
+-1
+2
+Atom observed(p41)
+NegatedAtom observed(p41)
+end_variable
+begin_variable
+var43
+-1
+2
+Atom done(p41)
+NegatedAtom done(p41)
+end_variable
+begin_variable
+var40
+-1
+2
+Atom observed(p411)
+NegatedAtom observed(p411)
+end_variable
+begin_variable
+var41
+-1
+2
+Atom done(p411)
+NegatedAtom done(p411)
+end_variable
+begin_variable
+var38
+-1
+2
+Atom observed(p414)
+NegatedAtom observed(p414)
+end_variable
+begin_variable
+var39
+-1
+2
+Atom done(p414)
+NegatedAtom done(p414)
+end_variable
+begin_variable
+var36
+-1
+2
+Atom observed(p418)
+NegatedAtom observed(p418)
+end_variable
+begin_variable
+var37
+-1
+2
+Atom done(p418)
+NegatedAtom done(p418)
+end_variable
+begin_variable
+var34
 -1
 2
 Atom observed(p423)
 NegatedAtom observed(p423)
 end_variable
 begin_variable
-var43
+var35
 -1
 2
 Atom done(p423)
 NegatedAtom done(p423)
 end_variable
 begin_variable
-var40
+var32
+-1
+2
+Atom observed(p43)
+NegatedAtom observed(p43)
+end_variable
+begin_variable
+var33
+-1
+2
+Atom done(p43)
+NegatedAtom done(p43)
+end_variable
+begin_variable
+var30
 -1
 2
 Atom observed(p45)
 NegatedAtom observed(p45)
 end_variable
 begin_variable
-var41
+var31
 -1
 2
 Atom done(p45)
 NegatedAtom done(p45)
 end_variable
 begin_variable
-var38
--1
-2
-Atom observed(p46)
-NegatedAtom observed(p46)
-end_variable
-begin_variable
-var39
--1
-2
-Atom done(p46)
-NegatedAtom done(p46)
-end_variable
-begin_variable
-var36
--1
-2
-Atom observed(p49)
-NegatedAtom observed(p49)
-end_variable
-begin_variable
-var37
--1
-2
-Atom done(p49)
-NegatedAtom done(p49)
-end_variable
-begin_variable
-var34
--1
-2
-Atom observed(p53)
-NegatedAtom observed(p53)
-end_variable
-begin_variable
-var35
--1
-2
-Atom done(p53)
-NegatedAtom done(p53)
-end_variable
-begin_variable
-var32
--1
-2
-Atom observed(p56)
-NegatedAtom observed(p56)
-end_variable
-begin_variable
-var33
--1
-2
-Atom done(p56)
-NegatedAtom done(p56)
-end_variable
-begin_variable
-var30
--1
-2
-Atom observed(p59)
-NegatedAtom observed(p59)
-end_variable
-begin_variable
-var31
--1
-2
-Atom done(p59)
-NegatedAtom done(p59)
-end_variable
-begin_variable
 var28
 -1
 2
-Atom observed(p6)
-NegatedAtom observed(p6)
+Atom observed(p48)
+NegatedAtom observed(p48)
 end_variable
 begin_variable
 var29
 -1
 2
-Atom done(p6)
-NegatedAtom done(p6)
+Atom done(p48)
+NegatedAtom done(p48)
 end_variable
 begin_variable
 var26
 -1
 2
-Atom observed(p61)
-NegatedAtom observed(p61)
+Atom observed(p55)
+NegatedAtom observed(p55)
 end_variable
 begin_variable
 var27
 -1
 2
-Atom done(p61)
-NegatedAtom done(p61)
+Atom done(p55)
+NegatedAtom done(p55)
 end_variable
 begin_variable
 var24
 -1
 2
-Atom observed(p63)
-NegatedAtom observed(p63)
+Atom observed(p58)
+NegatedAtom observed(p58)
 end_variable
 begin_variable
 var25
 -1
 2
-Atom done(p63)
-NegatedAtom done(p63)
+Atom done(p58)
+NegatedAtom done(p58)
 end_variable
 begin_variable
 var22
+-1
+2
+Atom observed(p62)
+NegatedAtom observed(p62)
+end_variable
+begin_variable
+var23
+-1
+2
+Atom done(p62)
+NegatedAtom done(p62)
+end_variable
+begin_variable
+var20
 -1
 2
 Atom observed(p65)
 NegatedAtom observed(p65)
 end_variable
 begin_variable
-var23
+var21
 -1
 2
 Atom done(p65)
 NegatedAtom done(p65)
 end_variable
 begin_variable
-var20
--1
-2
-Atom observed(p69)
-NegatedAtom observed(p69)
-end_variable
-begin_variable
-var21
--1
-2
-Atom done(p69)
-NegatedAtom done(p69)
-end_variable
-begin_variable
 var18
 -1
 2
-Atom observed(p73)
-NegatedAtom observed(p73)
+Atom observed(p67)
+NegatedAtom observed(p67)
 end_variable
 begin_variable
 var19
 -1
 2
-Atom done(p73)
-NegatedAtom done(p73)
+Atom done(p67)
+NegatedAtom done(p67)
 end_variable
 begin_variable
 var16
 -1
 2
-Atom observed(p80)
-NegatedAtom observed(p80)
+Atom observed(p71)
+NegatedAtom observed(p71)
 end_variable
 begin_variable
 var17
 -1
 2
-Atom done(p80)
-NegatedAtom done(p80)
+Atom done(p71)
+NegatedAtom done(p71)
 end_variable
 begin_variable
 var14
 -1
 2
-Atom observed(p83)
-NegatedAtom observed(p83)
+Atom observed(p74)
+NegatedAtom observed(p74)
 end_variable
 begin_variable
 var15
 -1
 2
-Atom done(p83)
-NegatedAtom done(p83)
+Atom done(p74)
+NegatedAtom done(p74)
 end_variable
 begin_variable
 var12
 -1
 2
-Atom observed(p88)
-NegatedAtom observed(p88)
+Atom observed(p79)
+NegatedAtom observed(p79)
 end_variable
 begin_variable
 var13
 -1
 2
-Atom done(p88)
-NegatedAtom done(p88)
+Atom done(p79)
+NegatedAtom done(p79)
 end_variable
 begin_variable
 var10
 -1
 2
-Atom observed(p9)
-NegatedAtom observed(p9)
+Atom observed(p82)
+NegatedAtom observed(p82)
 end_variable
 begin_variable
 var11
 -1
 2
-Atom done(p9)
-NegatedAtom done(p9)
+Atom done(p82)
+NegatedAtom done(p82)
 end_variable
 begin_variable
 var8
 -1
 2
-Atom observed(p91)
-NegatedAtom observed(p91)
+Atom observed(p85)
+NegatedAtom observed(p85)
 end_variable
 begin_variable
 var9
 -1
 2
-Atom done(p91)
-NegatedAtom done(p91)
+Atom done(p85)
+NegatedAtom done(p85)
 end_variable
 begin_variable
 var6
+-1
+2
+Atom observed(p89)
+NegatedAtom observed(p89)
+end_variable
+begin_variable
+var7
+-1
+2
+Atom done(p89)
+NegatedAtom done(p89)
+end_variable
+begin_variable
+var4
 -1
 2
 Atom observed(p93)
 NegatedAtom observed(p93)
 end_variable
 begin_variable
-var7
+var5
 -1
 2
 Atom done(p93)
 NegatedAtom done(p93)
 end_variable
 begin_variable
-var4
--1
-2
-Atom observed(p96)
-NegatedAtom observed(p96)
-end_variable
-begin_variable
-var5
--1
-2
-Atom done(p96)
-NegatedAtom done(p96)
-end_variable
-begin_variable
 var2
 -1
 2
-Atom observed(p97)
-NegatedAtom observed(p97)
+Atom observed(p98)
+NegatedAtom observed(p98)
 end_variable
 begin_variable
 var3
 -1
 2
-Atom done(p97)
-NegatedAtom done(p97)
+Atom done(p98)
+NegatedAtom done(p98)
 end_variable
-20879
+15251
 begin_mutex_group
 fw
 2
@@ -2898,132 +2583,6 @@ fw
 245 0
 end_mutex_group
 begin_mutex_group
-fw
-2
-0 1
-247 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-249 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-251 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-253 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-255 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-257 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-259 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-261 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-263 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-265 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-267 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-269 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-271 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-273 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-275 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-277 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-279 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-281 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-283 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-285 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-287 0
-end_mutex_group
-begin_mutex_group
 bw
 2
 0 0
@@ -3760,132 +3319,6 @@ bw
 2
 0 0
 1 123
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 124
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 125
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 126
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 127
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 128
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 129
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 130
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 131
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 132
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 133
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 134
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 135
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 136
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 137
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 138
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 139
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 140
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 141
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 142
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 143
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 144
 end_mutex_group
 begin_mutex_group
 bw
@@ -4618,132 +4051,6 @@ bw
 2
 1 1
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -5476,132 +4783,6 @@ bw
 2
 1 2
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -6338,349 +5519,223 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-247 0
+1 4
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-249 0
+1 4
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-251 0
+1 4
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-253 0
+1 4
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-255 0
+1 4
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-257 0
+1 4
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-259 0
+1 4
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-261 0
+1 4
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-263 0
+1 4
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-265 0
+1 4
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-267 0
+1 4
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-269 0
+1 4
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-271 0
+1 4
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-273 0
+1 4
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-275 0
+1 4
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-277 0
+1 4
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-279 0
+1 4
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-281 0
+1 4
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-283 0
+1 4
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-285 0
+1 4
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 3
-287 0
+1 4
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-13 0
+55 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-15 0
+57 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-17 0
+59 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-19 0
+61 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-21 0
+63 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-23 0
+65 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-25 0
+67 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-27 0
+69 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-29 0
+71 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-31 0
+73 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 4
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
 75 0
 end_mutex_group
 begin_mutex_group
@@ -7192,132 +6247,6 @@ bw
 2
 1 4
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -8050,136 +6979,10 @@ bw
 2
 1 5
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 5
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 6
 3 0
 end_mutex_group
@@ -8908,136 +7711,10 @@ bw
 2
 1 6
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 6
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 7
 3 0
 end_mutex_group
@@ -9770,283 +8447,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-247 0
+1 8
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-249 0
+1 8
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-251 0
+1 8
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-253 0
+1 8
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-255 0
+1 8
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-257 0
+1 8
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-259 0
+1 8
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-261 0
+1 8
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-263 0
+1 8
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-265 0
+1 8
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-267 0
+1 8
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-269 0
+1 8
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-271 0
+1 8
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-273 0
+1 8
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-275 0
+1 8
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-277 0
+1 8
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-279 0
+1 8
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-281 0
+1 8
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-283 0
+1 8
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-285 0
+1 8
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-287 0
+1 8
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 8
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 8
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 8
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 8
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 8
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
 53 0
 end_mutex_group
 begin_mutex_group
@@ -10624,132 +9175,6 @@ bw
 2
 1 8
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -11482,136 +9907,10 @@ bw
 2
 1 9
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 9
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 10
 3 0
 end_mutex_group
@@ -12340,132 +10639,6 @@ bw
 2
 1 10
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -13202,289 +11375,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-247 0
+1 12
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-249 0
+1 12
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-251 0
+1 12
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-253 0
+1 12
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-255 0
+1 12
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-257 0
+1 12
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-259 0
+1 12
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-261 0
+1 12
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-263 0
+1 12
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-265 0
+1 12
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-267 0
+1 12
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-269 0
+1 12
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-271 0
+1 12
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-273 0
+1 12
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-275 0
+1 12
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-277 0
+1 12
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-279 0
+1 12
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-281 0
+1 12
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-283 0
+1 12
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-285 0
+1 12
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 11
-287 0
+1 12
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 12
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 12
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 12
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 12
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 12
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 12
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
 55 0
 end_mutex_group
 begin_mutex_group
@@ -14056,132 +12103,6 @@ bw
 2
 1 12
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -14914,136 +12835,10 @@ bw
 2
 1 13
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 13
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 14
 3 0
 end_mutex_group
@@ -15772,136 +13567,10 @@ bw
 2
 1 14
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 14
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 15
 3 0
 end_mutex_group
@@ -16634,283 +14303,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-247 0
+1 16
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-249 0
+1 16
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-251 0
+1 16
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-253 0
+1 16
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-255 0
+1 16
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-257 0
+1 16
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-259 0
+1 16
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-261 0
+1 16
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-263 0
+1 16
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-265 0
+1 16
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-267 0
+1 16
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-269 0
+1 16
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-271 0
+1 16
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-273 0
+1 16
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-275 0
+1 16
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-277 0
+1 16
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-279 0
+1 16
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-281 0
+1 16
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-283 0
+1 16
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-285 0
+1 16
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-287 0
+1 16
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 16
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 16
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 16
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 16
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 16
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
 53 0
 end_mutex_group
 begin_mutex_group
@@ -17488,132 +15031,6 @@ bw
 2
 1 16
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -18346,136 +15763,10 @@ bw
 2
 1 17
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 17
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 18
 3 0
 end_mutex_group
@@ -19204,132 +16495,6 @@ bw
 2
 1 18
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -20066,289 +17231,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-247 0
+1 20
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-249 0
+1 20
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-251 0
+1 20
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-253 0
+1 20
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-255 0
+1 20
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-257 0
+1 20
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-259 0
+1 20
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-261 0
+1 20
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-263 0
+1 20
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-265 0
+1 20
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-267 0
+1 20
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-269 0
+1 20
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-271 0
+1 20
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-273 0
+1 20
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-275 0
+1 20
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-277 0
+1 20
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-279 0
+1 20
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-281 0
+1 20
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-283 0
+1 20
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-285 0
+1 20
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 19
-287 0
+1 20
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 20
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 20
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 20
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 20
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 20
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 20
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
 55 0
 end_mutex_group
 begin_mutex_group
@@ -20920,132 +17959,6 @@ bw
 2
 1 20
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -21778,136 +18691,10 @@ bw
 2
 1 21
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 21
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 22
 3 0
 end_mutex_group
@@ -22636,136 +19423,10 @@ bw
 2
 1 22
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 22
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 23
 3 0
 end_mutex_group
@@ -23498,283 +20159,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-247 0
+1 24
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-249 0
+1 24
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-251 0
+1 24
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-253 0
+1 24
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-255 0
+1 24
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-257 0
+1 24
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-259 0
+1 24
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-261 0
+1 24
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-263 0
+1 24
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-265 0
+1 24
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-267 0
+1 24
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-269 0
+1 24
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-271 0
+1 24
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-273 0
+1 24
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-275 0
+1 24
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-277 0
+1 24
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-279 0
+1 24
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-281 0
+1 24
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-283 0
+1 24
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-285 0
+1 24
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-287 0
+1 24
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 24
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 24
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 24
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 24
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 24
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
 53 0
 end_mutex_group
 begin_mutex_group
@@ -24352,132 +20887,6 @@ bw
 2
 1 24
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -25210,136 +21619,10 @@ bw
 2
 1 25
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 25
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 26
 3 0
 end_mutex_group
@@ -26068,132 +22351,6 @@ bw
 2
 1 26
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -26930,289 +23087,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-247 0
+1 28
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-249 0
+1 28
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-251 0
+1 28
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-253 0
+1 28
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-255 0
+1 28
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-257 0
+1 28
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-259 0
+1 28
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-261 0
+1 28
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-263 0
+1 28
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-265 0
+1 28
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-267 0
+1 28
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-269 0
+1 28
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-271 0
+1 28
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-273 0
+1 28
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-275 0
+1 28
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-277 0
+1 28
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-279 0
+1 28
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-281 0
+1 28
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-283 0
+1 28
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-285 0
+1 28
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 27
-287 0
+1 28
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 28
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 28
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 28
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 28
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 28
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 28
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
 55 0
 end_mutex_group
 begin_mutex_group
@@ -27784,132 +23815,6 @@ bw
 2
 1 28
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -28642,136 +24547,10 @@ bw
 2
 1 29
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 29
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 30
 3 0
 end_mutex_group
@@ -29500,136 +25279,10 @@ bw
 2
 1 30
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 30
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 31
 3 0
 end_mutex_group
@@ -30362,283 +26015,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-247 0
+1 32
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-249 0
+1 32
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-251 0
+1 32
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-253 0
+1 32
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-255 0
+1 32
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-257 0
+1 32
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-259 0
+1 32
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-261 0
+1 32
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-263 0
+1 32
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-265 0
+1 32
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-267 0
+1 32
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-269 0
+1 32
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-271 0
+1 32
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-273 0
+1 32
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-275 0
+1 32
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-277 0
+1 32
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-279 0
+1 32
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-281 0
+1 32
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-283 0
+1 32
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-285 0
+1 32
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-287 0
+1 32
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 32
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 32
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 32
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 32
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 32
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
 53 0
 end_mutex_group
 begin_mutex_group
@@ -31216,132 +26743,6 @@ bw
 2
 1 32
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -32074,136 +27475,10 @@ bw
 2
 1 33
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 33
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 34
 3 0
 end_mutex_group
@@ -32932,132 +28207,6 @@ bw
 2
 1 34
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -33794,289 +28943,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-247 0
+1 36
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-249 0
+1 36
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-251 0
+1 36
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-253 0
+1 36
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-255 0
+1 36
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-257 0
+1 36
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-259 0
+1 36
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-261 0
+1 36
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-263 0
+1 36
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-265 0
+1 36
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-267 0
+1 36
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-269 0
+1 36
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-271 0
+1 36
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-273 0
+1 36
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-275 0
+1 36
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-277 0
+1 36
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-279 0
+1 36
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-281 0
+1 36
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-283 0
+1 36
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-285 0
+1 36
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 35
-287 0
+1 36
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 36
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 36
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 36
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 36
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 36
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 36
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
 55 0
 end_mutex_group
 begin_mutex_group
@@ -34648,132 +29671,6 @@ bw
 2
 1 36
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -35506,136 +30403,10 @@ bw
 2
 1 37
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 37
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 38
 3 0
 end_mutex_group
@@ -36364,136 +31135,10 @@ bw
 2
 1 38
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 38
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 39
 3 0
 end_mutex_group
@@ -37226,283 +31871,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-247 0
+1 40
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-249 0
+1 40
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-251 0
+1 40
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-253 0
+1 40
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-255 0
+1 40
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-257 0
+1 40
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-259 0
+1 40
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-261 0
+1 40
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-263 0
+1 40
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-265 0
+1 40
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-267 0
+1 40
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-269 0
+1 40
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-271 0
+1 40
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-273 0
+1 40
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-275 0
+1 40
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-277 0
+1 40
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-279 0
+1 40
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-281 0
+1 40
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-283 0
+1 40
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-285 0
+1 40
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-287 0
+1 40
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 40
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 40
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 40
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 40
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 40
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
 53 0
 end_mutex_group
 begin_mutex_group
@@ -38080,132 +32599,6 @@ bw
 2
 1 40
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -38938,136 +33331,10 @@ bw
 2
 1 41
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 41
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 42
 3 0
 end_mutex_group
@@ -39796,132 +34063,6 @@ bw
 2
 1 42
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -40658,289 +34799,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-247 0
+1 44
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-249 0
+1 44
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-251 0
+1 44
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-253 0
+1 44
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-255 0
+1 44
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-257 0
+1 44
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-259 0
+1 44
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-261 0
+1 44
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-263 0
+1 44
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-265 0
+1 44
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-267 0
+1 44
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-269 0
+1 44
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-271 0
+1 44
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-273 0
+1 44
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-275 0
+1 44
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-277 0
+1 44
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-279 0
+1 44
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-281 0
+1 44
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-283 0
+1 44
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-285 0
+1 44
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 43
-287 0
+1 44
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 44
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 44
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 44
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 44
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 44
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 44
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
 55 0
 end_mutex_group
 begin_mutex_group
@@ -41512,132 +35527,6 @@ bw
 2
 1 44
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -42370,136 +36259,10 @@ bw
 2
 1 45
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 45
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 46
 3 0
 end_mutex_group
@@ -43228,136 +36991,10 @@ bw
 2
 1 46
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 46
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 47
 3 0
 end_mutex_group
@@ -44090,283 +37727,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-247 0
+1 48
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-249 0
+1 48
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-251 0
+1 48
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-253 0
+1 48
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-255 0
+1 48
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-257 0
+1 48
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-259 0
+1 48
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-261 0
+1 48
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-263 0
+1 48
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-265 0
+1 48
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-267 0
+1 48
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-269 0
+1 48
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-271 0
+1 48
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-273 0
+1 48
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-275 0
+1 48
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-277 0
+1 48
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-279 0
+1 48
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-281 0
+1 48
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-283 0
+1 48
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-285 0
+1 48
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-287 0
+1 48
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 48
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 48
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 48
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 48
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 48
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
 53 0
 end_mutex_group
 begin_mutex_group
@@ -44944,132 +38455,6 @@ bw
 2
 1 48
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -45802,136 +39187,10 @@ bw
 2
 1 49
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 49
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 50
 3 0
 end_mutex_group
@@ -46660,132 +39919,6 @@ bw
 2
 1 50
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 50
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -47522,289 +40655,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-247 0
+1 52
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-249 0
+1 52
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-251 0
+1 52
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-253 0
+1 52
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-255 0
+1 52
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-257 0
+1 52
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-259 0
+1 52
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-261 0
+1 52
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-263 0
+1 52
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-265 0
+1 52
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-267 0
+1 52
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-269 0
+1 52
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-271 0
+1 52
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-273 0
+1 52
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-275 0
+1 52
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-277 0
+1 52
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-279 0
+1 52
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-281 0
+1 52
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-283 0
+1 52
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-285 0
+1 52
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-287 0
+1 52
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 52
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 52
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 52
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 52
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 52
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 52
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
 55 0
 end_mutex_group
 begin_mutex_group
@@ -48376,132 +41383,6 @@ bw
 2
 1 52
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -49234,136 +42115,10 @@ bw
 2
 1 53
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 53
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 54
 3 0
 end_mutex_group
@@ -50092,136 +42847,10 @@ bw
 2
 1 54
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 54
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 55
 3 0
 end_mutex_group
@@ -50954,283 +43583,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-247 0
+1 56
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-249 0
+1 56
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-251 0
+1 56
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-253 0
+1 56
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-255 0
+1 56
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-257 0
+1 56
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-259 0
+1 56
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-261 0
+1 56
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-263 0
+1 56
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-265 0
+1 56
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-267 0
+1 56
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-269 0
+1 56
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-271 0
+1 56
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-273 0
+1 56
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-275 0
+1 56
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-277 0
+1 56
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-279 0
+1 56
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-281 0
+1 56
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-283 0
+1 56
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-285 0
+1 56
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-287 0
+1 56
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 56
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 56
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 56
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 56
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 56
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
 53 0
 end_mutex_group
 begin_mutex_group
@@ -51808,132 +44311,6 @@ bw
 2
 1 56
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -52666,136 +45043,10 @@ bw
 2
 1 57
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 57
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 58
 3 0
 end_mutex_group
@@ -53524,132 +45775,6 @@ bw
 2
 1 58
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -54386,289 +46511,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-247 0
+1 60
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-249 0
+1 60
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-251 0
+1 60
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-253 0
+1 60
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-255 0
+1 60
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-257 0
+1 60
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-259 0
+1 60
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-261 0
+1 60
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-263 0
+1 60
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-265 0
+1 60
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-267 0
+1 60
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-269 0
+1 60
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-271 0
+1 60
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-273 0
+1 60
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-275 0
+1 60
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-277 0
+1 60
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-279 0
+1 60
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-281 0
+1 60
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-283 0
+1 60
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-285 0
+1 60
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-287 0
+1 60
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 60
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 60
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 60
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 60
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 60
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 60
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
 55 0
 end_mutex_group
 begin_mutex_group
@@ -55240,132 +47239,6 @@ bw
 2
 1 60
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -56098,136 +47971,10 @@ bw
 2
 1 61
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 61
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 62
 3 0
 end_mutex_group
@@ -56956,136 +48703,10 @@ bw
 2
 1 62
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 62
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 63
 3 0
 end_mutex_group
@@ -57818,283 +49439,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-247 0
+1 64
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-249 0
+1 64
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-251 0
+1 64
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-253 0
+1 64
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-255 0
+1 64
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-257 0
+1 64
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-259 0
+1 64
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-261 0
+1 64
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-263 0
+1 64
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-265 0
+1 64
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-267 0
+1 64
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-269 0
+1 64
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-271 0
+1 64
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-273 0
+1 64
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-275 0
+1 64
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-277 0
+1 64
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-279 0
+1 64
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-281 0
+1 64
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-283 0
+1 64
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-285 0
+1 64
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-287 0
+1 64
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 64
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 64
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 64
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 64
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 64
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
 53 0
 end_mutex_group
 begin_mutex_group
@@ -58672,132 +50167,6 @@ bw
 2
 1 64
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -59530,136 +50899,10 @@ bw
 2
 1 65
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 65
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 66
 3 0
 end_mutex_group
@@ -60388,132 +51631,6 @@ bw
 2
 1 66
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -61250,289 +52367,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-247 0
+1 68
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-249 0
+1 68
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-251 0
+1 68
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-253 0
+1 68
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-255 0
+1 68
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-257 0
+1 68
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-259 0
+1 68
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-261 0
+1 68
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-263 0
+1 68
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-265 0
+1 68
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-267 0
+1 68
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-269 0
+1 68
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-271 0
+1 68
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-273 0
+1 68
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-275 0
+1 68
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-277 0
+1 68
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-279 0
+1 68
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-281 0
+1 68
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-283 0
+1 68
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-285 0
+1 68
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-287 0
+1 68
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 68
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 68
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 68
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 68
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 68
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 68
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
 55 0
 end_mutex_group
 begin_mutex_group
@@ -62104,132 +53095,6 @@ bw
 2
 1 68
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -62962,136 +53827,10 @@ bw
 2
 1 69
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 69
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 70
 3 0
 end_mutex_group
@@ -63820,136 +54559,10 @@ bw
 2
 1 70
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 70
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 71
 3 0
 end_mutex_group
@@ -64682,283 +55295,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-247 0
+1 72
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-249 0
+1 72
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-251 0
+1 72
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-253 0
+1 72
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-255 0
+1 72
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-257 0
+1 72
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-259 0
+1 72
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-261 0
+1 72
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-263 0
+1 72
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-265 0
+1 72
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-267 0
+1 72
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-269 0
+1 72
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-271 0
+1 72
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-273 0
+1 72
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-275 0
+1 72
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-277 0
+1 72
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-279 0
+1 72
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-281 0
+1 72
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-283 0
+1 72
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-285 0
+1 72
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-287 0
+1 72
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 72
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 72
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 72
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 72
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 72
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
 53 0
 end_mutex_group
 begin_mutex_group
@@ -65536,132 +56023,6 @@ bw
 2
 1 72
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -66394,136 +56755,10 @@ bw
 2
 1 73
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 73
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 74
 3 0
 end_mutex_group
@@ -67252,132 +57487,6 @@ bw
 2
 1 74
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -68114,289 +58223,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-247 0
+1 76
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-249 0
+1 76
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-251 0
+1 76
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-253 0
+1 76
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-255 0
+1 76
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-257 0
+1 76
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-259 0
+1 76
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-261 0
+1 76
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-263 0
+1 76
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-265 0
+1 76
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-267 0
+1 76
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-269 0
+1 76
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-271 0
+1 76
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-273 0
+1 76
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-275 0
+1 76
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-277 0
+1 76
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-279 0
+1 76
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-281 0
+1 76
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-283 0
+1 76
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-285 0
+1 76
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-287 0
+1 76
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 76
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 76
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 76
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 76
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 76
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 76
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
 55 0
 end_mutex_group
 begin_mutex_group
@@ -68968,132 +58951,6 @@ bw
 2
 1 76
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -69826,136 +59683,10 @@ bw
 2
 1 77
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 77
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 78
 3 0
 end_mutex_group
@@ -70684,136 +60415,10 @@ bw
 2
 1 78
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 78
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 79
 3 0
 end_mutex_group
@@ -71546,283 +61151,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-247 0
+1 80
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-249 0
+1 80
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-251 0
+1 80
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-253 0
+1 80
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-255 0
+1 80
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-257 0
+1 80
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-259 0
+1 80
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-261 0
+1 80
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-263 0
+1 80
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-265 0
+1 80
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-267 0
+1 80
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-269 0
+1 80
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-271 0
+1 80
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-273 0
+1 80
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-275 0
+1 80
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-277 0
+1 80
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-279 0
+1 80
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-281 0
+1 80
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-283 0
+1 80
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-285 0
+1 80
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-287 0
+1 80
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 80
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 80
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 80
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 80
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 80
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
 53 0
 end_mutex_group
 begin_mutex_group
@@ -72400,132 +61879,6 @@ bw
 2
 1 80
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -73258,136 +62611,10 @@ bw
 2
 1 81
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 81
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 82
 3 0
 end_mutex_group
@@ -74116,132 +63343,6 @@ bw
 2
 1 82
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -74978,289 +64079,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-247 0
+1 84
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-249 0
+1 84
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-251 0
+1 84
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-253 0
+1 84
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-255 0
+1 84
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-257 0
+1 84
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-259 0
+1 84
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-261 0
+1 84
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-263 0
+1 84
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-265 0
+1 84
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-267 0
+1 84
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-269 0
+1 84
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-271 0
+1 84
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-273 0
+1 84
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-275 0
+1 84
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-277 0
+1 84
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-279 0
+1 84
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-281 0
+1 84
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-283 0
+1 84
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-285 0
+1 84
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-287 0
+1 84
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 84
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 84
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 84
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 84
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 84
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 84
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
 55 0
 end_mutex_group
 begin_mutex_group
@@ -75832,132 +64807,6 @@ bw
 2
 1 84
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -76690,136 +65539,10 @@ bw
 2
 1 85
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 85
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 86
 3 0
 end_mutex_group
@@ -77548,136 +66271,10 @@ bw
 2
 1 86
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 86
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 87
 3 0
 end_mutex_group
@@ -78410,283 +67007,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-247 0
+1 88
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-249 0
+1 88
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-251 0
+1 88
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-253 0
+1 88
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-255 0
+1 88
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-257 0
+1 88
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-259 0
+1 88
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-261 0
+1 88
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-263 0
+1 88
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-265 0
+1 88
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-267 0
+1 88
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-269 0
+1 88
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-271 0
+1 88
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-273 0
+1 88
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-275 0
+1 88
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-277 0
+1 88
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-279 0
+1 88
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-281 0
+1 88
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-283 0
+1 88
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-285 0
+1 88
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-287 0
+1 88
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 88
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 88
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 88
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 88
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 88
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
 53 0
 end_mutex_group
 begin_mutex_group
@@ -79264,132 +67735,6 @@ bw
 2
 1 88
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -80122,136 +68467,10 @@ bw
 2
 1 89
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 89
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 90
 3 0
 end_mutex_group
@@ -80980,132 +69199,6 @@ bw
 2
 1 90
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -81842,289 +69935,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-247 0
+1 92
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-249 0
+1 92
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-251 0
+1 92
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-253 0
+1 92
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-255 0
+1 92
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-257 0
+1 92
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-259 0
+1 92
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-261 0
+1 92
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-263 0
+1 92
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-265 0
+1 92
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-267 0
+1 92
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-269 0
+1 92
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-271 0
+1 92
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-273 0
+1 92
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-275 0
+1 92
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-277 0
+1 92
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-279 0
+1 92
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-281 0
+1 92
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-283 0
+1 92
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-285 0
+1 92
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-287 0
+1 92
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 92
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 92
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 92
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 92
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 92
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 92
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
 55 0
 end_mutex_group
 begin_mutex_group
@@ -82696,132 +70663,6 @@ bw
 2
 1 92
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -83554,136 +71395,10 @@ bw
 2
 1 93
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 93
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 94
 3 0
 end_mutex_group
@@ -84412,136 +72127,10 @@ bw
 2
 1 94
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 94
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 95
 3 0
 end_mutex_group
@@ -85274,283 +72863,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-247 0
+1 96
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-249 0
+1 96
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-251 0
+1 96
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-253 0
+1 96
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-255 0
+1 96
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-257 0
+1 96
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-259 0
+1 96
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-261 0
+1 96
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-263 0
+1 96
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-265 0
+1 96
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-267 0
+1 96
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-269 0
+1 96
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-271 0
+1 96
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-273 0
+1 96
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-275 0
+1 96
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-277 0
+1 96
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-279 0
+1 96
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-281 0
+1 96
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-283 0
+1 96
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-285 0
+1 96
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-287 0
+1 96
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 96
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 96
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 96
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 96
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 96
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
 53 0
 end_mutex_group
 begin_mutex_group
@@ -86128,132 +73591,6 @@ bw
 2
 1 96
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -86986,136 +74323,10 @@ bw
 2
 1 97
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 97
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 98
 3 0
 end_mutex_group
@@ -87844,132 +75055,6 @@ bw
 2
 1 98
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -88706,289 +75791,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-247 0
+1 100
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-249 0
+1 100
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-251 0
+1 100
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-253 0
+1 100
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-255 0
+1 100
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-257 0
+1 100
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-259 0
+1 100
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-261 0
+1 100
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-263 0
+1 100
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-265 0
+1 100
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-267 0
+1 100
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-269 0
+1 100
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-271 0
+1 100
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-273 0
+1 100
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-275 0
+1 100
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-277 0
+1 100
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-279 0
+1 100
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-281 0
+1 100
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-283 0
+1 100
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-285 0
+1 100
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-287 0
+1 100
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 100
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 100
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 100
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 100
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 100
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 100
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
 55 0
 end_mutex_group
 begin_mutex_group
@@ -89560,132 +76519,6 @@ bw
 2
 1 100
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -90418,136 +77251,10 @@ bw
 2
 1 101
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 101
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 102
 3 0
 end_mutex_group
@@ -91276,136 +77983,10 @@ bw
 2
 1 102
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 102
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 103
 3 0
 end_mutex_group
@@ -92138,283 +78719,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-247 0
+1 104
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-249 0
+1 104
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-251 0
+1 104
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-253 0
+1 104
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-255 0
+1 104
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-257 0
+1 104
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-259 0
+1 104
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-261 0
+1 104
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-263 0
+1 104
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-265 0
+1 104
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-267 0
+1 104
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-269 0
+1 104
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-271 0
+1 104
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-273 0
+1 104
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-275 0
+1 104
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-277 0
+1 104
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-279 0
+1 104
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-281 0
+1 104
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-283 0
+1 104
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-285 0
+1 104
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 103
-287 0
+1 104
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 104
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 104
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 104
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 104
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 104
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
 53 0
 end_mutex_group
 begin_mutex_group
@@ -92992,132 +79447,6 @@ bw
 2
 1 104
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -93850,136 +80179,10 @@ bw
 2
 1 105
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 105
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 106
 3 0
 end_mutex_group
@@ -94708,132 +80911,6 @@ bw
 2
 1 106
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -95570,289 +81647,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-247 0
+1 108
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-249 0
+1 108
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-251 0
+1 108
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-253 0
+1 108
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-255 0
+1 108
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-257 0
+1 108
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-259 0
+1 108
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-261 0
+1 108
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-263 0
+1 108
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-265 0
+1 108
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-267 0
+1 108
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-269 0
+1 108
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-271 0
+1 108
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-273 0
+1 108
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-275 0
+1 108
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-277 0
+1 108
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-279 0
+1 108
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-281 0
+1 108
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-283 0
+1 108
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-285 0
+1 108
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 107
-287 0
+1 108
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 108
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 108
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 108
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 108
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 108
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 108
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
 55 0
 end_mutex_group
 begin_mutex_group
@@ -96424,132 +82375,6 @@ bw
 2
 1 108
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -97282,136 +83107,10 @@ bw
 2
 1 109
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 109
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 110
 3 0
 end_mutex_group
@@ -98140,136 +83839,10 @@ bw
 2
 1 110
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 110
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 111
 3 0
 end_mutex_group
@@ -99002,283 +84575,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-247 0
+1 112
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-249 0
+1 112
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-251 0
+1 112
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-253 0
+1 112
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-255 0
+1 112
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-257 0
+1 112
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-259 0
+1 112
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-261 0
+1 112
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-263 0
+1 112
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-265 0
+1 112
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-267 0
+1 112
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-269 0
+1 112
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-271 0
+1 112
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-273 0
+1 112
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-275 0
+1 112
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-277 0
+1 112
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-279 0
+1 112
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-281 0
+1 112
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-283 0
+1 112
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-285 0
+1 112
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 111
-287 0
+1 112
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 112
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 112
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 112
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 112
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 112
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
 53 0
 end_mutex_group
 begin_mutex_group
@@ -99856,132 +85303,6 @@ bw
 2
 1 112
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -100714,136 +86035,10 @@ bw
 2
 1 113
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 113
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 114
 3 0
 end_mutex_group
@@ -101572,132 +86767,6 @@ bw
 2
 1 114
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -102434,289 +87503,163 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-247 0
+1 116
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-249 0
+1 116
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-251 0
+1 116
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-253 0
+1 116
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-255 0
+1 116
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-257 0
+1 116
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-259 0
+1 116
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-261 0
+1 116
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-263 0
+1 116
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-265 0
+1 116
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-267 0
+1 116
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-269 0
+1 116
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-271 0
+1 116
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-273 0
+1 116
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-275 0
+1 116
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-277 0
+1 116
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-279 0
+1 116
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-281 0
+1 116
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-283 0
+1 116
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-285 0
+1 116
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 115
-287 0
+1 116
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 116
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 116
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 116
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 116
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 116
-11 0
+53 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 116
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
 55 0
 end_mutex_group
 begin_mutex_group
@@ -103288,132 +88231,6 @@ bw
 2
 1 116
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -104146,136 +88963,10 @@ bw
 2
 1 117
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-255 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 117
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 118
 3 0
 end_mutex_group
@@ -105004,136 +89695,10 @@ bw
 2
 1 118
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-277 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 118
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 119
 3 0
 end_mutex_group
@@ -105866,283 +90431,157 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-247 0
+1 120
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-249 0
+1 120
+5 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-251 0
+1 120
+7 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-253 0
+1 120
+9 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-255 0
+1 120
+11 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-257 0
+1 120
+13 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-259 0
+1 120
+15 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-261 0
+1 120
+17 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-263 0
+1 120
+19 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-265 0
+1 120
+21 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-267 0
+1 120
+23 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-269 0
+1 120
+25 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-271 0
+1 120
+27 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-273 0
+1 120
+29 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-275 0
+1 120
+31 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-277 0
+1 120
+33 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-279 0
+1 120
+35 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-281 0
+1 120
+37 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-283 0
+1 120
+39 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-285 0
+1 120
+41 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 119
-287 0
+1 120
+43 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 120
-3 0
+45 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 120
-5 0
+47 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 120
-7 0
+49 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 120
-9 0
+51 0
 end_mutex_group
 begin_mutex_group
 bw
 2
 1 120
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
 53 0
 end_mutex_group
 begin_mutex_group
@@ -106720,132 +91159,6 @@ bw
 2
 1 120
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -107578,136 +91891,10 @@ bw
 2
 1 121
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-281 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 121
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 122
 3 0
 end_mutex_group
@@ -108436,132 +92623,6 @@ bw
 2
 1 122
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-287 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -109294,18196 +93355,10 @@ bw
 2
 1 123
 245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 133
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 134
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 135
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 136
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 137
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 138
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 139
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 140
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 141
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 142
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 143
-287 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-265 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-267 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-269 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-271 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-273 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-275 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-277 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-279 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-281 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-283 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-285 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 144
-287 0
 end_mutex_group
 begin_state
 1
-136
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
-1
+75
 1
 1
 1
@@ -127730,7 +93605,7 @@ begin_state
 1
 end_state
 begin_goal
-144
+123
 1 0
 3 0
 5 0
@@ -127854,31 +93729,10 @@ begin_goal
 241 0
 243 0
 245 0
-247 0
-249 0
-251 0
-253 0
-255 0
-257 0
-259 0
-261 0
-263 0
-265 0
-267 0
-269 0
-271 0
-273 0
-275 0
-277 0
-279 0
-281 0
-283 0
-285 0
-287 0
 end_goal
-2004
+1711
 begin_operator
-collect p104
+collect p105
 2
 0 0
 2 0
@@ -127887,7 +93741,7 @@ collect p104
 0
 end_operator
 begin_operator
-collect p107
+collect p108
 2
 0 0
 4 0
@@ -127896,7 +93750,7 @@ collect p107
 0
 end_operator
 begin_operator
-collect p110
+collect p111
 2
 0 0
 6 0
@@ -127905,7 +93759,7 @@ collect p110
 0
 end_operator
 begin_operator
-collect p112
+collect p116
 2
 0 0
 8 0
@@ -127914,7 +93768,7 @@ collect p112
 0
 end_operator
 begin_operator
-collect p115
+collect p120
 2
 0 0
 10 0
@@ -127923,7 +93777,7 @@ collect p115
 0
 end_operator
 begin_operator
-collect p12
+collect p122
 2
 0 0
 12 0
@@ -127932,7 +93786,7 @@ collect p12
 0
 end_operator
 begin_operator
-collect p120
+collect p128
 2
 0 0
 14 0
@@ -127941,7 +93795,7 @@ collect p120
 0
 end_operator
 begin_operator
-collect p124
+collect p13
 2
 0 0
 16 0
@@ -127950,7 +93804,7 @@ collect p124
 0
 end_operator
 begin_operator
-collect p130
+collect p131
 2
 0 0
 18 0
@@ -127959,7 +93813,7 @@ collect p130
 0
 end_operator
 begin_operator
-collect p133
+collect p134
 2
 0 0
 20 0
@@ -127968,7 +93822,7 @@ collect p133
 0
 end_operator
 begin_operator
-collect p136
+collect p138
 2
 0 0
 22 0
@@ -127977,7 +93831,7 @@ collect p136
 0
 end_operator
 begin_operator
-collect p139
+collect p140
 2
 0 0
 24 0
@@ -127986,7 +93840,7 @@ collect p139
 0
 end_operator
 begin_operator
-collect p14
+collect p144
 2
 0 0
 26 0
@@ -127995,7 +93849,7 @@ collect p14
 0
 end_operator
 begin_operator
-collect p142
+collect p148
 2
 0 0
 28 0
@@ -128004,7 +93858,7 @@ collect p142
 0
 end_operator
 begin_operator
-collect p144
+collect p154
 2
 0 0
 30 0
@@ -128013,7 +93867,7 @@ collect p144
 0
 end_operator
 begin_operator
-collect p148
+collect p158
 2
 0 0
 32 0
@@ -128022,7 +93876,7 @@ collect p148
 0
 end_operator
 begin_operator
-collect p153
+collect p162
 2
 0 0
 34 0
@@ -128031,7 +93885,7 @@ collect p153
 0
 end_operator
 begin_operator
-collect p156
+collect p164
 2
 0 0
 36 0
@@ -128040,7 +93894,7 @@ collect p156
 0
 end_operator
 begin_operator
-collect p159
+collect p167
 2
 0 0
 38 0
@@ -128049,7 +93903,7 @@ collect p159
 0
 end_operator
 begin_operator
-collect p16
+collect p170
 2
 0 0
 40 0
@@ -128058,7 +93912,7 @@ collect p16
 0
 end_operator
 begin_operator
-collect p162
+collect p172
 2
 0 0
 42 0
@@ -128067,7 +93921,7 @@ collect p162
 0
 end_operator
 begin_operator
-collect p165
+collect p174
 2
 0 0
 44 0
@@ -128076,7 +93930,7 @@ collect p165
 0
 end_operator
 begin_operator
-collect p168
+collect p176
 2
 0 0
 46 0
@@ -128085,7 +93939,7 @@ collect p168
 0
 end_operator
 begin_operator
-collect p170
+collect p181
 2
 0 0
 48 0
@@ -128094,7 +93948,7 @@ collect p170
 0
 end_operator
 begin_operator
-collect p172
+collect p182
 2
 0 0
 50 0
@@ -128103,7 +93957,7 @@ collect p172
 0
 end_operator
 begin_operator
-collect p175
+collect p184
 2
 0 0
 52 0
@@ -128112,7 +93966,7 @@ collect p175
 0
 end_operator
 begin_operator
-collect p178
+collect p186
 2
 0 0
 54 0
@@ -128121,7 +93975,7 @@ collect p178
 0
 end_operator
 begin_operator
-collect p18
+collect p19
 2
 0 0
 56 0
@@ -128130,7 +93984,7 @@ collect p18
 0
 end_operator
 begin_operator
-collect p181
+collect p190
 2
 0 0
 58 0
@@ -128139,7 +93993,7 @@ collect p181
 0
 end_operator
 begin_operator
-collect p183
+collect p193
 2
 0 0
 60 0
@@ -128148,7 +94002,7 @@ collect p183
 0
 end_operator
 begin_operator
-collect p186
+collect p196
 2
 0 0
 62 0
@@ -128157,7 +94011,7 @@ collect p186
 0
 end_operator
 begin_operator
-collect p188
+collect p202
 2
 0 0
 64 0
@@ -128166,7 +94020,7 @@ collect p188
 0
 end_operator
 begin_operator
-collect p193
+collect p205
 2
 0 0
 66 0
@@ -128175,7 +94029,7 @@ collect p193
 0
 end_operator
 begin_operator
-collect p199
+collect p213
 2
 0 0
 68 0
@@ -128184,7 +94038,7 @@ collect p199
 0
 end_operator
 begin_operator
-collect p201
+collect p216
 2
 0 0
 70 0
@@ -128193,7 +94047,7 @@ collect p201
 0
 end_operator
 begin_operator
-collect p205
+collect p22
 2
 0 0
 72 0
@@ -128202,7 +94056,7 @@ collect p205
 0
 end_operator
 begin_operator
-collect p209
+collect p220
 2
 0 0
 74 0
@@ -128211,7 +94065,7 @@ collect p209
 0
 end_operator
 begin_operator
-collect p21
+collect p223
 2
 0 0
 76 0
@@ -128220,7 +94074,7 @@ collect p21
 0
 end_operator
 begin_operator
-collect p214
+collect p225
 2
 0 0
 78 0
@@ -128229,7 +94083,7 @@ collect p214
 0
 end_operator
 begin_operator
-collect p216
+collect p229
 2
 0 0
 80 0
@@ -128238,7 +94092,7 @@ collect p216
 0
 end_operator
 begin_operator
-collect p217
+collect p232
 2
 0 0
 82 0
@@ -128247,7 +94101,7 @@ collect p217
 0
 end_operator
 begin_operator
-collect p220
+collect p234
 2
 0 0
 84 0
@@ -128256,7 +94110,7 @@ collect p220
 0
 end_operator
 begin_operator
-collect p221
+collect p237
 2
 0 0
 86 0
@@ -128265,7 +94119,7 @@ collect p221
 0
 end_operator
 begin_operator
-collect p223
+collect p242
 2
 0 0
 88 0
@@ -128274,7 +94128,7 @@ collect p223
 0
 end_operator
 begin_operator
-collect p227
+collect p246
 2
 0 0
 90 0
@@ -128283,7 +94137,7 @@ collect p227
 0
 end_operator
 begin_operator
-collect p229
+collect p249
 2
 0 0
 92 0
@@ -128292,7 +94146,7 @@ collect p229
 0
 end_operator
 begin_operator
-collect p23
+collect p251
 2
 0 0
 94 0
@@ -128301,7 +94155,7 @@ collect p23
 0
 end_operator
 begin_operator
-collect p233
+collect p253
 2
 0 0
 96 0
@@ -128310,7 +94164,7 @@ collect p233
 0
 end_operator
 begin_operator
-collect p236
+collect p256
 2
 0 0
 98 0
@@ -128319,7 +94173,7 @@ collect p236
 0
 end_operator
 begin_operator
-collect p238
+collect p260
 2
 0 0
 100 0
@@ -128328,7 +94182,7 @@ collect p238
 0
 end_operator
 begin_operator
-collect p240
+collect p264
 2
 0 0
 102 0
@@ -128337,7 +94191,7 @@ collect p240
 0
 end_operator
 begin_operator
-collect p244
+collect p266
 2
 0 0
 104 0
@@ -128346,7 +94200,7 @@ collect p244
 0
 end_operator
 begin_operator
-collect p247
+collect p269
 2
 0 0
 106 0
@@ -128355,7 +94209,7 @@ collect p247
 0
 end_operator
 begin_operator
-collect p250
+collect p272
 2
 0 0
 108 0
@@ -128364,7 +94218,7 @@ collect p250
 0
 end_operator
 begin_operator
-collect p252
+collect p277
 2
 0 0
 110 0
@@ -128373,7 +94227,7 @@ collect p252
 0
 end_operator
 begin_operator
-collect p256
+collect p284
 2
 0 0
 112 0
@@ -128382,7 +94236,7 @@ collect p256
 0
 end_operator
 begin_operator
-collect p257
+collect p287
 2
 0 0
 114 0
@@ -128391,7 +94245,7 @@ collect p257
 0
 end_operator
 begin_operator
-collect p260
+collect p290
 2
 0 0
 116 0
@@ -128400,7 +94254,7 @@ collect p260
 0
 end_operator
 begin_operator
-collect p262
+collect p296
 2
 0 0
 118 0
@@ -128409,7 +94263,7 @@ collect p262
 0
 end_operator
 begin_operator
-collect p264
+collect p298
 2
 0 0
 120 0
@@ -128418,7 +94272,7 @@ collect p264
 0
 end_operator
 begin_operator
-collect p267
+collect p30
 2
 0 0
 122 0
@@ -128427,7 +94281,7 @@ collect p267
 0
 end_operator
 begin_operator
-collect p27
+collect p300
 2
 0 0
 124 0
@@ -128436,7 +94290,7 @@ collect p27
 0
 end_operator
 begin_operator
-collect p272
+collect p304
 2
 0 0
 126 0
@@ -128445,7 +94299,7 @@ collect p272
 0
 end_operator
 begin_operator
-collect p274
+collect p306
 2
 0 0
 128 0
@@ -128454,7 +94308,7 @@ collect p274
 0
 end_operator
 begin_operator
-collect p278
+collect p308
 2
 0 0
 130 0
@@ -128463,7 +94317,7 @@ collect p278
 0
 end_operator
 begin_operator
-collect p280
+collect p311
 2
 0 0
 132 0
@@ -128472,7 +94326,7 @@ collect p280
 0
 end_operator
 begin_operator
-collect p284
+collect p313
 2
 0 0
 134 0
@@ -128481,7 +94335,7 @@ collect p284
 0
 end_operator
 begin_operator
-collect p29
+collect p316
 2
 0 0
 136 0
@@ -128490,7 +94344,7 @@ collect p29
 0
 end_operator
 begin_operator
-collect p291
+collect p318
 2
 0 0
 138 0
@@ -128499,7 +94353,7 @@ collect p291
 0
 end_operator
 begin_operator
-collect p294
+collect p320
 2
 0 0
 140 0
@@ -128508,7 +94362,7 @@ collect p294
 0
 end_operator
 begin_operator
-collect p296
+collect p327
 2
 0 0
 142 0
@@ -128517,7 +94371,7 @@ collect p296
 0
 end_operator
 begin_operator
-collect p30
+collect p330
 2
 0 0
 144 0
@@ -128526,7 +94380,7 @@ collect p30
 0
 end_operator
 begin_operator
-collect p300
+collect p335
 2
 0 0
 146 0
@@ -128535,7 +94389,7 @@ collect p300
 0
 end_operator
 begin_operator
-collect p301
+collect p339
 2
 0 0
 148 0
@@ -128544,7 +94398,7 @@ collect p301
 0
 end_operator
 begin_operator
-collect p304
+collect p342
 2
 0 0
 150 0
@@ -128553,7 +94407,7 @@ collect p304
 0
 end_operator
 begin_operator
-collect p306
+collect p347
 2
 0 0
 152 0
@@ -128562,7 +94416,7 @@ collect p306
 0
 end_operator
 begin_operator
-collect p308
+collect p349
 2
 0 0
 154 0
@@ -128571,7 +94425,7 @@ collect p308
 0
 end_operator
 begin_operator
-collect p311
+collect p351
 2
 0 0
 156 0
@@ -128580,7 +94434,7 @@ collect p311
 0
 end_operator
 begin_operator
-collect p313
+collect p353
 2
 0 0
 158 0
@@ -128589,7 +94443,7 @@ collect p313
 0
 end_operator
 begin_operator
-collect p314
+collect p356
 2
 0 0
 160 0
@@ -128598,7 +94452,7 @@ collect p314
 0
 end_operator
 begin_operator
-collect p317
+collect p359
 2
 0 0
 162 0
@@ -128607,7 +94461,7 @@ collect p317
 0
 end_operator
 begin_operator
-collect p320
+collect p36
 2
 0 0
 164 0
@@ -128616,7 +94470,7 @@ collect p320
 0
 end_operator
 begin_operator
-collect p323
+collect p362
 2
 0 0
 166 0
@@ -128625,7 +94479,7 @@ collect p323
 0
 end_operator
 begin_operator
-collect p327
+collect p365
 2
 0 0
 168 0
@@ -128634,7 +94488,7 @@ collect p327
 0
 end_operator
 begin_operator
-collect p33
+collect p368
 2
 0 0
 170 0
@@ -128643,7 +94497,7 @@ collect p33
 0
 end_operator
 begin_operator
-collect p332
+collect p370
 2
 0 0
 172 0
@@ -128652,7 +94506,7 @@ collect p332
 0
 end_operator
 begin_operator
-collect p334
+collect p373
 2
 0 0
 174 0
@@ -128661,7 +94515,7 @@ collect p334
 0
 end_operator
 begin_operator
-collect p337
+collect p375
 2
 0 0
 176 0
@@ -128670,7 +94524,7 @@ collect p337
 0
 end_operator
 begin_operator
-collect p340
+collect p379
 2
 0 0
 178 0
@@ -128679,7 +94533,7 @@ collect p340
 0
 end_operator
 begin_operator
-collect p343
+collect p382
 2
 0 0
 180 0
@@ -128688,7 +94542,7 @@ collect p343
 0
 end_operator
 begin_operator
-collect p347
+collect p385
 2
 0 0
 182 0
@@ -128697,7 +94551,7 @@ collect p347
 0
 end_operator
 begin_operator
-collect p349
+collect p388
 2
 0 0
 184 0
@@ -128706,7 +94560,7 @@ collect p349
 0
 end_operator
 begin_operator
-collect p35
+collect p39
 2
 0 0
 186 0
@@ -128715,7 +94569,7 @@ collect p35
 0
 end_operator
 begin_operator
-collect p351
+collect p391
 2
 0 0
 188 0
@@ -128724,7 +94578,7 @@ collect p351
 0
 end_operator
 begin_operator
-collect p355
+collect p394
 2
 0 0
 190 0
@@ -128733,7 +94587,7 @@ collect p355
 0
 end_operator
 begin_operator
-collect p360
+collect p396
 2
 0 0
 192 0
@@ -128742,7 +94596,7 @@ collect p360
 0
 end_operator
 begin_operator
-collect p363
+collect p399
 2
 0 0
 194 0
@@ -128751,7 +94605,7 @@ collect p363
 0
 end_operator
 begin_operator
-collect p367
+collect p401
 2
 0 0
 196 0
@@ -128760,7 +94614,7 @@ collect p367
 0
 end_operator
 begin_operator
-collect p370
+collect p403
 2
 0 0
 198 0
@@ -128769,7 +94623,7 @@ collect p370
 0
 end_operator
 begin_operator
-collect p373
+collect p406
 2
 0 0
 200 0
@@ -128778,7 +94632,7 @@ collect p373
 0
 end_operator
 begin_operator
-collect p375
+collect p408
 2
 0 0
 202 0
@@ -128787,7 +94641,7 @@ collect p375
 0
 end_operator
 begin_operator
-collect p377
+collect p41
 2
 0 0
 204 0
@@ -128796,7 +94650,7 @@ collect p377
 0
 end_operator
 begin_operator
-collect p379
+collect p411
 2
 0 0
 206 0
@@ -128805,7 +94659,7 @@ collect p379
 0
 end_operator
 begin_operator
-collect p381
+collect p414
 2
 0 0
 208 0
@@ -128814,7 +94668,7 @@ collect p381
 0
 end_operator
 begin_operator
-collect p383
+collect p418
 2
 0 0
 210 0
@@ -128823,7 +94677,7 @@ collect p383
 0
 end_operator
 begin_operator
-collect p384
+collect p423
 2
 0 0
 212 0
@@ -128832,7 +94686,7 @@ collect p384
 0
 end_operator
 begin_operator
-collect p387
+collect p43
 2
 0 0
 214 0
@@ -128841,7 +94695,7 @@ collect p387
 0
 end_operator
 begin_operator
-collect p389
+collect p45
 2
 0 0
 216 0
@@ -128850,7 +94704,7 @@ collect p389
 0
 end_operator
 begin_operator
-collect p39
+collect p48
 2
 0 0
 218 0
@@ -128859,7 +94713,7 @@ collect p39
 0
 end_operator
 begin_operator
-collect p391
+collect p55
 2
 0 0
 220 0
@@ -128868,7 +94722,7 @@ collect p391
 0
 end_operator
 begin_operator
-collect p393
+collect p58
 2
 0 0
 222 0
@@ -128877,7 +94731,7 @@ collect p393
 0
 end_operator
 begin_operator
-collect p394
+collect p62
 2
 0 0
 224 0
@@ -128886,7 +94740,7 @@ collect p394
 0
 end_operator
 begin_operator
-collect p397
+collect p65
 2
 0 0
 226 0
@@ -128895,7 +94749,7 @@ collect p397
 0
 end_operator
 begin_operator
-collect p399
+collect p67
 2
 0 0
 228 0
@@ -128904,7 +94758,7 @@ collect p399
 0
 end_operator
 begin_operator
-collect p401
+collect p71
 2
 0 0
 230 0
@@ -128913,7 +94767,7 @@ collect p401
 0
 end_operator
 begin_operator
-collect p403
+collect p74
 2
 0 0
 232 0
@@ -128922,7 +94776,7 @@ collect p403
 0
 end_operator
 begin_operator
-collect p407
+collect p79
 2
 0 0
 234 0
@@ -128931,7 +94785,7 @@ collect p407
 0
 end_operator
 begin_operator
-collect p410
+collect p82
 2
 0 0
 236 0
@@ -128940,7 +94794,7 @@ collect p410
 0
 end_operator
 begin_operator
-collect p413
+collect p85
 2
 0 0
 238 0
@@ -128949,7 +94803,7 @@ collect p413
 0
 end_operator
 begin_operator
-collect p417
+collect p89
 2
 0 0
 240 0
@@ -128958,7 +94812,7 @@ collect p417
 0
 end_operator
 begin_operator
-collect p42
+collect p93
 2
 0 0
 242 0
@@ -128967,201 +94821,12 @@ collect p42
 0
 end_operator
 begin_operator
-collect p420
+collect p98
 2
 0 0
 244 0
 1
 0 245 -1 0
-0
-end_operator
-begin_operator
-collect p423
-2
-0 0
-246 0
-1
-0 247 -1 0
-0
-end_operator
-begin_operator
-collect p45
-2
-0 0
-248 0
-1
-0 249 -1 0
-0
-end_operator
-begin_operator
-collect p46
-2
-0 0
-250 0
-1
-0 251 -1 0
-0
-end_operator
-begin_operator
-collect p49
-2
-0 0
-252 0
-1
-0 253 -1 0
-0
-end_operator
-begin_operator
-collect p53
-2
-0 0
-254 0
-1
-0 255 -1 0
-0
-end_operator
-begin_operator
-collect p56
-2
-0 0
-256 0
-1
-0 257 -1 0
-0
-end_operator
-begin_operator
-collect p59
-2
-0 0
-258 0
-1
-0 259 -1 0
-0
-end_operator
-begin_operator
-collect p6
-2
-0 0
-260 0
-1
-0 261 -1 0
-0
-end_operator
-begin_operator
-collect p61
-2
-0 0
-262 0
-1
-0 263 -1 0
-0
-end_operator
-begin_operator
-collect p63
-2
-0 0
-264 0
-1
-0 265 -1 0
-0
-end_operator
-begin_operator
-collect p65
-2
-0 0
-266 0
-1
-0 267 -1 0
-0
-end_operator
-begin_operator
-collect p69
-2
-0 0
-268 0
-1
-0 269 -1 0
-0
-end_operator
-begin_operator
-collect p73
-2
-0 0
-270 0
-1
-0 271 -1 0
-0
-end_operator
-begin_operator
-collect p80
-2
-0 0
-272 0
-1
-0 273 -1 0
-0
-end_operator
-begin_operator
-collect p83
-2
-0 0
-274 0
-1
-0 275 -1 0
-0
-end_operator
-begin_operator
-collect p88
-2
-0 0
-276 0
-1
-0 277 -1 0
-0
-end_operator
-begin_operator
-collect p9
-2
-0 0
-278 0
-1
-0 279 -1 0
-0
-end_operator
-begin_operator
-collect p91
-2
-0 0
-280 0
-1
-0 281 -1 0
-0
-end_operator
-begin_operator
-collect p93
-2
-0 0
-282 0
-1
-0 283 -1 0
-0
-end_operator
-begin_operator
-collect p96
-2
-0 0
-284 0
-1
-0 285 -1 0
-0
-end_operator
-begin_operator
-collect p97
-2
-0 0
-286 0
-1
-0 287 -1 0
 0
 end_operator
 begin_operator
@@ -129172,627 +94837,531 @@ end
 0
 end_operator
 begin_operator
-forgo p104
+forgo p105
 1
 0 0
 1
 0 3 -1 0
-1075
+1823
 end_operator
 begin_operator
-forgo p107
+forgo p108
 1
 0 0
 1
 0 5 -1 0
-2415
+752
 end_operator
 begin_operator
-forgo p110
+forgo p111
 1
 0 0
 1
 0 7 -1 0
-1365
+2037
 end_operator
 begin_operator
-forgo p112
+forgo p116
 1
 0 0
 1
 0 9 -1 0
-2471
-end_operator
-begin_operator
-forgo p115
-1
-0 0
-1
-0 11 -1 0
-882
-end_operator
-begin_operator
-forgo p12
-1
-0 0
-1
-0 13 -1 0
-1004
+1920
 end_operator
 begin_operator
 forgo p120
 1
 0 0
 1
-0 15 -1 0
-2479
+0 11 -1 0
+2478
 end_operator
 begin_operator
-forgo p124
+forgo p122
+1
+0 0
+1
+0 13 -1 0
+1402
+end_operator
+begin_operator
+forgo p128
+1
+0 0
+1
+0 15 -1 0
+939
+end_operator
+begin_operator
+forgo p13
 1
 0 0
 1
 0 17 -1 0
-1006
+908
 end_operator
 begin_operator
-forgo p130
+forgo p131
 1
 0 0
 1
 0 19 -1 0
-1443
+2096
 end_operator
 begin_operator
-forgo p133
+forgo p134
 1
 0 0
 1
 0 21 -1 0
-947
+1661
 end_operator
 begin_operator
-forgo p136
+forgo p138
 1
 0 0
 1
 0 23 -1 0
-1036
+1570
 end_operator
 begin_operator
-forgo p139
+forgo p140
 1
 0 0
 1
 0 25 -1 0
-1512
-end_operator
-begin_operator
-forgo p14
-1
-0 0
-1
-0 27 -1 0
-649
-end_operator
-begin_operator
-forgo p142
-1
-0 0
-1
-0 29 -1 0
-2042
+1154
 end_operator
 begin_operator
 forgo p144
 1
 0 0
 1
-0 31 -1 0
-750
+0 27 -1 0
+1078
 end_operator
 begin_operator
 forgo p148
 1
 0 0
 1
+0 29 -1 0
+1120
+end_operator
+begin_operator
+forgo p154
+1
+0 0
+1
+0 31 -1 0
+1496
+end_operator
+begin_operator
+forgo p158
+1
+0 0
+1
 0 33 -1 0
-1290
-end_operator
-begin_operator
-forgo p153
-1
-0 0
-1
-0 35 -1 0
-931
-end_operator
-begin_operator
-forgo p156
-1
-0 0
-1
-0 37 -1 0
-731
-end_operator
-begin_operator
-forgo p159
-1
-0 0
-1
-0 39 -1 0
-1761
-end_operator
-begin_operator
-forgo p16
-1
-0 0
-1
-0 41 -1 0
-954
+908
 end_operator
 begin_operator
 forgo p162
 1
 0 0
 1
-0 43 -1 0
-695
+0 35 -1 0
+1016
 end_operator
 begin_operator
-forgo p165
+forgo p164
 1
 0 0
 1
-0 45 -1 0
-1282
+0 37 -1 0
+809
 end_operator
 begin_operator
-forgo p168
+forgo p167
 1
 0 0
 1
-0 47 -1 0
-992
+0 39 -1 0
+1424
 end_operator
 begin_operator
 forgo p170
 1
 0 0
 1
-0 49 -1 0
-1360
+0 41 -1 0
+800
 end_operator
 begin_operator
 forgo p172
 1
 0 0
 1
-0 51 -1 0
-1863
+0 43 -1 0
+2071
 end_operator
 begin_operator
-forgo p175
+forgo p174
 1
 0 0
 1
-0 53 -1 0
-757
+0 45 -1 0
+835
 end_operator
 begin_operator
-forgo p178
+forgo p176
 1
 0 0
 1
-0 55 -1 0
-1651
-end_operator
-begin_operator
-forgo p18
-1
-0 0
-1
-0 57 -1 0
-818
+0 47 -1 0
+1117
 end_operator
 begin_operator
 forgo p181
 1
 0 0
 1
-0 59 -1 0
-1960
+0 49 -1 0
+787
 end_operator
 begin_operator
-forgo p183
+forgo p182
 1
 0 0
 1
-0 61 -1 0
-1269
+0 51 -1 0
+2407
+end_operator
+begin_operator
+forgo p184
+1
+0 0
+1
+0 53 -1 0
+1132
 end_operator
 begin_operator
 forgo p186
 1
 0 0
 1
-0 63 -1 0
-2218
+0 55 -1 0
+2253
 end_operator
 begin_operator
-forgo p188
+forgo p19
 1
 0 0
 1
-0 65 -1 0
-1863
+0 57 -1 0
+848
+end_operator
+begin_operator
+forgo p190
+1
+0 0
+1
+0 59 -1 0
+2443
 end_operator
 begin_operator
 forgo p193
 1
 0 0
 1
-0 67 -1 0
-1621
+0 61 -1 0
+1731
 end_operator
 begin_operator
-forgo p199
+forgo p196
 1
 0 0
 1
-0 69 -1 0
-920
+0 63 -1 0
+1251
 end_operator
 begin_operator
-forgo p201
+forgo p202
 1
 0 0
 1
-0 71 -1 0
-1362
+0 65 -1 0
+1704
 end_operator
 begin_operator
 forgo p205
 1
 0 0
 1
-0 73 -1 0
-1156
+0 67 -1 0
+1199
 end_operator
 begin_operator
-forgo p209
+forgo p213
 1
 0 0
 1
-0 75 -1 0
-874
-end_operator
-begin_operator
-forgo p21
-1
-0 0
-1
-0 77 -1 0
-657
-end_operator
-begin_operator
-forgo p214
-1
-0 0
-1
-0 79 -1 0
-958
+0 69 -1 0
+1343
 end_operator
 begin_operator
 forgo p216
 1
 0 0
 1
-0 81 -1 0
-2429
+0 71 -1 0
+963
 end_operator
 begin_operator
-forgo p217
+forgo p22
 1
 0 0
 1
-0 83 -1 0
-687
+0 73 -1 0
+1017
 end_operator
 begin_operator
 forgo p220
 1
 0 0
 1
-0 85 -1 0
-853
-end_operator
-begin_operator
-forgo p221
-1
-0 0
-1
-0 87 -1 0
-2292
+0 75 -1 0
+2316
 end_operator
 begin_operator
 forgo p223
 1
 0 0
 1
-0 89 -1 0
-1532
+0 77 -1 0
+1638
 end_operator
 begin_operator
-forgo p227
+forgo p225
 1
 0 0
 1
-0 91 -1 0
-833
+0 79 -1 0
+873
 end_operator
 begin_operator
 forgo p229
 1
 0 0
 1
-0 93 -1 0
-2169
+0 81 -1 0
+2170
 end_operator
 begin_operator
-forgo p23
+forgo p232
+1
+0 0
+1
+0 83 -1 0
+1324
+end_operator
+begin_operator
+forgo p234
+1
+0 0
+1
+0 85 -1 0
+1868
+end_operator
+begin_operator
+forgo p237
+1
+0 0
+1
+0 87 -1 0
+1980
+end_operator
+begin_operator
+forgo p242
+1
+0 0
+1
+0 89 -1 0
+2044
+end_operator
+begin_operator
+forgo p246
+1
+0 0
+1
+0 91 -1 0
+886
+end_operator
+begin_operator
+forgo p249
+1
+0 0
+1
+0 93 -1 0
+995
+end_operator
+begin_operator
+forgo p251
 1
 0 0
 1
 0 95 -1 0
-1139
+1417
 end_operator
 begin_operator
-forgo p233
+forgo p253
 1
 0 0
 1
 0 97 -1 0
-2353
-end_operator
-begin_operator
-forgo p236
-1
-0 0
-1
-0 99 -1 0
-1600
-end_operator
-begin_operator
-forgo p238
-1
-0 0
-1
-0 101 -1 0
-1206
-end_operator
-begin_operator
-forgo p240
-1
-0 0
-1
-0 103 -1 0
-818
-end_operator
-begin_operator
-forgo p244
-1
-0 0
-1
-0 105 -1 0
-1949
-end_operator
-begin_operator
-forgo p247
-1
-0 0
-1
-0 107 -1 0
-742
-end_operator
-begin_operator
-forgo p250
-1
-0 0
-1
-0 109 -1 0
-1019
-end_operator
-begin_operator
-forgo p252
-1
-0 0
-1
-0 111 -1 0
-1825
+972
 end_operator
 begin_operator
 forgo p256
 1
 0 0
 1
-0 113 -1 0
-1529
-end_operator
-begin_operator
-forgo p257
-1
-0 0
-1
-0 115 -1 0
-682
+0 99 -1 0
+1671
 end_operator
 begin_operator
 forgo p260
 1
 0 0
 1
-0 117 -1 0
-1083
-end_operator
-begin_operator
-forgo p262
-1
-0 0
-1
-0 119 -1 0
-758
+0 101 -1 0
+1440
 end_operator
 begin_operator
 forgo p264
 1
 0 0
 1
-0 121 -1 0
-2083
+0 103 -1 0
+1694
 end_operator
 begin_operator
-forgo p267
+forgo p266
 1
 0 0
 1
-0 123 -1 0
-1378
+0 105 -1 0
+1170
 end_operator
 begin_operator
-forgo p27
+forgo p269
 1
 0 0
 1
-0 125 -1 0
-810
+0 107 -1 0
+1554
 end_operator
 begin_operator
 forgo p272
 1
 0 0
 1
-0 127 -1 0
-1751
+0 109 -1 0
+1904
 end_operator
 begin_operator
-forgo p274
+forgo p277
 1
 0 0
 1
-0 129 -1 0
-1087
-end_operator
-begin_operator
-forgo p278
-1
-0 0
-1
-0 131 -1 0
-1086
-end_operator
-begin_operator
-forgo p280
-1
-0 0
-1
-0 133 -1 0
-775
+0 111 -1 0
+1910
 end_operator
 begin_operator
 forgo p284
 1
 0 0
 1
-0 135 -1 0
-1791
+0 113 -1 0
+933
 end_operator
 begin_operator
-forgo p29
+forgo p287
 1
 0 0
 1
-0 137 -1 0
-1538
+0 115 -1 0
+816
 end_operator
 begin_operator
-forgo p291
+forgo p290
 1
 0 0
 1
-0 139 -1 0
-1703
-end_operator
-begin_operator
-forgo p294
-1
-0 0
-1
-0 141 -1 0
-1167
+0 117 -1 0
+877
 end_operator
 begin_operator
 forgo p296
 1
 0 0
 1
-0 143 -1 0
-963
+0 119 -1 0
+1083
+end_operator
+begin_operator
+forgo p298
+1
+0 0
+1
+0 121 -1 0
+1344
 end_operator
 begin_operator
 forgo p30
 1
 0 0
 1
-0 145 -1 0
-718
+0 123 -1 0
+801
 end_operator
 begin_operator
 forgo p300
 1
 0 0
 1
-0 147 -1 0
-693
-end_operator
-begin_operator
-forgo p301
-1
-0 0
-1
-0 149 -1 0
-1461
+0 125 -1 0
+1045
 end_operator
 begin_operator
 forgo p304
 1
 0 0
 1
-0 151 -1 0
-2453
+0 127 -1 0
+2454
 end_operator
 begin_operator
 forgo p306
 1
 0 0
 1
-0 153 -1 0
-982
+0 129 -1 0
+1163
 end_operator
 begin_operator
 forgo p308
 1
 0 0
 1
-0 155 -1 0
-1299
+0 131 -1 0
+2273
 end_operator
 begin_operator
 forgo p311
 1
 0 0
 1
-0 157 -1 0
+0 133 -1 0
 2473
 end_operator
 begin_operator
@@ -129800,14398 +95369,12297 @@ forgo p313
 1
 0 0
 1
-0 159 -1 0
-1453
+0 135 -1 0
+1239
 end_operator
 begin_operator
-forgo p314
+forgo p316
 1
 0 0
 1
-0 161 -1 0
-665
+0 137 -1 0
+2370
 end_operator
 begin_operator
-forgo p317
+forgo p318
 1
 0 0
 1
-0 163 -1 0
-1020
+0 139 -1 0
+1382
 end_operator
 begin_operator
 forgo p320
 1
 0 0
 1
-0 165 -1 0
+0 141 -1 0
 2480
-end_operator
-begin_operator
-forgo p323
-1
-0 0
-1
-0 167 -1 0
-1410
 end_operator
 begin_operator
 forgo p327
 1
 0 0
 1
-0 169 -1 0
-2056
+0 143 -1 0
+1261
 end_operator
 begin_operator
-forgo p33
+forgo p330
 1
 0 0
 1
-0 171 -1 0
-1416
+0 145 -1 0
+871
 end_operator
 begin_operator
-forgo p332
+forgo p335
 1
 0 0
 1
-0 173 -1 0
-2209
+0 147 -1 0
+1059
 end_operator
 begin_operator
-forgo p334
+forgo p339
 1
 0 0
 1
-0 175 -1 0
-827
+0 149 -1 0
+2142
 end_operator
 begin_operator
-forgo p337
+forgo p342
 1
 0 0
 1
-0 177 -1 0
-927
-end_operator
-begin_operator
-forgo p340
-1
-0 0
-1
-0 179 -1 0
-2335
-end_operator
-begin_operator
-forgo p343
-1
-0 0
-1
-0 181 -1 0
-2130
+0 151 -1 0
+794
 end_operator
 begin_operator
 forgo p347
 1
 0 0
 1
-0 183 -1 0
-2055
+0 153 -1 0
+2111
 end_operator
 begin_operator
 forgo p349
 1
 0 0
 1
-0 185 -1 0
-700
-end_operator
-begin_operator
-forgo p35
-1
-0 0
-1
-0 187 -1 0
-1151
+0 155 -1 0
+919
 end_operator
 begin_operator
 forgo p351
 1
 0 0
 1
-0 189 -1 0
-1195
+0 157 -1 0
+1650
 end_operator
 begin_operator
-forgo p355
+forgo p353
 1
 0 0
 1
-0 191 -1 0
-1872
+0 159 -1 0
+2093
 end_operator
 begin_operator
-forgo p360
+forgo p356
 1
 0 0
 1
-0 193 -1 0
-2023
+0 161 -1 0
+1841
 end_operator
 begin_operator
-forgo p363
+forgo p359
 1
 0 0
 1
-0 195 -1 0
-1873
+0 163 -1 0
+2011
 end_operator
 begin_operator
-forgo p367
+forgo p36
 1
 0 0
 1
-0 197 -1 0
-807
+0 165 -1 0
+1148
+end_operator
+begin_operator
+forgo p362
+1
+0 0
+1
+0 167 -1 0
+1798
+end_operator
+begin_operator
+forgo p365
+1
+0 0
+1
+0 169 -1 0
+1122
+end_operator
+begin_operator
+forgo p368
+1
+0 0
+1
+0 171 -1 0
+1972
 end_operator
 begin_operator
 forgo p370
 1
 0 0
 1
-0 199 -1 0
-1807
+0 173 -1 0
+1006
 end_operator
 begin_operator
 forgo p373
 1
 0 0
 1
-0 201 -1 0
-1216
+0 175 -1 0
+1505
 end_operator
 begin_operator
 forgo p375
 1
 0 0
 1
-0 203 -1 0
-820
-end_operator
-begin_operator
-forgo p377
-1
-0 0
-1
-0 205 -1 0
-1653
+0 177 -1 0
+809
 end_operator
 begin_operator
 forgo p379
 1
 0 0
 1
-0 207 -1 0
-1365
+0 179 -1 0
+1411
 end_operator
 begin_operator
-forgo p381
+forgo p382
 1
 0 0
 1
-0 209 -1 0
-1171
+0 181 -1 0
+1517
 end_operator
 begin_operator
-forgo p383
+forgo p385
 1
 0 0
 1
-0 211 -1 0
-1603
+0 183 -1 0
+1321
 end_operator
 begin_operator
-forgo p384
+forgo p388
 1
 0 0
 1
-0 213 -1 0
-670
-end_operator
-begin_operator
-forgo p387
-1
-0 0
-1
-0 215 -1 0
-1386
-end_operator
-begin_operator
-forgo p389
-1
-0 0
-1
-0 217 -1 0
-1162
+0 185 -1 0
+1463
 end_operator
 begin_operator
 forgo p39
 1
 0 0
 1
-0 219 -1 0
-1255
+0 187 -1 0
+1410
 end_operator
 begin_operator
 forgo p391
 1
 0 0
 1
-0 221 -1 0
-1637
-end_operator
-begin_operator
-forgo p393
-1
-0 0
-1
-0 223 -1 0
-1358
+0 189 -1 0
+1659
 end_operator
 begin_operator
 forgo p394
 1
 0 0
 1
-0 225 -1 0
-675
+0 191 -1 0
+1301
 end_operator
 begin_operator
-forgo p397
+forgo p396
 1
 0 0
 1
-0 227 -1 0
-1575
+0 193 -1 0
+1740
 end_operator
 begin_operator
 forgo p399
 1
 0 0
 1
-0 229 -1 0
-954
+0 195 -1 0
+793
 end_operator
 begin_operator
 forgo p401
 1
 0 0
 1
-0 231 -1 0
-976
+0 197 -1 0
+1134
 end_operator
 begin_operator
 forgo p403
 1
 0 0
 1
-0 233 -1 0
-752
+0 199 -1 0
+925
 end_operator
 begin_operator
-forgo p407
+forgo p406
 1
 0 0
 1
-0 235 -1 0
-886
+0 201 -1 0
+776
 end_operator
 begin_operator
-forgo p410
+forgo p408
 1
 0 0
 1
-0 237 -1 0
-1067
+0 203 -1 0
+992
 end_operator
 begin_operator
-forgo p413
+forgo p41
 1
 0 0
 1
-0 239 -1 0
-783
+0 205 -1 0
+1707
 end_operator
 begin_operator
-forgo p417
+forgo p411
 1
 0 0
 1
-0 241 -1 0
-913
+0 207 -1 0
+841
 end_operator
 begin_operator
-forgo p42
+forgo p414
 1
 0 0
 1
-0 243 -1 0
-1464
+0 209 -1 0
+966
 end_operator
 begin_operator
-forgo p420
+forgo p418
 1
 0 0
 1
-0 245 -1 0
-1076
+0 211 -1 0
+908
 end_operator
 begin_operator
 forgo p423
 1
 0 0
 1
-0 247 -1 0
-794
+0 213 -1 0
+1131
+end_operator
+begin_operator
+forgo p43
+1
+0 0
+1
+0 215 -1 0
+1282
 end_operator
 begin_operator
 forgo p45
 1
 0 0
 1
-0 249 -1 0
-1051
+0 217 -1 0
+1548
 end_operator
 begin_operator
-forgo p46
+forgo p48
 1
 0 0
 1
-0 251 -1 0
-1671
+0 219 -1 0
+1330
 end_operator
 begin_operator
-forgo p49
+forgo p55
 1
 0 0
 1
-0 253 -1 0
-812
+0 221 -1 0
+1125
 end_operator
 begin_operator
-forgo p53
+forgo p58
 1
 0 0
 1
-0 255 -1 0
-1202
+0 223 -1 0
+999
 end_operator
 begin_operator
-forgo p56
+forgo p62
 1
 0 0
 1
-0 257 -1 0
-1742
-end_operator
-begin_operator
-forgo p59
-1
-0 0
-1
-0 259 -1 0
-2116
-end_operator
-begin_operator
-forgo p6
-1
-0 0
-1
-0 261 -1 0
-1028
-end_operator
-begin_operator
-forgo p61
-1
-0 0
-1
-0 263 -1 0
-1625
-end_operator
-begin_operator
-forgo p63
-1
-0 0
-1
-0 265 -1 0
-1973
+0 225 -1 0
+1780
 end_operator
 begin_operator
 forgo p65
 1
 0 0
 1
-0 267 -1 0
-1680
+0 227 -1 0
+1039
 end_operator
 begin_operator
-forgo p69
+forgo p67
 1
 0 0
 1
-0 269 -1 0
-1897
+0 229 -1 0
+934
 end_operator
 begin_operator
-forgo p73
+forgo p71
 1
 0 0
 1
-0 271 -1 0
-1476
+0 231 -1 0
+1978
 end_operator
 begin_operator
-forgo p80
+forgo p74
 1
 0 0
 1
-0 273 -1 0
-2040
+0 233 -1 0
+884
 end_operator
 begin_operator
-forgo p83
+forgo p79
 1
 0 0
 1
-0 275 -1 0
-835
+0 235 -1 0
+1314
 end_operator
 begin_operator
-forgo p88
+forgo p82
 1
 0 0
 1
-0 277 -1 0
-748
+0 237 -1 0
+1535
 end_operator
 begin_operator
-forgo p9
+forgo p85
 1
 0 0
 1
-0 279 -1 0
-777
+0 239 -1 0
+1274
 end_operator
 begin_operator
-forgo p91
+forgo p89
 1
 0 0
 1
-0 281 -1 0
-2295
+0 241 -1 0
+2332
 end_operator
 begin_operator
 forgo p93
 1
 0 0
 1
-0 283 -1 0
-1188
+0 243 -1 0
+2167
 end_operator
 begin_operator
-forgo p96
+forgo p98
 1
 0 0
 1
-0 285 -1 0
-860
+0 245 -1 0
+1740
 end_operator
 begin_operator
-forgo p97
-1
-0 0
-1
-0 287 -1 0
-2106
-end_operator
-begin_operator
-goto p0 p104
+goto p0 p105
 1
 0 1
 1
 0 1 0 1
-371
+346
 end_operator
 begin_operator
-goto p0 p107
+goto p0 p108
 1
 0 1
 1
 0 1 0 2
-533
+478
 end_operator
 begin_operator
-goto p0 p110
+goto p0 p111
 1
 0 1
 1
 0 1 0 3
-708
+626
 end_operator
 begin_operator
-goto p0 p112
+goto p0 p116
 1
 0 1
 1
 0 1 0 4
-830
-end_operator
-begin_operator
-goto p0 p115
-1
-0 1
-1
-0 1 0 5
-1026
-end_operator
-begin_operator
-goto p0 p12
-1
-0 1
-1
-0 1 0 6
-787
+889
 end_operator
 begin_operator
 goto p0 p120
 1
 0 1
 1
-0 1 0 7
-1354
+0 1 0 5
+1103
 end_operator
 begin_operator
-goto p0 p124
+goto p0 p122
+1
+0 1
+1
+0 1 0 6
+1209
+end_operator
+begin_operator
+goto p0 p128
+1
+0 1
+1
+0 1 0 7
+314
+end_operator
+begin_operator
+goto p0 p13
 1
 0 1
 1
 0 1 0 8
-1616
+694
 end_operator
 begin_operator
-goto p0 p130
+goto p0 p131
 1
 0 1
 1
 0 1 0 9
-464
+421
 end_operator
 begin_operator
-goto p0 p133
+goto p0 p134
 1
 0 1
 1
 0 1 0 10
-625
+553
 end_operator
 begin_operator
-goto p0 p136
+goto p0 p138
 1
 0 1
 1
 0 1 0 11
-794
+745
 end_operator
 begin_operator
-goto p0 p139
+goto p0 p140
 1
 0 1
 1
 0 1 0 12
-976
-end_operator
-begin_operator
-goto p0 p14
-1
-0 1
-1
-0 1 0 13
-918
-end_operator
-begin_operator
-goto p0 p142
-1
-0 1
-1
-0 1 0 14
-1168
+844
 end_operator
 begin_operator
 goto p0 p144
 1
 0 1
 1
-0 1 0 15
-1299
+0 1 0 13
+1058
 end_operator
 begin_operator
 goto p0 p148
 1
 0 1
 1
+0 1 0 14
+1271
+end_operator
+begin_operator
+goto p0 p154
+1
+0 1
+1
+0 1 0 15
+390
+end_operator
+begin_operator
+goto p0 p158
+1
+0 1
+1
 0 1 0 16
-1562
-end_operator
-begin_operator
-goto p0 p153
-1
-0 1
-1
-0 1 0 17
-440
-end_operator
-begin_operator
-goto p0 p156
-1
-0 1
-1
-0 1 0 18
-556
-end_operator
-begin_operator
-goto p0 p159
-1
-0 1
-1
-0 1 0 19
-718
-end_operator
-begin_operator
-goto p0 p16
-1
-0 1
-1
-0 1 0 20
-1049
+541
 end_operator
 begin_operator
 goto p0 p162
 1
 0 1
 1
-0 1 0 21
-880
+0 1 0 17
+716
 end_operator
 begin_operator
-goto p0 p165
+goto p0 p164
 1
 0 1
 1
-0 1 0 22
-1062
+0 1 0 18
+815
 end_operator
 begin_operator
-goto p0 p168
+goto p0 p167
 1
 0 1
 1
-0 1 0 23
-1244
+0 1 0 19
+964
 end_operator
 begin_operator
 goto p0 p170
 1
 0 1
 1
-0 1 0 24
-1375
+0 1 0 20
+1120
 end_operator
 begin_operator
 goto p0 p172
 1
 0 1
 1
-0 1 0 25
-1507
+0 1 0 21
+1227
 end_operator
 begin_operator
-goto p0 p175
+goto p0 p174
 1
 0 1
 1
-0 1 0 26
-459
+0 1 0 22
+1333
 end_operator
 begin_operator
-goto p0 p178
+goto p0 p176
 1
 0 1
 1
-0 1 0 27
-501
-end_operator
-begin_operator
-goto p0 p18
-1
-0 1
-1
-0 1 0 28
-1180
+0 1 0 23
+382
 end_operator
 begin_operator
 goto p0 p181
 1
 0 1
 1
-0 1 0 29
-610
+0 1 0 24
+497
 end_operator
 begin_operator
-goto p0 p183
+goto p0 p182
 1
 0 1
 1
-0 1 0 30
-703
+0 1 0 25
+529
+end_operator
+begin_operator
+goto p0 p184
+1
+0 1
+1
+0 1 0 26
+616
 end_operator
 begin_operator
 goto p0 p186
 1
 0 1
 1
-0 1 0 31
-865
+0 1 0 27
+704
 end_operator
 begin_operator
-goto p0 p188
+goto p0 p19
 1
 0 1
 1
-0 1 0 32
-973
+0 1 0 28
+1015
+end_operator
+begin_operator
+goto p0 p190
+1
+0 1
+1
+0 1 0 29
+885
 end_operator
 begin_operator
 goto p0 p193
 1
 0 1
 1
-0 1 0 33
-1269
+0 1 0 30
+1034
 end_operator
 begin_operator
-goto p0 p199
+goto p0 p196
 1
 0 1
 1
-0 1 0 34
-1648
+0 1 0 31
+1182
 end_operator
 begin_operator
-goto p0 p201
+goto p0 p202
 1
 0 1
 1
-0 1 0 35
-535
+0 1 0 32
+444
 end_operator
 begin_operator
 goto p0 p205
 1
 0 1
 1
-0 1 0 36
-625
+0 1 0 33
+509
 end_operator
 begin_operator
-goto p0 p209
+goto p0 p213
 1
 0 1
 1
-0 1 0 37
-796
-end_operator
-begin_operator
-goto p0 p21
-1
-0 1
-1
-0 1 0 38
-1377
-end_operator
-begin_operator
-goto p0 p214
-1
-0 1
-1
-0 1 0 39
-1065
+0 1 0 34
+824
 end_operator
 begin_operator
 goto p0 p216
 1
 0 1
 1
-0 1 0 40
-1173
+0 1 0 35
+955
 end_operator
 begin_operator
-goto p0 p217
+goto p0 p22
 1
 0 1
 1
-0 1 0 41
-1234
+0 1 0 36
+1175
 end_operator
 begin_operator
 goto p0 p220
 1
 0 1
 1
-0 1 0 42
-1416
-end_operator
-begin_operator
-goto p0 p221
-1
-0 1
-1
-0 1 0 43
-1477
+0 1 0 37
+1153
 end_operator
 begin_operator
 goto p0 p223
 1
 0 1
 1
-0 1 0 44
-1598
+0 1 0 38
+1301
 end_operator
 begin_operator
-goto p0 p227
+goto p0 p225
 1
 0 1
 1
-0 1 0 45
-612
+0 1 0 39
+481
 end_operator
 begin_operator
 goto p0 p229
 1
 0 1
 1
-0 1 0 46
-647
+0 1 0 40
+527
 end_operator
 begin_operator
-goto p0 p23
+goto p0 p232
+1
+0 1
+1
+0 1 0 41
+616
+end_operator
+begin_operator
+goto p0 p234
+1
+0 1
+1
+0 1 0 42
+680
+end_operator
+begin_operator
+goto p0 p237
+1
+0 1
+1
+0 1 0 43
+811
+end_operator
+begin_operator
+goto p0 p242
+1
+0 1
+1
+0 1 0 44
+1031
+end_operator
+begin_operator
+goto p0 p246
+1
+0 1
+1
+0 1 0 45
+1223
+end_operator
+begin_operator
+goto p0 p249
+1
+0 1
+1
+0 1 0 46
+1371
+end_operator
+begin_operator
+goto p0 p251
 1
 0 1
 1
 0 1 0 47
-1508
+543
 end_operator
 begin_operator
-goto p0 p233
+goto p0 p253
 1
 0 1
 1
 0 1 0 48
-796
-end_operator
-begin_operator
-goto p0 p236
-1
-0 1
-1
-0 1 0 49
-942
-end_operator
-begin_operator
-goto p0 p238
-1
-0 1
-1
-0 1 0 50
-1050
-end_operator
-begin_operator
-goto p0 p240
-1
-0 1
-1
-0 1 0 51
-1158
-end_operator
-begin_operator
-goto p0 p244
-1
-0 1
-1
-0 1 0 52
-1381
-end_operator
-begin_operator
-goto p0 p247
-1
-0 1
-1
-0 1 0 53
-1563
-end_operator
-begin_operator
-goto p0 p250
-1
-0 1
-1
-0 1 0 54
-656
-end_operator
-begin_operator
-goto p0 p252
-1
-0 1
-1
-0 1 0 55
-677
+560
 end_operator
 begin_operator
 goto p0 p256
 1
 0 1
 1
-0 1 0 56
-772
-end_operator
-begin_operator
-goto p0 p257
-1
-0 1
-1
-0 1 0 57
-811
+0 1 0 49
+629
 end_operator
 begin_operator
 goto p0 p260
 1
 0 1
 1
-0 1 0 58
-927
-end_operator
-begin_operator
-goto p0 p262
-1
-0 1
-1
-0 1 0 59
-1035
+0 1 0 50
+755
 end_operator
 begin_operator
 goto p0 p264
 1
 0 1
 1
-0 1 0 60
-1143
+0 1 0 51
+931
 end_operator
 begin_operator
-goto p0 p267
+goto p0 p266
 1
 0 1
 1
-0 1 0 61
-1305
+0 1 0 52
+1018
 end_operator
 begin_operator
-goto p0 p27
+goto p0 p269
 1
 0 1
 1
-0 1 0 62
-147
+0 1 0 53
+1150
 end_operator
 begin_operator
 goto p0 p272
 1
 0 1
 1
-0 1 0 63
-1588
+0 1 0 54
+1293
 end_operator
 begin_operator
-goto p0 p274
+goto p0 p277
 1
 0 1
 1
-0 1 0 64
-1709
-end_operator
-begin_operator
-goto p0 p278
-1
-0 1
-1
-0 1 0 65
-753
-end_operator
-begin_operator
-goto p0 p280
-1
-0 1
-1
-0 1 0 66
-794
+0 1 0 55
+605
 end_operator
 begin_operator
 goto p0 p284
 1
 0 1
 1
-0 1 0 67
-942
+0 1 0 56
+767
 end_operator
 begin_operator
-goto p0 p29
+goto p0 p287
 1
 0 1
 1
-0 1 0 68
-273
+0 1 0 57
+875
 end_operator
 begin_operator
-goto p0 p291
+goto p0 p290
 1
 0 1
 1
-0 1 0 69
-1290
-end_operator
-begin_operator
-goto p0 p294
-1
-0 1
-1
-0 1 0 70
-1451
+0 1 0 58
+1006
 end_operator
 begin_operator
 goto p0 p296
 1
 0 1
 1
-0 1 0 71
-1559
+0 1 0 59
+1269
+end_operator
+begin_operator
+goto p0 p298
+1
+0 1
+1
+0 1 0 60
+1363
 end_operator
 begin_operator
 goto p0 p30
 1
 0 1
 1
-0 1 0 72
-339
+0 1 0 61
+276
 end_operator
 begin_operator
 goto p0 p300
 1
 0 1
 1
-0 1 0 73
-787
-end_operator
-begin_operator
-goto p0 p301
-1
-0 1
-1
-0 1 0 74
-798
+0 1 0 62
+641
 end_operator
 begin_operator
 goto p0 p304
 1
 0 1
 1
-0 1 0 75
-830
+0 1 0 63
+675
 end_operator
 begin_operator
 goto p0 p306
 1
 0 1
 1
-0 1 0 76
-880
+0 1 0 64
+716
 end_operator
 begin_operator
 goto p0 p308
 1
 0 1
 1
-0 1 0 77
-958
+0 1 0 65
+780
 end_operator
 begin_operator
 goto p0 p311
 1
 0 1
 1
-0 1 0 78
-1074
+0 1 0 66
+875
 end_operator
 begin_operator
 goto p0 p313
 1
 0 1
 1
-0 1 0 79
-1167
+0 1 0 67
+950
 end_operator
 begin_operator
-goto p0 p314
+goto p0 p316
 1
 0 1
 1
-0 1 0 80
-1221
+0 1 0 68
+1082
 end_operator
 begin_operator
-goto p0 p317
+goto p0 p318
 1
 0 1
 1
-0 1 0 81
-1382
+0 1 0 69
+1169
 end_operator
 begin_operator
 goto p0 p320
 1
 0 1
 1
-0 1 0 82
-1544
-end_operator
-begin_operator
-goto p0 p323
-1
-0 1
-1
-0 1 0 83
-1706
+0 1 0 70
+1257
 end_operator
 begin_operator
 goto p0 p327
 1
 0 1
 1
-0 1 0 84
-874
+0 1 0 71
+711
 end_operator
 begin_operator
-goto p0 p33
+goto p0 p330
 1
 0 1
 1
-0 1 0 85
-535
+0 1 0 72
+745
 end_operator
 begin_operator
-goto p0 p332
+goto p0 p335
 1
 0 1
 1
-0 1 0 86
-973
+0 1 0 73
+887
 end_operator
 begin_operator
-goto p0 p334
+goto p0 p339
 1
 0 1
 1
-0 1 0 87
-1050
+0 1 0 74
+1026
 end_operator
 begin_operator
-goto p0 p337
+goto p0 p34
 1
 0 1
 1
-0 1 0 88
-1167
+0 1 0 75
+489
 end_operator
 begin_operator
-goto p0 p340
+goto p0 p342
 1
 0 1
 1
-0 1 0 89
-1313
-end_operator
-begin_operator
-goto p0 p343
-1
-0 1
-1
-0 1 0 90
-1475
+0 1 0 76
+1157
 end_operator
 begin_operator
 goto p0 p347
 1
 0 1
 1
-0 1 0 91
-1691
+0 1 0 77
+1377
 end_operator
 begin_operator
 goto p0 p349
 1
 0 1
 1
-0 1 0 92
-1799
-end_operator
-begin_operator
-goto p0 p35
-1
-0 1
-1
-0 1 0 93
-666
+0 1 0 78
+1464
 end_operator
 begin_operator
 goto p0 p351
 1
 0 1
 1
-0 1 0 94
-929
+0 1 0 79
+756
 end_operator
 begin_operator
-goto p0 p355
+goto p0 p353
 1
 0 1
 1
-0 1 0 95
-976
+0 1 0 80
+774
 end_operator
 begin_operator
-goto p0 p360
+goto p0 p356
 1
 0 1
 1
-0 1 0 96
-1143
+0 1 0 81
+815
 end_operator
 begin_operator
-goto p0 p363
+goto p0 p359
 1
 0 1
 1
-0 1 0 97
-1260
+0 1 0 82
+899
 end_operator
 begin_operator
-goto p0 p367
+goto p0 p36
 1
 0 1
 1
-0 1 0 98
-1460
+0 1 0 83
+596
+end_operator
+begin_operator
+goto p0 p362
+1
+0 1
+1
+0 1 0 84
+994
+end_operator
+begin_operator
+goto p0 p365
+1
+0 1
+1
+0 1 0 85
+1101
+end_operator
+begin_operator
+goto p0 p368
+1
+0 1
+1
+0 1 0 86
+1233
 end_operator
 begin_operator
 goto p0 p370
 1
 0 1
 1
-0 1 0 99
-1622
+0 1 0 87
+1320
 end_operator
 begin_operator
 goto p0 p373
 1
 0 1
 1
-0 1 0 100
-1783
+0 1 0 88
+1452
 end_operator
 begin_operator
 goto p0 p375
 1
 0 1
 1
-0 1 0 101
-984
-end_operator
-begin_operator
-goto p0 p377
-1
-0 1
-1
-0 1 0 102
-1005
+0 1 0 89
+801
 end_operator
 begin_operator
 goto p0 p379
 1
 0 1
 1
-0 1 0 103
-1026
+0 1 0 90
+836
 end_operator
 begin_operator
-goto p0 p381
+goto p0 p382
 1
 0 1
 1
-0 1 0 104
-1062
+0 1 0 91
+885
 end_operator
 begin_operator
-goto p0 p383
+goto p0 p385
 1
 0 1
 1
-0 1 0 105
-1119
+0 1 0 92
+975
 end_operator
 begin_operator
-goto p0 p384
+goto p0 p388
 1
 0 1
 1
-0 1 0 106
-1158
-end_operator
-begin_operator
-goto p0 p387
-1
-0 1
-1
-0 1 0 107
-1275
-end_operator
-begin_operator
-goto p0 p389
-1
-0 1
-1
-0 1 0 108
-1352
+0 1 0 93
+1069
 end_operator
 begin_operator
 goto p0 p39
 1
 0 1
 1
-0 1 0 109
-929
+0 1 0 94
+756
 end_operator
 begin_operator
 goto p0 p391
 1
 0 1
 1
-0 1 0 110
-1445
-end_operator
-begin_operator
-goto p0 p393
-1
-0 1
-1
-0 1 0 111
-1553
+0 1 0 95
+1177
 end_operator
 begin_operator
 goto p0 p394
 1
 0 1
 1
-0 1 0 112
-1607
+0 1 0 96
+1308
 end_operator
 begin_operator
-goto p0 p397
+goto p0 p396
 1
 0 1
 1
-0 1 0 113
-1768
+0 1 0 97
+1396
 end_operator
 begin_operator
 goto p0 p399
 1
 0 1
 1
-0 1 0 114
-1876
+0 1 0 98
+1528
 end_operator
 begin_operator
 goto p0 p401
 1
 0 1
 1
-0 1 0 115
-1060
+0 1 0 99
+863
 end_operator
 begin_operator
 goto p0 p403
 1
 0 1
 1
-0 1 0 116
-1081
+0 1 0 100
+880
 end_operator
 begin_operator
-goto p0 p407
+goto p0 p406
 1
 0 1
 1
-0 1 0 117
-1148
+0 1 0 101
+914
 end_operator
 begin_operator
-goto p0 p410
+goto p0 p408
 1
 0 1
 1
-0 1 0 118
-1251
+0 1 0 102
+955
 end_operator
 begin_operator
-goto p0 p413
+goto p0 p41
 1
 0 1
 1
-0 1 0 119
-1367
+0 1 0 103
+863
 end_operator
 begin_operator
-goto p0 p417
+goto p0 p411
 1
 0 1
 1
-0 1 0 120
-1538
+0 1 0 104
+1050
 end_operator
 begin_operator
-goto p0 p42
+goto p0 p414
 1
 0 1
 1
-0 1 0 121
-1126
+0 1 0 105
+1145
 end_operator
 begin_operator
-goto p0 p420
+goto p0 p418
 1
 0 1
 1
-0 1 0 122
-1699
+0 1 0 106
+1296
 end_operator
 begin_operator
 goto p0 p423
 1
 0 1
 1
-0 1 0 123
-1861
+0 1 0 107
+1515
+end_operator
+begin_operator
+goto p0 p43
+1
+0 1
+1
+0 1 0 108
+970
 end_operator
 begin_operator
 goto p0 p45
 1
 0 1
 1
-0 1 0 124
-1322
+0 1 0 109
+1077
 end_operator
 begin_operator
-goto p0 p46
+goto p0 p48
 1
 0 1
 1
-0 1 0 125
-1388
+0 1 0 110
+1237
 end_operator
 begin_operator
-goto p0 p49
+goto p0 p55
 1
 0 1
 1
-0 1 0 126
-1585
+0 1 0 111
+288
 end_operator
 begin_operator
-goto p0 p53
+goto p0 p58
 1
 0 1
 1
-0 1 0 127
-239
+0 1 0 112
+444
 end_operator
 begin_operator
-goto p0 p56
+goto p0 p62
 1
 0 1
 1
-0 1 0 128
-415
-end_operator
-begin_operator
-goto p0 p59
-1
-0 1
-1
-0 1 0 129
-612
-end_operator
-begin_operator
-goto p0 p6
-1
-0 1
-1
-0 1 0 130
-393
-end_operator
-begin_operator
-goto p0 p61
-1
-0 1
-1
-0 1 0 131
-743
-end_operator
-begin_operator
-goto p0 p63
-1
-0 1
-1
-0 1 0 132
-874
+0 1 0 113
+658
 end_operator
 begin_operator
 goto p0 p65
 1
 0 1
 1
-0 1 0 133
-1005
+0 1 0 114
+818
 end_operator
 begin_operator
-goto p0 p69
+goto p0 p67
 1
 0 1
 1
-0 1 0 134
-1267
+0 1 0 115
+925
 end_operator
 begin_operator
-goto p0 p73
+goto p0 p71
 1
 0 1
 1
-0 1 0 135
-1530
+0 1 0 116
+1139
 end_operator
 begin_operator
-goto p0 p77
+goto p0 p74
 1
 0 1
 1
-0 1 0 136
-239
+0 1 0 117
+1299
 end_operator
 begin_operator
-goto p0 p80
+goto p0 p79
 1
 0 1
 1
-0 1 0 137
-386
+0 1 0 118
+270
 end_operator
 begin_operator
-goto p0 p83
+goto p0 p82
 1
 0 1
 1
-0 1 0 138
-561
+0 1 0 119
+408
 end_operator
 begin_operator
-goto p0 p88
+goto p0 p85
 1
 0 1
 1
-0 1 0 139
-884
+0 1 0 120
+560
 end_operator
 begin_operator
-goto p0 p9
+goto p0 p89
 1
 0 1
 1
-0 1 0 140
-590
-end_operator
-begin_operator
-goto p0 p91
-1
-0 1
-1
-0 1 0 141
-1081
+0 1 0 121
+774
 end_operator
 begin_operator
 goto p0 p93
 1
 0 1
 1
-0 1 0 142
-1212
+0 1 0 122
+987
 end_operator
 begin_operator
-goto p0 p96
+goto p0 p98
 1
 0 1
 1
-0 1 0 143
-1409
+0 1 0 123
+1254
 end_operator
 begin_operator
-goto p0 p97
-1
-0 1
-1
-0 1 0 144
-1475
-end_operator
-begin_operator
-goto p104 p0
+goto p105 p0
 1
 0 1
 1
 0 1 1 0
-371
+346
 end_operator
 begin_operator
-goto p104 p130
+goto p105 p108
+1
+0 1
+1
+0 1 1 2
+160
+end_operator
+begin_operator
+goto p105 p128
+1
+0 1
+1
+0 1 1 7
+119
+end_operator
+begin_operator
+goto p105 p131
 1
 0 1
 1
 0 1 1 9
-93
+76
 end_operator
 begin_operator
-goto p104 p153
+goto p105 p154
 1
 0 1
 1
-0 1 1 17
-147
+0 1 1 15
+119
 end_operator
 begin_operator
-goto p104 p156
+goto p105 p30
 1
 0 1
 1
-0 1 1 18
-185
+0 1 1 61
+160
 end_operator
 begin_operator
-goto p104 p29
+goto p105 p55
 1
 0 1
 1
-0 1 1 68
-197
+0 1 1 111
+107
 end_operator
 begin_operator
-goto p104 p53
+goto p105 p79
 1
 0 1
 1
-0 1 1 127
-147
+0 1 1 118
+76
 end_operator
 begin_operator
-goto p104 p56
+goto p105 p82
 1
 0 1
 1
-0 1 1 128
-185
+0 1 1 119
+119
 end_operator
 begin_operator
-goto p104 p77
-1
-0 1
-1
-0 1 1 136
-147
-end_operator
-begin_operator
-goto p104 p80
-1
-0 1
-1
-0 1 1 137
-93
-end_operator
-begin_operator
-goto p107 p0
+goto p108 p0
 1
 0 1
 1
 0 1 2 0
-533
+478
 end_operator
 begin_operator
-goto p107 p130
+goto p108 p105
+1
+0 1
+1
+0 1 2 1
+160
+end_operator
+begin_operator
+goto p108 p111
+1
+0 1
+1
+0 1 2 3
+160
+end_operator
+begin_operator
+goto p108 p131
 1
 0 1
 1
 0 1 2 9
-147
+119
 end_operator
 begin_operator
-goto p107 p133
+goto p108 p134
 1
 0 1
 1
 0 1 2 10
-93
+76
 end_operator
 begin_operator
-goto p107 p156
+goto p108 p158
 1
 0 1
 1
-0 1 2 18
-147
+0 1 2 16
+107
 end_operator
 begin_operator
-goto p107 p159
+goto p108 p58
 1
 0 1
 1
-0 1 2 19
-185
+0 1 2 112
+107
 end_operator
 begin_operator
-goto p107 p56
+goto p108 p82
 1
 0 1
 1
-0 1 2 128
-147
+0 1 2 119
+76
 end_operator
 begin_operator
-goto p107 p59
+goto p108 p85
 1
 0 1
 1
-0 1 2 129
-185
+0 1 2 120
+119
 end_operator
 begin_operator
-goto p107 p80
-1
-0 1
-1
-0 1 2 137
-147
-end_operator
-begin_operator
-goto p107 p83
-1
-0 1
-1
-0 1 2 138
-93
-end_operator
-begin_operator
-goto p110 p0
+goto p111 p0
 1
 0 1
 1
 0 1 3 0
-708
+626
 end_operator
 begin_operator
-goto p110 p112
+goto p111 p108
 1
 0 1
 1
-0 1 3 4
-131
+0 1 3 2
+160
 end_operator
 begin_operator
-goto p110 p133
+goto p111 p134
 1
 0 1
 1
 0 1 3 10
-147
+119
 end_operator
 begin_operator
-goto p110 p136
+goto p111 p138
 1
 0 1
 1
 0 1 3 11
-93
+119
 end_operator
 begin_operator
-goto p110 p159
+goto p111 p162
 1
 0 1
 1
-0 1 3 19
-147
+0 1 3 17
+119
 end_operator
 begin_operator
-goto p110 p162
+goto p111 p186
 1
 0 1
 1
-0 1 3 21
-185
+0 1 3 27
+160
 end_operator
 begin_operator
-goto p110 p59
+goto p111 p36
 1
 0 1
 1
-0 1 3 129
-147
+0 1 3 83
+160
 end_operator
 begin_operator
-goto p110 p61
+goto p111 p62
 1
 0 1
 1
-0 1 3 131
-147
+0 1 3 113
+119
 end_operator
 begin_operator
-goto p110 p83
+goto p111 p85
 1
 0 1
 1
-0 1 3 138
-147
+0 1 3 120
+76
 end_operator
 begin_operator
-goto p112 p0
+goto p116 p0
 1
 0 1
 1
 0 1 4 0
-830
+889
 end_operator
 begin_operator
-goto p112 p110
-1
-0 1
-1
-0 1 4 3
-131
-end_operator
-begin_operator
-goto p112 p115
-1
-0 1
-1
-0 1 4 5
-197
-end_operator
-begin_operator
-goto p112 p136
-1
-0 1
-1
-0 1 4 11
-93
-end_operator
-begin_operator
-goto p112 p139
+goto p116 p140
 1
 0 1
 1
 0 1 4 12
-147
+76
 end_operator
 begin_operator
-goto p112 p162
+goto p116 p164
 1
 0 1
 1
-0 1 4 21
-131
+0 1 4 18
+151
 end_operator
 begin_operator
-goto p112 p61
+goto p116 p167
 1
 0 1
 1
-0 1 4 131
-147
+0 1 4 19
+119
 end_operator
 begin_operator
-goto p112 p63
+goto p116 p41
 1
 0 1
 1
-0 1 4 132
-147
+0 1 4 103
+160
 end_operator
 begin_operator
-goto p112 p88
+goto p116 p65
 1
 0 1
 1
-0 1 4 139
-93
+0 1 4 114
+119
 end_operator
 begin_operator
-goto p115 p0
+goto p116 p67
 1
 0 1
 1
-0 1 5 0
-1026
+0 1 4 115
+119
 end_operator
 begin_operator
-goto p115 p112
+goto p116 p89
 1
 0 1
 1
-0 1 5 4
-197
+0 1 4 121
+119
 end_operator
 begin_operator
-goto p115 p139
+goto p116 p93
 1
 0 1
 1
-0 1 5 12
-93
-end_operator
-begin_operator
-goto p115 p142
-1
-0 1
-1
-0 1 5 14
-147
-end_operator
-begin_operator
-goto p115 p165
-1
-0 1
-1
-0 1 5 22
-131
-end_operator
-begin_operator
-goto p115 p63
-1
-0 1
-1
-0 1 5 132
-185
-end_operator
-begin_operator
-goto p115 p65
-1
-0 1
-1
-0 1 5 133
-131
-end_operator
-begin_operator
-goto p115 p88
-1
-0 1
-1
-0 1 5 139
-147
-end_operator
-begin_operator
-goto p115 p91
-1
-0 1
-1
-0 1 5 141
-93
-end_operator
-begin_operator
-goto p12 p0
-1
-0 1
-1
-0 1 6 0
-787
-end_operator
-begin_operator
-goto p12 p14
-1
-0 1
-1
-0 1 6 13
-131
-end_operator
-begin_operator
-goto p12 p35
-1
-0 1
-1
-0 1 6 93
-147
-end_operator
-begin_operator
-goto p12 p39
-1
-0 1
-1
-0 1 6 109
-147
-end_operator
-begin_operator
-goto p12 p61
-1
-0 1
-1
-0 1 6 131
-147
-end_operator
-begin_operator
-goto p12 p63
-1
-0 1
-1
-0 1 6 132
-147
-end_operator
-begin_operator
-goto p12 p65
-1
-0 1
-1
-0 1 6 133
-239
-end_operator
-begin_operator
-goto p12 p88
-1
-0 1
-1
-0 1 6 139
-207
-end_operator
-begin_operator
-goto p12 p9
-1
-0 1
-1
-0 1 6 140
-197
+0 1 4 122
+119
 end_operator
 begin_operator
 goto p120 p0
 1
 0 1
 1
-0 1 7 0
-1354
+0 1 5 0
+1103
+end_operator
+begin_operator
+goto p120 p122
+1
+0 1
+1
+0 1 5 6
+107
 end_operator
 begin_operator
 goto p120 p144
 1
 0 1
 1
-0 1 7 15
-93
-end_operator
-begin_operator
-goto p120 p168
-1
-0 1
-1
-0 1 7 23
-185
+0 1 5 13
+76
 end_operator
 begin_operator
 goto p120 p170
 1
 0 1
 1
-0 1 7 24
-131
+0 1 5 20
+107
 end_operator
 begin_operator
 goto p120 p172
 1
 0 1
 1
-0 1 7 25
-185
+0 1 5 21
+151
 end_operator
 begin_operator
-goto p120 p69
+goto p120 p196
 1
 0 1
 1
-0 1 7 134
-147
+0 1 5 31
+169
+end_operator
+begin_operator
+goto p120 p45
+1
+0 1
+1
+0 1 5 109
+160
+end_operator
+begin_operator
+goto p120 p71
+1
+0 1
+1
+0 1 5 116
+119
 end_operator
 begin_operator
 goto p120 p93
 1
 0 1
 1
-0 1 7 142
-147
+0 1 5 122
+119
 end_operator
 begin_operator
-goto p120 p96
+goto p122 p0
 1
 0 1
 1
-0 1 7 143
-93
+0 1 6 0
+1209
 end_operator
 begin_operator
-goto p120 p97
+goto p122 p120
 1
 0 1
 1
-0 1 7 144
-147
+0 1 6 5
+107
 end_operator
 begin_operator
-goto p124 p0
+goto p122 p148
+1
+0 1
+1
+0 1 6 14
+76
+end_operator
+begin_operator
+goto p122 p170
+1
+0 1
+1
+0 1 6 20
+151
+end_operator
+begin_operator
+goto p122 p172
+1
+0 1
+1
+0 1 6 21
+107
+end_operator
+begin_operator
+goto p122 p174
+1
+0 1
+1
+0 1 6 22
+151
+end_operator
+begin_operator
+goto p122 p71
+1
+0 1
+1
+0 1 6 116
+119
+end_operator
+begin_operator
+goto p122 p74
+1
+0 1
+1
+0 1 6 117
+151
+end_operator
+begin_operator
+goto p122 p98
+1
+0 1
+1
+0 1 6 123
+76
+end_operator
+begin_operator
+goto p128 p0
+1
+0 1
+1
+0 1 7 0
+314
+end_operator
+begin_operator
+goto p128 p105
+1
+0 1
+1
+0 1 7 1
+119
+end_operator
+begin_operator
+goto p128 p131
+1
+0 1
+1
+0 1 7 9
+160
+end_operator
+begin_operator
+goto p128 p154
+1
+0 1
+1
+0 1 7 15
+76
+end_operator
+begin_operator
+goto p128 p176
+1
+0 1
+1
+0 1 7 23
+151
+end_operator
+begin_operator
+goto p128 p202
+1
+0 1
+1
+0 1 7 32
+169
+end_operator
+begin_operator
+goto p128 p205
+1
+0 1
+1
+0 1 7 33
+195
+end_operator
+begin_operator
+goto p128 p55
+1
+0 1
+1
+0 1 7 111
+195
+end_operator
+begin_operator
+goto p128 p79
+1
+0 1
+1
+0 1 7 118
+119
+end_operator
+begin_operator
+goto p13 p0
 1
 0 1
 1
 0 1 8 0
-1616
+694
 end_operator
 begin_operator
-goto p124 p120
+goto p13 p34
 1
 0 1
 1
-0 1 8 7
-262
+0 1 8 75
+222
 end_operator
 begin_operator
-goto p124 p148
+goto p13 p36
 1
 0 1
 1
-0 1 8 16
-93
+0 1 8 83
+119
 end_operator
 begin_operator
-goto p124 p172
+goto p13 p39
 1
 0 1
 1
-0 1 8 25
-185
+0 1 8 94
+76
 end_operator
 begin_operator
-goto p124 p199
+goto p13 p41
 1
 0 1
 1
-0 1 8 34
-197
+0 1 8 103
+169
 end_operator
 begin_operator
-goto p124 p49
+goto p13 p62
 1
 0 1
 1
-0 1 8 126
-197
+0 1 8 113
+119
 end_operator
 begin_operator
-goto p124 p73
+goto p13 p65
 1
 0 1
 1
-0 1 8 135
-147
+0 1 8 114
+151
 end_operator
 begin_operator
-goto p124 p96
+goto p13 p85
 1
 0 1
 1
-0 1 8 143
-207
+0 1 8 120
+227
 end_operator
 begin_operator
-goto p124 p97
+goto p13 p89
 1
 0 1
 1
-0 1 8 144
-147
+0 1 8 121
+169
 end_operator
 begin_operator
-goto p130 p0
+goto p131 p0
 1
 0 1
 1
 0 1 9 0
-464
+421
 end_operator
 begin_operator
-goto p130 p104
+goto p131 p105
 1
 0 1
 1
 0 1 9 1
-93
+76
 end_operator
 begin_operator
-goto p130 p107
+goto p131 p108
 1
 0 1
 1
 0 1 9 2
-147
+119
 end_operator
 begin_operator
-goto p130 p153
+goto p131 p154
 1
 0 1
 1
-0 1 9 17
-147
+0 1 9 15
+119
 end_operator
 begin_operator
-goto p130 p156
+goto p131 p158
 1
 0 1
 1
-0 1 9 18
-93
+0 1 9 16
+119
 end_operator
 begin_operator
-goto p130 p178
+goto p131 p181
 1
 0 1
 1
-0 1 9 27
-185
+0 1 9 24
+107
 end_operator
 begin_operator
-goto p130 p181
+goto p131 p182
 1
 0 1
 1
-0 1 9 29
-147
+0 1 9 25
+119
 end_operator
 begin_operator
-goto p130 p205
+goto p131 p79
 1
 0 1
 1
-0 1 9 36
-197
+0 1 9 118
+151
 end_operator
 begin_operator
-goto p130 p80
+goto p131 p82
 1
 0 1
 1
-0 1 9 137
-131
+0 1 9 119
+119
 end_operator
 begin_operator
-goto p133 p0
+goto p134 p0
 1
 0 1
 1
 0 1 10 0
-625
+553
 end_operator
 begin_operator
-goto p133 p107
+goto p134 p108
 1
 0 1
 1
 0 1 10 2
-93
+76
 end_operator
 begin_operator
-goto p133 p110
+goto p134 p111
 1
 0 1
 1
 0 1 10 3
-147
+119
 end_operator
 begin_operator
-goto p133 p136
+goto p134 p158
 1
 0 1
 1
-0 1 10 11
-197
+0 1 10 16
+76
 end_operator
 begin_operator
-goto p133 p156
+goto p134 p182
 1
 0 1
 1
-0 1 10 18
-147
+0 1 10 25
+151
 end_operator
 begin_operator
-goto p133 p159
+goto p134 p184
 1
 0 1
 1
-0 1 10 19
-93
+0 1 10 26
+107
 end_operator
 begin_operator
-goto p133 p181
+goto p134 p186
 1
 0 1
 1
-0 1 10 29
-185
+0 1 10 27
+151
 end_operator
 begin_operator
-goto p133 p183
+goto p134 p82
 1
 0 1
 1
-0 1 10 30
-131
+0 1 10 119
+151
 end_operator
 begin_operator
-goto p133 p83
+goto p134 p85
 1
 0 1
 1
-0 1 10 138
-131
+0 1 10 120
+119
 end_operator
 begin_operator
-goto p136 p0
+goto p138 p0
 1
 0 1
 1
 0 1 11 0
-794
+745
 end_operator
 begin_operator
-goto p136 p110
+goto p138 p111
 1
 0 1
 1
 0 1 11 3
-93
+119
 end_operator
 begin_operator
-goto p136 p112
+goto p138 p140
 1
 0 1
 1
-0 1 11 4
-93
+0 1 11 12
+107
 end_operator
 begin_operator
-goto p136 p133
+goto p138 p162
 1
 0 1
 1
-0 1 11 10
-197
+0 1 11 17
+76
 end_operator
 begin_operator
-goto p136 p159
+goto p138 p164
 1
 0 1
 1
-0 1 11 19
-147
+0 1 11 18
+76
 end_operator
 begin_operator
-goto p136 p162
+goto p138 p186
 1
 0 1
 1
-0 1 11 21
-93
+0 1 11 27
+151
 end_operator
 begin_operator
-goto p136 p186
+goto p138 p190
 1
 0 1
 1
-0 1 11 31
-131
+0 1 11 29
+151
 end_operator
 begin_operator
-goto p136 p188
+goto p138 p213
 1
 0 1
 1
-0 1 11 32
-185
+0 1 11 34
+160
 end_operator
 begin_operator
-goto p136 p88
+goto p138 p89
 1
 0 1
 1
-0 1 11 139
-185
+0 1 11 121
+119
 end_operator
 begin_operator
-goto p139 p0
+goto p140 p0
 1
 0 1
 1
 0 1 12 0
-976
+844
 end_operator
 begin_operator
-goto p139 p112
+goto p140 p116
 1
 0 1
 1
 0 1 12 4
-147
+76
 end_operator
 begin_operator
-goto p139 p115
-1
-0 1
-1
-0 1 12 5
-93
-end_operator
-begin_operator
-goto p139 p136
+goto p140 p138
 1
 0 1
 1
 0 1 12 11
-197
+107
 end_operator
 begin_operator
-goto p139 p162
+goto p140 p162
 1
 0 1
 1
-0 1 12 21
-147
+0 1 12 17
+169
 end_operator
 begin_operator
-goto p139 p165
+goto p140 p164
 1
 0 1
 1
-0 1 12 22
-93
+0 1 12 18
+76
 end_operator
 begin_operator
-goto p139 p188
+goto p140 p167
 1
 0 1
 1
-0 1 12 32
-147
+0 1 12 19
+119
 end_operator
 begin_operator
-goto p139 p88
+goto p140 p190
 1
 0 1
 1
-0 1 12 139
-147
+0 1 12 29
+107
 end_operator
 begin_operator
-goto p139 p91
+goto p140 p65
 1
 0 1
 1
-0 1 12 141
-185
+0 1 12 114
+160
 end_operator
 begin_operator
-goto p14 p0
+goto p140 p89
 1
 0 1
 1
-0 1 13 0
-918
-end_operator
-begin_operator
-goto p14 p12
-1
-0 1
-1
-0 1 13 6
-131
-end_operator
-begin_operator
-goto p14 p16
-1
-0 1
-1
-0 1 13 20
-131
-end_operator
-begin_operator
-goto p14 p39
-1
-0 1
-1
-0 1 13 109
-66
-end_operator
-begin_operator
-goto p14 p42
-1
-0 1
-1
-0 1 13 121
-207
-end_operator
-begin_operator
-goto p14 p61
-1
-0 1
-1
-0 1 13 131
-239
-end_operator
-begin_operator
-goto p14 p63
-1
-0 1
-1
-0 1 13 132
-147
-end_operator
-begin_operator
-goto p14 p65
-1
-0 1
-1
-0 1 13 133
-147
-end_operator
-begin_operator
-goto p14 p88
-1
-0 1
-1
-0 1 13 139
-207
-end_operator
-begin_operator
-goto p142 p0
-1
-0 1
-1
-0 1 14 0
-1168
-end_operator
-begin_operator
-goto p142 p115
-1
-0 1
-1
-0 1 14 5
-147
-end_operator
-begin_operator
-goto p142 p144
-1
-0 1
-1
-0 1 14 15
-131
-end_operator
-begin_operator
-goto p142 p165
-1
-0 1
-1
-0 1 14 22
-147
-end_operator
-begin_operator
-goto p142 p168
-1
-0 1
-1
-0 1 14 23
-93
-end_operator
-begin_operator
-goto p142 p193
-1
-0 1
-1
-0 1 14 33
-147
-end_operator
-begin_operator
-goto p142 p217
-1
-0 1
-1
-0 1 14 41
-197
-end_operator
-begin_operator
-goto p142 p91
-1
-0 1
-1
-0 1 14 141
-147
-end_operator
-begin_operator
-goto p142 p93
-1
-0 1
-1
-0 1 14 142
-147
+0 1 12 121
+119
 end_operator
 begin_operator
 goto p144 p0
 1
 0 1
 1
-0 1 15 0
-1299
+0 1 13 0
+1058
+end_operator
+begin_operator
+goto p144 p116
+1
+0 1
+1
+0 1 13 4
+169
 end_operator
 begin_operator
 goto p144 p120
 1
 0 1
 1
-0 1 15 7
-93
+0 1 13 5
+76
 end_operator
 begin_operator
-goto p144 p142
+goto p144 p167
 1
 0 1
 1
-0 1 15 14
-131
-end_operator
-begin_operator
-goto p144 p168
-1
-0 1
-1
-0 1 15 23
-93
+0 1 13 19
+119
 end_operator
 begin_operator
 goto p144 p170
 1
 0 1
 1
-0 1 15 24
-93
+0 1 13 20
+76
 end_operator
 begin_operator
 goto p144 p193
 1
 0 1
 1
-0 1 15 33
-147
+0 1 13 30
+119
 end_operator
 begin_operator
-goto p144 p69
+goto p144 p196
 1
 0 1
 1
-0 1 15 134
-197
+0 1 13 31
+151
+end_operator
+begin_operator
+goto p144 p220
+1
+0 1
+1
+0 1 13 37
+169
 end_operator
 begin_operator
 goto p144 p93
 1
 0 1
 1
-0 1 15 142
-147
-end_operator
-begin_operator
-goto p144 p96
-1
-0 1
-1
-0 1 15 143
-185
+0 1 13 122
+119
 end_operator
 begin_operator
 goto p148 p0
 1
 0 1
 1
-0 1 16 0
-1562
+0 1 14 0
+1271
 end_operator
 begin_operator
 goto p148 p120
 1
 0 1
 1
-0 1 16 7
-207
+0 1 14 5
+169
 end_operator
 begin_operator
-goto p148 p124
+goto p148 p122
 1
 0 1
 1
-0 1 16 8
-93
+0 1 14 6
+76
 end_operator
 begin_operator
 goto p148 p172
 1
 0 1
 1
-0 1 16 25
-93
+0 1 14 21
+76
 end_operator
 begin_operator
-goto p148 p199
+goto p148 p174
 1
 0 1
 1
-0 1 16 34
-147
+0 1 14 22
+76
+end_operator
+begin_operator
+goto p148 p196
+1
+0 1
+1
+0 1 14 31
+151
 end_operator
 begin_operator
 goto p148 p223
 1
 0 1
 1
-0 1 16 44
-197
+0 1 14 38
+160
 end_operator
 begin_operator
-goto p148 p73
+goto p148 p74
 1
 0 1
 1
-0 1 16 135
-197
+0 1 14 117
+169
 end_operator
 begin_operator
-goto p148 p96
+goto p148 p98
 1
 0 1
 1
-0 1 16 143
-185
+0 1 14 123
+107
 end_operator
 begin_operator
-goto p148 p97
+goto p154 p0
 1
 0 1
 1
-0 1 16 144
-147
+0 1 15 0
+390
 end_operator
 begin_operator
-goto p153 p0
+goto p154 p105
 1
 0 1
 1
-0 1 17 0
-440
+0 1 15 1
+119
 end_operator
 begin_operator
-goto p153 p104
+goto p154 p128
 1
 0 1
 1
-0 1 17 1
-147
+0 1 15 7
+76
 end_operator
 begin_operator
-goto p153 p130
+goto p154 p131
 1
 0 1
 1
-0 1 17 9
-147
+0 1 15 9
+119
 end_operator
 begin_operator
-goto p153 p156
+goto p154 p181
 1
 0 1
 1
-0 1 17 18
-197
+0 1 15 24
+119
 end_operator
 begin_operator
-goto p153 p178
+goto p154 p202
 1
 0 1
 1
-0 1 17 27
-66
+0 1 15 32
+151
 end_operator
 begin_operator
-goto p153 p181
+goto p154 p205
 1
 0 1
 1
-0 1 17 29
-207
+0 1 15 33
+119
 end_operator
 begin_operator
-goto p153 p201
+goto p154 p229
 1
 0 1
 1
-0 1 17 35
-185
+0 1 15 40
+160
 end_operator
 begin_operator
-goto p153 p205
+goto p154 p79
 1
 0 1
 1
-0 1 17 36
-185
+0 1 15 118
+160
 end_operator
 begin_operator
-goto p153 p77
+goto p158 p0
 1
 0 1
 1
-0 1 17 136
-207
+0 1 16 0
+541
 end_operator
 begin_operator
-goto p156 p0
+goto p158 p108
 1
 0 1
 1
-0 1 18 0
-556
+0 1 16 2
+107
 end_operator
 begin_operator
-goto p156 p104
+goto p158 p131
 1
 0 1
 1
-0 1 18 1
-185
+0 1 16 9
+119
 end_operator
 begin_operator
-goto p156 p107
+goto p158 p134
 1
 0 1
 1
-0 1 18 2
-147
+0 1 16 10
+76
 end_operator
 begin_operator
-goto p156 p130
+goto p158 p181
 1
 0 1
 1
-0 1 18 9
-93
+0 1 16 24
+119
 end_operator
 begin_operator
-goto p156 p133
+goto p158 p182
 1
 0 1
 1
-0 1 18 10
-147
+0 1 16 25
+76
 end_operator
 begin_operator
-goto p156 p153
+goto p158 p184
 1
 0 1
 1
-0 1 18 17
-197
+0 1 16 26
+76
 end_operator
 begin_operator
-goto p156 p181
+goto p158 p234
 1
 0 1
 1
-0 1 18 29
-66
+0 1 16 42
+169
 end_operator
 begin_operator
-goto p156 p183
+goto p158 p82
 1
 0 1
 1
-0 1 18 30
-147
-end_operator
-begin_operator
-goto p156 p205
-1
-0 1
-1
-0 1 18 36
-147
-end_operator
-begin_operator
-goto p159 p0
-1
-0 1
-1
-0 1 19 0
-718
-end_operator
-begin_operator
-goto p159 p107
-1
-0 1
-1
-0 1 19 2
-185
-end_operator
-begin_operator
-goto p159 p110
-1
-0 1
-1
-0 1 19 3
-147
-end_operator
-begin_operator
-goto p159 p133
-1
-0 1
-1
-0 1 19 10
-93
-end_operator
-begin_operator
-goto p159 p136
-1
-0 1
-1
-0 1 19 11
-147
-end_operator
-begin_operator
-goto p159 p162
-1
-0 1
-1
-0 1 19 21
-197
-end_operator
-begin_operator
-goto p159 p183
-1
-0 1
-1
-0 1 19 30
-93
-end_operator
-begin_operator
-goto p159 p186
-1
-0 1
-1
-0 1 19 31
-147
-end_operator
-begin_operator
-goto p159 p209
-1
-0 1
-1
-0 1 19 37
-131
-end_operator
-begin_operator
-goto p16 p0
-1
-0 1
-1
-0 1 20 0
-1049
-end_operator
-begin_operator
-goto p16 p14
-1
-0 1
-1
-0 1 20 13
-131
-end_operator
-begin_operator
-goto p16 p18
-1
-0 1
-1
-0 1 20 28
-131
-end_operator
-begin_operator
-goto p16 p39
-1
-0 1
-1
-0 1 20 109
-147
-end_operator
-begin_operator
-goto p16 p42
-1
-0 1
-1
-0 1 20 121
-93
-end_operator
-begin_operator
-goto p16 p63
-1
-0 1
-1
-0 1 20 132
-239
-end_operator
-begin_operator
-goto p16 p65
-1
-0 1
-1
-0 1 20 133
-147
-end_operator
-begin_operator
-goto p16 p91
-1
-0 1
-1
-0 1 20 141
-197
-end_operator
-begin_operator
-goto p16 p93
-1
-0 1
-1
-0 1 20 142
-239
+0 1 16 119
+169
 end_operator
 begin_operator
 goto p162 p0
 1
 0 1
 1
-0 1 21 0
-880
+0 1 17 0
+716
 end_operator
 begin_operator
-goto p162 p110
+goto p162 p111
 1
 0 1
 1
-0 1 21 3
-185
+0 1 17 3
+119
 end_operator
 begin_operator
-goto p162 p112
+goto p162 p134
 1
 0 1
 1
-0 1 21 4
-131
+0 1 17 10
+169
 end_operator
 begin_operator
-goto p162 p136
+goto p162 p138
 1
 0 1
 1
-0 1 21 11
-93
+0 1 17 11
+76
 end_operator
 begin_operator
-goto p162 p139
+goto p162 p164
 1
 0 1
 1
-0 1 21 12
-147
+0 1 17 18
+107
 end_operator
 begin_operator
-goto p162 p165
+goto p162 p184
 1
 0 1
 1
-0 1 21 22
-197
+0 1 17 26
+169
 end_operator
 begin_operator
 goto p162 p186
 1
 0 1
 1
-0 1 21 31
-93
+0 1 17 27
+76
 end_operator
 begin_operator
-goto p162 p188
+goto p162 p213
 1
 0 1
 1
-0 1 21 32
-93
+0 1 17 34
+119
 end_operator
 begin_operator
-goto p162 p214
+goto p162 p237
 1
 0 1
 1
-0 1 21 39
-185
+0 1 17 43
+160
 end_operator
 begin_operator
-goto p165 p0
+goto p164 p0
 1
 0 1
 1
-0 1 22 0
-1062
+0 1 18 0
+815
 end_operator
 begin_operator
-goto p165 p115
+goto p164 p116
 1
 0 1
 1
-0 1 22 5
-131
+0 1 18 4
+151
 end_operator
 begin_operator
-goto p165 p139
+goto p164 p138
 1
 0 1
 1
-0 1 22 12
-93
+0 1 18 11
+76
 end_operator
 begin_operator
-goto p165 p142
+goto p164 p140
 1
 0 1
 1
-0 1 22 14
-147
+0 1 18 12
+76
 end_operator
 begin_operator
-goto p165 p188
+goto p164 p162
 1
 0 1
 1
-0 1 22 32
-147
+0 1 18 17
+107
 end_operator
 begin_operator
-goto p165 p214
+goto p164 p190
 1
 0 1
 1
-0 1 22 39
-147
+0 1 18 29
+76
 end_operator
 begin_operator
-goto p165 p216
+goto p164 p213
 1
 0 1
 1
-0 1 22 40
-147
+0 1 18 34
+119
 end_operator
 begin_operator
-goto p165 p217
+goto p164 p216
 1
 0 1
 1
-0 1 22 41
-185
+0 1 18 35
+151
 end_operator
 begin_operator
-goto p165 p240
+goto p164 p89
 1
 0 1
 1
-0 1 22 51
-197
+0 1 18 121
+160
 end_operator
 begin_operator
-goto p168 p0
+goto p167 p0
 1
 0 1
 1
-0 1 23 0
-1244
+0 1 19 0
+964
 end_operator
 begin_operator
-goto p168 p120
+goto p167 p116
 1
 0 1
 1
-0 1 23 7
-185
+0 1 19 4
+119
 end_operator
 begin_operator
-goto p168 p142
+goto p167 p140
 1
 0 1
 1
-0 1 23 14
-93
+0 1 19 12
+119
 end_operator
 begin_operator
-goto p168 p144
+goto p167 p144
 1
 0 1
 1
-0 1 23 15
-93
+0 1 19 13
+119
 end_operator
 begin_operator
-goto p168 p170
+goto p167 p164
 1
 0 1
 1
-0 1 23 24
-131
+0 1 19 18
+160
 end_operator
 begin_operator
-goto p168 p193
+goto p167 p190
 1
 0 1
 1
-0 1 23 33
-66
+0 1 19 29
+119
 end_operator
 begin_operator
-goto p168 p216
+goto p167 p193
 1
 0 1
 1
-0 1 23 40
-185
+0 1 19 30
+76
 end_operator
 begin_operator
-goto p168 p217
+goto p167 p216
 1
 0 1
 1
-0 1 23 41
-147
+0 1 19 35
+119
 end_operator
 begin_operator
-goto p168 p220
+goto p167 p242
 1
 0 1
 1
-0 1 23 42
-185
+0 1 19 44
+160
 end_operator
 begin_operator
 goto p170 p0
 1
 0 1
 1
-0 1 24 0
-1375
+0 1 20 0
+1120
 end_operator
 begin_operator
 goto p170 p120
 1
 0 1
 1
-0 1 24 7
-131
+0 1 20 5
+107
+end_operator
+begin_operator
+goto p170 p122
+1
+0 1
+1
+0 1 20 6
+151
 end_operator
 begin_operator
 goto p170 p144
 1
 0 1
 1
-0 1 24 15
-93
+0 1 20 13
+76
 end_operator
 begin_operator
-goto p170 p148
+goto p170 p167
 1
 0 1
 1
-0 1 24 16
-207
-end_operator
-begin_operator
-goto p170 p168
-1
-0 1
-1
-0 1 24 23
-131
+0 1 20 19
+160
 end_operator
 begin_operator
 goto p170 p172
 1
 0 1
 1
-0 1 24 25
-131
+0 1 20 21
+107
 end_operator
 begin_operator
 goto p170 p193
 1
 0 1
 1
-0 1 24 33
-147
+0 1 20 30
+119
+end_operator
+begin_operator
+goto p170 p196
+1
+0 1
+1
+0 1 20 31
+76
 end_operator
 begin_operator
 goto p170 p220
 1
 0 1
 1
-0 1 24 42
-131
-end_operator
-begin_operator
-goto p170 p221
-1
-0 1
-1
-0 1 24 43
-147
+0 1 20 37
+107
 end_operator
 begin_operator
 goto p172 p0
 1
 0 1
 1
-0 1 25 0
-1507
+0 1 21 0
+1227
 end_operator
 begin_operator
 goto p172 p120
 1
 0 1
 1
-0 1 25 7
-185
+0 1 21 5
+151
 end_operator
 begin_operator
-goto p172 p124
+goto p172 p122
 1
 0 1
 1
-0 1 25 8
-185
+0 1 21 6
+107
 end_operator
 begin_operator
 goto p172 p148
 1
 0 1
 1
-0 1 25 16
-93
+0 1 21 14
+76
 end_operator
 begin_operator
 goto p172 p170
 1
 0 1
 1
-0 1 25 24
-131
+0 1 21 20
+107
 end_operator
 begin_operator
-goto p172 p199
+goto p172 p174
 1
 0 1
 1
-0 1 25 34
-147
+0 1 21 22
+107
+end_operator
+begin_operator
+goto p172 p196
+1
+0 1
+1
+0 1 21 31
+76
 end_operator
 begin_operator
 goto p172 p220
 1
 0 1
 1
-0 1 25 42
-185
-end_operator
-begin_operator
-goto p172 p221
-1
-0 1
-1
-0 1 25 43
-147
+0 1 21 37
+151
 end_operator
 begin_operator
 goto p172 p223
 1
 0 1
 1
-0 1 25 44
-147
+0 1 21 38
+119
 end_operator
 begin_operator
-goto p175 p0
+goto p174 p0
 1
 0 1
 1
-0 1 26 0
-459
+0 1 22 0
+1333
 end_operator
 begin_operator
-goto p175 p153
+goto p174 p122
 1
 0 1
 1
-0 1 26 17
-207
+0 1 22 6
+151
 end_operator
 begin_operator
-goto p175 p178
+goto p174 p148
 1
 0 1
 1
-0 1 26 27
-197
+0 1 22 14
+76
 end_operator
 begin_operator
-goto p175 p201
+goto p174 p170
 1
 0 1
 1
-0 1 26 35
-93
+0 1 22 20
+214
 end_operator
 begin_operator
-goto p175 p227
+goto p174 p172
 1
 0 1
 1
-0 1 26 45
-185
+0 1 22 21
+107
 end_operator
 begin_operator
-goto p175 p229
+goto p174 p196
 1
 0 1
 1
-0 1 26 46
-293
+0 1 22 31
+169
 end_operator
 begin_operator
-goto p175 p250
+goto p174 p223
 1
 0 1
 1
-0 1 26 54
-197
+0 1 22 38
+119
 end_operator
 begin_operator
-goto p175 p252
+goto p174 p249
 1
 0 1
 1
-0 1 26 55
-239
+0 1 22 46
+160
 end_operator
 begin_operator
-goto p175 p77
+goto p174 p98
 1
 0 1
 1
-0 1 26 136
-293
+0 1 22 123
+169
 end_operator
 begin_operator
-goto p178 p0
+goto p176 p0
 1
 0 1
 1
-0 1 27 0
-501
+0 1 23 0
+382
 end_operator
 begin_operator
-goto p178 p130
+goto p176 p128
 1
 0 1
 1
-0 1 27 9
-185
+0 1 23 7
+151
 end_operator
 begin_operator
-goto p178 p153
+goto p176 p154
 1
 0 1
 1
-0 1 27 17
-66
+0 1 23 15
+169
 end_operator
 begin_operator
-goto p178 p175
+goto p176 p202
 1
 0 1
 1
-0 1 27 26
-197
+0 1 23 32
+76
 end_operator
 begin_operator
-goto p178 p181
+goto p176 p225
 1
 0 1
 1
-0 1 27 29
-197
+0 1 23 39
+119
 end_operator
 begin_operator
-goto p178 p201
+goto p176 p229
 1
 0 1
 1
-0 1 27 35
-147
+0 1 23 40
+195
 end_operator
 begin_operator
-goto p178 p205
+goto p176 p251
 1
 0 1
 1
-0 1 27 36
-147
+0 1 23 47
+160
 end_operator
 begin_operator
-goto p178 p227
+goto p176 p253
 1
 0 1
 1
-0 1 27 45
-147
+0 1 23 48
+195
 end_operator
 begin_operator
-goto p178 p229
+goto p176 p277
 1
 0 1
 1
-0 1 27 46
-147
-end_operator
-begin_operator
-goto p18 p0
-1
-0 1
-1
-0 1 28 0
-1180
-end_operator
-begin_operator
-goto p18 p16
-1
-0 1
-1
-0 1 28 20
-131
-end_operator
-begin_operator
-goto p18 p21
-1
-0 1
-1
-0 1 28 38
-197
-end_operator
-begin_operator
-goto p18 p42
-1
-0 1
-1
-0 1 28 121
-93
-end_operator
-begin_operator
-goto p18 p45
-1
-0 1
-1
-0 1 28 124
-147
-end_operator
-begin_operator
-goto p18 p46
-1
-0 1
-1
-0 1 28 125
-207
-end_operator
-begin_operator
-goto p18 p65
-1
-0 1
-1
-0 1 28 133
-239
-end_operator
-begin_operator
-goto p18 p69
-1
-0 1
-1
-0 1 28 134
-147
-end_operator
-begin_operator
-goto p18 p93
-1
-0 1
-1
-0 1 28 142
-197
+0 1 23 55
+222
 end_operator
 begin_operator
 goto p181 p0
 1
 0 1
 1
-0 1 29 0
-610
+0 1 24 0
+497
 end_operator
 begin_operator
-goto p181 p130
+goto p181 p131
 1
 0 1
 1
-0 1 29 9
-147
+0 1 24 9
+107
 end_operator
 begin_operator
-goto p181 p133
+goto p181 p154
 1
 0 1
 1
-0 1 29 10
-185
+0 1 24 15
+119
 end_operator
 begin_operator
-goto p181 p156
+goto p181 p158
 1
 0 1
 1
-0 1 29 18
-66
+0 1 24 16
+119
 end_operator
 begin_operator
-goto p181 p183
+goto p181 p182
 1
 0 1
 1
-0 1 29 30
-131
+0 1 24 25
+53
+end_operator
+begin_operator
+goto p181 p184
+1
+0 1
+1
+0 1 24 26
+160
 end_operator
 begin_operator
 goto p181 p205
 1
 0 1
 1
-0 1 29 36
-93
+0 1 24 33
+76
 end_operator
 begin_operator
 goto p181 p229
 1
 0 1
 1
-0 1 29 46
-185
+0 1 24 40
+151
 end_operator
 begin_operator
-goto p181 p233
+goto p181 p232
 1
 0 1
 1
-0 1 29 48
-185
+0 1 24 41
+119
 end_operator
 begin_operator
-goto p181 p256
+goto p182 p0
 1
 0 1
 1
-0 1 29 56
-197
+0 1 25 0
+529
 end_operator
 begin_operator
-goto p183 p0
+goto p182 p131
 1
 0 1
 1
-0 1 30 0
-703
+0 1 25 9
+119
 end_operator
 begin_operator
-goto p183 p133
+goto p182 p134
 1
 0 1
 1
-0 1 30 10
-131
+0 1 25 10
+151
 end_operator
 begin_operator
-goto p183 p156
+goto p182 p158
 1
 0 1
 1
-0 1 30 18
-147
+0 1 25 16
+76
 end_operator
 begin_operator
-goto p183 p159
+goto p182 p181
 1
 0 1
 1
-0 1 30 19
-93
+0 1 25 24
+53
 end_operator
 begin_operator
-goto p183 p181
+goto p182 p184
 1
 0 1
 1
-0 1 30 29
-131
+0 1 25 26
+107
 end_operator
 begin_operator
-goto p183 p186
+goto p182 p205
 1
 0 1
 1
-0 1 30 31
-197
+0 1 25 33
+119
 end_operator
 begin_operator
-goto p183 p205
+goto p182 p232
 1
 0 1
 1
-0 1 30 36
-207
+0 1 25 41
+107
 end_operator
 begin_operator
-goto p183 p209
+goto p182 p234
 1
 0 1
 1
-0 1 30 37
-93
+0 1 25 42
+151
 end_operator
 begin_operator
-goto p183 p233
+goto p184 p0
 1
 0 1
 1
-0 1 30 48
-131
+0 1 26 0
+616
+end_operator
+begin_operator
+goto p184 p134
+1
+0 1
+1
+0 1 26 10
+107
+end_operator
+begin_operator
+goto p184 p158
+1
+0 1
+1
+0 1 26 16
+76
+end_operator
+begin_operator
+goto p184 p162
+1
+0 1
+1
+0 1 26 17
+169
+end_operator
+begin_operator
+goto p184 p181
+1
+0 1
+1
+0 1 26 24
+160
+end_operator
+begin_operator
+goto p184 p182
+1
+0 1
+1
+0 1 26 25
+107
+end_operator
+begin_operator
+goto p184 p186
+1
+0 1
+1
+0 1 26 27
+107
+end_operator
+begin_operator
+goto p184 p232
+1
+0 1
+1
+0 1 26 41
+151
+end_operator
+begin_operator
+goto p184 p234
+1
+0 1
+1
+0 1 26 42
+107
 end_operator
 begin_operator
 goto p186 p0
 1
 0 1
 1
-0 1 31 0
-865
+0 1 27 0
+704
 end_operator
 begin_operator
-goto p186 p136
+goto p186 p111
 1
 0 1
 1
-0 1 31 11
-131
+0 1 27 3
+160
 end_operator
 begin_operator
-goto p186 p159
+goto p186 p134
 1
 0 1
 1
-0 1 31 19
-147
+0 1 27 10
+151
+end_operator
+begin_operator
+goto p186 p138
+1
+0 1
+1
+0 1 27 11
+151
 end_operator
 begin_operator
 goto p186 p162
 1
 0 1
 1
-0 1 31 21
-93
+0 1 27 17
+76
 end_operator
 begin_operator
-goto p186 p183
+goto p186 p184
 1
 0 1
 1
-0 1 31 30
-197
+0 1 27 26
+107
 end_operator
 begin_operator
-goto p186 p188
+goto p186 p213
 1
 0 1
 1
-0 1 31 32
-131
+0 1 27 34
+119
 end_operator
 begin_operator
-goto p186 p209
+goto p186 p234
 1
 0 1
 1
-0 1 31 37
-147
+0 1 27 42
+151
 end_operator
 begin_operator
-goto p186 p236
+goto p186 p237
 1
 0 1
 1
-0 1 31 49
-131
+0 1 27 43
+119
 end_operator
 begin_operator
-goto p186 p238
+goto p19 p0
 1
 0 1
 1
-0 1 31 50
-185
+0 1 28 0
+1015
 end_operator
 begin_operator
-goto p188 p0
+goto p19 p120
 1
 0 1
 1
-0 1 32 0
-973
+0 1 28 5
+222
 end_operator
 begin_operator
-goto p188 p136
+goto p19 p22
 1
 0 1
 1
-0 1 32 11
-185
+0 1 28 36
+160
 end_operator
 begin_operator
-goto p188 p139
+goto p19 p41
 1
 0 1
 1
-0 1 32 12
-147
+0 1 28 103
+169
 end_operator
 begin_operator
-goto p188 p162
+goto p19 p43
 1
 0 1
 1
-0 1 32 21
-93
+0 1 28 108
+76
 end_operator
 begin_operator
-goto p188 p165
+goto p19 p45
 1
 0 1
 1
-0 1 32 22
-147
+0 1 28 109
+76
 end_operator
 begin_operator
-goto p188 p186
+goto p19 p67
 1
 0 1
 1
-0 1 32 31
-131
+0 1 28 115
+151
 end_operator
 begin_operator
-goto p188 p214
+goto p19 p71
 1
 0 1
 1
-0 1 32 39
-93
+0 1 28 116
+151
 end_operator
 begin_operator
-goto p188 p238
+goto p19 p93
 1
 0 1
 1
-0 1 32 50
-131
+0 1 28 122
+169
 end_operator
 begin_operator
-goto p188 p240
+goto p190 p0
 1
 0 1
 1
-0 1 32 51
-185
+0 1 29 0
+885
+end_operator
+begin_operator
+goto p190 p138
+1
+0 1
+1
+0 1 29 11
+151
+end_operator
+begin_operator
+goto p190 p140
+1
+0 1
+1
+0 1 29 12
+107
+end_operator
+begin_operator
+goto p190 p164
+1
+0 1
+1
+0 1 29 18
+76
+end_operator
+begin_operator
+goto p190 p167
+1
+0 1
+1
+0 1 29 19
+119
+end_operator
+begin_operator
+goto p190 p193
+1
+0 1
+1
+0 1 29 30
+160
+end_operator
+begin_operator
+goto p190 p213
+1
+0 1
+1
+0 1 29 34
+119
+end_operator
+begin_operator
+goto p190 p216
+1
+0 1
+1
+0 1 29 35
+76
+end_operator
+begin_operator
+goto p190 p242
+1
+0 1
+1
+0 1 29 44
+151
 end_operator
 begin_operator
 goto p193 p0
 1
 0 1
 1
-0 1 33 0
-1269
-end_operator
-begin_operator
-goto p193 p142
-1
-0 1
-1
-0 1 33 14
-147
+0 1 30 0
+1034
 end_operator
 begin_operator
 goto p193 p144
 1
 0 1
 1
-0 1 33 15
-147
+0 1 30 13
+119
 end_operator
 begin_operator
-goto p193 p168
+goto p193 p167
 1
 0 1
 1
-0 1 33 23
-66
+0 1 30 19
+76
 end_operator
 begin_operator
 goto p193 p170
 1
 0 1
 1
-0 1 33 24
-147
+0 1 30 20
+119
+end_operator
+begin_operator
+goto p193 p190
+1
+0 1
+1
+0 1 30 29
+160
+end_operator
+begin_operator
+goto p193 p196
+1
+0 1
+1
+0 1 30 31
+160
 end_operator
 begin_operator
 goto p193 p216
 1
 0 1
 1
-0 1 33 40
-147
-end_operator
-begin_operator
-goto p193 p217
-1
-0 1
-1
-0 1 33 41
-93
+0 1 30 35
+119
 end_operator
 begin_operator
 goto p193 p220
 1
 0 1
 1
-0 1 33 42
-147
+0 1 30 37
+119
 end_operator
 begin_operator
-goto p193 p244
+goto p193 p242
 1
 0 1
 1
-0 1 33 52
-147
+0 1 30 44
+119
 end_operator
 begin_operator
-goto p199 p0
+goto p196 p0
 1
 0 1
 1
-0 1 34 0
-1648
+0 1 31 0
+1182
 end_operator
 begin_operator
-goto p199 p124
+goto p196 p144
 1
 0 1
 1
-0 1 34 8
-197
+0 1 31 13
+151
 end_operator
 begin_operator
-goto p199 p148
+goto p196 p148
 1
 0 1
 1
-0 1 34 16
-147
+0 1 31 14
+151
 end_operator
 begin_operator
-goto p199 p172
+goto p196 p170
 1
 0 1
 1
-0 1 34 25
-147
+0 1 31 20
+76
 end_operator
 begin_operator
-goto p199 p221
+goto p196 p172
 1
 0 1
 1
-0 1 34 43
-207
+0 1 31 21
+76
 end_operator
 begin_operator
-goto p199 p223
+goto p196 p193
 1
 0 1
 1
-0 1 34 44
-93
+0 1 31 30
+160
 end_operator
 begin_operator
-goto p199 p247
+goto p196 p220
 1
 0 1
 1
-0 1 34 53
-185
+0 1 31 37
+76
 end_operator
 begin_operator
-goto p199 p272
+goto p196 p223
 1
 0 1
 1
-0 1 34 63
-239
+0 1 31 38
+119
 end_operator
 begin_operator
-goto p199 p274
+goto p196 p246
 1
 0 1
 1
-0 1 34 64
-197
+0 1 31 45
+107
 end_operator
 begin_operator
-goto p201 p0
+goto p202 p0
 1
 0 1
 1
-0 1 35 0
-535
+0 1 32 0
+444
 end_operator
 begin_operator
-goto p201 p153
+goto p202 p154
 1
 0 1
 1
-0 1 35 17
-185
+0 1 32 15
+151
 end_operator
 begin_operator
-goto p201 p175
+goto p202 p176
 1
 0 1
 1
-0 1 35 26
-93
+0 1 32 23
+76
 end_operator
 begin_operator
-goto p201 p178
+goto p202 p205
 1
 0 1
 1
-0 1 35 27
-147
+0 1 32 33
+160
 end_operator
 begin_operator
-goto p201 p227
+goto p202 p225
 1
 0 1
 1
-0 1 35 45
-93
+0 1 32 39
+119
 end_operator
 begin_operator
-goto p201 p229
+goto p202 p229
 1
 0 1
 1
-0 1 35 46
-207
+0 1 32 40
+119
 end_operator
 begin_operator
-goto p201 p250
+goto p202 p251
 1
 0 1
 1
-0 1 35 54
-147
+0 1 32 47
+119
 end_operator
 begin_operator
-goto p201 p252
+goto p202 p253
 1
 0 1
 1
-0 1 35 55
-147
+0 1 32 48
+119
 end_operator
 begin_operator
-goto p201 p278
+goto p202 p277
 1
 0 1
 1
-0 1 35 65
-239
+0 1 32 55
+160
 end_operator
 begin_operator
 goto p205 p0
 1
 0 1
 1
-0 1 36 0
-625
+0 1 33 0
+509
 end_operator
 begin_operator
-goto p205 p130
+goto p205 p154
 1
 0 1
 1
-0 1 36 9
-197
-end_operator
-begin_operator
-goto p205 p153
-1
-0 1
-1
-0 1 36 17
-185
-end_operator
-begin_operator
-goto p205 p156
-1
-0 1
-1
-0 1 36 18
-147
-end_operator
-begin_operator
-goto p205 p178
-1
-0 1
-1
-0 1 36 27
-147
+0 1 33 15
+119
 end_operator
 begin_operator
 goto p205 p181
 1
 0 1
 1
-0 1 36 29
-93
+0 1 33 24
+76
+end_operator
+begin_operator
+goto p205 p182
+1
+0 1
+1
+0 1 33 25
+119
+end_operator
+begin_operator
+goto p205 p202
+1
+0 1
+1
+0 1 33 32
+160
 end_operator
 begin_operator
 goto p205 p229
 1
 0 1
 1
-0 1 36 46
-93
+0 1 33 40
+76
+end_operator
+begin_operator
+goto p205 p232
+1
+0 1
+1
+0 1 33 41
+119
+end_operator
+begin_operator
+goto p205 p253
+1
+0 1
+1
+0 1 33 48
+151
 end_operator
 begin_operator
 goto p205 p256
 1
 0 1
 1
-0 1 36 56
-147
+0 1 33 49
+119
 end_operator
 begin_operator
-goto p205 p257
+goto p213 p0
 1
 0 1
 1
-0 1 36 57
-185
+0 1 34 0
+824
 end_operator
 begin_operator
-goto p209 p0
+goto p213 p138
 1
 0 1
 1
-0 1 37 0
-796
+0 1 34 11
+160
 end_operator
 begin_operator
-goto p209 p159
+goto p213 p162
 1
 0 1
 1
-0 1 37 19
-131
+0 1 34 17
+119
 end_operator
 begin_operator
-goto p209 p183
+goto p213 p164
 1
 0 1
 1
-0 1 37 30
-93
+0 1 34 18
+119
 end_operator
 begin_operator
-goto p209 p186
+goto p213 p186
 1
 0 1
 1
-0 1 37 31
-147
+0 1 34 27
+119
 end_operator
 begin_operator
-goto p209 p233
+goto p213 p190
 1
 0 1
 1
-0 1 37 48
-93
+0 1 34 29
+119
 end_operator
 begin_operator
-goto p209 p236
+goto p213 p216
 1
 0 1
 1
-0 1 37 49
-147
+0 1 34 35
+160
 end_operator
 begin_operator
-goto p209 p257
+goto p213 p237
 1
 0 1
 1
-0 1 37 57
-185
+0 1 34 43
+76
 end_operator
 begin_operator
-goto p209 p260
+goto p213 p264
 1
 0 1
 1
-0 1 37 58
-147
-end_operator
-begin_operator
-goto p209 p284
-1
-0 1
-1
-0 1 37 67
-197
-end_operator
-begin_operator
-goto p21 p0
-1
-0 1
-1
-0 1 38 0
-1377
-end_operator
-begin_operator
-goto p21 p18
-1
-0 1
-1
-0 1 38 28
-197
-end_operator
-begin_operator
-goto p21 p23
-1
-0 1
-1
-0 1 38 47
-131
-end_operator
-begin_operator
-goto p21 p45
-1
-0 1
-1
-0 1 38 124
-93
-end_operator
-begin_operator
-goto p21 p46
-1
-0 1
-1
-0 1 38 125
-66
-end_operator
-begin_operator
-goto p21 p49
-1
-0 1
-1
-0 1 38 126
-207
-end_operator
-begin_operator
-goto p21 p69
-1
-0 1
-1
-0 1 38 134
-185
-end_operator
-begin_operator
-goto p21 p73
-1
-0 1
-1
-0 1 38 135
-185
-end_operator
-begin_operator
-goto p21 p96
-1
-0 1
-1
-0 1 38 143
-197
-end_operator
-begin_operator
-goto p214 p0
-1
-0 1
-1
-0 1 39 0
-1065
-end_operator
-begin_operator
-goto p214 p162
-1
-0 1
-1
-0 1 39 21
-185
-end_operator
-begin_operator
-goto p214 p165
-1
-0 1
-1
-0 1 39 22
-147
-end_operator
-begin_operator
-goto p214 p188
-1
-0 1
-1
-0 1 39 32
-93
-end_operator
-begin_operator
-goto p214 p216
-1
-0 1
-1
-0 1 39 40
-131
-end_operator
-begin_operator
-goto p214 p238
-1
-0 1
-1
-0 1 39 50
-93
-end_operator
-begin_operator
-goto p214 p240
-1
-0 1
-1
-0 1 39 51
-93
-end_operator
-begin_operator
-goto p214 p262
-1
-0 1
-1
-0 1 39 59
-185
-end_operator
-begin_operator
-goto p214 p264
-1
-0 1
-1
-0 1 39 60
-131
+0 1 34 51
+119
 end_operator
 begin_operator
 goto p216 p0
 1
 0 1
 1
-0 1 40 0
-1173
+0 1 35 0
+955
 end_operator
 begin_operator
-goto p216 p165
+goto p216 p164
 1
 0 1
 1
-0 1 40 22
-147
+0 1 35 18
+151
 end_operator
 begin_operator
-goto p216 p168
+goto p216 p167
 1
 0 1
 1
-0 1 40 23
-185
+0 1 35 19
+119
+end_operator
+begin_operator
+goto p216 p190
+1
+0 1
+1
+0 1 35 29
+76
 end_operator
 begin_operator
 goto p216 p193
 1
 0 1
 1
-0 1 40 33
-147
+0 1 35 30
+119
 end_operator
 begin_operator
-goto p216 p214
+goto p216 p213
 1
 0 1
 1
-0 1 40 39
-131
+0 1 35 34
+160
 end_operator
 begin_operator
-goto p216 p217
+goto p216 p242
 1
 0 1
 1
-0 1 40 41
-66
-end_operator
-begin_operator
-goto p216 p240
-1
-0 1
-1
-0 1 40 51
-93
+0 1 35 44
+76
 end_operator
 begin_operator
 goto p216 p264
 1
 0 1
 1
-0 1 40 60
-185
+0 1 35 51
+151
 end_operator
 begin_operator
-goto p216 p267
+goto p216 p266
 1
 0 1
 1
-0 1 40 61
-147
+0 1 35 52
+107
 end_operator
 begin_operator
-goto p217 p0
+goto p22 p0
 1
 0 1
 1
-0 1 41 0
-1234
+0 1 36 0
+1175
 end_operator
 begin_operator
-goto p217 p165
+goto p22 p122
 1
 0 1
 1
-0 1 41 22
-185
+0 1 36 6
+214
 end_operator
 begin_operator
-goto p217 p168
+goto p22 p19
 1
 0 1
 1
-0 1 41 23
-147
+0 1 36 28
+160
 end_operator
 begin_operator
-goto p217 p193
+goto p22 p43
 1
 0 1
 1
-0 1 41 33
-93
+0 1 36 108
+222
 end_operator
 begin_operator
-goto p217 p216
+goto p22 p45
 1
 0 1
 1
-0 1 41 40
-66
+0 1 36 109
+119
 end_operator
 begin_operator
-goto p217 p220
+goto p22 p48
 1
 0 1
 1
-0 1 41 42
-197
+0 1 36 110
+76
 end_operator
 begin_operator
-goto p217 p240
+goto p22 p71
 1
 0 1
 1
-0 1 41 51
-147
+0 1 36 116
+119
 end_operator
 begin_operator
-goto p217 p244
+goto p22 p74
 1
 0 1
 1
-0 1 41 52
-147
+0 1 36 117
+151
 end_operator
 begin_operator
-goto p217 p267
+goto p22 p98
 1
 0 1
 1
-0 1 41 61
-131
+0 1 36 123
+169
 end_operator
 begin_operator
 goto p220 p0
 1
 0 1
 1
-0 1 42 0
-1416
-end_operator
-begin_operator
-goto p220 p168
-1
-0 1
-1
-0 1 42 23
-185
+0 1 37 0
+1153
 end_operator
 begin_operator
 goto p220 p170
 1
 0 1
 1
-0 1 42 24
-131
+0 1 37 20
+107
 end_operator
 begin_operator
 goto p220 p172
 1
 0 1
 1
-0 1 42 25
-185
+0 1 37 21
+151
 end_operator
 begin_operator
 goto p220 p193
 1
 0 1
 1
-0 1 42 33
-147
+0 1 37 30
+119
 end_operator
 begin_operator
-goto p220 p221
+goto p220 p196
 1
 0 1
 1
-0 1 42 43
-66
+0 1 37 31
+76
 end_operator
 begin_operator
-goto p220 p244
+goto p220 p223
 1
 0 1
 1
-0 1 42 52
-93
+0 1 37 38
+160
 end_operator
 begin_operator
-goto p220 p247
+goto p220 p246
 1
 0 1
 1
-0 1 42 53
-147
+0 1 37 45
+76
+end_operator
+begin_operator
+goto p220 p269
+1
+0 1
+1
+0 1 37 53
+119
 end_operator
 begin_operator
 goto p220 p272
 1
 0 1
 1
-0 1 42 63
-185
-end_operator
-begin_operator
-goto p221 p0
-1
-0 1
-1
-0 1 43 0
-1477
-end_operator
-begin_operator
-goto p221 p170
-1
-0 1
-1
-0 1 43 24
-147
-end_operator
-begin_operator
-goto p221 p172
-1
-0 1
-1
-0 1 43 25
-147
-end_operator
-begin_operator
-goto p221 p220
-1
-0 1
-1
-0 1 43 42
-66
-end_operator
-begin_operator
-goto p221 p223
-1
-0 1
-1
-0 1 43 44
-131
-end_operator
-begin_operator
-goto p221 p244
-1
-0 1
-1
-0 1 43 52
-147
-end_operator
-begin_operator
-goto p221 p247
-1
-0 1
-1
-0 1 43 53
-93
-end_operator
-begin_operator
-goto p221 p272
-1
-0 1
-1
-0 1 43 63
-147
-end_operator
-begin_operator
-goto p221 p296
-1
-0 1
-1
-0 1 43 71
-197
+0 1 37 54
+151
 end_operator
 begin_operator
 goto p223 p0
 1
 0 1
 1
-0 1 44 0
-1598
-end_operator
-begin_operator
-goto p223 p148
-1
-0 1
-1
-0 1 44 16
-197
+0 1 38 0
+1301
 end_operator
 begin_operator
 goto p223 p172
 1
 0 1
 1
-0 1 44 25
-147
+0 1 38 21
+119
 end_operator
 begin_operator
-goto p223 p199
+goto p223 p174
 1
 0 1
 1
-0 1 44 34
-93
+0 1 38 22
+119
+end_operator
+begin_operator
+goto p223 p196
+1
+0 1
+1
+0 1 38 31
+119
 end_operator
 begin_operator
 goto p223 p220
 1
 0 1
 1
-0 1 44 42
-197
+0 1 38 37
+160
 end_operator
 begin_operator
-goto p223 p221
+goto p223 p246
 1
 0 1
 1
-0 1 44 43
-131
+0 1 38 45
+119
 end_operator
 begin_operator
-goto p223 p247
+goto p223 p249
 1
 0 1
 1
-0 1 44 53
-93
+0 1 38 46
+76
 end_operator
 begin_operator
 goto p223 p272
 1
 0 1
 1
-0 1 44 63
-147
+0 1 38 54
+119
 end_operator
 begin_operator
-goto p223 p274
+goto p223 p298
 1
 0 1
 1
-0 1 44 64
-147
+0 1 38 60
+160
 end_operator
 begin_operator
-goto p227 p0
+goto p225 p0
 1
 0 1
 1
-0 1 45 0
-612
+0 1 39 0
+481
 end_operator
 begin_operator
-goto p227 p175
+goto p225 p176
 1
 0 1
 1
-0 1 45 26
-185
+0 1 39 23
+119
 end_operator
 begin_operator
-goto p227 p178
+goto p225 p202
 1
 0 1
 1
-0 1 45 27
-147
+0 1 39 32
+119
 end_operator
 begin_operator
-goto p227 p201
+goto p225 p229
 1
 0 1
 1
-0 1 45 35
-93
+0 1 39 40
+214
 end_operator
 begin_operator
-goto p227 p205
+goto p225 p251
 1
 0 1
 1
-0 1 45 36
-207
+0 1 39 47
+76
 end_operator
 begin_operator
-goto p227 p229
+goto p225 p253
 1
 0 1
 1
-0 1 45 46
-131
+0 1 39 48
+169
 end_operator
 begin_operator
-goto p227 p250
+goto p225 p277
 1
 0 1
 1
-0 1 45 54
-147
+0 1 39 55
+151
 end_operator
 begin_operator
-goto p227 p252
+goto p225 p300
 1
 0 1
 1
-0 1 45 55
-66
+0 1 39 62
+160
 end_operator
 begin_operator
-goto p227 p278
+goto p225 p327
 1
 0 1
 1
-0 1 45 65
-147
+0 1 39 71
+239
 end_operator
 begin_operator
 goto p229 p0
 1
 0 1
 1
-0 1 46 0
-647
+0 1 40 0
+527
 end_operator
 begin_operator
-goto p229 p178
+goto p229 p154
 1
 0 1
 1
-0 1 46 27
-147
+0 1 40 15
+160
 end_operator
 begin_operator
 goto p229 p181
 1
 0 1
 1
-0 1 46 29
-185
+0 1 40 24
+151
+end_operator
+begin_operator
+goto p229 p202
+1
+0 1
+1
+0 1 40 32
+119
 end_operator
 begin_operator
 goto p229 p205
 1
 0 1
 1
-0 1 46 36
-93
+0 1 40 33
+76
 end_operator
 begin_operator
-goto p229 p227
+goto p229 p253
 1
 0 1
 1
-0 1 46 45
-131
-end_operator
-begin_operator
-goto p229 p252
-1
-0 1
-1
-0 1 46 55
-147
+0 1 40 48
+76
 end_operator
 begin_operator
 goto p229 p256
 1
 0 1
 1
-0 1 46 56
-147
+0 1 40 49
+119
 end_operator
 begin_operator
-goto p229 p278
+goto p229 p277
 1
 0 1
 1
-0 1 46 65
-147
+0 1 40 55
+151
 end_operator
 begin_operator
-goto p229 p280
+goto p229 p304
 1
 0 1
 1
-0 1 46 66
-147
+0 1 40 63
+160
 end_operator
 begin_operator
-goto p23 p0
+goto p232 p0
+1
+0 1
+1
+0 1 41 0
+616
+end_operator
+begin_operator
+goto p232 p181
+1
+0 1
+1
+0 1 41 24
+119
+end_operator
+begin_operator
+goto p232 p182
+1
+0 1
+1
+0 1 41 25
+107
+end_operator
+begin_operator
+goto p232 p184
+1
+0 1
+1
+0 1 41 26
+151
+end_operator
+begin_operator
+goto p232 p205
+1
+0 1
+1
+0 1 41 33
+119
+end_operator
+begin_operator
+goto p232 p229
+1
+0 1
+1
+0 1 41 40
+160
+end_operator
+begin_operator
+goto p232 p234
+1
+0 1
+1
+0 1 41 42
+107
+end_operator
+begin_operator
+goto p232 p256
+1
+0 1
+1
+0 1 41 49
+76
+end_operator
+begin_operator
+goto p232 p284
+1
+0 1
+1
+0 1 41 56
+151
+end_operator
+begin_operator
+goto p234 p0
+1
+0 1
+1
+0 1 42 0
+680
+end_operator
+begin_operator
+goto p234 p182
+1
+0 1
+1
+0 1 42 25
+151
+end_operator
+begin_operator
+goto p234 p184
+1
+0 1
+1
+0 1 42 26
+107
+end_operator
+begin_operator
+goto p234 p186
+1
+0 1
+1
+0 1 42 27
+151
+end_operator
+begin_operator
+goto p234 p232
+1
+0 1
+1
+0 1 42 41
+107
+end_operator
+begin_operator
+goto p234 p237
+1
+0 1
+1
+0 1 42 43
+160
+end_operator
+begin_operator
+goto p234 p260
+1
+0 1
+1
+0 1 42 50
+76
+end_operator
+begin_operator
+goto p234 p284
+1
+0 1
+1
+0 1 42 56
+107
+end_operator
+begin_operator
+goto p234 p308
+1
+0 1
+1
+0 1 42 65
+169
+end_operator
+begin_operator
+goto p237 p0
+1
+0 1
+1
+0 1 43 0
+811
+end_operator
+begin_operator
+goto p237 p162
+1
+0 1
+1
+0 1 43 17
+160
+end_operator
+begin_operator
+goto p237 p186
+1
+0 1
+1
+0 1 43 27
+119
+end_operator
+begin_operator
+goto p237 p213
+1
+0 1
+1
+0 1 43 34
+76
+end_operator
+begin_operator
+goto p237 p234
+1
+0 1
+1
+0 1 43 42
+160
+end_operator
+begin_operator
+goto p237 p260
+1
+0 1
+1
+0 1 43 50
+119
+end_operator
+begin_operator
+goto p237 p264
+1
+0 1
+1
+0 1 43 51
+119
+end_operator
+begin_operator
+goto p237 p287
+1
+0 1
+1
+0 1 43 57
+107
+end_operator
+begin_operator
+goto p237 p311
+1
+0 1
+1
+0 1 43 66
+169
+end_operator
+begin_operator
+goto p242 p0
+1
+0 1
+1
+0 1 44 0
+1031
+end_operator
+begin_operator
+goto p242 p167
+1
+0 1
+1
+0 1 44 19
+160
+end_operator
+begin_operator
+goto p242 p190
+1
+0 1
+1
+0 1 44 29
+151
+end_operator
+begin_operator
+goto p242 p193
+1
+0 1
+1
+0 1 44 30
+119
+end_operator
+begin_operator
+goto p242 p216
+1
+0 1
+1
+0 1 44 35
+76
+end_operator
+begin_operator
+goto p242 p266
+1
+0 1
+1
+0 1 44 52
+76
+end_operator
+begin_operator
+goto p242 p269
+1
+0 1
+1
+0 1 44 53
+119
+end_operator
+begin_operator
+goto p242 p290
+1
+0 1
+1
+0 1 44 58
+151
+end_operator
+begin_operator
+goto p242 p318
+1
+0 1
+1
+0 1 44 69
+169
+end_operator
+begin_operator
+goto p246 p0
+1
+0 1
+1
+0 1 45 0
+1223
+end_operator
+begin_operator
+goto p246 p196
+1
+0 1
+1
+0 1 45 31
+107
+end_operator
+begin_operator
+goto p246 p220
+1
+0 1
+1
+0 1 45 37
+76
+end_operator
+begin_operator
+goto p246 p223
+1
+0 1
+1
+0 1 45 38
+119
+end_operator
+begin_operator
+goto p246 p249
+1
+0 1
+1
+0 1 45 46
+160
+end_operator
+begin_operator
+goto p246 p269
+1
+0 1
+1
+0 1 45 53
+119
+end_operator
+begin_operator
+goto p246 p272
+1
+0 1
+1
+0 1 45 54
+76
+end_operator
+begin_operator
+goto p246 p296
+1
+0 1
+1
+0 1 45 59
+107
+end_operator
+begin_operator
+goto p246 p298
+1
+0 1
+1
+0 1 45 60
+151
+end_operator
+begin_operator
+goto p249 p0
+1
+0 1
+1
+0 1 46 0
+1371
+end_operator
+begin_operator
+goto p249 p172
+1
+0 1
+1
+0 1 46 21
+195
+end_operator
+begin_operator
+goto p249 p174
+1
+0 1
+1
+0 1 46 22
+160
+end_operator
+begin_operator
+goto p249 p196
+1
+0 1
+1
+0 1 46 31
+195
+end_operator
+begin_operator
+goto p249 p223
+1
+0 1
+1
+0 1 46 38
+76
+end_operator
+begin_operator
+goto p249 p246
+1
+0 1
+1
+0 1 46 45
+160
+end_operator
+begin_operator
+goto p249 p272
+1
+0 1
+1
+0 1 46 54
+119
+end_operator
+begin_operator
+goto p249 p296
+1
+0 1
+1
+0 1 46 59
+195
+end_operator
+begin_operator
+goto p249 p298
+1
+0 1
+1
+0 1 46 60
+119
+end_operator
+begin_operator
+goto p251 p0
 1
 0 1
 1
 0 1 47 0
-1508
+543
 end_operator
 begin_operator
-goto p23 p124
+goto p251 p176
 1
 0 1
 1
-0 1 47 8
-273
+0 1 47 23
+160
 end_operator
 begin_operator
-goto p23 p21
+goto p251 p202
 1
 0 1
 1
-0 1 47 38
-131
+0 1 47 32
+119
 end_operator
 begin_operator
-goto p23 p45
+goto p251 p225
 1
 0 1
 1
-0 1 47 124
-207
+0 1 47 39
+76
 end_operator
 begin_operator
-goto p23 p46
+goto p251 p229
 1
 0 1
 1
-0 1 47 125
-147
+0 1 47 40
+169
 end_operator
 begin_operator
-goto p23 p49
+goto p251 p253
 1
 0 1
 1
-0 1 47 126
-93
+0 1 47 48
+107
 end_operator
 begin_operator
-goto p23 p73
+goto p251 p277
 1
 0 1
 1
-0 1 47 135
-131
+0 1 47 55
+76
 end_operator
 begin_operator
-goto p23 p96
+goto p251 p300
 1
 0 1
 1
-0 1 47 143
-239
+0 1 47 62
+119
 end_operator
 begin_operator
-goto p23 p97
+goto p251 p327
 1
 0 1
 1
-0 1 47 144
-207
+0 1 47 71
+169
 end_operator
 begin_operator
-goto p233 p0
+goto p253 p0
 1
 0 1
 1
 0 1 48 0
-796
+560
 end_operator
 begin_operator
-goto p233 p181
+goto p253 p202
 1
 0 1
 1
-0 1 48 29
-185
+0 1 48 32
+119
 end_operator
 begin_operator
-goto p233 p183
+goto p253 p205
 1
 0 1
 1
-0 1 48 30
-131
+0 1 48 33
+151
 end_operator
 begin_operator
-goto p233 p209
+goto p253 p225
 1
 0 1
 1
-0 1 48 37
-93
+0 1 48 39
+169
 end_operator
 begin_operator
-goto p233 p256
+goto p253 p229
 1
 0 1
 1
-0 1 48 56
-147
+0 1 48 40
+76
 end_operator
 begin_operator
-goto p233 p257
+goto p253 p251
 1
 0 1
 1
-0 1 48 57
-93
+0 1 48 47
+107
 end_operator
 begin_operator
-goto p233 p260
+goto p253 p256
 1
 0 1
 1
-0 1 48 58
-147
+0 1 48 49
+160
 end_operator
 begin_operator
-goto p233 p284
+goto p253 p277
 1
 0 1
 1
-0 1 48 67
-147
+0 1 48 55
+76
 end_operator
 begin_operator
-goto p233 p308
+goto p253 p304
 1
 0 1
 1
-0 1 48 77
-197
-end_operator
-begin_operator
-goto p236 p0
-1
-0 1
-1
-0 1 49 0
-942
-end_operator
-begin_operator
-goto p236 p186
-1
-0 1
-1
-0 1 49 31
-131
-end_operator
-begin_operator
-goto p236 p188
-1
-0 1
-1
-0 1 49 32
-185
-end_operator
-begin_operator
-goto p236 p209
-1
-0 1
-1
-0 1 49 37
-147
-end_operator
-begin_operator
-goto p236 p233
-1
-0 1
-1
-0 1 49 48
-197
-end_operator
-begin_operator
-goto p236 p238
-1
-0 1
-1
-0 1 49 50
-131
-end_operator
-begin_operator
-goto p236 p260
-1
-0 1
-1
-0 1 49 58
-93
-end_operator
-begin_operator
-goto p236 p262
-1
-0 1
-1
-0 1 49 59
-93
-end_operator
-begin_operator
-goto p236 p284
-1
-0 1
-1
-0 1 49 67
-185
-end_operator
-begin_operator
-goto p238 p0
-1
-0 1
-1
-0 1 50 0
-1050
-end_operator
-begin_operator
-goto p238 p186
-1
-0 1
-1
-0 1 50 31
-185
-end_operator
-begin_operator
-goto p238 p188
-1
-0 1
-1
-0 1 50 32
-131
-end_operator
-begin_operator
-goto p238 p214
-1
-0 1
-1
-0 1 50 39
-93
-end_operator
-begin_operator
-goto p238 p236
-1
-0 1
-1
-0 1 50 49
-131
-end_operator
-begin_operator
-goto p238 p240
-1
-0 1
-1
-0 1 50 51
-131
-end_operator
-begin_operator
-goto p238 p262
-1
-0 1
-1
-0 1 50 59
-93
-end_operator
-begin_operator
-goto p238 p264
-1
-0 1
-1
-0 1 50 60
-93
-end_operator
-begin_operator
-goto p238 p313
-1
-0 1
-1
-0 1 50 79
-197
-end_operator
-begin_operator
-goto p240 p0
-1
-0 1
-1
-0 1 51 0
-1158
-end_operator
-begin_operator
-goto p240 p188
-1
-0 1
-1
-0 1 51 32
-185
-end_operator
-begin_operator
-goto p240 p214
-1
-0 1
-1
-0 1 51 39
-93
-end_operator
-begin_operator
-goto p240 p216
-1
-0 1
-1
-0 1 51 40
-93
-end_operator
-begin_operator
-goto p240 p217
-1
-0 1
-1
-0 1 51 41
-147
-end_operator
-begin_operator
-goto p240 p238
-1
-0 1
-1
-0 1 51 50
-131
-end_operator
-begin_operator
-goto p240 p264
-1
-0 1
-1
-0 1 51 60
-93
-end_operator
-begin_operator
-goto p240 p267
-1
-0 1
-1
-0 1 51 61
-147
-end_operator
-begin_operator
-goto p240 p291
-1
-0 1
-1
-0 1 51 69
-147
-end_operator
-begin_operator
-goto p244 p0
-1
-0 1
-1
-0 1 52 0
-1381
-end_operator
-begin_operator
-goto p244 p193
-1
-0 1
-1
-0 1 52 33
-147
-end_operator
-begin_operator
-goto p244 p217
-1
-0 1
-1
-0 1 52 41
-147
-end_operator
-begin_operator
-goto p244 p220
-1
-0 1
-1
-0 1 52 42
-93
-end_operator
-begin_operator
-goto p244 p221
-1
-0 1
-1
-0 1 52 43
-147
-end_operator
-begin_operator
-goto p244 p247
-1
-0 1
-1
-0 1 52 53
-197
-end_operator
-begin_operator
-goto p244 p267
-1
-0 1
-1
-0 1 52 61
-147
-end_operator
-begin_operator
-goto p244 p294
-1
-0 1
-1
-0 1 52 70
-131
-end_operator
-begin_operator
-goto p244 p296
-1
-0 1
-1
-0 1 52 71
-185
-end_operator
-begin_operator
-goto p247 p0
-1
-0 1
-1
-0 1 53 0
-1563
-end_operator
-begin_operator
-goto p247 p199
-1
-0 1
-1
-0 1 53 34
-185
-end_operator
-begin_operator
-goto p247 p220
-1
-0 1
-1
-0 1 53 42
-147
-end_operator
-begin_operator
-goto p247 p221
-1
-0 1
-1
-0 1 53 43
-93
-end_operator
-begin_operator
-goto p247 p223
-1
-0 1
-1
-0 1 53 44
-93
-end_operator
-begin_operator
-goto p247 p244
-1
-0 1
-1
-0 1 53 52
-197
-end_operator
-begin_operator
-goto p247 p272
-1
-0 1
-1
-0 1 53 63
-66
-end_operator
-begin_operator
-goto p247 p274
-1
-0 1
-1
-0 1 53 64
-147
-end_operator
-begin_operator
-goto p247 p296
-1
-0 1
-1
-0 1 53 71
-147
-end_operator
-begin_operator
-goto p250 p0
-1
-0 1
-1
-0 1 54 0
-656
-end_operator
-begin_operator
-goto p250 p175
-1
-0 1
-1
-0 1 54 26
-197
-end_operator
-begin_operator
-goto p250 p201
-1
-0 1
-1
-0 1 54 35
-147
-end_operator
-begin_operator
-goto p250 p227
-1
-0 1
-1
-0 1 54 45
-147
-end_operator
-begin_operator
-goto p250 p252
-1
-0 1
-1
-0 1 54 55
-131
-end_operator
-begin_operator
-goto p250 p278
-1
-0 1
-1
-0 1 54 65
-207
-end_operator
-begin_operator
-goto p250 p300
-1
-0 1
-1
-0 1 54 73
-131
-end_operator
-begin_operator
-goto p250 p301
-1
-0 1
-1
-0 1 54 74
-147
-end_operator
-begin_operator
-goto p250 p327
-1
-0 1
-1
-0 1 54 84
-239
-end_operator
-begin_operator
-goto p252 p0
-1
-0 1
-1
-0 1 55 0
-677
-end_operator
-begin_operator
-goto p252 p201
-1
-0 1
-1
-0 1 55 35
-147
-end_operator
-begin_operator
-goto p252 p227
-1
-0 1
-1
-0 1 55 45
-66
-end_operator
-begin_operator
-goto p252 p229
-1
-0 1
-1
-0 1 55 46
-147
-end_operator
-begin_operator
-goto p252 p250
-1
-0 1
-1
-0 1 55 54
-131
-end_operator
-begin_operator
-goto p252 p278
-1
-0 1
-1
-0 1 55 65
-93
-end_operator
-begin_operator
-goto p252 p300
-1
-0 1
-1
-0 1 55 73
-185
-end_operator
-begin_operator
-goto p252 p301
-1
-0 1
-1
-0 1 55 74
-147
-end_operator
-begin_operator
-goto p252 p304
-1
-0 1
-1
-0 1 55 75
-185
+0 1 48 63
+119
 end_operator
 begin_operator
 goto p256 p0
 1
 0 1
 1
-0 1 56 0
-772
+0 1 49 0
+629
+end_operator
+begin_operator
+goto p256 p181
+1
+0 1
+1
+0 1 49 24
+160
 end_operator
 begin_operator
 goto p256 p205
 1
 0 1
 1
-0 1 56 36
-147
+0 1 49 33
+119
 end_operator
 begin_operator
 goto p256 p229
 1
 0 1
 1
-0 1 56 46
-147
+0 1 49 40
+119
 end_operator
 begin_operator
-goto p256 p233
+goto p256 p232
 1
 0 1
 1
-0 1 56 48
-147
+0 1 49 41
+76
 end_operator
 begin_operator
-goto p256 p257
+goto p256 p253
 1
 0 1
 1
-0 1 56 57
-66
-end_operator
-begin_operator
-goto p256 p280
-1
-0 1
-1
-0 1 56 66
-93
+0 1 49 48
+160
 end_operator
 begin_operator
 goto p256 p304
 1
 0 1
 1
-0 1 56 75
-185
+0 1 49 63
+151
 end_operator
 begin_operator
 goto p256 p306
 1
 0 1
 1
-0 1 56 76
-131
+0 1 49 64
+107
 end_operator
 begin_operator
 goto p256 p308
 1
 0 1
 1
-0 1 56 77
-185
-end_operator
-begin_operator
-goto p257 p0
-1
-0 1
-1
-0 1 57 0
-811
-end_operator
-begin_operator
-goto p257 p205
-1
-0 1
-1
-0 1 57 36
-185
-end_operator
-begin_operator
-goto p257 p209
-1
-0 1
-1
-0 1 57 37
-185
-end_operator
-begin_operator
-goto p257 p233
-1
-0 1
-1
-0 1 57 48
-93
-end_operator
-begin_operator
-goto p257 p256
-1
-0 1
-1
-0 1 57 56
-66
-end_operator
-begin_operator
-goto p257 p280
-1
-0 1
-1
-0 1 57 66
-147
-end_operator
-begin_operator
-goto p257 p284
-1
-0 1
-1
-0 1 57 67
-147
-end_operator
-begin_operator
-goto p257 p306
-1
-0 1
-1
-0 1 57 76
-147
-end_operator
-begin_operator
-goto p257 p308
-1
-0 1
-1
-0 1 57 77
-147
+0 1 49 65
+151
 end_operator
 begin_operator
 goto p260 p0
 1
 0 1
 1
-0 1 58 0
-927
+0 1 50 0
+755
 end_operator
 begin_operator
-goto p260 p209
+goto p260 p184
 1
 0 1
 1
-0 1 58 37
-147
+0 1 50 26
+169
 end_operator
 begin_operator
-goto p260 p233
+goto p260 p234
 1
 0 1
 1
-0 1 58 48
-147
+0 1 50 42
+76
 end_operator
 begin_operator
-goto p260 p236
+goto p260 p237
 1
 0 1
 1
-0 1 58 49
-93
-end_operator
-begin_operator
-goto p260 p257
-1
-0 1
-1
-0 1 58 57
-197
-end_operator
-begin_operator
-goto p260 p262
-1
-0 1
-1
-0 1 58 59
-131
+0 1 50 43
+119
 end_operator
 begin_operator
 goto p260 p284
 1
 0 1
 1
-0 1 58 67
-93
+0 1 50 56
+76
+end_operator
+begin_operator
+goto p260 p287
+1
+0 1
+1
+0 1 50 57
+119
 end_operator
 begin_operator
 goto p260 p308
 1
 0 1
 1
-0 1 58 77
-185
+0 1 50 65
+151
 end_operator
 begin_operator
 goto p260 p311
 1
 0 1
 1
-0 1 58 78
-147
+0 1 50 66
+119
 end_operator
 begin_operator
-goto p262 p0
+goto p260 p335
 1
 0 1
 1
-0 1 59 0
-1035
-end_operator
-begin_operator
-goto p262 p214
-1
-0 1
-1
-0 1 59 39
-185
-end_operator
-begin_operator
-goto p262 p236
-1
-0 1
-1
-0 1 59 49
-93
-end_operator
-begin_operator
-goto p262 p238
-1
-0 1
-1
-0 1 59 50
-93
-end_operator
-begin_operator
-goto p262 p260
-1
-0 1
-1
-0 1 59 58
-131
-end_operator
-begin_operator
-goto p262 p264
-1
-0 1
-1
-0 1 59 60
-131
-end_operator
-begin_operator
-goto p262 p311
-1
-0 1
-1
-0 1 59 78
-147
-end_operator
-begin_operator
-goto p262 p313
-1
-0 1
-1
-0 1 59 79
-147
-end_operator
-begin_operator
-goto p262 p314
-1
-0 1
-1
-0 1 59 80
-185
+0 1 50 73
+160
 end_operator
 begin_operator
 goto p264 p0
 1
 0 1
 1
-0 1 60 0
-1143
+0 1 51 0
+931
 end_operator
 begin_operator
-goto p264 p214
+goto p264 p213
 1
 0 1
 1
-0 1 60 39
-131
+0 1 51 34
+119
 end_operator
 begin_operator
 goto p264 p216
 1
 0 1
 1
-0 1 60 40
-185
+0 1 51 35
+151
 end_operator
 begin_operator
-goto p264 p238
+goto p264 p237
 1
 0 1
 1
-0 1 60 50
-93
+0 1 51 43
+119
 end_operator
 begin_operator
-goto p264 p240
+goto p264 p266
 1
 0 1
 1
-0 1 60 51
-93
+0 1 51 52
+107
 end_operator
 begin_operator
-goto p264 p262
+goto p264 p287
 1
 0 1
 1
-0 1 60 59
-131
+0 1 51 57
+119
 end_operator
 begin_operator
-goto p264 p291
+goto p264 p290
 1
 0 1
 1
-0 1 60 69
-147
+0 1 51 58
+76
 end_operator
 begin_operator
 goto p264 p313
 1
 0 1
 1
-0 1 60 79
-147
+0 1 51 67
+119
 end_operator
 begin_operator
-goto p264 p314
+goto p264 p316
 1
 0 1
 1
-0 1 60 80
-131
+0 1 51 68
+151
 end_operator
 begin_operator
-goto p267 p0
+goto p266 p0
 1
 0 1
 1
-0 1 61 0
-1305
+0 1 52 0
+1018
 end_operator
 begin_operator
-goto p267 p216
+goto p266 p216
 1
 0 1
 1
-0 1 61 40
-147
+0 1 52 35
+107
 end_operator
 begin_operator
-goto p267 p217
+goto p266 p242
 1
 0 1
 1
-0 1 61 41
-131
+0 1 52 44
+76
 end_operator
 begin_operator
-goto p267 p240
+goto p266 p264
 1
 0 1
 1
-0 1 61 51
-147
+0 1 52 51
+107
 end_operator
 begin_operator
-goto p267 p244
+goto p266 p269
 1
 0 1
 1
-0 1 61 52
-147
+0 1 52 53
+160
 end_operator
 begin_operator
-goto p267 p264
+goto p266 p290
 1
 0 1
 1
-0 1 61 60
-197
+0 1 52 58
+76
 end_operator
 begin_operator
-goto p267 p291
+goto p266 p316
 1
 0 1
 1
-0 1 61 69
-93
+0 1 52 68
+107
 end_operator
 begin_operator
-goto p267 p294
+goto p266 p318
 1
 0 1
 1
-0 1 61 70
-147
+0 1 52 69
+151
 end_operator
 begin_operator
-goto p267 p317
+goto p266 p342
 1
 0 1
 1
-0 1 61 81
-131
+0 1 52 76
+169
 end_operator
 begin_operator
-goto p27 p0
+goto p269 p0
 1
 0 1
 1
-0 1 62 0
-147
+0 1 53 0
+1150
 end_operator
 begin_operator
-goto p27 p104
+goto p269 p220
 1
 0 1
 1
-0 1 62 1
-239
+0 1 53 37
+119
 end_operator
 begin_operator
-goto p27 p29
+goto p269 p242
 1
 0 1
 1
-0 1 62 68
-131
+0 1 53 44
+119
 end_operator
 begin_operator
-goto p27 p30
+goto p269 p246
 1
 0 1
 1
-0 1 62 72
-197
+0 1 53 45
+119
 end_operator
 begin_operator
-goto p27 p53
+goto p269 p266
 1
 0 1
 1
-0 1 62 127
-93
+0 1 53 52
+160
 end_operator
 begin_operator
-goto p27 p6
+goto p269 p272
 1
 0 1
 1
-0 1 62 130
-273
+0 1 53 54
+160
 end_operator
 begin_operator
-goto p27 p77
+goto p269 p296
 1
 0 1
 1
-0 1 62 136
-131
+0 1 53 59
+119
 end_operator
 begin_operator
-goto p27 p80
+goto p269 p318
 1
 0 1
 1
-0 1 62 137
-239
+0 1 53 69
+119
+end_operator
+begin_operator
+goto p269 p320
+1
+0 1
+1
+0 1 53 70
+119
 end_operator
 begin_operator
 goto p272 p0
 1
 0 1
 1
-0 1 63 0
-1588
+0 1 54 0
+1293
 end_operator
 begin_operator
 goto p272 p220
 1
 0 1
 1
-0 1 63 42
-185
-end_operator
-begin_operator
-goto p272 p221
-1
-0 1
-1
-0 1 63 43
-147
+0 1 54 37
+151
 end_operator
 begin_operator
 goto p272 p223
 1
 0 1
 1
-0 1 63 44
-147
+0 1 54 38
+119
 end_operator
 begin_operator
-goto p272 p247
+goto p272 p246
 1
 0 1
 1
-0 1 63 53
-66
+0 1 54 45
+76
 end_operator
 begin_operator
-goto p272 p274
+goto p272 p249
 1
 0 1
 1
-0 1 63 64
-131
+0 1 54 46
+119
 end_operator
 begin_operator
 goto p272 p296
 1
 0 1
 1
-0 1 63 71
-93
+0 1 54 59
+76
+end_operator
+begin_operator
+goto p272 p298
+1
+0 1
+1
+0 1 54 60
+76
 end_operator
 begin_operator
 goto p272 p320
 1
 0 1
 1
-0 1 63 82
-185
+0 1 54 70
+151
 end_operator
 begin_operator
-goto p272 p323
+goto p272 p347
 1
 0 1
 1
-0 1 63 83
-147
+0 1 54 77
+160
 end_operator
 begin_operator
-goto p274 p0
+goto p277 p0
 1
 0 1
 1
-0 1 64 0
-1709
+0 1 55 0
+605
 end_operator
 begin_operator
-goto p274 p199
+goto p277 p202
 1
 0 1
 1
-0 1 64 34
-197
+0 1 55 32
+160
 end_operator
 begin_operator
-goto p274 p223
+goto p277 p225
 1
 0 1
 1
-0 1 64 44
-147
+0 1 55 39
+151
 end_operator
 begin_operator
-goto p274 p247
+goto p277 p229
 1
 0 1
 1
-0 1 64 53
-147
+0 1 55 40
+151
 end_operator
 begin_operator
-goto p274 p272
+goto p277 p251
 1
 0 1
 1
-0 1 64 63
-131
+0 1 55 47
+76
 end_operator
 begin_operator
-goto p274 p296
+goto p277 p253
 1
 0 1
 1
-0 1 64 71
-207
+0 1 55 48
+76
 end_operator
 begin_operator
-goto p274 p323
+goto p277 p300
 1
 0 1
 1
-0 1 64 83
-147
+0 1 55 62
+119
 end_operator
 begin_operator
-goto p274 p347
+goto p277 p304
 1
 0 1
 1
-0 1 64 91
-239
+0 1 55 63
+119
 end_operator
 begin_operator
-goto p274 p349
+goto p277 p327
 1
 0 1
 1
-0 1 64 92
-197
-end_operator
-begin_operator
-goto p278 p0
-1
-0 1
-1
-0 1 65 0
-753
-end_operator
-begin_operator
-goto p278 p227
-1
-0 1
-1
-0 1 65 45
-147
-end_operator
-begin_operator
-goto p278 p229
-1
-0 1
-1
-0 1 65 46
-147
-end_operator
-begin_operator
-goto p278 p250
-1
-0 1
-1
-0 1 65 54
-207
-end_operator
-begin_operator
-goto p278 p252
-1
-0 1
-1
-0 1 65 55
-93
-end_operator
-begin_operator
-goto p278 p280
-1
-0 1
-1
-0 1 65 66
-131
-end_operator
-begin_operator
-goto p278 p301
-1
-0 1
-1
-0 1 65 74
-147
-end_operator
-begin_operator
-goto p278 p304
-1
-0 1
-1
-0 1 65 75
-93
-end_operator
-begin_operator
-goto p278 p327
-1
-0 1
-1
-0 1 65 84
-147
-end_operator
-begin_operator
-goto p280 p0
-1
-0 1
-1
-0 1 66 0
-794
-end_operator
-begin_operator
-goto p280 p205
-1
-0 1
-1
-0 1 66 36
-197
-end_operator
-begin_operator
-goto p280 p229
-1
-0 1
-1
-0 1 66 46
-147
-end_operator
-begin_operator
-goto p280 p256
-1
-0 1
-1
-0 1 66 56
-93
-end_operator
-begin_operator
-goto p280 p257
-1
-0 1
-1
-0 1 66 57
-147
-end_operator
-begin_operator
-goto p280 p278
-1
-0 1
-1
-0 1 66 65
-131
-end_operator
-begin_operator
-goto p280 p304
-1
-0 1
-1
-0 1 66 75
-93
-end_operator
-begin_operator
-goto p280 p306
-1
-0 1
-1
-0 1 66 76
-93
-end_operator
-begin_operator
-goto p280 p332
-1
-0 1
-1
-0 1 66 86
-185
+0 1 55 71
+107
 end_operator
 begin_operator
 goto p284 p0
 1
 0 1
 1
-0 1 67 0
-942
+0 1 56 0
+767
 end_operator
 begin_operator
-goto p284 p233
+goto p284 p232
 1
 0 1
 1
-0 1 67 48
-147
+0 1 56 41
+151
 end_operator
 begin_operator
-goto p284 p236
+goto p284 p234
 1
 0 1
 1
-0 1 67 49
-185
-end_operator
-begin_operator
-goto p284 p257
-1
-0 1
-1
-0 1 67 57
-147
+0 1 56 42
+107
 end_operator
 begin_operator
 goto p284 p260
 1
 0 1
 1
-0 1 67 58
-93
+0 1 56 50
+76
+end_operator
+begin_operator
+goto p284 p287
+1
+0 1
+1
+0 1 56 57
+160
 end_operator
 begin_operator
 goto p284 p308
 1
 0 1
 1
-0 1 67 77
-93
+0 1 56 65
+76
 end_operator
 begin_operator
 goto p284 p311
 1
 0 1
 1
-0 1 67 78
-147
+0 1 56 66
+119
 end_operator
 begin_operator
-goto p284 p332
+goto p284 p335
 1
 0 1
 1
-0 1 67 86
-185
+0 1 56 73
+119
 end_operator
 begin_operator
-goto p284 p334
+goto p284 p359
 1
 0 1
 1
-0 1 67 87
-131
+0 1 56 82
+160
 end_operator
 begin_operator
-goto p29 p0
+goto p287 p0
 1
 0 1
 1
-0 1 68 0
-273
+0 1 57 0
+875
 end_operator
 begin_operator
-goto p29 p104
+goto p287 p237
 1
 0 1
 1
-0 1 68 1
-197
+0 1 57 43
+107
 end_operator
 begin_operator
-goto p29 p27
+goto p287 p260
 1
 0 1
 1
-0 1 68 62
-131
+0 1 57 50
+119
 end_operator
 begin_operator
-goto p29 p30
+goto p287 p264
 1
 0 1
 1
-0 1 68 72
-66
+0 1 57 51
+119
 end_operator
 begin_operator
-goto p29 p53
+goto p287 p284
 1
 0 1
 1
-0 1 68 127
-93
+0 1 57 56
+160
 end_operator
 begin_operator
-goto p29 p56
+goto p287 p311
 1
 0 1
 1
-0 1 68 128
-147
+0 1 57 66
+76
 end_operator
 begin_operator
-goto p29 p6
+goto p287 p313
 1
 0 1
 1
-0 1 68 130
-147
+0 1 57 67
+76
 end_operator
 begin_operator
-goto p29 p77
+goto p287 p335
 1
 0 1
 1
-0 1 68 136
-185
+0 1 57 73
+151
 end_operator
 begin_operator
-goto p29 p80
+goto p287 p339
 1
 0 1
 1
-0 1 68 137
-147
+0 1 57 74
+151
 end_operator
 begin_operator
-goto p291 p0
+goto p290 p0
 1
 0 1
 1
-0 1 69 0
-1290
+0 1 58 0
+1006
 end_operator
 begin_operator
-goto p291 p240
+goto p290 p242
 1
 0 1
 1
-0 1 69 51
-147
+0 1 58 44
+151
 end_operator
 begin_operator
-goto p291 p264
+goto p290 p264
 1
 0 1
 1
-0 1 69 60
-147
+0 1 58 51
+76
 end_operator
 begin_operator
-goto p291 p267
+goto p290 p266
 1
 0 1
 1
-0 1 69 61
-93
+0 1 58 52
+76
 end_operator
 begin_operator
-goto p291 p294
+goto p290 p287
 1
 0 1
 1
-0 1 69 70
-197
+0 1 58 57
+160
 end_operator
 begin_operator
-goto p291 p314
+goto p290 p313
 1
 0 1
 1
-0 1 69 80
-147
+0 1 58 67
+119
 end_operator
 begin_operator
-goto p291 p317
+goto p290 p316
 1
 0 1
 1
-0 1 69 81
-93
+0 1 58 68
+76
 end_operator
 begin_operator
-goto p291 p340
+goto p290 p339
 1
 0 1
 1
-0 1 69 89
-147
+0 1 58 74
+119
 end_operator
 begin_operator
-goto p291 p343
+goto p290 p342
 1
 0 1
 1
-0 1 69 90
-185
-end_operator
-begin_operator
-goto p294 p0
-1
-0 1
-1
-0 1 70 0
-1451
-end_operator
-begin_operator
-goto p294 p220
-1
-0 1
-1
-0 1 70 42
-207
-end_operator
-begin_operator
-goto p294 p244
-1
-0 1
-1
-0 1 70 52
-131
-end_operator
-begin_operator
-goto p294 p267
-1
-0 1
-1
-0 1 70 61
-147
-end_operator
-begin_operator
-goto p294 p291
-1
-0 1
-1
-0 1 70 69
-197
-end_operator
-begin_operator
-goto p294 p296
-1
-0 1
-1
-0 1 70 71
-131
-end_operator
-begin_operator
-goto p294 p317
-1
-0 1
-1
-0 1 70 81
-147
-end_operator
-begin_operator
-goto p294 p320
-1
-0 1
-1
-0 1 70 82
-93
-end_operator
-begin_operator
-goto p294 p343
-1
-0 1
-1
-0 1 70 90
-147
+0 1 58 76
+151
 end_operator
 begin_operator
 goto p296 p0
 1
 0 1
 1
-0 1 71 0
-1559
+0 1 59 0
+1269
 end_operator
 begin_operator
-goto p296 p221
+goto p296 p220
 1
 0 1
 1
-0 1 71 43
-197
+0 1 59 37
+169
 end_operator
 begin_operator
-goto p296 p244
+goto p296 p246
 1
 0 1
 1
-0 1 71 52
-185
+0 1 59 45
+107
 end_operator
 begin_operator
-goto p296 p247
+goto p296 p269
 1
 0 1
 1
-0 1 71 53
-147
+0 1 59 53
+119
 end_operator
 begin_operator
 goto p296 p272
 1
 0 1
 1
-0 1 71 63
-93
+0 1 59 54
+76
 end_operator
 begin_operator
-goto p296 p294
+goto p296 p298
 1
 0 1
 1
-0 1 71 70
-131
+0 1 59 60
+107
+end_operator
+begin_operator
+goto p296 p318
+1
+0 1
+1
+0 1 59 69
+169
 end_operator
 begin_operator
 goto p296 p320
 1
 0 1
 1
-0 1 71 82
-93
-end_operator
-begin_operator
-goto p296 p323
-1
-0 1
-1
-0 1 71 83
-147
+0 1 59 70
+76
 end_operator
 begin_operator
 goto p296 p347
 1
 0 1
 1
-0 1 71 91
-147
+0 1 59 77
+119
+end_operator
+begin_operator
+goto p298 p0
+1
+0 1
+1
+0 1 60 0
+1363
+end_operator
+begin_operator
+goto p298 p223
+1
+0 1
+1
+0 1 60 38
+160
+end_operator
+begin_operator
+goto p298 p246
+1
+0 1
+1
+0 1 60 45
+151
+end_operator
+begin_operator
+goto p298 p249
+1
+0 1
+1
+0 1 60 46
+119
+end_operator
+begin_operator
+goto p298 p272
+1
+0 1
+1
+0 1 60 54
+76
+end_operator
+begin_operator
+goto p298 p296
+1
+0 1
+1
+0 1 60 59
+107
+end_operator
+begin_operator
+goto p298 p347
+1
+0 1
+1
+0 1 60 77
+119
+end_operator
+begin_operator
+goto p298 p349
+1
+0 1
+1
+0 1 60 78
+119
+end_operator
+begin_operator
+goto p298 p373
+1
+0 1
+1
+0 1 60 88
+160
 end_operator
 begin_operator
 goto p30 p0
 1
 0 1
 1
-0 1 72 0
-339
+0 1 61 0
+276
 end_operator
 begin_operator
-goto p30 p104
+goto p30 p105
 1
 0 1
 1
-0 1 72 1
-207
+0 1 61 1
+160
 end_operator
 begin_operator
-goto p30 p27
+goto p30 p108
 1
 0 1
 1
-0 1 72 62
-197
+0 1 61 2
+227
 end_operator
 begin_operator
-goto p30 p29
+goto p30 p131
 1
 0 1
 1
-0 1 72 68
-66
+0 1 61 9
+222
 end_operator
 begin_operator
-goto p30 p33
+goto p30 p34
 1
 0 1
 1
-0 1 72 85
-197
+0 1 61 75
+214
 end_operator
 begin_operator
-goto p30 p53
+goto p30 p55
 1
 0 1
 1
-0 1 72 127
-147
+0 1 61 111
+53
 end_operator
 begin_operator
-goto p30 p56
+goto p30 p58
 1
 0 1
 1
-0 1 72 128
-93
+0 1 61 112
+169
 end_operator
 begin_operator
-goto p30 p6
+goto p30 p79
 1
 0 1
 1
-0 1 72 130
-93
+0 1 61 118
+119
 end_operator
 begin_operator
-goto p30 p80
+goto p30 p82
 1
 0 1
 1
-0 1 72 137
-131
+0 1 61 119
+151
 end_operator
 begin_operator
 goto p300 p0
 1
 0 1
 1
-0 1 73 0
-787
+0 1 62 0
+641
 end_operator
 begin_operator
-goto p300 p227
+goto p300 p225
 1
 0 1
 1
-0 1 73 45
-239
+0 1 62 39
+160
 end_operator
 begin_operator
-goto p300 p250
+goto p300 p251
 1
 0 1
 1
-0 1 73 54
-131
+0 1 62 47
+119
 end_operator
 begin_operator
-goto p300 p252
+goto p300 p253
 1
 0 1
 1
-0 1 73 55
-185
+0 1 62 48
+195
 end_operator
 begin_operator
-goto p300 p278
+goto p300 p277
 1
 0 1
 1
-0 1 73 65
-207
-end_operator
-begin_operator
-goto p300 p301
-1
-0 1
-1
-0 1 73 74
-66
+0 1 62 55
+119
 end_operator
 begin_operator
 goto p300 p327
 1
 0 1
 1
-0 1 73 84
-147
+0 1 62 71
+119
 end_operator
 begin_operator
 goto p300 p351
 1
 0 1
 1
-0 1 73 94
-147
+0 1 62 79
+119
+end_operator
+begin_operator
+goto p300 p353
+1
+0 1
+1
+0 1 62 80
+195
 end_operator
 begin_operator
 goto p300 p375
 1
 0 1
 1
-0 1 73 101
-197
-end_operator
-begin_operator
-goto p301 p0
-1
-0 1
-1
-0 1 74 0
-798
-end_operator
-begin_operator
-goto p301 p250
-1
-0 1
-1
-0 1 74 54
-147
-end_operator
-begin_operator
-goto p301 p252
-1
-0 1
-1
-0 1 74 55
-147
-end_operator
-begin_operator
-goto p301 p278
-1
-0 1
-1
-0 1 74 65
-147
-end_operator
-begin_operator
-goto p301 p300
-1
-0 1
-1
-0 1 74 73
-66
-end_operator
-begin_operator
-goto p301 p304
-1
-0 1
-1
-0 1 74 75
-197
-end_operator
-begin_operator
-goto p301 p327
-1
-0 1
-1
-0 1 74 84
-93
-end_operator
-begin_operator
-goto p301 p351
-1
-0 1
-1
-0 1 74 94
-131
-end_operator
-begin_operator
-goto p301 p375
-1
-0 1
-1
-0 1 74 101
-207
+0 1 62 89
+160
 end_operator
 begin_operator
 goto p304 p0
 1
 0 1
 1
-0 1 75 0
-830
+0 1 63 0
+675
 end_operator
 begin_operator
-goto p304 p252
+goto p304 p253
 1
 0 1
 1
-0 1 75 55
-185
+0 1 63 48
+119
 end_operator
 begin_operator
 goto p304 p256
 1
 0 1
 1
-0 1 75 56
-185
+0 1 63 49
+151
 end_operator
 begin_operator
-goto p304 p278
+goto p304 p277
 1
 0 1
 1
-0 1 75 65
-93
-end_operator
-begin_operator
-goto p304 p280
-1
-0 1
-1
-0 1 75 66
-93
+0 1 63 55
+119
 end_operator
 begin_operator
 goto p304 p306
 1
 0 1
 1
-0 1 75 76
-131
+0 1 63 64
+107
 end_operator
 begin_operator
 goto p304 p327
 1
 0 1
 1
-0 1 75 84
-147
+0 1 63 71
+119
 end_operator
 begin_operator
-goto p304 p355
+goto p304 p330
 1
 0 1
 1
-0 1 75 95
-147
+0 1 63 72
+76
 end_operator
 begin_operator
-goto p304 p379
+goto p304 p353
 1
 0 1
 1
-0 1 75 103
-197
+0 1 63 80
+119
+end_operator
+begin_operator
+goto p304 p356
+1
+0 1
+1
+0 1 63 81
+151
 end_operator
 begin_operator
 goto p306 p0
 1
 0 1
 1
-0 1 76 0
-880
+0 1 64 0
+716
+end_operator
+begin_operator
+goto p306 p232
+1
+0 1
+1
+0 1 64 41
+169
 end_operator
 begin_operator
 goto p306 p256
 1
 0 1
 1
-0 1 76 56
-131
+0 1 64 49
+107
 end_operator
 begin_operator
-goto p306 p257
+goto p306 p284
 1
 0 1
 1
-0 1 76 57
-147
-end_operator
-begin_operator
-goto p306 p280
-1
-0 1
-1
-0 1 76 66
-93
+0 1 64 56
+169
 end_operator
 begin_operator
 goto p306 p304
 1
 0 1
 1
-0 1 76 75
-131
+0 1 64 63
+107
 end_operator
 begin_operator
 goto p306 p308
 1
 0 1
 1
-0 1 76 77
-131
+0 1 64 65
+107
 end_operator
 begin_operator
-goto p306 p332
+goto p306 p330
 1
 0 1
 1
-0 1 76 86
-93
+0 1 64 72
+76
 end_operator
 begin_operator
-goto p306 p355
+goto p306 p356
 1
 0 1
 1
-0 1 76 95
-147
+0 1 64 81
+107
 end_operator
 begin_operator
-goto p306 p381
+goto p306 p382
 1
 0 1
 1
-0 1 76 104
-197
+0 1 64 91
+169
 end_operator
 begin_operator
 goto p308 p0
 1
 0 1
 1
-0 1 77 0
-958
+0 1 65 0
+780
 end_operator
 begin_operator
 goto p308 p256
 1
 0 1
 1
-0 1 77 56
-185
-end_operator
-begin_operator
-goto p308 p257
-1
-0 1
-1
-0 1 77 57
-147
+0 1 65 49
+151
 end_operator
 begin_operator
 goto p308 p260
 1
 0 1
 1
-0 1 77 58
-185
+0 1 65 50
+151
 end_operator
 begin_operator
 goto p308 p284
 1
 0 1
 1
-0 1 77 67
-93
+0 1 65 56
+76
 end_operator
 begin_operator
 goto p308 p306
 1
 0 1
 1
-0 1 77 76
-131
+0 1 65 64
+107
 end_operator
 begin_operator
-goto p308 p332
+goto p308 p311
 1
 0 1
 1
-0 1 77 86
-93
+0 1 65 66
+160
 end_operator
 begin_operator
-goto p308 p334
+goto p308 p335
 1
 0 1
 1
-0 1 77 87
-93
+0 1 65 73
+119
 end_operator
 begin_operator
-goto p308 p360
+goto p308 p356
 1
 0 1
 1
-0 1 77 96
-185
+0 1 65 81
+151
+end_operator
+begin_operator
+goto p308 p359
+1
+0 1
+1
+0 1 65 82
+119
 end_operator
 begin_operator
 goto p311 p0
 1
 0 1
 1
-0 1 78 0
-1074
+0 1 66 0
+875
 end_operator
 begin_operator
 goto p311 p260
 1
 0 1
 1
-0 1 78 58
-147
-end_operator
-begin_operator
-goto p311 p262
-1
-0 1
-1
-0 1 78 59
-147
+0 1 66 50
+119
 end_operator
 begin_operator
 goto p311 p284
 1
 0 1
 1
-0 1 78 67
-147
+0 1 66 56
+119
+end_operator
+begin_operator
+goto p311 p287
+1
+0 1
+1
+0 1 66 57
+76
+end_operator
+begin_operator
+goto p311 p308
+1
+0 1
+1
+0 1 66 65
+160
 end_operator
 begin_operator
 goto p311 p313
 1
 0 1
 1
-0 1 78 79
-131
+0 1 66 67
+107
 end_operator
 begin_operator
-goto p311 p334
+goto p311 p335
 1
 0 1
 1
-0 1 78 87
-147
+0 1 66 73
+76
 end_operator
 begin_operator
-goto p311 p337
+goto p311 p359
 1
 0 1
 1
-0 1 78 88
-93
+0 1 66 82
+151
 end_operator
 begin_operator
-goto p311 p360
+goto p311 p362
 1
 0 1
 1
-0 1 78 96
-147
-end_operator
-begin_operator
-goto p311 p363
-1
-0 1
-1
-0 1 78 97
-185
+0 1 66 84
+119
 end_operator
 begin_operator
 goto p313 p0
 1
 0 1
 1
-0 1 79 0
-1167
-end_operator
-begin_operator
-goto p313 p238
-1
-0 1
-1
-0 1 79 50
-197
-end_operator
-begin_operator
-goto p313 p262
-1
-0 1
-1
-0 1 79 59
-147
+0 1 67 0
+950
 end_operator
 begin_operator
 goto p313 p264
 1
 0 1
 1
-0 1 79 60
-147
+0 1 67 51
+119
+end_operator
+begin_operator
+goto p313 p287
+1
+0 1
+1
+0 1 67 57
+76
+end_operator
+begin_operator
+goto p313 p290
+1
+0 1
+1
+0 1 67 58
+119
 end_operator
 begin_operator
 goto p313 p311
 1
 0 1
 1
-0 1 79 78
-131
+0 1 67 66
+107
 end_operator
 begin_operator
-goto p313 p314
+goto p313 p316
 1
 0 1
 1
-0 1 79 80
-66
+0 1 67 68
+160
 end_operator
 begin_operator
-goto p313 p337
+goto p313 p339
 1
 0 1
 1
-0 1 79 88
-93
+0 1 67 74
+76
 end_operator
 begin_operator
-goto p313 p340
+goto p313 p362
 1
 0 1
 1
-0 1 79 89
-147
+0 1 67 84
+119
 end_operator
 begin_operator
-goto p313 p363
+goto p313 p365
 1
 0 1
 1
-0 1 79 97
-131
+0 1 67 85
+151
 end_operator
 begin_operator
-goto p314 p0
+goto p316 p0
 1
 0 1
 1
-0 1 80 0
-1221
+0 1 68 0
+1082
 end_operator
 begin_operator
-goto p314 p262
+goto p316 p264
 1
 0 1
 1
-0 1 80 59
-185
+0 1 68 51
+151
 end_operator
 begin_operator
-goto p314 p264
+goto p316 p266
 1
 0 1
 1
-0 1 80 60
-131
+0 1 68 52
+107
 end_operator
 begin_operator
-goto p314 p291
+goto p316 p290
 1
 0 1
 1
-0 1 80 69
-147
+0 1 68 58
+76
 end_operator
 begin_operator
-goto p314 p313
+goto p316 p318
 1
 0 1
 1
-0 1 80 79
-66
+0 1 68 69
+107
 end_operator
 begin_operator
-goto p314 p337
+goto p316 p339
 1
 0 1
 1
-0 1 80 88
-147
+0 1 68 74
+119
 end_operator
 begin_operator
-goto p314 p340
+goto p316 p342
 1
 0 1
 1
-0 1 80 89
-93
+0 1 68 76
+76
 end_operator
 begin_operator
-goto p314 p363
+goto p316 p365
 1
 0 1
 1
-0 1 80 97
-147
+0 1 68 85
+119
 end_operator
 begin_operator
-goto p314 p389
+goto p316 p368
 1
 0 1
 1
-0 1 80 108
-197
+0 1 68 86
+151
 end_operator
 begin_operator
-goto p317 p0
+goto p318 p0
 1
 0 1
 1
-0 1 81 0
-1382
+0 1 69 0
+1169
 end_operator
 begin_operator
-goto p317 p267
+goto p318 p266
 1
 0 1
 1
-0 1 81 61
-131
+0 1 69 52
+151
 end_operator
 begin_operator
-goto p317 p291
+goto p318 p269
 1
 0 1
 1
-0 1 81 69
-93
+0 1 69 53
+119
 end_operator
 begin_operator
-goto p317 p294
+goto p318 p296
 1
 0 1
 1
-0 1 81 70
-147
+0 1 69 59
+169
 end_operator
 begin_operator
-goto p317 p314
+goto p318 p316
 1
 0 1
 1
-0 1 81 80
-197
+0 1 69 68
+107
 end_operator
 begin_operator
-goto p317 p320
+goto p318 p320
 1
 0 1
 1
-0 1 81 82
-197
+0 1 69 70
+107
 end_operator
 begin_operator
-goto p317 p340
+goto p318 p342
 1
 0 1
 1
-0 1 81 89
-147
+0 1 69 76
+76
 end_operator
 begin_operator
-goto p317 p343
+goto p318 p368
 1
 0 1
 1
-0 1 81 90
-93
+0 1 69 86
+107
 end_operator
 begin_operator
-goto p317 p367
+goto p318 p370
 1
 0 1
 1
-0 1 81 98
-131
+0 1 69 87
+151
 end_operator
 begin_operator
 goto p320 p0
 1
 0 1
 1
-0 1 82 0
-1544
+0 1 70 0
+1257
+end_operator
+begin_operator
+goto p320 p246
+1
+0 1
+1
+0 1 70 45
+169
+end_operator
+begin_operator
+goto p320 p269
+1
+0 1
+1
+0 1 70 53
+119
 end_operator
 begin_operator
 goto p320 p272
 1
 0 1
 1
-0 1 82 63
-185
-end_operator
-begin_operator
-goto p320 p294
-1
-0 1
-1
-0 1 82 70
-93
+0 1 70 54
+151
 end_operator
 begin_operator
 goto p320 p296
 1
 0 1
 1
-0 1 82 71
-93
+0 1 70 59
+76
 end_operator
 begin_operator
-goto p320 p317
+goto p320 p318
 1
 0 1
 1
-0 1 82 81
-197
-end_operator
-begin_operator
-goto p320 p323
-1
-0 1
-1
-0 1 82 83
-197
-end_operator
-begin_operator
-goto p320 p343
-1
-0 1
-1
-0 1 82 90
-147
+0 1 70 69
+107
 end_operator
 begin_operator
 goto p320 p347
 1
 0 1
 1
-0 1 82 91
-147
+0 1 70 77
+119
+end_operator
+begin_operator
+goto p320 p368
+1
+0 1
+1
+0 1 70 86
+151
 end_operator
 begin_operator
 goto p320 p370
 1
 0 1
 1
-0 1 82 99
-131
-end_operator
-begin_operator
-goto p323 p0
-1
-0 1
-1
-0 1 83 0
-1706
-end_operator
-begin_operator
-goto p323 p272
-1
-0 1
-1
-0 1 83 63
-147
-end_operator
-begin_operator
-goto p323 p274
-1
-0 1
-1
-0 1 83 64
-147
-end_operator
-begin_operator
-goto p323 p296
-1
-0 1
-1
-0 1 83 71
-147
-end_operator
-begin_operator
-goto p323 p320
-1
-0 1
-1
-0 1 83 82
-197
-end_operator
-begin_operator
-goto p323 p347
-1
-0 1
-1
-0 1 83 91
-93
-end_operator
-begin_operator
-goto p323 p349
-1
-0 1
-1
-0 1 83 92
-93
-end_operator
-begin_operator
-goto p323 p373
-1
-0 1
-1
-0 1 83 100
-131
-end_operator
-begin_operator
-goto p323 p399
-1
-0 1
-1
-0 1 83 114
-207
+0 1 70 87
+107
 end_operator
 begin_operator
 goto p327 p0
 1
 0 1
 1
-0 1 84 0
-874
+0 1 71 0
+711
 end_operator
 begin_operator
-goto p327 p278
+goto p327 p277
 1
 0 1
 1
-0 1 84 65
-147
+0 1 71 55
+107
 end_operator
 begin_operator
 goto p327 p300
 1
 0 1
 1
-0 1 84 73
-147
-end_operator
-begin_operator
-goto p327 p301
-1
-0 1
-1
-0 1 84 74
-93
+0 1 71 62
+119
 end_operator
 begin_operator
 goto p327 p304
 1
 0 1
 1
-0 1 84 75
-147
+0 1 71 63
+119
+end_operator
+begin_operator
+goto p327 p330
+1
+0 1
+1
+0 1 71 72
+160
 end_operator
 begin_operator
 goto p327 p351
 1
 0 1
 1
-0 1 84 94
-93
+0 1 71 79
+76
+end_operator
+begin_operator
+goto p327 p353
+1
+0 1
+1
+0 1 71 80
+76
 end_operator
 begin_operator
 goto p327 p375
 1
 0 1
 1
-0 1 84 101
-185
-end_operator
-begin_operator
-goto p327 p377
-1
-0 1
-1
-0 1 84 102
-131
+0 1 71 89
+151
 end_operator
 begin_operator
 goto p327 p379
 1
 0 1
 1
-0 1 84 103
-185
+0 1 71 90
+151
 end_operator
 begin_operator
-goto p33 p0
+goto p330 p0
 1
 0 1
 1
-0 1 85 0
-535
+0 1 72 0
+745
 end_operator
 begin_operator
-goto p33 p30
+goto p330 p304
 1
 0 1
 1
-0 1 85 72
-197
+0 1 72 63
+76
 end_operator
 begin_operator
-goto p33 p35
+goto p330 p306
 1
 0 1
 1
-0 1 85 93
-131
+0 1 72 64
+76
 end_operator
 begin_operator
-goto p33 p56
+goto p330 p327
 1
 0 1
 1
-0 1 85 128
-147
+0 1 72 71
+160
 end_operator
 begin_operator
-goto p33 p59
+goto p330 p353
 1
 0 1
 1
-0 1 85 129
-93
+0 1 72 80
+119
 end_operator
 begin_operator
-goto p33 p6
+goto p330 p356
 1
 0 1
 1
-0 1 85 130
-147
+0 1 72 81
+76
 end_operator
 begin_operator
-goto p33 p61
+goto p330 p379
 1
 0 1
 1
-0 1 85 131
-207
+0 1 72 90
+119
 end_operator
 begin_operator
-goto p33 p83
+goto p330 p382
 1
 0 1
 1
-0 1 85 138
-131
+0 1 72 91
+151
 end_operator
 begin_operator
-goto p33 p9
+goto p330 p406
 1
 0 1
 1
-0 1 85 140
-93
+0 1 72 101
+169
 end_operator
 begin_operator
-goto p332 p0
+goto p335 p0
 1
 0 1
 1
-0 1 86 0
-973
+0 1 73 0
+887
 end_operator
 begin_operator
-goto p332 p280
+goto p335 p260
 1
 0 1
 1
-0 1 86 66
-185
+0 1 73 50
+160
 end_operator
 begin_operator
-goto p332 p284
+goto p335 p284
 1
 0 1
 1
-0 1 86 67
-185
+0 1 73 56
+119
 end_operator
 begin_operator
-goto p332 p306
+goto p335 p287
 1
 0 1
 1
-0 1 86 76
-93
+0 1 73 57
+151
 end_operator
 begin_operator
-goto p332 p308
+goto p335 p308
 1
 0 1
 1
-0 1 86 77
-93
+0 1 73 65
+119
 end_operator
 begin_operator
-goto p332 p334
+goto p335 p311
 1
 0 1
 1
-0 1 86 87
-131
+0 1 73 66
+76
 end_operator
 begin_operator
-goto p332 p355
+goto p335 p359
 1
 0 1
 1
-0 1 86 95
-147
+0 1 73 82
+76
 end_operator
 begin_operator
-goto p332 p381
+goto p335 p362
 1
 0 1
 1
-0 1 86 104
-147
+0 1 73 84
+119
 end_operator
 begin_operator
-goto p332 p383
+goto p335 p385
 1
 0 1
 1
-0 1 86 105
-147
+0 1 73 92
+107
 end_operator
 begin_operator
-goto p334 p0
+goto p339 p0
 1
 0 1
 1
-0 1 87 0
-1050
+0 1 74 0
+1026
 end_operator
 begin_operator
-goto p334 p284
+goto p339 p287
 1
 0 1
 1
-0 1 87 67
-131
+0 1 74 57
+151
 end_operator
 begin_operator
-goto p334 p308
+goto p339 p290
 1
 0 1
 1
-0 1 87 77
-93
+0 1 74 58
+119
 end_operator
 begin_operator
-goto p334 p311
+goto p339 p313
 1
 0 1
 1
-0 1 87 78
-147
+0 1 74 67
+76
 end_operator
 begin_operator
-goto p334 p332
+goto p339 p316
 1
 0 1
 1
-0 1 87 86
-131
+0 1 74 68
+119
 end_operator
 begin_operator
-goto p334 p337
+goto p339 p362
 1
 0 1
 1
-0 1 87 88
-197
+0 1 74 84
+119
 end_operator
 begin_operator
-goto p334 p360
+goto p339 p365
 1
 0 1
 1
-0 1 87 96
-93
+0 1 74 85
+76
 end_operator
 begin_operator
-goto p334 p383
+goto p339 p388
 1
 0 1
 1
-0 1 87 105
-147
+0 1 74 93
+119
 end_operator
 begin_operator
-goto p334 p384
+goto p339 p391
 1
 0 1
 1
-0 1 87 106
-131
+0 1 74 95
+151
 end_operator
 begin_operator
-goto p337 p0
+goto p34 p0
 1
 0 1
 1
-0 1 88 0
-1167
+0 1 75 0
+489
 end_operator
 begin_operator
-goto p337 p262
+goto p34 p105
 1
 0 1
 1
-0 1 88 59
-197
+0 1 75 1
+270
 end_operator
 begin_operator
-goto p337 p311
+goto p34 p108
 1
 0 1
 1
-0 1 88 78
-93
+0 1 75 2
+169
 end_operator
 begin_operator
-goto p337 p313
+goto p34 p111
 1
 0 1
 1
-0 1 88 79
-93
+0 1 75 3
+195
 end_operator
 begin_operator
-goto p337 p314
+goto p34 p116
 1
 0 1
 1
-0 1 88 80
-147
+0 1 75 4
+408
 end_operator
 begin_operator
-goto p337 p360
+goto p34 p120
 1
 0 1
 1
-0 1 88 96
-147
+0 1 75 5
+613
 end_operator
 begin_operator
-goto p337 p363
+goto p34 p122
 1
 0 1
 1
-0 1 88 97
-93
+0 1 75 6
+720
 end_operator
 begin_operator
-goto p337 p387
+goto p34 p128
 1
 0 1
 1
-0 1 88 107
-131
+0 1 75 7
+390
 end_operator
 begin_operator
-goto p337 p389
+goto p34 p13
 1
 0 1
 1
-0 1 88 108
-185
+0 1 75 8
+222
 end_operator
 begin_operator
-goto p340 p0
+goto p34 p131
 1
 0 1
 1
-0 1 89 0
-1313
+0 1 75 9
+270
 end_operator
 begin_operator
-goto p340 p291
+goto p34 p134
 1
 0 1
 1
-0 1 89 69
-147
+0 1 75 10
+214
 end_operator
 begin_operator
-goto p340 p313
+goto p34 p138
 1
 0 1
 1
-0 1 89 79
-147
+0 1 75 11
+302
 end_operator
 begin_operator
-goto p340 p314
+goto p34 p140
 1
 0 1
 1
-0 1 89 80
-93
+0 1 75 12
+390
 end_operator
 begin_operator
-goto p340 p317
+goto p34 p144
 1
 0 1
 1
-0 1 89 81
-147
+0 1 75 13
+576
 end_operator
 begin_operator
-goto p340 p363
+goto p34 p148
 1
 0 1
 1
-0 1 89 97
-147
+0 1 75 14
+782
 end_operator
 begin_operator
-goto p340 p367
+goto p34 p154
 1
 0 1
 1
-0 1 89 98
-147
+0 1 75 15
+378
 end_operator
 begin_operator
-goto p340 p389
+goto p34 p158
 1
 0 1
 1
-0 1 89 108
-147
+0 1 75 16
+276
 end_operator
 begin_operator
-goto p340 p391
+goto p34 p162
 1
 0 1
 1
-0 1 89 110
-147
+0 1 75 17
+314
 end_operator
 begin_operator
-goto p343 p0
+goto p34 p164
 1
 0 1
 1
-0 1 90 0
-1475
+0 1 75 18
+378
 end_operator
 begin_operator
-goto p343 p294
+goto p34 p167
 1
 0 1
 1
-0 1 90 70
-147
+0 1 75 19
+509
 end_operator
 begin_operator
-goto p343 p317
+goto p34 p170
 1
 0 1
 1
-0 1 90 81
-93
+0 1 75 20
+646
 end_operator
 begin_operator
-goto p343 p320
+goto p34 p172
 1
 0 1
 1
-0 1 90 82
-147
+0 1 75 21
+745
 end_operator
 begin_operator
-goto p343 p367
+goto p34 p174
 1
 0 1
 1
-0 1 90 98
-93
+0 1 75 22
+844
 end_operator
 begin_operator
-goto p343 p370
+goto p34 p176
 1
 0 1
 1
-0 1 90 99
-147
+0 1 75 23
+541
 end_operator
 begin_operator
-goto p343 p391
+goto p34 p181
 1
 0 1
 1
-0 1 90 110
-185
+0 1 75 24
+358
 end_operator
 begin_operator
-goto p343 p393
+goto p34 p182
 1
 0 1
 1
-0 1 90 111
-131
+0 1 75 25
+338
 end_operator
 begin_operator
-goto p343 p394
+goto p34 p184
 1
 0 1
 1
-0 1 90 112
-147
+0 1 75 26
+320
+end_operator
+begin_operator
+goto p34 p186
+1
+0 1
+1
+0 1 75 27
+338
+end_operator
+begin_operator
+goto p34 p19
+1
+0 1
+1
+0 1 75 28
+543
+end_operator
+begin_operator
+goto p34 p190
+1
+0 1
+1
+0 1 75 29
+453
+end_operator
+begin_operator
+goto p34 p193
+1
+0 1
+1
+0 1 75 30
+585
+end_operator
+begin_operator
+goto p34 p196
+1
+0 1
+1
+0 1 75 31
+716
+end_operator
+begin_operator
+goto p34 p202
+1
+0 1
+1
+0 1 75 32
+529
+end_operator
+begin_operator
+goto p34 p205
+1
+0 1
+1
+0 1 75 33
+434
+end_operator
+begin_operator
+goto p34 p213
+1
+0 1
+1
+0 1 75 34
+434
+end_operator
+begin_operator
+goto p34 p216
+1
+0 1
+1
+0 1 75 35
+529
+end_operator
+begin_operator
+goto p34 p22
+1
+0 1
+1
+0 1 75 36
+703
+end_operator
+begin_operator
+goto p34 p220
+1
+0 1
+1
+0 1 75 37
+704
+end_operator
+begin_operator
+goto p34 p223
+1
+0 1
+1
+0 1 75 38
+836
+end_operator
+begin_operator
+goto p34 p225
+1
+0 1
+1
+0 1 75 39
+648
+end_operator
+begin_operator
+goto p34 p229
+1
+0 1
+1
+0 1 75 40
+509
+end_operator
+begin_operator
+goto p34 p232
+1
+0 1
+1
+0 1 75 41
+444
+end_operator
+begin_operator
+goto p34 p234
+1
+0 1
+1
+0 1 75 42
+427
+end_operator
+begin_operator
+goto p34 p237
+1
+0 1
+1
+0 1 75 43
+457
+end_operator
+begin_operator
+goto p34 p242
+1
+0 1
+1
+0 1 75 44
+604
+end_operator
+begin_operator
+goto p34 p246
+1
+0 1
+1
+0 1 75 45
+780
+end_operator
+begin_operator
+goto p34 p249
+1
+0 1
+1
+0 1 75 46
+911
+end_operator
+begin_operator
+goto p34 p251
+1
+0 1
+1
+0 1 75 47
+648
+end_operator
+begin_operator
+goto p34 p253
+1
+0 1
+1
+0 1 75 48
+585
+end_operator
+begin_operator
+goto p34 p256
+1
+0 1
+1
+0 1 75 49
+507
+end_operator
+begin_operator
+goto p34 p260
+1
+0 1
+1
+0 1 75 50
+489
+end_operator
+begin_operator
+goto p34 p264
+1
+0 1
+1
+0 1 75 51
+553
+end_operator
+begin_operator
+goto p34 p266
+1
+0 1
+1
+0 1 75 52
+616
+end_operator
+begin_operator
+goto p34 p269
+1
+0 1
+1
+0 1 75 53
+723
+end_operator
+begin_operator
+goto p34 p272
+1
+0 1
+1
+0 1 75 54
+855
+end_operator
+begin_operator
+goto p34 p277
+1
+0 1
+1
+0 1 75 55
+660
+end_operator
+begin_operator
+goto p34 p284
+1
+0 1
+1
+0 1 75 56
+534
+end_operator
+begin_operator
+goto p34 p287
+1
+0 1
+1
+0 1 75 57
+560
+end_operator
+begin_operator
+goto p34 p290
+1
+0 1
+1
+0 1 75 58
+629
+end_operator
+begin_operator
+goto p34 p296
+1
+0 1
+1
+0 1 75 59
+843
+end_operator
+begin_operator
+goto p34 p298
+1
+0 1
+1
+0 1 75 60
+931
+end_operator
+begin_operator
+goto p34 p30
+1
+0 1
+1
+0 1 75 61
+214
+end_operator
+begin_operator
+goto p34 p300
+1
+0 1
+1
+0 1 75 62
+767
+end_operator
+begin_operator
+goto p34 p304
+1
+0 1
+1
+0 1 75 63
+646
+end_operator
+begin_operator
+goto p34 p306
+1
+0 1
+1
+0 1 75 64
+613
+end_operator
+begin_operator
+goto p34 p308
+1
+0 1
+1
+0 1 75 65
+596
+end_operator
+begin_operator
+goto p34 p311
+1
+0 1
+1
+0 1 75 66
+605
+end_operator
+begin_operator
+goto p34 p313
+1
+0 1
+1
+0 1 75 67
+626
+end_operator
+begin_operator
+goto p34 p316
+1
+0 1
+1
+0 1 75 68
+704
+end_operator
+begin_operator
+goto p34 p318
+1
+0 1
+1
+0 1 75 69
+767
+end_operator
+begin_operator
+goto p34 p320
+1
+0 1
+1
+0 1 75 70
+831
+end_operator
+begin_operator
+goto p34 p327
+1
+0 1
+1
+0 1 75 71
+748
+end_operator
+begin_operator
+goto p34 p330
+1
+0 1
+1
+0 1 75 72
+675
+end_operator
+begin_operator
+goto p34 p335
+1
+0 1
+1
+0 1 75 73
+649
+end_operator
+begin_operator
+goto p34 p339
+1
+0 1
+1
+0 1 75 74
+696
+end_operator
+begin_operator
+goto p34 p342
+1
+0 1
+1
+0 1 75 76
+780
+end_operator
+begin_operator
+goto p34 p347
+1
+0 1
+1
+0 1 75 77
+950
+end_operator
+begin_operator
+goto p34 p349
+1
+0 1
+1
+0 1 75 78
+1038
+end_operator
+begin_operator
+goto p34 p351
+1
+0 1
+1
+0 1 75 79
+824
+end_operator
+begin_operator
+goto p34 p353
+1
+0 1
+1
+0 1 75 80
+766
+end_operator
+begin_operator
+goto p34 p356
+1
+0 1
+1
+0 1 75 81
+720
+end_operator
+begin_operator
+goto p34 p359
+1
+0 1
+1
+0 1 75 82
+694
+end_operator
+begin_operator
+goto p34 p36
+1
+0 1
+1
+0 1 75 83
+107
+end_operator
+begin_operator
+goto p34 p362
+1
+0 1
+1
+0 1 75 84
+720
+end_operator
+begin_operator
+goto p34 p365
+1
+0 1
+1
+0 1 75 85
+766
+end_operator
+begin_operator
+goto p34 p368
+1
+0 1
+1
+0 1 75 86
+855
+end_operator
+begin_operator
+goto p34 p370
+1
+0 1
+1
+0 1 75 87
+918
+end_operator
+begin_operator
+goto p34 p373
+1
+0 1
+1
+0 1 75 88
+1026
+end_operator
+begin_operator
+goto p34 p375
+1
+0 1
+1
+0 1 75 89
+899
+end_operator
+begin_operator
+goto p34 p379
+1
+0 1
+1
+0 1 75 90
+795
+end_operator
+begin_operator
+goto p34 p382
+1
+0 1
+1
+0 1 75 91
+765
+end_operator
+begin_operator
+goto p34 p385
+1
+0 1
+1
+0 1 75 92
+756
+end_operator
+begin_operator
+goto p34 p388
+1
+0 1
+1
+0 1 75 93
+782
+end_operator
+begin_operator
+goto p34 p39
+1
+0 1
+1
+0 1 75 94
+267
+end_operator
+begin_operator
+goto p34 p391
+1
+0 1
+1
+0 1 75 95
+836
+end_operator
+begin_operator
+goto p34 p394
+1
+0 1
+1
+0 1 75 96
+931
+end_operator
+begin_operator
+goto p34 p396
+1
+0 1
+1
+0 1 75 97
+994
+end_operator
+begin_operator
+goto p34 p399
+1
+0 1
+1
+0 1 75 98
+1101
+end_operator
+begin_operator
+goto p34 p401
+1
+0 1
+1
+0 1 75 99
+911
+end_operator
+begin_operator
+goto p34 p403
+1
+0 1
+1
+0 1 75 100
+865
+end_operator
+begin_operator
+goto p34 p406
+1
+0 1
+1
+0 1 75 101
+827
+end_operator
+begin_operator
+goto p34 p408
+1
+0 1
+1
+0 1 75 102
+810
+end_operator
+begin_operator
+goto p34 p41
+1
+0 1
+1
+0 1 75 103
+374
+end_operator
+begin_operator
+goto p34 p411
+1
+0 1
+1
+0 1 75 104
+818
+end_operator
+begin_operator
+goto p34 p414
+1
+0 1
+1
+0 1 75 105
+844
+end_operator
+begin_operator
+goto p34 p418
+1
+0 1
+1
+0 1 75 106
+943
+end_operator
+begin_operator
+goto p34 p423
+1
+0 1
+1
+0 1 75 107
+1101
+end_operator
+begin_operator
+goto p34 p43
+1
+0 1
+1
+0 1 75 108
+481
+end_operator
+begin_operator
+goto p34 p45
+1
+0 1
+1
+0 1 75 109
+587
+end_operator
+begin_operator
+goto p34 p48
+1
+0 1
+1
+0 1 75 110
+748
+end_operator
+begin_operator
+goto p34 p55
+1
+0 1
+1
+0 1 75 111
+222
+end_operator
+begin_operator
+goto p34 p58
+1
+0 1
+1
+0 1 75 112
+76
+end_operator
+begin_operator
+goto p34 p62
+1
+0 1
+1
+0 1 75 113
+169
+end_operator
+begin_operator
+goto p34 p65
+1
+0 1
+1
+0 1 75 114
+329
+end_operator
+begin_operator
+goto p34 p67
+1
+0 1
+1
+0 1 75 115
+436
+end_operator
+begin_operator
+goto p34 p71
+1
+0 1
+1
+0 1 75 116
+649
+end_operator
+begin_operator
+goto p34 p74
+1
+0 1
+1
+0 1 75 117
+810
+end_operator
+begin_operator
+goto p34 p79
+1
+0 1
+1
+0 1 75 118
+288
+end_operator
+begin_operator
+goto p34 p82
+1
+0 1
+1
+0 1 75 119
+151
+end_operator
+begin_operator
+goto p34 p85
+1
+0 1
+1
+0 1 75 120
+119
+end_operator
+begin_operator
+goto p34 p89
+1
+0 1
+1
+0 1 75 121
+288
+end_operator
+begin_operator
+goto p34 p93
+1
+0 1
+1
+0 1 75 122
+498
+end_operator
+begin_operator
+goto p34 p98
+1
+0 1
+1
+0 1 75 123
+765
+end_operator
+begin_operator
+goto p342 p0
+1
+0 1
+1
+0 1 76 0
+1157
+end_operator
+begin_operator
+goto p342 p290
+1
+0 1
+1
+0 1 76 58
+151
+end_operator
+begin_operator
+goto p342 p316
+1
+0 1
+1
+0 1 76 68
+76
+end_operator
+begin_operator
+goto p342 p318
+1
+0 1
+1
+0 1 76 69
+76
+end_operator
+begin_operator
+goto p342 p339
+1
+0 1
+1
+0 1 76 74
+160
+end_operator
+begin_operator
+goto p342 p365
+1
+0 1
+1
+0 1 76 85
+119
+end_operator
+begin_operator
+goto p342 p368
+1
+0 1
+1
+0 1 76 86
+76
+end_operator
+begin_operator
+goto p342 p391
+1
+0 1
+1
+0 1 76 95
+119
+end_operator
+begin_operator
+goto p342 p394
+1
+0 1
+1
+0 1 76 96
+151
 end_operator
 begin_operator
 goto p347 p0
 1
 0 1
 1
-0 1 91 0
-1691
+0 1 77 0
+1377
 end_operator
 begin_operator
 goto p347 p296
 1
 0 1
 1
-0 1 91 71
-147
+0 1 77 59
+119
+end_operator
+begin_operator
+goto p347 p298
+1
+0 1
+1
+0 1 77 60
+119
 end_operator
 begin_operator
 goto p347 p320
 1
 0 1
 1
-0 1 91 82
-147
-end_operator
-begin_operator
-goto p347 p323
-1
-0 1
-1
-0 1 91 83
-93
+0 1 77 70
+119
 end_operator
 begin_operator
 goto p347 p349
 1
 0 1
 1
-0 1 91 92
-131
+0 1 77 78
+107
 end_operator
 begin_operator
 goto p347 p370
 1
 0 1
 1
-0 1 91 99
-147
+0 1 77 87
+119
 end_operator
 begin_operator
 goto p347 p373
 1
 0 1
 1
-0 1 91 100
-93
+0 1 77 88
+76
 end_operator
 begin_operator
-goto p347 p397
+goto p347 p396
 1
 0 1
 1
-0 1 91 113
-131
+0 1 77 97
+119
 end_operator
 begin_operator
 goto p347 p399
 1
 0 1
 1
-0 1 91 114
-185
+0 1 77 98
+151
 end_operator
 begin_operator
 goto p349 p0
 1
 0 1
 1
-0 1 92 0
-1799
+0 1 78 0
+1464
 end_operator
 begin_operator
-goto p349 p274
+goto p349 p272
 1
 0 1
 1
-0 1 92 64
-197
+0 1 78 54
+195
 end_operator
 begin_operator
 goto p349 p296
 1
 0 1
 1
-0 1 92 71
-239
+0 1 78 59
+195
 end_operator
 begin_operator
-goto p349 p323
+goto p349 p298
 1
 0 1
 1
-0 1 92 83
-93
+0 1 78 60
+119
 end_operator
 begin_operator
 goto p349 p347
 1
 0 1
 1
-0 1 92 91
-131
+0 1 78 77
+107
 end_operator
 begin_operator
 goto p349 p373
 1
 0 1
 1
-0 1 92 100
-93
+0 1 78 88
+76
 end_operator
 begin_operator
-goto p349 p397
+goto p349 p396
 1
 0 1
 1
-0 1 92 113
-185
+0 1 78 97
+195
 end_operator
 begin_operator
 goto p349 p399
 1
 0 1
 1
-0 1 92 114
-131
+0 1 78 98
+107
 end_operator
 begin_operator
 goto p349 p423
 1
 0 1
 1
-0 1 92 123
-207
-end_operator
-begin_operator
-goto p35 p0
-1
-0 1
-1
-0 1 93 0
-666
-end_operator
-begin_operator
-goto p35 p110
-1
-0 1
-1
-0 1 93 3
-197
-end_operator
-begin_operator
-goto p35 p12
-1
-0 1
-1
-0 1 93 6
-147
-end_operator
-begin_operator
-goto p35 p33
-1
-0 1
-1
-0 1 93 85
-131
-end_operator
-begin_operator
-goto p35 p59
-1
-0 1
-1
-0 1 93 129
-93
-end_operator
-begin_operator
-goto p35 p61
-1
-0 1
-1
-0 1 93 131
-93
-end_operator
-begin_operator
-goto p35 p63
-1
-0 1
-1
-0 1 93 132
-207
-end_operator
-begin_operator
-goto p35 p83
-1
-0 1
-1
-0 1 93 138
-185
-end_operator
-begin_operator
-goto p35 p9
-1
-0 1
-1
-0 1 93 140
-93
+0 1 78 107
+169
 end_operator
 begin_operator
 goto p351 p0
 1
 0 1
 1
-0 1 94 0
-929
+0 1 79 0
+756
+end_operator
+begin_operator
+goto p351 p277
+1
+0 1
+1
+0 1 79 55
+169
 end_operator
 begin_operator
 goto p351 p300
 1
 0 1
 1
-0 1 94 73
-147
-end_operator
-begin_operator
-goto p351 p301
-1
-0 1
-1
-0 1 94 74
-131
+0 1 79 62
+119
 end_operator
 begin_operator
 goto p351 p327
 1
 0 1
 1
-0 1 94 84
-93
+0 1 79 71
+76
+end_operator
+begin_operator
+goto p351 p353
+1
+0 1
+1
+0 1 79 80
+107
 end_operator
 begin_operator
 goto p351 p375
 1
 0 1
 1
-0 1 94 101
-93
-end_operator
-begin_operator
-goto p351 p377
-1
-0 1
-1
-0 1 94 102
-93
+0 1 79 89
+76
 end_operator
 begin_operator
 goto p351 p379
 1
 0 1
 1
-0 1 94 103
-207
+0 1 79 90
+169
 end_operator
 begin_operator
 goto p351 p401
 1
 0 1
 1
-0 1 94 115
-131
+0 1 79 99
+107
 end_operator
 begin_operator
 goto p351 p403
 1
 0 1
 1
-0 1 94 116
-185
+0 1 79 100
+151
 end_operator
 begin_operator
-goto p355 p0
+goto p353 p0
 1
 0 1
 1
-0 1 95 0
-976
+0 1 80 0
+774
 end_operator
 begin_operator
-goto p355 p280
+goto p353 p304
 1
 0 1
 1
-0 1 95 66
-197
+0 1 80 63
+119
 end_operator
 begin_operator
-goto p355 p304
+goto p353 p327
 1
 0 1
 1
-0 1 95 75
-147
+0 1 80 71
+76
 end_operator
 begin_operator
-goto p355 p306
+goto p353 p330
 1
 0 1
 1
-0 1 95 76
-147
+0 1 80 72
+119
 end_operator
 begin_operator
-goto p355 p332
+goto p353 p351
 1
 0 1
 1
-0 1 95 86
-147
+0 1 80 79
+107
 end_operator
 begin_operator
-goto p355 p379
+goto p353 p356
 1
 0 1
 1
-0 1 95 103
-93
+0 1 80 81
+160
 end_operator
 begin_operator
-goto p355 p381
+goto p353 p379
 1
 0 1
 1
-0 1 95 104
-93
+0 1 80 90
+76
 end_operator
 begin_operator
-goto p355 p403
+goto p353 p401
 1
 0 1
 1
-0 1 95 116
-185
+0 1 80 99
+151
 end_operator
 begin_operator
-goto p355 p407
+goto p353 p403
 1
 0 1
 1
-0 1 95 117
-185
+0 1 80 100
+107
 end_operator
 begin_operator
-goto p360 p0
+goto p356 p0
 1
 0 1
 1
-0 1 96 0
-1143
+0 1 81 0
+815
 end_operator
 begin_operator
-goto p360 p308
+goto p356 p304
 1
 0 1
 1
-0 1 96 77
-185
+0 1 81 63
+151
 end_operator
 begin_operator
-goto p360 p311
+goto p356 p306
 1
 0 1
 1
-0 1 96 78
-147
+0 1 81 64
+107
 end_operator
 begin_operator
-goto p360 p334
+goto p356 p308
 1
 0 1
 1
-0 1 96 87
-93
+0 1 81 65
+151
 end_operator
 begin_operator
-goto p360 p337
+goto p356 p330
 1
 0 1
 1
-0 1 96 88
-147
+0 1 81 72
+76
 end_operator
 begin_operator
-goto p360 p383
+goto p356 p379
 1
 0 1
 1
-0 1 96 105
-147
+0 1 81 90
+119
 end_operator
 begin_operator
-goto p360 p384
+goto p356 p382
 1
 0 1
 1
-0 1 96 106
-93
+0 1 81 91
+76
 end_operator
 begin_operator
-goto p360 p387
+goto p356 p406
 1
 0 1
 1
-0 1 96 107
-147
+0 1 81 101
+107
 end_operator
 begin_operator
-goto p360 p410
+goto p356 p408
 1
 0 1
 1
-0 1 96 118
-131
+0 1 81 102
+151
 end_operator
 begin_operator
-goto p363 p0
+goto p359 p0
 1
 0 1
 1
-0 1 97 0
-1260
+0 1 82 0
+899
 end_operator
 begin_operator
-goto p363 p311
+goto p359 p308
 1
 0 1
 1
-0 1 97 78
-185
+0 1 82 65
+119
 end_operator
 begin_operator
-goto p363 p313
+goto p359 p311
 1
 0 1
 1
-0 1 97 79
-131
+0 1 82 66
+151
 end_operator
 begin_operator
-goto p363 p314
+goto p359 p335
 1
 0 1
 1
-0 1 97 80
-147
+0 1 82 73
+76
 end_operator
 begin_operator
-goto p363 p337
+goto p359 p362
 1
 0 1
 1
-0 1 97 88
-93
+0 1 82 84
+160
 end_operator
 begin_operator
-goto p363 p340
+goto p359 p382
 1
 0 1
 1
-0 1 97 89
-147
+0 1 82 91
+119
 end_operator
 begin_operator
-goto p363 p387
+goto p359 p385
 1
 0 1
 1
-0 1 97 107
-93
+0 1 82 92
+76
 end_operator
 begin_operator
-goto p363 p389
+goto p359 p408
 1
 0 1
 1
-0 1 97 108
-93
+0 1 82 102
+119
 end_operator
 begin_operator
-goto p363 p413
+goto p359 p411
 1
 0 1
 1
-0 1 97 119
-131
+0 1 82 104
+151
 end_operator
 begin_operator
-goto p367 p0
+goto p36 p0
 1
 0 1
 1
-0 1 98 0
-1460
+0 1 83 0
+596
 end_operator
 begin_operator
-goto p367 p317
+goto p36 p111
 1
 0 1
 1
-0 1 98 81
-131
+0 1 83 3
+160
 end_operator
 begin_operator
-goto p367 p340
+goto p36 p13
 1
 0 1
 1
-0 1 98 89
-147
+0 1 83 8
+119
 end_operator
 begin_operator
-goto p367 p343
+goto p36 p34
 1
 0 1
 1
-0 1 98 90
-93
+0 1 83 75
+107
 end_operator
 begin_operator
-goto p367 p370
+goto p36 p39
 1
 0 1
 1
-0 1 98 99
-197
+0 1 83 94
+160
 end_operator
 begin_operator
-goto p367 p391
+goto p36 p58
 1
 0 1
 1
-0 1 98 110
-93
+0 1 83 112
+169
 end_operator
 begin_operator
-goto p367 p393
+goto p36 p62
 1
 0 1
 1
-0 1 98 111
-93
+0 1 83 113
+76
 end_operator
 begin_operator
-goto p367 p394
+goto p36 p85
 1
 0 1
 1
-0 1 98 112
-147
+0 1 83 120
+119
 end_operator
 begin_operator
-goto p367 p417
+goto p36 p89
 1
 0 1
 1
-0 1 98 120
-131
+0 1 83 121
+195
+end_operator
+begin_operator
+goto p362 p0
+1
+0 1
+1
+0 1 84 0
+994
+end_operator
+begin_operator
+goto p362 p311
+1
+0 1
+1
+0 1 84 66
+119
+end_operator
+begin_operator
+goto p362 p313
+1
+0 1
+1
+0 1 84 67
+119
+end_operator
+begin_operator
+goto p362 p335
+1
+0 1
+1
+0 1 84 73
+119
+end_operator
+begin_operator
+goto p362 p339
+1
+0 1
+1
+0 1 84 74
+119
+end_operator
+begin_operator
+goto p362 p385
+1
+0 1
+1
+0 1 84 92
+119
+end_operator
+begin_operator
+goto p362 p388
+1
+0 1
+1
+0 1 84 93
+76
+end_operator
+begin_operator
+goto p362 p411
+1
+0 1
+1
+0 1 84 104
+119
+end_operator
+begin_operator
+goto p362 p414
+1
+0 1
+1
+0 1 84 105
+151
+end_operator
+begin_operator
+goto p365 p0
+1
+0 1
+1
+0 1 85 0
+1101
+end_operator
+begin_operator
+goto p365 p313
+1
+0 1
+1
+0 1 85 67
+151
+end_operator
+begin_operator
+goto p365 p316
+1
+0 1
+1
+0 1 85 68
+119
+end_operator
+begin_operator
+goto p365 p339
+1
+0 1
+1
+0 1 85 74
+76
+end_operator
+begin_operator
+goto p365 p342
+1
+0 1
+1
+0 1 85 76
+119
+end_operator
+begin_operator
+goto p365 p368
+1
+0 1
+1
+0 1 85 86
+160
+end_operator
+begin_operator
+goto p365 p388
+1
+0 1
+1
+0 1 85 93
+119
+end_operator
+begin_operator
+goto p365 p391
+1
+0 1
+1
+0 1 85 95
+76
+end_operator
+begin_operator
+goto p365 p414
+1
+0 1
+1
+0 1 85 105
+119
+end_operator
+begin_operator
+goto p368 p0
+1
+0 1
+1
+0 1 86 0
+1233
+end_operator
+begin_operator
+goto p368 p316
+1
+0 1
+1
+0 1 86 68
+151
+end_operator
+begin_operator
+goto p368 p318
+1
+0 1
+1
+0 1 86 69
+107
+end_operator
+begin_operator
+goto p368 p320
+1
+0 1
+1
+0 1 86 70
+151
+end_operator
+begin_operator
+goto p368 p342
+1
+0 1
+1
+0 1 86 76
+76
+end_operator
+begin_operator
+goto p368 p370
+1
+0 1
+1
+0 1 86 87
+107
+end_operator
+begin_operator
+goto p368 p391
+1
+0 1
+1
+0 1 86 95
+119
+end_operator
+begin_operator
+goto p368 p394
+1
+0 1
+1
+0 1 86 96
+76
+end_operator
+begin_operator
+goto p368 p418
+1
+0 1
+1
+0 1 86 106
+107
 end_operator
 begin_operator
 goto p370 p0
 1
 0 1
 1
-0 1 99 0
-1622
+0 1 87 0
+1320
+end_operator
+begin_operator
+goto p370 p318
+1
+0 1
+1
+0 1 87 69
+151
 end_operator
 begin_operator
 goto p370 p320
 1
 0 1
 1
-0 1 99 82
-131
-end_operator
-begin_operator
-goto p370 p343
-1
-0 1
-1
-0 1 99 90
-147
+0 1 87 70
+107
 end_operator
 begin_operator
 goto p370 p347
 1
 0 1
 1
-0 1 99 91
-147
+0 1 87 77
+119
 end_operator
 begin_operator
-goto p370 p367
+goto p370 p368
 1
 0 1
 1
-0 1 99 98
-197
+0 1 87 86
+107
 end_operator
 begin_operator
-goto p370 p393
+goto p370 p373
 1
 0 1
 1
-0 1 99 111
-147
+0 1 87 88
+160
 end_operator
 begin_operator
 goto p370 p394
 1
 0 1
 1
-0 1 99 112
-93
+0 1 87 96
+76
 end_operator
 begin_operator
-goto p370 p397
+goto p370 p396
 1
 0 1
 1
-0 1 99 113
-147
+0 1 87 97
+76
 end_operator
 begin_operator
-goto p370 p420
+goto p370 p418
 1
 0 1
 1
-0 1 99 122
-131
+0 1 87 106
+151
 end_operator
 begin_operator
 goto p373 p0
 1
 0 1
 1
-0 1 100 0
-1783
+0 1 88 0
+1452
 end_operator
 begin_operator
-goto p373 p323
+goto p373 p298
 1
 0 1
 1
-0 1 100 83
-131
+0 1 88 60
+160
+end_operator
+begin_operator
+goto p373 p320
+1
+0 1
+1
+0 1 88 70
+195
 end_operator
 begin_operator
 goto p373 p347
 1
 0 1
 1
-0 1 100 91
-93
+0 1 88 77
+76
 end_operator
 begin_operator
 goto p373 p349
 1
 0 1
 1
-0 1 100 92
-93
+0 1 88 78
+76
 end_operator
 begin_operator
 goto p373 p370
 1
 0 1
 1
-0 1 100 99
-197
+0 1 88 87
+160
 end_operator
 begin_operator
-goto p373 p397
+goto p373 p396
 1
 0 1
 1
-0 1 100 113
-93
+0 1 88 97
+119
 end_operator
 begin_operator
 goto p373 p399
 1
 0 1
 1
-0 1 100 114
-93
-end_operator
-begin_operator
-goto p373 p420
-1
-0 1
-1
-0 1 100 122
-239
+0 1 88 98
+76
 end_operator
 begin_operator
 goto p373 p423
 1
 0 1
 1
-0 1 100 123
-131
+0 1 88 107
+107
 end_operator
 begin_operator
 goto p375 p0
 1
 0 1
 1
-0 1 101 0
-984
+0 1 89 0
+801
+end_operator
+begin_operator
+goto p375 p277
+1
+0 1
+1
+0 1 89 55
+239
 end_operator
 begin_operator
 goto p375 p300
 1
 0 1
 1
-0 1 101 73
-197
-end_operator
-begin_operator
-goto p375 p301
-1
-0 1
-1
-0 1 101 74
-207
+0 1 89 62
+160
 end_operator
 begin_operator
 goto p375 p327
 1
 0 1
 1
-0 1 101 84
-185
+0 1 89 71
+151
 end_operator
 begin_operator
 goto p375 p351
 1
 0 1
 1
-0 1 101 94
-93
+0 1 89 79
+76
 end_operator
 begin_operator
-goto p375 p377
+goto p375 p353
 1
 0 1
 1
-0 1 101 102
-131
+0 1 89 80
+169
 end_operator
 begin_operator
 goto p375 p379
 1
 0 1
 1
-0 1 101 103
-262
+0 1 89 90
+214
 end_operator
 begin_operator
 goto p375 p401
 1
 0 1
 1
-0 1 101 115
-93
+0 1 89 99
+76
 end_operator
 begin_operator
 goto p375 p403
 1
 0 1
 1
-0 1 101 116
-207
-end_operator
-begin_operator
-goto p377 p0
-1
-0 1
-1
-0 1 102 0
-1005
-end_operator
-begin_operator
-goto p377 p301
-1
-0 1
-1
-0 1 102 74
-207
-end_operator
-begin_operator
-goto p377 p327
-1
-0 1
-1
-0 1 102 84
-131
-end_operator
-begin_operator
-goto p377 p351
-1
-0 1
-1
-0 1 102 94
-93
-end_operator
-begin_operator
-goto p377 p355
-1
-0 1
-1
-0 1 102 95
-207
-end_operator
-begin_operator
-goto p377 p375
-1
-0 1
-1
-0 1 102 101
-131
-end_operator
-begin_operator
-goto p377 p379
-1
-0 1
-1
-0 1 102 103
-131
-end_operator
-begin_operator
-goto p377 p401
-1
-0 1
-1
-0 1 102 115
-93
-end_operator
-begin_operator
-goto p377 p403
-1
-0 1
-1
-0 1 102 116
-93
+0 1 89 100
+169
 end_operator
 begin_operator
 goto p379 p0
 1
 0 1
 1
-0 1 103 0
-1026
+0 1 90 0
+836
 end_operator
 begin_operator
 goto p379 p304
 1
 0 1
 1
-0 1 103 75
-197
+0 1 90 63
+160
 end_operator
 begin_operator
 goto p379 p327
 1
 0 1
 1
-0 1 103 84
-185
+0 1 90 71
+151
 end_operator
 begin_operator
-goto p379 p351
+goto p379 p330
 1
 0 1
 1
-0 1 103 94
-207
+0 1 90 72
+119
 end_operator
 begin_operator
-goto p379 p355
+goto p379 p353
 1
 0 1
 1
-0 1 103 95
-93
+0 1 90 80
+76
 end_operator
 begin_operator
-goto p379 p377
+goto p379 p356
 1
 0 1
 1
-0 1 103 102
-131
+0 1 90 81
+119
 end_operator
 begin_operator
-goto p379 p381
+goto p379 p382
 1
 0 1
 1
-0 1 103 104
-131
-end_operator
-begin_operator
-goto p379 p401
-1
-0 1
-1
-0 1 103 115
-207
+0 1 90 91
+160
 end_operator
 begin_operator
 goto p379 p403
 1
 0 1
 1
-0 1 103 116
-93
+0 1 90 100
+76
 end_operator
 begin_operator
-goto p381 p0
+goto p379 p406
 1
 0 1
 1
-0 1 104 0
-1062
+0 1 90 101
+119
 end_operator
 begin_operator
-goto p381 p306
+goto p382 p0
 1
 0 1
 1
-0 1 104 76
-197
+0 1 91 0
+885
 end_operator
 begin_operator
-goto p381 p332
+goto p382 p308
 1
 0 1
 1
-0 1 104 86
-147
+0 1 91 65
+169
 end_operator
 begin_operator
-goto p381 p355
+goto p382 p330
 1
 0 1
 1
-0 1 104 95
-93
+0 1 91 72
+151
 end_operator
 begin_operator
-goto p381 p379
+goto p382 p356
 1
 0 1
 1
-0 1 104 103
-131
+0 1 91 81
+76
 end_operator
 begin_operator
-goto p381 p383
+goto p382 p359
 1
 0 1
 1
-0 1 104 105
-131
+0 1 91 82
+119
 end_operator
 begin_operator
-goto p381 p384
+goto p382 p379
 1
 0 1
 1
-0 1 104 106
-197
+0 1 91 90
+160
 end_operator
 begin_operator
-goto p381 p403
+goto p382 p385
 1
 0 1
 1
-0 1 104 116
-207
+0 1 91 92
+160
 end_operator
 begin_operator
-goto p381 p407
+goto p382 p406
 1
 0 1
 1
-0 1 104 117
-93
+0 1 91 101
+76
 end_operator
 begin_operator
-goto p383 p0
+goto p382 p408
 1
 0 1
 1
-0 1 105 0
-1119
+0 1 91 102
+76
 end_operator
 begin_operator
-goto p383 p308
+goto p385 p0
 1
 0 1
 1
-0 1 105 77
-197
+0 1 92 0
+975
 end_operator
 begin_operator
-goto p383 p332
+goto p385 p311
 1
 0 1
 1
-0 1 105 86
-147
+0 1 92 66
+169
 end_operator
 begin_operator
-goto p383 p334
+goto p385 p335
 1
 0 1
 1
-0 1 105 87
-147
+0 1 92 73
+107
 end_operator
 begin_operator
-goto p383 p360
+goto p385 p359
 1
 0 1
 1
-0 1 105 96
-147
+0 1 92 82
+76
 end_operator
 begin_operator
-goto p383 p381
+goto p385 p362
 1
 0 1
 1
-0 1 105 104
-131
+0 1 92 84
+119
 end_operator
 begin_operator
-goto p383 p384
+goto p385 p382
 1
 0 1
 1
-0 1 105 106
-66
+0 1 92 91
+160
 end_operator
 begin_operator
-goto p383 p407
+goto p385 p388
 1
 0 1
 1
-0 1 105 117
-93
+0 1 92 93
+160
 end_operator
 begin_operator
-goto p383 p410
+goto p385 p408
 1
 0 1
 1
-0 1 105 118
-147
+0 1 92 102
+119
 end_operator
 begin_operator
-goto p384 p0
+goto p385 p411
 1
 0 1
 1
-0 1 106 0
-1158
+0 1 92 104
+76
 end_operator
 begin_operator
-goto p384 p332
+goto p388 p0
 1
 0 1
 1
-0 1 106 86
-185
+0 1 93 0
+1069
 end_operator
 begin_operator
-goto p384 p334
+goto p388 p313
 1
 0 1
 1
-0 1 106 87
-131
+0 1 93 67
+160
 end_operator
 begin_operator
-goto p384 p360
+goto p388 p339
 1
 0 1
 1
-0 1 106 96
-93
+0 1 93 74
+119
 end_operator
 begin_operator
-goto p384 p381
+goto p388 p362
 1
 0 1
 1
-0 1 106 104
-197
+0 1 93 84
+76
 end_operator
 begin_operator
-goto p384 p383
+goto p388 p365
 1
 0 1
 1
-0 1 106 105
-66
+0 1 93 85
+119
 end_operator
 begin_operator
-goto p384 p387
+goto p388 p385
 1
 0 1
 1
-0 1 106 107
-197
+0 1 93 92
+160
 end_operator
 begin_operator
-goto p384 p407
+goto p388 p391
 1
 0 1
 1
-0 1 106 117
-147
+0 1 93 95
+160
 end_operator
 begin_operator
-goto p384 p410
+goto p388 p411
 1
 0 1
 1
-0 1 106 118
-93
+0 1 93 104
+119
 end_operator
 begin_operator
-goto p387 p0
+goto p388 p414
 1
 0 1
 1
-0 1 107 0
-1275
-end_operator
-begin_operator
-goto p387 p313
-1
-0 1
-1
-0 1 107 79
-207
-end_operator
-begin_operator
-goto p387 p337
-1
-0 1
-1
-0 1 107 88
-131
-end_operator
-begin_operator
-goto p387 p360
-1
-0 1
-1
-0 1 107 96
-147
-end_operator
-begin_operator
-goto p387 p363
-1
-0 1
-1
-0 1 107 97
-93
-end_operator
-begin_operator
-goto p387 p384
-1
-0 1
-1
-0 1 107 106
-197
-end_operator
-begin_operator
-goto p387 p389
-1
-0 1
-1
-0 1 107 108
-131
-end_operator
-begin_operator
-goto p387 p410
-1
-0 1
-1
-0 1 107 118
-147
-end_operator
-begin_operator
-goto p387 p413
-1
-0 1
-1
-0 1 107 119
-93
-end_operator
-begin_operator
-goto p389 p0
-1
-0 1
-1
-0 1 108 0
-1352
-end_operator
-begin_operator
-goto p389 p314
-1
-0 1
-1
-0 1 108 80
-197
-end_operator
-begin_operator
-goto p389 p337
-1
-0 1
-1
-0 1 108 88
-185
-end_operator
-begin_operator
-goto p389 p340
-1
-0 1
-1
-0 1 108 89
-147
-end_operator
-begin_operator
-goto p389 p363
-1
-0 1
-1
-0 1 108 97
-93
-end_operator
-begin_operator
-goto p389 p367
-1
-0 1
-1
-0 1 108 98
-207
-end_operator
-begin_operator
-goto p389 p387
-1
-0 1
-1
-0 1 108 107
-131
-end_operator
-begin_operator
-goto p389 p391
-1
-0 1
-1
-0 1 108 110
-131
-end_operator
-begin_operator
-goto p389 p413
-1
-0 1
-1
-0 1 108 119
-93
+0 1 93 105
+76
 end_operator
 begin_operator
 goto p39 p0
 1
 0 1
 1
-0 1 109 0
-929
+0 1 94 0
+756
 end_operator
 begin_operator
-goto p39 p12
+goto p39 p116
 1
 0 1
 1
-0 1 109 6
-147
+0 1 94 4
+195
 end_operator
 begin_operator
-goto p39 p14
+goto p39 p13
 1
 0 1
 1
-0 1 109 13
-66
+0 1 94 8
+76
 end_operator
 begin_operator
-goto p39 p16
+goto p39 p36
 1
 0 1
 1
-0 1 109 20
-147
+0 1 94 83
+160
 end_operator
 begin_operator
-goto p39 p42
+goto p39 p41
 1
 0 1
 1
-0 1 109 121
-197
+0 1 94 103
+107
 end_operator
 begin_operator
-goto p39 p63
+goto p39 p62
 1
 0 1
 1
-0 1 109 132
-93
+0 1 94 113
+119
 end_operator
 begin_operator
 goto p39 p65
 1
 0 1
 1
-0 1 109 133
-93
+0 1 94 114
+76
 end_operator
 begin_operator
-goto p39 p88
+goto p39 p67
 1
 0 1
 1
-0 1 109 139
-147
+0 1 94 115
+169
 end_operator
 begin_operator
-goto p39 p91
+goto p39 p89
 1
 0 1
 1
-0 1 109 141
-185
+0 1 94 121
+107
 end_operator
 begin_operator
 goto p391 p0
 1
 0 1
 1
-0 1 110 0
-1445
+0 1 95 0
+1177
 end_operator
 begin_operator
-goto p391 p340
+goto p391 p316
 1
 0 1
 1
-0 1 110 89
-147
+0 1 95 68
+160
 end_operator
 begin_operator
-goto p391 p343
+goto p391 p339
 1
 0 1
 1
-0 1 110 90
-185
+0 1 95 74
+151
 end_operator
 begin_operator
-goto p391 p367
+goto p391 p342
 1
 0 1
 1
-0 1 110 98
-93
+0 1 95 76
+119
 end_operator
 begin_operator
-goto p391 p389
+goto p391 p365
 1
 0 1
 1
-0 1 110 108
-131
+0 1 95 85
+76
 end_operator
 begin_operator
-goto p391 p393
+goto p391 p368
 1
 0 1
 1
-0 1 110 111
-131
+0 1 95 86
+119
 end_operator
 begin_operator
-goto p391 p394
+goto p391 p388
 1
 0 1
 1
-0 1 110 112
-197
+0 1 95 93
+160
 end_operator
 begin_operator
-goto p391 p413
+goto p391 p414
 1
 0 1
 1
-0 1 110 119
-207
+0 1 95 105
+119
 end_operator
 begin_operator
-goto p391 p417
+goto p391 p418
 1
 0 1
 1
-0 1 110 120
-93
-end_operator
-begin_operator
-goto p393 p0
-1
-0 1
-1
-0 1 111 0
-1553
-end_operator
-begin_operator
-goto p393 p317
-1
-0 1
-1
-0 1 111 81
-207
-end_operator
-begin_operator
-goto p393 p343
-1
-0 1
-1
-0 1 111 90
-131
-end_operator
-begin_operator
-goto p393 p367
-1
-0 1
-1
-0 1 111 98
-93
-end_operator
-begin_operator
-goto p393 p370
-1
-0 1
-1
-0 1 111 99
-147
-end_operator
-begin_operator
-goto p393 p391
-1
-0 1
-1
-0 1 111 110
-131
-end_operator
-begin_operator
-goto p393 p394
-1
-0 1
-1
-0 1 111 112
-66
-end_operator
-begin_operator
-goto p393 p417
-1
-0 1
-1
-0 1 111 120
-93
-end_operator
-begin_operator
-goto p393 p420
-1
-0 1
-1
-0 1 111 122
-147
+0 1 95 106
+119
 end_operator
 begin_operator
 goto p394 p0
 1
 0 1
 1
-0 1 112 0
-1607
+0 1 96 0
+1308
 end_operator
 begin_operator
-goto p394 p343
+goto p394 p318
 1
 0 1
 1
-0 1 112 90
-147
+0 1 96 69
+169
 end_operator
 begin_operator
-goto p394 p367
+goto p394 p320
 1
 0 1
 1
-0 1 112 98
-147
+0 1 96 70
+169
+end_operator
+begin_operator
+goto p394 p342
+1
+0 1
+1
+0 1 96 76
+151
+end_operator
+begin_operator
+goto p394 p368
+1
+0 1
+1
+0 1 96 86
+76
 end_operator
 begin_operator
 goto p394 p370
 1
 0 1
 1
-0 1 112 99
-93
+0 1 96 87
+76
 end_operator
 begin_operator
 goto p394 p391
 1
 0 1
 1
-0 1 112 110
-197
+0 1 96 95
+160
 end_operator
 begin_operator
-goto p394 p393
+goto p394 p396
 1
 0 1
 1
-0 1 112 111
-66
+0 1 96 97
+107
 end_operator
 begin_operator
-goto p394 p397
+goto p394 p418
 1
 0 1
 1
-0 1 112 113
-197
+0 1 96 106
+76
 end_operator
 begin_operator
-goto p394 p417
+goto p396 p0
 1
 0 1
 1
-0 1 112 120
-147
+0 1 97 0
+1396
 end_operator
 begin_operator
-goto p394 p420
+goto p396 p320
 1
 0 1
 1
-0 1 112 122
-93
+0 1 97 70
+169
 end_operator
 begin_operator
-goto p397 p0
+goto p396 p347
 1
 0 1
 1
-0 1 113 0
-1768
+0 1 97 77
+119
 end_operator
 begin_operator
-goto p397 p347
+goto p396 p368
 1
 0 1
 1
-0 1 113 91
-131
+0 1 97 86
+169
 end_operator
 begin_operator
-goto p397 p349
+goto p396 p370
 1
 0 1
 1
-0 1 113 92
-185
+0 1 97 87
+76
 end_operator
 begin_operator
-goto p397 p370
+goto p396 p373
 1
 0 1
 1
-0 1 113 99
-147
+0 1 97 88
+119
 end_operator
 begin_operator
-goto p397 p373
+goto p396 p394
 1
 0 1
 1
-0 1 113 100
-93
+0 1 97 96
+107
 end_operator
 begin_operator
-goto p397 p394
+goto p396 p399
 1
 0 1
 1
-0 1 113 112
-197
+0 1 97 98
+160
 end_operator
 begin_operator
-goto p397 p399
+goto p396 p423
 1
 0 1
 1
-0 1 113 114
-131
-end_operator
-begin_operator
-goto p397 p420
-1
-0 1
-1
-0 1 113 122
-147
-end_operator
-begin_operator
-goto p397 p423
-1
-0 1
-1
-0 1 113 123
-93
+0 1 97 107
+119
 end_operator
 begin_operator
 goto p399 p0
 1
 0 1
 1
-0 1 114 0
-1876
+0 1 98 0
+1528
 end_operator
 begin_operator
-goto p399 p323
+goto p399 p298
 1
 0 1
 1
-0 1 114 83
-207
+0 1 98 60
+222
 end_operator
 begin_operator
 goto p399 p347
 1
 0 1
 1
-0 1 114 91
-185
+0 1 98 77
+151
 end_operator
 begin_operator
 goto p399 p349
 1
 0 1
 1
-0 1 114 92
-131
+0 1 98 78
+107
 end_operator
 begin_operator
 goto p399 p370
 1
 0 1
 1
-0 1 114 99
-273
+0 1 98 87
+222
 end_operator
 begin_operator
 goto p399 p373
 1
 0 1
 1
-0 1 114 100
-93
+0 1 98 88
+76
 end_operator
 begin_operator
-goto p399 p397
+goto p399 p394
 1
 0 1
 1
-0 1 114 113
-131
+0 1 98 96
+267
 end_operator
 begin_operator
-goto p399 p420
+goto p399 p396
 1
 0 1
 1
-0 1 114 122
-273
+0 1 98 97
+160
 end_operator
 begin_operator
 goto p399 p423
 1
 0 1
 1
-0 1 114 123
-93
+0 1 98 107
+76
 end_operator
 begin_operator
 goto p401 p0
 1
 0 1
 1
-0 1 115 0
-1060
+0 1 99 0
+863
 end_operator
 begin_operator
 goto p401 p300
 1
 0 1
 1
-0 1 115 73
-273
-end_operator
-begin_operator
-goto p401 p301
-1
-0 1
-1
-0 1 115 74
-262
+0 1 99 62
+222
 end_operator
 begin_operator
 goto p401 p327
 1
 0 1
 1
-0 1 115 84
-207
+0 1 99 71
+169
 end_operator
 begin_operator
 goto p401 p351
 1
 0 1
 1
-0 1 115 94
-131
+0 1 99 79
+107
+end_operator
+begin_operator
+goto p401 p353
+1
+0 1
+1
+0 1 99 80
+151
 end_operator
 begin_operator
 goto p401 p375
 1
 0 1
 1
-0 1 115 101
-93
-end_operator
-begin_operator
-goto p401 p377
-1
-0 1
-1
-0 1 115 102
-93
+0 1 99 89
+76
 end_operator
 begin_operator
 goto p401 p379
 1
 0 1
 1
-0 1 115 103
-207
+0 1 99 90
+169
 end_operator
 begin_operator
 goto p401 p403
 1
 0 1
 1
-0 1 115 116
-131
+0 1 99 100
+107
+end_operator
+begin_operator
+goto p401 p406
+1
+0 1
+1
+0 1 99 101
+267
 end_operator
 begin_operator
 goto p403 p0
 1
 0 1
 1
-0 1 116 0
-1081
+0 1 100 0
+880
 end_operator
 begin_operator
 goto p403 p327
 1
 0 1
 1
-0 1 116 84
-207
+0 1 100 71
+169
+end_operator
+begin_operator
+goto p403 p330
+1
+0 1
+1
+0 1 100 72
+195
 end_operator
 begin_operator
 goto p403 p351
 1
 0 1
 1
-0 1 116 94
-185
+0 1 100 79
+151
 end_operator
 begin_operator
-goto p403 p355
+goto p403 p353
 1
 0 1
 1
-0 1 116 95
-185
+0 1 100 80
+107
 end_operator
 begin_operator
 goto p403 p375
 1
 0 1
 1
-0 1 116 101
-207
-end_operator
-begin_operator
-goto p403 p377
-1
-0 1
-1
-0 1 116 102
-93
+0 1 100 89
+169
 end_operator
 begin_operator
 goto p403 p379
 1
 0 1
 1
-0 1 116 103
-93
-end_operator
-begin_operator
-goto p403 p381
-1
-0 1
-1
-0 1 116 104
-207
+0 1 100 90
+76
 end_operator
 begin_operator
 goto p403 p401
 1
 0 1
 1
-0 1 116 115
-131
+0 1 100 99
+107
 end_operator
 begin_operator
-goto p407 p0
+goto p403 p406
 1
 0 1
 1
-0 1 117 0
-1148
+0 1 100 101
+160
 end_operator
 begin_operator
-goto p407 p332
+goto p406 p0
 1
 0 1
 1
-0 1 117 86
-197
+0 1 101 0
+914
 end_operator
 begin_operator
-goto p407 p334
+goto p406 p330
 1
 0 1
 1
-0 1 117 87
-239
+0 1 101 72
+169
 end_operator
 begin_operator
-goto p407 p355
+goto p406 p353
 1
 0 1
 1
-0 1 117 95
-185
+0 1 101 80
+195
 end_operator
 begin_operator
-goto p407 p379
+goto p406 p356
 1
 0 1
 1
-0 1 117 103
-207
+0 1 101 81
+107
 end_operator
 begin_operator
-goto p407 p381
+goto p406 p359
 1
 0 1
 1
-0 1 117 104
-93
+0 1 101 82
+195
 end_operator
 begin_operator
-goto p407 p383
+goto p406 p379
 1
 0 1
 1
-0 1 117 105
-93
+0 1 101 90
+119
 end_operator
 begin_operator
-goto p407 p384
+goto p406 p382
 1
 0 1
 1
-0 1 117 106
-147
+0 1 101 91
+76
 end_operator
 begin_operator
-goto p407 p410
+goto p406 p403
 1
 0 1
 1
-0 1 117 118
-197
+0 1 101 100
+160
 end_operator
 begin_operator
-goto p410 p0
+goto p406 p408
 1
 0 1
 1
-0 1 118 0
-1251
+0 1 101 102
+107
 end_operator
 begin_operator
-goto p410 p334
+goto p408 p0
 1
 0 1
 1
-0 1 118 87
-207
+0 1 102 0
+955
 end_operator
 begin_operator
-goto p410 p337
+goto p408 p308
 1
 0 1
 1
-0 1 118 88
-239
+0 1 102 65
+214
 end_operator
 begin_operator
-goto p410 p360
+goto p408 p335
 1
 0 1
 1
-0 1 118 96
-131
+0 1 102 73
+195
 end_operator
 begin_operator
-goto p410 p383
+goto p408 p356
 1
 0 1
 1
-0 1 118 105
-147
+0 1 102 81
+151
 end_operator
 begin_operator
-goto p410 p384
+goto p408 p359
 1
 0 1
 1
-0 1 118 106
-93
+0 1 102 82
+119
 end_operator
 begin_operator
-goto p410 p387
+goto p408 p382
 1
 0 1
 1
-0 1 118 107
-147
+0 1 102 91
+76
 end_operator
 begin_operator
-goto p410 p407
+goto p408 p385
 1
 0 1
 1
-0 1 118 117
-197
+0 1 102 92
+119
 end_operator
 begin_operator
-goto p410 p413
+goto p408 p406
 1
 0 1
 1
-0 1 118 119
-197
+0 1 102 101
+107
 end_operator
 begin_operator
-goto p413 p0
+goto p408 p411
 1
 0 1
 1
-0 1 119 0
-1367
+0 1 102 104
+160
 end_operator
 begin_operator
-goto p413 p337
+goto p41 p0
 1
 0 1
 1
-0 1 119 88
-207
+0 1 103 0
+863
 end_operator
 begin_operator
-goto p413 p340
+goto p41 p116
 1
 0 1
 1
-0 1 119 89
-239
+0 1 103 4
+160
 end_operator
 begin_operator
-goto p413 p360
+goto p41 p13
 1
 0 1
 1
-0 1 119 96
-239
+0 1 103 8
+169
 end_operator
 begin_operator
-goto p413 p363
+goto p41 p39
 1
 0 1
 1
-0 1 119 97
-131
+0 1 103 94
+107
 end_operator
 begin_operator
-goto p413 p387
+goto p41 p43
 1
 0 1
 1
-0 1 119 107
-93
+0 1 103 108
+107
 end_operator
 begin_operator
-goto p413 p389
+goto p41 p65
 1
 0 1
 1
-0 1 119 108
-93
+0 1 103 114
+76
 end_operator
 begin_operator
-goto p413 p391
+goto p41 p67
 1
 0 1
 1
-0 1 119 110
-207
+0 1 103 115
+76
 end_operator
 begin_operator
-goto p413 p410
+goto p41 p89
 1
 0 1
 1
-0 1 119 118
-197
+0 1 103 121
+151
 end_operator
 begin_operator
-goto p417 p0
+goto p41 p93
 1
 0 1
 1
-0 1 120 0
-1538
+0 1 103 122
+151
 end_operator
 begin_operator
-goto p417 p340
+goto p411 p0
 1
 0 1
 1
-0 1 120 89
-239
+0 1 104 0
+1050
 end_operator
 begin_operator
-goto p417 p343
+goto p411 p311
 1
 0 1
 1
-0 1 120 90
-207
+0 1 104 66
+214
 end_operator
 begin_operator
-goto p417 p367
+goto p411 p335
 1
 0 1
 1
-0 1 120 98
-131
+0 1 104 73
+169
 end_operator
 begin_operator
-goto p417 p389
+goto p411 p359
 1
 0 1
 1
-0 1 120 108
-207
+0 1 104 82
+151
 end_operator
 begin_operator
-goto p417 p391
+goto p411 p362
 1
 0 1
 1
-0 1 120 110
-93
+0 1 104 84
+119
 end_operator
 begin_operator
-goto p417 p393
+goto p411 p385
 1
 0 1
 1
-0 1 120 111
-93
+0 1 104 92
+76
 end_operator
 begin_operator
-goto p417 p394
+goto p411 p388
 1
 0 1
 1
-0 1 120 112
-147
+0 1 104 93
+119
 end_operator
 begin_operator
-goto p417 p420
+goto p411 p408
 1
 0 1
 1
-0 1 120 122
-197
+0 1 104 102
+160
 end_operator
 begin_operator
-goto p42 p0
+goto p411 p414
 1
 0 1
 1
-0 1 121 0
-1126
+0 1 104 105
+160
 end_operator
 begin_operator
-goto p42 p16
+goto p414 p0
 1
 0 1
 1
-0 1 121 20
-93
+0 1 105 0
+1145
 end_operator
 begin_operator
-goto p42 p18
+goto p414 p339
 1
 0 1
 1
-0 1 121 28
-93
+0 1 105 74
+160
 end_operator
 begin_operator
-goto p42 p39
+goto p414 p362
 1
 0 1
 1
-0 1 121 109
-197
+0 1 105 84
+151
 end_operator
 begin_operator
-goto p42 p45
+goto p414 p365
 1
 0 1
 1
-0 1 121 124
-197
+0 1 105 85
+119
 end_operator
 begin_operator
-goto p42 p65
+goto p414 p385
 1
 0 1
 1
-0 1 121 133
-147
+0 1 105 92
+222
 end_operator
 begin_operator
-goto p42 p69
+goto p414 p388
 1
 0 1
 1
-0 1 121 134
-147
+0 1 105 93
+76
 end_operator
 begin_operator
-goto p42 p91
+goto p414 p391
 1
 0 1
 1
-0 1 121 141
-147
+0 1 105 95
+119
 end_operator
 begin_operator
-goto p42 p93
+goto p414 p411
 1
 0 1
 1
-0 1 121 142
-147
+0 1 105 104
+160
 end_operator
 begin_operator
-goto p420 p0
+goto p414 p418
 1
 0 1
 1
-0 1 122 0
-1699
+0 1 105 106
+214
 end_operator
 begin_operator
-goto p420 p347
+goto p418 p0
 1
 0 1
 1
-0 1 122 91
-239
+0 1 106 0
+1296
 end_operator
 begin_operator
-goto p420 p367
+goto p418 p342
 1
 0 1
 1
-0 1 122 98
-239
+0 1 106 76
+169
 end_operator
 begin_operator
-goto p420 p370
+goto p418 p365
 1
 0 1
 1
-0 1 122 99
-131
+0 1 106 85
+195
 end_operator
 begin_operator
-goto p420 p393
+goto p418 p368
 1
 0 1
 1
-0 1 122 111
-147
+0 1 106 86
+107
 end_operator
 begin_operator
-goto p420 p394
+goto p418 p370
 1
 0 1
 1
-0 1 122 112
-93
+0 1 106 87
+151
 end_operator
 begin_operator
-goto p420 p397
+goto p418 p391
 1
 0 1
 1
-0 1 122 113
-147
+0 1 106 95
+119
 end_operator
 begin_operator
-goto p420 p417
+goto p418 p394
 1
 0 1
 1
-0 1 122 120
-197
+0 1 106 96
+76
 end_operator
 begin_operator
-goto p420 p423
+goto p418 p396
 1
 0 1
 1
-0 1 122 123
-197
+0 1 106 97
+169
+end_operator
+begin_operator
+goto p418 p414
+1
+0 1
+1
+0 1 106 105
+214
 end_operator
 begin_operator
 goto p423 p0
 1
 0 1
 1
-0 1 123 0
-1861
-end_operator
-begin_operator
-goto p423 p323
-1
-0 1
-1
-0 1 123 83
-262
+0 1 107 0
+1515
 end_operator
 begin_operator
 goto p423 p347
 1
 0 1
 1
-0 1 123 91
-207
+0 1 107 77
+169
 end_operator
 begin_operator
 goto p423 p349
 1
 0 1
 1
-0 1 123 92
-207
+0 1 107 78
+169
 end_operator
 begin_operator
 goto p423 p370
 1
 0 1
 1
-0 1 123 99
-239
+0 1 107 87
+195
 end_operator
 begin_operator
 goto p423 p373
 1
 0 1
 1
-0 1 123 100
-131
+0 1 107 88
+107
 end_operator
 begin_operator
-goto p423 p397
+goto p423 p394
 1
 0 1
 1
-0 1 123 113
-93
+0 1 107 96
+222
+end_operator
+begin_operator
+goto p423 p396
+1
+0 1
+1
+0 1 107 97
+119
 end_operator
 begin_operator
 goto p423 p399
 1
 0 1
 1
-0 1 123 114
-93
+0 1 107 98
+76
 end_operator
 begin_operator
-goto p423 p420
+goto p423 p418
 1
 0 1
 1
-0 1 123 122
-197
+0 1 107 106
+267
+end_operator
+begin_operator
+goto p43 p0
+1
+0 1
+1
+0 1 108 0
+970
+end_operator
+begin_operator
+goto p43 p116
+1
+0 1
+1
+0 1 108 4
+195
+end_operator
+begin_operator
+goto p43 p19
+1
+0 1
+1
+0 1 108 28
+76
+end_operator
+begin_operator
+goto p43 p41
+1
+0 1
+1
+0 1 108 103
+107
+end_operator
+begin_operator
+goto p43 p45
+1
+0 1
+1
+0 1 108 109
+107
+end_operator
+begin_operator
+goto p43 p65
+1
+0 1
+1
+0 1 108 114
+169
+end_operator
+begin_operator
+goto p43 p67
+1
+0 1
+1
+0 1 108 115
+76
+end_operator
+begin_operator
+goto p43 p71
+1
+0 1
+1
+0 1 108 116
+169
+end_operator
+begin_operator
+goto p43 p93
+1
+0 1
+1
+0 1 108 122
+107
 end_operator
 begin_operator
 goto p45 p0
 1
 0 1
 1
-0 1 124 0
-1322
+0 1 109 0
+1077
 end_operator
 begin_operator
-goto p45 p18
+goto p45 p120
 1
 0 1
 1
-0 1 124 28
-147
+0 1 109 5
+160
 end_operator
 begin_operator
-goto p45 p21
+goto p45 p19
 1
 0 1
 1
-0 1 124 38
-93
+0 1 109 28
+76
 end_operator
 begin_operator
-goto p45 p42
+goto p45 p22
 1
 0 1
 1
-0 1 124 121
-197
+0 1 109 36
+119
 end_operator
 begin_operator
-goto p45 p46
+goto p45 p43
 1
 0 1
 1
-0 1 124 125
-66
+0 1 109 108
+107
 end_operator
 begin_operator
-goto p45 p69
+goto p45 p48
 1
 0 1
 1
-0 1 124 134
-93
+0 1 109 110
+160
+end_operator
+begin_operator
+goto p45 p67
+1
+0 1
+1
+0 1 109 115
+169
+end_operator
+begin_operator
+goto p45 p71
+1
+0 1
+1
+0 1 109 116
+76
 end_operator
 begin_operator
 goto p45 p93
 1
 0 1
 1
-0 1 124 142
-185
+0 1 109 122
+151
 end_operator
 begin_operator
-goto p45 p96
+goto p48 p0
 1
 0 1
 1
-0 1 124 143
-147
+0 1 110 0
+1237
 end_operator
 begin_operator
-goto p45 p97
+goto p48 p122
 1
 0 1
 1
-0 1 124 144
-185
+0 1 110 6
+169
 end_operator
 begin_operator
-goto p46 p0
+goto p48 p148
 1
 0 1
 1
-0 1 125 0
-1388
+0 1 110 14
+214
 end_operator
 begin_operator
-goto p46 p21
+goto p48 p19
 1
 0 1
 1
-0 1 125 38
-66
+0 1 110 28
+222
 end_operator
 begin_operator
-goto p46 p23
+goto p48 p22
 1
 0 1
 1
-0 1 125 47
-147
+0 1 110 36
+76
 end_operator
 begin_operator
-goto p46 p45
+goto p48 p45
 1
 0 1
 1
-0 1 125 124
-66
+0 1 110 109
+160
 end_operator
 begin_operator
-goto p46 p49
+goto p48 p71
 1
 0 1
 1
-0 1 125 126
-197
+0 1 110 116
+119
 end_operator
 begin_operator
-goto p46 p69
+goto p48 p74
 1
 0 1
 1
-0 1 125 134
-147
+0 1 110 117
+76
 end_operator
 begin_operator
-goto p46 p73
+goto p48 p98
 1
 0 1
 1
-0 1 125 135
-147
+0 1 110 123
+107
 end_operator
 begin_operator
-goto p46 p96
+goto p55 p0
 1
 0 1
 1
-0 1 125 143
-131
+0 1 111 0
+288
 end_operator
 begin_operator
-goto p46 p97
+goto p55 p105
 1
 0 1
 1
-0 1 125 144
-147
+0 1 111 1
+107
 end_operator
 begin_operator
-goto p49 p0
+goto p55 p108
 1
 0 1
 1
-0 1 126 0
-1585
+0 1 111 2
+195
 end_operator
 begin_operator
-goto p49 p124
+goto p55 p128
 1
 0 1
 1
-0 1 126 8
-197
+0 1 111 7
+195
 end_operator
 begin_operator
-goto p49 p21
+goto p55 p131
 1
 0 1
 1
-0 1 126 38
-207
+0 1 111 9
+169
 end_operator
 begin_operator
-goto p49 p23
+goto p55 p30
 1
 0 1
 1
-0 1 126 47
-93
+0 1 111 61
+53
 end_operator
 begin_operator
-goto p49 p45
+goto p55 p58
 1
 0 1
 1
-0 1 126 124
-262
+0 1 111 112
+160
 end_operator
 begin_operator
-goto p49 p46
+goto p55 p79
 1
 0 1
 1
-0 1 126 125
-197
+0 1 111 118
+76
 end_operator
 begin_operator
-goto p49 p73
+goto p55 p82
 1
 0 1
 1
-0 1 126 135
-93
+0 1 111 119
+119
 end_operator
 begin_operator
-goto p49 p96
+goto p58 p0
 1
 0 1
 1
-0 1 126 143
-239
+0 1 112 0
+444
 end_operator
 begin_operator
-goto p49 p97
+goto p58 p108
 1
 0 1
 1
-0 1 126 144
-185
+0 1 112 2
+107
 end_operator
 begin_operator
-goto p53 p0
+goto p58 p134
 1
 0 1
 1
-0 1 127 0
-239
+0 1 112 10
+169
 end_operator
 begin_operator
-goto p53 p104
+goto p58 p30
 1
 0 1
 1
-0 1 127 1
-147
+0 1 112 61
+169
 end_operator
 begin_operator
-goto p53 p27
+goto p58 p34
 1
 0 1
 1
-0 1 127 62
-93
+0 1 112 75
+76
 end_operator
 begin_operator
-goto p53 p29
+goto p58 p36
 1
 0 1
 1
-0 1 127 68
-93
+0 1 112 83
+169
 end_operator
 begin_operator
-goto p53 p30
+goto p58 p55
 1
 0 1
 1
-0 1 127 72
-147
+0 1 112 111
+160
 end_operator
 begin_operator
-goto p53 p56
+goto p58 p82
 1
 0 1
 1
-0 1 127 128
-197
+0 1 112 119
+76
 end_operator
 begin_operator
-goto p53 p6
+goto p58 p85
 1
 0 1
 1
-0 1 127 130
-239
+0 1 112 120
+119
 end_operator
 begin_operator
-goto p53 p77
+goto p62 p0
 1
 0 1
 1
-0 1 127 136
-93
+0 1 113 0
+658
 end_operator
 begin_operator
-goto p53 p80
+goto p62 p111
 1
 0 1
 1
-0 1 127 137
-147
+0 1 113 3
+119
 end_operator
 begin_operator
-goto p56 p0
+goto p62 p13
 1
 0 1
 1
-0 1 128 0
-415
+0 1 113 8
+119
 end_operator
 begin_operator
-goto p56 p104
+goto p62 p34
 1
 0 1
 1
-0 1 128 1
-185
+0 1 113 75
+169
 end_operator
 begin_operator
-goto p56 p107
+goto p62 p36
 1
 0 1
 1
-0 1 128 2
-147
+0 1 113 83
+76
 end_operator
 begin_operator
-goto p56 p29
+goto p62 p39
 1
 0 1
 1
-0 1 128 68
-147
+0 1 113 94
+119
 end_operator
 begin_operator
-goto p56 p30
+goto p62 p65
 1
 0 1
 1
-0 1 128 72
-93
+0 1 113 114
+160
 end_operator
 begin_operator
-goto p56 p33
+goto p62 p85
 1
 0 1
 1
-0 1 128 85
-147
+0 1 113 120
+119
 end_operator
 begin_operator
-goto p56 p6
+goto p62 p89
 1
 0 1
 1
-0 1 128 130
-131
-end_operator
-begin_operator
-goto p56 p80
-1
-0 1
-1
-0 1 128 137
-93
-end_operator
-begin_operator
-goto p56 p83
-1
-0 1
-1
-0 1 128 138
-147
-end_operator
-begin_operator
-goto p59 p0
-1
-0 1
-1
-0 1 129 0
-612
-end_operator
-begin_operator
-goto p59 p107
-1
-0 1
-1
-0 1 129 2
-185
-end_operator
-begin_operator
-goto p59 p110
-1
-0 1
-1
-0 1 129 3
-147
-end_operator
-begin_operator
-goto p59 p33
-1
-0 1
-1
-0 1 129 85
-93
-end_operator
-begin_operator
-goto p59 p35
-1
-0 1
-1
-0 1 129 93
-93
-end_operator
-begin_operator
-goto p59 p56
-1
-0 1
-1
-0 1 129 128
-197
-end_operator
-begin_operator
-goto p59 p61
-1
-0 1
-1
-0 1 129 131
-131
-end_operator
-begin_operator
-goto p59 p83
-1
-0 1
-1
-0 1 129 138
-93
-end_operator
-begin_operator
-goto p59 p9
-1
-0 1
-1
-0 1 129 140
-131
-end_operator
-begin_operator
-goto p6 p0
-1
-0 1
-1
-0 1 130 0
-393
-end_operator
-begin_operator
-goto p6 p29
-1
-0 1
-1
-0 1 130 68
-147
-end_operator
-begin_operator
-goto p6 p30
-1
-0 1
-1
-0 1 130 72
-93
-end_operator
-begin_operator
-goto p6 p33
-1
-0 1
-1
-0 1 130 85
-147
-end_operator
-begin_operator
-goto p6 p53
-1
-0 1
-1
-0 1 130 127
-239
-end_operator
-begin_operator
-goto p6 p56
-1
-0 1
-1
-0 1 130 128
-131
-end_operator
-begin_operator
-goto p6 p59
-1
-0 1
-1
-0 1 130 129
-239
-end_operator
-begin_operator
-goto p6 p80
-1
-0 1
-1
-0 1 130 137
-207
-end_operator
-begin_operator
-goto p6 p9
-1
-0 1
-1
-0 1 130 140
-197
-end_operator
-begin_operator
-goto p61 p0
-1
-0 1
-1
-0 1 131 0
-743
-end_operator
-begin_operator
-goto p61 p110
-1
-0 1
-1
-0 1 131 3
-147
-end_operator
-begin_operator
-goto p61 p112
-1
-0 1
-1
-0 1 131 4
-147
-end_operator
-begin_operator
-goto p61 p12
-1
-0 1
-1
-0 1 131 6
-147
-end_operator
-begin_operator
-goto p61 p35
-1
-0 1
-1
-0 1 131 93
-93
-end_operator
-begin_operator
-goto p61 p59
-1
-0 1
-1
-0 1 131 129
-131
-end_operator
-begin_operator
-goto p61 p63
-1
-0 1
-1
-0 1 131 132
-131
-end_operator
-begin_operator
-goto p61 p88
-1
-0 1
-1
-0 1 131 139
-147
-end_operator
-begin_operator
-goto p61 p9
-1
-0 1
-1
-0 1 131 140
-185
-end_operator
-begin_operator
-goto p63 p0
-1
-0 1
-1
-0 1 132 0
-874
-end_operator
-begin_operator
-goto p63 p112
-1
-0 1
-1
-0 1 132 4
-147
-end_operator
-begin_operator
-goto p63 p115
-1
-0 1
-1
-0 1 132 5
-185
-end_operator
-begin_operator
-goto p63 p12
-1
-0 1
-1
-0 1 132 6
-147
-end_operator
-begin_operator
-goto p63 p14
-1
-0 1
-1
-0 1 132 13
-147
-end_operator
-begin_operator
-goto p63 p39
-1
-0 1
-1
-0 1 132 109
-93
-end_operator
-begin_operator
-goto p63 p61
-1
-0 1
-1
-0 1 132 131
-131
-end_operator
-begin_operator
-goto p63 p65
-1
-0 1
-1
-0 1 132 133
-131
-end_operator
-begin_operator
-goto p63 p88
-1
-0 1
-1
-0 1 132 139
-66
+0 1 113 121
+119
 end_operator
 begin_operator
 goto p65 p0
 1
 0 1
 1
-0 1 133 0
-1005
+0 1 114 0
+818
 end_operator
 begin_operator
-goto p65 p115
+goto p65 p116
 1
 0 1
 1
-0 1 133 5
-131
+0 1 114 4
+119
 end_operator
 begin_operator
-goto p65 p14
+goto p65 p13
 1
 0 1
 1
-0 1 133 13
-147
+0 1 114 8
+151
 end_operator
 begin_operator
-goto p65 p16
+goto p65 p140
 1
 0 1
 1
-0 1 133 20
-147
+0 1 114 12
+160
 end_operator
 begin_operator
 goto p65 p39
 1
 0 1
 1
-0 1 133 109
-93
+0 1 114 94
+76
 end_operator
 begin_operator
-goto p65 p42
+goto p65 p41
 1
 0 1
 1
-0 1 133 121
-147
+0 1 114 103
+76
 end_operator
 begin_operator
-goto p65 p63
+goto p65 p62
 1
 0 1
 1
-0 1 133 132
-131
+0 1 114 113
+160
 end_operator
 begin_operator
-goto p65 p88
+goto p65 p67
 1
 0 1
 1
-0 1 133 139
-147
+0 1 114 115
+107
 end_operator
 begin_operator
-goto p65 p91
+goto p65 p89
 1
 0 1
 1
-0 1 133 141
-93
+0 1 114 121
+76
 end_operator
 begin_operator
-goto p69 p0
+goto p67 p0
 1
 0 1
 1
-0 1 134 0
-1267
+0 1 115 0
+925
 end_operator
 begin_operator
-goto p69 p120
+goto p67 p116
 1
 0 1
 1
-0 1 134 7
-147
+0 1 115 4
+119
 end_operator
 begin_operator
-goto p69 p18
+goto p67 p19
 1
 0 1
 1
-0 1 134 28
-147
+0 1 115 28
+151
 end_operator
 begin_operator
-goto p69 p21
+goto p67 p41
 1
 0 1
 1
-0 1 134 38
-185
+0 1 115 103
+76
 end_operator
 begin_operator
-goto p69 p42
+goto p67 p43
 1
 0 1
 1
-0 1 134 121
-147
+0 1 115 108
+76
 end_operator
 begin_operator
-goto p69 p45
+goto p67 p45
 1
 0 1
 1
-0 1 134 124
-93
+0 1 115 109
+169
 end_operator
 begin_operator
-goto p69 p46
+goto p67 p65
 1
 0 1
 1
-0 1 134 125
-147
+0 1 115 114
+107
 end_operator
 begin_operator
-goto p69 p93
+goto p67 p89
 1
 0 1
 1
-0 1 134 142
-93
+0 1 115 121
+169
 end_operator
 begin_operator
-goto p69 p96
+goto p67 p93
 1
 0 1
 1
-0 1 134 143
-147
+0 1 115 122
+76
 end_operator
 begin_operator
-goto p73 p0
+goto p71 p0
 1
 0 1
 1
-0 1 135 0
-1530
+0 1 116 0
+1139
 end_operator
 begin_operator
-goto p73 p124
+goto p71 p120
 1
 0 1
 1
-0 1 135 8
-147
+0 1 116 5
+119
 end_operator
 begin_operator
-goto p73 p148
+goto p71 p122
 1
 0 1
 1
-0 1 135 16
-197
+0 1 116 6
+119
 end_operator
 begin_operator
-goto p73 p21
+goto p71 p19
 1
 0 1
 1
-0 1 135 38
-185
+0 1 116 28
+151
 end_operator
 begin_operator
-goto p73 p23
+goto p71 p22
 1
 0 1
 1
-0 1 135 47
-131
+0 1 116 36
+119
 end_operator
 begin_operator
-goto p73 p46
+goto p71 p45
 1
 0 1
 1
-0 1 135 125
-147
+0 1 116 109
+76
 end_operator
 begin_operator
-goto p73 p49
+goto p71 p48
 1
 0 1
 1
-0 1 135 126
-93
+0 1 116 110
+119
 end_operator
 begin_operator
-goto p73 p96
+goto p71 p74
 1
 0 1
 1
-0 1 135 143
-147
+0 1 116 117
+160
 end_operator
 begin_operator
-goto p73 p97
+goto p71 p98
 1
 0 1
 1
-0 1 135 144
-93
+0 1 116 123
+119
 end_operator
 begin_operator
-goto p77 p0
+goto p74 p0
 1
 0 1
 1
-0 1 136 0
-239
-end_operator
-begin_operator
-goto p77 p104
-1
-0 1
-1
-0 1 136 1
-147
-end_operator
-begin_operator
-goto p77 p107
-1
-0 1
-1
-0 1 136 2
-339
-end_operator
-begin_operator
-goto p77 p110
-1
-0 1
-1
-0 1 136 3
-535
-end_operator
-begin_operator
-goto p77 p112
-1
-0 1
-1
-0 1 136 4
-666
-end_operator
-begin_operator
-goto p77 p115
-1
-0 1
-1
-0 1 136 5
-863
-end_operator
-begin_operator
-goto p77 p12
-1
-0 1
-1
-0 1 136 6
-688
-end_operator
-begin_operator
-goto p77 p120
-1
-0 1
-1
-0 1 136 7
-1191
-end_operator
-begin_operator
-goto p77 p124
-1
-0 1
-1
-0 1 136 8
-1453
-end_operator
-begin_operator
-goto p77 p130
-1
-0 1
-1
-0 1 136 9
-239
-end_operator
-begin_operator
-goto p77 p133
-1
-0 1
-1
-0 1 136 10
-415
-end_operator
-begin_operator
-goto p77 p136
-1
-0 1
-1
-0 1 136 11
-612
-end_operator
-begin_operator
-goto p77 p139
-1
-0 1
-1
-0 1 136 12
-808
-end_operator
-begin_operator
-goto p77 p14
-1
-0 1
-1
-0 1 136 13
-819
-end_operator
-begin_operator
-goto p77 p142
-1
-0 1
-1
-0 1 136 14
-1005
-end_operator
-begin_operator
-goto p77 p144
-1
-0 1
-1
-0 1 136 15
-1136
-end_operator
-begin_operator
-goto p77 p148
-1
-0 1
-1
-0 1 136 16
-1398
-end_operator
-begin_operator
-goto p77 p153
-1
-0 1
-1
-0 1 136 17
-207
-end_operator
-begin_operator
-goto p77 p156
-1
-0 1
-1
-0 1 136 18
-332
-end_operator
-begin_operator
-goto p77 p159
-1
-0 1
-1
-0 1 136 19
-501
-end_operator
-begin_operator
-goto p77 p16
-1
-0 1
-1
-0 1 136 20
-950
-end_operator
-begin_operator
-goto p77 p162
-1
-0 1
-1
-0 1 136 21
-688
-end_operator
-begin_operator
-goto p77 p165
-1
-0 1
-1
-0 1 136 22
-884
-end_operator
-begin_operator
-goto p77 p168
-1
-0 1
-1
-0 1 136 23
-1081
-end_operator
-begin_operator
-goto p77 p170
-1
-0 1
-1
-0 1 136 24
-1212
-end_operator
-begin_operator
-goto p77 p172
-1
-0 1
-1
-0 1 136 25
-1344
-end_operator
-begin_operator
-goto p77 p175
-1
-0 1
-1
-0 1 136 26
-293
-end_operator
-begin_operator
-goto p77 p178
-1
-0 1
-1
-0 1 136 27
-273
-end_operator
-begin_operator
-goto p77 p18
-1
-0 1
-1
-0 1 136 28
-1081
-end_operator
-begin_operator
-goto p77 p181
-1
-0 1
-1
-0 1 136 29
-371
-end_operator
-begin_operator
-goto p77 p183
-1
-0 1
-1
-0 1 136 30
-479
-end_operator
-begin_operator
-goto p77 p186
-1
-0 1
-1
-0 1 136 31
-647
-end_operator
-begin_operator
-goto p77 p188
-1
-0 1
-1
-0 1 136 32
-769
-end_operator
-begin_operator
-goto p77 p193
-1
-0 1
-1
-0 1 136 33
-1092
-end_operator
-begin_operator
-goto p77 p199
-1
-0 1
-1
-0 1 136 34
-1485
-end_operator
-begin_operator
-goto p77 p201
-1
-0 1
-1
-0 1 136 35
-339
-end_operator
-begin_operator
-goto p77 p205
-1
-0 1
-1
-0 1 136 36
-386
-end_operator
-begin_operator
-goto p77 p209
-1
-0 1
-1
-0 1 136 37
-572
-end_operator
-begin_operator
-goto p77 p21
-1
-0 1
-1
-0 1 136 38
-1278
-end_operator
-begin_operator
-goto p77 p214
-1
-0 1
-1
-0 1 136 39
-855
-end_operator
-begin_operator
-goto p77 p216
-1
-0 1
-1
-0 1 136 40
-976
-end_operator
-begin_operator
-goto p77 p217
-1
-0 1
-1
-0 1 136 41
-1037
-end_operator
-begin_operator
-goto p77 p220
-1
-0 1
-1
-0 1 136 42
-1234
-end_operator
-begin_operator
-goto p77 p221
-1
-0 1
-1
-0 1 136 43
+0 1 117 0
 1299
 end_operator
 begin_operator
-goto p77 p223
+goto p74 p122
 1
 0 1
 1
-0 1 136 44
-1430
+0 1 117 6
+151
 end_operator
 begin_operator
-goto p77 p227
+goto p74 p148
 1
 0 1
 1
-0 1 136 45
-393
+0 1 117 14
+169
 end_operator
 begin_operator
-goto p77 p229
+goto p74 p174
 1
 0 1
 1
-0 1 136 46
-415
+0 1 117 22
+214
 end_operator
 begin_operator
-goto p77 p23
+goto p74 p22
 1
 0 1
 1
-0 1 136 47
-1409
+0 1 117 36
+151
 end_operator
 begin_operator
-goto p77 p233
+goto p74 p45
 1
 0 1
 1
-0 1 136 48
-556
+0 1 117 109
+222
 end_operator
 begin_operator
-goto p77 p236
+goto p74 p48
 1
 0 1
 1
-0 1 136 49
-718
+0 1 117 110
+76
 end_operator
 begin_operator
-goto p77 p238
+goto p74 p71
 1
 0 1
 1
-0 1 136 50
-826
+0 1 117 116
+160
 end_operator
 begin_operator
-goto p77 p240
+goto p74 p98
 1
 0 1
 1
-0 1 136 51
-941
+0 1 117 123
+76
 end_operator
 begin_operator
-goto p77 p244
+goto p79 p0
 1
 0 1
 1
-0 1 136 52
-1184
+0 1 118 0
+270
 end_operator
 begin_operator
-goto p77 p247
+goto p79 p105
 1
 0 1
 1
-0 1 136 53
-1375
+0 1 118 1
+76
 end_operator
 begin_operator
-goto p77 p250
+goto p79 p108
 1
 0 1
 1
-0 1 136 54
-480
+0 1 118 2
+222
 end_operator
 begin_operator
-goto p77 p252
+goto p79 p128
 1
 0 1
 1
-0 1 136 55
-459
+0 1 118 7
+119
 end_operator
 begin_operator
-goto p77 p256
+goto p79 p131
 1
 0 1
 1
-0 1 136 56
-533
+0 1 118 9
+151
 end_operator
 begin_operator
-goto p77 p257
+goto p79 p154
 1
 0 1
 1
-0 1 136 57
-572
+0 1 118 15
+160
 end_operator
 begin_operator
-goto p77 p260
+goto p79 p30
 1
 0 1
 1
-0 1 136 58
-703
+0 1 118 61
+119
 end_operator
 begin_operator
-goto p77 p262
+goto p79 p55
 1
 0 1
 1
-0 1 136 59
-811
+0 1 118 111
+76
 end_operator
 begin_operator
-goto p77 p264
+goto p79 p82
 1
 0 1
 1
-0 1 136 60
-919
+0 1 118 119
+160
 end_operator
 begin_operator
-goto p77 p267
+goto p82 p0
 1
 0 1
 1
-0 1 136 61
-1087
+0 1 119 0
+408
 end_operator
 begin_operator
-goto p77 p27
+goto p82 p105
 1
 0 1
 1
-0 1 136 62
-131
+0 1 119 1
+119
 end_operator
 begin_operator
-goto p77 p272
+goto p82 p108
 1
 0 1
 1
-0 1 136 63
-1391
+0 1 119 2
+76
 end_operator
 begin_operator
-goto p77 p274
+goto p82 p131
 1
 0 1
 1
-0 1 136 64
-1517
+0 1 119 9
+119
 end_operator
 begin_operator
-goto p77 p278
+goto p82 p134
 1
 0 1
 1
-0 1 136 65
-535
+0 1 119 10
+151
 end_operator
 begin_operator
-goto p77 p280
+goto p82 p30
 1
 0 1
 1
-0 1 136 66
-561
+0 1 119 61
+151
 end_operator
 begin_operator
-goto p77 p284
+goto p82 p34
 1
 0 1
 1
-0 1 136 67
-703
+0 1 119 75
+151
 end_operator
 begin_operator
-goto p77 p29
+goto p82 p55
 1
 0 1
 1
-0 1 136 68
-185
+0 1 119 111
+119
 end_operator
 begin_operator
-goto p77 p291
+goto p82 p58
 1
 0 1
 1
-0 1 136 69
-1065
+0 1 119 112
+76
 end_operator
 begin_operator
-goto p77 p294
+goto p85 p0
 1
 0 1
 1
-0 1 136 70
-1234
+0 1 120 0
+560
 end_operator
 begin_operator
-goto p77 p296
+goto p85 p108
 1
 0 1
 1
-0 1 136 71
-1355
+0 1 120 2
+119
 end_operator
 begin_operator
-goto p77 p30
+goto p85 p111
 1
 0 1
 1
-0 1 136 72
-239
+0 1 120 3
+76
 end_operator
 begin_operator
-goto p77 p300
+goto p85 p134
 1
 0 1
 1
-0 1 136 73
-612
+0 1 120 10
+119
 end_operator
 begin_operator
-goto p77 p301
+goto p85 p34
 1
 0 1
 1
-0 1 136 74
-601
+0 1 120 75
+119
 end_operator
 begin_operator
-goto p77 p304
+goto p85 p36
 1
 0 1
 1
-0 1 136 75
-612
+0 1 120 83
+119
 end_operator
 begin_operator
-goto p77 p306
+goto p85 p58
 1
 0 1
 1
-0 1 136 76
-647
+0 1 120 112
+119
 end_operator
 begin_operator
-goto p77 p308
+goto p85 p62
 1
 0 1
 1
-0 1 136 77
-718
+0 1 120 113
+119
 end_operator
 begin_operator
-goto p77 p311
+goto p85 p82
 1
 0 1
 1
-0 1 136 78
-835
+0 1 120 119
+160
 end_operator
 begin_operator
-goto p77 p313
+goto p89 p0
 1
 0 1
 1
-0 1 136 79
-942
+0 1 121 0
+774
 end_operator
 begin_operator
-goto p77 p314
+goto p89 p116
 1
 0 1
 1
-0 1 136 80
-996
+0 1 121 4
+119
 end_operator
 begin_operator
-goto p77 p317
+goto p89 p138
 1
 0 1
 1
-0 1 136 81
-1158
+0 1 121 11
+119
 end_operator
 begin_operator
-goto p77 p320
+goto p89 p140
 1
 0 1
 1
-0 1 136 82
-1320
+0 1 121 12
+119
 end_operator
 begin_operator
-goto p77 p323
+goto p89 p164
 1
 0 1
 1
-0 1 136 83
-1502
+0 1 121 18
+160
 end_operator
 begin_operator
-goto p77 p327
+goto p89 p39
 1
 0 1
 1
-0 1 136 84
-656
+0 1 121 94
+107
 end_operator
 begin_operator
-goto p77 p33
+goto p89 p41
 1
 0 1
 1
-0 1 136 85
-415
+0 1 121 103
+151
 end_operator
 begin_operator
-goto p77 p332
+goto p89 p62
 1
 0 1
 1
-0 1 136 86
-733
+0 1 121 113
+119
 end_operator
 begin_operator
-goto p77 p334
+goto p89 p65
 1
 0 1
 1
-0 1 136 87
-811
-end_operator
-begin_operator
-goto p77 p337
-1
-0 1
-1
-0 1 136 88
-927
-end_operator
-begin_operator
-goto p77 p340
-1
-0 1
-1
-0 1 136 89
-1089
-end_operator
-begin_operator
-goto p77 p343
-1
-0 1
-1
-0 1 136 90
-1251
-end_operator
-begin_operator
-goto p77 p347
-1
-0 1
-1
-0 1 136 91
-1466
-end_operator
-begin_operator
-goto p77 p349
-1
-0 1
-1
-0 1 136 92
-1588
-end_operator
-begin_operator
-goto p77 p35
-1
-0 1
-1
-0 1 136 93
-546
-end_operator
-begin_operator
-goto p77 p351
-1
-0 1
-1
-0 1 136 94
-732
-end_operator
-begin_operator
-goto p77 p355
-1
-0 1
-1
-0 1 136 95
-753
-end_operator
-begin_operator
-goto p77 p360
-1
-0 1
-1
-0 1 136 96
-904
-end_operator
-begin_operator
-goto p77 p363
-1
-0 1
-1
-0 1 136 97
-1020
-end_operator
-begin_operator
-goto p77 p367
-1
-0 1
-1
-0 1 136 98
-1236
-end_operator
-begin_operator
-goto p77 p370
-1
-0 1
-1
-0 1 136 99
-1397
-end_operator
-begin_operator
-goto p77 p373
-1
-0 1
-1
-0 1 136 100
-1559
-end_operator
-begin_operator
-goto p77 p375
-1
-0 1
-1
-0 1 136 101
-808
-end_operator
-begin_operator
-goto p77 p377
-1
-0 1
-1
-0 1 136 102
-787
-end_operator
-begin_operator
-goto p77 p379
-1
-0 1
-1
-0 1 136 103
-808
-end_operator
-begin_operator
-goto p77 p381
-1
-0 1
-1
-0 1 136 104
-830
-end_operator
-begin_operator
-goto p77 p383
-1
-0 1
-1
-0 1 136 105
-880
-end_operator
-begin_operator
-goto p77 p384
-1
-0 1
-1
-0 1 136 106
-919
-end_operator
-begin_operator
-goto p77 p387
-1
-0 1
-1
-0 1 136 107
-1035
-end_operator
-begin_operator
-goto p77 p389
-1
-0 1
-1
-0 1 136 108
-1113
-end_operator
-begin_operator
-goto p77 p39
-1
-0 1
-1
-0 1 136 109
-808
-end_operator
-begin_operator
-goto p77 p391
-1
-0 1
-1
-0 1 136 110
-1221
-end_operator
-begin_operator
-goto p77 p393
-1
-0 1
-1
-0 1 136 111
-1329
-end_operator
-begin_operator
-goto p77 p394
-1
-0 1
-1
-0 1 136 112
-1382
-end_operator
-begin_operator
-goto p77 p397
-1
-0 1
-1
-0 1 136 113
-1544
-end_operator
-begin_operator
-goto p77 p399
-1
-0 1
-1
-0 1 136 114
-1652
-end_operator
-begin_operator
-goto p77 p401
-1
-0 1
-1
-0 1 136 115
-863
-end_operator
-begin_operator
-goto p77 p403
-1
-0 1
-1
-0 1 136 116
-863
-end_operator
-begin_operator
-goto p77 p407
-1
-0 1
-1
-0 1 136 117
-915
-end_operator
-begin_operator
-goto p77 p410
-1
-0 1
-1
-0 1 136 118
-1011
-end_operator
-begin_operator
-goto p77 p413
-1
-0 1
-1
-0 1 136 119
-1128
-end_operator
-begin_operator
-goto p77 p417
-1
-0 1
-1
-0 1 136 120
-1313
-end_operator
-begin_operator
-goto p77 p42
-1
-0 1
-1
-0 1 136 121
-1005
-end_operator
-begin_operator
-goto p77 p420
-1
-0 1
-1
-0 1 136 122
-1475
-end_operator
-begin_operator
-goto p77 p423
-1
-0 1
-1
-0 1 136 123
-1637
-end_operator
-begin_operator
-goto p77 p45
-1
-0 1
-1
-0 1 136 124
-1202
-end_operator
-begin_operator
-goto p77 p46
-1
-0 1
-1
-0 1 136 125
-1267
-end_operator
-begin_operator
-goto p77 p49
-1
-0 1
-1
-0 1 136 126
-1464
-end_operator
-begin_operator
-goto p77 p53
-1
-0 1
-1
-0 1 136 127
-93
-end_operator
-begin_operator
-goto p77 p56
-1
-0 1
-1
-0 1 136 128
-273
-end_operator
-begin_operator
-goto p77 p59
-1
-0 1
-1
-0 1 136 129
-470
-end_operator
-begin_operator
-goto p77 p6
-1
-0 1
-1
-0 1 136 130
-332
-end_operator
-begin_operator
-goto p77 p61
-1
-0 1
-1
-0 1 136 131
-601
-end_operator
-begin_operator
-goto p77 p63
-1
-0 1
-1
-0 1 136 132
-732
-end_operator
-begin_operator
-goto p77 p65
-1
-0 1
-1
-0 1 136 133
-863
-end_operator
-begin_operator
-goto p77 p69
-1
-0 1
-1
-0 1 136 134
-1126
-end_operator
-begin_operator
-goto p77 p73
-1
-0 1
-1
-0 1 136 135
-1388
-end_operator
-begin_operator
-goto p77 p80
-1
-0 1
-1
-0 1 136 137
-197
-end_operator
-begin_operator
-goto p77 p83
-1
-0 1
-1
-0 1 136 138
-393
-end_operator
-begin_operator
-goto p77 p88
-1
-0 1
-1
-0 1 136 139
-721
-end_operator
-begin_operator
-goto p77 p9
-1
-0 1
-1
-0 1 136 140
-501
-end_operator
-begin_operator
-goto p77 p91
-1
-0 1
-1
-0 1 136 141
-918
-end_operator
-begin_operator
-goto p77 p93
-1
-0 1
-1
-0 1 136 142
-1049
-end_operator
-begin_operator
-goto p77 p96
-1
-0 1
-1
-0 1 136 143
-1246
-end_operator
-begin_operator
-goto p77 p97
-1
-0 1
-1
-0 1 136 144
-1312
-end_operator
-begin_operator
-goto p80 p0
-1
-0 1
-1
-0 1 137 0
-386
-end_operator
-begin_operator
-goto p80 p104
-1
-0 1
-1
-0 1 137 1
-93
-end_operator
-begin_operator
-goto p80 p107
-1
-0 1
-1
-0 1 137 2
-147
-end_operator
-begin_operator
-goto p80 p130
-1
-0 1
-1
-0 1 137 9
-131
-end_operator
-begin_operator
-goto p80 p29
-1
-0 1
-1
-0 1 137 68
-147
-end_operator
-begin_operator
-goto p80 p30
-1
-0 1
-1
-0 1 137 72
-131
-end_operator
-begin_operator
-goto p80 p53
-1
-0 1
-1
-0 1 137 127
-147
-end_operator
-begin_operator
-goto p80 p56
-1
-0 1
-1
-0 1 137 128
-93
-end_operator
-begin_operator
-goto p80 p83
-1
-0 1
-1
-0 1 137 138
-197
-end_operator
-begin_operator
-goto p83 p0
-1
-0 1
-1
-0 1 138 0
-561
-end_operator
-begin_operator
-goto p83 p107
-1
-0 1
-1
-0 1 138 2
-93
-end_operator
-begin_operator
-goto p83 p110
-1
-0 1
-1
-0 1 138 3
-147
-end_operator
-begin_operator
-goto p83 p133
-1
-0 1
-1
-0 1 138 10
-131
-end_operator
-begin_operator
-goto p83 p33
-1
-0 1
-1
-0 1 138 85
-131
-end_operator
-begin_operator
-goto p83 p35
-1
-0 1
-1
-0 1 138 93
-185
-end_operator
-begin_operator
-goto p83 p56
-1
-0 1
-1
-0 1 138 128
-147
-end_operator
-begin_operator
-goto p83 p59
-1
-0 1
-1
-0 1 138 129
-93
-end_operator
-begin_operator
-goto p83 p80
-1
-0 1
-1
-0 1 138 137
-197
-end_operator
-begin_operator
-goto p88 p0
-1
-0 1
-1
-0 1 139 0
-884
-end_operator
-begin_operator
-goto p88 p112
-1
-0 1
-1
-0 1 139 4
-93
-end_operator
-begin_operator
-goto p88 p115
-1
-0 1
-1
-0 1 139 5
-147
-end_operator
-begin_operator
-goto p88 p136
-1
-0 1
-1
-0 1 139 11
-185
-end_operator
-begin_operator
-goto p88 p139
-1
-0 1
-1
-0 1 139 12
-147
-end_operator
-begin_operator
-goto p88 p39
-1
-0 1
-1
-0 1 139 109
-147
-end_operator
-begin_operator
-goto p88 p61
-1
-0 1
-1
-0 1 139 131
-147
-end_operator
-begin_operator
-goto p88 p63
-1
-0 1
-1
-0 1 139 132
-66
-end_operator
-begin_operator
-goto p88 p65
-1
-0 1
-1
-0 1 139 133
-147
-end_operator
-begin_operator
-goto p9 p0
-1
-0 1
-1
-0 1 140 0
-590
-end_operator
-begin_operator
-goto p9 p12
-1
-0 1
-1
-0 1 140 6
-197
-end_operator
-begin_operator
-goto p9 p33
-1
-0 1
-1
-0 1 140 85
-93
-end_operator
-begin_operator
-goto p9 p35
-1
-0 1
-1
-0 1 140 93
-93
-end_operator
-begin_operator
-goto p9 p56
-1
-0 1
-1
-0 1 140 128
-239
-end_operator
-begin_operator
-goto p9 p59
-1
-0 1
-1
-0 1 140 129
-131
-end_operator
-begin_operator
-goto p9 p6
-1
-0 1
-1
-0 1 140 130
-197
-end_operator
-begin_operator
-goto p9 p61
-1
-0 1
-1
-0 1 140 131
-185
-end_operator
-begin_operator
-goto p9 p83
-1
-0 1
-1
-0 1 140 138
-207
-end_operator
-begin_operator
-goto p91 p0
-1
-0 1
-1
-0 1 141 0
-1081
-end_operator
-begin_operator
-goto p91 p115
-1
-0 1
-1
-0 1 141 5
-93
-end_operator
-begin_operator
-goto p91 p139
-1
-0 1
-1
-0 1 141 12
-185
-end_operator
-begin_operator
-goto p91 p142
-1
-0 1
-1
-0 1 141 14
-147
-end_operator
-begin_operator
-goto p91 p16
-1
-0 1
-1
-0 1 141 20
-197
-end_operator
-begin_operator
-goto p91 p39
-1
-0 1
-1
-0 1 141 109
-185
-end_operator
-begin_operator
-goto p91 p42
-1
-0 1
-1
-0 1 141 121
-147
-end_operator
-begin_operator
-goto p91 p65
-1
-0 1
-1
-0 1 141 133
-93
-end_operator
-begin_operator
-goto p91 p93
-1
-0 1
-1
-0 1 141 142
-131
+0 1 121 114
+76
 end_operator
 begin_operator
 goto p93 p0
 1
 0 1
 1
-0 1 142 0
-1212
+0 1 122 0
+987
+end_operator
+begin_operator
+goto p93 p116
+1
+0 1
+1
+0 1 122 4
+119
 end_operator
 begin_operator
 goto p93 p120
 1
 0 1
 1
-0 1 142 7
-147
-end_operator
-begin_operator
-goto p93 p142
-1
-0 1
-1
-0 1 142 14
-147
+0 1 122 5
+119
 end_operator
 begin_operator
 goto p93 p144
 1
 0 1
 1
-0 1 142 15
-147
+0 1 122 13
+119
 end_operator
 begin_operator
-goto p93 p168
+goto p93 p41
 1
 0 1
 1
-0 1 142 23
-197
+0 1 122 103
+151
 end_operator
 begin_operator
-goto p93 p42
+goto p93 p43
 1
 0 1
 1
-0 1 142 121
-147
+0 1 122 108
+107
 end_operator
 begin_operator
 goto p93 p45
 1
 0 1
 1
-0 1 142 124
-185
+0 1 122 109
+151
 end_operator
 begin_operator
-goto p93 p69
+goto p93 p65
 1
 0 1
 1
-0 1 142 134
-93
+0 1 122 114
+169
 end_operator
 begin_operator
-goto p93 p91
+goto p93 p67
 1
 0 1
 1
-0 1 142 141
-131
+0 1 122 115
+76
 end_operator
 begin_operator
-goto p96 p0
+goto p98 p0
 1
 0 1
 1
-0 1 143 0
-1409
+0 1 123 0
+1254
 end_operator
 begin_operator
-goto p96 p120
+goto p98 p120
 1
 0 1
 1
-0 1 143 7
-93
+0 1 123 5
+169
 end_operator
 begin_operator
-goto p96 p144
+goto p98 p122
 1
 0 1
 1
-0 1 143 15
-185
+0 1 123 6
+76
 end_operator
 begin_operator
-goto p96 p148
+goto p98 p148
 1
 0 1
 1
-0 1 143 16
-185
+0 1 123 14
+107
 end_operator
 begin_operator
-goto p96 p45
+goto p98 p172
 1
 0 1
 1
-0 1 143 124
-147
+0 1 123 21
+169
 end_operator
 begin_operator
-goto p96 p46
+goto p98 p22
 1
 0 1
 1
-0 1 143 125
-131
+0 1 123 36
+169
 end_operator
 begin_operator
-goto p96 p69
+goto p98 p48
 1
 0 1
 1
-0 1 143 134
-147
+0 1 123 110
+107
 end_operator
 begin_operator
-goto p96 p73
+goto p98 p71
 1
 0 1
 1
-0 1 143 135
-147
+0 1 123 116
+119
 end_operator
 begin_operator
-goto p96 p97
+goto p98 p74
 1
 0 1
 1
-0 1 143 144
-66
+0 1 123 117
+76
 end_operator
 begin_operator
-goto p97 p0
-1
-0 1
-1
-0 1 144 0
-1475
-end_operator
-begin_operator
-goto p97 p120
-1
-0 1
-1
-0 1 144 7
-147
-end_operator
-begin_operator
-goto p97 p124
-1
-0 1
-1
-0 1 144 8
-147
-end_operator
-begin_operator
-goto p97 p148
-1
-0 1
-1
-0 1 144 16
-147
-end_operator
-begin_operator
-goto p97 p45
-1
-0 1
-1
-0 1 144 124
-185
-end_operator
-begin_operator
-goto p97 p46
-1
-0 1
-1
-0 1 144 125
-147
-end_operator
-begin_operator
-goto p97 p49
-1
-0 1
-1
-0 1 144 126
-185
-end_operator
-begin_operator
-goto p97 p73
-1
-0 1
-1
-0 1 144 135
-93
-end_operator
-begin_operator
-goto p97 p96
-1
-0 1
-1
-0 1 144 143
-66
-end_operator
-begin_operator
-observe p104
+observe p105
 2
 1 1
 0 1
 1
 0 2 -1 0
-437
+356
 end_operator
 begin_operator
-observe p107
+observe p108
 2
 1 2
 0 1
 1
 0 4 -1 0
-437
+356
 end_operator
 begin_operator
-observe p110
+observe p111
 2
 1 3
 0 1
 1
 0 6 -1 0
-437
+356
 end_operator
 begin_operator
-observe p112
+observe p116
 2
 1 4
 0 1
 1
 0 8 -1 0
-437
+356
 end_operator
 begin_operator
-observe p115
+observe p120
 2
 1 5
 0 1
 1
 0 10 -1 0
-437
+356
 end_operator
 begin_operator
-observe p12
+observe p122
 2
 1 6
 0 1
 1
 0 12 -1 0
-437
+356
 end_operator
 begin_operator
-observe p120
+observe p128
 2
 1 7
 0 1
 1
 0 14 -1 0
-437
+356
 end_operator
 begin_operator
-observe p124
+observe p13
 2
 1 8
 0 1
 1
 0 16 -1 0
-437
+356
 end_operator
 begin_operator
-observe p130
+observe p131
 2
 1 9
 0 1
 1
 0 18 -1 0
-437
+356
 end_operator
 begin_operator
-observe p133
+observe p134
 2
 1 10
 0 1
 1
 0 20 -1 0
-437
+356
 end_operator
 begin_operator
-observe p136
+observe p138
 2
 1 11
 0 1
 1
 0 22 -1 0
-437
+356
 end_operator
 begin_operator
-observe p139
+observe p140
 2
 1 12
 0 1
 1
 0 24 -1 0
-437
+356
 end_operator
 begin_operator
-observe p14
+observe p144
 2
 1 13
 0 1
 1
 0 26 -1 0
-437
+356
 end_operator
 begin_operator
-observe p142
+observe p148
 2
 1 14
 0 1
 1
 0 28 -1 0
-437
+356
 end_operator
 begin_operator
-observe p144
+observe p154
 2
 1 15
 0 1
 1
 0 30 -1 0
-437
+356
 end_operator
 begin_operator
-observe p148
+observe p158
 2
 1 16
 0 1
 1
 0 32 -1 0
-437
+356
 end_operator
 begin_operator
-observe p153
+observe p162
 2
 1 17
 0 1
 1
 0 34 -1 0
-437
+356
 end_operator
 begin_operator
-observe p156
+observe p164
 2
 1 18
 0 1
 1
 0 36 -1 0
-437
+356
 end_operator
 begin_operator
-observe p159
+observe p167
 2
 1 19
 0 1
 1
 0 38 -1 0
-437
+356
 end_operator
 begin_operator
-observe p16
+observe p170
 2
 1 20
 0 1
 1
 0 40 -1 0
-437
+356
 end_operator
 begin_operator
-observe p162
+observe p172
 2
 1 21
 0 1
 1
 0 42 -1 0
-437
+356
 end_operator
 begin_operator
-observe p165
+observe p174
 2
 1 22
 0 1
 1
 0 44 -1 0
-437
+356
 end_operator
 begin_operator
-observe p168
+observe p176
 2
 1 23
 0 1
 1
 0 46 -1 0
-437
+356
 end_operator
 begin_operator
-observe p170
+observe p181
 2
 1 24
 0 1
 1
 0 48 -1 0
-437
+356
 end_operator
 begin_operator
-observe p172
+observe p182
 2
 1 25
 0 1
 1
 0 50 -1 0
-437
+356
 end_operator
 begin_operator
-observe p175
+observe p184
 2
 1 26
 0 1
 1
 0 52 -1 0
-437
+356
 end_operator
 begin_operator
-observe p178
+observe p186
 2
 1 27
 0 1
 1
 0 54 -1 0
-437
+356
 end_operator
 begin_operator
-observe p18
+observe p19
 2
 1 28
 0 1
 1
 0 56 -1 0
-437
+356
 end_operator
 begin_operator
-observe p181
+observe p190
 2
 1 29
 0 1
 1
 0 58 -1 0
-437
+356
 end_operator
 begin_operator
-observe p183
+observe p193
 2
 1 30
 0 1
 1
 0 60 -1 0
-437
+356
 end_operator
 begin_operator
-observe p186
+observe p196
 2
 1 31
 0 1
 1
 0 62 -1 0
-437
+356
 end_operator
 begin_operator
-observe p188
+observe p202
 2
 1 32
 0 1
 1
 0 64 -1 0
-437
+356
 end_operator
 begin_operator
-observe p193
+observe p205
 2
 1 33
 0 1
 1
 0 66 -1 0
-437
+356
 end_operator
 begin_operator
-observe p199
+observe p213
 2
 1 34
 0 1
 1
 0 68 -1 0
-437
+356
 end_operator
 begin_operator
-observe p201
+observe p216
 2
 1 35
 0 1
 1
 0 70 -1 0
-437
+356
 end_operator
 begin_operator
-observe p205
+observe p22
 2
 1 36
 0 1
 1
 0 72 -1 0
-437
+356
 end_operator
 begin_operator
-observe p209
+observe p220
 2
 1 37
 0 1
 1
 0 74 -1 0
-437
+356
 end_operator
 begin_operator
-observe p21
+observe p223
 2
 1 38
 0 1
 1
 0 76 -1 0
-437
+356
 end_operator
 begin_operator
-observe p214
+observe p225
 2
 1 39
 0 1
 1
 0 78 -1 0
-437
+356
 end_operator
 begin_operator
-observe p216
+observe p229
 2
 1 40
 0 1
 1
 0 80 -1 0
-437
+356
 end_operator
 begin_operator
-observe p217
+observe p232
 2
 1 41
 0 1
 1
 0 82 -1 0
-437
+356
 end_operator
 begin_operator
-observe p220
+observe p234
 2
 1 42
 0 1
 1
 0 84 -1 0
-437
+356
 end_operator
 begin_operator
-observe p221
+observe p237
 2
 1 43
 0 1
 1
 0 86 -1 0
-437
+356
 end_operator
 begin_operator
-observe p223
+observe p242
 2
 1 44
 0 1
 1
 0 88 -1 0
-437
+356
 end_operator
 begin_operator
-observe p227
+observe p246
 2
 1 45
 0 1
 1
 0 90 -1 0
-437
+356
 end_operator
 begin_operator
-observe p229
+observe p249
 2
 1 46
 0 1
 1
 0 92 -1 0
-437
+356
 end_operator
 begin_operator
-observe p23
+observe p251
 2
 1 47
 0 1
 1
 0 94 -1 0
-437
+356
 end_operator
 begin_operator
-observe p233
+observe p253
 2
 1 48
 0 1
 1
 0 96 -1 0
-437
+356
 end_operator
 begin_operator
-observe p236
+observe p256
 2
 1 49
 0 1
 1
 0 98 -1 0
-437
+356
 end_operator
 begin_operator
-observe p238
+observe p260
 2
 1 50
 0 1
 1
 0 100 -1 0
-437
+356
 end_operator
 begin_operator
-observe p240
+observe p264
 2
 1 51
 0 1
 1
 0 102 -1 0
-437
+356
 end_operator
 begin_operator
-observe p244
+observe p266
 2
 1 52
 0 1
 1
 0 104 -1 0
-437
+356
 end_operator
 begin_operator
-observe p247
+observe p269
 2
 1 53
 0 1
 1
 0 106 -1 0
-437
+356
 end_operator
 begin_operator
-observe p250
+observe p272
 2
 1 54
 0 1
 1
 0 108 -1 0
-437
+356
 end_operator
 begin_operator
-observe p252
+observe p277
 2
 1 55
 0 1
 1
 0 110 -1 0
-437
+356
 end_operator
 begin_operator
-observe p256
+observe p284
 2
 1 56
 0 1
 1
 0 112 -1 0
-437
+356
 end_operator
 begin_operator
-observe p257
+observe p287
 2
 1 57
 0 1
 1
 0 114 -1 0
-437
+356
 end_operator
 begin_operator
-observe p260
+observe p290
 2
 1 58
 0 1
 1
 0 116 -1 0
-437
+356
 end_operator
 begin_operator
-observe p262
+observe p296
 2
 1 59
 0 1
 1
 0 118 -1 0
-437
+356
 end_operator
 begin_operator
-observe p264
+observe p298
 2
 1 60
 0 1
 1
 0 120 -1 0
-437
+356
 end_operator
 begin_operator
-observe p267
+observe p30
 2
 1 61
 0 1
 1
 0 122 -1 0
-437
+356
 end_operator
 begin_operator
-observe p27
+observe p300
 2
 1 62
 0 1
 1
 0 124 -1 0
-437
+356
 end_operator
 begin_operator
-observe p272
+observe p304
 2
 1 63
 0 1
 1
 0 126 -1 0
-437
+356
 end_operator
 begin_operator
-observe p274
+observe p306
 2
 1 64
 0 1
 1
 0 128 -1 0
-437
+356
 end_operator
 begin_operator
-observe p278
+observe p308
 2
 1 65
 0 1
 1
 0 130 -1 0
-437
+356
 end_operator
 begin_operator
-observe p280
+observe p311
 2
 1 66
 0 1
 1
 0 132 -1 0
-437
+356
 end_operator
 begin_operator
-observe p284
+observe p313
 2
 1 67
 0 1
 1
 0 134 -1 0
-437
+356
 end_operator
 begin_operator
-observe p29
+observe p316
 2
 1 68
 0 1
 1
 0 136 -1 0
-437
+356
 end_operator
 begin_operator
-observe p291
+observe p318
 2
 1 69
 0 1
 1
 0 138 -1 0
-437
+356
 end_operator
 begin_operator
-observe p294
+observe p320
 2
 1 70
 0 1
 1
 0 140 -1 0
-437
+356
 end_operator
 begin_operator
-observe p296
+observe p327
 2
 1 71
 0 1
 1
 0 142 -1 0
-437
+356
 end_operator
 begin_operator
-observe p30
+observe p330
 2
 1 72
 0 1
 1
 0 144 -1 0
-437
+356
 end_operator
 begin_operator
-observe p300
+observe p335
 2
 1 73
 0 1
 1
 0 146 -1 0
-437
+356
 end_operator
 begin_operator
-observe p301
+observe p339
 2
 1 74
 0 1
 1
 0 148 -1 0
-437
+356
 end_operator
 begin_operator
-observe p304
-2
-1 75
-0 1
-1
-0 150 -1 0
-437
-end_operator
-begin_operator
-observe p306
+observe p342
 2
 1 76
 0 1
 1
-0 152 -1 0
-437
-end_operator
-begin_operator
-observe p308
-2
-1 77
-0 1
-1
-0 154 -1 0
-437
-end_operator
-begin_operator
-observe p311
-2
-1 78
-0 1
-1
-0 156 -1 0
-437
-end_operator
-begin_operator
-observe p313
-2
-1 79
-0 1
-1
-0 158 -1 0
-437
-end_operator
-begin_operator
-observe p314
-2
-1 80
-0 1
-1
-0 160 -1 0
-437
-end_operator
-begin_operator
-observe p317
-2
-1 81
-0 1
-1
-0 162 -1 0
-437
-end_operator
-begin_operator
-observe p320
-2
-1 82
-0 1
-1
-0 164 -1 0
-437
-end_operator
-begin_operator
-observe p323
-2
-1 83
-0 1
-1
-0 166 -1 0
-437
-end_operator
-begin_operator
-observe p327
-2
-1 84
-0 1
-1
-0 168 -1 0
-437
-end_operator
-begin_operator
-observe p33
-2
-1 85
-0 1
-1
-0 170 -1 0
-437
-end_operator
-begin_operator
-observe p332
-2
-1 86
-0 1
-1
-0 172 -1 0
-437
-end_operator
-begin_operator
-observe p334
-2
-1 87
-0 1
-1
-0 174 -1 0
-437
-end_operator
-begin_operator
-observe p337
-2
-1 88
-0 1
-1
-0 176 -1 0
-437
-end_operator
-begin_operator
-observe p340
-2
-1 89
-0 1
-1
-0 178 -1 0
-437
-end_operator
-begin_operator
-observe p343
-2
-1 90
-0 1
-1
-0 180 -1 0
-437
+0 150 -1 0
+356
 end_operator
 begin_operator
 observe p347
 2
-1 91
+1 77
 0 1
 1
-0 182 -1 0
-437
+0 152 -1 0
+356
 end_operator
 begin_operator
 observe p349
 2
-1 92
+1 78
 0 1
 1
-0 184 -1 0
-437
-end_operator
-begin_operator
-observe p35
-2
-1 93
-0 1
-1
-0 186 -1 0
-437
+0 154 -1 0
+356
 end_operator
 begin_operator
 observe p351
 2
-1 94
+1 79
 0 1
 1
-0 188 -1 0
-437
+0 156 -1 0
+356
 end_operator
 begin_operator
-observe p355
+observe p353
 2
-1 95
+1 80
 0 1
 1
-0 190 -1 0
-437
+0 158 -1 0
+356
 end_operator
 begin_operator
-observe p360
+observe p356
 2
-1 96
+1 81
 0 1
 1
-0 192 -1 0
-437
+0 160 -1 0
+356
 end_operator
 begin_operator
-observe p363
+observe p359
 2
-1 97
+1 82
 0 1
 1
-0 194 -1 0
-437
+0 162 -1 0
+356
 end_operator
 begin_operator
-observe p367
+observe p36
 2
-1 98
+1 83
 0 1
 1
-0 196 -1 0
-437
+0 164 -1 0
+356
+end_operator
+begin_operator
+observe p362
+2
+1 84
+0 1
+1
+0 166 -1 0
+356
+end_operator
+begin_operator
+observe p365
+2
+1 85
+0 1
+1
+0 168 -1 0
+356
+end_operator
+begin_operator
+observe p368
+2
+1 86
+0 1
+1
+0 170 -1 0
+356
 end_operator
 begin_operator
 observe p370
 2
-1 99
+1 87
 0 1
 1
-0 198 -1 0
-437
+0 172 -1 0
+356
 end_operator
 begin_operator
 observe p373
 2
-1 100
+1 88
 0 1
 1
-0 200 -1 0
-437
+0 174 -1 0
+356
 end_operator
 begin_operator
 observe p375
 2
-1 101
+1 89
 0 1
 1
-0 202 -1 0
-437
-end_operator
-begin_operator
-observe p377
-2
-1 102
-0 1
-1
-0 204 -1 0
-437
+0 176 -1 0
+356
 end_operator
 begin_operator
 observe p379
 2
-1 103
+1 90
 0 1
 1
-0 206 -1 0
-437
+0 178 -1 0
+356
 end_operator
 begin_operator
-observe p381
+observe p382
 2
-1 104
+1 91
 0 1
 1
-0 208 -1 0
-437
+0 180 -1 0
+356
 end_operator
 begin_operator
-observe p383
+observe p385
 2
-1 105
+1 92
 0 1
 1
-0 210 -1 0
-437
+0 182 -1 0
+356
 end_operator
 begin_operator
-observe p384
+observe p388
 2
-1 106
+1 93
 0 1
 1
-0 212 -1 0
-437
-end_operator
-begin_operator
-observe p387
-2
-1 107
-0 1
-1
-0 214 -1 0
-437
-end_operator
-begin_operator
-observe p389
-2
-1 108
-0 1
-1
-0 216 -1 0
-437
+0 184 -1 0
+356
 end_operator
 begin_operator
 observe p39
 2
-1 109
+1 94
 0 1
 1
-0 218 -1 0
-437
+0 186 -1 0
+356
 end_operator
 begin_operator
 observe p391
 2
-1 110
+1 95
 0 1
 1
-0 220 -1 0
-437
-end_operator
-begin_operator
-observe p393
-2
-1 111
-0 1
-1
-0 222 -1 0
-437
+0 188 -1 0
+356
 end_operator
 begin_operator
 observe p394
 2
-1 112
+1 96
 0 1
 1
-0 224 -1 0
-437
+0 190 -1 0
+356
 end_operator
 begin_operator
-observe p397
+observe p396
 2
-1 113
+1 97
 0 1
 1
-0 226 -1 0
-437
+0 192 -1 0
+356
 end_operator
 begin_operator
 observe p399
 2
-1 114
+1 98
 0 1
 1
-0 228 -1 0
-437
+0 194 -1 0
+356
 end_operator
 begin_operator
 observe p401
 2
-1 115
+1 99
 0 1
 1
-0 230 -1 0
-437
+0 196 -1 0
+356
 end_operator
 begin_operator
 observe p403
 2
-1 116
+1 100
 0 1
 1
-0 232 -1 0
-437
+0 198 -1 0
+356
 end_operator
 begin_operator
-observe p407
+observe p406
 2
-1 117
+1 101
 0 1
 1
-0 234 -1 0
-437
+0 200 -1 0
+356
 end_operator
 begin_operator
-observe p410
+observe p408
 2
-1 118
+1 102
 0 1
 1
-0 236 -1 0
-437
+0 202 -1 0
+356
 end_operator
 begin_operator
-observe p413
+observe p41
 2
-1 119
+1 103
 0 1
 1
-0 238 -1 0
-437
+0 204 -1 0
+356
 end_operator
 begin_operator
-observe p417
+observe p411
 2
-1 120
+1 104
 0 1
 1
-0 240 -1 0
-437
+0 206 -1 0
+356
 end_operator
 begin_operator
-observe p42
+observe p414
 2
-1 121
+1 105
 0 1
 1
-0 242 -1 0
-437
+0 208 -1 0
+356
 end_operator
 begin_operator
-observe p420
+observe p418
 2
-1 122
+1 106
 0 1
 1
-0 244 -1 0
-437
+0 210 -1 0
+356
 end_operator
 begin_operator
 observe p423
 2
-1 123
+1 107
 0 1
 1
-0 246 -1 0
-437
+0 212 -1 0
+356
+end_operator
+begin_operator
+observe p43
+2
+1 108
+0 1
+1
+0 214 -1 0
+356
 end_operator
 begin_operator
 observe p45
 2
-1 124
+1 109
 0 1
 1
-0 248 -1 0
-437
+0 216 -1 0
+356
 end_operator
 begin_operator
-observe p46
+observe p48
 2
-1 125
+1 110
 0 1
 1
-0 250 -1 0
-437
+0 218 -1 0
+356
 end_operator
 begin_operator
-observe p49
+observe p55
 2
-1 126
+1 111
 0 1
 1
-0 252 -1 0
-437
+0 220 -1 0
+356
 end_operator
 begin_operator
-observe p53
+observe p58
 2
-1 127
+1 112
 0 1
 1
-0 254 -1 0
-437
+0 222 -1 0
+356
 end_operator
 begin_operator
-observe p56
+observe p62
 2
-1 128
+1 113
 0 1
 1
-0 256 -1 0
-437
-end_operator
-begin_operator
-observe p59
-2
-1 129
-0 1
-1
-0 258 -1 0
-437
-end_operator
-begin_operator
-observe p6
-2
-1 130
-0 1
-1
-0 260 -1 0
-437
-end_operator
-begin_operator
-observe p61
-2
-1 131
-0 1
-1
-0 262 -1 0
-437
-end_operator
-begin_operator
-observe p63
-2
-1 132
-0 1
-1
-0 264 -1 0
-437
+0 224 -1 0
+356
 end_operator
 begin_operator
 observe p65
 2
-1 133
+1 114
 0 1
 1
-0 266 -1 0
-437
+0 226 -1 0
+356
 end_operator
 begin_operator
-observe p69
+observe p67
 2
-1 134
+1 115
 0 1
 1
-0 268 -1 0
-437
+0 228 -1 0
+356
 end_operator
 begin_operator
-observe p73
+observe p71
 2
-1 135
+1 116
 0 1
 1
-0 270 -1 0
-437
+0 230 -1 0
+356
 end_operator
 begin_operator
-observe p80
+observe p74
 2
-1 137
+1 117
 0 1
 1
-0 272 -1 0
-437
+0 232 -1 0
+356
 end_operator
 begin_operator
-observe p83
+observe p79
 2
-1 138
+1 118
 0 1
 1
-0 274 -1 0
-437
+0 234 -1 0
+356
 end_operator
 begin_operator
-observe p88
+observe p82
 2
-1 139
+1 119
 0 1
 1
-0 276 -1 0
-437
+0 236 -1 0
+356
 end_operator
 begin_operator
-observe p9
+observe p85
 2
-1 140
+1 120
 0 1
 1
-0 278 -1 0
-437
+0 238 -1 0
+356
 end_operator
 begin_operator
-observe p91
+observe p89
 2
-1 141
+1 121
 0 1
 1
-0 280 -1 0
-437
+0 240 -1 0
+356
 end_operator
 begin_operator
 observe p93
 2
-1 142
+1 122
 0 1
 1
-0 282 -1 0
-437
+0 242 -1 0
+356
 end_operator
 begin_operator
-observe p96
+observe p98
 2
-1 143
+1 123
 0 1
 1
-0 284 -1 0
-437
-end_operator
-begin_operator
-observe p97
-2
-1 144
-0 1
-1
-0 286 -1 0
-437
+0 244 -1 0
+356
 end_operator
 0
