@@ -50,7 +50,7 @@ def field_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def reference(field_file: Path,
               tmp_path_factory: pytest.TempPathFactory) -> tuple[MissionConfig, dict, list[str]]:
     """An uninterrupted planning mission: its config, summary and journal lines."""
-    config = MissionConfig(field=str(field_file), budget_m=300, seed=3, n_goals=4)
+    config = MissionConfig(field=str(field_file), budget_m=300, seed=3, n_goals=4, replan_every=4)
     journal = tmp_path_factory.mktemp("ref") / "j.jsonl"
     result = run_mission(config, journal=journal)
     lines = journal.read_text().splitlines(keepends=True)

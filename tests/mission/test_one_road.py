@@ -28,8 +28,19 @@ def fly(tmp_path: Path, name: str, *args: str) -> Path:
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     tmp = tmp_path_factory.mktemp("road")
+    # re-planning every 5 observations: several episodes, the UAV away from home in all but the first
     return fly(tmp, "plain", "--field", str(EXAMPLES / "must-observe" / "field.toml"), "--budget", "300",
-               "--problems", str(tmp / "problems"))
+               "--problems", str(tmp / "problems"), "--replan-every", "5")
+
+
+def test_the_default_flies_each_plan_whole(tmp_path: Path) -> None:
+    """Without --replan-every, still air: one plan, flown whole, for the whole battery."""
+    out = fly(tmp_path, "whole", "--field", str(plain_field(tmp_path)), "--budget", "300")
+    eps = events(out / "journal.jsonl", "episode")
+    obs = events(out / "journal.jsonl", "observation")
+    assert len(eps) == 1 and len(eps[0]["goals"]) == len(obs) > 5
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["stop_reason"] == "no step fits the remaining budget" or summary["distance_m"] > 250
 
 
 def test_every_episode_names_its_engine_domain_plan_and_replay(default_run: Path) -> None:
@@ -159,6 +170,7 @@ sys.exit(main(sys.argv[1:]))
     (["--strategy", "greedy", "--planner", "siw"], "--planner", "planning"),
     (["--strategy", "static", "--domain", "domain/uav-coverage.pddl"], "--domain", "planning"),
     (["--planner", "no-such-engine"], "--planner", "no-such-engine"),
+    (["--strategy", "static", "--replan-every", "3"], "--replan-every", "planning"),
     (["--planner", "net-benefit"], "--planner", "does not support"),
     (["--planner", "lapkt-bfws"], "--planner", "shortest plan"),
     (["--planner", "siw", "--timeout", "60"], "--planner", "maximise"),

@@ -63,6 +63,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--energy-threshold", type=argtypes.non_negative, default=None, dest="energy_threshold",
                    metavar="SHARE", help="planning: replan once the energy measured departs from the "
                                          "plan's prediction by more than this share (default 0.05)")
+    p.add_argument("--replan-every", type=argtypes.positive_int, default=None, dest="replan_every",
+                   metavar="N", help="planning: observations flown from each plan before planning again "
+                                     "(default: the whole plan; the energy and wind triggers replan sooner)")
     p.add_argument("--movement", default=None, help="direct | grid (default direct)")
     p.add_argument("--budget", type=argtypes.non_negative_or_inf, default=None,
                    help="energy budget, metres, home reserve included; inf for none (default 4500)")
@@ -152,6 +155,7 @@ CONFIG_ARGS = {"model": ("MODEL", "model"), "field": ("--field", "field"), "seed
                "strategy": ("--strategy", "strategy"), "planner": ("--planner", "planner"),
                "domain": ("--domain", "domain"),
                "energy_threshold": ("--energy-threshold", "energy_threshold"),
+               "replan_every": ("--replan-every", "replan_every"),
                "horizon": ("--horizon", "horizon"), "plan_time_s": ("--plan-time", "plan_time"),
                "movement": ("--movement", "movement"), "budget_m": ("--budget", "budget"),
                "cost_model": ("--cost-model", "cost_model"), "obs_cost_m": ("--obs-cost", "obs_cost"),
@@ -192,7 +196,8 @@ def config_from_args(args: argparse.Namespace) -> Any:
              "threshold": args.threshold, "radius_m": args.radius, "stop_at": args.stop_at,
              "planner_timeout_s": args.timeout, "camera": args.camera, "level": args.level,
              "horizon": args.horizon, "plan_time_s": args.plan_time, "domain": args.domain,
-             "energy_threshold": args.energy_threshold, "wind": args.wind, "wind_met": args.wind_met,
+             "energy_threshold": args.energy_threshold, "replan_every": args.replan_every,
+             "wind": args.wind, "wind_met": args.wind_met,
              "wind_seed": args.wind_seed, "wind_replan_mps": args.wind_replan}
     for key, value in pairs.items():
         if value is not None:
@@ -212,7 +217,7 @@ def config_from_args(args: argparse.Namespace) -> Any:
 
 
 PLANNING_OPTIONS = ("planner", "domain", "n_goals", "horizon", "plan_time_s", "threshold", "radius_m",
-                    "planner_timeout_s", "energy_threshold")
+                    "planner_timeout_s", "energy_threshold", "replan_every")
 """MissionConfig keys that only some strategies read (:attr:`Strategy.options`)."""
 
 

@@ -21,7 +21,8 @@ COST_MODELS = {"paper": None, "hover": 20.0}
 
 
 NEWER_DEFAULTS: dict[str, Any] = {"camera": "plot", "level": None, "domain": None, "energy_threshold": 0.05,
-                                  "wind": None, "wind_met": None, "wind_seed": None, "wind_replan_mps": 1.5}
+                                  "replan_every": None, "wind": None, "wind_met": None, "wind_seed": None,
+                                  "wind_replan_mps": 1.5}
 """Options added after journals were first written, left out of :meth:`MissionConfig.to_json` at
 their default."""
 
@@ -81,6 +82,9 @@ class MissionConfig:
     energy_threshold : float
         Replan once the energy measured since an episode's start departs from its plan's prediction
         by more than this share of the prediction (plus 1 m).
+    replan_every : int, optional
+        ``planning``: observations flown from each plan before planning again (default: the whole
+        plan; ``--replan-every``).
     wind : str, optional
         The forecast the mission plans on, ``SPEED@DIRECTION[:GUST]`` (m/s, meteorological degrees
         from; :meth:`uavmap.movement.Wind.parse`; ``--wind``); default the field file's ``[wind]``
@@ -118,6 +122,7 @@ class MissionConfig:
     level: int | None = None
     domain: str | None = None
     energy_threshold: float = 0.05
+    replan_every: int | None = None
     wind: str | None = None
     wind_met: str | None = None
     wind_seed: int | None = None
@@ -172,6 +177,10 @@ class MissionConfig:
         if not (self.energy_threshold >= 0 and math.isfinite(self.energy_threshold)):
             raise InputError(f"energy threshold must be a finite share >= 0, got {self.energy_threshold}",
                              field="--energy-threshold")
+        every = self.replan_every
+        if every is not None and not (isinstance(every, int) and not isinstance(every, bool) and every >= 1):
+            raise InputError(f"must be a whole number of observations >= 1, got {self.replan_every}",
+                             field="--replan-every")
         if self.domain is not None and not Path(self.domain).is_file():
             raise InputError("no such domain file", self.domain, field="--domain")
         if not (self.seed >= 0):
@@ -253,7 +262,7 @@ _CONFIG_TYPES: dict[str, tuple[type, ...]] = {
     "stop_at": (float, type(None)), "use_budget": (bool,), "planner_timeout_s": (float,),
     "camera": (str,), "level": (int, type(None)), "horizon": (str,), "plan_time_s": (float,),
     "wind": (str, type(None)), "wind_met": (str, type(None)), "wind_seed": (int, type(None)),
-    "wind_replan_mps": (float,),
+    "wind_replan_mps": (float,), "replan_every": (int, type(None)),
 }
 """The JSON types each :class:`MissionConfig` key may hold in a journal (an int is a float too)."""
 

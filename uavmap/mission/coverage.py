@@ -9,9 +9,10 @@ unified-planning engine (``--planner``; ``orienteer`` by default, :mod:`planners
 it: as a replanner (:class:`~unified_planning.engines.mixins.ReplannerMixin`: the problem is grounded
 once and each episode only updates its initial state) when the engine is one, else as a one-shot
 planner on the whole problem. The plan is replayed with the mission's own costs (the budget, the
-way home, the links, the no-fly plots) before anything flies, and its steps up to its
-:data:`HORIZON`-th observation are flown (all of them when it observes every plot left: nothing is
-learnt on the way that could change it); then the next episode is planned from the new belief. The
+way home, the links, the no-fly plots) before anything flies, and it is flown whole (or up to its
+``replan_every``-th observation, ``--replan-every``); the next episode is planned from the new belief
+once it ends, or sooner when the energy measured departs from the plan's or the wind estimate
+changes. Flying the plan whole is :data:`REPLAN_EVERY`'s measured choice. The
 lattice-like spacing and the whole-field sweep come out of the formulation (overlapping
 observations share the uncertainty they remove) and the engine's search, not from code here.
 
@@ -25,7 +26,6 @@ again, and ``uavmap plan`` re-plans it.
 from __future__ import annotations
 
 import hashlib
-import math
 import time
 from collections.abc import Sequence
 from pathlib import Path
@@ -43,13 +43,14 @@ if TYPE_CHECKING:
     from uavmap.mission.state import MissionState
     from uavmap.pddl.coverage import CoverageEpisode, CoverageGenerator
 
-HORIZON = 5
-"""Observations flown from each plan before planning again, at the least."""
-
-HORIZON_SHARE = 0.0
-"""Share of the plan's observations flown before planning again, when more than :data:`HORIZON`
-(``1.0``: the whole plan, unless the energy measured departs from the plan's). Measured against
-5 observations in docs/one-road.md ("How much of each plan to fly")."""
+REPLAN_EVERY: int | None = None
+"""Observations flown from each plan before planning again (``None``: the whole plan; the energy and
+wind triggers replan in any case). Chosen on seeds 800-802 over 8 cells (M1-M3, hover and paper,
+1000-4500 m) against 5 observations, 20 and a quarter of the plan, then checked on fresh seeds
+7000-7004 (docs/one-road.md, "How much of each plan to fly"): flying the plan whole mapped better on
+M2 (+0.029 and +0.036 CES at 3000 m hover and 1000 m paper, 5 of 5 fields), where stitching the first
+observations of successive near-equal plans broke their spacing, and worse where re-planning after
+surprises pays (M3 paper 1000 m -0.016, M1 hover 2000 m -0.022)."""
 
 ENGINE = "orienteer"
 """The default engine of ``planning``."""
@@ -78,8 +79,10 @@ class CoverageStrategy(Strategy):
         Time limit of one engine call.
     threshold : float, optional
         Abandon an episode once the accumulated class error exceeds ``threshold`` per observation
-        planned (``None``, the default: fly the horizon whatever is observed; on M1, paper cost,
+        planned (``None``, the default: fly the plan whatever is observed; on M1, paper cost,
         1000 m, seeds 501-503, replanning at 0.6 per observation lost 0.007 CES against none).
+    replan_every : int, optional
+        Observations flown from each plan before planning again (default :data:`REPLAN_EVERY`).
     """
 
     name: ClassVar[str] = "planning"
@@ -88,15 +91,15 @@ class CoverageStrategy(Strategy):
     uses_planner: ClassVar[bool] = True
     uses_domain: ClassVar[bool] = True
     options: ClassVar[frozenset[str]] = frozenset({"planner", "domain", "planner_timeout_s",
-                                                   "energy_threshold"})
+                                                   "energy_threshold", "replan_every"})
 
     def __init__(self, engine: str = ENGINE, domain: str | Path | None = None, timeout_s: float = 10.0,
-                 threshold: float | None = None, horizon: int = HORIZON) -> None:
+                 threshold: float | None = None, replan_every: int | None = REPLAN_EVERY) -> None:
         self.engine = engine
         self.domain = domain
         self.timeout_s = float(timeout_s)
         self.threshold = threshold
-        self.horizon = max(1, int(horizon))
+        self.replan_every = None if replan_every is None else max(1, int(replan_every))
         self._gen: CoverageGenerator | None = None
         self._replanner: Any = None
         self._oneshot: Any = None
@@ -134,7 +137,7 @@ class CoverageStrategy(Strategy):
                              field="--strategy")
         engine = config.planner or ENGINE
         spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
-        return cls(engine, config.domain, config.planner_timeout_s)
+        return cls(engine, config.domain, config.planner_timeout_s, replan_every=config.replan_every)
 
     # ------------------------------------------------------------------ the problem
     def generator(self, m: MissionState) -> CoverageGenerator:
@@ -260,13 +263,13 @@ class CoverageStrategy(Strategy):
 
     def _episode(self, m: MissionState, steps: list[tuple[str, int]], energy: list[float],
                  info: dict[str, Any]) -> Episode | None:
-        """The plan's steps up to its :attr:`horizon`-th observation."""
+        """The plan's steps, up to its :attr:`replan_every`-th observation if set."""
         flown: list[Step] = []
         goals: list[int] = []
         planned = sum(1 for kind, _ in steps if kind == "observe")
         # a plan that observes every plot left has nothing to learn on the way: it is flown whole
-        horizon = planned if planned >= m.field.n_plots - len(m.observed_set) else \
-            max(self.horizon, math.ceil(HORIZON_SHARE * planned))
+        horizon = planned if self.replan_every is None or planned >= m.field.n_plots - len(m.observed_set) \
+            else self.replan_every
         for k, (kind, p) in enumerate(steps):
             cost = energy[k] - (energy[k - 1] if k else 0.0)
             flown.append(Step(kind, p, cost_m=cost if kind == "observe" else None))

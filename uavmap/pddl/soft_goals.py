@@ -80,8 +80,7 @@ SCALE = 1000
 """Integer cost units per unit of reward (uncertainty removed): a forgo costs ``round(SCALE * r)``."""
 
 MAX_CANDIDATES = 150
-"""Candidates (soft goals) per episode at most: the plan's first :data:`uavmap.mission.coverage.HORIZON`
-observations are flown, then the next episode chooses again."""
+"""Candidates (soft goals) per episode at most."""
 
 AFFORD = 2.0
 """Candidates: at most this many times what the budget affords (an observation and one shortest goto
