@@ -51,6 +51,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from tests.helpers.fields import SMALL_FIELD
+
 ROOT = Path(__file__).resolve().parents[2]
 NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
 COST = str(ROOT / "domain" / "uav-cost.pddl")
@@ -60,19 +62,7 @@ LIMIT_S = 30.0
 OUTCOMES = ("clean", "traceback", "accepted-bad", "hang", "changed-files", "unclear-message", "wrong-exit",
             "data-loss")
 
-FIELD = """[field]
-name = "corpus"
-plot_size = 3.0
-width = 6
-height = 5
-home = [0, 0]
-
-[field.geo]
-lat = 43.5296
-lon = 1.4990
-heading = 0.0
-alt = 10.0
-"""
+FIELD = SMALL_FIELD.format(w=6, h=5).replace('name = "small"', 'name = "corpus"')
 """A 30-plot geo-referenced field, present in every case's folder as ``f.toml``."""
 
 FIFO = object()
