@@ -67,7 +67,7 @@ def mission(tmp_path_factory: pytest.TempPathFactory):
     d = tmp_path_factory.mktemp("report")
     field = write_field(d, 10, 7)
     journal = d / "out" / "journal.jsonl"
-    result = run_mission(MissionConfig(field=str(field), budget_m=260.0, threshold=0.2),
+    result = run_mission(MissionConfig(field=str(field), budget_m=260.0, threshold=0.2, replan_every=5),
                          journal=journal)
     paths = write_report(result, d / "out")
     return result, paths, d / "out"

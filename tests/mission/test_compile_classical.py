@@ -1,5 +1,5 @@
 """Engines without numeric fluents fly the default mission through the soft-goal compilation
-(uavmap/pddl/soft_goals.py): the compiled PDDL is standard, what flies is Fast Downward's plan, and
+(uavmap/planning/soft_goals.py): the compiled PDDL is standard, what flies is Fast Downward's plan, and
 the Lagrangian search never returns a plan over the budget."""
 
 from __future__ import annotations
@@ -86,7 +86,7 @@ def _episode(budget: float) -> tuple[object, object, object]:
 
 def test_the_candidates_rewards_are_the_greedy_marginal_gains() -> None:
     """Neighbours of a chosen plot get the gain left (a modular lower bound of the overlap metric)."""
-    from uavmap.pddl.soft_goals import SoftGoalCompiler
+    from uavmap.planning.soft_goals import SoftGoalCompiler
 
     gen, _, pb = _episode(400.0)
     ep = SoftGoalCompiler(pb, gen.up()).episode(pb)
@@ -100,7 +100,7 @@ def test_the_lagrangian_search_never_returns_an_over_budget_plan() -> None:
     and overspends; the search raises the weight, and only a plan that replays within the budget (and
     the way home) is returned."""
     from uavmap.pddl.coverage import ActionCosts, replay
-    from uavmap.pddl.soft_goals import SoftGoalPlanner
+    from uavmap.planning.soft_goals import SoftGoalPlanner
 
     gen, ep, pb = _episode(120.0)
     planner = SoftGoalPlanner("fast-downward", pb, gen.up(), first_weight=0.25)

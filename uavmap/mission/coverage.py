@@ -176,7 +176,7 @@ class CoverageStrategy(Strategy):
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
         if missing:  # e.g. no numeric fluents: the soft-goal compilation, or a one-line refusal
-            from uavmap.pddl.soft_goals import classical_planner
+            from uavmap.planning.soft_goals import classical_planner
 
             self._oneshot = classical_planner(self.engine, problem, missing, gen.up(), self.problems_dir)
             return self._oneshot, False

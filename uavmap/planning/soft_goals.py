@@ -52,7 +52,7 @@ The classical domain and problem are unified-planning objects, written by its PD
 
 Examples
 --------
->>> from uavmap.pddl.soft_goals import compiled_kind_ok  # doctest: +SKIP
+>>> from uavmap.planning.soft_goals import compiled_kind_ok  # doctest: +SKIP
 >>> compiled_kind_ok("fast-downward")  # doctest: +SKIP
 []
 """
