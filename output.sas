@@ -4,7 +4,7 @@ end_version
 begin_metric
 1
 end_metric
-264
+260
 begin_variable
 var0
 -1
@@ -15,22 +15,15 @@ end_variable
 begin_variable
 var1
 -1
-133
+131
 Atom at(p0)
 Atom at(p10)
-Atom at(p104)
 Atom at(p105)
-Atom at(p106)
-Atom at(p107)
-Atom at(p108)
 Atom at(p11)
 Atom at(p12)
 Atom at(p123)
 Atom at(p124)
-Atom at(p129)
 Atom at(p13)
-Atom at(p130)
-Atom at(p131)
 Atom at(p14)
 Atom at(p148)
 Atom at(p149)
@@ -43,15 +36,18 @@ Atom at(p174)
 Atom at(p175)
 Atom at(p18)
 Atom at(p19)
+Atom at(p198)
 Atom at(p199)
 Atom at(p20)
 Atom at(p200)
 Atom at(p21)
 Atom at(p22)
+Atom at(p223)
 Atom at(p224)
 Atom at(p225)
 Atom at(p23)
 Atom at(p24)
+Atom at(p248)
 Atom at(p249)
 Atom at(p250)
 Atom at(p251)
@@ -90,7 +86,9 @@ Atom at(p379)
 Atom at(p38)
 Atom at(p380)
 Atom at(p381)
+Atom at(p382)
 Atom at(p39)
+Atom at(p392)
 Atom at(p393)
 Atom at(p394)
 Atom at(p395)
@@ -98,6 +96,7 @@ Atom at(p396)
 Atom at(p397)
 Atom at(p398)
 Atom at(p399)
+Atom at(p40)
 Atom at(p400)
 Atom at(p401)
 Atom at(p402)
@@ -118,6 +117,7 @@ Atom at(p416)
 Atom at(p417)
 Atom at(p418)
 Atom at(p419)
+Atom at(p42)
 Atom at(p420)
 Atom at(p421)
 Atom at(p422)
@@ -139,10 +139,8 @@ Atom at(p7)
 Atom at(p72)
 Atom at(p73)
 Atom at(p74)
-Atom at(p78)
 Atom at(p79)
 Atom at(p8)
-Atom at(p80)
 Atom at(p81)
 Atom at(p82)
 Atom at(p83)
@@ -151,1138 +149,1110 @@ Atom at(p98)
 Atom at(p99)
 end_variable
 begin_variable
-var262
+var258
 -1
 2
 Atom observed(p10)
 NegatedAtom observed(p10)
 end_variable
 begin_variable
-var263
+var259
 -1
 2
 Atom done(p10)
 NegatedAtom done(p10)
 end_variable
 begin_variable
-var260
--1
-2
-Atom observed(p104)
-NegatedAtom observed(p104)
-end_variable
-begin_variable
-var261
--1
-2
-Atom done(p104)
-NegatedAtom done(p104)
-end_variable
-begin_variable
-var258
--1
-2
-Atom observed(p105)
-NegatedAtom observed(p105)
-end_variable
-begin_variable
-var259
--1
-2
-Atom done(p105)
-NegatedAtom done(p105)
-end_variable
-begin_variable
 var256
--1
-2
-Atom observed(p106)
-NegatedAtom observed(p106)
-end_variable
-begin_variable
-var257
--1
-2
-Atom done(p106)
-NegatedAtom done(p106)
-end_variable
-begin_variable
-var254
--1
-2
-Atom observed(p107)
-NegatedAtom observed(p107)
-end_variable
-begin_variable
-var255
--1
-2
-Atom done(p107)
-NegatedAtom done(p107)
-end_variable
-begin_variable
-var252
--1
-2
-Atom observed(p108)
-NegatedAtom observed(p108)
-end_variable
-begin_variable
-var253
--1
-2
-Atom done(p108)
-NegatedAtom done(p108)
-end_variable
-begin_variable
-var250
 -1
 2
 Atom observed(p11)
 NegatedAtom observed(p11)
 end_variable
 begin_variable
-var251
+var257
 -1
 2
 Atom done(p11)
 NegatedAtom done(p11)
 end_variable
 begin_variable
-var248
+var254
 -1
 2
 Atom observed(p12)
 NegatedAtom observed(p12)
 end_variable
 begin_variable
-var249
+var255
 -1
 2
 Atom done(p12)
 NegatedAtom done(p12)
 end_variable
 begin_variable
-var246
+var252
 -1
 2
 Atom observed(p123)
 NegatedAtom observed(p123)
 end_variable
 begin_variable
-var247
+var253
 -1
 2
 Atom done(p123)
 NegatedAtom done(p123)
 end_variable
 begin_variable
-var244
+var250
 -1
 2
 Atom observed(p124)
 NegatedAtom observed(p124)
 end_variable
 begin_variable
-var245
+var251
 -1
 2
 Atom done(p124)
 NegatedAtom done(p124)
 end_variable
 begin_variable
-var242
--1
-2
-Atom observed(p129)
-NegatedAtom observed(p129)
-end_variable
-begin_variable
-var243
--1
-2
-Atom done(p129)
-NegatedAtom done(p129)
-end_variable
-begin_variable
-var240
+var248
 -1
 2
 Atom observed(p13)
 NegatedAtom observed(p13)
 end_variable
 begin_variable
-var241
+var249
 -1
 2
 Atom done(p13)
 NegatedAtom done(p13)
 end_variable
 begin_variable
-var238
--1
-2
-Atom observed(p130)
-NegatedAtom observed(p130)
-end_variable
-begin_variable
-var239
--1
-2
-Atom done(p130)
-NegatedAtom done(p130)
-end_variable
-begin_variable
-var236
--1
-2
-Atom observed(p131)
-NegatedAtom observed(p131)
-end_variable
-begin_variable
-var237
--1
-2
-Atom done(p131)
-NegatedAtom done(p131)
-end_variable
-begin_variable
-var234
+var246
 -1
 2
 Atom observed(p14)
 NegatedAtom observed(p14)
 end_variable
 begin_variable
-var235
+var247
 -1
 2
 Atom done(p14)
 NegatedAtom done(p14)
 end_variable
 begin_variable
-var232
+var244
 -1
 2
 Atom observed(p148)
 NegatedAtom observed(p148)
 end_variable
 begin_variable
-var233
+var245
 -1
 2
 Atom done(p148)
 NegatedAtom done(p148)
 end_variable
 begin_variable
-var230
+var242
 -1
 2
 Atom observed(p149)
 NegatedAtom observed(p149)
 end_variable
 begin_variable
-var231
+var243
 -1
 2
 Atom done(p149)
 NegatedAtom done(p149)
 end_variable
 begin_variable
-var228
+var240
 -1
 2
 Atom observed(p15)
 NegatedAtom observed(p15)
 end_variable
 begin_variable
-var229
+var241
 -1
 2
 Atom done(p15)
 NegatedAtom done(p15)
 end_variable
 begin_variable
-var226
+var238
 -1
 2
 Atom observed(p150)
 NegatedAtom observed(p150)
 end_variable
 begin_variable
-var227
+var239
 -1
 2
 Atom done(p150)
 NegatedAtom done(p150)
 end_variable
 begin_variable
-var224
+var236
 -1
 2
 Atom observed(p16)
 NegatedAtom observed(p16)
 end_variable
 begin_variable
-var225
+var237
 -1
 2
 Atom done(p16)
 NegatedAtom done(p16)
 end_variable
 begin_variable
-var222
+var234
 -1
 2
 Atom observed(p17)
 NegatedAtom observed(p17)
 end_variable
 begin_variable
-var223
+var235
 -1
 2
 Atom done(p17)
 NegatedAtom done(p17)
 end_variable
 begin_variable
-var220
+var232
 -1
 2
 Atom observed(p173)
 NegatedAtom observed(p173)
 end_variable
 begin_variable
-var221
+var233
 -1
 2
 Atom done(p173)
 NegatedAtom done(p173)
 end_variable
 begin_variable
-var218
+var230
 -1
 2
 Atom observed(p174)
 NegatedAtom observed(p174)
 end_variable
 begin_variable
-var219
+var231
 -1
 2
 Atom done(p174)
 NegatedAtom done(p174)
 end_variable
 begin_variable
-var216
+var228
 -1
 2
 Atom observed(p175)
 NegatedAtom observed(p175)
 end_variable
 begin_variable
-var217
+var229
 -1
 2
 Atom done(p175)
 NegatedAtom done(p175)
 end_variable
 begin_variable
-var214
+var226
 -1
 2
 Atom observed(p18)
 NegatedAtom observed(p18)
 end_variable
 begin_variable
-var215
+var227
 -1
 2
 Atom done(p18)
 NegatedAtom done(p18)
 end_variable
 begin_variable
-var212
+var224
 -1
 2
 Atom observed(p19)
 NegatedAtom observed(p19)
 end_variable
 begin_variable
-var213
+var225
 -1
 2
 Atom done(p19)
 NegatedAtom done(p19)
 end_variable
 begin_variable
-var210
+var222
+-1
+2
+Atom observed(p198)
+NegatedAtom observed(p198)
+end_variable
+begin_variable
+var223
+-1
+2
+Atom done(p198)
+NegatedAtom done(p198)
+end_variable
+begin_variable
+var220
 -1
 2
 Atom observed(p199)
 NegatedAtom observed(p199)
 end_variable
 begin_variable
-var211
+var221
 -1
 2
 Atom done(p199)
 NegatedAtom done(p199)
 end_variable
 begin_variable
-var208
+var218
 -1
 2
 Atom observed(p20)
 NegatedAtom observed(p20)
 end_variable
 begin_variable
-var209
+var219
 -1
 2
 Atom done(p20)
 NegatedAtom done(p20)
 end_variable
 begin_variable
-var206
+var216
 -1
 2
 Atom observed(p200)
 NegatedAtom observed(p200)
 end_variable
 begin_variable
-var207
+var217
 -1
 2
 Atom done(p200)
 NegatedAtom done(p200)
 end_variable
 begin_variable
-var204
+var214
 -1
 2
 Atom observed(p21)
 NegatedAtom observed(p21)
 end_variable
 begin_variable
-var205
+var215
 -1
 2
 Atom done(p21)
 NegatedAtom done(p21)
 end_variable
 begin_variable
-var202
+var212
 -1
 2
 Atom observed(p22)
 NegatedAtom observed(p22)
 end_variable
 begin_variable
-var203
+var213
 -1
 2
 Atom done(p22)
 NegatedAtom done(p22)
 end_variable
 begin_variable
-var200
+var210
+-1
+2
+Atom observed(p223)
+NegatedAtom observed(p223)
+end_variable
+begin_variable
+var211
+-1
+2
+Atom done(p223)
+NegatedAtom done(p223)
+end_variable
+begin_variable
+var208
 -1
 2
 Atom observed(p224)
 NegatedAtom observed(p224)
 end_variable
 begin_variable
-var201
+var209
 -1
 2
 Atom done(p224)
 NegatedAtom done(p224)
 end_variable
 begin_variable
-var198
+var206
 -1
 2
 Atom observed(p225)
 NegatedAtom observed(p225)
 end_variable
 begin_variable
-var199
+var207
 -1
 2
 Atom done(p225)
 NegatedAtom done(p225)
 end_variable
 begin_variable
-var196
+var204
 -1
 2
 Atom observed(p23)
 NegatedAtom observed(p23)
 end_variable
 begin_variable
-var197
+var205
 -1
 2
 Atom done(p23)
 NegatedAtom done(p23)
 end_variable
 begin_variable
-var194
+var202
 -1
 2
 Atom observed(p24)
 NegatedAtom observed(p24)
 end_variable
 begin_variable
-var195
+var203
 -1
 2
 Atom done(p24)
 NegatedAtom done(p24)
 end_variable
 begin_variable
-var192
+var200
+-1
+2
+Atom observed(p248)
+NegatedAtom observed(p248)
+end_variable
+begin_variable
+var201
+-1
+2
+Atom done(p248)
+NegatedAtom done(p248)
+end_variable
+begin_variable
+var198
 -1
 2
 Atom observed(p249)
 NegatedAtom observed(p249)
 end_variable
 begin_variable
-var193
+var199
 -1
 2
 Atom done(p249)
 NegatedAtom done(p249)
 end_variable
 begin_variable
-var190
+var196
 -1
 2
 Atom observed(p250)
 NegatedAtom observed(p250)
 end_variable
 begin_variable
-var191
+var197
 -1
 2
 Atom done(p250)
 NegatedAtom done(p250)
 end_variable
 begin_variable
-var188
+var194
 -1
 2
 Atom observed(p251)
 NegatedAtom observed(p251)
 end_variable
 begin_variable
-var189
+var195
 -1
 2
 Atom done(p251)
 NegatedAtom done(p251)
 end_variable
 begin_variable
-var186
+var192
 -1
 2
 Atom observed(p273)
 NegatedAtom observed(p273)
 end_variable
 begin_variable
-var187
+var193
 -1
 2
 Atom done(p273)
 NegatedAtom done(p273)
 end_variable
 begin_variable
-var184
+var190
 -1
 2
 Atom observed(p274)
 NegatedAtom observed(p274)
 end_variable
 begin_variable
-var185
+var191
 -1
 2
 Atom done(p274)
 NegatedAtom done(p274)
 end_variable
 begin_variable
-var182
+var188
 -1
 2
 Atom observed(p275)
 NegatedAtom observed(p275)
 end_variable
 begin_variable
-var183
+var189
 -1
 2
 Atom done(p275)
 NegatedAtom done(p275)
 end_variable
 begin_variable
-var180
+var186
 -1
 2
 Atom observed(p276)
 NegatedAtom observed(p276)
 end_variable
 begin_variable
-var181
+var187
 -1
 2
 Atom done(p276)
 NegatedAtom done(p276)
 end_variable
 begin_variable
-var178
+var184
 -1
 2
 Atom observed(p298)
 NegatedAtom observed(p298)
 end_variable
 begin_variable
-var179
+var185
 -1
 2
 Atom done(p298)
 NegatedAtom done(p298)
 end_variable
 begin_variable
-var176
+var182
 -1
 2
 Atom observed(p299)
 NegatedAtom observed(p299)
 end_variable
 begin_variable
-var177
+var183
 -1
 2
 Atom done(p299)
 NegatedAtom done(p299)
 end_variable
 begin_variable
-var174
+var180
 -1
 2
 Atom observed(p3)
 NegatedAtom observed(p3)
 end_variable
 begin_variable
-var175
+var181
 -1
 2
 Atom done(p3)
 NegatedAtom done(p3)
 end_variable
 begin_variable
-var172
+var178
 -1
 2
 Atom observed(p300)
 NegatedAtom observed(p300)
 end_variable
 begin_variable
-var173
+var179
 -1
 2
 Atom done(p300)
 NegatedAtom done(p300)
 end_variable
 begin_variable
-var170
+var176
 -1
 2
 Atom observed(p301)
 NegatedAtom observed(p301)
 end_variable
 begin_variable
-var171
+var177
 -1
 2
 Atom done(p301)
 NegatedAtom done(p301)
 end_variable
 begin_variable
-var168
+var174
 -1
 2
 Atom observed(p32)
 NegatedAtom observed(p32)
 end_variable
 begin_variable
-var169
+var175
 -1
 2
 Atom done(p32)
 NegatedAtom done(p32)
 end_variable
 begin_variable
-var166
+var172
 -1
 2
 Atom observed(p323)
 NegatedAtom observed(p323)
 end_variable
 begin_variable
-var167
+var173
 -1
 2
 Atom done(p323)
 NegatedAtom done(p323)
 end_variable
 begin_variable
-var164
+var170
 -1
 2
 Atom observed(p324)
 NegatedAtom observed(p324)
 end_variable
 begin_variable
-var165
+var171
 -1
 2
 Atom done(p324)
 NegatedAtom done(p324)
 end_variable
 begin_variable
-var162
+var168
 -1
 2
 Atom observed(p325)
 NegatedAtom observed(p325)
 end_variable
 begin_variable
-var163
+var169
 -1
 2
 Atom done(p325)
 NegatedAtom done(p325)
 end_variable
 begin_variable
-var160
+var166
 -1
 2
 Atom observed(p326)
 NegatedAtom observed(p326)
 end_variable
 begin_variable
-var161
+var167
 -1
 2
 Atom done(p326)
 NegatedAtom done(p326)
 end_variable
 begin_variable
-var158
+var164
 -1
 2
 Atom observed(p33)
 NegatedAtom observed(p33)
 end_variable
 begin_variable
-var159
+var165
 -1
 2
 Atom done(p33)
 NegatedAtom done(p33)
 end_variable
 begin_variable
-var156
+var162
 -1
 2
 Atom observed(p34)
 NegatedAtom observed(p34)
 end_variable
 begin_variable
-var157
+var163
 -1
 2
 Atom done(p34)
 NegatedAtom done(p34)
 end_variable
 begin_variable
-var154
+var160
 -1
 2
 Atom observed(p348)
 NegatedAtom observed(p348)
 end_variable
 begin_variable
-var155
+var161
 -1
 2
 Atom done(p348)
 NegatedAtom done(p348)
 end_variable
 begin_variable
-var152
+var158
 -1
 2
 Atom observed(p349)
 NegatedAtom observed(p349)
 end_variable
 begin_variable
-var153
+var159
 -1
 2
 Atom done(p349)
 NegatedAtom done(p349)
 end_variable
 begin_variable
-var150
+var156
 -1
 2
 Atom observed(p35)
 NegatedAtom observed(p35)
 end_variable
 begin_variable
-var151
+var157
 -1
 2
 Atom done(p35)
 NegatedAtom done(p35)
 end_variable
 begin_variable
-var148
+var154
 -1
 2
 Atom observed(p350)
 NegatedAtom observed(p350)
 end_variable
 begin_variable
-var149
+var155
 -1
 2
 Atom done(p350)
 NegatedAtom done(p350)
 end_variable
 begin_variable
-var146
+var152
 -1
 2
 Atom observed(p351)
 NegatedAtom observed(p351)
 end_variable
 begin_variable
-var147
+var153
 -1
 2
 Atom done(p351)
 NegatedAtom done(p351)
 end_variable
 begin_variable
-var144
+var150
 -1
 2
 Atom observed(p352)
 NegatedAtom observed(p352)
 end_variable
 begin_variable
-var145
+var151
 -1
 2
 Atom done(p352)
 NegatedAtom done(p352)
 end_variable
 begin_variable
-var142
+var148
 -1
 2
 Atom observed(p36)
 NegatedAtom observed(p36)
 end_variable
 begin_variable
-var143
+var149
 -1
 2
 Atom done(p36)
 NegatedAtom done(p36)
 end_variable
 begin_variable
-var140
+var146
 -1
 2
 Atom observed(p37)
 NegatedAtom observed(p37)
 end_variable
 begin_variable
-var141
+var147
 -1
 2
 Atom done(p37)
 NegatedAtom done(p37)
 end_variable
 begin_variable
-var138
+var144
 -1
 2
 Atom observed(p372)
 NegatedAtom observed(p372)
 end_variable
 begin_variable
-var139
+var145
 -1
 2
 Atom done(p372)
 NegatedAtom done(p372)
 end_variable
 begin_variable
-var136
+var142
 -1
 2
 Atom observed(p373)
 NegatedAtom observed(p373)
 end_variable
 begin_variable
-var137
+var143
 -1
 2
 Atom done(p373)
 NegatedAtom done(p373)
 end_variable
 begin_variable
-var134
+var140
 -1
 2
 Atom observed(p374)
 NegatedAtom observed(p374)
 end_variable
 begin_variable
-var135
+var141
 -1
 2
 Atom done(p374)
 NegatedAtom done(p374)
 end_variable
 begin_variable
-var132
+var138
 -1
 2
 Atom observed(p375)
 NegatedAtom observed(p375)
 end_variable
 begin_variable
-var133
+var139
 -1
 2
 Atom done(p375)
 NegatedAtom done(p375)
 end_variable
 begin_variable
-var130
+var136
 -1
 2
 Atom observed(p376)
 NegatedAtom observed(p376)
 end_variable
 begin_variable
-var131
+var137
 -1
 2
 Atom done(p376)
 NegatedAtom done(p376)
 end_variable
 begin_variable
-var128
+var134
 -1
 2
 Atom observed(p377)
 NegatedAtom observed(p377)
 end_variable
 begin_variable
-var129
+var135
 -1
 2
 Atom done(p377)
 NegatedAtom done(p377)
 end_variable
 begin_variable
-var126
+var132
 -1
 2
 Atom observed(p378)
 NegatedAtom observed(p378)
 end_variable
 begin_variable
-var127
+var133
 -1
 2
 Atom done(p378)
 NegatedAtom done(p378)
 end_variable
 begin_variable
-var124
+var130
 -1
 2
 Atom observed(p379)
 NegatedAtom observed(p379)
 end_variable
 begin_variable
-var125
+var131
 -1
 2
 Atom done(p379)
 NegatedAtom done(p379)
 end_variable
 begin_variable
-var122
+var128
 -1
 2
 Atom observed(p38)
 NegatedAtom observed(p38)
 end_variable
 begin_variable
-var123
+var129
 -1
 2
 Atom done(p38)
 NegatedAtom done(p38)
 end_variable
 begin_variable
-var120
+var126
 -1
 2
 Atom observed(p380)
 NegatedAtom observed(p380)
 end_variable
 begin_variable
-var121
+var127
 -1
 2
 Atom done(p380)
 NegatedAtom done(p380)
 end_variable
 begin_variable
-var118
+var124
 -1
 2
 Atom observed(p381)
 NegatedAtom observed(p381)
 end_variable
 begin_variable
-var119
+var125
 -1
 2
 Atom done(p381)
 NegatedAtom done(p381)
 end_variable
 begin_variable
-var116
+var122
+-1
+2
+Atom observed(p382)
+NegatedAtom observed(p382)
+end_variable
+begin_variable
+var123
+-1
+2
+Atom done(p382)
+NegatedAtom done(p382)
+end_variable
+begin_variable
+var120
 -1
 2
 Atom observed(p39)
 NegatedAtom observed(p39)
 end_variable
 begin_variable
-var117
+var121
 -1
 2
 Atom done(p39)
 NegatedAtom done(p39)
 end_variable
 begin_variable
-var114
+var118
+-1
+2
+Atom observed(p392)
+NegatedAtom observed(p392)
+end_variable
+begin_variable
+var119
+-1
+2
+Atom done(p392)
+NegatedAtom done(p392)
+end_variable
+begin_variable
+var116
 -1
 2
 Atom observed(p393)
 NegatedAtom observed(p393)
 end_variable
 begin_variable
-var115
+var117
 -1
 2
 Atom done(p393)
 NegatedAtom done(p393)
 end_variable
 begin_variable
-var112
+var114
 -1
 2
 Atom observed(p394)
 NegatedAtom observed(p394)
 end_variable
 begin_variable
-var113
+var115
 -1
 2
 Atom done(p394)
 NegatedAtom done(p394)
 end_variable
 begin_variable
-var110
+var112
 -1
 2
 Atom observed(p395)
 NegatedAtom observed(p395)
 end_variable
 begin_variable
-var111
+var113
 -1
 2
 Atom done(p395)
 NegatedAtom done(p395)
 end_variable
 begin_variable
-var108
+var110
 -1
 2
 Atom observed(p396)
 NegatedAtom observed(p396)
 end_variable
 begin_variable
-var109
+var111
 -1
 2
 Atom done(p396)
 NegatedAtom done(p396)
 end_variable
 begin_variable
-var106
+var108
 -1
 2
 Atom observed(p397)
 NegatedAtom observed(p397)
 end_variable
 begin_variable
-var107
+var109
 -1
 2
 Atom done(p397)
 NegatedAtom done(p397)
 end_variable
 begin_variable
-var104
+var106
 -1
 2
 Atom observed(p398)
 NegatedAtom observed(p398)
 end_variable
 begin_variable
-var105
+var107
 -1
 2
 Atom done(p398)
 NegatedAtom done(p398)
 end_variable
 begin_variable
-var102
+var104
 -1
 2
 Atom observed(p399)
 NegatedAtom observed(p399)
 end_variable
 begin_variable
-var103
+var105
 -1
 2
 Atom done(p399)
 NegatedAtom done(p399)
+end_variable
+begin_variable
+var102
+-1
+2
+Atom observed(p40)
+NegatedAtom observed(p40)
+end_variable
+begin_variable
+var103
+-1
+2
+Atom done(p40)
+NegatedAtom done(p40)
 end_variable
 begin_variable
 var100
@@ -1568,309 +1538,309 @@ begin_variable
 var60
 -1
 2
+Atom observed(p42)
+NegatedAtom observed(p42)
+end_variable
+begin_variable
+var61
+-1
+2
+Atom done(p42)
+NegatedAtom done(p42)
+end_variable
+begin_variable
+var58
+-1
+2
 Atom observed(p420)
 NegatedAtom observed(p420)
 end_variable
 begin_variable
-var61
+var59
 -1
 2
 Atom done(p420)
 NegatedAtom done(p420)
 end_variable
 begin_variable
-var58
+var56
 -1
 2
 Atom observed(p421)
 NegatedAtom observed(p421)
 end_variable
 begin_variable
-var59
+var57
 -1
 2
 Atom done(p421)
 NegatedAtom done(p421)
 end_variable
 begin_variable
-var56
+var54
 -1
 2
 Atom observed(p422)
 NegatedAtom observed(p422)
 end_variable
 begin_variable
-var57
+var55
 -1
 2
 Atom done(p422)
 NegatedAtom done(p422)
 end_variable
 begin_variable
-var54
+var52
 -1
 2
 Atom observed(p423)
 NegatedAtom observed(p423)
 end_variable
 begin_variable
-var55
+var53
 -1
 2
 Atom done(p423)
 NegatedAtom done(p423)
 end_variable
 begin_variable
-var52
+var50
 -1
 2
 Atom observed(p424)
 NegatedAtom observed(p424)
 end_variable
 begin_variable
-var53
+var51
 -1
 2
 Atom done(p424)
 NegatedAtom done(p424)
 end_variable
 begin_variable
-var50
+var48
 -1
 2
 Atom observed(p43)
 NegatedAtom observed(p43)
 end_variable
 begin_variable
-var51
+var49
 -1
 2
 Atom done(p43)
 NegatedAtom done(p43)
 end_variable
 begin_variable
-var48
+var46
 -1
 2
 Atom observed(p44)
 NegatedAtom observed(p44)
 end_variable
 begin_variable
-var49
+var47
 -1
 2
 Atom done(p44)
 NegatedAtom done(p44)
 end_variable
 begin_variable
-var46
+var44
 -1
 2
 Atom observed(p45)
 NegatedAtom observed(p45)
 end_variable
 begin_variable
-var47
+var45
 -1
 2
 Atom done(p45)
 NegatedAtom done(p45)
 end_variable
 begin_variable
-var44
+var42
 -1
 2
 Atom observed(p46)
 NegatedAtom observed(p46)
 end_variable
 begin_variable
-var45
+var43
 -1
 2
 Atom done(p46)
 NegatedAtom done(p46)
 end_variable
 begin_variable
-var42
+var40
 -1
 2
 Atom observed(p47)
 NegatedAtom observed(p47)
 end_variable
 begin_variable
-var43
+var41
 -1
 2
 Atom done(p47)
 NegatedAtom done(p47)
 end_variable
 begin_variable
-var40
+var38
 -1
 2
 Atom observed(p48)
 NegatedAtom observed(p48)
 end_variable
 begin_variable
-var41
+var39
 -1
 2
 Atom done(p48)
 NegatedAtom done(p48)
 end_variable
 begin_variable
-var38
+var36
 -1
 2
 Atom observed(p49)
 NegatedAtom observed(p49)
 end_variable
 begin_variable
-var39
+var37
 -1
 2
 Atom done(p49)
 NegatedAtom done(p49)
 end_variable
 begin_variable
-var36
+var34
 -1
 2
 Atom observed(p54)
 NegatedAtom observed(p54)
 end_variable
 begin_variable
-var37
+var35
 -1
 2
 Atom done(p54)
 NegatedAtom done(p54)
 end_variable
 begin_variable
-var34
+var32
 -1
 2
 Atom observed(p56)
 NegatedAtom observed(p56)
 end_variable
 begin_variable
-var35
+var33
 -1
 2
 Atom done(p56)
 NegatedAtom done(p56)
 end_variable
 begin_variable
-var32
+var30
 -1
 2
 Atom observed(p57)
 NegatedAtom observed(p57)
 end_variable
 begin_variable
-var33
+var31
 -1
 2
 Atom done(p57)
 NegatedAtom done(p57)
 end_variable
 begin_variable
-var30
+var28
 -1
 2
 Atom observed(p58)
 NegatedAtom observed(p58)
 end_variable
 begin_variable
-var31
+var29
 -1
 2
 Atom done(p58)
 NegatedAtom done(p58)
 end_variable
 begin_variable
-var28
+var26
 -1
 2
 Atom observed(p59)
 NegatedAtom observed(p59)
 end_variable
 begin_variable
-var29
+var27
 -1
 2
 Atom done(p59)
 NegatedAtom done(p59)
 end_variable
 begin_variable
-var26
+var24
 -1
 2
 Atom observed(p7)
 NegatedAtom observed(p7)
 end_variable
 begin_variable
-var27
+var25
 -1
 2
 Atom done(p7)
 NegatedAtom done(p7)
 end_variable
 begin_variable
-var24
+var22
 -1
 2
 Atom observed(p72)
 NegatedAtom observed(p72)
 end_variable
 begin_variable
-var25
+var23
 -1
 2
 Atom done(p72)
 NegatedAtom done(p72)
 end_variable
 begin_variable
-var22
+var20
 -1
 2
 Atom observed(p73)
 NegatedAtom observed(p73)
 end_variable
 begin_variable
-var23
+var21
 -1
 2
 Atom done(p73)
 NegatedAtom done(p73)
 end_variable
 begin_variable
-var20
+var18
 -1
 2
 Atom observed(p74)
 NegatedAtom observed(p74)
 end_variable
 begin_variable
-var21
+var19
 -1
 2
 Atom done(p74)
 NegatedAtom done(p74)
-end_variable
-begin_variable
-var18
--1
-2
-Atom observed(p78)
-NegatedAtom observed(p78)
-end_variable
-begin_variable
-var19
--1
-2
-Atom done(p78)
-NegatedAtom done(p78)
 end_variable
 begin_variable
 var16
@@ -1984,7 +1954,7 @@ var3
 Atom done(p99)
 NegatedAtom done(p99)
 end_variable
-17555
+17029
 begin_mutex_group
 fw
 2
@@ -2760,18 +2730,6 @@ fw
 259 0
 end_mutex_group
 begin_mutex_group
-fw
-2
-0 1
-261 0
-end_mutex_group
-begin_mutex_group
-fw
-2
-0 1
-263 0
-end_mutex_group
-begin_mutex_group
 bw
 2
 0 0
@@ -3550,18 +3508,6 @@ bw
 2
 0 0
 1 130
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 131
-end_mutex_group
-begin_mutex_group
-bw
-2
-0 0
-1 132
 end_mutex_group
 begin_mutex_group
 bw
@@ -4336,18 +4282,6 @@ bw
 2
 1 1
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 1
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -5122,18 +5056,6 @@ bw
 2
 1 2
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 2
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -5908,18 +5830,6 @@ bw
 2
 1 3
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 3
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 3
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -6694,18 +6604,6 @@ bw
 2
 1 4
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 4
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -7480,18 +7378,6 @@ bw
 2
 1 5
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 5
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -8266,18 +8152,6 @@ bw
 2
 1 6
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 6
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -9056,18 +8930,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 7
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 7
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 8
 3 0
 end_mutex_group
@@ -9838,18 +9700,6 @@ bw
 2
 1 8
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 8
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -10624,18 +10474,6 @@ bw
 2
 1 9
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 9
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -11410,18 +11248,6 @@ bw
 2
 1 10
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 10
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -12196,18 +12022,6 @@ bw
 2
 1 11
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 11
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 11
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -12982,18 +12796,6 @@ bw
 2
 1 12
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 12
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -13768,18 +13570,6 @@ bw
 2
 1 13
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 13
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -14554,18 +14344,6 @@ bw
 2
 1 14
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 14
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -15344,18 +15122,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 15
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 15
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 16
 3 0
 end_mutex_group
@@ -16126,18 +15892,6 @@ bw
 2
 1 16
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 16
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -16912,18 +16666,6 @@ bw
 2
 1 17
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 17
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -17698,18 +17440,6 @@ bw
 2
 1 18
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 18
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -18484,18 +18214,6 @@ bw
 2
 1 19
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 19
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 19
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -19270,18 +18988,6 @@ bw
 2
 1 20
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 20
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -20056,18 +19762,6 @@ bw
 2
 1 21
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 21
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -20842,18 +20536,6 @@ bw
 2
 1 22
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 22
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -21632,18 +21314,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 23
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 23
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 24
 3 0
 end_mutex_group
@@ -22414,18 +22084,6 @@ bw
 2
 1 24
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 24
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -23200,18 +22858,6 @@ bw
 2
 1 25
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 25
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -23986,18 +23632,6 @@ bw
 2
 1 26
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 26
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -24772,18 +24406,6 @@ bw
 2
 1 27
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 27
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 27
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -25558,18 +25180,6 @@ bw
 2
 1 28
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 28
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -26344,18 +25954,6 @@ bw
 2
 1 29
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 29
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -27130,18 +26728,6 @@ bw
 2
 1 30
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 30
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -27920,18 +27506,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 31
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 31
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 32
 3 0
 end_mutex_group
@@ -28702,18 +28276,6 @@ bw
 2
 1 32
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 32
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -29488,18 +29050,6 @@ bw
 2
 1 33
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 33
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -30274,18 +29824,6 @@ bw
 2
 1 34
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 34
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -31060,18 +30598,6 @@ bw
 2
 1 35
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 35
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 35
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -31846,18 +31372,6 @@ bw
 2
 1 36
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 36
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -32632,18 +32146,6 @@ bw
 2
 1 37
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 37
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -33418,18 +32920,6 @@ bw
 2
 1 38
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 38
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -34208,18 +33698,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 39
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 39
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 40
 3 0
 end_mutex_group
@@ -34990,18 +34468,6 @@ bw
 2
 1 40
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 40
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -35776,18 +35242,6 @@ bw
 2
 1 41
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 41
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -36562,18 +36016,6 @@ bw
 2
 1 42
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 42
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -37348,18 +36790,6 @@ bw
 2
 1 43
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 43
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 43
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -38134,18 +37564,6 @@ bw
 2
 1 44
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 44
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -38920,18 +38338,6 @@ bw
 2
 1 45
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 45
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -39706,18 +39112,6 @@ bw
 2
 1 46
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 46
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -40496,18 +39890,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 47
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 47
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 48
 3 0
 end_mutex_group
@@ -41278,18 +40660,6 @@ bw
 2
 1 48
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 48
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -42064,18 +41434,6 @@ bw
 2
 1 49
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 49
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -42854,24 +42212,12 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 50
-261 0
+1 51
+3 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 50
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 51
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 51
 5 0
 end_mutex_group
@@ -43636,22 +42982,10 @@ bw
 2
 1 51
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 51
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 51
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 52
 3 0
 end_mutex_group
@@ -44422,18 +43756,6 @@ bw
 2
 1 52
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 52
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -45208,18 +44530,6 @@ bw
 2
 1 53
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 53
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -45994,18 +45304,6 @@ bw
 2
 1 54
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 54
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -46780,22 +46078,10 @@ bw
 2
 1 55
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 55
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 55
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 56
 3 0
 end_mutex_group
@@ -47566,18 +46852,6 @@ bw
 2
 1 56
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 56
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -48352,18 +47626,6 @@ bw
 2
 1 57
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 57
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -49138,18 +48400,6 @@ bw
 2
 1 58
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 58
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -49924,22 +49174,10 @@ bw
 2
 1 59
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 59
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 59
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 60
 3 0
 end_mutex_group
@@ -50710,18 +49948,6 @@ bw
 2
 1 60
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 60
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -51496,18 +50722,6 @@ bw
 2
 1 61
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 61
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -52282,18 +51496,6 @@ bw
 2
 1 62
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 62
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -53068,22 +52270,10 @@ bw
 2
 1 63
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 63
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 63
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 64
 3 0
 end_mutex_group
@@ -53854,18 +53044,6 @@ bw
 2
 1 64
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 64
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -54640,18 +53818,6 @@ bw
 2
 1 65
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 65
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -55426,18 +54592,6 @@ bw
 2
 1 66
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 66
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -56212,22 +55366,10 @@ bw
 2
 1 67
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 67
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 67
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 68
 3 0
 end_mutex_group
@@ -56998,18 +56140,6 @@ bw
 2
 1 68
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 68
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -57784,18 +56914,6 @@ bw
 2
 1 69
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 69
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -58570,18 +57688,6 @@ bw
 2
 1 70
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 70
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -59356,22 +58462,10 @@ bw
 2
 1 71
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 71
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 71
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 72
 3 0
 end_mutex_group
@@ -60142,18 +59236,6 @@ bw
 2
 1 72
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 72
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -60928,18 +60010,6 @@ bw
 2
 1 73
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 73
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -61714,18 +60784,6 @@ bw
 2
 1 74
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 74
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -62500,22 +61558,10 @@ bw
 2
 1 75
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 75
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 75
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 76
 3 0
 end_mutex_group
@@ -63286,18 +62332,6 @@ bw
 2
 1 76
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 76
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -64072,18 +63106,6 @@ bw
 2
 1 77
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 77
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -64858,18 +63880,6 @@ bw
 2
 1 78
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 78
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -65644,22 +64654,10 @@ bw
 2
 1 79
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 79
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 79
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 80
 3 0
 end_mutex_group
@@ -66430,18 +65428,6 @@ bw
 2
 1 80
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 80
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -67216,18 +66202,6 @@ bw
 2
 1 81
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 81
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -68002,18 +66976,6 @@ bw
 2
 1 82
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 82
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -68788,22 +67750,10 @@ bw
 2
 1 83
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 83
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 83
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 84
 3 0
 end_mutex_group
@@ -69574,18 +68524,6 @@ bw
 2
 1 84
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 84
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -70360,18 +69298,6 @@ bw
 2
 1 85
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 85
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -71146,18 +70072,6 @@ bw
 2
 1 86
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 86
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -71932,22 +70846,10 @@ bw
 2
 1 87
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 87
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 87
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 88
 3 0
 end_mutex_group
@@ -72718,18 +71620,6 @@ bw
 2
 1 88
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 88
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -73504,18 +72394,6 @@ bw
 2
 1 89
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 89
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -74290,18 +73168,6 @@ bw
 2
 1 90
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 90
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -75076,22 +73942,10 @@ bw
 2
 1 91
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 91
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 91
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 92
 3 0
 end_mutex_group
@@ -75862,18 +74716,6 @@ bw
 2
 1 92
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 92
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -76648,18 +75490,6 @@ bw
 2
 1 93
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 93
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -77434,18 +76264,6 @@ bw
 2
 1 94
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 94
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -78220,22 +77038,10 @@ bw
 2
 1 95
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 95
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 95
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 96
 3 0
 end_mutex_group
@@ -79006,18 +77812,6 @@ bw
 2
 1 96
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 96
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -79792,18 +78586,6 @@ bw
 2
 1 97
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 97
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -80578,18 +79360,6 @@ bw
 2
 1 98
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 98
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -81364,22 +80134,10 @@ bw
 2
 1 99
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 99
-261 0
 end_mutex_group
 begin_mutex_group
 bw
 2
-1 99
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 100
 3 0
 end_mutex_group
@@ -82150,18 +80908,6 @@ bw
 2
 1 100
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 100
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -82940,18 +81686,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 101
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 101
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 102
 3 0
 end_mutex_group
@@ -83722,18 +82456,6 @@ bw
 2
 1 102
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 102
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -84508,18 +83230,6 @@ bw
 2
 1 103
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 103
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 103
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -85294,18 +84004,6 @@ bw
 2
 1 104
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 104
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -86080,18 +84778,6 @@ bw
 2
 1 105
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 105
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -86870,18 +85556,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 106
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 106
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 107
 3 0
 end_mutex_group
@@ -87652,18 +86326,6 @@ bw
 2
 1 107
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 107
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 107
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -88438,18 +87100,6 @@ bw
 2
 1 108
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 108
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -89224,18 +87874,6 @@ bw
 2
 1 109
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 109
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -90010,18 +88648,6 @@ bw
 2
 1 110
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 110
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -90796,18 +89422,6 @@ bw
 2
 1 111
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 111
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 111
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -91582,18 +90196,6 @@ bw
 2
 1 112
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 112
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -92368,18 +90970,6 @@ bw
 2
 1 113
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 113
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -93158,18 +91748,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 114
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 114
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 115
 3 0
 end_mutex_group
@@ -93940,18 +92518,6 @@ bw
 2
 1 115
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 115
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 115
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -94726,18 +93292,6 @@ bw
 2
 1 116
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 116
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -95512,18 +94066,6 @@ bw
 2
 1 117
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 117
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -96298,18 +94840,6 @@ bw
 2
 1 118
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 118
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -97084,18 +95614,6 @@ bw
 2
 1 119
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 119
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 119
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -97870,18 +96388,6 @@ bw
 2
 1 120
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 120
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -98656,18 +97162,6 @@ bw
 2
 1 121
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 121
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -99446,18 +97940,6 @@ end_mutex_group
 begin_mutex_group
 bw
 2
-1 122
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 122
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
 1 123
 3 0
 end_mutex_group
@@ -100228,18 +98710,6 @@ bw
 2
 1 123
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 123
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -101014,18 +99484,6 @@ bw
 2
 1 124
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 124
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -101800,18 +100258,6 @@ bw
 2
 1 125
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 125
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -102586,18 +101032,6 @@ bw
 2
 1 126
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 126
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -103372,18 +101806,6 @@ bw
 2
 1 127
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 127
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -104158,18 +102580,6 @@ bw
 2
 1 128
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 128
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -104944,18 +103354,6 @@ bw
 2
 1 129
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 129
-263 0
 end_mutex_group
 begin_mutex_group
 bw
@@ -105730,1598 +104128,10 @@ bw
 2
 1 130
 259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 130
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 131
-263 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-3 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-5 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-7 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-9 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-11 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-13 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-15 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-17 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-19 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-21 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-23 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-25 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-27 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-29 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-31 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-33 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-35 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-37 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-39 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-41 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-43 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-45 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-47 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-49 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-51 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-53 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-55 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-57 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-59 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-61 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-63 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-65 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-67 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-69 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-71 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-73 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-75 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-77 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-79 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-81 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-83 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-85 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-87 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-89 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-91 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-93 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-95 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-97 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-99 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-101 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-103 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-105 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-107 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-109 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-111 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-113 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-115 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-117 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-119 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-121 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-123 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-125 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-127 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-129 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-131 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-133 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-135 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-137 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-139 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-141 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-143 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-145 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-147 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-149 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-151 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-153 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-155 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-157 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-159 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-161 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-163 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-165 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-167 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-169 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-171 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-173 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-175 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-177 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-179 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-181 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-183 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-185 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-187 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-189 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-191 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-193 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-195 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-197 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-199 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-201 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-203 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-205 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-207 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-209 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-211 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-213 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-215 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-217 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-219 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-221 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-223 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-225 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-227 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-229 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-231 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-233 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-235 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-237 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-239 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-241 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-243 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-245 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-247 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-249 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-251 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-253 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-255 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-257 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-259 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-261 0
-end_mutex_group
-begin_mutex_group
-bw
-2
-1 132
-263 0
 end_mutex_group
 begin_state
 1
-126
-1
-1
-1
-1
+2
 1
 1
 1
@@ -107582,7 +104392,7 @@ begin_state
 1
 end_state
 begin_goal
-132
+130
 1 0
 3 0
 5 0
@@ -107713,10 +104523,8 @@ begin_goal
 255 0
 257 0
 259 0
-261 0
-263 0
 end_goal
-1836
+1808
 begin_operator
 collect p10
 2
@@ -107727,7 +104535,7 @@ collect p10
 0
 end_operator
 begin_operator
-collect p104
+collect p11
 2
 0 0
 4 0
@@ -107736,7 +104544,7 @@ collect p104
 0
 end_operator
 begin_operator
-collect p105
+collect p12
 2
 0 0
 6 0
@@ -107745,7 +104553,7 @@ collect p105
 0
 end_operator
 begin_operator
-collect p106
+collect p123
 2
 0 0
 8 0
@@ -107754,7 +104562,7 @@ collect p106
 0
 end_operator
 begin_operator
-collect p107
+collect p124
 2
 0 0
 10 0
@@ -107763,7 +104571,7 @@ collect p107
 0
 end_operator
 begin_operator
-collect p108
+collect p13
 2
 0 0
 12 0
@@ -107772,7 +104580,7 @@ collect p108
 0
 end_operator
 begin_operator
-collect p11
+collect p14
 2
 0 0
 14 0
@@ -107781,7 +104589,7 @@ collect p11
 0
 end_operator
 begin_operator
-collect p12
+collect p148
 2
 0 0
 16 0
@@ -107790,7 +104598,7 @@ collect p12
 0
 end_operator
 begin_operator
-collect p123
+collect p149
 2
 0 0
 18 0
@@ -107799,7 +104607,7 @@ collect p123
 0
 end_operator
 begin_operator
-collect p124
+collect p15
 2
 0 0
 20 0
@@ -107808,7 +104616,7 @@ collect p124
 0
 end_operator
 begin_operator
-collect p129
+collect p150
 2
 0 0
 22 0
@@ -107817,7 +104625,7 @@ collect p129
 0
 end_operator
 begin_operator
-collect p13
+collect p16
 2
 0 0
 24 0
@@ -107826,7 +104634,7 @@ collect p13
 0
 end_operator
 begin_operator
-collect p130
+collect p17
 2
 0 0
 26 0
@@ -107835,7 +104643,7 @@ collect p130
 0
 end_operator
 begin_operator
-collect p131
+collect p173
 2
 0 0
 28 0
@@ -107844,7 +104652,7 @@ collect p131
 0
 end_operator
 begin_operator
-collect p14
+collect p174
 2
 0 0
 30 0
@@ -107853,7 +104661,7 @@ collect p14
 0
 end_operator
 begin_operator
-collect p148
+collect p175
 2
 0 0
 32 0
@@ -107862,7 +104670,7 @@ collect p148
 0
 end_operator
 begin_operator
-collect p149
+collect p18
 2
 0 0
 34 0
@@ -107871,7 +104679,7 @@ collect p149
 0
 end_operator
 begin_operator
-collect p15
+collect p19
 2
 0 0
 36 0
@@ -107880,7 +104688,7 @@ collect p15
 0
 end_operator
 begin_operator
-collect p150
+collect p198
 2
 0 0
 38 0
@@ -107889,7 +104697,7 @@ collect p150
 0
 end_operator
 begin_operator
-collect p16
+collect p199
 2
 0 0
 40 0
@@ -107898,7 +104706,7 @@ collect p16
 0
 end_operator
 begin_operator
-collect p17
+collect p20
 2
 0 0
 42 0
@@ -107907,7 +104715,7 @@ collect p17
 0
 end_operator
 begin_operator
-collect p173
+collect p200
 2
 0 0
 44 0
@@ -107916,7 +104724,7 @@ collect p173
 0
 end_operator
 begin_operator
-collect p174
+collect p21
 2
 0 0
 46 0
@@ -107925,7 +104733,7 @@ collect p174
 0
 end_operator
 begin_operator
-collect p175
+collect p22
 2
 0 0
 48 0
@@ -107934,7 +104742,7 @@ collect p175
 0
 end_operator
 begin_operator
-collect p18
+collect p223
 2
 0 0
 50 0
@@ -107943,7 +104751,7 @@ collect p18
 0
 end_operator
 begin_operator
-collect p19
+collect p224
 2
 0 0
 52 0
@@ -107952,7 +104760,7 @@ collect p19
 0
 end_operator
 begin_operator
-collect p199
+collect p225
 2
 0 0
 54 0
@@ -107961,7 +104769,7 @@ collect p199
 0
 end_operator
 begin_operator
-collect p20
+collect p23
 2
 0 0
 56 0
@@ -107970,7 +104778,7 @@ collect p20
 0
 end_operator
 begin_operator
-collect p200
+collect p24
 2
 0 0
 58 0
@@ -107979,7 +104787,7 @@ collect p200
 0
 end_operator
 begin_operator
-collect p21
+collect p248
 2
 0 0
 60 0
@@ -107988,7 +104796,7 @@ collect p21
 0
 end_operator
 begin_operator
-collect p22
+collect p249
 2
 0 0
 62 0
@@ -107997,7 +104805,7 @@ collect p22
 0
 end_operator
 begin_operator
-collect p224
+collect p250
 2
 0 0
 64 0
@@ -108006,7 +104814,7 @@ collect p224
 0
 end_operator
 begin_operator
-collect p225
+collect p251
 2
 0 0
 66 0
@@ -108015,7 +104823,7 @@ collect p225
 0
 end_operator
 begin_operator
-collect p23
+collect p273
 2
 0 0
 68 0
@@ -108024,7 +104832,7 @@ collect p23
 0
 end_operator
 begin_operator
-collect p24
+collect p274
 2
 0 0
 70 0
@@ -108033,7 +104841,7 @@ collect p24
 0
 end_operator
 begin_operator
-collect p249
+collect p275
 2
 0 0
 72 0
@@ -108042,7 +104850,7 @@ collect p249
 0
 end_operator
 begin_operator
-collect p250
+collect p276
 2
 0 0
 74 0
@@ -108051,7 +104859,7 @@ collect p250
 0
 end_operator
 begin_operator
-collect p251
+collect p298
 2
 0 0
 76 0
@@ -108060,7 +104868,7 @@ collect p251
 0
 end_operator
 begin_operator
-collect p273
+collect p299
 2
 0 0
 78 0
@@ -108069,7 +104877,7 @@ collect p273
 0
 end_operator
 begin_operator
-collect p274
+collect p3
 2
 0 0
 80 0
@@ -108078,7 +104886,7 @@ collect p274
 0
 end_operator
 begin_operator
-collect p275
+collect p300
 2
 0 0
 82 0
@@ -108087,7 +104895,7 @@ collect p275
 0
 end_operator
 begin_operator
-collect p276
+collect p301
 2
 0 0
 84 0
@@ -108096,7 +104904,7 @@ collect p276
 0
 end_operator
 begin_operator
-collect p298
+collect p32
 2
 0 0
 86 0
@@ -108105,7 +104913,7 @@ collect p298
 0
 end_operator
 begin_operator
-collect p299
+collect p323
 2
 0 0
 88 0
@@ -108114,7 +104922,7 @@ collect p299
 0
 end_operator
 begin_operator
-collect p3
+collect p324
 2
 0 0
 90 0
@@ -108123,7 +104931,7 @@ collect p3
 0
 end_operator
 begin_operator
-collect p300
+collect p325
 2
 0 0
 92 0
@@ -108132,7 +104940,7 @@ collect p300
 0
 end_operator
 begin_operator
-collect p301
+collect p326
 2
 0 0
 94 0
@@ -108141,7 +104949,7 @@ collect p301
 0
 end_operator
 begin_operator
-collect p32
+collect p33
 2
 0 0
 96 0
@@ -108150,7 +104958,7 @@ collect p32
 0
 end_operator
 begin_operator
-collect p323
+collect p34
 2
 0 0
 98 0
@@ -108159,7 +104967,7 @@ collect p323
 0
 end_operator
 begin_operator
-collect p324
+collect p348
 2
 0 0
 100 0
@@ -108168,7 +104976,7 @@ collect p324
 0
 end_operator
 begin_operator
-collect p325
+collect p349
 2
 0 0
 102 0
@@ -108177,7 +104985,7 @@ collect p325
 0
 end_operator
 begin_operator
-collect p326
+collect p35
 2
 0 0
 104 0
@@ -108186,7 +104994,7 @@ collect p326
 0
 end_operator
 begin_operator
-collect p33
+collect p350
 2
 0 0
 106 0
@@ -108195,7 +105003,7 @@ collect p33
 0
 end_operator
 begin_operator
-collect p34
+collect p351
 2
 0 0
 108 0
@@ -108204,7 +105012,7 @@ collect p34
 0
 end_operator
 begin_operator
-collect p348
+collect p352
 2
 0 0
 110 0
@@ -108213,7 +105021,7 @@ collect p348
 0
 end_operator
 begin_operator
-collect p349
+collect p36
 2
 0 0
 112 0
@@ -108222,7 +105030,7 @@ collect p349
 0
 end_operator
 begin_operator
-collect p35
+collect p37
 2
 0 0
 114 0
@@ -108231,7 +105039,7 @@ collect p35
 0
 end_operator
 begin_operator
-collect p350
+collect p372
 2
 0 0
 116 0
@@ -108240,7 +105048,7 @@ collect p350
 0
 end_operator
 begin_operator
-collect p351
+collect p373
 2
 0 0
 118 0
@@ -108249,7 +105057,7 @@ collect p351
 0
 end_operator
 begin_operator
-collect p352
+collect p374
 2
 0 0
 120 0
@@ -108258,7 +105066,7 @@ collect p352
 0
 end_operator
 begin_operator
-collect p36
+collect p375
 2
 0 0
 122 0
@@ -108267,7 +105075,7 @@ collect p36
 0
 end_operator
 begin_operator
-collect p37
+collect p376
 2
 0 0
 124 0
@@ -108276,7 +105084,7 @@ collect p37
 0
 end_operator
 begin_operator
-collect p372
+collect p377
 2
 0 0
 126 0
@@ -108285,7 +105093,7 @@ collect p372
 0
 end_operator
 begin_operator
-collect p373
+collect p378
 2
 0 0
 128 0
@@ -108294,7 +105102,7 @@ collect p373
 0
 end_operator
 begin_operator
-collect p374
+collect p379
 2
 0 0
 130 0
@@ -108303,7 +105111,7 @@ collect p374
 0
 end_operator
 begin_operator
-collect p375
+collect p38
 2
 0 0
 132 0
@@ -108312,7 +105120,7 @@ collect p375
 0
 end_operator
 begin_operator
-collect p376
+collect p380
 2
 0 0
 134 0
@@ -108321,7 +105129,7 @@ collect p376
 0
 end_operator
 begin_operator
-collect p377
+collect p381
 2
 0 0
 136 0
@@ -108330,7 +105138,7 @@ collect p377
 0
 end_operator
 begin_operator
-collect p378
+collect p382
 2
 0 0
 138 0
@@ -108339,7 +105147,7 @@ collect p378
 0
 end_operator
 begin_operator
-collect p379
+collect p39
 2
 0 0
 140 0
@@ -108348,7 +105156,7 @@ collect p379
 0
 end_operator
 begin_operator
-collect p38
+collect p392
 2
 0 0
 142 0
@@ -108357,7 +105165,7 @@ collect p38
 0
 end_operator
 begin_operator
-collect p380
+collect p393
 2
 0 0
 144 0
@@ -108366,7 +105174,7 @@ collect p380
 0
 end_operator
 begin_operator
-collect p381
+collect p394
 2
 0 0
 146 0
@@ -108375,7 +105183,7 @@ collect p381
 0
 end_operator
 begin_operator
-collect p39
+collect p395
 2
 0 0
 148 0
@@ -108384,7 +105192,7 @@ collect p39
 0
 end_operator
 begin_operator
-collect p393
+collect p396
 2
 0 0
 150 0
@@ -108393,7 +105201,7 @@ collect p393
 0
 end_operator
 begin_operator
-collect p394
+collect p397
 2
 0 0
 152 0
@@ -108402,7 +105210,7 @@ collect p394
 0
 end_operator
 begin_operator
-collect p395
+collect p398
 2
 0 0
 154 0
@@ -108411,7 +105219,7 @@ collect p395
 0
 end_operator
 begin_operator
-collect p396
+collect p399
 2
 0 0
 156 0
@@ -108420,7 +105228,7 @@ collect p396
 0
 end_operator
 begin_operator
-collect p397
+collect p40
 2
 0 0
 158 0
@@ -108429,7 +105237,7 @@ collect p397
 0
 end_operator
 begin_operator
-collect p398
+collect p400
 2
 0 0
 160 0
@@ -108438,7 +105246,7 @@ collect p398
 0
 end_operator
 begin_operator
-collect p399
+collect p401
 2
 0 0
 162 0
@@ -108447,7 +105255,7 @@ collect p399
 0
 end_operator
 begin_operator
-collect p400
+collect p402
 2
 0 0
 164 0
@@ -108456,7 +105264,7 @@ collect p400
 0
 end_operator
 begin_operator
-collect p401
+collect p403
 2
 0 0
 166 0
@@ -108465,7 +105273,7 @@ collect p401
 0
 end_operator
 begin_operator
-collect p402
+collect p404
 2
 0 0
 168 0
@@ -108474,7 +105282,7 @@ collect p402
 0
 end_operator
 begin_operator
-collect p403
+collect p405
 2
 0 0
 170 0
@@ -108483,7 +105291,7 @@ collect p403
 0
 end_operator
 begin_operator
-collect p404
+collect p406
 2
 0 0
 172 0
@@ -108492,7 +105300,7 @@ collect p404
 0
 end_operator
 begin_operator
-collect p405
+collect p407
 2
 0 0
 174 0
@@ -108501,7 +105309,7 @@ collect p405
 0
 end_operator
 begin_operator
-collect p406
+collect p408
 2
 0 0
 176 0
@@ -108510,7 +105318,7 @@ collect p406
 0
 end_operator
 begin_operator
-collect p407
+collect p409
 2
 0 0
 178 0
@@ -108519,7 +105327,7 @@ collect p407
 0
 end_operator
 begin_operator
-collect p408
+collect p410
 2
 0 0
 180 0
@@ -108528,7 +105336,7 @@ collect p408
 0
 end_operator
 begin_operator
-collect p409
+collect p411
 2
 0 0
 182 0
@@ -108537,7 +105345,7 @@ collect p409
 0
 end_operator
 begin_operator
-collect p410
+collect p412
 2
 0 0
 184 0
@@ -108546,7 +105354,7 @@ collect p410
 0
 end_operator
 begin_operator
-collect p411
+collect p413
 2
 0 0
 186 0
@@ -108555,7 +105363,7 @@ collect p411
 0
 end_operator
 begin_operator
-collect p412
+collect p414
 2
 0 0
 188 0
@@ -108564,7 +105372,7 @@ collect p412
 0
 end_operator
 begin_operator
-collect p413
+collect p415
 2
 0 0
 190 0
@@ -108573,7 +105381,7 @@ collect p413
 0
 end_operator
 begin_operator
-collect p414
+collect p416
 2
 0 0
 192 0
@@ -108582,7 +105390,7 @@ collect p414
 0
 end_operator
 begin_operator
-collect p415
+collect p417
 2
 0 0
 194 0
@@ -108591,7 +105399,7 @@ collect p415
 0
 end_operator
 begin_operator
-collect p416
+collect p418
 2
 0 0
 196 0
@@ -108600,7 +105408,7 @@ collect p416
 0
 end_operator
 begin_operator
-collect p417
+collect p419
 2
 0 0
 198 0
@@ -108609,7 +105417,7 @@ collect p417
 0
 end_operator
 begin_operator
-collect p418
+collect p42
 2
 0 0
 200 0
@@ -108618,7 +105426,7 @@ collect p418
 0
 end_operator
 begin_operator
-collect p419
+collect p420
 2
 0 0
 202 0
@@ -108627,7 +105435,7 @@ collect p419
 0
 end_operator
 begin_operator
-collect p420
+collect p421
 2
 0 0
 204 0
@@ -108636,7 +105444,7 @@ collect p420
 0
 end_operator
 begin_operator
-collect p421
+collect p422
 2
 0 0
 206 0
@@ -108645,7 +105453,7 @@ collect p421
 0
 end_operator
 begin_operator
-collect p422
+collect p423
 2
 0 0
 208 0
@@ -108654,7 +105462,7 @@ collect p422
 0
 end_operator
 begin_operator
-collect p423
+collect p424
 2
 0 0
 210 0
@@ -108663,7 +105471,7 @@ collect p423
 0
 end_operator
 begin_operator
-collect p424
+collect p43
 2
 0 0
 212 0
@@ -108672,7 +105480,7 @@ collect p424
 0
 end_operator
 begin_operator
-collect p43
+collect p44
 2
 0 0
 214 0
@@ -108681,7 +105489,7 @@ collect p43
 0
 end_operator
 begin_operator
-collect p44
+collect p45
 2
 0 0
 216 0
@@ -108690,7 +105498,7 @@ collect p44
 0
 end_operator
 begin_operator
-collect p45
+collect p46
 2
 0 0
 218 0
@@ -108699,7 +105507,7 @@ collect p45
 0
 end_operator
 begin_operator
-collect p46
+collect p47
 2
 0 0
 220 0
@@ -108708,7 +105516,7 @@ collect p46
 0
 end_operator
 begin_operator
-collect p47
+collect p48
 2
 0 0
 222 0
@@ -108717,7 +105525,7 @@ collect p47
 0
 end_operator
 begin_operator
-collect p48
+collect p49
 2
 0 0
 224 0
@@ -108726,7 +105534,7 @@ collect p48
 0
 end_operator
 begin_operator
-collect p49
+collect p54
 2
 0 0
 226 0
@@ -108735,7 +105543,7 @@ collect p49
 0
 end_operator
 begin_operator
-collect p54
+collect p56
 2
 0 0
 228 0
@@ -108744,7 +105552,7 @@ collect p54
 0
 end_operator
 begin_operator
-collect p56
+collect p57
 2
 0 0
 230 0
@@ -108753,7 +105561,7 @@ collect p56
 0
 end_operator
 begin_operator
-collect p57
+collect p58
 2
 0 0
 232 0
@@ -108762,7 +105570,7 @@ collect p57
 0
 end_operator
 begin_operator
-collect p58
+collect p59
 2
 0 0
 234 0
@@ -108771,7 +105579,7 @@ collect p58
 0
 end_operator
 begin_operator
-collect p59
+collect p7
 2
 0 0
 236 0
@@ -108780,7 +105588,7 @@ collect p59
 0
 end_operator
 begin_operator
-collect p7
+collect p72
 2
 0 0
 238 0
@@ -108789,7 +105597,7 @@ collect p7
 0
 end_operator
 begin_operator
-collect p72
+collect p73
 2
 0 0
 240 0
@@ -108798,7 +105606,7 @@ collect p72
 0
 end_operator
 begin_operator
-collect p73
+collect p74
 2
 0 0
 242 0
@@ -108807,7 +105615,7 @@ collect p73
 0
 end_operator
 begin_operator
-collect p74
+collect p79
 2
 0 0
 244 0
@@ -108816,7 +105624,7 @@ collect p74
 0
 end_operator
 begin_operator
-collect p78
+collect p8
 2
 0 0
 246 0
@@ -108825,7 +105633,7 @@ collect p78
 0
 end_operator
 begin_operator
-collect p79
+collect p81
 2
 0 0
 248 0
@@ -108834,7 +105642,7 @@ collect p79
 0
 end_operator
 begin_operator
-collect p8
+collect p82
 2
 0 0
 250 0
@@ -108843,7 +105651,7 @@ collect p8
 0
 end_operator
 begin_operator
-collect p81
+collect p83
 2
 0 0
 252 0
@@ -108852,7 +105660,7 @@ collect p81
 0
 end_operator
 begin_operator
-collect p82
+collect p9
 2
 0 0
 254 0
@@ -108861,7 +105669,7 @@ collect p82
 0
 end_operator
 begin_operator
-collect p83
+collect p98
 2
 0 0
 256 0
@@ -108870,30 +105678,12 @@ collect p83
 0
 end_operator
 begin_operator
-collect p9
+collect p99
 2
 0 0
 258 0
 1
 0 259 -1 0
-0
-end_operator
-begin_operator
-collect p98
-2
-0 0
-260 0
-1
-0 261 -1 0
-0
-end_operator
-begin_operator
-collect p99
-2
-0 0
-262 0
-1
-0 263 -1 0
 0
 end_operator
 begin_operator
@@ -108909,70 +105699,30 @@ forgo p10
 0 0
 1
 0 3 -1 0
-413
-end_operator
-begin_operator
-forgo p104
-1
-0 0
-1
-0 5 -1 0
-439
-end_operator
-begin_operator
-forgo p105
-1
-0 0
-1
-0 7 -1 0
-585
-end_operator
-begin_operator
-forgo p106
-1
-0 0
-1
-0 9 -1 0
-486
-end_operator
-begin_operator
-forgo p107
-1
-0 0
-1
-0 11 -1 0
-363
-end_operator
-begin_operator
-forgo p108
-1
-0 0
-1
-0 13 -1 0
-278
+408
 end_operator
 begin_operator
 forgo p11
 1
 0 0
 1
-0 15 -1 0
-390
+0 5 -1 0
+387
 end_operator
 begin_operator
 forgo p12
 1
 0 0
 1
-0 17 -1 0
-378
+0 7 -1 0
+376
 end_operator
 begin_operator
 forgo p123
 1
 0 0
 1
-0 19 -1 0
+0 9 -1 0
 290
 end_operator
 begin_operator
@@ -108980,55 +105730,31 @@ forgo p124
 1
 0 0
 1
-0 21 -1 0
+0 11 -1 0
 382
-end_operator
-begin_operator
-forgo p129
-1
-0 0
-1
-0 23 -1 0
-301
 end_operator
 begin_operator
 forgo p13
 1
 0 0
 1
-0 25 -1 0
-371
-end_operator
-begin_operator
-forgo p130
-1
-0 0
-1
-0 27 -1 0
-350
-end_operator
-begin_operator
-forgo p131
-1
-0 0
-1
-0 29 -1 0
-322
+0 13 -1 0
+370
 end_operator
 begin_operator
 forgo p14
 1
 0 0
 1
-0 31 -1 0
-368
+0 15 -1 0
+367
 end_operator
 begin_operator
 forgo p148
 1
 0 0
 1
-0 33 -1 0
+0 17 -1 0
 281
 end_operator
 begin_operator
@@ -109036,7 +105762,7 @@ forgo p149
 1
 0 0
 1
-0 35 -1 0
+0 19 -1 0
 374
 end_operator
 begin_operator
@@ -109044,7 +105770,7 @@ forgo p15
 1
 0 0
 1
-0 37 -1 0
+0 21 -1 0
 366
 end_operator
 begin_operator
@@ -109052,15 +105778,15 @@ forgo p150
 1
 0 0
 1
-0 39 -1 0
-308
+0 23 -1 0
+304
 end_operator
 begin_operator
 forgo p16
 1
 0 0
 1
-0 41 -1 0
+0 25 -1 0
 366
 end_operator
 begin_operator
@@ -109068,7 +105794,7 @@ forgo p17
 1
 0 0
 1
-0 43 -1 0
+0 27 -1 0
 367
 end_operator
 begin_operator
@@ -109076,7 +105802,7 @@ forgo p173
 1
 0 0
 1
-0 45 -1 0
+0 29 -1 0
 276
 end_operator
 begin_operator
@@ -109084,7 +105810,7 @@ forgo p174
 1
 0 0
 1
-0 47 -1 0
+0 31 -1 0
 369
 end_operator
 begin_operator
@@ -109092,15 +105818,15 @@ forgo p175
 1
 0 0
 1
-0 49 -1 0
-341
+0 33 -1 0
+337
 end_operator
 begin_operator
 forgo p18
 1
 0 0
 1
-0 51 -1 0
+0 35 -1 0
 369
 end_operator
 begin_operator
@@ -109108,15 +105834,23 @@ forgo p19
 1
 0 0
 1
-0 53 -1 0
+0 37 -1 0
 374
+end_operator
+begin_operator
+forgo p198
+1
+0 0
+1
+0 39 -1 0
+274
 end_operator
 begin_operator
 forgo p199
 1
 0 0
 1
-0 55 -1 0
+0 41 -1 0
 367
 end_operator
 begin_operator
@@ -109124,7 +105858,7 @@ forgo p20
 1
 0 0
 1
-0 57 -1 0
+0 43 -1 0
 382
 end_operator
 begin_operator
@@ -109132,15 +105866,15 @@ forgo p200
 1
 0 0
 1
-0 59 -1 0
-355
+0 45 -1 0
+353
 end_operator
 begin_operator
 forgo p21
 1
 0 0
 1
-0 61 -1 0
+0 47 -1 0
 397
 end_operator
 begin_operator
@@ -109148,15 +105882,23 @@ forgo p22
 1
 0 0
 1
-0 63 -1 0
+0 49 -1 0
 424
+end_operator
+begin_operator
+forgo p223
+1
+0 0
+1
+0 51 -1 0
+273
 end_operator
 begin_operator
 forgo p224
 1
 0 0
 1
-0 65 -1 0
+0 53 -1 0
 367
 end_operator
 begin_operator
@@ -109164,15 +105906,15 @@ forgo p225
 1
 0 0
 1
-0 67 -1 0
-362
+0 55 -1 0
+360
 end_operator
 begin_operator
 forgo p23
 1
 0 0
 1
-0 69 -1 0
+0 57 -1 0
 466
 end_operator
 begin_operator
@@ -109180,15 +105922,23 @@ forgo p24
 1
 0 0
 1
-0 71 -1 0
+0 59 -1 0
 518
+end_operator
+begin_operator
+forgo p248
+1
+0 0
+1
+0 61 -1 0
+274
 end_operator
 begin_operator
 forgo p249
 1
 0 0
 1
-0 73 -1 0
+0 63 -1 0
 367
 end_operator
 begin_operator
@@ -109196,23 +105946,23 @@ forgo p250
 1
 0 0
 1
-0 75 -1 0
-367
+0 65 -1 0
+366
 end_operator
 begin_operator
 forgo p251
 1
 0 0
 1
-0 77 -1 0
-274
+0 67 -1 0
+272
 end_operator
 begin_operator
 forgo p273
 1
 0 0
 1
-0 79 -1 0
+0 69 -1 0
 276
 end_operator
 begin_operator
@@ -109220,7 +105970,7 @@ forgo p274
 1
 0 0
 1
-0 81 -1 0
+0 71 -1 0
 369
 end_operator
 begin_operator
@@ -109228,7 +105978,7 @@ forgo p275
 1
 0 0
 1
-0 83 -1 0
+0 73 -1 0
 372
 end_operator
 begin_operator
@@ -109236,15 +105986,15 @@ forgo p276
 1
 0 0
 1
-0 85 -1 0
-280
+0 75 -1 0
+279
 end_operator
 begin_operator
 forgo p298
 1
 0 0
 1
-0 87 -1 0
+0 77 -1 0
 281
 end_operator
 begin_operator
@@ -109252,7 +106002,7 @@ forgo p299
 1
 0 0
 1
-0 89 -1 0
+0 79 -1 0
 374
 end_operator
 begin_operator
@@ -109260,7 +106010,7 @@ forgo p3
 1
 0 0
 1
-0 91 -1 0
+0 81 -1 0
 318
 end_operator
 begin_operator
@@ -109268,7 +106018,7 @@ forgo p300
 1
 0 0
 1
-0 93 -1 0
+0 83 -1 0
 381
 end_operator
 begin_operator
@@ -109276,23 +106026,23 @@ forgo p301
 1
 0 0
 1
-0 95 -1 0
-290
+0 85 -1 0
+289
 end_operator
 begin_operator
 forgo p32
 1
 0 0
 1
-0 97 -1 0
-478
+0 87 -1 0
+493
 end_operator
 begin_operator
 forgo p323
 1
 0 0
 1
-0 99 -1 0
+0 89 -1 0
 290
 end_operator
 begin_operator
@@ -109300,7 +106050,7 @@ forgo p324
 1
 0 0
 1
-0 101 -1 0
+0 91 -1 0
 382
 end_operator
 begin_operator
@@ -109308,7 +106058,7 @@ forgo p325
 1
 0 0
 1
-0 103 -1 0
+0 93 -1 0
 397
 end_operator
 begin_operator
@@ -109316,7 +106066,7 @@ forgo p326
 1
 0 0
 1
-0 105 -1 0
+0 95 -1 0
 308
 end_operator
 begin_operator
@@ -109324,23 +106074,23 @@ forgo p33
 1
 0 0
 1
-0 107 -1 0
-466
+0 97 -1 0
+448
 end_operator
 begin_operator
 forgo p34
 1
 0 0
 1
-0 109 -1 0
-377
+0 99 -1 0
+364
 end_operator
 begin_operator
 forgo p348
 1
 0 0
 1
-0 111 -1 0
+0 101 -1 0
 308
 end_operator
 begin_operator
@@ -109348,7 +106098,7 @@ forgo p349
 1
 0 0
 1
-0 113 -1 0
+0 103 -1 0
 397
 end_operator
 begin_operator
@@ -109356,23 +106106,23 @@ forgo p35
 1
 0 0
 1
-0 115 -1 0
-326
+0 105 -1 0
+319
 end_operator
 begin_operator
 forgo p350
 1
 0 0
 1
-0 117 -1 0
-424
+0 107 -1 0
+423
 end_operator
 begin_operator
 forgo p351
 1
 0 0
 1
-0 119 -1 0
+0 109 -1 0
 340
 end_operator
 begin_operator
@@ -109380,7 +106130,7 @@ forgo p352
 1
 0 0
 1
-0 121 -1 0
+0 111 -1 0
 284
 end_operator
 begin_operator
@@ -109388,23 +106138,23 @@ forgo p36
 1
 0 0
 1
-0 123 -1 0
-299
+0 113 -1 0
+295
 end_operator
 begin_operator
 forgo p37
 1
 0 0
 1
-0 125 -1 0
-285
+0 115 -1 0
+283
 end_operator
 begin_operator
 forgo p372
 1
 0 0
 1
-0 127 -1 0
+0 117 -1 0
 284
 end_operator
 begin_operator
@@ -109412,7 +106162,7 @@ forgo p373
 1
 0 0
 1
-0 129 -1 0
+0 119 -1 0
 341
 end_operator
 begin_operator
@@ -109420,7 +106170,7 @@ forgo p374
 1
 0 0
 1
-0 131 -1 0
+0 121 -1 0
 424
 end_operator
 begin_operator
@@ -109428,15 +106178,15 @@ forgo p375
 1
 0 0
 1
-0 133 -1 0
-466
+0 123 -1 0
+465
 end_operator
 begin_operator
 forgo p376
 1
 0 0
 1
-0 135 -1 0
+0 125 -1 0
 394
 end_operator
 begin_operator
@@ -109444,7 +106194,7 @@ forgo p377
 1
 0 0
 1
-0 137 -1 0
+0 127 -1 0
 340
 end_operator
 begin_operator
@@ -109452,7 +106202,7 @@ forgo p378
 1
 0 0
 1
-0 139 -1 0
+0 129 -1 0
 308
 end_operator
 begin_operator
@@ -109460,7 +106210,7 @@ forgo p379
 1
 0 0
 1
-0 141 -1 0
+0 131 -1 0
 290
 end_operator
 begin_operator
@@ -109468,15 +106218,15 @@ forgo p38
 1
 0 0
 1
-0 143 -1 0
-278
+0 133 -1 0
+276
 end_operator
 begin_operator
 forgo p380
 1
 0 0
 1
-0 145 -1 0
+0 135 -1 0
 280
 end_operator
 begin_operator
@@ -109484,23 +106234,39 @@ forgo p381
 1
 0 0
 1
-0 147 -1 0
+0 137 -1 0
 275
+end_operator
+begin_operator
+forgo p382
+1
+0 0
+1
+0 139 -1 0
+273
 end_operator
 begin_operator
 forgo p39
 1
 0 0
 1
-0 149 -1 0
+0 141 -1 0
 274
+end_operator
+begin_operator
+forgo p392
+1
+0 0
+1
+0 143 -1 0
+273
 end_operator
 begin_operator
 forgo p393
 1
 0 0
 1
-0 151 -1 0
+0 145 -1 0
 275
 end_operator
 begin_operator
@@ -109508,7 +106274,7 @@ forgo p394
 1
 0 0
 1
-0 153 -1 0
+0 147 -1 0
 280
 end_operator
 begin_operator
@@ -109516,7 +106282,7 @@ forgo p395
 1
 0 0
 1
-0 155 -1 0
+0 149 -1 0
 290
 end_operator
 begin_operator
@@ -109524,7 +106290,7 @@ forgo p396
 1
 0 0
 1
-0 157 -1 0
+0 151 -1 0
 308
 end_operator
 begin_operator
@@ -109532,7 +106298,7 @@ forgo p397
 1
 0 0
 1
-0 159 -1 0
+0 153 -1 0
 340
 end_operator
 begin_operator
@@ -109540,7 +106306,7 @@ forgo p398
 1
 0 0
 1
-0 161 -1 0
+0 155 -1 0
 394
 end_operator
 begin_operator
@@ -109548,15 +106314,23 @@ forgo p399
 1
 0 0
 1
-0 163 -1 0
+0 157 -1 0
 466
+end_operator
+begin_operator
+forgo p40
+1
+0 0
+1
+0 159 -1 0
+272
 end_operator
 begin_operator
 forgo p400
 1
 0 0
 1
-0 165 -1 0
+0 161 -1 0
 518
 end_operator
 begin_operator
@@ -109564,7 +106338,7 @@ forgo p401
 1
 0 0
 1
-0 167 -1 0
+0 163 -1 0
 466
 end_operator
 begin_operator
@@ -109572,7 +106346,7 @@ forgo p402
 1
 0 0
 1
-0 169 -1 0
+0 165 -1 0
 424
 end_operator
 begin_operator
@@ -109580,7 +106354,7 @@ forgo p403
 1
 0 0
 1
-0 171 -1 0
+0 167 -1 0
 397
 end_operator
 begin_operator
@@ -109588,7 +106362,7 @@ forgo p404
 1
 0 0
 1
-0 173 -1 0
+0 169 -1 0
 382
 end_operator
 begin_operator
@@ -109596,7 +106370,7 @@ forgo p405
 1
 0 0
 1
-0 175 -1 0
+0 171 -1 0
 373
 end_operator
 begin_operator
@@ -109604,7 +106378,7 @@ forgo p406
 1
 0 0
 1
-0 177 -1 0
+0 173 -1 0
 369
 end_operator
 begin_operator
@@ -109612,7 +106386,7 @@ forgo p407
 1
 0 0
 1
-0 179 -1 0
+0 175 -1 0
 367
 end_operator
 begin_operator
@@ -109620,7 +106394,7 @@ forgo p408
 1
 0 0
 1
-0 181 -1 0
+0 177 -1 0
 365
 end_operator
 begin_operator
@@ -109628,7 +106402,7 @@ forgo p409
 1
 0 0
 1
-0 183 -1 0
+0 179 -1 0
 365
 end_operator
 begin_operator
@@ -109636,7 +106410,7 @@ forgo p410
 1
 0 0
 1
-0 185 -1 0
+0 181 -1 0
 364
 end_operator
 begin_operator
@@ -109644,7 +106418,7 @@ forgo p411
 1
 0 0
 1
-0 187 -1 0
+0 183 -1 0
 364
 end_operator
 begin_operator
@@ -109652,7 +106426,7 @@ forgo p412
 1
 0 0
 1
-0 189 -1 0
+0 185 -1 0
 364
 end_operator
 begin_operator
@@ -109660,7 +106434,7 @@ forgo p413
 1
 0 0
 1
-0 191 -1 0
+0 187 -1 0
 364
 end_operator
 begin_operator
@@ -109668,7 +106442,7 @@ forgo p414
 1
 0 0
 1
-0 193 -1 0
+0 189 -1 0
 364
 end_operator
 begin_operator
@@ -109676,7 +106450,7 @@ forgo p415
 1
 0 0
 1
-0 195 -1 0
+0 191 -1 0
 365
 end_operator
 begin_operator
@@ -109684,7 +106458,7 @@ forgo p416
 1
 0 0
 1
-0 197 -1 0
+0 193 -1 0
 365
 end_operator
 begin_operator
@@ -109692,7 +106466,7 @@ forgo p417
 1
 0 0
 1
-0 199 -1 0
+0 195 -1 0
 367
 end_operator
 begin_operator
@@ -109700,7 +106474,7 @@ forgo p418
 1
 0 0
 1
-0 201 -1 0
+0 197 -1 0
 369
 end_operator
 begin_operator
@@ -109708,15 +106482,23 @@ forgo p419
 1
 0 0
 1
-0 203 -1 0
+0 199 -1 0
 373
+end_operator
+begin_operator
+forgo p42
+1
+0 0
+1
+0 201 -1 0
+273
 end_operator
 begin_operator
 forgo p420
 1
 0 0
 1
-0 205 -1 0
+0 203 -1 0
 382
 end_operator
 begin_operator
@@ -109724,7 +106506,7 @@ forgo p421
 1
 0 0
 1
-0 207 -1 0
+0 205 -1 0
 397
 end_operator
 begin_operator
@@ -109732,7 +106514,7 @@ forgo p422
 1
 0 0
 1
-0 209 -1 0
+0 207 -1 0
 424
 end_operator
 begin_operator
@@ -109740,7 +106522,7 @@ forgo p423
 1
 0 0
 1
-0 211 -1 0
+0 209 -1 0
 466
 end_operator
 begin_operator
@@ -109748,7 +106530,7 @@ forgo p424
 1
 0 0
 1
-0 213 -1 0
+0 211 -1 0
 518
 end_operator
 begin_operator
@@ -109756,7 +106538,7 @@ forgo p43
 1
 0 0
 1
-0 215 -1 0
+0 213 -1 0
 276
 end_operator
 begin_operator
@@ -109764,7 +106546,7 @@ forgo p44
 1
 0 0
 1
-0 217 -1 0
+0 215 -1 0
 280
 end_operator
 begin_operator
@@ -109772,7 +106554,7 @@ forgo p45
 1
 0 0
 1
-0 219 -1 0
+0 217 -1 0
 290
 end_operator
 begin_operator
@@ -109780,7 +106562,7 @@ forgo p46
 1
 0 0
 1
-0 221 -1 0
+0 219 -1 0
 308
 end_operator
 begin_operator
@@ -109788,7 +106570,7 @@ forgo p47
 1
 0 0
 1
-0 223 -1 0
+0 221 -1 0
 341
 end_operator
 begin_operator
@@ -109796,7 +106578,7 @@ forgo p48
 1
 0 0
 1
-0 225 -1 0
+0 223 -1 0
 394
 end_operator
 begin_operator
@@ -109804,7 +106586,7 @@ forgo p49
 1
 0 0
 1
-0 227 -1 0
+0 225 -1 0
 466
 end_operator
 begin_operator
@@ -109812,55 +106594,55 @@ forgo p54
 1
 0 0
 1
-0 229 -1 0
-363
+0 227 -1 0
+382
 end_operator
 begin_operator
 forgo p56
 1
 0 0
 1
-0 231 -1 0
-354
+0 229 -1 0
+376
 end_operator
 begin_operator
 forgo p57
 1
 0 0
 1
-0 233 -1 0
-532
+0 231 -1 0
+506
 end_operator
 begin_operator
 forgo p58
 1
 0 0
 1
-0 235 -1 0
-400
+0 233 -1 0
+372
 end_operator
 begin_operator
 forgo p59
 1
 0 0
 1
-0 237 -1 0
-313
+0 235 -1 0
+296
 end_operator
 begin_operator
 forgo p7
 1
 0 0
 1
-0 239 -1 0
-461
+0 237 -1 0
+466
 end_operator
 begin_operator
 forgo p72
 1
 0 0
 1
-0 241 -1 0
+0 239 -1 0
 284
 end_operator
 begin_operator
@@ -109868,7 +106650,7 @@ forgo p73
 1
 0 0
 1
-0 243 -1 0
+0 241 -1 0
 341
 end_operator
 begin_operator
@@ -109876,71 +106658,63 @@ forgo p74
 1
 0 0
 1
-0 245 -1 0
+0 243 -1 0
 424
-end_operator
-begin_operator
-forgo p78
-1
-0 0
-1
-0 247 -1 0
-294
 end_operator
 begin_operator
 forgo p79
 1
 0 0
 1
-0 249 -1 0
-552
+0 245 -1 0
+551
 end_operator
 begin_operator
 forgo p8
 1
 0 0
 1
-0 251 -1 0
-529
+0 247 -1 0
+519
 end_operator
 begin_operator
 forgo p81
 1
 0 0
 1
-0 253 -1 0
-523
+0 249 -1 0
+563
 end_operator
 begin_operator
 forgo p82
 1
 0 0
 1
-0 255 -1 0
-475
+0 251 -1 0
+406
 end_operator
 begin_operator
 forgo p83
 1
 0 0
 1
-0 257 -1 0
-340
+0 253 -1 0
+300
 end_operator
 begin_operator
 forgo p9
 1
 0 0
 1
-0 259 -1 0
-455
+0 255 -1 0
+447
 end_operator
 begin_operator
 forgo p98
 1
 0 0
 1
-0 261 -1 0
+0 257 -1 0
 308
 end_operator
 begin_operator
@@ -109948,7 +106722,7 @@ forgo p99
 1
 0 0
 1
-0 263 -1 0
+0 259 -1 0
 397
 end_operator
 begin_operator
@@ -109957,778 +106731,778 @@ goto p0 p10
 0 1
 1
 0 1 0 1
-217
-end_operator
-begin_operator
-goto p0 p104
-1
-0 1
-1
-0 1 0 2
-123
+210
 end_operator
 begin_operator
 goto p0 p105
 1
 0 1
 1
-0 1 0 3
-141
-end_operator
-begin_operator
-goto p0 p106
-1
-0 1
-1
-0 1 0 4
-158
-end_operator
-begin_operator
-goto p0 p107
-1
-0 1
-1
-0 1 0 5
-176
-end_operator
-begin_operator
-goto p0 p108
-1
-0 1
-1
-0 1 0 6
-194
+0 1 0 2
+136
 end_operator
 begin_operator
 goto p0 p11
 1
 0 1
 1
-0 1 0 7
-239
+0 1 0 3
+230
 end_operator
 begin_operator
 goto p0 p12
 1
 0 1
 1
-0 1 0 8
-260
+0 1 0 4
+251
 end_operator
 begin_operator
 goto p0 p123
 1
 0 1
 1
-0 1 0 9
-513
+0 1 0 5
+496
 end_operator
 begin_operator
 goto p0 p124
 1
 0 1
 1
-0 1 0 10
-535
-end_operator
-begin_operator
-goto p0 p129
-1
-0 1
-1
-0 1 0 11
-141
+0 1 0 6
+517
 end_operator
 begin_operator
 goto p0 p13
 1
 0 1
 1
-0 1 0 12
-282
-end_operator
-begin_operator
-goto p0 p130
-1
-0 1
-1
-0 1 0 13
-153
-end_operator
-begin_operator
-goto p0 p131
-1
-0 1
-1
-0 1 0 14
-171
+0 1 0 7
+272
 end_operator
 begin_operator
 goto p0 p14
 1
 0 1
 1
-0 1 0 15
-304
+0 1 0 8
+293
 end_operator
 begin_operator
 goto p0 p148
 1
 0 1
 1
-0 1 0 16
-517
+0 1 0 9
+499
 end_operator
 begin_operator
 goto p0 p149
 1
 0 1
 1
-0 1 0 17
-538
+0 1 0 10
+520
 end_operator
 begin_operator
 goto p0 p15
 1
 0 1
 1
-0 1 0 18
-325
+0 1 0 11
+314
 end_operator
 begin_operator
 goto p0 p150
 1
 0 1
 1
-0 1 0 19
-130
+0 1 0 12
+126
 end_operator
 begin_operator
 goto p0 p16
 1
 0 1
 1
-0 1 0 20
-347
+0 1 0 13
+335
 end_operator
 begin_operator
 goto p0 p17
 1
 0 1
 1
-0 1 0 21
-369
+0 1 0 14
+356
 end_operator
 begin_operator
 goto p0 p173
 1
 0 1
 1
-0 1 0 22
-520
+0 1 0 15
+502
 end_operator
 begin_operator
 goto p0 p174
 1
 0 1
 1
-0 1 0 23
-542
+0 1 0 16
+523
 end_operator
 begin_operator
 goto p0 p175
 1
 0 1
 1
-0 1 0 24
-152
+0 1 0 17
+147
 end_operator
 begin_operator
 goto p0 p18
 1
 0 1
 1
-0 1 0 25
-391
+0 1 0 18
+377
 end_operator
 begin_operator
 goto p0 p19
 1
 0 1
 1
-0 1 0 26
-412
+0 1 0 19
+398
+end_operator
+begin_operator
+goto p0 p198
+1
+0 1
+1
+0 1 0 20
+506
 end_operator
 begin_operator
 goto p0 p199
 1
 0 1
 1
-0 1 0 27
-545
+0 1 0 21
+527
 end_operator
 begin_operator
 goto p0 p20
 1
 0 1
 1
-0 1 0 28
-434
+0 1 0 22
+419
 end_operator
 begin_operator
 goto p0 p200
 1
 0 1
 1
-0 1 0 29
-174
+0 1 0 23
+168
 end_operator
 begin_operator
 goto p0 p21
 1
 0 1
 1
-0 1 0 30
-456
+0 1 0 24
+440
 end_operator
 begin_operator
 goto p0 p22
 1
 0 1
 1
-0 1 0 31
-477
+0 1 0 25
+461
+end_operator
+begin_operator
+goto p0 p223
+1
+0 1
+1
+0 1 0 26
+511
 end_operator
 begin_operator
 goto p0 p224
 1
 0 1
 1
-0 1 0 32
-549
+0 1 0 27
+530
 end_operator
 begin_operator
 goto p0 p225
 1
 0 1
 1
-0 1 0 33
-195
+0 1 0 28
+189
 end_operator
 begin_operator
 goto p0 p23
 1
 0 1
 1
-0 1 0 34
-499
+0 1 0 29
+482
 end_operator
 begin_operator
 goto p0 p24
 1
 0 1
 1
-0 1 0 35
-521
+0 1 0 30
+503
+end_operator
+begin_operator
+goto p0 p248
+1
+0 1
+1
+0 1 0 31
+519
 end_operator
 begin_operator
 goto p0 p249
 1
 0 1
 1
-0 1 0 36
-557
+0 1 0 32
+538
 end_operator
 begin_operator
 goto p0 p250
 1
 0 1
 1
-0 1 0 37
-217
+0 1 0 33
+210
 end_operator
 begin_operator
 goto p0 p251
 1
 0 1
 1
-0 1 0 38
-220
+0 1 0 34
+213
 end_operator
 begin_operator
 goto p0 p273
 1
 0 1
 1
-0 1 0 39
-545
+0 1 0 35
+527
 end_operator
 begin_operator
 goto p0 p274
 1
 0 1
 1
-0 1 0 40
-565
+0 1 0 36
+546
 end_operator
 begin_operator
 goto p0 p275
 1
 0 1
 1
-0 1 0 41
-239
+0 1 0 37
+230
 end_operator
 begin_operator
 goto p0 p276
 1
 0 1
 1
-0 1 0 42
-242
+0 1 0 38
+234
 end_operator
 begin_operator
 goto p0 p298
 1
 0 1
 1
-0 1 0 43
-554
+0 1 0 39
+535
 end_operator
 begin_operator
 goto p0 p299
 1
 0 1
 1
-0 1 0 44
-574
+0 1 0 40
+554
 end_operator
 begin_operator
 goto p0 p3
 1
 0 1
 1
-0 1 0 45
-65
+0 1 0 41
+63
 end_operator
 begin_operator
 goto p0 p300
 1
 0 1
 1
-0 1 0 46
-260
+0 1 0 42
+251
 end_operator
 begin_operator
 goto p0 p301
 1
 0 1
 1
-0 1 0 47
-264
+0 1 0 43
+255
 end_operator
 begin_operator
 goto p0 p32
 1
 0 1
 1
-0 1 0 48
-155
+0 1 0 44
+150
 end_operator
 begin_operator
 goto p0 p323
 1
 0 1
 1
-0 1 0 49
-564
+0 1 0 45
+545
 end_operator
 begin_operator
 goto p0 p324
 1
 0 1
 1
-0 1 0 50
-582
+0 1 0 46
+562
 end_operator
 begin_operator
 goto p0 p325
 1
 0 1
 1
-0 1 0 51
-282
+0 1 0 47
+272
 end_operator
 begin_operator
 goto p0 p326
 1
 0 1
 1
-0 1 0 52
-286
+0 1 0 48
+276
 end_operator
 begin_operator
 goto p0 p33
 1
 0 1
 1
-0 1 0 53
-177
+0 1 0 49
+171
 end_operator
 begin_operator
 goto p0 p34
 1
 0 1
 1
-0 1 0 54
-199
+0 1 0 50
+192
 end_operator
 begin_operator
 goto p0 p348
 1
 0 1
 1
-0 1 0 55
-577
+0 1 0 51
+557
 end_operator
 begin_operator
 goto p0 p349
 1
 0 1
 1
-0 1 0 56
-595
+0 1 0 52
+575
 end_operator
 begin_operator
 goto p0 p35
 1
 0 1
 1
-0 1 0 57
-220
+0 1 0 53
+213
 end_operator
 begin_operator
 goto p0 p350
 1
 0 1
 1
-0 1 0 58
-304
+0 1 0 54
+293
 end_operator
 begin_operator
 goto p0 p351
 1
 0 1
 1
-0 1 0 59
-307
+0 1 0 55
+297
 end_operator
 begin_operator
 goto p0 p352
 1
 0 1
 1
-0 1 0 60
-311
+0 1 0 56
+300
 end_operator
 begin_operator
 goto p0 p36
 1
 0 1
 1
-0 1 0 61
-242
+0 1 0 57
+234
 end_operator
 begin_operator
 goto p0 p37
 1
 0 1
 1
-0 1 0 62
-264
+0 1 0 58
+255
 end_operator
 begin_operator
 goto p0 p372
 1
 0 1
 1
-0 1 0 63
-572
+0 1 0 59
+553
 end_operator
 begin_operator
 goto p0 p373
 1
 0 1
 1
-0 1 0 64
-590
+0 1 0 60
+570
 end_operator
 begin_operator
 goto p0 p374
 1
 0 1
 1
-0 1 0 65
-608
+0 1 0 61
+587
 end_operator
 begin_operator
 goto p0 p375
 1
 0 1
 1
-0 1 0 66
-325
+0 1 0 62
+314
 end_operator
 begin_operator
 goto p0 p376
 1
 0 1
 1
-0 1 0 67
-329
+0 1 0 63
+318
 end_operator
 begin_operator
 goto p0 p377
 1
 0 1
 1
-0 1 0 68
-332
+0 1 0 64
+321
 end_operator
 begin_operator
 goto p0 p378
 1
 0 1
 1
-0 1 0 69
-336
+0 1 0 65
+325
 end_operator
 begin_operator
 goto p0 p379
 1
 0 1
 1
-0 1 0 70
-340
+0 1 0 66
+328
 end_operator
 begin_operator
 goto p0 p38
 1
 0 1
 1
-0 1 0 71
-286
+0 1 0 67
+276
 end_operator
 begin_operator
 goto p0 p380
 1
 0 1
 1
-0 1 0 72
-343
+0 1 0 68
+331
 end_operator
 begin_operator
 goto p0 p381
 1
 0 1
 1
-0 1 0 73
-351
+0 1 0 69
+339
+end_operator
+begin_operator
+goto p0 p382
+1
+0 1
+1
+0 1 0 70
+347
 end_operator
 begin_operator
 goto p0 p39
 1
 0 1
 1
-0 1 0 74
-307
+0 1 0 71
+297
+end_operator
+begin_operator
+goto p0 p392
+1
+0 1
+1
+0 1 0 72
+479
 end_operator
 begin_operator
 goto p0 p393
 1
 0 1
 1
-0 1 0 75
-514
+0 1 0 73
+496
 end_operator
 begin_operator
 goto p0 p394
 1
 0 1
 1
-0 1 0 76
-532
+0 1 0 74
+513
 end_operator
 begin_operator
 goto p0 p395
 1
 0 1
 1
-0 1 0 77
-549
+0 1 0 75
+531
 end_operator
 begin_operator
 goto p0 p396
 1
 0 1
 1
-0 1 0 78
-567
+0 1 0 76
+548
 end_operator
 begin_operator
 goto p0 p397
 1
 0 1
 1
-0 1 0 79
-585
+0 1 0 77
+565
 end_operator
 begin_operator
 goto p0 p398
 1
 0 1
 1
-0 1 0 80
-603
+0 1 0 78
+582
 end_operator
 begin_operator
 goto p0 p399
 1
 0 1
 1
-0 1 0 81
-621
+0 1 0 79
+599
+end_operator
+begin_operator
+goto p0 p40
+1
+0 1
+1
+0 1 0 80
+318
 end_operator
 begin_operator
 goto p0 p400
 1
 0 1
 1
-0 1 0 82
-347
+0 1 0 81
+335
 end_operator
 begin_operator
 goto p0 p401
 1
 0 1
 1
-0 1 0 83
-351
+0 1 0 82
+339
 end_operator
 begin_operator
 goto p0 p402
 1
 0 1
 1
-0 1 0 84
-354
+0 1 0 83
+342
 end_operator
 begin_operator
 goto p0 p403
 1
 0 1
 1
-0 1 0 85
-358
+0 1 0 84
+345
 end_operator
 begin_operator
 goto p0 p404
 1
 0 1
 1
-0 1 0 86
-361
+0 1 0 85
+349
 end_operator
 begin_operator
 goto p0 p405
 1
 0 1
 1
-0 1 0 87
-365
+0 1 0 86
+352
 end_operator
 begin_operator
 goto p0 p406
 1
 0 1
 1
-0 1 0 88
-371
+0 1 0 87
+359
 end_operator
 begin_operator
 goto p0 p407
 1
 0 1
 1
-0 1 0 89
-380
+0 1 0 88
+367
 end_operator
 begin_operator
 goto p0 p408
 1
 0 1
 1
-0 1 0 90
-388
+0 1 0 89
+375
 end_operator
 begin_operator
 goto p0 p409
 1
 0 1
 1
-0 1 0 91
-401
+0 1 0 90
+387
 end_operator
 begin_operator
 goto p0 p410
 1
 0 1
 1
-0 1 0 92
-414
+0 1 0 91
+400
 end_operator
 begin_operator
 goto p0 p411
 1
 0 1
 1
-0 1 0 93
-427
+0 1 0 92
+412
 end_operator
 begin_operator
 goto p0 p412
 1
 0 1
 1
-0 1 0 94
-439
+0 1 0 93
+424
 end_operator
 begin_operator
 goto p0 p413
 1
 0 1
 1
-0 1 0 95
-452
+0 1 0 94
+437
 end_operator
 begin_operator
 goto p0 p414
 1
 0 1
 1
-0 1 0 96
-465
+0 1 0 95
+449
 end_operator
 begin_operator
 goto p0 p415
 1
 0 1
 1
-0 1 0 97
-478
+0 1 0 96
+462
 end_operator
 begin_operator
 goto p0 p416
+1
+0 1
+1
+0 1 0 97
+474
+end_operator
+begin_operator
+goto p0 p417
 1
 0 1
 1
@@ -110736,7 +107510,7 @@ goto p0 p416
 491
 end_operator
 begin_operator
-goto p0 p417
+goto p0 p418
 1
 0 1
 1
@@ -110744,20 +107518,20 @@ goto p0 p417
 509
 end_operator
 begin_operator
-goto p0 p418
-1
-0 1
-1
-0 1 0 100
-527
-end_operator
-begin_operator
 goto p0 p419
 1
 0 1
 1
+0 1 0 100
+526
+end_operator
+begin_operator
+goto p0 p42
+1
+0 1
+1
 0 1 0 101
-544
+360
 end_operator
 begin_operator
 goto p0 p420
@@ -110765,7 +107539,7 @@ goto p0 p420
 0 1
 1
 0 1 0 102
-562
+543
 end_operator
 begin_operator
 goto p0 p421
@@ -110773,7 +107547,7 @@ goto p0 p421
 0 1
 1
 0 1 0 103
-580
+560
 end_operator
 begin_operator
 goto p0 p422
@@ -110781,7 +107555,7 @@ goto p0 p422
 0 1
 1
 0 1 0 104
-598
+577
 end_operator
 begin_operator
 goto p0 p423
@@ -110789,7 +107563,7 @@ goto p0 p423
 0 1
 1
 0 1 0 105
-616
+595
 end_operator
 begin_operator
 goto p0 p424
@@ -110797,7 +107571,7 @@ goto p0 p424
 0 1
 1
 0 1 0 106
-634
+612
 end_operator
 begin_operator
 goto p0 p43
@@ -110805,7 +107579,7 @@ goto p0 p43
 0 1
 1
 0 1 0 107
-394
+381
 end_operator
 begin_operator
 goto p0 p44
@@ -110813,7 +107587,7 @@ goto p0 p44
 0 1
 1
 0 1 0 108
-416
+402
 end_operator
 begin_operator
 goto p0 p45
@@ -110821,7 +107595,7 @@ goto p0 p45
 0 1
 1
 0 1 0 109
-437
+422
 end_operator
 begin_operator
 goto p0 p46
@@ -110829,7 +107603,7 @@ goto p0 p46
 0 1
 1
 0 1 0 110
-459
+443
 end_operator
 begin_operator
 goto p0 p47
@@ -110837,7 +107611,7 @@ goto p0 p47
 0 1
 1
 0 1 0 111
-481
+464
 end_operator
 begin_operator
 goto p0 p48
@@ -110845,7 +107619,7 @@ goto p0 p48
 0 1
 1
 0 1 0 112
-503
+485
 end_operator
 begin_operator
 goto p0 p49
@@ -110853,7 +107627,7 @@ goto p0 p49
 0 1
 1
 0 1 0 113
-524
+506
 end_operator
 begin_operator
 goto p0 p54
@@ -110861,7 +107635,7 @@ goto p0 p54
 0 1
 1
 0 1 0 114
-97
+94
 end_operator
 begin_operator
 goto p0 p56
@@ -110869,7 +107643,7 @@ goto p0 p56
 0 1
 1
 0 1 0 115
-137
+133
 end_operator
 begin_operator
 goto p0 p57
@@ -110877,7 +107651,7 @@ goto p0 p57
 0 1
 1
 0 1 0 116
-159
+153
 end_operator
 begin_operator
 goto p0 p58
@@ -110885,7 +107659,7 @@ goto p0 p58
 0 1
 1
 0 1 0 117
-181
+174
 end_operator
 begin_operator
 goto p0 p59
@@ -110893,7 +107667,7 @@ goto p0 p59
 0 1
 1
 0 1 0 118
-202
+195
 end_operator
 begin_operator
 goto p0 p7
@@ -110901,7 +107675,7 @@ goto p0 p7
 0 1
 1
 0 1 0 119
-152
+147
 end_operator
 begin_operator
 goto p0 p72
@@ -110909,7 +107683,7 @@ goto p0 p72
 0 1
 1
 0 1 0 120
-484
+468
 end_operator
 begin_operator
 goto p0 p73
@@ -110917,7 +107691,7 @@ goto p0 p73
 0 1
 1
 0 1 0 121
-506
+489
 end_operator
 begin_operator
 goto p0 p74
@@ -110925,87 +107699,71 @@ goto p0 p74
 0 1
 1
 0 1 0 122
-528
-end_operator
-begin_operator
-goto p0 p78
-1
-0 1
-1
-0 1 0 123
-92
+510
 end_operator
 begin_operator
 goto p0 p79
 1
 0 1
 1
-0 1 0 124
-110
+0 1 0 123
+106
 end_operator
 begin_operator
 goto p0 p8
 1
 0 1
 1
-0 1 0 125
-174
-end_operator
-begin_operator
-goto p0 p80
-1
-0 1
-1
-0 1 0 126
-128
+0 1 0 124
+168
 end_operator
 begin_operator
 goto p0 p81
 1
 0 1
 1
-0 1 0 127
-146
+0 1 0 125
+141
 end_operator
 begin_operator
 goto p0 p82
 1
 0 1
 1
-0 1 0 128
-166
+0 1 0 126
+160
 end_operator
 begin_operator
 goto p0 p83
 1
 0 1
 1
-0 1 0 129
-186
+0 1 0 127
+179
 end_operator
 begin_operator
 goto p0 p9
 1
 0 1
 1
-0 1 0 130
-195
+0 1 0 128
+189
 end_operator
 begin_operator
 goto p0 p98
 1
 0 1
 1
-0 1 0 131
-510
+0 1 0 129
+492
 end_operator
 begin_operator
 goto p0 p99
 1
 0 1
 1
-0 1 0 132
-531
+0 1 0 130
+513
 end_operator
 begin_operator
 goto p10 p0
@@ -111013,6978 +107771,7946 @@ goto p10 p0
 0 1
 1
 0 1 1 0
-217
+210
 end_operator
 begin_operator
 goto p10 p11
 1
 0 1
 1
-0 1 1 7
-22
+0 1 1 3
+21
 end_operator
 begin_operator
 goto p10 p12
 1
 0 1
 1
-0 1 1 8
-43
+0 1 1 4
+42
 end_operator
 begin_operator
 goto p10 p34
 1
 0 1
 1
-0 1 1 54
-31
+0 1 1 50
+30
 end_operator
 begin_operator
 goto p10 p35
 1
 0 1
 1
-0 1 1 57
-22
+0 1 1 53
+21
 end_operator
 begin_operator
 goto p10 p36
 1
 0 1
 1
-0 1 1 61
-31
+0 1 1 57
+30
 end_operator
 begin_operator
-goto p10 p37
+goto p10 p59
 1
 0 1
 1
-0 1 1 62
-49
+0 1 1 118
+47
 end_operator
 begin_operator
 goto p10 p8
 1
 0 1
 1
-0 1 1 125
-43
+0 1 1 124
+42
 end_operator
 begin_operator
 goto p10 p9
 1
 0 1
 1
-0 1 1 130
-22
-end_operator
-begin_operator
-goto p104 p0
-1
-0 1
-1
-0 1 2 0
-123
-end_operator
-begin_operator
-goto p104 p105
-1
-0 1
-1
-0 1 2 3
-22
-end_operator
-begin_operator
-goto p104 p106
-1
-0 1
-1
-0 1 2 4
-43
-end_operator
-begin_operator
-goto p104 p129
-1
-0 1
-1
-0 1 2 11
-22
-end_operator
-begin_operator
-goto p104 p130
-1
-0 1
-1
-0 1 2 13
-31
-end_operator
-begin_operator
-goto p104 p54
-1
-0 1
-1
-0 1 2 114
-43
-end_operator
-begin_operator
-goto p104 p78
-1
-0 1
-1
-0 1 2 123
-31
-end_operator
-begin_operator
-goto p104 p79
-1
-0 1
-1
-0 1 2 124
-22
-end_operator
-begin_operator
-goto p104 p80
-1
-0 1
-1
-0 1 2 126
-31
+0 1 1 128
+21
 end_operator
 begin_operator
 goto p105 p0
 1
 0 1
 1
-0 1 3 0
+0 1 2 0
+136
+end_operator
+begin_operator
+goto p105 p10
+1
+0 1
+1
+0 1 2 1
+136
+end_operator
+begin_operator
+goto p105 p11
+1
+0 1
+1
+0 1 2 3
+153
+end_operator
+begin_operator
+goto p105 p12
+1
+0 1
+1
+0 1 2 4
+170
+end_operator
+begin_operator
+goto p105 p123
+1
+0 1
+1
+0 1 2 5
+377
+end_operator
+begin_operator
+goto p105 p124
+1
+0 1
+1
+0 1 2 6
+398
+end_operator
+begin_operator
+goto p105 p13
+1
+0 1
+1
+0 1 2 7
+187
+end_operator
+begin_operator
+goto p105 p14
+1
+0 1
+1
+0 1 2 8
+207
+end_operator
+begin_operator
+goto p105 p148
+1
+0 1
+1
+0 1 2 9
+381
+end_operator
+begin_operator
+goto p105 p149
+1
+0 1
+1
+0 1 2 10
+402
+end_operator
+begin_operator
+goto p105 p15
+1
+0 1
+1
+0 1 2 11
+226
+end_operator
+begin_operator
+goto p105 p150
+1
+0 1
+1
+0 1 2 12
+113
+end_operator
+begin_operator
+goto p105 p16
+1
+0 1
+1
+0 1 2 13
+246
+end_operator
+begin_operator
+goto p105 p17
+1
+0 1
+1
+0 1 2 14
+265
+end_operator
+begin_operator
+goto p105 p173
+1
+0 1
+1
+0 1 2 15
+384
+end_operator
+begin_operator
+goto p105 p174
+1
+0 1
+1
+0 1 2 16
+405
+end_operator
+begin_operator
+goto p105 p175
+1
+0 1
+1
+0 1 2 17
+123
+end_operator
+begin_operator
+goto p105 p18
+1
+0 1
+1
+0 1 2 18
+286
+end_operator
+begin_operator
+goto p105 p19
+1
+0 1
+1
+0 1 2 19
+307
+end_operator
+begin_operator
+goto p105 p198
+1
+0 1
+1
+0 1 2 20
+387
+end_operator
+begin_operator
+goto p105 p199
+1
+0 1
+1
+0 1 2 21
+408
+end_operator
+begin_operator
+goto p105 p20
+1
+0 1
+1
+0 1 2 22
+328
+end_operator
+begin_operator
+goto p105 p200
+1
+0 1
+1
+0 1 2 23
+136
+end_operator
+begin_operator
+goto p105 p21
+1
+0 1
+1
+0 1 2 24
+349
+end_operator
+begin_operator
+goto p105 p22
+1
+0 1
+1
+0 1 2 25
+370
+end_operator
+begin_operator
+goto p105 p223
+1
+0 1
+1
+0 1 2 26
+391
+end_operator
+begin_operator
+goto p105 p224
+1
+0 1
+1
+0 1 2 27
+412
+end_operator
+begin_operator
+goto p105 p225
+1
+0 1
+1
+0 1 2 28
+148
+end_operator
+begin_operator
+goto p105 p23
+1
+0 1
+1
+0 1 2 29
+391
+end_operator
+begin_operator
+goto p105 p24
+1
+0 1
+1
+0 1 2 30
+412
+end_operator
+begin_operator
+goto p105 p248
+1
+0 1
+1
+0 1 2 31
+394
+end_operator
+begin_operator
+goto p105 p249
+1
+0 1
+1
+0 1 2 32
+415
+end_operator
+begin_operator
+goto p105 p250
+1
+0 1
+1
+0 1 2 33
+165
+end_operator
+begin_operator
+goto p105 p251
+1
+0 1
+1
+0 1 2 34
+153
+end_operator
+begin_operator
+goto p105 p273
+1
+0 1
+1
+0 1 2 35
+398
+end_operator
+begin_operator
+goto p105 p274
+1
+0 1
+1
+0 1 2 36
+419
+end_operator
+begin_operator
+goto p105 p275
+1
+0 1
+1
+0 1 2 37
+183
+end_operator
+begin_operator
+goto p105 p276
+1
+0 1
+1
+0 1 2 38
+170
+end_operator
+begin_operator
+goto p105 p298
+1
+0 1
+1
+0 1 2 39
+406
+end_operator
+begin_operator
+goto p105 p299
+1
+0 1
+1
+0 1 2 40
+425
+end_operator
+begin_operator
+goto p105 p3
+1
+0 1
+1
+0 1 2 41
+94
+end_operator
+begin_operator
+goto p105 p300
+1
+0 1
+1
+0 1 2 42
+200
+end_operator
+begin_operator
+goto p105 p301
+1
+0 1
+1
+0 1 2 43
+187
+end_operator
+begin_operator
+goto p105 p32
+1
+0 1
+1
+0 1 2 44
+76
+end_operator
+begin_operator
+goto p105 p323
+1
+0 1
+1
+0 1 2 45
+414
+end_operator
+begin_operator
+goto p105 p324
+1
+0 1
+1
+0 1 2 46
+433
+end_operator
+begin_operator
+goto p105 p325
+1
+0 1
+1
+0 1 2 47
+217
+end_operator
+begin_operator
+goto p105 p326
+1
+0 1
+1
+0 1 2 48
+207
+end_operator
+begin_operator
+goto p105 p33
+1
+0 1
+1
+0 1 2 49
+89
+end_operator
+begin_operator
+goto p105 p34
+1
+0 1
+1
+0 1 2 50
+106
+end_operator
+begin_operator
+goto p105 p348
+1
+0 1
+1
+0 1 2 51
+422
+end_operator
+begin_operator
+goto p105 p349
+1
+0 1
+1
+0 1 2 52
+441
+end_operator
+begin_operator
+goto p105 p35
+1
+0 1
+1
+0 1 2 53
+123
+end_operator
+begin_operator
+goto p105 p350
+1
+0 1
+1
+0 1 2 54
+234
+end_operator
+begin_operator
+goto p105 p351
+1
+0 1
+1
+0 1 2 55
+226
+end_operator
+begin_operator
+goto p105 p352
+1
+0 1
+1
+0 1 2 56
+220
+end_operator
+begin_operator
+goto p105 p36
+1
+0 1
+1
+0 1 2 57
 141
 end_operator
 begin_operator
-goto p105 p104
+goto p105 p37
 1
 0 1
 1
-0 1 3 2
-22
+0 1 2 58
+160
 end_operator
 begin_operator
-goto p105 p106
+goto p105 p372
 1
 0 1
 1
-0 1 3 4
-22
+0 1 2 59
+417
 end_operator
 begin_operator
-goto p105 p129
+goto p105 p373
 1
 0 1
 1
-0 1 3 11
-31
+0 1 2 60
+434
 end_operator
 begin_operator
-goto p105 p130
+goto p105 p374
 1
 0 1
 1
-0 1 3 13
-22
+0 1 2 61
+451
 end_operator
 begin_operator
-goto p105 p131
+goto p105 p375
 1
 0 1
 1
-0 1 3 14
-31
+0 1 2 62
+254
+end_operator
+begin_operator
+goto p105 p376
+1
+0 1
+1
+0 1 2 63
+246
+end_operator
+begin_operator
+goto p105 p377
+1
+0 1
+1
+0 1 2 64
+241
+end_operator
+begin_operator
+goto p105 p378
+1
+0 1
+1
+0 1 2 65
+237
+end_operator
+begin_operator
+goto p105 p379
+1
+0 1
+1
+0 1 2 66
+234
+end_operator
+begin_operator
+goto p105 p38
+1
+0 1
+1
+0 1 2 67
+179
+end_operator
+begin_operator
+goto p105 p380
+1
+0 1
+1
+0 1 2 68
+230
+end_operator
+begin_operator
+goto p105 p381
+1
+0 1
+1
+0 1 2 69
+234
+end_operator
+begin_operator
+goto p105 p382
+1
+0 1
+1
+0 1 2 70
+237
+end_operator
+begin_operator
+goto p105 p39
+1
+0 1
+1
+0 1 2 71
+199
+end_operator
+begin_operator
+goto p105 p392
+1
+0 1
+1
+0 1 2 72
+343
+end_operator
+begin_operator
+goto p105 p393
+1
+0 1
+1
+0 1 2 73
+360
+end_operator
+begin_operator
+goto p105 p394
+1
+0 1
+1
+0 1 2 74
+378
+end_operator
+begin_operator
+goto p105 p395
+1
+0 1
+1
+0 1 2 75
+395
+end_operator
+begin_operator
+goto p105 p396
+1
+0 1
+1
+0 1 2 76
+412
+end_operator
+begin_operator
+goto p105 p397
+1
+0 1
+1
+0 1 2 77
+429
+end_operator
+begin_operator
+goto p105 p398
+1
+0 1
+1
+0 1 2 78
+447
+end_operator
+begin_operator
+goto p105 p399
+1
+0 1
+1
+0 1 2 79
+464
+end_operator
+begin_operator
+goto p105 p40
+1
+0 1
+1
+0 1 2 80
+220
+end_operator
+begin_operator
+goto p105 p400
+1
+0 1
+1
+0 1 2 81
+273
+end_operator
+begin_operator
+goto p105 p401
+1
+0 1
+1
+0 1 2 82
+265
+end_operator
+begin_operator
+goto p105 p402
+1
+0 1
+1
+0 1 2 83
+262
+end_operator
+begin_operator
+goto p105 p403
+1
+0 1
+1
+0 1 2 84
+258
+end_operator
+begin_operator
+goto p105 p404
+1
+0 1
+1
+0 1 2 85
+255
+end_operator
+begin_operator
+goto p105 p405
+1
+0 1
+1
+0 1 2 86
+251
+end_operator
+begin_operator
+goto p105 p406
+1
+0 1
+1
+0 1 2 87
+255
+end_operator
+begin_operator
+goto p105 p407
+1
+0 1
+1
+0 1 2 88
+258
+end_operator
+begin_operator
+goto p105 p408
+1
+0 1
+1
+0 1 2 89
+262
+end_operator
+begin_operator
+goto p105 p409
+1
+0 1
+1
+0 1 2 90
+265
+end_operator
+begin_operator
+goto p105 p410
+1
+0 1
+1
+0 1 2 91
+273
+end_operator
+begin_operator
+goto p105 p411
+1
+0 1
+1
+0 1 2 92
+281
+end_operator
+begin_operator
+goto p105 p412
+1
+0 1
+1
+0 1 2 93
+294
+end_operator
+begin_operator
+goto p105 p413
+1
+0 1
+1
+0 1 2 94
+306
+end_operator
+begin_operator
+goto p105 p414
+1
+0 1
+1
+0 1 2 95
+318
+end_operator
+begin_operator
+goto p105 p415
+1
+0 1
+1
+0 1 2 96
+331
+end_operator
+begin_operator
+goto p105 p416
+1
+0 1
+1
+0 1 2 97
+343
+end_operator
+begin_operator
+goto p105 p417
+1
+0 1
+1
+0 1 2 98
+356
+end_operator
+begin_operator
+goto p105 p418
+1
+0 1
+1
+0 1 2 99
+373
+end_operator
+begin_operator
+goto p105 p419
+1
+0 1
+1
+0 1 2 100
+390
+end_operator
+begin_operator
+goto p105 p42
+1
+0 1
+1
+0 1 2 101
+262
+end_operator
+begin_operator
+goto p105 p420
+1
+0 1
+1
+0 1 2 102
+407
+end_operator
+begin_operator
+goto p105 p421
+1
+0 1
+1
+0 1 2 103
+424
+end_operator
+begin_operator
+goto p105 p422
+1
+0 1
+1
+0 1 2 104
+442
+end_operator
+begin_operator
+goto p105 p423
+1
+0 1
+1
+0 1 2 105
+459
+end_operator
+begin_operator
+goto p105 p424
+1
+0 1
+1
+0 1 2 106
+476
+end_operator
+begin_operator
+goto p105 p43
+1
+0 1
+1
+0 1 2 107
+283
+end_operator
+begin_operator
+goto p105 p44
+1
+0 1
+1
+0 1 2 108
+304
+end_operator
+begin_operator
+goto p105 p45
+1
+0 1
+1
+0 1 2 109
+325
+end_operator
+begin_operator
+goto p105 p46
+1
+0 1
+1
+0 1 2 110
+345
+end_operator
+begin_operator
+goto p105 p47
+1
+0 1
+1
+0 1 2 111
+366
+end_operator
+begin_operator
+goto p105 p48
+1
+0 1
+1
+0 1 2 112
+387
+end_operator
+begin_operator
+goto p105 p49
+1
+0 1
+1
+0 1 2 113
+408
+end_operator
+begin_operator
+goto p105 p54
+1
+0 1
+1
+0 1 2 114
+47
+end_operator
+begin_operator
+goto p105 p56
+1
+0 1
+1
+0 1 2 115
+47
+end_operator
+begin_operator
+goto p105 p57
+1
+0 1
+1
+0 1 2 116
+59
+end_operator
+begin_operator
+goto p105 p58
+1
+0 1
+1
+0 1 2 117
+76
+end_operator
+begin_operator
+goto p105 p59
+1
+0 1
+1
+0 1 2 118
+94
+end_operator
+begin_operator
+goto p105 p7
+1
+0 1
+1
+0 1 2 119
+94
+end_operator
+begin_operator
+goto p105 p72
+1
+0 1
+1
+0 1 2 120
+363
+end_operator
+begin_operator
+goto p105 p73
+1
+0 1
+1
+0 1 2 121
+384
+end_operator
+begin_operator
+goto p105 p74
+1
+0 1
+1
+0 1 2 122
+405
 end_operator
 begin_operator
 goto p105 p79
 1
 0 1
 1
-0 1 3 124
-31
+0 1 2 123
+30
 end_operator
 begin_operator
-goto p105 p80
+goto p105 p8
 1
 0 1
 1
-0 1 3 126
-22
+0 1 2 124
+106
 end_operator
 begin_operator
 goto p105 p81
 1
 0 1
 1
-0 1 3 127
-31
+0 1 2 125
+30
 end_operator
 begin_operator
-goto p106 p0
+goto p105 p82
 1
 0 1
 1
-0 1 4 0
-158
+0 1 2 126
+47
 end_operator
 begin_operator
-goto p106 p105
+goto p105 p83
 1
 0 1
 1
-0 1 4 3
-22
+0 1 2 127
+66
 end_operator
 begin_operator
-goto p106 p107
+goto p105 p9
 1
 0 1
 1
-0 1 4 5
-22
+0 1 2 128
+119
 end_operator
 begin_operator
-goto p106 p130
+goto p105 p98
 1
 0 1
 1
-0 1 4 13
-31
+0 1 2 129
+381
 end_operator
 begin_operator
-goto p106 p131
+goto p105 p99
 1
 0 1
 1
-0 1 4 14
-22
-end_operator
-begin_operator
-goto p106 p56
-1
-0 1
-1
-0 1 4 115
-43
-end_operator
-begin_operator
-goto p106 p80
-1
-0 1
-1
-0 1 4 126
-31
-end_operator
-begin_operator
-goto p106 p81
-1
-0 1
-1
-0 1 4 127
-22
-end_operator
-begin_operator
-goto p106 p82
-1
-0 1
-1
-0 1 4 128
-31
-end_operator
-begin_operator
-goto p107 p0
-1
-0 1
-1
-0 1 5 0
-176
-end_operator
-begin_operator
-goto p107 p105
-1
-0 1
-1
-0 1 5 3
-43
-end_operator
-begin_operator
-goto p107 p106
-1
-0 1
-1
-0 1 5 4
-22
-end_operator
-begin_operator
-goto p107 p108
-1
-0 1
-1
-0 1 5 6
-22
-end_operator
-begin_operator
-goto p107 p131
-1
-0 1
-1
-0 1 5 14
-31
-end_operator
-begin_operator
-goto p107 p57
-1
-0 1
-1
-0 1 5 116
-43
-end_operator
-begin_operator
-goto p107 p81
-1
-0 1
-1
-0 1 5 127
-31
-end_operator
-begin_operator
-goto p107 p82
-1
-0 1
-1
-0 1 5 128
-22
-end_operator
-begin_operator
-goto p107 p83
-1
-0 1
-1
-0 1 5 129
-31
-end_operator
-begin_operator
-goto p108 p0
-1
-0 1
-1
-0 1 6 0
-194
-end_operator
-begin_operator
-goto p108 p106
-1
-0 1
-1
-0 1 6 4
-43
-end_operator
-begin_operator
-goto p108 p107
-1
-0 1
-1
-0 1 6 5
-22
-end_operator
-begin_operator
-goto p108 p131
-1
-0 1
-1
-0 1 6 14
-49
-end_operator
-begin_operator
-goto p108 p57
-1
-0 1
-1
-0 1 6 116
-49
-end_operator
-begin_operator
-goto p108 p58
-1
-0 1
-1
-0 1 6 117
-43
-end_operator
-begin_operator
-goto p108 p81
-1
-0 1
-1
-0 1 6 127
-49
-end_operator
-begin_operator
-goto p108 p82
-1
-0 1
-1
-0 1 6 128
-31
-end_operator
-begin_operator
-goto p108 p83
-1
-0 1
-1
-0 1 6 129
-22
+0 1 2 130
+402
 end_operator
 begin_operator
 goto p11 p0
 1
 0 1
 1
-0 1 7 0
-239
+0 1 3 0
+230
 end_operator
 begin_operator
 goto p11 p10
 1
 0 1
 1
-0 1 7 1
-22
+0 1 3 1
+21
 end_operator
 begin_operator
 goto p11 p12
 1
 0 1
 1
-0 1 7 8
-22
+0 1 3 4
+21
 end_operator
 begin_operator
 goto p11 p13
 1
 0 1
 1
-0 1 7 12
-43
+0 1 3 7
+42
+end_operator
+begin_operator
+goto p11 p34
+1
+0 1
+1
+0 1 3 50
+47
 end_operator
 begin_operator
 goto p11 p35
 1
 0 1
 1
-0 1 7 57
-31
+0 1 3 53
+30
 end_operator
 begin_operator
 goto p11 p36
 1
 0 1
 1
-0 1 7 61
-22
+0 1 3 57
+21
 end_operator
 begin_operator
 goto p11 p37
 1
 0 1
 1
-0 1 7 62
-31
-end_operator
-begin_operator
-goto p11 p38
-1
-0 1
-1
-0 1 7 71
-49
+0 1 3 58
+30
 end_operator
 begin_operator
 goto p11 p9
 1
 0 1
 1
-0 1 7 130
-43
+0 1 3 128
+42
 end_operator
 begin_operator
 goto p12 p0
 1
 0 1
 1
-0 1 8 0
-260
+0 1 4 0
+251
 end_operator
 begin_operator
 goto p12 p10
 1
 0 1
 1
-0 1 8 1
-43
+0 1 4 1
+42
 end_operator
 begin_operator
 goto p12 p11
 1
 0 1
 1
-0 1 8 7
-22
+0 1 4 3
+21
 end_operator
 begin_operator
 goto p12 p13
 1
 0 1
 1
-0 1 8 12
-22
+0 1 4 7
+21
 end_operator
 begin_operator
 goto p12 p14
 1
 0 1
 1
-0 1 8 15
-43
+0 1 4 8
+42
 end_operator
 begin_operator
 goto p12 p35
 1
 0 1
 1
-0 1 8 57
-49
+0 1 4 53
+47
 end_operator
 begin_operator
 goto p12 p36
 1
 0 1
 1
-0 1 8 61
-31
+0 1 4 57
+30
 end_operator
 begin_operator
 goto p12 p37
 1
 0 1
 1
-0 1 8 62
-22
+0 1 4 58
+21
 end_operator
 begin_operator
 goto p12 p38
 1
 0 1
 1
-0 1 8 71
-31
+0 1 4 67
+30
 end_operator
 begin_operator
 goto p123 p0
 1
 0 1
 1
-0 1 9 0
-513
+0 1 5 0
+496
 end_operator
 begin_operator
 goto p123 p124
 1
 0 1
 1
-0 1 9 10
-22
+0 1 5 6
+21
 end_operator
 begin_operator
 goto p123 p148
 1
 0 1
 1
-0 1 9 16
-22
+0 1 5 9
+21
 end_operator
 begin_operator
 goto p123 p149
 1
 0 1
 1
-0 1 9 17
-31
+0 1 5 10
+30
 end_operator
 begin_operator
 goto p123 p173
 1
 0 1
 1
-0 1 9 22
-43
+0 1 5 15
+42
 end_operator
 begin_operator
 goto p123 p174
 1
 0 1
 1
-0 1 9 23
-49
+0 1 5 16
+47
 end_operator
 begin_operator
 goto p123 p73
 1
 0 1
 1
-0 1 9 121
-43
+0 1 5 121
+42
 end_operator
 begin_operator
 goto p123 p98
 1
 0 1
 1
-0 1 9 131
-22
+0 1 5 129
+21
 end_operator
 begin_operator
 goto p123 p99
 1
 0 1
 1
-0 1 9 132
-31
+0 1 5 130
+30
 end_operator
 begin_operator
 goto p124 p0
 1
 0 1
 1
-0 1 10 0
-535
+0 1 6 0
+517
 end_operator
 begin_operator
 goto p124 p123
 1
 0 1
 1
-0 1 10 9
-22
+0 1 6 5
+21
 end_operator
 begin_operator
 goto p124 p148
 1
 0 1
 1
-0 1 10 16
-31
+0 1 6 9
+30
 end_operator
 begin_operator
 goto p124 p149
 1
 0 1
 1
-0 1 10 17
-22
+0 1 6 10
+21
 end_operator
 begin_operator
 goto p124 p174
 1
 0 1
 1
-0 1 10 23
-43
+0 1 6 16
+42
 end_operator
 begin_operator
 goto p124 p73
 1
 0 1
 1
-0 1 10 121
-49
+0 1 6 121
+47
 end_operator
 begin_operator
 goto p124 p74
 1
 0 1
 1
-0 1 10 122
-43
+0 1 6 122
+42
 end_operator
 begin_operator
 goto p124 p98
 1
 0 1
 1
-0 1 10 131
-31
+0 1 6 129
+30
 end_operator
 begin_operator
 goto p124 p99
 1
 0 1
 1
-0 1 10 132
-22
-end_operator
-begin_operator
-goto p129 p0
-1
-0 1
-1
-0 1 11 0
-141
-end_operator
-begin_operator
-goto p129 p104
-1
-0 1
-1
-0 1 11 2
-22
-end_operator
-begin_operator
-goto p129 p105
-1
-0 1
-1
-0 1 11 3
-31
-end_operator
-begin_operator
-goto p129 p106
-1
-0 1
-1
-0 1 11 4
-49
-end_operator
-begin_operator
-goto p129 p130
-1
-0 1
-1
-0 1 11 13
-22
-end_operator
-begin_operator
-goto p129 p131
-1
-0 1
-1
-0 1 11 14
-43
-end_operator
-begin_operator
-goto p129 p78
-1
-0 1
-1
-0 1 11 123
-49
-end_operator
-begin_operator
-goto p129 p79
-1
-0 1
-1
-0 1 11 124
-43
-end_operator
-begin_operator
-goto p129 p80
-1
-0 1
-1
-0 1 11 126
-49
+0 1 6 130
+21
 end_operator
 begin_operator
 goto p13 p0
 1
 0 1
 1
-0 1 12 0
-282
+0 1 7 0
+272
 end_operator
 begin_operator
 goto p13 p11
 1
 0 1
 1
-0 1 12 7
-43
+0 1 7 3
+42
 end_operator
 begin_operator
 goto p13 p12
 1
 0 1
 1
-0 1 12 8
-22
+0 1 7 4
+21
 end_operator
 begin_operator
 goto p13 p14
 1
 0 1
 1
-0 1 12 15
-22
+0 1 7 8
+21
 end_operator
 begin_operator
 goto p13 p15
 1
 0 1
 1
-0 1 12 18
-43
+0 1 7 11
+42
 end_operator
 begin_operator
 goto p13 p36
 1
 0 1
 1
-0 1 12 61
-49
+0 1 7 57
+47
 end_operator
 begin_operator
 goto p13 p37
 1
 0 1
 1
-0 1 12 62
-31
+0 1 7 58
+30
 end_operator
 begin_operator
 goto p13 p38
 1
 0 1
 1
-0 1 12 71
-22
+0 1 7 67
+21
 end_operator
 begin_operator
 goto p13 p39
 1
 0 1
 1
-0 1 12 74
-31
-end_operator
-begin_operator
-goto p130 p0
-1
-0 1
-1
-0 1 13 0
-153
-end_operator
-begin_operator
-goto p130 p104
-1
-0 1
-1
-0 1 13 2
-31
-end_operator
-begin_operator
-goto p130 p105
-1
-0 1
-1
-0 1 13 3
-22
-end_operator
-begin_operator
-goto p130 p106
-1
-0 1
-1
-0 1 13 4
-31
-end_operator
-begin_operator
-goto p130 p107
-1
-0 1
-1
-0 1 13 5
-49
-end_operator
-begin_operator
-goto p130 p129
-1
-0 1
-1
-0 1 13 11
-22
-end_operator
-begin_operator
-goto p130 p131
-1
-0 1
-1
-0 1 13 14
-22
-end_operator
-begin_operator
-goto p130 p80
-1
-0 1
-1
-0 1 13 126
-43
-end_operator
-begin_operator
-goto p130 p81
-1
-0 1
-1
-0 1 13 127
-49
-end_operator
-begin_operator
-goto p131 p0
-1
-0 1
-1
-0 1 14 0
-171
-end_operator
-begin_operator
-goto p131 p105
-1
-0 1
-1
-0 1 14 3
-31
-end_operator
-begin_operator
-goto p131 p106
-1
-0 1
-1
-0 1 14 4
-22
-end_operator
-begin_operator
-goto p131 p107
-1
-0 1
-1
-0 1 14 5
-31
-end_operator
-begin_operator
-goto p131 p129
-1
-0 1
-1
-0 1 14 11
-43
-end_operator
-begin_operator
-goto p131 p130
-1
-0 1
-1
-0 1 14 13
-22
-end_operator
-begin_operator
-goto p131 p80
-1
-0 1
-1
-0 1 14 126
-49
-end_operator
-begin_operator
-goto p131 p81
-1
-0 1
-1
-0 1 14 127
-43
-end_operator
-begin_operator
-goto p131 p82
-1
-0 1
-1
-0 1 14 128
-49
+0 1 7 71
+30
 end_operator
 begin_operator
 goto p14 p0
 1
 0 1
 1
-0 1 15 0
-304
+0 1 8 0
+293
 end_operator
 begin_operator
 goto p14 p12
 1
 0 1
 1
-0 1 15 8
-43
+0 1 8 4
+42
 end_operator
 begin_operator
 goto p14 p13
 1
 0 1
 1
-0 1 15 12
-22
+0 1 8 7
+21
 end_operator
 begin_operator
 goto p14 p15
 1
 0 1
 1
-0 1 15 18
-22
+0 1 8 11
+21
 end_operator
 begin_operator
 goto p14 p16
 1
 0 1
 1
-0 1 15 20
-43
-end_operator
-begin_operator
-goto p14 p17
-1
-0 1
-1
-0 1 15 21
-65
+0 1 8 13
+42
 end_operator
 begin_operator
 goto p14 p37
 1
 0 1
 1
-0 1 15 62
-49
+0 1 8 58
+47
 end_operator
 begin_operator
 goto p14 p38
 1
 0 1
 1
-0 1 15 71
-31
+0 1 8 67
+30
 end_operator
 begin_operator
 goto p14 p39
 1
 0 1
 1
-0 1 15 74
-22
+0 1 8 71
+21
+end_operator
+begin_operator
+goto p14 p40
+1
+0 1
+1
+0 1 8 80
+30
 end_operator
 begin_operator
 goto p148 p0
 1
 0 1
 1
-0 1 16 0
-517
+0 1 9 0
+499
 end_operator
 begin_operator
 goto p148 p123
 1
 0 1
 1
-0 1 16 9
-22
+0 1 9 5
+21
 end_operator
 begin_operator
 goto p148 p124
 1
 0 1
 1
-0 1 16 10
-31
+0 1 9 6
+30
 end_operator
 begin_operator
 goto p148 p149
 1
 0 1
 1
-0 1 16 17
-22
+0 1 9 10
+21
 end_operator
 begin_operator
 goto p148 p173
 1
 0 1
 1
-0 1 16 22
-22
+0 1 9 15
+21
 end_operator
 begin_operator
 goto p148 p174
 1
 0 1
 1
-0 1 16 23
-31
+0 1 9 16
+30
+end_operator
+begin_operator
+goto p148 p198
+1
+0 1
+1
+0 1 9 20
+42
 end_operator
 begin_operator
 goto p148 p199
 1
 0 1
 1
-0 1 16 27
-49
+0 1 9 21
+47
 end_operator
 begin_operator
 goto p148 p98
 1
 0 1
 1
-0 1 16 131
-43
-end_operator
-begin_operator
-goto p148 p99
-1
-0 1
-1
-0 1 16 132
-49
+0 1 9 129
+42
 end_operator
 begin_operator
 goto p149 p0
 1
 0 1
 1
-0 1 17 0
-538
+0 1 10 0
+520
 end_operator
 begin_operator
 goto p149 p123
 1
 0 1
 1
-0 1 17 9
-31
+0 1 10 5
+30
 end_operator
 begin_operator
 goto p149 p124
 1
 0 1
 1
-0 1 17 10
-22
+0 1 10 6
+21
 end_operator
 begin_operator
 goto p149 p148
 1
 0 1
 1
-0 1 17 16
-22
+0 1 10 9
+21
 end_operator
 begin_operator
 goto p149 p173
 1
 0 1
 1
-0 1 17 22
-31
+0 1 10 15
+30
 end_operator
 begin_operator
 goto p149 p174
 1
 0 1
 1
-0 1 17 23
-22
+0 1 10 16
+21
 end_operator
 begin_operator
 goto p149 p199
 1
 0 1
 1
-0 1 17 27
-43
+0 1 10 21
+42
 end_operator
 begin_operator
 goto p149 p98
 1
 0 1
 1
-0 1 17 131
-49
+0 1 10 129
+47
 end_operator
 begin_operator
 goto p149 p99
 1
 0 1
 1
-0 1 17 132
-43
+0 1 10 130
+42
 end_operator
 begin_operator
 goto p15 p0
 1
 0 1
 1
-0 1 18 0
-325
-end_operator
-begin_operator
-goto p15 p12
-1
-0 1
-1
-0 1 18 8
-65
+0 1 11 0
+314
 end_operator
 begin_operator
 goto p15 p13
 1
 0 1
 1
-0 1 18 12
-43
+0 1 11 7
+42
 end_operator
 begin_operator
 goto p15 p14
 1
 0 1
 1
-0 1 18 15
-22
+0 1 11 8
+21
 end_operator
 begin_operator
 goto p15 p16
 1
 0 1
 1
-0 1 18 20
-22
+0 1 11 13
+21
 end_operator
 begin_operator
 goto p15 p17
 1
 0 1
 1
-0 1 18 21
-43
-end_operator
-begin_operator
-goto p15 p18
-1
-0 1
-1
-0 1 18 25
-65
+0 1 11 14
+42
 end_operator
 begin_operator
 goto p15 p38
 1
 0 1
 1
-0 1 18 71
-49
+0 1 11 67
+47
 end_operator
 begin_operator
 goto p15 p39
 1
 0 1
 1
-0 1 18 74
-31
+0 1 11 71
+30
+end_operator
+begin_operator
+goto p15 p40
+1
+0 1
+1
+0 1 11 80
+21
+end_operator
+begin_operator
+goto p15 p42
+1
+0 1
+1
+0 1 11 101
+47
 end_operator
 begin_operator
 goto p150 p0
 1
 0 1
 1
-0 1 19 0
-130
-end_operator
-begin_operator
-goto p150 p104
-1
-0 1
-1
-0 1 19 2
-97
-end_operator
-begin_operator
-goto p150 p129
-1
-0 1
-1
-0 1 19 11
-90
+0 1 12 0
+126
 end_operator
 begin_operator
 goto p150 p175
 1
 0 1
 1
-0 1 19 24
-22
+0 1 12 17
+21
 end_operator
 begin_operator
 goto p150 p200
 1
 0 1
 1
-0 1 19 29
-43
+0 1 12 23
+42
 end_operator
 begin_operator
 goto p150 p225
 1
 0 1
 1
-0 1 19 33
-65
+0 1 12 28
+63
 end_operator
 begin_operator
 goto p150 p250
 1
 0 1
 1
-0 1 19 37
-87
+0 1 12 33
+84
 end_operator
 begin_operator
 goto p150 p251
 1
 0 1
 1
-0 1 19 38
-90
+0 1 12 34
+87
 end_operator
 begin_operator
-goto p150 p78
+goto p150 p275
 1
 0 1
 1
-0 1 19 123
-92
+0 1 12 37
+105
+end_operator
+begin_operator
+goto p150 p276
+1
+0 1
+1
+0 1 12 38
+108
+end_operator
+begin_operator
+goto p150 p79
+1
+0 1
+1
+0 1 12 123
+106
 end_operator
 begin_operator
 goto p16 p0
 1
 0 1
 1
-0 1 20 0
-347
-end_operator
-begin_operator
-goto p16 p13
-1
-0 1
-1
-0 1 20 12
-65
+0 1 13 0
+335
 end_operator
 begin_operator
 goto p16 p14
 1
 0 1
 1
-0 1 20 15
-43
+0 1 13 8
+42
 end_operator
 begin_operator
 goto p16 p15
 1
 0 1
 1
-0 1 20 18
-22
+0 1 13 11
+21
 end_operator
 begin_operator
 goto p16 p17
 1
 0 1
 1
-0 1 20 21
-22
+0 1 13 14
+21
 end_operator
 begin_operator
 goto p16 p18
 1
 0 1
 1
-0 1 20 25
-43
-end_operator
-begin_operator
-goto p16 p19
-1
-0 1
-1
-0 1 20 26
-65
+0 1 13 18
+42
 end_operator
 begin_operator
 goto p16 p39
 1
 0 1
 1
-0 1 20 74
-49
+0 1 13 71
+47
+end_operator
+begin_operator
+goto p16 p40
+1
+0 1
+1
+0 1 13 80
+30
+end_operator
+begin_operator
+goto p16 p42
+1
+0 1
+1
+0 1 13 101
+30
 end_operator
 begin_operator
 goto p16 p43
 1
 0 1
 1
-0 1 20 107
-49
+0 1 13 107
+47
 end_operator
 begin_operator
 goto p17 p0
 1
 0 1
 1
-0 1 21 0
-369
-end_operator
-begin_operator
-goto p17 p14
-1
-0 1
-1
-0 1 21 15
-65
+0 1 14 0
+356
 end_operator
 begin_operator
 goto p17 p15
 1
 0 1
 1
-0 1 21 18
-43
+0 1 14 11
+42
 end_operator
 begin_operator
 goto p17 p16
 1
 0 1
 1
-0 1 21 20
-22
+0 1 14 13
+21
 end_operator
 begin_operator
 goto p17 p18
 1
 0 1
 1
-0 1 21 25
-22
+0 1 14 18
+21
 end_operator
 begin_operator
 goto p17 p19
 1
 0 1
 1
-0 1 21 26
-43
+0 1 14 19
+42
 end_operator
 begin_operator
-goto p17 p20
+goto p17 p40
 1
 0 1
 1
-0 1 21 28
-65
+0 1 14 80
+47
+end_operator
+begin_operator
+goto p17 p42
+1
+0 1
+1
+0 1 14 101
+21
 end_operator
 begin_operator
 goto p17 p43
 1
 0 1
 1
-0 1 21 107
-31
+0 1 14 107
+30
 end_operator
 begin_operator
 goto p17 p44
 1
 0 1
 1
-0 1 21 108
-49
+0 1 14 108
+47
 end_operator
 begin_operator
 goto p173 p0
 1
 0 1
 1
-0 1 22 0
-520
+0 1 15 0
+502
 end_operator
 begin_operator
 goto p173 p123
 1
 0 1
 1
-0 1 22 9
-43
-end_operator
-begin_operator
-goto p173 p124
-1
-0 1
-1
-0 1 22 10
-49
+0 1 15 5
+42
 end_operator
 begin_operator
 goto p173 p148
 1
 0 1
 1
-0 1 22 16
-22
+0 1 15 9
+21
 end_operator
 begin_operator
 goto p173 p149
 1
 0 1
 1
-0 1 22 17
-31
+0 1 15 10
+30
 end_operator
 begin_operator
 goto p173 p174
 1
 0 1
 1
-0 1 22 23
-22
+0 1 15 16
+21
+end_operator
+begin_operator
+goto p173 p198
+1
+0 1
+1
+0 1 15 20
+21
 end_operator
 begin_operator
 goto p173 p199
 1
 0 1
 1
-0 1 22 27
-31
+0 1 15 21
+30
+end_operator
+begin_operator
+goto p173 p223
+1
+0 1
+1
+0 1 15 26
+42
 end_operator
 begin_operator
 goto p173 p224
 1
 0 1
 1
-0 1 22 32
-49
-end_operator
-begin_operator
-goto p173 p98
-1
-0 1
-1
-0 1 22 131
-65
+0 1 15 27
+47
 end_operator
 begin_operator
 goto p174 p0
 1
 0 1
 1
-0 1 23 0
-542
+0 1 16 0
+523
 end_operator
 begin_operator
 goto p174 p123
 1
 0 1
 1
-0 1 23 9
-49
+0 1 16 5
+47
 end_operator
 begin_operator
 goto p174 p124
 1
 0 1
 1
-0 1 23 10
-43
+0 1 16 6
+42
 end_operator
 begin_operator
 goto p174 p148
 1
 0 1
 1
-0 1 23 16
-31
+0 1 16 9
+30
 end_operator
 begin_operator
 goto p174 p149
 1
 0 1
 1
-0 1 23 17
-22
+0 1 16 10
+21
 end_operator
 begin_operator
 goto p174 p173
 1
 0 1
 1
-0 1 23 22
-22
+0 1 16 15
+21
+end_operator
+begin_operator
+goto p174 p198
+1
+0 1
+1
+0 1 16 20
+30
 end_operator
 begin_operator
 goto p174 p199
 1
 0 1
 1
-0 1 23 27
-22
+0 1 16 21
+21
 end_operator
 begin_operator
 goto p174 p224
 1
 0 1
 1
-0 1 23 32
-43
-end_operator
-begin_operator
-goto p174 p99
-1
-0 1
-1
-0 1 23 132
-65
+0 1 16 27
+42
 end_operator
 begin_operator
 goto p175 p0
 1
 0 1
 1
-0 1 24 0
-152
-end_operator
-begin_operator
-goto p175 p129
-1
-0 1
-1
-0 1 24 11
-97
+0 1 17 0
+147
 end_operator
 begin_operator
 goto p175 p150
 1
 0 1
 1
-0 1 24 19
-22
+0 1 17 12
+21
 end_operator
 begin_operator
 goto p175 p200
 1
 0 1
 1
-0 1 24 29
-22
+0 1 17 23
+21
 end_operator
 begin_operator
 goto p175 p225
 1
 0 1
 1
-0 1 24 33
-43
+0 1 17 28
+42
 end_operator
 begin_operator
 goto p175 p250
 1
 0 1
 1
-0 1 24 37
-65
+0 1 17 33
+63
 end_operator
 begin_operator
 goto p175 p251
 1
 0 1
 1
-0 1 24 38
-69
+0 1 17 34
+66
 end_operator
 begin_operator
 goto p175 p275
 1
 0 1
 1
-0 1 24 41
-87
+0 1 17 37
+84
 end_operator
 begin_operator
 goto p175 p276
 1
 0 1
 1
-0 1 24 42
-90
+0 1 17 38
+87
+end_operator
+begin_operator
+goto p175 p300
+1
+0 1
+1
+0 1 17 42
+105
 end_operator
 begin_operator
 goto p18 p0
 1
 0 1
 1
-0 1 25 0
-391
-end_operator
-begin_operator
-goto p18 p15
-1
-0 1
-1
-0 1 25 18
-65
+0 1 18 0
+377
 end_operator
 begin_operator
 goto p18 p16
 1
 0 1
 1
-0 1 25 20
-43
+0 1 18 13
+42
 end_operator
 begin_operator
 goto p18 p17
 1
 0 1
 1
-0 1 25 21
-22
+0 1 18 14
+21
 end_operator
 begin_operator
 goto p18 p19
 1
 0 1
 1
-0 1 25 26
-22
+0 1 18 19
+21
 end_operator
 begin_operator
 goto p18 p20
 1
 0 1
 1
-0 1 25 28
-43
+0 1 18 22
+42
+end_operator
+begin_operator
+goto p18 p42
+1
+0 1
+1
+0 1 18 101
+30
 end_operator
 begin_operator
 goto p18 p43
 1
 0 1
 1
-0 1 25 107
-22
+0 1 18 107
+21
 end_operator
 begin_operator
 goto p18 p44
 1
 0 1
 1
-0 1 25 108
-31
+0 1 18 108
+30
 end_operator
 begin_operator
 goto p18 p45
 1
 0 1
 1
-0 1 25 109
-49
+0 1 18 109
+47
 end_operator
 begin_operator
 goto p19 p0
 1
 0 1
 1
-0 1 26 0
-412
+0 1 19 0
+398
 end_operator
 begin_operator
 goto p19 p17
 1
 0 1
 1
-0 1 26 21
-43
+0 1 19 14
+42
 end_operator
 begin_operator
 goto p19 p18
 1
 0 1
 1
-0 1 26 25
-22
+0 1 19 18
+21
 end_operator
 begin_operator
 goto p19 p20
 1
 0 1
 1
-0 1 26 28
-22
+0 1 19 22
+21
 end_operator
 begin_operator
 goto p19 p21
 1
 0 1
 1
-0 1 26 30
-43
+0 1 19 24
+42
 end_operator
 begin_operator
 goto p19 p43
 1
 0 1
 1
-0 1 26 107
-31
+0 1 19 107
+30
 end_operator
 begin_operator
 goto p19 p44
 1
 0 1
 1
-0 1 26 108
-22
+0 1 19 108
+21
 end_operator
 begin_operator
 goto p19 p45
 1
 0 1
 1
-0 1 26 109
-31
+0 1 19 109
+30
 end_operator
 begin_operator
 goto p19 p46
 1
 0 1
 1
-0 1 26 110
-49
+0 1 19 110
+47
+end_operator
+begin_operator
+goto p198 p0
+1
+0 1
+1
+0 1 20 0
+506
+end_operator
+begin_operator
+goto p198 p148
+1
+0 1
+1
+0 1 20 9
+42
+end_operator
+begin_operator
+goto p198 p173
+1
+0 1
+1
+0 1 20 15
+21
+end_operator
+begin_operator
+goto p198 p174
+1
+0 1
+1
+0 1 20 16
+30
+end_operator
+begin_operator
+goto p198 p199
+1
+0 1
+1
+0 1 20 21
+21
+end_operator
+begin_operator
+goto p198 p223
+1
+0 1
+1
+0 1 20 26
+21
+end_operator
+begin_operator
+goto p198 p224
+1
+0 1
+1
+0 1 20 27
+30
+end_operator
+begin_operator
+goto p198 p248
+1
+0 1
+1
+0 1 20 31
+42
+end_operator
+begin_operator
+goto p198 p249
+1
+0 1
+1
+0 1 20 32
+47
 end_operator
 begin_operator
 goto p199 p0
 1
 0 1
 1
-0 1 27 0
-545
-end_operator
-begin_operator
-goto p199 p124
-1
-0 1
-1
-0 1 27 10
-65
+0 1 21 0
+527
 end_operator
 begin_operator
 goto p199 p148
 1
 0 1
 1
-0 1 27 16
-49
+0 1 21 9
+47
 end_operator
 begin_operator
 goto p199 p149
 1
 0 1
 1
-0 1 27 17
-43
+0 1 21 10
+42
 end_operator
 begin_operator
 goto p199 p173
 1
 0 1
 1
-0 1 27 22
-31
+0 1 21 15
+30
 end_operator
 begin_operator
 goto p199 p174
 1
 0 1
 1
-0 1 27 23
-22
+0 1 21 16
+21
+end_operator
+begin_operator
+goto p199 p198
+1
+0 1
+1
+0 1 21 20
+21
+end_operator
+begin_operator
+goto p199 p223
+1
+0 1
+1
+0 1 21 26
+30
 end_operator
 begin_operator
 goto p199 p224
 1
 0 1
 1
-0 1 27 32
-22
+0 1 21 27
+21
 end_operator
 begin_operator
 goto p199 p249
 1
 0 1
 1
-0 1 27 36
-43
-end_operator
-begin_operator
-goto p199 p274
-1
-0 1
-1
-0 1 27 40
-65
+0 1 21 32
+42
 end_operator
 begin_operator
 goto p20 p0
 1
 0 1
 1
-0 1 28 0
-434
+0 1 22 0
+419
 end_operator
 begin_operator
 goto p20 p18
 1
 0 1
 1
-0 1 28 25
-43
+0 1 22 18
+42
 end_operator
 begin_operator
 goto p20 p19
 1
 0 1
 1
-0 1 28 26
-22
+0 1 22 19
+21
 end_operator
 begin_operator
 goto p20 p21
 1
 0 1
 1
-0 1 28 30
-22
+0 1 22 24
+21
 end_operator
 begin_operator
 goto p20 p22
 1
 0 1
 1
-0 1 28 31
-43
+0 1 22 25
+42
 end_operator
 begin_operator
 goto p20 p44
 1
 0 1
 1
-0 1 28 108
-31
+0 1 22 108
+30
 end_operator
 begin_operator
 goto p20 p45
 1
 0 1
 1
-0 1 28 109
-22
+0 1 22 109
+21
 end_operator
 begin_operator
 goto p20 p46
 1
 0 1
 1
-0 1 28 110
-31
+0 1 22 110
+30
 end_operator
 begin_operator
 goto p20 p47
 1
 0 1
 1
-0 1 28 111
-49
+0 1 22 111
+47
 end_operator
 begin_operator
 goto p200 p0
 1
 0 1
 1
-0 1 29 0
-174
+0 1 23 0
+168
 end_operator
 begin_operator
 goto p200 p150
 1
 0 1
 1
-0 1 29 19
-43
+0 1 23 12
+42
 end_operator
 begin_operator
 goto p200 p175
 1
 0 1
 1
-0 1 29 24
-22
+0 1 23 17
+21
 end_operator
 begin_operator
 goto p200 p225
 1
 0 1
 1
-0 1 29 33
-22
+0 1 23 28
+21
 end_operator
 begin_operator
 goto p200 p250
 1
 0 1
 1
-0 1 29 37
-43
+0 1 23 33
+42
 end_operator
 begin_operator
 goto p200 p251
 1
 0 1
 1
-0 1 29 38
-49
+0 1 23 34
+47
 end_operator
 begin_operator
 goto p200 p275
 1
 0 1
 1
-0 1 29 41
-65
+0 1 23 37
+63
 end_operator
 begin_operator
 goto p200 p276
 1
 0 1
 1
-0 1 29 42
-69
+0 1 23 38
+66
 end_operator
 begin_operator
 goto p200 p300
 1
 0 1
 1
-0 1 29 46
-87
+0 1 23 42
+84
 end_operator
 begin_operator
 goto p21 p0
 1
 0 1
 1
-0 1 30 0
-456
+0 1 24 0
+440
 end_operator
 begin_operator
 goto p21 p19
 1
 0 1
 1
-0 1 30 26
-43
+0 1 24 19
+42
 end_operator
 begin_operator
 goto p21 p20
 1
 0 1
 1
-0 1 30 28
-22
+0 1 24 22
+21
 end_operator
 begin_operator
 goto p21 p22
 1
 0 1
 1
-0 1 30 31
-22
+0 1 24 25
+21
 end_operator
 begin_operator
 goto p21 p23
 1
 0 1
 1
-0 1 30 34
-43
-end_operator
-begin_operator
-goto p21 p44
-1
-0 1
-1
-0 1 30 108
-49
+0 1 24 29
+42
 end_operator
 begin_operator
 goto p21 p45
 1
 0 1
 1
-0 1 30 109
-31
+0 1 24 109
+30
 end_operator
 begin_operator
 goto p21 p46
 1
 0 1
 1
-0 1 30 110
-22
+0 1 24 110
+21
 end_operator
 begin_operator
 goto p21 p47
 1
 0 1
 1
-0 1 30 111
-31
+0 1 24 111
+30
+end_operator
+begin_operator
+goto p21 p72
+1
+0 1
+1
+0 1 24 120
+47
 end_operator
 begin_operator
 goto p22 p0
 1
 0 1
 1
-0 1 31 0
-477
+0 1 25 0
+461
 end_operator
 begin_operator
 goto p22 p20
 1
 0 1
 1
-0 1 31 28
-43
+0 1 25 22
+42
 end_operator
 begin_operator
 goto p22 p21
 1
 0 1
 1
-0 1 31 30
-22
+0 1 25 24
+21
 end_operator
 begin_operator
 goto p22 p23
 1
 0 1
 1
-0 1 31 34
-22
+0 1 25 29
+21
 end_operator
 begin_operator
 goto p22 p24
 1
 0 1
 1
-0 1 31 35
-43
+0 1 25 30
+42
 end_operator
 begin_operator
 goto p22 p46
 1
 0 1
 1
-0 1 31 110
-31
+0 1 25 110
+30
 end_operator
 begin_operator
 goto p22 p47
 1
 0 1
 1
-0 1 31 111
-22
+0 1 25 111
+21
 end_operator
 begin_operator
 goto p22 p48
 1
 0 1
 1
-0 1 31 112
-31
+0 1 25 112
+30
 end_operator
 begin_operator
 goto p22 p72
 1
 0 1
 1
-0 1 31 120
-43
+0 1 25 120
+42
+end_operator
+begin_operator
+goto p223 p0
+1
+0 1
+1
+0 1 26 0
+511
+end_operator
+begin_operator
+goto p223 p173
+1
+0 1
+1
+0 1 26 15
+42
+end_operator
+begin_operator
+goto p223 p198
+1
+0 1
+1
+0 1 26 20
+21
+end_operator
+begin_operator
+goto p223 p199
+1
+0 1
+1
+0 1 26 21
+30
+end_operator
+begin_operator
+goto p223 p224
+1
+0 1
+1
+0 1 26 27
+21
+end_operator
+begin_operator
+goto p223 p248
+1
+0 1
+1
+0 1 26 31
+21
+end_operator
+begin_operator
+goto p223 p249
+1
+0 1
+1
+0 1 26 32
+30
+end_operator
+begin_operator
+goto p223 p273
+1
+0 1
+1
+0 1 26 35
+42
+end_operator
+begin_operator
+goto p223 p274
+1
+0 1
+1
+0 1 26 36
+47
 end_operator
 begin_operator
 goto p224 p0
 1
 0 1
 1
-0 1 32 0
-549
-end_operator
-begin_operator
-goto p224 p149
-1
-0 1
-1
-0 1 32 17
-65
-end_operator
-begin_operator
-goto p224 p173
-1
-0 1
-1
-0 1 32 22
-49
+0 1 27 0
+530
 end_operator
 begin_operator
 goto p224 p174
 1
 0 1
 1
-0 1 32 23
-43
+0 1 27 16
+42
+end_operator
+begin_operator
+goto p224 p198
+1
+0 1
+1
+0 1 27 20
+30
 end_operator
 begin_operator
 goto p224 p199
 1
 0 1
 1
-0 1 32 27
-22
+0 1 27 21
+21
+end_operator
+begin_operator
+goto p224 p223
+1
+0 1
+1
+0 1 27 26
+21
+end_operator
+begin_operator
+goto p224 p248
+1
+0 1
+1
+0 1 27 31
+30
 end_operator
 begin_operator
 goto p224 p249
 1
 0 1
 1
-0 1 32 36
-22
+0 1 27 32
+21
 end_operator
 begin_operator
 goto p224 p273
 1
 0 1
 1
-0 1 32 39
-49
+0 1 27 35
+47
 end_operator
 begin_operator
 goto p224 p274
 1
 0 1
 1
-0 1 32 40
-43
-end_operator
-begin_operator
-goto p224 p299
-1
-0 1
-1
-0 1 32 44
-65
+0 1 27 36
+42
 end_operator
 begin_operator
 goto p225 p0
 1
 0 1
 1
-0 1 33 0
-195
+0 1 28 0
+189
 end_operator
 begin_operator
 goto p225 p150
 1
 0 1
 1
-0 1 33 19
-65
+0 1 28 12
+63
 end_operator
 begin_operator
 goto p225 p175
 1
 0 1
 1
-0 1 33 24
-43
+0 1 28 17
+42
 end_operator
 begin_operator
 goto p225 p200
 1
 0 1
 1
-0 1 33 29
-22
+0 1 28 23
+21
 end_operator
 begin_operator
 goto p225 p250
 1
 0 1
 1
-0 1 33 37
-22
+0 1 28 33
+21
 end_operator
 begin_operator
 goto p225 p251
 1
 0 1
 1
-0 1 33 38
-31
+0 1 28 34
+30
 end_operator
 begin_operator
 goto p225 p275
 1
 0 1
 1
-0 1 33 41
-43
+0 1 28 37
+42
 end_operator
 begin_operator
 goto p225 p276
 1
 0 1
 1
-0 1 33 42
-49
+0 1 28 38
+47
 end_operator
 begin_operator
 goto p225 p300
 1
 0 1
 1
-0 1 33 46
-65
+0 1 28 42
+63
 end_operator
 begin_operator
 goto p23 p0
 1
 0 1
 1
-0 1 34 0
-499
+0 1 29 0
+482
 end_operator
 begin_operator
 goto p23 p21
 1
 0 1
 1
-0 1 34 30
-43
+0 1 29 24
+42
 end_operator
 begin_operator
 goto p23 p22
 1
 0 1
 1
-0 1 34 31
-22
+0 1 29 25
+21
 end_operator
 begin_operator
 goto p23 p24
 1
 0 1
 1
-0 1 34 35
-22
-end_operator
-begin_operator
-goto p23 p46
-1
-0 1
-1
-0 1 34 110
-49
+0 1 29 30
+21
 end_operator
 begin_operator
 goto p23 p47
 1
 0 1
 1
-0 1 34 111
-31
+0 1 29 111
+30
 end_operator
 begin_operator
 goto p23 p48
 1
 0 1
 1
-0 1 34 112
-22
+0 1 29 112
+21
 end_operator
 begin_operator
 goto p23 p49
 1
 0 1
 1
-0 1 34 113
-31
+0 1 29 113
+30
+end_operator
+begin_operator
+goto p23 p72
+1
+0 1
+1
+0 1 29 120
+47
 end_operator
 begin_operator
 goto p23 p73
 1
 0 1
 1
-0 1 34 121
-43
+0 1 29 121
+42
 end_operator
 begin_operator
 goto p24 p0
 1
 0 1
 1
-0 1 35 0
-521
+0 1 30 0
+503
 end_operator
 begin_operator
 goto p24 p22
 1
 0 1
 1
-0 1 35 31
-43
+0 1 30 25
+42
 end_operator
 begin_operator
 goto p24 p23
 1
 0 1
 1
-0 1 35 34
-22
+0 1 30 29
+21
 end_operator
 begin_operator
 goto p24 p47
 1
 0 1
 1
-0 1 35 111
-49
+0 1 30 111
+47
 end_operator
 begin_operator
 goto p24 p48
 1
 0 1
 1
-0 1 35 112
-31
+0 1 30 112
+30
 end_operator
 begin_operator
 goto p24 p49
 1
 0 1
 1
-0 1 35 113
-22
+0 1 30 113
+21
 end_operator
 begin_operator
 goto p24 p72
 1
 0 1
 1
-0 1 35 120
-61
+0 1 30 120
+59
 end_operator
 begin_operator
 goto p24 p73
 1
 0 1
 1
-0 1 35 121
-49
+0 1 30 121
+47
 end_operator
 begin_operator
 goto p24 p74
 1
 0 1
 1
-0 1 35 122
-43
+0 1 30 122
+42
+end_operator
+begin_operator
+goto p248 p0
+1
+0 1
+1
+0 1 31 0
+519
+end_operator
+begin_operator
+goto p248 p198
+1
+0 1
+1
+0 1 31 20
+42
+end_operator
+begin_operator
+goto p248 p199
+1
+0 1
+1
+0 1 31 21
+47
+end_operator
+begin_operator
+goto p248 p223
+1
+0 1
+1
+0 1 31 26
+21
+end_operator
+begin_operator
+goto p248 p224
+1
+0 1
+1
+0 1 31 27
+30
+end_operator
+begin_operator
+goto p248 p249
+1
+0 1
+1
+0 1 31 32
+21
+end_operator
+begin_operator
+goto p248 p273
+1
+0 1
+1
+0 1 31 35
+21
+end_operator
+begin_operator
+goto p248 p274
+1
+0 1
+1
+0 1 31 36
+30
+end_operator
+begin_operator
+goto p248 p298
+1
+0 1
+1
+0 1 31 39
+42
 end_operator
 begin_operator
 goto p249 p0
 1
 0 1
 1
-0 1 36 0
-557
-end_operator
-begin_operator
-goto p249 p174
-1
-0 1
-1
-0 1 36 23
-65
+0 1 32 0
+538
 end_operator
 begin_operator
 goto p249 p199
 1
 0 1
 1
-0 1 36 27
-43
+0 1 32 21
+42
+end_operator
+begin_operator
+goto p249 p223
+1
+0 1
+1
+0 1 32 26
+30
 end_operator
 begin_operator
 goto p249 p224
 1
 0 1
 1
-0 1 36 32
-22
+0 1 32 27
+21
+end_operator
+begin_operator
+goto p249 p248
+1
+0 1
+1
+0 1 32 31
+21
 end_operator
 begin_operator
 goto p249 p273
 1
 0 1
 1
-0 1 36 39
-31
+0 1 32 35
+30
 end_operator
 begin_operator
 goto p249 p274
 1
 0 1
 1
-0 1 36 40
-22
+0 1 32 36
+21
 end_operator
 begin_operator
 goto p249 p298
 1
 0 1
 1
-0 1 36 43
-49
+0 1 32 39
+47
 end_operator
 begin_operator
 goto p249 p299
 1
 0 1
 1
-0 1 36 44
-43
-end_operator
-begin_operator
-goto p249 p324
-1
-0 1
-1
-0 1 36 50
-65
+0 1 32 40
+42
 end_operator
 begin_operator
 goto p250 p0
 1
 0 1
 1
-0 1 37 0
-217
+0 1 33 0
+210
 end_operator
 begin_operator
 goto p250 p175
 1
 0 1
 1
-0 1 37 24
-65
+0 1 33 17
+63
 end_operator
 begin_operator
 goto p250 p200
 1
 0 1
 1
-0 1 37 29
-43
+0 1 33 23
+42
 end_operator
 begin_operator
 goto p250 p225
 1
 0 1
 1
-0 1 37 33
-22
+0 1 33 28
+21
 end_operator
 begin_operator
 goto p250 p251
 1
 0 1
 1
-0 1 37 38
-22
+0 1 33 34
+21
 end_operator
 begin_operator
 goto p250 p275
 1
 0 1
 1
-0 1 37 41
-22
+0 1 33 37
+21
 end_operator
 begin_operator
 goto p250 p276
 1
 0 1
 1
-0 1 37 42
-31
+0 1 33 38
+30
 end_operator
 begin_operator
 goto p250 p300
 1
 0 1
 1
-0 1 37 46
-43
+0 1 33 42
+42
 end_operator
 begin_operator
 goto p250 p301
 1
 0 1
 1
-0 1 37 47
-49
+0 1 33 43
+47
 end_operator
 begin_operator
 goto p251 p0
 1
 0 1
 1
-0 1 38 0
-220
+0 1 34 0
+213
 end_operator
 begin_operator
 goto p251 p200
 1
 0 1
 1
-0 1 38 29
-49
+0 1 34 23
+47
 end_operator
 begin_operator
 goto p251 p225
 1
 0 1
 1
-0 1 38 33
-31
+0 1 34 28
+30
 end_operator
 begin_operator
 goto p251 p250
 1
 0 1
 1
-0 1 38 37
-22
+0 1 34 33
+21
 end_operator
 begin_operator
 goto p251 p275
 1
 0 1
 1
-0 1 38 41
-31
+0 1 34 37
+30
 end_operator
 begin_operator
 goto p251 p276
 1
 0 1
 1
-0 1 38 42
-22
+0 1 34 38
+21
 end_operator
 begin_operator
 goto p251 p300
 1
 0 1
 1
-0 1 38 46
-49
+0 1 34 42
+47
 end_operator
 begin_operator
 goto p251 p301
 1
 0 1
 1
-0 1 38 47
-43
+0 1 34 43
+42
 end_operator
 begin_operator
 goto p251 p326
 1
 0 1
 1
-0 1 38 52
-65
+0 1 34 48
+63
 end_operator
 begin_operator
 goto p273 p0
 1
 0 1
 1
-0 1 39 0
-545
+0 1 35 0
+527
+end_operator
+begin_operator
+goto p273 p223
+1
+0 1
+1
+0 1 35 26
+42
 end_operator
 begin_operator
 goto p273 p224
 1
 0 1
 1
-0 1 39 32
-49
+0 1 35 27
+47
+end_operator
+begin_operator
+goto p273 p248
+1
+0 1
+1
+0 1 35 31
+21
 end_operator
 begin_operator
 goto p273 p249
 1
 0 1
 1
-0 1 39 36
-31
+0 1 35 32
+30
 end_operator
 begin_operator
 goto p273 p274
 1
 0 1
 1
-0 1 39 40
-22
+0 1 35 36
+21
 end_operator
 begin_operator
 goto p273 p298
 1
 0 1
 1
-0 1 39 43
-22
+0 1 35 39
+21
 end_operator
 begin_operator
 goto p273 p299
 1
 0 1
 1
-0 1 39 44
-31
+0 1 35 40
+30
 end_operator
 begin_operator
 goto p273 p323
 1
 0 1
 1
-0 1 39 49
-43
-end_operator
-begin_operator
-goto p273 p324
-1
-0 1
-1
-0 1 39 50
-49
-end_operator
-begin_operator
-goto p273 p348
-1
-0 1
-1
-0 1 39 55
-65
+0 1 35 45
+42
 end_operator
 begin_operator
 goto p274 p0
 1
 0 1
 1
-0 1 40 0
-565
+0 1 36 0
+546
 end_operator
 begin_operator
 goto p274 p224
 1
 0 1
 1
-0 1 40 32
-43
+0 1 36 27
+42
+end_operator
+begin_operator
+goto p274 p248
+1
+0 1
+1
+0 1 36 31
+30
 end_operator
 begin_operator
 goto p274 p249
 1
 0 1
 1
-0 1 40 36
-22
+0 1 36 32
+21
 end_operator
 begin_operator
 goto p274 p273
 1
 0 1
 1
-0 1 40 39
-22
+0 1 36 35
+21
 end_operator
 begin_operator
 goto p274 p298
 1
 0 1
 1
-0 1 40 43
-31
+0 1 36 39
+30
 end_operator
 begin_operator
 goto p274 p299
 1
 0 1
 1
-0 1 40 44
-22
+0 1 36 40
+21
 end_operator
 begin_operator
 goto p274 p323
 1
 0 1
 1
-0 1 40 49
-49
+0 1 36 45
+47
 end_operator
 begin_operator
 goto p274 p324
 1
 0 1
 1
-0 1 40 50
-43
-end_operator
-begin_operator
-goto p274 p349
-1
-0 1
-1
-0 1 40 56
-65
+0 1 36 46
+42
 end_operator
 begin_operator
 goto p275 p0
 1
 0 1
 1
-0 1 41 0
-239
+0 1 37 0
+230
 end_operator
 begin_operator
 goto p275 p225
 1
 0 1
 1
-0 1 41 33
-43
+0 1 37 28
+42
 end_operator
 begin_operator
 goto p275 p250
 1
 0 1
 1
-0 1 41 37
-22
+0 1 37 33
+21
 end_operator
 begin_operator
 goto p275 p251
 1
 0 1
 1
-0 1 41 38
-31
+0 1 37 34
+30
 end_operator
 begin_operator
 goto p275 p276
 1
 0 1
 1
-0 1 41 42
-22
+0 1 37 38
+21
 end_operator
 begin_operator
 goto p275 p300
 1
 0 1
 1
-0 1 41 46
-22
+0 1 37 42
+21
 end_operator
 begin_operator
 goto p275 p301
 1
 0 1
 1
-0 1 41 47
-31
+0 1 37 43
+30
 end_operator
 begin_operator
 goto p275 p325
 1
 0 1
 1
-0 1 41 51
-43
+0 1 37 47
+42
 end_operator
 begin_operator
 goto p275 p326
 1
 0 1
 1
-0 1 41 52
-49
+0 1 37 48
+47
 end_operator
 begin_operator
 goto p276 p0
 1
 0 1
 1
-0 1 42 0
-242
+0 1 38 0
+234
 end_operator
 begin_operator
 goto p276 p225
 1
 0 1
 1
-0 1 42 33
-49
+0 1 38 28
+47
 end_operator
 begin_operator
 goto p276 p250
 1
 0 1
 1
-0 1 42 37
-31
+0 1 38 33
+30
 end_operator
 begin_operator
 goto p276 p251
 1
 0 1
 1
-0 1 42 38
-22
+0 1 38 34
+21
 end_operator
 begin_operator
 goto p276 p275
 1
 0 1
 1
-0 1 42 41
-22
+0 1 38 37
+21
 end_operator
 begin_operator
 goto p276 p300
 1
 0 1
 1
-0 1 42 46
-31
+0 1 38 42
+30
 end_operator
 begin_operator
 goto p276 p301
 1
 0 1
 1
-0 1 42 47
-22
+0 1 38 43
+21
 end_operator
 begin_operator
 goto p276 p325
 1
 0 1
 1
-0 1 42 51
-49
+0 1 38 47
+47
 end_operator
 begin_operator
 goto p276 p326
 1
 0 1
 1
-0 1 42 52
-43
+0 1 38 48
+42
 end_operator
 begin_operator
 goto p298 p0
 1
 0 1
 1
-0 1 43 0
-554
+0 1 39 0
+535
+end_operator
+begin_operator
+goto p298 p248
+1
+0 1
+1
+0 1 39 31
+42
 end_operator
 begin_operator
 goto p298 p249
 1
 0 1
 1
-0 1 43 36
-49
+0 1 39 32
+47
 end_operator
 begin_operator
 goto p298 p273
 1
 0 1
 1
-0 1 43 39
-22
+0 1 39 35
+21
 end_operator
 begin_operator
 goto p298 p274
 1
 0 1
 1
-0 1 43 40
-31
+0 1 39 36
+30
 end_operator
 begin_operator
 goto p298 p299
 1
 0 1
 1
-0 1 43 44
-22
+0 1 39 40
+21
 end_operator
 begin_operator
 goto p298 p323
 1
 0 1
 1
-0 1 43 49
-22
+0 1 39 45
+21
 end_operator
 begin_operator
 goto p298 p324
 1
 0 1
 1
-0 1 43 50
-31
+0 1 39 46
+30
 end_operator
 begin_operator
 goto p298 p348
 1
 0 1
 1
-0 1 43 55
-43
-end_operator
-begin_operator
-goto p298 p349
-1
-0 1
-1
-0 1 43 56
-49
+0 1 39 51
+42
 end_operator
 begin_operator
 goto p299 p0
 1
 0 1
 1
-0 1 44 0
-574
+0 1 40 0
+554
 end_operator
 begin_operator
 goto p299 p249
 1
 0 1
 1
-0 1 44 36
-43
+0 1 40 32
+42
 end_operator
 begin_operator
 goto p299 p273
 1
 0 1
 1
-0 1 44 39
-31
+0 1 40 35
+30
 end_operator
 begin_operator
 goto p299 p274
 1
 0 1
 1
-0 1 44 40
-22
+0 1 40 36
+21
 end_operator
 begin_operator
 goto p299 p298
 1
 0 1
 1
-0 1 44 43
-22
+0 1 40 39
+21
 end_operator
 begin_operator
 goto p299 p323
 1
 0 1
 1
-0 1 44 49
-31
+0 1 40 45
+30
 end_operator
 begin_operator
 goto p299 p324
 1
 0 1
 1
-0 1 44 50
-22
+0 1 40 46
+21
 end_operator
 begin_operator
 goto p299 p348
 1
 0 1
 1
-0 1 44 55
-49
+0 1 40 51
+47
 end_operator
 begin_operator
 goto p299 p349
 1
 0 1
 1
-0 1 44 56
-43
+0 1 40 52
+42
 end_operator
 begin_operator
 goto p3 p0
 1
 0 1
 1
-0 1 45 0
-65
+0 1 41 0
+63
 end_operator
 begin_operator
-goto p3 p104
+goto p3 p105
 1
 0 1
 1
-0 1 45 2
-90
+0 1 41 2
+94
+end_operator
+begin_operator
+goto p3 p32
+1
+0 1
+1
+0 1 41 44
+87
 end_operator
 begin_operator
 goto p3 p54
 1
 0 1
 1
-0 1 45 114
-49
+0 1 41 114
+47
 end_operator
 begin_operator
 goto p3 p56
 1
 0 1
 1
-0 1 45 115
-79
+0 1 41 115
+76
 end_operator
 begin_operator
 goto p3 p7
 1
 0 1
 1
-0 1 45 119
-87
-end_operator
-begin_operator
-goto p3 p78
-1
-0 1
-1
-0 1 45 123
-65
+0 1 41 119
+84
 end_operator
 begin_operator
 goto p3 p79
 1
 0 1
 1
-0 1 45 124
-69
+0 1 41 123
+66
 end_operator
 begin_operator
-goto p3 p80
+goto p3 p81
 1
 0 1
 1
-0 1 45 126
-79
+0 1 41 125
+89
 end_operator
 begin_operator
 goto p300 p0
 1
 0 1
 1
-0 1 46 0
-260
+0 1 42 0
+251
 end_operator
 begin_operator
 goto p300 p250
 1
 0 1
 1
-0 1 46 37
-43
+0 1 42 33
+42
 end_operator
 begin_operator
 goto p300 p275
 1
 0 1
 1
-0 1 46 41
-22
+0 1 42 37
+21
 end_operator
 begin_operator
 goto p300 p276
 1
 0 1
 1
-0 1 46 42
-31
+0 1 42 38
+30
 end_operator
 begin_operator
 goto p300 p301
 1
 0 1
 1
-0 1 46 47
-22
+0 1 42 43
+21
 end_operator
 begin_operator
 goto p300 p325
 1
 0 1
 1
-0 1 46 51
-22
+0 1 42 47
+21
 end_operator
 begin_operator
 goto p300 p326
 1
 0 1
 1
-0 1 46 52
-31
+0 1 42 48
+30
 end_operator
 begin_operator
 goto p300 p350
 1
 0 1
 1
-0 1 46 58
-43
+0 1 42 54
+42
 end_operator
 begin_operator
 goto p300 p351
 1
 0 1
 1
-0 1 46 59
-49
+0 1 42 55
+47
 end_operator
 begin_operator
 goto p301 p0
 1
 0 1
 1
-0 1 47 0
-264
-end_operator
-begin_operator
-goto p301 p250
-1
-0 1
-1
-0 1 47 37
-49
+0 1 43 0
+255
 end_operator
 begin_operator
 goto p301 p251
 1
 0 1
 1
-0 1 47 38
-43
+0 1 43 34
+42
 end_operator
 begin_operator
 goto p301 p275
 1
 0 1
 1
-0 1 47 41
-31
+0 1 43 37
+30
 end_operator
 begin_operator
 goto p301 p276
 1
 0 1
 1
-0 1 47 42
-22
+0 1 43 38
+21
 end_operator
 begin_operator
 goto p301 p300
 1
 0 1
 1
-0 1 47 46
-22
+0 1 43 42
+21
 end_operator
 begin_operator
 goto p301 p325
 1
 0 1
 1
-0 1 47 51
-31
+0 1 43 47
+30
 end_operator
 begin_operator
 goto p301 p326
 1
 0 1
 1
-0 1 47 52
-22
+0 1 43 48
+21
 end_operator
 begin_operator
 goto p301 p351
 1
 0 1
 1
-0 1 47 59
-43
+0 1 43 55
+42
+end_operator
+begin_operator
+goto p301 p352
+1
+0 1
+1
+0 1 43 56
+47
 end_operator
 begin_operator
 goto p32 p0
 1
 0 1
 1
-0 1 48 0
-155
+0 1 44 0
+150
 end_operator
 begin_operator
 goto p32 p33
 1
 0 1
 1
-0 1 48 53
-22
+0 1 44 49
+21
 end_operator
 begin_operator
 goto p32 p34
 1
 0 1
 1
-0 1 48 54
-43
+0 1 44 50
+42
 end_operator
 begin_operator
 goto p32 p56
 1
 0 1
 1
-0 1 48 115
-31
+0 1 44 115
+30
 end_operator
 begin_operator
 goto p32 p57
 1
 0 1
 1
-0 1 48 116
-22
+0 1 44 116
+21
 end_operator
 begin_operator
 goto p32 p58
 1
 0 1
 1
-0 1 48 117
-31
+0 1 44 117
+30
 end_operator
 begin_operator
 goto p32 p7
 1
 0 1
 1
-0 1 48 119
-22
+0 1 44 119
+21
 end_operator
 begin_operator
 goto p32 p8
 1
 0 1
 1
-0 1 48 125
-31
+0 1 44 124
+30
 end_operator
 begin_operator
 goto p32 p82
 1
 0 1
 1
-0 1 48 128
-43
+0 1 44 126
+42
 end_operator
 begin_operator
 goto p323 p0
 1
 0 1
 1
-0 1 49 0
-564
+0 1 45 0
+545
 end_operator
 begin_operator
 goto p323 p273
 1
 0 1
 1
-0 1 49 39
-43
+0 1 45 35
+42
 end_operator
 begin_operator
 goto p323 p274
 1
 0 1
 1
-0 1 49 40
-49
+0 1 45 36
+47
 end_operator
 begin_operator
 goto p323 p298
 1
 0 1
 1
-0 1 49 43
-22
+0 1 45 39
+21
 end_operator
 begin_operator
 goto p323 p299
 1
 0 1
 1
-0 1 49 44
-31
+0 1 45 40
+30
 end_operator
 begin_operator
 goto p323 p324
 1
 0 1
 1
-0 1 49 50
-22
+0 1 45 46
+21
 end_operator
 begin_operator
 goto p323 p348
 1
 0 1
 1
-0 1 49 55
-22
+0 1 45 51
+21
 end_operator
 begin_operator
 goto p323 p349
 1
 0 1
 1
-0 1 49 56
-31
+0 1 45 52
+30
 end_operator
 begin_operator
 goto p323 p373
 1
 0 1
 1
-0 1 49 64
-43
+0 1 45 60
+42
 end_operator
 begin_operator
 goto p324 p0
 1
 0 1
 1
-0 1 50 0
-582
+0 1 46 0
+562
 end_operator
 begin_operator
 goto p324 p274
 1
 0 1
 1
-0 1 50 40
-43
+0 1 46 36
+42
 end_operator
 begin_operator
 goto p324 p298
 1
 0 1
 1
-0 1 50 43
-31
+0 1 46 39
+30
 end_operator
 begin_operator
 goto p324 p299
 1
 0 1
 1
-0 1 50 44
-22
+0 1 46 40
+21
 end_operator
 begin_operator
 goto p324 p323
 1
 0 1
 1
-0 1 50 49
-22
+0 1 46 45
+21
 end_operator
 begin_operator
 goto p324 p348
 1
 0 1
 1
-0 1 50 55
-31
+0 1 46 51
+30
 end_operator
 begin_operator
 goto p324 p349
 1
 0 1
 1
-0 1 50 56
-22
+0 1 46 52
+21
 end_operator
 begin_operator
 goto p324 p373
 1
 0 1
 1
-0 1 50 64
-49
+0 1 46 60
+47
 end_operator
 begin_operator
 goto p324 p374
 1
 0 1
 1
-0 1 50 65
-43
+0 1 46 61
+42
 end_operator
 begin_operator
 goto p325 p0
 1
 0 1
 1
-0 1 51 0
-282
+0 1 47 0
+272
 end_operator
 begin_operator
 goto p325 p275
 1
 0 1
 1
-0 1 51 41
-43
+0 1 47 37
+42
 end_operator
 begin_operator
 goto p325 p300
 1
 0 1
 1
-0 1 51 46
-22
+0 1 47 42
+21
 end_operator
 begin_operator
 goto p325 p301
 1
 0 1
 1
-0 1 51 47
-31
+0 1 47 43
+30
 end_operator
 begin_operator
 goto p325 p326
 1
 0 1
 1
-0 1 51 52
-22
+0 1 47 48
+21
 end_operator
 begin_operator
 goto p325 p350
 1
 0 1
 1
-0 1 51 58
-22
+0 1 47 54
+21
 end_operator
 begin_operator
 goto p325 p351
 1
 0 1
 1
-0 1 51 59
-31
+0 1 47 55
+30
 end_operator
 begin_operator
 goto p325 p352
 1
 0 1
 1
-0 1 51 60
-49
+0 1 47 56
+47
 end_operator
 begin_operator
 goto p325 p375
 1
 0 1
 1
-0 1 51 66
-43
+0 1 47 62
+42
 end_operator
 begin_operator
 goto p326 p0
 1
 0 1
 1
-0 1 52 0
-286
+0 1 48 0
+276
 end_operator
 begin_operator
 goto p326 p276
 1
 0 1
 1
-0 1 52 42
-43
+0 1 48 38
+42
 end_operator
 begin_operator
 goto p326 p300
 1
 0 1
 1
-0 1 52 46
-31
+0 1 48 42
+30
 end_operator
 begin_operator
 goto p326 p301
 1
 0 1
 1
-0 1 52 47
-22
+0 1 48 43
+21
 end_operator
 begin_operator
 goto p326 p325
 1
 0 1
 1
-0 1 52 51
-22
+0 1 48 47
+21
 end_operator
 begin_operator
 goto p326 p350
 1
 0 1
 1
-0 1 52 58
-31
+0 1 48 54
+30
 end_operator
 begin_operator
 goto p326 p351
 1
 0 1
 1
-0 1 52 59
-22
+0 1 48 55
+21
 end_operator
 begin_operator
 goto p326 p352
 1
 0 1
 1
-0 1 52 60
-31
+0 1 48 56
+30
 end_operator
 begin_operator
 goto p326 p376
 1
 0 1
 1
-0 1 52 67
-43
+0 1 48 63
+42
 end_operator
 begin_operator
 goto p33 p0
 1
 0 1
 1
-0 1 53 0
-177
+0 1 49 0
+171
 end_operator
 begin_operator
 goto p33 p32
 1
 0 1
 1
-0 1 53 48
-22
+0 1 49 44
+21
 end_operator
 begin_operator
 goto p33 p34
 1
 0 1
 1
-0 1 53 54
-22
+0 1 49 50
+21
 end_operator
 begin_operator
 goto p33 p57
 1
 0 1
 1
-0 1 53 116
-31
+0 1 49 116
+30
 end_operator
 begin_operator
 goto p33 p58
 1
 0 1
 1
-0 1 53 117
-22
+0 1 49 117
+21
 end_operator
 begin_operator
 goto p33 p59
 1
 0 1
 1
-0 1 53 118
-31
+0 1 49 118
+30
 end_operator
 begin_operator
 goto p33 p7
 1
 0 1
 1
-0 1 53 119
-31
+0 1 49 119
+30
 end_operator
 begin_operator
 goto p33 p8
 1
 0 1
 1
-0 1 53 125
-22
+0 1 49 124
+21
 end_operator
 begin_operator
 goto p33 p9
 1
 0 1
 1
-0 1 53 130
-31
+0 1 49 128
+30
 end_operator
 begin_operator
 goto p34 p0
 1
 0 1
 1
-0 1 54 0
-199
+0 1 50 0
+192
 end_operator
 begin_operator
 goto p34 p10
 1
 0 1
 1
-0 1 54 1
-31
-end_operator
-begin_operator
-goto p34 p32
-1
-0 1
-1
-0 1 54 48
-43
+0 1 50 1
+30
 end_operator
 begin_operator
 goto p34 p33
 1
 0 1
 1
-0 1 54 53
-22
+0 1 50 49
+21
 end_operator
 begin_operator
 goto p34 p35
 1
 0 1
 1
-0 1 54 57
-22
+0 1 50 53
+21
+end_operator
+begin_operator
+goto p34 p36
+1
+0 1
+1
+0 1 50 57
+42
 end_operator
 begin_operator
 goto p34 p58
 1
 0 1
 1
-0 1 54 117
-31
+0 1 50 117
+30
 end_operator
 begin_operator
 goto p34 p59
 1
 0 1
 1
-0 1 54 118
-22
+0 1 50 118
+21
 end_operator
 begin_operator
 goto p34 p8
 1
 0 1
 1
-0 1 54 125
-31
+0 1 50 124
+30
 end_operator
 begin_operator
 goto p34 p9
 1
 0 1
 1
-0 1 54 130
-22
+0 1 50 128
+21
 end_operator
 begin_operator
 goto p348 p0
 1
 0 1
 1
-0 1 55 0
-577
+0 1 51 0
+557
 end_operator
 begin_operator
 goto p348 p298
 1
 0 1
 1
-0 1 55 43
-43
+0 1 51 39
+42
 end_operator
 begin_operator
 goto p348 p323
 1
 0 1
 1
-0 1 55 49
-22
+0 1 51 45
+21
 end_operator
 begin_operator
 goto p348 p324
 1
 0 1
 1
-0 1 55 50
-31
+0 1 51 46
+30
 end_operator
 begin_operator
 goto p348 p349
 1
 0 1
 1
-0 1 55 56
-22
+0 1 51 52
+21
 end_operator
 begin_operator
 goto p348 p372
 1
 0 1
 1
-0 1 55 63
-31
+0 1 51 59
+30
 end_operator
 begin_operator
 goto p348 p373
 1
 0 1
 1
-0 1 55 64
-22
+0 1 51 60
+21
 end_operator
 begin_operator
 goto p348 p374
 1
 0 1
 1
-0 1 55 65
-31
+0 1 51 61
+30
 end_operator
 begin_operator
 goto p348 p398
 1
 0 1
 1
-0 1 55 80
-43
+0 1 51 78
+42
 end_operator
 begin_operator
 goto p349 p0
 1
 0 1
 1
-0 1 56 0
-595
-end_operator
-begin_operator
-goto p349 p298
-1
-0 1
-1
-0 1 56 43
-49
+0 1 52 0
+575
 end_operator
 begin_operator
 goto p349 p299
 1
 0 1
 1
-0 1 56 44
-43
+0 1 52 40
+42
 end_operator
 begin_operator
 goto p349 p323
 1
 0 1
 1
-0 1 56 49
-31
+0 1 52 45
+30
 end_operator
 begin_operator
 goto p349 p324
 1
 0 1
 1
-0 1 56 50
-22
+0 1 52 46
+21
 end_operator
 begin_operator
 goto p349 p348
 1
 0 1
 1
-0 1 56 55
-22
+0 1 52 51
+21
+end_operator
+begin_operator
+goto p349 p372
+1
+0 1
+1
+0 1 52 59
+47
 end_operator
 begin_operator
 goto p349 p373
 1
 0 1
 1
-0 1 56 64
-31
+0 1 52 60
+30
 end_operator
 begin_operator
 goto p349 p374
 1
 0 1
 1
-0 1 56 65
-22
+0 1 52 61
+21
 end_operator
 begin_operator
 goto p349 p399
 1
 0 1
 1
-0 1 56 81
-43
+0 1 52 79
+42
 end_operator
 begin_operator
 goto p35 p0
 1
 0 1
 1
-0 1 57 0
-220
+0 1 53 0
+213
 end_operator
 begin_operator
 goto p35 p10
 1
 0 1
 1
-0 1 57 1
-22
+0 1 53 1
+21
 end_operator
 begin_operator
 goto p35 p11
 1
 0 1
 1
-0 1 57 7
-31
+0 1 53 3
+30
 end_operator
 begin_operator
 goto p35 p33
 1
 0 1
 1
-0 1 57 53
-43
+0 1 53 49
+42
 end_operator
 begin_operator
 goto p35 p34
 1
 0 1
 1
-0 1 57 54
-22
+0 1 53 50
+21
 end_operator
 begin_operator
 goto p35 p36
 1
 0 1
 1
-0 1 57 61
-22
+0 1 53 57
+21
 end_operator
 begin_operator
 goto p35 p37
 1
 0 1
 1
-0 1 57 62
-43
+0 1 53 58
+42
 end_operator
 begin_operator
 goto p35 p59
 1
 0 1
 1
-0 1 57 118
-31
+0 1 53 118
+30
 end_operator
 begin_operator
 goto p35 p9
 1
 0 1
 1
-0 1 57 130
-31
+0 1 53 128
+30
 end_operator
 begin_operator
 goto p350 p0
 1
 0 1
 1
-0 1 58 0
-304
+0 1 54 0
+293
 end_operator
 begin_operator
 goto p350 p300
 1
 0 1
 1
-0 1 58 46
-43
+0 1 54 42
+42
 end_operator
 begin_operator
 goto p350 p325
 1
 0 1
 1
-0 1 58 51
-22
+0 1 54 47
+21
 end_operator
 begin_operator
 goto p350 p326
 1
 0 1
 1
-0 1 58 52
-31
+0 1 54 48
+30
 end_operator
 begin_operator
 goto p350 p351
 1
 0 1
 1
-0 1 58 59
-22
+0 1 54 55
+21
 end_operator
 begin_operator
 goto p350 p352
 1
 0 1
 1
-0 1 58 60
-43
+0 1 54 56
+42
 end_operator
 begin_operator
 goto p350 p375
 1
 0 1
 1
-0 1 58 66
-22
+0 1 54 62
+21
 end_operator
 begin_operator
 goto p350 p376
 1
 0 1
 1
-0 1 58 67
-31
+0 1 54 63
+30
 end_operator
 begin_operator
 goto p350 p400
 1
 0 1
 1
-0 1 58 82
-43
+0 1 54 81
+42
 end_operator
 begin_operator
 goto p351 p0
 1
 0 1
 1
-0 1 59 0
-307
+0 1 55 0
+297
 end_operator
 begin_operator
 goto p351 p325
 1
 0 1
 1
-0 1 59 51
-31
+0 1 55 47
+30
 end_operator
 begin_operator
 goto p351 p326
 1
 0 1
 1
-0 1 59 52
-22
+0 1 55 48
+21
 end_operator
 begin_operator
 goto p351 p350
 1
 0 1
 1
-0 1 59 58
-22
+0 1 55 54
+21
 end_operator
 begin_operator
 goto p351 p352
 1
 0 1
 1
-0 1 59 60
-22
+0 1 55 56
+21
 end_operator
 begin_operator
 goto p351 p375
 1
 0 1
 1
-0 1 59 66
-31
+0 1 55 62
+30
 end_operator
 begin_operator
 goto p351 p376
 1
 0 1
 1
-0 1 59 67
-22
+0 1 55 63
+21
 end_operator
 begin_operator
 goto p351 p377
 1
 0 1
 1
-0 1 59 68
-31
+0 1 55 64
+30
 end_operator
 begin_operator
 goto p351 p401
 1
 0 1
 1
-0 1 59 83
-43
+0 1 55 82
+42
 end_operator
 begin_operator
 goto p352 p0
 1
 0 1
 1
-0 1 60 0
-311
+0 1 56 0
+300
 end_operator
 begin_operator
 goto p352 p326
 1
 0 1
 1
-0 1 60 52
-31
+0 1 56 48
+30
 end_operator
 begin_operator
 goto p352 p350
 1
 0 1
 1
-0 1 60 58
-43
+0 1 56 54
+42
 end_operator
 begin_operator
 goto p352 p351
 1
 0 1
 1
-0 1 60 59
-22
+0 1 56 55
+21
+end_operator
+begin_operator
+goto p352 p375
+1
+0 1
+1
+0 1 56 62
+47
 end_operator
 begin_operator
 goto p352 p376
 1
 0 1
 1
-0 1 60 67
-31
+0 1 56 63
+30
 end_operator
 begin_operator
 goto p352 p377
 1
 0 1
 1
-0 1 60 68
-22
+0 1 56 64
+21
 end_operator
 begin_operator
 goto p352 p378
 1
 0 1
 1
-0 1 60 69
-31
+0 1 56 65
+30
 end_operator
 begin_operator
 goto p352 p402
 1
 0 1
 1
-0 1 60 84
-43
-end_operator
-begin_operator
-goto p352 p403
-1
-0 1
-1
-0 1 60 85
-49
+0 1 56 83
+42
 end_operator
 begin_operator
 goto p36 p0
 1
 0 1
 1
-0 1 61 0
-242
+0 1 57 0
+234
 end_operator
 begin_operator
 goto p36 p10
 1
 0 1
 1
-0 1 61 1
-31
+0 1 57 1
+30
 end_operator
 begin_operator
 goto p36 p11
 1
 0 1
 1
-0 1 61 7
-22
+0 1 57 3
+21
 end_operator
 begin_operator
 goto p36 p12
 1
 0 1
 1
-0 1 61 8
-31
+0 1 57 4
+30
 end_operator
 begin_operator
 goto p36 p13
 1
 0 1
 1
-0 1 61 12
-49
+0 1 57 7
+47
 end_operator
 begin_operator
 goto p36 p34
 1
 0 1
 1
-0 1 61 54
-43
+0 1 57 50
+42
 end_operator
 begin_operator
 goto p36 p35
 1
 0 1
 1
-0 1 61 57
-22
+0 1 57 53
+21
 end_operator
 begin_operator
 goto p36 p37
 1
 0 1
 1
-0 1 61 62
-22
+0 1 57 58
+21
 end_operator
 begin_operator
 goto p36 p38
 1
 0 1
 1
-0 1 61 71
-43
+0 1 57 67
+42
 end_operator
 begin_operator
 goto p37 p0
 1
 0 1
 1
-0 1 62 0
-264
+0 1 58 0
+255
 end_operator
 begin_operator
 goto p37 p11
 1
 0 1
 1
-0 1 62 7
-31
+0 1 58 3
+30
 end_operator
 begin_operator
 goto p37 p12
 1
 0 1
 1
-0 1 62 8
-22
+0 1 58 4
+21
 end_operator
 begin_operator
 goto p37 p13
 1
 0 1
 1
-0 1 62 12
-31
+0 1 58 7
+30
 end_operator
 begin_operator
 goto p37 p14
 1
 0 1
 1
-0 1 62 15
-49
+0 1 58 8
+47
 end_operator
 begin_operator
 goto p37 p35
 1
 0 1
 1
-0 1 62 57
-43
+0 1 58 53
+42
 end_operator
 begin_operator
 goto p37 p36
 1
 0 1
 1
-0 1 62 61
-22
+0 1 58 57
+21
 end_operator
 begin_operator
 goto p37 p38
 1
 0 1
 1
-0 1 62 71
-22
+0 1 58 67
+21
 end_operator
 begin_operator
 goto p37 p39
 1
 0 1
 1
-0 1 62 74
-43
+0 1 58 71
+42
 end_operator
 begin_operator
 goto p372 p0
 1
 0 1
 1
-0 1 63 0
-572
+0 1 59 0
+553
 end_operator
 begin_operator
 goto p372 p348
 1
 0 1
 1
-0 1 63 55
-31
-end_operator
-begin_operator
-goto p372 p349
-1
-0 1
-1
-0 1 63 56
-49
+0 1 59 51
+30
 end_operator
 begin_operator
 goto p372 p373
 1
 0 1
 1
-0 1 63 64
-22
+0 1 59 60
+21
 end_operator
 begin_operator
 goto p372 p374
 1
 0 1
 1
-0 1 63 65
-43
+0 1 59 61
+42
 end_operator
 begin_operator
 goto p372 p396
 1
 0 1
 1
-0 1 63 78
-31
+0 1 59 76
+30
 end_operator
 begin_operator
 goto p372 p397
 1
 0 1
 1
-0 1 63 79
-22
+0 1 59 77
+21
 end_operator
 begin_operator
 goto p372 p398
 1
 0 1
 1
-0 1 63 80
-31
+0 1 59 78
+30
+end_operator
+begin_operator
+goto p372 p421
+1
+0 1
+1
+0 1 59 103
+47
 end_operator
 begin_operator
 goto p372 p422
 1
 0 1
 1
-0 1 63 104
-43
+0 1 59 104
+42
 end_operator
 begin_operator
 goto p373 p0
 1
 0 1
 1
-0 1 64 0
-590
+0 1 60 0
+570
 end_operator
 begin_operator
 goto p373 p348
 1
 0 1
 1
-0 1 64 55
-22
+0 1 60 51
+21
 end_operator
 begin_operator
 goto p373 p349
 1
 0 1
 1
-0 1 64 56
-31
+0 1 60 52
+30
 end_operator
 begin_operator
 goto p373 p372
 1
 0 1
 1
-0 1 64 63
-22
+0 1 60 59
+21
 end_operator
 begin_operator
 goto p373 p374
 1
 0 1
 1
-0 1 64 65
-22
+0 1 60 61
+21
 end_operator
 begin_operator
 goto p373 p397
 1
 0 1
 1
-0 1 64 79
-31
+0 1 60 77
+30
 end_operator
 begin_operator
 goto p373 p398
 1
 0 1
 1
-0 1 64 80
-22
+0 1 60 78
+21
 end_operator
 begin_operator
 goto p373 p399
 1
 0 1
 1
-0 1 64 81
-31
+0 1 60 79
+30
 end_operator
 begin_operator
 goto p373 p423
 1
 0 1
 1
-0 1 64 105
-43
+0 1 60 105
+42
 end_operator
 begin_operator
 goto p374 p0
 1
 0 1
 1
-0 1 65 0
-608
+0 1 61 0
+587
 end_operator
 begin_operator
 goto p374 p324
 1
 0 1
 1
-0 1 65 50
-43
+0 1 61 46
+42
 end_operator
 begin_operator
 goto p374 p348
 1
 0 1
 1
-0 1 65 55
-31
+0 1 61 51
+30
 end_operator
 begin_operator
 goto p374 p349
 1
 0 1
 1
-0 1 65 56
-22
+0 1 61 52
+21
 end_operator
 begin_operator
 goto p374 p372
 1
 0 1
 1
-0 1 65 63
-43
+0 1 61 59
+42
 end_operator
 begin_operator
 goto p374 p373
 1
 0 1
 1
-0 1 65 64
-22
+0 1 61 60
+21
 end_operator
 begin_operator
 goto p374 p398
 1
 0 1
 1
-0 1 65 80
-31
+0 1 61 78
+30
 end_operator
 begin_operator
 goto p374 p399
 1
 0 1
 1
-0 1 65 81
-22
+0 1 61 79
+21
 end_operator
 begin_operator
 goto p374 p424
 1
 0 1
 1
-0 1 65 106
-43
+0 1 61 106
+42
 end_operator
 begin_operator
 goto p375 p0
 1
 0 1
 1
-0 1 66 0
-325
+0 1 62 0
+314
 end_operator
 begin_operator
 goto p375 p325
 1
 0 1
 1
-0 1 66 51
-43
-end_operator
-begin_operator
-goto p375 p326
-1
-0 1
-1
-0 1 66 52
-49
+0 1 62 47
+42
 end_operator
 begin_operator
 goto p375 p350
 1
 0 1
 1
-0 1 66 58
-22
+0 1 62 54
+21
 end_operator
 begin_operator
 goto p375 p351
 1
 0 1
 1
-0 1 66 59
-31
+0 1 62 55
+30
+end_operator
+begin_operator
+goto p375 p352
+1
+0 1
+1
+0 1 62 56
+47
 end_operator
 begin_operator
 goto p375 p376
 1
 0 1
 1
-0 1 66 67
-22
+0 1 62 63
+21
 end_operator
 begin_operator
 goto p375 p377
 1
 0 1
 1
-0 1 66 68
-43
+0 1 62 64
+42
 end_operator
 begin_operator
 goto p375 p400
 1
 0 1
 1
-0 1 66 82
-22
+0 1 62 81
+21
 end_operator
 begin_operator
 goto p375 p401
 1
 0 1
 1
-0 1 66 83
-31
+0 1 62 82
+30
 end_operator
 begin_operator
 goto p376 p0
 1
 0 1
 1
-0 1 67 0
-329
+0 1 63 0
+318
 end_operator
 begin_operator
 goto p376 p350
 1
 0 1
 1
-0 1 67 58
-31
+0 1 63 54
+30
 end_operator
 begin_operator
 goto p376 p351
 1
 0 1
 1
-0 1 67 59
-22
+0 1 63 55
+21
 end_operator
 begin_operator
 goto p376 p352
 1
 0 1
 1
-0 1 67 60
-31
+0 1 63 56
+30
 end_operator
 begin_operator
 goto p376 p375
 1
 0 1
 1
-0 1 67 66
-22
+0 1 63 62
+21
 end_operator
 begin_operator
 goto p376 p377
 1
 0 1
 1
-0 1 67 68
-22
+0 1 63 64
+21
 end_operator
 begin_operator
 goto p376 p400
 1
 0 1
 1
-0 1 67 82
-31
+0 1 63 81
+30
 end_operator
 begin_operator
 goto p376 p401
 1
 0 1
 1
-0 1 67 83
-22
+0 1 63 82
+21
 end_operator
 begin_operator
 goto p376 p402
 1
 0 1
 1
-0 1 67 84
-31
+0 1 63 83
+30
 end_operator
 begin_operator
 goto p377 p0
 1
 0 1
 1
-0 1 68 0
-332
+0 1 64 0
+321
 end_operator
 begin_operator
 goto p377 p351
 1
 0 1
 1
-0 1 68 59
-31
+0 1 64 55
+30
 end_operator
 begin_operator
 goto p377 p352
 1
 0 1
 1
-0 1 68 60
-22
+0 1 64 56
+21
 end_operator
 begin_operator
 goto p377 p375
 1
 0 1
 1
-0 1 68 66
-43
+0 1 64 62
+42
 end_operator
 begin_operator
 goto p377 p376
 1
 0 1
 1
-0 1 68 67
-22
+0 1 64 63
+21
 end_operator
 begin_operator
 goto p377 p378
 1
 0 1
 1
-0 1 68 69
-22
+0 1 64 65
+21
 end_operator
 begin_operator
 goto p377 p401
 1
 0 1
 1
-0 1 68 83
-31
+0 1 64 82
+30
 end_operator
 begin_operator
 goto p377 p402
 1
 0 1
 1
-0 1 68 84
-22
+0 1 64 83
+21
 end_operator
 begin_operator
 goto p377 p403
 1
 0 1
 1
-0 1 68 85
-31
+0 1 64 84
+30
 end_operator
 begin_operator
 goto p378 p0
 1
 0 1
 1
-0 1 69 0
-336
+0 1 65 0
+325
 end_operator
 begin_operator
 goto p378 p352
 1
 0 1
 1
-0 1 69 60
-31
+0 1 65 56
+30
 end_operator
 begin_operator
 goto p378 p376
 1
 0 1
 1
-0 1 69 67
-43
+0 1 65 63
+42
 end_operator
 begin_operator
 goto p378 p377
 1
 0 1
 1
-0 1 69 68
-22
+0 1 65 64
+21
 end_operator
 begin_operator
 goto p378 p379
 1
 0 1
 1
-0 1 69 70
-22
+0 1 65 66
+21
 end_operator
 begin_operator
 goto p378 p380
 1
 0 1
 1
-0 1 69 72
-43
+0 1 65 68
+42
 end_operator
 begin_operator
 goto p378 p402
 1
 0 1
 1
-0 1 69 84
-31
+0 1 65 83
+30
 end_operator
 begin_operator
 goto p378 p403
 1
 0 1
 1
-0 1 69 85
-22
+0 1 65 84
+21
 end_operator
 begin_operator
 goto p378 p404
 1
 0 1
 1
-0 1 69 86
-31
+0 1 65 85
+30
 end_operator
 begin_operator
 goto p379 p0
 1
 0 1
 1
-0 1 70 0
-340
+0 1 66 0
+328
 end_operator
 begin_operator
 goto p379 p377
 1
 0 1
 1
-0 1 70 68
-43
+0 1 66 64
+42
 end_operator
 begin_operator
 goto p379 p378
 1
 0 1
 1
-0 1 70 69
-22
+0 1 66 65
+21
 end_operator
 begin_operator
 goto p379 p380
 1
 0 1
 1
-0 1 70 72
-22
+0 1 66 68
+21
 end_operator
 begin_operator
 goto p379 p381
 1
 0 1
 1
-0 1 70 73
-43
+0 1 66 69
+42
 end_operator
 begin_operator
 goto p379 p403
 1
 0 1
 1
-0 1 70 85
-31
+0 1 66 84
+30
 end_operator
 begin_operator
 goto p379 p404
 1
 0 1
 1
-0 1 70 86
-22
+0 1 66 85
+21
 end_operator
 begin_operator
 goto p379 p405
 1
 0 1
 1
-0 1 70 87
-31
+0 1 66 86
+30
 end_operator
 begin_operator
 goto p379 p406
 1
 0 1
 1
-0 1 70 88
-49
+0 1 66 87
+47
 end_operator
 begin_operator
 goto p38 p0
 1
 0 1
 1
-0 1 71 0
-286
-end_operator
-begin_operator
-goto p38 p11
-1
-0 1
-1
-0 1 71 7
-49
+0 1 67 0
+276
 end_operator
 begin_operator
 goto p38 p12
 1
 0 1
 1
-0 1 71 8
-31
+0 1 67 4
+30
 end_operator
 begin_operator
 goto p38 p13
 1
 0 1
 1
-0 1 71 12
-22
+0 1 67 7
+21
 end_operator
 begin_operator
 goto p38 p14
 1
 0 1
 1
-0 1 71 15
-31
+0 1 67 8
+30
 end_operator
 begin_operator
 goto p38 p15
 1
 0 1
 1
-0 1 71 18
-49
+0 1 67 11
+47
 end_operator
 begin_operator
 goto p38 p36
 1
 0 1
 1
-0 1 71 61
-43
+0 1 67 57
+42
 end_operator
 begin_operator
 goto p38 p37
 1
 0 1
 1
-0 1 71 62
-22
+0 1 67 58
+21
 end_operator
 begin_operator
 goto p38 p39
 1
 0 1
 1
-0 1 71 74
-22
+0 1 67 71
+21
+end_operator
+begin_operator
+goto p38 p40
+1
+0 1
+1
+0 1 67 80
+42
 end_operator
 begin_operator
 goto p380 p0
 1
 0 1
 1
-0 1 72 0
-343
+0 1 68 0
+331
 end_operator
 begin_operator
 goto p380 p378
 1
 0 1
 1
-0 1 72 69
-43
+0 1 68 65
+42
 end_operator
 begin_operator
 goto p380 p379
 1
 0 1
 1
-0 1 72 70
-22
+0 1 68 66
+21
 end_operator
 begin_operator
 goto p380 p381
 1
 0 1
 1
-0 1 72 73
-22
+0 1 68 69
+21
 end_operator
 begin_operator
-goto p380 p403
+goto p380 p382
 1
 0 1
 1
-0 1 72 85
-49
+0 1 68 70
+42
 end_operator
 begin_operator
 goto p380 p404
 1
 0 1
 1
-0 1 72 86
-31
+0 1 68 85
+30
 end_operator
 begin_operator
 goto p380 p405
 1
 0 1
 1
-0 1 72 87
-22
+0 1 68 86
+21
 end_operator
 begin_operator
 goto p380 p406
 1
 0 1
 1
-0 1 72 88
-31
+0 1 68 87
+30
 end_operator
 begin_operator
 goto p380 p407
 1
 0 1
 1
-0 1 72 89
-49
+0 1 68 88
+47
 end_operator
 begin_operator
 goto p381 p0
 1
 0 1
 1
-0 1 73 0
-351
-end_operator
-begin_operator
-goto p381 p378
-1
-0 1
-1
-0 1 73 69
-65
+0 1 69 0
+339
 end_operator
 begin_operator
 goto p381 p379
 1
 0 1
 1
-0 1 73 70
-43
+0 1 69 66
+42
 end_operator
 begin_operator
 goto p381 p380
 1
 0 1
 1
-0 1 73 72
-22
+0 1 69 68
+21
+end_operator
+begin_operator
+goto p381 p382
+1
+0 1
+1
+0 1 69 70
+21
 end_operator
 begin_operator
 goto p381 p404
 1
 0 1
 1
-0 1 73 86
-49
+0 1 69 85
+47
 end_operator
 begin_operator
 goto p381 p405
 1
 0 1
 1
-0 1 73 87
-31
+0 1 69 86
+30
 end_operator
 begin_operator
 goto p381 p406
 1
 0 1
 1
-0 1 73 88
-22
+0 1 69 87
+21
 end_operator
 begin_operator
 goto p381 p407
 1
 0 1
 1
-0 1 73 89
-31
+0 1 69 88
+30
 end_operator
 begin_operator
 goto p381 p408
 1
 0 1
 1
-0 1 73 90
-49
+0 1 69 89
+47
+end_operator
+begin_operator
+goto p382 p0
+1
+0 1
+1
+0 1 70 0
+347
+end_operator
+begin_operator
+goto p382 p379
+1
+0 1
+1
+0 1 70 66
+63
+end_operator
+begin_operator
+goto p382 p380
+1
+0 1
+1
+0 1 70 68
+42
+end_operator
+begin_operator
+goto p382 p381
+1
+0 1
+1
+0 1 70 69
+21
+end_operator
+begin_operator
+goto p382 p405
+1
+0 1
+1
+0 1 70 86
+47
+end_operator
+begin_operator
+goto p382 p406
+1
+0 1
+1
+0 1 70 87
+30
+end_operator
+begin_operator
+goto p382 p407
+1
+0 1
+1
+0 1 70 88
+21
+end_operator
+begin_operator
+goto p382 p408
+1
+0 1
+1
+0 1 70 89
+30
+end_operator
+begin_operator
+goto p382 p409
+1
+0 1
+1
+0 1 70 90
+47
 end_operator
 begin_operator
 goto p39 p0
 1
 0 1
 1
-0 1 74 0
-307
+0 1 71 0
+297
 end_operator
 begin_operator
 goto p39 p12
 1
 0 1
 1
-0 1 74 8
-49
+0 1 71 4
+47
 end_operator
 begin_operator
 goto p39 p13
 1
 0 1
 1
-0 1 74 12
-31
+0 1 71 7
+30
 end_operator
 begin_operator
 goto p39 p14
 1
 0 1
 1
-0 1 74 15
-22
+0 1 71 8
+21
 end_operator
 begin_operator
 goto p39 p15
 1
 0 1
 1
-0 1 74 18
-31
+0 1 71 11
+30
 end_operator
 begin_operator
 goto p39 p16
 1
 0 1
 1
-0 1 74 20
-49
-end_operator
-begin_operator
-goto p39 p36
-1
-0 1
-1
-0 1 74 61
-65
+0 1 71 13
+47
 end_operator
 begin_operator
 goto p39 p37
 1
 0 1
 1
-0 1 74 62
-43
+0 1 71 58
+42
 end_operator
 begin_operator
 goto p39 p38
 1
 0 1
 1
-0 1 74 71
-22
+0 1 71 67
+21
+end_operator
+begin_operator
+goto p39 p40
+1
+0 1
+1
+0 1 71 80
+21
+end_operator
+begin_operator
+goto p392 p0
+1
+0 1
+1
+0 1 72 0
+479
+end_operator
+begin_operator
+goto p392 p393
+1
+0 1
+1
+0 1 72 73
+21
+end_operator
+begin_operator
+goto p392 p394
+1
+0 1
+1
+0 1 72 74
+42
+end_operator
+begin_operator
+goto p392 p395
+1
+0 1
+1
+0 1 72 75
+63
+end_operator
+begin_operator
+goto p392 p415
+1
+0 1
+1
+0 1 72 96
+47
+end_operator
+begin_operator
+goto p392 p416
+1
+0 1
+1
+0 1 72 97
+30
+end_operator
+begin_operator
+goto p392 p417
+1
+0 1
+1
+0 1 72 98
+21
+end_operator
+begin_operator
+goto p392 p418
+1
+0 1
+1
+0 1 72 99
+30
+end_operator
+begin_operator
+goto p392 p419
+1
+0 1
+1
+0 1 72 100
+47
 end_operator
 begin_operator
 goto p393 p0
 1
 0 1
 1
-0 1 75 0
-514
+0 1 73 0
+496
+end_operator
+begin_operator
+goto p393 p392
+1
+0 1
+1
+0 1 73 72
+21
 end_operator
 begin_operator
 goto p393 p394
 1
 0 1
 1
-0 1 75 76
-22
+0 1 73 74
+21
 end_operator
 begin_operator
 goto p393 p395
 1
 0 1
 1
-0 1 75 77
-43
-end_operator
-begin_operator
-goto p393 p396
-1
-0 1
-1
-0 1 75 78
-65
+0 1 73 75
+42
 end_operator
 begin_operator
 goto p393 p416
 1
 0 1
 1
-0 1 75 98
-49
+0 1 73 97
+47
 end_operator
 begin_operator
 goto p393 p417
 1
 0 1
 1
-0 1 75 99
-31
+0 1 73 98
+30
 end_operator
 begin_operator
 goto p393 p418
 1
 0 1
 1
-0 1 75 100
-22
+0 1 73 99
+21
 end_operator
 begin_operator
 goto p393 p419
 1
 0 1
 1
-0 1 75 101
-31
+0 1 73 100
+30
 end_operator
 begin_operator
 goto p393 p420
 1
 0 1
 1
-0 1 75 102
-49
+0 1 73 102
+47
 end_operator
 begin_operator
 goto p394 p0
 1
 0 1
 1
-0 1 76 0
-532
+0 1 74 0
+513
+end_operator
+begin_operator
+goto p394 p392
+1
+0 1
+1
+0 1 74 72
+42
 end_operator
 begin_operator
 goto p394 p393
 1
 0 1
 1
-0 1 76 75
-22
+0 1 74 73
+21
 end_operator
 begin_operator
 goto p394 p395
 1
 0 1
 1
-0 1 76 77
-22
+0 1 74 75
+21
 end_operator
 begin_operator
 goto p394 p396
 1
 0 1
 1
-0 1 76 78
-43
+0 1 74 76
+42
 end_operator
 begin_operator
 goto p394 p417
 1
 0 1
 1
-0 1 76 99
-49
+0 1 74 98
+47
 end_operator
 begin_operator
 goto p394 p418
 1
 0 1
 1
-0 1 76 100
-31
+0 1 74 99
+30
 end_operator
 begin_operator
 goto p394 p419
 1
 0 1
 1
-0 1 76 101
-22
+0 1 74 100
+21
 end_operator
 begin_operator
 goto p394 p420
 1
 0 1
 1
-0 1 76 102
-31
-end_operator
-begin_operator
-goto p394 p421
-1
-0 1
-1
-0 1 76 103
-49
+0 1 74 102
+30
 end_operator
 begin_operator
 goto p395 p0
 1
 0 1
 1
-0 1 77 0
-549
+0 1 75 0
+531
 end_operator
 begin_operator
 goto p395 p393
 1
 0 1
 1
-0 1 77 75
-43
+0 1 75 73
+42
 end_operator
 begin_operator
 goto p395 p394
 1
 0 1
 1
-0 1 77 76
-22
+0 1 75 74
+21
 end_operator
 begin_operator
 goto p395 p396
 1
 0 1
 1
-0 1 77 78
-22
+0 1 75 76
+21
 end_operator
 begin_operator
 goto p395 p397
 1
 0 1
 1
-0 1 77 79
-43
+0 1 75 77
+42
 end_operator
 begin_operator
 goto p395 p418
 1
 0 1
 1
-0 1 77 100
-49
+0 1 75 99
+47
 end_operator
 begin_operator
 goto p395 p419
 1
 0 1
 1
-0 1 77 101
-31
+0 1 75 100
+30
 end_operator
 begin_operator
 goto p395 p420
 1
 0 1
 1
-0 1 77 102
-22
+0 1 75 102
+21
 end_operator
 begin_operator
 goto p395 p421
 1
 0 1
 1
-0 1 77 103
-31
+0 1 75 103
+30
 end_operator
 begin_operator
 goto p396 p0
 1
 0 1
 1
-0 1 78 0
-567
+0 1 76 0
+548
 end_operator
 begin_operator
 goto p396 p372
 1
 0 1
 1
-0 1 78 63
-31
+0 1 76 59
+30
 end_operator
 begin_operator
 goto p396 p394
 1
 0 1
 1
-0 1 78 76
-43
+0 1 76 74
+42
 end_operator
 begin_operator
 goto p396 p395
 1
 0 1
 1
-0 1 78 77
-22
+0 1 76 75
+21
 end_operator
 begin_operator
 goto p396 p397
 1
 0 1
 1
-0 1 78 79
-22
+0 1 76 77
+21
 end_operator
 begin_operator
 goto p396 p398
 1
 0 1
 1
-0 1 78 80
-43
+0 1 76 78
+42
 end_operator
 begin_operator
 goto p396 p420
 1
 0 1
 1
-0 1 78 102
-31
+0 1 76 102
+30
 end_operator
 begin_operator
 goto p396 p421
 1
 0 1
 1
-0 1 78 103
-22
+0 1 76 103
+21
 end_operator
 begin_operator
 goto p396 p422
 1
 0 1
 1
-0 1 78 104
-31
+0 1 76 104
+30
 end_operator
 begin_operator
 goto p397 p0
 1
 0 1
 1
-0 1 79 0
-585
+0 1 77 0
+565
 end_operator
 begin_operator
 goto p397 p372
 1
 0 1
 1
-0 1 79 63
-22
+0 1 77 59
+21
 end_operator
 begin_operator
 goto p397 p373
 1
 0 1
 1
-0 1 79 64
-31
+0 1 77 60
+30
 end_operator
 begin_operator
 goto p397 p396
 1
 0 1
 1
-0 1 79 78
-22
+0 1 77 76
+21
 end_operator
 begin_operator
 goto p397 p398
 1
 0 1
 1
-0 1 79 80
-22
+0 1 77 78
+21
 end_operator
 begin_operator
 goto p397 p399
 1
 0 1
 1
-0 1 79 81
-43
+0 1 77 79
+42
 end_operator
 begin_operator
 goto p397 p421
 1
 0 1
 1
-0 1 79 103
-31
+0 1 77 103
+30
 end_operator
 begin_operator
 goto p397 p422
 1
 0 1
 1
-0 1 79 104
-22
+0 1 77 104
+21
 end_operator
 begin_operator
 goto p397 p423
 1
 0 1
 1
-0 1 79 105
-31
+0 1 77 105
+30
 end_operator
 begin_operator
 goto p398 p0
 1
 0 1
 1
-0 1 80 0
-603
+0 1 78 0
+582
 end_operator
 begin_operator
 goto p398 p372
 1
 0 1
 1
-0 1 80 63
-31
+0 1 78 59
+30
 end_operator
 begin_operator
 goto p398 p373
 1
 0 1
 1
-0 1 80 64
-22
+0 1 78 60
+21
 end_operator
 begin_operator
 goto p398 p374
 1
 0 1
 1
-0 1 80 65
-31
+0 1 78 61
+30
 end_operator
 begin_operator
 goto p398 p397
 1
 0 1
 1
-0 1 80 79
-22
+0 1 78 77
+21
 end_operator
 begin_operator
 goto p398 p399
 1
 0 1
 1
-0 1 80 81
-22
+0 1 78 79
+21
 end_operator
 begin_operator
 goto p398 p422
 1
 0 1
 1
-0 1 80 104
-31
+0 1 78 104
+30
 end_operator
 begin_operator
 goto p398 p423
 1
 0 1
 1
-0 1 80 105
-22
+0 1 78 105
+21
 end_operator
 begin_operator
 goto p398 p424
 1
 0 1
 1
-0 1 80 106
-31
+0 1 78 106
+30
 end_operator
 begin_operator
 goto p399 p0
 1
 0 1
 1
-0 1 81 0
-621
-end_operator
-begin_operator
-goto p399 p348
-1
-0 1
-1
-0 1 81 55
-49
+0 1 79 0
+599
 end_operator
 begin_operator
 goto p399 p349
 1
 0 1
 1
-0 1 81 56
-43
+0 1 79 52
+42
+end_operator
+begin_operator
+goto p399 p372
+1
+0 1
+1
+0 1 79 59
+47
 end_operator
 begin_operator
 goto p399 p373
 1
 0 1
 1
-0 1 81 64
-31
+0 1 79 60
+30
 end_operator
 begin_operator
 goto p399 p374
 1
 0 1
 1
-0 1 81 65
-22
+0 1 79 61
+21
 end_operator
 begin_operator
 goto p399 p397
 1
 0 1
 1
-0 1 81 79
-43
+0 1 79 77
+42
 end_operator
 begin_operator
 goto p399 p398
 1
 0 1
 1
-0 1 81 80
-22
+0 1 79 78
+21
 end_operator
 begin_operator
 goto p399 p423
 1
 0 1
 1
-0 1 81 105
-31
+0 1 79 105
+30
 end_operator
 begin_operator
 goto p399 p424
 1
 0 1
 1
-0 1 81 106
-22
+0 1 79 106
+21
+end_operator
+begin_operator
+goto p40 p0
+1
+0 1
+1
+0 1 80 0
+318
+end_operator
+begin_operator
+goto p40 p13
+1
+0 1
+1
+0 1 80 7
+47
+end_operator
+begin_operator
+goto p40 p14
+1
+0 1
+1
+0 1 80 8
+30
+end_operator
+begin_operator
+goto p40 p15
+1
+0 1
+1
+0 1 80 11
+21
+end_operator
+begin_operator
+goto p40 p16
+1
+0 1
+1
+0 1 80 13
+30
+end_operator
+begin_operator
+goto p40 p17
+1
+0 1
+1
+0 1 80 14
+47
+end_operator
+begin_operator
+goto p40 p38
+1
+0 1
+1
+0 1 80 67
+42
+end_operator
+begin_operator
+goto p40 p39
+1
+0 1
+1
+0 1 80 71
+21
+end_operator
+begin_operator
+goto p40 p42
+1
+0 1
+1
+0 1 80 101
+42
 end_operator
 begin_operator
 goto p400 p0
 1
 0 1
 1
-0 1 82 0
-347
+0 1 81 0
+335
 end_operator
 begin_operator
 goto p400 p350
 1
 0 1
 1
-0 1 82 58
-43
+0 1 81 54
+42
 end_operator
 begin_operator
 goto p400 p351
 1
 0 1
 1
-0 1 82 59
-49
+0 1 81 55
+47
 end_operator
 begin_operator
 goto p400 p352
 1
 0 1
 1
-0 1 82 60
-61
+0 1 81 56
+59
 end_operator
 begin_operator
 goto p400 p375
 1
 0 1
 1
-0 1 82 66
-22
+0 1 81 62
+21
 end_operator
 begin_operator
 goto p400 p376
 1
 0 1
 1
-0 1 82 67
-31
+0 1 81 63
+30
 end_operator
 begin_operator
 goto p400 p377
 1
 0 1
 1
-0 1 82 68
-49
+0 1 81 64
+47
 end_operator
 begin_operator
 goto p400 p401
 1
 0 1
 1
-0 1 82 83
-22
+0 1 81 82
+21
 end_operator
 begin_operator
 goto p400 p402
 1
 0 1
 1
-0 1 82 84
-43
+0 1 81 83
+42
 end_operator
 begin_operator
 goto p401 p0
 1
 0 1
 1
-0 1 83 0
-351
+0 1 82 0
+339
 end_operator
 begin_operator
 goto p401 p351
 1
 0 1
 1
-0 1 83 59
-43
+0 1 82 55
+42
+end_operator
+begin_operator
+goto p401 p352
+1
+0 1
+1
+0 1 82 56
+47
 end_operator
 begin_operator
 goto p401 p375
 1
 0 1
 1
-0 1 83 66
-31
+0 1 82 62
+30
 end_operator
 begin_operator
 goto p401 p376
 1
 0 1
 1
-0 1 83 67
-22
+0 1 82 63
+21
 end_operator
 begin_operator
 goto p401 p377
 1
 0 1
 1
-0 1 83 68
-31
-end_operator
-begin_operator
-goto p401 p378
-1
-0 1
-1
-0 1 83 69
-49
+0 1 82 64
+30
 end_operator
 begin_operator
 goto p401 p400
 1
 0 1
 1
-0 1 83 82
-22
+0 1 82 81
+21
 end_operator
 begin_operator
 goto p401 p402
 1
 0 1
 1
-0 1 83 84
-22
+0 1 82 83
+21
 end_operator
 begin_operator
 goto p401 p403
 1
 0 1
 1
-0 1 83 85
-43
+0 1 82 84
+42
 end_operator
 begin_operator
 goto p402 p0
 1
 0 1
 1
-0 1 84 0
-354
+0 1 83 0
+342
 end_operator
 begin_operator
 goto p402 p352
 1
 0 1
 1
-0 1 84 60
-43
+0 1 83 56
+42
 end_operator
 begin_operator
 goto p402 p376
 1
 0 1
 1
-0 1 84 67
-31
+0 1 83 63
+30
 end_operator
 begin_operator
 goto p402 p377
 1
 0 1
 1
-0 1 84 68
-22
+0 1 83 64
+21
 end_operator
 begin_operator
 goto p402 p378
 1
 0 1
 1
-0 1 84 69
-31
+0 1 83 65
+30
 end_operator
 begin_operator
 goto p402 p400
 1
 0 1
 1
-0 1 84 82
-43
+0 1 83 81
+42
 end_operator
 begin_operator
 goto p402 p401
 1
 0 1
 1
-0 1 84 83
-22
+0 1 83 82
+21
 end_operator
 begin_operator
 goto p402 p403
 1
 0 1
 1
-0 1 84 85
-22
+0 1 83 84
+21
 end_operator
 begin_operator
 goto p402 p404
 1
 0 1
 1
-0 1 84 86
-43
+0 1 83 85
+42
 end_operator
 begin_operator
 goto p403 p0
 1
 0 1
 1
-0 1 85 0
-358
+0 1 84 0
+345
 end_operator
 begin_operator
 goto p403 p352
 1
 0 1
 1
-0 1 85 60
-49
+0 1 84 56
+47
 end_operator
 begin_operator
 goto p403 p377
 1
 0 1
 1
-0 1 85 68
-31
+0 1 84 64
+30
 end_operator
 begin_operator
 goto p403 p378
 1
 0 1
 1
-0 1 85 69
-22
+0 1 84 65
+21
 end_operator
 begin_operator
 goto p403 p379
 1
 0 1
 1
-0 1 85 70
-31
+0 1 84 66
+30
 end_operator
 begin_operator
 goto p403 p401
 1
 0 1
 1
-0 1 85 83
-43
+0 1 84 82
+42
 end_operator
 begin_operator
 goto p403 p402
 1
 0 1
 1
-0 1 85 84
-22
+0 1 84 83
+21
 end_operator
 begin_operator
 goto p403 p404
 1
 0 1
 1
-0 1 85 86
-22
+0 1 84 85
+21
 end_operator
 begin_operator
 goto p403 p405
 1
 0 1
 1
-0 1 85 87
-43
+0 1 84 86
+42
 end_operator
 begin_operator
 goto p404 p0
 1
 0 1
 1
-0 1 86 0
-361
+0 1 85 0
+349
 end_operator
 begin_operator
 goto p404 p377
 1
 0 1
 1
-0 1 86 68
-49
+0 1 85 64
+47
 end_operator
 begin_operator
 goto p404 p378
 1
 0 1
 1
-0 1 86 69
-31
+0 1 85 65
+30
 end_operator
 begin_operator
 goto p404 p379
 1
 0 1
 1
-0 1 86 70
-22
+0 1 85 66
+21
 end_operator
 begin_operator
 goto p404 p380
 1
 0 1
 1
-0 1 86 72
-31
+0 1 85 68
+30
 end_operator
 begin_operator
 goto p404 p402
 1
 0 1
 1
-0 1 86 84
-43
+0 1 85 83
+42
 end_operator
 begin_operator
 goto p404 p403
 1
 0 1
 1
-0 1 86 85
-22
+0 1 85 84
+21
 end_operator
 begin_operator
 goto p404 p405
 1
 0 1
 1
-0 1 86 87
-22
+0 1 85 86
+21
 end_operator
 begin_operator
 goto p404 p406
 1
 0 1
 1
-0 1 86 88
-43
+0 1 85 87
+42
 end_operator
 begin_operator
 goto p405 p0
 1
 0 1
 1
-0 1 87 0
-365
+0 1 86 0
+352
 end_operator
 begin_operator
 goto p405 p378
 1
 0 1
 1
-0 1 87 69
-49
+0 1 86 65
+47
 end_operator
 begin_operator
 goto p405 p379
 1
 0 1
 1
-0 1 87 70
-31
+0 1 86 66
+30
 end_operator
 begin_operator
 goto p405 p380
 1
 0 1
 1
-0 1 87 72
-22
+0 1 86 68
+21
 end_operator
 begin_operator
 goto p405 p381
 1
 0 1
 1
-0 1 87 73
-31
+0 1 86 69
+30
 end_operator
 begin_operator
 goto p405 p403
 1
 0 1
 1
-0 1 87 85
-43
+0 1 86 84
+42
 end_operator
 begin_operator
 goto p405 p404
 1
 0 1
 1
-0 1 87 86
-22
+0 1 86 85
+21
 end_operator
 begin_operator
 goto p405 p406
 1
 0 1
 1
-0 1 87 88
-22
+0 1 86 87
+21
 end_operator
 begin_operator
 goto p405 p407
 1
 0 1
 1
-0 1 87 89
-43
+0 1 86 88
+42
 end_operator
 begin_operator
 goto p406 p0
 1
 0 1
 1
-0 1 88 0
-371
+0 1 87 0
+359
 end_operator
 begin_operator
 goto p406 p379
 1
 0 1
 1
-0 1 88 70
-49
+0 1 87 66
+47
 end_operator
 begin_operator
 goto p406 p380
 1
 0 1
 1
-0 1 88 72
-31
+0 1 87 68
+30
 end_operator
 begin_operator
 goto p406 p381
 1
 0 1
 1
-0 1 88 73
-22
+0 1 87 69
+21
+end_operator
+begin_operator
+goto p406 p382
+1
+0 1
+1
+0 1 87 70
+30
 end_operator
 begin_operator
 goto p406 p404
 1
 0 1
 1
-0 1 88 86
-43
+0 1 87 85
+42
 end_operator
 begin_operator
 goto p406 p405
 1
 0 1
 1
-0 1 88 87
-22
+0 1 87 86
+21
 end_operator
 begin_operator
 goto p406 p407
 1
 0 1
 1
-0 1 88 89
-22
+0 1 87 88
+21
 end_operator
 begin_operator
 goto p406 p408
 1
 0 1
 1
-0 1 88 90
-43
-end_operator
-begin_operator
-goto p406 p409
-1
-0 1
-1
-0 1 88 91
-65
+0 1 87 89
+42
 end_operator
 begin_operator
 goto p407 p0
 1
 0 1
 1
-0 1 89 0
-380
+0 1 88 0
+367
 end_operator
 begin_operator
 goto p407 p380
 1
 0 1
 1
-0 1 89 72
-49
+0 1 88 68
+47
 end_operator
 begin_operator
 goto p407 p381
 1
 0 1
 1
-0 1 89 73
-31
+0 1 88 69
+30
+end_operator
+begin_operator
+goto p407 p382
+1
+0 1
+1
+0 1 88 70
+21
 end_operator
 begin_operator
 goto p407 p404
 1
 0 1
 1
-0 1 89 86
-65
+0 1 88 85
+63
 end_operator
 begin_operator
 goto p407 p405
 1
 0 1
 1
-0 1 89 87
-43
+0 1 88 86
+42
 end_operator
 begin_operator
 goto p407 p406
 1
 0 1
 1
-0 1 89 88
-22
+0 1 88 87
+21
 end_operator
 begin_operator
 goto p407 p408
 1
 0 1
 1
-0 1 89 90
-22
+0 1 88 89
+21
 end_operator
 begin_operator
 goto p407 p409
 1
 0 1
 1
-0 1 89 91
-43
-end_operator
-begin_operator
-goto p407 p410
-1
-0 1
-1
-0 1 89 92
-65
+0 1 88 90
+42
 end_operator
 begin_operator
 goto p408 p0
 1
 0 1
 1
-0 1 90 0
-388
-end_operator
-begin_operator
-goto p408 p380
-1
-0 1
-1
-0 1 90 72
-69
+0 1 89 0
+375
 end_operator
 begin_operator
 goto p408 p381
 1
 0 1
 1
-0 1 90 73
-49
+0 1 89 69
+47
+end_operator
+begin_operator
+goto p408 p382
+1
+0 1
+1
+0 1 89 70
+30
 end_operator
 begin_operator
 goto p408 p405
 1
 0 1
 1
-0 1 90 87
-65
+0 1 89 86
+63
 end_operator
 begin_operator
 goto p408 p406
 1
 0 1
 1
-0 1 90 88
-43
+0 1 89 87
+42
 end_operator
 begin_operator
 goto p408 p407
 1
 0 1
 1
-0 1 90 89
-22
+0 1 89 88
+21
 end_operator
 begin_operator
 goto p408 p409
 1
 0 1
 1
-0 1 90 91
-22
+0 1 89 90
+21
 end_operator
 begin_operator
 goto p408 p410
 1
 0 1
 1
-0 1 90 92
-43
+0 1 89 91
+42
 end_operator
 begin_operator
 goto p408 p411
 1
 0 1
 1
-0 1 90 93
-65
+0 1 89 92
+63
 end_operator
 begin_operator
 goto p409 p0
 1
 0 1
 1
-0 1 91 0
-401
+0 1 90 0
+387
 end_operator
 begin_operator
 goto p409 p381
 1
 0 1
 1
-0 1 91 73
-69
+0 1 90 69
+66
+end_operator
+begin_operator
+goto p409 p382
+1
+0 1
+1
+0 1 90 70
+47
 end_operator
 begin_operator
 goto p409 p406
 1
 0 1
 1
-0 1 91 88
-65
+0 1 90 87
+63
 end_operator
 begin_operator
 goto p409 p407
 1
 0 1
 1
-0 1 91 89
-43
+0 1 90 88
+42
 end_operator
 begin_operator
 goto p409 p408
 1
 0 1
 1
-0 1 91 90
-22
+0 1 90 89
+21
 end_operator
 begin_operator
 goto p409 p410
 1
 0 1
 1
-0 1 91 92
-22
+0 1 90 91
+21
 end_operator
 begin_operator
 goto p409 p411
 1
 0 1
 1
-0 1 91 93
-43
+0 1 90 92
+42
 end_operator
 begin_operator
 goto p409 p412
 1
 0 1
 1
-0 1 91 94
-65
-end_operator
-begin_operator
-goto p409 p413
-1
-0 1
-1
-0 1 91 95
-87
+0 1 90 93
+63
 end_operator
 begin_operator
 goto p410 p0
 1
 0 1
 1
-0 1 92 0
-414
+0 1 91 0
+400
+end_operator
+begin_operator
+goto p410 p382
+1
+0 1
+1
+0 1 91 70
+66
 end_operator
 begin_operator
 goto p410 p406
 1
 0 1
 1
-0 1 92 88
-87
+0 1 91 87
+84
 end_operator
 begin_operator
 goto p410 p407
 1
 0 1
 1
-0 1 92 89
-65
+0 1 91 88
+63
 end_operator
 begin_operator
 goto p410 p408
 1
 0 1
 1
-0 1 92 90
-43
+0 1 91 89
+42
 end_operator
 begin_operator
 goto p410 p409
 1
 0 1
 1
-0 1 92 91
-22
+0 1 91 90
+21
 end_operator
 begin_operator
 goto p410 p411
 1
 0 1
 1
-0 1 92 93
-22
+0 1 91 92
+21
 end_operator
 begin_operator
 goto p410 p412
 1
 0 1
 1
-0 1 92 94
-43
+0 1 91 93
+42
 end_operator
 begin_operator
 goto p410 p413
 1
 0 1
 1
-0 1 92 95
-65
-end_operator
-begin_operator
-goto p410 p414
-1
-0 1
-1
-0 1 92 96
-87
+0 1 91 94
+63
 end_operator
 begin_operator
 goto p411 p0
 1
 0 1
 1
-0 1 93 0
-427
+0 1 92 0
+412
 end_operator
 begin_operator
 goto p411 p407
 1
 0 1
 1
-0 1 93 89
-87
+0 1 92 88
+84
 end_operator
 begin_operator
 goto p411 p408
 1
 0 1
 1
-0 1 93 90
-65
+0 1 92 89
+63
 end_operator
 begin_operator
 goto p411 p409
 1
 0 1
 1
-0 1 93 91
-43
+0 1 92 90
+42
 end_operator
 begin_operator
 goto p411 p410
 1
 0 1
 1
-0 1 93 92
-22
+0 1 92 91
+21
 end_operator
 begin_operator
 goto p411 p412
 1
 0 1
 1
-0 1 93 94
-22
+0 1 92 93
+21
 end_operator
 begin_operator
 goto p411 p413
 1
 0 1
 1
-0 1 93 95
-43
+0 1 92 94
+42
 end_operator
 begin_operator
 goto p411 p414
 1
 0 1
 1
-0 1 93 96
-65
+0 1 92 95
+63
 end_operator
 begin_operator
 goto p411 p415
 1
 0 1
 1
-0 1 93 97
-87
+0 1 92 96
+84
 end_operator
 begin_operator
 goto p412 p0
 1
 0 1
 1
-0 1 94 0
-439
+0 1 93 0
+424
 end_operator
 begin_operator
 goto p412 p408
 1
 0 1
 1
-0 1 94 90
-87
+0 1 93 89
+84
 end_operator
 begin_operator
 goto p412 p409
 1
 0 1
 1
-0 1 94 91
-65
+0 1 93 90
+63
 end_operator
 begin_operator
 goto p412 p410
 1
 0 1
 1
-0 1 94 92
-43
+0 1 93 91
+42
 end_operator
 begin_operator
 goto p412 p411
 1
 0 1
 1
-0 1 94 93
-22
+0 1 93 92
+21
 end_operator
 begin_operator
 goto p412 p413
 1
 0 1
 1
-0 1 94 95
-22
+0 1 93 94
+21
 end_operator
 begin_operator
 goto p412 p414
 1
 0 1
 1
-0 1 94 96
-43
+0 1 93 95
+42
 end_operator
 begin_operator
 goto p412 p415
 1
 0 1
 1
-0 1 94 97
-65
+0 1 93 96
+63
 end_operator
 begin_operator
 goto p412 p416
 1
 0 1
 1
-0 1 94 98
-87
+0 1 93 97
+84
 end_operator
 begin_operator
 goto p413 p0
 1
 0 1
 1
-0 1 95 0
-452
+0 1 94 0
+437
 end_operator
 begin_operator
 goto p413 p409
 1
 0 1
 1
-0 1 95 91
-87
+0 1 94 90
+84
 end_operator
 begin_operator
 goto p413 p410
 1
 0 1
 1
-0 1 95 92
-65
+0 1 94 91
+63
 end_operator
 begin_operator
 goto p413 p411
 1
 0 1
 1
-0 1 95 93
-43
+0 1 94 92
+42
 end_operator
 begin_operator
 goto p413 p412
 1
 0 1
 1
-0 1 95 94
-22
+0 1 94 93
+21
 end_operator
 begin_operator
 goto p413 p414
 1
 0 1
 1
-0 1 95 96
-22
+0 1 94 95
+21
 end_operator
 begin_operator
 goto p413 p415
 1
 0 1
 1
-0 1 95 97
-43
+0 1 94 96
+42
 end_operator
 begin_operator
 goto p413 p416
 1
 0 1
 1
-0 1 95 98
-65
+0 1 94 97
+63
 end_operator
 begin_operator
 goto p413 p417
 1
 0 1
 1
-0 1 95 99
-87
+0 1 94 98
+84
 end_operator
 begin_operator
 goto p414 p0
 1
 0 1
 1
-0 1 96 0
-465
+0 1 95 0
+449
+end_operator
+begin_operator
+goto p414 p392
+1
+0 1
+1
+0 1 95 72
+66
 end_operator
 begin_operator
 goto p414 p410
 1
 0 1
 1
-0 1 96 92
-87
+0 1 95 91
+84
 end_operator
 begin_operator
 goto p414 p411
 1
 0 1
 1
-0 1 96 93
-65
+0 1 95 92
+63
 end_operator
 begin_operator
 goto p414 p412
 1
 0 1
 1
-0 1 96 94
-43
+0 1 95 93
+42
 end_operator
 begin_operator
 goto p414 p413
 1
 0 1
 1
-0 1 96 95
-22
+0 1 95 94
+21
 end_operator
 begin_operator
 goto p414 p415
 1
 0 1
 1
-0 1 96 97
-22
+0 1 95 96
+21
 end_operator
 begin_operator
 goto p414 p416
 1
 0 1
 1
-0 1 96 98
-43
+0 1 95 97
+42
 end_operator
 begin_operator
 goto p414 p417
 1
 0 1
 1
-0 1 96 99
-65
-end_operator
-begin_operator
-goto p414 p418
-1
-0 1
-1
-0 1 96 100
-87
+0 1 95 98
+63
 end_operator
 begin_operator
 goto p415 p0
 1
 0 1
 1
-0 1 97 0
-478
+0 1 96 0
+462
+end_operator
+begin_operator
+goto p415 p392
+1
+0 1
+1
+0 1 96 72
+47
 end_operator
 begin_operator
 goto p415 p393
 1
 0 1
 1
-0 1 97 75
-69
-end_operator
-begin_operator
-goto p415 p411
-1
-0 1
-1
-0 1 97 93
-87
+0 1 96 73
+66
 end_operator
 begin_operator
 goto p415 p412
 1
 0 1
 1
-0 1 97 94
-65
+0 1 96 93
+63
 end_operator
 begin_operator
 goto p415 p413
 1
 0 1
 1
-0 1 97 95
-43
+0 1 96 94
+42
 end_operator
 begin_operator
 goto p415 p414
 1
 0 1
 1
-0 1 97 96
-22
+0 1 96 95
+21
 end_operator
 begin_operator
 goto p415 p416
 1
 0 1
 1
-0 1 97 98
-22
+0 1 96 97
+21
 end_operator
 begin_operator
 goto p415 p417
 1
 0 1
 1
-0 1 97 99
-43
+0 1 96 98
+42
 end_operator
 begin_operator
 goto p415 p418
 1
 0 1
 1
-0 1 97 100
-65
+0 1 96 99
+63
 end_operator
 begin_operator
 goto p416 p0
+1
+0 1
+1
+0 1 97 0
+474
+end_operator
+begin_operator
+goto p416 p392
+1
+0 1
+1
+0 1 97 72
+30
+end_operator
+begin_operator
+goto p416 p393
+1
+0 1
+1
+0 1 97 73
+47
+end_operator
+begin_operator
+goto p416 p413
+1
+0 1
+1
+0 1 97 94
+63
+end_operator
+begin_operator
+goto p416 p414
+1
+0 1
+1
+0 1 97 95
+42
+end_operator
+begin_operator
+goto p416 p415
+1
+0 1
+1
+0 1 97 96
+21
+end_operator
+begin_operator
+goto p416 p417
+1
+0 1
+1
+0 1 97 98
+21
+end_operator
+begin_operator
+goto p416 p418
+1
+0 1
+1
+0 1 97 99
+42
+end_operator
+begin_operator
+goto p416 p419
+1
+0 1
+1
+0 1 97 100
+63
+end_operator
+begin_operator
+goto p417 p0
 1
 0 1
 1
@@ -117992,71 +115718,71 @@ goto p416 p0
 491
 end_operator
 begin_operator
-goto p416 p393
+goto p417 p392
 1
 0 1
 1
-0 1 98 75
-49
+0 1 98 72
+21
 end_operator
 begin_operator
-goto p416 p394
+goto p417 p393
 1
 0 1
 1
-0 1 98 76
-69
+0 1 98 73
+30
 end_operator
 begin_operator
-goto p416 p413
+goto p417 p394
+1
+0 1
+1
+0 1 98 74
+47
+end_operator
+begin_operator
+goto p417 p414
 1
 0 1
 1
 0 1 98 95
-65
+63
 end_operator
 begin_operator
-goto p416 p414
+goto p417 p415
 1
 0 1
 1
 0 1 98 96
-43
+42
 end_operator
 begin_operator
-goto p416 p415
+goto p417 p416
 1
 0 1
 1
 0 1 98 97
-22
+21
 end_operator
 begin_operator
-goto p416 p417
+goto p417 p418
 1
 0 1
 1
 0 1 98 99
-22
+21
 end_operator
 begin_operator
-goto p416 p418
+goto p417 p419
 1
 0 1
 1
 0 1 98 100
-43
+42
 end_operator
 begin_operator
-goto p416 p419
-1
-0 1
-1
-0 1 98 101
-65
-end_operator
-begin_operator
-goto p417 p0
+goto p418 p0
 1
 0 1
 1
@@ -118064,212 +115790,212 @@ goto p417 p0
 509
 end_operator
 begin_operator
-goto p417 p393
+goto p418 p392
 1
 0 1
 1
-0 1 99 75
-31
-end_operator
-begin_operator
-goto p417 p394
-1
-0 1
-1
-0 1 99 76
-49
-end_operator
-begin_operator
-goto p417 p414
-1
-0 1
-1
-0 1 99 96
-65
-end_operator
-begin_operator
-goto p417 p415
-1
-0 1
-1
-0 1 99 97
-43
-end_operator
-begin_operator
-goto p417 p416
-1
-0 1
-1
-0 1 99 98
-22
-end_operator
-begin_operator
-goto p417 p418
-1
-0 1
-1
-0 1 99 100
-22
-end_operator
-begin_operator
-goto p417 p419
-1
-0 1
-1
-0 1 99 101
-43
-end_operator
-begin_operator
-goto p417 p420
-1
-0 1
-1
-0 1 99 102
-65
-end_operator
-begin_operator
-goto p418 p0
-1
-0 1
-1
-0 1 100 0
-527
+0 1 99 72
+30
 end_operator
 begin_operator
 goto p418 p393
 1
 0 1
 1
-0 1 100 75
-22
+0 1 99 73
+21
 end_operator
 begin_operator
 goto p418 p394
 1
 0 1
 1
-0 1 100 76
-31
+0 1 99 74
+30
 end_operator
 begin_operator
 goto p418 p395
 1
 0 1
 1
-0 1 100 77
-49
-end_operator
-begin_operator
-goto p418 p415
-1
-0 1
-1
-0 1 100 97
-65
+0 1 99 75
+47
 end_operator
 begin_operator
 goto p418 p416
 1
 0 1
 1
-0 1 100 98
-43
+0 1 99 97
+42
 end_operator
 begin_operator
 goto p418 p417
 1
 0 1
 1
-0 1 100 99
-22
+0 1 99 98
+21
 end_operator
 begin_operator
 goto p418 p419
 1
 0 1
 1
-0 1 100 101
-22
+0 1 99 100
+21
 end_operator
 begin_operator
 goto p418 p420
 1
 0 1
 1
-0 1 100 102
-43
+0 1 99 102
+42
 end_operator
 begin_operator
 goto p419 p0
 1
 0 1
 1
-0 1 101 0
-544
+0 1 100 0
+526
 end_operator
 begin_operator
 goto p419 p393
 1
 0 1
 1
-0 1 101 75
-31
+0 1 100 73
+30
 end_operator
 begin_operator
 goto p419 p394
 1
 0 1
 1
-0 1 101 76
-22
+0 1 100 74
+21
 end_operator
 begin_operator
 goto p419 p395
 1
 0 1
 1
-0 1 101 77
-31
+0 1 100 75
+30
 end_operator
 begin_operator
 goto p419 p396
 1
 0 1
 1
-0 1 101 78
-49
+0 1 100 76
+47
 end_operator
 begin_operator
 goto p419 p417
 1
 0 1
 1
-0 1 101 99
-43
+0 1 100 98
+42
 end_operator
 begin_operator
 goto p419 p418
 1
 0 1
 1
-0 1 101 100
-22
+0 1 100 99
+21
 end_operator
 begin_operator
 goto p419 p420
 1
 0 1
 1
-0 1 101 102
-22
+0 1 100 102
+21
 end_operator
 begin_operator
 goto p419 p421
 1
 0 1
 1
-0 1 101 103
-43
+0 1 100 103
+42
+end_operator
+begin_operator
+goto p42 p0
+1
+0 1
+1
+0 1 101 0
+360
+end_operator
+begin_operator
+goto p42 p15
+1
+0 1
+1
+0 1 101 11
+47
+end_operator
+begin_operator
+goto p42 p16
+1
+0 1
+1
+0 1 101 13
+30
+end_operator
+begin_operator
+goto p42 p17
+1
+0 1
+1
+0 1 101 14
+21
+end_operator
+begin_operator
+goto p42 p18
+1
+0 1
+1
+0 1 101 18
+30
+end_operator
+begin_operator
+goto p42 p19
+1
+0 1
+1
+0 1 101 19
+47
+end_operator
+begin_operator
+goto p42 p40
+1
+0 1
+1
+0 1 101 80
+42
+end_operator
+begin_operator
+goto p42 p43
+1
+0 1
+1
+0 1 101 107
+21
+end_operator
+begin_operator
+goto p42 p44
+1
+0 1
+1
+0 1 101 108
+42
 end_operator
 begin_operator
 goto p420 p0
@@ -118277,55 +116003,55 @@ goto p420 p0
 0 1
 1
 0 1 102 0
-562
+543
 end_operator
 begin_operator
 goto p420 p394
 1
 0 1
 1
-0 1 102 76
-31
+0 1 102 74
+30
 end_operator
 begin_operator
 goto p420 p395
 1
 0 1
 1
-0 1 102 77
-22
+0 1 102 75
+21
 end_operator
 begin_operator
 goto p420 p396
 1
 0 1
 1
-0 1 102 78
-31
+0 1 102 76
+30
 end_operator
 begin_operator
 goto p420 p397
 1
 0 1
 1
-0 1 102 79
-49
+0 1 102 77
+47
 end_operator
 begin_operator
 goto p420 p418
 1
 0 1
 1
-0 1 102 100
-43
+0 1 102 99
+42
 end_operator
 begin_operator
 goto p420 p419
 1
 0 1
 1
-0 1 102 101
-22
+0 1 102 100
+21
 end_operator
 begin_operator
 goto p420 p421
@@ -118333,7 +116059,7 @@ goto p420 p421
 0 1
 1
 0 1 102 103
-22
+21
 end_operator
 begin_operator
 goto p420 p422
@@ -118341,7 +116067,7 @@ goto p420 p422
 0 1
 1
 0 1 102 104
-43
+42
 end_operator
 begin_operator
 goto p421 p0
@@ -118349,47 +116075,47 @@ goto p421 p0
 0 1
 1
 0 1 103 0
-580
+560
 end_operator
 begin_operator
-goto p421 p394
+goto p421 p372
 1
 0 1
 1
-0 1 103 76
-49
+0 1 103 59
+47
 end_operator
 begin_operator
 goto p421 p395
 1
 0 1
 1
-0 1 103 77
-31
+0 1 103 75
+30
 end_operator
 begin_operator
 goto p421 p396
 1
 0 1
 1
-0 1 103 78
-22
+0 1 103 76
+21
 end_operator
 begin_operator
 goto p421 p397
 1
 0 1
 1
-0 1 103 79
-31
+0 1 103 77
+30
 end_operator
 begin_operator
 goto p421 p419
 1
 0 1
 1
-0 1 103 101
-43
+0 1 103 100
+42
 end_operator
 begin_operator
 goto p421 p420
@@ -118397,7 +116123,7 @@ goto p421 p420
 0 1
 1
 0 1 103 102
-22
+21
 end_operator
 begin_operator
 goto p421 p422
@@ -118405,7 +116131,7 @@ goto p421 p422
 0 1
 1
 0 1 103 104
-22
+21
 end_operator
 begin_operator
 goto p421 p423
@@ -118413,7 +116139,7 @@ goto p421 p423
 0 1
 1
 0 1 103 105
-43
+42
 end_operator
 begin_operator
 goto p422 p0
@@ -118421,39 +116147,39 @@ goto p422 p0
 0 1
 1
 0 1 104 0
-598
+577
 end_operator
 begin_operator
 goto p422 p372
 1
 0 1
 1
-0 1 104 63
-43
+0 1 104 59
+42
 end_operator
 begin_operator
 goto p422 p396
 1
 0 1
 1
-0 1 104 78
-31
+0 1 104 76
+30
 end_operator
 begin_operator
 goto p422 p397
 1
 0 1
 1
-0 1 104 79
-22
+0 1 104 77
+21
 end_operator
 begin_operator
 goto p422 p398
 1
 0 1
 1
-0 1 104 80
-31
+0 1 104 78
+30
 end_operator
 begin_operator
 goto p422 p420
@@ -118461,7 +116187,7 @@ goto p422 p420
 0 1
 1
 0 1 104 102
-43
+42
 end_operator
 begin_operator
 goto p422 p421
@@ -118469,7 +116195,7 @@ goto p422 p421
 0 1
 1
 0 1 104 103
-22
+21
 end_operator
 begin_operator
 goto p422 p423
@@ -118477,7 +116203,7 @@ goto p422 p423
 0 1
 1
 0 1 104 105
-22
+21
 end_operator
 begin_operator
 goto p422 p424
@@ -118485,7 +116211,7 @@ goto p422 p424
 0 1
 1
 0 1 104 106
-43
+42
 end_operator
 begin_operator
 goto p423 p0
@@ -118493,47 +116219,47 @@ goto p423 p0
 0 1
 1
 0 1 105 0
-616
+595
+end_operator
+begin_operator
+goto p423 p372
+1
+0 1
+1
+0 1 105 59
+47
 end_operator
 begin_operator
 goto p423 p373
 1
 0 1
 1
-0 1 105 64
-43
-end_operator
-begin_operator
-goto p423 p396
-1
-0 1
-1
-0 1 105 78
-49
+0 1 105 60
+42
 end_operator
 begin_operator
 goto p423 p397
 1
 0 1
 1
-0 1 105 79
-31
+0 1 105 77
+30
 end_operator
 begin_operator
 goto p423 p398
 1
 0 1
 1
-0 1 105 80
-22
+0 1 105 78
+21
 end_operator
 begin_operator
 goto p423 p399
 1
 0 1
 1
-0 1 105 81
-31
+0 1 105 79
+30
 end_operator
 begin_operator
 goto p423 p421
@@ -118541,7 +116267,7 @@ goto p423 p421
 0 1
 1
 0 1 105 103
-43
+42
 end_operator
 begin_operator
 goto p423 p422
@@ -118549,7 +116275,7 @@ goto p423 p422
 0 1
 1
 0 1 105 104
-22
+21
 end_operator
 begin_operator
 goto p423 p424
@@ -118557,7 +116283,7 @@ goto p423 p424
 0 1
 1
 0 1 105 106
-22
+21
 end_operator
 begin_operator
 goto p424 p0
@@ -118565,55 +116291,55 @@ goto p424 p0
 0 1
 1
 0 1 106 0
-634
+612
 end_operator
 begin_operator
 goto p424 p372
 1
 0 1
 1
-0 1 106 63
-61
+0 1 106 59
+59
 end_operator
 begin_operator
 goto p424 p373
 1
 0 1
 1
-0 1 106 64
-49
+0 1 106 60
+47
 end_operator
 begin_operator
 goto p424 p374
 1
 0 1
 1
-0 1 106 65
-43
+0 1 106 61
+42
 end_operator
 begin_operator
 goto p424 p397
 1
 0 1
 1
-0 1 106 79
-49
+0 1 106 77
+47
 end_operator
 begin_operator
 goto p424 p398
 1
 0 1
 1
-0 1 106 80
-31
+0 1 106 78
+30
 end_operator
 begin_operator
 goto p424 p399
 1
 0 1
 1
-0 1 106 81
-22
+0 1 106 79
+21
 end_operator
 begin_operator
 goto p424 p422
@@ -118621,7 +116347,7 @@ goto p424 p422
 0 1
 1
 0 1 106 104
-43
+42
 end_operator
 begin_operator
 goto p424 p423
@@ -118629,7 +116355,7 @@ goto p424 p423
 0 1
 1
 0 1 106 105
-22
+21
 end_operator
 begin_operator
 goto p43 p0
@@ -118637,47 +116363,55 @@ goto p43 p0
 0 1
 1
 0 1 107 0
-394
+381
 end_operator
 begin_operator
 goto p43 p16
 1
 0 1
 1
-0 1 107 20
-49
+0 1 107 13
+47
 end_operator
 begin_operator
 goto p43 p17
 1
 0 1
 1
-0 1 107 21
-31
+0 1 107 14
+30
 end_operator
 begin_operator
 goto p43 p18
 1
 0 1
 1
-0 1 107 25
-22
+0 1 107 18
+21
 end_operator
 begin_operator
 goto p43 p19
 1
 0 1
 1
-0 1 107 26
-31
+0 1 107 19
+30
 end_operator
 begin_operator
 goto p43 p20
 1
 0 1
 1
-0 1 107 28
-49
+0 1 107 22
+47
+end_operator
+begin_operator
+goto p43 p42
+1
+0 1
+1
+0 1 107 101
+21
 end_operator
 begin_operator
 goto p43 p44
@@ -118685,7 +116419,7 @@ goto p43 p44
 0 1
 1
 0 1 107 108
-22
+21
 end_operator
 begin_operator
 goto p43 p45
@@ -118693,15 +116427,7 @@ goto p43 p45
 0 1
 1
 0 1 107 109
-43
-end_operator
-begin_operator
-goto p43 p46
-1
-0 1
-1
-0 1 107 110
-65
+42
 end_operator
 begin_operator
 goto p44 p0
@@ -118709,47 +116435,47 @@ goto p44 p0
 0 1
 1
 0 1 108 0
-416
+402
 end_operator
 begin_operator
 goto p44 p17
 1
 0 1
 1
-0 1 108 21
-49
+0 1 108 14
+47
 end_operator
 begin_operator
 goto p44 p18
 1
 0 1
 1
-0 1 108 25
-31
+0 1 108 18
+30
 end_operator
 begin_operator
 goto p44 p19
 1
 0 1
 1
-0 1 108 26
-22
+0 1 108 19
+21
 end_operator
 begin_operator
 goto p44 p20
 1
 0 1
 1
-0 1 108 28
-31
+0 1 108 22
+30
 end_operator
 begin_operator
-goto p44 p21
+goto p44 p42
 1
 0 1
 1
-0 1 108 30
-49
+0 1 108 101
+42
 end_operator
 begin_operator
 goto p44 p43
@@ -118757,7 +116483,7 @@ goto p44 p43
 0 1
 1
 0 1 108 107
-22
+21
 end_operator
 begin_operator
 goto p44 p45
@@ -118765,7 +116491,7 @@ goto p44 p45
 0 1
 1
 0 1 108 109
-22
+21
 end_operator
 begin_operator
 goto p44 p46
@@ -118773,7 +116499,7 @@ goto p44 p46
 0 1
 1
 0 1 108 110
-43
+42
 end_operator
 begin_operator
 goto p45 p0
@@ -118781,39 +116507,39 @@ goto p45 p0
 0 1
 1
 0 1 109 0
-437
+422
 end_operator
 begin_operator
 goto p45 p18
 1
 0 1
 1
-0 1 109 25
-49
+0 1 109 18
+47
 end_operator
 begin_operator
 goto p45 p19
 1
 0 1
 1
-0 1 109 26
-31
+0 1 109 19
+30
 end_operator
 begin_operator
 goto p45 p20
 1
 0 1
 1
-0 1 109 28
-22
+0 1 109 22
+21
 end_operator
 begin_operator
 goto p45 p21
 1
 0 1
 1
-0 1 109 30
-31
+0 1 109 24
+30
 end_operator
 begin_operator
 goto p45 p43
@@ -118821,7 +116547,7 @@ goto p45 p43
 0 1
 1
 0 1 109 107
-43
+42
 end_operator
 begin_operator
 goto p45 p44
@@ -118829,7 +116555,7 @@ goto p45 p44
 0 1
 1
 0 1 109 108
-22
+21
 end_operator
 begin_operator
 goto p45 p46
@@ -118837,7 +116563,7 @@ goto p45 p46
 0 1
 1
 0 1 109 110
-22
+21
 end_operator
 begin_operator
 goto p45 p47
@@ -118845,7 +116571,7 @@ goto p45 p47
 0 1
 1
 0 1 109 111
-43
+42
 end_operator
 begin_operator
 goto p46 p0
@@ -118853,31 +116579,31 @@ goto p46 p0
 0 1
 1
 0 1 110 0
-459
+443
 end_operator
 begin_operator
 goto p46 p20
 1
 0 1
 1
-0 1 110 28
-31
+0 1 110 22
+30
 end_operator
 begin_operator
 goto p46 p21
 1
 0 1
 1
-0 1 110 30
-22
+0 1 110 24
+21
 end_operator
 begin_operator
 goto p46 p22
 1
 0 1
 1
-0 1 110 31
-31
+0 1 110 25
+30
 end_operator
 begin_operator
 goto p46 p44
@@ -118885,7 +116611,7 @@ goto p46 p44
 0 1
 1
 0 1 110 108
-43
+42
 end_operator
 begin_operator
 goto p46 p45
@@ -118893,7 +116619,7 @@ goto p46 p45
 0 1
 1
 0 1 110 109
-22
+21
 end_operator
 begin_operator
 goto p46 p47
@@ -118901,7 +116627,7 @@ goto p46 p47
 0 1
 1
 0 1 110 111
-22
+21
 end_operator
 begin_operator
 goto p46 p48
@@ -118909,7 +116635,7 @@ goto p46 p48
 0 1
 1
 0 1 110 112
-43
+42
 end_operator
 begin_operator
 goto p46 p72
@@ -118917,7 +116643,7 @@ goto p46 p72
 0 1
 1
 0 1 110 120
-31
+30
 end_operator
 begin_operator
 goto p47 p0
@@ -118925,31 +116651,31 @@ goto p47 p0
 0 1
 1
 0 1 111 0
-481
+464
 end_operator
 begin_operator
 goto p47 p21
 1
 0 1
 1
-0 1 111 30
-31
+0 1 111 24
+30
 end_operator
 begin_operator
 goto p47 p22
 1
 0 1
 1
-0 1 111 31
-22
+0 1 111 25
+21
 end_operator
 begin_operator
 goto p47 p23
 1
 0 1
 1
-0 1 111 34
-31
+0 1 111 29
+30
 end_operator
 begin_operator
 goto p47 p46
@@ -118957,7 +116683,7 @@ goto p47 p46
 0 1
 1
 0 1 111 110
-22
+21
 end_operator
 begin_operator
 goto p47 p48
@@ -118965,7 +116691,7 @@ goto p47 p48
 0 1
 1
 0 1 111 112
-22
+21
 end_operator
 begin_operator
 goto p47 p49
@@ -118973,7 +116699,7 @@ goto p47 p49
 0 1
 1
 0 1 111 113
-43
+42
 end_operator
 begin_operator
 goto p47 p72
@@ -118981,7 +116707,7 @@ goto p47 p72
 0 1
 1
 0 1 111 120
-22
+21
 end_operator
 begin_operator
 goto p47 p73
@@ -118989,7 +116715,7 @@ goto p47 p73
 0 1
 1
 0 1 111 121
-31
+30
 end_operator
 begin_operator
 goto p48 p0
@@ -118997,31 +116723,31 @@ goto p48 p0
 0 1
 1
 0 1 112 0
-503
+485
 end_operator
 begin_operator
 goto p48 p22
 1
 0 1
 1
-0 1 112 31
-31
+0 1 112 25
+30
 end_operator
 begin_operator
 goto p48 p23
 1
 0 1
 1
-0 1 112 34
-22
+0 1 112 29
+21
 end_operator
 begin_operator
 goto p48 p24
 1
 0 1
 1
-0 1 112 35
-31
+0 1 112 30
+30
 end_operator
 begin_operator
 goto p48 p47
@@ -119029,7 +116755,7 @@ goto p48 p47
 0 1
 1
 0 1 112 111
-22
+21
 end_operator
 begin_operator
 goto p48 p49
@@ -119037,7 +116763,7 @@ goto p48 p49
 0 1
 1
 0 1 112 113
-22
+21
 end_operator
 begin_operator
 goto p48 p72
@@ -119045,7 +116771,7 @@ goto p48 p72
 0 1
 1
 0 1 112 120
-31
+30
 end_operator
 begin_operator
 goto p48 p73
@@ -119053,7 +116779,7 @@ goto p48 p73
 0 1
 1
 0 1 112 121
-22
+21
 end_operator
 begin_operator
 goto p48 p74
@@ -119061,7 +116787,7 @@ goto p48 p74
 0 1
 1
 0 1 112 122
-31
+30
 end_operator
 begin_operator
 goto p49 p0
@@ -119069,23 +116795,23 @@ goto p49 p0
 0 1
 1
 0 1 113 0
-524
+506
 end_operator
 begin_operator
 goto p49 p23
 1
 0 1
 1
-0 1 113 34
-31
+0 1 113 29
+30
 end_operator
 begin_operator
 goto p49 p24
 1
 0 1
 1
-0 1 113 35
-22
+0 1 113 30
+21
 end_operator
 begin_operator
 goto p49 p47
@@ -119093,7 +116819,7 @@ goto p49 p47
 0 1
 1
 0 1 113 111
-43
+42
 end_operator
 begin_operator
 goto p49 p48
@@ -119101,7 +116827,15 @@ goto p49 p48
 0 1
 1
 0 1 113 112
-22
+21
+end_operator
+begin_operator
+goto p49 p72
+1
+0 1
+1
+0 1 113 120
+47
 end_operator
 begin_operator
 goto p49 p73
@@ -119109,7 +116843,7 @@ goto p49 p73
 0 1
 1
 0 1 113 121
-31
+30
 end_operator
 begin_operator
 goto p49 p74
@@ -119117,23 +116851,15 @@ goto p49 p74
 0 1
 1
 0 1 113 122
-22
-end_operator
-begin_operator
-goto p49 p98
-1
-0 1
-1
-0 1 113 131
-49
+21
 end_operator
 begin_operator
 goto p49 p99
 1
 0 1
 1
-0 1 113 132
-43
+0 1 113 130
+42
 end_operator
 begin_operator
 goto p54 p0
@@ -119141,31 +116867,31 @@ goto p54 p0
 0 1
 1
 0 1 114 0
-97
-end_operator
-begin_operator
-goto p54 p104
-1
-0 1
-1
-0 1 114 2
-43
+94
 end_operator
 begin_operator
 goto p54 p105
 1
 0 1
 1
-0 1 114 3
-49
+0 1 114 2
+47
 end_operator
 begin_operator
 goto p54 p3
 1
 0 1
 1
-0 1 114 45
-49
+0 1 114 41
+47
+end_operator
+begin_operator
+goto p54 p32
+1
+0 1
+1
+0 1 114 44
+66
 end_operator
 begin_operator
 goto p54 p56
@@ -119173,39 +116899,39 @@ goto p54 p56
 0 1
 1
 0 1 114 115
-43
+42
 end_operator
 begin_operator
-goto p54 p78
+goto p54 p57
 1
 0 1
 1
-0 1 114 123
-31
+0 1 114 116
+63
 end_operator
 begin_operator
 goto p54 p79
 1
 0 1
 1
-0 1 114 124
-22
-end_operator
-begin_operator
-goto p54 p80
-1
-0 1
-1
-0 1 114 126
-31
+0 1 114 123
+21
 end_operator
 begin_operator
 goto p54 p81
 1
 0 1
 1
-0 1 114 127
-49
+0 1 114 125
+47
+end_operator
+begin_operator
+goto p54 p82
+1
+0 1
+1
+0 1 114 126
+66
 end_operator
 begin_operator
 goto p56 p0
@@ -119213,23 +116939,23 @@ goto p56 p0
 0 1
 1
 0 1 115 0
-137
-end_operator
-begin_operator
-goto p56 p106
-1
-0 1
-1
-0 1 115 4
-43
+133
 end_operator
 begin_operator
 goto p56 p32
 1
 0 1
 1
-0 1 115 48
-31
+0 1 115 44
+30
+end_operator
+begin_operator
+goto p56 p33
+1
+0 1
+1
+0 1 115 49
+47
 end_operator
 begin_operator
 goto p56 p54
@@ -119237,7 +116963,7 @@ goto p56 p54
 0 1
 1
 0 1 115 114
-43
+42
 end_operator
 begin_operator
 goto p56 p57
@@ -119245,7 +116971,7 @@ goto p56 p57
 0 1
 1
 0 1 115 116
-22
+21
 end_operator
 begin_operator
 goto p56 p58
@@ -119253,31 +116979,31 @@ goto p56 p58
 0 1
 1
 0 1 115 117
-43
+42
 end_operator
 begin_operator
-goto p56 p80
+goto p56 p79
 1
 0 1
 1
-0 1 115 126
-31
+0 1 115 123
+47
 end_operator
 begin_operator
 goto p56 p81
 1
 0 1
 1
-0 1 115 127
-22
+0 1 115 125
+21
 end_operator
 begin_operator
 goto p56 p82
 1
 0 1
 1
-0 1 115 128
-31
+0 1 115 126
+30
 end_operator
 begin_operator
 goto p57 p0
@@ -119285,23 +117011,23 @@ goto p57 p0
 0 1
 1
 0 1 116 0
-159
+153
 end_operator
 begin_operator
 goto p57 p32
 1
 0 1
 1
-0 1 116 48
-22
+0 1 116 44
+21
 end_operator
 begin_operator
 goto p57 p33
 1
 0 1
 1
-0 1 116 53
-31
+0 1 116 49
+30
 end_operator
 begin_operator
 goto p57 p56
@@ -119309,7 +117035,7 @@ goto p57 p56
 0 1
 1
 0 1 116 115
-22
+21
 end_operator
 begin_operator
 goto p57 p58
@@ -119317,7 +117043,7 @@ goto p57 p58
 0 1
 1
 0 1 116 117
-22
+21
 end_operator
 begin_operator
 goto p57 p59
@@ -119325,31 +117051,31 @@ goto p57 p59
 0 1
 1
 0 1 116 118
-43
+42
 end_operator
 begin_operator
 goto p57 p81
 1
 0 1
 1
-0 1 116 127
-31
+0 1 116 125
+30
 end_operator
 begin_operator
 goto p57 p82
 1
 0 1
 1
-0 1 116 128
-22
+0 1 116 126
+21
 end_operator
 begin_operator
 goto p57 p83
 1
 0 1
 1
-0 1 116 129
-31
+0 1 116 127
+30
 end_operator
 begin_operator
 goto p58 p0
@@ -119357,31 +117083,31 @@ goto p58 p0
 0 1
 1
 0 1 117 0
-181
+174
 end_operator
 begin_operator
 goto p58 p32
 1
 0 1
 1
-0 1 117 48
-31
+0 1 117 44
+30
 end_operator
 begin_operator
 goto p58 p33
 1
 0 1
 1
-0 1 117 53
-22
+0 1 117 49
+21
 end_operator
 begin_operator
 goto p58 p34
 1
 0 1
 1
-0 1 117 54
-31
+0 1 117 50
+30
 end_operator
 begin_operator
 goto p58 p56
@@ -119389,7 +117115,7 @@ goto p58 p56
 0 1
 1
 0 1 117 115
-43
+42
 end_operator
 begin_operator
 goto p58 p57
@@ -119397,7 +117123,7 @@ goto p58 p57
 0 1
 1
 0 1 117 116
-22
+21
 end_operator
 begin_operator
 goto p58 p59
@@ -119405,23 +117131,23 @@ goto p58 p59
 0 1
 1
 0 1 117 118
-22
+21
 end_operator
 begin_operator
 goto p58 p82
 1
 0 1
 1
-0 1 117 128
-31
+0 1 117 126
+30
 end_operator
 begin_operator
 goto p58 p83
 1
 0 1
 1
-0 1 117 129
-22
+0 1 117 127
+21
 end_operator
 begin_operator
 goto p59 p0
@@ -119429,31 +117155,39 @@ goto p59 p0
 0 1
 1
 0 1 118 0
-202
+195
+end_operator
+begin_operator
+goto p59 p10
+1
+0 1
+1
+0 1 118 1
+47
 end_operator
 begin_operator
 goto p59 p33
 1
 0 1
 1
-0 1 118 53
-31
+0 1 118 49
+30
 end_operator
 begin_operator
 goto p59 p34
 1
 0 1
 1
-0 1 118 54
-22
+0 1 118 50
+21
 end_operator
 begin_operator
 goto p59 p35
 1
 0 1
 1
-0 1 118 57
-31
+0 1 118 53
+30
 end_operator
 begin_operator
 goto p59 p57
@@ -119461,7 +117195,7 @@ goto p59 p57
 0 1
 1
 0 1 118 116
-43
+42
 end_operator
 begin_operator
 goto p59 p58
@@ -119469,31 +117203,23 @@ goto p59 p58
 0 1
 1
 0 1 118 117
-22
-end_operator
-begin_operator
-goto p59 p8
-1
-0 1
-1
-0 1 118 125
-49
+21
 end_operator
 begin_operator
 goto p59 p83
 1
 0 1
 1
-0 1 118 129
-31
+0 1 118 127
+30
 end_operator
 begin_operator
 goto p59 p9
 1
 0 1
 1
-0 1 118 130
-43
+0 1 118 128
+42
 end_operator
 begin_operator
 goto p7 p0
@@ -119501,31 +117227,31 @@ goto p7 p0
 0 1
 1
 0 1 119 0
-152
+147
 end_operator
 begin_operator
 goto p7 p32
 1
 0 1
 1
-0 1 119 48
-22
+0 1 119 44
+21
 end_operator
 begin_operator
 goto p7 p33
 1
 0 1
 1
-0 1 119 53
-31
+0 1 119 49
+30
 end_operator
 begin_operator
 goto p7 p34
 1
 0 1
 1
-0 1 119 54
-49
+0 1 119 50
+47
 end_operator
 begin_operator
 goto p7 p56
@@ -119533,7 +117259,7 @@ goto p7 p56
 0 1
 1
 0 1 119 115
-49
+47
 end_operator
 begin_operator
 goto p7 p57
@@ -119541,7 +117267,7 @@ goto p7 p57
 0 1
 1
 0 1 119 116
-43
+42
 end_operator
 begin_operator
 goto p7 p58
@@ -119549,23 +117275,23 @@ goto p7 p58
 0 1
 1
 0 1 119 117
-49
+47
 end_operator
 begin_operator
 goto p7 p8
 1
 0 1
 1
-0 1 119 125
-22
+0 1 119 124
+21
 end_operator
 begin_operator
 goto p7 p9
 1
 0 1
 1
-0 1 119 130
-43
+0 1 119 128
+42
 end_operator
 begin_operator
 goto p72 p0
@@ -119573,15 +117299,23 @@ goto p72 p0
 0 1
 1
 0 1 120 0
-484
+468
+end_operator
+begin_operator
+goto p72 p21
+1
+0 1
+1
+0 1 120 24
+47
 end_operator
 begin_operator
 goto p72 p22
 1
 0 1
 1
-0 1 120 31
-43
+0 1 120 25
+42
 end_operator
 begin_operator
 goto p72 p46
@@ -119589,7 +117323,7 @@ goto p72 p46
 0 1
 1
 0 1 120 110
-31
+30
 end_operator
 begin_operator
 goto p72 p47
@@ -119597,7 +117331,7 @@ goto p72 p47
 0 1
 1
 0 1 120 111
-22
+21
 end_operator
 begin_operator
 goto p72 p48
@@ -119605,15 +117339,7 @@ goto p72 p48
 0 1
 1
 0 1 120 112
-31
-end_operator
-begin_operator
-goto p72 p49
-1
-0 1
-1
-0 1 120 113
-49
+30
 end_operator
 begin_operator
 goto p72 p73
@@ -119621,7 +117347,7 @@ goto p72 p73
 0 1
 1
 0 1 120 121
-22
+21
 end_operator
 begin_operator
 goto p72 p74
@@ -119629,15 +117355,15 @@ goto p72 p74
 0 1
 1
 0 1 120 122
-43
+42
 end_operator
 begin_operator
 goto p72 p98
 1
 0 1
 1
-0 1 120 131
-31
+0 1 120 129
+30
 end_operator
 begin_operator
 goto p73 p0
@@ -119645,15 +117371,15 @@ goto p73 p0
 0 1
 1
 0 1 121 0
-506
+489
 end_operator
 begin_operator
 goto p73 p23
 1
 0 1
 1
-0 1 121 34
-43
+0 1 121 29
+42
 end_operator
 begin_operator
 goto p73 p47
@@ -119661,7 +117387,7 @@ goto p73 p47
 0 1
 1
 0 1 121 111
-31
+30
 end_operator
 begin_operator
 goto p73 p48
@@ -119669,7 +117395,7 @@ goto p73 p48
 0 1
 1
 0 1 121 112
-22
+21
 end_operator
 begin_operator
 goto p73 p49
@@ -119677,7 +117403,7 @@ goto p73 p49
 0 1
 1
 0 1 121 113
-31
+30
 end_operator
 begin_operator
 goto p73 p72
@@ -119685,7 +117411,7 @@ goto p73 p72
 0 1
 1
 0 1 121 120
-22
+21
 end_operator
 begin_operator
 goto p73 p74
@@ -119693,23 +117419,23 @@ goto p73 p74
 0 1
 1
 0 1 121 122
-22
+21
 end_operator
 begin_operator
 goto p73 p98
 1
 0 1
 1
-0 1 121 131
-22
+0 1 121 129
+21
 end_operator
 begin_operator
 goto p73 p99
 1
 0 1
 1
-0 1 121 132
-31
+0 1 121 130
+30
 end_operator
 begin_operator
 goto p74 p0
@@ -119717,23 +117443,23 @@ goto p74 p0
 0 1
 1
 0 1 122 0
-528
+510
 end_operator
 begin_operator
 goto p74 p124
 1
 0 1
 1
-0 1 122 10
-43
+0 1 122 6
+42
 end_operator
 begin_operator
 goto p74 p24
 1
 0 1
 1
-0 1 122 35
-43
+0 1 122 30
+42
 end_operator
 begin_operator
 goto p74 p48
@@ -119741,7 +117467,7 @@ goto p74 p48
 0 1
 1
 0 1 122 112
-31
+30
 end_operator
 begin_operator
 goto p74 p49
@@ -119749,7 +117475,7 @@ goto p74 p49
 0 1
 1
 0 1 122 113
-22
+21
 end_operator
 begin_operator
 goto p74 p72
@@ -119757,7 +117483,7 @@ goto p74 p72
 0 1
 1
 0 1 122 120
-43
+42
 end_operator
 begin_operator
 goto p74 p73
@@ -119765,1727 +117491,599 @@ goto p74 p73
 0 1
 1
 0 1 122 121
-22
+21
 end_operator
 begin_operator
 goto p74 p98
 1
 0 1
 1
-0 1 122 131
-31
+0 1 122 129
+30
 end_operator
 begin_operator
 goto p74 p99
 1
 0 1
 1
-0 1 122 132
-22
-end_operator
-begin_operator
-goto p78 p0
-1
-0 1
-1
-0 1 123 0
-92
-end_operator
-begin_operator
-goto p78 p104
-1
-0 1
-1
-0 1 123 2
-31
-end_operator
-begin_operator
-goto p78 p105
-1
-0 1
-1
-0 1 123 3
-49
-end_operator
-begin_operator
-goto p78 p129
-1
-0 1
-1
-0 1 123 11
-49
-end_operator
-begin_operator
-goto p78 p130
-1
-0 1
-1
-0 1 123 13
-61
-end_operator
-begin_operator
-goto p78 p54
-1
-0 1
-1
-0 1 123 114
-31
-end_operator
-begin_operator
-goto p78 p79
-1
-0 1
-1
-0 1 123 124
-22
-end_operator
-begin_operator
-goto p78 p80
-1
-0 1
-1
-0 1 123 126
-43
-end_operator
-begin_operator
-goto p78 p81
-1
-0 1
-1
-0 1 123 127
-65
+0 1 122 130
+21
 end_operator
 begin_operator
 goto p79 p0
 1
 0 1
 1
-0 1 124 0
-110
-end_operator
-begin_operator
-goto p79 p104
-1
-0 1
-1
-0 1 124 2
-22
+0 1 123 0
+106
 end_operator
 begin_operator
 goto p79 p105
 1
 0 1
 1
-0 1 124 3
-31
+0 1 123 2
+30
 end_operator
 begin_operator
-goto p79 p129
+goto p79 p3
 1
 0 1
 1
-0 1 124 11
-43
+0 1 123 41
+66
+end_operator
+begin_operator
+goto p79 p32
+1
+0 1
+1
+0 1 123 44
+76
 end_operator
 begin_operator
 goto p79 p54
 1
 0 1
 1
-0 1 124 114
-22
+0 1 123 114
+21
 end_operator
 begin_operator
 goto p79 p56
 1
 0 1
 1
-0 1 124 115
-49
+0 1 123 115
+47
 end_operator
 begin_operator
-goto p79 p78
+goto p79 p57
 1
 0 1
 1
-0 1 124 123
-22
-end_operator
-begin_operator
-goto p79 p80
-1
-0 1
-1
-0 1 124 126
-22
+0 1 123 116
+66
 end_operator
 begin_operator
 goto p79 p81
 1
 0 1
 1
-0 1 124 127
-43
+0 1 123 125
+42
+end_operator
+begin_operator
+goto p79 p82
+1
+0 1
+1
+0 1 123 126
+63
 end_operator
 begin_operator
 goto p8 p0
 1
 0 1
 1
-0 1 125 0
-174
+0 1 124 0
+168
 end_operator
 begin_operator
 goto p8 p10
 1
 0 1
 1
-0 1 125 1
-43
+0 1 124 1
+42
 end_operator
 begin_operator
 goto p8 p32
 1
 0 1
 1
-0 1 125 48
-31
+0 1 124 44
+30
 end_operator
 begin_operator
 goto p8 p33
 1
 0 1
 1
-0 1 125 53
-22
+0 1 124 49
+21
 end_operator
 begin_operator
 goto p8 p34
 1
 0 1
 1
-0 1 125 54
-31
+0 1 124 50
+30
 end_operator
 begin_operator
-goto p8 p57
+goto p8 p35
 1
 0 1
 1
-0 1 125 116
-49
+0 1 124 53
+47
 end_operator
 begin_operator
 goto p8 p58
 1
 0 1
 1
-0 1 125 117
-43
+0 1 124 117
+42
 end_operator
 begin_operator
 goto p8 p7
 1
 0 1
 1
-0 1 125 119
-22
+0 1 124 119
+21
 end_operator
 begin_operator
 goto p8 p9
 1
 0 1
 1
-0 1 125 130
-22
-end_operator
-begin_operator
-goto p80 p0
-1
-0 1
-1
-0 1 126 0
-128
-end_operator
-begin_operator
-goto p80 p10
-1
-0 1
-1
-0 1 126 1
-128
-end_operator
-begin_operator
-goto p80 p104
-1
-0 1
-1
-0 1 126 2
-31
-end_operator
-begin_operator
-goto p80 p105
-1
-0 1
-1
-0 1 126 3
-22
-end_operator
-begin_operator
-goto p80 p106
-1
-0 1
-1
-0 1 126 4
-31
-end_operator
-begin_operator
-goto p80 p107
-1
-0 1
-1
-0 1 126 5
-49
-end_operator
-begin_operator
-goto p80 p108
-1
-0 1
-1
-0 1 126 6
-69
-end_operator
-begin_operator
-goto p80 p11
-1
-0 1
-1
-0 1 126 7
-146
-end_operator
-begin_operator
-goto p80 p12
-1
-0 1
-1
-0 1 126 8
-166
-end_operator
-begin_operator
-goto p80 p123
-1
-0 1
-1
-0 1 126 9
-394
-end_operator
-begin_operator
-goto p80 p124
-1
-0 1
-1
-0 1 126 10
-416
-end_operator
-begin_operator
-goto p80 p129
-1
-0 1
-1
-0 1 126 11
-49
-end_operator
-begin_operator
-goto p80 p13
-1
-0 1
-1
-0 1 126 12
-186
-end_operator
-begin_operator
-goto p80 p130
-1
-0 1
-1
-0 1 126 13
-43
-end_operator
-begin_operator
-goto p80 p131
-1
-0 1
-1
-0 1 126 14
-49
-end_operator
-begin_operator
-goto p80 p14
-1
-0 1
-1
-0 1 126 15
-206
-end_operator
-begin_operator
-goto p80 p148
-1
-0 1
-1
-0 1 126 16
-398
-end_operator
-begin_operator
-goto p80 p149
-1
-0 1
-1
-0 1 126 17
-419
-end_operator
-begin_operator
-goto p80 p15
-1
-0 1
-1
-0 1 126 18
-228
-end_operator
-begin_operator
-goto p80 p150
-1
-0 1
-1
-0 1 126 19
-128
-end_operator
-begin_operator
-goto p80 p16
-1
-0 1
-1
-0 1 126 20
-249
-end_operator
-begin_operator
-goto p80 p17
-1
-0 1
-1
-0 1 126 21
-271
-end_operator
-begin_operator
-goto p80 p173
-1
-0 1
-1
-0 1 126 22
-401
-end_operator
-begin_operator
-goto p80 p174
-1
-0 1
-1
-0 1 126 23
-423
-end_operator
-begin_operator
-goto p80 p175
-1
-0 1
-1
-0 1 126 24
-141
-end_operator
-begin_operator
-goto p80 p18
-1
-0 1
-1
-0 1 126 25
-293
-end_operator
-begin_operator
-goto p80 p19
-1
-0 1
-1
-0 1 126 26
-314
-end_operator
-begin_operator
-goto p80 p199
-1
-0 1
-1
-0 1 126 27
-426
-end_operator
-begin_operator
-goto p80 p20
-1
-0 1
-1
-0 1 126 28
-336
-end_operator
-begin_operator
-goto p80 p200
-1
-0 1
-1
-0 1 126 29
-153
-end_operator
-begin_operator
-goto p80 p21
-1
-0 1
-1
-0 1 126 30
-358
-end_operator
-begin_operator
-goto p80 p22
-1
-0 1
-1
-0 1 126 31
-379
-end_operator
-begin_operator
-goto p80 p224
-1
-0 1
-1
-0 1 126 32
-430
-end_operator
-begin_operator
-goto p80 p225
-1
-0 1
-1
-0 1 126 33
-171
-end_operator
-begin_operator
-goto p80 p23
-1
-0 1
-1
-0 1 126 34
-401
-end_operator
-begin_operator
-goto p80 p24
-1
-0 1
-1
-0 1 126 35
-423
-end_operator
-begin_operator
-goto p80 p249
-1
-0 1
-1
-0 1 126 36
-433
-end_operator
-begin_operator
-goto p80 p250
-1
-0 1
-1
-0 1 126 37
-189
-end_operator
-begin_operator
-goto p80 p251
-1
-0 1
-1
-0 1 126 38
-176
-end_operator
-begin_operator
-goto p80 p273
-1
-0 1
-1
-0 1 126 39
-420
-end_operator
-begin_operator
-goto p80 p274
-1
-0 1
-1
-0 1 126 40
-440
-end_operator
-begin_operator
-goto p80 p275
-1
-0 1
-1
-0 1 126 41
-207
-end_operator
-begin_operator
-goto p80 p276
-1
-0 1
-1
-0 1 126 42
-194
-end_operator
-begin_operator
-goto p80 p298
-1
-0 1
-1
-0 1 126 43
-428
-end_operator
-begin_operator
-goto p80 p299
-1
-0 1
-1
-0 1 126 44
-448
-end_operator
-begin_operator
-goto p80 p3
-1
-0 1
-1
-0 1 126 45
-79
-end_operator
-begin_operator
-goto p80 p300
-1
-0 1
-1
-0 1 126 46
-225
-end_operator
-begin_operator
-goto p80 p301
-1
-0 1
-1
-0 1 126 47
-214
-end_operator
-begin_operator
-goto p80 p32
-1
-0 1
-1
-0 1 126 48
-61
-end_operator
-begin_operator
-goto p80 p323
-1
-0 1
-1
-0 1 126 49
-437
-end_operator
-begin_operator
-goto p80 p324
-1
-0 1
-1
-0 1 126 50
-457
-end_operator
-begin_operator
-goto p80 p325
-1
-0 1
-1
-0 1 126 51
-243
-end_operator
-begin_operator
-goto p80 p326
-1
-0 1
-1
-0 1 126 52
-234
-end_operator
-begin_operator
-goto p80 p33
-1
-0 1
-1
-0 1 126 53
-79
-end_operator
-begin_operator
-goto p80 p34
-1
-0 1
-1
-0 1 126 54
-97
-end_operator
-begin_operator
-goto p80 p348
-1
-0 1
-1
-0 1 126 55
-449
-end_operator
-begin_operator
-goto p80 p349
-1
-0 1
-1
-0 1 126 56
-467
-end_operator
-begin_operator
-goto p80 p35
-1
-0 1
-1
-0 1 126 57
-117
-end_operator
-begin_operator
-goto p80 p350
-1
-0 1
-1
-0 1 126 58
-263
-end_operator
-begin_operator
-goto p80 p351
-1
-0 1
-1
-0 1 126 59
-254
-end_operator
-begin_operator
-goto p80 p352
-1
-0 1
-1
-0 1 126 60
-249
-end_operator
-begin_operator
-goto p80 p36
-1
-0 1
-1
-0 1 126 61
-137
-end_operator
-begin_operator
-goto p80 p37
-1
-0 1
-1
-0 1 126 62
-159
-end_operator
-begin_operator
-goto p80 p372
-1
-0 1
-1
-0 1 126 63
-444
-end_operator
-begin_operator
-goto p80 p373
-1
-0 1
-1
-0 1 126 64
-462
-end_operator
-begin_operator
-goto p80 p374
-1
-0 1
-1
-0 1 126 65
-480
-end_operator
-begin_operator
-goto p80 p375
-1
-0 1
-1
-0 1 126 66
-283
-end_operator
-begin_operator
-goto p80 p376
-1
-0 1
-1
-0 1 126 67
-274
-end_operator
-begin_operator
-goto p80 p377
-1
-0 1
-1
-0 1 126 68
-271
-end_operator
-begin_operator
-goto p80 p378
-1
-0 1
-1
-0 1 126 69
-267
-end_operator
-begin_operator
-goto p80 p379
-1
-0 1
-1
-0 1 126 70
-264
-end_operator
-begin_operator
-goto p80 p38
-1
-0 1
-1
-0 1 126 71
-181
-end_operator
-begin_operator
-goto p80 p380
-1
-0 1
-1
-0 1 126 72
-260
-end_operator
-begin_operator
-goto p80 p381
-1
-0 1
-1
-0 1 126 73
-264
-end_operator
-begin_operator
-goto p80 p39
-1
-0 1
-1
-0 1 126 74
-202
-end_operator
-begin_operator
-goto p80 p393
-1
-0 1
-1
-0 1 126 75
-386
-end_operator
-begin_operator
-goto p80 p394
-1
-0 1
-1
-0 1 126 76
-404
-end_operator
-begin_operator
-goto p80 p395
-1
-0 1
-1
-0 1 126 77
-422
-end_operator
-begin_operator
-goto p80 p396
-1
-0 1
-1
-0 1 126 78
-439
-end_operator
-begin_operator
-goto p80 p397
-1
-0 1
-1
-0 1 126 79
-457
-end_operator
-begin_operator
-goto p80 p398
-1
-0 1
-1
-0 1 126 80
-475
-end_operator
-begin_operator
-goto p80 p399
-1
-0 1
-1
-0 1 126 81
-493
-end_operator
-begin_operator
-goto p80 p400
-1
-0 1
-1
-0 1 126 82
-303
-end_operator
-begin_operator
-goto p80 p401
-1
-0 1
-1
-0 1 126 83
-296
-end_operator
-begin_operator
-goto p80 p402
-1
-0 1
-1
-0 1 126 84
-293
-end_operator
-begin_operator
-goto p80 p403
-1
-0 1
-1
-0 1 126 85
-289
-end_operator
-begin_operator
-goto p80 p404
-1
-0 1
-1
-0 1 126 86
-286
-end_operator
-begin_operator
-goto p80 p405
-1
-0 1
-1
-0 1 126 87
-282
-end_operator
-begin_operator
-goto p80 p406
-1
-0 1
-1
-0 1 126 88
-286
-end_operator
-begin_operator
-goto p80 p407
-1
-0 1
-1
-0 1 126 89
-289
-end_operator
-begin_operator
-goto p80 p408
-1
-0 1
-1
-0 1 126 90
-293
-end_operator
-begin_operator
-goto p80 p409
-1
-0 1
-1
-0 1 126 91
-296
-end_operator
-begin_operator
-goto p80 p410
-1
-0 1
-1
-0 1 126 92
-303
-end_operator
-begin_operator
-goto p80 p411
-1
-0 1
-1
-0 1 126 93
-311
-end_operator
-begin_operator
-goto p80 p412
-1
-0 1
-1
-0 1 126 94
-322
-end_operator
-begin_operator
-goto p80 p413
-1
-0 1
-1
-0 1 126 95
-335
-end_operator
-begin_operator
-goto p80 p414
-1
-0 1
-1
-0 1 126 96
-347
-end_operator
-begin_operator
-goto p80 p415
-1
-0 1
-1
-0 1 126 97
-360
-end_operator
-begin_operator
-goto p80 p416
-1
-0 1
-1
-0 1 126 98
-373
-end_operator
-begin_operator
-goto p80 p417
-1
-0 1
-1
-0 1 126 99
-386
-end_operator
-begin_operator
-goto p80 p418
-1
-0 1
-1
-0 1 126 100
-399
-end_operator
-begin_operator
-goto p80 p419
-1
-0 1
-1
-0 1 126 101
-417
-end_operator
-begin_operator
-goto p80 p420
-1
-0 1
-1
-0 1 126 102
-435
-end_operator
-begin_operator
-goto p80 p421
-1
-0 1
-1
-0 1 126 103
-452
-end_operator
-begin_operator
-goto p80 p422
-1
-0 1
-1
-0 1 126 104
-470
-end_operator
-begin_operator
-goto p80 p423
-1
-0 1
-1
-0 1 126 105
-488
-end_operator
-begin_operator
-goto p80 p424
-1
-0 1
-1
-0 1 126 106
-506
-end_operator
-begin_operator
-goto p80 p43
-1
-0 1
-1
-0 1 126 107
-289
-end_operator
-begin_operator
-goto p80 p44
-1
-0 1
-1
-0 1 126 108
-311
-end_operator
-begin_operator
-goto p80 p45
-1
-0 1
-1
-0 1 126 109
-332
-end_operator
-begin_operator
-goto p80 p46
-1
-0 1
-1
-0 1 126 110
-354
-end_operator
-begin_operator
-goto p80 p47
-1
-0 1
-1
-0 1 126 111
-376
-end_operator
-begin_operator
-goto p80 p48
-1
-0 1
-1
-0 1 126 112
-398
-end_operator
-begin_operator
-goto p80 p49
-1
-0 1
-1
-0 1 126 113
-419
-end_operator
-begin_operator
-goto p80 p54
-1
-0 1
-1
-0 1 126 114
-31
-end_operator
-begin_operator
-goto p80 p56
-1
-0 1
-1
-0 1 126 115
-31
-end_operator
-begin_operator
-goto p80 p57
-1
-0 1
-1
-0 1 126 116
-49
-end_operator
-begin_operator
-goto p80 p58
-1
-0 1
-1
-0 1 126 117
-69
-end_operator
-begin_operator
-goto p80 p59
-1
-0 1
-1
-0 1 126 118
-90
-end_operator
-begin_operator
-goto p80 p7
-1
-0 1
-1
-0 1 126 119
-79
-end_operator
-begin_operator
-goto p80 p72
-1
-0 1
-1
-0 1 126 120
-372
-end_operator
-begin_operator
-goto p80 p73
-1
-0 1
-1
-0 1 126 121
-394
-end_operator
-begin_operator
-goto p80 p74
-1
-0 1
-1
-0 1 126 122
-416
-end_operator
-begin_operator
-goto p80 p78
-1
-0 1
-1
-0 1 126 123
-43
-end_operator
-begin_operator
-goto p80 p79
-1
-0 1
-1
-0 1 126 124
-22
-end_operator
-begin_operator
-goto p80 p8
-1
-0 1
-1
-0 1 126 125
-92
-end_operator
-begin_operator
-goto p80 p81
-1
-0 1
-1
-0 1 126 127
-22
-end_operator
-begin_operator
-goto p80 p82
-1
-0 1
-1
-0 1 126 128
-43
-end_operator
-begin_operator
-goto p80 p83
-1
-0 1
-1
-0 1 126 129
-65
-end_operator
-begin_operator
-goto p80 p9
-1
-0 1
-1
-0 1 126 130
-110
-end_operator
-begin_operator
-goto p80 p98
-1
-0 1
-1
-0 1 126 131
-391
-end_operator
-begin_operator
-goto p80 p99
-1
-0 1
-1
-0 1 126 132
-412
+0 1 124 128
+21
 end_operator
 begin_operator
 goto p81 p0
 1
 0 1
 1
-0 1 127 0
-146
+0 1 125 0
+141
 end_operator
 begin_operator
 goto p81 p105
 1
 0 1
 1
-0 1 127 3
-31
+0 1 125 2
+30
 end_operator
 begin_operator
-goto p81 p106
+goto p81 p54
 1
 0 1
 1
-0 1 127 4
-22
-end_operator
-begin_operator
-goto p81 p107
-1
-0 1
-1
-0 1 127 5
-31
+0 1 125 114
+47
 end_operator
 begin_operator
 goto p81 p56
 1
 0 1
 1
-0 1 127 115
-22
+0 1 125 115
+21
 end_operator
 begin_operator
 goto p81 p57
 1
 0 1
 1
-0 1 127 116
-31
+0 1 125 116
+30
 end_operator
 begin_operator
-goto p81 p80
+goto p81 p58
 1
 0 1
 1
-0 1 127 126
-22
+0 1 125 117
+47
+end_operator
+begin_operator
+goto p81 p79
+1
+0 1
+1
+0 1 125 123
+42
 end_operator
 begin_operator
 goto p81 p82
 1
 0 1
 1
-0 1 127 128
-22
+0 1 125 126
+21
 end_operator
 begin_operator
 goto p81 p83
 1
 0 1
 1
-0 1 127 129
-43
+0 1 125 127
+42
 end_operator
 begin_operator
 goto p82 p0
 1
 0 1
 1
-0 1 128 0
-166
+0 1 126 0
+160
 end_operator
 begin_operator
-goto p82 p106
+goto p82 p32
 1
 0 1
 1
-0 1 128 4
-31
+0 1 126 44
+42
 end_operator
 begin_operator
-goto p82 p107
+goto p82 p33
 1
 0 1
 1
-0 1 128 5
-22
-end_operator
-begin_operator
-goto p82 p108
-1
-0 1
-1
-0 1 128 6
-31
+0 1 126 49
+47
 end_operator
 begin_operator
 goto p82 p56
 1
 0 1
 1
-0 1 128 115
-31
+0 1 126 115
+30
 end_operator
 begin_operator
 goto p82 p57
 1
 0 1
 1
-0 1 128 116
-22
+0 1 126 116
+21
 end_operator
 begin_operator
 goto p82 p58
 1
 0 1
 1
-0 1 128 117
-31
+0 1 126 117
+30
+end_operator
+begin_operator
+goto p82 p59
+1
+0 1
+1
+0 1 126 118
+47
 end_operator
 begin_operator
 goto p82 p81
 1
 0 1
 1
-0 1 128 127
-22
+0 1 126 125
+21
 end_operator
 begin_operator
 goto p82 p83
 1
 0 1
 1
-0 1 128 129
-22
+0 1 126 127
+21
 end_operator
 begin_operator
 goto p83 p0
 1
 0 1
 1
-0 1 129 0
-186
+0 1 127 0
+179
 end_operator
 begin_operator
-goto p83 p107
+goto p83 p32
 1
 0 1
 1
-0 1 129 5
-31
-end_operator
-begin_operator
-goto p83 p108
-1
-0 1
-1
-0 1 129 6
-22
+0 1 127 44
+47
 end_operator
 begin_operator
 goto p83 p33
 1
 0 1
 1
-0 1 129 53
-43
+0 1 127 49
+42
+end_operator
+begin_operator
+goto p83 p56
+1
+0 1
+1
+0 1 127 115
+47
 end_operator
 begin_operator
 goto p83 p57
 1
 0 1
 1
-0 1 129 116
-31
+0 1 127 116
+30
 end_operator
 begin_operator
 goto p83 p58
 1
 0 1
 1
-0 1 129 117
-22
+0 1 127 117
+21
 end_operator
 begin_operator
 goto p83 p59
 1
 0 1
 1
-0 1 129 118
-31
+0 1 127 118
+30
 end_operator
 begin_operator
 goto p83 p81
 1
 0 1
 1
-0 1 129 127
-43
+0 1 127 125
+42
 end_operator
 begin_operator
 goto p83 p82
 1
 0 1
 1
-0 1 129 128
-22
+0 1 127 126
+21
 end_operator
 begin_operator
 goto p9 p0
 1
 0 1
 1
-0 1 130 0
-195
+0 1 128 0
+189
 end_operator
 begin_operator
 goto p9 p10
 1
 0 1
 1
-0 1 130 1
-22
+0 1 128 1
+21
 end_operator
 begin_operator
 goto p9 p11
 1
 0 1
 1
-0 1 130 7
-43
+0 1 128 3
+42
 end_operator
 begin_operator
 goto p9 p33
 1
 0 1
 1
-0 1 130 53
-31
+0 1 128 49
+30
 end_operator
 begin_operator
 goto p9 p34
 1
 0 1
 1
-0 1 130 54
-22
+0 1 128 50
+21
 end_operator
 begin_operator
 goto p9 p35
 1
 0 1
 1
-0 1 130 57
-31
+0 1 128 53
+30
 end_operator
 begin_operator
 goto p9 p59
 1
 0 1
 1
-0 1 130 118
-43
+0 1 128 118
+42
 end_operator
 begin_operator
 goto p9 p7
 1
 0 1
 1
-0 1 130 119
-43
+0 1 128 119
+42
 end_operator
 begin_operator
 goto p9 p8
 1
 0 1
 1
-0 1 130 125
-22
+0 1 128 124
+21
 end_operator
 begin_operator
 goto p98 p0
 1
 0 1
 1
-0 1 131 0
-510
+0 1 129 0
+492
 end_operator
 begin_operator
 goto p98 p123
 1
 0 1
 1
-0 1 131 9
-22
+0 1 129 5
+21
 end_operator
 begin_operator
 goto p98 p124
 1
 0 1
 1
-0 1 131 10
-31
+0 1 129 6
+30
 end_operator
 begin_operator
 goto p98 p148
 1
 0 1
 1
-0 1 131 16
-43
+0 1 129 9
+42
 end_operator
 begin_operator
 goto p98 p48
 1
 0 1
 1
-0 1 131 112
-43
+0 1 129 112
+42
 end_operator
 begin_operator
 goto p98 p72
 1
 0 1
 1
-0 1 131 120
-31
+0 1 129 120
+30
 end_operator
 begin_operator
 goto p98 p73
 1
 0 1
 1
-0 1 131 121
-22
+0 1 129 121
+21
 end_operator
 begin_operator
 goto p98 p74
 1
 0 1
 1
-0 1 131 122
-31
+0 1 129 122
+30
 end_operator
 begin_operator
 goto p98 p99
 1
 0 1
 1
-0 1 131 132
-22
+0 1 129 130
+21
 end_operator
 begin_operator
 goto p99 p0
 1
 0 1
 1
-0 1 132 0
-531
+0 1 130 0
+513
 end_operator
 begin_operator
 goto p99 p123
 1
 0 1
 1
-0 1 132 9
-31
+0 1 130 5
+30
 end_operator
 begin_operator
 goto p99 p124
 1
 0 1
 1
-0 1 132 10
-22
+0 1 130 6
+21
 end_operator
 begin_operator
 goto p99 p149
 1
 0 1
 1
-0 1 132 17
-43
+0 1 130 10
+42
 end_operator
 begin_operator
 goto p99 p49
 1
 0 1
 1
-0 1 132 113
-43
+0 1 130 113
+42
 end_operator
 begin_operator
 goto p99 p72
 1
 0 1
 1
-0 1 132 120
-49
+0 1 130 120
+47
 end_operator
 begin_operator
 goto p99 p73
 1
 0 1
 1
-0 1 132 121
-31
+0 1 130 121
+30
 end_operator
 begin_operator
 goto p99 p74
 1
 0 1
 1
-0 1 132 122
-22
+0 1 130 122
+21
 end_operator
 begin_operator
 goto p99 p98
 1
 0 1
 1
-0 1 132 131
-22
+0 1 130 129
+21
 end_operator
 begin_operator
 observe p10
@@ -121494,907 +118092,898 @@ observe p10
 0 1
 1
 0 2 -1 0
-145
-end_operator
-begin_operator
-observe p104
-2
-1 2
-0 1
-1
-0 4 -1 0
-145
-end_operator
-begin_operator
-observe p105
-2
-1 3
-0 1
-1
-0 6 -1 0
-145
-end_operator
-begin_operator
-observe p106
-2
-1 4
-0 1
-1
-0 8 -1 0
-145
-end_operator
-begin_operator
-observe p107
-2
-1 5
-0 1
-1
-0 10 -1 0
-145
-end_operator
-begin_operator
-observe p108
-2
-1 6
-0 1
-1
-0 12 -1 0
-145
+140
 end_operator
 begin_operator
 observe p11
 2
-1 7
+1 3
 0 1
 1
-0 14 -1 0
-145
+0 4 -1 0
+140
 end_operator
 begin_operator
 observe p12
 2
-1 8
+1 4
 0 1
 1
-0 16 -1 0
-145
+0 6 -1 0
+140
 end_operator
 begin_operator
 observe p123
 2
-1 9
+1 5
 0 1
 1
-0 18 -1 0
-145
+0 8 -1 0
+140
 end_operator
 begin_operator
 observe p124
 2
-1 10
+1 6
 0 1
 1
-0 20 -1 0
-145
-end_operator
-begin_operator
-observe p129
-2
-1 11
-0 1
-1
-0 22 -1 0
-145
+0 10 -1 0
+140
 end_operator
 begin_operator
 observe p13
 2
-1 12
+1 7
 0 1
 1
-0 24 -1 0
-145
-end_operator
-begin_operator
-observe p130
-2
-1 13
-0 1
-1
-0 26 -1 0
-145
-end_operator
-begin_operator
-observe p131
-2
-1 14
-0 1
-1
-0 28 -1 0
-145
+0 12 -1 0
+140
 end_operator
 begin_operator
 observe p14
 2
-1 15
+1 8
 0 1
 1
-0 30 -1 0
-145
+0 14 -1 0
+140
 end_operator
 begin_operator
 observe p148
 2
-1 16
+1 9
 0 1
 1
-0 32 -1 0
-145
+0 16 -1 0
+140
 end_operator
 begin_operator
 observe p149
 2
-1 17
+1 10
 0 1
 1
-0 34 -1 0
-145
+0 18 -1 0
+140
 end_operator
 begin_operator
 observe p15
 2
-1 18
+1 11
 0 1
 1
-0 36 -1 0
-145
+0 20 -1 0
+140
 end_operator
 begin_operator
 observe p150
 2
-1 19
+1 12
 0 1
 1
-0 38 -1 0
-145
+0 22 -1 0
+140
 end_operator
 begin_operator
 observe p16
 2
-1 20
+1 13
 0 1
 1
-0 40 -1 0
-145
+0 24 -1 0
+140
 end_operator
 begin_operator
 observe p17
 2
-1 21
+1 14
 0 1
 1
-0 42 -1 0
-145
+0 26 -1 0
+140
 end_operator
 begin_operator
 observe p173
 2
-1 22
+1 15
 0 1
 1
-0 44 -1 0
-145
+0 28 -1 0
+140
 end_operator
 begin_operator
 observe p174
 2
-1 23
+1 16
 0 1
 1
-0 46 -1 0
-145
+0 30 -1 0
+140
 end_operator
 begin_operator
 observe p175
 2
-1 24
+1 17
 0 1
 1
-0 48 -1 0
-145
+0 32 -1 0
+140
 end_operator
 begin_operator
 observe p18
 2
-1 25
+1 18
 0 1
 1
-0 50 -1 0
-145
+0 34 -1 0
+140
 end_operator
 begin_operator
 observe p19
 2
-1 26
+1 19
 0 1
 1
-0 52 -1 0
-145
+0 36 -1 0
+140
+end_operator
+begin_operator
+observe p198
+2
+1 20
+0 1
+1
+0 38 -1 0
+140
 end_operator
 begin_operator
 observe p199
 2
-1 27
+1 21
 0 1
 1
-0 54 -1 0
-145
+0 40 -1 0
+140
 end_operator
 begin_operator
 observe p20
 2
-1 28
+1 22
 0 1
 1
-0 56 -1 0
-145
+0 42 -1 0
+140
 end_operator
 begin_operator
 observe p200
 2
-1 29
+1 23
 0 1
 1
-0 58 -1 0
-145
+0 44 -1 0
+140
 end_operator
 begin_operator
 observe p21
 2
-1 30
+1 24
 0 1
 1
-0 60 -1 0
-145
+0 46 -1 0
+140
 end_operator
 begin_operator
 observe p22
 2
-1 31
+1 25
 0 1
 1
-0 62 -1 0
-145
+0 48 -1 0
+140
+end_operator
+begin_operator
+observe p223
+2
+1 26
+0 1
+1
+0 50 -1 0
+140
 end_operator
 begin_operator
 observe p224
 2
-1 32
+1 27
 0 1
 1
-0 64 -1 0
-145
+0 52 -1 0
+140
 end_operator
 begin_operator
 observe p225
 2
-1 33
+1 28
 0 1
 1
-0 66 -1 0
-145
+0 54 -1 0
+140
 end_operator
 begin_operator
 observe p23
 2
-1 34
+1 29
 0 1
 1
-0 68 -1 0
-145
+0 56 -1 0
+140
 end_operator
 begin_operator
 observe p24
 2
-1 35
+1 30
 0 1
 1
-0 70 -1 0
-145
+0 58 -1 0
+140
+end_operator
+begin_operator
+observe p248
+2
+1 31
+0 1
+1
+0 60 -1 0
+140
 end_operator
 begin_operator
 observe p249
 2
-1 36
+1 32
 0 1
 1
-0 72 -1 0
-145
+0 62 -1 0
+140
 end_operator
 begin_operator
 observe p250
 2
-1 37
+1 33
 0 1
 1
-0 74 -1 0
-145
+0 64 -1 0
+140
 end_operator
 begin_operator
 observe p251
 2
-1 38
+1 34
 0 1
 1
-0 76 -1 0
-145
+0 66 -1 0
+140
 end_operator
 begin_operator
 observe p273
 2
-1 39
+1 35
 0 1
 1
-0 78 -1 0
-145
+0 68 -1 0
+140
 end_operator
 begin_operator
 observe p274
 2
-1 40
+1 36
 0 1
 1
-0 80 -1 0
-145
+0 70 -1 0
+140
 end_operator
 begin_operator
 observe p275
 2
-1 41
+1 37
 0 1
 1
-0 82 -1 0
-145
+0 72 -1 0
+140
 end_operator
 begin_operator
 observe p276
 2
-1 42
+1 38
 0 1
 1
-0 84 -1 0
-145
+0 74 -1 0
+140
 end_operator
 begin_operator
 observe p298
 2
-1 43
+1 39
 0 1
 1
-0 86 -1 0
-145
+0 76 -1 0
+140
 end_operator
 begin_operator
 observe p299
 2
-1 44
+1 40
 0 1
 1
-0 88 -1 0
-145
+0 78 -1 0
+140
 end_operator
 begin_operator
 observe p3
 2
-1 45
+1 41
 0 1
 1
-0 90 -1 0
-145
+0 80 -1 0
+140
 end_operator
 begin_operator
 observe p300
 2
-1 46
+1 42
 0 1
 1
-0 92 -1 0
-145
+0 82 -1 0
+140
 end_operator
 begin_operator
 observe p301
 2
-1 47
+1 43
 0 1
 1
-0 94 -1 0
-145
+0 84 -1 0
+140
 end_operator
 begin_operator
 observe p32
 2
-1 48
+1 44
 0 1
 1
-0 96 -1 0
-145
+0 86 -1 0
+140
 end_operator
 begin_operator
 observe p323
 2
-1 49
+1 45
 0 1
 1
-0 98 -1 0
-145
+0 88 -1 0
+140
 end_operator
 begin_operator
 observe p324
 2
-1 50
+1 46
 0 1
 1
-0 100 -1 0
-145
+0 90 -1 0
+140
 end_operator
 begin_operator
 observe p325
 2
-1 51
+1 47
 0 1
 1
-0 102 -1 0
-145
+0 92 -1 0
+140
 end_operator
 begin_operator
 observe p326
 2
-1 52
+1 48
 0 1
 1
-0 104 -1 0
-145
+0 94 -1 0
+140
 end_operator
 begin_operator
 observe p33
 2
-1 53
+1 49
 0 1
 1
-0 106 -1 0
-145
+0 96 -1 0
+140
 end_operator
 begin_operator
 observe p34
 2
-1 54
+1 50
 0 1
 1
-0 108 -1 0
-145
+0 98 -1 0
+140
 end_operator
 begin_operator
 observe p348
 2
-1 55
+1 51
 0 1
 1
-0 110 -1 0
-145
+0 100 -1 0
+140
 end_operator
 begin_operator
 observe p349
 2
-1 56
+1 52
 0 1
 1
-0 112 -1 0
-145
+0 102 -1 0
+140
 end_operator
 begin_operator
 observe p35
 2
-1 57
+1 53
 0 1
 1
-0 114 -1 0
-145
+0 104 -1 0
+140
 end_operator
 begin_operator
 observe p350
 2
-1 58
+1 54
 0 1
 1
-0 116 -1 0
-145
+0 106 -1 0
+140
 end_operator
 begin_operator
 observe p351
 2
-1 59
+1 55
 0 1
 1
-0 118 -1 0
-145
+0 108 -1 0
+140
 end_operator
 begin_operator
 observe p352
 2
-1 60
+1 56
 0 1
 1
-0 120 -1 0
-145
+0 110 -1 0
+140
 end_operator
 begin_operator
 observe p36
 2
-1 61
+1 57
 0 1
 1
-0 122 -1 0
-145
+0 112 -1 0
+140
 end_operator
 begin_operator
 observe p37
 2
-1 62
+1 58
 0 1
 1
-0 124 -1 0
-145
+0 114 -1 0
+140
 end_operator
 begin_operator
 observe p372
 2
-1 63
+1 59
 0 1
 1
-0 126 -1 0
-145
+0 116 -1 0
+140
 end_operator
 begin_operator
 observe p373
 2
-1 64
+1 60
 0 1
 1
-0 128 -1 0
-145
+0 118 -1 0
+140
 end_operator
 begin_operator
 observe p374
 2
-1 65
+1 61
 0 1
 1
-0 130 -1 0
-145
+0 120 -1 0
+140
 end_operator
 begin_operator
 observe p375
 2
-1 66
+1 62
 0 1
 1
-0 132 -1 0
-145
+0 122 -1 0
+140
 end_operator
 begin_operator
 observe p376
 2
-1 67
+1 63
 0 1
 1
-0 134 -1 0
-145
+0 124 -1 0
+140
 end_operator
 begin_operator
 observe p377
 2
-1 68
+1 64
 0 1
 1
-0 136 -1 0
-145
+0 126 -1 0
+140
 end_operator
 begin_operator
 observe p378
 2
-1 69
+1 65
 0 1
 1
-0 138 -1 0
-145
+0 128 -1 0
+140
 end_operator
 begin_operator
 observe p379
 2
-1 70
+1 66
 0 1
 1
-0 140 -1 0
-145
+0 130 -1 0
+140
 end_operator
 begin_operator
 observe p38
 2
-1 71
+1 67
 0 1
 1
-0 142 -1 0
-145
+0 132 -1 0
+140
 end_operator
 begin_operator
 observe p380
 2
-1 72
+1 68
 0 1
 1
-0 144 -1 0
-145
+0 134 -1 0
+140
 end_operator
 begin_operator
 observe p381
 2
-1 73
+1 69
 0 1
 1
-0 146 -1 0
-145
+0 136 -1 0
+140
+end_operator
+begin_operator
+observe p382
+2
+1 70
+0 1
+1
+0 138 -1 0
+140
 end_operator
 begin_operator
 observe p39
 2
-1 74
+1 71
 0 1
 1
-0 148 -1 0
-145
+0 140 -1 0
+140
+end_operator
+begin_operator
+observe p392
+2
+1 72
+0 1
+1
+0 142 -1 0
+140
 end_operator
 begin_operator
 observe p393
 2
-1 75
+1 73
 0 1
 1
-0 150 -1 0
-145
+0 144 -1 0
+140
 end_operator
 begin_operator
 observe p394
 2
-1 76
+1 74
 0 1
 1
-0 152 -1 0
-145
+0 146 -1 0
+140
 end_operator
 begin_operator
 observe p395
 2
-1 77
+1 75
 0 1
 1
-0 154 -1 0
-145
+0 148 -1 0
+140
 end_operator
 begin_operator
 observe p396
 2
-1 78
+1 76
 0 1
 1
-0 156 -1 0
-145
+0 150 -1 0
+140
 end_operator
 begin_operator
 observe p397
 2
-1 79
+1 77
 0 1
 1
-0 158 -1 0
-145
+0 152 -1 0
+140
 end_operator
 begin_operator
 observe p398
 2
-1 80
+1 78
 0 1
 1
-0 160 -1 0
-145
+0 154 -1 0
+140
 end_operator
 begin_operator
 observe p399
 2
-1 81
+1 79
 0 1
 1
-0 162 -1 0
-145
+0 156 -1 0
+140
+end_operator
+begin_operator
+observe p40
+2
+1 80
+0 1
+1
+0 158 -1 0
+140
 end_operator
 begin_operator
 observe p400
 2
-1 82
+1 81
 0 1
 1
-0 164 -1 0
-145
+0 160 -1 0
+140
 end_operator
 begin_operator
 observe p401
 2
-1 83
+1 82
 0 1
 1
-0 166 -1 0
-145
+0 162 -1 0
+140
 end_operator
 begin_operator
 observe p402
 2
-1 84
+1 83
 0 1
 1
-0 168 -1 0
-145
+0 164 -1 0
+140
 end_operator
 begin_operator
 observe p403
 2
-1 85
+1 84
 0 1
 1
-0 170 -1 0
-145
+0 166 -1 0
+140
 end_operator
 begin_operator
 observe p404
 2
-1 86
+1 85
 0 1
 1
-0 172 -1 0
-145
+0 168 -1 0
+140
 end_operator
 begin_operator
 observe p405
 2
-1 87
+1 86
 0 1
 1
-0 174 -1 0
-145
+0 170 -1 0
+140
 end_operator
 begin_operator
 observe p406
 2
-1 88
+1 87
 0 1
 1
-0 176 -1 0
-145
+0 172 -1 0
+140
 end_operator
 begin_operator
 observe p407
 2
-1 89
+1 88
 0 1
 1
-0 178 -1 0
-145
+0 174 -1 0
+140
 end_operator
 begin_operator
 observe p408
 2
-1 90
+1 89
 0 1
 1
-0 180 -1 0
-145
+0 176 -1 0
+140
 end_operator
 begin_operator
 observe p409
 2
-1 91
+1 90
 0 1
 1
-0 182 -1 0
-145
+0 178 -1 0
+140
 end_operator
 begin_operator
 observe p410
 2
-1 92
+1 91
 0 1
 1
-0 184 -1 0
-145
+0 180 -1 0
+140
 end_operator
 begin_operator
 observe p411
 2
-1 93
+1 92
 0 1
 1
-0 186 -1 0
-145
+0 182 -1 0
+140
 end_operator
 begin_operator
 observe p412
 2
-1 94
+1 93
 0 1
 1
-0 188 -1 0
-145
+0 184 -1 0
+140
 end_operator
 begin_operator
 observe p413
 2
-1 95
+1 94
 0 1
 1
-0 190 -1 0
-145
+0 186 -1 0
+140
 end_operator
 begin_operator
 observe p414
 2
-1 96
+1 95
 0 1
 1
-0 192 -1 0
-145
+0 188 -1 0
+140
 end_operator
 begin_operator
 observe p415
 2
-1 97
+1 96
 0 1
 1
-0 194 -1 0
-145
+0 190 -1 0
+140
 end_operator
 begin_operator
 observe p416
 2
-1 98
+1 97
 0 1
 1
-0 196 -1 0
-145
+0 192 -1 0
+140
 end_operator
 begin_operator
 observe p417
 2
-1 99
+1 98
 0 1
 1
-0 198 -1 0
-145
+0 194 -1 0
+140
 end_operator
 begin_operator
 observe p418
 2
-1 100
+1 99
 0 1
 1
-0 200 -1 0
-145
+0 196 -1 0
+140
 end_operator
 begin_operator
 observe p419
 2
+1 100
+0 1
+1
+0 198 -1 0
+140
+end_operator
+begin_operator
+observe p42
+2
 1 101
 0 1
 1
-0 202 -1 0
-145
+0 200 -1 0
+140
 end_operator
 begin_operator
 observe p420
@@ -122402,8 +118991,8 @@ observe p420
 1 102
 0 1
 1
-0 204 -1 0
-145
+0 202 -1 0
+140
 end_operator
 begin_operator
 observe p421
@@ -122411,8 +119000,8 @@ observe p421
 1 103
 0 1
 1
-0 206 -1 0
-145
+0 204 -1 0
+140
 end_operator
 begin_operator
 observe p422
@@ -122420,8 +119009,8 @@ observe p422
 1 104
 0 1
 1
-0 208 -1 0
-145
+0 206 -1 0
+140
 end_operator
 begin_operator
 observe p423
@@ -122429,8 +119018,8 @@ observe p423
 1 105
 0 1
 1
-0 210 -1 0
-145
+0 208 -1 0
+140
 end_operator
 begin_operator
 observe p424
@@ -122438,8 +119027,8 @@ observe p424
 1 106
 0 1
 1
-0 212 -1 0
-145
+0 210 -1 0
+140
 end_operator
 begin_operator
 observe p43
@@ -122447,8 +119036,8 @@ observe p43
 1 107
 0 1
 1
-0 214 -1 0
-145
+0 212 -1 0
+140
 end_operator
 begin_operator
 observe p44
@@ -122456,8 +119045,8 @@ observe p44
 1 108
 0 1
 1
-0 216 -1 0
-145
+0 214 -1 0
+140
 end_operator
 begin_operator
 observe p45
@@ -122465,8 +119054,8 @@ observe p45
 1 109
 0 1
 1
-0 218 -1 0
-145
+0 216 -1 0
+140
 end_operator
 begin_operator
 observe p46
@@ -122474,8 +119063,8 @@ observe p46
 1 110
 0 1
 1
-0 220 -1 0
-145
+0 218 -1 0
+140
 end_operator
 begin_operator
 observe p47
@@ -122483,8 +119072,8 @@ observe p47
 1 111
 0 1
 1
-0 222 -1 0
-145
+0 220 -1 0
+140
 end_operator
 begin_operator
 observe p48
@@ -122492,8 +119081,8 @@ observe p48
 1 112
 0 1
 1
-0 224 -1 0
-145
+0 222 -1 0
+140
 end_operator
 begin_operator
 observe p49
@@ -122501,8 +119090,8 @@ observe p49
 1 113
 0 1
 1
-0 226 -1 0
-145
+0 224 -1 0
+140
 end_operator
 begin_operator
 observe p54
@@ -122510,8 +119099,8 @@ observe p54
 1 114
 0 1
 1
-0 228 -1 0
-145
+0 226 -1 0
+140
 end_operator
 begin_operator
 observe p56
@@ -122519,8 +119108,8 @@ observe p56
 1 115
 0 1
 1
-0 230 -1 0
-145
+0 228 -1 0
+140
 end_operator
 begin_operator
 observe p57
@@ -122528,8 +119117,8 @@ observe p57
 1 116
 0 1
 1
-0 232 -1 0
-145
+0 230 -1 0
+140
 end_operator
 begin_operator
 observe p58
@@ -122537,8 +119126,8 @@ observe p58
 1 117
 0 1
 1
-0 234 -1 0
-145
+0 232 -1 0
+140
 end_operator
 begin_operator
 observe p59
@@ -122546,8 +119135,8 @@ observe p59
 1 118
 0 1
 1
-0 236 -1 0
-145
+0 234 -1 0
+140
 end_operator
 begin_operator
 observe p7
@@ -122555,8 +119144,8 @@ observe p7
 1 119
 0 1
 1
-0 238 -1 0
-145
+0 236 -1 0
+140
 end_operator
 begin_operator
 observe p72
@@ -122564,8 +119153,8 @@ observe p72
 1 120
 0 1
 1
-0 240 -1 0
-145
+0 238 -1 0
+140
 end_operator
 begin_operator
 observe p73
@@ -122573,8 +119162,8 @@ observe p73
 1 121
 0 1
 1
-0 242 -1 0
-145
+0 240 -1 0
+140
 end_operator
 begin_operator
 observe p74
@@ -122582,88 +119171,79 @@ observe p74
 1 122
 0 1
 1
-0 244 -1 0
-145
-end_operator
-begin_operator
-observe p78
-2
-1 123
-0 1
-1
-0 246 -1 0
-145
+0 242 -1 0
+140
 end_operator
 begin_operator
 observe p79
 2
-1 124
+1 123
 0 1
 1
-0 248 -1 0
-145
+0 244 -1 0
+140
 end_operator
 begin_operator
 observe p8
 2
-1 125
+1 124
 0 1
 1
-0 250 -1 0
-145
+0 246 -1 0
+140
 end_operator
 begin_operator
 observe p81
+2
+1 125
+0 1
+1
+0 248 -1 0
+140
+end_operator
+begin_operator
+observe p82
+2
+1 126
+0 1
+1
+0 250 -1 0
+140
+end_operator
+begin_operator
+observe p83
 2
 1 127
 0 1
 1
 0 252 -1 0
-145
+140
 end_operator
 begin_operator
-observe p82
+observe p9
 2
 1 128
 0 1
 1
 0 254 -1 0
-145
+140
 end_operator
 begin_operator
-observe p83
+observe p98
 2
 1 129
 0 1
 1
 0 256 -1 0
-145
+140
 end_operator
 begin_operator
-observe p9
+observe p99
 2
 1 130
 0 1
 1
 0 258 -1 0
-145
-end_operator
-begin_operator
-observe p98
-2
-1 131
-0 1
-1
-0 260 -1 0
-145
-end_operator
-begin_operator
-observe p99
-2
-1 132
-0 1
-1
-0 262 -1 0
-145
+140
 end_operator
 0
