@@ -188,3 +188,24 @@ def test_shipped_and_example_domains_are_read_by_the_independent_parser(domain: 
 
     d = parse_domain(ROOT / domain)
     assert {a.name for a in d.actions} == {"goto", "observe"}
+
+
+def test_benchmark_replan_every_reaches_the_planning_runs(tmp_path: Path) -> None:
+    """`benchmark --replan-every N` flies N observations a plan (more episodes than the whole plan's one);
+    a benchmark whose strategies do not read it refuses it."""
+    import csv
+
+    field = str(plain_field(tmp_path))
+    base = ["benchmark", "--models", "M1", "--field", field, "--fields", "1", "--budgets", "200",
+            "--cost-model", "hover", "--strategies", "planning", "--workers", "1", "--quiet", "--no-figures"]
+    replans = {}
+    for name, extra in (("whole", []), ("every2", ["--replan-every", "2"])):
+        code, _, err = run([*base, *extra, "--out", str(tmp_path / name)])
+        assert code == 0, err
+        rows = list(csv.DictReader(open(tmp_path / name / "runs.csv")))
+        replans[name] = int(float(rows[0]["replans"]))
+    assert replans["whole"] == 1 and replans["every2"] > 2, replans
+    assert '"replan_every": 2' in (tmp_path / "every2" / "campaign.json").read_text()
+    static = [("static" if a == "planning" else a) for a in base]
+    assert_refused([*static, "--replan-every", "3", "--out", str(tmp_path / "x")], None,
+                   ("--replan-every", "planning"))

@@ -132,6 +132,7 @@ class RunSpec:
     ablation: str = ""
     wind: str | None = None
     wind_met: str | None = None
+    replan_every: int | None = None
 
     @property
     def label(self) -> str:
@@ -167,7 +168,7 @@ class RunSpec:
             planner=None if self.planner == "default" else self.planner, movement=self.movement,
             budget_m=self.budget_m, cost_model=self.cost_model, n_goals=self.n_goals, stop_at=self.stop_at,
             use_budget=self.use_budget, horizon=self.horizon, domain=self.domain, wind=self.wind,
-            wind_met=self.wind_met,
+            wind_met=self.wind_met, replan_every=self.replan_every,
         )
         if self.threshold is not None:
             kw["threshold"] = self.threshold
@@ -241,6 +242,7 @@ class CampaignSpec:
     ablations: tuple[str, ...] = ()
     wind: str | None = None
     wind_met: str | None = None
+    replan_every: int | None = None
 
     def validate(self) -> CampaignSpec:
         """Check every argument; raise :class:`InputError` naming the first bad one.
@@ -367,7 +369,8 @@ class CampaignSpec:
                                         n_goals=self.n_goals, use_budget=self._use_budget(strategy),
                                         horizon=self.horizon, ablation=arm,
                                         domain=self.domain if strategy == "planning" else None,
-                                        wind=self.wind, wind_met=self.wind_met))
+                                        wind=self.wind, wind_met=self.wind_met,
+                                        replan_every=self.replan_every if strategy == "planning" else None))
         return out
 
     def manifest(self) -> dict[str, Any]:
@@ -417,7 +420,7 @@ def _check_names(values: Iterable[str], option: str, known: tuple[str, ...], all
 
 
 NEWER_OPTIONS: dict[str, Any] = {"use_budget": False, "horizon": "paper", "ablation": "", "ablations": [],
-                                 "domain": None, "wind": None, "wind_met": None}
+                                 "domain": None, "wind": None, "wind_met": None, "replan_every": None}
 """Options added after the first campaigns were run, with their default: left out of a run's or a
 manifest's JSON while at that default, so the folders of earlier campaigns still match."""
 

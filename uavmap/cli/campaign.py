@@ -32,6 +32,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(default: planning planning-tour planning-sweep planning-paper greedy "
                         "greedy-constrained static random; with --protocol paper: "
                         "planning-paper greedy greedy-constrained static random)")
+    p.add_argument("--replan-every", type=argtypes.positive_int, default=None, dest="replan_every",
+                   metavar="N", help="planning: observations flown from each plan before planning again "
+                                     "(default: the whole plan)")
     p.add_argument("--domain", default=None, metavar="FILE",
                    help="PDDL domain the planning strategy plans its episodes in (default "
                         "domain/uav-coverage.pddl)")
@@ -108,6 +111,8 @@ def command_line(spec: object, out: str) -> str:
         parts += ["--use-budget"]
     if spec.domain:
         parts += ["--domain", spec.domain]
+    if spec.replan_every is not None:
+        parts += ["--replan-every", str(spec.replan_every)]
     if spec.horizon != "paper":
         parts += ["--horizon", spec.horizon]
     if spec.ablations:
@@ -182,7 +187,8 @@ def refuse_unread(args: argparse.Namespace, strategies: list[str]) -> None:
             reads |= STRATEGIES[s].options
     for key, flag, given in (("planner", "--planner", args.planner != "default"),
                              ("domain", "--domain", args.domain is not None),
-                             ("n_goals", "--n", args.n_goals is not None)):
+                             ("n_goals", "--n", args.n_goals is not None),
+                             ("replan_every", "--replan-every", args.replan_every is not None)):
         if given and key not in reads:
             users = [n for n, c in STRATEGIES.items() if key in c.options]
             raise InputError(f"no strategy flown reads it; it applies to {', '.join(users)}", field=flag)
@@ -219,6 +225,7 @@ def _run(args: argparse.Namespace) -> int:
         thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
         ablations=ablations, domain=args.domain, wind=args.wind, wind_met=args.wind_met,
+        replan_every=args.replan_every,
     )
     command = command_line(spec, args.out)
     signal.signal(signal.SIGTERM, _interrupt)  # a terminated campaign stops its workers, as Ctrl-C does
