@@ -20,7 +20,7 @@ pytestmark = pytest.mark.timeout(90)
 def test_wind_from_uavmap_sitl_is_parsed_and_a_wind_change_replans(tmp_path: Path) -> None:
     path = write_field(tmp_path, w=6, h=5)
     field = load_field(path)
-    sim = start_sitl(field, speedup=40.0, prearm_s=1.0, speed_mps=12.0,
+    sim = start_sitl(field, speedup=10.0, prearm_s=1.0, speed_mps=12.0,
                      extra=["--wind", "6@270:0.3", "--wind-seed", "3"])  # python -m sims: real sockets
     try:
         v = MavlinkVehicle(field, sim.connect, hover_s=0.01)
