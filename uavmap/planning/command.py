@@ -257,13 +257,15 @@ def _declares_unused_numbers(domain: str | Path, pb: Problem) -> bool:
     shortcut never changes an answer."""
     if pb.kind.has_numeric_fluents() or pb.kind.has_int_fluents() or pb.kind.has_real_fluents():
         return False
+    from uavmap.pddl.domain import SList, Tok, read_sexpr
+
     try:
-        head = Path(domain).read_text(encoding="utf-8-sig", errors="replace")[:20000].lower()
-    except OSError:
+        root = read_sexpr(Path(domain).read_text(encoding="utf-8-sig", errors="replace"), domain)
+    except (OSError, InputError):
         return False
-    at = head.find(":requirements")
-    section = head[at: head.find(")", at)] if at >= 0 else ""
-    return any(r in section.split() for r in NUMBER_REQUIREMENTS)
+    declared = {t.text.lower() for x in root.items if isinstance(x, SList) and x.head() == ":requirements"
+                for t in x.items[1:] if isinstance(t, Tok)}
+    return bool(declared & set(NUMBER_REQUIREMENTS))
 
 
 def _run(name: str, pb: Problem, domain: str | Path, problem: str | Path, timeout_s: float,

@@ -688,8 +688,9 @@ class SoftGoalPlanner:
         w = PDDLWriter(pb)
         # the leg, observe and forgo costs are static functions: PDDL 3.1 asks :numeric-fluents for
         # them (the `pddl` parser refuses them under :action-costs alone); the kind stays classical
-        domain = w.get_domain().replace("(:requirements :strips :typing :action-costs)",
-                                        "(:requirements :strips :typing :numeric-fluents :action-costs)", 1)
+        domain = w.get_domain()
+        if ":numeric-fluents" not in domain:
+            domain = domain.replace("(:requirements", "(:requirements :numeric-fluents", 1)
         (self.folder / f"{self.calls:04d}-classical-domain.pddl").write_text(domain)
         w.write_problem(str(self.folder / f"{self.calls:04d}-classical.pddl"))
         self.journal["classical_file"] = f"{self.calls:04d}-classical.pddl"
