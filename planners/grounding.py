@@ -38,11 +38,12 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import gc
 import itertools
 import threading
 import time
 from collections import OrderedDict
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
@@ -87,6 +88,23 @@ def time_limit(seconds: float | None) -> Iterator[None]:
         yield
     finally:
         _LIMIT.at = previous
+
+
+@contextlib.contextmanager
+def paused_gc() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector in this block (restored after, if it was on).
+
+    Grounding allocates hundreds of thousands of small objects and no cycles worth collecting
+    meanwhile; each generation-2 pass walks the whole heap (the problem's expression nodes too) and
+    took a third of the time of grounding the 425-plot default problem.
+    """
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
 
 
 def _check_time() -> None:
@@ -143,6 +161,35 @@ def _resolve(spec: tuple[tuple[str, str], ...], env: dict[str, str]) -> tuple[st
     return tuple(env[n] if k == "v" else n for k, n in spec)
 
 
+Env = dict[str, str]
+"""A binding: variable (parameter) name -> object name."""
+
+
+def _args_getter(spec: tuple[tuple[str, str], ...]) -> Callable[[Env], tuple[str, ...]]:
+    """``env -> object names`` of an atom's arguments (:func:`_resolve` with ``spec`` fixed)."""
+    if all(k == "v" for k, _ in spec):
+        names = tuple(n for _, n in spec)
+        if not names:
+            return lambda env: ()
+        if len(names) == 1:
+            (a,) = names
+            return lambda env: (env[a],)
+        if len(names) == 2:
+            a, b = names
+            return lambda env: (env[a], env[b])
+        return lambda env: tuple(env[n] for n in names)
+    return lambda env: tuple(env[n] if k == "v" else n for k, n in spec)
+
+
+def _scaled(e: LinearExpr, factor: Number) -> LinearExpr:
+    """``factor * e``, as :meth:`LinearExpr.scale`, without the multiplications by 0 and 1 (the same
+    values: a grounding multiplies a table's value by one variable tens of thousands of times)."""
+    if factor == 1:
+        return LinearExpr(dict(e.coefs), e.const)
+    return LinearExpr({v: factor if c == 1 else c * factor for v, c in e.coefs.items()},
+                      e.const if e.const == 0 else e.const * factor)
+
+
 @dataclass
 class _Condition:
     """A conjunction split by kind (static / fluent, positive / negative, numeric)."""
@@ -185,6 +232,9 @@ class GroundedDomain:
         self.static_vars: set[int] = set()
         self._types: dict[str, list[str]] = {}
         self._index_cache: dict[tuple, dict] = {}
+        #: Schema expressions compiled once into functions of a binding (see :meth:`_lin`); each entry
+        #: keeps its node, so that the ``id`` in its key is never reused while it is cached.
+        self._compiled: dict[tuple, tuple[Any, Any]] = {}
         #: Initial values of the episode being built: a fluent no action changes is read as a constant.
         self._frozen: dict[tuple[str, tuple[str, ...] | None], Number | None] | None = None
         self._load_statics(problem)
@@ -310,33 +360,134 @@ class GroundedDomain:
     def _comparison(self, node: Any, negated: bool, env: dict[str, str],
                     where: str) -> LinearCondition | bool:
         """Ground ``node`` (a comparison) into a condition, or a Boolean when constant."""
-        left = self._linear(node.arg(0), env, where)
-        right = self._linear(node.arg(1), env, where)
-        expr = left + right.scale(-1)
+        key = (id(node), negated, where)
+        hit = self._compiled.get(key)
+        if hit is None:
+            hit = self._compiled[key] = (node, self._compile_comparison(node, negated, where))
+        return hit[1](env)
+
+    def _compile_comparison(self, node: Any, negated: bool, where: str) -> Callable[[Env], Any]:
+        """``env -> LinearCondition | bool`` for the comparison ``node`` (see :meth:`_comparison`)."""
+        left = self._lin(node.arg(0), where)
+        right = self._lin(node.arg(1), where)
         if node.is_le():
             op = ">" if negated else "<="
         elif node.is_lt():
             op = ">=" if negated else "<"
         else:
             op = "!=" if negated else "=="
-        cond = LinearCondition(expr, op)
-        if expr.is_constant():
-            return cond.holds(())
-        return cond
+
+        def compare(env: Env) -> LinearCondition | bool:
+            expr = left(env) + right(env).scale(-1)
+            cond = LinearCondition(expr, op)
+            if expr.is_constant():
+                return cond.holds(())
+            return cond
+        return compare
 
     def _linear(self, node: Any, env: dict[str, str], where: str) -> LinearExpr:
         """Ground a numeric expression into a :class:`LinearExpr`."""
+        return self._lin(node, where)(env)
+
+    def _lin(self, node: Any, where: str) -> Callable[[Env], LinearExpr]:
+        """The numeric expression ``node`` compiled once into a function of a binding.
+
+        Grounding evaluates each schema expression once per binding (tens of thousands of times);
+        walking unified-planning's expression tree each time dominated the grounding. The function
+        raises what the walk would, in the same order, when it is called (never when compiled).
+        """
+        key = (id(node), where)
+        hit = self._compiled.get(key)
+        if hit is None:
+            hit = self._compiled[key] = (node, self._compile_linear(node, where))
+        return hit[1]
+
+    def _compile_linear(self, node: Any, where: str) -> Callable[[Env], LinearExpr]:
+        """``env -> LinearExpr`` for the numeric expression ``node`` (see :meth:`_lin`)."""
         c = _const_value(node)
         if c is not None:
-            return LinearExpr({}, c)
+            return lambda env: LinearExpr({}, c)
         if node.is_fluent_exp():
-            name = node.fluent().name
-            args = tuple(env[n] if k == "v" else n for k, n in (_arg_spec(a, where) for a in node.args))
-            if name in self.tables:
-                v = self.tables[name].get(args, self.table_default[name])
+            return self._compile_fluent(node, where)
+        subs = [self._lin(a, where) for a in node.args]
+        if node.is_plus():
+            first, rest = (subs[0], subs[1:]) if len(subs) > 1 else (lambda env: LinearExpr(), subs)
+
+            def plus(env: Env) -> LinearExpr:
+                total = first(env)
+                for sub in rest:
+                    total = total + sub(env)
+                return total
+            return plus
+        if node.is_minus():
+            def minus(env: Env) -> LinearExpr:
+                first = subs[0](env)
+                for sub in subs[1:]:
+                    first = first + sub(env).scale(-1)
+                return first
+            return minus
+        if node.is_times() and len(subs) == 2:
+            a, b = subs
+
+            def product(env: Env) -> LinearExpr:
+                x, y = a(env), b(env)
+                if x.is_constant():
+                    return _scaled(y, x.const)
+                if y.is_constant():
+                    return _scaled(x, y.const)
+                raise GroundingError(f"{where}: non-linear product {node}")
+            return product
+        if node.is_times():
+            def times(env: Env) -> LinearExpr:
+                total = subs[0](env) if subs else LinearExpr({}, 1)
+                for sub in subs[1:]:
+                    e = sub(env)
+                    if e.is_constant():
+                        total = total.scale(e.const)
+                    elif total.is_constant():
+                        total = e.scale(total.const)
+                    else:
+                        raise GroundingError(f"{where}: non-linear product {node}")
+                return total
+            return times
+        if node.is_div():
+            def div(env: Env) -> LinearExpr:
+                num = subs[0](env)
+                den = subs[1](env)
+                if not den.is_constant() or den.const == 0:
+                    raise GroundingError(f"{where}: division by a non-constant {node}")
+                return num.scale(Fraction(1) / den.const)
+            return div
+
+        def unsupported(env: Env) -> LinearExpr:
+            raise GroundingError(f"{where}: unsupported numeric expression {node}")
+        return unsupported
+
+    def _compile_fluent(self, node: Any, where: str) -> Callable[[Env], LinearExpr]:
+        """``env -> LinearExpr`` of a numeric fluent: a static table's value, a variable, or (while an
+        episode's goal is grounded) the initial value of a fluent no action changes."""
+        name = node.fluent().name
+        try:
+            get = _args_getter(tuple(_arg_spec(a, where) for a in node.args))
+        except GroundingError as err:
+            failure = err
+
+            def bad(env: Env) -> LinearExpr:
+                raise failure
+            return bad
+        if name in self.tables:
+            table, default = self.tables[name], self.table_default[name]
+
+            def static(env: Env) -> LinearExpr:
+                args = get(env)
+                v = table.get(args, default)
                 if v is None:
                     raise UndefinedValue(f"{where}: static fluent {name}{args} has no value")
                 return LinearExpr({}, v)
+            return static
+
+        def variable(env: Env) -> LinearExpr:
+            args = get(env)
             if self._frozen is not None and (name, args) not in self.var_index:
                 # no action of the grounding changes it: its initial value for the whole episode
                 v = self._frozen.get((name, args), self._frozen.get((name, None)))
@@ -344,34 +495,7 @@ class GroundedDomain:
                     raise UndefinedValue(f"{where}: numeric fluent {name}{args} has no value")
                 return LinearExpr({}, v)
             return LinearExpr({self.var(name, args): 1}, 0)
-        if node.is_plus():
-            total = LinearExpr()
-            for a in node.args:
-                total = total + self._linear(a, env, where)
-            return total
-        if node.is_minus():
-            first = self._linear(node.arg(0), env, where)
-            for a in node.args[1:]:
-                first = first + self._linear(a, env, where).scale(-1)
-            return first
-        if node.is_times():
-            total = LinearExpr({}, 1)
-            for a in node.args:
-                e = self._linear(a, env, where)
-                if e.is_constant():
-                    total = total.scale(e.const)
-                elif total.is_constant():
-                    total = e.scale(total.const)
-                else:
-                    raise GroundingError(f"{where}: non-linear product {node}")
-            return total
-        if node.is_div():
-            num = self._linear(node.arg(0), env, where)
-            den = self._linear(node.arg(1), env, where)
-            if not den.is_constant() or den.const == 0:
-                raise GroundingError(f"{where}: division by a non-constant {node}")
-            return num.scale(Fraction(1) / den.const)
-        raise GroundingError(f"{where}: unsupported numeric expression {node}")
+        return variable
 
     # -- joins ---------------------------------------------------------------------------
     def _join(self, atoms: list, env_vars: list[str], rows: list[tuple], free: list[tuple[str, list[str]]]
@@ -552,25 +676,42 @@ class GroundedDomain:
             pos, neg, nums = fl
             target: Action | ConditionalEffect = (act if not (pos or neg or nums)
                                                   else ConditionalEffect(pos, neg, numeric_pre=nums))
-            fexp = eff.fluent
-            name = fexp.fluent().name
-            args = tuple(e[n] if k == "v" else n for k, n in (_arg_spec(a, where) for a in fexp.args))
-            if fexp.type.is_bool_type():
+            name, get, boolean, kind, value = self._effect_parts(eff, where)
+            args = get(e)
+            if boolean:
                 bit = 1 << self.fact(name, args)
-                if not eff.value.is_bool_constant():
+                if kind is None:
                     raise GroundingError(f"{where}: non-constant Boolean assignment {eff}")
-                if eff.value.constant_value():
+                if kind:
                     target.add |= bit
                 else:
                     target.delete |= bit
             elif name in self.write_only:
                 self.dropped.add((name, args))  # read by nothing: cannot change which plans reach the goal
             else:
-                kind = "increase" if eff.is_increase() else "decrease" if eff.is_decrease() else "assign"
-                target.numeric_eff.append(NumericEffect(self.var(name, args), kind,
-                                                        self._linear(eff.value, e, where)))
+                target.numeric_eff.append(NumericEffect(self.var(name, args), kind, value(e)))
             if isinstance(target, ConditionalEffect):
                 act.conditional.append(target)
+
+    def _effect_parts(self, eff: Any, where: str) -> tuple[str, Callable[[Env], tuple[str, ...]], bool, Any,
+                                                           Callable[[Env], LinearExpr]]:
+        """What grounding ``eff`` needs, read from unified-planning's nodes once per effect: the target's
+        name, its arguments' getter, whether it is Boolean, then the value added (Boolean; ``None`` if
+        not a constant) or the numeric update's kind, and the value's compiled expression."""
+        key = (id(eff), where)
+        hit = self._compiled.get(key)
+        if hit is None:
+            fexp = eff.fluent
+            get = _args_getter(tuple(_arg_spec(a, where) for a in fexp.args))
+            boolean = fexp.type.is_bool_type()
+            if boolean:
+                kind = bool(eff.value.constant_value()) if eff.value.is_bool_constant() else None
+                value = None
+            else:
+                kind = "increase" if eff.is_increase() else "decrease" if eff.is_decrease() else "assign"
+                value = self._lin(eff.value, where)
+            hit = self._compiled[key] = (eff, (fexp.fluent().name, get, boolean, kind, value))
+        return hit[1]
 
     def _invariant(self, problem: Any, node: Any) -> None:
         """Ground a state invariant into numeric constraints and forbidden partial states.
@@ -866,9 +1007,11 @@ def write_only_fluents(problem: Any) -> frozenset[str]:
 
 
 def _make_domain(problem: Any) -> GroundedDomain:
-    dom = GroundedDomain(problem)
+    with paused_gc():
+        dom = GroundedDomain(problem)
     dom._problem_ref = None  # do not keep the first episode's problem alive
     dom._index_cache = {}
+    dom._compiled = {}
     return dom
 
 

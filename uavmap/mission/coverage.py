@@ -224,6 +224,12 @@ class CoverageStrategy(Strategy):
 
     # ------------------------------------------------------------------ an episode
     def next_episode(self, m: MissionState) -> Episode | None:
+        from planners.grounding import paused_gc
+
+        with paused_gc():  # building, grounding and solving the problem allocate no cycles worth a pass
+            return self._next_episode(m)
+
+    def _next_episode(self, m: MissionState) -> Episode | None:
         from uavmap.pddl.coverage import replay
 
         gen = self.generator(m)
