@@ -694,7 +694,7 @@ class GroundedDomain:
                 act.conditional.append(target)
 
     def _effect_parts(self, eff: Any, where: str) -> tuple[str, Callable[[Env], tuple[str, ...]], bool, Any,
-                                                           Callable[[Env], LinearExpr]]:
+                                                           Any]:
         """What grounding ``eff`` needs, read from unified-planning's nodes once per effect: the target's
         name, its arguments' getter, whether it is Boolean, then the value added (Boolean; ``None`` if
         not a constant) or the numeric update's kind, and the value's compiled expression."""
@@ -704,9 +704,10 @@ class GroundedDomain:
             fexp = eff.fluent
             get = _args_getter(tuple(_arg_spec(a, where) for a in fexp.args))
             boolean = fexp.type.is_bool_type()
+            kind: bool | str | None
+            value: Callable[[Env], LinearExpr] | None = None
             if boolean:
                 kind = bool(eff.value.constant_value()) if eff.value.is_bool_constant() else None
-                value = None
             else:
                 kind = "increase" if eff.is_increase() else "decrease" if eff.is_decrease() else "assign"
                 value = self._lin(eff.value, where)
