@@ -407,13 +407,37 @@ _STATICS: dict[tuple[Any, ...], dict[str, Any]] = {}
 
 
 def _statics(gen: CoverageGenerator) -> dict[str, Any]:
-    """Parse the domain (with a one-plot template problem, so unified-planning reads the metric) and
-    build every static fact's expressions, once per key of :data:`_STATICS`."""
+    """Every static fact's expressions, once per key of :data:`_STATICS` (the domain parsed and the
+    expressions made once per domain and field size, :func:`_parsed`)."""
     s = gen.share
     key = (gen.field.fingerprint(), gen.movement.key, gen.domain_sha, gen.home, gen.obs_cost.tobytes(),
            hashlib.sha256(s.indptr.tobytes() + s.indices.tobytes() + s.data.tobytes()).hexdigest(),
            gen.extras.fingerprint())
     hit = _STATICS.get(key)
+    if hit is not None:
+        return hit
+    parsed = _parsed(gen)
+    atom, const = parsed["atom"], parsed["const"]
+    static: dict[Any, Any] = {}
+    for f, args, v in gen.static_facts():
+        static[atom(f, args)] = const(v)
+    out = dict(parsed, static=static)
+    if len(_STATICS) >= 4:
+        _STATICS.pop(next(iter(_STATICS)))
+    _STATICS[key] = out
+    return out
+
+
+_PARSED: dict[tuple[Any, ...], dict[str, Any]] = {}
+""":func:`_parsed`'s entries (a few domains)."""
+
+
+def _parsed(gen: CoverageGenerator) -> dict[str, Any]:
+    """Parse the domain (with a one-plot template problem, so unified-planning reads the metric) and
+    keep the functions making its expressions, with their memos: the missions of one field under
+    another cost model or model share every link, distance and influence expression."""
+    key = (gen.domain_sha, gen.field.n_plots)
+    hit = _PARSED.get(key)
     if hit is not None:
         return hit
     import tempfile
@@ -461,17 +485,14 @@ def _statics(gen: CoverageGenerator) -> dict[str, Any]:
             consts[k] = node
         return node
 
-    static: dict[Any, Any] = {}
-    for f, args, v in gen.static_facts():
-        static[atom(f, args)] = const(v)
     defaults: dict[str, Any] = {f.name: False for f in prob.fluents if f.type.is_bool_type()}
     defaults["uncertainty"] = 0
     out = {"env": env, "fluents": fluents, "actions": list(prob.actions),
            "metrics": list(prob.quality_metrics),
-           "objects": objects, "static": static, "atom": atom, "const": const, "defaults": defaults}
-    if len(_STATICS) >= 4:
-        _STATICS.pop(next(iter(_STATICS)))
-    _STATICS[key] = out
+           "objects": objects, "atom": atom, "const": const, "defaults": defaults}
+    if len(_PARSED) >= 4:
+        _PARSED.pop(next(iter(_PARSED)))
+    _PARSED[key] = out
     return out
 
 
