@@ -22,6 +22,12 @@ What the grounder does, in order:
    says so in :attr:`planners.task.Task.notes`;
 6. optionally prunes actions not relaxed-reachable from the initial state.
 
+Each schema expression is compiled once into a function of the binding (:meth:`GroundedDomain._lin`),
+so that the tens of thousands of instances of a schema do not each walk unified-planning's expression
+tree, and the cyclic garbage collector is paused while grounding (:func:`paused_gc`); on the default
+mission's 425-plot problem (13,601 ground actions) the two cut the grounding's processor time about
+3x, with a value-equal grounding.
+
 :class:`TaskCache` keeps the grounding of steps 1-4 keyed on the problem's
 actions, objects and static facts, so that an episode that only changes the
 initial state and the goals costs one pass over the initial values.
