@@ -45,8 +45,9 @@ def run(args: argparse.Namespace) -> int:
                      "ces": statistics.mean(r.ces for r in results),
                      "eps_per_plot": statistics.mean(r.eps_per_plot for r in results),
                      "seconds": timings})
+    ratio = default_ratio(rows)
     if args.json:
-        print(json.dumps({"cold_start_s": cold, "rows": rows}, indent=1))
+        print(json.dumps({"cold_start_s": cold, "rows": rows, "planning_over_choice": ratio}, indent=1))
         return 0
     print(f"missions on the paper's 425-plot M1 field, 4500 m budget, {len(seeds)} seed(s) each")
     print(f"first (cold) short mission in this process: {cold:.2f} s (numba cache load, domain parse)\n")
@@ -60,4 +61,17 @@ def run(args: argparse.Namespace) -> int:
         print(f"{r['strategy']:<20}{r['cost_model']:<7}{r['observed']:>6.0f}{r['distance_m']:>9.0f}"
               f"{replans:>8}{r['ces']:>7.3f}{r['eps_per_plot']:>7.3f}{s['total']:>9.2f}"
               f"{s['belief']:>8.2f}{s['gains']:>8.2f}{s['planning']:>8.2f}{s['flight']:>8.2f}")
+    if ratio is not None:
+        print(f"\nplanning / planning-choice, total s over both cost models: {ratio:.2f}x (target <= 2x)")
     return 0
+
+
+def default_ratio(rows: list[dict[str, Any]]) -> float | None:
+    """Total seconds of ``planning`` over ``planning-choice``, summed over the cost models both flew."""
+    total: dict[tuple[str, str], float] = {(r["strategy"], r["cost_model"]): r["seconds"]["total"]
+                                           for r in rows}
+    models = [c for s, c in total if s == "planning" and ("planning-choice", c) in total]
+    if not models:
+        return None
+    ours = sum(total["planning", c] for c in models)
+    return ours / max(1e-9, sum(total["planning-choice", c] for c in models))
