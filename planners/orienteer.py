@@ -142,6 +142,9 @@ class Route:
     """Whether the last search stopped at its time limit."""
     improve: bool = True
     """Whether the first route is improved by ruin and recreate."""
+    exact: bool = True
+    """Whether episodes of at most :data:`planners.exact.EXACT_MAX` candidates are also solved
+    exactly (:meth:`_exact`; the better of the two routes is returned)."""
     _flat_cache: _Flat | None = None
     _relevant: set[int] | None = None
     _filtered: dict[int, Action] = dc_field(default_factory=dict)
@@ -229,6 +232,14 @@ class Route:
         pmask = sum(1 << f for f in self.places)
         done = np.array([not self._applicable(task, e, pmask) for e in self.events], dtype=bool)
         order = self._insert(task, x, start, end, limit, done, deadline, log)
+        exact = self._exact(task, x, start, end, limit, done, log) if self.exact else None
+        if exact is not None and self._collected(task, exact) >= self._collected(task, order):
+            plan = self._expand(start, end, exact)
+            ok, why = self.check(task, plan)
+            if ok:
+                self.collected = self._collected(task, exact)
+                return plan
+            log.append(f"the exact route failed its exact replay ({why}); the heuristic one is kept")
         plan = self._expand(start, end, order)
         while True:
             ok, why = self.check(task, plan)
@@ -241,6 +252,62 @@ class Route:
             log.append(f"route of {len(order)} events failed its exact replay ({why}); dropping the last")
             order = order[:-1]
             plan = self._expand(start, end, order)
+
+    def _exact(self, task: Task, x: np.ndarray, start: int, end: int | None, limit: float,
+               done: np.ndarray, log: list[str]) -> list[int] | None:
+        """The best route by :func:`planners.exact.best_subset` (events in route order), or ``None``
+        when the candidates are more than :data:`~planners.exact.EXACT_MAX` or their value depends
+        on their order.
+
+        The candidates are the events insertion could take: applicable, reachable, whose route
+        alone (start, event, end) fits the bound, and worth more than :data:`MIN_REWARD` now or
+        reading a variable another candidate changes; hard goals always.
+        """
+        from planners.exact import EXACT_MAX, best_subset, subset_values
+
+        d, place, cost = self.dist, self.event_place, self.event_cost
+        closed = end is not None
+        back = d[place, end] if closed else np.zeros(len(place))
+        x0 = np.nan_to_num(x)
+        reward = np.asarray(self.gain @ x0 + self.gain0, dtype=float)
+        avail = ~done & np.isfinite(d[start, place]) & np.isfinite(back)
+        alone = avail & (d[start, place] + cost + back <= limit + 1e-9)
+        goals = np.array([bool(self.task.actions[e].add & task.goal & ~task.init) for e in self.events])
+        cand = alone & (reward > MIN_REWARD) | avail & goals
+        f = self._flat()
+        writes = np.unique(np.concatenate([f.tv[f.ptr[i]:f.ptr[i + 1]] for i in np.flatnonzero(cand)]
+                                          + [np.zeros(0, dtype=np.int64)]))
+        raised = np.asarray(self.touches[writes].sum(axis=0)).ravel() > 0 if len(writes) else False
+        cand |= alone & raised
+        idx = np.flatnonzero(cand)
+        if not len(idx) or len(idx) > EXACT_MAX or not self._order_free(idx):
+            return None
+        p = place[idx]
+        first = d[start, p] + cost[idx]
+        legs = d[np.ix_(p, p)] + cost[idx][None, :]
+        empty = float(d[start, end]) if closed else 0.0
+        required = sum(1 << j for j, i in enumerate(idx) if goals[i])
+        values = subset_values(idx.astype(np.int64), x0.copy(), f.gptr, f.gidx, f.gval, f.gain0, f.ptr,
+                               f.tv, f.sign, f.cptr, f.cvar, f.cval, f.const)
+        best = best_subset(first, legs, back[idx], empty, limit, required, values)
+        if best is None:
+            return None
+        order, value, total = best
+        log.append(f"exact over {len(idx)} candidates: {len(order)} events, collected {value:.6g}, "
+                   f"cost {total:.6g} of {limit:.6g}")
+        return [self.events[int(idx[j])] for j in order]
+
+    def _order_free(self, idx: np.ndarray) -> bool:
+        """Whether the events ``idx`` collect the same whatever their order: every two commute
+        (:func:`planners.exact.facts_commute`, :func:`planners.exact.commute`)."""
+        from planners.exact import commute, facts_commute
+
+        acts = [self.task.actions[self.events[i]] for i in idx.tolist()]
+        if not all(facts_commute(a, b) for k, a in enumerate(acts) for b in acts[k + 1:]):
+            return False
+        f = self._flat()
+        return bool(commute(idx, len(self.task.numeric_names), f.ptr, f.tv, f.sign, f.cptr, f.cvar,
+                            f.cval, f.const).all())
 
     def check(self, task: Task, plan: list[int]) -> tuple[bool, str]:
         """:func:`planners.task.check_plan` on the variables that decide validity.
