@@ -87,6 +87,20 @@ RUIN_SHARE = 0.15
 RUIN_SEED = 0
 """Seed of the rounds' random choices (the same problem always gets the same plan)."""
 
+POLISH_ROUNDS = 30
+"""Most exchanges :meth:`Route._polish` keeps (each one a route that collects more)."""
+
+POLISH_TRIES = 60
+"""Most exchanges :meth:`Route._polish` tries in all (a bound on its time)."""
+
+SWAP_TRIES = 4
+"""Exchanges of each ranking :meth:`Route._polish` tries, by estimated gain, before it stops."""
+
+LOSSES_EXACT = 24
+"""Events of the route whose loss :meth:`Route._polish` values exactly (by replaying the route
+without each), the cheapest per unit of budget first; the others' is what they collect where they
+stand."""
+
 
 def _kind() -> ProblemKind:
     """net-benefit's kind (numeric, a final value, increase/decrease effects), with conditional and
@@ -142,6 +156,8 @@ class Route:
     """Whether the last search stopped at its time limit."""
     improve: bool = True
     """Whether the first route is improved by ruin and recreate."""
+    polish: bool = True
+    """Whether the route is then polished by local search (:meth:`_polish`)."""
     exact: bool = True
     """Whether episodes of at most :data:`planners.exact.EXACT_MAX` candidates are also solved
     exactly (:meth:`_exact`; the better of the two routes is returned)."""
@@ -398,6 +414,8 @@ class Route:
         self._build(tour, x, reward, avail, limit, deadline)
         if self.improve and time.perf_counter() < deadline:
             tour = self._ruin_recreate(tour, base, start, end, limit, deadline, log)
+        if self.polish and time.perf_counter() < deadline:
+            tour = self._polish(tour, base, start, end, limit, deadline, log)
         self.timed_out = time.perf_counter() >= deadline
         log.append(f"route: {len(tour.events())} events, cost {tour.total:.6g} of {limit:.6g}"
                    + (" (time limit reached)" if self.timed_out else ""))
@@ -467,6 +485,98 @@ class Route:
         log.append(f"ruin and recreate: {rounds} rounds, collected {best_val:.6g}")
         return tour
 
+    def _polish(self, tour: _Tour, base: tuple[np.ndarray, np.ndarray, list[int]], start: int,
+                end: int | None, limit: float, deadline: float, log: list[str]) -> _Tour:
+        """Local search on the best route: shorten it (2-opt, then moving segments of one to three
+        events) and fill what that frees by insertion; then exchange an event of the route for a
+        free one worth more than the route loses without it, wherever that fits (the cheapest edge
+        for it), shortening and filling again. Each exchange is tried in order of its estimated
+        gain and kept only if the route then collects more; at most :data:`POLISH_ROUNDS` are kept.
+        """
+        x0, avail0, fixed = base
+        keep = set(fixed)
+        d, place, cost = self.dist, self.event_place, self.event_cost
+        closed = end is not None
+        stop = start if end is None else end
+        best = tour.events()
+        best_val = self._value(x0, best, keep)
+        f = self._flat()
+        kept = tried = 0
+
+        def rebuild(order: list[int]) -> tuple[_Tour, float]:
+            t = _Tour.following(d, place, start, stop, closed, order, cost, refresh=False)
+            t.two_opt()
+            t.or_opt()
+            x = x0.copy()
+            self._value(x, t.events(), keep, inplace=True)
+            reward = np.asarray(self.gain @ x + self.gain0, dtype=float)
+            avail = avail0.copy()
+            avail[t.events()] = False
+            if self._greedy(t, x, reward, avail, limit, deadline):
+                t.two_opt()
+                t.or_opt()
+            return t, self._value(x0, t.events(), keep)
+
+        t, val = rebuild(best)
+        if val > best_val * (1 + 1e-9) + 1e-12 and t.total <= limit + 1e-9:
+            tour, best, best_val = t, t.events(), val
+        while kept < POLISH_ROUNDS and tried < POLISH_TRIES and time.perf_counter() < deadline:
+            x = x0.copy()
+            self._value(x, best, keep, inplace=True)
+            reward = np.asarray(self.gain @ x + self.gain0, dtype=float)
+            free = avail0.copy()
+            free[best] = False
+            free &= reward > MIN_REWARD
+            u = np.flatnonzero(free)
+            if not len(u) or not best:
+                break
+            order = np.array(best, dtype=np.int64)
+            movable = np.array([i not in keep for i in best], dtype=np.bool_)
+            loss = np.full(len(best), np.inf)
+            # what an event collects where it stands (its loss where rewards do not overlap); the
+            # LOSSES_EXACT cheapest per unit of budget it takes are valued without it exactly
+            flat_args = (f.gptr, f.gidx, f.gval, f.gain0, f.ptr, f.tv, f.sign, f.cptr, f.cvar, f.cval,
+                         f.const, f.vars, f.delta)
+            free_order = order[movable]
+            loss[movable] = _marginals(free_order, x0.copy(), *flat_args)
+            rp = np.concatenate([[start], place[order], [stop]]).astype(np.int64)
+            legs = d[rp[:-1], rp[1:]]
+            skip = d[rp[:-2], rp[2:]]
+            if not closed:
+                legs[-1] = skip[-1] = 0.0
+            save = legs[:-1] + legs[1:] - skip + cost[order]
+            pos = np.flatnonzero(movable)
+            sub = np.argsort(loss[pos] / np.maximum(save[pos], 1e-12), kind="stable")[:LOSSES_EXACT]
+            loss[pos[sub]] = best_val - _leave_one_out(free_order, sub.astype(np.int64), x0, *flat_args)
+            gain, edge, more = _swap_kernel(d, rp, closed, place[u], cost[u], reward[u], cost[order], loss,
+                                            movable, tour.total, limit)
+            # the exchanges of largest gain first, then those of largest gain counting the budget
+            # they free at what the route collects per unit of it
+            rate = best_val / max(tour.total, 1e-12)
+            ranked = []
+            for score in (gain.ravel(), (gain - more * rate).ravel()):
+                flat = np.flatnonzero(np.isfinite(score) & (score > MIN_REWARD))
+                ranked += [r for r in flat[np.argsort(-score[flat], kind="stable")][:SWAP_TRIES].tolist()
+                           if r not in ranked]
+            # and dropping an event whose budget is worth more elsewhere (-1 - k: drop the k-th)
+            drop = save * rate - loss
+            ranked += [-1 - k for k in np.argsort(-drop, kind="stable")[:SWAP_TRIES].tolist()
+                       if drop[k] > MIN_REWARD]
+            better = False
+            for r in ranked[:POLISH_TRIES - tried]:
+                a, k = divmod(r, len(best)) if r >= 0 else (-1, -1 - r)
+                tried += 1
+                t, val = rebuild(_exchanged(best, k, int(u[a]) if a >= 0 else None, int(edge[a, k])))
+                if val > best_val * (1 + 1e-9) + 1e-12 and t.total <= limit + 1e-9:
+                    tour, best, best_val = t, t.events(), val
+                    better = True
+                    kept += 1
+                    break
+            if not better:
+                break
+        log.append(f"polish: {kept} exchanges kept of {tried} tried, collected {best_val:.6g}")
+        return tour
+
     def _greedy(self, tour: _Tour, x: np.ndarray, reward: np.ndarray, avail: np.ndarray, limit: float,
                 deadline: float) -> bool:
         """Insert events by reward per unit of added resource while they fit; ``True`` if any was."""
@@ -510,6 +620,24 @@ class Route:
             path.append(p)
         path.reverse()
         return [self.move_of[(u, v)] for u, v in zip(path[:-1], path[1:])]
+
+
+def _exchanged(order: list[int], k: int, event: int | None, edge: int) -> list[int]:
+    """``order`` without its ``k``-th event and, unless ``event`` is ``None``, with ``event`` on
+    ``edge`` of the route (:func:`_swap_kernel`'s numbering: between route nodes ``edge`` and
+    ``edge + 1``, node 0 the start; ``-1``: where the removed event was).
+
+    Examples
+    --------
+    >>> _exchanged([5, 6, 7], 1, 9, -1), _exchanged([5, 6, 7], 1, 9, 0), _exchanged([5, 6, 7], 1, 9, 3)
+    ([5, 9, 7], [9, 5, 7], [5, 7, 9])
+    >>> _exchanged([5, 6, 7], 0, None, -1)
+    [6, 7]
+    """
+    out = order[:k] + order[k + 1:]
+    if event is not None:
+        out.insert(k if edge < 0 else (edge if edge < k else edge - 1), event)
+    return out
 
 
 @dataclass
@@ -639,8 +767,9 @@ class _Tour:
 
     @classmethod
     def following(cls, d: np.ndarray, place: np.ndarray, start: int, end: int, closed: bool,
-                  order: list[int], cost: np.ndarray) -> _Tour:
-        """The route visiting the events ``order`` in that order (insertions then refreshed)."""
+                  order: list[int], cost: np.ndarray, refresh: bool = True) -> _Tour:
+        """The route visiting the events ``order`` in that order (insertions then refreshed, unless
+        not ``refresh``: the caller's next insertion refreshes them)."""
         t = cls(d, place, start, end, closed)
         last = 0
         for i in order:
@@ -651,7 +780,8 @@ class _Tour:
             last = n
         nodes = [0] + list(range(2, t.size)) + [1]
         t.total = sum(t._leg(u, v) for u, v in zip(nodes[:-1], nodes[1:])) + t.spent
-        t.refresh()
+        if refresh:
+            t.refresh()
         return t
 
     def _leg(self, a: int, b: int) -> float:
@@ -692,6 +822,15 @@ class _Tour:
 
     def two_opt(self) -> bool:
         """Shorten the route by segment reversals; ``True`` if it changed (insertions then refreshed)."""
+        return self._reorder(_two_opt_kernel)
+
+    def or_opt(self) -> bool:
+        """Shorten the route by moving segments of one to three events; ``True`` if it changed."""
+        return self._reorder(_or_opt_kernel)
+
+    def _reorder(self, kernel: Callable[[np.ndarray], np.ndarray]) -> bool:
+        """Reorder the route by ``kernel`` (a permutation of the route's nodes shortening it, ends
+        fixed, from the legs' costs); ``True`` if it changed."""
         order = [0]
         a = 0
         while a != 1:
@@ -703,7 +842,7 @@ class _Tour:
         p = np.ascontiguousarray(self.d[np.ix_(idx, idx)])
         if not self.closed:
             p[:, -1] = 0.0
-        perm = _two_opt_kernel(p)
+        perm = kernel(p)
         if np.array_equal(perm, np.arange(len(idx))):
             return False
         nodes = [order[k] for k in perm]
@@ -893,6 +1032,160 @@ def _two_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
                     _two_opt_sums(p, s, fwd, bwd, i)
                     improved = True
     return s
+
+
+@njit(cache=True)
+def _or_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
+    """A permutation of positions ``0..n-1`` (ends fixed) shortening the route whose leg costs are
+    ``p[i, j]``, by moving segments of one to three positions elsewhere, forwards or reversed
+    (Or 1976), each to its best place, while one shortens it; ``p`` may be asymmetric."""
+    n = p.shape[0]
+    s = np.arange(n)
+    tmp = np.empty(n, dtype=np.int64)
+    improved = True
+    passes = 0
+    while improved and passes < 50:
+        improved = False
+        passes += 1
+        for size in range(1, 4):
+            i = 1
+            while i + size <= n - 1:
+                j = i + size - 1
+                a, f, last, b = s[i - 1], s[i], s[j], s[j + 1]
+                fwd = 0.0
+                bwd = 0.0
+                for k in range(i, j):
+                    fwd += p[s[k], s[k + 1]]
+                    bwd += p[s[k + 1], s[k]]
+                out = p[a, f] + fwd + p[last, b] - p[a, b]
+                best = -1e-9
+                at = -1
+                rev = False
+                for k in range(n - 1):
+                    if i - 1 <= k <= j:
+                        continue
+                    u, v = s[k], s[k + 1]
+                    g = p[u, f] + fwd + p[last, v] - p[u, v] - out
+                    if g < best:
+                        best, at, rev = g, k, False
+                    g = p[u, last] + bwd + p[f, v] - p[u, v] - out
+                    if g < best:
+                        best, at, rev = g, k, True
+                if at < 0:
+                    i += 1
+                    continue
+                m = 0
+                for k in range(n):
+                    if i <= k <= j:
+                        continue
+                    tmp[m] = s[k]
+                    m += 1
+                    if k == at:
+                        for q in range(size):
+                            tmp[m] = s[j - q] if rev else s[i + q]
+                            m += 1
+                s[:] = tmp
+                improved = True
+                i += 1
+    return s
+
+
+@njit(cache=True)
+def _swap_kernel(d, rp, closed, pu, cu, ru, cv, lv, movable, total, limit):  # pragma: no cover - compiled
+    """Every exchange of a free event ``u`` for an event of the route: its estimated gain (``u``'s
+    reward ``ru`` less the route event's loss ``lv``; ``-inf`` when it does not fit ``limit``), the
+    edge ``u`` goes into (``k``: between route nodes ``k`` and ``k + 1``; ``-1``: the edge that
+    joins the removed event's neighbours) and the change of the route's cost.
+
+    ``rp`` holds the places of the route's nodes (start, events, end), ``cu``/``cv`` the events' own
+    costs, ``movable`` which route events may go."""
+    m = rp.shape[0] - 2
+    nu = pu.shape[0]
+    gain = np.full((nu, m), -np.inf)
+    edge = np.full((nu, m), -1, dtype=np.int64)
+    more = np.zeros((nu, m))
+    top = np.empty(3)
+    at = np.empty(3, dtype=np.int64)
+    for a in range(nu):
+        top[:] = np.inf
+        at[:] = -1
+        for k in range(m + 1):
+            v = _leg_detour(d, rp[k], pu[a], rp[k + 1], k + 1 == m + 1, closed)
+            for q in range(3):
+                if v < top[q]:
+                    for r in range(2, q, -1):
+                        top[r] = top[r - 1]
+                        at[r] = at[r - 1]
+                    top[q] = v
+                    at[q] = k
+                    break
+        for k in range(1, m + 1):
+            if not movable[k - 1]:
+                continue
+            last = k + 1 == m + 1
+            save = (_leg(d, rp[k - 1], rp[k], False, closed) + _leg(d, rp[k], rp[k + 1], last, closed)
+                    - _leg(d, rp[k - 1], rp[k + 1], last, closed) + cv[k - 1])
+            best = _leg_detour(d, rp[k - 1], pu[a], rp[k + 1], last, closed)
+            where = -1
+            for q in range(3):
+                if at[q] >= 0 and at[q] != k - 1 and at[q] != k:
+                    if top[q] < best:
+                        best = top[q]
+                        where = at[q]
+                    break
+            if total - save + best + cu[a] <= limit + 1e-9:
+                gain[a, k - 1] = ru[a] - lv[k - 1]
+                edge[a, k - 1] = where
+                more[a, k - 1] = best + cu[a] - save
+    return gain, edge, more
+
+
+@njit(cache=True)
+def _leg(d, a, b, to_end, closed):  # pragma: no cover - compiled
+    """The cost of the leg from place ``a`` to place ``b`` (nothing into the free end of an open route)."""
+    if to_end and not closed:
+        return 0.0
+    return d[a, b]
+
+
+@njit(cache=True)
+def _leg_detour(d, a, c, b, to_end, closed):  # pragma: no cover - compiled
+    """The added cost of visiting place ``c`` on the leg from ``a`` to ``b``."""
+    return d[a, c] + _leg(d, c, b, to_end, closed) - _leg(d, a, b, to_end, closed)
+
+
+@njit(cache=True)
+def _leave_one_out(order, which, x0, gptr, gidx, gval, gain0, ptr, tv, sign, cptr, cvar, cval, const,
+                   out_vars, out_delta):  # pragma: no cover - compiled
+    """What ``order`` collects from ``x0`` without its event at each position of ``which`` in turn."""
+    n = order.shape[0]
+    out = np.empty(which.shape[0])
+    seq = np.empty(max(n - 1, 0), dtype=np.int64)
+    for w in range(which.shape[0]):
+        m = 0
+        for q in range(n):
+            if q != which[w]:
+                seq[m] = order[q]
+                m += 1
+        x = x0.copy()
+        out[w] = _value_kernel(seq, x, gptr, gidx, gval, gain0, ptr, tv, sign, cptr, cvar, cval, const,
+                               out_vars, out_delta)
+    return out
+
+
+@njit(cache=True)
+def _marginals(order, x, gptr, gidx, gval, gain0, ptr, tv, sign, cptr, cvar, cval, const, out_vars,
+               out_delta):  # pragma: no cover - compiled
+    """What each event of ``order`` collects where it stands (``x`` changed in place)."""
+    out = np.empty(order.shape[0])
+    for k in range(order.shape[0]):
+        i = order[k]
+        r = gain0[i]
+        for j in range(gptr[i], gptr[i + 1]):
+            r += gval[j] * x[gidx[j]]
+        out[k] = r
+        _apply_kernel(i, x, ptr, tv, sign, cptr, cvar, cval, const, out_vars, out_delta)
+    return out
 
 
 @njit(cache=True)
