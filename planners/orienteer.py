@@ -29,10 +29,18 @@ then 2-opt (asymmetric costs allowed) and insertion again into what it freed. Th
 the events nearest a random one of the route are removed, the route is rebuilt by the same
 insertion, and kept if it collects more. Where rewards overlap, insertion by ratio crowds events
 near the start (each one is the best next step); the rounds trade those for events that spread
-the route, which is what a budget shared by overlapping rewards wants. The route is expanded
-into moves and events and replayed in exact arithmetic (:func:`planners.task.check_plan`) before it
-is returned: events are dropped from its end until it replays, so every plan returned is valid.
-Not optimal: the status is ``SOLVED_SATISFICING``.
+the route, which is what a budget shared by overlapping rewards wants. Then a local search polishes
+the best route (:meth:`Route._polish`): or-opt (Or 1976: segments of one to three events moved,
+forwards or reversed) and 2-opt, refilled by insertion; then exchanges of an event of the route
+for a free one, or its removal, by estimated gain, each kept only if the route collects more.
+
+On small episodes (at most :data:`planners.exact.EXACT_MAX` candidate events whose value does not
+depend on their order) the engine also solves the problem exactly (:mod:`planners.exact`: every
+subset valued, every subset routed by Held and Karp's recursion) and returns the better of the two
+routes. The route is expanded into moves and events and replayed in exact arithmetic
+(:func:`planners.task.check_plan`) before it is returned: the exact route is kept only if it
+replays, and events are dropped from the end of the heuristic one until it replays, so every plan
+returned is valid. The status is ``SOLVED_SATISFICING`` (optimal on small episodes only).
 
 Examples
 --------
