@@ -98,13 +98,16 @@ RUIN_SEED = 0
 POLISH_ROUNDS = 30
 """Most exchanges :meth:`Route._polish` keeps (each one a route that collects more)."""
 
-POLISH_TRIES = 60
-"""Most exchanges :meth:`Route._polish` tries in all (a bound on its time)."""
+POLISH_TRIES = 40
+"""Most moves :meth:`Route._polish` tries in all (a bound on its time)."""
+
+SWAP_FREE = 64
+"""The free events of largest reward :meth:`Route._polish` offers to exchanges."""
 
 SWAP_TRIES = 4
 """Exchanges of each ranking :meth:`Route._polish` tries, by estimated gain, before it stops."""
 
-LOSSES_EXACT = 24
+LOSSES_EXACT = 16
 """Events of the route whose loss :meth:`Route._polish` values exactly (by replaying the route
 without each), the cheapest per unit of budget first; the others' is what they collect where they
 stand."""
@@ -536,6 +539,7 @@ class Route:
             free[best] = False
             free &= reward > MIN_REWARD
             u = np.flatnonzero(free)
+            u = np.sort(u[np.argsort(-reward[u], kind="stable")[:SWAP_FREE]])
             if not len(u) or not best:
                 break
             order = np.array(best, dtype=np.int64)
@@ -556,25 +560,28 @@ class Route:
             pos = np.flatnonzero(movable)
             sub = np.argsort(loss[pos] / np.maximum(save[pos], 1e-12), kind="stable")[:LOSSES_EXACT]
             loss[pos[sub]] = best_val - _leave_one_out(free_order, sub.astype(np.int64), x0, *flat_args)
-            gain, edge, more = _swap_kernel(d, rp, closed, place[u], cost[u], reward[u], cost[order], loss,
-                                            movable, tour.total, limit)
-            # the exchanges of largest gain first, then those of largest gain counting the budget
-            # they free at what the route collects per unit of it
+            # moves (event, first route event, how many, edge): exchanges of one free event for one
+            # or two consecutive route events, by largest gain, then by largest gain counting the
+            # budget they free at what the route collects per unit of it; then removals of an event
+            # whose budget is worth more elsewhere
             rate = best_val / max(tour.total, 1e-12)
-            ranked = []
-            for score in (gain.ravel(), (gain - more * rate).ravel()):
-                flat = np.flatnonzero(np.isfinite(score) & (score > MIN_REWARD))
-                ranked += [r for r in flat[np.argsort(-score[flat], kind="stable")][:SWAP_TRIES].tolist()
-                           if r not in ranked]
-            # and dropping an event whose budget is worth more elsewhere (-1 - k: drop the k-th)
+            moves: list[tuple[int, int, int, int]] = []
+            for span in (1, 2):
+                gain, edge, more = _swap_kernel(d, rp, closed, place[u], cost[u], reward[u], cost[order],
+                                                loss, movable, tour.total, limit, span)
+                for score in (gain.ravel(), (gain - more * rate).ravel()):
+                    flat = np.flatnonzero(np.isfinite(score) & (score > MIN_REWARD))
+                    for r in flat[np.argsort(-score[flat], kind="stable")][:SWAP_TRIES].tolist():
+                        a, k = divmod(r, len(best))
+                        if (int(u[a]), k, span, int(edge[a, k])) not in moves:
+                            moves.append((int(u[a]), k, span, int(edge[a, k])))
             drop = save * rate - loss
-            ranked += [-1 - k for k in np.argsort(-drop, kind="stable")[:SWAP_TRIES].tolist()
-                       if drop[k] > MIN_REWARD]
+            moves += [(-1, k, 1, -1) for k in np.argsort(-drop, kind="stable")[:SWAP_TRIES].tolist()
+                      if drop[k] > MIN_REWARD]
             better = False
-            for r in ranked[:POLISH_TRIES - tried]:
-                a, k = divmod(r, len(best)) if r >= 0 else (-1, -1 - r)
+            for ev, k, span, at in moves[:POLISH_TRIES - tried]:
                 tried += 1
-                t, val = rebuild(_exchanged(best, k, int(u[a]) if a >= 0 else None, int(edge[a, k])))
+                t, val = rebuild(_exchanged(best, k, ev if ev >= 0 else None, at, span))
                 if val > best_val * (1 + 1e-9) + 1e-12 and t.total <= limit + 1e-9:
                     tour, best, best_val = t, t.events(), val
                     better = True
@@ -630,21 +637,21 @@ class Route:
         return [self.move_of[(u, v)] for u, v in zip(path[:-1], path[1:])]
 
 
-def _exchanged(order: list[int], k: int, event: int | None, edge: int) -> list[int]:
-    """``order`` without its ``k``-th event and, unless ``event`` is ``None``, with ``event`` on
-    ``edge`` of the route (:func:`_swap_kernel`'s numbering: between route nodes ``edge`` and
-    ``edge + 1``, node 0 the start; ``-1``: where the removed event was).
+def _exchanged(order: list[int], k: int, event: int | None, edge: int, span: int = 1) -> list[int]:
+    """``order`` without its ``span`` events from the ``k``-th on and, unless ``event`` is
+    ``None``, with ``event`` on ``edge`` of the route (:func:`_swap_kernel`'s numbering: between
+    route nodes ``edge`` and ``edge + 1``, node 0 the start; ``-1``: where the removed events were).
 
     Examples
     --------
     >>> _exchanged([5, 6, 7], 1, 9, -1), _exchanged([5, 6, 7], 1, 9, 0), _exchanged([5, 6, 7], 1, 9, 3)
     ([5, 9, 7], [9, 5, 7], [5, 7, 9])
-    >>> _exchanged([5, 6, 7], 0, None, -1)
-    [6, 7]
+    >>> _exchanged([5, 6, 7], 0, None, -1), _exchanged([5, 6, 7, 8], 1, 9, 4, span=2)
+    ([6, 7], [5, 8, 9])
     """
-    out = order[:k] + order[k + 1:]
+    out = order[:k] + order[k + span:]
     if event is not None:
-        out.insert(k if edge < 0 else (edge if edge < k else edge - 1), event)
+        out.insert(k if edge < 0 else (edge if edge < k else edge - span), event)
     return out
 
 
@@ -1099,11 +1106,12 @@ def _or_opt_kernel(p: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
 
 
 @njit(cache=True)
-def _swap_kernel(d, rp, closed, pu, cu, ru, cv, lv, movable, total, limit):  # pragma: no cover - compiled
-    """Every exchange of a free event ``u`` for an event of the route: its estimated gain (``u``'s
-    reward ``ru`` less the route event's loss ``lv``; ``-inf`` when it does not fit ``limit``), the
-    edge ``u`` goes into (``k``: between route nodes ``k`` and ``k + 1``; ``-1``: the edge that
-    joins the removed event's neighbours) and the change of the route's cost.
+def _swap_kernel(d, rp, closed, pu, cu, ru, cv, lv, movable, total, limit, span):  # pragma: no cover
+    """Every exchange of a free event ``u`` for ``span`` consecutive events of the route: its
+    estimated gain (``u``'s reward ``ru`` less the route events' losses ``lv``; ``-inf`` when it
+    does not fit ``limit``), the edge ``u`` goes into (``k``: between route nodes ``k`` and
+    ``k + 1``; ``-1``: the edge that joins the removed events' neighbours) and the change of the
+    route's cost; ``[a, k]`` for the events from the ``k``-th of the route on.
 
     ``rp`` holds the places of the route's nodes (start, events, end), ``cu``/``cv`` the events' own
     costs, ``movable`` which route events may go."""
@@ -1112,37 +1120,49 @@ def _swap_kernel(d, rp, closed, pu, cu, ru, cv, lv, movable, total, limit):  # p
     gain = np.full((nu, m), -np.inf)
     edge = np.full((nu, m), -1, dtype=np.int64)
     more = np.zeros((nu, m))
-    top = np.empty(3)
-    at = np.empty(3, dtype=np.int64)
+    width = span + 2
+    top = np.empty(width)
+    at = np.empty(width, dtype=np.int64)
     for a in range(nu):
         top[:] = np.inf
         at[:] = -1
         for k in range(m + 1):
             v = _leg_detour(d, rp[k], pu[a], rp[k + 1], k + 1 == m + 1, closed)
-            for q in range(3):
+            for q in range(width):
                 if v < top[q]:
-                    for r in range(2, q, -1):
+                    for r in range(width - 1, q, -1):
                         top[r] = top[r - 1]
                         at[r] = at[r - 1]
                     top[q] = v
                     at[q] = k
                     break
-        for k in range(1, m + 1):
-            if not movable[k - 1]:
+        for k in range(1, m - span + 2):
+            ok = True
+            lost = 0.0
+            own = 0.0
+            inner = 0.0
+            for q in range(k, k + span):
+                ok = ok and movable[q - 1]
+                lost += lv[q - 1]
+                own += cv[q - 1]
+                if q > k:
+                    inner += d[rp[q - 1], rp[q]]
+            if not ok:
                 continue
-            last = k + 1 == m + 1
-            save = (_leg(d, rp[k - 1], rp[k], False, closed) + _leg(d, rp[k], rp[k + 1], last, closed)
-                    - _leg(d, rp[k - 1], rp[k + 1], last, closed) + cv[k - 1])
-            best = _leg_detour(d, rp[k - 1], pu[a], rp[k + 1], last, closed)
+            b = k + span  # the node after the removed ones
+            last = b == m + 1
+            save = (_leg(d, rp[k - 1], rp[k], False, closed) + inner + _leg(d, rp[b - 1], rp[b], last, closed)
+                    - _leg(d, rp[k - 1], rp[b], last, closed) + own)
+            best = _leg_detour(d, rp[k - 1], pu[a], rp[b], last, closed)
             where = -1
-            for q in range(3):
-                if at[q] >= 0 and at[q] != k - 1 and at[q] != k:
+            for q in range(width):
+                if at[q] >= 0 and (at[q] < k - 1 or at[q] > b - 1):
                     if top[q] < best:
                         best = top[q]
                         where = at[q]
                     break
             if total - save + best + cu[a] <= limit + 1e-9:
-                gain[a, k - 1] = ru[a] - lv[k - 1]
+                gain[a, k - 1] = ru[a] - lost
                 edge[a, k - 1] = where
                 more[a, k - 1] = best + cu[a] - save
     return gain, edge, more

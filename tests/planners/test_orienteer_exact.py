@@ -63,11 +63,11 @@ def _brute(inst: P.Instance, value) -> tuple[float, list[int]]:  # type: ignore[
 
 
 def _heuristic(gen, ep) -> float:  # type: ignore[no-untyped-def]
-    """What the engine's heuristic alone (no exact search) collects."""
+    """What the engine's insertion and ruin and recreate alone (no polish, no exact search) collect."""
     problem = gen.problem(ep)
     task = SHARED.domain(problem).episode(problem)
     route = Route.of(task)
-    route.exact = False
+    route.exact = route.polish = False
     assert route.plan(task, time.perf_counter() + 10.0, [])
     assert route.collected is not None
     return route.collected

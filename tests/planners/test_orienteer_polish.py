@@ -1,7 +1,8 @@
 """``orienteer``'s local search on large episodes: it never returns a worse route, nor one over budget.
 
 The moves' kernels are checked against brute force on random routes (or-opt never lengthens a
-route; an exchange's predicted cost is the cost of the best route it stands for), and the whole
+route; an exchange of a free event for one or two of the route's predicts the cost of the best
+route it stands for), and the whole
 polish on real episode problems of the default mission (both objectives, a first episode and a
 hand-made mid-mission state): the route it returns replays within the budget and collects at least
 what the route before it collected.
@@ -42,7 +43,8 @@ def test_or_opt_is_a_permutation_that_never_lengthens_the_route(seed: int) -> No
 
 
 @pytest.mark.parametrize("closed", [True, False])
-def test_an_exchange_costs_what_its_best_route_costs(closed: bool) -> None:
+@pytest.mark.parametrize("span", [1, 2])
+def test_an_exchange_costs_what_its_best_route_costs(closed: bool, span: int) -> None:
     rng = np.random.default_rng(7 if closed else 8)
     places = 40
     pts = rng.uniform(0, 20, (places, 2))
@@ -57,24 +59,27 @@ def test_an_exchange_costs_what_its_best_route_costs(closed: bool) -> None:
     movable = np.ones(len(route), dtype=np.bool_)
     movable[4] = False
     gain, edge, more = _swap_kernel(d, rp, closed, place[free], cost[free], np.ones(len(free)),
-                                    cost[route], np.zeros(len(route)), movable, tour.total, limit)
+                                    cost[route], np.zeros(len(route)), movable, tour.total, limit, span)
     fits = 0
     for a, u in enumerate(free.tolist()):
         for k in range(len(route)):
-            rest = route[:k] + route[k + 1:]
+            if k + span > len(route):
+                assert gain[a, k] == -np.inf
+                continue
+            rest = route[:k] + route[k + span:]
             best = min(_Tour.following(d, place, 0, 0, closed, rest[:j] + [u] + rest[j:], cost).total
                        for j in range(len(rest) + 1))
-            if not movable[k]:
+            if not movable[k:k + span].all():
                 assert gain[a, k] == -np.inf
             elif best <= limit + 1e-9:
                 fits += 1
                 assert np.isfinite(gain[a, k])
                 assert tour.total + more[a, k] == pytest.approx(best)
-                got = _Tour.following(d, place, 0, 0, closed, _exchanged(route, k, u, int(edge[a, k])), cost)
-                assert got.total == pytest.approx(best)
+                got = _exchanged(route, k, u, int(edge[a, k]), span)
+                assert _Tour.following(d, place, 0, 0, closed, got, cost).total == pytest.approx(best)
             else:
                 assert gain[a, k] == -np.inf
-    assert 0 < fits < len(free) * (len(route) - 1)
+    assert 0 < fits < len(free) * (len(route) - span)
 
 
 # (width, height, model, cost model, budget, mid-mission state)
