@@ -301,6 +301,8 @@ class Route:
         alone = avail & (d[start, place] + cost + back <= limit + 1e-9)
         goals = np.array([bool(self.task.actions[e].add & task.goal & ~task.init) for e in self.events])
         cand = alone & (reward > MIN_REWARD) | avail & goals
+        if cand.sum() > EXACT_MAX:
+            return None
         f = self._flat()
         writes = np.unique(np.concatenate([f.tv[f.ptr[i]:f.ptr[i + 1]] for i in np.flatnonzero(cand)]
                                           + [np.zeros(0, dtype=np.int64)]))
