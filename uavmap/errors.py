@@ -44,12 +44,12 @@ class InputError(ValueError):
         """The one-line form: ``file:line: field: message``."""
         where = ""
         if self.path is not None:
-            where = self.path + (f":{self.line}" if self.line is not None else "") + ": "
+            where = shown_path(self.path) + (f":{self.line}" if self.line is not None else "") + ": "
         elif self.line is not None:
             where = f"line {self.line}: "
         if self.field is not None:
-            where += f"{shorten(self.field)}: "
-        return (where + self.message).replace("\n", " ")
+            where += f"{shorten(printable(self.field))}: "
+        return printable(where + self.message)
 
     def at(self, path: str | Path | None = None, field: str | None = None) -> InputError:
         """The same error, placed in a file or field if it had none yet."""
@@ -63,6 +63,36 @@ class InputError(ValueError):
 
 FIELD_WIDTH = 80
 """Longest field (key, argument) an error line shows whole; a longer one is cut in the middle."""
+
+PATH_WIDTH = 160
+"""Longest path an error line shows whole (a 4,900-character ``--out``); a longer one is cut."""
+
+
+def printable(text: str) -> str:
+    """``text`` on one line: newlines become spaces, other control characters ``\\xNN`` escapes.
+
+    A file named ``"a\\nb"`` or ``"e\\t\\r"`` must not split the one error line in two.
+
+    >>> printable("a\\nb\\r\\x00c")
+    'a b\\\\x0d\\\\x00c'
+    """
+    if text.isprintable():
+        return text
+    return "".join(_printable_char(ch) for ch in text)
+
+
+def _printable_char(ch: str) -> str:
+    """One character of :func:`printable`."""
+    if ch == "\n":
+        return " "
+    if ch.isprintable():
+        return ch
+    return f"\\x{ord(ch):02x}" if ord(ch) < 256 else f"\\u{ord(ch):04x}"
+
+
+def shown_path(path: str) -> str:
+    """``path`` as an error line shows it: whole if short, else cut in the middle (see :func:`shorten`)."""
+    return shorten(path, PATH_WIDTH)
 
 
 def shorten(text: str, width: int = FIELD_WIDTH) -> str:

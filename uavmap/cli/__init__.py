@@ -114,6 +114,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
+    empty = empty_option(parser, args)
+    if empty is not None:  # "--out ''" would write into the working folder, "--planner ''" pick "auto"
+        return _fail(f"uavmap: error: {empty}: is empty: give a value", 2)
     with warnings.catch_warnings(record=True) as caught:
         try:
             keep_warnings_warnings()
@@ -121,7 +124,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 code = int(args.handler(args) or 0)
             _flush_stdout()
         except InputError as e:  # the error is the one line: warnings on the way to it are noise
-            return _fail(f"uavmap: error: {e.render()}", 2)
+            return _fail(f"uavmap: error: {_with_option(e, parser, args).render()}", 2)
         except MemoryError:
             return _fail("uavmap: error: out of memory: the field, model or count asked for is too "
                          "large for this machine", 2)
@@ -143,6 +146,54 @@ def main(argv: Sequence[str] | None = None) -> int:
     if argv is None and getattr(args, "fast_exit", False):
         _exit_now(code)
     return code
+
+
+def _with_option(e: InputError, parser: argparse.ArgumentParser, args: argparse.Namespace) -> InputError:
+    """``e`` with the option that named its file, when it says nothing of a line or a field.
+
+    ``--evidence NAME`` of 256 bytes is refused for its name, shown cut: the line still names
+    ``--evidence``.
+    """
+    if e.path is None or e.line is not None or e.field is not None:
+        return e
+    option = option_naming(parser, args, e.path)
+    return e if option is None else e.at(field=option)
+
+
+def _command_actions(parser: argparse.ArgumentParser, args: argparse.Namespace) -> list[argparse.Action]:
+    """The options and positionals of the command ``args`` is of."""
+    for a in parser._actions:
+        if isinstance(a, argparse._SubParsersAction) and getattr(args, "command", None) in a.choices:
+            return list(a.choices[args.command]._actions)
+    return list(parser._actions)
+
+
+def _option_name(a: argparse.Action) -> str:
+    return a.option_strings[0] if a.option_strings else str(a.metavar or a.dest).upper()
+
+
+def option_naming(parser: argparse.ArgumentParser, args: argparse.Namespace, value: str) -> str | None:
+    """The option (or positional's metavar) of the chosen command whose value is ``value``, if one."""
+    for a in _command_actions(parser, args):
+        if not a.dest or a.dest == argparse.SUPPRESS:
+            continue
+        given = getattr(args, a.dest, None)
+        values = given if isinstance(given, list) else [given]
+        if any(isinstance(v, str) and v == value for v in values):
+            return _option_name(a)
+    return None
+
+
+def empty_option(parser: argparse.ArgumentParser, args: argparse.Namespace) -> str | None:
+    """The first option (or positional) given an empty or blank string, if one: no option takes one."""
+    for a in _command_actions(parser, args):
+        if not a.dest or a.dest == argparse.SUPPRESS or a.default == getattr(args, a.dest, None):
+            continue
+        given = getattr(args, a.dest, None)
+        values = given if isinstance(given, list) else [given]
+        if any(isinstance(v, str) and not v.strip() for v in values):
+            return _option_name(a)
+    return None
 
 
 class _OutputError(OSError):
