@@ -64,6 +64,10 @@ UNLIMITED_IN_PAPER = ("greedy", "greedy-constrained")
 
 MANIFEST = "campaign.json"
 RUNS = "runs.jsonl"
+CAMPAIGN_FILES = frozenset({MANIFEST, RUNS, ".lock", "runs.csv", "checkpoints.csv", "paired.md",
+                            "summary.json", "summary.txt", "ablations.md", "table_camera.md"})
+"""The files a campaign reads or writes in its folder (besides :data:`CAMPAIGN_PATTERNS`)."""
+CAMPAIGN_PATTERNS = ("table_*.md", "quality_vs_distance_*.png")
 SCHEDULER_TIMEOUT_S = 3.0
 SCHEDULER_GRACE_S = 2.0
 """Seconds past the connect timeout that a scheduler's handshake may take before it is given up."""
@@ -276,8 +280,10 @@ class CampaignSpec:
         if self.horizon not in HORIZONS:
             raise InputError(f"unknown horizon {self.horizon!r} ({' or '.join(HORIZONS)})",
                              field="--horizon")
-        if self.field is not None and not Path(self.field).is_file():
-            raise InputError("no such field file", self.field, field="--field")
+        if self.field is not None:
+            from uavmap.files import check_regular
+
+            check_regular(self.field, "field", "--field", missing_ok=False)
         from uavmap.movement import Wind
 
         if self.wind is not None:
@@ -522,6 +528,7 @@ class RunStore:
         """
         if self.folder.exists() and not self.folder.is_dir():
             raise InputError("is not a folder", self.folder, field="--out")
+        self.check_entries()
         new = spec.manifest()
         old: dict[str, Any] | None = None
         if self.manifest_path.exists():
@@ -536,6 +543,26 @@ class RunStore:
             raise InputError(f"holds a campaign with other arguments ({diff}); pass --force to replace "
                              "it or choose another --out", self.folder, field="--out")
         return old is not None and old != new
+
+    def check_entries(self) -> None:
+        """Refuse the folder if a file the campaign reads or writes there is not a regular file.
+
+        A FIFO ``runs.csv`` would block the report for ever, a socket or a directory fail it after
+        every run was flown; each is refused before anything is written, naming the entry.
+
+        Raises
+        ------
+        InputError
+            The folder, a folder above it, or one of its entries is of the wrong kind.
+        """
+        from uavmap.files import check_folder, check_regular
+
+        check_folder(self.folder, "--out")
+        if not self.folder.is_dir():
+            return
+        for entry in self.folder.iterdir():
+            if entry.name in CAMPAIGN_FILES or any(entry.match(p) for p in CAMPAIGN_PATTERNS):
+                check_regular(entry, "campaign", field="--out")
 
     def lock(self) -> TextIO:
         """Take the folder's lock (released when the returned file is closed).

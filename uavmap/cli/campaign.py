@@ -11,6 +11,8 @@ from uavmap.cli import args as argtypes
 from uavmap.cli.args import add_wind_options
 
 DEFAULT_OUT = "campaign"
+DEFAULT_THRESHOLDS = (0.6,)
+"""The replanning thresholds a campaign sweeps without ``--thresholds``."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -49,7 +51,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "3000 4500; with --protocol paper: 4500)")
     p.add_argument("--budget", type=argtypes.non_negative_or_inf, default=None,
                    help="one budget, same as --budgets M (default: --budgets)")
-    p.add_argument("--thresholds", nargs="+", type=argtypes.non_negative, default=[0.6], metavar="X",
+    p.add_argument("--thresholds", nargs="+", type=argtypes.non_negative, default=None, metavar="X",
                    help="replanning thresholds to sweep (default 0.6)")
     p.add_argument("--protocol", default="equal-budget",
                    help="equal-budget: every strategy flies each budget whole, paired differences "
@@ -68,7 +70,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="goals per planning episode (default 5%% of plots)")
     p.add_argument("--use-budget", action="store_true",
                    help="planning keeps sampling past coverage while budget remains")
-    p.add_argument("--horizon", default="paper",
+    p.add_argument("--horizon", default=None,
                    help="goals per planning episode without --n: paper (5%% of the plots, default: the "
                         "paper's protocol, so the tables compare with its Tables 1-2; `uavmap mission` "
                         "defaults to budget) | budget (what the budget affords, capped for a 1 s plan)")
@@ -188,15 +190,16 @@ def refuse_unread(args: argparse.Namespace, strategies: list[str]) -> None:
     for key, flag, given in (("planner", "--planner", args.planner != "default"),
                              ("domain", "--domain", args.domain is not None),
                              ("n_goals", "--n", args.n_goals is not None),
-                             ("replan_every", "--replan-every", args.replan_every is not None)):
+                             ("replan_every", "--replan-every", args.replan_every is not None),
+                             ("threshold", "--thresholds", args.thresholds is not None),
+                             ("horizon", "--horizon", args.horizon is not None)):
         if given and key not in reads:
             users = [n for n, c in STRATEGIES.items() if key in c.options]
             raise InputError(f"no strategy flown reads it; it applies to {', '.join(users)}", field=flag)
     if args.domain is not None:
-        from pathlib import Path
+        from uavmap.files import check_regular
 
-        if not Path(args.domain).is_file():
-            raise InputError("no such domain file", args.domain, field="--domain")
+        check_regular(args.domain, "domain", "--domain", missing_ok=False)
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -222,8 +225,8 @@ def _run(args: argparse.Namespace) -> int:
         models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(strategies),
         planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
         budgets=tuple(float(b) for b in budgets),
-        thresholds=tuple(args.thresholds), protocol=args.protocol, stop_at=args.stop_at,
-        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon,
+        thresholds=tuple(args.thresholds or DEFAULT_THRESHOLDS), protocol=args.protocol, stop_at=args.stop_at,
+        field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon or "paper",
         ablations=ablations, domain=args.domain, wind=args.wind, wind_met=args.wind_met,
         replan_every=args.replan_every,
     )

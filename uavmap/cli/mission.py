@@ -213,7 +213,25 @@ def config_from_args(args: argparse.Namespace) -> Any:
     if not args.speedup > 0:
         raise InputError(f"must be > 0, got {args.speedup}", field="--speedup")
     refuse_unused_options(given_config(args), cfg)
+    if args.vehicle == "kinematic":
+        refuse_calm_wind_options(given_config(args), cfg)
     return cfg
+
+
+def refuse_calm_wind_options(given: dict[str, Any], cfg: Any) -> None:
+    """Refuse ``--wind-replan`` where no wind blows and ``--wind-seed`` where no gust does.
+
+    On the kinematic vehicle the only wind is the one given (``--wind``, ``--wind-met`` or the field's
+    ``[wind]``): without it the vehicle's wind estimate never moves, and without a gust there is
+    nothing random to seed.
+    """
+    met, forecast = cfg.met_wind(), cfg.forecast()[0]
+    if "wind_replan_mps" in given and met.speed_mps == 0 and forecast.speed_mps == 0 and met.gust_mps == 0:
+        raise InputError("no wind blows on this mission (no --wind, --wind-met or [wind] in the field), so "
+                         "the wind estimate never moves: drop --wind-replan", field="--wind-replan")
+    if "wind_seed" in given and met.gust_mps == 0:
+        raise InputError("seeds the gusts of the wind flown, and it has none: drop --wind-seed or give a "
+                         "gust (--wind-met SPEED@DIR:GUST)", field="--wind-seed")
 
 
 PLANNING_OPTIONS = ("planner", "domain", "n_goals", "horizon", "plan_time_s", "threshold", "radius_m",

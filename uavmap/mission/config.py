@@ -6,7 +6,6 @@ import math
 from dataclasses import asdict, dataclass
 from dataclasses import field as dc_field
 from dataclasses import fields as dc_fields
-from pathlib import Path
 from typing import Any
 
 from uavmap.errors import InputError
@@ -181,8 +180,10 @@ class MissionConfig:
         if every is not None and not (isinstance(every, int) and not isinstance(every, bool) and every >= 1):
             raise InputError(f"must be a whole number of observations >= 1, got {self.replan_every}",
                              field="--replan-every")
-        if self.domain is not None and not Path(self.domain).is_file():
-            raise InputError("no such domain file", self.domain, field="--domain")
+        if self.domain is not None:
+            from uavmap.files import check_regular
+
+            check_regular(self.domain, "domain", "--domain", missing_ok=False)
         if not (self.seed >= 0):
             raise InputError(f"seed must be >= 0, got {self.seed}", field="--seed")
         if self.n_goals is not None and not self.n_goals >= 1:

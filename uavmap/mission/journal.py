@@ -109,10 +109,15 @@ class Journal:
             _drop_partial_tail(self.path)
             self._tail_checked = True
         record = {"event": event, "seq": self.seq, "t": round(time.monotonic() - self.t0, 4), **data}
-        self._file.write(json.dumps(record, separators=(",", ":"), default=_jsonable) + "\n")
-        self._file.flush()
-        if self.durable:
-            os.fsync(self._file.fileno())
+        try:
+            self._file.write(json.dumps(record, separators=(",", ":"), default=_jsonable) + "\n")
+            self._file.flush()
+            if self.durable:
+                os.fsync(self._file.fileno())
+        except OSError as e:  # a full disk or a file-size limit: the journal names itself
+            from uavmap.files import write_error
+
+            raise write_error(e, self.path, "--journal") from None
         self.seq += 1
 
     @property
@@ -124,7 +129,10 @@ class Journal:
         """Close the file and release the lock; later writes are an error."""
         if _WRITERS.get(_key(self.path)) is self:
             del _WRITERS[_key(self.path)]
-        self._file.close()
+        try:
+            self._file.close()
+        except OSError:  # what a failed write left in the buffer cannot be written either
+            pass
 
     def __enter__(self) -> Journal:
         return self
