@@ -60,6 +60,10 @@ from uavmap.movement import ClimbCost
 PRESETS = ("plot", "rgb")
 
 MAX_LEVELS = 64
+MAX_ALTITUDE_M = 1_000.0
+"""Highest level a camera may fly, metres (the simulator's and ArduPilot's altitude fence, FENCE_ALT_MAX)."""
+MAX_FOOTPRINT = 1_001
+"""Widest footprint of a level, plots a side (a picture of 10^6 plots: beyond, every field is one picture)."""
 """Most altitude levels a camera takes: every episode weighs each plot at each level (about 0.08 s a
 level on the paper field), so 1,000 levels ran for minutes before the first picture."""
 """Names :func:`load_camera` accepts as presets."""
@@ -147,6 +151,10 @@ class CameraModel:
         if not all(isinstance(a, (int, float)) and math.isfinite(a) and a > 0 for a in alts):
             raise InputError(f"altitudes must be positive numbers of metres, got {alts}", src,
                              field="camera.level.altitude")
+        for n, a in enumerate(alts):
+            if a > MAX_ALTITUDE_M:
+                raise InputError(f"altitude {a:g} m is above the {MAX_ALTITUDE_M:g} m altitude fence", src,
+                                 field=f"camera.level[{n}].altitude")
         for n in range(1, len(alts)):
             if alts[n] <= alts[n - 1]:
                 raise InputError(f"levels must be listed lowest first, altitudes strictly increasing, got "
@@ -179,6 +187,9 @@ class CameraModel:
             if len(fp) != 2 or not all(isinstance(v, int) and v > 0 and v % 2 == 1 for v in fp):
                 raise InputError(f"footprint must be two odd positive integers [cols, rows], got {fp}", src,
                                  field=f"{where}.footprint")
+            if max(fp) > MAX_FOOTPRINT:
+                raise InputError(f"footprint must be at most {MAX_FOOTPRINT} plots a side, got {list(fp)}",
+                                 src, field=f"{where}.footprint")
         elif self.fov_deg is None:
             raise InputError("a level without a footprint needs the camera's fov_deg", src,
                              field=f"{where}.footprint")

@@ -459,6 +459,7 @@ def check_problem_file(path: str | Path, info: DomainInfo) -> SList:
     """
     p = Path(path)
     root = read_sexpr(read_text(p, "PDDL problem"), p)
+    _check_problem_shape(root, p)
     for s in _section(root, ":domain"):
         named = s.items[1].text if len(s.items) > 1 and isinstance(s.items[1], Tok) else ""
         if named.lower() != info.name.lower():
@@ -481,6 +482,50 @@ def check_problem_file(path: str | Path, info: DomainInfo) -> SList:
             for x in s.items[1:]:
                 _check_atoms(x, info, where, str(p), objects)
     return root
+
+
+PROBLEM_SECTIONS = (":domain", ":requirements", ":objects", ":init", ":goal", ":constraints", ":metric",
+                    ":length")
+"""The sections a PDDL problem may have (after ``(problem NAME)``)."""
+
+
+def _check_problem_shape(root: SList, path: Path) -> None:
+    """``(define (problem NAME) SECTION...)`` with known sections, and init entries of a known form.
+
+    A section closed too early (``(at a) )(``), a problem without a name, or ``(= (f) 1 2)`` would
+    otherwise reach unified-planning's reader, which reads some of them as something else.
+    """
+    if root.head() != "define":
+        raise InputError("a problem starts with (define (problem NAME) ...)", path, root.line)
+    first = root.items[1] if len(root.items) > 1 else None
+    if not (isinstance(first, SList) and first.head() == "problem" and len(first.items) == 2
+            and isinstance(first.items[1], Tok)):
+        raise InputError("a problem starts with (define (problem NAME) ...): give it one name", path,
+                         first.line if first is not None else root.line)
+    for x in root.items[2:]:
+        head = x.head() if isinstance(x, SList) else None
+        if head not in PROBLEM_SECTIONS:
+            shown = _text_of(x)[:40]
+            raise InputError(f"'{shown}' is not a problem section ({', '.join(PROBLEM_SECTIONS)}): a "
+                             "parenthesis closed too early or too late?", path, x.line)
+    for s in _section(root, ":init"):
+        for x in s.items[1:]:
+            if not isinstance(x, SList) or not x.items:
+                raise InputError(f"'{_text_of(x)[:40]}' in the initial state is not a fact or (= (f) v)",
+                                 path, x.line)
+            head = x.head()
+            if head is not None and head.startswith(":"):
+                raise InputError(f"section {head} inside :init: a parenthesis closed too late?", path, x.line)
+            if head == "=" and not (len(x.items) == 3 and isinstance(x.items[1], SList)):
+                raise InputError("an initial value is (= (FUNCTION ARGS) VALUE): one function and one value",
+                                 path, x.line)
+
+
+def _text_of(node: Any) -> str:
+    """A node written back as PDDL text (for messages)."""
+    if isinstance(node, Tok):
+        return node.text
+    return "(" + " ".join(_text_of(x) for x in node.items) + ")"
 
 
 def check_generator_needs(info: DomainInfo, variant: str | None = None) -> str:

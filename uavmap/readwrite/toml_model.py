@@ -96,7 +96,22 @@ def model_from_dict(d: dict[str, Any], field: Field, source: str | None = None,
     return PairwiseMRF(unary, field.edges, pairwise, field, name, source)
 
 
+def _first_not_number(value: Any) -> Any:
+    """The first entry of a list (of lists) that is not a number (a bool or a string), else ``None``."""
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, list):
+            stack.extend(reversed(v))
+        elif isinstance(v, bool) or not isinstance(v, (int, float)):
+            return v
+    return None
+
+
 def _table(value: Any, key: str, err: Any) -> np.ndarray:
+    bad = _first_not_number(value)
+    if bad is not None:  # numpy would read true as 1 and "1" as 1.0
+        raise err(f"must be a list (of lists) of numbers, got {bad!r}", key)
     try:
         arr = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):
