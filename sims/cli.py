@@ -34,11 +34,13 @@ def add_sim_arguments(p: argparse.ArgumentParser) -> None:
                    help="battery capacity in metres of flight")
     p.add_argument("--record", metavar="FILE", help="append every position target received (JSON "
                    "lines) (default: none)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the packet-loss generator")
+    p.add_argument("--seed", type=int, default=None, help="seed of the packet-loss generator (default 0; "
+                   "only with --loss)")
     p.add_argument("--wind", default=None, metavar="SPEED@DIR[:GUST]",
                    help="fly in this wind: m/s @ degrees it blows from, gust standard deviation m/s "
                         "(SIM_WIND_SPD, SIM_WIND_DIR, SIM_WIND_TURB; default calm)")
-    p.add_argument("--wind-seed", type=int, default=0, help="seed of the gusts")
+    p.add_argument("--wind-seed", type=int, default=None, help="seed of the gusts (default 0; only with a "
+                   "--wind that has a gust)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -54,7 +56,7 @@ def config_from_args(args: argparse.Namespace, home: tuple[float, float] | None 
 
     cfg = SimConfig(speed_mps=args.speed, loss=args.loss, signing_key=args.signing_key,
                     speedup=args.speedup, prearm_s=args.prearm_seconds, battery_m=args.battery_m,
-                    record_path=args.record, seed=args.seed, wind_seed=args.wind_seed)
+                    record_path=args.record, seed=args.seed or 0, wind_seed=args.wind_seed or 0)
     if args.wind is not None:
         from uavmap.errors import InputError
         from uavmap.movement import Wind

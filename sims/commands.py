@@ -130,6 +130,8 @@ class Commander:
         lat, lon, alt = p[4], p[5], p[6]
         if not (math.isfinite(lat) and math.isfinite(lon)):
             return mavlink.MAV_RESULT_DENIED
+        if math.isinf(alt) or (not math.isnan(p[0]) and math.isinf(p[0])):
+            return mavlink.MAV_RESULT_DENIED  # NaN is MAVLink's "unchanged"; an infinity is no value
         k = self.copter
         if k.mode != GUIDED and k.armed and not k.landed:
             k.set_mode(GUIDED)  # ArduCopter switches to GUIDED for DO_REPOSITION when flying

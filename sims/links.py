@@ -32,6 +32,9 @@ SILENT_SLOTS = 16
 """TCP connections that have not sent a MAVLink packet yet, held at once: a newcomer beyond them
 takes the place of the oldest silent one. A flood of idle connections churns only these slots."""
 
+BURST_FACTOR = 8
+"""Silent connections held at most, in slots, while a burst of newcomers waits to be read."""
+
 IDLE_TIMEOUT_S = 30.0
 """Wall seconds of silence after which a TCP client is dropped (GCS heartbeat: 1 s)."""
 
@@ -155,7 +158,9 @@ class LinkHub:
 
         - every connection is accepted as *silent*; beyond ``silent_slots`` silent ones, the oldest
           silent one that had a poll round to speak in is closed (a flood of idle connections pushes
-          out only idle connections; in a burst larger than the slots, the newest are closed);
+          out only idle connections; a burst larger than the slots is held, up to
+          :data:`BURST_FACTOR` times them, until every connection of it had a round to be read and
+          greeted, then trimmed oldest first: the ground station that comes after the burst gets in);
         - a silent client that sends a MAVLink packet becomes a *talker*; beyond ``max_clients``
           talkers, the stalest talker (the one whose last packet is oldest) is closed.
     silent_slots : int
@@ -257,6 +262,7 @@ class LinkHub:
                 if peer is not None:
                     self._read_tcp(peer, out)
         self._drop_idle()
+        self._trim_silent()
         self._reap()
         return out
 
@@ -274,19 +280,31 @@ class LinkHub:
         conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         silent = [p for p in self.peers if p.kind == "tcp" and p.alive and not p.talked]
         if len(silent) >= self.silent_slots:
-            # the oldest idle connection that had a round to speak in makes room; none: the newcomer
-            # is closed (a burst larger than the slots cannot push out a client before it is read)
+            # the oldest idle connection that had a round to speak in makes room; none (a burst): the
+            # newcomer is held over the slots until the next round trims them (:meth:`_trim_silent`),
+            # so neither a client of the burst nor the one after it is closed before it is read and
+            # greeted; only beyond BURST_FACTOR times the slots is the newcomer closed
             heard = [p for p in silent if p.extra.get("round", 0) < self._round]
-            self.stats.tcp_dropped += 1
-            if not heard:
+            if heard:
+                self.stats.tcp_dropped += 1
+                min(heard, key=lambda p: p.since).alive = False
+                self._reap()
+            elif len(silent) >= BURST_FACTOR * self.silent_slots:
+                self.stats.tcp_dropped += 1
                 conn.close()
                 return
-            min(heard, key=lambda p: p.since).alive = False
-            self._reap()
         peer = Peer(self, "tcp", conn)
         peer.extra["round"] = self._round
         self.peers.append(peer)
         self.connected = True
+
+    def _trim_silent(self) -> None:
+        """Close the oldest silent connections held over the slots that had a round to speak in."""
+        silent = [p for p in self.peers if p.kind == "tcp" and p.alive and not p.talked]
+        heard = sorted((p for p in silent if p.extra.get("round", 0) < self._round), key=lambda p: p.since)
+        for p in heard[:max(0, len(silent) - self.silent_slots)]:
+            p.alive = False
+            self.stats.tcp_dropped += 1
 
     def _promote(self, peer: Peer) -> None:
         """``peer`` sent its first MAVLink packet: a talker now; the stalest talker goes if too many."""

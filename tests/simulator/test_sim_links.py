@@ -34,9 +34,10 @@ def test_a_flood_of_silent_connections_cannot_lock_out_a_gcs() -> None:
                 flood.append(socket.create_connection(("127.0.0.1", port)))
             gcs.sendall(beat)
             heard += sum(1 for _, m in hub.poll(0.02) if m.get_type() == "HEARTBEAT")
-            assert sum(p.kind == "tcp" for p in hub.peers) <= 4 + 2
+            # the talkers, the silent slots, and this round's burst (held until it had a round to be read)
+            assert sum(p.kind == "tcp" for p in hub.peers) <= 4 + 2 + 5
         assert heard > 10, "the GCS was locked out"
-        assert hub.stats.tcp_dropped >= len(flood) - 2
+        assert hub.stats.tcp_dropped >= len(flood) - 2 - 5  # all but the slots and the last burst
         flood_left = list(flood)  # still open, never a word: idle
         heard = 0
         deadline = time.monotonic() + 2.5  # silent ones are dropped after 1 s; the GCS beats at 10 Hz

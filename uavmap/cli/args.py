@@ -187,7 +187,7 @@ def check_sim_args(ns: argparse.Namespace) -> None:
         ("--port", "port", port), ("--host", "host", host), ("--udpout", "udpout", udp_target),
         ("--speedup", "speedup", speedup), ("--speed", "speed", cruise_speed),
         ("--loss", "loss", probability),
-        ("--battery-m", "battery_m", positive), ("--prearm-seconds", "prearm_seconds", non_negative),
+        ("--battery-m", "battery_m", positive), ("--prearm-seconds", "prearm_seconds", prearm_seconds),
         ("--seed", "seed", seed), ("--home", "home", home_point), ("--wind", "wind", wind),
     ]
     for flag, attr, check in checks:
@@ -198,6 +198,30 @@ def check_sim_args(ns: argparse.Namespace) -> None:
             check(str(value))
         except argparse.ArgumentTypeError as e:
             raise InputError(str(e), field=flag) from None
+    if getattr(ns, "seed", None) is not None and not getattr(ns, "loss", 0.0):
+        raise InputError("seeds the packet loss, and --loss is 0: drop --seed or give --loss", field="--seed")
+    if getattr(ns, "wind_seed", None) is not None and not _gusty(getattr(ns, "wind", None)):
+        raise InputError("seeds the gusts, and no --wind with a gust is given: drop --wind-seed or give "
+                         "--wind SPEED@DIR:GUST", field="--wind-seed")
+
+
+MAX_PREARM_S = 3_600.0
+"""Longest PreArm wait the simulator takes, seconds (ArduPilot's checks pass within a minute)."""
+
+
+def prearm_seconds(text: str) -> float:
+    """Simulated seconds after boot during which arming is refused: in ``[0, MAX_PREARM_S]``."""
+    return _float(text, lambda v: 0 <= v <= MAX_PREARM_S, f"seconds in 0..{MAX_PREARM_S:g}")
+
+
+def _gusty(text: str | None) -> bool:
+    """Whether a ``--wind`` value has a gust (its seed then matters)."""
+    if not text or ":" not in text:
+        return False
+    try:
+        return float(text.rsplit(":", 1)[1]) > 0
+    except ValueError:
+        return True  # the --wind check names the bad value
 
 
 def home_point(text: str) -> tuple[float, ...]:
