@@ -172,3 +172,9 @@ def test_the_simulator_refuses_infinite_reposition_and_lets_a_client_in_after_a_
             s.close()
         c.close()
         sim.stop()
+
+
+def test_an_os_error_no_check_caught_is_still_one_short_line_naming_the_option(tmp_path: Path) -> None:
+    deep = str(tmp_path / "/".join(["d" * 40] * 120) / "m.npz")  # over PATH_MAX: the sampler's write fails
+    line = assert_refused(["fields", "--count", "2", "--sweeps", "2", "--out", deep], tmp_path, ("--out",))
+    assert len(line) < 400

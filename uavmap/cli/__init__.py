@@ -135,7 +135,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         except BrokenPipeError:
             return 0
         except OSError as e:  # a file or the output that cannot be written (disk full, name too long)
-            return _fail(f"uavmap: error: {_os_error(e)}", 2)
+            return _fail(f"uavmap: error: {_os_error(e, parser, args)}", 2)
         except RecursionError:
             return _fail("uavmap: error: an input is nested too deeply to be read", 2)
     for w in caught:  # a command that succeeded shows its warnings, after its output
@@ -221,11 +221,16 @@ def _flush_stdout() -> None:
         raise _OutputError(e.errno, e.strerror) from None
 
 
-def _os_error(e: OSError) -> str:
-    """One line for an operating-system error no reader turned into an :class:`InputError`."""
+def _os_error(e: OSError, parser: argparse.ArgumentParser | None = None,
+              args: argparse.Namespace | None = None) -> str:
+    """One line for an operating-system error no reader turned into an :class:`InputError`: the file
+    (cut if long) and, when the command line named it, its option."""
     if isinstance(e, _OutputError) or (e.filename is None and e.errno is not None):
         return f"cannot write the output: {e.strerror or e}"
-    return f"{e.filename}: {e.strerror or e}"
+    error = InputError(str(e.strerror or e), str(e.filename))
+    if parser is not None and args is not None:
+        error = _with_option(error, parser, args)
+    return error.render()
 
 
 def _fail(line: str, code: int) -> int:
