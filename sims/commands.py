@@ -22,6 +22,10 @@ from sims.telemetry import Telemetry
 from uavmap.field import GeoReference
 from uavmap.vehicle.ardupilot import FORCE_ARM_MAGIC, GUIDED, LAND, MAX_SPEED_MPS, RTL
 
+GLOBAL_FRAMES = frozenset({mavlink.MAV_FRAME_GLOBAL, mavlink.MAV_FRAME_GLOBAL_INT,
+                           mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT, mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT})
+"""Frames a latitude, longitude and altitude may be given in (another frame's target is refused)."""
+
 POS_IGNORE = 0b111
 VEL_IGNORE = 0b111 << 3
 
@@ -39,7 +43,7 @@ def _finite(*values: float) -> bool:
 
 _USED_PARAMS: dict[int, tuple[int, ...]] = {
     mavlink.MAV_CMD_COMPONENT_ARM_DISARM: (0, 1), mavlink.MAV_CMD_DO_SET_MODE: (0, 1),
-    mavlink.MAV_CMD_NAV_TAKEOFF: (6,), mavlink.MAV_CMD_DO_CHANGE_SPEED: (1,),
+    mavlink.MAV_CMD_NAV_TAKEOFF: (6,), mavlink.MAV_CMD_DO_CHANGE_SPEED: (0, 1),
     mavlink.MAV_CMD_SET_MESSAGE_INTERVAL: (0, 1),
     mavlink.MAV_CMD_REQUEST_MESSAGE: (0,),
 }
@@ -104,7 +108,10 @@ class Commander:
         elif cmd == C.MAV_CMD_NAV_RETURN_TO_LAUNCH:
             self.ack(peer, cmd, k.set_mode(RTL))
         elif cmd == C.MAV_CMD_NAV_LAND:
-            self.ack(peer, cmd, k.set_mode(LAND))
+            # a landing position (params 5, 6; 0 or NaN: here) must be one a target could be
+            at = [v for v in p[4:6] if not math.isnan(v) and v != 0]
+            ok = not at or self.valid_target(p[4], p[5], None)
+            self.ack(peer, cmd, k.set_mode(LAND) if ok else C.MAV_RESULT_DENIED)
         elif cmd == C.MAV_CMD_DO_CHANGE_SPEED:
             ok = 0 < p[1] <= MAX_SPEED_MPS
             if ok:
@@ -128,7 +135,7 @@ class Commander:
 
     def _reposition(self, p: tuple[float, ...], frame: int) -> int:
         lat, lon, alt = p[4], p[5], p[6]
-        if not (math.isfinite(lat) and math.isfinite(lon)):
+        if not (math.isfinite(lat) and math.isfinite(lon)) or frame not in GLOBAL_FRAMES:
             return mavlink.MAV_RESULT_DENIED
         if math.isinf(alt) or (not math.isnan(p[0]) and math.isinf(p[0])):
             return mavlink.MAV_RESULT_DENIED  # NaN is MAVLink's "unchanged"; an infinity is no value

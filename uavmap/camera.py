@@ -62,6 +62,8 @@ PRESETS = ("plot", "rgb")
 MAX_LEVELS = 64
 MAX_ALTITUDE_M = 1_000.0
 """Highest level a camera may fly, metres (the simulator's and ArduPilot's altitude fence, FENCE_ALT_MAX)."""
+MAX_CLIMB_COST = 1_000.0
+"""Dearest climb or descent, metres of flight per metre of height (a real copter: about 1)."""
 MAX_FOOTPRINT = 1_001
 """Widest footprint of a level, plots a side (a picture of 10^6 plots: beyond, every field is one picture)."""
 """Most altitude levels a camera takes: every episode weighs each plot at each level (about 0.08 s a
@@ -175,8 +177,9 @@ class CameraModel:
         if any(not 0 <= float(p) <= 1 for _, p in acc):
             raise InputError("accuracy probabilities must lie in [0, 1]", src, field="camera.accuracy")
         for cost, key in ((self.climb_cost, "climb_cost"), (self.descend_cost, "descend_cost")):
-            if not (isinstance(cost, (int, float)) and math.isfinite(cost) and cost >= 0):
-                raise InputError(f"must be a non-negative number, got {cost!r}", src, field=f"camera.{key}")
+            if not (isinstance(cost, (int, float)) and math.isfinite(cost) and 0 <= cost <= MAX_CLIMB_COST):
+                raise InputError(f"must be a number of metres per metre in 0..{MAX_CLIMB_COST:g}, got "
+                                 f"{cost!r}", src, field=f"camera.{key}")
         for n, lv in enumerate(self.levels):
             self._check_level(n, lv)
 

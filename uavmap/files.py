@@ -48,7 +48,11 @@ def file_kind(path: str | Path) -> str:
     try:
         mode = os.stat(path).st_mode
     except OSError as e:
-        return "a name too long" if e.errno == errno.ENAMETOOLONG else "missing"
+        if e.errno == errno.ENAMETOOLONG:
+            return "a name too long"
+        if e.errno == errno.ELOOP:
+            return "a symlink loop"
+        return "missing"
     return mode_kind(mode)
 
 
@@ -77,6 +81,9 @@ def check_regular(path: str | Path, what: str = "", field: str | None = None, *,
         raise InputError(f"is a directory, not a {noun}", path, field=field)
     if kind == "a name too long":
         raise InputError("file name too long (a name is at most 255 bytes)", path, field=field)
+    if kind == "a symlink loop":
+        raise InputError(f"is a symbolic link that loops (it never reaches a file): give a {noun}", path,
+                         field=field)
     raise InputError(f"not a regular file ({kind}): give a {noun}", path, field=field)
 
 
@@ -96,6 +103,8 @@ def check_folder(path: str | Path, field: str | None = None, what: str = "folder
             return
         if kind == "a name too long":
             raise InputError("file name too long (a name is at most 255 bytes)", q, field=field)
+        if kind == "a symlink loop":
+            raise InputError("is a symbolic link that loops, not a folder", q, field=field)
         noun = "is" if q == p else f"is above the {what} and is"
         raise InputError(f"{noun} {'a regular file' if kind == 'file' else kind}, not a folder", q,
                          field=field)

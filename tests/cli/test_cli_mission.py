@@ -82,13 +82,12 @@ def test_bad_arguments_one_line_exit_2(small_field: Path, args: list[str], needl
     assert len(p.stderr.strip().splitlines()) == 1 and needle in p.stderr
 
 
-def test_budget_too_small_ends_at_once_with_report(small_field: Path, tmp_path: Path) -> None:
-    out = tmp_path / "tiny"
+def test_budget_too_small_is_refused_at_once_and_leaves_nothing(small_field: Path, tmp_path: Path) -> None:
+    out = tmp_path / "tiny"  # issue 24: a refusal changes no file (it used to write a report of nothing)
     p = run_cli("mission", "--field", str(small_field), "--budget", "1", "--out", str(out))
     assert p.returncode == 2 and "budget too small" in p.stderr and "Traceback" not in p.stderr
     assert len(p.stderr.strip().splitlines()) == 1 and "observed" not in p.stdout  # no summary first
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["observed"] == 0 and summary["distance_m"] == 0
+    assert not out.exists()
 
 
 def test_journal_of_other_model_refused_untouched(small_field: Path, tmp_path: Path) -> None:

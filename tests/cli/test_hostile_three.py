@@ -178,3 +178,127 @@ def test_an_os_error_no_check_caught_is_still_one_short_line_naming_the_option(t
     deep = str(tmp_path / "/".join(["d" * 40] * 120) / "m.npz")  # over PATH_MAX: the sampler's write fails
     line = assert_refused(["fields", "--count", "2", "--sweeps", "2", "--out", deep], tmp_path, ("--out",))
     assert len(line) < 400
+
+
+# ------------------------------------------------------------ found by corpus H (after its held-out run)
+def test_symlink_loops_are_refused_as_what_they_are(field: Path, tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    out.mkdir()
+    os.symlink("loop-b", out / "quality.png")
+    os.symlink("quality.png", out / "loop-b")
+    assert_refused(["mission", "--field", str(field), "--budget", "40", "--quiet", "--strategy", "random",
+                    "--out", str(out)], tmp_path, ("quality.png", "loops"))
+    os.symlink("z2", tmp_path / "z.npz")
+    os.symlink("z.npz", tmp_path / "z2")
+    assert_refused(["fields", "--count", "1", "--out", str(tmp_path / "z.npz")], tmp_path, ("z.npz", "loops"))
+    os.symlink("p2", tmp_path / "probs")
+    os.symlink("probs", tmp_path / "p2")
+    assert_refused(["mission", "--field", str(field), "--budget", "40", "--quiet", "--out",
+                    str(tmp_path / "o2"), "--problems", str(tmp_path / "probs")], tmp_path,
+                   ("probs", "--problems", "loops"))
+
+
+def test_a_fifo_journal_inside_out_is_refused_before_flying(field: Path, tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    out.mkdir()
+    os.mkfifo(tmp_path / "pipe")
+    os.symlink(tmp_path / "pipe", out / "journal.jsonl")
+    assert_refused(["mission", "--field", str(field), "--budget", "40", "--quiet", "--strategy", "random",
+                    "--out", str(out)], tmp_path, ("journal.jsonl", "FIFO"))
+
+
+def test_sitl_blames_a_record_it_cannot_write_on_record() -> None:
+    code, _, err = run(["sitl", "--port", "0", "--record", "/sys/kernel/uavmap-r.jsonl"])
+    assert code == 2 and err.count("\n") == 1 and "--record" in err and "--port" not in err, err
+
+
+def test_a_budget_too_small_to_take_off_leaves_nothing_behind(field: Path, tmp_path: Path) -> None:
+    assert_refused(["mission", "--field", str(field), "--budget", "0", "--quiet", "--strategy", "random",
+                    "--out", str(tmp_path / "o" / "sub")], tmp_path, ("--budget", "too small"))
+    assert not (tmp_path / "o").exists()
+
+
+def test_resume_of_a_grid_mission_killed_in_its_first_episode_ends_as_uninterrupted(
+        field: Path, tmp_path: Path) -> None:
+    import json
+
+    argv = ["mission", "--field", str(field), "--budget", "110", "--seed", "5", "--movement", "grid",
+            "--quiet"]
+    code, _, err = run([*argv, "--out", str(tmp_path / "o")])
+    assert code == 0, err
+    lines = (tmp_path / "o" / "journal.jsonl").read_text().splitlines(keepends=True)
+    (tmp_path / "r").mkdir()
+    (tmp_path / "r" / "journal.jsonl").write_text("".join(lines[:11]))  # a kill after 11 events
+    code, _, err = run(["mission", "--resume", str(tmp_path / "r" / "journal.jsonl"), "--quiet"])
+    assert code == 0, err
+    a, b = (json.loads((tmp_path / d / "summary.json").read_text()) for d in ("o", "r"))
+    assert [a[k] for k in ("observed", "distance_m", "ces", "stop_reason")] == \
+        [b[k] for k in ("observed", "distance_m", "ces", "stop_reason")]
+
+
+OBJECTS = "(:objects a b c d - plot)"
+
+
+@pytest.mark.parametrize("old, new, line", [(OBJECTS, OBJECTS + " (:objects e - plot)", 4),
+                                            (OBJECTS, "(:objects a b c d - plot - plot)", 4),
+                                            ("(link c d)", "(link c d) ((link d c))", 9)])
+def test_repeated_sections_and_stray_parentheses_are_refused(old: str, new: str, line: int,
+                                                             tmp_path: Path) -> None:
+    p = tmp_path / "p.pddl"
+    p.write_text(HAND.replace(old, new, 1))
+    assert_refused(["plan", NUMERIC, str(p)], tmp_path, (f"p.pddl:{line}:",))
+
+
+@pytest.mark.parametrize("name, value", [("NUMBA_DISABLE_JIT", "abc"), ("NUMBA_NUM_THREADS", "9" * 20)])
+def test_numba_switches_it_cannot_parse_are_refused(name: str, value: str,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv(name, value)
+    code, _, err = run(["gains", "M1"])
+    assert code == 2 and err.count("\n") == 1 and name in err, err
+
+
+@pytest.mark.parametrize("extra, flag", [(["--fields", str(10**9)], "--fields"),
+                                         (["--use-budget"], "--use-budget"),
+                                         (["--stop-at", "0.3"], "--stop-at")])
+def test_benchmark_refuses_endless_or_unread_options(extra: list[str], flag: str, field: Path,
+                                                     tmp_path: Path) -> None:
+    assert_refused(["benchmark", "--budgets", "40", "--quiet", "--workers", "1", "--strategies", "random",
+                    "--field", str(field), "--out", str(tmp_path / "b"), *extra], tmp_path, (flag,))
+
+
+def test_a_camera_climb_cost_of_1e308_is_refused(tmp_path: Path) -> None:
+    cam = tmp_path / "c.toml"
+    cam.write_text('[camera]\nname = "c"\nclimb_cost = 1e308\n[[camera.level]]\naltitude = 8\n'
+                   "footprint = [1, 1]\ncorrect = 0.9\n")
+    assert_refused(["pddl", "M1", "--camera", str(cam), "--out", str(tmp_path / "o")], tmp_path,
+                   ("c.toml:3", "climb_cost"))
+
+
+def test_a_non_ascii_problem_name_plans_like_any_other(tmp_path: Path) -> None:
+    p = tmp_path / "p.pddl"
+    p.write_text(HAND.replace("(problem hand-written)", "(problem 田野)", 1))
+    code, out, err = run(["plan", NUMERIC, str(p), "--timeout", "30"])
+    assert code == 0 and "(observe" in out, err
+
+
+def test_the_simulator_refuses_unknown_frames_nan_speed_types_and_landings_off_the_globe() -> None:
+    import math
+
+    from pymavlink import mavutil
+    from simulator.test_sim_autopilot import airborne, client, cmd, make_sim
+
+    m = mavutil.mavlink
+    sim = make_sim()
+    c = client(sim)
+    try:
+        airborne(sim, c)
+        assert cmd(c, m.MAV_CMD_DO_CHANGE_SPEED, math.nan, 5, -1) == m.MAV_RESULT_FAILED
+        assert cmd(c, m.MAV_CMD_NAV_LAND, 0, 0, 0, 0, 1e9, 1e9, 0) == m.MAV_RESULT_DENIED
+        lat, lon = sim.geo.to_wgs84(5.0, 5.0)
+        c.mav.command_int_send(1, 1, 99, m.MAV_CMD_DO_REPOSITION, 0, 0, -1, 0, 0, 0, int(lat * 1e7),
+                               int(lon * 1e7), 8)
+        ack = c.recv_match(type="COMMAND_ACK", blocking=True, timeout=2)
+        assert ack is not None and ack.result == m.MAV_RESULT_DENIED
+    finally:
+        c.close()
+        sim.stop()

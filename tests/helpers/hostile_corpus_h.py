@@ -618,9 +618,8 @@ def _sim_scripts() -> dict[str, hr.SimScript]:  # noqa: C901 - a table of scenar
             c.mav.mission_item_int_send(1, 1, seq, 6, M.MAV_CMD_NAV_WAYPOINT, 0, 1, nan, inf, 0, nan, 2**31 - 1, -(2**31), nan, 0)
         return None
 
-    def attitude(c: Any, port: int) -> str | None:
+    def attitude(c: Any) -> None:  # sent inside still(), which calls it with the client only
         c.mav.set_attitude_target_send(0, 1, 1, 0, [nan, nan, nan, nan], inf, inf, inf, nan)
-        return None
 
     def other_system(c: Any, port: int) -> str | None:
         c.mav.command_long_send(99, 1, M.MAV_CMD_COMPONENT_ARM_DISARM, 0, nan, 0, 0, 0, 0, 0, 0)
@@ -642,7 +641,7 @@ def _sim_scripts() -> dict[str, hr.SimScript]:  # noqa: C901 - a table of scenar
         "NAV_TAKEOFF -1e3 on the ground": refused(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, -1e3, airborne=False),
         "NAV_TAKEOFF nan while flying": refused(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, nan),
         "ARM_DISARM -inf": refused(M.MAV_CMD_COMPONENT_ARM_DISARM, -inf, airborne=False),
-        "ARM_DISARM 1e308 with force inf": refused(M.MAV_CMD_COMPONENT_ARM_DISARM, 1e308, inf, airborne=False),
+        "ARM_DISARM 3e38 with force inf": refused(M.MAV_CMD_COMPONENT_ARM_DISARM, 3e38, inf, airborne=False),  # float32's largest (1e308 cannot be sent)
         "DO_SET_MODE base nan": refused(M.MAV_CMD_DO_SET_MODE, nan, 4),
         "DO_SET_MODE custom -1": refused(M.MAV_CMD_DO_SET_MODE, 1, -1),
         "SET_MESSAGE_INTERVAL message -1e9": refused(M.MAV_CMD_SET_MESSAGE_INTERVAL, -1e9, 1000, airborne=False),

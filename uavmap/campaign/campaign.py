@@ -68,6 +68,8 @@ CAMPAIGN_FILES = frozenset({MANIFEST, RUNS, ".lock", "runs.csv", "checkpoints.cs
                             "summary.json", "summary.txt", "ablations.md", "table_camera.md"})
 """The files a campaign reads or writes in its folder (besides :data:`CAMPAIGN_PATTERNS`)."""
 CAMPAIGN_PATTERNS = ("table_*.md", "quality_vs_distance_*.png")
+MAX_FIELDS = 10_000
+"""Most fields a campaign flies per model and budget (the paper's tables use 20 to 100)."""
 SCHEDULER_TIMEOUT_S = 3.0
 SCHEDULER_GRACE_S = 2.0
 """Seconds past the connect timeout that a scheduler's handshake may take before it is given up."""
@@ -264,6 +266,9 @@ class CampaignSpec:
                              field="--protocol")
         if not isinstance(self.fields, int) or self.fields <= 0:
             raise InputError(f"need at least one field, got {self.fields}", field="--fields")
+        if self.fields > MAX_FIELDS:
+            raise InputError(f"at most {MAX_FIELDS} fields per model and budget (each is a mission of every "
+                             f"strategy), got {self.fields}", field="--fields")
         if not self.budgets or not all(b > 0 for b in self.budgets):
             raise InputError(f"budgets must be positive, got {list(self.budgets)}", field="--budgets")
         if len(set(self.budgets)) != len(self.budgets):

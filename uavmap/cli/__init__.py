@@ -16,7 +16,7 @@ from contextlib import AbstractContextManager, nullcontext
 from typing import Any
 
 from uavmap.cli.args import STRATEGY_LIST, strategy_list
-from uavmap.errors import InputError
+from uavmap.errors import InputError, printable, shown_path
 from uavmap.vehicle import VehicleError
 
 COMMAND_MODULES = (
@@ -184,6 +184,20 @@ def option_naming(parser: argparse.ArgumentParser, args: argparse.Namespace, val
     return None
 
 
+OUTPUT_DESTS = ("out", "journal", "problems", "record")
+"""The options that name files or folders a command writes."""
+
+
+def _outputs_given(parser: argparse.ArgumentParser, args: argparse.Namespace) -> list[str]:
+    """``--out DIR``, ``--journal FILE``, ... as given to this command (for an error that names no file)."""
+    out = []
+    for a in _command_actions(parser, args):
+        value = getattr(args, a.dest, None) if a.dest in OUTPUT_DESTS else None
+        if isinstance(value, str) and value:
+            out.append(f"{_option_name(a)} {shown_path(printable(value))}")
+    return out
+
+
 def empty_option(parser: argparse.ArgumentParser, args: argparse.Namespace) -> str | None:
     """The first option (or positional) given an empty or blank string, if one: no option takes one."""
     for a in _command_actions(parser, args):
@@ -225,8 +239,12 @@ def _os_error(e: OSError, parser: argparse.ArgumentParser | None = None,
               args: argparse.Namespace | None = None) -> str:
     """One line for an operating-system error no reader turned into an :class:`InputError`: the file
     (cut if long) and, when the command line named it, its option."""
-    if isinstance(e, _OutputError) or (e.filename is None and e.errno is not None):
+    if isinstance(e, _OutputError):
         return f"cannot write the output: {e.strerror or e}"
+    if e.filename is None and e.errno is not None:  # a write that failed half-way names no file
+        given = _outputs_given(parser, args) if parser is not None and args is not None else []
+        where = f" ({', '.join(given)})" if given else ""
+        return printable(f"cannot write the output{where}: {e.strerror or e}")
     error = InputError(str(e.strerror or e), str(e.filename))
     if parser is not None and args is not None:
         error = _with_option(error, parser, args)

@@ -13,6 +13,10 @@ from uavmap.cli.args import add_wind_options
 DEFAULT_OUT = "campaign"
 DEFAULT_THRESHOLDS = (0.6,)
 """The replanning thresholds a campaign sweeps without ``--thresholds``."""
+DEFAULT_STOP_AT = 0.5
+"""The share of plots observed at which ``--protocol paper`` ends a mission without ``--stop-at``."""
+UNSET: object = object()
+"""The default of an option whose absence must be told from any value it takes (``--stop-at none``)."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -62,9 +66,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "'none' is the arm without one) and write DIR/ablations.md; names: "
                         "uavmap.campaign.ablation.REGISTRY (docs/paper.md, 'Paper fidelity')"
                         "; default none: no ablation arms")
-    p.add_argument("--stop-at", type=_stop_at, default=0.5, metavar="FRACTION",
+    p.add_argument("--stop-at", type=_stop_at, default=UNSET, metavar="FRACTION",
                    help="--protocol paper: end missions at this share of plots observed; 'none' to "
-                        "disable (default 0.5; ignored at equal budget)")
+                        "disable (default 0.5; refused at equal budget)")
     p.add_argument("--field", default=None, metavar="FILE", help="field TOML (default: the paper's 25x17)")
     p.add_argument("--n", type=argtypes.positive_int, default=None, dest="n_goals",
                    help="goals per planning episode (default 5%% of plots)")
@@ -196,6 +200,12 @@ def refuse_unread(args: argparse.Namespace, strategies: list[str]) -> None:
         if given and key not in reads:
             users = [n for n, c in STRATEGIES.items() if key in c.options]
             raise InputError(f"no strategy flown reads it; it applies to {', '.join(users)}", field=flag)
+    if args.use_budget and not any(s.startswith("planning") for s in strategies):
+        raise InputError("no strategy flown reads it; it applies to the planning strategies",
+                         field="--use-budget")
+    if args.stop_at is not UNSET and args.protocol != "paper":
+        raise InputError(f"ends missions under --protocol paper only, not {args.protocol}: drop --stop-at",
+                         field="--stop-at")
     if args.domain is not None:
         from uavmap.files import check_regular
 
@@ -225,7 +235,8 @@ def _run(args: argparse.Namespace) -> int:
         models=tuple(args.models), fields=args.fields, seed=args.seed, strategies=tuple(strategies),
         planner=args.planner, movement=args.movement, cost_models=tuple(args.cost_models),
         budgets=tuple(float(b) for b in budgets),
-        thresholds=tuple(args.thresholds or DEFAULT_THRESHOLDS), protocol=args.protocol, stop_at=args.stop_at,
+        thresholds=tuple(args.thresholds or DEFAULT_THRESHOLDS), protocol=args.protocol,
+        stop_at=DEFAULT_STOP_AT if args.stop_at is UNSET else args.stop_at,
         field=args.field, n_goals=args.n_goals, use_budget=args.use_budget, horizon=args.horizon or "paper",
         ablations=ablations, domain=args.domain, wind=args.wind, wind_met=args.wind_met,
         replan_every=args.replan_every,

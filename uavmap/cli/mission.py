@@ -9,6 +9,7 @@ import os
 import sys
 import time
 from contextlib import nullcontext
+from pathlib import Path
 from typing import Any
 
 from uavmap.cli import args as argtypes
@@ -306,6 +307,8 @@ def check_outputs(args: argparse.Namespace) -> None:
     if args.journal is not None:
         check_regular(args.journal, "journal", "--journal")
         check_folder(Path(args.journal).parent, "--journal", "journal")
+    elif args.out:  # the journal goes into --out: a FIFO there would block the first event for ever
+        check_regular(Path(args.out) / "journal.jsonl", "journal", "--out")
     if getattr(args, "problems", None) is not None:
         check_folder(args.problems, "--problems")
 
@@ -486,6 +489,7 @@ def _fly(args: argparse.Namespace, config: Any) -> int:
         if journal_in_use(journal):
             raise InputError("the journal is in use by another running uavmap mission; wait for it to "
                              "end or choose another --out/--journal", journal)
+    new_paths = _absent([journal, args.out, args.problems])
     # over MAVLink the flight log already prints a line per phase and per observation
     progress = Progress(not (args.quiet or args.json or args.vehicle == "mavlink"))
     flight_log = FlightLog(args.resume or journal, echo=not args.quiet)
@@ -506,8 +510,31 @@ def _fly(args: argparse.Namespace, config: Any) -> int:
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
             vehicle.close()
         flight_log.close()
+    if result.stop_reason.startswith("budget too small") and not args.resume:
+        _remove_new(new_paths)  # refused: a mission that never took off leaves nothing behind (the
+        raise InputError(result.stop_reason, field="--budget")  # --out folder made for it goes too)
     written = write_report(result, args.out, args.resume or journal) if args.out else {}
     return _answer(args, result, written)
+
+
+def _absent(paths: list[str | None]) -> list[Path]:
+    """Of ``paths``, and the folders above them, those that do not exist yet (deepest first)."""
+    from pathlib import Path
+
+    out: list[Path] = []
+    for p in paths:
+        if p:
+            out += [q for q in (Path(p), *Path(p).parents) if not q.exists() and q not in out]
+    return sorted(out, key=lambda q: len(q.parts), reverse=True)
+
+
+def _remove_new(paths: list[Path]) -> None:
+    """Remove what a refused mission made of ``paths``: its journal file, then its empty folders."""
+    for q in paths:
+        try:
+            q.rmdir() if q.is_dir() else q.unlink()
+        except OSError:
+            pass
 
 
 def _answer(args: argparse.Namespace, result: Any, written: dict[str, Any], again: bool = False) -> int:

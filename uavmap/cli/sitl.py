@@ -39,6 +39,13 @@ def run(args: argparse.Namespace) -> int:
         if not Path(args.record).parent.is_dir():
             raise InputError("no such folder for the record file", Path(args.record).parent,
                              field="--record")
+        from uavmap.files import write_error
+
+        try:  # a folder we may not write into (/sys, /proc) is the record's fault, not the port's
+            with open(args.record, "a", encoding="utf-8"):
+                pass
+        except OSError as e:
+            raise write_error(e, args.record, "--record") from None
     home = None
     if args.field and args.home:
         raise InputError("the home is the --field file's home plot: drop --home or --field", field="--home")

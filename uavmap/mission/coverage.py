@@ -310,7 +310,9 @@ class CoverageStrategy(Strategy):
         return Episode(steps, [p], {p: int(m.belief.mpm()[p])}, None, "fallback", info, fallback=True)
 
     def resume(self, events: Sequence[dict[str, Any]]) -> None:
-        """Nothing to take up: every episode is planned from the belief and the budget left."""
+        """Take up the count of episodes the journal holds (every episode is planned from the belief
+        and the budget left): the next plan is not the mission's first, whose empty plan is an error."""
+        self.episodes = sum(1 for e in events if e.get("event") == "episode")
 
     def provenance(self) -> dict[str, Any]:
         """What planned the flight: engine, domain and its sha256 (the summary and the report show it)."""

@@ -502,19 +502,36 @@ def _check_problem_shape(root: SList, path: Path) -> None:
             and isinstance(first.items[1], Tok)):
         raise InputError("a problem starts with (define (problem NAME) ...): give it one name", path,
                          first.line if first is not None else root.line)
+    seen: set[str] = set()
     for x in root.items[2:]:
         head = x.head() if isinstance(x, SList) else None
         if head not in PROBLEM_SECTIONS:
             shown = _text_of(x)[:40]
             raise InputError(f"'{shown}' is not a problem section ({', '.join(PROBLEM_SECTIONS)}): a "
                              "parenthesis closed too early or too late?", path, x.line)
+        if head in seen:
+            raise InputError(f"a second {head} section: give each section once", path, x.line)
+        seen.add(head)
+    for s in _section(root, ":objects"):
+        names = 0
+        for i, t in enumerate(s.items[1:], 1):
+            if isinstance(t, Tok) and t.text == "-":
+                if names == 0 or i + 1 >= len(s.items):
+                    raise InputError("a '-' in :objects comes after object names and before their type",
+                                     path, t.line)
+                names = -1  # the type token that follows is no name
+            else:
+                names = 0 if names == -1 else names + 1
     for s in _section(root, ":init"):
         for x in s.items[1:]:
             if not isinstance(x, SList) or not x.items:
                 raise InputError(f"'{_text_of(x)[:40]}' in the initial state is not a fact or (= (f) v)",
                                  path, x.line)
             head = x.head()
-            if head is not None and head.startswith(":"):
+            if head is None:
+                raise InputError(f"'{_text_of(x)[:40]}' in the initial state: a fact starts with its "
+                                 "predicate (one parenthesis too many?)", path, x.line)
+            if head.startswith(":"):
                 raise InputError(f"section {head} inside :init: a parenthesis closed too late?", path, x.line)
             if head == "=" and not (len(x.items) == 3 and isinstance(x.items[1], SList)):
                 raise InputError("an initial value is (= (FUNCTION ARGS) VALUE): one function and one value",

@@ -19,6 +19,7 @@ Examples
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -188,6 +189,8 @@ def read_problem(domain: str | Path, problem: str | Path, env: Any = None, root:
             sections.setdefault(head, []).append(x)
     if set(sections) - {"problem", ":domain", ":requirements", ":objects", ":init", ":goal", ":metric"}:
         return None
+    if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]*", name):
+        name = "problem"  # a name unified-planning's grammar does not take (田野) names nothing it reads
     metric = " ".join(_text(m) for m in sections.get(":metric", []))
     dom = sections[":domain"][0].items[1].text if sections.get(":domain") else "domain"
     # the template carries what unified-planning needs to read the metric as it would: the metric
