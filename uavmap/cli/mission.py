@@ -9,6 +9,7 @@ import os
 import sys
 import time
 from contextlib import nullcontext
+from pathlib import Path
 from typing import Any
 
 from uavmap.cli import args as argtypes
@@ -213,7 +214,25 @@ def config_from_args(args: argparse.Namespace) -> Any:
     if not args.speedup > 0:
         raise InputError(f"must be > 0, got {args.speedup}", field="--speedup")
     refuse_unused_options(given_config(args), cfg)
+    if args.vehicle == "kinematic":
+        refuse_calm_wind_options(given_config(args), cfg)
     return cfg
+
+
+def refuse_calm_wind_options(given: dict[str, Any], cfg: Any) -> None:
+    """Refuse ``--wind-replan`` where no wind blows and ``--wind-seed`` where no gust does.
+
+    On the kinematic vehicle the only wind is the one given (``--wind``, ``--wind-met`` or the field's
+    ``[wind]``): without it the vehicle's wind estimate never moves, and without a gust there is
+    nothing random to seed.
+    """
+    met, forecast = cfg.met_wind(), cfg.forecast()[0]
+    if "wind_replan_mps" in given and met.speed_mps == 0 and forecast.speed_mps == 0 and met.gust_mps == 0:
+        raise InputError("no wind blows on this mission (no --wind, --wind-met or [wind] in the field), so "
+                         "the wind estimate never moves: drop --wind-replan", field="--wind-replan")
+    if "wind_seed" in given and met.gust_mps == 0:
+        raise InputError("seeds the gusts of the wind flown, and it has none: drop --wind-seed or give a "
+                         "gust (--wind-met SPEED@DIR:GUST)", field="--wind-seed")
 
 
 PLANNING_OPTIONS = ("planner", "domain", "n_goals", "horizon", "plan_time_s", "threshold", "radius_m",
@@ -288,6 +307,8 @@ def check_outputs(args: argparse.Namespace) -> None:
     if args.journal is not None:
         check_regular(args.journal, "journal", "--journal")
         check_folder(Path(args.journal).parent, "--journal", "journal")
+    elif args.out:  # the journal goes into --out: a FIFO there would block the first event for ever
+        check_regular(Path(args.out) / "journal.jsonl", "journal", "--out")
     if getattr(args, "problems", None) is not None:
         check_folder(args.problems, "--problems")
 
@@ -468,6 +489,7 @@ def _fly(args: argparse.Namespace, config: Any) -> int:
         if journal_in_use(journal):
             raise InputError("the journal is in use by another running uavmap mission; wait for it to "
                              "end or choose another --out/--journal", journal)
+    new_paths = _absent([journal, args.out, args.problems])
     # over MAVLink the flight log already prints a line per phase and per observation
     progress = Progress(not (args.quiet or args.json or args.vehicle == "mavlink"))
     flight_log = FlightLog(args.resume or journal, echo=not args.quiet)
@@ -488,8 +510,31 @@ def _fly(args: argparse.Namespace, config: Any) -> int:
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
             vehicle.close()
         flight_log.close()
+    if result.stop_reason.startswith("budget too small") and not args.resume:
+        _remove_new(new_paths)  # refused: a mission that never took off leaves nothing behind (the
+        raise InputError(result.stop_reason, field="--budget")  # --out folder made for it goes too)
     written = write_report(result, args.out, args.resume or journal) if args.out else {}
     return _answer(args, result, written)
+
+
+def _absent(paths: list[str | None]) -> list[Path]:
+    """Of ``paths``, and the folders above them, those that do not exist yet (deepest first)."""
+    from pathlib import Path
+
+    out: list[Path] = []
+    for p in paths:
+        if p:
+            out += [q for q in (Path(p), *Path(p).parents) if not q.exists() and q not in out]
+    return sorted(out, key=lambda q: len(q.parts), reverse=True)
+
+
+def _remove_new(paths: list[Path]) -> None:
+    """Remove what a refused mission made of ``paths``: its journal file, then its empty folders."""
+    for q in paths:
+        try:
+            q.rmdir() if q.is_dir() else q.unlink()
+        except OSError:
+            pass
 
 
 def _answer(args: argparse.Namespace, result: Any, written: dict[str, Any], again: bool = False) -> int:
