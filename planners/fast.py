@@ -1725,7 +1725,7 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
             outcome = 3
             break
         expanded += 1
-        if expanded & 63 == 0 and _now() > deadline:
+        if _now() > deadline:  # every node: one node evaluates h_FF for all its successors (ms each)
             outcome = 2
             break
         nc = _candidates(cur, w, always, keymask, key_ptr, key_act, cands)
