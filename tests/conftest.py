@@ -47,19 +47,21 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     """Mark every test of a ``test_mavlink_*`` file ``sitl`` (real MAVLink over sockets, a simulator),
     put every test in its file's xdist group (the ArduPilot files in one group) and, in an xdist
     worker, the longest groups first (a test's order within its file is kept)."""
-    groups: dict[pytest.Item, str] = {}
     for item in items:
         if item.path.name.startswith("test_mavlink_"):
             item.add_marker(pytest.mark.sitl)
+    if not hasattr(config, "workerinput"):  # the groups matter to xdist's workers only
+        return
+    groups: dict[pytest.Item, str] = {}
+    for item in items:
         marks = [m for m in item.iter_markers() if m.name == "xdist_group"]
         if marks:
             groups[item] = str(marks[0].args[0] if marks[0].args else marks[0].kwargs.get("name", ""))
         else:
             groups[item] = "ardupilot" if item.path.name in ARDUPILOT_FILES else item.nodeid.split("::")[0]
             item.add_marker(pytest.mark.xdist_group(groups[item]))
-    if hasattr(config, "workerinput"):
-        rank = {g: i for i, g in enumerate(LONGEST_FIRST)}
-        items.sort(key=lambda it: rank.get(groups[it], len(rank)))
+    rank = {g: i for i, g in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda it: rank.get(groups[it], len(rank)))
 
 
 KERNEL_MODULES = ("uavmap/belief.py", "uavmap/gains.py", "uavmap/sampling.py", "uavmap/goal_choice.py",
