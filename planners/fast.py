@@ -39,6 +39,7 @@ from llvmlite import ir
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from planners.grounding import _check_time
 from planners.task import EPS, OPERATORS, Action, LinearCondition, LinearExpr, Task, compare, indices
 
 #: Operator codes of :func:`planners.task.compare`, effect kinds and metrics as the kernels see them.
@@ -221,6 +222,8 @@ def _build(task: Task, w: int) -> _Packed:
             eff_expr.append(exprs.add(e.expr))
 
     for i, a in enumerate(acts):
+        if i & 255 == 0:
+            _check_time()  # a search's time limit holds while its task is packed (about 1 s for 10^4 actions)
         pre[i] = _pack(a.pre, w)
         neg[i] = _pack(a.neg_pre, w)
         add[i] = _pack(a.add, w)

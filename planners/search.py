@@ -26,6 +26,7 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -35,6 +36,7 @@ from typing import Any
 import numpy as np
 
 from planners.fast import EXHAUSTED, TIMEOUT, FastTask
+from planners.grounding import GroundingTimeout, time_limit
 from planners.task import (
     EPS,
     Action,
@@ -759,8 +761,10 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
     try:
         while tolerances:
             tol = tolerances.pop(0)
-            plan, proof = _attempt(task, tol, deadline, improve_plan, max_k, serialize, fallback, improve_s,
-                                   improve_work, stats, log, bfws_nodes)
+            limit = time_limit(timeout) if timeout is not None else contextlib.nullcontext()
+            with limit:  # packing the task counts against the limit too
+                plan, proof = _attempt(task, tol, deadline, improve_plan, max_k, serialize, fallback,
+                                       improve_s, improve_work, stats, log, bfws_nodes)
             if plan is None:
                 if proof and exact and tol == 0.0:
                     return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], complete=True,
@@ -778,7 +782,7 @@ def solve(task: Task, timeout: float | None = None, improve_plan: bool = True, m
                 log.append(f"searching again with a safety margin of {MARGIN:g}")
                 tolerances.append(-MARGIN)
         return SearchResult("unsolvable", expanded=stats[0], generated=stats[1], log=log)
-    except SearchTimeout:
+    except (SearchTimeout, GroundingTimeout):
         return SearchResult("timeout", expanded=stats[0], generated=stats[1], log=log)
 
 
