@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from planners.orienteer import _apply_kernel
 from planners.task import Action
 
 EXACT_MAX = 14
@@ -241,21 +242,10 @@ def subset_values(ev, x, gptr, gidx, gval, gain0, ptr, tv, sign, cptr, cvar, cva
 
 @njit(cache=True)
 def _apply(i, x, ptr, tv, sign, cptr, cvar, cval, const):  # pragma: no cover - compiled
-    """Event ``i``'s effects on ``x``: every right-hand side read first, assignments before
-    increases (as :func:`planners.orienteer._apply_kernel`)."""
-    a, b = ptr[i], ptr[i + 1]
-    vals = np.empty(b - a)
-    for r in range(a, b):
-        v = const[r]
-        for c in range(cptr[r], cptr[r + 1]):
-            v += cval[c] * x[cvar[c]]
-        vals[r - a] = v
-    for r in range(a, b):
-        if sign[r] == 0.0:
-            x[tv[r]] = vals[r - a]
-    for r in range(a, b):
-        if sign[r] != 0.0:
-            x[tv[r]] += sign[r] * vals[r - a]
+    """Event ``i``'s effects on ``x``: :func:`planners.orienteer._apply_kernel` (the one definition of
+    what an event does), its record of the changes dropped."""
+    w = ptr[i + 1] - ptr[i]
+    _apply_kernel(i, x, ptr, tv, sign, cptr, cvar, cval, const, np.empty(w, np.int64), np.empty(w))
 
 
 __all__ = ["EXACT_MAX", "best_subset", "commute", "facts_commute", "subset_values"]

@@ -39,7 +39,7 @@ from llvmlite import ir
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from planners.grounding import _check_time
+from planners.grounding import check_time
 from planners.task import EPS, OPERATORS, Action, LinearCondition, LinearExpr, Task, compare, indices
 
 #: Operator codes of :func:`planners.task.compare`, effect kinds and metrics as the kernels see them.
@@ -223,7 +223,7 @@ def _build(task: Task, w: int) -> _Packed:
 
     for i, a in enumerate(acts):
         if i & 255 == 0:
-            _check_time()  # a search's time limit holds while its task is packed (about 1 s for 10^4 actions)
+            check_time()  # a search's time limit holds while its task is packed (about 1 s for 10^4 actions)
         pre[i] = _pack(a.pre, w)
         neg[i] = _pack(a.neg_pre, w)
         add[i] = _pack(a.add, w)

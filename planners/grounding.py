@@ -113,7 +113,8 @@ def paused_gc() -> Iterator[None]:
             gc.enable()
 
 
-def _check_time() -> None:
+def check_time() -> None:
+    """Raise :class:`GroundingTimeout` once the limit of the enclosing :func:`time_limit` has passed."""
     at = getattr(_LIMIT, "at", None)
     if at is not None and time.perf_counter() > at:
         raise GroundingTimeout
@@ -621,7 +622,7 @@ class GroundedDomain:
         pnames = [p.name for p in action.parameters]
         for k, row in enumerate(rows):
             if k & 63 == 0:
-                _check_time()
+                check_time()
             env = dict(zip(order, row))
             if not self._static_ok(pre, env):
                 continue
