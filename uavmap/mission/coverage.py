@@ -55,10 +55,11 @@ surprises pays (M3 paper 1000 m -0.016, M1 hover 2000 m -0.022)."""
 ENGINE = "orienteer"
 """The default engine of ``planning``."""
 
-ROAD_MAX_PLOTS = 3000
-"""The largest field ``planning`` takes: its problem holds every plot (36 links and the influence
-kernel's entries each), built and grounded once per mission; larger fields are refused in one line
-(a windowed problem that stays bounded is future work, docs/one-road.md)."""
+WINDOWED_ABOVE = 1000
+"""Fields of more plots are planned in windows (:meth:`uavmap.pddl.coverage.CoverageGenerator.window`):
+each episode's problem holds the :data:`uavmap.pddl.coverage.WINDOW_PLOTS` plots nearest the UAV and
+its share of the budget, built and solved anew (a one-shot engine call); smaller fields are one
+problem of every plot, built and grounded once per mission and re-planned as a replanner."""
 
 
 def _one_line(text: str) -> str:
@@ -107,6 +108,8 @@ class CoverageStrategy(Strategy):
         self.episodes = 0
         self.problems_dir: Path | None = None
         self._problem0: Any = None
+        self._problem_ep: CoverageEpisode | None = None
+        self._stride: int | None = None
         self._costs: Any = None
 
     def keep_problems(self, folder: str | Path) -> None:
@@ -130,11 +133,13 @@ class CoverageStrategy(Strategy):
             return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
         from uavmap.planning.engines import spec_for
 
-        if field.n_plots > ROAD_MAX_PLOTS:
-            raise InputError(f"planning plans every plot in one problem, at most {ROAD_MAX_PLOTS} plots; "
-                             f"this field has {field.n_plots}: fly --strategy planning-choice (or "
-                             "planning-paper)",
-                             field="--strategy")
+        if field.n_plots > WINDOWED_ABOVE:
+            from uavmap.pddl.coverage import mission_extras
+
+            if mission_extras(config.field, field).goals:
+                raise InputError(f"hard goals ([pddl.goals]) need the whole field in one problem: this field "
+                                 f"has {field.n_plots} plots and is planned in windows (more than "
+                                 f"{WINDOWED_ABOVE})", config.field, field="pddl.goals")
         engine = config.planner or ENGINE
         spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
         return cls(engine, config.domain, config.planner_timeout_s, replan_every=config.replan_every)
@@ -145,12 +150,15 @@ class CoverageStrategy(Strategy):
         if self._gen is None or self._gen.movement is not m.move:  # a new wind estimate re-prices
             self._replanner = self._oneshot = self._costs = None  # their (dist) facts were the old wind's
             from uavmap.goal_choice import influence_kernel
-            from uavmap.pddl.coverage import CoverageGenerator, mission_extras
+            from uavmap.pddl.coverage import WINDOW_PLOTS, CoverageGenerator, mission_extras, window_stride
 
             share = m.timed("gains", influence_kernel, m.belief.mrf).matrix()
             extras = mission_extras(m.config.field, m.field)
+            window = WINDOW_PLOTS if m.field.n_plots > WINDOWED_ABOVE else None
+            if self._stride is None:  # of the mission's budget, so a resumed mission has the same
+                self._stride = window_stride(m.field.n_plots, float(np.mean(m.obs_cost_m)), m.config.budget_m)
             self._gen = CoverageGenerator(m.field, m.move, m.obs_cost_m, share, self.domain, extras,
-                                          home=m.field.home)
+                                          home=m.field.home, window_plots=window, window_stride=self._stride)
         return self._gen
 
     def episode_state(self, m: MissionState) -> CoverageEpisode:
@@ -171,16 +179,21 @@ class CoverageStrategy(Strategy):
 
         gen = self.generator(m)
         problem = m.timed("planning", gen.problem, ep)
-        self._problem0 = problem
+        self._problem0, self._problem_ep = problem, ep
         spec = spec_for(self.engine)
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
+        if missing and gen.window_plots is not None:
+            raise InputError(f"engine {self.engine} does not take the numeric coverage problem "
+                             f"({', '.join(sorted(missing))}), and its soft-goal compilation needs the "
+                             f"whole field in one problem: this field has {m.field.n_plots} plots and is "
+                             f"planned in windows (more than {WINDOWED_ABOVE})", field="--planner")
         if missing:  # e.g. no numeric fluents: the soft-goal compilation, or a one-line refusal
             from uavmap.planning.soft_goals import classical_planner
 
             self._oneshot = classical_planner(self.engine, problem, missing, gen.up(), self.problems_dir)
             return self._oneshot, False
-        if cls.is_replanner():
+        if cls.is_replanner() and gen.window_plots is None:
             from unified_planning.shortcuts import Replanner
 
             environment()
@@ -206,7 +219,14 @@ class CoverageStrategy(Strategy):
                     engine.update_initial_value(fl, v)
                 res = engine.resolve(timeout=self.timeout_s)
             else:
-                res = engine.solve(gen.problem(ep), timeout=self.timeout_s)
+                problem = self._problem0 if self._problem_ep is ep else gen.problem(ep)
+                if gen.window_plots is not None:
+                    self._problem0, self._costs = problem, None  # a window's costs are its own problem's
+                    win = gen.window(ep)
+                    assert win is not None
+                    info["window"] = {"plots": len(win.plots), "halo": len(win.halo), "stride": gen.stride,
+                                      "budget_m": round(win.budget_m, 3)}
+                res = engine.solve(problem, timeout=self.timeout_s)
         except Exception as e:  # noqa: BLE001 - a planner must never kill a mission
             info["status"] = f"error: {type(e).__name__}: {_one_line(str(e))}"
             return None, info
@@ -251,7 +271,8 @@ class CoverageStrategy(Strategy):
             steps = gen.steps_of(plan)
             info["plan"] = [_text(a) for a in plan.actions]
             if self._costs is None:
-                self._costs = m.timed("planning", ActionCosts, self._problem0, memo=gen.up())
+                memo = gen.up() if gen.window_plots is None else {}
+                self._costs = m.timed("planning", ActionCosts, self._problem0, memo=memo)
             costs = m.timed("planning", self._costs, plan)
             ours = [c for a, c in zip(plan.actions, costs) if a.action.name in ("goto", "observe")]
             ok, why, energy = replay(gen, ep, steps, ours)

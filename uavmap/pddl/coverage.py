@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import hashlib
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -62,7 +62,8 @@ from uavmap.pddl.domain import DomainInfo, check_generator_needs, default_domain
 if TYPE_CHECKING:
     from unified_planning.model import FNode, Problem
 
-__all__ = ["DIGITS", "LINK_REACH", "CoverageEpisode", "CoverageGenerator", "Extras", "name"]
+__all__ = ["DIGITS", "LINK_REACH", "WINDOW_PLOTS", "CoverageEpisode", "CoverageGenerator", "Extras", "Window",
+           "name", "window_stride"]
 
 LINK_REACH = math.sqrt(10.0)
 """Under ``direct`` movement, plots at most this many plot sides apart are linked (offsets up to
@@ -80,6 +81,14 @@ def name(plot: int) -> str:
 
 NO_WAY_HOME_M = 1e9
 """``(home-dist p)`` of a plot the wind forbids flying home from: no budget affords it."""
+
+WINDOW_PLOTS = 400
+"""Plots one episode's problem holds on a field planned in windows (``window_plots``): the plots
+nearest the UAV, each with its links, plus the plots they inform (objects without links)."""
+
+WINDOW_MIN_OBSERVATIONS = 3
+"""A window's share of the budget affords at least this many observations beyond a return across
+the window (:meth:`CoverageGenerator.window`)."""
 
 
 def _q(x: float) -> Fraction:
@@ -117,6 +126,36 @@ class CoverageEpisode:
     observed: set[int]
     uncertainty: np.ndarray
     budget_m: float
+
+
+@dataclass(frozen=True)
+class Window:
+    """The plots of one episode's problem on a field planned in windows, and that episode's budget.
+
+    Parameters
+    ----------
+    plots : numpy.ndarray
+        The plots nearest the UAV (ascending): the places of the problem, with their links.
+    halo : numpy.ndarray
+        Plots the window's plots inform that are not in it (ascending): objects with their
+        uncertainty, no link, no observation.
+    budget_m : float
+        The episode's ``(budget)``: its share of the metres left plus the way home from the UAV, at
+        most the metres left (so every prefix of a valid plan still has its way home).
+    link_rows, link_cols : numpy.ndarray
+        The links among the window's plots (the field's link rule), as :func:`links` orders them.
+    """
+
+    plots: np.ndarray
+    halo: np.ndarray
+    budget_m: float
+    link_rows: np.ndarray
+    link_cols: np.ndarray
+
+    @property
+    def objects(self) -> np.ndarray:
+        """Every plot the problem names (ascending)."""
+        return np.union1d(self.plots, self.halo)
 
 
 @dataclass(frozen=True)
@@ -167,23 +206,57 @@ class Extras:
         return hashlib.sha256(repr((self.facts, self.values, self.goals)).encode()).hexdigest()
 
 
-def links(field: Field, movement: Movement) -> tuple[np.ndarray, np.ndarray]:
-    """``(rows, cols)`` of the linked plot pairs (see the module doc), both directions, sorted."""
-    n = field.n_plots
-    if n == 0:
+def links(field: Field, movement: Movement, plots: np.ndarray | None = None,
+          stride: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """``(rows, cols)`` of the linked plot pairs (see the module doc), both directions, sorted; with
+    ``plots`` (ascending), the pairs among those plots only, within ``stride`` times the reach."""
+    pts = field.centers if plots is None else field.centers[plots]
+    if len(pts) == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    size = float(field.plot_size)
+    size = float(field.plot_size) * stride
     reach = 1.0 if movement.grid else LINK_REACH
     from scipy.spatial import cKDTree
 
-    tree = cKDTree(field.centers)
+    tree = cKDTree(pts)
     pairs = tree.query_pairs(reach * size * (1 + 1e-9), p=1 if movement.grid else 2, output_type="ndarray")
     if len(pairs) == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    if plots is not None:
+        pairs = np.asarray(plots, dtype=np.int64)[pairs]
     r = np.concatenate([pairs[:, 0], pairs[:, 1]])
     c = np.concatenate([pairs[:, 1], pairs[:, 0]])
     order = np.lexsort((c, r))
     return r[order].astype(np.int64), c[order].astype(np.int64)
+
+
+def is_link(field: Field, movement: Movement, p: int, q: int, stride: int = 1) -> bool:
+    """Whether :func:`links` links plots ``p`` and ``q`` (on the whole field or in any window holding
+    both); a leg the wind forbids is still a link here, its ``(dist)`` is not written."""
+    if p == q:
+        return False
+    d = np.abs(field.centers[p] - field.centers[q])
+    size = float(field.plot_size) * stride
+    if movement.grid:
+        return bool(d.sum() <= size * (1 + 1e-9))
+    return bool(math.hypot(float(d[0]), float(d[1])) <= LINK_REACH * size * (1 + 1e-9))
+
+
+def share_row(share: Any, p: int) -> tuple[np.ndarray, np.ndarray]:
+    """Columns and values of row ``p`` of a CSR matrix or a :class:`~uavmap.goal_choice.Stencil`."""
+    if hasattr(share, "indptr"):
+        a, b = share.indptr[p], share.indptr[p + 1]
+        return share.indices[a:b], share.data[a:b]
+    return share.row(p)
+
+
+def window_stride(n_plots: int, obs_cost_m: float, budget_m: float) -> int:
+    """The stride of a window's places (``window_stride`` of :class:`CoverageGenerator`): half the
+    spacing, in plots, of an even lattice of as many observations as the budget would pay for if it
+    paid for nothing else (at least 1), so that the engine still places each observation within a
+    quarter of that spacing."""
+    if budget_m <= 0 or obs_cost_m <= 0:
+        return 1
+    return max(1, int(math.sqrt(n_plots * obs_cost_m / budget_m) / 2))
 
 
 class CoverageGenerator:
@@ -205,11 +278,19 @@ class CoverageGenerator:
         The field TOML's additions.
     home : int, optional
         The landing plot (default the field's).
+    window_plots : int, optional
+        On a field of more plots, every episode's problem holds only a window of this many plots
+        around the UAV (:meth:`window`); by default every problem holds the whole field.
+    window_stride : int
+        In a window, the places are the plots of every ``window_stride``-th column and row (and the
+        UAV's plot), linked within ``window_stride`` times the reach: on a field where the budget
+        affords observations far apart, a window spans that many times more plots for the same
+        problem size. Only under ``direct`` movement (a ``grid`` leg crosses the plots it skips).
     """
 
     def __init__(self, field: Field, movement: Movement, obs_cost_m: float | np.ndarray, share: Any,
                  domain: str | Path | None = None, extras: Extras | None = None,
-                 home: int | None = None) -> None:
+                 home: int | None = None, window_plots: int | None = None, window_stride: int = 1) -> None:
         self.field = field
         self.movement = movement
         self.extras = extras or Extras()
@@ -222,16 +303,23 @@ class CoverageGenerator:
         cost = np.broadcast_to(np.asarray(obs_cost_m, dtype=float), (n,)).copy()
         for args, v in self.extras.value_of("observe-cost").items():
             cost[args[0]] = v
-        self.obs_cost = np.array([float(_q(c)) for c in cost])
+        self.obs_cost = np.round(cost * 10 ** DIGITS) / 10 ** DIGITS  # float(_q(c)) of each, exactly
         """Metres each plot's observation costs, as written (the executor charges these)."""
-        share = share.tocsr()
-        share.sum_duplicates()
+        self.window_plots = int(window_plots) if window_plots and n > int(window_plots) else None
+        """Plots of each episode's window, ``None`` when every problem holds the whole field."""
+        self.stride = max(1, int(window_stride)) if self.window_plots is not None and not movement.grid else 1
+        """Columns and rows between a window's places (1 on the whole field and under grid movement)."""
+        if hasattr(share, "tocsr"):
+            share = share.tocsr()
+            share.sum_duplicates()
         self.share = share
-        self.link_rows, self.link_cols = links(field, movement)
-        self.linked = set(zip(self.link_rows.tolist(), self.link_cols.tolist()))
+        if self.window_plots is None:
+            self.link_rows, self.link_cols = links(field, movement)
         self.no_fly = self.extras.plots_of("no-fly")
         self.domain_sha = hashlib.sha256(self.domain_path.read_bytes()).hexdigest()
         self._statics: dict[str, Any] | None = None
+        self._window: tuple[CoverageEpisode, Window | None] | None = None
+        self._stride_mask: np.ndarray | None = None
 
     # ------------------------------------------------------------------ numbers
     def leg_m(self, p: int, q: int) -> Fraction:
@@ -244,66 +332,156 @@ class CoverageGenerator:
         """Metres from plot ``p`` home as written in ``(home-dist p)``."""
         return self.leg_m(p, self.home)
 
-    def static_facts(self) -> Iterable[tuple[str, tuple[int, ...], Fraction | bool]]:
-        """Every static fact written, as ``(name, plots, value)`` (``True`` for a predicate)."""
-        rows, cols = self.link_rows, self.link_cols
+    def static_facts(self, win: Window | None = None
+                     ) -> Iterable[tuple[str, tuple[int, ...], Fraction | bool]]:
+        """Every static fact written, as ``(name, plots, value)`` (``True`` for a predicate); with a
+        window, the facts of its plots only (links among them, what they inform in the window or its
+        halo, the field TOML's facts and values on its objects)."""
+        if win is None:
+            rows, cols = self.link_rows, self.link_cols
+            objects: np.ndarray = np.arange(self.field.n_plots)
+            informers = objects
+            named: Any = None
+        else:  # the halo's plots are no places: no way home, no observation cost
+            rows, cols, objects, informers = win.link_rows, win.link_cols, win.plots, win.plots
+            named = set(win.objects.tolist())
         pts = self.field.centers
         d = self.movement.between(pts[rows], pts[cols])
         for p, q, x in zip(rows.tolist(), cols.tolist(), d.tolist()):
             if math.isfinite(x):  # a leg the wind forbids has no link
                 yield "link", (p, q), True
                 yield "dist", (p, q), _q(x)
-        hd = self.movement.home_costs(np.arange(self.field.n_plots),
-                                      (float(pts[self.home, 0]), float(pts[self.home, 1])))
-        for p in range(self.field.n_plots):
-            yield "home-dist", (p,), _q(hd[p] if math.isfinite(hd[p]) else NO_WAY_HOME_M)
+        hd = self.movement.home_costs(objects, (float(pts[self.home, 0]), float(pts[self.home, 1])))
+        for p, h in zip(objects.tolist(), hd.tolist()):
+            yield "home-dist", (p,), _q(h if math.isfinite(h) else NO_WAY_HOME_M)
             yield "observe-cost", (p,), _q(self.obs_cost[p])
-        s = self.share
-        for p in range(self.field.n_plots):
-            a, b = s.indptr[p], s.indptr[p + 1]
-            for q, v in zip(s.indices[a:b].tolist(), s.data[a:b].tolist()):
+        for p in informers.tolist():
+            cols_p, vals_p = share_row(self.share, p)
+            for q, v in zip(cols_p.tolist(), vals_p.tolist()):
+                if named is not None and q not in named:
+                    continue
                 w = Fraction(1) if q == p else _q(v)
                 if w > 0:
                     yield "informs", (p, q), True
                     yield "share", (p, q), w
         values = {(f, args): v for f, args, v in self.extras.values}
         for f, args in self.extras.facts:
-            yield f, args, True
+            if named is None or all(a in named for a in args):
+                yield f, args, True
         for (f, args), v in values.items():
-            if f != "observe-cost":
+            if f != "observe-cost" and (named is None or all(a in named for a in args)):
                 yield f, args, _q(v)
+
+    # ------------------------------------------------------------------ windows
+    def window(self, ep: CoverageEpisode) -> Window | None:
+        """The window of ``ep``'s problem (``None`` when problems hold the whole field).
+
+        The window holds the :attr:`window_plots` plots nearest the UAV (straight-line distance, ties
+        by plot number): a bounded problem whatever the field's size. Its budget is its share of the
+        metres left beyond the way home from the UAV, in proportion to the uncertainty its unobserved
+        plots hold against the whole field's, but at least a return across the window and
+        :data:`WINDOW_MIN_OBSERVATIONS` observations: the engine spends it where the window is worth
+        it, the next episode plans the next window from where this plan ends, and the mission
+        leaves each region when the budget shared out to it is spent. ``(budget)`` is that share
+        plus the way home from the UAV, so ``(flown) + (home-dist ?p) <= (budget)`` keeps the way
+        home after every step, as on the whole field.
+        """
+        if self.window_plots is None:
+            return None
+        if self._window is not None and self._window[0] is ep:
+            return self._window[1]
+        pts = self.field.centers
+        d2 = ((pts - pts[ep.position]) ** 2).sum(axis=1)
+        if self.stride > 1:
+            d2 = np.where(self._on_stride(), d2, np.inf)
+            d2[ep.position] = 0.0
+        k = min(self.window_plots, int(np.isfinite(d2).sum()))
+        cut = np.partition(d2, k - 1)[k - 1]
+        near = np.flatnonzero(d2 < cut)
+        ties = np.flatnonzero(d2 == cut)[: k - len(near)]
+        plots = np.sort(np.concatenate([near, ties]))
+        inside = np.zeros(self.field.n_plots, dtype=bool)
+        inside[plots] = True
+        halo: set[int] = set()
+        for p in plots.tolist():
+            halo.update(share_row(self.share, p)[0].tolist())
+        halo_a = np.array(sorted(q for q in halo if not inside[q]), dtype=np.int64)
+        u = np.clip(np.asarray(ep.uncertainty, dtype=float), 0.0, 1.0).copy()
+        u[sorted(ep.observed)] = 0.0
+        u[sorted(self.no_fly)] = 0.0
+        here = float(self.home_m(ep.position))
+        avail = max(float(ep.budget_m) - here, 0.0)
+        total = float(u.sum())
+        fair = avail * float(u[plots].sum()) / total if total > 0 else avail
+        radius = float(np.sqrt(d2[plots].max()))
+        least = 2.0 * radius + WINDOW_MIN_OBSERVATIONS * float(self.obs_cost[plots].mean())
+        budget = min(float(ep.budget_m), min(avail, max(fair, least)) + here)
+        rows, cols = links(self.field, self.movement, plots, self.stride)
+        win = Window(plots, halo_a, budget, rows, cols)
+        self._window = (ep, win)
+        return win
+
+    def _on_stride(self) -> np.ndarray:
+        """Whether each plot is in a column and a row of :attr:`stride` (the places a window holds)."""
+        if self._stride_mask is None:
+            cr = np.floor(self.field.centers / float(self.field.plot_size)).astype(np.int64)
+            self._stride_mask = (cr[:, 0] % self.stride == 0) & (cr[:, 1] % self.stride == 0)
+        return self._stride_mask
+
+    def is_link(self, p: int, q: int) -> bool:
+        """Whether a ``goto`` from ``p`` to ``q`` follows a link of the problems (see :func:`is_link`)."""
+        return is_link(self.field, self.movement, p, q, self.stride)
 
     # ------------------------------------------------------------------ unified-planning
     def up(self) -> dict[str, Any]:
-        """The parsed domain and every static expression, built once (see the module doc)."""
+        """The parsed domain and every static expression, built once (see the module doc); on a field
+        planned in windows, the parsed domain only (each window's statics are its own)."""
+        if self.window_plots is not None:
+            return _parsed(self)
         if self._statics is None:
             self._statics = _statics(self)
         return self._statics
 
     def dynamic(self, ep: CoverageEpisode) -> dict[tuple[str, tuple[int, ...]], Fraction | bool]:
         """The episode's part of the initial state (values that change between episodes)."""
+        win = self.window(ep)
         out: dict[tuple[str, tuple[int, ...]], Fraction | bool] = {("at", (ep.position,)): True}
+        objects = range(self.field.n_plots) if win is None else win.objects.tolist()
+        named = None if win is None else set(objects)
         for p in sorted(ep.observed):
-            out[("observed", (p,))] = True
+            if named is None or p in named:
+                out[("observed", (p,))] = True
         u = np.asarray(ep.uncertainty, dtype=float)
-        for q in range(self.field.n_plots):
+        for q in objects:
             out[("uncertainty", (q,))] = Fraction(0) if q in ep.observed else _q(max(0.0, min(1.0, u[q])))
-        out[("budget", ())] = _q(min(max(ep.budget_m, 0.0), 1e9))
+        budget = ep.budget_m if win is None else win.budget_m
+        out[("budget", ())] = _q(min(max(budget, 0.0), 1e9))
         out[("flown", ())] = Fraction(0)
         out[("collected", ())] = Fraction(0)
         return out
 
     def goals(self, ep: CoverageEpisode) -> list[tuple[str, tuple[int, ...]]]:
-        """The goal facts: home, and the field TOML's hard goals."""
-        return [("at", (self.home,))] + [g for g in self.extras.goals]
+        """The goal facts: home, and the field TOML's hard goals; in a window, the hard goals on its
+        plots only, and not home (the budget's way home keeps the return; the mission flies it)."""
+        win = self.window(ep)
+        if win is None:
+            return [("at", (self.home,))] + [g for g in self.extras.goals]
+        named = set(win.plots.tolist())
+        return [g for g in self.extras.goals if all(a in named for a in g[1])]
 
     def problem(self, ep: CoverageEpisode) -> Problem:
         """The episode as a unified-planning ``Problem`` (static facts shared, see the module doc)."""
         d = self.up()
         pb = _empty(d)
-        pb.add_objects(d["objects"])
-        pb._initial_value.update(d["static"])  # the cached, already type-checked static facts
+        win = self.window(ep)
         atom, const = d["atom"], d["const"]
+        if win is None:
+            pb.add_objects(d["objects"]())
+            pb._initial_value.update(d["static"])  # the cached, already type-checked static facts
+        else:
+            obj = d["object"]
+            pb.add_objects([obj(p) for p in win.objects.tolist()])
+            pb._initial_value.update({atom(f, args): const(v) for f, args, v in self.static_facts(win)})
         for (f, args), v in self.dynamic(ep).items():
             pb.set_initial_value(atom(f, args), const(v))
         for f, args in self.goals(ep):
@@ -327,28 +505,31 @@ class CoverageGenerator:
         return out, now
 
     # ------------------------------------------------------------------ PDDL text
-    def _prefix(self) -> tuple[str, Any]:
-        """The text every episode's problem starts with (objects, static facts) and its running sha256."""
+    def _prefix(self, win: Window | None = None) -> tuple[str, Any]:
+        """The text every episode's problem starts with (objects, static facts) and its running sha256
+        (once per mission on the whole field; a window's own)."""
         d = self.up()
-        if "text" not in d:
-            f = self.field
+        if win is not None or "text" not in d:
+            objects = range(self.field.n_plots) if win is None else win.objects.tolist()
             lines = [f"(define (problem uav-coverage-episode) (:domain {self.info.name})",
-                     "  (:objects " + " ".join(name(p) for p in range(f.n_plots)) + " - plot)",
+                     "  (:objects " + " ".join(name(p) for p in objects) + " - plot)",
                      "  (:init"]
             lines += [f"    ({fn} {' '.join(name(p) for p in args)})" if v is True else
                       f"    (= ({fn}{''.join(' ' + name(p) for p in args)}) {_txt(v)})"
-                      for fn, args, v in self.static_facts()]
+                      for fn, args, v in self.static_facts(win)]
             text = "\n".join(lines) + "\n"
+            if win is not None:
+                return text, hashlib.sha256(text.encode())
             d["text"] = (text, hashlib.sha256(text.encode()))
         return d["text"]
 
     def text(self, ep: CoverageEpisode, about: dict[str, str] | None = None) -> str:
         """The episode as PDDL problem text (read back by unified-planning, the same problem)."""
-        return self._prefix()[0] + self._suffix(ep, about)
+        return self._prefix(self.window(ep))[0] + self._suffix(ep, about)
 
     def sha256(self, ep: CoverageEpisode, about: dict[str, str] | None = None) -> str:
-        """The sha256 of :meth:`text` (the static part hashed once per mission)."""
-        h = self._prefix()[1].copy()
+        """The sha256 of :meth:`text` (the static part hashed once per mission on the whole field)."""
+        h = self._prefix(self.window(ep))[1].copy()
         h.update(self._suffix(ep, about).encode())
         return h.hexdigest()
 
@@ -370,6 +551,12 @@ class CoverageGenerator:
                   f"movement, budget {_txt(_q(ep.budget_m))} m, UAV at {name(ep.position)}, "
                   f"home {name(self.home)}",
                   f"; p<i> is plot i of the field ({f.n_plots} plots; [col, row] of each: the field file)"]
+        win = self.window(ep)
+        if win is not None:
+            every = f" of every {self.stride}th column and row" if self.stride > 1 else ""
+            lines.append(f"; a window of the field: the {len(win.plots)} plots{every} nearest the UAV and "
+                         f"{len(win.halo)} they inform; budget {_txt(_q(win.budget_m))} m, this window's "
+                         "share of the metres left plus the way home")
         return "\n".join(lines) + "\n"
 
     # ------------------------------------------------------------------ plans
@@ -459,19 +646,35 @@ def _parsed(gen: CoverageGenerator) -> dict[str, Any]:
     em = env.expression_manager
     fluents = {f.name: f for f in prob.fluents}
     plot_t = prob.user_type("plot")
-    objects = [Object(name(p), plot_t, env) for p in range(gen.field.n_plots)]
-    oexp = [em.ObjectExp(o) for o in objects]
-    from unified_planning.model.operators import OperatorKind
+
+    objs: dict[int, tuple[Any, Any]] = {}  # plot -> (Object, its expression), made when first named
+
+    def obj_exp(p: int) -> tuple[Any, Any]:
+        hit = objs.get(p)
+        if hit is None:
+            o = Object(name(p), plot_t, env)
+            hit = objs[p] = (o, em.ObjectExp(o))
+        return hit
+
+    def obj(p: int) -> Any:
+        return obj_exp(p)[0]
+
+    every: list[Any] = []
+
+    def objects() -> list[Any]:
+        if not every:
+            every.extend(obj(p) for p in range(gen.field.n_plots))
+        return every
 
     atoms: dict[tuple[str, tuple[int, ...]], Any] = {}
     consts: dict[Any, Any] = {}
+    make = _fluent_exp_maker(env, plot_t)
 
     def atom(f: str, args: tuple[int, ...]) -> Any:
         k = (f, args)
         node = atoms.get(k)
         if node is None:
-            node = atoms[k] = em.create_node(OperatorKind.FLUENT_EXP, tuple(oexp[p] for p in args),
-                                             payload=fluents[f])
+            node = atoms[k] = make(fluents[f], tuple(obj_exp(p)[1] for p in args))
         return node
 
     def const(v: Fraction | bool) -> Any:
@@ -489,11 +692,48 @@ def _parsed(gen: CoverageGenerator) -> dict[str, Any]:
     defaults["uncertainty"] = 0
     out = {"env": env, "fluents": fluents, "actions": list(prob.actions),
            "metrics": list(prob.quality_metrics),
-           "objects": objects, "atom": atom, "const": const, "defaults": defaults}
+           "objects": objects, "object": obj, "atom": atom, "const": const, "defaults": defaults}
     if len(_PARSED) >= 4:
         _PARSED.pop(next(iter(_PARSED)))
     _PARSED[key] = out
     return out
+
+
+def _fluent_exp_maker(env: Any, plot_t: Any) -> Callable[[Any, tuple[Any, ...]], Any]:
+    """A maker of fluent expressions over plot objects, the node ``create_node`` makes without its
+    type walk.
+
+    unified-planning 1.3's ``ExpressionManager.create_node`` interns the node, then walks it with the
+    type checker (about 20 us for a fluent of objects, most of a problem's construction). The type of
+    a fluent expression whose arguments are objects of its signature's types is the fluent's type
+    (``TypeChecker.walk_fluent_exp``): this maker interns the same node under the same id and records
+    that type in the checker's memo. A fluent whose signature is not all plots, or a
+    unified-planning without these internals, goes through ``create_node``.
+    """
+    from unified_planning.model.fnode import FNode, FNodeContent
+    from unified_planning.model.operators import OperatorKind
+
+    em, tc = env.expression_manager, env.type_checker
+    fast = hasattr(em, "expressions") and hasattr(em, "_next_free_id") and \
+        isinstance(getattr(tc, "memoization", None), dict)
+    plain: dict[Any, bool] = {}
+
+    def make(fluent: Any, args: tuple[Any, ...]) -> Any:
+        ok = plain.get(fluent)
+        if ok is None:
+            ok = plain[fluent] = fast and all(p.type == plot_t for p in fluent.signature)
+        if not ok or len(args) != len(fluent.signature):
+            return em.create_node(OperatorKind.FLUENT_EXP, args, payload=fluent)
+        content = FNodeContent(OperatorKind.FLUENT_EXP, args, fluent)
+        node = em.expressions.get(content)
+        if node is None:
+            node = FNode(content, em._next_free_id, env)
+            em._next_free_id += 1
+            em.expressions[content] = node
+            tc.memoization[node] = fluent.type
+        return node
+
+    return make
 
 
 def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
@@ -592,12 +832,11 @@ def replay(gen: CoverageGenerator, ep: CoverageEpisode, steps: Sequence[tuple[st
     the budget, the way home, a link or a no-fly plot.
     """
     here, spent, predicted = ep.position, 0.0, 0.0
-    linked = gen.linked
     out: list[float] = []
     seen = set(ep.observed)
     for k, (kind, p) in enumerate(steps):
         if kind == "goto":
-            if (here, p) not in linked:
+            if not gen.is_link(here, p):
                 return False, f"step {k + 1}: goto {name(here)} {name(p)} is not a link", out
             if p in gen.no_fly:
                 return False, f"step {k + 1}: goto {name(p)}, a no-fly plot", out
