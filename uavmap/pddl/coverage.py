@@ -377,9 +377,10 @@ class CoverageGenerator:
         """The window of ``ep``'s problem (``None`` when problems hold the whole field).
 
         The window holds the :attr:`window_plots` plots nearest the UAV (straight-line distance, ties
-        by plot number): a bounded problem whatever the field's size. Its budget is its share of the
-        metres left beyond the way home from the UAV, in proportion to the uncertainty its unobserved
-        plots hold against the whole field's, but at least a return across the window and
+        by plot number) of every :attr:`stride`-th column and row: a bounded problem whatever the
+        field's size. Its budget is its share of the metres left beyond the way home from the UAV, in
+        proportion to the uncertainty its unobserved places hold (each standing for the stride x
+        stride plots around it) against the whole field's, but at least a return across the window and
         :data:`WINDOW_MIN_OBSERVATIONS` observations: the engine spends it where the window is worth
         it, the next episode plans the next window from where this plan ends, and the mission
         leaves each region when the budget shared out to it is spent. ``(budget)`` is that share
@@ -412,7 +413,8 @@ class CoverageGenerator:
         here = float(self.home_m(ep.position))
         avail = max(float(ep.budget_m) - here, 0.0)
         total = float(u.sum())
-        fair = avail * float(u[plots].sum()) / total if total > 0 else avail
+        # each place stands for the stride x stride plots around it
+        fair = avail * min(1.0, float(u[plots].sum()) * self.stride ** 2 / total) if total > 0 else avail
         radius = float(np.sqrt(d2[plots].max()))
         least = 2.0 * radius + WINDOW_MIN_OBSERVATIONS * float(self.obs_cost[plots].mean())
         budget = min(float(ep.budget_m), min(avail, max(fair, least)) + here)
