@@ -1,7 +1,9 @@
 """``uavmap bench scale``: missions on fields of 425 to a million plots, side by side, per strategy.
 
-By default the default strategy (``planning``, the budget-aware tour) and ``planning-paper`` (the PDDL
-strategy with the budget horizon); ``--strategies`` names others (``planning-sweep``, ``static``...)
+By default the default strategy (``planning``, the PDDL road) beside the former default
+(``planning-choice``, the budget-aware tour or sweep) with their ratio, and ``planning-paper`` (the
+paper's PDDL strategy with the budget horizon) on fields of at most 40,000 plots; ``--strategies``
+names others (``planning-sweep``, ``static``...)
 and ``--fields`` a subset of the fields (``100x100`` ...).
 
 Targets (issue 10): planning per episode <= 1 s median and <= 3 s max at every size; 100 x 100 at
@@ -68,11 +70,15 @@ def episode_seconds(journal: Path) -> list[dict[str, Any]]:
     return out
 
 
+DEFAULT_STRATEGIES = ("planning", "planning-choice")
+"""Measured first, side by side: the default (the PDDL road; above
+:data:`uavmap.mission.coverage.WINDOWED_ABOVE` plots each episode a window of the field) and the
+default before it, whose ratio issue 22 bounds (200 x 200 within 2x)."""
+
+
 def default_strategy() -> str:
-    """The strategy measured first: ``planning-choice``, the default before the PDDL road (whose
-    problem holds every plot and is bounded at :data:`uavmap.mission.coverage.ROAD_MAX_PLOTS`, below
-    this benchmark's larger fields)."""
-    return "planning-choice"
+    """The strategy measured first: the default, ``planning``."""
+    return DEFAULT_STRATEGIES[0]
 
 
 def measure(width: int, height: int, budget_m: float, seed: int, folder: str,
@@ -156,7 +162,7 @@ def chosen(args: argparse.Namespace) -> tuple[list[str], list[tuple[int, int, fl
     from uavmap.errors import InputError
     from uavmap.mission.strategies import STRATEGIES
 
-    names = list(getattr(args, "strategies", None) or dict.fromkeys((default_strategy(), EXTRA_STRATEGY)))
+    names = list(getattr(args, "strategies", None) or dict.fromkeys((*DEFAULT_STRATEGIES, EXTRA_STRATEGY)))
     for name in names:
         if name not in STRATEGIES:
             raise InputError(f"unknown strategy {name!r} (choose from {', '.join(STRATEGIES)})",
@@ -212,4 +218,20 @@ def run(args: argparse.Namespace) -> int:
               f"{r['max_goals']:>6}"
               f"{r['gains_s']:>8.1f}{r['belief_s']:>9.2f}{r['peak_mb']:>8.0f}{r['observed']:>5}"
               f"{r['ces']:>7.3f}{r['prior_ces']:>7.3f}")
+    for line in ratios(rows):
+        print(line)
     return 0
+
+
+def ratios(rows: list[dict[str, Any]]) -> list[str]:
+    """One line per field measured with both :data:`DEFAULT_STRATEGIES`: wall and processor time of
+    the first over the second, in the same run."""
+    a, b = DEFAULT_STRATEGIES
+    by = {(r["field"], r["strategy"]): r for r in rows if "error" not in r}
+    out = []
+    for (fld, name), r in by.items():
+        other = by.get((fld, b))
+        if name == a and other is not None and other["wall_s"] > 0 and other["cpu_s"] > 0:
+            out.append(f"{fld}: {a} / {b}: wall {r['wall_s'] / other['wall_s']:.1f}x, "
+                       f"cpu {r['cpu_s'] / other['cpu_s']:.1f}x, CES {r['ces'] - other['ces']:+.3f}")
+    return out
