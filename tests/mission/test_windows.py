@@ -18,7 +18,7 @@ from uavmap.movement import Movement
 from uavmap.mission.coverage import WINDOWED_ABOVE
 from uavmap.pddl.coverage import CoverageEpisode, CoverageGenerator, replay, window_stride
 
-SIDE = 40  # 1600 plots: above WINDOWED_ABOVE, a mission of a few seconds
+SIDE = 50  # 2500 plots: above WINDOWED_ABOVE, a mission of a few seconds
 
 
 def field_toml(tmp: Path, extra: str = "") -> Path:
@@ -31,7 +31,8 @@ def field_toml(tmp: Path, extra: str = "") -> Path:
 def windowed_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     tmp = tmp_path_factory.mktemp("windows")
     out = tmp / "run"
-    code, _, err = run(["mission", "--field", str(field_toml(tmp)), "--cost-model", "hover", "--budget", "700",
+    # paper cost, 300 m: places on every 2nd column and row (625), so a window of 400 is not the field
+    code, _, err = run(["mission", "--field", str(field_toml(tmp)), "--cost-model", "paper", "--budget", "300",
                         "--quiet", "--out", str(out), "--problems", str(tmp / "problems")])
     assert code == 0, err
     return out
@@ -45,10 +46,10 @@ def test_a_large_field_flies_the_default_road_in_windows(windowed_run: Path) -> 
         info = e["info"]
         assert info["engine"] == "orienteer" and info["replay"] == "ok" and info["plan"]
         win = info["window"]
-        assert win["plots"] <= 400 and win["budget_m"] <= 700
+        assert win["plots"] <= 400 and win["budget_m"] <= 300 and win["stride"] == 2
     summary = json.loads((windowed_run / "summary.json").read_text())
     assert summary["fallbacks"] == 0 and summary["planner"] == "orienteer"
-    assert summary["distance_m"] <= 700 + 1e-6 and summary["observed"] >= 10
+    assert summary["distance_m"] <= 300 + 1e-6 and summary["observed"] >= 10
 
 
 def test_a_window_episode_file_replans_to_the_journaled_plan(windowed_run: Path) -> None:
@@ -83,9 +84,14 @@ def test_a_window_is_bounded_and_read_back_as_the_same_problem(tmp_path: Path, s
     cr = np.floor(f.centers[win.plots] / 3.0).astype(int)
     off = win.plots != 820
     assert ((cr[off] % stride) == 0).all()  # every place but the UAV's on the stride's columns and rows
-    # the halo: plots the window informs and does not hold, with no link
-    assert set(win.halo.tolist()) == {q + 1 for q in win.plots.tolist()} - set(win.plots.tolist())
-    assert not set(win.link_rows.tolist()) & set(win.halo.tolist())
+    if stride == 1:  # the halo: plots the window informs and does not hold, with no link
+        assert win.value is None
+        assert set(win.halo.tolist()) == {q + 1 for q in win.plots.tolist()} - set(win.plots.tolist())
+        assert not set(win.link_rows.tolist()) & set(win.halo.tolist())
+    else:  # no plot informed twice: each place carries what observing it removes, no halo
+        assert win.value is not None and len(win.halo) == 0
+        assert win.value[list(win.plots).index(820)] == 0.5  # 0.5 + 0.25 x its observed neighbour's 0
+        assert np.allclose(win.value[win.plots != 820], 0.5 + 0.25 * 0.5)
     # the window's share: at most the budget, at least the way home from the UAV
     here = float(gen.home_m(820))
     assert here < win.budget_m < 5000.0

@@ -175,12 +175,11 @@ class CoverageStrategy(Strategy):
             return self._replanner, True
         if self._oneshot is not None:
             return self._oneshot, False
-        from uavmap.planning.engines import engine_class, environment, missing_features, spec_for
+        from uavmap.planning.engines import engine_class, environment, missing_features
 
         gen = self.generator(m)
         problem = m.timed("planning", gen.problem, ep)
         self._problem0, self._problem_ep = problem, ep
-        spec = spec_for(self.engine)
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
         if missing and gen.window_plots is not None:
@@ -194,10 +193,10 @@ class CoverageStrategy(Strategy):
             self._oneshot = classical_planner(self.engine, problem, missing, gen.up(), self.problems_dir)
             return self._oneshot, False
         if cls.is_replanner() and gen.window_plots is None:
-            from unified_planning.shortcuts import Replanner
+            from uavmap.planning.engines import new_replanner
 
             environment()
-            self._replanner = Replanner(problem, name=spec.up_name, params=dict(spec.params) or None)
+            self._replanner = new_replanner(self.engine, problem)
             self._sent = gen.dynamic(ep)
             return self._replanner, True
         from uavmap.planning.engines import new_engine

@@ -144,6 +144,11 @@ class Window:
         most the metres left (so every prefix of a valid plan still has its way home).
     link_rows, link_cols : numpy.ndarray
         The links among the window's plots (the field's link rule), as :func:`links` orders them.
+    value : numpy.ndarray, optional
+        When no plot is informed by two of the window's places (places farther apart than the
+        kernel's reach), what observing each place removes around it, written as its
+        ``(uncertainty)``, with ``(informs p p)`` alone: every plan collects what it would collect
+        with each informed plot written, and the problem has no halo.
     """
 
     plots: np.ndarray
@@ -151,6 +156,7 @@ class Window:
     budget_m: float
     link_rows: np.ndarray
     link_cols: np.ndarray
+    value: np.ndarray | None = None
 
     @property
     def objects(self) -> np.ndarray:
@@ -309,7 +315,9 @@ class CoverageGenerator:
         """Plots of each episode's window, ``None`` when every problem holds the whole field."""
         self.stride = max(1, int(window_stride)) if self.window_plots is not None and not movement.grid else 1
         """Columns and rows between a window's places (1 on the whole field and under grid movement)."""
-        if hasattr(share, "tocsr"):
+        from scipy.sparse import issparse
+
+        if issparse(share):  # else a Stencil (goal_choice), read row by row
             share = share.tocsr()
             share.sum_duplicates()
         self.share = share
@@ -356,6 +364,10 @@ class CoverageGenerator:
             yield "home-dist", (p,), _q(h if math.isfinite(h) else NO_WAY_HOME_M)
             yield "observe-cost", (p,), _q(self.obs_cost[p])
         for p in informers.tolist():
+            if win is not None and win.value is not None:
+                yield "informs", (p, p), True
+                yield "share", (p, p), Fraction(1)
+                continue
             cols_p, vals_p = share_row(self.share, p)
             for q, v in zip(cols_p.tolist(), vals_p.tolist()):
                 if named is not None and q not in named:
@@ -403,12 +415,21 @@ class CoverageGenerator:
         plots = np.sort(np.concatenate([near, ties]))
         inside = np.zeros(self.field.n_plots, dtype=bool)
         inside[plots] = True
-        halo: set[int] = set()
-        for p in plots.tolist():
-            halo.update(share_row(self.share, p)[0].tolist())
-        halo_a = np.array(sorted(q for q in halo if not inside[q]), dtype=np.int64)
+        rows_p = [share_row(self.share, p) for p in plots.tolist()]
+        informed = np.concatenate([c for c, _ in rows_p]) if rows_p else np.zeros(0, np.int64)
         u = np.clip(np.asarray(ep.uncertainty, dtype=float), 0.0, 1.0).copy()
         u[sorted(ep.observed)] = 0.0
+        value: np.ndarray | None = None
+        if self.stride > 1 and len(np.unique(informed)) == len(informed):
+            # no plot informed by two places: each observation's reward is its own, whatever the plan,
+            # so each place carries what observing it removes around it and the halo is not written
+            value = np.array([sum(float(_q(u[q])) * (1.0 if q == p else float(_q(v)))
+                                  for q, v in zip(c.tolist(), w.tolist()))
+                              for p, (c, w) in zip(plots.tolist(), rows_p)])
+            value[np.isin(plots, sorted(ep.observed))] = 0.0
+            halo_a = np.zeros(0, np.int64)
+        else:
+            halo_a = np.setdiff1d(informed, plots)
         u[sorted(self.no_fly)] = 0.0
         here = float(self.home_m(ep.position))
         avail = max(float(ep.budget_m) - here, 0.0)
@@ -419,7 +440,7 @@ class CoverageGenerator:
         least = 2.0 * radius + WINDOW_MIN_OBSERVATIONS * float(self.obs_cost[plots].mean())
         budget = min(float(ep.budget_m), min(avail, max(fair, least)) + here)
         rows, cols = links(self.field, self.movement, plots, self.stride)
-        win = Window(plots, halo_a, budget, rows, cols)
+        win = Window(plots, halo_a, budget, rows, cols, value)
         self._window = (ep, win)
         return win
 
@@ -454,8 +475,12 @@ class CoverageGenerator:
             if named is None or p in named:
                 out[("observed", (p,))] = True
         u = np.asarray(ep.uncertainty, dtype=float)
-        for q in objects:
-            out[("uncertainty", (q,))] = Fraction(0) if q in ep.observed else _q(max(0.0, min(1.0, u[q])))
+        if win is not None and win.value is not None:
+            for q, v in zip(objects, win.value.tolist()):
+                out[("uncertainty", (q,))] = Fraction(0) if q in ep.observed else _q(v)
+        else:
+            for q in objects:
+                out[("uncertainty", (q,))] = Fraction(0) if q in ep.observed else _q(max(0.0, min(1.0, u[q])))
         budget = ep.budget_m if win is None else win.budget_m
         out[("budget", ())] = _q(min(max(budget, 0.0), 1e9))
         out[("flown", ())] = Fraction(0)
@@ -482,7 +507,7 @@ class CoverageGenerator:
             pb._initial_value.update(d["static"])  # the cached, already type-checked static facts
         else:
             obj = d["object"]
-            pb.add_objects([obj(p) for p in win.objects.tolist()])
+            _add_plots(pb, [obj(p) for p in win.objects.tolist()])
             pb._initial_value.update({atom(f, args): const(v) for f, args, v in self.static_facts(win)})
         for (f, args), v in self.dynamic(ep).items():
             pb.set_initial_value(atom(f, args), const(v))
@@ -556,6 +581,9 @@ class CoverageGenerator:
         win = self.window(ep)
         if win is not None:
             every = f" of every {self.stride}th column and row" if self.stride > 1 else ""
+            if win.value is not None:
+                lines.append("; its places inform no plot in common: each one's (uncertainty) is what "
+                             "observing it removes around it (the share-weighted uncertainty there)")
             lines.append(f"; a window of the field: the {len(win.plots)} plots{every} nearest the UAV and "
                          f"{len(win.halo)} they inform; budget {_txt(_q(win.budget_m))} m, this window's "
                          "share of the metres left plus the way home")
@@ -572,6 +600,23 @@ class CoverageGenerator:
             elif nm == "observe":
                 out.append(("observe", int(a.actual_parameters[0].object().name[1:])))
         return out
+
+
+def _add_plots(pb: Problem, objects: list[Any]) -> None:
+    """``pb.add_objects(objects)`` for plot objects of distinct names ``p<i>`` in a problem that has none.
+
+    unified-planning's ``add_object`` checks each name against every object already added (a linear
+    scan each), quadratic in the objects: 27 s for the 26,000 objects of a window of a million-plot
+    field. The plots' names are distinct by construction, so they are appended at once, unless a
+    fluent, action or type of the domain has a plot's form of name (then the checked way)."""
+    names = [x.name for x in (*pb.fluents, *pb.actions, *pb.user_types)]
+    if pb.all_objects or any(n[:1] == "p" and n[1:].isdigit() for n in names) or \
+            not hasattr(pb, "_objects") or not hasattr(pb, "_add_user_type_method"):
+        pb.add_objects(objects)
+        return
+    pb._objects.extend(objects)
+    for t in {o.type for o in objects}:
+        pb._add_user_type_method(t)
 
 
 def _empty(d: dict[str, Any]) -> Problem:

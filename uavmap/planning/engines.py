@@ -164,6 +164,22 @@ def engine_class(name: str) -> type[Engine]:
     return environment().factory.engine(spec_for(name).up_name)
 
 
+def new_replanner(name: str, problem: Any) -> Engine:
+    """A replanner of engine ``name`` on ``problem``, made as ``Replanner(problem, name=...)`` makes it.
+
+    unified-planning's factory computes the problem's kind twice before the engine's own check does
+    (a walk of every initial value: about 0.1 s on the 425-plot coverage problem); the caller has
+    already checked the kind (:func:`missing_features`), so the engine class is made directly, with
+    the factory's arguments.
+    """
+    from unified_planning.engines.mixins import ReplannerMixin
+
+    cls = engine_class(name)
+    engine = cls(problem=problem, error_on_failed_checks=True, **dict(spec_for(name).params))
+    assert isinstance(engine, ReplannerMixin)
+    return engine
+
+
 def available_engines() -> list[str]:
     """Names of the installed one-shot planners: our presets first, then other UP engines."""
     env = environment()
