@@ -14,8 +14,8 @@ from scipy.sparse import identity
 from tests.helpers.cli import run
 from tests.helpers.domains import events
 from uavmap.field import Field
-from uavmap.movement import Movement
 from uavmap.mission.coverage import WINDOWED_ABOVE
+from uavmap.movement import Movement
 from uavmap.pddl.coverage import CoverageEpisode, CoverageGenerator, replay, window_stride
 
 SIDE = 50  # 2500 plots: above WINDOWED_ABOVE, a mission of a few seconds
