@@ -32,8 +32,8 @@ def windowed_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     tmp = tmp_path_factory.mktemp("windows")
     out = tmp / "run"
     # paper cost, 300 m: places on every 2nd column and row (625), so a window of 400 is not the field
-    code, _, err = run(["mission", "--field", str(field_toml(tmp)), "--cost-model", "paper", "--budget", "300",
-                        "--quiet", "--out", str(out), "--problems", str(tmp / "problems")])
+    code, _, err = run(["mission", "--field", str(field_toml(tmp)), "--cost-model", "paper",
+                        "--budget", "300", "--quiet", "--out", str(out), "--problems", str(tmp / "problems")])
     assert code == 0, err
     return out
 
@@ -109,7 +109,8 @@ def test_a_window_is_bounded_and_read_back_as_the_same_problem(tmp_path: Path, s
 
 def test_a_goto_off_the_window_links_fails_the_replay() -> None:
     f, gen = generator(3)
-    ep = CoverageEpisode(position=0, home=0, observed=set(), uncertainty=np.full(f.n_plots, 0.5), budget_m=500.0)
+    ep = CoverageEpisode(position=0, home=0, observed=set(), uncertainty=np.full(f.n_plots, 0.5),
+                         budget_m=500.0)
     ok, _, _ = replay(gen, ep, [("goto", 3), ("observe", 3)])
     assert ok  # three columns: one stride
     ok, why, _ = replay(gen, ep, [("goto", 13), ("observe", 13)])
