@@ -130,3 +130,19 @@ def test_hard_goals_on_a_windowed_field_are_refused_in_one_line(tmp_path: Path) 
                         "--out", str(tmp_path / "out")])
     assert code == 2 and "windows" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_a_windowed_mission_cut_mid_flight_resumes_into_the_same_mission(windowed_run: Path,
+                                                                         tmp_path: Path) -> None:
+    """The windows are a function of the episode's state (and the stride of the mission's budget), so a
+    journal cut inside the second episode resumes into the uninterrupted mission."""
+    from uavmap.mission import resume_mission
+
+    lines = (windowed_run / "journal.jsonl").read_text().splitlines(keepends=True)
+    second = [i for i, ln in enumerate(lines) if '"event":"episode"' in ln.replace(" ", "")][1]
+    journal = tmp_path / "j.jsonl"
+    journal.write_text("".join(lines[: second + 3]))
+    result = resume_mission(journal)
+    ref = json.loads((windowed_run / "summary.json").read_text())
+    assert result.to_json()["observed_plots"] == ref["observed_plots"]
+    assert round(result.distance_m, 2) == ref["distance_m"]  # the summary keeps 2 decimals
