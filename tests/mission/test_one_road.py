@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from tests.helpers.cli import assert_refused, run
-from tests.helpers.domains import events, plain_field
+from tests.helpers.domains import assert_episode_replans, events, plain_field
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples" / "domains"
@@ -65,20 +65,10 @@ def test_an_episode_problem_file_replans_to_the_journaled_plan(default_run: Path
     """`uavmap plan` on an episode's files (written with --problems) gives that episode's plan, and
     the file is the problem the journal's sha256 names; unified-planning's reader and validator and
     the `pddl` package accept it."""
-    folder = default_run.parent / "problems"
-    ep = events(default_run / "journal.jsonl", "episode")[1]
-    name = ep["info"]["problem_file"]
-    import hashlib
+    assert_episode_replans(default_run, default_run.parent / "problems")
+    from pddl import parse_domain
 
-    assert hashlib.sha256((folder / name).read_bytes()).hexdigest() == ep["info"]["problem_sha256"]
-    code, out, err = run(["plan", str(folder / "domain.pddl"), str(folder / name), "--planner", "orienteer",
-                          "--json"])
-    assert code == 0, err
-    assert json.loads(out)["plan"] == ep["info"]["plan"]
-    from pddl import parse_domain, parse_problem
-
-    assert parse_domain(folder / "domain.pddl").name == "uav-coverage"
-    assert parse_problem(folder / name).name == "uav-coverage-episode"
+    assert parse_domain(default_run.parent / "problems" / "domain.pddl").name == "uav-coverage"
 
 
 def test_a_hard_goal_from_the_field_toml_is_observed(default_run: Path) -> None:

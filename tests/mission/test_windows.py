@@ -3,7 +3,6 @@ bounded window around the UAV (issues "One road through PDDL" and "A 100-hectare
 
 from __future__ import annotations
 
-import hashlib
 import json
 from pathlib import Path
 
@@ -12,7 +11,7 @@ import pytest
 from scipy.sparse import identity
 
 from tests.helpers.cli import run
-from tests.helpers.domains import events
+from tests.helpers.domains import assert_episode_replans, events
 from uavmap.field import Field
 from uavmap.mission.coverage import WINDOWED_ABOVE
 from uavmap.movement import Movement
@@ -53,17 +52,7 @@ def test_a_large_field_flies_the_default_road_in_windows(windowed_run: Path) -> 
 
 
 def test_a_window_episode_file_replans_to_the_journaled_plan(windowed_run: Path) -> None:
-    folder = windowed_run.parent / "problems"
-    ep = events(windowed_run / "journal.jsonl", "episode")[1]
-    name = ep["info"]["problem_file"]
-    assert hashlib.sha256((folder / name).read_bytes()).hexdigest() == ep["info"]["problem_sha256"]
-    code, out, err = run(["plan", str(folder / "domain.pddl"), str(folder / name), "--planner", "orienteer",
-                          "--json"])
-    assert code == 0, err
-    assert json.loads(out)["plan"] == ep["info"]["plan"]
-    from pddl import parse_problem
-
-    assert parse_problem(folder / name).name == "uav-coverage-episode"
+    assert_episode_replans(windowed_run, windowed_run.parent / "problems")
 
 
 def generator(stride: int = 1) -> tuple[Field, CoverageGenerator]:
