@@ -135,3 +135,10 @@ def test_a_windowed_mission_cut_mid_flight_resumes_into_the_same_mission(windowe
     ref = json.loads((windowed_run / "summary.json").read_text())
     assert result.to_json()["observed_plots"] == ref["observed_plots"]
     assert round(result.distance_m, 2) == ref["distance_m"]  # the summary keeps 2 decimals
+
+
+def test_an_engine_needing_the_whole_field_is_refused_before_take_off(tmp_path: Path) -> None:
+    code, _, err = run(["mission", "--field", str(field_toml(tmp_path)), "--budget", "300", "--quiet",
+                        "--planner", "fast-downward", "--out", str(tmp_path / "out")])
+    assert code == 2 and "windows" in err and "--planner" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()

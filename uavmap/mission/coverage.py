@@ -133,15 +133,19 @@ class CoverageStrategy(Strategy):
             return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
         from uavmap.planning.engines import spec_for
 
+        engine = config.planner or ENGINE
+        spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
         if field.n_plots > WINDOWED_ABOVE:
-            from uavmap.pddl.coverage import mission_extras
+            from uavmap.pddl.coverage import domain_kind, mission_extras
+            from uavmap.planning.engines import missing_features
 
             if mission_extras(config.field, field).goals:
                 raise InputError(f"hard goals ([pddl.goals]) need the whole field in one problem: this field "
                                  f"has {field.n_plots} plots and is planned in windows (more than "
                                  f"{WINDOWED_ABOVE})", config.field, field="pddl.goals")
-        engine = config.planner or ENGINE
-        spec_for(engine)  # an unknown or uninstalled engine is refused before take-off
+            missing = missing_features(engine, domain_kind(config.domain))
+            if missing:
+                raise InputError(windowed_refusal(engine, missing, field.n_plots), field="--planner")
         return cls(engine, config.domain, config.planner_timeout_s, replan_every=config.replan_every)
 
     # ------------------------------------------------------------------ the problem
@@ -183,10 +187,7 @@ class CoverageStrategy(Strategy):
         cls = engine_class(self.engine)
         missing = missing_features(self.engine, problem.kind)
         if missing and gen.window_plots is not None:
-            raise InputError(f"engine {self.engine} does not take the numeric coverage problem "
-                             f"({', '.join(sorted(missing))}), and its soft-goal compilation needs the "
-                             f"whole field in one problem: this field has {m.field.n_plots} plots and is "
-                             f"planned in windows (more than {WINDOWED_ABOVE})", field="--planner")
+            raise InputError(windowed_refusal(self.engine, missing, m.field.n_plots), field="--planner")
         if missing:  # e.g. no numeric fluents: the soft-goal compilation, or a one-line refusal
             from uavmap.planning.soft_goals import classical_planner
 
@@ -350,6 +351,13 @@ class CoverageStrategy(Strategy):
             return {"engine": self.engine, "domain": path.name, "domain_sha256": sha}
         return {"engine": self.engine, "domain": self._gen.domain_path.name,
                 "domain_sha256": self._gen.domain_sha}
+
+
+def windowed_refusal(engine: str, missing: Sequence[str], n_plots: int) -> str:
+    """Why an engine without the coverage problem's features cannot plan a field flown in windows."""
+    return (f"engine {engine} does not take the numeric coverage problem ({', '.join(sorted(missing))}), "
+            f"and its soft-goal compilation needs the whole field in one problem: this field has "
+            f"{n_plots} plots and is planned in windows (more than {WINDOWED_ABOVE})")
 
 
 def _text(a: Any) -> str:

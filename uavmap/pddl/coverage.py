@@ -783,6 +783,21 @@ def _fluent_exp_maker(env: Any, plot_t: Any) -> Callable[[Any, tuple[Any, ...]],
     return make
 
 
+def domain_kind(domain: str | Path | None = None) -> Any:
+    """unified-planning's kind of the coverage problems of a domain (a one-plot problem of it), to
+    refuse an engine before take-off."""
+    path = Path(domain) if domain is not None else default_domain("coverage")
+    gen = CoverageGenerator(Field.grid(1, 1, 1.0), Movement(Field.grid(1, 1, 1.0)), 1.0,
+                            _identity(1), path)
+    return gen.problem(CoverageEpisode(0, 0, set(), np.zeros(1), 1.0)).kind
+
+
+def _identity(n: int) -> Any:
+    from scipy.sparse import identity
+
+    return identity(n, format="csr")
+
+
 def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
     """The ``[pddl.facts]``, ``[pddl.values]`` and ``[pddl.goals]`` of a field TOML (empty for none)."""
     if field_toml is None or Path(field_toml).suffix.lower() != ".toml":
