@@ -1284,10 +1284,14 @@ class OrienteerEngine(Engine, OneshotPlannerMixin, ReplannerMixin):
     def _solve(self, problem: up.model.AbstractProblem,
                heuristic: Callable[[up.model.state.State], float | None] | None = None,
                timeout: float | None = None, output_stream: IO[str] | None = None) -> PlanGenerationResult:
-        kind = problem.kind
-        if not self.supports(kind):
-            extra = sorted(f for f in kind.features if f not in _kind().features)
-            return _result(Status.UNSUPPORTED_PROBLEM, f"not modelled by orienteer: {', '.join(extra)}")
+        if self.skip_checks or not self.error_on_failed_checks:
+            # unified-planning's solve() only warned (or did not check): say why in the result. When it
+            # checks with errors on, it has already refused an unsupported kind, and the kind (a walk
+            # of every initial value) is not computed twice.
+            kind = problem.kind
+            if not self.supports(kind):
+                extra = sorted(f for f in kind.features if f not in _kind().features)
+                return _result(Status.UNSUPPORTED_PROBLEM, f"not modelled by orienteer: {', '.join(extra)}")
         return self._plan(problem, lambda: _CACHE.domain(problem), timeout, output_stream)
 
     # ------------------------------------------------------------------ replanner
