@@ -207,6 +207,9 @@ class _Condition:
     fluent_neg: list = field(default_factory=list)
     numeric: list = field(default_factory=list)
     equal: list = field(default_factory=list)
+    #: Disjunctions, implications and quantified conditions, grounded per binding into a disjunctive
+    #: normal form (:meth:`GroundedDomain._disjuncts`).
+    complex: list = field(default_factory=list)
     false: bool = False
 
 
@@ -232,6 +235,8 @@ class GroundedDomain:
         #: Ground actions left out because they read an undefined value (one example kept).
         self.undefined_actions = 0
         self.undefined_example = ""
+        #: Some condition was grounded from a disjunction or a quantifier (see :meth:`_disjuncts`).
+        self.adl = False
         self.fact_index: dict[tuple, int] = {}
         self.facts: list[str] = []
         self.var_index: dict[tuple, int] = {}
@@ -358,7 +363,7 @@ class GroundedDomain:
             out.numeric.append((node.arg(0), True))
         elif node.is_or() or node.is_implies() or node.is_iff() or node.is_exists() or node.is_forall() or (
                 node.is_not() and not node.arg(0).is_fluent_exp()):
-            raise NeedsCompilation(f"{where}: condition {node} is not a conjunction of literals")
+            out.complex.append(node)  # grounded per binding (:meth:`_disjuncts`)
         else:
             raise GroundingError(f"{where}: unsupported condition {node} (only conjunctions of literals "
                                  "and linear comparisons)")
@@ -604,6 +609,41 @@ class GroundedDomain:
                 nums.append(c)
         return pos, neg, nums
 
+    def _disjuncts(self, cond: _Condition, env: dict[str, str], where: str, problem: Any,
+                   fact: Callable[[str, tuple[str, ...]], int] | None = None
+                   ) -> list[tuple[int, int, list[LinearCondition]]]:
+        """The ground condition ``cond`` under ``env`` as disjuncts ``(pos, neg, numeric)``: one when
+        ``cond`` is a conjunction of literals, none when it is false.
+
+        Its disjunctions, implications and quantified parts (:attr:`_Condition.complex`) are grounded
+        over the objects, static atoms evaluated, and put in disjunctive normal form (:func:`_dnf`),
+        as Fast Downward's translator does, instead of unified-planning's compilers (which rewrite
+        the lifted problem and took the whole limit on ADL miconic).
+
+        Raises
+        ------
+        NeedsCompilation
+            When the normal form would have more than :data:`DNF_LIMIT` disjuncts.
+        """
+        fact = fact or self.fact
+        base = self._fluent_part(cond, env, where)
+        if base is None:
+            return []
+        if not cond.complex:
+            return [base]
+        self.adl = True
+        formula = ("and", [self._formula(problem, n, env, where) for n in cond.complex])
+        out = []
+        for pos_keys, neg_keys, nums in _dnf(formula, where):
+            pos, neg = base[0], base[1]
+            for name, args in pos_keys:
+                pos |= 1 << fact(name, args)
+            for name, args in neg_keys:
+                neg |= 1 << fact(name, args)
+            if not pos & neg:
+                out.append((pos, neg, base[2] + list(nums)))
+        return out
+
     # -- actions -------------------------------------------------------------------------
     def _ground_action(self, problem: Any, action: Any, metric: Any) -> None:
         """Instantiate one action schema."""
@@ -628,38 +668,39 @@ class GroundedDomain:
                 continue
             args = tuple(env[n] for n in pnames)
             try:
-                act = self._instance(action, args, pre, effects, env, where, cost_node)
+                self.actions.extend(self._instance(problem, action, args, pre, effects, env, where,
+                                                   cost_node))
             except UndefinedValue as err:  # PDDL: an action that reads an undefined value is inapplicable
                 self.undefined_actions += 1
                 self.undefined_example = self.undefined_example or str(err)
                 continue
-            if act is not None:
-                self.actions.append(act)
 
-    def _instance(self, action: Any, args: tuple[str, ...], pre: _Condition, effects: list,
-                  env: dict[str, str], where: str, cost_node: Any) -> Action | None:
-        """One ground action of ``action`` under ``env`` (``None`` when its preconditions are false).
+    def _instance(self, problem: Any, action: Any, args: tuple[str, ...], pre: _Condition, effects: list,
+                  env: dict[str, str], where: str, cost_node: Any) -> list[Action]:
+        """The ground actions of ``action`` under ``env``: none when its preconditions are false, one
+        per disjunct of a disjunctive precondition (the same name and arguments, the same effects).
 
         Raises
         ------
         UndefinedValue
             When one of its conditions, effects or its cost reads a value never set.
         """
-        fl = self._fluent_part(pre, env, where)
-        if fl is None:
-            return None
-        act = Action(action.name, args, pre=fl[0], neg_pre=fl[1], numeric_pre=fl[2], up_action=action)
+        disjuncts = self._disjuncts(pre, env, where, problem)
+        if not disjuncts:
+            return []
+        act = Action(action.name, args, pre=disjuncts[0][0], neg_pre=disjuncts[0][1],
+                     numeric_pre=disjuncts[0][2], up_action=action)
         for eff, econd in effects:
             self._ground_effect(act, eff, econd, env, where)
-        if act.pre & act.neg_pre:
-            return None
         if cost_node is not None:
             cexpr = self._linear(cost_node, env, where)
             act.cost = cexpr.const
             act.cost_expr = None if cexpr.is_constant() else cexpr
         elif self.metric != "action-costs":
             act.cost = 1
-        return act
+        out = [act] + [dataclasses.replace(act, pre=pos, neg_pre=neg, numeric_pre=nums)
+                       for pos, neg, nums in disjuncts[1:]]
+        return [a for a in out if not a.pre & a.neg_pre]
 
     def _ground_effect(self, act: Action, eff: Any, cond: _Condition, env: dict[str, str],
                        where: str) -> None:
@@ -677,28 +718,29 @@ class GroundedDomain:
         for e in envs:
             if not self._static_ok(cond, e):
                 continue
-            fl = self._fluent_part(cond, e, where)
-            if fl is None:
-                continue
-            pos, neg, nums = fl
-            target: Action | ConditionalEffect = (act if not (pos or neg or nums)
-                                                  else ConditionalEffect(pos, neg, numeric_pre=nums))
+            disjuncts = self._disjuncts(cond, e, where, self._problem_ref)
             name, get, boolean, kind, value = self._effect_parts(eff, where)
+            if len(disjuncts) > 1 and not boolean:
+                # one conditional effect per disjunct would apply a numeric update more than once
+                raise NeedsCompilation(f"{where}: a numeric effect {eff} under a disjunctive condition")
             args = get(e)
-            if boolean:
-                bit = 1 << self.fact(name, args)
-                if kind is None:
-                    raise GroundingError(f"{where}: non-constant Boolean assignment {eff}")
-                if kind:
-                    target.add |= bit
+            for pos, neg, nums in disjuncts:
+                target: Action | ConditionalEffect = (act if not (pos or neg or nums)
+                                                      else ConditionalEffect(pos, neg, numeric_pre=nums))
+                if boolean:
+                    bit = 1 << self.fact(name, args)
+                    if kind is None:
+                        raise GroundingError(f"{where}: non-constant Boolean assignment {eff}")
+                    if kind:
+                        target.add |= bit
+                    else:
+                        target.delete |= bit
+                elif name in self.write_only:
+                    self.dropped.add((name, args))  # read by nothing: cannot change which plans reach it
                 else:
-                    target.delete |= bit
-            elif name in self.write_only:
-                self.dropped.add((name, args))  # read by nothing: cannot change which plans reach the goal
-            else:
-                target.numeric_eff.append(NumericEffect(self.var(name, args), kind, value(e)))
-            if isinstance(target, ConditionalEffect):
-                act.conditional.append(target)
+                    target.numeric_eff.append(NumericEffect(self.var(name, args), kind, value(e)))
+                if isinstance(target, ConditionalEffect):
+                    act.conditional.append(target)
 
     def _effect_parts(self, eff: Any, where: str) -> tuple[str, Callable[[Env], tuple[str, ...]], bool, Any,
                                                            Any]:
@@ -857,7 +899,7 @@ class GroundedDomain:
                     init |= 1 << i
         task = Task(facts=facts, numeric_names=list(self.var_names), actions=self.actions, init=init,
                     init_numeric=values, metric=self.metric, metric_expr=self.metric_expr,
-                    constraints=list(self.constraints), forbidden=list(self.forbidden))
+                    constraints=list(self.constraints), forbidden=list(self.forbidden), adl=self.adl)
         unset = sorted({name for name, args in self.dropped
                         if frozen.get((name, args), frozen.get((name, None))) is None})
         if unset:
@@ -872,22 +914,38 @@ class GroundedDomain:
             self._split(g, "while grounding the goal", goal)
         self._frozen = frozen
         try:
-            self._episode_goal(task, goal, fid)
+            self._episode_goal(problem, task, goal, fid)
         finally:
             self._frozen = None
         return task
 
-    def _episode_goal(self, task: Task, goal: _Condition, fid: Any) -> None:
+    def _episode_goal(self, problem: Any, task: Task, goal: _Condition, fid: Any) -> None:
         """Ground the goal of an episode into ``task``."""
         if goal.false or not self._static_ok(goal, {}):
             task.unsolvable = True
         for name, spec in goal.static_pos:
             if _resolve(spec, {}) not in self.relations[name]:
                 task.unsolvable = True
+        if goal.complex:  # quantified goals: a conjunction once grounded (a disjunction: compiled)
+            task.adl = True
+            try:
+                parts = _dnf(("and", [self._formula(problem, n, {}, "goal") for n in goal.complex]), "goal")
+            except UndefinedValue:  # a comparison of an undefined value is false
+                parts = []
+            if len(parts) > 1:
+                raise NeedsCompilation(f"goal: a disjunction of {len(parts)} conjunctions")
+            if not parts:
+                task.unsolvable = True
+            else:
+                pos_keys, neg_keys, nums = parts[0]
+                goal.fluent_pos.extend((n, tuple(("c", a) for a in args)) for n, args in sorted(pos_keys))
+                goal.fluent_neg.extend((n, tuple(("c", a) for a in args)) for n, args in sorted(neg_keys))
+                task.goal_numeric.extend(nums)
         for name, spec in goal.fluent_pos:
             i = fid(name, _resolve(spec, {}))
-            task.goal |= 1 << i
-            task.goal_facts.append(i)
+            if not task.goal >> i & 1:
+                task.goal |= 1 << i
+                task.goal_facts.append(i)
         for name, spec in goal.fluent_neg:
             task.goal_neg |= 1 << fid(name, _resolve(spec, {}))
         for node, neg in goal.numeric:
@@ -938,6 +996,74 @@ def _cnf(f: Any, where: str, limit: int = 100_000) -> list[Any]:
                 raise GroundingError(f"{where}: too large in conjunctive normal form")
         return clauses
     return [[f]]
+
+
+DNF_LIMIT = 4096
+"""Most disjuncts a ground condition may have in disjunctive normal form (more: unified-planning's
+compilers are tried instead)."""
+
+_Disjunct = tuple[frozenset, frozenset, tuple]
+
+
+def _dnf(f: Any, where: str, limit: int = DNF_LIMIT) -> list[_Disjunct]:
+    """Disjuncts ``(positive facts, negative facts, numeric conditions)`` of a negation-normal formula
+    of :meth:`GroundedDomain._formula` (facts as ``(name, args)``); ``[]`` when it is false.
+
+    Contradictory disjuncts are dropped and so are those another one subsumes, so a condition such
+    as ``(imply (exists ...) (forall ...))`` over a few objects stays small.
+
+    Raises
+    ------
+    NeedsCompilation
+        With more than ``limit`` disjuncts.
+
+    Examples
+    --------
+    >>> p, q = ("fact", "p", (), True), ("fact", "q", (), True)
+    >>> [(sorted(a), sorted(b)) for a, b, _ in _dnf(("and", [("or", [p, q]), p]), "x")]
+    [([('p', ())], [])]
+    """
+    if f is True:
+        return [(frozenset(), frozenset(), ())]
+    if f is False:
+        return []
+    tag = f[0]
+    if tag == "fact":
+        lit = frozenset([(f[1], f[2])])
+        return [(lit, frozenset(), ())] if f[3] else [(frozenset(), lit, ())]
+    if tag == "num":
+        return [(frozenset(), frozenset(), (f[1],))]
+    if tag == "or":
+        out: list[_Disjunct] = []
+        for x in f[1]:
+            out.extend(_dnf(x, where, limit))
+        return _minimal(out, where, limit)
+    acc: list[_Disjunct] = [(frozenset(), frozenset(), ())]
+    for x in f[1]:
+        sub = _dnf(x, where, limit)
+        acc = [(a[0] | b[0], a[1] | b[1], a[2] + b[2]) for a in acc for b in sub
+               if not (a[0] | b[0]) & (a[1] | b[1])]
+        if not acc:
+            return []
+        acc = _minimal(acc, where, limit)
+    return acc
+
+
+def _minimal(ds: list[_Disjunct], where: str, limit: int) -> list[_Disjunct]:
+    """``ds`` without duplicates and without the disjuncts another one subsumes (a subset of its
+    literals); numeric conditions compared by their text."""
+    keyed: dict[tuple, _Disjunct] = {}
+    for d in ds:
+        nums = frozenset(repr(c) for c in d[2])
+        keyed.setdefault((d[0], d[1], nums), d)
+    items = sorted(keyed.items(), key=lambda kv: len(kv[0][0]) + len(kv[0][1]) + len(kv[0][2]))
+    kept: list[tuple[tuple, _Disjunct]] = []
+    for key, d in items:
+        if not any(k[0] <= key[0] and k[1] <= key[1] and k[2] <= key[2] for k, _ in kept):
+            kept.append((key, d))
+            if len(kept) > limit:
+                raise NeedsCompilation(f"{where}: more than {limit} disjuncts in disjunctive normal form")
+    return [d for _, d in kept]
 
 
 def _static_fluents(problem: Any) -> set[str]:

@@ -238,7 +238,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                 plan = self._to_plan(problem, task, res.plan)
             else:
                 plan = self._to_plan(compiled[0], task, res.plan).replace_action_instances(compiled[1])
-                why = _invalid(problem, plan)  # compiled away by another tool: check on the original
+            if compiled is not None or task.adl:
+                why = _invalid(problem, plan)  # compiled or put in normal form: check on the original
                 if why:
                     logs.append(LogMessage(LogLevel.ERROR, f"plan refused by the validator: {why}"))
                     return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name, metrics, logs)

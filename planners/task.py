@@ -270,6 +270,10 @@ class Task:
     notes : list of str
         What the grounder wants the user to know (ground actions left out as inapplicable, a
         write-only fluent without an initial value).
+    adl : bool
+        Some condition was grounded from a disjunction, an implication or a quantifier
+        (:func:`planners.grounding._dnf`): the engine also checks its plans with unified-planning's
+        validator on the problem as written.
     """
 
     facts: list[str] = field(default_factory=list)
@@ -287,6 +291,7 @@ class Task:
     forbidden: list[tuple[int, int]] = field(default_factory=list)
     unsolvable: bool = False
     notes: list[str] = field(default_factory=list)
+    adl: bool = False
 
     @property
     def n_facts(self) -> int:

@@ -228,31 +228,50 @@ def test_time_limit_respected_while_grounding_in_another_thread():
     assert elapsed < 0.9
 
 
-def _dnf_problem(n: int):
+def _dnf_problem(n: int, disjunctive_goal: bool = False):
     """``go`` needs ``forall x, y: p(x) or q(y) or not p(y)`` over ``n`` objects: unified-planning's
-    compilers (quantifiers, then disjunctions to DNF) take minutes for ``n = 3``."""
+    compilers (quantifiers, then disjunctions to DNF) take minutes for ``n = 3``; our grounder puts
+    each ground condition in normal form itself in a millisecond. ``disjunctive_goal``: the goal
+    ``done or other`` (both added by ``go``), which the grounder leaves to unified-planning's
+    compilers (the whole problem, ``go`` too)."""
     t = ups.UserType("T")
     p, q = ups.Fluent("p", ups.BoolType(), x=t), ups.Fluent("q", ups.BoolType(), x=t)
-    done = ups.Fluent("done")
+    done, other = ups.Fluent("done"), ups.Fluent("other")
     problem = ups.Problem("dnf")
     problem.add_fluent(p, default_initial_value=False)
     problem.add_fluent(q, default_initial_value=True)
     problem.add_fluent(done, default_initial_value=False)
+    problem.add_fluent(other, default_initial_value=False)
     problem.add_objects([ups.Object(f"o{i}", t) for i in range(n)])
     go = ups.InstantaneousAction("go")
     x, y = ups.Variable("x", t), ups.Variable("y", t)
     go.add_precondition(ups.Forall(ups.Or(p(x), q(y), ups.Not(p(y))), x, y))
     go.add_effect(done, True)
+    go.add_effect(other, True)
     problem.add_action(go)
-    problem.add_goal(done)
+    problem.add_goal(ups.Or(done, other) if disjunctive_goal else done)
     return problem
 
 
 def test_time_limit_respected_while_compiling_in_another_thread():
     """B4: unified-planning's compilers, in a thread (no signal timer), stop at the limit too."""
-    status, elapsed = _solve_in_thread(_dnf_problem(3), 0.3)
+    status, elapsed = _solve_in_thread(_dnf_problem(3, disjunctive_goal=True), 0.3)
     assert status == Status.TIMEOUT
     assert elapsed < 0.9
+
+
+def test_quantified_disjunction_grounded_without_the_compilers():
+    """The precondition that takes unified-planning's compilers minutes is grounded directly (its
+    normal form per ground action), solved well within the limit, and the plan is valid."""
+    problem = _dnf_problem(3)
+    start = time.perf_counter()
+    with ups.OneshotPlanner(name="siw") as planner:
+        res = planner.solve(problem, timeout=10)
+    assert res.status == Status.SOLVED_SATISFICING
+    assert time.perf_counter() - start < 5
+    assert [a.action.name for a in res.plan.actions] == ["go"]
+    validator = SequentialPlanValidator()
+    assert validator.validate(problem, res.plan).status.name == "VALID"
 
 
 BATTERY_DOMAIN = """(define (domain uav-battery)
