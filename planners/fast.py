@@ -327,6 +327,103 @@ def _relaxed(task: Task) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
              np.array([f for x in pres for f in x], i64)), np.array(owner, i64))
 
 
+LANDMARK_WORK = 3_000_000
+"""Work budget (precondition unions) of the landmark computation (:func:`landmarks`): a task that
+needs more is searched without landmarks, the same way on every machine."""
+
+_NO_LM = (np.zeros(0, np.int64), np.zeros((0, 1), np.uint64))
+
+
+def landmarks(relaxed: tuple[np.ndarray, ...], n_facts: int, init: int, goal: int, w: int
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """Fact landmarks of the delete relaxation from ``init`` (Zhu & Givan 2003; Keyder, Richter &
+    Helmert 2010): ``LM(f)``, the facts every relaxed plan reaching ``f`` makes true, is the fixpoint
+    of ``LM(f) = {f} | intersection over the operators adding f of (union of LM(p), p a
+    precondition)``; the goal's landmarks are the union of its facts' ``LM``. Every plan of the
+    task makes each of them true at some point (a relaxed plan does, and each plan's relaxation is
+    one).
+
+    Returns ``(ids, before)``: the landmarks' fact ids and, for each, the landmarks that are
+    preconditions of every operator adding it (as fact words: an approximation of LAMA's
+    greedy-necessary orderings, used to count a landmark needed again). Empty when the goal is
+    relaxed-unreachable or the work budget :data:`LANDMARK_WORK` is exceeded.
+    """
+    of_ptr, of_ops, n_pre, add_ptr, add_ids, pre_ptr, pre_ids = (x.tolist() for x in relaxed)
+    n_ops = len(n_pre)
+    lm: list[int | None] = [None] * n_facts  # None: not reached yet (the top element)
+    unsat = list(n_pre)
+    pending: list[int] = [r for r in range(n_ops) if unsat[r] == 0]
+    queued = [False] * n_ops
+    for r in pending:
+        queued[r] = True
+    f = 0
+    x = init
+    while x:
+        if x & 1:
+            lm[f] = 1 << f
+            for t in range(of_ptr[f], of_ptr[f + 1]):
+                r = of_ops[t]
+                unsat[r] -= 1
+                if unsat[r] == 0 and not queued[r]:
+                    queued[r] = True
+                    pending.append(r)
+        x >>= 1
+        f += 1
+    work = 0
+    head = 0
+    while head < len(pending):
+        r = pending[head]
+        head += 1
+        queued[r] = False
+        union = 0
+        for t in range(pre_ptr[r], pre_ptr[r + 1]):
+            union |= lm[pre_ids[t]] or 0
+        work += pre_ptr[r + 1] - pre_ptr[r] + add_ptr[r + 1] - add_ptr[r]
+        if work > LANDMARK_WORK:
+            return _NO_LM
+        for t in range(add_ptr[r], add_ptr[r + 1]):
+            f = add_ids[t]
+            old = lm[f]
+            new = union | (1 << f) if old is None else old & (union | (1 << f))
+            if new == old:
+                continue
+            lm[f] = new
+            for u in range(of_ptr[f], of_ptr[f + 1]):
+                r2 = of_ops[u]
+                if old is None:
+                    unsat[r2] -= 1
+                if unsat[r2] == 0 and not queued[r2]:
+                    queued[r2] = True
+                    pending.append(r2)
+        if head > 1 << 16:  # drop the processed part of the queue now and then
+            pending = pending[head:]
+            head = 0
+    found = 0
+    for f in indices(goal):
+        if lm[f] is None:
+            return _NO_LM
+        found |= lm[f]  # type: ignore[operator]
+    ids = indices(found)
+    pos = {f: k for k, f in enumerate(ids)}
+    common: list[int | None] = [None] * len(ids)
+    for r in range(n_ops):
+        if unsat[r] != 0:
+            continue
+        pre = 0
+        for t in range(pre_ptr[r], pre_ptr[r + 1]):
+            pre |= 1 << pre_ids[t]
+        for t in range(add_ptr[r], add_ptr[r + 1]):
+            k = pos.get(add_ids[t])
+            if k is not None:
+                c = common[k]
+                common[k] = pre if c is None else c & pre
+    before = np.zeros((max(len(ids), 1), w), np.uint64)
+    for k, c in enumerate(common):
+        if c:
+            before[k] = _pack(c & found, w)
+    return np.array(ids, np.int64), before
+
+
 class FastTask:
     """A task's actions, goal, invariants and numeric goal as numpy arrays for :func:`_search`.
 
@@ -415,20 +512,28 @@ class FastTask:
 
     def gbfs(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float,
              deadline: float | None = None, tol: float = 0.0, max_nodes: int = 4_000_000,
-             bound: float = np.inf, boost: int = 1000, numeric: bool = False) -> tuple[np.ndarray, ...]:
+             bound: float = np.inf, boost: int = 1000, numeric: bool = False,
+             use_landmarks: bool = False) -> tuple[np.ndarray, ...]:
         """Greedy best-first search on h_FF with preferred operators (:func:`_gbfs`) to the goal.
 
         ``bound``: successors costing this much or more are not generated; ``boost``: extra turns
         of the preferred queue after each new best h; ``numeric``: add the numeric conditions' cost
-        (:func:`_hnum`) to h_FF. Returns what :meth:`search` returns.
+        (:func:`_hnum`) to h_FF; ``use_landmarks``: alternate with the landmark count of
+        :func:`landmarks` from ``facts`` (two more queues, as LAMA does), and queue a duplicate
+        again from a better parent (``requeue`` of :func:`_gbfs`). Returns what :meth:`search`
+        returns.
         """
         p = self.packed
         imp, num_pre = improvements(self.task) if numeric else (_NO_IMP, False)
+        lm_ids, lm_before = _NO_LM
+        if use_landmarks:
+            lm_ids, lm_before = landmarks(p.relaxed, p.n_facts, self.unpack(facts),
+                                          self.task.goal, self.n_words)
         return _gbfs(p.arrays, self.index, self.goal, self.goal_neg, p.goal_num, p.metric, p.metric_expr,
                      metric0, facts, values, float(g0), np.int64(max_nodes), float(tol), p.forbid[0],
                      p.forbid[1], np.int64(p.n_facts), np.inf if deadline is None else float(deadline),
                      p.relaxed, p.op_action, float(bound), np.int64(boost), imp,
-                     float(BIG if numeric else 0.0), bool(num_pre))
+                     float(BIG if numeric else 0.0), bool(num_pre), lm_ids, lm_before, bool(use_landmarks))
 
     def search(self, facts: np.ndarray, values: np.ndarray, g0: float, metric0: float, keep: np.ndarray,
                need: int = 0, full: bool = False, max_targets: int = 1, width: int = 1,
@@ -1592,7 +1697,7 @@ def _grow_f(a, n):
 @nb.njit(cache=True)
 def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0, facts0, values0, g0,
           max_nodes, tol, forbid_p, forbid_a, n_facts, deadline, relaxed, op_action, bound, boost, imp, big,
-          num_pre):
+          num_pre, lm_ids, lm_before, requeue):
     """Lazy greedy best-first search on h_FF with preferred operators (a dual queue), as in FD's
     lama-first without landmarks (Richter & Helmert 2009): a node enters the queues with its
     parent's h and is evaluated when it is taken out; the successors through a helpful action
@@ -1604,6 +1709,17 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
     With ``big > 0`` the heuristic adds the numeric cost (:func:`_hnum`, tables ``imp``) of the
     numeric goal and, with ``num_pre``, of the numeric preconditions of the relaxed plan's actions,
     which h_FF ignores; the actions that improve a violated condition most are helpful too.
+
+    With landmarks (``lm_ids``, ``lm_before`` of :func:`landmarks`), as in LAMA (Richter & Westphal
+    2010) two more queues order the nodes by the landmark count: the landmarks not accepted yet (made
+    true somewhere on the node's path) plus the accepted ones false now that the goal or an
+    unaccepted landmark needs (``lm_before``); the four queues alternate, and a new best value of
+    either heuristic boosts both preferred queues.
+
+    With ``requeue``, a duplicate reached again, not expanded yet, from a parent of lower h (or
+    landmark count) than the one it was queued with takes that parent and is queued again with the
+    lower value: the entries of Fast Downward's lazy search, which queues (parent, action) pairs and
+    drops a state only once it is expanded.
     """
     (pre, neg, add, dele, npre_ptr, npre_ids, eff_ptr, eff_var, eff_kind, eff_expr, ce_ptr, ce,
      ce_npre_ptr, ce_npre_ids, ce_eff_ptr, cond_expr, cond_op, ptr, var, coef, const, cost_const,
@@ -1620,6 +1736,8 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
     parent = np.empty(cap, np.int64)
     action = np.empty(cap, np.int64)
     nh = np.empty(cap, np.int64)  # state hash of each node
+    nkey = np.full(cap, np.inf)  # the lowest h (and landmark count) each node is queued with
+    nkey_lm = np.full(cap, np.inf)
     done = np.zeros(cap, np.bool_)
     nf[0] = facts0
     nvals[0] = values0
@@ -1653,15 +1771,34 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
             n_gi += 1
             x ^= low
     gids = goal_ids[:n_gi].copy()
-    # the two queues: all successors (0) and preferred ones (1)
+    # landmarks: their fact words, each node's accepted ones (facts words), the work arrays
+    n_lm = lm_ids.shape[0]
+    lmask = np.zeros(w, np.uint64)
+    for k in range(n_lm):
+        lmask[lm_ids[k] >> 6] |= np.uint64(1) << np.uint64(lm_ids[k] & 63)
+    acc = np.empty((cap if n_lm > 0 else 1, w), np.uint64)
+    for j in range(w):
+        acc[0, j] = facts0[j] & lmask[j]
+    need = np.empty(w, np.uint64)
+    best_lm = np.inf
+    h_lm = 0.0
+    # the queues: all successors on h_FF (0), preferred ones (1); on the landmark count (2, 3)
     hk0 = np.empty(cap, np.float64)
     hi0 = np.empty(cap, np.int64)
     hk1 = np.empty(cap, np.float64)
     hi1 = np.empty(cap, np.int64)
+    hk2 = np.empty(cap if n_lm > 0 else 1, np.float64)
+    hi2 = np.empty(cap if n_lm > 0 else 1, np.int64)
+    hk3 = np.empty(cap if n_lm > 0 else 1, np.float64)
+    hi3 = np.empty(cap if n_lm > 0 else 1, np.int64)
     n0 = 0
     n1 = 0
+    n2 = 0
+    n3 = 0
     prio0 = 0
     prio1 = 0
+    prio2 = 0
+    prio3 = 0
     targets = np.empty(1, np.int64)
     nt = 0
     expanded = 0
@@ -1681,15 +1818,37 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
         return (targets, nf[:1], nvals[:1], ng[:1], parent[:1], action[:1], 0, 0, 1)
     _heap_push(hk0, hi0, n0, 0.0, 0)
     n0 += 1
-    while n0 + n1 > 0:
-        if n1 > 0 and (n0 == 0 or prio1 <= prio0):
+    if n_lm > 0:
+        _heap_push(hk2, hi2, n2, 0.0, 0)
+        n2 += 1
+    while n0 + n1 + n2 + n3 > 0:
+        # the non-empty queue with the fewest turns (ties: preferred first, h_FF before landmarks)
+        q = -1
+        best_p = 0
+        if n1 > 0:
+            q, best_p = 1, prio1
+        if n0 > 0 and (q < 0 or prio0 < best_p):
+            q, best_p = 0, prio0
+        if n3 > 0 and (q < 0 or prio3 < best_p):
+            q, best_p = 3, prio3
+        if n2 > 0 and (q < 0 or prio2 < best_p):
+            q, best_p = 2, prio2
+        if q == 1:
             idx = _heap_pop(hk1, hi1, n1)
             n1 -= 1
             prio1 += 1
-        else:
+        elif q == 0:
             idx = _heap_pop(hk0, hi0, n0)
             n0 -= 1
             prio0 += 1
+        elif q == 3:
+            idx = _heap_pop(hk3, hi3, n3)
+            n3 -= 1
+            prio3 += 1
+        else:
+            idx = _heap_pop(hk2, hi2, n2)
+            n2 -= 1
+            prio2 += 1
         if done[idx]:
             continue
         done[idx] = True
@@ -1711,9 +1870,30 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
                                stamp, big)
             if h == np.inf:
                 continue
+        if n_lm > 0:
+            # landmark count: not accepted yet, plus accepted but false and needed again
+            for j in range(w):
+                need[j] = goal[j]
+            unacc = 0
+            for k in range(n_lm):
+                f = lm_ids[k]
+                if acc[idx, f >> 6] & (np.uint64(1) << np.uint64(f & 63)) == 0:
+                    unacc += 1
+                    for j in range(w):
+                        need[j] |= lm_before[k, j]
+            again = 0
+            for j in range(w):
+                again += _popcount(need[j] & acc[idx, j] & ~cur[j])
+            h_lm = float(unacc + again)
+            if h_lm < best_lm:
+                best_lm = h_lm
+                prio1 -= boost
+                prio3 -= boost
         if h < best_h:
             best_h = h
             prio1 -= boost
+            if n_lm > 0:
+                prio3 -= boost
         for t in range(n_rp):
             r = ops_out[t]
             ok = True
@@ -1750,6 +1930,39 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
                     break
                 slot = (slot + 1) & tmask
             if dup:
+                if requeue and not done[o] and (h < nkey[o] or (n_lm > 0 and h_lm < nkey_lm[o])):
+                    parent[o] = idx
+                    action[o] = a
+                    ng[o] = g2
+                    if n_lm > 0:
+                        for j in range(w):
+                            acc[o, j] = acc[idx, j] | (res[j] & lmask[j])
+                    if h < nkey[o]:
+                        nkey[o] = h
+                        if n0 >= hk0.shape[0]:
+                            hk0 = _grow_f(hk0, n0)
+                            hi0 = _grow_f(hi0, n0)
+                        _heap_push(hk0, hi0, n0, h, o)
+                        n0 += 1
+                        if pstamp[a] == stamp:
+                            if n1 >= hk1.shape[0]:
+                                hk1 = _grow_f(hk1, n1)
+                                hi1 = _grow_f(hi1, n1)
+                            _heap_push(hk1, hi1, n1, h, o)
+                            n1 += 1
+                    if n_lm > 0 and h_lm < nkey_lm[o]:
+                        nkey_lm[o] = h_lm
+                        if n2 >= hk2.shape[0]:
+                            hk2 = _grow_f(hk2, n2)
+                            hi2 = _grow_f(hi2, n2)
+                        _heap_push(hk2, hi2, n2, h_lm, o)
+                        n2 += 1
+                        if pstamp[a] == stamp:
+                            if n3 >= hk3.shape[0]:
+                                hk3 = _grow_f(hk3, n3)
+                                hi3 = _grow_f(hi3, n3)
+                            _heap_push(hk3, hi3, n3, h_lm, o)
+                            n3 += 1
                 continue
             if n_nodes >= nf.shape[0]:
                 cap2 = nf.shape[0] * 2
@@ -1759,10 +1972,16 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
                 nv2 = np.empty((cap2, nv), np.float64)
                 nv2[:n_nodes] = nvals[:n_nodes]
                 nvals = nv2
+                if n_lm > 0:
+                    acc2 = np.empty((cap2, w), np.uint64)
+                    acc2[:n_nodes] = acc[:n_nodes]
+                    acc = acc2
                 ng = _grow_f(ng, n_nodes)
                 parent = _grow_f(parent, n_nodes)
                 action = _grow_f(action, n_nodes)
                 nh = _grow_f(nh, n_nodes)
+                nkey = _grow_f(nkey, n_nodes)
+                nkey_lm = _grow_f(nkey_lm, n_nodes)
                 d2 = np.zeros(cap2, np.bool_)
                 d2[:n_nodes] = done[:n_nodes]
                 done = d2
@@ -1775,6 +1994,11 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
             parent[nid] = idx
             action[nid] = a
             nh[nid] = hkey
+            nkey[nid] = h
+            nkey_lm[nid] = h_lm
+            if n_lm > 0:
+                for j in range(w):
+                    acc[nid, j] = acc[idx, j] | (res[j] & lmask[j])
             tab[slot] = nid
             if 2 * n_nodes > tab.shape[0]:
                 tab = np.full(tab.shape[0] * 2, -1, np.int64)
@@ -1800,6 +2024,18 @@ def _gbfs(arrays, index, goal, goal_neg, goal_num, metric, metric_expr, metric0,
                     hi1 = _grow_f(hi1, n1)
                 _heap_push(hk1, hi1, n1, h, nid)
                 n1 += 1
+            if n_lm > 0:
+                if n2 >= hk2.shape[0]:
+                    hk2 = _grow_f(hk2, n2)
+                    hi2 = _grow_f(hi2, n2)
+                _heap_push(hk2, hi2, n2, h_lm, nid)
+                n2 += 1
+                if pstamp[a] == stamp:
+                    if n3 >= hk3.shape[0]:
+                        hk3 = _grow_f(hk3, n3)
+                        hi3 = _grow_f(hi3, n3)
+                    _heap_push(hk3, hi3, n3, h_lm, nid)
+                    n3 += 1
         if nt > 0:
             break
     return (targets[:nt], nf[:n_nodes], nvals[:n_nodes], ng[:n_nodes], parent[:n_nodes],

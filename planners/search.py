@@ -489,17 +489,19 @@ def shorten(ct: Compiled, plan: list[int], deadline: float | None = None, length
 # ----------------------------------------------------------------------------- complete fallback
 
 def gbfs_plan(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
-              stats: list[int] | None = None, numeric: bool = False) -> _Segment | None | str:
+              stats: list[int] | None = None, numeric: bool = False,
+              use_landmarks: bool = False) -> _Segment | None | str:
     """Greedy best-first search on h_FF with preferred operators (:meth:`FastTask.gbfs`) to the goal.
 
     Complete on finite state spaces: returns the plan's segment, ``None`` after exhausting the
     state space (a proof when the data are exact) or ``"limit"`` at the node limit; raises
     :class:`SearchTimeout` at the deadline. ``numeric``: h_FF plus the cost of the violated
-    numeric conditions (:func:`planners.fast._hnum`).
+    numeric conditions (:func:`planners.fast._hnum`); ``use_landmarks``: alternating with the
+    landmark count (:func:`planners.fast.landmarks`), as LAMA does.
     """
     _check_deadline(deadline)
     out = ct.fast.gbfs(ct.init, ct.init_values, 0.0, ct.metric0, deadline, ct.tol, max_nodes,
-                       numeric=numeric)
+                       numeric=numeric, use_landmarks=use_landmarks)
     segs, outcome = _segments(out, stats)
     if segs:
         return segs[0]
@@ -628,7 +630,7 @@ def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, im
         seg = _quick(deadline, lambda end: gbfs_plan(ct, end, nodes, stats, numeric=True))
     else:
         nodes = GBFS_NODES
-        seg = gbfs_plan(ct, deadline, nodes, stats)
+        seg = gbfs_plan(ct, deadline, nodes, stats, use_landmarks=True)
     if seg is None:
         log.append("greedy search (h_FF) exhausted the state space")
         return None, True, True
@@ -813,4 +815,5 @@ def warm_up() -> None:
         ct.fast.search(ct.init, ct.init_values, 0.0, 0.0, ct.fast.pack(0), 0, True, 1, width, None, 0.0)
     ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0)
     ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0, numeric=True)
+    ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0, use_landmarks=True)
     shorten(ct, [0, 0], lengths=(2,))  # the replay, window and elimination kernels

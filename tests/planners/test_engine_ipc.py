@@ -153,3 +153,37 @@ def test_greedy_search_proves_an_impossible_tower_unsolvable():
     problem = problem[:problem.index("(:goal")] + "(:goal (and (on b1 b2) (on b2 b1))))\n"
     result = SIWEngine()._solve(PDDLReader().parse_problem_string(domain, problem), timeout=30.0)
     assert result.status == Status.UNSOLVABLE_PROVEN
+
+
+def test_landmarks_of_the_delete_relaxation():
+    """Every way to ``(g)`` passes ``(b)``; ``(c)`` or ``(d)`` are alternatives (neither is a landmark)."""
+    from planners.fast import FastTask, landmarks
+    from planners.task import Action, Task
+
+    a, b, c, d, g = (1 << i for i in range(5))
+    task = Task(facts=["(a)", "(b)", "(c)", "(d)", "(g)"], init=a, goal=g, goal_facts=[4], actions=[
+        Action("ab", pre=a, add=b), Action("bc", pre=b, add=c), Action("bd", pre=b, add=d),
+        Action("cg", pre=c, add=g), Action("dg", pre=d, add=g)])
+    fast = FastTask(task)
+    ids, before = landmarks(fast.packed.relaxed, fast.packed.n_facts, task.init, task.goal, fast.n_words)
+    assert [task.facts[i] for i in ids] == ["(a)", "(b)", "(g)"]
+    # (a) is a precondition of every action adding (b): needed again if (b) were lost before (g)
+    assert FastTask.unpack(before[1]) == a
+
+
+def test_landmark_search_solves_what_the_greedy_search_misses():
+    """Child-snack pfile05 (IPC 2014, ``data/ipc-classical/childsnack``, a copy from Fast Downward's
+    benchmark collection, aibasel/downward-benchmarks commit e21d49c2): h_FF alone wanders (Fast
+    Downward's FF-only lazy search too: 451,412 expansions, 35.8 s), with the landmark count the
+    same search needs 161 expansions (58,429 nodes)."""
+    from planners.grounding import ground
+    from planners.search import Compiled, gbfs_plan
+    from planners.task import check_plan
+
+    data = Path(__file__).parent / "data" / "ipc-classical" / "childsnack"
+    problem = PDDLReader().parse_problem(str(data / "domain.pddl"), str(data / "pfile05.pddl"))
+    ct = Compiled(ground(problem))
+    assert gbfs_plan(ct, None, 100_000) == "limit"
+    seg = gbfs_plan(ct, None, 100_000, use_landmarks=True)
+    assert seg is not None and not isinstance(seg, str)
+    assert check_plan(ct.task, seg.plan)[0]
