@@ -54,9 +54,14 @@ MARGIN = 1e-7
 SHORTEN_MIN_WORK = 100_000
 #: Node limit of the greedy search on h_FF that opens the portfolio on tasks without numeric conditions.
 GBFS_NODES = 500_000
-#: Work budget (generated nodes) of SIW after that search has found a plan, and the node limit of
-#: each subgoal's BFWS(f5) there (SIW then either finds its plan quickly or gives up quickly).
+#: Work budget (generated nodes) of SIW after that search has found a plan: ``SIW_AFTER_GBFS_FACTOR``
+#: times the greedy search's, within ``SIW_AFTER_GBFS_MIN`` and ``SIW_AFTER_GBFS_NODES``; and the
+#: node limit of each subgoal's BFWS(f5) there (SIW then either finds its plan quickly or gives up
+#: quickly). On the 28 classical IPC instances SIW's successful runs took 0.3k-202k nodes; its
+#: failures 0.26-1.4M (woodworking 0.99M, 4.5 s).
 SIW_AFTER_GBFS_NODES = 1_000_000
+SIW_AFTER_GBFS_MIN = 250_000
+SIW_AFTER_GBFS_FACTOR = 10
 SIW_AFTER_GBFS_BFWS = 30_000
 #: Node limit and share of the remaining time of the numeric greedy search that opens the portfolio
 #: on a task with a numeric goal (SIW next, then the complete search if SIW fails).
@@ -625,12 +630,14 @@ def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, im
     ``tried`` false when neither found a plan (the caller runs the complete fallback).
     """
     t0 = time.perf_counter()
+    work0 = stats[1]
     if numeric:  # a share of the time, then SIW (which may need only a fraction of a second)
         nodes = NUMERIC_FIRST_NODES
         seg = _quick(deadline, lambda end: gbfs_plan(ct, end, nodes, stats, numeric=True))
     else:
         nodes = GBFS_NODES
         seg = gbfs_plan(ct, deadline, nodes, stats, use_landmarks=True)
+    greedy_work = stats[1] - work0
     if seg is None:
         log.append("greedy search (h_FF) exhausted the state space")
         return None, True, True
@@ -652,8 +659,8 @@ def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, im
         before = stats[1]
         # without the beam: it improved none of the IPC bench's SIW plans here, and shortening does
         limit = min(bfws_nodes, SIW_AFTER_GBFS_BFWS) if bfws_nodes else None
-        plan, _ = _siw_plan(ct, end, None, False, max_k, improve_work, stats, log, limit,
-                            SIW_AFTER_GBFS_NODES)
+        budget = min(SIW_AFTER_GBFS_NODES, max(SIW_AFTER_GBFS_MIN, SIW_AFTER_GBFS_FACTOR * greedy_work))
+        plan, _ = _siw_plan(ct, end, None, False, max_k, improve_work, stats, log, limit, budget)
         if plan is None:
             log.append("siw: no plan within its work budget")
         else:
