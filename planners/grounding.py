@@ -929,7 +929,8 @@ class GroundedDomain:
         if goal.complex:  # quantified goals: a conjunction once grounded (a disjunction: compiled)
             task.adl = True
             try:
-                parts = _dnf(("and", [self._formula(problem, n, {}, "goal") for n in goal.complex]), "goal")
+                parts = _dnf(("and", [self._formula(problem, n, {}, "goal") for n in goal.complex]), "goal",
+                             GOAL_DNF_LIMIT)
             except UndefinedValue:  # a comparison of an undefined value is false
                 parts = []
             if len(parts) > 1:
@@ -998,9 +999,13 @@ def _cnf(f: Any, where: str, limit: int = 100_000) -> list[Any]:
     return [[f]]
 
 
-DNF_LIMIT = 4096
+DNF_LIMIT = 256
 """Most disjuncts a ground condition may have in disjunctive normal form (more: unified-planning's
-compilers are tried instead)."""
+compilers are tried instead; ADL miconic f5-0 needs at most 2 per ground action)."""
+
+GOAL_DNF_LIMIT = 16
+"""The same for the goal, which is grounded only when it is one conjunction: a goal that stays a
+disjunction goes to unified-planning's compilers, so its normal form is not built further."""
 
 _Disjunct = tuple[frozenset, frozenset, tuple]
 
