@@ -848,13 +848,17 @@ class GroundedDomain:
         return out
 
     # -- episodes ------------------------------------------------------------------------
-    def episode(self, problem: Any) -> Task:
+    def episode(self, problem: Any, goal_clauses: bool = False) -> Task:
         """Build the task of one episode (initial state, goals) on this grounding.
 
         Parameters
         ----------
         problem : unified_planning.model.Problem
             A problem with the same actions, objects and static facts.
+        goal_clauses : bool
+            A goal that stays a disjunction once grounded is compiled into goal clauses
+            (:meth:`_goal_clauses`: synthetic actions whose names start with ``#``, which the
+            caller leaves out of the plan); otherwise it raises :class:`NeedsCompilation`.
 
         Returns
         -------
@@ -914,27 +918,37 @@ class GroundedDomain:
             self._split(g, "while grounding the goal", goal)
         self._frozen = frozen
         try:
-            self._episode_goal(problem, task, goal, fid)
+            self._episode_goal(problem, task, goal, fid, goal_clauses)
         finally:
             self._frozen = None
         return task
 
-    def _episode_goal(self, problem: Any, task: Task, goal: _Condition, fid: Any) -> None:
+    def _episode_goal(self, problem: Any, task: Task, goal: _Condition, fid: Any,
+                      goal_clauses: bool = False) -> None:
         """Ground the goal of an episode into ``task``."""
         if goal.false or not self._static_ok(goal, {}):
             task.unsolvable = True
         for name, spec in goal.static_pos:
             if _resolve(spec, {}) not in self.relations[name]:
                 task.unsolvable = True
-        if goal.complex:  # quantified goals: a conjunction once grounded (a disjunction: compiled)
+        if goal.complex:  # quantified goals: a conjunction once grounded (a disjunction: clauses)
             task.adl = True
+            formula: Any
             try:
-                parts = _dnf(("and", [self._formula(problem, n, {}, "goal") for n in goal.complex]), "goal",
-                             GOAL_DNF_LIMIT)
+                formula = ("and", [self._formula(problem, n, {}, "goal") for n in goal.complex])
             except UndefinedValue:  # a comparison of an undefined value is false
-                parts = []
-            if len(parts) > 1:
+                formula = False
+            parts: list[_Disjunct] | None
+            try:
+                parts = _dnf(formula, "goal", GOAL_DNF_LIMIT)
+            except NeedsCompilation:
+                if not goal_clauses:
+                    raise
+                parts = None  # too many conjunctions: clauses
+            if parts is not None and len(parts) > 1 and not goal_clauses:
                 raise NeedsCompilation(f"goal: a disjunction of {len(parts)} conjunctions")
+            if parts is None or len(parts) > 1:
+                parts = [self._goal_clauses(task, formula, fid, goal)]
             if not parts:
                 task.unsolvable = True
             else:
@@ -958,6 +972,78 @@ class GroundedDomain:
                 task.unsolvable = True
             elif c is not True:
                 task.goal_numeric.append(c)
+
+
+    def _goal_clauses(self, task: Task, formula: Any, fid: Any, goal: _Condition) -> _Disjunct:
+        """Compile a disjunctive goal into clauses, without its normal form (2^k conjunctions for
+        k two-literal clauses): the goal's conjunctive normal form; its one-literal clauses stay
+        goal conditions (returned), each longer clause ``k`` becomes a goal fact ``(#clause k)``
+        added by one synthetic action per literal (``#clause-k-j``, precondition: the literal and
+        ``(#end)``). A synthetic ``#end`` adds ``(#end)``, which every action of the task then
+        needs false: the state is frozen, so the clauses are read in the final state, as the goal
+        is. ``#end`` itself needs the rest of the goal (its literals and comparisons, ``goal`` too),
+        so that no search ends before them. The task's actions become a copy of the grounding's
+        (with that precondition) plus these.
+        """
+        try:
+            clauses = _cnf(formula, "goal")
+        except GroundingError as err:  # too large in conjunctive normal form too
+            raise NeedsCompilation(str(err)) from None
+        if clauses == [True]:
+            return (frozenset(), frozenset(), ())
+        pos: set = set()
+        neg: set = set()
+        nums: list = []
+        long = []
+        for clause in clauses:
+            if len(clause) == 1:
+                lit = clause[0]
+                if lit[0] == "fact":
+                    (pos if lit[3] else neg).add((lit[1], lit[2]))
+                else:
+                    nums.append(lit[1])
+            else:
+                long.append(clause)
+        if not long:
+            return (frozenset(pos), frozenset(neg), tuple(nums))
+        end = 1 << fid("#end", ())
+        actions = [dataclasses.replace(a, neg_pre=a.neg_pre | end) for a in task.actions]
+        finish = Action("#end", (), add=end, cost=0, numeric_pre=list(nums))
+        for name, args in pos:
+            finish.pre |= 1 << fid(name, args)
+        for name, args in neg:
+            finish.neg_pre |= 1 << fid(name, args)
+        for name, spec in goal.fluent_pos:
+            finish.pre |= 1 << fid(name, _resolve(spec, {}))
+        for name, spec in goal.fluent_neg:
+            finish.neg_pre |= 1 << fid(name, _resolve(spec, {}))
+        for node, negated in goal.numeric:
+            try:
+                c = self._comparison(node, negated, {}, "goal")
+            except UndefinedValue:  # the goal is false whatever #end needs
+                continue
+            if not isinstance(c, bool):
+                finish.numeric_pre.append(c)
+        actions.append(finish)
+        for k, clause in enumerate(long):
+            done = fid("#clause", (str(k),))
+            pos.add(("#clause", (str(k),)))
+            for j, lit in enumerate(clause):
+                act = Action(f"#clause-{k}-{j}", (), pre=end, add=1 << done, cost=0)
+                if lit[0] == "fact":
+                    bit = 1 << fid(lit[1], lit[2])
+                    if lit[3]:
+                        act.pre |= bit
+                    else:
+                        act.neg_pre |= bit
+                else:
+                    act.numeric_pre = [lit[1]]
+                if not act.pre & act.neg_pre:
+                    actions.append(act)
+        task.actions = actions
+        task.notes.append(f"the goal's {len(long)} disjunctive clauses are reached by synthetic actions "
+                          "after a synthetic #end (left out of the plan)")
+        return (frozenset(pos), frozenset(neg), tuple(nums))
 
 
 def _negate(f: Any) -> Any:
@@ -1312,9 +1398,10 @@ class TaskCache:
             self._domains.move_to_end(key)
         return dom
 
-    def task(self, problem: Any) -> Task:
-        """The task of ``problem``, grounding only on a cache miss."""
-        return self.domain(problem).episode(problem)
+    def task(self, problem: Any, goal_clauses: bool = False) -> Task:
+        """The task of ``problem``, grounding only on a cache miss (``goal_clauses``: see
+        :meth:`GroundedDomain.episode`)."""
+        return self.domain(problem).episode(problem, goal_clauses)
 
 
 SHARED = TaskCache(size=4)

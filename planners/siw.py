@@ -203,7 +203,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                 return _result(Status.UNSUPPORTED_PROBLEM, self.name, why)
             with time_limit(left()):  # grounding checks its clock itself (a profile hook costs 5x)
                 try:
-                    task = self.cache.task(problem)
+                    task = self.cache.task(problem, goal_clauses=True)
                 except NeedsCompilation as need:
                     with _time_limit(left()):
                         compiled = _compile(problem, need.kinds)
@@ -255,6 +255,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         steps = []
         for i in plan:
             a = task.actions[i]
+            if a.name.startswith("#"):  # a synthetic goal-clause action (planners.grounding)
+                continue
             steps.append(ActionInstance(problem.action(a.name), tuple(problem.object(n) for n in a.args)))
         return SequentialPlan(steps, problem.environment)
 

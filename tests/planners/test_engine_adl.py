@@ -12,13 +12,14 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+import pytest
 import unified_planning.shortcuts as ups
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.engines.plan_validator import SequentialPlanValidator
 from unified_planning.io import PDDLReader
 
 import planners  # noqa: F401  (registers siw)
-from planners.grounding import _dnf, ground
+from planners.grounding import NeedsCompilation, TaskCache, _dnf, ground
 
 ups.get_environment().credits_stream = None
 DATA = Path(__file__).parent / "data" / "ipc-classical"
@@ -87,3 +88,20 @@ def test_miconic_fulladl_solved_quickly_and_valid():
     assert res.status == Status.SOLVED_SATISFICING
     assert time.perf_counter() - start < 15  # 0.3 s at idle; unified-planning's compilers: over 60 s
     assert _valid(problem, res.plan)
+
+
+def test_disjunctive_goal_compiled_into_clauses():
+    """A goal that stays a disjunction once grounded: its clauses are reached by synthetic actions
+    after a synthetic end (left out of the plan); the plan reaches the goal as written."""
+    goal = "(and (or (r o1) (r o3)) (or (done) (r o3)) (or (not (p o1)) (r o2)))"
+    problem = PDDLReader().parse_problem_string(
+        ADL_DOMAIN, ADL_PROBLEM.replace("(and (done) (forall (?x) (not (p ?x))))", goal))
+    with ups.OneshotPlanner(name="siw") as planner:
+        res = planner.solve(problem, timeout=20)
+    assert res.status == Status.SOLVED_SATISFICING
+    assert not any(a.action.name.startswith("#") for a in res.plan.actions)
+    assert _valid(problem, res.plan)
+    with pytest.raises(NeedsCompilation):  # only when asked (goal_clauses): other engines compile
+        TaskCache().task(problem)
+    task = TaskCache().task(problem, goal_clauses=True)
+    assert sum(a.name.startswith("#clause") for a in task.actions) == 6  # 3 clauses of 2 literals

@@ -228,12 +228,12 @@ def test_time_limit_respected_while_grounding_in_another_thread():
     assert elapsed < 0.9
 
 
-def _dnf_problem(n: int, disjunctive_goal: bool = False):
+def _dnf_problem(n: int, compiled: bool = False):
     """``go`` needs ``forall x, y: p(x) or q(y) or not p(y)`` over ``n`` objects: unified-planning's
     compilers (quantifiers, then disjunctions to DNF) take minutes for ``n = 3``; our grounder puts
-    each ground condition in normal form itself in a millisecond. ``disjunctive_goal``: the goal
-    ``done or other`` (both added by ``go``), which the grounder leaves to unified-planning's
-    compilers (the whole problem, ``go`` too)."""
+    each ground condition in normal form itself in a millisecond. ``compiled``: ``go`` also
+    increases a counter when ``done or other``, a numeric effect under a disjunction, which the
+    grounder leaves to unified-planning's compilers (the whole problem, ``go``'s precondition too)."""
     t = ups.UserType("T")
     p, q = ups.Fluent("p", ups.BoolType(), x=t), ups.Fluent("q", ups.BoolType(), x=t)
     done, other = ups.Fluent("done"), ups.Fluent("other")
@@ -248,14 +248,18 @@ def _dnf_problem(n: int, disjunctive_goal: bool = False):
     go.add_precondition(ups.Forall(ups.Or(p(x), q(y), ups.Not(p(y))), x, y))
     go.add_effect(done, True)
     go.add_effect(other, True)
+    if compiled:
+        count = ups.Fluent("count", ups.IntType())
+        problem.add_fluent(count, default_initial_value=0)
+        go.add_increase_effect(count, 1, condition=ups.Or(done, other))
     problem.add_action(go)
-    problem.add_goal(ups.Or(done, other) if disjunctive_goal else done)
+    problem.add_goal(done)
     return problem
 
 
 def test_time_limit_respected_while_compiling_in_another_thread():
     """B4: unified-planning's compilers, in a thread (no signal timer), stop at the limit too."""
-    status, elapsed = _solve_in_thread(_dnf_problem(3, disjunctive_goal=True), 0.3)
+    status, elapsed = _solve_in_thread(_dnf_problem(3, compiled=True), 0.3)
     assert status == Status.TIMEOUT
     assert elapsed < 0.9
 
