@@ -54,9 +54,14 @@ MARGIN = 1e-7
 SHORTEN_MIN_WORK = 100_000
 #: Node limit of the greedy search on h_FF that opens the portfolio on tasks without numeric conditions.
 GBFS_NODES = 500_000
-#: Work budget (generated nodes) of SIW after that search has found a plan, and the node limit of
-#: each subgoal's BFWS(f5) there (SIW then either finds its plan quickly or gives up quickly).
+#: Work budget (generated nodes) of SIW after that search has found a plan: ``SIW_AFTER_GBFS_FACTOR``
+#: times the greedy search's, within ``SIW_AFTER_GBFS_MIN`` and ``SIW_AFTER_GBFS_NODES``; and the
+#: node limit of each subgoal's BFWS(f5) there (SIW then either finds its plan quickly or gives up
+#: quickly). On the 28 classical IPC instances SIW's successful runs took 0.3k-202k nodes; its
+#: failures 0.26-1.4M (woodworking 0.99M, 4.5 s).
 SIW_AFTER_GBFS_NODES = 1_000_000
+SIW_AFTER_GBFS_MIN = 250_000
+SIW_AFTER_GBFS_FACTOR = 10
 SIW_AFTER_GBFS_BFWS = 30_000
 #: Node limit and share of the remaining time of the numeric greedy search that opens the portfolio
 #: on a task with a numeric goal (SIW next, then the complete search if SIW fails).
@@ -489,17 +494,19 @@ def shorten(ct: Compiled, plan: list[int], deadline: float | None = None, length
 # ----------------------------------------------------------------------------- complete fallback
 
 def gbfs_plan(ct: Compiled, deadline: float | None = None, max_nodes: int = 4_000_000,
-              stats: list[int] | None = None, numeric: bool = False) -> _Segment | None | str:
+              stats: list[int] | None = None, numeric: bool = False,
+              use_landmarks: bool = False) -> _Segment | None | str:
     """Greedy best-first search on h_FF with preferred operators (:meth:`FastTask.gbfs`) to the goal.
 
     Complete on finite state spaces: returns the plan's segment, ``None`` after exhausting the
     state space (a proof when the data are exact) or ``"limit"`` at the node limit; raises
     :class:`SearchTimeout` at the deadline. ``numeric``: h_FF plus the cost of the violated
-    numeric conditions (:func:`planners.fast._hnum`).
+    numeric conditions (:func:`planners.fast._hnum`); ``use_landmarks``: alternating with the
+    landmark count (:func:`planners.fast.landmarks`), as LAMA does.
     """
     _check_deadline(deadline)
     out = ct.fast.gbfs(ct.init, ct.init_values, 0.0, ct.metric0, deadline, ct.tol, max_nodes,
-                       numeric=numeric)
+                       numeric=numeric, use_landmarks=use_landmarks)
     segs, outcome = _segments(out, stats)
     if segs:
         return segs[0]
@@ -623,12 +630,14 @@ def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, im
     ``tried`` false when neither found a plan (the caller runs the complete fallback).
     """
     t0 = time.perf_counter()
+    work0 = stats[1]
     if numeric:  # a share of the time, then SIW (which may need only a fraction of a second)
         nodes = NUMERIC_FIRST_NODES
         seg = _quick(deadline, lambda end: gbfs_plan(ct, end, nodes, stats, numeric=True))
     else:
         nodes = GBFS_NODES
-        seg = gbfs_plan(ct, deadline, nodes, stats)
+        seg = gbfs_plan(ct, deadline, nodes, stats, use_landmarks=True)
+    greedy_work = stats[1] - work0
     if seg is None:
         log.append("greedy search (h_FF) exhausted the state space")
         return None, True, True
@@ -650,8 +659,8 @@ def _portfolio(ct: Compiled, deadline: float | None, improve_s: float | None, im
         before = stats[1]
         # without the beam: it improved none of the IPC bench's SIW plans here, and shortening does
         limit = min(bfws_nodes, SIW_AFTER_GBFS_BFWS) if bfws_nodes else None
-        plan, _ = _siw_plan(ct, end, None, False, max_k, improve_work, stats, log, limit,
-                            SIW_AFTER_GBFS_NODES)
+        budget = min(SIW_AFTER_GBFS_NODES, max(SIW_AFTER_GBFS_MIN, SIW_AFTER_GBFS_FACTOR * greedy_work))
+        plan, _ = _siw_plan(ct, end, None, False, max_k, improve_work, stats, log, limit, budget)
         if plan is None:
             log.append("siw: no plan within its work budget")
         else:
@@ -813,4 +822,5 @@ def warm_up() -> None:
         ct.fast.search(ct.init, ct.init_values, 0.0, 0.0, ct.fast.pack(0), 0, True, 1, width, None, 0.0)
     ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0)
     ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0, numeric=True)
+    ct.fast.gbfs(ct.init, ct.init_values, 0.0, 0.0, use_landmarks=True)
     shorten(ct, [0, 0], lengths=(2,))  # the replay, window and elimination kernels

@@ -203,7 +203,7 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                 return _result(Status.UNSUPPORTED_PROBLEM, self.name, why)
             with time_limit(left()):  # grounding checks its clock itself (a profile hook costs 5x)
                 try:
-                    task = self.cache.task(problem)
+                    task = self.cache.task(problem, goal_clauses=True)
                 except NeedsCompilation as need:
                     with _time_limit(left()):
                         compiled = _compile(problem, need.kinds)
@@ -238,7 +238,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
                 plan = self._to_plan(problem, task, res.plan)
             else:
                 plan = self._to_plan(compiled[0], task, res.plan).replace_action_instances(compiled[1])
-                why = _invalid(problem, plan)  # compiled away by another tool: check on the original
+            if compiled is not None or task.adl:
+                why = _invalid(problem, plan)  # compiled or put in normal form: check on the original
                 if why:
                     logs.append(LogMessage(LogLevel.ERROR, f"plan refused by the validator: {why}"))
                     return PlanGenerationResult(Status.INTERNAL_ERROR, None, self.name, metrics, logs)
@@ -254,6 +255,8 @@ class SIWEngine(Engine, OneshotPlannerMixin):
         steps = []
         for i in plan:
             a = task.actions[i]
+            if a.name.startswith("#"):  # a synthetic goal-clause action (planners.grounding)
+                continue
             steps.append(ActionInstance(problem.action(a.name), tuple(problem.object(n) for n in a.args)))
         return SequentialPlan(steps, problem.environment)
 
