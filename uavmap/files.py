@@ -180,7 +180,7 @@ def locked_folder(path: str | Path, field: str | None = "--out") -> Iterator[Pat
                              "writing its report); wait for it to end or choose another --out", folder,
                              field=field) from None
         yield folder
-    except InputError:  # refused before writing anything: the folders made for it go again
+    except (InputError, OSError):  # refused before writing anything: the folders made for it go again
         for q in made:
             try:
                 q.rmdir()  # only if still empty

@@ -505,6 +505,10 @@ def _fly(args: argparse.Namespace, config: Any) -> int:
         else:
             result = run_mission(config, vehicle=vehicle, journal=journal, progress=hook,
                                  replace_journal=args.force, problems=args.problems)
+    except (InputError, OSError):
+        if not args.resume and not _flew(journal):  # refused before the first step: leave nothing
+            _remove_new(new_paths)
+        raise
     finally:
         progress.close()
         if vehicle is not None:  # already closed by the mission, unless it failed before flying
@@ -526,6 +530,18 @@ def _absent(paths: list[str | None]) -> list[Path]:
         if p:
             out += [q for q in (Path(p), *Path(p).parents) if not q.exists() and q not in out]
     return sorted(out, key=lambda q: len(q.parts), reverse=True)
+
+
+def _flew(journal: str | None) -> bool:
+    """Whether the journal of a new mission holds a step flown (then it is kept, whatever follows)."""
+    if journal is None:
+        return False
+    try:
+        with open(journal, "rb") as f:
+            data = f.read()
+    except OSError:
+        return False
+    return any(f'"event":"{e}"'.encode() in data for e in ("observation", "waypoint"))
 
 
 def _remove_new(paths: list[Path]) -> None:

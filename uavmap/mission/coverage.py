@@ -131,12 +131,18 @@ class CoverageStrategy(Strategy):
                 raise InputError("a camera with altitudes plans with domain/uav-altitude.pddl; "
                                  "--domain applies to the plot camera", field="--domain")
             return AltitudePlanningStrategy.build(config, field, obs_cost_m, n_goals, planner)
+        from uavmap.pddl.coverage import mission_extras
+        from uavmap.pddl.domain import check_generator_needs, default_domain, domain_info
         from uavmap.planning.engines import spec_for
 
+        # the field TOML's [pddl.*] tables and the domain are read and checked here, before the journal
+        # is made: a refusal leaves nothing behind (it used to come at the first episode)
+        extras = mission_extras(config.field, field)
+        info = domain_info(config.domain if config.domain is not None else default_domain("coverage"))
+        check_generator_needs(info, "coverage")
+        extras.check(info)
         if field.n_plots > WINDOWED_ABOVE:
-            from uavmap.pddl.coverage import mission_extras
-
-            if mission_extras(config.field, field).goals:
+            if extras.goals:
                 raise InputError(f"hard goals ([pddl.goals]) need the whole field in one problem: this field "
                                  f"has {field.n_plots} plots and is planned in windows (more than "
                                  f"{WINDOWED_ABOVE})", config.field, field="pddl.goals")

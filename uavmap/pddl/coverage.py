@@ -793,6 +793,10 @@ def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
     table = read_toml(field_toml).get("pddl", {})
     if not isinstance(table, dict):
         raise InputError("[pddl] must be a table", field_toml, field="pddl")
+    unknown = sorted(set(table) - {"facts", "goals", "values"})
+    if unknown:  # unknown keys are refused everywhere else
+        raise InputError(f"unknown key {unknown[0]!r} ([pddl] holds [pddl.facts], [pddl.goals] and "
+                         "[pddl.values])", field_toml, field=f"pddl.{unknown[0]}")
     facts = table.get("facts", {})
     goals = table.get("goals", {})
     values = table.get("values", {})
@@ -815,10 +819,10 @@ def mission_extras(field_toml: str | Path | None, field: Field) -> Extras:
                     and not isinstance(e[1], bool) and math.isfinite(float(e[1])) and float(e[1]) >= 0):
                 raise InputError(f"{e!r} is not a [[col, row], value] pair with a finite value >= 0",
                                  field_toml, field=where)
-            (plots,) = [args for _, args in facts_from_table({fn: [e[0]]}, field, field_toml)]
+            (plots,) = [args for _, args in facts_from_table({fn: [e[0]]}, field, field_toml, "values")]
             vals.append((fn, plots, float(e[1])))
     return Extras(tuple(facts_from_table(facts, field, field_toml)), tuple(vals),
-                  tuple(facts_from_table(goals, field, field_toml)), str(field_toml))
+                  tuple(facts_from_table(goals, field, field_toml, "goals")), str(field_toml))
 
 
 class ActionCosts:

@@ -35,12 +35,13 @@ def _plot(field: Field, value: Any, where: str, source: str | Path | None) -> in
     return int(idx)
 
 
-def facts_from_table(table: dict[str, Any], field: Field, source: str | Path | None = None
-                     ) -> list[tuple[str, tuple[int, ...]]]:
-    """The facts of a ``[pddl.facts]`` table: predicate -> list of plots or of plot tuples."""
+def facts_from_table(table: dict[str, Any], field: Field, source: str | Path | None = None,
+                     key: str = "facts") -> list[tuple[str, tuple[int, ...]]]:
+    """The facts of a ``[pddl.facts]`` table (or ``[pddl.KEY]``, named so in errors): predicate -> list
+    of plots or of plot tuples."""
     out: list[tuple[str, tuple[int, ...]]] = []
     for name, entries in table.items():
-        where = f"pddl.facts.{name}"
+        where = f"pddl.{key}.{name}"
         if not isinstance(entries, list):
             raise InputError("expected a list of [col, row] plots", source, field=where)
         for e in entries:

@@ -34,6 +34,7 @@ import numpy as np
 
 from uavmap.errors import InputError, read_text
 from uavmap.mrf import PairwiseMRF
+from uavmap.readwrite.uai import plain_number
 
 
 def read_soft_evidence(path: str | Path, mrf: PairwiseMRF,
@@ -74,6 +75,8 @@ def read_soft_evidence(path: str | Path, mrf: PairwiseMRF,
             raise InputError(f"expected a variable and {k} likelihoods, got {len(tokens)} numbers", p,
                              line_no)
         try:
+            if not plain_number(tokens[0]):
+                raise ValueError(tokens[0])
             var = int(tokens[0])
         except ValueError:
             raise InputError(f"expected a variable index (an integer), got {tokens[0]!r}", p,
@@ -81,6 +84,8 @@ def read_soft_evidence(path: str | Path, mrf: PairwiseMRF,
         if not 0 <= var < n:
             raise InputError(f"unknown variable {var} (the model has variables 0..{n - 1})", p, line_no)
         try:
+            if not all(plain_number(t) for t in tokens[1:]):
+                raise ValueError(tokens[1:])
             lik = np.array([float(t) for t in tokens[1:]])
         except ValueError:
             bad = next(t for t in tokens[1:] if not _is_float(t))
@@ -99,6 +104,8 @@ def read_soft_evidence(path: str | Path, mrf: PairwiseMRF,
 
 
 def _is_float(t: str) -> bool:
+    if not plain_number(t):
+        return False
     try:
         float(t)
     except ValueError:

@@ -35,6 +35,12 @@ from uavmap.errors import InputError, read_text
 from uavmap.mrf import PairwiseMRF, check_model_size, pad_states
 
 
+def plain_number(tok: str) -> bool:
+    """Whether ``tok`` is written in ASCII without digit separators: Python's ``int`` and ``float``
+    also take ``'١'`` (Arabic-Indic one) or ``'1_000'``, which no UAI reader does."""
+    return tok.isascii() and "_" not in tok
+
+
 class _Tokens:
     """Whitespace-separated tokens of a text, remembering the line of each."""
 
@@ -62,6 +68,8 @@ class _Tokens:
         line = self.line()
         tok = self.next(what)
         try:
+            if not plain_number(tok):  # int() and float() take other scripts' digits and '1_000'
+                raise ValueError(tok)
             return line, kind(tok)
         except ValueError:  # a word, or an integer of more digits than Python converts
             raise InputError(f"expected {what} ({noun}), got {_shown(tok)}", self.path, line) from None
@@ -195,8 +203,8 @@ def read_evid(path: str | Path, mrf: PairwiseMRF | None = None) -> dict[int, int
     if not t.items:
         return {}
     raw = [tok for tok, _ in t.items]
-    if not all(re.fullmatch(r"-?\d{1,18}", tok) for tok in raw):  # 18 digits: any index or value
-        bad = next(i for i, tok in enumerate(raw) if not re.fullmatch(r"-?\d{1,18}", tok))
+    if not all(re.fullmatch(r"-?[0-9]{1,18}", tok) for tok in raw):  # 18 digits: any index or value
+        bad = next(i for i, tok in enumerate(raw) if not re.fullmatch(r"-?[0-9]{1,18}", tok))
         raise InputError(f"expected integers of at most 18 digits, got {_shown(raw[bad])}", p,
                          t.items[bad][1])
     nums = [int(x) for x in raw]
