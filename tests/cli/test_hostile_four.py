@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 from helpers import ROOT
-from helpers.cli import assert_refused
+from helpers.cli import assert_refused, run
 from helpers.fields import SMALL_FIELD
 
 pytestmark = pytest.mark.timeout(120)
@@ -85,3 +85,26 @@ def test_a_windowed_mission_refused_at_its_first_episode_leaves_nothing(tmp_path
 def test_problems_where_no_folder_can_be_made_leaves_nothing(field: Path, tmp_path: Path) -> None:
     assert_refused(_mission(field, tmp_path, "--problems", "/proc/self/eps"), tmp_path, ("/proc/self/eps",))
     assert not (tmp_path / "run").exists()
+
+
+def test_an_action_parameter_declared_twice_is_refused_with_its_line(tmp_path: Path) -> None:
+    dom = Path(NUMERIC).read_text()
+    assert ":parameters (?p - plot)" in dom
+    twice = dom.replace(":parameters (?p - plot)", ":parameters (?p - plot ?p - plot)", 1)
+    (tmp_path / "dom.pddl").write_text(twice)
+    (tmp_path / "prob.pddl").write_text((ROOT / "tests" / "data" / "hand-problem.pddl").read_text())
+    line = dom[:dom.index(":parameters (?p - plot)")].count("\n") + 1
+    assert_refused(["plan", str(tmp_path / "dom.pddl"), str(tmp_path / "prob.pddl")], tmp_path,
+                   (f"dom.pddl:{line}", "'?p'", "twice"))
+
+
+def test_a_function_given_two_initial_values_is_refused_with_its_line(tmp_path: Path) -> None:
+    hand = (ROOT / "tests" / "data" / "hand-problem.pddl").read_text()
+    prob = tmp_path / "prob.pddl"
+    prob.write_text(hand.replace("(= (budget) 100)", "(= (budget) 100)\n(= (budget) 200)", 1))
+    line = hand[:hand.index("(= (budget) 100)")].count("\n") + 2
+    assert_refused(["plan", NUMERIC, str(tmp_path / "prob.pddl")], tmp_path,
+                   (f"prob.pddl:{line}", "(budget)", "two values"))
+    prob.write_text(hand.replace("(= (budget) 100)", "(= (budget) 100) (= (budget) 100)", 1))
+    code, _, err = run(["plan", NUMERIC, str(tmp_path / "prob.pddl"), "--timeout", "20"])
+    assert code == 0, err  # the same value twice is the same initial state

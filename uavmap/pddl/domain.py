@@ -437,7 +437,13 @@ def domain_info(path: str | Path) -> DomainInfo:
                 if isinstance(nxt, SList):
                     if typed:
                         _check_types(nxt.items, known_types, f"action {name}", str(p))
-                    scope = {n.text.lower() for n, _ in _typed(nxt.items)}
+                    seen: set[str] = set()
+                    for n, _ in _typed(nxt.items):
+                        if n.text.lower() in seen:  # unified-planning keeps one of the two silently
+                            raise InputError(f"parameter '{n.text}' of action {name} is declared twice",
+                                             str(p), n.line)
+                        seen.add(n.text.lower())
+                    scope = seen
         for x in s.items[2:]:
             _check_atoms(x, info, f"action {name}", str(p))
         for i, x in enumerate(s.items):
@@ -522,6 +528,7 @@ def _check_problem_shape(root: SList, path: Path) -> None:
                 names = -1  # the type token that follows is no name
             else:
                 names = 0 if names == -1 else names + 1
+    values: dict[str, tuple[str, int]] = {}
     for s in _section(root, ":init"):
         for x in s.items[1:]:
             if not isinstance(x, SList) or not x.items:
@@ -536,6 +543,12 @@ def _check_problem_shape(root: SList, path: Path) -> None:
             if head == "=" and not (len(x.items) == 3 and isinstance(x.items[1], SList)):
                 raise InputError("an initial value is (= (FUNCTION ARGS) VALUE): one function and one value",
                                  path, x.line)
+            if head == "=":  # unified-planning keeps the last of two values silently
+                key, value = _text_of(x.items[1]).lower(), _text_of(x.items[2])
+                first, at = values.setdefault(key, (value, x.line))
+                if first != value:
+                    raise InputError(f"{_text_of(x.items[1])[:40]} is given two values ({first[:20]} on "
+                                     f"line {at}, {value[:20]} here)", path, x.line)
 
 
 def _text_of(node: Any) -> str:
