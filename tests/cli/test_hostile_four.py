@@ -108,3 +108,12 @@ def test_a_function_given_two_initial_values_is_refused_with_its_line(tmp_path: 
     prob.write_text(hand.replace("(= (budget) 100)", "(= (budget) 100) (= (budget) 100)", 1))
     code, _, err = run(["plan", NUMERIC, str(tmp_path / "prob.pddl"), "--timeout", "20"])
     assert code == 0, err  # the same value twice is the same initial state
+
+
+def test_a_boolean_is_no_plot_coordinate(tmp_path: Path) -> None:
+    from uavmap.errors import InputError
+    from uavmap.field import Field
+    from uavmap.pddl.extra import facts_from_table
+
+    with pytest.raises(InputError, match=r"\[True, 0\] is not a \[col, row\] plot"):
+        facts_from_table({"no-fly": [[True, 0]]}, Field.grid(3, 3, 3.0))

@@ -27,7 +27,8 @@ from uavmap.field import Field, read_toml
 
 
 def _plot(field: Field, value: Any, where: str, source: str | Path | None) -> int:
-    if not (isinstance(value, list) and len(value) == 2 and all(isinstance(v, int) for v in value)):
+    if not (isinstance(value, list) and len(value) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in value)):  # true is no column
         raise InputError(f"{value!r} is not a [col, row] plot", source, field=where)
     idx = field.index(value[0], value[1])
     if idx is None:
