@@ -27,7 +27,8 @@ from uavmap.field import Field, read_toml
 
 
 def _plot(field: Field, value: Any, where: str, source: str | Path | None) -> int:
-    if not (isinstance(value, list) and len(value) == 2 and all(isinstance(v, int) for v in value)):
+    if not (isinstance(value, list) and len(value) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in value)):  # true is no column
         raise InputError(f"{value!r} is not a [col, row] plot", source, field=where)
     idx = field.index(value[0], value[1])
     if idx is None:
@@ -35,12 +36,13 @@ def _plot(field: Field, value: Any, where: str, source: str | Path | None) -> in
     return int(idx)
 
 
-def facts_from_table(table: dict[str, Any], field: Field, source: str | Path | None = None
-                     ) -> list[tuple[str, tuple[int, ...]]]:
-    """The facts of a ``[pddl.facts]`` table: predicate -> list of plots or of plot tuples."""
+def facts_from_table(table: dict[str, Any], field: Field, source: str | Path | None = None,
+                     key: str = "facts") -> list[tuple[str, tuple[int, ...]]]:
+    """The facts of a ``[pddl.facts]`` table (or ``[pddl.KEY]``, named so in errors): predicate -> list
+    of plots or of plot tuples."""
     out: list[tuple[str, tuple[int, ...]]] = []
     for name, entries in table.items():
-        where = f"pddl.facts.{name}"
+        where = f"pddl.{key}.{name}"
         if not isinstance(entries, list):
             raise InputError("expected a list of [col, row] plots", source, field=where)
         for e in entries:
