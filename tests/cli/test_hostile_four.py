@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from helpers import ROOT
 from helpers.cli import assert_refused, run
-from helpers.fields import SMALL_FIELD
+from helpers.fields import SMALL_FIELD, write_field
 
 pytestmark = pytest.mark.timeout(120)
 NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
@@ -19,9 +19,7 @@ NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
 @pytest.fixture
 def field(tmp_path: Path) -> Path:
     """A 6 x 5 geo-referenced field."""
-    path = tmp_path / "land.toml"
-    path.write_text(SMALL_FIELD.format(w=6, h=5))
-    return path
+    return write_field(tmp_path, 6, 5, "land.toml")
 
 
 def _mission(field: Path, tmp_path: Path, *extra: str) -> list[str]:

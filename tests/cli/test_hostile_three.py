@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from helpers import ROOT
 from helpers.cli import assert_refused, run
-from helpers.fields import SMALL_FIELD
+from helpers.fields import SMALL_FIELD, write_field
 
 pytestmark = pytest.mark.timeout(120)
 NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
@@ -21,9 +21,7 @@ NUMERIC = str(ROOT / "domain" / "uav-numeric.pddl")
 @pytest.fixture
 def field(tmp_path: Path) -> Path:
     """A 6 x 5 geo-referenced field."""
-    path = tmp_path / "f.toml"
-    path.write_text(SMALL_FIELD.format(w=6, h=5))
-    return path
+    return write_field(tmp_path, 6, 5, "f.toml")
 
 
 def test_long_or_odd_file_names_stay_one_short_line_naming_the_option(tmp_path: Path) -> None:
