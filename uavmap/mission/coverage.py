@@ -1,7 +1,9 @@
 """``planning`` (the default): every episode a problem of the user's domain, solved by an engine, flown.
 
 Each episode, the strategy writes what the belief says into a problem of ``domain/uav-coverage.pddl``
-(or the ``--domain`` the user gives): every plot with the uncertainty left there, what an
+(or the ``--domain`` the user gives): every plot (on a field of more than :data:`WINDOWED_ABOVE`
+plots, a window of the field around the UAV with its share of the budget) with the uncertainty left
+there, what an
 observation of each plot removes around it (the model's influence kernel,
 :func:`uavmap.goal_choice.influence_kernel`), the budget left with the way home, the UAV's plot,
 and what the field TOML adds (``[pddl.facts]``, ``[pddl.values]``, ``[pddl.goals]``). A
