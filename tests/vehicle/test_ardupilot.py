@@ -98,7 +98,10 @@ def test_tcp_link_cut_for_5_s_is_survived(field_path: Path, kinematic: Any) -> N
     with ardupilot(f, SPEEDUP) as sitl:
         relay = TcpRelay(sitl.port)
         eyes = None
-        v = vehicle(f, relay.connect, lines)
+        # at SPEEDUP the 5 s cut is 50 s or more of hovering for the autopilot, whose battery (read
+        # in mAh) then sometimes falls below the home reserve: a correct RTL, but not what this test
+        # is about. A battery counted in metres of flight (--battery-m) is not drained by the hover.
+        v = vehicle(f, relay.connect, lines, battery_capacity_m=100_000.0)
 
         def progress(m: Any) -> None:
             if len(m.observed) == 3 and not relay.cuts:
